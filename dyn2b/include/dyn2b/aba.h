@@ -1,0 +1,207 @@
+/* dyn2b/aba.h -- articulated-body algorithm kernels (Featherstone, RBDA
+ * ch. 7, Table 7.1) for one-DoF joints.  IA[36] is a row-major 6x6 in
+ * [ang; lin] screw order; X = X_p_c (pose of body i w.r.t. its parent).
+ *
+ * Generated ABA = straight-line sequence of calls (lambda(i) = parent):
+ *
+ *   a_0 = -gravity as a twist, e.g. {0,0,0, 0,0,+9.81}; v_0 = 0
+ *   outward, i = 1..N:
+ *     X_i   = dyn2b_pose_compose_revolute(Xtree_i, axis_i, q_i)   (or _x/_y/_z,
+ *             prismatic ...) -- the pose of body i w.r.t. lambda(i)
+ *     v_i   = dyn2b_twist_to_child(X_i, v_lambda);  dyn2b_twist_add_revolute(axis, qd_i, v_i)
+ *     c_i   = 0;  dyn2b_acc_add_joint_bias_revolute(v_i, axis, qd_i, c_i)
+ *     IA_i  = dyn2b_abi_from_rbi(M_i)
+ *     pA_i  = dyn2b_aba_bias_init(M_i, v_i, fext_i or NULL)  (= v xf M v - fext)
+ *   inward, i = N..1:
+ *     dyn2b_aba_project(IA_i, S_i, U_i, &D_i)  (or _revolute/_prismatic)
+ *     Dinv_i = 1 / D_i
+ *     u_i    = dyn2b_aba_u(S_i, tau_i, pA_i)   (= tau - S^T pA)
+ *     if lambda(i) != 0:
+ *       dyn2b_aba_reduce(IA_i, U_i, Dinv_i, Ia)            Ia = IA - U U^T/D
+ *       dyn2b_abi_to_parent_acc(X_i, Ia, IA_lambda)        IA_l += XF Ia XF^T
+ *       dyn2b_aba_bias_to_parent(X_i, pA_i, Ia, c_i, U_i, u_i*Dinv_i, pA_lambda)
+ *                                          pA_l += XF (pA + Ia c + U u/D)
+ *   outward, i = 1..N:
+ *     dyn2b_aba_accel_from_parent(X_i, a_lambda, c_i, a_i)   a = X a_l + c
+ *     qdd_i = dyn2b_aba_qdd(U_i, u_i, Dinv_i, a_i)            (u - U^T a)/D
+ *     dyn2b_twist_add_revolute(axis, qdd_i, a_i)              a += S qdd
+ */
+#ifndef DYN2B_ABA_H
+#define DYN2B_ABA_H
+
+#include "common.h"
+#include "screw.h"
+#include "inertia.h"
+
+/* IA = 6x6 spatial matrix of the rigid-body inertia M */
+DYN2B_INLINE void dyn2b_abi_from_rbi(const double M[13], double IA[36])
+{
+    const double *h = M + 9;
+    int i, j;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            IA[6 * i + j] = M[3 * i + j];
+            IA[6 * (i + 3) + (j + 3)] = (i == j) ? M[12] : 0.0;
+        }
+    /* top-right [h]x, bottom-left [h]x^T = -[h]x */
+    IA[3] = 0.0;     IA[4] = -h[2];   IA[5] = h[1];
+    IA[9] = h[2];    IA[10] = 0.0;    IA[11] = -h[0];
+    IA[15] = -h[1];  IA[16] = h[0];   IA[17] = 0.0;
+    IA[18] = 0.0;    IA[19] = h[2];   IA[20] = -h[1];
+    IA[24] = -h[2];  IA[25] = 0.0;    IA[26] = h[0];
+    IA[30] = h[1];   IA[31] = -h[0];  IA[32] = 0.0;
+}
+
+/* T = XF IAc XF^T with XF = [[R, [p]x R], [0, R]] (wrench_to_parent).
+ * Done blockwise: rotate the four 3x3 blocks, then shift by p:
+ *   [[A,B],[C,D]] -> [[A + px C - B px - px D px, B + px D], [C - D px, D]]
+ * No symmetry assumed, so it is the exact congruence for any 6x6. */
+DYN2B_INLINE void dyn2b_abi_to_parent(const double X[12], const double IAc[36],
+                                      double IAp[36])
+{
+    const double *p = X + 9;
+    double blk[4][9], t[9], u[9];
+    int b, i, j;
+    for (b = 0; b < 4; ++b) {
+        const int r0 = (b >> 1) * 3, c0 = (b & 1) * 3;
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < 3; ++j)
+                t[3 * i + j] = IAc[6 * (r0 + i) + c0 + j];
+        dyn2b_m3_rotate(X, t, blk[b]);
+    }
+    /* blk: 0=A 1=B 2=C 3=D (rotated) */
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            IAp[6 * (i + 3) + j + 3] = blk[3][3 * i + j];
+    dyn2b_m3_cross_left(p, blk[3], t);             /* px D */
+    for (i = 0; i < 9; ++i)
+        t[i] += blk[1][i];                         /* B + px D (top-right) */
+    dyn2b_m3_cross_right(blk[3], p, u);            /* D px */
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            IAp[6 * i + j + 3] = t[3 * i + j];
+            IAp[6 * (i + 3) + j] = blk[2][3 * i + j] - u[3 * i + j];
+        }
+    /* top-left = A + px C - (B + px D) px */
+    dyn2b_m3_cross_right(t, p, u);
+    dyn2b_m3_cross_left(p, blk[2], t);
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            IAp[6 * i + j] = blk[0][3 * i + j] + t[3 * i + j] - u[3 * i + j];
+}
+
+/* IAp += XF IAc XF^T (sum of children's contributions at a branch) */
+DYN2B_INLINE void dyn2b_abi_to_parent_acc(const double X[12],
+                                          const double IAc[36], double IAp[36])
+{
+    double T[36];
+    int i;
+    dyn2b_abi_to_parent(X, IAc, T);
+    for (i = 0; i < 36; ++i)
+        IAp[i] += T[i];
+}
+
+/* U = IA S,  D = S^T U */
+DYN2B_INLINE void dyn2b_aba_project(const double IA[36], const double S[6],
+                                    double U[6], double *D)
+{
+    int i, k;
+    for (i = 0; i < 6; ++i) {
+        double s = 0.0;
+        for (k = 0; k < 6; ++k)
+            s += IA[6 * i + k] * S[k];
+        U[i] = s;
+    }
+    *D = dyn2b_screw_dot(S, U);
+}
+
+/* same with S = [axis; 0] */
+DYN2B_INLINE void dyn2b_aba_project_revolute(const double IA[36],
+                                             const double axis[3], double U[6],
+                                             double *D)
+{
+    int i;
+    for (i = 0; i < 6; ++i)
+        U[i] = dyn2b_v3_dot(IA + 6 * i, axis);
+    *D = dyn2b_v3_dot(axis, U);
+}
+
+/* same with S = [0; axis] */
+DYN2B_INLINE void dyn2b_aba_project_prismatic(const double IA[36],
+                                              const double axis[3], double U[6],
+                                              double *D)
+{
+    int i;
+    for (i = 0; i < 6; ++i)
+        U[i] = dyn2b_v3_dot(IA + 6 * i + 3, axis);
+    *D = dyn2b_v3_dot(axis, U + 3);
+}
+
+/* Ia = IA - U U^T Dinv  (Ia may alias IA: element-wise) */
+DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
+                                   double Dinv, double Ia[36])
+{
+    int i, j;
+    for (i = 0; i < 6; ++i)
+        for (j = 0; j < 6; ++j)
+            Ia[6 * i + j] = IA[6 * i + j] - U[i] * U[j] * Dinv;
+}
+
+/* pA = v xf (M v) - fext; fext (in body coordinates) may be NULL */
+DYN2B_INLINE void dyn2b_aba_bias_init(const double M[13], const double v[6],
+                                      const double fext[6], double pA[6])
+{
+    double mv[6];
+    int i;
+    dyn2b_inertia_mul_twist(M, v, mv);
+    dyn2b_screw_cross_force(v, mv, pA);
+    if (fext)
+        for (i = 0; i < 6; ++i)
+            pA[i] -= fext[i];
+}
+
+/* u = tau - S^T pA */
+DYN2B_INLINE double dyn2b_aba_u(const double S[6], double tau,
+                                const double pA[6])
+{
+    return tau - dyn2b_screw_dot(S, pA);
+}
+
+/* pAp += XF (pA + Ia c + U uDinv), uDinv = u / D */
+DYN2B_INLINE void dyn2b_aba_bias_to_parent(const double X[12],
+                                           const double pA[6],
+                                           const double Ia[36],
+                                           const double c[6],
+                                           const double U[6], double uDinv,
+                                           double pAp[6])
+{
+    double pa[6];
+    int i, k;
+    for (i = 0; i < 6; ++i) {
+        double s = pA[i] + U[i] * uDinv;
+        for (k = 0; k < 6; ++k)
+            s += Ia[6 * i + k] * c[k];
+        pa[i] = s;
+    }
+    dyn2b_wrench_to_parent_acc(X, pa, pAp);
+}
+
+/* a = X a_parent + c  (a_parent in the parent's frame) */
+DYN2B_INLINE void dyn2b_aba_accel_from_parent(const double X[12],
+                                              const double ap[6],
+                                              const double c[6], double a[6])
+{
+    int i;
+    dyn2b_twist_to_child(X, ap, a);
+    for (i = 0; i < 6; ++i)
+        a[i] += c[i];
+}
+
+/* qdd = (u - U^T a) Dinv */
+DYN2B_INLINE double dyn2b_aba_qdd(const double U[6], double u, double Dinv,
+                                  const double a[6])
+{
+    return (u - dyn2b_screw_dot(U, a)) * Dinv;
+}
+
+#endif /* DYN2B_ABA_H */

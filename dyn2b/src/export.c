@@ -1,0 +1,5 @@
+/* Emit one external definition of every inline kernel, under the same name,
+ * so libdyn2b.{a,so} can be called without the headers (ctypes, FFI, or C
+ * code compiled with -fno-inline).  See DYN2B_INLINE in common.h. */
+#define DYN2B_INLINE
+#include "dyn2b/dyn2b.h"
