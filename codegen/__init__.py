@@ -1,0 +1,1 @@
+"""codegen: derived relations -> JSON IR -> logic-free Jinja2 templates -> C."""

@@ -1,0 +1,259 @@
+"""Derived relations -> IR (JSON-ready dict): variables, closures, schedule, joints.
+
+The IR is the single source of everything the templates print. Numeric constants (static pose chains,
+segment inertias, the base acceleration) are folded here from the fact base's numbers, following the
+derivations the rules made (static_offset, segment_inertia, constant).
+"""
+import numpy as np
+
+from codegen.names import Namer, term_name
+from datalog.engine import Fn, Sym, atom_text, term_text
+from kinlog.errors import ModelError, QueryError
+
+IR_VERSION = 1
+
+
+def _one(rows, what):
+    rows = list(rows)
+    if len(rows) != 1:
+        raise QueryError(f"expected exactly one {what}, found {len(rows)}")
+    return rows[0]
+
+
+def _skew(v):
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+class ConstantFolder:
+    """Numbers of the constants the rules name, from the translator's numeric tables."""
+
+    def __init__(self, model, fb):
+        self.m, self.fb = model, fb
+        self.pose_coord = {}
+        for c, x, seen in fb.table("pose_coord"):
+            self.pose_coord.setdefault(x, []).append((c, seen))
+        self.pose_rel = {x: (of, wrt) for x, of, wrt in fb.table("pose")}
+        self.offset = {f: (p, x, d) for f, p, x, d in model.get("static_offset")}
+        self.seg = {f: r for f, r in model.get("seg")}
+        self._cache = {}
+
+    def static_pose(self, x):
+        """(R, p) of pose X: its 'of' frame w.r.t. its 'wrt' frame."""
+        coords = self.pose_coord.get(x, [])
+        of, wrt = self.pose_rel[x]
+        if len(coords) != 1:
+            raise ModelError(None, x, f"pose has {len(coords)} coordinates; exactly one is needed")
+        c, seen = coords[0]
+        if seen != wrt:
+            raise ModelError(None, c, f"pose coordinate is seen by {seen}, expected its with-respect-to frame {wrt}")
+        n = self.fb.numbers[c]
+        R = np.array(n["R"], dtype=float)
+        if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
+            raise ModelError(None, c, "direction cosines do not form a proper rotation matrix")
+        return R, np.array(n["p"], dtype=float)
+
+    def frame_pose(self, f):
+        """(R, p) of frame F w.r.t. its segment's reference frame (identity for the reference itself)."""
+        if f not in self._cache:
+            if f not in self.offset:
+                self._cache[f] = (np.eye(3), np.zeros(3))
+            else:
+                p, x, d = self.offset[f]
+                Rp, pp = self.frame_pose(p)
+                R, t = self.static_pose(x)
+                if d == "inv":
+                    R, t = R.T, -R.T @ t
+                self._cache[f] = (Rp @ R, Rp @ t + pp)
+        return self._cache[f]
+
+    def pose12(self, f):
+        R, p = self.frame_pose(f)
+        return [float(v) for v in list(R.reshape(9)) + list(p)]
+
+    def segment_inertia(self, r):
+        """[I(9) about R's origin in R's axes, h = m c (3), m] summed over the bodies of segment R."""
+        I, h, m = np.zeros((3, 3)), np.zeros(3), 0.0
+        for rr, _b, ic, s, yc, w, ps in sorted(self.m.get("segment_inertia"), key=repr):
+            if rr != r:
+                continue
+            n = self.fb.numbers[ic]
+            mass = n["mass"]
+            Ic = np.array([[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]])
+            Rs, _ = self.frame_pose(s)
+            Rw, pw = self.frame_pose(w)
+            Rps, _ = self.frame_pose(ps)
+            point = pw + Rps @ np.array(self.fb.numbers[yc]["p"])         # the "about" point in R
+            hp = Rs @ np.array(n["h"], dtype=float)                          # first moment about that point
+            Ip = Rs @ Ic @ Rs.T
+            cp = hp / mass                                                   # COM relative to the point
+            Icom = Ip - mass * (cp @ cp * np.eye(3) - np.outer(cp, cp))
+            c = point + cp
+            I += Icom + mass * (c @ c * np.eye(3) - np.outer(c, c))
+            h += mass * c
+            m += mass
+        return [float(v) for v in list(I.reshape(9)) + list(h) + [m]]
+
+    def base_acceleration(self, a):
+        seen = _one([s for c, s in self.fb.table("acceleration_coord") if c == a], f"frame seeing {a}")
+        R, p = self.frame_pose(seen)
+        n = self.fb.numbers[a]
+        w, v = R @ np.array(n["w"]), R @ np.array(n["v"])
+        return [float(x) for x in list(w) + list(v + np.cross(p, w))]
+
+    def axis(self, d):
+        return [float(x) for x in self.fb.numbers[d]["u"]]
+
+
+def _quantity_index(model):
+    return {v: (q, size) for v, q, size in model.get("var")}
+
+
+def build_ir(model, fb, robot, query):
+    """The IR of the needed closures; raises on model errors the rules derived."""
+    errors = sorted(model.get("error"), key=repr)
+    if errors:
+        raise _model_error(errors[0], fb, len(errors))
+    fold = ConstantFolder(model, fb)
+    needed = sorted({c for (c,) in model.get("needed_closure")}, key=term_text)
+    ops = {c: op for c, op in model.get("closure")}
+    args = {}
+    for c, role, v in model.get("arg"):
+        args.setdefault(c, {})[str(role)] = v
+    variants = {}
+    for c, k, x in model.get("variant"):
+        variants.setdefault(c, {})[str(k)] = x
+    reads, writes = {}, {}
+    for c, v in model.get("reads"):
+        reads.setdefault(c, set()).add(v)
+    for c, v in model.get("writes"):
+        writes.setdefault(c, set()).add(v)
+    order = {}
+    for c, s, lvl, rank in model.get("order"):
+        order[c] = (s, lvl, rank)
+    schedule = sorted(needed, key=lambda c: (order[c], term_text(c)))
+
+    needed_vars = {v for (v,) in model.get("needed")}
+    outputs = {v for (v,) in model.get("output")}
+    inputs = {v for (v,) in model.get("input")}
+    constants = {v: k for v, k in model.get("constant")}
+    qty = _quantity_index(model)
+
+    # Joints in a stable order: by segment depth, then name.
+    seg_depth = {r: d for r, d in model.get("seg_depth")}
+    joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
+    joints = sorted(joint_seg, key=lambda j: (seg_depth[joint_seg[j][0]], term_name(j), j))
+    kind = {j: str(k) for j, k in model.get("joint_kind")}
+
+    terms = set(needed) | needed_vars | set(joints)
+    namer = Namer(terms)
+
+    variables = {}
+    for v in sorted(needed_vars, key=term_text):
+        q, size = qty[v]
+        role = ("output" if v in outputs else "input" if v in inputs else
+                "constant" if v in constants else "local")
+        entry = {"quantity": str(q), "size": size, "role": role, "term": term_text(v),
+                 "derived_from": atom_text("var", (v, Sym(q), size))}
+        if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
+            entry["joint"] = namer[v.args[0]]
+            entry["index"] = joints.index(v.args[0])
+        if role == "constant":
+            k = constants[v]
+            entry["init"] = _fold(fold, v, k)
+            entry["derived_from"] = atom_text("constant", (v, k))
+        variables[namer[v]] = entry
+
+    closures = {}
+    for c in needed:
+        op = str(ops[c])
+        a = {r: namer[v] for r, v in sorted(args.get(c, {}).items())}
+        var = {}
+        for k, x in sorted(variants.get(c, {}).items()):
+            if isinstance(x, Fn) and x.name == "principal":
+                var[k] = {"axis": str(x.args[0]), "sign": x.args[1]}
+            elif isinstance(x, Fn) and x.name == "dir":
+                var[k] = {"axis": "general", "direction": fold.axis(x.args[0]), "sign": 1}
+            else:
+                var[k] = x if isinstance(x, int) else str(x)
+        s, lvl, rank = order[c]
+        closures[namer[c]] = {
+            "operator": op, "args": a, "variant": var, "term": term_text(c),
+            "reads": sorted(namer[v] for v in reads.get(c, ())),
+            "writes": sorted(namer[v] for v in writes.get(c, ())),
+            "order": [s, lvl, rank],
+            "derived_from": [atom_text("closure", (c, Sym(op)))]
+            + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
+            + [atom_text("order", (c, s, lvl, rank))],
+        }
+
+    return {
+        "kinlog_ir": IR_VERSION,
+        "robot": robot, "query": query, "function": f"{robot}_{query}",
+        "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
+        "root": _one([r for (r,) in model.get("root")], "root frame"),
+        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i} for i, j in enumerate(joints)],
+        "variables": variables,
+        "closures": closures,
+        "schedule": [namer[c] for c in schedule],
+        "traversal": {
+            "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
+            "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
+        },
+    }
+
+
+def _fold(fold, v, k):
+    if k == "identity":
+        return [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
+    if k == "zero":
+        return [0.0] * 6
+    if k == "static_chain":
+        return fold.pose12(v.args[0])
+    if k == "segment_inertia":
+        return fold.segment_inertia(v.args[0])
+    if isinstance(k, Fn) and k.name == "base_acceleration":
+        return fold.base_acceleration(k.args[0])
+    raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+MESSAGES = {
+    "missing_axis": "joint has no common axis that names a vector of one of its attachment frames",
+    "conflicting_axis": "joint's attachments name different axes",
+    "unknown_frame": "joint names an attachment {d} that is not a frame in the model",
+    "attachment_count": "joint must be between exactly 2 frames, has {d}",
+    "missing_origin_offset": "joint's origin-offset does not relate the origins of its two attachment frames",
+    "unknown_kind": "joint is neither revolute nor prismatic",
+    "joint_within_body": "joint connects two frames of the same body {d}",
+    "frame_in_two_bodies": "frame belongs to two bodies (also {d})",
+    "two_roots": "query names {d} root frames; exactly one is needed",
+    "unknown_root": "query root is not a frame of the model",
+    "disconnected": "frame is not connected to the root (the model is disconnected)",
+    "body_split": "body's frames are in two moving segments (also {d})",
+    "unknown_output": "query asks for the {d} of an entity the robot does not have",
+    "unsupported_output": "query asks for the {d} of a frame that is not a segment reference frame",
+    "unknown_base_acceleration": "base acceleration is not an acceleration twist coordinate of the model",
+    "base_acceleration_frame": "base acceleration is seen by {d}, which does not move with the root",
+    "inertia_without_com": "inertia is about point {d}, which has no position",
+    "inertia_frames_outside_body": "inertia coordinate {d} is seen by a frame outside its body's segment",
+    "no_producer": "no closure produces the requested output",
+    "unscheduled": "closure has no place in the schedule",
+}
+
+
+def _model_error(err, fb, count):
+    code, ident, detail = err
+    msg = MESSAGES.get(str(code), str(code)).format(d=term_text(detail) if not isinstance(detail, str) else detail)
+    if count > 1:
+        msg += f" (and {count - 1} more problem{'s' if count > 2 else ''})"
+    file = _file_of(fb, ident)
+    return ModelError(file, term_text(ident).strip('"') if not isinstance(ident, str) else ident, msg)
+
+
+def _file_of(fb, ident):
+    for f, s in fb.facts.items():
+        if s.id == ident:
+            return s.file
+    for f, s in fb.facts.items():
+        if ident in f.args:
+            return s.file
+    return None

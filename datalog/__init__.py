@@ -1,0 +1,1 @@
+"""datalog: run the synthesis rules (clingo), explain derived facts, and check proofs independently."""

@@ -1,0 +1,26 @@
+% acceleration.lp -- forward acceleration kinematics: spatial acceleration of every segment,
+% expressed in its reference frame (Featherstone's a_i).
+%
+%   acc(R) = rel(R)^-1 acc(Rp) + S qdd + twist(R) x (S qd)
+% acc(root) is the base acceleration of the query (zero when absent; RNEA puts -gravity there).
+
+var(acc(R), acceleration, 6) :- segment_ref(R).
+var(qdd(J), joint_acceleration, 1) :- tree_joint(J).
+constant(acc(R), base_acceleration(A)) :- root(R), segment_ref(R), base_acceleration(_, A).
+has_base_acceleration :- base_acceleration(_, _).
+constant(acc(R), zero) :- root(R), segment_ref(R), not has_base_acceleration.
+
+closure(acc_segment(R), acc_outward) :- seg_parent(R, _), active(acceleration).
+arg(acc_segment(R), rel, rel(R)) :- seg_parent(R, _), active(acceleration).
+arg(acc_segment(R), parent, acc(Rp)) :- seg_parent(R, Rp), active(acceleration).
+arg(acc_segment(R), twist, twist(R)) :- seg_parent(R, _), active(acceleration).
+arg(acc_segment(R), qd, qd(J)) :- seg_joint(R, J, _, _), active(acceleration).
+arg(acc_segment(R), qdd, qdd(J)) :- seg_joint(R, J, _, _), active(acceleration).
+arg(acc_segment(R), out, acc(R)) :- seg_parent(R, _), active(acceleration).
+variant(acc_segment(R), V, X) :- seg_variant(R, V, X), active(acceleration).
+
+site(acc_segment(R), R, outward, 4) :- closure(acc_segment(R), _).
+
+% The base acceleration must be a known acceleration-twist coordinate seen by a frame of the root segment.
+error(unknown_base_acceleration, A, none) :- base_acceleration(_, A), not acceleration_coord(A, _).
+error(base_acceleration_frame, A, F) :- base_acceleration(_, A), acceleration_coord(A, F), root(R), not seg(F, R).

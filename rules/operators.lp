@@ -1,0 +1,25 @@
+% operators.lp -- the catalogue of operators a closure may apply (each a dyn2b call or a short sequence).
+%
+% role(Op, Role, Mode): operator Op takes argument Role, read (in) or written (out); an accumulator
+% both reads and writes (acc). Only the operator's name is used here; its variant parameters
+% (joint kind, axis) are separate arguments.
+
+role(joint_pose, offset, in).        role(joint_pose, q, in).         role(joint_pose, out, out).
+role(pose_compose, a, in).           role(pose_compose, b, in).       role(pose_compose, out, out).
+role(twist_outward, rel, in).        role(twist_outward, parent, in). role(twist_outward, qd, in).
+role(twist_outward, out, out).
+role(twist_to_frame, offset, in).    role(twist_to_frame, twist, in). role(twist_to_frame, out, out).
+role(acc_outward, rel, in).          role(acc_outward, parent, in).   role(acc_outward, twist, in).
+role(acc_outward, qd, in).           role(acc_outward, qdd, in).      role(acc_outward, out, out).
+role(body_wrench, inertia, in).      role(body_wrench, twist, in).    role(body_wrench, acc, in).
+role(body_wrench, out, out).
+role(wrench_to_parent, rel, in).     role(wrench_to_parent, child, in). role(wrench_to_parent, parent, acc).
+role(joint_torque, wrench, in).      role(joint_torque, out, out).
+
+% operator(C, Op): closure C applies Op (from closure/2 below, whose operator term may carry variants).
+% reads(C, V) / writes(C, V): data flow of closure C, from its arguments' roles.
+closure_op(C, Op) :- closure(C, Op).
+reads(C, V)  :- closure_op(C, Op), arg(C, R, V), role(Op, R, in).
+reads(C, V)  :- closure_op(C, Op), arg(C, R, V), role(Op, R, acc).
+writes(C, V) :- closure_op(C, Op), arg(C, R, V), role(Op, R, out).
+writes(C, V) :- closure_op(C, Op), arg(C, R, V), role(Op, R, acc).

@@ -1,0 +1,19 @@
+% schedule.lp -- the order of the needed closures.
+%
+% Closures run in sweeps: outward (root to leaves) then inward (leaves to root). Within a sweep,
+% segments are visited by depth (increasing outward, decreasing inward) and, within a segment, by
+% the step rank of the closure; the closure's name breaks ties. The adapter sorts these keys into the
+% dense schedule index; the invariant (every read is an input, a constant, or written by every one of
+% its writers earlier) is verified by tests and by the proof checker.
+
+sweep_rank(outward, 1).
+sweep_rank(inward, 2).
+max_seg_depth(M) :- M = #max{ D : seg_depth(_, D) }.
+
+% order(C, Sweep, Level, Rank): the sort key of needed closure C.
+order(C, S, D, K) :- needed_closure(C), site(C, R, outward, K), sweep_rank(outward, S), seg_depth(R, D).
+order(C, S, M - D, K) :- needed_closure(C), site(C, R, inward, K), sweep_rank(inward, S),
+                         seg_depth(R, D), max_seg_depth(M).
+
+has_order(C) :- order(C, _, _, _).
+error(unscheduled, C, none) :- needed_closure(C), not has_order(C).

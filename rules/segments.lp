@@ -1,0 +1,49 @@
+% segments.lp -- frames that move together.
+%
+% A segment is a maximal set of frames connected by static tree edges; it starts at its reference
+% frame: the root, or the frame a tree joint moves. Quantities of motion (twists, accelerations,
+% wrenches, inertias) live in segment reference frames; other frames are constant offsets from them.
+
+% moving_edge(E): E is a joint. static(E): E is a static pose.
+moving_edge(J) :- joint(J).
+static(X) :- static_edge(X, _, _).
+
+% segment_ref(R): R is a reference frame.
+segment_ref(R) :- root(R), depth(R, 0).
+segment_ref(R) :- tree_edge(J, _, R, _), moving_edge(J).
+
+% seg(F, R): frame F belongs to the segment whose reference frame is R.
+seg(R, R) :- segment_ref(R).
+seg(F, R) :- tree_edge(X, P, F, _), static(X), seg(P, R).
+
+% static_offset(F, P, X, Dir): F's constant pose in its segment = P's constant pose composed with the
+% pose X (Dir = fwd) or its inverse (Dir = inv). The code generator folds these numbers.
+static_offset(F, P, X, Dir) :- tree_edge(X, P, F, Dir), static(X).
+
+% seg_joint(R, J, P, Dir): segment R is moved by joint J from frame P of the parent segment.
+seg_joint(R, J, P, Dir) :- tree_edge(J, P, R, Dir), moving_edge(J).
+
+% seg_variant(R, V, X): the joint moving segment R has kind, axis and sign X (V = kind | axis | sign);
+% every operator of a joint is specialised on these.
+seg_variant(R, kind, K) :- seg_joint(R, J, _, _), joint_kind(J, K).
+seg_variant(R, axis, A) :- seg_joint(R, J, _, _), joint_axis(J, A).
+seg_variant(R, sign, S) :- seg_joint(R, J, _, _), joint_sign(J, S).
+
+% seg_parent(R, Rp): the parent segment of R.
+seg_parent(R, Rp) :- seg_joint(R, _, P, _), seg(P, Rp).
+
+% joint_sign(J, S): +1 when the tree walks J in its own direction, -1 when backwards (q negated).
+joint_sign(J, 1)  :- seg_joint(_, J, _, fwd).
+joint_sign(J, -1) :- seg_joint(_, J, _, inv).
+
+% seg_depth(R, D): depth of a segment in the tree of segments (the root segment has depth 0).
+seg_depth(R, 0) :- segment_ref(R), root(R).
+seg_depth(R, D + 1) :- seg_parent(R, Rp), seg_depth(Rp, D).
+
+% body_segment(B, R): rigid body B moves with segment R (all its frames are in R).
+body_segment(B, R) :- in_body(F, B), seg(F, R).
+error(body_split, B, R) :- body_segment(B, R), body_segment(B, R2), R < R2.
+
+% tree_joint(J): J is a tree edge; loop_joint(J): J closes a kinematic loop.
+tree_joint(J) :- seg_joint(_, J, _, _).
+loop_joint(J) :- joint(J), edge_class(J, C), C != tree.

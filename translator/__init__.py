@@ -1,0 +1,1 @@
+"""translator: JSON-LD (and URDF) robot models -> typed fact tables, each row traced to its source."""

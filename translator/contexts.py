@@ -1,0 +1,73 @@
+"""Offline JSON-LD document loader: remote context URLs resolve to local directories, never the network.
+
+The map comes from (in order, later entries win on the same prefix): the project's own metamodels,
+the environment variable KINLOG_CONTEXT_MAP ("PREFIX=DIR;PREFIX=DIR"), and explicit entries
+(CLI option --context-map PREFIX=DIR). The longest matching prefix wins.
+"""
+import json
+import os
+from pathlib import Path
+
+from kinlog.errors import ModelError
+from translator.vocab import KINLOG_CONTEXTS
+
+PROJECT_METAMODELS = Path(__file__).resolve().parent.parent / "metamodels"
+
+
+def parse_map_entries(entries):
+    """'PREFIX=DIR' strings -> {prefix: Path}; a malformed entry is an error naming it."""
+    out = {}
+    for entry in entries:
+        entry = entry.strip()
+        if not entry:
+            continue
+        prefix, sep, directory = entry.rpartition("=")
+        if not sep or not prefix or not directory:
+            raise ModelError(None, None, f"context map entry '{entry}' is not of the form PREFIX=DIR")
+        out[prefix] = Path(directory).expanduser().resolve()
+    return out
+
+
+def context_map(extra=None):
+    """The effective prefix -> directory map."""
+    cmap = {KINLOG_CONTEXTS: PROJECT_METAMODELS}
+    cmap.update(parse_map_entries(os.environ.get("KINLOG_CONTEXT_MAP", "").split(";")))
+    if extra:
+        if isinstance(extra, dict):
+            cmap.update({k: Path(v).expanduser().resolve() for k, v in extra.items()})
+        else:
+            cmap.update(parse_map_entries(extra))
+    return cmap
+
+
+class OfflineLoader:
+    """A PyLD document loader over a prefix map; caches parsed documents for the process."""
+
+    def __init__(self, cmap, referrer=None):
+        self.cmap = dict(sorted(cmap.items(), key=lambda kv: -len(kv[0])))
+        self.referrer = referrer  # the model file being loaded, for error messages
+        self._cache = {}
+
+    def resolve(self, url):
+        for prefix, directory in self.cmap.items():
+            if url.startswith(prefix):
+                return directory / url[len(prefix):]
+        if url.startswith("file://"):
+            return Path(url[len("file://"):])
+        raise ModelError(self.referrer, None,
+                         f"remote context {url} is not mapped to a local directory (never fetched); "
+                         f"add --context-map PREFIX=DIR or KINLOG_CONTEXT_MAP")
+
+    def __call__(self, url, options=None):
+        if url not in self._cache:
+            path = self.resolve(url)
+            try:
+                text = path.read_text(encoding="utf-8")
+            except OSError as e:
+                raise ModelError(self.referrer, None, f"context {url} maps to {path}, which cannot be read: {e.strerror}")
+            try:
+                doc = json.loads(text)
+            except json.JSONDecodeError as e:
+                raise ModelError(path, None, f"context {url} is not valid JSON: {e}")
+            self._cache[url] = doc
+        return {"contextUrl": None, "documentUrl": url, "document": self._cache[url]}

@@ -1,0 +1,240 @@
+"""Flatten the RDF graph to typed fact tables for the rules, and numeric tables for the code generator.
+
+Rules see structure only (clingo has no floats): every fact argument is an IRI string, a constant or an
+integer. Numbers stay here, keyed by the coordinate's @id, and are folded into the generated code.
+Each fact row keeps its source (file, graph, subject @id, property): the leaves of every proof.
+"""
+import math
+from dataclasses import dataclass, field
+
+from rdflib import RDF, BNode, Literal, URIRef
+from rdflib.collection import Collection
+
+from kinlog.errors import ModelError
+from translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
+
+MAX_JOINTS = 20000
+
+
+@dataclass(frozen=True)
+class Source:
+    file: str
+    graph: str
+    id: str
+    property: str
+
+    def as_dict(self):
+        return {"file": self.file, "graph": self.graph, "id": self.id, "property": self.property}
+
+
+@dataclass(frozen=True)
+class Fact:
+    pred: str
+    args: tuple
+
+    def text(self):
+        return f"{self.pred}({','.join(_clingo_term(a) for a in self.args)})"
+
+
+def _clingo_term(a):
+    if isinstance(a, int):
+        return str(a)
+    if isinstance(a, Const):
+        return a.name
+    return '"' + str(a).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+class Const(str):
+    """A clingo constant (lower-case symbol) rather than a string."""
+
+    @property
+    def name(self):
+        return str(self)
+
+
+@dataclass
+class FactBase:
+    facts: dict = field(default_factory=dict)      # Fact -> Source (first statement wins)
+    numbers: dict = field(default_factory=dict)    # coordinate @id -> {name: float | [floats]}
+    files: list = field(default_factory=list)
+
+    def add(self, source, pred, *args):
+        f = Fact(pred, tuple(args))
+        self.facts.setdefault(f, source)
+
+    def table(self, pred):
+        return sorted((f.args for f in self.facts if f.pred == pred), key=repr)
+
+    def text(self):
+        """The facts as a clingo program, in a stable order."""
+        return "".join(t + ".\n" for t in sorted(f.text() for f in self.facts))
+
+    def sources(self):
+        return {f.text(): s.as_dict() for f, s in self.facts.items()}
+
+
+SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
+
+
+class _Flattener:
+    def __init__(self, loaded):
+        self.L = loaded
+        self.g = loaded.graph
+        self.fb = FactBase(files=[str(f) for f in loaded.files])
+
+    # -- helpers -----------------------------------------------------------------------------------
+    def src(self, s, p):
+        file, graph = self.L.origin.get((s, p, next(iter(self.g.objects(s, p)), None)), (None, None))
+        if file is None:
+            file, graph = self.L.where(s, p)
+        return Source(str(file), str(graph), str(s), str(p))
+
+    def fail(self, s, msg, p=None):
+        file, _ = self.L.where(s, p)
+        raise ModelError(file, str(s), msg)
+
+    def of_type(self, cls):
+        return sorted(set(self.g.subjects(RDF.type, cls)), key=str)
+
+    def one(self, s, p, required=True):
+        vals = sorted(set(self.g.objects(s, p)), key=str)
+        if len(vals) > 1:
+            self.fail(s, f"has {len(vals)} conflicting values for {p}: {', '.join(map(str, vals))}", p)
+        if not vals:
+            if required:
+                self.fail(s, f"has no {p}")
+            return None
+        return vals[0]
+
+    def number(self, s, p):
+        v = self.one(s, p)
+        return self._float(s, p, v)
+
+    def _float(self, s, p, v):
+        if not isinstance(v, Literal):
+            self.fail(s, f"{p} must be a number, not {v}", p)
+        try:
+            x = float(str(v))
+        except ValueError:
+            self.fail(s, f"{p}: '{v}' is not a number", p)
+        if not math.isfinite(x):
+            self.fail(s, f"{p}: {v} is not a finite number", p)
+        return x
+
+    def vector(self, s, p, n=3):
+        head = self.one(s, p)
+        try:
+            items = list(Collection(self.g, head))
+        except Exception:
+            self.fail(s, f"{p} must be a list of {n} numbers", p)
+        if len(items) != n:
+            self.fail(s, f"{p} must be a list of {n} numbers, has {len(items)}", p)
+        return [self._float(s, p, v) for v in items]
+
+    # -- tables ------------------------------------------------------------------------------------
+    def run(self):
+        fb, g = self.fb, self.g
+        for f in self.of_type(GEOM.Frame):
+            fb.add(self.src(f, RDF.type), "frame", str(f))
+            o = self.one(f, GEOM.origin, required=False)
+            if o is not None:
+                fb.add(self.src(f, GEOM.origin), "frame_origin", str(f), str(o))
+            for axis in ("x", "y", "z"):
+                v = self.one(f, GEOM[f"vector-{axis}"], required=False)
+                if v is not None:
+                    fb.add(self.src(f, GEOM[f"vector-{axis}"]), "frame_axis", str(f), Const(axis), str(v))
+        for b in self.of_type(GEOM.RigidBody):
+            fb.add(self.src(b, RDF.type), "body", str(b))
+            for s in sorted(set(g.objects(b, GEOM.simplices)), key=str):
+                fb.add(self.src(b, GEOM.simplices), "simplex", str(b), str(s))
+        for x in self.of_type(GEOM_REL.Pose):
+            self._relation(x, "pose")
+        for y in self.of_type(GEOM_REL.Position):
+            self._relation(y, "position", required=False)
+        for c in self.of_type(GEOM_COORD.PoseCoordinate):
+            x = self.one(c, GEOM_COORD["of-pose"])
+            seen = self.one(c, GEOM_COORD["as-seen-by"])
+            fb.add(self.src(c, GEOM_COORD["of-pose"]), "pose_coord", str(c), str(x), str(seen))
+            cols = [self.vector(c, GEOM_COORD[f"direction-cosine-{a}"]) for a in "xyz"]
+            fb.numbers[str(c)] = {"R": [[cols[j][i] for j in range(3)] for i in range(3)],
+                                  "p": [self.number(c, GEOM_COORD[a]) for a in "xyz"]}
+        for c in self.of_type(GEOM_COORD.PositionCoordinate):
+            y = self.one(c, GEOM_COORD["of-position"])
+            seen = self.one(c, GEOM_COORD["as-seen-by"])
+            fb.add(self.src(c, GEOM_COORD["of-position"]), "position_coord", str(c), str(y), str(seen))
+            fb.numbers[str(c)] = {"p": [self.number(c, GEOM_COORD[a]) for a in "xyz"]}
+        for d in self.of_type(GEOM_COORD.DirectionCoordinate):
+            v = self.one(d, KL["of-vector"])
+            seen = self.one(d, GEOM_COORD["as-seen-by"])
+            fb.add(self.src(d, KL["of-vector"]), "direction_coord", str(d), str(v), str(seen))
+            u = [self.number(d, GEOM_COORD[a]) for a in "xyz"]
+            fb.numbers[str(d)] = {"u": u}
+            for i, a in enumerate("xyz"):   # exact principal axes get fast paths in the rules
+                if u[i] in (1.0, -1.0) and all(u[k] == 0.0 for k in range(3) if k != i):
+                    fb.add(self.src(d, GEOM_COORD[a]), "principal_direction", str(d), Const(a), int(u[i]))
+        joints = self.of_type(KC.Joint)
+        if len(joints) > MAX_JOINTS:
+            self.fail(joints[0], f"model has {len(joints)} joints, over the limit of {MAX_JOINTS}")
+        for j in joints:
+            fb.add(self.src(j, RDF.type), "joint", str(j))
+            for cls, pred in ((KC.RevoluteJoint, "revolute"), (KC.PrismaticJoint, "prismatic")):
+                if (j, RDF.type, cls) in g:
+                    fb.add(self.src(j, RDF.type), pred, str(j))
+            for fr in sorted(set(g.objects(j, KC["between-attachments"])), key=str):
+                fb.add(self.src(j, KC["between-attachments"]), "attachment", str(j), str(fr))
+            for p, pred in ((KC["common-axis"], "common_axis"), (KC["origin-offset"], "origin_offset")):
+                for o in sorted(set(g.objects(j, p)), key=str):
+                    fb.add(self.src(j, p), pred, str(j), str(o))
+            for name in ("lower-limit", "upper-limit", "velocity-limit", "effort-limit"):
+                v = self.one(j, KL[name], required=False)
+                if v is not None:
+                    fb.numbers.setdefault(str(j), {})[name] = self._float(j, KL[name], v)
+        for ln in self.of_type(GEOM_REL.LineCollinearity):
+            for v in sorted(set(g.objects(ln, GEOM_REL.lines)), key=str):
+                fb.add(self.src(ln, GEOM_REL.lines), "line", str(ln), str(v))
+        for i in self.of_type(DYN_ENT.RigidBodyInertia):
+            about = self.one(i, DYN_ENT.about)
+            fb.add(self.src(i, DYN_ENT.about), "inertia", str(i), str(about))
+        for c in self.of_type(DYN_COORD.RigidBodyInertiaCoordinate):
+            i = self.one(c, DYN_COORD["of-inertia"])
+            seen = self.one(c, DYN_COORD["as-seen-by"])
+            fb.add(self.src(c, DYN_COORD["of-inertia"]), "inertia_coord", str(c), str(i), str(seen))
+            n = {k: self.number(c, DYN_COORD[k]) for k in ("mass", "ixx", "iyy", "izz", "ixy", "ixz", "iyz")}
+            n["h"] = (self.vector(c, DYN_COORD["first-moment-of-mass"])
+                      if self.one(c, DYN_COORD["first-moment-of-mass"], required=False) is not None else [0.0] * 3)
+            fb.numbers[str(c)] = n
+        for c in self.of_type(GEOM_COORD.AccelerationTwistCoordinate):
+            seen = self.one(c, GEOM_COORD["as-seen-by"])
+            fb.add(self.src(c, GEOM_COORD["as-seen-by"]), "acceleration_coord", str(c), str(seen))
+            fb.numbers[str(c)] = {"w": self.vector(c, GEOM_COORD["angular-acceleration"]),
+                                  "v": self.vector(c, GEOM_COORD["linear-acceleration"])}
+        self._queries()
+        return fb
+
+    def _relation(self, x, pred, required=True):
+        of = self.one(x, GEOM_REL.of, required=required)
+        wrt = self.one(x, GEOM_REL["with-respect-to"], required=required)
+        if of is not None and wrt is not None:
+            self.fb.add(self.src(x, GEOM_REL.of), pred, str(x), str(of), str(wrt))
+
+    def _queries(self):
+        fb, g = self.fb, self.g
+        for q in self.of_type(KL.Query):
+            fb.add(self.src(q, RDF.type), "query", str(q))
+            solver = self.one(q, KL.solver)
+            name = str(solver).rsplit("#", 1)[-1]
+            if name not in SOLVERS:
+                self.fail(q, f"unknown solver {solver}; known: {', '.join('kl:' + s for s in SOLVERS)}", KL.solver)
+            fb.add(self.src(q, KL.solver), "solver", str(q), Const(SOLVERS[name]))
+            fb.add(self.src(q, KL.root), "query_root", str(q), str(self.one(q, KL.root)))
+            acc = self.one(q, KL["base-acceleration"], required=False)
+            if acc is not None:
+                fb.add(self.src(q, KL["base-acceleration"]), "base_acceleration", str(q), str(acc))
+            for p, kind in ((KL["pose-of"], "pose"), (KL["twist-of"], "twist"),
+                            (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque")):
+                for e in sorted(set(g.objects(q, p)), key=str):
+                    fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
+
+
+def flatten(loaded):
+    return _Flattener(loaded).run()
