@@ -371,6 +371,13 @@ def test_inertia_to_parent(lib, rng):
         close(M13_to_6x6(Mp), ref)
         pI = to_se3(X).act(pin.Inertia(m, c, R @ Ib @ R.T))
         close(M13_to_6x6(Mp), sw(pI.matrix()))
+        # lumping across a fixed joint: parent body + moved child body
+        m2, c2, Ib2, R2 = rinertia(rng)
+        Mb, Msum = np.zeros(13), np.zeros(13)
+        lib.inertia_from_com(m2, c2, Ib2, R2, Mb)
+        lib.inertia_add(Mb, Mp, Msum)
+        ref = pin.Inertia(m2, c2, R2 @ Ib2 @ R2.T) + pI
+        close(M13_to_6x6(Msum), sw(ref.matrix()))
 
 
 # ---------------------------------------------------------------- ABA kernels

@@ -209,6 +209,30 @@ static void test_joint_poses(void)
         dyn2b_prismatic_pose_z(q, J); dyn2b_pose_compose(A, J, C);
         dyn2b_pose_compose_prismatic_z(A, q, D);
         CLOSE(C, D, 12, "compose_prismatic_z");
+        /* documented in-place use C == A */
+        {
+            typedef void (*fusef)(const double *, double, double *);
+            const fusef fast[6] = {
+                dyn2b_pose_compose_revolute_x, dyn2b_pose_compose_revolute_y,
+                dyn2b_pose_compose_revolute_z, dyn2b_pose_compose_prismatic_x,
+                dyn2b_pose_compose_prismatic_y, dyn2b_pose_compose_prismatic_z};
+            int k, i;
+            for (k = 0; k < 8; ++k) {
+                for (i = 0; i < 12; ++i)
+                    K[i] = A[i];
+                if (k < 6) {
+                    fast[k](A, q, C);
+                    fast[k](K, q, K);
+                } else if (k == 6) {
+                    dyn2b_pose_compose_revolute(A, axis, q, C);
+                    dyn2b_pose_compose_revolute(K, axis, q, K);
+                } else {
+                    dyn2b_pose_compose_prismatic(A, axis, q, C);
+                    dyn2b_pose_compose_prismatic(K, axis, q, K);
+                }
+                CLOSE(C, K, 12, "fused joint compose in place");
+            }
+        }
     }
 }
 

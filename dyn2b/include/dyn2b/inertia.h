@@ -88,4 +88,14 @@ DYN2B_INLINE void dyn2b_inertia_to_parent(const double X[12],
     Mp[12] = m;
 }
 
+/* C = A + B: lumping two bodies given in the same frame (e.g. across a
+ * fixed joint, after dyn2b_inertia_to_parent).  C may alias A or B. */
+DYN2B_INLINE void dyn2b_inertia_add(const double A[13], const double B[13],
+                                    double C[13])
+{
+    int i;
+    for (i = 0; i < 13; ++i)
+        C[i] = A[i] + B[i];
+}
+
 #endif /* DYN2B_INERTIA_H */

@@ -82,14 +82,20 @@ DYN2B_INLINE void dyn2b_prismatic_pose_z(double q, double X[12])
 
 /* ---- fused A o joint(q) ------------------------------------------------- */
 
+/* All pose_compose_revolute* / pose_compose_prismatic* allow C == A
+ * (in-place "X = X o joint(q)"), unlike dyn2b_pose_compose. */
+
 /* C = A o rev(axis, q):  R = Ra Rj,  p = pa (joint pose has p = 0) */
 DYN2B_INLINE void dyn2b_pose_compose_revolute(const double A[12],
                                               const double axis[3], double q,
                                               double C[12])
 {
-    double J[12];
+    double J[12], R[9];
+    int i;
     dyn2b_revolute_pose(axis, q, J);
-    dyn2b_m3_mul(A, J, C);
+    dyn2b_m3_mul(A, J, R); /* via R so that C may alias A */
+    for (i = 0; i < 9; ++i)
+        C[i] = R[i];
     C[9] = A[9];
     C[10] = A[10];
     C[11] = A[11];
