@@ -17,19 +17,23 @@ DYN2B_SRCS    := $(DYN2B_DIR)/src/linalg.c $(DYN2B_DIR)/src/export.c
 DYN2B_OBJS    := $(patsubst $(DYN2B_DIR)/src/%.c,$(DYN2B_BUILD)/%.o,$(DYN2B_SRCS))
 DYN2B_HEADERS := $(wildcard $(DYN2B_INC)/dyn2b/*.h)
 
+# Every artefact is written to a unique temporary name and renamed into
+# place, so concurrent builds (generator, pytest, other make runs) never see
+# a half-written object or archive.
+DYN2B_TMP = $@.tmp$$$$
+
 $(DYN2B_BUILD)/%.o: $(DYN2B_DIR)/src/%.c $(DYN2B_HEADERS)
 	@mkdir -p $(DYN2B_BUILD)
-	$(DYN2B_CC) $(DYN2B_CFLAGS) -I$(DYN2B_INC) -c $< -o $@
+	$(DYN2B_CC) $(DYN2B_CFLAGS) -I$(DYN2B_INC) -c $< -o $(DYN2B_TMP) && mv -f $(DYN2B_TMP) $@
 
 $(DYN2B_LIB): $(DYN2B_OBJS)
-	rm -f $@
-	ar rcs $@ $^
+	ar rcs $(DYN2B_TMP) $^ && mv -f $(DYN2B_TMP) $@
 
 $(DYN2B_SO): $(DYN2B_OBJS)
-	$(DYN2B_CC) -shared -o $@ $^ $(DYN2B_LDLIBS)
+	$(DYN2B_CC) -shared -o $(DYN2B_TMP) $^ $(DYN2B_LDLIBS) && mv -f $(DYN2B_TMP) $@
 
 $(DYN2B_BUILD)/test_kernels: $(DYN2B_DIR)/tests/test_kernels.c $(DYN2B_LIB) $(DYN2B_HEADERS)
-	$(DYN2B_CC) $(DYN2B_CFLAGS) -I$(DYN2B_INC) $< -o $@ $(DYN2B_LIB) $(DYN2B_LDLIBS)
+	$(DYN2B_CC) $(DYN2B_CFLAGS) -I$(DYN2B_INC) $< -o $(DYN2B_TMP) $(DYN2B_LIB) $(DYN2B_LDLIBS) && mv -f $(DYN2B_TMP) $@
 
 .PHONY: dyn2b dyn2b-test dyn2b-clean
 dyn2b: $(DYN2B_LIB) $(DYN2B_SO)
