@@ -39,6 +39,8 @@ _IP = ctypes.POINTER(ctypes.c_int)
 def _arg(a):
     if a is None:
         return None
+    if isinstance(a, (ctypes.c_double, ctypes.c_int)):
+        return ctypes.byref(a)  # scalar output (double *D)
     if isinstance(a, np.ndarray):
         # outputs are written in place: never silently copy
         assert a.flags.c_contiguous, "pass C-contiguous arrays"
@@ -412,6 +414,14 @@ def test_aba_project_reduce_bias(lib, rng):
                                                ctypes.byref(D))
                 close(U, IA.reshape(6, 6) @ S)
                 assert abs(D.value - S @ IA.reshape(6, 6) @ S) < TOL * 10
+            for k, e in AXES.items():  # axis-aligned fast paths
+                Se = np.r_[e, 0, 0, 0] if name == "revolute" else np.r_[0, 0, 0, e]
+                U[:] = 0
+                getattr(lib._c, f"dyn2b_aba_project_{name}_{k}")(
+                    _arg(IA), _arg(U), ctypes.byref(D))
+                close(U, IA.reshape(6, 6) @ Se)
+                assert abs(D.value - Se @ IA.reshape(6, 6) @ Se) < TOL
+            lib.aba_project(IA, S, U, D)
             Dinv = 1.0 / D.value
             lib.aba_reduce(IA, U, Dinv, Ia)
             close(Ia.reshape(6, 6), IA.reshape(6, 6) - np.outer(U, U) * Dinv)
@@ -601,15 +611,14 @@ class Robot:
             lib.aba_bias_init(b["M"], v[i], None, pA[i])
         for i in reversed(range(n)):
             b, S = self.b[i], self._S(self.b[i])
+            kind = "revolute" if b["kind"][0] == "R" else "prismatic"
             if b["kind"][1] == "U":
-                kind = "revolute" if b["kind"][0] == "R" else "prismatic"
-                getattr(lib._c, f"dyn2b_aba_project_{kind}")(
-                    _arg(IA[i]), _arg(b["axis"]), _arg(U[i]), ctypes.byref(Dc))
+                getattr(lib, f"aba_project_{kind}")(IA[i], b["axis"], U[i], Dc)
+                u[i] = lib.aba_u(S, tau[i], pA[i])
             else:
-                lib._c.dyn2b_aba_project(_arg(IA[i]), _arg(S), _arg(U[i]),
-                                         ctypes.byref(Dc))
+                self._call("aba_project", b, IA[i], U[i], Dc)
+                u[i] = tau[i] - self.torque(b, pA[i])
             D[i] = Dc.value
-            u[i] = lib.aba_u(S, tau[i], pA[i])
             if b["parent"] > 0:
                 p = b["parent"] - 1
                 lib.aba_reduce(IA[i], U[i], 1.0 / D[i], Ia)

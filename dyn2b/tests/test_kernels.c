@@ -491,6 +491,23 @@ static void test_aba_kernels(void)
         CLOSE(U, U2, 6, "aba_project_prismatic");
         NEAR(D, D2, "aba_project_prismatic D");
         check(D > 0.0, "D > 0 for SPD inertia", __LINE__);
+        {
+            typedef void (*projf)(const double *, double *, double *);
+            const projf fast[6] = {
+                dyn2b_aba_project_revolute_x, dyn2b_aba_project_revolute_y,
+                dyn2b_aba_project_revolute_z, dyn2b_aba_project_prismatic_x,
+                dyn2b_aba_project_prismatic_y, dyn2b_aba_project_prismatic_z};
+            double E[6], U3[6], D3;
+            int k;
+            for (k = 0; k < 6; ++k) {
+                for (i = 0; i < 6; ++i)
+                    E[i] = (i == k);
+                dyn2b_aba_project(IA, E, U2, &D2);
+                fast[k](IA, U3, &D3);
+                CLOSE(U2, U3, 6, "aba_project axis fast path U");
+                NEAR(D2, D3, "aba_project axis fast path D");
+            }
+        }
         /* reduced inertia has S in its null space: Ia S = 0 */
         dyn2b_aba_reduce(IA, U, 1.0 / D, Ia);
         mat6_vec(Ia, S, U2);

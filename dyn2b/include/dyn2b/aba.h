@@ -13,9 +13,12 @@
  *     IA_i  = dyn2b_abi_from_rbi(M_i)
  *     pA_i  = dyn2b_aba_bias_init(M_i, v_i, fext_i or NULL)  (= v xf M v - fext)
  *   inward, i = N..1:
- *     dyn2b_aba_project(IA_i, S_i, U_i, &D_i)  (or _revolute/_prismatic)
+ *     dyn2b_aba_project_revolute(IA_i, axis, U_i, &D_i)   U = IA S, D = S^T U
+ *             (or _revolute_x/_y/_z(IA_i, U_i, &D_i), _prismatic..., or
+ *              dyn2b_aba_project(IA_i, S_i, ...) with an explicit S)
  *     Dinv_i = 1 / D_i
- *     u_i    = dyn2b_aba_u(S_i, tau_i, pA_i)   (= tau - S^T pA)
+ *     u_i    = tau_i - dyn2b_joint_torque_revolute(axis, pA_i)  (= tau - S^T pA;
+ *             or dyn2b_aba_u(S_i, tau_i, pA_i))
  *     if lambda(i) != 0:
  *       dyn2b_aba_reduce(IA_i, U_i, Dinv_i, Ia)            Ia = IA - U U^T/D
  *       dyn2b_abi_to_parent_acc(X_i, Ia, IA_lambda)        IA_l += XF Ia XF^T
@@ -136,6 +139,24 @@ DYN2B_INLINE void dyn2b_aba_project_prismatic(const double IA[36],
         U[i] = dyn2b_v3_dot(IA + 6 * i + 3, axis);
     *D = dyn2b_v3_dot(axis, U + 3);
 }
+
+/* axis-aligned fast paths: U = column k of IA, D = IA[k][k]
+ * (k = 0,1,2 revolute x,y,z; 3,4,5 prismatic x,y,z) */
+#define DYN2B_ABA_PROJECT_AXIS(name, k)                                    \
+    DYN2B_INLINE void name(const double IA[36], double U[6], double *D)    \
+    {                                                                      \
+        int i;                                                             \
+        for (i = 0; i < 6; ++i)                                            \
+            U[i] = IA[6 * i + (k)];                                        \
+        *D = U[k];                                                         \
+    }
+DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_revolute_x, 0)
+DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_revolute_y, 1)
+DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_revolute_z, 2)
+DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_prismatic_x, 3)
+DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_prismatic_y, 4)
+DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_prismatic_z, 5)
+#undef DYN2B_ABA_PROJECT_AXIS
 
 /* Ia = IA - U U^T Dinv  (Ia may alias IA: element-wise) */
 DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
