@@ -19,9 +19,14 @@ step(Of, Wrt, X, inv) :- static_edge(X, Of, Wrt).
 step(Wrt, Of, J, fwd) :- joint_wrt(J, Wrt), joint_of(J, Of).
 step(Of, Wrt, J, inv) :- joint_wrt(J, Wrt), joint_of(J, Of).
 
-% root(F): the base frame named by the query.
+% root(F): the base frame named by the query; without one, every frame that no edge points into.
 root(F) :- query_root(_, F).
-error(two_roots, Q, N) :- query_root(Q, _), N = #count{ F : query_root(Q, F) }, N > 1.
+has_query_root :- query_root(_, _).
+child_frame(F) :- step(_, F, _, fwd).
+root(F) :- frame(F), not has_query_root, not child_frame(F).
+roots(N) :- N = #count{ F : root(F) }.
+error(two_roots, F, N) :- root(F), roots(N), N > 1.
+error(no_root, none, none) :- roots(0).
 error(unknown_root, F, none) :- root(F), not frame(F).
 
 frames(N) :- N = #count{ F : frame(F) }.

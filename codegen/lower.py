@@ -1,0 +1,116 @@
+"""IR -> template context: C lvalues for variables, dyn2b function names for operator variants.
+
+Everything the templates print is decided here, so the templates stay free of logic.
+"""
+JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
+JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
+UNITS = {
+    "pose": "R (3x3 row-major, unitless) then p (m): pose of the frame w.r.t. the root",
+    "twist": "[angular (rad/s); linear (m/s)] in the frame's axes, reference point its origin",
+    "acceleration": "[angular (rad/s^2); linear (m/s^2)], spatial acceleration, frame axes and origin",
+    "wrench": "[torque (N m); force (N)] in the frame's axes, reference point its origin",
+    "joint_position": "rad (revolute) or m (prismatic)",
+    "joint_velocity": "rad/s or m/s",
+    "joint_acceleration": "rad/s^2 or m/s^2",
+    "joint_force": "N m (revolute) or N (prismatic)",
+}
+
+
+def _fmt(x):
+    return repr(float(x))
+
+
+def lower(ir):
+    fn = ir["function"]
+    nj = len(ir["joints"])
+    variables = ir["variables"]
+
+    # The interface: input arrays in a fixed order, then one output struct.
+    inputs = []
+    for arr in JOINT_ARRAYS:
+        if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
+            inputs.append({"name": arr, "size": nj,
+                           "doc": UNITS[next(k for k, a in JOINT_QUANTITY.items() if a == arr)]})
+    outputs, offset = [], 0
+    out_joint = {}
+    for arr in JOINT_ARRAYS:
+        names = sorted((v["index"], n) for n, v in variables.items()
+                       if v["role"] == "output" and JOINT_QUANTITY.get(v["quantity"]) == arr)
+        if names:
+            for k, (_i, n) in enumerate(names):
+                out_joint[n] = f"out->{arr}[{k}]"
+            outputs.append({"name": arr, "size": len(names), "offset": offset,
+                            "joints": [variables[n]["joint"] for _i, n in names],
+                            "quantity": variables[names[0][1]]["quantity"],
+                            "doc": UNITS[variables[names[0][1]]["quantity"]]})
+            offset += len(names)
+    for n, v in sorted(variables.items()):
+        if v["role"] == "output" and n not in out_joint:
+            outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
+                            "joints": [], "doc": UNITS.get(v["quantity"], v["quantity"])})
+            offset += v["size"]
+
+    def lv(name):
+        v = variables[name]
+        if name in out_joint:
+            return out_joint[name]
+        if "index" in v and v["role"] == "input":
+            return f"{JOINT_QUANTITY[v['quantity']]}[{v['index']}]"
+        if v["role"] == "output":
+            return f"out->{name}"
+        if v["role"] == "constant":
+            return f"K_{name}"
+        return name
+
+    constants = [{"name": f"K_{n}", "size": v["size"], "init": ", ".join(_fmt(x) for x in v["init"]),
+                  "quantity": v["quantity"]}
+                 for n, v in sorted(variables.items()) if v["role"] == "constant"]
+    locals_ = [{"name": n, "size": v["size"]} for n, v in sorted(variables.items()) if v["role"] == "local"]
+
+    steps = []
+    for cname in ir["schedule"]:
+        c = ir["closures"][cname]
+        a = {role: lv(var) for role, var in c["args"].items()}
+        var = c["variant"]
+        step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"]}
+        if "kind" in var:
+            axis = var["axis"]
+            sign = var.get("sign", 1) * axis["sign"]
+            step["kind"] = var["kind"]
+            step["sfx"] = "" if axis["axis"] == "general" else "_" + axis["axis"]
+            step["neg"] = "-" if sign < 0 else ""
+            if axis["axis"] == "general":
+                cname_axis = f"K_axis_{cname}"
+                constants.append({"name": cname_axis, "size": 3, "quantity": "unit axis",
+                                  "init": ", ".join(_fmt(x) for x in axis["direction"])})
+                step["axis_arg"] = cname_axis + ", "
+            else:
+                step["axis_arg"] = ""
+        if c["operator"] == "joint_pose":
+            step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
+        if c["operator"] in ("twist_outward", "acc_outward"):
+            parent = c["args"]["parent"]
+            is_zero = variables[parent]["role"] == "constant" and not any(variables[parent]["init"])
+            step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
+            if is_zero:
+                del step["a"]["parent"]     # a segment moving from rest reads no parent twist
+        steps.append(step)
+
+    used = {x for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
+    constants = [k for k in constants if k["name"] in used]
+
+    return {
+        "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
+        "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
+        "joints": ir["joints"],
+    }
+
+
+def interface(ctx):
+    """What the Python wrapper needs to call the library: argument order and output layout."""
+    return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]],
+            "joint_iris": [j["iri"] for j in ctx["joints"]],
+            "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
+            "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
+                        for o in ctx["outputs"]],
+            "out_size": ctx["out_size"]}

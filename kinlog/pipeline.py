@@ -1,0 +1,110 @@
+"""The whole synthesis, one way: models -> facts -> derived relations -> IR -> C (-> shared library).
+
+Outputs are written to a temporary directory next to the target and renamed on success, so a failure
+leaves no partial output behind.
+"""
+import json
+import os
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+from codegen import build, emit
+from codegen.ir import build_ir
+from codegen.names import c_identifier
+from datalog import engine
+from kinlog.errors import KinlogError, QueryError
+from translator.facts import flatten
+from translator.load import load_models
+from translator.validate import validate
+
+SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
+
+
+class Synthesis:
+    """Everything one synthesis produced, in memory."""
+
+    def __init__(self, facts, model, ir, files, timings):
+        self.facts, self.model, self.ir, self.files, self.timings = facts, model, ir, files, timings
+
+
+def write_query(path, solver, root=None, outputs=None, gravity=None):
+    """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
+    if solver not in SOLVER_NAMES:
+        raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
+    node = {"@id": "urn:kinlog:query:" + solver, "@type": "kl:Query", "kl:solver": {"@id": "kl:" + SOLVER_NAMES[solver]}}
+    graph = [node]
+    if root:
+        node["kl:root"] = {"@id": root}
+    if gravity is not None:
+        if not root:
+            raise QueryError("a gravity vector needs a root frame to be seen by")
+        acc = {"@id": "urn:kinlog:query:" + solver + ":base-acceleration",
+               "@type": "https://comp-rob2b.github.io/metamodels/geometry/coordinates#AccelerationTwistCoordinate",
+               "https://comp-rob2b.github.io/metamodels/geometry/coordinates#as-seen-by": {"@id": root},
+               "https://comp-rob2b.github.io/metamodels/geometry/coordinates#angular-acceleration": {"@list": [0.0, 0.0, 0.0]},
+               "https://comp-rob2b.github.io/metamodels/geometry/coordinates#linear-acceleration": {"@list": [-float(g) for g in gravity]}}
+        graph.append(acc)
+        node["kl:base-acceleration"] = {"@id": acc["@id"]}
+    kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of"}
+    for kind, iri in outputs or []:
+        if kind not in kinds:
+            raise QueryError(f"unknown output kind '{kind}'; known: {', '.join(kinds)}")
+        node.setdefault(kinds[kind], []).append({"@id": iri})
+    Path(path).write_text(json.dumps({"@context": {"kl": "https://w3id.org/kinlog/vocab#"}, "@graph": graph}, indent=1))
+    return Path(path)
+
+
+def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True):
+    """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files."""
+    t = {"start": time.perf_counter()}
+    paths = [Path(p) for p in model_files] + [Path(query_file)]
+    for p in paths:
+        if not p.exists():
+            raise KinlogError(f"{p}: no such file")
+    loaded = load_models(paths, context_map)
+    t["load"] = time.perf_counter()
+    if validate_models:
+        validate(loaded)
+    t["validate"] = time.perf_counter()
+    facts = flatten(loaded)
+    if not any(f.pred == "query" for f in facts.facts):
+        raise QueryError(f"{query_file}: no kl:Query in the query file")
+    t["facts"] = time.perf_counter()
+    model = engine.run(facts.text())
+    t["rules"] = time.perf_counter()
+    robot = c_identifier(robot or default_robot_name(model_files))
+    query = c_identifier(query or Path(query_file).name.split(".")[0])
+    ir = build_ir(model, facts, robot, query)
+    files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
+    t["emit"] = time.perf_counter()
+    timings = {k: round(t[k] - t["start"], 4) for k in t if k != "start"}
+    return Synthesis(facts, model, ir, files, timings)
+
+
+def default_robot_name(model_files):
+    p = Path(model_files[0]).resolve()
+    return p.parent.name if p.parent.name not in ("", "models") else p.stem
+
+
+def write_outputs(syn, out_dir, compile_lib=True, extra=None):
+    """Write the files (and the compiled library) atomically into out_dir."""
+    out_dir = Path(out_dir).resolve()
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
+    try:
+        for name, text in syn.files.items():
+            (tmp / name).write_text(text)
+        for name, text in (extra or {}).items():
+            (tmp / name).write_text(text)
+        fn = syn.ir["function"]
+        if compile_lib:
+            build.compile_shared(tmp / f"{fn}.c", tmp / f"lib{fn}.so")
+        if out_dir.exists():
+            shutil.rmtree(out_dir)
+        os.replace(tmp, out_dir)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out_dir

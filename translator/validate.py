@@ -1,0 +1,83 @@
+"""SHACL validation of the merged model graph against metamodels/*.shacl.ttl, cached by content hash.
+
+A violation becomes a ModelError naming the file, the focus node's @id, the path and the shape's message.
+"""
+import hashlib
+import json
+import os
+from pathlib import Path
+
+from rdflib import Graph, Namespace, RDF
+
+from kinlog.errors import ModelError
+from translator.contexts import PROJECT_METAMODELS
+
+SH = Namespace("http://www.w3.org/ns/shacl#")
+CACHE_DIR = Path(os.environ.get("KINLOG_CACHE", Path(__file__).resolve().parent.parent / ".kinlog-cache")) / "shacl"
+
+
+def shapes_files():
+    return sorted(PROJECT_METAMODELS.glob("*.shacl.ttl"))
+
+
+def _digest(loaded, shapes):
+    h = hashlib.sha256()
+    for f in shapes:
+        h.update(f.read_bytes())
+    for line in sorted(t.n3() for t in _triples(loaded.graph)):
+        h.update(line.encode())
+    return h.hexdigest()
+
+
+def _triples(g):
+    for s, p, o in g:
+        yield _T(s, p, o)
+
+
+class _T:
+    __slots__ = ("s", "p", "o")
+
+    def __init__(self, s, p, o):
+        self.s, self.p, self.o = s, p, o
+
+    def n3(self):
+        return f"{self.s.n3()} {self.p.n3()} {self.o.n3()}"
+
+
+def validate(loaded, use_cache=True):
+    """Raise ModelError for the first violation (all of them listed in the message's tail)."""
+    shapes = shapes_files()
+    if not shapes:
+        return
+    key = _digest(loaded, shapes)
+    stamp = CACHE_DIR / key
+    if use_cache and stamp.exists():
+        return
+    import pyshacl  # slow import; only on a cache miss
+
+    sg = Graph()
+    for f in shapes:
+        sg.parse(f, format="turtle")
+    conforms, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
+                                               advanced=True, allow_warnings=True)
+    if not conforms:
+        problems = []
+        for r in sorted(report.subjects(RDF.type, SH.ValidationResult), key=str):
+            sev = report.value(r, SH.resultSeverity)
+            if sev is not None and sev != SH.Violation:
+                continue
+            focus = report.value(r, SH.focusNode)
+            path = report.value(r, SH.resultPath)
+            msg = report.value(r, SH.resultMessage)
+            problems.append((str(focus), str(path) if path is not None else None, str(msg)))
+        if problems:
+            problems.sort()
+            focus, path, msg = problems[0]
+            file, _ = loaded.where(next((s for s in loaded.graph.subjects() if str(s) == focus), None))
+            more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
+            raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "") + more)
+    try:
+        CACHE_DIR.mkdir(parents=True, exist_ok=True)
+        stamp.write_text(json.dumps({"conforms": True}))
+    except OSError:
+        pass   # a read-only checkout still validates, just without the cache
