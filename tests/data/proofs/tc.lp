@@ -1,0 +1,3 @@
+% Transitive closure with recursion (explainer/checker test program).
+path(X, Y) :- edge(X, Y).
+path(X, Z) :- path(X, Y), edge(Y, Z).
