@@ -327,7 +327,7 @@ class Explainer:
                 return "eq"
             return "lt" if pos_order[i] < pos_order[delta] else "le"
 
-        if delta is not None:
+        if delta is not None and not any(_has_unbound_arith(t, bound) for t in body[delta].atom.args):
             lit = body[delta]
             steps.append(("scan", delta, Scan(lit, bound, "eq")))
             bound |= lit.vars()
