@@ -18,6 +18,7 @@ def render(ir):
     return {
         f"{fn}.h": _ENV.get_template("solver.h.j2").render(**ctx),
         f"{fn}.c": _ENV.get_template("solver.c.j2").render(**ctx),
+        f"{fn}_demo.c": _ENV.get_template("demo.c.j2").render(**ctx),
         "interface.json": json.dumps(interface(ctx), indent=1, sort_keys=True) + "\n",
     }
 

@@ -103,6 +103,8 @@ def lower(ir):
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         "joints": ir["joints"],
+        # The demo prints the last few outputs (e.g. the end effector for FPK).
+        "demo_outputs": outputs[-3:],
     }
 
 

@@ -5,38 +5,45 @@ import re
 from datalog.engine import Fn, Sym, term_text
 
 
-def local_name(iri):
-    """The last path or fragment segment of an IRI, as a C identifier fragment."""
-    tail = re.split(r"[/#:]", str(iri).rstrip("/#"))[-1] or "x"
+def local_name(iri, segments=1):
+    """The last `segments` path or fragment segments of an IRI, as a C identifier fragment."""
+    parts = [p for p in re.split(r"[/#:]", str(iri).rstrip("/#")) if p] or ["x"]
+    tail = "_".join(parts[-segments:])
     tail = re.sub(r"[^A-Za-z0-9]+", "_", tail).strip("_") or "x"
     return ("n" + tail) if tail[0].isdigit() else tail
 
 
-def term_name(t):
+def term_name(t, segments=1):
     if isinstance(t, Fn):
-        return "_".join([t.name] + [term_name(a) for a in t.args])
+        return "_".join([t.name] + [term_name(a, segments) for a in t.args])
     if isinstance(t, Sym):
         return str(t)
     if isinstance(t, int):
         return f"m{-t}" if t < 0 else str(t)
     if isinstance(t, tuple):
-        return "_".join(term_name(a) for a in t)
-    return local_name(t)
+        return "_".join(term_name(a, segments) for a in t)
+    return local_name(t, segments)
 
 
 class Namer:
-    """Assigns each term a unique identifier; collisions get a short hash of the full term."""
+    """Assigns each term a unique identifier from its IRIs' last path segments, using as many
+    segments as it takes to tell colliding terms apart; a short hash of the term is the last resort."""
 
     def __init__(self, terms):
+        self.names = {}
+        self._assign(set(terms), 1)
+
+    def _assign(self, terms, segments):
         by_name = {}
         for t in terms:
-            by_name.setdefault(term_name(t), set()).add(t)
-        self.names = {}
+            by_name.setdefault(term_name(t, segments), set()).add(t)
         for name, ts in by_name.items():
-            for t in ts:
-                if len(ts) == 1:
-                    self.names[t] = name
-                else:
+            if len(ts) == 1:
+                self.names[next(iter(ts))] = name
+            elif segments < 6:
+                self._assign(ts, segments + 1)
+            else:
+                for t in ts:
                     self.names[t] = f"{name}_{hashlib.sha1(term_text(t).encode()).hexdigest()[:6]}"
 
     def __getitem__(self, t):

@@ -101,6 +101,7 @@ def write_outputs(syn, out_dir, compile_lib=True, extra=None):
         fn = syn.ir["function"]
         if compile_lib:
             build.compile_shared(tmp / f"{fn}.c", tmp / f"lib{fn}.so")
+            build.compile_program([tmp / f"{fn}.c", tmp / f"{fn}_demo.c"], tmp / f"{fn}_demo")
         if out_dir.exists():
             shutil.rmtree(out_dir)
         os.replace(tmp, out_dir)

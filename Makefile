@@ -1,0 +1,49 @@
+# kinlog -- `make demo` synthesizes, compiles and runs a solver for the default robot (Kinova Gen3 FPK);
+# `make test` runs every test. Both install what is missing first (apt packages, .venv).
+SHELL := /bin/bash
+PY    := .venv/bin/python
+APT_PACKAGES := gcc make libblas-dev liblapack-dev graphviz valgrind
+ROBOTS  := gen3 ur5 panda kinova solo12 talos
+QUERIES := fpk fvk fak rnea
+TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q)))
+
+.PHONY: all demo test deps venv list check-targets clean bench $(TARGETS)
+all: demo
+
+include dyn2b/dyn2b.mk
+
+# System packages (as root on Debian); only what is missing is installed.
+build/.deps:
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing: $$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+	@mkdir -p build && touch $@
+deps: build/.deps
+
+# The local virtual environment with the pinned Python packages.
+.venv/.stamp: requirements.txt | build/.deps
+	@test -x $(PY) || python3 -m venv .venv
+	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	@touch $@
+venv: .venv/.stamp
+
+demo: .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --robot gen3 --out build/gen3-fpk
+	build/gen3-fpk/gen3_fpk_demo
+
+test: .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m pytest -q tests
+
+# make <robot>-<query>: build/<robot>-<query>/ with C sources, header, shared library, demo, IR, proofs.
+$(TARGETS): .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m kinlog.targets $(firstword $(subst -, ,$@)) $(word 2,$(subst -, ,$@)) build/$@
+
+list: .venv/.stamp
+	@echo $(TARGETS) | tr ' ' '\n'
+
+check-targets: $(TARGETS)
+
+clean:
+	rm -rf build .kinlog-cache

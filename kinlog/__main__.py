@@ -1,0 +1,3 @@
+from kinlog.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,96 @@
+"""Robots and queries known to `make <robot>-<query>` and `kinlog list`."""
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+QUERY_NAMES = ["fpk", "fvk", "fak", "rnea"]
+
+# URDF robots shipped by example-robot-data (path below its robots/ folder).
+URDF_ROBOTS = {
+    "ur5": ("ur_description/urdf/ur5_robot.urdf", "Universal Robots UR5, 6-DoF arm"),
+    "panda": ("panda_description/urdf/panda.urdf", "Franka Emika Panda, 7-DoF arm with two fingers (tree)"),
+    "kinova": ("kinova_description/robots/kinova.urdf", "Kinova Jaco j2s6s200, 6-DoF arm, continuous joints"),
+    "solo12": ("solo_description/robots/solo12.urdf", "Solo-12 quadruped (fixed base), 12 joints"),
+    "talos": ("talos_data/robots/talos_full_v2.urdf", "PAL Talos humanoid (fixed base), 44-joint tree"),
+}
+
+
+@dataclass
+class Robot:
+    name: str
+    description: str
+    kind: str          # "jsonld" or "urdf"
+
+
+def example_robot_data():
+    import site
+    import sys
+    for base in site.getsitepackages() + [p for p in sys.path if p.endswith("site-packages")]:
+        p = Path(base) / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
+        if p.exists():
+            return p
+    raise FileNotFoundError("example-robot-data's robots folder not found")
+
+
+def urdf_path(name):
+    return example_robot_data() / URDF_ROBOTS[name][0]
+
+
+def robots():
+    out = [Robot("gen3", "Kinova Gen3 7-DoF, the project's JSON-LD model (models/kinova-gen3)", "jsonld")]
+    out += [Robot(n, d, "urdf") for n, (_p, d) in URDF_ROBOTS.items()]
+    return out
+
+
+def model_files(robot, workdir):
+    """(model files, {query: query file}) for a robot; URDF robots are imported into workdir first."""
+    if robot == "gen3":
+        return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
+            {q: ROOT / "models" / "queries" / f"{q}.jsonld" for q in QUERY_NAMES + ["aba", "fpk-ee"]}
+    from translator.urdf import import_urdf
+    files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
+    models = [f for f in files if "queries" not in f.parts]
+    queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
+    return models, queries
+
+
+def build_target(robot, query, out_dir, proofs=True):
+    """Everything `make <robot>-<query>` promises: sources, header, library, demo, IR (and proofs)."""
+    from kinlog import pipeline
+    out_dir = Path(out_dir)
+    models, queries = model_files(robot, out_dir.parent)
+    if query not in queries:
+        from kinlog.errors import QueryError
+        raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
+    syn = pipeline.synthesize(models, queries[query], robot=robot, query=query)
+    extra = {}
+    if proofs:
+        try:
+            from kinlog.proofs import bundle_files
+        except ImportError:
+            bundle_files = None
+        if bundle_files is not None:
+            extra = bundle_files(syn)
+    return pipeline.write_outputs(syn, out_dir, extra=extra), syn
+
+
+def main(argv=None):
+    import sys
+    from kinlog.errors import KinlogError
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["list"]:
+        for r in robots():
+            print(" ".join(f"{r.name}-{q}" for q in QUERY_NAMES))
+        return 0
+    robot, query, out = argv
+    try:
+        d, syn = build_target(robot, query, out)
+    except (KinlogError, OSError, ValueError) as e:
+        print(f"kinlog: error: {e}", file=sys.stderr)
+        return 2
+    print(f"{d}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures) -- run {d}/{syn.ir['function']}_demo")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
