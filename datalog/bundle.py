@@ -89,7 +89,15 @@ def write_bundle(path, rule_files, facts_text, sources, ir_json, targets=None, m
         f.write(facts_text)
     dump("sources.json", dict(sources or {}))
     dump("ir.json", ir)
-    dump("proofs.json", dag)
+    # one node per line: compact, yet diff- and grep-friendly
+    with open(os.path.join(path, "proofs.json"), "w", encoding="utf-8") as f:
+        f.write('{"roots": ' + json.dumps(dag["roots"], ensure_ascii=False) + ',\n "nodes": {\n')
+        items = sorted(dag["nodes"].items())
+        for k, (fact, node) in enumerate(items):
+            f.write(json.dumps(fact, ensure_ascii=False) + ": "
+                    + json.dumps(node, sort_keys=True, ensure_ascii=False, separators=(",", ":"))
+                    + (",\n" if k + 1 < len(items) else "\n"))
+        f.write("}}\n")
     manifest = {
         "format": FORMAT,
         "version": VERSION,
