@@ -450,3 +450,37 @@ def test_robot_traversal_proofs(tmp_path):
     code, out = run_checker(b, ROOT / "rules")
     assert code == 0, out
     assert time.perf_counter() - t < 10
+
+
+# ------------------------------------------------------------- property-based
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+NODES = "abcdef"
+edge_sets = st.sets(st.tuples(st.sampled_from(NODES), st.sampled_from(NODES)), max_size=12)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(edges=edge_sets, prog=st.sampled_from(["tc", "neg", "agg", "bfs"]))
+def test_random_graphs_match_clingo_and_verify(tmp_path_factory, edges, prog):
+    facts = "".join(f"edge({a},{b}).\n" for a, b in sorted(edges))
+    facts += "".join(f"node({n}).\n" for n in NODES) + "root(a).\nstart(a).\n"
+    facts += "".join(f"w({a},{b},{(ord(a) * 7 + ord(b)) % 11 - 5}).\n" for a, b in sorted(edges))
+    rules = [DATA / f"{prog}.lp"]
+    model = clingo_model(rules, facts)
+    ex = Explainer([str(rules[0])], facts, model=model)
+    if prog == "tc":  # minimal heights are shortest path lengths
+        for x in NODES:
+            dist, frontier, k = {}, {x}, 0
+            while frontier:
+                k += 1
+                frontier = {b for (a, b) in edges if a in frontier and b not in dist}
+                for b in frontier:
+                    dist[b] = k
+            for y, d in dist.items():
+                assert ex.height(f"path({x},{y})") == d
+    derived = sorted(a for a in model if not a.startswith(("edge(", "node(", "root(", "start(", "w(")))
+    b = tmp_path_factory.mktemp("b")
+    write_bundle(str(b), [str(rules[0])], facts, {}, {}, derived, explainer=ex)
+    ok, failures, _ = check_bundle(str(b))
+    assert ok, failures
