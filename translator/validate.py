@@ -44,6 +44,39 @@ class _T:
         return f"{self.s.n3()} {self.p.n3()} {self.o.n3()}"
 
 
+class _SparqlParseCache:
+    """While active, rdflib parses and translates each SPARQL query text once.
+
+    Why: pyshacl hands every SPARQL-based constraint to rdflib as text once per focus node, and rdflib
+    re-parses it each time (pyparsing): 175 parses took 8 of 13 s on the Gen3 and grow with the number
+    of joints, so a large (or hostile) model made validation take minutes. A translated query is reusable
+    with different initBindings (that is what rdflib's prepareQuery is for), so results are unchanged.
+    The patch is scoped to one validate() call and restored afterwards.
+    """
+
+    def __enter__(self):
+        from rdflib.plugins.sparql import processor
+        from rdflib.plugins.sparql.algebra import translateQuery
+        from rdflib.plugins.sparql.parser import parseQuery
+        self._cls, self._orig = processor.SPARQLProcessor, processor.SPARQLProcessor.query
+        cache, orig = {}, self._orig
+
+        def query(proc, q, initBindings=None, initNs=None, base=None, DEBUG=False):
+            if isinstance(q, str):
+                key = (q, base, tuple(sorted((initNs or {}).items())))
+                if key not in cache:
+                    cache[key] = translateQuery(parseQuery(q), base, initNs)
+                q = cache[key]
+            return orig(proc, q, initBindings, initNs, base, DEBUG)
+
+        self._cls.query = query
+        return self
+
+    def __exit__(self, *exc):
+        self._cls.query = self._orig
+        return False
+
+
 def validate(loaded, use_cache=True):
     """Raise ModelError for the first violation (all of them listed in the message's tail)."""
     shapes = shapes_files()
@@ -58,8 +91,9 @@ def validate(loaded, use_cache=True):
     sg = Graph()
     for f in shapes:
         sg.parse(f, format="turtle")
-    conforms, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
-                                               advanced=True, allow_warnings=True)
+    with _SparqlParseCache():
+        conforms, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
+                                                   advanced=True, allow_warnings=True)
     if not conforms:
         problems = []
         for r in sorted(report.subjects(RDF.type, SH.ValidationResult), key=str):
