@@ -20,6 +20,7 @@ from kinlog import pipeline
 from kinlog.errors import KinlogError
 
 ROOT = Path(__file__).resolve().parent.parent
+DYNAMICS = ("rnea", "aba", "hd")   # queries a URDF's default gravity applies to
 CACHE = Path(os.environ.get("KINLOG_CACHE", ROOT / ".kinlog-cache")) / "solvers"
 
 
@@ -67,7 +68,7 @@ def _digest(parts):
 
 
 def _toolchain_files():
-    for sub in ("rules", "codegen", "dyn2b/include", "translator", "metamodels"):
+    for sub in ("rules", "codegen", "dyn2b/include", "translator", "metamodels", "kinlog"):
         yield from sorted(p for p in (ROOT / sub).rglob("*") if p.is_file() and "__pycache__" not in p.parts)
 
 
@@ -99,7 +100,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if len(models) == 1 and models[0].suffix.lower() == ".urdf":
             from translator.urdf import import_urdf
             model_files, robot = _import(models[0], tmp, robot)
-            if gravity is None:
+            if gravity is None and str(query) in DYNAMICS:
                 gravity = (0.0, 0.0, -9.81)
         else:
             model_files = models
@@ -123,13 +124,13 @@ def _query_file(query, tmp, root, outputs, gravity, model_files):
         if not q.exists():
             raise KinlogError(f"{q}: no such query file")
         return q
-    if root is None and gravity is not None:
+    if root is None:
         root = _root_frame(model_files)
     return pipeline.write_query(tmp / f"{query}.jsonld", str(query), root=root, outputs=outputs, gravity=gravity)
 
 
 def _root_frame(model_files):
-    """The root frame of a model (for a gravity vector given without one), found by the rules."""
+    """The root frame of a model (a query names it; SHACL requires one), found by the rules."""
     from datalog import engine
     from translator.facts import flatten
     from translator.load import load_models

@@ -1,0 +1,81 @@
+"""FVK, FAK and RNEA on real robots from example-robot-data, imported from URDF, against Pinocchio
+built from the same URDF (100 random q, qd, qdd; 1e-9 relative)."""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import assert_close, pin_screw, rng
+from kinlog.targets import URDF_ROBOTS, urdf_path
+
+N = 100
+ROBOTS = ["ur5", "panda", "kinova", "solo12", "talos"]
+
+
+def _q_pin(model, q):
+    """kinlog's joint angles (in Pinocchio's joint order) as Pinocchio's configuration vector."""
+    out = []
+    for j in range(1, model.njoints):
+        x = q[model.joints[j].idx_v]
+        out += [np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x]
+    return np.array(out)
+
+
+def _child_link(model, j):
+    for f in model.frames:
+        if f.parentJoint == j and f.type == pin.FrameType.BODY:
+            return f.name
+    raise AssertionError(f"no body frame for joint {model.names[j]}")
+
+
+@pytest.fixture(scope="module", params=ROBOTS)
+def robot(request):
+    name = request.param
+    model = pin.buildModelFromUrdf(str(urdf_path(name)))
+    solvers = {q: kinlog.synthesize(urdf_path(name), query=q, robot=name) for q in ("fvk", "fak", "rnea")}
+    return name, model, solvers
+
+
+def _perm(model, solver):
+    """Index of each Pinocchio velocity coordinate in kinlog's joint arrays."""
+    names = [model.names[j] for j in range(1, model.njoints)]
+    assert sorted(solver.joints) == sorted(names), "same joints as Pinocchio"
+    return np.array([solver.joints.index(n) for n in names])
+
+
+def test_rnea(robot):
+    name, model, solvers = robot
+    s = solvers["rnea"]
+    perm = _perm(model, s)
+    data = model.createData()
+    for i in range(N):
+        r = rng(i)
+        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
+        tau = pin.rnea(model, data, _q_pin(model, q), qd, qdd)
+        k = np.empty_like(q), np.empty_like(q), np.empty_like(q)
+        for dst, src in zip(k, (q, qd, qdd)):
+            dst[perm] = src
+        out = s(q=k[0], qd=k[1], qdd=k[2])["tau"]
+        assert_close(out[perm], tau, rtol=1e-9, atol=1e-9, what=f"{name} RNEA")
+
+
+def test_fvk_fak(robot):
+    name, model, solvers = robot
+    fvk, fak = solvers["fvk"], solvers["fak"]
+    perm = _perm(model, fak)
+    data = model.createData()
+    for i in range(N):
+        r = rng(500 + i)
+        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
+        pin.forwardKinematics(model, data, _q_pin(model, q), qd, qdd)
+        k = np.empty_like(q), np.empty_like(q), np.empty_like(q)
+        for dst, src in zip(k, (q, qd, qdd)):
+            dst[perm] = src
+        v, a = fvk(q=k[0], qd=k[1]), fak(q=k[0], qd=k[1], qdd=k[2])
+        for j in range(1, model.njoints):
+            link = _child_link(model, j)
+            key = next(n for n in a if n.startswith("acc_") and n.endswith(f"{link}_root"))
+            frame = key[len("acc_"):]
+            assert_close(v["twist_" + frame], pin_screw(data.v[j]), rtol=1e-9, atol=1e-10, what=f"{name} twist {link}")
+            assert_close(a["acc_" + frame], pin_screw(data.a[j]), rtol=1e-9, atol=1e-10, what=f"{name} acc {link}")
+            assert_close(a["pose_" + frame][9:], data.oMi[j].translation, rtol=1e-9, atol=1e-12, what=f"{name} pose {link}")
