@@ -20,29 +20,47 @@ def cmd_synth(args):
     from translator.contexts import parse_map_entries
     query = args.query
     if not Path(query).suffix:
+        if query not in pipeline.SOLVER_NAMES:
+            pipeline.write_query(None, query)   # raises QueryError naming the known queries
+        # a named query needs the model's root frame (SHACL requires kl:root); without it every
+        # `--query fpk` on a JSON-LD model failed with "A query names exactly one root frame"
+        root = _root_frame(args.models, parse_map_entries(_context_map(args)))
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
         tmp.parent.mkdir(parents=True, exist_ok=True)
-        query_file = pipeline.write_query(tmp, query)
+        query_file = pipeline.write_query(tmp, query, root=root)
     else:
         query_file, tmp = Path(query), None
     try:
         _progress(args, "synthesizing")
-        syn = pipeline.synthesize(args.models, query_file, robot=args.robot, query=args.name,
+        # a named query's temporary file is ".<out>.query.jsonld": its stem would name the function "x"
+        syn = pipeline.synthesize(args.models, query_file, robot=args.robot,
+                                  query=args.name or (query if tmp is not None else None),
                                   context_map=parse_map_entries(_context_map(args)),
                                   validate_models=not args.no_validate)
-        extra = {}
-        if args.proofs:
-            _progress(args, "writing proofs")
-            from kinlog.proofs import bundle_files
-            extra = bundle_files(syn)
-        _progress(args, "compiling")
-        out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, extra=extra)
+        _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
+        out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
         if tmp is not None and tmp.exists():
             tmp.unlink()
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
+
+
+def _root_frame(models, cmap):
+    """The one frame no pose or joint leads to (as kinlog.api does for gravity), or a clear error."""
+    from datalog import engine
+    from kinlog.errors import QueryError
+    from translator.facts import flatten
+    from translator.load import load_models
+    for m in models:
+        if not Path(m).exists():
+            raise KinlogError(f"{m}: no such file")
+    roots = sorted(r for (r,) in engine.run(flatten(load_models(models, cmap)).text()).get("root"))
+    if len(roots) != 1:
+        raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
+                         f"({', '.join(roots)}); give a query file with kl:root")
+    return roots[0]
 
 
 def cmd_import_urdf(args):
@@ -55,7 +73,10 @@ def cmd_import_urdf(args):
 
 def cmd_explain(args):
     from kinlog.proofs import explain
-    print(explain(args.models, args.query, args.fact, context_map=_context_map(args)))
+    if len(args.models) < 2:
+        raise KinlogError("explain needs model files and then the fact to explain")
+    *models, fact = args.models
+    print(explain(models, args.query, fact, context_map=_context_map(args)))
     return 0
 
 
@@ -106,9 +127,9 @@ def parser():
     u.set_defaults(func=cmd_import_urdf)
 
     e = sub.add_parser("explain", help="print the proof tree of a derived fact")
-    e.add_argument("models", nargs="+", metavar="MODEL")
+    e.add_argument("models", nargs="+", metavar="MODEL... FACT",
+                   help='model files, then a derived atom, e.g. \'depth("https://.../link3-root",6)\'')
     e.add_argument("--query", required=True)
-    e.add_argument("fact", help='a derived atom, e.g. \'depth("https://.../link3-root",6)\'')
     ctx(e)
     e.set_defaults(func=cmd_explain)
 
@@ -122,8 +143,22 @@ def parser():
     return p
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    # one line per warning, like errors (the default format adds the source line of the warn() call)
+    print(f"kinlog: warning: {message}", file=sys.stderr if file is None else file)
+
+
 def main(argv=None):
-    args = parser().parse_args(argv)
+    import warnings
+    p = parser()
+    args, rest = p.parse_known_args(argv)
+    # Positionals after an option (`explain MODEL... --query Q FACT`) land in `rest`: they are models.
+    if rest:
+        if args.command in ("synth", "explain") and not any(r.startswith("-") for r in rest):
+            args.models += rest
+        else:
+            p.error(f"unrecognized arguments: {' '.join(rest)}")
+    warnings.showwarning = _show_warning
     try:
         return args.func(args)
     except KinlogError as e:

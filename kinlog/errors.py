@@ -22,3 +22,7 @@ class QueryError(KinlogError):
 
 class BuildError(KinlogError):
     """The C compiler rejected generated code (a kinlog bug, not a user error)."""
+
+
+class KinlogWarning(UserWarning):
+    """A model problem kinlog tolerates (e.g. terms an upstream context leaves undefined): one line, file first."""

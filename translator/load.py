@@ -2,16 +2,30 @@
 validate (SHACL) and flatten to facts. Every triple remembers the file and named graph it came from."""
 import json
 import math
+import os
+import warnings
 from pathlib import Path
 
 from pyld import jsonld
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.namespace import XSD
 
-from kinlog.errors import ModelError
+from kinlog.errors import KinlogWarning, ModelError
 from translator.contexts import OfflineLoader, context_map
+from translator.vocab import KINLOG_CONTEXTS
 
 MAX_FILE_BYTES = 16 * 1024 * 1024   # a hostile model must not exhaust memory
+
+
+def max_file_bytes():
+    """The size limit; KINLOG_MAX_FILE_BYTES overrides it (read per call, so tests and users can set it)."""
+    raw = os.environ.get("KINLOG_MAX_FILE_BYTES")
+    if raw is None or not raw.strip():
+        return MAX_FILE_BYTES
+    try:
+        return int(raw)
+    except ValueError:
+        raise ModelError(None, None, f"KINLOG_MAX_FILE_BYTES='{raw}' is not an integer number of bytes") from None
 NUMERIC = {str(XSD.double), str(XSD.decimal), str(XSD.float), str(XSD.integer), str(XSD.int), str(XSD.long)}
 
 
@@ -45,14 +59,22 @@ def read_json(path):
         size = path.stat().st_size
     except OSError as e:
         raise ModelError(path, None, f"cannot read model file: {e.strerror}")
-    if size > MAX_FILE_BYTES:
-        raise ModelError(path, None, f"model file is {size} bytes, over the limit of {MAX_FILE_BYTES}")
+    limit = max_file_bytes()
+    if size > limit:
+        raise ModelError(path, None, f"model file is {size} bytes, over the size limit of {limit} bytes "
+                                     f"(KINLOG_MAX_FILE_BYTES)")
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        doc = json.loads(path.read_text(encoding="utf-8"))
     except UnicodeDecodeError as e:
         raise ModelError(path, None, f"not UTF-8 text: {e}")
     except json.JSONDecodeError as e:
         raise ModelError(path, None, f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}")
+    except RecursionError:   # e.g. [[[[...]]]] thousands deep: json recurses per level
+        raise ModelError(path, None, "invalid JSON: nested too deeply") from None
+    if not isinstance(doc, (dict, list)):
+        # PyLD would take a bare JSON string for a URL to fetch and report a confusing "remote context"
+        raise ModelError(path, None, f"a JSON-LD document must be a JSON object or array, not {type(doc).__name__}")
+    return doc
 
 
 def _term(node, file_index):
@@ -73,21 +95,28 @@ def load_models(paths, extra_context_map=None):
         path = Path(path).resolve()
         doc = read_json(path)
         loader = OfflineLoader(cmap, referrer=path)
+        dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
         try:
-            dataset = jsonld.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
+            proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
+            dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
         except ModelError:
             raise
+        except RecursionError:   # hostile nesting; PyLD recurses per level
+            raise ModelError(path, None, "JSON-LD processing failed: the document is nested too deeply") from None
         except jsonld.JsonLdError as e:
             for cause in _causes(e):
                 if isinstance(cause, ModelError):
                     raise cause from None
             raise ModelError(path, None, f"JSON-LD processing failed: {_jsonld_message(e)}") from None
+        _check_terms(doc, path, dropped, loader)
         out.files.append(path)
         for graph_name, triples in sorted(dataset.items()):
             for t in triples:
+                obj = t["object"]
+                if obj["type"] == "literal" and obj.get("datatype") in NUMERIC:
+                    # before rdflib sees it: rdflib logs a traceback for a lexical form it cannot convert
+                    _check_number(obj["value"], path, t["subject"]["value"], t["predicate"]["value"])
                 s, p, o = (_term(t[k], i) for k in ("subject", "predicate", "object"))
-                if isinstance(o, Literal) and o.datatype is not None and str(o.datatype) in NUMERIC:
-                    _check_number(o, path, s, p)
                 triple = (s, p, o)
                 out.graph.add(triple)
                 out.origin.setdefault(triple, (path, None if graph_name == "@default" else graph_name))
@@ -98,9 +127,133 @@ def _check_number(lit, path, s, p):
     try:
         x = float(str(lit))
     except ValueError:
-        raise ModelError(path, str(s), f"property {p}: '{lit}' is not a number")
+        raise ModelError(path, str(s), f"property {p}: '{lit}' is not a number") from None
     if not math.isfinite(x):
         raise ModelError(path, str(s), f"property {p}: {lit} is not a finite number")
+
+
+# -- undefined terms -------------------------------------------------------------------------------------
+# PyLD drops a key that no active context defines (JSON-LD 1.1 expansion), so a typo ("comon-axis") would
+# silently remove a property. kinlog's own contexts are strict: in a document whose remote contexts are all
+# the project's (inline contexts are the document's own), an undefined term or an undefined prefix is an
+# error naming the term and the node's @id. Other documents (e.g. upstream comp-rob2b models, which carry
+# terms such as "polarity" their contexts do not define) still load, with one warning per file.
+
+def _contexts(value):
+    """Every @context value anywhere in the document (top level, nested nodes, scoped)."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            if k == "@context":
+                yield v
+            yield from _contexts(v)
+    elif isinstance(value, list):
+        for v in value:
+            yield from _contexts(v)
+
+
+def _remote_urls(ctx):
+    if isinstance(ctx, str):
+        yield ctx
+    elif isinstance(ctx, list):
+        for c in ctx:
+            yield from _remote_urls(c)
+    elif isinstance(ctx, dict):
+        for k, v in ctx.items():   # a term definition may carry a scoped context
+            if isinstance(v, dict) and "@context" in v:
+                yield from _remote_urls(v["@context"])
+
+
+def project_only(doc):
+    """True when every remote context the document names is one of the project's own."""
+    return all(u.startswith(KINLOG_CONTEXTS) for c in _contexts(doc) for u in _remote_urls(c))
+
+
+def _inline_prefixes(doc):
+    out = set()
+    for c in _contexts(doc):
+        for part in (c if isinstance(c, list) else [c]):
+            if isinstance(part, dict):
+                out.update(part)
+    return out
+
+
+def _prefixes(doc, loader):
+    """Terms defined by the document's contexts (remote ones read through the offline loader)."""
+    terms = set(_inline_prefixes(doc))
+    for c in _contexts(doc):
+        for url in _remote_urls(c):
+            try:
+                d = loader(url)["document"]
+            except ModelError:
+                continue
+            terms.update(_inline_prefixes(d))
+    return terms
+
+
+def _first_node_with(doc, key):
+    """(@id, key) of the first node object that has `key` (the node's @id as written, or None)."""
+    stack = [(doc, None)]
+    while stack:
+        v, owner = stack.pop(0)
+        if isinstance(v, dict):
+            here = v.get("@id", owner) if isinstance(v.get("@id", owner), (str, type(None))) else owner
+            if key in v:
+                return here
+            stack.extend((x, here) for k, x in v.items() if k != "@context")
+        elif isinstance(v, list):
+            stack.extend((x, owner) for x in v)
+    return None
+
+
+def _expand_id(doc, node_id, path, loader):
+    """A node's @id as written (maybe a compact IRI) as a full IRI, using the document's top-level context."""
+    if not node_id or not isinstance(doc, dict) or "@context" not in doc:
+        return node_id
+    try:
+        out = jsonld.expand({"@context": doc["@context"], "@id": node_id, "urn:kinlog:probe": 1},
+                            {"base": path.as_uri(), "documentLoader": loader})
+        return out[0]["@id"] if out and "@id" in out[0] else node_id
+    except Exception:
+        return node_id
+
+
+def _undefined_keys(doc, dropped, known):
+    """Keys the document uses that no context defines: PyLD's dropped terms, and keys with an undefined
+    prefix ("foo:bar" with no "foo" term expands to the IRI foo:bar, which is not dropped but is a typo)."""
+    out = [d for d in dropped if d is not None]   # None: a term explicitly mapped to null (deliberate)
+    seen = set(out)
+    stack = [doc]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, dict):
+            for k, x in v.items():
+                if k == "@context":
+                    continue
+                if not k.startswith("@") and ":" in k and k not in known and k not in seen:
+                    prefix, rest = k.split(":", 1)
+                    if prefix not in known and not rest.startswith("//") and prefix not in ("urn", "_"):
+                        out.append(k)
+                        seen.add(k)
+                stack.append(x)
+        elif isinstance(v, list):
+            stack.extend(v)
+    return out
+
+
+def _check_terms(doc, path, dropped, loader):
+    strict = project_only(doc)
+    known = _prefixes(doc, loader)
+    bad = _undefined_keys(doc, dropped, known)
+    if not bad:
+        return
+    if strict:
+        term = bad[0]
+        node = _expand_id(doc, _first_node_with(doc, term), path, loader)
+        more = f" (also {', '.join(repr(b) for b in bad[1:])})" if len(bad) > 1 else ""
+        raise ModelError(path, node, f"term '{term}' is not defined by the document's contexts (kinlog's "
+                                     f"contexts are strict: a misspelt or unknown property){more}")
+    warnings.warn(KinlogWarning(f"{path}: ignored term{'s' if len(bad) > 1 else ''} not defined by the "
+                                f"document's contexts: {', '.join(sorted(set(bad)))}"), stacklevel=3)
 
 
 def _causes(e):

@@ -77,6 +77,23 @@ class _SparqlParseCache:
         return False
 
 
+def _detail(loaded, node, path, value, file):
+    """What the shape's message leaves out: the offending value, and for a property given more than once
+    (e.g. the same @id in two files with different numbers) every value with the file that states it."""
+    from rdflib import URIRef
+    if node is None or path is None:
+        return f" [value {value}]" if value is not None and str(value) != str(node) else ""
+    values = sorted(set(loaded.graph.objects(node, URIRef(path))), key=str)
+    if len(values) > 1:
+        def src(v):
+            f = loaded.origin.get((node, URIRef(path), v), (None, None))[0]
+            return f" in {Path(f).name}" if f is not None else ""
+        return " - conflicting values: " + ", ".join(f"{v}{src(v)}" for v in values)
+    if value is not None and str(value) != str(node):
+        return f" [value {value}]"
+    return ""
+
+
 def validate(loaded, use_cache=True):
     """Raise ModelError for the first violation (all of them listed in the message's tail)."""
     shapes = shapes_files()
@@ -103,13 +120,16 @@ def validate(loaded, use_cache=True):
             focus = report.value(r, SH.focusNode)
             path = report.value(r, SH.resultPath)
             msg = report.value(r, SH.resultMessage)
-            problems.append((str(focus), str(path) if path is not None else None, str(msg)))
+            value = report.value(r, SH.value)
+            problems.append((str(focus), str(path) if path is not None else None, str(msg), value))
         if problems:
-            problems.sort()
-            focus, path, msg = problems[0]
-            file, _ = loaded.where(next((s for s in loaded.graph.subjects() if str(s) == focus), None))
+            problems.sort(key=lambda x: x[:3])
+            focus, path, msg, value = problems[0]
+            node = next((s for s in loaded.graph.subjects() if str(s) == focus), None)
+            file, _ = loaded.where(node)
             more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
-            raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "") + more)
+            raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "")
+                             + _detail(loaded, node, path, value, file) + more)
     try:
         CACHE_DIR.mkdir(parents=True, exist_ok=True)
         stamp.write_text(json.dumps({"conforms": True}))
