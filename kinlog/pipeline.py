@@ -56,8 +56,10 @@ def write_query(path, solver, root=None, outputs=None, gravity=None):
     return Path(path)
 
 
-def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True):
-    """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files."""
+def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True,
+               check_errors=True):
+    """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files.
+    With check_errors=False a model the rules find errors in still returns (IR None), for `explain`."""
     t = {"start": time.perf_counter()}
     paths = [Path(p) for p in model_files] + [Path(query_file)]
     for p in paths:
@@ -76,6 +78,8 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     t["rules"] = time.perf_counter()
     robot = c_identifier(robot or default_robot_name(model_files))
     query = c_identifier(query or Path(query_file).name.split(".")[0])
+    if not check_errors and model.get("error"):
+        return Synthesis(facts, model, None, {}, {})
     ir = build_ir(model, facts, robot, query)
     files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
     t["emit"] = time.perf_counter()
@@ -88,16 +92,17 @@ def default_robot_name(model_files):
     return p.parent.name if p.parent.name not in ("", "models") else p.stem
 
 
-def write_outputs(syn, out_dir, compile_lib=True, extra=None):
-    """Write the files (and the compiled library) atomically into out_dir."""
+def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
+    """Write the files (the compiled library and demo, the proof bundle) atomically into out_dir."""
     out_dir = Path(out_dir).resolve()
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
     try:
         for name, text in syn.files.items():
             (tmp / name).write_text(text)
-        for name, text in (extra or {}).items():
-            (tmp / name).write_text(text)
+        if proofs:
+            from kinlog.proofs import write_proofs
+            write_proofs(syn, tmp / "proofs")
         fn = syn.ir["function"]
         if compile_lib:
             build.compile_shared(tmp / f"{fn}.c", tmp / f"lib{fn}.so")

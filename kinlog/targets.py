@@ -63,15 +63,7 @@ def build_target(robot, query, out_dir, proofs=True):
         from kinlog.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
     syn = pipeline.synthesize(models, queries[query], robot=robot, query=query)
-    extra = {}
-    if proofs:
-        try:
-            from kinlog.proofs import bundle_files
-        except ImportError:
-            bundle_files = None
-        if bundle_files is not None:
-            extra = bundle_files(syn)
-    return pipeline.write_outputs(syn, out_dir, extra=extra), syn
+    return pipeline.write_outputs(syn, out_dir, proofs=proofs), syn
 
 
 def main(argv=None):

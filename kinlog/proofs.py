@@ -1,0 +1,33 @@
+"""Proofs for a synthesis: `kinlog explain` and the bundle `kinlog synth --proofs` writes.
+
+The explainer (datalog.provenance) re-derives the model itself and must agree with clingo's atoms;
+the bundle is verified by datalog.checker, which shares no code with either.
+"""
+from datalog import engine
+from datalog.bundle import explain_text, write_bundle
+from datalog.provenance import Explainer
+
+
+def _clingo_atoms(model):
+    return {engine.atom_text(p, a) for p, a in model.atoms()}
+
+
+def write_proofs(syn, directory):
+    """A proof bundle for every IR element of the synthesis, in directory."""
+    return write_bundle(str(directory), [str(f) for f in engine.rule_files()], syn.facts.text(),
+                        syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
+
+
+def explain(models, query, fact, context_map=None):
+    """The minimal-height proof tree of a derived fact, as text."""
+    from kinlog import pipeline
+    from kinlog.errors import KinlogError
+    from translator.contexts import parse_map_entries
+    syn = pipeline.synthesize(models, query, context_map=parse_map_entries(context_map or []),
+                              check_errors=False)
+    ex = Explainer([str(f) for f in engine.rule_files()], syn.facts.text(), syn.facts.sources(),
+                   model=_clingo_atoms(syn.model))
+    fact = fact.strip().rstrip(".")
+    if not ex.has(fact):
+        raise KinlogError(f"{fact} is not derived for this model and query")
+    return explain_text(ex.explain(fact))
