@@ -7,7 +7,7 @@ ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q)))
 
-.PHONY: all demo test deps venv list check-targets clean bench $(TARGETS)
+.PHONY: all demo test deps venv list check-targets clean bench $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -39,6 +39,10 @@ test: .venv/.stamp $(DYN2B_LIB)
 # make <robot>-<query>: build/<robot>-<query>/ with C sources, header, shared library, demo, IR, proofs.
 $(TARGETS): .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m kinlog.targets $(firstword $(subst -, ,$@)) $(word 2,$(subst -, ,$@)) build/$@
+
+# make <robot>-<query>-proofs: build the target, then verify its proof bundle independently.
+$(addsuffix -proofs,$(TARGETS)): %-proofs: %
+	$(PY) -m kinlog check-proofs build/$*/proofs --rules rules
 
 list: .venv/.stamp
 	@echo $(TARGETS) | tr ' ' '\n'

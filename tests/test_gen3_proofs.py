@@ -1,0 +1,91 @@
+"""Proof bundles of real syntheses (Gen3 FPK and RNEA) verify; tampering is caught naming the step."""
+import json
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import GEN3, QUERIES, ROOT
+
+KINLOG = [sys.executable, "-m", "kinlog", "--quiet"]
+
+
+def run(*args):
+    return subprocess.run([*KINLOG, *map(str, args)], capture_output=True, text=True, cwd=ROOT)
+
+
+@pytest.fixture(scope="module", params=["fpk", "rnea"])
+def bundle(request, tmp_path_factory):
+    out = tmp_path_factory.mktemp("b") / request.param
+    r = run("synth", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / f"{request.param}.jsonld",
+            "--out", out, "--proofs", "--no-compile")
+    assert r.returncode == 0, r.stderr
+    return out / "proofs"
+
+
+def check(path):
+    return run("check-proofs", path, "--rules", ROOT / "rules")
+
+
+def test_bundle_verifies(bundle):
+    r = check(bundle)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "VERIFIED" in r.stdout
+
+
+def _copy(bundle, tmp_path):
+    dst = tmp_path / "bundle"
+    shutil.copytree(bundle, dst)
+    return dst
+
+
+def test_changed_closure_argument_is_caught(bundle, tmp_path):
+    b = _copy(bundle, tmp_path)
+    ir = json.loads((b / "ir.json").read_text())
+    name = ir["schedule"][1]
+    role, var = sorted(ir["closures"][name]["args"].items())[0]
+    other = next(v for v in ir["variables"] if v != var and ir["variables"][v]["size"] == ir["variables"][var]["size"])
+    ir["closures"][name]["args"][role] = other
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and name in r.stdout, r.stdout
+
+
+def test_removed_premise_is_caught(bundle, tmp_path):
+    b = _copy(bundle, tmp_path)
+    text = (b / "proofs.json").read_text()
+    proofs = json.loads(text)
+    fact, node = next((f, n) for f, n in sorted(proofs["nodes"].items()) if len(n.get("premises", [])) >= 2)
+    node["premises"] = node["premises"][1:]
+    (b / "proofs.json").write_text(json.dumps(proofs))
+    r = check(b)
+    assert r.returncode == 1 and "premise" in r.stdout.lower(), r.stdout
+
+
+def test_edited_rule_is_caught(bundle, tmp_path):
+    b = _copy(bundle, tmp_path)
+    rule = b / "rules" / "traversal.lp"
+    rule.write_text(rule.read_text().replace("D = #min{ K : walk(F, _, K) }", "D = #max{ K : walk(F, _, K) }"))
+    r = check(b)
+    assert r.returncode == 1 and "traversal.lp" in r.stdout, r.stdout
+
+
+def test_swapped_schedule_is_caught(bundle, tmp_path):
+    b = _copy(bundle, tmp_path)
+    ir = json.loads((b / "ir.json").read_text())
+    s = ir["schedule"]
+    s[0], s[1] = s[1], s[0]
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and "schedule" in r.stdout.lower(), r.stdout
+
+
+def test_explain_cli_prints_a_proof_with_sources():
+    r = run("explain", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / "fpk.jsonld",
+            'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",7)')
+    assert r.returncode == 0, r.stderr
+    assert "traversal.lp:" in r.stdout and "robot.kin-chain.jsonld" in r.stdout and "property" in r.stdout
+    bad = run("explain", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / "fpk.jsonld",
+              'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",99)')
+    assert bad.returncode == 2 and "not derived" in bad.stderr
