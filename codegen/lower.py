@@ -60,7 +60,7 @@ def lower(ir):
             return f"out->{name}"
         if v["role"] == "constant":
             return f"K_{name}"
-        return name
+        return f"{name}[0]" if v["size"] == 1 else name
 
     constants = [{"name": f"K_{n}", "size": v["size"], "init": ", ".join(_fmt(x) for x in v["init"]),
                   "quantity": v["quantity"]}

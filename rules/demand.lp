@@ -19,6 +19,7 @@ error(unsupported_output, E, acceleration) :- wants(_, acceleration, E), seg(E, 
 needed(V) :- output(V).
 needed_closure(C) :- writes(C, V), needed(V).
 needed(V) :- needed_closure(C), reads(C, V).
+needed(V) :- needed_closure(C), writes(C, V).    % side outputs must be declared too
 
 % Roles of the needed variables.
 written(V) :- needed_closure(C), writes(C, V).

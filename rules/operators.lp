@@ -15,6 +15,16 @@ role(body_wrench, inertia, in).      role(body_wrench, twist, in).    role(body_
 role(body_wrench, out, out).
 role(wrench_to_parent, rel, in).     role(wrench_to_parent, child, in). role(wrench_to_parent, parent, acc).
 role(joint_torque, wrench, in).      role(joint_torque, out, out).
+role(aba_init, inertia, in).         role(aba_init, twist, in).       role(aba_init, qd, in).
+role(aba_init, ia, out).             role(aba_init, pa, out).         role(aba_init, bias, out).
+role(aba_project, ia, in).           role(aba_project, pa, in).       role(aba_project, tau, in).
+role(aba_project, u_vec, out).       role(aba_project, dinv, out).    role(aba_project, u, out).
+role(aba_to_parent, rel, in).        role(aba_to_parent, ia, in).     role(aba_to_parent, pa, in).
+role(aba_to_parent, bias, in).       role(aba_to_parent, u_vec, in).  role(aba_to_parent, dinv, in).
+role(aba_to_parent, u, in).          role(aba_to_parent, parent_ia, acc). role(aba_to_parent, parent_pa, acc).
+role(aba_accel, rel, in).            role(aba_accel, parent, in).     role(aba_accel, bias, in).
+role(aba_accel, u_vec, in).          role(aba_accel, dinv, in).       role(aba_accel, u, in).
+role(aba_accel, out, out).           role(aba_accel, qdd, out).
 
 % operator(C, Op): closure C applies Op (from closure/2 below, whose operator term may carry variants).
 % reads(C, V) / writes(C, V): data flow of closure C, from its arguments' roles.

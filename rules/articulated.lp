@@ -1,0 +1,62 @@
+% articulated.lp -- forward dynamics by the articulated-body algorithm (Featherstone, RBDA Table 7.1).
+%
+%   outward:  IA(R) = I(R);  pA(R) = twist(R) x* I(R) twist(R);  c(R) = twist(R) x (S qd)
+%   inward:   U = IA S;  D = S^T U;  u = tau - S^T pA
+%             IA(Rp) += X* (IA - U U^T / D) X^-1;   pA(Rp) += X* (pA + Ia c + U u / D)
+%   final:    a(R) = X^-1 a(Rp) + c;  qdd = (u - U^T a) / D;  a(R) += S qdd
+% acc(root) is the base acceleration (-gravity). Joints walked backwards (sign -1) are not supported.
+
+var(ia(R), articulated_inertia, 36) :- seg_parent(R, _).
+var(pa(R), wrench, 6) :- seg_parent(R, _).
+var(bias_acc(R), acceleration, 6) :- seg_parent(R, _).
+var(u_vec(R), wrench, 6) :- seg_parent(R, _).
+var(dinv(R), scalar, 1) :- seg_parent(R, _).
+var(u(R), scalar, 1) :- seg_parent(R, _).
+
+closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated).
+arg(aba_init(R), inertia, inertia(R)) :- closure(aba_init(R), _).
+arg(aba_init(R), twist, twist(R)) :- closure(aba_init(R), _).
+arg(aba_init(R), qd, qd(J)) :- closure(aba_init(R), _), seg_joint(R, J, _, _).
+arg(aba_init(R), ia, ia(R)) :- closure(aba_init(R), _).
+arg(aba_init(R), pa, pa(R)) :- closure(aba_init(R), _).
+arg(aba_init(R), bias, bias_acc(R)) :- closure(aba_init(R), _).
+variant(aba_init(R), V, X) :- closure(aba_init(R), _), seg_variant(R, V, X).
+
+closure(aba_project(R), aba_project) :- seg_parent(R, _), active(articulated).
+arg(aba_project(R), ia, ia(R)) :- closure(aba_project(R), _).
+arg(aba_project(R), pa, pa(R)) :- closure(aba_project(R), _).
+arg(aba_project(R), tau, tau(J)) :- closure(aba_project(R), _), seg_joint(R, J, _, _).
+arg(aba_project(R), u_vec, u_vec(R)) :- closure(aba_project(R), _).
+arg(aba_project(R), dinv, dinv(R)) :- closure(aba_project(R), _).
+arg(aba_project(R), u, u(R)) :- closure(aba_project(R), _).
+variant(aba_project(R), V, X) :- closure(aba_project(R), _), seg_variant(R, V, X).
+
+% Only segments whose parent moves pass their articulated inertia on.
+closure(aba_to_parent(R), aba_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated).
+arg(aba_to_parent(R), rel, rel(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), ia, ia(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), pa, pa(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), bias, bias_acc(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), u_vec, u_vec(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), dinv, dinv(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), u, u(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
+arg(aba_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
+
+closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated).
+arg(aba_accel(R), rel, rel(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), parent, acc(Rp)) :- closure(aba_accel(R), _), seg_parent(R, Rp).
+arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), dinv, dinv(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), out, acc(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), qdd, qdd(J)) :- closure(aba_accel(R), _), seg_joint(R, J, _, _).
+variant(aba_accel(R), V, X) :- closure(aba_accel(R), _), seg_variant(R, V, X).
+
+site(aba_init(R), R, outward, 5) :- closure(aba_init(R), _).
+site(aba_project(R), R, inward, 1) :- closure(aba_project(R), _).
+site(aba_to_parent(R), R, inward, 2) :- closure(aba_to_parent(R), _).
+site(aba_accel(R), R, final, 1) :- closure(aba_accel(R), _).
+
+error(reversed_joint_in_aba, J, none) :- active(articulated), seg_joint(_, J, _, inv).

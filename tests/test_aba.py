@@ -1,0 +1,41 @@
+"""Forward dynamics (ABA) against Pinocchio's aba, and rnea(aba(tau)) = tau, on the Gen3 and URDF robots."""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import GEN3, QUERIES, assert_close, gen3_files, rng
+from kinlog.targets import urdf_path
+from test_urdf_robots import _q_pin
+
+N = 100
+
+
+def test_gen3_aba_matches_pinocchio_and_inverts_rnea(gen3_pin):
+    aba = kinlog.synthesize(gen3_files(), query=QUERIES / "aba.jsonld")
+    rnea = kinlog.synthesize(gen3_files(), query=QUERIES / "rnea.jsonld")
+    data = gen3_pin.createData()
+    for i in range(N):
+        r = rng(4000 + i)
+        q, qd, tau = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-20, 20, 7)
+        qdd = aba(q=q, qd=qd, tau=tau)["qdd"]
+        assert_close(qdd, pin.aba(gen3_pin, data, q, qd, tau), rtol=1e-9, atol=1e-9, what="ABA qdd")
+        assert_close(rnea(q=q, qd=qd, qdd=qdd)["tau"], tau, rtol=1e-9, atol=1e-9, what="rnea(aba(tau))")
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "kinova", "solo12", "talos"])
+def test_urdf_aba(name):
+    model = pin.buildModelFromUrdf(str(urdf_path(name)))
+    data = model.createData()
+    s = kinlog.synthesize(urdf_path(name), query="aba", robot=name)
+    names = [model.names[j] for j in range(1, model.njoints)]
+    perm = np.array([s.joints.index(n) for n in names])
+    for i in range(N):
+        r = rng(5000 + i)
+        q, qd, tau = r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+        k = [np.empty_like(q) for _ in range(3)]
+        for dst, src in zip(k, (q, qd, tau)):
+            dst[perm] = src
+        qdd = s(q=k[0], qd=k[1], tau=k[2])["qdd"][perm]
+        expected = pin.aba(model, data, _q_pin(model, q), qd, tau)
+        assert_close(qdd, expected, rtol=1e-9, atol=1e-8, what=f"{name} ABA")
