@@ -4,7 +4,8 @@
 %   inward:   U = IA S;  D = S^T U;  u = tau - S^T pA
 %             IA(Rp) += X* (IA - U U^T / D) X^-1;   pA(Rp) += X* (pA + Ia c + U u / D)
 %   final:    a(R) = X^-1 a(Rp) + c;  qdd = (u - U^T a) / D;  a(R) += S qdd
-% acc(root) is the base acceleration (-gravity). Joints walked backwards (sign -1) are not supported.
+% acc(root) is the base acceleration (-gravity). A joint whose sign is -1 (a negative principal axis or
+% a joint walked backwards) runs in the coordinate q' = -q along +axis (see the templates).
 
 var(ia(R), articulated_inertia, 36) :- seg_parent(R, _).
 var(pa(R), wrench, 6) :- seg_parent(R, _).
@@ -58,5 +59,3 @@ site(aba_init(R), R, outward, 5) :- closure(aba_init(R), _).
 site(aba_project(R), R, inward, 1) :- closure(aba_project(R), _).
 site(aba_to_parent(R), R, inward, 2) :- closure(aba_to_parent(R), _).
 site(aba_accel(R), R, final, 1) :- closure(aba_accel(R), _).
-
-error(reversed_joint_in_aba, J, none) :- active(articulated), seg_joint(_, J, _, inv).
