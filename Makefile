@@ -4,8 +4,9 @@ SHELL := /bin/bash
 PY    := .venv/bin/python
 APT_PACKAGES := gcc make libblas-dev liblapack-dev graphviz valgrind
 ROBOTS  := gen3 ur5 panda kinova solo12 talos
-QUERIES := fpk fvk fak rnea
-TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q)))
+QUERIES := fpk fvk fak rnea aba
+# gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
+TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd
 
 .PHONY: all demo test deps venv list check-targets clean bench $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
@@ -38,7 +39,7 @@ test: .venv/.stamp $(DYN2B_LIB)
 
 # make <robot>-<query>: build/<robot>-<query>/ with C sources, header, shared library, demo, IR, proofs.
 $(TARGETS): .venv/.stamp $(DYN2B_LIB)
-	$(PY) -m kinlog.targets $(firstword $(subst -, ,$@)) $(word 2,$(subst -, ,$@)) build/$@
+	$(PY) -m kinlog.targets $(firstword $(subst -, ,$@)) $(patsubst $(firstword $(subst -, ,$@))-%,%,$@) build/$@
 
 # make <robot>-<query>-proofs: build the target, then verify its proof bundle independently.
 $(addsuffix -proofs,$(TARGETS)): %-proofs: %

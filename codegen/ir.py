@@ -166,7 +166,8 @@ def build_ir(model, fb, robot, query):
     closures = {}
     for c in needed:
         op = str(ops[c])
-        a = {r: namer[v] for r, v in sorted(args.get(c, {}).items())}
+        a = {r: ({"var": namer[v.args[0]], "index": v.args[1]} if isinstance(v, Fn) and v.name == "elem" else namer[v])
+             for r, v in sorted(args.get(c, {}).items())}
         var = {}
         for k, x in sorted(variants.get(c, {}).items()):
             if isinstance(x, Fn) and x.name == "principal":
@@ -213,6 +214,8 @@ def _fold(fold, v, k):
         return fold.segment_inertia(v.args[0])
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
+    if isinstance(k, Fn) and k.name == "constraint_direction":
+        return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
 
 
@@ -237,6 +240,7 @@ MESSAGES = {
     "inertia_without_com": "inertia is about point {d}, which has no position",
     "inertia_frames_outside_body": "inertia coordinate {d} is seen by a frame outside its body's segment",
     "no_producer": "no closure produces the requested output",
+    "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",
 }
 

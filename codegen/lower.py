@@ -13,6 +13,8 @@ UNITS = {
     "joint_velocity": "rad/s or m/s",
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
+    "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
+    "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
 }
 
 
@@ -31,6 +33,9 @@ def lower(ir):
         if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
             inputs.append({"name": arr, "size": nj,
                            "doc": UNITS[next(k for k, a in JOINT_QUANTITY.items() if a == arr)]})
+    for n, v in sorted(variables.items()):
+        if v["role"] == "input" and "index" not in v:
+            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"])})
     outputs, offset = [], 0
     out_joint = {}
     for arr in JOINT_ARRAYS:
@@ -51,6 +56,8 @@ def lower(ir):
             offset += v["size"]
 
     def lv(name):
+        if isinstance(name, dict):          # element of an array variable
+            return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
         if name in out_joint:
             return out_joint[name]
@@ -58,6 +65,8 @@ def lower(ir):
             return f"{JOINT_QUANTITY[v['quantity']]}[{v['index']}]"
         if v["role"] == "output":
             return f"out->{name}"
+        if v["role"] == "input":
+            return name
         if v["role"] == "constant":
             return f"K_{name}"
         return f"{name}[0]" if v["size"] == 1 else name
@@ -86,6 +95,10 @@ def lower(ir):
                 step["axis_arg"] = cname_axis + ", "
             else:
                 step["axis_arg"] = ""
+        if "m" in var:
+            step["m"], step["mm"] = var["m"], var["m"] * var["m"]
+        if c["operator"] == "constraint_coupling" and c["args"]["out"] == c["args"]["out_sym"]:
+            step["macro"] = "constraint_coupling_diagonal"
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
         if c["operator"] in ("twist_outward", "acc_outward"):
@@ -96,7 +109,7 @@ def lower(ir):
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
         steps.append(step)
 
-    used = {x for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
+    used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
     return {

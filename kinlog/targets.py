@@ -3,7 +3,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-QUERY_NAMES = ["fpk", "fvk", "fak", "rnea"]
+QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -46,7 +46,7 @@ def model_files(robot, workdir):
     """(model files, {query: query file}) for a robot; URDF robots are imported into workdir first."""
     if robot == "gen3":
         return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
-            {q: ROOT / "models" / "queries" / f"{q}.jsonld" for q in QUERY_NAMES + ["aba", "fpk-ee"]}
+            {q.stem: q for q in sorted((ROOT / "models" / "queries").glob("*.jsonld"))}
     from translator.urdf import import_urdf
     files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
     models = [f for f in files if "queries" not in f.parts]

@@ -50,7 +50,8 @@ arg(aba_accel(R), parent, acc(Rp)) :- closure(aba_accel(R), _), seg_parent(R, Rp
 arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), dinv, dinv(R)) :- closure(aba_accel(R), _).
-arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _), not active(drivers).
+arg(aba_accel(R), u, ut(R)) :- closure(aba_accel(R), _), active(drivers).   % drivers.lp
 arg(aba_accel(R), out, acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), qdd, qdd(J)) :- closure(aba_accel(R), _), seg_joint(R, J, _, _).
 variant(aba_accel(R), V, X) :- closure(aba_accel(R), _), seg_variant(R, V, X).

@@ -26,10 +26,32 @@ role(aba_accel, rel, in).            role(aba_accel, parent, in).     role(aba_a
 role(aba_accel, u_vec, in).          role(aba_accel, dinv, in).       role(aba_accel, u, in).
 role(aba_accel, out, out).           role(aba_accel, qdd, out).
 
+role(copy_scalar, in, in).           role(copy_scalar, out, out).
+role(add_scalar, in, in).            role(add_scalar, out, acc).
+role(scale_add_scalar, in, in).      role(scale_add_scalar, scale, in). role(scale_add_scalar, out, acc).
+role(joint_project, wrench, in).     role(joint_project, out, out).
+role(driver_to_parent, rel, in).     role(driver_to_parent, wrench, in). role(driver_to_parent, sd, in).
+role(driver_to_parent, u_vec, in).   role(driver_to_parent, dinv, in). role(driver_to_parent, out, out).
+role(zero_system, lmat, out).        role(zero_system, evec, out).
+role(constraint_energy, wrench, in). role(constraint_energy, sd, in).  role(constraint_energy, bias, in).
+role(constraint_energy, u_vec, in).  role(constraint_energy, dinv, in). role(constraint_energy, ut, in).
+role(constraint_energy, out, acc).
+role(constraint_energy_root, wrench, in). role(constraint_energy_root, acc, in).
+role(constraint_energy_root, out, acc).
+role(constraint_coupling, sd1, in).  role(constraint_coupling, sd2, in). role(constraint_coupling, dinv, in).
+role(constraint_coupling, out, acc). role(constraint_coupling, out_sym, acc).
+role(constraint_solve, lmat, in).    role(constraint_solve, evec, in).  role(constraint_solve, beta, in).
+role(constraint_solve, out, out).
+
+% An argument elem(V, I) is element I of array variable V: it reads or writes V.
+arg_var(C, R, V) :- arg(C, R, V), not is_elem(V).
+arg_var(C, R, V) :- arg(C, R, elem(V, _)).
+is_elem(elem(V, I)) :- arg(_, _, elem(V, I)).
+
 % operator(C, Op): closure C applies Op (from closure/2 below, whose operator term may carry variants).
 % reads(C, V) / writes(C, V): data flow of closure C, from its arguments' roles.
 closure_op(C, Op) :- closure(C, Op).
-reads(C, V)  :- closure_op(C, Op), arg(C, R, V), role(Op, R, in).
-reads(C, V)  :- closure_op(C, Op), arg(C, R, V), role(Op, R, acc).
-writes(C, V) :- closure_op(C, Op), arg(C, R, V), role(Op, R, out).
-writes(C, V) :- closure_op(C, Op), arg(C, R, V), role(Op, R, acc).
+reads(C, V)  :- closure_op(C, Op), arg_var(C, R, V), role(Op, R, in).
+reads(C, V)  :- closure_op(C, Op), arg_var(C, R, V), role(Op, R, acc).
+writes(C, V) :- closure_op(C, Op), arg_var(C, R, V), role(Op, R, out).
+writes(C, V) :- closure_op(C, Op), arg_var(C, R, V), role(Op, R, acc).

@@ -244,10 +244,29 @@ class _Flattener:
             acc = self.one(q, KL["base-acceleration"], required=False)
             if acc is not None:
                 fb.add(self.src(q, KL["base-acceleration"]), "base_acceleration", str(q), str(acc))
+            for d in sorted(set(g.objects(q, KL.driver)), key=str):
+                self._driver(q, d)
             for p, kind in ((KL["pose-of"], "pose"), (KL["twist-of"], "twist"),
                             (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque")):
                 for e in sorted(set(g.objects(q, p)), key=str):
                     fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
+
+
+    def _driver(self, q, d):
+        """A motion driver of a hybrid-dynamics query: an external wrench (a runtime input) or a
+        Cartesian acceleration constraint (a unit constraint force; its acceleration energy is an input)."""
+        fb, g = self.fb, self.g
+        frame = self.one(d, KL["acts-on"])
+        if (d, RDF.type, KL.ExternalWrench) in g:
+            fb.add(self.src(d, RDF.type), "driver", str(q), str(d), Const("external_wrench"), str(frame))
+        elif (d, RDF.type, KL.AccelerationConstraint) in g:
+            fb.add(self.src(d, RDF.type), "driver", str(q), str(d), Const("acceleration_constraint"), str(frame))
+            u = self.vector(d, KL.direction, 6)
+            if not any(u):
+                self.fail(d, "constraint direction is zero", KL.direction)
+            fb.numbers[str(d)] = {"direction": u}
+        else:
+            self.fail(d, "driver must be a kl:ExternalWrench or a kl:AccelerationConstraint")
 
 
 def flatten(loaded):
