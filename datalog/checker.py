@@ -1313,6 +1313,10 @@ class Checker:
                         self.fail(f"{where}: {t} is about closure {show(Cc)}, not {show(C)}")
                     elif rname not in args:
                         self.fail(f"{where}: {t}: the IR has no argument {rname}")
+                    elif isinstance(args[rname], dict):      # element of an array variable
+                        want = f"elem({vterm.get(args[rname].get('var'))},{args[rname].get('index')})"
+                        if want != show(var):
+                            self.fail(f"{where}: argument {rname} is {want} in the IR but {show(var)} in {t}")
                     elif vterm.get(args[rname], args[rname]) != show(var) and not tmatch(var, args[rname]):
                         self.fail(f"{where}: argument {rname} is {args[rname]} "
                                   f"({vterm.get(args[rname])}) in the IR but {show(var)} in {t}")

@@ -51,7 +51,8 @@ arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), dinv, dinv(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _), not active(drivers).
-arg(aba_accel(R), u, ut(R)) :- closure(aba_accel(R), _), active(drivers).   % drivers.lp
+arg(aba_accel(R), u, ut(R)) :- closure(aba_accel(R), _), active(drivers), not constraints(_).  % drivers.lp
+arg(aba_accel(R), u, uc(R)) :- closure(aba_accel(R), _), constraints(_).
 arg(aba_accel(R), out, acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), qdd, qdd(J)) :- closure(aba_accel(R), _), seg_joint(R, J, _, _).
 variant(aba_accel(R), V, X) :- closure(aba_accel(R), _), seg_variant(R, V, X).
@@ -59,4 +60,4 @@ variant(aba_accel(R), V, X) :- closure(aba_accel(R), _), seg_variant(R, V, X).
 site(aba_init(R), R, outward, 5) :- closure(aba_init(R), _).
 site(aba_project(R), R, inward, 1) :- closure(aba_project(R), _).
 site(aba_to_parent(R), R, inward, 2) :- closure(aba_to_parent(R), _).
-site(aba_accel(R), R, final, 1) :- closure(aba_accel(R), _).
+site(aba_accel(R), R, final, 5) :- closure(aba_accel(R), _).

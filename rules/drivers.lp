@@ -10,7 +10,8 @@
 %   e(K)    = d(K, root) . acc(root) + sum over R of [ d.c - sd D^-1 U.c + sd D^-1 ut(R) ]
 %   L(K,K') = sum over R of sd(K, R) D^-1 sd(K', R)
 %   L nu = beta - e        (the constraint-space solve, LAPACK)
-%   final:  ut(R) += sum over constraints K at R of sd(K, R) nu(K); then ABA's final sweep with ut.
+%   final:  uc(R) = ut(R) + sum over constraints K at R of sd(K, R) nu(K); then ABA's final sweep with
+%           uc (or ut when there are no constraints).
 
 % hd_driver(K, Kind, R): driver K of the query acts on segment reference frame R.
 hd_driver(K, Kind, R) :- driver(_, K, Kind, R), segment_ref(R), active(drivers).
@@ -41,6 +42,7 @@ constant(cdir(K), constraint_direction(K)) :- constraint(K).
 var(d(K, R), wrench, 6) :- drv_force(K, R, d(K, R)).
 var(sd(K, R), scalar, 1) :- drv_at(K, R), seg_parent(R, _).
 var(ut(R), scalar, 1) :- seg_parent(R, _), active(drivers).
+var(uc(R), scalar, 1) :- seg_parent(R, _), constraints(_).
 var(lmat, constraint_matrix, M * M) :- constraints(M).
 var(evec, acceleration_energy, M) :- constraints(M).
 var(beta, acceleration_energy, M) :- constraints(M).
@@ -105,10 +107,15 @@ arg(constraint_solve, beta, beta) :- closure(constraint_solve, _).
 arg(constraint_solve, out, nu) :- closure(constraint_solve, _).
 variant(constraint_solve, m, M) :- constraints(M).
 
+% uc(R): ut(R) plus the constraint forces, once their magnitudes are known.
+closure(u_constrained(R), copy_scalar) :- seg_parent(R, _), constraints(_).
+arg(u_constrained(R), in, ut(R)) :- closure(u_constrained(R), _).
+arg(u_constrained(R), out, uc(R)) :- closure(u_constrained(R), _).
+
 closure(constraint_u(K, R), scale_add_scalar) :- constraint(K), drv_at(K, R), seg_parent(R, _).
 arg(constraint_u(K, R), in, sd(K, R)) :- closure(constraint_u(K, R), _).
 arg(constraint_u(K, R), scale, elem(nu, I)) :- closure(constraint_u(K, R), _), cindex(K, I).
-arg(constraint_u(K, R), out, ut(R)) :- closure(constraint_u(K, R), _).
+arg(constraint_u(K, R), out, uc(R)) :- closure(constraint_u(K, R), _).
 
 root_site(R) :- root(R).
 site(hd_init, R, outward, 0) :- closure(hd_init, _), root_site(R).
@@ -120,6 +127,7 @@ site(coupling(K1, K2, R), R, inward, 7) :- closure(coupling(K1, K2, R), _).
 site(driver_to_parent(K, R), R, inward, 8) :- closure(driver_to_parent(K, R), _).
 site(energy_root(K), R, final, 0) :- closure(energy_root(K), _), root_site(R).
 site(constraint_solve, R, final, 1) :- closure(constraint_solve, _), root_site(R).
-site(constraint_u(K, R), R, final, 0) :- closure(constraint_u(K, R), _).
+site(u_constrained(R), R, final, 2) :- closure(u_constrained(R), _).
+site(constraint_u(K, R), R, final, 3) :- closure(constraint_u(K, R), _).
 
 output(nu) :- constraints(_), solver(_, hd).

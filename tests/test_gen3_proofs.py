@@ -1,4 +1,5 @@
-"""Proof bundles of real syntheses (Gen3 FPK and RNEA) verify; tampering is caught naming the step."""
+"""Proof bundles of real syntheses (Gen3 FPK, RNEA, ABA, hybrid dynamics) verify; tampering is caught
+naming the step."""
 import json
 import shutil
 import subprocess
@@ -15,7 +16,7 @@ def run(*args):
     return subprocess.run([*KINLOG, *map(str, args)], capture_output=True, text=True, cwd=ROOT)
 
 
-@pytest.fixture(scope="module", params=["fpk", "rnea"])
+@pytest.fixture(scope="module", params=["fpk", "rnea", "aba", "achd"])
 def bundle(request, tmp_path_factory):
     out = tmp_path_factory.mktemp("b") / request.param
     r = run("synth", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / f"{request.param}.jsonld",
