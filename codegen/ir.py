@@ -240,6 +240,7 @@ MESSAGES = {
     "inertia_without_com": "inertia is about point {d}, which has no position",
     "inertia_frames_outside_body": "inertia coordinate {d} is seen by a frame outside its body's segment",
     "no_producer": "no closure produces the requested output",
+    "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
     "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",
 }

@@ -2,6 +2,8 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
+from codegen.extensions import OPERATORS as EXTENSION_OPERATORS
+
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
 UNITS = {
@@ -81,7 +83,9 @@ def lower(ir):
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
-        step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"]}
+        step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
+        if c["operator"] in EXTENSION_OPERATORS:
+            step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]

@@ -16,6 +16,7 @@
 % hd_driver(K, Kind, R): driver K of the query acts on segment reference frame R.
 hd_driver(K, Kind, R) :- driver(_, K, Kind, R), segment_ref(R), active(drivers).
 error(driver_frame, K, F) :- driver(_, K, _, F), not segment_ref(F).
+error(driver_unsupported, K, S) :- driver(Q, K, acceleration_constraint, _), solver(Q, S), S != hd.
 constraint(K) :- hd_driver(K, acceleration_constraint, _).
 external(K) :- hd_driver(K, external_wrench, _).
 

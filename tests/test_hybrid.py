@@ -127,3 +127,21 @@ def test_drivers_are_decomposed_in_the_ir(gen3_pin, tmp_path):
         got = two(q=q, qd=qd, tau=tau, **{names[0]: w1, names[1]: w2})["qdd"]
         summed = one(q=q, qd=qd, tau=tau, **{next(n for n in one.inputs if n.startswith("fext_")): w1 + w2})["qdd"]
         assert_close(got, summed, rtol=1e-10, atol=1e-10, what="recomposed drivers = summed driver")
+
+
+def test_rnea_with_external_wrench(gen3_pin, tmp_path):
+    """RNEA with an external wrench driver: tau = rnea(q, qd, qdd) - J^T f, as Pinocchio's rnea with f_ext."""
+    path = _query(tmp_path, "rnea-ext", [("ExternalWrench", "link7", None)])
+    doc = json.loads(path.read_text())
+    doc["@graph"][0]["solver"] = "RNEA"
+    path.write_text(json.dumps(doc))
+    s = kinlog.synthesize(gen3_files(), query=path)
+    name = next(n for n in s.inputs if n.startswith("fext_"))
+    data = gen3_pin.createData()
+    for i in range(N):
+        r = rng(9500 + i)
+        q, qd, qdd, w = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-5, 5, 7), r.uniform(-10, 10, 6)
+        f = [pin.Force.Zero() for _ in range(gen3_pin.njoints)]
+        f[7] = _wrench_pin(w)
+        assert_close(s(q=q, qd=qd, qdd=qdd, **{name: w})["tau"], pin.rnea(gen3_pin, data, q, qd, qdd, f),
+                     rtol=1e-9, atol=1e-9, what="RNEA with f_ext")
