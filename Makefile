@@ -50,5 +50,10 @@ list: .venv/.stamp
 
 check-targets: $(TARGETS)
 
+# make bench: generated solvers vs Pinocchio (ns and instructions per call) and synthesis speed; a
+# measurement, not a test (exits 0 when it ran). Table: build/bench/report.md. BENCH_ARGS=--quick for a short run.
+bench: .venv/.stamp $(DYN2B_LIB)
+	$(PY) bench/run.py $(BENCH_ARGS)
+
 clean:
 	rm -rf build .kinlog-cache

@@ -1,0 +1,146 @@
+// bench/driver.cpp -- one benchmark case: a kinlog-generated solver against Pinocchio on identical inputs.
+//
+// Compiled once per case by bench/run.py with -include <case>/case.h (kinlog function, output layout,
+// joint permutation), linked with the generated <fn>.c (compiled as C with the same -O level) and with
+// one of the two Pinocchio sides (bench/pin_side.cpp: "lib" = the wheel's precompiled algorithms,
+// "hdr" = header-only, compiled with our flags).  Both callees are out of line, in other objects.
+//
+//   bench MODEL.txt INPUTS.bin check             compare kinlog and Pinocchio on every input; exit 1 on mismatch
+//   bench MODEL.txt INPUTS.bin time B R          B batches of R sweeps over the inputs, after warm-up; JSON
+//   bench MODEL.txt INPUTS.bin count WHO N       N calls of WHO in {kinlog, pin, empty} (for callgrind)
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "pin_side.h"
+
+#ifndef CASE_NAME
+#error "compile with -include <case>/case.h"
+#endif
+
+struct Inputs {
+    int n = 0, nk = 0, nq = 0, nv = 0;
+    std::vector<double> kq, kqd, kqdd, pq, pv, pa;   // kinlog order (nk per state) / Pinocchio order
+};
+
+static Inputs read_inputs(const char* path)
+{
+    Inputs in;
+    std::ifstream f(path, std::ios::binary);
+    int32_t h[4];
+    f.read((char*)h, sizeof h);
+    in.n = h[0]; in.nk = h[1]; in.nq = h[2]; in.nv = h[3];
+    auto rd = [&](std::vector<double>& v, size_t k) { v.resize(k); f.read((char*)v.data(), k * sizeof(double)); };
+    rd(in.kq, (size_t)in.n * in.nk); rd(in.kqd, (size_t)in.n * in.nk); rd(in.kqdd, (size_t)in.n * in.nk);
+    rd(in.pq, (size_t)in.n * in.nq); rd(in.pv, (size_t)in.n * in.nv); rd(in.pa, (size_t)in.n * in.nv);
+    if (!f) { std::fprintf(stderr, "bench: truncated %s\n", path); std::exit(2); }
+    return in;
+}
+
+// Out of line, so the call is not inlined into (or hoisted out of) the timing loop (kl_call is inline
+// but the generated function lives in its own object, just like pin_call).
+__attribute__((noinline)) static void call_kinlog(const Inputs& in, int i, kl_out* out)
+{
+    kl_call(&in.kq[(size_t)i * in.nk], &in.kqd[(size_t)i * in.nk], &in.kqdd[(size_t)i * in.nk], out);
+}
+
+static inline void call_pin(PinSide* p, const Inputs& in, int i)
+{
+    pin_call(p, &in.pq[(size_t)i * in.nq], &in.pv[(size_t)i * in.nv], &in.pa[(size_t)i * in.nv]);
+}
+
+__attribute__((noinline)) static void call_empty(const Inputs& in, int i, kl_out* out)
+{
+    asm volatile("" : : "r"(&in), "r"(i), "r"(out) : "memory");
+}
+
+static int check(PinSide* p, const Inputs& in)
+{
+    kl_out out;
+    double worst = 0.0, worst_scale = 0.0;
+    long compared = 0;
+    for (int i = 0; i < in.n; ++i) {
+        call_kinlog(in, i, &out);
+        call_pin(p, in, i);
+        const double* o = (const double*)&out;
+        auto cmp = [&](double kv, double pv) {
+            const double err = std::fabs(kv - pv) / std::max(1.0, std::fabs(pv));
+            if (!(err <= worst)) { worst = std::isnan(err) ? INFINITY : err; worst_scale = pv; }
+            ++compared;
+        };
+#if CASE_KIND == KIND_FPK
+        for (int j = 1; j < pin_njoints(p); ++j) {
+            const double* X = o + POSE_OFF[j - 1];
+            double M[12];
+            pin_pose(p, j, M);
+            for (int r = 0; r < 12; ++r) cmp(X[r], M[r]);
+        }
+#elif CASE_KIND == KIND_RNEA
+        for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_tau(p)[k]);
+#else
+        for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_ddq(p)[k]);
+#endif
+    }
+    const bool ok = worst <= 1e-9;
+    std::printf("{\"case\": \"%s\", \"check\": \"%s\", \"states\": %d, \"values\": %ld, \"max_rel_err\": %.3e}\n",
+                CASE_NAME, ok ? "ok" : "MISMATCH", in.n, compared, worst);
+    (void)worst_scale;
+    return ok ? 0 : 1;
+}
+
+template <class F>
+static double median_ns(F&& sweep, const Inputs& in, int batches, int reps)
+{
+    using clk = std::chrono::steady_clock;
+    for (int w = 0; w < std::max(3, batches / 10); ++w) sweep();   // warm-up: caches, branch predictors, clocks
+    std::vector<double> t(batches);
+    for (int b = 0; b < batches; ++b) {
+        auto t0 = clk::now();
+        for (int r = 0; r < reps; ++r) sweep();
+        auto t1 = clk::now();
+        t[b] = std::chrono::duration<double, std::nano>(t1 - t0).count() / ((double)reps * in.n);
+    }
+    std::sort(t.begin(), t.end());
+    return t[batches / 2];
+}
+
+int main(int argc, char** argv)
+{
+    if (argc < 4) { std::fprintf(stderr, "usage: bench MODEL.txt INPUTS.bin check|time B R|count WHO N\n"); return 2; }
+    PinSide* pin = pin_load(argv[1]);
+    const Inputs in = read_inputs(argv[2]);
+    if (in.nq != pin_nq(pin) || in.nv != pin_nv(pin)) { std::fprintf(stderr, "bench: inputs do not fit the model\n"); return 2; }
+    const std::string mode = argv[3];
+    kl_out out;
+    if (mode == "check") return check(pin, in);
+    if (mode == "time") {
+        const int B = argc > 4 ? std::atoi(argv[4]) : 101, R = argc > 5 ? std::atoi(argv[5]) : 5;
+        double ns_k = median_ns([&] { for (int i = 0; i < in.n; ++i) call_kinlog(in, i, &out); }, in, B, R);
+        double ns_p = median_ns([&] { for (int i = 0; i < in.n; ++i) call_pin(pin, in, i); }, in, B, R);
+        double ns_e = median_ns([&] { for (int i = 0; i < in.n; ++i) call_empty(in, i, &out); }, in, B, R);
+        // second round, interleaved, to expose drift (frequency, neighbours); both rounds are reported
+        double ns_k2 = median_ns([&] { for (int i = 0; i < in.n; ++i) call_kinlog(in, i, &out); }, in, B, R);
+        double ns_p2 = median_ns([&] { for (int i = 0; i < in.n; ++i) call_pin(pin, in, i); }, in, B, R);
+        std::printf("{\"case\": \"%s\", \"pin_mode\": \"%s\", \"kinlog_ns\": [%.2f, %.2f], \"pin_ns\": [%.2f, %.2f], "
+                    "\"empty_ns\": %.2f, \"states\": %d, \"batches\": %d, \"reps\": %d}\n",
+                    CASE_NAME, pin_mode(), ns_k, ns_k2, ns_p, ns_p2, ns_e, in.n, B, R);
+        return 0;
+    }
+    if (mode == "count" && argc > 5) {
+        const std::string who = argv[4];
+        const long N = std::atol(argv[5]);
+        // one loop per callee, so the loop overhead is identical and cancels against "empty"
+        if (who == "kinlog") for (long k = 0; k < N; ++k) call_kinlog(in, (int)(k % in.n), &out);
+        else if (who == "pin") for (long k = 0; k < N; ++k) call_pin(pin, in, (int)(k % in.n));
+        else for (long k = 0; k < N; ++k) call_empty(in, (int)(k % in.n), &out);
+        return 0;
+    }
+    std::fprintf(stderr, "bench: unknown mode %s\n", mode.c_str());
+    return 2;
+}

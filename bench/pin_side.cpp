@@ -1,0 +1,54 @@
+// bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
+//   -DPIN_KIND=1|2|3 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau)),
+//   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
+//               libpinocchio_default.so (built with the wheel's flags);
+//   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
+// bench/driver.cpp talks to it through bench/pin_side.h only, so the driver needs no Pinocchio headers.
+#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody.hpp>
+
+#include "pin_side.h"
+#include "pinmodel.hpp"
+
+struct PinSide {
+    pinocchio::Model model;
+    pinocchio::Data data;
+    explicit PinSide(const char* path) : model(bench::load_model(path)), data(model) {}
+};
+
+PinSide* pin_load(const char* model_path) { return new PinSide(model_path); }
+int pin_nq(const PinSide* p) { return p->model.nq; }
+int pin_nv(const PinSide* p) { return p->model.nv; }
+int pin_njoints(const PinSide* p) { return p->model.njoints; }
+
+using VecMap = Eigen::Map<const Eigen::VectorXd>;
+
+__attribute__((noinline)) void pin_call(PinSide* p, const double* q, const double* v, const double* a)
+{
+    const pinocchio::Model& m = p->model;
+    VecMap qm(q, m.nq);
+#if PIN_KIND == 1
+    (void)v; (void)a;
+    pinocchio::forwardKinematics(m, p->data, qm);
+#elif PIN_KIND == 2
+    pinocchio::rnea(m, p->data, qm, VecMap(v, m.nv), VecMap(a, m.nv));
+#else
+    pinocchio::aba(m, p->data, qm, VecMap(v, m.nv), VecMap(a, m.nv));
+#endif
+}
+
+const double* pin_tau(const PinSide* p) { return p->data.tau.data(); }
+const double* pin_ddq(const PinSide* p) { return p->data.ddq.data(); }
+
+void pin_pose(const PinSide* p, int j, double X[12])
+{
+    const auto& M = p->data.oMi[j];
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) X[3 * r + c] = M.rotation()(r, c);
+        X[9 + r] = M.translation()[r];
+    }
+}
+
+const char* pin_mode() { return PIN_MODE_STR; }

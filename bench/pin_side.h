@@ -1,0 +1,12 @@
+// bench/pin_side.h -- the driver's view of Pinocchio (see pin_side.cpp).
+#pragma once
+struct PinSide;
+PinSide* pin_load(const char* model_path);
+int pin_nq(const PinSide*);
+int pin_nv(const PinSide*);
+int pin_njoints(const PinSide*);
+void pin_call(PinSide*, const double* q, const double* v, const double* a);   // the algorithm, out of line
+const double* pin_tau(const PinSide*);
+const double* pin_ddq(const PinSide*);
+void pin_pose(const PinSide*, int joint, double X[12]);   // data.oMi[joint] as kinlog's R row-major, p
+const char* pin_mode();

@@ -1,0 +1,571 @@
+"""`make bench`: kinlog-generated solvers against Pinocchio (time and instructions per call), and how fast
+kinlog synthesizes. Prints a table with PASS/FAIL per target of issue 8 and writes it to build/bench/report.md.
+It is a measurement, not a test: it exits 0 whenever it ran, also when a target is missed.
+
+    .venv/bin/python bench/run.py [--quick] [--only solvers|synth] [--cases gen3-rnea,...]
+
+Layout of build/bench/: eigen-pkg/ (Eigen headers, see eigen_include), <case>/ (generated C, case.h,
+model.txt, inputs.bin, the two benchmark binaries), trees/ (synthetic N-joint models), report.md.
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+BENCH = ROOT / "bench"
+OUT = ROOT / "build" / "bench"
+PY = sys.executable
+
+OPT = os.environ.get("BENCH_OPT", "-O3")          # the same on both sides; never -march=native
+CC, CXX = os.environ.get("CC", "gcc"), os.environ.get("CXX", "g++")
+N_STATES = 1000
+
+# Targets of issue 8: (key, description, limit, unit).  Solver limits are kinlog/Pinocchio time ratios.
+TARGETS = [
+    ("gen3-rnea", "RNEA 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
+    ("gen3-fpk", "FPK 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
+    ("gen3-aba", "ABA 7-DoF (Gen3) <= 0.7x Pinocchio", 0.7, "ratio"),
+    ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
+    ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
+    ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
+    ("synth-1000", "synthesis 1000-joint tree <= 5 s", 5.0, "s"),
+]
+
+
+def log(*a):
+    print(*a, file=sys.stderr, flush=True)
+
+
+def run(cmd, **kw):
+    r = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(map(str, cmd))} failed ({r.returncode}):\n{r.stdout[-3000:]}{r.stderr[-3000:]}")
+    return r
+
+
+# --------------------------------------------------------------------------------------------------
+# toolchain: Pinocchio from the pin wheel, Eigen headers
+# --------------------------------------------------------------------------------------------------
+
+def cmeel_prefix():
+    from kinlog.targets import example_robot_data
+    return example_robot_data().parent.parent.parent
+
+
+def eigen_include():
+    """Eigen's headers. The pin wheel ships Pinocchio's headers and libraries but not Eigen's (cmeel-eigen
+    is only a build extra of eigenpy), so use a system Eigen if there is one, else install the cmeel-eigen
+    wheel (3.4.1, the version eigenpy/pin 4.1 are built against) into build/bench/eigen-pkg with pip."""
+    pkg = OUT / "eigen-pkg" / "cmeel.prefix" / "include" / "eigen3"
+    for c in (cmeel_prefix() / "include" / "eigen3", pkg, Path("/usr/include/eigen3")):
+        if (c / "Eigen" / "Core").exists():
+            return c
+    log("bench: installing Eigen headers (cmeel-eigen==3.4.1) into build/bench/eigen-pkg")
+    run([PY, "-m", "pip", "install", "-q", "--disable-pip-version-check", "--no-deps", "--target",
+         OUT / "eigen-pkg", "cmeel-eigen==3.4.1"])
+    return pkg
+
+
+def cxx_flags(pin_lib):
+    p = cmeel_prefix()
+    f = ["-std=c++17", OPT, "-DNDEBUG", f"-I{p / 'include'}", f"-isystem{eigen_include()}", f"-I{BENCH}",
+         "-Wno-deprecated-declarations", "-Wno-ignored-attributes",
+         # what pinocchio::pinocchio_headers' CMake target adds (pinocchioTargets.cmake in the wheel)
+         "-DBOOST_MPL_LIMIT_LIST_SIZE=30", "-DBOOST_MPL_LIMIT_VECTOR_SIZE=30", "-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS",
+         "-DBOOST_FUSION_INVOKE_MAX_ARITY=12"]
+    if pin_lib:
+        f.append("-DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION")
+    return f
+
+
+def cxx_libs():
+    lib = cmeel_prefix() / "lib"
+    return [f"-L{lib}", f"-Wl,-rpath,{lib}", "-lpinocchio_default", ROOT / "build" / "dyn2b" / "libdyn2b.a",
+            "-llapack", "-lblas", "-lm"]
+
+
+# --------------------------------------------------------------------------------------------------
+# cases
+# --------------------------------------------------------------------------------------------------
+
+def _urdf(name):
+    from kinlog.targets import urdf_path
+    return urdf_path(name)
+
+
+def _locked_panda_urdf(dst):
+    """panda.urdf with both finger joints turned into fixed joints at q = 0 (kinlog has no joint locking;
+    a fixed joint with the same origin is exactly what pin.buildReducedModel(model, fingers, q0=0) builds)."""
+    text = _urdf("panda").read_text()
+    for j in ("panda_finger_joint1", "panda_finger_joint2"):
+        m = re.search(rf'<joint name="{j}" type="prismatic">.*?</joint>', text, re.S)
+        body = m.group(0).replace('type="prismatic"', 'type="fixed"')
+        body = re.sub(r"\s*<(axis|limit|mimic|dynamics)\b[^>]*/>", "", body)
+        text = text.replace(m.group(0), body)
+    dst.write_text(text)
+    return dst
+
+
+def _pin_model(case):
+    import pinocchio as pin
+    if case["robot"] == "gen3":
+        return pin.buildModelFromUrdf(str(ROOT / "tests" / "data" / "gen3.urdf"))
+    model = pin.buildModelFromUrdf(str(_urdf(case["urdf"])))
+    if case.get("lock"):
+        ids = [model.getJointId(j) for j in case["lock"]]
+        model = pin.buildReducedModel(model, ids, pin.neutral(model))
+    return model
+
+
+def _kinlog_models(case, work):
+    """(model files, query file) for kinlog."""
+    from translator.urdf import import_urdf
+    if case["robot"] == "gen3":
+        return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
+            ROOT / "models" / "queries" / f"{case['query']}.jsonld"
+    urdf = _urdf(case["urdf"])
+    if case.get("lock"):
+        urdf = _locked_panda_urdf(work / "panda_locked.urdf")
+    mdir = work / "model"
+    if mdir.exists():
+        shutil.rmtree(mdir)
+    files = import_urdf(urdf, mdir)
+    models = [f for f in files if "queries" not in f.parts]
+    queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
+    return models, queries[case["query"]]
+
+
+CASES = [
+    {"name": "gen3-fpk", "robot": "gen3", "query": "fpk", "kind": "FPK",
+     "what": "Gen3 FPK (every frame) vs forwardKinematics(q)"},
+    {"name": "gen3-rnea", "robot": "gen3", "query": "rnea", "kind": "RNEA", "what": "Gen3 RNEA vs rnea"},
+    {"name": "gen3-aba", "robot": "gen3", "query": "aba", "kind": "ABA", "what": "Gen3 ABA vs aba"},
+    {"name": "panda7-fpk", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK",
+     "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, FPK"},
+    {"name": "panda7-rnea", "robot": "panda7", "urdf": "panda", "query": "rnea", "kind": "RNEA",
+     "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, RNEA"},
+    {"name": "panda9-rnea", "robot": "panda", "urdf": "panda", "query": "rnea", "kind": "RNEA",
+     "what": "Panda full (9 joints incl. fingers) RNEA"},
+    {"name": "talos-rnea", "robot": "talos", "urdf": "talos", "query": "rnea", "kind": "RNEA",
+     "what": "Talos full v2 (44 joints) RNEA"},
+]
+
+
+def dump_pin_model(model, path):
+    lines = [f"{model.njoints} " + " ".join(repr(float(x)) for x in model.gravity.linear)]
+    for j in range(1, model.njoints):
+        jm = model.joints[j]
+        t = jm.shortname()
+        ax = [0.0, 0.0, 0.0]
+        if "Unaligned" in t:
+            ax = list(jm.extract().axis)
+        M, I = model.jointPlacements[j], model.inertias[j]
+        nums = ax + list(M.rotation.reshape(-1)) + list(M.translation) + [I.mass] + list(I.lever) + \
+            list(I.inertia.reshape(-1))
+        lines.append(f"{model.names[j]} {t} {model.parents[j]} " + " ".join(repr(float(x)) for x in nums))
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _child_link(model, j):
+    import pinocchio as pin
+    for f in model.frames:
+        if f.parentJoint == j and f.type == pin.FrameType.BODY:
+            return f.name
+    raise RuntimeError(f"no body frame for joint {model.names[j]}")
+
+
+def prepare_case(case):
+    """Synthesize the kinlog solver (C only), dump the Pinocchio model, write inputs and case.h.
+    Returns the case directory, or raises SkipCase."""
+    from codegen.names import c_identifier
+    from kinlog import pipeline
+    d = OUT / case["name"]
+    d.mkdir(parents=True, exist_ok=True)
+    models, qfile = _kinlog_models(case, d)
+    # Validation does not change the generated code; it is timed separately (synthesis speed).
+    syn = pipeline.synthesize(models, qfile, robot=case["robot"], query=case["query"], validate_models=False)
+    gen = d / "gen"
+    pipeline.write_outputs(syn, gen, compile_lib=False)
+    itf = json.loads((gen / "interface.json").read_text())
+    if itf["out_size"] == 0:
+        raise SkipCase(f"kinlog's {case['query']} solver has no outputs yet (empty {itf['function']}_out: "
+                       f"{len(syn.ir['schedule'])} closures) -- nothing to time")
+    model = _pin_model(case)
+    dump_pin_model(model, d / "model.txt")
+
+    # joint correspondence
+    pin_names = [model.names[j] for j in range(1, model.njoints)]
+    if sorted(pin_names) != sorted(itf["joints"]):
+        raise SkipCase(f"joints differ: kinlog {itf['joints']} vs Pinocchio {pin_names}")
+    perm = [itf["joints"].index(model.names[j]) for j in range(1, model.njoints)
+            for _ in range(model.joints[j].nv)]
+    outs = {o["name"]: o for o in itf["outputs"]}
+    glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
+            f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
+            f"typedef {itf['function']}_out kl_out;",
+            "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
+            "{", "    (void)q; (void)qd; (void)qdd;",
+            # the third joint array is qdd for RNEA/FAK and tau for ABA
+            f"    {itf['function']}({', '.join({'tau': 'qdd'}.get(i['name'], i['name']) for i in itf['inputs'])}, o);",
+            "}",
+            f"static const int PERM[] = {{{', '.join(map(str, perm))}}};"]
+    if case["kind"] == "FPK":
+        offs = []
+        for j in range(1, model.njoints):
+            link = c_identifier(_child_link(model, j))
+            cands = [n for n in outs if n == f"pose_{link}_root" or n.endswith(f"_{link}_root") and n.startswith("pose_")]
+            if not cands:
+                raise SkipCase(f"no kinlog pose output for link {link}")
+            offs.append(outs[min(cands, key=len)]["offset"])
+        glue.append(f"static const int POSE_OFF[] = {{{', '.join(map(str, offs))}}};")
+        glue.append("#define OUT_OFF 0")
+    else:
+        key = "tau" if case["kind"] == "RNEA" else "qdd"
+        glue.append(f"#define OUT_OFF {outs[key]['offset']}")
+    (d / "case.h").write_text("\n".join(glue) + "\n")
+
+    # identical random states for both sides (kinlog joint order / Pinocchio's q, v order)
+    rng = np.random.default_rng(8)
+    nk = len(itf["joints"])
+    kq, kqd, kqdd = (rng.uniform(-np.pi, np.pi, (N_STATES, nk)), rng.uniform(-2, 2, (N_STATES, nk)),
+                     rng.uniform(-5, 5, (N_STATES, nk)))
+    pq = np.empty((N_STATES, model.nq))
+    for j in range(1, model.njoints):
+        jm, x = model.joints[j], kq[:, itf["joints"].index(model.names[j])]
+        if jm.nq == 2:
+            pq[:, jm.idx_q], pq[:, jm.idx_q + 1] = np.cos(x), np.sin(x)
+        else:
+            pq[:, jm.idx_q] = x
+    pv, pa = kqd[:, perm], kqdd[:, perm]
+    with open(d / "inputs.bin", "wb") as f:
+        f.write(np.array([N_STATES, nk, model.nq, model.nv], dtype=np.int32).tobytes())
+        for a in (kq, kqd, kqdd, pq, pv, pa):
+            f.write(np.ascontiguousarray(a, dtype=np.float64).tobytes())
+    case["fn"], case["nj"], case["closures"] = itf["function"], nk, len(syn.ir["schedule"])
+    case["dir"] = d
+    return d
+
+
+class SkipCase(Exception):
+    pass
+
+
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3}
+PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba"}
+
+
+def pin_side_object(kind, mode):
+    """bench/pin_side.cpp compiled for one algorithm and mode (cached: Pinocchio's headers take ~1 min)."""
+    obj = OUT / "pin" / f"pin_side_{kind.lower()}_{mode}.o"
+    srcs = [BENCH / "pin_side.cpp", BENCH / "pin_side.h", BENCH / "pinmodel.hpp", Path(__file__)]
+    if obj.exists() and obj.stat().st_mtime > max(p.stat().st_mtime for p in srcs):
+        return obj
+    obj.parent.mkdir(parents=True, exist_ok=True)
+    log(f"bench: compiling Pinocchio side {kind} ({mode})")
+    tmp = obj.with_suffix(f".tmp{os.getpid()}.o")
+    run([CXX, *cxx_flags(mode == "lib"), f"-DPIN_KIND={KIND_NUM[kind]}", f'-DPIN_MODE_STR="{mode}"', "-c",
+         BENCH / "pin_side.cpp", "-o", tmp])
+    os.replace(tmp, obj)
+    return obj
+
+
+def build_case(case):
+    d, fn = case["dir"], case["fn"]
+    inc = ROOT / "dyn2b" / "include"
+    run(["make", "-s", "-C", ROOT, "-f", "dyn2b/dyn2b.mk", "dyn2b"])
+    obj = d / f"{fn}.o"
+    run([CC, "-std=c99", OPT, "-Wall", "-Wextra", "-fPIC", f"-I{inc}", f"-I{d / 'gen'}", "-c", d / "gen" / f"{fn}.c",
+         "-o", obj])
+    drv = d / "driver.o"
+    run([CXX, "-std=c++17", OPT, f"-I{BENCH}", f"-I{d / 'gen'}", "-include", d / "case.h", "-c",
+         BENCH / "driver.cpp", "-o", drv])
+    for mode in ("lib", "hdr"):
+        exe = d / f"bench_{mode}"
+        run([CXX, drv, obj, pin_side_object(case["kind"], mode), "-o", exe, *cxx_libs()])
+        case[f"exe_{mode}"] = exe
+    # does the "lib" binary really call the wheel's instantiation?  (undefined symbol -> libpinocchio_default)
+    und = run(["nm", "-C", "-u", case["exe_lib"]]).stdout
+    case["lib_calls_wheel"] = f"pinocchio::impl::{PIN_SYMBOL[case['kind']]}<" in und \
+        or f"pinocchio::{PIN_SYMBOL[case['kind']]}<" in und
+
+
+def time_case(case, quick):
+    B, R = (31, 3) if quick else (101, 5)
+    res = {}
+    for mode in ("lib", "hdr"):
+        out = run([case[f"exe_{mode}"], case["dir"] / "model.txt", case["dir"] / "inputs.bin", "time", B, R]).stdout
+        res[mode] = json.loads(out.strip().splitlines()[-1])
+    return res
+
+
+def check_case(case):
+    r = subprocess.run([str(case["exe_hdr"]), case["dir"] / "model.txt", case["dir"] / "inputs.bin", "check"],
+                       capture_output=True, text=True)
+    line = json.loads(r.stdout.strip().splitlines()[-1])
+    r2 = subprocess.run([str(case["exe_lib"]), case["dir"] / "model.txt", case["dir"] / "inputs.bin", "check"],
+                        capture_output=True, text=True)
+    line2 = json.loads(r2.stdout.strip().splitlines()[-1])
+    line["max_rel_err"] = max(line["max_rel_err"], line2["max_rel_err"])
+    line["check"] = "ok" if line["check"] == line2["check"] == "ok" else "MISMATCH"
+    return line
+
+
+def callgrind(case, n=2000):
+    """Instructions per call: callgrind on N calls of one function, minus N calls of an empty function
+    with the same arguments (loop, call, model load and input reading cancel), divided by N."""
+    if shutil.which("valgrind") is None:
+        return None
+    out = {}
+    for who, exe in (("empty", case["exe_hdr"]), ("kinlog", case["exe_hdr"]), ("pin_hdr", case["exe_hdr"]),
+                     ("pin_lib", case["exe_lib"]), ("empty_lib", case["exe_lib"])):
+        callee = {"pin_hdr": "pin", "pin_lib": "pin", "empty_lib": "empty"}.get(who, who)
+        with tempfile.TemporaryDirectory() as tmp:
+            cg = Path(tmp) / "cg.out"
+            r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+                                str(exe), case["dir"] / "model.txt", case["dir"] / "inputs.bin", "count", callee,
+                                str(n)], capture_output=True, text=True)
+            m = re.search(r"Collected : (\d+)", r.stderr)
+            if not m:
+                return None
+            out[who] = int(m.group(1))
+    return {"kinlog": (out["kinlog"] - out["empty"]) / n, "pin_hdr": (out["pin_hdr"] - out["empty"]) / n,
+            "pin_lib": (out["pin_lib"] - out["empty_lib"]) / n}
+
+
+def bench_solvers(args):
+    rows, notes = [], []
+    cases = [c for c in CASES if not args.cases or c["name"] in args.cases.split(",")]
+    for case in cases:
+        log(f"bench: {case['name']}: synthesize, build")
+        try:
+            prepare_case(case)
+            build_case(case)
+        except SkipCase as e:
+            notes.append(f"{case['name']}: skipped -- {e}")
+            rows.append({"case": case["name"], "what": case["what"], "skipped": str(e)})
+            continue
+        chk = check_case(case)
+        row = {"case": case["name"], "what": case["what"], "nj": case["nj"], "closures": case["closures"],
+               "check": chk["check"], "max_rel_err": chk["max_rel_err"], "lib_calls_wheel": case["lib_calls_wheel"]}
+        if chk["check"] != "ok":
+            notes.append(f"{case['name']}: kinlog and Pinocchio DISAGREE (max rel. error {chk['max_rel_err']:.2e});"
+                         " not timed")
+            rows.append(row)
+            continue
+        log(f"bench: {case['name']}: timing")
+        t = time_case(case, args.quick)
+        row["kinlog_ns"] = min(t["hdr"]["kinlog_ns"] + t["lib"]["kinlog_ns"])
+        row["pin_hdr_ns"] = min(t["hdr"]["pin_ns"])
+        row["pin_lib_ns"] = min(t["lib"]["pin_ns"])
+        row["empty_ns"] = t["hdr"]["empty_ns"]
+        row["spread"] = t
+        if not args.no_callgrind:
+            log(f"bench: {case['name']}: callgrind")
+            row["ir"] = callgrind(case, 500 if args.quick else 2000)
+        rows.append(row)
+    return rows, notes
+
+
+# --------------------------------------------------------------------------------------------------
+# synthesis speed
+# --------------------------------------------------------------------------------------------------
+
+def _synth_cli(cache, out, models, query, extra=()):
+    env = dict(os.environ, KINLOG_CACHE=str(cache))
+    t0 = time.perf_counter()
+    r = subprocess.run([PY, "-m", "kinlog", "--quiet", "synth", *models, "--query", query, "--out", out,
+                        "--no-compile", *extra], cwd=ROOT, env=env, capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    if r.returncode != 0:
+        raise RuntimeError(r.stderr)
+    m = re.search(r"in ([0-9.]+) s", r.stdout)
+    return dt, float(m.group(1)) if m else None
+
+
+def bench_synth_gen3(quick):
+    models = [str(p) for p in sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))]
+    query = str(ROOT / "models" / "queries" / "rnea.jsonld")
+    res = {"cold": [], "warm": [], "novalidate": []}
+    for _ in range(1 if quick else 3):
+        with tempfile.TemporaryDirectory(prefix="kinlog-bench-cache-") as cache:
+            out = Path(cache) / "x"
+            res["cold"].append(_synth_cli(cache, out, models, query))
+            for _ in range(1 if quick else 3):
+                res["warm"].append(_synth_cli(cache, out, models, query))
+            res["novalidate"].append(_synth_cli(cache, out, models, query, ["--no-validate"]))
+    med = {k: (statistics.median(x[0] for x in v), statistics.median(x[1] for x in v)) for k, v in res.items()}
+    # where the warm wall-clock goes: interpreter + imports vs the pipeline itself
+    r = subprocess.run([PY, "-X", "importtime", "-c", "import kinlog.cli, kinlog.pipeline"], cwd=ROOT,
+                       capture_output=True, text=True)
+    imports = _importtime(r.stderr)
+    t0 = time.perf_counter()
+    subprocess.run([PY, "-c", "pass"], check=True)
+    med["python_startup"] = time.perf_counter() - t0
+    med["imports"] = imports
+    return med
+
+
+def _importtime(text):
+    """Top-level packages by cumulative import time (s) from python -X importtime."""
+    tops = {}
+    for line in text.splitlines():
+        m = re.match(r"import time:\s+(\d+) \|\s+(\d+) \|( *)(\S+)", line)
+        if m and len(m.group(3)) == 1:
+            tops[m.group(4)] = int(m.group(2)) / 1e6
+    return dict(sorted(tops.items(), key=lambda kv: -kv[1])[:8])
+
+
+def bench_synth_trees(sizes, validate_upto):
+    sys.path.insert(0, str(BENCH))
+    from gentree import write_tree_urdf
+    from kinlog import pipeline
+    from translator.urdf import import_urdf
+    rows = []
+    for n in sizes:
+        d = OUT / "trees" / f"n{n}"
+        if d.exists():
+            shutil.rmtree(d)
+        d.mkdir(parents=True)
+        urdf = write_tree_urdf(d / f"tree{n}.urdf", n, seed=n)
+        t0 = time.perf_counter()
+        files = import_urdf(urdf, d / "model")
+        t_import = time.perf_counter() - t0
+        models = [f for f in files if "queries" not in f.parts]
+        query = next(f for f in files if f.name.endswith("-rnea.jsonld"))
+        syn = pipeline.synthesize(models, query, robot=f"tree{n}", query="rnea", validate_models=False)
+        row = {"n": n, "import": t_import, "timings": syn.timings, "closures": len(syn.ir["schedule"])}
+        if n <= validate_upto:
+            with tempfile.TemporaryDirectory() as cache:
+                r = subprocess.run([PY, "-c", _VALIDATE_SNIPPET, *map(str, models + [query])], cwd=ROOT,
+                                   env=dict(os.environ, KINLOG_CACHE=cache), capture_output=True, text=True)
+                row["validate_cold"] = float(r.stdout.strip().splitlines()[-1]) if r.returncode == 0 else None
+                if r.returncode != 0:
+                    row["validate_error"] = r.stderr.strip().splitlines()[-1][:200]
+        rows.append(row)
+        log(f"bench: tree n={n}: {syn.timings}")
+    return rows
+
+
+_VALIDATE_SNIPPET = """
+import sys, time
+from translator.load import load_models
+from translator.validate import validate
+loaded = load_models(sys.argv[1:], None)
+t = time.perf_counter(); validate(loaded, use_cache=False); print(time.perf_counter() - t)
+"""
+
+
+# --------------------------------------------------------------------------------------------------
+# report
+# --------------------------------------------------------------------------------------------------
+
+def _f(x, fmt="{:.1f}"):
+    return "-" if x is None else fmt.format(x)
+
+
+def report(rows, notes, synth, trees):
+    L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
+         f"{N_STATES} random states, median of batches)", ""]
+    results = {}
+    if rows:
+        L += ["| case | joints | closures | check (max rel err) | kinlog ns | Pinocchio ns (hdr / lib) | ratio | "
+              "kinlog instr | Pinocchio instr (hdr / lib) | instr ratio |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            if "skipped" in r:
+                L.append(f"| {r['case']} | | | skipped | | | | | | |")
+                continue
+            if "kinlog_ns" not in r:
+                L.append(f"| {r['case']} | {r['nj']} | {r['closures']} | {r['check']} ({r['max_rel_err']:.1e}) | "
+                         f"| | | | | |")
+                continue
+            pin = min(r["pin_hdr_ns"], r["pin_lib_ns"])
+            ratio = r["kinlog_ns"] / pin
+            ir = r.get("ir") or {}
+            ipin = min(ir["pin_hdr"], ir["pin_lib"]) if ir else None
+            L.append(f"| {r['case']} | {r['nj']} | {r['closures']} | {r['check']} ({r['max_rel_err']:.1e}) | "
+                     f"{r['kinlog_ns']:.0f} | {r['pin_hdr_ns']:.0f} / {r['pin_lib_ns']:.0f} | {ratio:.2f} | "
+                     f"{_f(ir.get('kinlog'), '{:.0f}')} | {_f(ir.get('pin_hdr'), '{:.0f}')} / "
+                     f"{_f(ir.get('pin_lib'), '{:.0f}')} | {_f(ir.get('kinlog') / ipin if ir else None, '{:.2f}')} |")
+            results[r["case"]] = ratio
+        L += ["", "ratio = kinlog / the faster of the two Pinocchio builds (hdr: Pinocchio's templates compiled here "
+              "with the same flags; lib: the wheel's precompiled libpinocchio_default.so). ns are per call, "
+              "including the call of an out-of-line function; instr = callgrind instructions per call minus an "
+              "empty call with the same arguments.", ""]
+    if synth:
+        L += ["## Synthesis (wall-clock of the whole `python -m kinlog synth ... --no-compile` process)", "",
+              "| Gen3 RNEA | process s | pipeline s (CLI's own timer) |", "|---|---|---|"]
+        for k in ("cold", "warm", "novalidate"):
+            L.append(f"| {k} | {synth[k][0]:.3f} | {_f(synth[k][1], '{:.3f}')} |")
+        L += ["", f"python startup alone: {synth['python_startup']:.3f} s; top-level imports (cumulative s): " +
+              ", ".join(f"{k} {v:.3f}" for k, v in synth["imports"].items()), ""]
+        results["synth-warm"], results["synth-cold"] = synth["warm"][0], synth["cold"][0]
+    if trees:
+        L += ["## Synthetic N-joint trees (in-process; stage times cumulative from start, s; no SHACL)", "",
+              "| N | closures | URDF import | load | facts | rules | emit (total) | SHACL cold (separate) |",
+              "|---|---|---|---|---|---|---|---|"]
+        for t in trees:
+            tm = t["timings"]
+            L.append(f"| {t['n']} | {t['closures']} | {t['import']:.3f} | {tm['load']:.3f} | {tm['facts']:.3f} | "
+                     f"{tm['rules']:.3f} | {tm['emit']:.3f} | {_f(t.get('validate_cold'), '{:.2f}')} |")
+        big = [t for t in trees if t["n"] == 1000]
+        if big:
+            results["synth-1000"] = big[0]["timings"]["emit"] + big[0]["import"] + \
+                (big[0].get("validate_cold") or 0.0)
+        if len(trees) >= 2:
+            a, b = trees[0], trees[-1]
+            exp = np.log(b["timings"]["emit"] / a["timings"]["emit"]) / np.log(b["n"] / a["n"])
+            L += ["", f"growth exponent (log t / log N, {a['n']} -> {b['n']}): {exp:.2f} (1 = linear)"]
+        L.append("")
+    L += ["## Targets (issue 8)", "", "| target | measured | result |", "|---|---|---|"]
+    for key, desc, limit, unit in TARGETS:
+        if key in results:
+            v = results[key]
+            L.append(f"| {desc} | {v:.2f}{'x' if unit == 'ratio' else ' s'} | {'PASS' if v <= limit else 'FAIL'} |")
+        else:
+            L.append(f"| {desc} | not measured | SKIP |")
+    if notes:
+        L += ["", "Notes:", ""] + [f"- {n}" for n in notes]
+    return "\n".join(L) + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer batches/repetitions, fewer tree sizes")
+    ap.add_argument("--only", choices=["solvers", "synth"])
+    ap.add_argument("--cases", help="comma-separated case names")
+    ap.add_argument("--no-callgrind", action="store_true")
+    ap.add_argument("--trees", default="100,200,500,1000")
+    ap.add_argument("--validate-trees-upto", type=int, default=100,
+                    help="also time cold SHACL validation for trees up to this size (it is slow)")
+    args = ap.parse_args(argv)
+    OUT.mkdir(parents=True, exist_ok=True)
+    rows, notes, synth, trees = [], [], None, []
+    if args.only in (None, "solvers"):
+        rows, notes = bench_solvers(args)
+    if args.only in (None, "synth"):
+        log("bench: synthesis speed (Gen3 RNEA, cold/warm)")
+        synth = bench_synth_gen3(args.quick)
+        sizes = [int(x) for x in args.trees.split(",")]
+        trees = bench_synth_trees(sizes, args.validate_trees_upto)
+    text = report(rows, notes, synth, trees)
+    (OUT / "report.md").write_text(text)
+    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "notes": notes},
+                                                 indent=1, default=str))
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
