@@ -1,4 +1,4 @@
-"""kinlog command line: synth, import-urdf, explain, check-proofs, list.
+"""kinlog command line: synth, import-urdf, explain, check-proofs, list, show.
 
 Every error is one line naming the file and @id, and a non-zero exit; no traceback for user errors.
 """
@@ -65,6 +65,7 @@ def _root_frame(models, cmap):
 
 def cmd_import_urdf(args):
     from translator.urdf import import_urdf
+    _progress(args, f"importing {args.urdf}")
     files = import_urdf(args.urdf, args.out, base_iri=args.base_iri)
     for f in files:
         print(f)
@@ -76,12 +77,14 @@ def cmd_explain(args):
     if len(args.models) < 2:
         raise KinlogError("explain needs model files and then the fact to explain")
     *models, fact = args.models
+    _progress(args, "synthesizing and explaining")
     print(explain(models, args.query, fact, context_map=_context_map(args)))
     return 0
 
 
 def cmd_check_proofs(args):
     from datalog import checker
+    _progress(args, f"checking {args.bundle}")
     return checker.main([str(args.bundle)] + (["--rules", str(args.rules)] if args.rules else []))
 
 
@@ -93,24 +96,102 @@ def cmd_list(args):
     return 0
 
 
+def cmd_show(args):
+    import tempfile
+    from kinlog import pipeline, show
+    from translator.contexts import parse_map_entries
+    cmap = parse_map_entries(_context_map(args))
+    parts = show.PARTS if args.part == "all" else (args.part,)
+    show.output_format(args.out)                 # a bad --out fails before any synthesis
+    with tempfile.TemporaryDirectory(prefix="kinlog-show-") as tmp:
+        query, name = args.query, args.name
+        if not Path(query).suffix:               # a solver name, as for synth
+            if query not in pipeline.SOLVER_NAMES:
+                pipeline.write_query(None, query)   # raises QueryError naming the known queries
+            root = _root_frame(args.models, cmap)
+            name = name or query
+            query = pipeline.write_query(Path(tmp) / f"{query}.jsonld", query, root=root)
+        out, syn, err = show.show(args.models, query, args.out, parts=parts, robot=args.robot, query=name,
+                                  context_map=cmap, validate_models=not args.no_validate,
+                                  progress=lambda what: _progress(args, what))
+    if err is not None:
+        print(f"kinlog: warning: {err} (drawn: the chain only)", file=sys.stderr)
+    what = syn.ir["function"] if syn.ir else "model"
+    n = len(syn.ir["schedule"]) if syn.ir else 0
+    print(f"{out}: {what} ({len(syn.model.get('depth'))} frames, {n} closures)")
+    return 0
+
+
 def _progress(args, what):
     if not args.quiet:
         print(f"kinlog: {what} ...", file=sys.stderr, flush=True)
 
 
+EPILOG = {
+    "kinlog": """examples:
+  kinlog list
+  kinlog synth models/kinova-gen3/*.jsonld --query rnea --out build/gen3-rnea
+  kinlog show models/kinova-gen3/*.jsonld --query rnea --out gen3-rnea.png
+  kinlog SUBCOMMAND --help""",
+    "synth": """examples:
+  kinlog synth models/kinova-gen3/*.jsonld --query rnea --out build/gen3-rnea
+  kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out build/gen3-fpk
+  kinlog synth build/models/panda/*.jsonld --query aba --robot panda --out build/panda-aba
+
+writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json""",
+    "import-urdf": """examples:
+  kinlog import-urdf panda.urdf --out build/models/panda
+  kinlog synth build/models/panda/*.jsonld --query rnea --out build/panda-rnea
+
+writes the robot's JSON-LD models into OUT and one query per solver into OUT/queries/""",
+    "explain": """examples:
+  kinlog explain models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld \\
+      'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",6)'
+  kinlog explain models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld \\
+      'edge_class("https://w3id.org/kinlog/robots/kinova/gen3/7dof/joint3",tree)'""",
+    "check-proofs": """examples:
+  kinlog synth models/kinova-gen3/*.jsonld --query rnea --proofs --out build/gen3-rnea
+  kinlog check-proofs build/gen3-rnea/proofs --rules rules
+
+exits 0 when the bundle verifies, 1 when it is rejected, 2 when it cannot be read""",
+    "list": """examples:
+  kinlog list
+  make panda-rnea        # one of the <robot>-<query> targets""",
+    "show": """examples:
+  kinlog show models/kinova-gen3/*.jsonld --query rnea --out gen3-rnea.png
+  kinlog show models/kinova-gen3/*.jsonld --query fpk --part chain --out gen3-chain.svg
+  kinlog show build/models/panda/*.jsonld --query models/queries/panda-rnea.jsonld --out panda.dot
+
+chain: frames (short name, depth) in one cluster per body; edges labelled by their pose or joint,
+tree solid, back dashed red, cross dotted blue. schedule: closures in order, one cluster per sweep,
+arrows from the closure writing a variable to those reading it. .png/.svg/.pdf need graphviz `dot`.""",
+}
+
+
 def parser():
-    p = argparse.ArgumentParser(prog="kinlog", description="Synthesize robot kinematics and dynamics solvers in C.")
-    p.add_argument("--quiet", action="store_true", help="no progress messages")
-    sub = p.add_subparsers(dest="command", required=True)
+    raw = argparse.RawDescriptionHelpFormatter
+    p = argparse.ArgumentParser(prog="kinlog", description="Synthesize robot kinematics and dynamics solvers in C.",
+                                epilog=EPILOG["kinlog"], formatter_class=raw)
+    p.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
+    sub = p.add_subparsers(dest="command", required=True, metavar="SUBCOMMAND",
+                           title="subcommands (kinlog SUBCOMMAND --help for each)")
+
+    def add(name, help_text):
+        sp = sub.add_parser(name, help=help_text, description=help_text[0].upper() + help_text[1:] + ".",
+                            epilog=EPILOG[name], formatter_class=raw)
+        # `kinlog synth --quiet ...` as well as `kinlog --quiet synth ...`
+        sp.add_argument("--quiet", action="store_true", default=argparse.SUPPRESS,
+                        help="no progress messages on stderr")
+        return sp
 
     def ctx(sp):
         sp.add_argument("--context-map", action="append", metavar="PREFIX=DIR",
                         help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
                              "also KINLOG_CONTEXT_MAP='P=D;P=D')")
 
-    s = sub.add_parser("synth", help="synthesize a solver: MODEL... --query FILE|NAME --out DIR")
+    s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
     s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
-    s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba")
+    s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd")
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")
     s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
@@ -120,26 +201,38 @@ def parser():
     ctx(s)
     s.set_defaults(func=cmd_synth)
 
-    u = sub.add_parser("import-urdf", help="convert a URDF to JSON-LD models: FILE --out DIR")
-    u.add_argument("urdf")
-    u.add_argument("--out", required=True)
-    u.add_argument("--base-iri", help="IRI prefix for the robot's entities")
+    u = add("import-urdf", "convert a URDF robot description into JSON-LD models and queries")
+    u.add_argument("urdf", metavar="URDF", help="the .urdf file")
+    u.add_argument("--out", required=True, help="output directory for the JSON-LD files")
+    u.add_argument("--base-iri", help="IRI prefix for the robot's entities (default: https://w3id.org/kinlog/robots/NAME/)")
     u.set_defaults(func=cmd_import_urdf)
 
-    e = sub.add_parser("explain", help="print the proof tree of a derived fact")
+    e = add("explain", "print the proof tree of a derived fact")
     e.add_argument("models", nargs="+", metavar="MODEL... FACT",
                    help='model files, then a derived atom, e.g. \'depth("https://.../link3-root",6)\'')
-    e.add_argument("--query", required=True)
+    e.add_argument("--query", required=True, help="query model (.jsonld)")
     ctx(e)
     e.set_defaults(func=cmd_explain)
 
-    c = sub.add_parser("check-proofs", help="independently verify a proof bundle")
-    c.add_argument("bundle")
+    c = add("check-proofs", "independently verify a proof bundle written by synth --proofs")
+    c.add_argument("bundle", metavar="BUNDLE", help="the bundle directory (OUT/proofs of synth --proofs)")
     c.add_argument("--rules", help="also require the bundle's rules to equal this rules directory")
     c.set_defaults(func=cmd_check_proofs)
 
-    lst = sub.add_parser("list", help="robots and queries available as make targets")
+    lst = add("list", "list the robots and queries available as make <robot>-<query> targets")
     lst.set_defaults(func=cmd_list)
+
+    w = add("show", "draw the kinematic chain and the schedule of a synthesis with graphviz")
+    w.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
+    w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd")
+    w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot")
+    w.add_argument("--part", choices=("all", "chain", "schedule"), default="all",
+                   help="what to draw (default: all -- the chain and the schedule as two clusters)")
+    w.add_argument("--robot", help="robot name for identifiers (default: the model's folder)")
+    w.add_argument("--name", help="query name for identifiers (default: the query's name)")
+    w.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
+    ctx(w)
+    w.set_defaults(func=cmd_show)
     return p
 
 
@@ -154,7 +247,7 @@ def main(argv=None):
     args, rest = p.parse_known_args(argv)
     # Positionals after an option (`explain MODEL... --query Q FACT`) land in `rest`: they are models.
     if rest:
-        if args.command in ("synth", "explain") and not any(r.startswith("-") for r in rest):
+        if args.command in ("synth", "explain", "show") and not any(r.startswith("-") for r in rest):
             args.models += rest
         else:
             p.error(f"unrecognized arguments: {' '.join(rest)}")
