@@ -113,7 +113,7 @@ def cmd_show(args):
             query = pipeline.write_query(Path(tmp) / f"{query}.jsonld", query, root=root)
         out, syn, err = show.show(args.models, query, args.out, parts=parts, robot=args.robot, query=name,
                                   context_map=cmap, validate_models=not args.no_validate,
-                                  progress=lambda what: _progress(args, what))
+                                  progress=lambda what: _progress(args, what), dpi=args.dpi)
     if err is not None:
         print(f"kinlog: warning: {err} (drawn: the chain only)", file=sys.stderr)
     what = syn.ir["function"] if syn.ir else "model"
@@ -228,6 +228,7 @@ def parser():
     w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot")
     w.add_argument("--part", choices=("all", "chain", "schedule"), default="all",
                    help="what to draw (default: all -- the chain and the schedule as two clusters)")
+    w.add_argument("--dpi", type=int, help="resolution of a .png (graphviz default: 96)")
     w.add_argument("--robot", help="robot name for identifiers (default: the model's folder)")
     w.add_argument("--name", help="query name for identifiers (default: the query's name)")
     w.add_argument("--no-validate", action="store_true", help="skip SHACL validation")

@@ -2,7 +2,8 @@
 
 Everything drawn comes from the derived relations and the IR of one `kinlog.pipeline.synthesize(...)`:
 
-  chain     every frame the traversal reached (depth/2) is a node labelled with its short name and depth;
+  chain     every frame is a node labelled with its short name and depth (depth/2; the root frame has a
+            double outline, a frame the traversal did not reach is red);
             frames are grouped into one cluster per rigid body (in_body/2); every edge (edge/3) is drawn
             once, labelled by its element (the pose or joint short name) and styled by edge_class/2:
             tree solid, back dashed red, cross dotted blue. Tree edges point along tree_edge/4 (root to
@@ -82,6 +83,7 @@ def chain_lines(syn, indent="  "):
     for e, a, b in _rows(m, "edge"):
         direction.setdefault(e, (a, b))
     names = short_names(frames | set(body_of.values()) | set(direction))
+    roots = {r for (r,) in _rows(m, "root")}
 
     out = []
 
@@ -89,7 +91,7 @@ def chain_lines(syn, indent="  "):
         d = depth.get(f)
         label = f"{names[f]}\ndepth {d}" if d is not None else f"{names[f]}\nunreached"
         attrs = [f"label={_q(label)}", f"tooltip={_q(f)}"]
-        if d == 0:
+        if f in roots:
             attrs.append("peripheries=2")
         if d is None:
             attrs.append('color="red", fontcolor="red"')
@@ -217,7 +219,7 @@ def output_format(out):
     return FORMATS[suffix]
 
 
-def write(dot_text, out):
+def write(dot_text, out, dpi=None):
     """Write DOT text as out (.dot/.gv as is; .png/.svg/.pdf through `dot`), atomically."""
     out = Path(out)
     fmt = output_format(out)
@@ -228,7 +230,7 @@ def write(dot_text, out):
         if fmt is None:
             Path(tmp).write_text(dot_text)
         else:
-            r = subprocess.run([dot_program(), f"-T{fmt}", "-o", tmp], input=dot_text, text=True,
+            r = subprocess.run([dot_program(), f"-T{fmt}", *([f"-Gdpi={dpi}"] if dpi else []), "-o", tmp], input=dot_text, text=True,
                                capture_output=True)
             if r.returncode != 0:
                 raise KinlogError(f"dot -T{fmt} failed: {r.stderr.strip() or r.returncode}")
@@ -255,7 +257,7 @@ def model_error(syn):
 
 
 def show(models, query_file, out, parts=PARTS, robot=None, query=None, context_map=None,
-         validate_models=True, progress=None):
+         validate_models=True, progress=None, dpi=None):
     """Synthesize in memory and draw it as `out`; returns (out path, Synthesis, model error or None).
 
     A model the rules find errors in is still drawn (the chain; frames the traversal did not reach in
@@ -268,4 +270,4 @@ def show(models, query_file, out, parts=PARTS, robot=None, query=None, context_m
     syn = pipeline.synthesize(models, query_file, robot=robot, query=query, context_map=context_map,
                               validate_models=validate_models, check_errors=False)
     progress(f"drawing {out}")
-    return write(to_dot(syn, parts), out), syn, model_error(syn)
+    return write(to_dot(syn, parts), out, dpi=dpi), syn, model_error(syn)
