@@ -8,20 +8,19 @@
 moving_edge(J) :- joint(J).
 static(X) :- static_edge(X, _, _).
 
-% segment_ref(R): R is a reference frame.
+% segment_ref(R): R is a reference frame: the root, or the frame a tree joint enters its cluster by.
 segment_ref(R) :- root(R), depth(R, 0).
-segment_ref(R) :- tree_edge(J, _, R, _), moving_edge(J).
+segment_ref(R) :- entry(_, R, _, _, _).
 
-% seg(F, R): frame F belongs to the segment whose reference frame is R.
-seg(R, R) :- segment_ref(R).
-seg(F, R) :- tree_edge(X, P, F, _), static(X), seg(P, R).
+% seg(F, R): frame F belongs to the segment whose reference frame is R (its cluster's entry frame).
+seg(F, R) :- segment_ref(R), cluster(R, C), cluster(F, C), depth(F, _).
 
 % static_offset(F, P, X, Dir): F's constant pose in its segment = P's constant pose composed with the
 % pose X (Dir = fwd) or its inverse (Dir = inv). The code generator folds these numbers.
 static_offset(F, P, X, Dir) :- tree_edge(X, P, F, Dir), static(X).
 
 % seg_joint(R, J, P, Dir): segment R is moved by joint J from frame P of the parent segment.
-seg_joint(R, J, P, Dir) :- tree_edge(J, P, R, Dir), moving_edge(J).
+seg_joint(R, J, P, Dir) :- entry(_, R, J, P, Dir).
 
 % seg_variant(R, V, X): the joint moving segment R has kind, axis and sign X (V = kind | axis | sign);
 % every operator of a joint is specialised on these.
@@ -37,8 +36,7 @@ joint_sign(J, 1)  :- seg_joint(_, J, _, fwd).
 joint_sign(J, -1) :- seg_joint(_, J, _, inv).
 
 % seg_depth(R, D): depth of a segment in the tree of segments (the root segment has depth 0).
-seg_depth(R, 0) :- segment_ref(R), root(R).
-seg_depth(R, D + 1) :- seg_parent(R, Rp), seg_depth(Rp, D).
+seg_depth(R, D) :- segment_ref(R), depth(R, D).
 
 % body_segment(B, R): rigid body B moves with segment R (all its frames are in R).
 body_segment(B, R) :- in_body(F, B), seg(F, R).

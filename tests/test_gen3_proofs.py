@@ -67,7 +67,9 @@ def test_removed_premise_is_caught(bundle, tmp_path):
 def test_edited_rule_is_caught(bundle, tmp_path):
     b = _copy(bundle, tmp_path)
     rule = b / "rules" / "traversal.lp"
-    rule.write_text(rule.read_text().replace("D = #min{ K : walk(F, _, K) }", "D = #max{ K : walk(F, _, K) }"))
+    edited = rule.read_text().replace("D = #min{ K : cwalk(C, _, K) }", "D = #max{ K : cwalk(C, _, K) }")
+    assert edited != rule.read_text()
+    rule.write_text(edited)
     r = check(b)
     assert r.returncode == 1 and "traversal.lp" in r.stdout, r.stdout
 
@@ -84,7 +86,7 @@ def test_swapped_schedule_is_caught(bundle, tmp_path):
 
 def test_explain_cli_prints_a_proof_with_sources():
     r = run("explain", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / "fpk.jsonld",
-            'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",7)')
+            'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",3)')
     assert r.returncode == 0, r.stderr
     assert "traversal.lp:" in r.stdout and "robot.kin-chain.jsonld" in r.stdout and "property" in r.stdout
     bad = run("explain", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / "fpk.jsonld",

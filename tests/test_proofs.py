@@ -433,7 +433,9 @@ def test_robot_traversal_proofs(tmp_path):
     assert depth and edge_class
     p = ex.explain(deepest)
     assert p["rule"]["file"] == "traversal.lp"
-    assert p["aggregates"] and p["aggregates"][0]["value"] == deepest.rsplit(",", 1)[1].rstrip(")")
+    # depth is the #min over walks of the frame's cluster, one step down the proof
+    aggs = [a for n in walk(p) for a in n.get("aggregates", [])]
+    assert any(a["value"] == deepest.rsplit(",", 1)[1].rstrip(")") for a in aggs)
     leaves = [n for n in walk(p) if n.get("input")]
     assert leaves and all(n["source"] and n["source"]["id"] for n in leaves)
     txt = explain_text(ex.explain(edge_class[0]))
