@@ -23,19 +23,24 @@ int pin_nq(const PinSide* p) { return p->model.nq; }
 int pin_nv(const PinSide* p) { return p->model.nv; }
 int pin_njoints(const PinSide* p) { return p->model.njoints; }
 
+// Eigen::Ref<const VectorXd> is the argument type of the wheel's explicit instantiations: with Map the
+// "lib" build would silently instantiate the templates locally instead of calling libpinocchio_default.
+using VecRef = Eigen::Ref<const Eigen::VectorXd>;
 using VecMap = Eigen::Map<const Eigen::VectorXd>;
 
 __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const double* v, const double* a)
 {
     const pinocchio::Model& m = p->model;
-    VecMap qm(q, m.nq);
+    const VecRef qm = VecMap(q, m.nq);
 #if PIN_KIND == 1
     (void)v; (void)a;
     pinocchio::forwardKinematics(m, p->data, qm);
 #elif PIN_KIND == 2
-    pinocchio::rnea(m, p->data, qm, VecMap(v, m.nv), VecMap(a, m.nv));
+    const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
+    pinocchio::rnea(m, p->data, qm, vm, am);
 #else
-    pinocchio::aba(m, p->data, qm, VecMap(v, m.nv), VecMap(a, m.nv));
+    const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
+    pinocchio::aba(m, p->data, qm, vm, am);   // default convention (LOCAL in 4.1)
 #endif
 }
 
