@@ -137,7 +137,7 @@ def validate(loaded, use_cache=True):
             value = report.value(r, SH.value)
             problems.append((str(focus), str(path) if path is not None else None, str(msg), value))
         if problems:
-            problems.sort(key=lambda x: x[:3])
+            problems.sort(key=lambda x: (x[0], x[1] or "", x[2]))   # path is None for SPARQL constraints
             focus, path, msg, value = problems[0]
             node = next((s for s in loaded.graph.subjects() if str(s) == focus), None)
             file, _ = loaded.where(node)
