@@ -15,6 +15,7 @@ UNITS = {
     "joint_velocity": "rad/s or m/s",
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
+    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
 }
@@ -103,6 +104,14 @@ def lower(ir):
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
         if c["operator"] == "constraint_coupling" and c["args"]["out"] == c["args"]["out_sym"]:
             step["macro"] = "constraint_coupling_diagonal"
+        if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
+            axis = var["axis"]
+            vec = axis["direction"] if axis["axis"] == "general" else \
+                [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]
+            step["axis_const"] = f"K_axis_{cname}"
+            constants.append({"name": step["axis_const"], "size": 3, "quantity": "unit axis",
+                              "init": ", ".join(_fmt(x) for x in vec)})
+            step["a"]["axis"] = step["axis_const"]
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
         if c["operator"] in ("twist_outward", "acc_outward"):

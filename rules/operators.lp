@@ -26,6 +26,7 @@ role(aba_accel, rel, in).            role(aba_accel, parent, in).     role(aba_a
 role(aba_accel, u_vec, in).          role(aba_accel, dinv, in).       role(aba_accel, u, in).
 role(aba_accel, out, out).           role(aba_accel, qdd, out).
 
+role(loop_error, wrt, in).           role(loop_error, of, in).        role(loop_error, out, out).
 role(wrench_subtract, in, in).       role(wrench_subtract, out, acc).
 role(copy_scalar, in, in).           role(copy_scalar, out, out).
 role(add_scalar, in, in).            role(add_scalar, out, acc).

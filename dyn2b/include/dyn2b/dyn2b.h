@@ -41,5 +41,6 @@
 #include "inertia.h"
 #include "aba.h"
 #include "linalg.h"
+#include "loops.h"
 
 #endif /* DYN2B_DYN2B_H */
