@@ -48,7 +48,12 @@ $(addsuffix -proofs,$(TARGETS)): %-proofs: %
 list: .venv/.stamp
 	@echo $(TARGETS) | tr ' ' '\n'
 
-check-targets: $(TARGETS)
+# make check-targets: build every target, verify each one's proof bundle, and run each demo program.
+check-targets: $(addsuffix -proofs,$(TARGETS))
+	@for t in $(TARGETS); do \
+	  build/$$t/$$(echo $$t | tr - _)_demo >/dev/null || { echo "check-targets: $$t: demo failed" >&2; exit 1; }; \
+	done
+	@echo "check-targets: $(words $(TARGETS)) targets built, proofs verified, demos run"
 
 # make bench: generated solvers vs Pinocchio (ns and instructions per call) and synthesis speed; a
 # measurement, not a test (exits 0 when it ran). Table: build/bench/report.md. BENCH_ARGS=--quick for a short run.
