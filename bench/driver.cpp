@@ -94,20 +94,32 @@ static int check(PinSide* p, const Inputs& in)
     return ok ? 0 : 1;
 }
 
-template <class F>
-static double median_ns(F&& sweep, const Inputs& in, int batches, int reps)
+// Interleaved batches: each batch times one sweep-set of kinlog, then of Pinocchio, then of the empty
+// callee, so slow phases of a shared machine (neighbours, frequency) hit all of them alike; medians of
+// each plus the median of the per-batch ratio kinlog/Pinocchio.
+struct Timing { double kinlog, pin, empty, ratio, pin_min, kinlog_min; };
+
+template <class K, class P, class E>
+static Timing time_interleaved(K&& kin, P&& pin, E&& empty, const Inputs& in, int batches, int reps)
 {
     using clk = std::chrono::steady_clock;
-    for (int w = 0; w < std::max(3, batches / 10); ++w) sweep();   // warm-up: caches, branch predictors, clocks
-    std::vector<double> t(batches);
-    for (int b = 0; b < batches; ++b) {
+    auto sweep_ns = [&](auto&& f) {
         auto t0 = clk::now();
-        for (int r = 0; r < reps; ++r) sweep();
+        for (int r = 0; r < reps; ++r) f();
         auto t1 = clk::now();
-        t[b] = std::chrono::duration<double, std::nano>(t1 - t0).count() / ((double)reps * in.n);
+        return std::chrono::duration<double, std::nano>(t1 - t0).count() / ((double)reps * in.n);
+    };
+    for (int w = 0; w < std::max(3, batches / 10); ++w) { kin(); pin(); empty(); }   // warm-up
+    std::vector<double> tk(batches), tp(batches), te(batches), tr(batches);
+    for (int b = 0; b < batches; ++b) {
+        tk[b] = sweep_ns(kin);
+        tp[b] = sweep_ns(pin);
+        te[b] = sweep_ns(empty);
+        tr[b] = tk[b] / tp[b];
     }
-    std::sort(t.begin(), t.end());
-    return t[batches / 2];
+    auto med = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
+    return {med(tk), med(tp), med(te), med(tr), *std::min_element(tp.begin(), tp.end()),
+            *std::min_element(tk.begin(), tk.end())};
 }
 
 int main(int argc, char** argv)
@@ -121,15 +133,13 @@ int main(int argc, char** argv)
     if (mode == "check") return check(pin, in);
     if (mode == "time") {
         const int B = argc > 4 ? std::atoi(argv[4]) : 101, R = argc > 5 ? std::atoi(argv[5]) : 5;
-        double ns_k = median_ns([&] { for (int i = 0; i < in.n; ++i) call_kinlog(in, i, &out); }, in, B, R);
-        double ns_p = median_ns([&] { for (int i = 0; i < in.n; ++i) call_pin(pin, in, i); }, in, B, R);
-        double ns_e = median_ns([&] { for (int i = 0; i < in.n; ++i) call_empty(in, i, &out); }, in, B, R);
-        // second round, interleaved, to expose drift (frequency, neighbours); both rounds are reported
-        double ns_k2 = median_ns([&] { for (int i = 0; i < in.n; ++i) call_kinlog(in, i, &out); }, in, B, R);
-        double ns_p2 = median_ns([&] { for (int i = 0; i < in.n; ++i) call_pin(pin, in, i); }, in, B, R);
-        std::printf("{\"case\": \"%s\", \"pin_mode\": \"%s\", \"kinlog_ns\": [%.2f, %.2f], \"pin_ns\": [%.2f, %.2f], "
-                    "\"empty_ns\": %.2f, \"states\": %d, \"batches\": %d, \"reps\": %d}\n",
-                    CASE_NAME, pin_mode(), ns_k, ns_k2, ns_p, ns_p2, ns_e, in.n, B, R);
+        Timing t = time_interleaved([&] { for (int i = 0; i < in.n; ++i) call_kinlog(in, i, &out); },
+                                    [&] { for (int i = 0; i < in.n; ++i) call_pin(pin, in, i); },
+                                    [&] { for (int i = 0; i < in.n; ++i) call_empty(in, i, &out); }, in, B, R);
+        std::printf("{\"case\": \"%s\", \"pin_mode\": \"%s\", \"kinlog_ns\": %.2f, \"pin_ns\": %.2f, "
+                    "\"empty_ns\": %.2f, \"ratio\": %.4f, \"kinlog_min_ns\": %.2f, \"pin_min_ns\": %.2f, "
+                    "\"states\": %d, \"batches\": %d, \"reps\": %d}\n",
+                    CASE_NAME, pin_mode(), t.kinlog, t.pin, t.empty, t.ratio, t.kinlog_min, t.pin_min, in.n, B, R);
         return 0;
     }
     if (mode == "count" && argc > 5) {

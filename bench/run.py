@@ -365,9 +365,13 @@ def bench_solvers(args):
             continue
         log(f"bench: {case['name']}: timing")
         t = time_case(case, args.quick)
-        row["kinlog_ns"] = min(t["hdr"]["kinlog_ns"] + t["lib"]["kinlog_ns"])
-        row["pin_hdr_ns"] = min(t["hdr"]["pin_ns"])
-        row["pin_lib_ns"] = min(t["lib"]["pin_ns"])
+        row["kinlog_ns"] = min(t["hdr"]["kinlog_ns"], t["lib"]["kinlog_ns"])
+        row["pin_hdr_ns"] = t["hdr"]["pin_ns"]
+        row["pin_lib_ns"] = t["lib"]["pin_ns"]
+        best = min(("hdr", "lib"), key=lambda m: t[m]["pin_ns"])
+        row["ratio"] = t[best]["ratio"]            # median of per-batch kinlog/Pinocchio (interleaved)
+        row["ratio_min"] = min(t["hdr"]["kinlog_min_ns"], t["lib"]["kinlog_min_ns"]) / \
+            min(t["hdr"]["pin_min_ns"], t["lib"]["pin_min_ns"])
         row["empty_ns"] = t["hdr"]["empty_ns"]
         row["spread"] = t
         if not args.no_callgrind:
@@ -480,29 +484,32 @@ def report(rows, notes, synth, trees):
     results = {}
     if rows:
         L += ["| case | joints | closures | check (max rel err) | kinlog ns | Pinocchio ns (hdr / lib) | ratio | "
-              "kinlog instr | Pinocchio instr (hdr / lib) | instr ratio |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "best-batch ratio | kinlog instr | Pinocchio instr (hdr / lib) | instr ratio |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             if "skipped" in r:
-                L.append(f"| {r['case']} | | | skipped | | | | | | |")
+                L.append(f"| {r['case']} | | | skipped | | | | | | | |")
                 continue
             if "kinlog_ns" not in r:
                 L.append(f"| {r['case']} | {r['nj']} | {r['closures']} | {r['check']} ({r['max_rel_err']:.1e}) | "
-                         f"| | | | | |")
+                         f"| | | | | | |")
                 continue
-            pin = min(r["pin_hdr_ns"], r["pin_lib_ns"])
-            ratio = r["kinlog_ns"] / pin
+            ratio = r["ratio"]
             ir = r.get("ir") or {}
             ipin = min(ir["pin_hdr"], ir["pin_lib"]) if ir else None
             L.append(f"| {r['case']} | {r['nj']} | {r['closures']} | {r['check']} ({r['max_rel_err']:.1e}) | "
                      f"{r['kinlog_ns']:.0f} | {r['pin_hdr_ns']:.0f} / {r['pin_lib_ns']:.0f} | {ratio:.2f} | "
+                     f"{r['ratio_min']:.2f} | "
                      f"{_f(ir.get('kinlog'), '{:.0f}')} | {_f(ir.get('pin_hdr'), '{:.0f}')} / "
                      f"{_f(ir.get('pin_lib'), '{:.0f}')} | {_f(ir.get('kinlog') / ipin if ir else None, '{:.2f}')} |")
             results[r["case"]] = ratio
-        L += ["", "ratio = kinlog / the faster of the two Pinocchio builds (hdr: Pinocchio's templates compiled here "
-              "with the same flags; lib: the wheel's precompiled libpinocchio_default.so). ns are per call, "
-              "including the call of an out-of-line function; instr = callgrind instructions per call minus an "
-              "empty call with the same arguments.", ""]
+        L += ["", "ns: median over interleaved batches (each batch: every state, several sweeps, kinlog then "
+              "Pinocchio then an empty call), per call, including the call itself. ratio = median of the per-batch "
+              "kinlog/Pinocchio ratio against the faster of the two Pinocchio builds (hdr: Pinocchio's templates "
+              "compiled here with the same flags; lib: the wheel's precompiled libpinocchio_default.so); best-batch "
+              "ratio = fastest kinlog batch / fastest Pinocchio batch. instr = callgrind instructions per call minus "
+              "an empty call with the same arguments (deterministic; the time on this shared 2-vCPU machine is not).",
+              ""]
     if synth:
         L += ["## Synthesis (wall-clock of the whole `python -m kinlog synth ... --no-compile` process)", "",
               "| Gen3 RNEA | process s | pipeline s (CLI's own timer) |", "|---|---|---|"]
