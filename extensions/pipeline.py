@@ -1,0 +1,79 @@
+"""Synthesis with application extensions: robot + query + extension models (controller, logger) ->
+facts (the translator's plus extensions.model's) -> rules/*.lp and extensions/rules/*.lp on clingo ->
+IR (kinlog's build_ir, then the extension parameters folded into constants) -> C.
+
+This mirrors kinlog.pipeline.synthesize, which has no hook for extension facts, extra rule files or
+extension constant folding (see the report of issue 9 for the change that would make this a call).
+"""
+import time
+from pathlib import Path
+
+from codegen import emit
+from codegen.ir import build_ir
+from codegen.names import c_identifier
+from datalog import engine
+from datalog.engine import term_text
+from extensions.model import add_extension_facts
+from kinlog import pipeline
+from kinlog.errors import KinlogError, QueryError
+from translator.facts import flatten
+from translator.load import load_models
+from translator.validate import validate
+
+ROOT = Path(__file__).resolve().parent.parent
+EXTENSION_RULES = ROOT / "extensions" / "rules"
+CASE_STUDY = ROOT / "models" / "case-study"
+
+
+def rule_files():
+    return engine.rule_files() + sorted(EXTENSION_RULES.glob("*.lp"))
+
+
+def fold_extension_constants(ir, model, fb):
+    """Variables the extension rules mark ext_constant(V, Entity, Key) become generated constants with the
+    model's numbers (kinlog's ConstantFolder knows only the core's constants; the rules leave these
+    variables unwritten, so build_ir has them as inputs)."""
+    by_term = {term_text(v): (e, k) for v, e, k in model.get("ext_constant")}
+    for name, v in ir["variables"].items():
+        if v["term"] in by_term and v["role"] == "input":
+            e, k = by_term[v["term"]]
+            values = fb.numbers[e][str(k)]
+            if len(values) != v["size"]:
+                raise QueryError(f"{name}: the model gives {len(values)} numbers, the variable has {v['size']}")
+            v["role"] = "constant"
+            v["init"] = [float(x) for x in values]
+            v["derived_from"] = f"ext_constant({v['term']},{term_text(e)},{term_text(k)})"
+    return ir
+
+
+def synthesize(model_files, query_file, extension_files=(), robot=None, query=None, context_map=None):
+    """A pipeline.Synthesis for robot + query + extension models (write it with pipeline.write_outputs)."""
+    t = {"start": time.perf_counter()}
+    paths = [Path(p) for p in list(model_files) + [query_file] + list(extension_files)]
+    for p in paths:
+        if not p.exists():
+            raise KinlogError(f"{p}: no such file")
+    loaded = load_models(paths, context_map)
+    validate(loaded)
+    fb = flatten(loaded)
+    add_extension_facts(loaded, fb)
+    t["facts"] = time.perf_counter()
+    model = engine.run(fb.text(), files=rule_files())
+    t["rules"] = time.perf_counter()
+    robot = c_identifier(robot or pipeline.default_robot_name(model_files))
+    query = c_identifier(query or Path(query_file).name.split(".")[0])
+    ir = build_ir(model, fb, robot, query)
+    fold_extension_constants(ir, model, fb)
+    files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
+    t["emit"] = time.perf_counter()
+    return pipeline.Synthesis(fb, model, ir, files, {k: round(t[k] - t["start"], 4) for k in t if k != "start"})
+
+
+def gen3_files():
+    return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))
+
+
+def case_study(logger=True, controller=True, robot="gen3", query="case_study"):
+    """The case study's control step: Gen3 RNEA + damping controller (+ logger)."""
+    ext = ([CASE_STUDY / "controller.jsonld"] if controller else []) + ([CASE_STUDY / "logger.jsonld"] if logger else [])
+    return synthesize(gen3_files(), CASE_STUDY / "query.jsonld", ext, robot=robot, query=query)
