@@ -325,9 +325,12 @@ def test_api_outputs_selects(panda_urdf):
     assert len(full.outputs) > 1
 
 
-def test_api_cache_second_call_does_not_synthesize(panda_urdf, panda_rnea, monkeypatch):
+def test_api_cache_second_call_does_not_synthesize(panda_urdf, monkeypatch):
     def refuse(*a, **k):
         raise AssertionError("kinlog.pipeline.synthesize called for a cached solver")
+    # (synthesized here, not by the module fixture: the key hashes rules/, codegen/, translator/ ...,
+    # which a concurrent edit of the checkout changes)
+    panda_rnea = kinlog.synthesize(panda_urdf, query="rnea")
     mtime = panda_rnea.directory.stat().st_mtime_ns
     monkeypatch.setattr(pipeline, "synthesize", refuse)
     again = kinlog.synthesize(panda_urdf, query="rnea")
@@ -385,3 +388,20 @@ def test_api_jsonld_models(tmp_path):
     assert s.joints == GEN3_JOINTS
     out = s(q=np.zeros(7))
     assert out and all(isinstance(v, np.ndarray) for v in out.values())
+
+
+# Known API bugs (kinlog/api.py), kept as strict xfails so they are fixed on purpose.
+
+@pytest.mark.xfail(strict=True, reason="api: a missing query file says 'no such query file', the CLI 'no such file'")
+def test_api_missing_query_file_message(tmp_path):
+    q = tmp_path / "nope.jsonld"
+    with pytest.raises(KinlogError) as e:
+        kinlog.synthesize(gen3_files(), query=q)
+    assert str(e.value) == cli_error("synth", *gen3(), "--query", q, "--out", tmp_path / "o")
+
+
+@pytest.mark.xfail(strict=True, reason="api: outputs= is silently ignored when the query is a .jsonld file")
+def test_api_outputs_with_query_file():
+    iri = "https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root"
+    s = kinlog.synthesize(gen3_files(), query=QUERIES / "fpk.jsonld", outputs=[("pose", iri)])
+    assert len(s.outputs) == 1
