@@ -118,7 +118,9 @@ def cmd_show(args):
         print(f"kinlog: warning: {err} (drawn: the chain only)", file=sys.stderr)
     what = syn.ir["function"] if syn.ir else "model"
     n = len(syn.ir["schedule"]) if syn.ir else 0
-    print(f"{out}: {what} ({len(syn.model.get('depth'))} frames, {n} closures)")
+    frames, reached = len(syn.model.get("frame")), len(syn.model.get("depth"))
+    unreached = f", {frames - reached} not reached from the root" if frames != reached else ""
+    print(f"{out}: {what} ({frames} frames{unreached}, {n} closures)")
     return 0
 
 

@@ -242,6 +242,27 @@ def test_show_parts_and_svg(tmp_path):
     assert "<svg" in svg and "joint_pose" in svg and "kinematic chain" not in svg
 
 
+def test_show_draws_a_broken_model(tmp_path):
+    """A model the rules find errors in (joint4 removed: disconnected) is still drawn, with the error."""
+    import json
+    for f in gen3_files():
+        shutil.copy(f, tmp_path / f.name)
+    kc = tmp_path / "robot.kin-chain.jsonld"
+
+    def drop(x):
+        if isinstance(x, list):
+            return [drop(i) for i in x if not (isinstance(i, dict) and str(i.get("@id", "")).endswith("joint4"))]
+        return {k: drop(v) for k, v in x.items()} if isinstance(x, dict) else x
+    kc.write_text(json.dumps(drop(json.loads(kc.read_text()))))
+    models = sorted(tmp_path.glob("*.jsonld"))
+    r = kl("--quiet", "show", *models, "--query", QUERIES / "fpk.jsonld", "--no-validate", "--out", tmp_path / "b.dot")
+    assert r.returncode == 0, r.stderr
+    assert "kinlog: warning:" in r.stderr and "not connected to the root" in r.stderr
+    assert "not reached from the root" in r.stdout
+    dot = (tmp_path / "b.dot").read_text()
+    assert 'label="link4-root\\nunreached"' in dot and "cluster_schedule" not in dot
+
+
 # ---------------------------------------------------------------- the getting-started guide
 
 def blocks(lang):
