@@ -148,7 +148,7 @@ writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json 
 writes the robot's JSON-LD models into OUT and one query per solver into OUT/queries/""",
     "explain": """examples:
   kinlog explain models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld \\
-      'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",6)'
+      'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",3)'
   kinlog explain models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld \\
       'edge_class("https://w3id.org/kinlog/robots/kinova/gen3/7dof/joint3",tree)'""",
     "check-proofs": """examples:
@@ -162,7 +162,7 @@ exits 0 when the bundle verifies, 1 when it is rejected, 2 when it cannot be rea
     "show": """examples:
   kinlog show models/kinova-gen3/*.jsonld --query rnea --out gen3-rnea.png
   kinlog show models/kinova-gen3/*.jsonld --query fpk --part chain --out gen3-chain.svg
-  kinlog show build/models/panda/*.jsonld --query models/queries/panda-rnea.jsonld --out panda.dot
+  kinlog show build/models/panda/panda.jsonld --query build/models/panda/queries/panda-rnea.jsonld --out panda.dot
 
 chain: frames (short name, depth) in one cluster per body; edges labelled by their pose or joint,
 tree solid, back dashed red, cross dotted blue. schedule: closures in order, one cluster per sweep,
@@ -211,7 +211,7 @@ def parser():
 
     e = add("explain", "print the proof tree of a derived fact")
     e.add_argument("models", nargs="+", metavar="MODEL... FACT",
-                   help='model files, then a derived atom, e.g. \'depth("https://.../link3-root",6)\'')
+                   help='model files, then a derived atom, e.g. \'depth("https://.../link3-root",3)\'')
     e.add_argument("--query", required=True, help="query model (.jsonld)")
     ctx(e)
     e.set_defaults(func=cmd_explain)

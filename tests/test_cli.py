@@ -426,3 +426,16 @@ def test_api_outputs_with_query_file():
     iri = "https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root"
     s = kinlog.synthesize(gen3_files(), query=QUERIES / "fpk.jsonld", outputs=[("pose", iri)])
     assert len(s.outputs) == 1
+
+
+def test_explain_help_examples_run():
+    """The facts in `kinlog explain --help` are derived (the examples are copied from the epilog)."""
+    epilog = kl("explain", "--help").stdout.split("examples:")[1]
+    examples = re.findall(r"kinlog explain (.*?) \\\n\s+'([^']+)'", epilog)
+    assert len(examples) == 2
+    for args, fact in examples:
+        models = sorted(str(p) for p in ROOT.glob(args.split()[0]))
+        query = args.split("--query ")[1].split()[0]
+        r = kl("--quiet", "explain", *models, "--query", query, fact)
+        assert r.returncode == 0, r.stderr
+        assert r.stdout.startswith(fact)
