@@ -6,7 +6,9 @@ APT_PACKAGES := gcc make libblas-dev liblapack-dev graphviz valgrind
 ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
-TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd
+# closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
+TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
 
 .PHONY: all demo test deps venv list check-targets clean bench $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo

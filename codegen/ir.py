@@ -214,9 +214,23 @@ def _fold(fold, v, k):
         return fold.segment_inertia(v.args[0])
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
+    if isinstance(k, Fn) and k.name in ("loop_direction", "loop_direction_local"):
+        d = _unit_wrench(k.args[0])
+        if k.name == "loop_direction_local":
+            return d
+        R, p = fold.frame_pose(k.args[1])            # the cut's frame in its segment: X* d
+        f, n = R @ np.array(d[3:]), R @ np.array(d[:3])
+        return [float(x) for x in list(n + np.cross(p, f)) + list(f)]
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+def _unit_wrench(direction):
+    """torque(x) -> [1,0,0, 0,0,0]; force(z) -> [0,0,0, 0,0,1]."""
+    out = [0.0] * 6
+    out[(0 if direction.name == "torque" else 3) + "xyz".index(str(direction.args[0]))] = 1.0
+    return out
 
 
 MESSAGES = {
@@ -240,6 +254,8 @@ MESSAGES = {
     "inertia_without_com": "inertia is about point {d}, which has no position",
     "inertia_frames_outside_body": "inertia coordinate {d} is seen by a frame outside its body's segment",
     "no_producer": "no closure produces the requested output",
+    "cut_within_segment": "loop-closing joint connects two frames of one rigid segment {d}",
+    "cut_axis_not_principal": "loop-closing joint has a general axis {d}; dynamics on loops needs a principal axis",
     "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
     "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",

@@ -102,8 +102,10 @@ def lower(ir):
                 step["axis_arg"] = ""
         if "m" in var:
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
-        if c["operator"] == "constraint_coupling" and c["args"]["out"] == c["args"]["out_sym"]:
+        if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_diagonal"
+        if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
+            step["macro"] = "constraint_solve_lstsq"
         if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
             axis = var["axis"]
             vec = axis["direction"] if axis["axis"] == "general" else \

@@ -36,8 +36,16 @@ def urdf_path(name):
     return example_robot_data() / URDF_ROBOTS[name][0]
 
 
+# JSON-LD robots in models/<folder>/ with their queries in models/<folder>/queries/.
+JSONLD_ROBOTS = {
+    "fourbar": "planar four-bar linkage, a closed chain (models/fourbar)",
+    "fivebar": "planar five-bar parallel manipulator, a closed chain (models/fivebar)",
+}
+
+
 def robots():
     out = [Robot("gen3", "Kinova Gen3 7-DoF, the project's JSON-LD model (models/kinova-gen3)", "jsonld")]
+    out += [Robot(n, d, "jsonld") for n, d in JSONLD_ROBOTS.items()]
     out += [Robot(n, d, "urdf") for n, (_p, d) in URDF_ROBOTS.items()]
     return out
 
@@ -47,6 +55,9 @@ def model_files(robot, workdir):
     if robot == "gen3":
         return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
             {q.stem: q for q in sorted((ROOT / "models" / "queries").glob("*.jsonld"))}
+    if robot in JSONLD_ROBOTS:
+        folder = ROOT / "models" / robot
+        return sorted(folder.glob("*.jsonld")), {q.stem: q for q in sorted((folder / "queries").glob("*.jsonld"))}
     from translator.urdf import import_urdf
     files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
     models = [f for f in files if "queries" not in f.parts]

@@ -1,52 +1,73 @@
 % drivers.lp -- hybrid dynamics after Vereshchagin: motion drivers on top of the articulated-body sweeps.
 %
-% Drivers (from the query): external wrenches (a runtime input each, in the axes of the segment they act
-% on) and Cartesian acceleration constraints (a unit constraint force d, the acceleration energy
-% beta = d . acc an input). Feed-forward joint torques are the tau input of ABA.
-% Each driver K is propagated inward on its own (lists, not sums): its force at segment R is
-%   d(K, s_K) = its own force;   d(K, Rp) = X_R^-* (d(K, R) - U_R D_R^-1 S^T d(K, R))
-% so that every propagated force stays related to its driver. With sd = S^T d:
-%   ut(R)   = u(R) + sum over external wrenches K at R of sd(K, R)        (known forces)
-%   e(K)    = d(K, root) . acc(root) + sum over R of [ d.c - sd D^-1 U.c + sd D^-1 ut(R) ]
-%   L(K,K') = sum over R of sd(K, R) D^-1 sd(K', R)
-%   L nu = beta - e        (the constraint-space solve, LAPACK)
-%   final:  uc(R) = ut(R) + sum over constraints K at R of sd(K, R) nu(K); then ABA's final sweep with
-%           uc (or ut when there are no constraints).
+% Drivers: external wrenches (a runtime input each, in the axes of the segment they act on), Cartesian
+% acceleration constraints from the query (a unit constraint force d; the acceleration energy
+% beta = d . acc is an input) and the loop constraints of every cut joint (loops.lp). Feed-forward
+% joint torques are ABA's tau input. Every driver instance I (an external wrench, or one side of a
+% constraint) is propagated inward on its own (lists, not sums), so every propagated force stays
+% related to its driver:
+%   d(I, s_I) = its own force;   d(I, Rp) = X_R^-* (d(I, R) - U_R D_R^-1 S^T d(I, R))
+% With sd = S^T d (in the joint's +axis coordinate, see articulated.lp):
+%   ut(R)   = u(R) + sum of sd(I, R) over the external wrenches I at R          (known forces)
+%   e(K)    = sum over K's instances I of [ d(I, root) . acc(root)
+%                                           + sum over R of d.c - sd D^-1 U.c + sd D^-1 ut(R) ]
+%   L(K,K') = sum over R, instances I of K and I' of K' at R of sd(I, R) D^-1 sd(I', R)
+%   L nu = rhs - e      rhs = beta (query constraints) or the joint's velocity-product term (loops)
+%   final:  uc(R) = ut(R) + sum of sd(I, R) nu(K) over constraint instances I of K at R; ABA's final
+%           sweep uses uc (or ut without constraints).
+% The solve is Cholesky (LAPACK dposv) for query constraints, minimum-norm least squares (dgelss)
+% when there are loops: a planar loop in 3D names more constraint directions than it removes.
 
-% hd_driver(K, Kind, R): driver K of the query acts on segment reference frame R.
+% hd_driver(K, Kind, R): query driver K acts on segment reference frame R.
 hd_driver(K, Kind, R) :- driver(_, K, Kind, R), segment_ref(R), active(drivers).
 error(driver_frame, K, F) :- driver(_, K, _, F), not segment_ref(F).
 error(driver_unsupported, K, S) :- driver(Q, K, acceleration_constraint, _), solver(Q, S), S != hd.
+
+% constraint(K): K is solved for; rhs_kind(K, beta | loop).
 constraint(K) :- hd_driver(K, acceleration_constraint, _).
-external(K) :- hd_driver(K, external_wrench, _).
+constraint(K) :- loop_constraint(K, _, _, _).
+rhs_kind(K, beta) :- hd_driver(K, acceleration_constraint, _).
+rhs_kind(K, loop) :- loop_constraint(K, _, _, _).
+has_loops :- loop_constraint(_, _, _, _).
 
-% drv_at(K, R): driver K's force reaches segment R (its own segment and every ancestor segment).
-drv_at(K, R) :- hd_driver(K, _, R).
-drv_at(K, Rp) :- drv_at(K, R), seg_parent(R, Rp).
+% instance(I, Kind, R, V, K): driver instance I acts on segment R with force variable V, for driver K.
+instance(K, external, R, fext(K), K) :- hd_driver(K, external_wrench, R).
+instance(K, constraint, R, cdir(K), K) :- hd_driver(K, acceleration_constraint, R).
+instance(side(K, of), constraint, Ro, cdir(K), K) :- loop_constraint(K, J, _, _), cut_segments(J, Ro, _).
+instance(side(K, wrt), constraint, Rw, cdir_wrt(K), K) :- loop_constraint(K, J, _, _), cut_segments(J, _, Rw).
+external(I) :- instance(I, external, _, _, _).
+of_constraint(I, K) :- instance(I, constraint, _, _, K).
 
-% drv_force(K, R, V): the variable holding driver K's force at segment R.
-drv_force(K, R, fext(K)) :- hd_driver(K, external_wrench, R).
-drv_force(K, R, cdir(K)) :- hd_driver(K, acceleration_constraint, R).
-drv_force(K, R, d(K, R)) :- drv_at(K, R), not hd_driver(K, _, R).
+% drv_at(I, R): instance I's force reaches segment R (its own segment and every ancestor segment).
+drv_at(I, R) :- instance(I, _, R, _, _).
+drv_at(I, Rp) :- drv_at(I, R), seg_parent(R, Rp).
 
-% list_size(R, N) / list_index(R, K, I): the drivers at segment R form a list of N entries; K is entry I.
-list_size(R, N) :- drv_at(_, R), N = #count{ K : drv_at(K, R) }.
-list_index(R, K, I) :- drv_at(K, R), I = #count{ K2 : drv_at(K2, R), K2 < K }.
+% drv_force(I, R, V): the variable holding instance I's force at segment R.
+drv_force(I, R, V) :- instance(I, _, R, V, _).
+drv_force(I, R, d(I, R)) :- drv_at(I, R), not instance(I, _, R, _, _).
 
-% cindex(K, I): constraint K is row/column I of the constraint-space system of size m.
-cindex(K, I) :- constraint(K), I = #count{ K2 : constraint(K2), K2 < K }.
+% list_size(R, N) / list_index(R, I, X): the instances at segment R form a list of N entries; I is entry X.
+list_size(R, N) :- drv_at(_, R), N = #count{ I : drv_at(I, R) }.
+list_index(R, I, X) :- drv_at(I, R), X = #count{ I2 : drv_at(I2, R), I2 < I }.
+
+% cindex(K, X): constraint K is row/column X of the constraint-space system of size M;
+% bindex(K, X): a query constraint's acceleration energy is beta[X].
+cindex(K, X) :- constraint(K), X = #count{ K2 : constraint(K2), K2 < K }.
 constraints(M) :- M = #count{ K : constraint(K) }, M > 0.
+bindex(K, X) :- rhs_kind(K, beta), X = #count{ K2 : rhs_kind(K2, beta), K2 < K }.
+betas(M) :- M = #count{ K : rhs_kind(K, beta) }, M > 0.
 
-var(fext(K), wrench, 6) :- external(K).
+var(fext(K), wrench, 6) :- instance(K, external, _, _, _).
 var(cdir(K), wrench, 6) :- constraint(K).
-constant(cdir(K), constraint_direction(K)) :- constraint(K).
-var(d(K, R), wrench, 6) :- drv_force(K, R, d(K, R)).
-var(sd(K, R), scalar, 1) :- drv_at(K, R), seg_parent(R, _).
+constant(cdir(K), constraint_direction(K)) :- hd_driver(K, acceleration_constraint, _).
+var(d(I, R), wrench, 6) :- drv_force(I, R, d(I, R)).
+var(sd(I, R), scalar, 1) :- drv_at(I, R), seg_parent(R, _).
 var(ut(R), scalar, 1) :- seg_parent(R, _), active(drivers).
 var(uc(R), scalar, 1) :- seg_parent(R, _), constraints(_).
 var(lmat, constraint_matrix, M * M) :- constraints(M).
 var(evec, acceleration_energy, M) :- constraints(M).
-var(beta, acceleration_energy, M) :- constraints(M).
+var(rhs, acceleration_energy, M) :- constraints(M).
+var(beta, acceleration_energy, M) :- betas(M).
 var(nu, constraint_force, M) :- constraints(M).
 
 % ut(R) starts from ABA's u(R) and collects the known driver forces.
@@ -54,22 +75,22 @@ closure(u_total(R), copy_scalar) :- seg_parent(R, _), active(drivers).
 arg(u_total(R), in, u(R)) :- closure(u_total(R), _).
 arg(u_total(R), out, ut(R)) :- closure(u_total(R), _).
 
-closure(driver_project(K, R), joint_project) :- drv_at(K, R), seg_parent(R, _).
-arg(driver_project(K, R), wrench, V) :- closure(driver_project(K, R), _), drv_force(K, R, V).
-arg(driver_project(K, R), out, sd(K, R)) :- closure(driver_project(K, R), _).
-variant(driver_project(K, R), V, X) :- closure(driver_project(K, R), _), seg_variant(R, V, X).
+closure(driver_project(I, R), joint_project) :- drv_at(I, R), seg_parent(R, _).
+arg(driver_project(I, R), wrench, V) :- closure(driver_project(I, R), _), drv_force(I, R, V).
+arg(driver_project(I, R), out, sd(I, R)) :- closure(driver_project(I, R), _).
+variant(driver_project(I, R), V, X) :- closure(driver_project(I, R), _), seg_variant(R, V, X).
 
-closure(driver_u(K, R), add_scalar) :- external(K), drv_at(K, R), seg_parent(R, _).
-arg(driver_u(K, R), in, sd(K, R)) :- closure(driver_u(K, R), _).
-arg(driver_u(K, R), out, ut(R)) :- closure(driver_u(K, R), _).
+closure(driver_u(I, R), add_scalar) :- external(I), drv_at(I, R), seg_parent(R, _).
+arg(driver_u(I, R), in, sd(I, R)) :- closure(driver_u(I, R), _).
+arg(driver_u(I, R), out, ut(R)) :- closure(driver_u(I, R), _).
 
-closure(driver_to_parent(K, R), driver_to_parent) :- drv_at(K, R), seg_parent(R, Rp), drv_at(K, Rp).
-arg(driver_to_parent(K, R), rel, rel(R)) :- closure(driver_to_parent(K, R), _).
-arg(driver_to_parent(K, R), wrench, V) :- closure(driver_to_parent(K, R), _), drv_force(K, R, V).
-arg(driver_to_parent(K, R), sd, sd(K, R)) :- closure(driver_to_parent(K, R), _).
-arg(driver_to_parent(K, R), u_vec, u_vec(R)) :- closure(driver_to_parent(K, R), _).
-arg(driver_to_parent(K, R), dinv, dinv(R)) :- closure(driver_to_parent(K, R), _).
-arg(driver_to_parent(K, R), out, V) :- closure(driver_to_parent(K, R), _), seg_parent(R, Rp), drv_force(K, Rp, V).
+closure(driver_to_parent(I, R), driver_to_parent) :- drv_at(I, R), seg_parent(R, Rp), drv_at(I, Rp).
+arg(driver_to_parent(I, R), rel, rel(R)) :- closure(driver_to_parent(I, R), _).
+arg(driver_to_parent(I, R), wrench, V) :- closure(driver_to_parent(I, R), _), drv_force(I, R, V).
+arg(driver_to_parent(I, R), sd, sd(I, R)) :- closure(driver_to_parent(I, R), _).
+arg(driver_to_parent(I, R), u_vec, u_vec(R)) :- closure(driver_to_parent(I, R), _).
+arg(driver_to_parent(I, R), dinv, dinv(R)) :- closure(driver_to_parent(I, R), _).
+arg(driver_to_parent(I, R), out, V) :- closure(driver_to_parent(I, R), _), seg_parent(R, Rp), drv_force(I, Rp, V).
 
 % The constraint-space system: zeroed once, accumulated per segment, solved at the root.
 closure(hd_init, zero_system) :- constraints(_).
@@ -77,58 +98,69 @@ arg(hd_init, lmat, lmat) :- closure(hd_init, _).
 arg(hd_init, evec, evec) :- closure(hd_init, _).
 variant(hd_init, m, M) :- constraints(M).
 
-closure(energy(K, R), constraint_energy) :- constraint(K), drv_at(K, R), seg_parent(R, _).
-arg(energy(K, R), wrench, V) :- closure(energy(K, R), _), drv_force(K, R, V).
-arg(energy(K, R), sd, sd(K, R)) :- closure(energy(K, R), _).
-arg(energy(K, R), bias, bias_acc(R)) :- closure(energy(K, R), _).
-arg(energy(K, R), u_vec, u_vec(R)) :- closure(energy(K, R), _).
-arg(energy(K, R), dinv, dinv(R)) :- closure(energy(K, R), _).
-arg(energy(K, R), ut, ut(R)) :- closure(energy(K, R), _).
-arg(energy(K, R), out, elem(evec, I)) :- closure(energy(K, R), _), cindex(K, I).
+closure(energy(I, R), constraint_energy) :- of_constraint(I, _), drv_at(I, R), seg_parent(R, _).
+arg(energy(I, R), wrench, V) :- closure(energy(I, R), _), drv_force(I, R, V).
+arg(energy(I, R), sd, sd(I, R)) :- closure(energy(I, R), _).
+arg(energy(I, R), bias, bias_acc(R)) :- closure(energy(I, R), _).
+arg(energy(I, R), u_vec, u_vec(R)) :- closure(energy(I, R), _).
+arg(energy(I, R), dinv, dinv(R)) :- closure(energy(I, R), _).
+arg(energy(I, R), ut, ut(R)) :- closure(energy(I, R), _).
+arg(energy(I, R), out, elem(evec, X)) :- closure(energy(I, R), _), of_constraint(I, K), cindex(K, X).
 
-closure(energy_root(K), constraint_energy_root) :- constraint(K), drv_at(K, R), root(R).
-arg(energy_root(K), wrench, V) :- closure(energy_root(K), _), root(R), drv_force(K, R, V).
-arg(energy_root(K), acc, acc(R)) :- closure(energy_root(K), _), root(R).
-arg(energy_root(K), out, elem(evec, I)) :- closure(energy_root(K), _), cindex(K, I).
+closure(energy_root(I), constraint_energy_root) :- of_constraint(I, _), drv_at(I, R), root(R).
+arg(energy_root(I), wrench, V) :- closure(energy_root(I), _), root(R), drv_force(I, R, V).
+arg(energy_root(I), acc, acc(R)) :- closure(energy_root(I), _), root(R).
+arg(energy_root(I), out, elem(evec, X)) :- closure(energy_root(I), _), of_constraint(I, K), cindex(K, X).
 
-closure(coupling(K1, K2, R), constraint_coupling) :- constraint(K1), constraint(K2), K1 <= K2,
-                                                      drv_at(K1, R), drv_at(K2, R), seg_parent(R, _).
-arg(coupling(K1, K2, R), sd1, sd(K1, R)) :- closure(coupling(K1, K2, R), _).
-arg(coupling(K1, K2, R), sd2, sd(K2, R)) :- closure(coupling(K1, K2, R), _).
-arg(coupling(K1, K2, R), dinv, dinv(R)) :- closure(coupling(K1, K2, R), _).
-arg(coupling(K1, K2, R), out, elem(lmat, I1 * M + I2)) :- closure(coupling(K1, K2, R), _),
-                                                           cindex(K1, I1), cindex(K2, I2), constraints(M).
-arg(coupling(K1, K2, R), out_sym, elem(lmat, I2 * M + I1)) :- closure(coupling(K1, K2, R), _),
-                                                               cindex(K1, I1), cindex(K2, I2), constraints(M).
+% coupling(I1, I2, R): instances I1 <= I2 of constraints K1, K2 meet at segment R.
+closure(coupling(I1, I2, R), constraint_coupling) :- of_constraint(I1, _), of_constraint(I2, _), I1 <= I2,
+                                                      drv_at(I1, R), drv_at(I2, R), seg_parent(R, _).
+arg(coupling(I1, I2, R), sd1, sd(I1, R)) :- closure(coupling(I1, I2, R), _).
+arg(coupling(I1, I2, R), sd2, sd(I2, R)) :- closure(coupling(I1, I2, R), _).
+arg(coupling(I1, I2, R), dinv, dinv(R)) :- closure(coupling(I1, I2, R), _).
+arg(coupling(I1, I2, R), out, elem(lmat, X1 * M + X2)) :- closure(coupling(I1, I2, R), _),
+    of_constraint(I1, K1), of_constraint(I2, K2), cindex(K1, X1), cindex(K2, X2), constraints(M).
+arg(coupling(I1, I2, R), out_sym, elem(lmat, X2 * M + X1)) :- closure(coupling(I1, I2, R), _),
+    of_constraint(I1, K1), of_constraint(I2, K2), cindex(K1, X1), cindex(K2, X2), constraints(M).
+% An instance with itself adds once; two different instances add to (K1,K2) and (K2,K1) (twice when
+% they are the two sides of one loop constraint).
+variant(coupling(I, I, R), once, 1) :- closure(coupling(I, I, R), _).
+
+closure(beta_rhs(K), copy_scalar) :- rhs_kind(K, beta).
+arg(beta_rhs(K), in, elem(beta, X)) :- closure(beta_rhs(K), _), bindex(K, X).
+arg(beta_rhs(K), out, elem(rhs, X)) :- closure(beta_rhs(K), _), cindex(K, X).
 
 closure(constraint_solve, constraint_solve) :- constraints(_).
 arg(constraint_solve, lmat, lmat) :- closure(constraint_solve, _).
 arg(constraint_solve, evec, evec) :- closure(constraint_solve, _).
-arg(constraint_solve, beta, beta) :- closure(constraint_solve, _).
+arg(constraint_solve, rhs, rhs) :- closure(constraint_solve, _).
 arg(constraint_solve, out, nu) :- closure(constraint_solve, _).
 variant(constraint_solve, m, M) :- constraints(M).
+variant(constraint_solve, method, lstsq) :- constraints(_), has_loops.
+variant(constraint_solve, method, spd) :- constraints(_), not has_loops.
 
 % uc(R): ut(R) plus the constraint forces, once their magnitudes are known.
 closure(u_constrained(R), copy_scalar) :- seg_parent(R, _), constraints(_).
 arg(u_constrained(R), in, ut(R)) :- closure(u_constrained(R), _).
 arg(u_constrained(R), out, uc(R)) :- closure(u_constrained(R), _).
 
-closure(constraint_u(K, R), scale_add_scalar) :- constraint(K), drv_at(K, R), seg_parent(R, _).
-arg(constraint_u(K, R), in, sd(K, R)) :- closure(constraint_u(K, R), _).
-arg(constraint_u(K, R), scale, elem(nu, I)) :- closure(constraint_u(K, R), _), cindex(K, I).
-arg(constraint_u(K, R), out, uc(R)) :- closure(constraint_u(K, R), _).
+closure(constraint_u(I, R), scale_add_scalar) :- of_constraint(I, _), drv_at(I, R), seg_parent(R, _).
+arg(constraint_u(I, R), in, sd(I, R)) :- closure(constraint_u(I, R), _).
+arg(constraint_u(I, R), scale, elem(nu, X)) :- closure(constraint_u(I, R), _), of_constraint(I, K), cindex(K, X).
+arg(constraint_u(I, R), out, uc(R)) :- closure(constraint_u(I, R), _).
 
 root_site(R) :- root(R).
 site(hd_init, R, outward, 0) :- closure(hd_init, _), root_site(R).
 site(u_total(R), R, inward, 3) :- closure(u_total(R), _).
-site(driver_project(K, R), R, inward, 4) :- closure(driver_project(K, R), _).
-site(driver_u(K, R), R, inward, 5) :- closure(driver_u(K, R), _).
-site(energy(K, R), R, inward, 6) :- closure(energy(K, R), _).
-site(coupling(K1, K2, R), R, inward, 7) :- closure(coupling(K1, K2, R), _).
-site(driver_to_parent(K, R), R, inward, 8) :- closure(driver_to_parent(K, R), _).
-site(energy_root(K), R, final, 0) :- closure(energy_root(K), _), root_site(R).
+site(driver_project(I, R), R, inward, 4) :- closure(driver_project(I, R), _).
+site(driver_u(I, R), R, inward, 5) :- closure(driver_u(I, R), _).
+site(energy(I, R), R, inward, 6) :- closure(energy(I, R), _).
+site(coupling(I1, I2, R), R, inward, 7) :- closure(coupling(I1, I2, R), _).
+site(driver_to_parent(I, R), R, inward, 8) :- closure(driver_to_parent(I, R), _).
+site(energy_root(I), R, final, 0) :- closure(energy_root(I), _), root_site(R).
+site(beta_rhs(K), R, final, 0) :- closure(beta_rhs(K), _), root_site(R).
 site(constraint_solve, R, final, 1) :- closure(constraint_solve, _), root_site(R).
 site(u_constrained(R), R, final, 2) :- closure(u_constrained(R), _).
-site(constraint_u(K, R), R, final, 3) :- closure(constraint_u(K, R), _).
+site(constraint_u(I, R), R, final, 3) :- closure(constraint_u(I, R), _).
 
 output(nu) :- constraints(_), solver(_, hd).

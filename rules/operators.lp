@@ -42,7 +42,11 @@ role(constraint_energy_root, wrench, in). role(constraint_energy_root, acc, in).
 role(constraint_energy_root, out, acc).
 role(constraint_coupling, sd1, in).  role(constraint_coupling, sd2, in). role(constraint_coupling, dinv, in).
 role(constraint_coupling, out, acc). role(constraint_coupling, out_sym, acc).
-role(constraint_solve, lmat, in).    role(constraint_solve, evec, in).  role(constraint_solve, beta, in).
+role(constraint_solve, lmat, in).    role(constraint_solve, evec, in).  role(constraint_solve, rhs, in).
+role(cut_direction, dir, in).        role(cut_direction, pose_seg, in). role(cut_direction, pose_of, in).
+role(cut_direction, out, out).
+role(cut_drift, dir, in).            role(cut_drift, pose_wrt, in).   role(cut_drift, pose_of, in).
+role(cut_drift, twist_of, in).       role(cut_drift, twist_wrt, in).  role(cut_drift, out, out).
 role(constraint_solve, out, out).
 
 % An argument elem(V, I) is element I of array variable V: it reads or writes V.

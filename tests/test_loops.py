@@ -76,3 +76,164 @@ def test_fivebar_has_one_cut_and_two_ground_joints():
     cuts = [e for e, c in s.ir["traversal"]["edge_class"].items() if c != "tree"]
     assert len(cuts) == 1 and len(s.joints) == 4
     assert f"loop_error_{cuts[0]}" in s.outputs
+
+
+# -- forward dynamics of the closed chain ------------------------------------------------------------
+import pinocchio as pin  # noqa: E402
+
+M_CRANK, M_COUPLER, M_ROCKER = 0.5, 1.2, 0.8
+P = np.block([[np.zeros((3, 3)), np.eye(3)], [np.eye(3), np.zeros((3, 3))]])   # [lin;ang] <-> [ang;lin]
+
+
+def _rod(mass, length, com_x):
+    i_axial = mass * 0.02 ** 2 / 2
+    i_rod = mass * length ** 2 / 12
+    return pin.Inertia(mass, np.array([com_x, 0.0, 0.0]), np.diag([i_axial, i_rod + i_axial / 2, i_rod + i_axial / 2]))
+
+
+def _pin_fourbar():
+    """Pinocchio's model of kinlog's spanning tree of the four-bar, written from the geometry by hand:
+    ground -ja- crank -jb- coupler, and ground -jd- rocker (kinlog walks jd backwards: q_pin = -q)."""
+    m = pin.Model()
+    m.gravity = pin.Motion(np.array([0.0, -9.81, 0.0]), np.zeros(3))
+    ja = m.addJoint(0, pin.JointModelRZ(), pin.SE3.Identity(), "ja")
+    m.appendBodyToJoint(ja, _rod(M_CRANK, A, A / 2), pin.SE3.Identity())
+    jb = m.addJoint(ja, pin.JointModelRZ(), pin.SE3(np.eye(3), np.array([A, 0, 0])), "jb")
+    m.appendBodyToJoint(jb, _rod(M_COUPLER, B, B / 2), pin.SE3.Identity())
+    jd = m.addJoint(0, pin.JointModelRZ(), pin.SE3(np.eye(3), np.array([D, 0, 0])), "jd")
+    m.appendBodyToJoint(jd, _rod(M_ROCKER, C, -C / 2), pin.SE3.Identity())
+    fo = m.addFrame(pin.Frame("rocker_root", jd, pin.SE3(np.eye(3), np.array([-C, 0, 0])), pin.FrameType.OP_FRAME))
+    fw = m.addFrame(pin.Frame("coupler_tip", jb, pin.SE3(np.eye(3), np.array([B, 0, 0])), pin.FrameType.OP_FRAME))
+    return m, fo, fw
+
+
+def _constraint(m, d, q, v, fo, fw):
+    """Rows of the cut's 5 constraints (O = rocker root, W = coupler tip, revolute about z): Jc, gamma."""
+    Dm = np.zeros((6, 5))
+    for k, row in enumerate([0, 1, 3, 4, 5]):      # torque x, y; force x, y, z  ([ang; lin])
+        Dm[row, k] = 1.0
+    pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
+    pin.updateFramePlacements(m, d)
+    pin.computeJointJacobians(m, d, q)
+    JO = P @ pin.getFrameJacobian(m, d, fo, pin.LOCAL)
+    JW = P @ pin.getFrameJacobian(m, d, fw, pin.LOCAL)
+    M_WO = d.oMf[fw].inverse() * d.oMf[fo]                        # pose of O w.r.t. W
+    X_OW = P @ M_WO.inverse().action @ P                          # motion: W coords -> O coords
+    vO = P @ pin.getFrameVelocity(m, d, fo, pin.LOCAL).vector
+    vW = P @ pin.getFrameVelocity(m, d, fw, pin.LOCAL).vector
+    aO = P @ pin.getFrameAcceleration(m, d, fo, pin.LOCAL).vector
+    aW = P @ pin.getFrameAcceleration(m, d, fw, pin.LOCAL).vector
+    rel = vO - X_OW @ vW
+    cross = np.block([[_skew(vO[:3]), np.zeros((3, 3))], [_skew(vO[3:]), _skew(vO[:3])]])
+    Jc = Dm.T @ (JO - X_OW @ JW)
+    gamma = Dm.T @ (cross @ rel) - Dm.T @ (aO - X_OW @ aW)
+    return Jc, gamma
+
+
+def _skew(w):
+    return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+
+
+def _consistent_state(i):
+    """A closed four-bar (q) moving along the loop (qd), in Pinocchio's coordinates [ja, jb, jd]."""
+    r = rng(200 + i)
+    while True:
+        qa = r.uniform(-np.pi, np.pi)
+        b = A * np.array([np.cos(qa), np.sin(qa)])
+        dd = np.array([D, 0.0])
+        if abs(B - C) + 1e-3 < np.linalg.norm(dd - b) < B + C - 1e-3:
+            break
+    c = _circle_intersection(b, B, dd, C)
+    q_pin = np.array([qa, np.arctan2(*(c - b)[::-1]) - qa, np.arctan2(*(dd - c)[::-1])])  # jd_pin = rocker angle
+    return q_pin, r
+
+
+def test_fourbar_forward_dynamics_equals_kkt():
+    s = kinlog.synthesize(_files("fourbar"), query=FOURBAR / "queries" / "fd.jsonld", robot="fourbar")
+    m, fo, fw = _pin_fourbar()
+    d = m.createData()
+    # kinlog joint j <-> Pinocchio velocity index and sign (jd is walked backwards)
+    pin_index = {"ja": (0, 1.0), "jb": (1, 1.0), "jd": (2, -1.0)}
+    to_kl = lambda x: np.array([pin_index[j][1] * x[pin_index[j][0]] for j in s.joints])   # noqa: E731
+    for i in range(100):
+        q, r = _consistent_state(i)
+        Jc0, _ = _constraint(m, d, q, np.zeros(3), fo, fw)
+        null = np.linalg.svd(Jc0)[2][-1]                     # the one-DoF motion of the closed loop
+        v = null * r.uniform(-3, 3)
+        tau = r.uniform(-5, 5, 3)
+        Jc, gamma = _constraint(m, d, q, v, fo, fw)
+        assert np.max(np.abs(Jc @ v)) < 1e-9                # a consistent velocity
+        M = pin.crba(m, d, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.rnea(m, d, q, v, np.zeros(3))
+        K = np.block([[M, -Jc.T], [Jc, np.zeros((5, 5))]])
+        sol = np.linalg.lstsq(K, np.concatenate([tau - h, gamma]), rcond=None)[0]
+        qdd_kkt = sol[:3]
+        out = s(q=to_kl(q), qd=to_kl(v), tau=to_kl(tau))
+        qdd = np.array([pin_index[j][1] * out["qdd"][s.joints.index(j)] for j in ("ja", "jb", "jd")])
+        np.testing.assert_allclose(qdd, qdd_kkt, rtol=1e-9, atol=1e-9)
+        residual = Jc @ qdd - gamma
+        assert np.max(np.abs(residual)) < 1e-9, residual
+
+
+# -- bad topologies -------------------------------------------------------------------------------------
+import json  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+
+def _fourbar_copy(tmp_path, edit):
+    out = tmp_path / "fourbar"
+    (out / "queries").mkdir(parents=True)
+    for f in _files("fourbar") + sorted((FOURBAR / "queries").glob("*.jsonld")):
+        rel = f.relative_to(FOURBAR)
+        (out / rel).write_text(f.read_text())
+    edit(out)
+    return out
+
+
+def _synth(folder, query):
+    r = subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "synth", *sorted(map(str, folder.glob("*.jsonld"))),
+                        "--query", str(query), "--out", str(folder / "out"), "--no-compile"],
+                       capture_output=True, text=True, cwd=ROOT)
+    return r
+
+
+def test_disconnected_model_is_an_error(tmp_path):
+    def cut_joint_d(folder):      # drop jd and jc: the rocker hangs on nothing
+        p = folder / "kin-chain.jsonld"
+        doc = json.loads(p.read_text())
+        doc["@graph"] = [n for n in doc["@graph"] if not n["@id"].startswith(("rob:jd", "rob:jc"))]
+        p.write_text(json.dumps(doc))
+    folder = _fourbar_copy(tmp_path, cut_joint_d)
+    r = _synth(folder, folder / "queries" / "fpk.jsonld")
+    assert r.returncode == 2, r.stderr
+    assert "not connected to the root" in r.stderr and "rocker" in r.stderr and "geometry.jsonld" in r.stderr
+    assert "Traceback" not in r.stderr and not (folder / "out").exists()
+
+
+def test_two_roots_is_an_error(tmp_path):
+    def drop_jd_and_root(folder):
+        p = folder / "kin-chain.jsonld"
+        doc = json.loads(p.read_text())
+        doc["@graph"] = [n for n in doc["@graph"] if not n["@id"].startswith(("rob:jd", "rob:jc"))]
+        p.write_text(json.dumps(doc))
+        # a query without a root: the rules look for frames no edge leads to
+        q = folder / "queries" / "fpk.jsonld"
+        qd = json.loads(q.read_text())
+        del qd["@graph"][0]["root"]
+        q.write_text(json.dumps(qd))
+    folder = _fourbar_copy(tmp_path, drop_jd_and_root)
+    r = kinlog_error(folder)
+    assert "root frames" in r and "exactly one" in r, r
+
+
+def kinlog_error(folder):
+    from kinlog import pipeline
+    from kinlog.errors import KinlogError
+    try:
+        pipeline.synthesize(sorted(folder.glob("*.jsonld")), folder / "queries" / "fpk.jsonld",
+                            validate_models=False)   # the query shape requires a root; the rules must also say why
+    except KinlogError as e:
+        return str(e)
+    raise AssertionError("no error for a model with two roots")

@@ -240,7 +240,9 @@ class _Flattener:
             if name not in SOLVERS:
                 self.fail(q, f"unknown solver {solver}; known: {', '.join('kl:' + s for s in SOLVERS)}", KL.solver)
             fb.add(self.src(q, KL.solver), "solver", str(q), Const(SOLVERS[name]))
-            fb.add(self.src(q, KL.root), "query_root", str(q), str(self.one(q, KL.root)))
+            root = self.one(q, KL.root, required=False)   # without one, the rules find the root frame
+            if root is not None:
+                fb.add(self.src(q, KL.root), "query_root", str(q), str(root))
             acc = self.one(q, KL["base-acceleration"], required=False)
             if acc is not None:
                 fb.add(self.src(q, KL["base-acceleration"]), "base_acceleration", str(q), str(acc))

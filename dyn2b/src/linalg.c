@@ -13,6 +13,9 @@ extern void dgemm_(const char *transa, const char *transb, const int *m,
 extern void dposv_(const char *uplo, const int *n, const int *nrhs, double *a,
                    const int *lda, double *b, const int *ldb, int *info,
                    size_t luplo);
+extern void dgelss_(const int *m, const int *n, const int *nrhs, double *a, const int *lda,
+                    double *b, const int *ldb, double *s, const double *rcond, int *rank,
+                    double *work, const int *lwork, int *info);
 extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
                    int *ipiv, double *b, const int *ldb, int *info);
 
@@ -89,5 +92,18 @@ int dyn2b_solve_general(int n, double *A, double *b, int *ipiv)
     if (n <= 0)
         return n < 0 ? -1 : 0;
     dgesv_(&n, &one, A, &n, ipiv, b, &n, &info);
+    return info;
+}
+
+/* Minimum-norm least squares by SVD (LAPACK dgelss): for the redundant constraints of closed chains
+ * (a planar loop in 3D constrains fewer directions than it names). Singular values below
+ * rcond * s_max count as zero. Work arrays come from the caller (no heap): s[n], work[lwork] with
+ * lwork >= 5 n. A (n x n, column-major) and b are overwritten; b holds the solution. */
+int dyn2b_solve_lstsq(int n, double *A, double *b, double *s, double *work, int lwork)
+{
+    const int one = 1;
+    const double rcond = 1e-10;
+    int rank = 0, info = 0;
+    dgelss_(&n, &n, &one, A, &n, b, &n, s, &rcond, &rank, work, &lwork, &info);
     return info;
 }

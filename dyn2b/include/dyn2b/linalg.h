@@ -31,6 +31,11 @@ int dyn2b_solve_spd(int n, double *A, double *b);
  * Returns LAPACK info: 0 ok, >0 A exactly singular. */
 int dyn2b_solve_general(int n, double *A, double *b, int *ipiv);
 
+/* Minimum-norm least-squares solve of the square system A x = b (LAPACK dgelss, SVD): redundant
+ * constraints (rank-deficient A) still give the unique minimum-norm x. s[n] and work[lwork]
+ * (lwork >= 5 n) are caller-provided. Returns LAPACK's info. */
+int dyn2b_solve_lstsq(int n, double *A, double *b, double *s, double *work, int lwork);
+
 #ifdef __cplusplus
 }
 #endif
