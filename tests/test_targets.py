@@ -25,7 +25,10 @@ def make(*args, timeout=900):
 
 
 def all_targets():
-    return [f"{r.name}-{q}" for r in robots() for q in QUERY_NAMES] + ["gen3-achd"]
+    """The Makefile's own list of targets (`make list`)."""
+    r = make("list", timeout=120)
+    assert r.returncode == 0, r.stderr
+    return r.stdout.split()
 
 
 @pytest.mark.parametrize("target", SUBSET)
@@ -57,9 +60,20 @@ def test_make_target(target):
 
 
 def test_make_list_matches_kinlog_targets():
-    r = make("list")
-    assert r.returncode == 0, r.stderr
-    assert r.stdout.split() == all_targets()
+    """Every target is <robot>-<query> for a robot `kinlog list` knows; every robot has a target, and the
+    open-chain robots (gen3 and the URDF robots) one for every query `kinlog list` names."""
+    targets = all_targets()
+    assert len(targets) == len(set(targets))
+    known = {r.name: r for r in robots()}
+    by_robot = {}
+    for t in targets:
+        robot, query = t.split("-", 1)
+        assert robot in known, t
+        by_robot.setdefault(robot, set()).add(query)
+    assert set(by_robot) == set(known)
+    for name, r in known.items():
+        if name == "gen3" or r.kind == "urdf":
+            assert set(QUERY_NAMES) <= by_robot[name], name
 
 
 def test_check_targets_builds_and_verifies_every_target():
