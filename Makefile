@@ -10,7 +10,7 @@ QUERIES := fpk fvk fak rnea aba
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
 
-.PHONY: all demo test deps venv list check-targets clean bench $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench case-study $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -46,6 +46,11 @@ $(TARGETS): .venv/.stamp $(DYN2B_LIB)
 # make <robot>-<query>-proofs: build the target, then verify its proof bundle independently.
 $(addsuffix -proofs,$(TARGETS)): %-proofs: %
 	$(PY) -m kinlog check-proofs build/$*/proofs --rules rules
+
+# make case-study: the seed paper's case study (issue 9): Gen3 + damping controller + logger on a simulated
+# robot (ABA plant, 1 kHz), 10 s with a push down; build/case-study/log.csv and plot.png.
+case-study: .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m case_study.run --out build/case-study
 
 list: .venv/.stamp
 	@echo $(TARGETS) | tr ' ' '\n'

@@ -19,6 +19,7 @@ they run -- and kinlog's own `kl:` terms (https://w3id.org/kinlog/vocab#) for wh
                    kl:argument (-> kl:Argument: kl:role, kl:data, kl:element) kl:variant
                    (-> kl:Variant: kl:key, kl:int-value | kl:string-value | kl:axis kl:sign kl:direction)
                    kl:reads kl:writes (-> kl:Data) kl:order-sweep kl:order-level kl:order-rank
+                   kl:about (derived, never read back)
                    kl:derivation (-> kl:position, kl:text: the derived_from atoms in order)
 
 IRIs are derived from the IR's stable names: <https://w3id.org/kinlog/algorithms/FUNCTION/data/NAME>,
@@ -168,6 +169,9 @@ def ir_to_jsonld(ir):
                 "kl:writes": [_ref(data_iri(w)) for w in c["writes"]],
                 "kl:order-sweep": c["order"][0], "kl:order-level": c["order"][1], "kl:order-rank": c["order"][2],
                 "kl:derivation": [{"kl:position": i, "kl:text": t} for i, t in enumerate(c["derived_from"])]}
+        about = sorted(a for a in set(_IRI_IN_TERM.findall(c["term"])) if ":" in a)
+        if about:
+            node["kl:about"] = [_ref(a) for a in about]
         if _extras(c, CLOSURE_KEYS):
             node["kl:extra"] = _extras(c, CLOSURE_KEYS)
         graph.append(node)
