@@ -62,6 +62,24 @@ def synthesize(out):
     return control.ir, plant.ir, dist.ir
 
 
+def sparql_splice(out, ruled_ir):
+    """The same logger, spliced by SPARQL UPDATE into the unlogged algorithm's RDF model; must equal the
+    IR the rules derived. Writes algorithm-unlogged.jsonld and algorithm-spliced.jsonld."""
+    from extensions.model import logger_spec
+    from extensions.sparql_logger import insert_logger
+    base = ext.case_study(logger=False).ir
+    doc = algorithm_rdf.ir_to_jsonld(base)
+    (out / "algorithm-unlogged.jsonld").write_text(json.dumps(doc, indent=1) + "\n")
+    g = algorithm_rdf.jsonld_to_graph(doc)
+    for lg, after, entries in logger_spec(load_models([CS / "logger.jsonld"])):
+        insert_logger(g, lg, after, entries)
+    (out / "algorithm-spliced.jsonld").write_text(json.dumps(algorithm_rdf.graph_to_jsonld(g), indent=1) + "\n")
+    spliced = algorithm_rdf.graph_to_ir(g)
+    if spliced != ruled_ir:
+        raise SystemExit("the SPARQL splice and rules/ext_logger.lp disagree on the logger")
+    return g
+
+
 def scenario_header(ir, plant_ir, dist_ir, sc):
     log, cols = log_columns(ir)
     nj = len(ir["joints"])
@@ -157,7 +175,8 @@ def main(argv=None):
     sim, ir, sc = prepare(out)
     csv = simulate(sim, out / "log.csv", args.duration)
     print(f"wrote {csv}")
-    g = algorithm_rdf.jsonld_to_graph(json.loads((out / "algorithm.jsonld").read_text()))
+    g = sparql_splice(out, ir)
+    print("logger: the SPARQL splice gives the IR rules/ext_logger.lp derives")
     stats = algorithm_rdf.statistics(g)
     (out / "algorithm-stats.json").write_text(json.dumps(stats, indent=1) + "\n")
     print(f"algorithm: {sum(stats['closures_per_operator'].values())} closures, {stats['data_bytes']} bytes of data; "
