@@ -513,3 +513,10 @@ def test_api_named_query_on_jsonld_model():
     """kinlog.synthesize(models, query="fpk") on JSON-LD: the API finds the root frame by rule."""
     solver = kinlog.synthesize(sorted(GEN3.glob("*.jsonld")), query="fpk")
     assert len(solver.joints) == 7 and any(k.startswith("pose_") for k in solver.outputs)
+
+
+@pytest.mark.xfail(strict=True, reason="kinlog/api.py _root_frame loads the models without the caller's "
+                   "context_map, so a named query on context-mapped (upstream) models fails on an unmapped context")
+def test_api_named_query_uses_the_context_map():
+    solver = kinlog.synthesize(upstream_files(), query="fpk", context_map=UPSTREAM_CONTEXTS)
+    assert len(solver.joints) == 7

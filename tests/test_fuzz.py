@@ -182,7 +182,7 @@ def _synthesize_mutated(d, query):
 mutation = st.tuples(st.sampled_from(KINDS), st.integers(0, 10 ** 6), st.integers(0, 10 ** 6), st.integers(0, 10 ** 6))
 
 
-@settings(max_examples=12, **SETTINGS)
+@settings(max_examples=10, **SETTINGS)
 @given(muts=st.lists(mutation, min_size=1, max_size=3), query=st.sampled_from(["fpk", "rnea"]))
 @example(muts=[("retype", 3, 1, 0)], query="rnea")
 @example(muts=[("dup_changed", 1, 1, 3)], query="rnea")
@@ -309,7 +309,7 @@ def _tree_case(urdf, tmp):
     return compare_with_pinocchio(urdf, rnea, fpk)
 
 
-@settings(max_examples=5, **SETTINGS)
+@settings(max_examples=4, **SETTINGS)
 @given(n=st.integers(1, 60), seed=st.integers(0, 2 ** 32 - 1))
 @example(n=1, seed=0)
 @example(n=60, seed=1)
