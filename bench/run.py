@@ -149,10 +149,14 @@ def _kinlog_models(case, work):
 CASES = [
     {"name": "gen3-fpk", "robot": "gen3", "query": "fpk", "kind": "FPK",
      "what": "Gen3 FPK (every frame) vs forwardKinematics(q)"},
+    {"name": "gen3-fpk-links", "robot": "gen3", "query": "fpk", "kind": "FPK", "links_only": True,
+     "what": "Gen3 FPK, only the 7 link poses Pinocchio computes (query pose-of)"},
     {"name": "gen3-rnea", "robot": "gen3", "query": "rnea", "kind": "RNEA", "what": "Gen3 RNEA vs rnea"},
     {"name": "gen3-aba", "robot": "gen3", "query": "aba", "kind": "ABA", "what": "Gen3 ABA vs aba"},
     {"name": "panda7-fpk", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK",
      "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, FPK"},
+    {"name": "panda7-fpk-links", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK", "links_only": True,
+     "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, FPK of the 7 link poses"},
     {"name": "panda7-rnea", "robot": "panda7", "urdf": "panda", "query": "rnea", "kind": "RNEA",
      "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, RNEA"},
     {"name": "panda9-rnea", "robot": "panda", "urdf": "panda", "query": "rnea", "kind": "RNEA",
@@ -195,13 +199,26 @@ def prepare_case(case):
     models, qfile = _kinlog_models(case, d)
     # Validation does not change the generated code; it is timed separately (synthesis speed).
     syn = pipeline.synthesize(models, qfile, robot=case["robot"], query=case["query"], validate_models=False)
+    model = _pin_model(case)
+    if case.get("links_only"):
+        # the same query with pose-of = the child link of every Pinocchio joint: the work of forwardKinematics
+        iris = []
+        for j in range(1, model.njoints):
+            link = c_identifier(_child_link(model, j))
+            var = syn.ir["variables"][_pose_output(list(syn.ir["variables"]), link)]
+            iris.append(re.match(r'pose\("(.*)"\)', var["term"]).group(1))
+        doc = json.loads(Path(qfile).read_text())
+        node = next(n for n in doc["@graph"] if n.get("@type") == "Query")
+        node["pose-of"] = iris
+        qfile = d / "query-links.jsonld"
+        qfile.write_text(json.dumps(doc, indent=1))
+        syn = pipeline.synthesize(models, qfile, robot=case["robot"], query="fpk_links", validate_models=False)
     gen = d / "gen"
     pipeline.write_outputs(syn, gen, compile_lib=False)
     itf = json.loads((gen / "interface.json").read_text())
     if itf["out_size"] == 0:
         raise SkipCase(f"kinlog's {case['query']} solver has no outputs yet (empty {itf['function']}_out: "
                        f"{len(syn.ir['schedule'])} closures) -- nothing to time")
-    model = _pin_model(case)
     dump_pin_model(model, d / "model.txt")
 
     # joint correspondence
@@ -224,10 +241,7 @@ def prepare_case(case):
         offs = []
         for j in range(1, model.njoints):
             link = c_identifier(_child_link(model, j))
-            cands = [n for n in outs if n == f"pose_{link}_root" or n.endswith(f"_{link}_root") and n.startswith("pose_")]
-            if not cands:
-                raise SkipCase(f"no kinlog pose output for link {link}")
-            offs.append(outs[min(cands, key=len)]["offset"])
+            offs.append(outs[_pose_output(list(outs), link)]["offset"])
         glue.append(f"static const int POSE_OFF[] = {{{', '.join(map(str, offs))}}};")
         glue.append("#define OUT_OFF 0")
     else:
@@ -257,6 +271,13 @@ def prepare_case(case):
     return d
 
 
+def _pose_output(names, link):
+    cands = [n for n in names if n == f"pose_{link}_root" or n.endswith(f"_{link}_root") and n.startswith("pose_")]
+    if not cands:
+        raise SkipCase(f"no kinlog pose output for link {link}")
+    return min(cands, key=len)
+
+
 class SkipCase(Exception):
     pass
 
@@ -268,15 +289,19 @@ PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba"}
 def pin_side_object(kind, mode):
     """bench/pin_side.cpp compiled for one algorithm and mode (cached: Pinocchio's headers take ~1 min)."""
     obj = OUT / "pin" / f"pin_side_{kind.lower()}_{mode}.o"
-    srcs = [BENCH / "pin_side.cpp", BENCH / "pin_side.h", BENCH / "pinmodel.hpp", Path(__file__)]
-    if obj.exists() and obj.stat().st_mtime > max(p.stat().st_mtime for p in srcs):
+    srcs = [BENCH / "pin_side.cpp", BENCH / "pin_side.h", BENCH / "pinmodel.hpp"]
+    cmd = [CXX, *cxx_flags(mode == "lib"), f"-DPIN_KIND={KIND_NUM[kind]}", f'-DPIN_MODE_STR="{mode}"', "-c",
+           BENCH / "pin_side.cpp", "-o"]
+    stamp = obj.with_suffix(".cmd")
+    if obj.exists() and obj.stat().st_mtime > max(p.stat().st_mtime for p in srcs) and stamp.exists() \
+            and stamp.read_text() == " ".join(map(str, cmd)):
         return obj
     obj.parent.mkdir(parents=True, exist_ok=True)
     log(f"bench: compiling Pinocchio side {kind} ({mode})")
     tmp = obj.with_suffix(f".tmp{os.getpid()}.o")
-    run([CXX, *cxx_flags(mode == "lib"), f"-DPIN_KIND={KIND_NUM[kind]}", f'-DPIN_MODE_STR="{mode}"', "-c",
-         BENCH / "pin_side.cpp", "-o", tmp])
+    run([*cmd, tmp])
     os.replace(tmp, obj)
+    stamp.write_text(" ".join(map(str, cmd)))
     return obj
 
 
