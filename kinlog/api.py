@@ -11,13 +11,12 @@ import ctypes
 import hashlib
 import json
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from kinlog import pipeline
-from kinlog.errors import KinlogError
+from kinlog.errors import KinlogError, QueryError
 
 ROOT = Path(__file__).resolve().parent.parent
 DYNAMICS = ("rnea", "aba", "hd")   # queries a URDF's default gravity applies to
@@ -79,7 +78,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     models: a URDF path, or one or more JSON-LD model files.
     query: a solver name (fpk, fvk, fak, rnea, aba) or a query .jsonld file.
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
-    gravity: for named dynamics queries, the gravity vector in the root frame (default (0,0,-9.81) for URDF).
+    gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
+        base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -95,47 +95,66 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     target = CACHE / key
     if cache and (target / "interface.json").exists():
         return Solver(target)
-    with tempfile.TemporaryDirectory(prefix="kinlog-") as tmp:
-        tmp = Path(tmp)
-        if len(models) == 1 and models[0].suffix.lower() == ".urdf":
-            from translator.urdf import import_urdf
-            model_files, robot = _import(models[0], tmp, robot)
-            if gravity is None and str(query) in DYNAMICS:
-                gravity = (0.0, 0.0, -9.81)
+    q = Path(str(query))
+    named = q.suffix not in (".jsonld", ".json")
+    if not named:
+        if not q.exists():
+            raise KinlogError(f"{q}: no such file")
+        if outputs or gravity is not None or root is not None:
+            raise QueryError("outputs=, gravity= and root= apply to a named query (fpk, rnea, ...); "
+                             f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
+    # Generated inputs (an imported URDF, a named query) stay next to the cache entry, so that an error
+    # message names a file that still exists.
+    work = CACHE / "inputs" / key
+    work.mkdir(parents=True, exist_ok=True)
+    if len(models) == 1 and models[0].suffix.lower() == ".urdf":
+        model_files, robot = _import(models[0], work, robot)
+    else:
+        model_files = models
+    if named:
+        if root is None:
+            root = _root_frame(model_files)
+        if gravity is None and str(query) in DYNAMICS:
+            base = _base_acceleration(model_files)
+            gravity = None if base else (0.0, 0.0, -9.81)
         else:
-            model_files = models
-        qfile = _query_file(query, tmp, root, outputs, gravity, model_files)
-        syn = pipeline.synthesize(model_files, qfile, robot=robot or pipeline.default_robot_name(models),
-                                  query=Path(str(query)).name.split(".")[0], context_map=context_map)
+            base = None
+        q = pipeline.write_query(work / f"{query}.jsonld", str(query), root=root, outputs=outputs,
+                                 gravity=gravity, base_acceleration=base)
+    syn = pipeline.synthesize(model_files, q, robot=robot or pipeline.default_robot_name(models),
+                              query=Path(str(query)).name.split(".")[0], context_map=context_map)
+    try:
         pipeline.write_outputs(syn, target)
+    except OSError:
+        if not (target / "interface.json").exists():   # another process finished the same entry first
+            raise
     return Solver(target)
 
 
-def _import(urdf, tmp, robot):
+def _import(urdf, work, robot):
     from translator.urdf import import_urdf
-    files = import_urdf(urdf, tmp / "model")
+    files = import_urdf(urdf, work / "model")
     robot = robot or urdf.stem
     return [f for f in files if "queries" not in Path(f).parts], robot
 
 
-def _query_file(query, tmp, root, outputs, gravity, model_files):
-    q = Path(str(query))
-    if q.suffix in (".jsonld", ".json"):
-        if not q.exists():
-            raise KinlogError(f"{q}: no such query file")
-        return q
-    if root is None:
-        root = _root_frame(model_files)
-    return pipeline.write_query(tmp / f"{query}.jsonld", str(query), root=root, outputs=outputs, gravity=gravity)
+def _facts(model_files):
+    from translator.facts import flatten
+    from translator.load import load_models
+    return flatten(load_models(model_files))
 
 
 def _root_frame(model_files):
     """The root frame of a model (a query names it; SHACL requires one), found by the rules."""
     from datalog import engine
-    from translator.facts import flatten
-    from translator.load import load_models
-    facts = flatten(load_models(model_files))
-    roots = sorted(r for (r,) in engine.run(facts.text()).get("root"))
+    roots = sorted(r for (r,) in engine.run(_facts(model_files).text()).get("root"))
     if len(roots) != 1:
-        raise KinlogError(f"cannot pick a root frame for gravity: the model has {len(roots)} ({', '.join(roots)})")
+        raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
+                         f"({', '.join(roots) or 'none'}); pass root= or give a query file with kl:root")
     return roots[0]
+
+
+def _base_acceleration(model_files):
+    """The model's own base acceleration (e.g. a mounting's gravity compensation), if it has exactly one."""
+    accs = _facts(model_files).table("acceleration_coord")
+    return accs[0][0] if len(accs) == 1 else None

@@ -89,10 +89,10 @@ def cmd_check_proofs(args):
 
 
 def cmd_list(args):
-    from kinlog.targets import robots, QUERY_NAMES
+    from kinlog.targets import robots, robot_queries
     for robot in robots():
         print(f"{robot.name:12s} {robot.description}")
-    print("queries: " + " ".join(QUERY_NAMES))
+        print(f"{'':12s} make targets: {' '.join(f'{robot.name}-{q}' for q in robot_queries(robot.name))}")
     return 0
 
 

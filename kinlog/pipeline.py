@@ -29,7 +29,7 @@ class Synthesis:
         self.facts, self.model, self.ir, self.files, self.timings = facts, model, ir, files, timings
 
 
-def write_query(path, solver, root=None, outputs=None, gravity=None):
+def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None):
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
@@ -47,6 +47,8 @@ def write_query(path, solver, root=None, outputs=None, gravity=None):
                "https://comp-rob2b.github.io/metamodels/geometry/coordinates#linear-acceleration": {"@list": [-float(g) for g in gravity]}}
         graph.append(acc)
         node["kl:base-acceleration"] = {"@id": acc["@id"]}
+    elif base_acceleration is not None:
+        node["kl:base-acceleration"] = {"@id": base_acceleration}
     kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of"}
     for kind, iri in outputs or []:
         if kind not in kinds:

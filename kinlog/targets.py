@@ -50,6 +50,15 @@ def robots():
     return out
 
 
+def robot_queries(robot):
+    """The queries `make <robot>-<query>` offers for a robot."""
+    if robot == "gen3":
+        return QUERY_NAMES + ["achd"]
+    if robot in JSONLD_ROBOTS:
+        return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
+    return list(QUERY_NAMES)
+
+
 def model_files(robot, workdir):
     """(model files, {query: query file}) for a robot; URDF robots are imported into workdir first."""
     if robot == "gen3":
@@ -83,7 +92,7 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["list"]:
         for r in robots():
-            print(" ".join(f"{r.name}-{q}" for q in QUERY_NAMES))
+            print(" ".join(f"{r.name}-{q}" for q in robot_queries(r.name)))
         return 0
     robot, query, out = argv
     try:

@@ -411,9 +411,6 @@ def test_api_jsonld_models(tmp_path):
     assert out and all(isinstance(v, np.ndarray) for v in out.values())
 
 
-# Known API bugs (kinlog/api.py), kept as strict xfails so they are fixed on purpose.
-
-@pytest.mark.xfail(strict=True, reason="api: a missing query file says 'no such query file', the CLI 'no such file'")
 def test_api_missing_query_file_message(tmp_path):
     q = tmp_path / "nope.jsonld"
     with pytest.raises(KinlogError) as e:
@@ -421,11 +418,14 @@ def test_api_missing_query_file_message(tmp_path):
     assert str(e.value) == cli_error("synth", *gen3(), "--query", q, "--out", tmp_path / "o")
 
 
-@pytest.mark.xfail(strict=True, reason="api: outputs= is silently ignored when the query is a .jsonld file")
-def test_api_outputs_with_query_file():
+def test_api_outputs_with_query_file_is_an_error():
+    """outputs= belongs to named queries; with a query file it must not be silently ignored."""
     iri = "https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root"
-    s = kinlog.synthesize(gen3_files(), query=QUERIES / "fpk.jsonld", outputs=[("pose", iri)])
-    assert len(s.outputs) == 1
+    with pytest.raises(KinlogError) as e:
+        kinlog.synthesize(gen3_files(), query=QUERIES / "fpk.jsonld", outputs=[("pose", iri)])
+    assert "kl:pose-of" in str(e.value)
+    s = kinlog.synthesize(gen3_files(), query="fpk", outputs=[("pose", iri)])
+    assert list(s.outputs) == ["pose_link3_root"]
 
 
 def test_explain_help_examples_run():
