@@ -153,10 +153,14 @@ def test_top_level_help_lists_subcommands():
 def test_list():
     r = kl("list")
     assert r.returncode == 0, r.stderr
-    from kinlog.targets import QUERY_NAMES, robots
+    from kinlog.targets import robot_queries, robots
     for robot in robots():
         assert re.search(rf"^{robot.name}\s+\S", r.stdout, re.M), robot.name
-    assert "queries: " + " ".join(QUERY_NAMES) in r.stdout
+        assert " ".join(f"{robot.name}-{q}" for q in robot_queries(robot.name)) in r.stdout
+    make = subprocess.run(["make", "-s", "list"], capture_output=True, text=True, cwd=ROOT)
+    listed = set(make.stdout.split())
+    for robot in robots():          # every target `kinlog list` names is a make target
+        assert {f"{robot.name}-{q}" for q in robot_queries(robot.name)} <= listed
 
 
 def test_quiet_everywhere(tmp_path):
