@@ -2,23 +2,16 @@
 facts (the translator's plus extensions.model's) -> rules/*.lp and extensions/rules/*.lp on clingo ->
 IR (kinlog's build_ir, then the extension parameters folded into constants) -> C.
 
-This mirrors kinlog.pipeline.synthesize, which has no hook for extension facts, extra rule files or
-extension constant folding (see the report of issue 9 for the change that would make this a call).
+kinlog.pipeline.synthesize does the work; this module supplies the extension's facts, rules and
+constant folding through its hooks.
 """
-import time
 from pathlib import Path
 
-from codegen import emit
-from codegen.ir import build_ir
-from codegen.names import c_identifier
 from datalog import engine
 from datalog.engine import term_text
 from extensions.model import add_extension_facts
 from kinlog import pipeline
-from kinlog.errors import KinlogError, QueryError
-from translator.facts import flatten
-from translator.load import load_models
-from translator.validate import validate
+from kinlog.errors import QueryError
 
 ROOT = Path(__file__).resolve().parent.parent
 EXTENSION_RULES = ROOT / "extensions" / "rules"
@@ -48,25 +41,9 @@ def fold_extension_constants(ir, model, fb):
 
 def synthesize(model_files, query_file, extension_files=(), robot=None, query=None, context_map=None):
     """A pipeline.Synthesis for robot + query + extension models (write it with pipeline.write_outputs)."""
-    t = {"start": time.perf_counter()}
-    paths = [Path(p) for p in list(model_files) + [query_file] + list(extension_files)]
-    for p in paths:
-        if not p.exists():
-            raise KinlogError(f"{p}: no such file")
-    loaded = load_models(paths, context_map)
-    validate(loaded)
-    fb = flatten(loaded)
-    add_extension_facts(loaded, fb)
-    t["facts"] = time.perf_counter()
-    model = engine.run(fb.text(), files=rule_files())
-    t["rules"] = time.perf_counter()
-    robot = c_identifier(robot or pipeline.default_robot_name(model_files))
-    query = c_identifier(query or Path(query_file).name.split(".")[0])
-    ir = build_ir(model, fb, robot, query)
-    fold_extension_constants(ir, model, fb)
-    files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
-    t["emit"] = time.perf_counter()
-    return pipeline.Synthesis(fb, model, ir, files, {k: round(t[k] - t["start"], 4) for k in t if k != "start"})
+    return pipeline.synthesize(model_files, query_file, robot=robot, query=query, context_map=context_map,
+                               extension_files=extension_files, fact_hooks=[add_extension_facts],
+                               rule_files=rule_files(), ir_hooks=[fold_extension_constants])
 
 
 def gen3_files():

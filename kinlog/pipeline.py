@@ -59,11 +59,13 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
 
 
 def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True,
-               check_errors=True):
+               check_errors=True, extension_files=(), fact_hooks=(), rule_files=None, ir_hooks=()):
     """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files.
-    With check_errors=False a model the rules find errors in still returns (IR None), for `explain`."""
+    With check_errors=False a model the rules find errors in still returns (IR None), for `explain`.
+    Application extensions (extensions/) add model files, facts (fact_hooks(loaded, facts)), rule files
+    and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own."""
     t = {"start": time.perf_counter()}
-    paths = [Path(p) for p in model_files] + [Path(query_file)]
+    paths = [Path(p) for p in model_files] + [Path(query_file)] + [Path(p) for p in extension_files]
     for p in paths:
         if not p.exists():
             raise KinlogError(f"{p}: no such file")
@@ -73,16 +75,20 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
         validate(loaded)
     t["validate"] = time.perf_counter()
     facts = flatten(loaded)
+    for hook in fact_hooks:
+        hook(loaded, facts)
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
     t["facts"] = time.perf_counter()
-    model = engine.run(facts.text())
+    model = engine.run(facts.text(), files=rule_files)
     t["rules"] = time.perf_counter()
     robot = c_identifier(robot or default_robot_name(model_files))
     query = c_identifier(query or Path(query_file).name.split(".")[0])
     if not check_errors and model.get("error"):
         return Synthesis(facts, model, None, {}, {})
     ir = build_ir(model, facts, robot, query)
+    for hook in ir_hooks:
+        ir = hook(ir, model, facts)
     files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
     t["emit"] = time.perf_counter()
     timings = {k: round(t[k] - t["start"], 4) for k in t if k != "start"}
