@@ -544,13 +544,14 @@ def report(rows, notes, synth, trees):
               ", ".join(f"{k} {v:.3f}" for k, v in synth["imports"].items()), ""]
         results["synth-warm"], results["synth-cold"] = synth["warm"][0], synth["cold"][0]
     if trees:
-        L += ["## Synthetic N-joint trees (in-process; stage times cumulative from start, s; no SHACL)", "",
+        L += ["## Synthetic N-joint trees (in-process; duration of each stage, s; no SHACL)", "",
               "| N | closures | URDF import | load | facts | rules | emit (total) | SHACL cold (separate) |",
               "|---|---|---|---|---|---|---|---|"]
         for t in trees:
             tm = t["timings"]
-            L.append(f"| {t['n']} | {t['closures']} | {t['import']:.3f} | {tm['load']:.3f} | {tm['facts']:.3f} | "
-                     f"{tm['rules']:.3f} | {tm['emit']:.3f} | {_f(t.get('validate_cold'), '{:.2f}')} |")
+            L.append(f"| {t['n']} | {t['closures']} | {t['import']:.3f} | {tm['load']:.3f} | "
+                     f"{tm['facts'] - tm['validate']:.3f} | {tm['rules'] - tm['facts']:.3f} | "
+                     f"{tm['emit'] - tm['rules']:.3f} ({tm['emit']:.3f}) | {_f(t.get('validate_cold'), '{:.2f}')} |")
         big = [t for t in trees if t["n"] == 1000]
         if big:
             results["synth-1000"] = big[0]["timings"]["emit"] + big[0]["import"] + \
