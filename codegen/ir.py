@@ -36,6 +36,7 @@ class ConstantFolder:
         self.offset = {f: (p, x, d) for f, p, x, d in model.get("static_offset")}
         self.seg = {f: r for f, r in model.get("seg")}
         self._cache = {}
+        self._inertia_rows = None
 
     def static_pose(self, x):
         """(R, p) of pose X: its 'of' frame w.r.t. its 'wrt' frame."""
@@ -73,9 +74,11 @@ class ConstantFolder:
     def segment_inertia(self, r):
         """[I(9) about R's origin in R's axes, h = m c (3), m] summed over the bodies of segment R."""
         I, h, m = np.zeros((3, 3)), np.zeros(3), 0.0
-        for rr, _b, ic, s, yc, w, ps in sorted(self.m.get("segment_inertia"), key=repr):
-            if rr != r:
-                continue
+        if self._inertia_rows is None:
+            self._inertia_rows = {}
+            for row in sorted(self.m.get("segment_inertia"), key=repr):
+                self._inertia_rows.setdefault(row[0], []).append(row)
+        for _r, _b, ic, s, yc, w, ps in self._inertia_rows.get(r, ()):
             n = self.fb.numbers[ic]
             mass = n["mass"]
             Ic = np.array([[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]])
@@ -110,7 +113,9 @@ def _quantity_index(model):
 
 def build_ir(model, fb, robot, query):
     """The IR of the needed closures; raises on model errors the rules derived."""
-    errors = sorted(model.get("error"), key=repr)
+    # The most basic problem first: a bad joint explains a split body or a disconnected frame.
+    errors = sorted(model.get("error"), key=lambda e: (ERROR_ORDER.index(str(e[0])) if str(e[0]) in ERROR_ORDER
+                                                       else len(ERROR_ORDER), repr(e)))
     if errors:
         raise _model_error(errors[0], fb, len(errors))
     fold = ConstantFolder(model, fb)
@@ -144,6 +149,7 @@ def build_ir(model, fb, robot, query):
     joints = sorted(joint_seg, key=lambda j: (seg_depth[joint_seg[j][0]], term_name(j), j))
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
+    joint_index = {j: i for i, j in enumerate(joints)}
     terms = set(needed) | needed_vars | set(joints)
     namer = Namer(terms)
 
@@ -156,7 +162,7 @@ def build_ir(model, fb, robot, query):
                  "derived_from": atom_text("var", (v, Sym(q), size))}
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = namer[v.args[0]]
-            entry["index"] = joints.index(v.args[0])
+            entry["index"] = joint_index[v.args[0]]
         if role == "constant":
             k = constants[v]
             entry["init"] = _fold(fold, v, k)
@@ -232,6 +238,10 @@ def _unit_wrench(direction):
     out[(0 if direction.name == "torque" else 3) + "xyz".index(str(direction.args[0]))] = 1.0
     return out
 
+
+ERROR_ORDER = ["unknown_frame", "attachment_count", "unknown_kind", "missing_origin_offset", "missing_axis",
+               "conflicting_axis", "joint_within_body", "frame_in_two_bodies", "unknown_root", "two_roots",
+               "no_root", "disconnected", "body_split"]
 
 MESSAGES = {
     "missing_axis": "joint has no common axis that names a vector of one of its attachment frames",

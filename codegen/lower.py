@@ -111,8 +111,9 @@ def lower(ir):
             vec = axis["direction"] if axis["axis"] == "general" else \
                 [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]
             step["axis_const"] = f"K_axis_{cname}"
-            constants.append({"name": step["axis_const"], "size": 3, "quantity": "unit axis",
-                              "init": ", ".join(_fmt(x) for x in vec)})
+            if axis["axis"] != "general":       # a general axis has its constant from the joint variant
+                constants.append({"name": step["axis_const"], "size": 3, "quantity": "unit axis",
+                                  "init": ", ".join(_fmt(x) for x in vec)})
             step["a"]["axis"] = step["axis_const"]
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"

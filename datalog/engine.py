@@ -45,17 +45,30 @@ def atom_text(pred, args):
     return f"{pred}({','.join(term_text(a) for a in args)})" if args else pred
 
 
-def to_py(sym):
-    if sym.type == clingo.SymbolType.Number:
-        return sym.number
-    if sym.type == clingo.SymbolType.String:
-        return sym.string
-    if sym.type == clingo.SymbolType.Function:
-        args = tuple(to_py(a) for a in sym.arguments)
-        if not sym.name:
-            return args
-        return Fn(sym.name, args) if args else Sym(sym.name)
-    raise KinlogError(f"unexpected clingo symbol {sym}")
+_NUMBER, _STRING, _FUNCTION = clingo.SymbolType.Number, clingo.SymbolType.String, clingo.SymbolType.Function
+
+
+def to_py(sym, memo=None):
+    """A clingo symbol as a Python value; `memo` shares the conversion of repeated subterms (IRIs recur
+    in thousands of atoms, and every access to a clingo symbol is a call into the C library)."""
+    if memo is not None:
+        hit = memo.get(sym)
+        if hit is not None:
+            return hit
+    t = sym.type
+    if t == _NUMBER:
+        out = sym.number
+    elif t == _STRING:
+        out = sym.string
+    elif t == _FUNCTION:
+        args = tuple(to_py(a, memo) for a in sym.arguments)
+        name = sym.name
+        out = (Fn(name, args) if args else Sym(name)) if name else args
+    else:
+        raise KinlogError(f"unexpected clingo symbol {sym}")
+    if memo is not None:
+        memo[sym] = out
+    return out
 
 
 def rule_files(rules_dir=RULES_DIR):
@@ -63,18 +76,28 @@ def rule_files(rules_dir=RULES_DIR):
 
 
 class Model:
-    """The derived relations: pred -> set of argument tuples."""
+    """The derived relations: pred -> set of argument tuples, converted from clingo's symbols on first
+    use (converting every atom costs ~10 us each; a synthesis reads a few relations of many)."""
 
-    def __init__(self, relations, stats):
-        self.relations = relations
+    def __init__(self, symbols, stats):
+        self._symbols = symbols          # pred -> [clingo.Symbol]
+        self._relations = {}
+        self._memo = {}
         self.stats = stats
 
     def get(self, pred):
-        return self.relations.get(pred, set())
+        if pred not in self._relations:
+            memo = self._memo
+            self._relations[pred] = {tuple(to_py(a, memo) for a in sym.arguments) for sym in self._symbols.get(pred, ())}
+        return self._relations[pred]
+
+    @property
+    def relations(self):
+        return {p: self.get(p) for p in self._symbols}
 
     def atoms(self):
-        for pred, rows in self.relations.items():
-            for args in rows:
+        for pred in self._symbols:
+            for args in self.get(pred):
                 yield pred, args
 
 
@@ -91,14 +114,14 @@ def run(facts_text, rules_dir=RULES_DIR, files=None):
     except RuntimeError as e:
         raise KinlogError(f"rules failed to ground: {e}") from None
     t1 = time.perf_counter()
-    relations = {}
+    symbols = {}
     models = 0
     with ctl.solve(yield_=True) as handle:
         for m in handle:
             models += 1
             for sym in m.symbols(atoms=True):
-                relations.setdefault(sym.name, set()).add(tuple(to_py(a) for a in sym.arguments))
+                symbols.setdefault(sym.name, []).append(sym)
     if models != 1:
         raise KinlogError(f"rules have {models} models; a stratified program has exactly one")
-    return Model(relations, {"ground_s": t1 - t0, "solve_s": time.perf_counter() - t1,
-                             "atoms": sum(len(v) for v in relations.values())})
+    return Model(symbols, {"ground_s": t1 - t0, "solve_s": time.perf_counter() - t1,
+                           "atoms": sum(len(v) for v in symbols.values())})

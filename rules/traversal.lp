@@ -76,12 +76,16 @@ tree_edge(X, P, F, Dir) :- static_choice(F, X), static_step(P, F, X, Dir), stati
 
 % parent(F, P): P is F's parent frame.
 parent(F, P) :- tree_edge(_, P, F, _).
-ancestor(F, P) :- parent(F, P).
-ancestor(F, A) :- parent(F, P), ancestor(P, A).
 
 % edge(E, A, B): E connects frames A and B (either direction), reached from the root.
 edge(E, A, B) :- step(A, B, E, _), depth(A, _), depth(B, _).
 in_tree(E) :- tree_edge(E, _, _, _).
+
+% ancestor(F, A): A is an ancestor of F, for the ends F of loop-closing edges only (the whole relation
+% would be quadratic in a chain's length).
+loop_end(B) :- edge(E, _, B), not in_tree(E).
+ancestor(F, P) :- loop_end(F), parent(F, P).
+ancestor(F, A) :- ancestor(F, P), parent(P, A).
 
 % edge_class(E, C): C = tree | back | cross for every edge reached by the traversal.
 edge_class(E, tree) :- in_tree(E).

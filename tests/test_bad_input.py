@@ -295,10 +295,7 @@ def case_too_many_joints(m):
 CASES = {name[len("case_"):]: fn for name, fn in sorted(globals().items()) if name.startswith("case_")}
 
 # Known problems outside this file's remit (reported, not fixed here): strict, so a fix shows up as XPASS.
-KNOWN = {
-    "joint_within_one_body_rules": "codegen/ir.py reports the first rule error in repr order: body_split of "
-                                   "link1 (robot.geom.jsonld) hides joint_within_body of joint2",
-}
+KNOWN = {}   # cases with a known wrong message, kept as strict xfails so that a fix is noticed
 PARAMS = [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=KNOWN[n])) if n in KNOWN else n
           for n in sorted(CASES)]
 
@@ -515,8 +512,6 @@ def test_api_named_query_on_jsonld_model():
     assert len(solver.joints) == 7 and any(k.startswith("pose_") for k in solver.outputs)
 
 
-@pytest.mark.xfail(strict=True, reason="kinlog/api.py _root_frame loads the models without the caller's "
-                   "context_map, so a named query on context-mapped (upstream) models fails on an unmapped context")
 def test_api_named_query_uses_the_context_map():
     solver = kinlog.synthesize(upstream_files(), query="fpk", context_map=UPSTREAM_CONTEXTS)
     assert len(solver.joints) == 7

@@ -2,7 +2,6 @@
 
 A violation becomes a ModelError naming the file, the focus node's @id, the path and the shape's message.
 """
-import contextlib
 import hashlib
 import json
 import os
@@ -106,30 +105,6 @@ def _check_joint_count(loaded):
         file, _ = loaded.where(joints[0])
         raise ModelError(file, str(joints[0]), f"model has {len(joints)} joints, over the limit of {limit} "
                                                f"joints (KINLOG_MAX_JOINTS)")
-
-
-@contextlib.contextmanager
-def _prepared_sparql():
-    """pyshacl hands rdflib the same SPARQL text once per focus node, and rdflib parses it every time
-    (0.17 s a parse; 95% of a cold validation). Parse and translate each distinct query once: the
-    translated algebra is what rdflib's own prepareQuery reuses across evaluations."""
-    from rdflib.plugins.sparql import processor
-    original = processor.SPARQLProcessor.query
-    cache = {}
-
-    def query(self, strOrQuery, initBindings=None, initNs=None, base=None, DEBUG=False):
-        if isinstance(strOrQuery, str):
-            key = (strOrQuery, base, tuple(sorted((k, str(v)) for k, v in (initNs or {}).items())))
-            if key not in cache:
-                cache[key] = processor.translateQuery(processor.parseQuery(strOrQuery), base, initNs)
-            strOrQuery = cache[key]
-        return processor.evalQuery(self.graph, strOrQuery, initBindings, base)
-
-    processor.SPARQLProcessor.query = query
-    try:
-        yield
-    finally:
-        processor.SPARQLProcessor.query = original
 
 
 def validate(loaded, use_cache=True):
