@@ -24,7 +24,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 BENCH = ROOT / "bench"
-OUT = ROOT / "build" / "bench"
+OUT = Path(os.environ.get("BENCH_OUT", ROOT / "build" / "bench")).resolve()   # BENCH_OUT: for parallel runs
+PIN_OBJ = ROOT / "build" / "bench" / "pin"     # compiled Pinocchio sides, shared (written atomically)
 PY = sys.executable
 
 OPT = os.environ.get("BENCH_OPT", "-O3")          # the same on both sides; never -march=native
@@ -67,13 +68,13 @@ def eigen_include():
     """Eigen's headers. The pin wheel ships Pinocchio's headers and libraries but not Eigen's (cmeel-eigen
     is only a build extra of eigenpy), so use a system Eigen if there is one, else install the cmeel-eigen
     wheel (3.4.1, the version eigenpy/pin 4.1 are built against) into build/bench/eigen-pkg with pip."""
-    pkg = OUT / "eigen-pkg" / "cmeel.prefix" / "include" / "eigen3"
+    pkg = PIN_OBJ.parent / "eigen-pkg" / "cmeel.prefix" / "include" / "eigen3"
     for c in (cmeel_prefix() / "include" / "eigen3", pkg, Path("/usr/include/eigen3")):
         if (c / "Eigen" / "Core").exists():
             return c
     log("bench: installing Eigen headers (cmeel-eigen==3.4.1) into build/bench/eigen-pkg")
     run([PY, "-m", "pip", "install", "-q", "--disable-pip-version-check", "--no-deps", "--target",
-         OUT / "eigen-pkg", "cmeel-eigen==3.4.1"])
+         PIN_OBJ.parent / "eigen-pkg", "cmeel-eigen==3.4.1"])
     return pkg
 
 
@@ -288,7 +289,7 @@ PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba"}
 
 def pin_side_object(kind, mode):
     """bench/pin_side.cpp compiled for one algorithm and mode (cached: Pinocchio's headers take ~1 min)."""
-    obj = OUT / "pin" / f"pin_side_{kind.lower()}_{mode}.o"
+    obj = PIN_OBJ / f"pin_side_{kind.lower()}_{mode}.o"
     srcs = [BENCH / "pin_side.cpp", BENCH / "pin_side.h", BENCH / "pinmodel.hpp"]
     cmd = [CXX, *cxx_flags(mode == "lib"), f"-DPIN_KIND={KIND_NUM[kind]}", f'-DPIN_MODE_STR="{mode}"', "-c",
            BENCH / "pin_side.cpp", "-o"]
@@ -301,7 +302,9 @@ def pin_side_object(kind, mode):
     tmp = obj.with_suffix(f".tmp{os.getpid()}.o")
     run([*cmd, tmp])
     os.replace(tmp, obj)
-    stamp.write_text(" ".join(map(str, cmd)))
+    tmp_stamp = stamp.with_suffix(f".tmp{os.getpid()}")
+    tmp_stamp.write_text(" ".join(map(str, cmd)))
+    os.replace(tmp_stamp, stamp)
     return obj
 
 
