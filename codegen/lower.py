@@ -25,6 +25,36 @@ def _fmt(x):
     return repr(float(x))
 
 
+def _is_identity(v):
+    return v["role"] == "constant" and v["init"] == [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
+
+
+def compose_literal(a, K):
+    """The 12 C expressions of out = a . K for a runtime pose `a` and a constant pose K written as
+    literals: terms with a zero coefficient vanish and +-1 coefficients are plain signs, which the C
+    compiler may not do itself (x * 0.0 is not 0 for x = NaN, so IEEE forbids folding it)."""
+    def dot(terms, extra=None):
+        parts = []
+        for coeff, expr in terms:
+            if coeff == 0.0:
+                continue
+            parts.append(("-" if coeff < 0 else "+", expr if abs(coeff) == 1.0 else f"{_fmt(abs(coeff))} * {expr}"))
+        if extra is not None:
+            parts.append(("+", extra))
+        if not parts:
+            return "0.0"
+        text = " ".join(f"{sign} {e}" for sign, e in parts)
+        return text[2:] if text.startswith("+ ") else "-" + text[2:]
+    R = [[K[3 * k + j] for j in range(3)] for k in range(3)]
+    out = []
+    for i in range(3):
+        for j in range(3):
+            out.append(dot([(R[k][j], f"{a}[{3 * i + k}]") for k in range(3)]))
+    for i in range(3):
+        out.append(dot([(K[9 + k], f"{a}[{3 * i + k}]") for k in range(3)], extra=f"{a}[{9 + i}]"))
+    return out
+
+
 def lower(ir):
     fn = ir["function"]
     nj = len(ir["joints"])
@@ -117,6 +147,25 @@ def lower(ir):
             step["a"]["axis"] = step["axis_const"]
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
+        if c["operator"] == "pose_joint":
+            if var.get("offset") == "identity":
+                step["macro"] = "pose_joint_origin"
+            else:           # out = (parent . C) . J(q), C as literals, then J(q) in place
+                step["macro"] = "pose_joint_literal"
+                step["exprs"] = compose_literal(step["a"]["parent"], variables[c["args"]["offset"]]["init"])
+                del step["a"]["offset"]
+        if c["operator"] == "pose_compose" and not _is_identity(variables[c["args"]["a"]]) \
+                and variables[c["args"]["b"]]["role"] == "constant":
+            step["macro"] = "pose_literal"            # a . C with C's literals
+            step["exprs"] = compose_literal(step["a"]["a"], variables[c["args"]["b"]]["init"])
+            del step["a"]["a"], step["a"]["b"]
+        elif c["operator"] == "pose_compose" and _is_identity(variables[c["args"]["a"]]):
+            b = variables[c["args"]["b"]]     # identity . b: a copy (of a constant: its literals)
+            step["macro"] = "pose_literal" if b["role"] == "constant" else "pose_copy"
+            if b["role"] == "constant":
+                step["exprs"] = [_fmt(x) for x in b["init"]]
+                del step["a"]["b"]
+            del step["a"]["a"]
         if c["operator"] in ("twist_outward", "acc_outward"):
             parent = c["args"]["parent"]
             is_zero = variables[parent]["role"] == "constant" and not any(variables[parent]["init"])

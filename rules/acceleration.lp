@@ -11,7 +11,7 @@ has_base_acceleration :- base_acceleration(_, _).
 constant(acc(R), zero) :- root(R), segment_ref(R), not has_base_acceleration.
 
 closure(acc_segment(R), acc_outward) :- seg_parent(R, _), active(acceleration).
-arg(acc_segment(R), rel, rel(R)) :- seg_parent(R, _), active(acceleration).
+arg(acc_segment(R), rel, V) :- seg_parent(R, _), active(acceleration), rel_of(R, V).
 arg(acc_segment(R), parent, acc(Rp)) :- seg_parent(R, Rp), active(acceleration).
 arg(acc_segment(R), twist, twist(R)) :- seg_parent(R, _), active(acceleration).
 arg(acc_segment(R), qd, qd(J)) :- seg_joint(R, J, _, _), active(acceleration).

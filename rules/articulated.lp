@@ -34,7 +34,7 @@ variant(aba_project(R), V, X) :- closure(aba_project(R), _), seg_variant(R, V, X
 
 % Only segments whose parent moves pass their articulated inertia on.
 closure(aba_to_parent(R), aba_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated).
-arg(aba_to_parent(R), rel, rel(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), rel, V) :- closure(aba_to_parent(R), _), rel_of(R, V).
 arg(aba_to_parent(R), ia, ia(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), pa, pa(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), bias, bias_acc(R)) :- closure(aba_to_parent(R), _).
@@ -45,7 +45,7 @@ arg(aba_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_to_parent(R), _), seg_pa
 arg(aba_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 
 closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated).
-arg(aba_accel(R), rel, rel(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), rel, V) :- closure(aba_accel(R), _), rel_of(R, V).
 arg(aba_accel(R), parent, acc(Rp)) :- closure(aba_accel(R), _), seg_parent(R, Rp).
 arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _).

@@ -85,7 +85,7 @@ arg(driver_u(I, R), in, sd(I, R)) :- closure(driver_u(I, R), _).
 arg(driver_u(I, R), out, ut(R)) :- closure(driver_u(I, R), _).
 
 closure(driver_to_parent(I, R), driver_to_parent) :- drv_at(I, R), seg_parent(R, Rp), drv_at(I, Rp).
-arg(driver_to_parent(I, R), rel, rel(R)) :- closure(driver_to_parent(I, R), _).
+arg(driver_to_parent(I, R), rel, V) :- closure(driver_to_parent(I, R), _), rel_of(R, V).
 arg(driver_to_parent(I, R), wrench, V) :- closure(driver_to_parent(I, R), _), drv_force(I, R, V).
 arg(driver_to_parent(I, R), sd, sd(I, R)) :- closure(driver_to_parent(I, R), _).
 arg(driver_to_parent(I, R), u_vec, u_vec(R)) :- closure(driver_to_parent(I, R), _).

@@ -16,7 +16,7 @@ arg(body_wrench(R), out, wrench(R)) :- seg_parent(R, _), active(force).
 
 % Accumulation into the parent; the root segment's wrench is not needed by any torque.
 closure(wrench_up(R), wrench_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(force).
-arg(wrench_up(R), rel, rel(R)) :- closure(wrench_up(R), _).
+arg(wrench_up(R), rel, V) :- closure(wrench_up(R), _), rel_of(R, V).
 arg(wrench_up(R), child, wrench(R)) :- closure(wrench_up(R), _).
 arg(wrench_up(R), parent, wrench(Rp)) :- closure(wrench_up(R), _), seg_parent(R, Rp).
 

@@ -5,6 +5,8 @@
 % (joint kind, axis) are separate arguments.
 
 role(joint_pose, offset, in).        role(joint_pose, q, in).         role(joint_pose, out, out).
+role(pose_joint, parent, in).        role(pose_joint, offset, in).    role(pose_joint, q, in).
+role(pose_joint, out, out).
 role(pose_compose, a, in).           role(pose_compose, b, in).       role(pose_compose, out, out).
 role(twist_outward, rel, in).        role(twist_outward, parent, in). role(twist_outward, qd, in).
 role(twist_outward, out, out).

@@ -11,7 +11,7 @@ var(twist_frame(F), twist, 6) :- seg(F, R), F != R.
 constant(twist(R), zero) :- root(R), segment_ref(R).
 
 closure(twist_segment(R), twist_outward) :- seg_parent(R, _), active(velocity).
-arg(twist_segment(R), rel, rel(R)) :- seg_parent(R, _), active(velocity).
+arg(twist_segment(R), rel, V) :- seg_parent(R, _), active(velocity), rel_of(R, V).
 arg(twist_segment(R), parent, twist(Rp)) :- seg_parent(R, Rp), active(velocity).
 arg(twist_segment(R), qd, qd(J)) :- seg_joint(R, J, _, _), active(velocity).
 arg(twist_segment(R), out, twist(R)) :- seg_parent(R, _), active(velocity).
