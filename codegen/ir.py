@@ -4,7 +4,7 @@ The IR is the single source of everything the templates print. Numeric constants
 segment inertias, the base acceleration) are folded here from the fact base's numbers, following the
 derivations the rules made (static_offset, segment_inertia, constant).
 """
-import numpy as np
+from codegen import linalg3 as la
 
 from codegen.names import Namer, term_name
 from datalog.engine import Fn, Sym, atom_text, term_text
@@ -18,10 +18,6 @@ def _one(rows, what):
     if len(rows) != 1:
         raise QueryError(f"expected exactly one {what}, found {len(rows)}")
     return rows[0]
-
-
-def _skew(v):
-    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
 
 
 class ConstantFolder:
@@ -48,32 +44,33 @@ class ConstantFolder:
         if seen != wrt:
             raise ModelError(None, c, f"pose coordinate is seen by {seen}, expected its with-respect-to frame {wrt}")
         n = self.fb.numbers[c]
-        R = np.array(n["R"], dtype=float)
-        if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
+        R = la.mat(n["R"])
+        if not la.is_rotation(R):
             raise ModelError(None, c, "direction cosines do not form a proper rotation matrix")
-        return R, np.array(n["p"], dtype=float)
+        return R, la.vec(n["p"])
 
     def frame_pose(self, f):
         """(R, p) of frame F w.r.t. its segment's reference frame (identity for the reference itself)."""
         if f not in self._cache:
             if f not in self.offset:
-                self._cache[f] = (np.eye(3), np.zeros(3))
+                self._cache[f] = (la.eye(), [0.0, 0.0, 0.0])
             else:
                 p, x, d = self.offset[f]
                 Rp, pp = self.frame_pose(p)
                 R, t = self.static_pose(x)
                 if d == "inv":
-                    R, t = R.T, -R.T @ t
-                self._cache[f] = (Rp @ R, Rp @ t + pp)
+                    R = la.transpose(R)
+                    t = la.scale(-1.0, la.matvec(R, t))
+                self._cache[f] = (la.matmul(Rp, R), la.add(la.matvec(Rp, t), pp))
         return self._cache[f]
 
     def pose12(self, f):
         R, p = self.frame_pose(f)
-        return [float(v) for v in list(R.reshape(9)) + list(p)]
+        return la.flat(R) + list(p)
 
     def segment_inertia(self, r):
         """[I(9) about R's origin in R's axes, h = m c (3), m] summed over the bodies of segment R."""
-        I, h, m = np.zeros((3, 3)), np.zeros(3), 0.0
+        I, h, m = la.zeros(), [0.0, 0.0, 0.0], 0.0
         if self._inertia_rows is None:
             self._inertia_rows = {}
             for row in sorted(self.m.get("segment_inertia"), key=repr):
@@ -81,27 +78,27 @@ class ConstantFolder:
         for _r, _b, ic, s, yc, w, ps in self._inertia_rows.get(r, ()):
             n = self.fb.numbers[ic]
             mass = n["mass"]
-            Ic = np.array([[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]])
+            Ic = la.mat([[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]])
             Rs, _ = self.frame_pose(s)
             Rw, pw = self.frame_pose(w)
             Rps, _ = self.frame_pose(ps)
-            point = pw + Rps @ np.array(self.fb.numbers[yc]["p"])         # the "about" point in R
-            hp = Rs @ np.array(n["h"], dtype=float)                          # first moment about that point
-            Ip = Rs @ Ic @ Rs.T
-            cp = hp / mass                                                   # COM relative to the point
-            Icom = Ip - mass * (cp @ cp * np.eye(3) - np.outer(cp, cp))
-            c = point + cp
-            I += Icom + mass * (c @ c * np.eye(3) - np.outer(c, c))
-            h += mass * c
+            point = la.add(pw, la.matvec(Rps, la.vec(self.fb.numbers[yc]["p"])))   # the "about" point in R
+            hp = la.matvec(Rs, la.vec(n["h"]))                                      # first moment about it
+            Ip = la.matmul(la.matmul(Rs, Ic), la.transpose(Rs))
+            cp = la.scale(1.0 / mass, hp)                                            # COM relative to the point
+            Icom = la.madd(Ip, la.parallel_axis(cp, mass), -1.0)
+            c = la.add(point, cp)
+            I = la.madd(I, la.madd(Icom, la.parallel_axis(c, mass)))
+            h = la.add(h, la.scale(mass, c))
             m += mass
-        return [float(v) for v in list(I.reshape(9)) + list(h) + [m]]
+        return la.flat(I) + h + [m]
 
     def base_acceleration(self, a):
         seen = _one([s for c, s in self.fb.table("acceleration_coord") if c == a], f"frame seeing {a}")
         R, p = self.frame_pose(seen)
         n = self.fb.numbers[a]
-        w, v = R @ np.array(n["w"]), R @ np.array(n["v"])
-        return [float(x) for x in list(w) + list(v + np.cross(p, w))]
+        w, v = la.matvec(R, la.vec(n["w"])), la.matvec(R, la.vec(n["v"]))
+        return w + la.add(v, la.cross(p, w))
 
     def axis(self, d):
         return [float(x) for x in self.fb.numbers[d]["u"]]
@@ -225,8 +222,8 @@ def _fold(fold, v, k):
         if k.name == "loop_direction_local":
             return d
         R, p = fold.frame_pose(k.args[1])            # the cut's frame in its segment: X* d
-        f, n = R @ np.array(d[3:]), R @ np.array(d[:3])
-        return [float(x) for x in list(n + np.cross(p, f)) + list(f)]
+        f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
+        return la.add(n, la.cross(p, f)) + f
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")

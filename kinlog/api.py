@@ -113,9 +113,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         model_files = models
     if named:
         if root is None:
-            root = _root_frame(model_files, context_map)
+            root = pipeline.root_frame(model_files, context_map)
         if gravity is None and str(query) in DYNAMICS:
-            base = _base_acceleration(model_files, context_map)
+            base = pipeline.base_acceleration(model_files, context_map)
             gravity = None if base else (0.0, 0.0, -9.81)
         else:
             base = None
@@ -136,25 +136,3 @@ def _import(urdf, work, robot):
     files = import_urdf(urdf, work / "model")
     robot = robot or urdf.stem
     return [f for f in files if "queries" not in Path(f).parts], robot
-
-
-def _facts(model_files, context_map=None):
-    from translator.facts import flatten
-    from translator.load import load_models
-    return flatten(load_models(model_files, context_map))
-
-
-def _root_frame(model_files, context_map=None):
-    """The root frame of a model (a query names it; SHACL requires one), found by the rules."""
-    from datalog import engine
-    roots = sorted(r for (r,) in engine.run(_facts(model_files, context_map).text()).get("root"))
-    if len(roots) != 1:
-        raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
-                         f"({', '.join(roots) or 'none'}); pass root= or give a query file with kl:root")
-    return roots[0]
-
-
-def _base_acceleration(model_files, context_map=None):
-    """The model's own base acceleration (e.g. a mounting's gravity compensation), if it has exactly one."""
-    accs = _facts(model_files, context_map).table("acceleration_coord")
-    return accs[0][0] if len(accs) == 1 else None

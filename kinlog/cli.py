@@ -24,7 +24,7 @@ def cmd_synth(args):
             pipeline.write_query(None, query)   # raises QueryError naming the known queries
         # a named query needs the model's root frame (SHACL requires kl:root); without it every
         # `--query fpk` on a JSON-LD model failed with "A query names exactly one root frame"
-        root = _root_frame(args.models, parse_map_entries(_context_map(args)))
+        root = pipeline.root_frame(args.models, parse_map_entries(_context_map(args)))
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
         tmp.parent.mkdir(parents=True, exist_ok=True)
         query_file = pipeline.write_query(tmp, query, root=root)
@@ -45,22 +45,6 @@ def cmd_synth(args):
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
-
-
-def _root_frame(models, cmap):
-    """The one frame no pose or joint leads to (as kinlog.api does for gravity), or a clear error."""
-    from datalog import engine
-    from kinlog.errors import QueryError
-    from translator.facts import flatten
-    from translator.load import load_models
-    for m in models:
-        if not Path(m).exists():
-            raise KinlogError(f"{m}: no such file")
-    roots = sorted(r for (r,) in engine.run(flatten(load_models(models, cmap)).text()).get("root"))
-    if len(roots) != 1:
-        raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
-                         f"({', '.join(roots)}); give a query file with kl:root")
-    return roots[0]
 
 
 def cmd_import_urdf(args):
@@ -108,7 +92,7 @@ def cmd_show(args):
         if not Path(query).suffix:               # a solver name, as for synth
             if query not in pipeline.SOLVER_NAMES:
                 pipeline.write_query(None, query)   # raises QueryError naming the known queries
-            root = _root_frame(args.models, cmap)
+            root = pipeline.root_frame(args.models, cmap)
             name = name or query
             query = pipeline.write_query(Path(tmp) / f"{query}.jsonld", query, root=root)
         out, syn, err = show.show(args.models, query, args.out, parts=parts, robot=args.robot, query=name,

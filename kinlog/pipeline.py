@@ -15,9 +15,7 @@ from codegen.ir import build_ir
 from codegen.names import c_identifier
 from datalog import engine
 from kinlog.errors import KinlogError, QueryError
-from translator.facts import flatten
-from translator.load import load_models
-from translator.validate import validate
+from translator.cache import facts_for, translate
 
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
 
@@ -69,17 +67,15 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     for p in paths:
         if not p.exists():
             raise KinlogError(f"{p}: no such file")
-    loaded = load_models(paths, context_map)
-    t["load"] = time.perf_counter()
-    if validate_models:
-        validate(loaded)
-    t["validate"] = time.perf_counter()
-    facts = flatten(loaded)
-    for hook in fact_hooks:
-        hook(loaded, facts)
+    if fact_hooks:              # extensions read the RDF graph itself: no cached facts
+        loaded, facts = translate(paths, context_map, validate_models)
+        for hook in fact_hooks:
+            hook(loaded, facts)
+    else:
+        facts = facts_for(paths, context_map, validate_models)
+    t["facts"] = time.perf_counter()
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
-    t["facts"] = time.perf_counter()
     model = engine.run(facts.text(), files=rule_files)
     t["rules"] = time.perf_counter()
     robot = c_identifier(robot or default_robot_name(model_files))
@@ -93,6 +89,26 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     t["emit"] = time.perf_counter()
     timings = {k: round(t[k] - t["start"], 4) for k in t if k != "start"}
     return Synthesis(facts, model, ir, files, timings)
+
+
+def root_frame(model_files, context_map=None):
+    """The model's root frame (a query names one; SHACL requires it), found by the rules: the one frame
+    no pose or joint leads to. A clear error when there are none or several."""
+    for m in model_files:
+        if not Path(m).exists():
+            raise KinlogError(f"{m}: no such file")
+    facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
+    roots = sorted(r for (r,) in engine.run(facts.text()).get("root"))
+    if len(roots) != 1:
+        raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
+                         f"({', '.join(roots) or 'none'}); give a query file with kl:root (API: root=)")
+    return roots[0]
+
+
+def base_acceleration(model_files, context_map=None):
+    """The model's own base acceleration (e.g. a mounting's gravity compensation), if it has exactly one."""
+    accs = facts_for([Path(m) for m in model_files], context_map, validate_models=False).table("acceleration_coord")
+    return accs[0][0] if len(accs) == 1 else None
 
 
 def default_robot_name(model_files):

@@ -6,12 +6,12 @@ Each fact row keeps its source (file, graph, subject @id, property): the leaves 
 """
 import math
 import os
-from dataclasses import dataclass, field
 
 from rdflib import RDF, BNode, Literal, URIRef
 from rdflib.collection import Collection
 
 from kinlog.errors import ModelError
+from translator.tables import Const, FactBase, Fact, Source  # noqa: F401 (re-exported)
 from translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
 MAX_JOINTS = 20000
@@ -26,63 +26,6 @@ def max_joints():
         return int(raw)
     except ValueError:
         raise ModelError(None, None, f"KINLOG_MAX_JOINTS='{raw}' is not an integer") from None
-
-
-@dataclass(frozen=True)
-class Source:
-    file: str
-    graph: str
-    id: str
-    property: str
-
-    def as_dict(self):
-        return {"file": self.file, "graph": self.graph, "id": self.id, "property": self.property}
-
-
-@dataclass(frozen=True)
-class Fact:
-    pred: str
-    args: tuple
-
-    def text(self):
-        return f"{self.pred}({','.join(_clingo_term(a) for a in self.args)})"
-
-
-def _clingo_term(a):
-    if isinstance(a, int):
-        return str(a)
-    if isinstance(a, Const):
-        return a.name
-    return '"' + str(a).replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-class Const(str):
-    """A clingo constant (lower-case symbol) rather than a string."""
-
-    @property
-    def name(self):
-        return str(self)
-
-
-@dataclass
-class FactBase:
-    facts: dict = field(default_factory=dict)      # Fact -> Source (first statement wins)
-    numbers: dict = field(default_factory=dict)    # coordinate @id -> {name: float | [floats]}
-    files: list = field(default_factory=list)
-
-    def add(self, source, pred, *args):
-        f = Fact(pred, tuple(args))
-        self.facts.setdefault(f, source)
-
-    def table(self, pred):
-        return sorted((f.args for f in self.facts if f.pred == pred), key=repr)
-
-    def text(self):
-        """The facts as a clingo program, in a stable order."""
-        return "".join(t + ".\n" for t in sorted(f.text() for f in self.facts))
-
-    def sources(self):
-        return {f.text(): s.as_dict() for f, s in self.facts.items()}
 
 
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}

@@ -1,0 +1,78 @@
+"""Fact bases cached by content: the same model files (bytes and paths), contexts, shapes, translator
+code and limits give the same facts, so a repeated synthesis skips JSON-LD expansion, SHACL validation
+and flattening, and never imports PyLD, rdflib or pyshacl.
+
+Only a validated (or explicitly unvalidated) result is stored, under a key that says which; the
+translator's warnings are stored with it and re-issued on a hit.
+"""
+import hashlib
+import os
+import pickle
+import warnings
+from pathlib import Path
+
+from translator.contexts import context_map
+
+ROOT = Path(__file__).resolve().parent.parent
+CACHE_DIR = Path(os.environ.get("KINLOG_CACHE", ROOT / ".kinlog-cache")) / "facts"
+LIMITS = ("KINLOG_MAX_JOINTS", "KINLOG_MAX_FILE_BYTES", "KINLOG_CONTEXT_MAP")
+
+
+def _key(paths, cmap, validate_models):
+    h = hashlib.sha256(b"kinlog-facts-1\0" + (b"validated" if validate_models else b"unvalidated"))
+    for p in paths:
+        h.update(str(Path(p).resolve()).encode() + b"\0" + Path(p).read_bytes() + b"\0")
+    trees = [ROOT / "translator", ROOT / "metamodels"] + [Path(d) for _prefix, d in sorted(cmap.items())]
+    for prefix, d in sorted(cmap.items()):
+        h.update(f"{prefix}={d}\0".encode())
+    for tree in trees:
+        if tree.is_dir():
+            for f in sorted(tree.rglob("*")):
+                if f.is_file() and f.suffix in (".py", ".json", ".jsonld", ".ttl"):
+                    h.update(str(f).encode() + b"\0" + f.read_bytes() + b"\0")
+    for name in LIMITS:
+        h.update(f"{name}={os.environ.get(name, '')}\0".encode())
+    return h.hexdigest()
+
+
+def facts_for(paths, extra_context_map=None, validate_models=True):
+    """The fact base of the model files, from the cache or by loading, validating and flattening them."""
+    for p in paths:
+        if not Path(p).is_file():
+            return translate(paths, extra_context_map, validate_models)[1]   # the loader names the problem
+    key = _key(paths, context_map(extra_context_map), validate_models)
+    entry = CACHE_DIR / key
+    if entry.exists():
+        try:
+            facts, caught = pickle.loads(entry.read_bytes())
+        except Exception:            # a damaged entry is recomputed, not trusted
+            facts = None
+        if facts is not None:
+            for w in caught:
+                warnings.warn(w[0], w[1], stacklevel=2)
+            return facts
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        facts = translate(paths, extra_context_map, validate_models)[1]
+    caught = [(str(w.message), w.category) for w in seen]
+    for message, category in caught:
+        warnings.warn(message, category, stacklevel=2)
+    try:
+        CACHE_DIR.mkdir(parents=True, exist_ok=True)
+        tmp = entry.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(pickle.dumps((facts, caught)))
+        os.replace(tmp, entry)
+    except OSError:
+        pass                         # a read-only checkout still synthesizes, just without the cache
+    return facts
+
+
+def translate(paths, extra_context_map=None, validate_models=True):
+    """Load (PyLD, offline contexts), validate (SHACL) and flatten: (the loaded graph, the fact base)."""
+    from translator.facts import flatten
+    from translator.load import load_models
+    from translator.validate import validate
+    loaded = load_models(paths, extra_context_map)
+    if validate_models:
+        validate(loaded)
+    return loaded, flatten(loaded)
