@@ -4,45 +4,14 @@ The rules are stratified Datalog, so the program has exactly one model. Atoms co
 values: strings (IRIs), ints, `Sym` constants, and `Fn(name, args)` function terms.
 """
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import clingo
 
+from datalog.terms import Fn, Sym, atom_text, term_text  # noqa: F401 (the term language, re-exported)
 from kinlog.errors import KinlogError
 
 RULES_DIR = Path(__file__).resolve().parent.parent / "rules"
-
-
-class Sym(str):
-    """A clingo constant such as `revolute`."""
-
-    def __repr__(self):
-        return f"Sym({str(self)!r})"
-
-
-@dataclass(frozen=True)
-class Fn:
-    """A clingo function term such as pose("...")."""
-    name: str
-    args: tuple
-
-    def __str__(self):
-        return f"{self.name}({','.join(term_text(a) for a in self.args)})"
-
-
-def term_text(t):
-    if isinstance(t, Sym):
-        return str(t)
-    if isinstance(t, str):
-        return '"' + t.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(t, tuple):
-        return "(" + ",".join(term_text(a) for a in t) + ("," if len(t) == 1 else "") + ")"
-    return str(t)
-
-
-def atom_text(pred, args):
-    return f"{pred}({','.join(term_text(a) for a in args)})" if args else pred
 
 
 _NUMBER, _STRING, _FUNCTION = clingo.SymbolType.Number, clingo.SymbolType.String, clingo.SymbolType.Function

@@ -52,3 +52,28 @@ def assert_close(actual, expected, rtol=1e-9, atol=1e-12, what=""):
     actual, expected = np.asarray(actual, float), np.asarray(expected, float)
     err = np.max(np.abs(actual - expected) / (atol + rtol * np.abs(expected))) if actual.size else 0
     assert np.allclose(actual, expected, rtol=rtol, atol=atol), f"{what}: max scaled error {err}\n{actual}\n{expected}"
+
+
+@pytest.fixture(scope="module")
+def private_cache(tmp_path_factory):
+    """Solver, SHACL and fact caches in a temporary directory, for this process and its subprocesses
+    (the modules read their cache folders at import, so they are patched as well as KINLOG_CACHE)."""
+    from kinlog import api
+    from translator import cache as facts_cache
+    from translator import validate
+    cache = tmp_path_factory.mktemp("kinlog-cache")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("KINLOG_CACHE", str(cache))
+        mp.setattr(api, "CACHE", cache / "solvers")
+        mp.setattr(validate, "CACHE_DIR", cache / "shacl")
+        mp.setattr(facts_cache, "CACHE_DIR", cache / "facts")
+        yield cache
+
+
+def q_pin(model, q):
+    """Joint angles in Pinocchio's velocity order as Pinocchio's configuration (continuous joints: cos, sin)."""
+    out = []
+    for j in range(1, model.njoints):
+        x = q[model.joints[j].idx_v]
+        out += [np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x]
+    return np.array(out)

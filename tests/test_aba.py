@@ -4,9 +4,8 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import GEN3, QUERIES, assert_close, gen3_files, rng
+from conftest import QUERIES, assert_close, gen3_files, q_pin, rng
 from kinlog.targets import urdf_path
-from test_urdf_robots import _q_pin
 
 N = 100
 
@@ -37,5 +36,5 @@ def test_urdf_aba(name):
         for dst, src in zip(k, (q, qd, tau)):
             dst[perm] = src
         qdd = s(q=k[0], qd=k[1], tau=k[2])["qdd"][perm]
-        expected = pin.aba(model, data, _q_pin(model, q), qd, tau)
+        expected = pin.aba(model, data, q_pin(model, q), qd, tau)
         assert_close(qdd, expected, rtol=1e-9, atol=1e-8, what=f"{name} ABA")

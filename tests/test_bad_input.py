@@ -46,17 +46,7 @@ NO_NET = textwrap.dedent("""
 """)
 
 
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    """Solver and SHACL caches in a temporary directory (the module constants are read at import)."""
-    from kinlog import api
-    from translator import validate
-    cache = tmp_path_factory.mktemp("kinlog-cache")
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("KINLOG_CACHE", str(cache))
-        mp.setattr(api, "CACHE", cache / "solvers")
-        mp.setattr(validate, "CACHE_DIR", cache / "shacl")
-        yield cache
+pytestmark = pytest.mark.usefixtures("private_cache")
 
 
 @pytest.fixture(scope="module")

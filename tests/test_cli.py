@@ -20,7 +20,7 @@ import pytest
 
 import kinlog
 from conftest import GEN3, QUERIES, ROOT, gen3_files
-from kinlog import api, pipeline
+from kinlog import pipeline
 from kinlog.errors import KinlogError, QueryError
 
 PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
@@ -39,16 +39,7 @@ def gen3(*rest):
     return [*map(str, gen3_files()), *rest]
 
 
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    """Solver and SHACL caches in a temporary directory, for this process and its subprocesses."""
-    from translator import validate
-    cache = tmp_path_factory.mktemp("kinlog-cache")
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("KINLOG_CACHE", str(cache))
-        mp.setattr(api, "CACHE", cache / "solvers")
-        mp.setattr(validate, "CACHE_DIR", cache / "shacl")
-        yield cache
+pytestmark = pytest.mark.usefixtures("private_cache")
 
 
 def one_error(r, *words):

@@ -31,7 +31,7 @@ from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
 
 import kinlog
-from conftest import GEN3, QUERIES, assert_close
+from conftest import GEN3, QUERIES, assert_close, q_pin
 from kinlog import pipeline
 from kinlog.errors import BuildError, KinlogError
 
@@ -41,16 +41,7 @@ SETTINGS = dict(deadline=None, database=None, suppress_health_check=list(HealthC
                 phases=[Phase.explicit, Phase.generate])
 
 
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    from kinlog import api
-    from translator import validate
-    cache = tmp_path_factory.mktemp("kinlog-cache")
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("KINLOG_CACHE", str(cache))
-        mp.setattr(api, "CACHE", cache / "solvers")
-        mp.setattr(validate, "CACHE_DIR", cache / "shacl")
-        yield cache
+pytestmark = pytest.mark.usefixtures("private_cache")
 
 
 def in_child(fn, *args, timeout=90):
@@ -237,13 +228,6 @@ def random_urdf(n, seed, name="fuzz"):
     return "\n".join(out) + "\n"
 
 
-def _q_pin(model, q):
-    out = []
-    for j in range(1, model.njoints):
-        x = q[model.joints[j].idx_v]
-        out += [np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x]
-    return np.array(out)
-
 
 def _perm(model, solver):
     names = [model.names[j] for j in range(1, model.njoints)]
@@ -276,10 +260,10 @@ def compare_with_pinocchio(urdf, rnea, fpk, samples=5, seed=0):
         if model.nv:
             for dst, src in zip(k, (q, qd, qdd)):
                 dst[perm] = src
-        tau = pin.rnea(model, data, _q_pin(model, q), qd, qdd) if model.nv else np.zeros(0)
+        tau = pin.rnea(model, data, q_pin(model, q), qd, qdd) if model.nv else np.zeros(0)
         out = rnea(q=k[0], qd=k[1], qdd=k[2])["tau"] if model.nv else np.zeros(0)
         assert_close(out[perm] if model.nv else out, tau, rtol=1e-9, atol=1e-9, what="RNEA vs Pinocchio")
-        pin.framesForwardKinematics(model, data, _q_pin(model, q))
+        pin.framesForwardKinematics(model, data, q_pin(model, q))
         res = fpk(q=k[0]) if fpk.inputs else fpk()
         for name, link in poses.items():
             M = data.oMf[model.getFrameId(link, pin.FrameType.BODY)]

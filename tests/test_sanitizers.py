@@ -21,7 +21,7 @@ import pytest
 
 import kinlog
 from codegen import build
-from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, pose12, rng  # noqa: F401
+from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, pose12, q_pin, rng  # noqa: F401
 from kinlog.targets import urdf_path
 
 SAN_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g", "-O1"]
@@ -31,16 +31,7 @@ ALLOCATORS = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_mem
 N = 20
 
 
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    from kinlog import api
-    from translator import validate
-    cache = tmp_path_factory.mktemp("kinlog-cache")
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("KINLOG_CACHE", str(cache))
-        mp.setattr(api, "CACHE", cache / "solvers")
-        mp.setattr(validate, "CACHE_DIR", cache / "shacl")
-        yield cache
+pytestmark = pytest.mark.usefixtures("private_cache")
 
 
 def driver_source(solver, no_alloc=False):
@@ -157,13 +148,6 @@ def panda():
     return {"model": model, "rnea": kinlog.synthesize(urdf_path("panda"), query="rnea", robot="panda")}
 
 
-def _q_pin(model, q):
-    out = []
-    for j in range(1, model.njoints):
-        x = q[model.joints[j].idx_v]
-        out += [np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x]
-    return np.array(out)
-
 
 def _perm(model, solver):
     names = [model.names[j] for j in range(1, model.njoints)]
@@ -178,7 +162,7 @@ def _rnea_samples(model, solver, seed):
     data = model.createData()
     for _ in range(N):
         q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
-        expected.append(pin.rnea(model, data, _q_pin(model, q), qd, qdd).copy())
+        expected.append(pin.rnea(model, data, q_pin(model, q), qd, qdd).copy())
         k = [np.empty_like(x) for x in (q, qd, qdd)]
         for dst, src in zip(k, (q, qd, qdd)):
             dst[perm] = src

@@ -5,20 +5,12 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, rng
-from kinlog.targets import URDF_ROBOTS, urdf_path
+from conftest import assert_close, pin_screw, q_pin, rng
+from kinlog.targets import urdf_path
 
 N = 100
 ROBOTS = ["ur5", "panda", "kinova", "solo12", "talos"]
 
-
-def _q_pin(model, q):
-    """kinlog's joint angles (in Pinocchio's joint order) as Pinocchio's configuration vector."""
-    out = []
-    for j in range(1, model.njoints):
-        x = q[model.joints[j].idx_v]
-        out += [np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x]
-    return np.array(out)
 
 
 def _child_link(model, j):
@@ -51,7 +43,7 @@ def test_rnea(robot):
     for i in range(N):
         r = rng(i)
         q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
-        tau = pin.rnea(model, data, _q_pin(model, q), qd, qdd)
+        tau = pin.rnea(model, data, q_pin(model, q), qd, qdd)
         k = np.empty_like(q), np.empty_like(q), np.empty_like(q)
         for dst, src in zip(k, (q, qd, qdd)):
             dst[perm] = src
@@ -67,7 +59,7 @@ def test_fvk_fak(robot):
     for i in range(N):
         r = rng(500 + i)
         q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
-        pin.forwardKinematics(model, data, _q_pin(model, q), qd, qdd)
+        pin.forwardKinematics(model, data, q_pin(model, q), qd, qdd)
         k = np.empty_like(q), np.empty_like(q), np.empty_like(q)
         for dst, src in zip(k, (q, qd, qdd)):
             dst[perm] = src

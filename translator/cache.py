@@ -22,11 +22,13 @@ def _key(paths, cmap, validate_models):
     h = hashlib.sha256(b"kinlog-facts-1\0" + (b"validated" if validate_models else b"unvalidated"))
     for p in paths:
         h.update(str(Path(p).resolve()).encode() + b"\0" + Path(p).read_bytes() + b"\0")
-    trees = [ROOT / "translator", ROOT / "metamodels"] + [Path(d) for _prefix, d in sorted(cmap.items())]
+    trees = [ROOT / "translator", ROOT / "metamodels", ROOT / "datalog" / "terms.py"] + [Path(d) for _prefix, d in sorted(cmap.items())]
     for prefix, d in sorted(cmap.items()):
         h.update(f"{prefix}={d}\0".encode())
     for tree in trees:
-        if tree.is_dir():
+        if tree.is_file():
+            h.update(str(tree).encode() + b"\0" + tree.read_bytes() + b"\0")
+        elif tree.is_dir():
             for f in sorted(tree.rglob("*")):
                 if f.is_file() and f.suffix in (".py", ".json", ".jsonld", ".ttl"):
                     h.update(str(f).encode() + b"\0" + f.read_bytes() + b"\0")

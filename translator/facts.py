@@ -7,11 +7,11 @@ Each fact row keeps its source (file, graph, subject @id, property): the leaves 
 import math
 import os
 
-from rdflib import RDF, BNode, Literal, URIRef
+from rdflib import RDF, Literal
 from rdflib.collection import Collection
 
 from kinlog.errors import ModelError
-from translator.tables import Const, FactBase, Fact, Source  # noqa: F401 (re-exported)
+from translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
 from translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
 MAX_JOINTS = 20000

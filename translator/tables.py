@@ -3,6 +3,8 @@
 Kept free of rdflib and PyLD so that a cached fact base loads without importing them."""
 from dataclasses import dataclass, field
 
+from datalog.terms import Sym as Const, atom_text  # noqa: F401 (Const: a clingo constant in a fact)
+
 
 @dataclass(frozen=True)
 class Source:
@@ -21,23 +23,7 @@ class Fact:
     args: tuple
 
     def text(self):
-        return f"{self.pred}({','.join(_clingo_term(a) for a in self.args)})"
-
-
-def _clingo_term(a):
-    if isinstance(a, int):
-        return str(a)
-    if isinstance(a, Const):
-        return a.name
-    return '"' + str(a).replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-class Const(str):
-    """A clingo constant (lower-case symbol) rather than a string."""
-
-    @property
-    def name(self):
-        return str(self)
+        return atom_text(self.pred, self.args)
 
 
 @dataclass
