@@ -29,6 +29,27 @@ def _is_identity(v):
     return v["role"] == "constant" and v["init"] == [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
 
 
+def joint_motion_exprs(kind, axis, t):
+    """The 12 C expressions of T . J(q) for T held in temporaries t[0..11] (pose layout), J a joint
+    about (revolute) or along (prismatic) a principal axis, with c = cos(q), s = sin(q) for revolute and
+    x = q for prismatic in scope. A rotation about an axis mixes only the other two columns of T."""
+    col = {a: [t[3 * i + "xyz".index(a)] for i in range(3)] for a in "xyz"}
+    out = [[None] * 3 for _ in range(3)]          # out[row][col]
+    p = [t[9 + i] for i in range(3)]
+    if kind == "revolute":
+        u, v = {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}[axis]   # cyclic: (u, v, axis)
+        for i in range(3):
+            out[i]["xyz".index(axis)] = col[axis][i]
+            out[i]["xyz".index(u)] = f"c * {col[u][i]} + s * {col[v][i]}"
+            out[i]["xyz".index(v)] = f"c * {col[v][i]} - s * {col[u][i]}"
+    else:
+        for i in range(3):
+            for j in range(3):
+                out[i][j] = t[3 * i + j]
+        p = [f"{p[i]} + x * {col[axis][i]}" for i in range(3)]
+    return [out[i][j] for i in range(3) for j in range(3)] + p
+
+
 def compose_literal(a, K):
     """The 12 C expressions of out = a . K for a runtime pose `a` and a constant pose K written as
     literals: terms with a zero coefficient vanish and +-1 coefficients are plain signs, which the C
@@ -154,6 +175,11 @@ def lower(ir):
                 step["macro"] = "pose_joint_literal"
                 step["exprs"] = compose_literal(step["a"]["parent"], variables[c["args"]["offset"]]["init"])
                 del step["a"]["offset"]
+                if var["axis"]["axis"] != "general":    # fused: the temporaries, then the motion
+                    step["macro"] = "pose_joint_fused"
+                    step["temps"] = step.pop("exprs")
+                    step["exprs"] = joint_motion_exprs(var["kind"], var["axis"]["axis"],
+                                                       [f"t{i}" for i in range(12)])
         if c["operator"] == "pose_compose" and not _is_identity(variables[c["args"]["a"]]) \
                 and variables[c["args"]["b"]]["role"] == "constant":
             step["macro"] = "pose_literal"            # a . C with C's literals
