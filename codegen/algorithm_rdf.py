@@ -36,7 +36,7 @@ import re
 import warnings
 
 from pyld import jsonld
-from rdflib import RDF, XSD, BNode, Graph, Literal, Namespace, URIRef
+from rdflib import RDF, XSD, Graph, Literal, Namespace
 from rdflib.collection import Collection
 
 from translator.contexts import OfflineLoader, context_map

@@ -283,7 +283,6 @@ def _build(name, base, links, joints, root_link):
             "direction-cosine-z": [_clean(R[0][2]), _clean(R[1][2]), _clean(R[2][2])],
             "x": _clean(xyz[0]), "y": _clean(xyz[1]), "z": _clean(xyz[2])})
 
-    child_joint = {j["child"]: j for j in joints}
     root_frames = {}
     for ln in links:
         root_frames[ln] = frame(ln, L[ln] + "/root")
