@@ -190,6 +190,20 @@ def _joint2_within_link1(m):
     m.update(KC, "rob:joint2-offset", of="rob:link1-root-origin")
 
 
+def _joint3_names_missing_frame(m):
+    m.update(KC, "rob:joint3", **{"between-attachments": ["rob:link2-joint3", "rob:link3-nonexistent"]})
+
+
+def case_joint_names_missing_frame(m):
+    _joint3_names_missing_frame(m)       # SHACL: the attachment is on no body (and is no geom:Frame)
+    return Expect(KC, ROB + "joint3", ["attachment", ROB + "link3-nonexistent"])
+
+
+def case_joint_names_missing_frame_rules(m):
+    _joint3_names_missing_frame(m)
+    return Expect(KC, ROB + "joint3", ["not a frame", ROB + "link3-nonexistent"], no_validate=True)
+
+
 def case_joint_within_one_body(m):
     _joint2_within_link1(m)
     return Expect(KC, ROB + "joint2", ["same body", ROB + "link1"])
