@@ -237,3 +237,61 @@ def kinlog_error(folder):
     except KinlogError as e:
         return str(e)
     raise AssertionError("no error for a model with two roots")
+
+
+def _pin_fivebar():
+    """Pinocchio's model of kinlog's spanning tree of the five-bar: two serial arms from the ground
+    (ja-jb on the left, je-jd on the right); the cut jc joins the two distal tips."""
+    m = pin.Model()
+    m.gravity = pin.Motion(np.array([0.0, -9.81, 0.0]), np.zeros(3))
+    ja = m.addJoint(0, pin.JointModelRZ(), pin.SE3.Identity(), "ja")
+    m.appendBodyToJoint(ja, _rod(0.6, 0.4, 0.2), pin.SE3.Identity())
+    jb = m.addJoint(ja, pin.JointModelRZ(), pin.SE3(np.eye(3), np.array([0.4, 0, 0])), "jb")
+    m.appendBodyToJoint(jb, _rod(0.7, 0.6, 0.3), pin.SE3.Identity())
+    je = m.addJoint(0, pin.JointModelRZ(), pin.SE3(np.eye(3), np.array([0.5, 0, 0])), "je")
+    m.appendBodyToJoint(je, _rod(0.6, 0.4, 0.2), pin.SE3.Identity())
+    jd = m.addJoint(je, pin.JointModelRZ(), pin.SE3(np.eye(3), np.array([0.4, 0, 0])), "jd")
+    m.appendBodyToJoint(jd, _rod(0.7, 0.6, 0.3), pin.SE3.Identity())
+    tip = pin.SE3(np.eye(3), np.array([0.6, 0, 0]))
+    fo = m.addFrame(pin.Frame("right_distal_tip", jd, tip, pin.FrameType.OP_FRAME))   # jc's "of" frame
+    fw = m.addFrame(pin.Frame("left_distal_tip", jb, tip, pin.FrameType.OP_FRAME))    # jc's "wrt" frame
+    return m, fo, fw
+
+
+def test_fivebar_forward_dynamics_equals_kkt():
+    folder = ROOT / "models" / "fivebar"
+    s = kinlog.synthesize(_files("fivebar"), query=folder / "queries" / "fd.jsonld", robot="fivebar")
+    assert sorted(s.joints) == ["ja", "jb", "jd", "je"]
+    m, fo, fw = _pin_fivebar()
+    d = m.createData()
+    order = ["ja", "jb", "je", "jd"]                        # Pinocchio's velocity order
+    to_kl = lambda x: np.array([x[order.index(j)] for j in s.joints])   # noqa: E731
+    done = 0
+    for i in range(200):
+        r = rng(300 + i)
+        qa, qe = r.uniform(0.5, 2.5), r.uniform(0.5, 2.5)
+        bl = 0.4 * np.array([np.cos(qa), np.sin(qa)])
+        br = np.array([0.5, 0.0]) + 0.4 * np.array([np.cos(qe), np.sin(qe)])
+        if not 0.05 < np.linalg.norm(br - bl) < 1.15:
+            continue
+        c = _circle_intersection(bl, 0.6, br, 0.6, upper=False)
+        q = np.array([qa, np.arctan2(*(c - bl)[::-1]) - qa, qe, np.arctan2(*(c - br)[::-1]) - qe])
+        Jc0, _ = _constraint(m, d, q, np.zeros(4), fo, fw)
+        null = np.linalg.svd(Jc0)[2][-2:]                   # the loop's two degrees of freedom
+        v = null.T @ r.uniform(-2, 2, 2)
+        tau = r.uniform(-3, 3, 4)
+        Jc, gamma = _constraint(m, d, q, v, fo, fw)
+        assert np.max(np.abs(Jc @ v)) < 1e-9
+        if np.linalg.svd(Jc, compute_uv=False)[1] < 1e-3:
+            continue                                          # near a singular configuration
+        M = pin.crba(m, d, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.rnea(m, d, q, v, np.zeros(4))
+        K = np.block([[M, -Jc.T], [Jc, np.zeros((5, 5))]])
+        qdd_kkt = np.linalg.lstsq(K, np.concatenate([tau - h, gamma]), rcond=None)[0][:4]
+        out = s(q=to_kl(q), qd=to_kl(v), tau=to_kl(tau))
+        qdd = np.array([out["qdd"][s.joints.index(j)] for j in order])
+        np.testing.assert_allclose(qdd, qdd_kkt, rtol=1e-9, atol=1e-9)
+        assert np.max(np.abs(Jc @ qdd - gamma)) < 1e-9
+        done += 1
+    assert done >= 50, done
