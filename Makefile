@@ -2,7 +2,7 @@
 # `make test` runs every test. Both install what is missing first (apt packages, .venv).
 SHELL := /bin/bash
 PY    := .venv/bin/python
-APT_PACKAGES := gcc make libblas-dev liblapack-dev graphviz valgrind
+APT_PACKAGES := gcc g++ make python3 python3-venv libblas-dev liblapack-dev graphviz valgrind
 ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
