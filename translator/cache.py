@@ -3,15 +3,18 @@ code and limits give the same facts, so a repeated synthesis skips JSON-LD expan
 and flattening, and never imports PyLD, rdflib or pyshacl.
 
 Only a validated (or explicitly unvalidated) result is stored, under a key that says which; the
-translator's warnings are stored with it and re-issued on a hit.
+translator's warnings are stored with it and re-issued on a hit. Entries are JSON, not pickles: a
+cache directory someone else can write to must not be a way to run code.
 """
 import hashlib
 import os
-import pickle
+import json
 import warnings
 from pathlib import Path
 
+from kinlog.errors import KinlogWarning
 from translator.contexts import context_map
+from translator.tables import Const, Fact, FactBase, Source
 
 ROOT = Path(__file__).resolve().parent.parent
 CACHE_DIR = Path(os.environ.get("KINLOG_CACHE", ROOT / ".kinlog-cache")) / "facts"
@@ -46,27 +49,43 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
     entry = CACHE_DIR / key
     if entry.exists():
         try:
-            facts, caught = pickle.loads(entry.read_bytes())
-        except Exception:            # a damaged entry is recomputed, not trusted
+            facts, caught = _decode(json.loads(entry.read_text()))
+        except (ValueError, KeyError, TypeError):      # a damaged entry is recomputed, not trusted
             facts = None
         if facts is not None:
-            for w in caught:
-                warnings.warn(w[0], w[1], stacklevel=2)
+            for message in caught:
+                warnings.warn(KinlogWarning(message), stacklevel=2)
             return facts
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always")
         facts = translate(paths, extra_context_map, validate_models)[1]
-    caught = [(str(w.message), w.category) for w in seen]
-    for message, category in caught:
-        warnings.warn(message, category, stacklevel=2)
+    caught = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
+    for w in seen:
+        warnings.warn(w.message, w.category, stacklevel=2)
     try:
         CACHE_DIR.mkdir(parents=True, exist_ok=True)
         tmp = entry.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_bytes(pickle.dumps((facts, caught)))
+        tmp.write_text(json.dumps(_encode(facts, caught)))
         os.replace(tmp, entry)
     except OSError:
         pass                         # a read-only checkout still synthesizes, just without the cache
     return facts
+
+
+def _encode(facts, caught):
+    def arg(a):
+        return {"c": str(a)} if isinstance(a, Const) else a
+    return {"warnings": caught, "files": facts.files, "numbers": facts.numbers,
+            "facts": [[f.pred, [arg(a) for a in f.args], src.as_dict()] for f, src in facts.facts.items()]}
+
+
+def _decode(doc):
+    def arg(a):
+        return Const(a["c"]) if isinstance(a, dict) else a
+    fb = FactBase(files=list(doc["files"]), numbers=doc["numbers"])
+    for pred, args, src in doc["facts"]:
+        fb.facts[Fact(pred, tuple(arg(a) for a in args))] = Source(**src)
+    return fb, list(doc["warnings"])
 
 
 def translate(paths, extra_context_map=None, validate_models=True):
