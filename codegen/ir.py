@@ -148,6 +148,12 @@ def build_ir(model, fb, robot, query):
 
     joint_index = {j: i for i, j in enumerate(joints)}
     terms = set(needed) | needed_vars | set(joints)
+
+    # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
+    in_list = {v: (lst, x) for v, lst, x in model.get("var_in_list") if v in needed_vars}
+    for lst in {lst for lst, _x in in_list.values()}:
+        needed_vars.add(lst)
+    terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
 
     variables = {}
@@ -160,6 +166,8 @@ def build_ir(model, fb, robot, query):
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = namer[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
+        if v in in_list:
+            entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
         if role == "constant":
             k = constants[v]
             entry["init"] = _fold(fold, v, k)

@@ -123,12 +123,15 @@ def lower(ir):
             return name
         if v["role"] == "constant":
             return f"K_{name}"
+        if "list" in v:                      # a driver force: a slice of its segment's list
+            return f"({v['list']} + {v['offset']})"
         return f"{name}[0]" if v["size"] == 1 else name
 
     constants = [{"name": f"K_{n}", "size": v["size"], "init": ", ".join(_fmt(x) for x in v["init"]),
                   "quantity": v["quantity"]}
                  for n, v in sorted(variables.items()) if v["role"] == "constant"]
-    locals_ = [{"name": n, "size": v["size"]} for n, v in sorted(variables.items()) if v["role"] == "local"]
+    locals_ = [{"name": n, "size": v["size"]} for n, v in sorted(variables.items())
+               if v["role"] == "local" and "list" not in v]
 
     steps = []
     for cname in ir["schedule"]:

@@ -46,9 +46,13 @@ drv_at(I, Rp) :- drv_at(I, R), seg_parent(R, Rp).
 drv_force(I, R, V) :- instance(I, _, R, V, _).
 drv_force(I, R, d(I, R)) :- drv_at(I, R), not instance(I, _, R, _, _).
 
-% list_size(R, N) / list_index(R, I, X): the instances at segment R form a list of N entries; I is entry X.
-list_size(R, N) :- drv_at(_, R), N = #count{ I : drv_at(I, R) }.
-list_index(R, I, X) :- drv_at(I, R), X = #count{ I2 : drv_at(I2, R), I2 < I }.
+% list_size(R, N) / list_index(R, I, X): the forces propagated into segment R form one preallocated
+% list of N wrenches (6 N doubles, an array of the generated code); instance I's is entry X.
+in_list(I, R) :- drv_force(I, R, d(I, R)).
+list_size(R, N) :- in_list(_, R), N = #count{ I : in_list(I, R) }.
+list_index(R, I, X) :- in_list(I, R), X = #count{ I2 : in_list(I2, R), I2 < I }.
+var_in_list(d(I, R), list(R), X) :- list_index(R, I, X).
+var(list(R), wrench_list, 6 * N) :- list_size(R, N).
 
 % cindex(K, X): constraint K is row/column X of the constraint-space system of size M;
 % bindex(K, X): a query constraint's acceleration energy is beta[X].

@@ -119,6 +119,13 @@ def test_drivers_are_decomposed_in_the_ir(gen3_pin, tmp_path):
     assert len(props) == 10, props
     drivers = {t.split(",")[0] for t in props}
     assert len(drivers) == 2
+    # each is a slice of its segment's preallocated list: link1..link5 hold 2 wrenches each
+    var = {v["term"]: v for v in two.ir["variables"].values()}
+    slices = {}
+    for t in props:
+        slices.setdefault(var[t]["list"], []).append(var[t]["offset"])
+    assert sorted(len(o) for o in slices.values()) == [2] * 5 and all(sorted(o) == [0, 6] for o in slices.values())
+    assert all(two.ir["variables"][lst]["size"] == 12 for lst in slices)
     names = sorted(n for n in two.inputs if n.startswith("fext_"))
     for i in range(20):
         r = rng(9000 + i)
