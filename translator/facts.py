@@ -5,7 +5,6 @@ integer. Numbers stay here, keyed by the coordinate's @id, and are folded into t
 Each fact row keeps its source (file, graph, subject @id, property): the leaves of every proof.
 """
 import math
-import os
 
 from rdflib import RDF, Literal
 from rdflib.collection import Collection
@@ -13,20 +12,6 @@ from rdflib.collection import Collection
 from kinlog.errors import ModelError
 from translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
 from translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
-
-MAX_JOINTS = 20000
-
-
-def max_joints():
-    """The joint-count limit; KINLOG_MAX_JOINTS overrides it (read per call, for tests and users)."""
-    raw = os.environ.get("KINLOG_MAX_JOINTS")
-    if raw is None or not raw.strip():
-        return MAX_JOINTS
-    try:
-        return int(raw)
-    except ValueError:
-        raise ModelError(None, None, f"KINLOG_MAX_JOINTS='{raw}' is not an integer") from None
-
 
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
 
@@ -127,11 +112,7 @@ class _Flattener:
             for i, a in enumerate("xyz"):   # exact principal axes get fast paths in the rules
                 if u[i] in (1.0, -1.0) and all(u[k] == 0.0 for k in range(3) if k != i):
                     fb.add(self.src(d, GEOM_COORD[a]), "principal_direction", str(d), Const(a), int(u[i]))
-        joints = self.of_type(KC.Joint)
-        limit = max_joints()
-        if len(joints) > limit:
-            self.fail(joints[0], f"model has {len(joints)} joints, over the limit of {limit} joints "
-                                 f"(KINLOG_MAX_JOINTS)")
+        joints = self.of_type(KC.Joint)       # their number was checked when loading (translator/limits.py)
         for j in joints:
             fb.add(self.src(j, RDF.type), "joint", str(j))
             for cls, pred in ((KC.RevoluteJoint, "revolute"), (KC.PrismaticJoint, "prismatic")):

@@ -2,7 +2,6 @@
 validate (SHACL) and flatten to facts. Every triple remembers the file and named graph it came from."""
 import json
 import math
-import os
 import warnings
 from pathlib import Path
 
@@ -12,20 +11,9 @@ from rdflib.namespace import XSD
 
 from kinlog.errors import KinlogWarning, ModelError
 from translator.contexts import OfflineLoader, context_map
+from translator.limits import check_joint_count, max_file_bytes
 from translator.vocab import KINLOG_CONTEXTS
 
-MAX_FILE_BYTES = 16 * 1024 * 1024   # a hostile model must not exhaust memory
-
-
-def max_file_bytes():
-    """The size limit; KINLOG_MAX_FILE_BYTES overrides it (read per call, so tests and users can set it)."""
-    raw = os.environ.get("KINLOG_MAX_FILE_BYTES")
-    if raw is None or not raw.strip():
-        return MAX_FILE_BYTES
-    try:
-        return int(raw)
-    except ValueError:
-        raise ModelError(None, None, f"KINLOG_MAX_FILE_BYTES='{raw}' is not an integer number of bytes") from None
 NUMERIC = {str(XSD.double), str(XSD.decimal), str(XSD.float), str(XSD.integer), str(XSD.int), str(XSD.long)}
 
 
@@ -120,6 +108,7 @@ def load_models(paths, extra_context_map=None):
                 triple = (s, p, o)
                 out.graph.add(triple)
                 out.origin.setdefault(triple, (path, None if graph_name == "@default" else graph_name))
+    check_joint_count(out)
     return out
 
 

@@ -94,22 +94,8 @@ def _detail(loaded, node, path, value, file):
     return ""
 
 
-def _check_joint_count(loaded):
-    """The joint limit of translator.facts, checked before SHACL: validation time grows faster than the
-    model, so a model with a huge number of joints must be refused before, not after, pyshacl runs."""
-    from translator.facts import max_joints
-    from translator.vocab import KC
-    joints = sorted(set(loaded.graph.subjects(RDF.type, KC.Joint)), key=str)
-    limit = max_joints()
-    if len(joints) > limit:
-        file, _ = loaded.where(joints[0])
-        raise ModelError(file, str(joints[0]), f"model has {len(joints)} joints, over the limit of {limit} "
-                                               f"joints (KINLOG_MAX_JOINTS)")
-
-
 def validate(loaded, use_cache=True):
     """Raise ModelError for the first violation (all of them listed in the message's tail)."""
-    _check_joint_count(loaded)
     shapes = shapes_files()
     if not shapes:
         return
