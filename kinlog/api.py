@@ -19,7 +19,6 @@ from kinlog import pipeline
 from kinlog.errors import KinlogError, QueryError
 
 ROOT = Path(__file__).resolve().parent.parent
-DYNAMICS = ("rnea", "aba", "hd")   # queries a URDF's default gravity applies to
 CACHE = Path(os.environ.get("KINLOG_CACHE", ROOT / ".kinlog-cache")) / "solvers"
 
 
@@ -112,15 +111,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     else:
         model_files = models
     if named:
-        if root is None:
-            root = pipeline.root_frame(model_files, context_map)
-        if gravity is None and str(query) in DYNAMICS:
-            base = pipeline.base_acceleration(model_files, context_map)
-            gravity = None if base else (0.0, 0.0, -9.81)
-        else:
-            base = None
-        q = pipeline.write_query(work / f"{query}.jsonld", str(query), root=root, outputs=outputs,
-                                 gravity=gravity, base_acceleration=base)
+        q = pipeline.named_query(work / f"{query}.jsonld", str(query), model_files, context_map, root=root,
+                                 outputs=outputs, gravity=gravity, default_gravity=True)
     syn = pipeline.synthesize(model_files, q, robot=robot or pipeline.default_robot_name(models),
                               query=Path(str(query)).name.split(".")[0], context_map=context_map)
     try:

@@ -20,14 +20,9 @@ def cmd_synth(args):
     from translator.contexts import parse_map_entries
     query = args.query
     if not Path(query).suffix:
-        if query not in pipeline.SOLVER_NAMES:
-            pipeline.write_query(None, query)   # raises QueryError naming the known queries
-        # a named query needs the model's root frame (SHACL requires kl:root); without it every
-        # `--query fpk` on a JSON-LD model failed with "A query names exactly one root frame"
-        root = pipeline.root_frame(args.models, parse_map_entries(_context_map(args)))
+        # a named query needs the model's root frame (SHACL requires kl:root)
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
-        tmp.parent.mkdir(parents=True, exist_ok=True)
-        query_file = pipeline.write_query(tmp, query, root=root)
+        query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)))
     else:
         query_file, tmp = Path(query), None
     try:
@@ -90,11 +85,8 @@ def cmd_show(args):
     with tempfile.TemporaryDirectory(prefix="kinlog-show-") as tmp:
         query, name = args.query, args.name
         if not Path(query).suffix:               # a solver name, as for synth
-            if query not in pipeline.SOLVER_NAMES:
-                pipeline.write_query(None, query)   # raises QueryError naming the known queries
-            root = pipeline.root_frame(args.models, cmap)
             name = name or query
-            query = pipeline.write_query(Path(tmp) / f"{query}.jsonld", query, root=root)
+            query = pipeline.named_query(Path(tmp) / f"{query}.jsonld", query, args.models, cmap)
         out, syn, err = show.show(args.models, query, args.out, parts=parts, robot=args.robot, query=name,
                                   context_map=cmap, validate_models=not args.no_validate,
                                   progress=lambda what: _progress(args, what), dpi=args.dpi)

@@ -91,6 +91,26 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     return Synthesis(facts, model, ir, files, timings)
 
 
+DYNAMICS = ("rnea", "aba", "hd")   # named queries a default gravity applies to
+
+
+def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
+                default_gravity=False):
+    """Write the query file of a solver named on the command line or in the API: the root frame found
+    by the rules unless given; with default_gravity, a dynamics query gets the model's own base
+    acceleration when it has one, else gravity (0, 0, -9.81) in the root frame."""
+    if solver not in SOLVER_NAMES:
+        write_query(None, solver)          # raises QueryError naming the known queries
+    if root is None:
+        root = root_frame(model_files, context_map)
+    base = None
+    if default_gravity and gravity is None and solver in DYNAMICS:
+        base = base_acceleration(model_files, context_map)
+        gravity = None if base else (0.0, 0.0, -9.81)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base)
+
+
 def root_frame(model_files, context_map=None):
     """The model's root frame (a query names one; SHACL requires it), found by the rules: the one frame
     no pose or joint leads to. A clear error when there are none or several."""
