@@ -2,10 +2,7 @@
 an environment variable, read per call (tests and users set them)."""
 import os
 
-from rdflib import RDF
-
 from kinlog.errors import ModelError
-from translator.vocab import KC
 
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_JOINTS = 20000
@@ -32,6 +29,8 @@ def max_joints():
 def check_joint_count(loaded):
     """Refuse a model with too many joints right after loading: before SHACL, whose time grows faster
     than the model, and before flattening, so the check holds with or without validation."""
+    from rdflib import RDF   # only a cold load has a graph to count in
+    from translator.vocab import KC
     joints = sorted(set(loaded.graph.subjects(RDF.type, KC.Joint)), key=str)
     limit = max_joints()
     if len(joints) > limit:

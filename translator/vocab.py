@@ -1,16 +1,32 @@
-"""Vocabulary IRIs (comp-rob2b metamodels, plus kinlog's own `kl:` terms for what upstream lacks)."""
-from rdflib import Namespace, RDF  # noqa: F401
+"""Vocabulary IRIs (comp-rob2b metamodels, plus kinlog's own `kl:` terms for what upstream lacks).
+
+The IRIs are plain strings; the rdflib namespaces over them are made on first use (module __getattr__),
+so that a synthesis served from the fact cache never imports rdflib (about 0.1 s of a 0.25 s budget)."""
 
 CR = "https://comp-rob2b.github.io/metamodels/"
-GEOM = Namespace(CR + "geometry/structural-entities#")
-GEOM_REL = Namespace(CR + "geometry/spatial-relations#")
-GEOM_COORD = Namespace(CR + "geometry/coordinates#")
-KC = Namespace(CR + "kinematic-chain/structural-entities#")
-KC_STAT = Namespace(CR + "kinematic-chain/state#")
-DYN_ENT = Namespace(CR + "newtonian-rigid-body-dynamics/structural-entities#")
-DYN_COORD = Namespace(CR + "newtonian-rigid-body-dynamics/coordinates#")
-KL = Namespace("https://w3id.org/kinlog/vocab#")
+NAMESPACES = {
+    "GEOM": CR + "geometry/structural-entities#",
+    "GEOM_REL": CR + "geometry/spatial-relations#",
+    "GEOM_COORD": CR + "geometry/coordinates#",
+    "KC": CR + "kinematic-chain/structural-entities#",
+    "KC_STAT": CR + "kinematic-chain/state#",
+    "DYN_ENT": CR + "newtonian-rigid-body-dynamics/structural-entities#",
+    "DYN_COORD": CR + "newtonian-rigid-body-dynamics/coordinates#",
+    "KL": "https://w3id.org/kinlog/vocab#",
+}
 
 # Offline context locations: URL prefix -> directory. Ours ship with the project.
 KINLOG_CONTEXTS = "https://w3id.org/kinlog/metamodels/"
 COMP_ROB2B_CONTEXTS = CR
+
+
+def __getattr__(name):
+    if name in NAMESPACES:
+        from rdflib import Namespace
+        ns = globals()[name] = Namespace(NAMESPACES[name])
+        return ns
+    if name == "RDF":
+        from rdflib import RDF
+        globals()["RDF"] = RDF
+        return RDF
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
