@@ -19,7 +19,7 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
 class _Flattener:
     def __init__(self, loaded):
         self.L = loaded
-        self.g = loaded.graph
+        self.g = loaded.triples
         self.fb = FactBase(files=[str(f) for f in loaded.files])
 
     # -- helpers -----------------------------------------------------------------------------------

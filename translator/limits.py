@@ -31,7 +31,7 @@ def check_joint_count(loaded):
     than the model, and before flattening, so the check holds with or without validation."""
     from rdflib import RDF   # only a cold load has a graph to count in
     from translator.vocab import KC
-    joints = sorted(set(loaded.graph.subjects(RDF.type, KC.Joint)), key=str)
+    joints = sorted(set(loaded.triples.subjects(RDF.type, KC.Joint)), key=str)
     limit = max_joints()
     if len(joints) > limit:
         file, _ = loaded.where(joints[0])

@@ -12,6 +12,7 @@ from rdflib.namespace import XSD
 from kinlog.errors import KinlogWarning, ModelError
 from translator.contexts import OfflineLoader, context_map
 from translator.limits import check_joint_count, max_file_bytes
+from translator.triples import Triples
 from translator.vocab import KINLOG_CONTEXTS
 
 NUMERIC = {str(XSD.double), str(XSD.decimal), str(XSD.float), str(XSD.integer), str(XSD.int), str(XSD.long)}
@@ -21,9 +22,19 @@ class Loaded:
     """The union graph of the models and, per triple, where it was stated first."""
 
     def __init__(self):
-        self.graph = Graph()
+        self.triples = Triples()   # what flattening reads
         self.origin = {}      # (s, p, o) -> (file, graph name)
         self.files = []
+        self._graph = None
+
+    @property
+    def graph(self):
+        """The triples as an rdflib Graph, built on first use (SHACL validation, extensions)."""
+        if self._graph is None or len(self._graph) != len(self.triples):
+            g = Graph()
+            g.addN((s, p, o, g) for s, p, o in self.triples)
+            self._graph = g
+        return self._graph
 
     def where(self, s, p=None):
         """(file, graph) of the first triple about s (with predicate p if given)."""
@@ -65,20 +76,35 @@ def read_json(path):
     return doc
 
 
-def _term(node, file_index):
+def _term(node, file_index, memo):
+    """An rdflib term for a PyLD RDF term; `memo` shares equal terms (IRIs recur in thousands of triples
+    and building each one again is most of the conversion's time)."""
     kind, value = node["type"], node["value"]
     if kind == "IRI":
-        return URIRef(value)
-    if kind == "blank node":
-        return BNode(f"f{file_index}{value[2:]}")   # blank nodes are local to their file
-    return Literal(value, datatype=URIRef(node["datatype"]) if node.get("datatype") and not node.get("language") else None,
-                   lang=node.get("language"))
+        key = value
+    elif kind == "blank node":
+        key = (file_index, value)
+    else:
+        key = (value, node.get("datatype"), node.get("language"))
+    hit = memo.get(key)
+    if hit is not None:
+        return hit
+    if kind == "IRI":
+        out = URIRef(value)
+    elif kind == "blank node":
+        out = BNode(f"f{file_index}{value[2:]}")   # blank nodes are local to their file
+    else:
+        out = Literal(value, datatype=URIRef(node["datatype"]) if node.get("datatype") and not node.get("language") else None,
+                      lang=node.get("language"))
+    memo[key] = out
+    return out
 
 
 def load_models(paths, extra_context_map=None):
     """Expand every file with PyLD through the offline loader and merge the RDF."""
     cmap = context_map(extra_context_map)
     out = Loaded()
+    memo = {}
     for i, path in enumerate(paths):
         path = Path(path).resolve()
         doc = read_json(path)
@@ -86,7 +112,8 @@ def load_models(paths, extra_context_map=None):
         dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
         try:
             proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
-            dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
+            with _NodeRefIndex():
+                dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
         except ModelError:
             raise
         except RecursionError:   # hostile nesting; PyLD recurses per level
@@ -104,12 +131,51 @@ def load_models(paths, extra_context_map=None):
                 if obj["type"] == "literal" and obj.get("datatype") in NUMERIC:
                     # before rdflib sees it: rdflib logs a traceback for a lexical form it cannot convert
                     _check_number(obj["value"], path, t["subject"]["value"], t["predicate"]["value"])
-                s, p, o = (_term(t[k], i) for k in ("subject", "predicate", "object"))
-                triple = (s, p, o)
-                out.graph.add(triple)
-                out.origin.setdefault(triple, (path, None if graph_name == "@default" else graph_name))
+                triple = (_term(t["subject"], i, memo), _term(t["predicate"], i, memo), _term(t["object"], i, memo))
+                if out.triples.add(triple):
+                    out.origin[triple] = (path, None if graph_name == "@default" else graph_name)
     check_joint_count(out)
     return out
+
+
+class _NodeRefIndex:
+    """While active, PyLD's duplicate check for a node reference among many values is a set lookup.
+
+    Why: building the node map, PyLD asks for each value it adds whether the subject already has it, by
+    comparing it with every value so far: a kinematic chain listing its 1000 joints costs 500,000
+    comparisons (0.7 s), the one quadratic step of loading. Values are only ever appended there, so
+    the ids seen so far are kept per value list and extended. A set says "absent" for certain; "present"
+    is confirmed by PyLD's own comparison, so the answer is PyLD's in every case. Scoped to one
+    expansion and restored afterwards, like translator/validate.py's SPARQL parse cache."""
+
+    SMALL = 16     # below this, PyLD's scan is as fast as the bookkeeping
+
+    def __enter__(self):
+        self._orig = orig = jsonld.JsonLdProcessor.has_value
+        seen = {}     # id(list) -> (the list, how many of its values are indexed, their @ids)
+
+        def has_value(subject, prop, value):
+            if type(value) is dict and len(value) == 1 and "@id" in value and prop in subject:
+                vals = subject[prop]
+                if isinstance(vals, dict) and "@list" in vals:
+                    vals = vals["@list"]
+                if isinstance(vals, list) and len(vals) > self.SMALL:
+                    entry = seen.get(id(vals))
+                    if entry is None or entry[0] is not vals or entry[1] > len(vals):
+                        entry = (vals, 0, set())
+                    ids = entry[2]
+                    ids.update(v.get("@id") for v in vals[entry[1]:] if isinstance(v, dict))
+                    seen[id(vals)] = (vals, len(vals), ids)
+                    if value["@id"] not in ids:
+                        return False
+            return orig(subject, prop, value)
+
+        jsonld.JsonLdProcessor.has_value = staticmethod(has_value)
+        return self
+
+    def __exit__(self, *exc):
+        jsonld.JsonLdProcessor.has_value = staticmethod(self._orig)
+        return False
 
 
 def _check_number(lit, path, s, p):
