@@ -49,9 +49,24 @@ def render(ir):
         f"{fn}.h": _ENV.get_template("solver.h.j2").render(**ctx),
         f"{fn}.c": _ENV.get_template("solver.c.j2").render(**ctx),
         f"{fn}_demo.c": _ENV.get_template("demo.c.j2").render(**ctx),
-        "interface.json": json.dumps(interface(ctx), indent=1, sort_keys=True) + "\n",
+        "interface.json": stable_json(interface(ctx)),
     }
 
 
 def ir_json(ir):
-    return json.dumps(ir, indent=1, sort_keys=True) + "\n"
+    return stable_json(ir)
+
+
+def stable_json(obj, levels=2):
+    """Sorted-key JSON with the outer `levels` of objects and arrays one member per line and the rest
+    compact: as easy to diff and read as an indented dump, and written by json's C encoder (an indent
+    makes json fall back to its pure-Python encoder: 1.1 s of a 1000-joint tree's synthesis)."""
+    def enc(x, level, pad):
+        if level >= levels or not isinstance(x, (dict, list)) or not x:
+            return json.dumps(x, sort_keys=True)
+        inner = pad + " "
+        if isinstance(x, dict):
+            items = [f"{inner}{json.dumps(k if isinstance(k, str) else str(k))}: {enc(x[k], level + 1, inner)}" for k in sorted(x)]
+            return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+        return "[\n" + ",\n".join(inner + enc(v, level + 1, inner) for v in x) + "\n" + pad + "]"
+    return enc(obj, 0, "") + "\n"
