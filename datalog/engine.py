@@ -16,6 +16,11 @@ RULES_DIR = Path(__file__).resolve().parent.parent / "rules"
 
 _NUMBER, _STRING, _FUNCTION = clingo.SymbolType.Number, clingo.SymbolType.String, clingo.SymbolType.Function
 
+try:     # clingo's own cffi binding (clingo 5.x), used as its Python layer uses it; see _RawReader
+    from clingo._internal import _ffi, _lib
+except ImportError:      # pragma: no cover - another clingo build: the public API below still works
+    _ffi = _lib = None
+
 
 def to_py(sym, memo=None):
     """A clingo symbol as a Python value; `memo` shares the conversion of repeated subterms (IRIs recur
@@ -40,6 +45,58 @@ def to_py(sym, memo=None):
     return out
 
 
+class _RawReader:
+    """Reads clingo symbols through clingo's C API (the cffi binding its Python module is built on),
+    keyed by the symbol's 64-bit value, which clingo interns: equal symbols have equal values.
+
+    Why: each property of a public `clingo.Symbol` allocates a C out-parameter, and hashing one for a
+    memo calls into C again; reading the 340,000 atoms of a 1000-joint tree cost 1.7 s that way and
+    0.5 s this way. Same values as `to_py`."""
+
+    def __init__(self):
+        self._char = _ffi.new("char**")
+        self._int = _ffi.new("int*")
+        self._args = _ffi.new("clingo_symbol_t**")
+        self._size = _ffi.new("size_t*")
+        self._string = _ffi.string
+        self._number, self._str, self._fun = (_lib.clingo_symbol_type_number, _lib.clingo_symbol_type_string,
+                                              _lib.clingo_symbol_type_function)
+        self.memo = {}
+
+    def _ok(self, ok):
+        if not ok:
+            raise KinlogError(f"clingo: {_ffi.string(_lib.clingo_error_message()).decode()}")
+
+    def name(self, rep):
+        self._ok(_lib.clingo_symbol_name(rep, self._char))
+        return self._string(self._char[0]).decode()
+
+    def arguments(self, rep):
+        self._ok(_lib.clingo_symbol_arguments(rep, self._args, self._size))
+        arr, n = self._args[0], self._size[0]
+        return [arr[i] for i in range(n)]
+
+    def value(self, rep):
+        hit = self.memo.get(rep)
+        if hit is not None:
+            return hit
+        t = _lib.clingo_symbol_type(rep)
+        if t == self._number:
+            self._ok(_lib.clingo_symbol_number(rep, self._int))
+            out = self._int[0]
+        elif t == self._str:
+            self._ok(_lib.clingo_symbol_string(rep, self._char))
+            out = self._string(self._char[0]).decode()
+        elif t == self._fun:
+            args = tuple(self.value(a) for a in self.arguments(rep))
+            name = self.name(rep)
+            out = (Fn(name, args) if args else Sym(name)) if name else args
+        else:
+            raise KinlogError(f"unexpected clingo symbol {clingo.symbol.Symbol(rep)}")
+        self.memo[rep] = out
+        return out
+
+
 def rule_files(rules_dir=RULES_DIR):
     return sorted(Path(rules_dir).glob("*.lp"))
 
@@ -49,15 +106,21 @@ class Model:
     use (converting every atom costs ~10 us each; a synthesis reads a few relations of many)."""
 
     def __init__(self, symbols, stats):
-        self._symbols = symbols          # pred -> [clingo.Symbol]
+        self._symbols = symbols          # pred -> [clingo symbol values (_RawReader) or clingo.Symbol]
+        self._raw = _RawReader() if _lib is not None else None
         self._relations = {}
         self._memo = {}
         self.stats = stats
 
     def get(self, pred):
         if pred not in self._relations:
-            memo = self._memo
-            self._relations[pred] = {tuple(to_py(a, memo) for a in sym.arguments) for sym in self._symbols.get(pred, ())}
+            syms = self._symbols.get(pred, ())
+            if _lib is not None:
+                raw = self._raw
+                self._relations[pred] = {tuple(raw.value(a) for a in raw.arguments(sym)) for sym in syms}
+            else:
+                memo = self._memo
+                self._relations[pred] = {tuple(to_py(a, memo) for a in sym.arguments) for sym in syms}
         return self._relations[pred]
 
     @property
@@ -88,8 +151,14 @@ def run(facts_text, rules_dir=RULES_DIR, files=None):
     with ctl.solve(yield_=True) as handle:
         for m in handle:
             models += 1
-            for sym in m.symbols(atoms=True):
-                symbols.setdefault(sym.name, []).append(sym)
+            if _lib is not None:
+                raw = _RawReader()
+                for sym in m.symbols(atoms=True):
+                    rep = sym._rep
+                    symbols.setdefault(raw.name(rep), []).append(rep)
+            else:
+                for sym in m.symbols(atoms=True):
+                    symbols.setdefault(sym.name, []).append(sym)
     if models != 1:
         raise KinlogError(f"rules have {models} models; a stratified program has exactly one")
     return Model(symbols, {"ground_s": t1 - t0, "solve_s": time.perf_counter() - t1,

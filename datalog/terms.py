@@ -2,7 +2,6 @@
 
 Shared by the translator (which writes facts in it) and the engine (which reads atoms back); no clingo
 import here, so a cached fact base loads without the solver."""
-from dataclasses import dataclass
 
 
 class Sym(str):
@@ -12,17 +11,39 @@ class Sym(str):
         return f"Sym({str(self)!r})"
 
 
-@dataclass(frozen=True)
 class Fn:
-    """A clingo function term such as pose("...")."""
-    name: str
-    args: tuple
+    """A clingo function term such as pose("..."): an immutable value whose hash and text are computed
+    once (a 1000-joint synthesis hashes and prints the same terms hundreds of thousands of times)."""
+    __slots__ = ("name", "args", "_hash", "_text")
+
+    def __init__(self, name, args):
+        object.__setattr__(self, "name", name)
+        object.__setattr__(self, "args", tuple(args))
+        object.__setattr__(self, "_hash", hash((name, self.args)))
+        object.__setattr__(self, "_text", None)
+
+    def __setattr__(self, key, value):
+        raise AttributeError("Fn is immutable")
+
+    def __eq__(self, other):
+        return self is other or (type(other) is Fn and self._hash == other._hash
+                                 and self.name == other.name and self.args == other.args)
+
+    def __hash__(self):
+        return self._hash
+
+    def __repr__(self):
+        return f"Fn(name={self.name!r}, args={self.args!r})"
 
     def __str__(self):
-        return f"{self.name}({','.join(term_text(a) for a in self.args)})"
+        if self._text is None:
+            object.__setattr__(self, "_text", f"{self.name}({','.join(term_text(a) for a in self.args)})")
+        return self._text
 
 
 def term_text(t):
+    if type(t) is Fn:
+        return str(t)
     if isinstance(t, Sym):
         return str(t)
     if isinstance(t, str):
