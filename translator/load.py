@@ -112,7 +112,7 @@ def load_models(paths, extra_context_map=None):
         dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
         try:
             proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
-            with _NodeRefIndex():
+            with _PyLDSpeedups():
                 dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
         except ModelError:
             raise
@@ -138,21 +138,26 @@ def load_models(paths, extra_context_map=None):
     return out
 
 
-class _NodeRefIndex:
-    """While active, PyLD's duplicate check for a node reference among many values is a set lookup.
+class _PyLDSpeedups:
+    """While active, two of PyLD's hot spots take shortcuts that give PyLD's own answers.
 
-    Why: building the node map, PyLD asks for each value it adds whether the subject already has it, by
-    comparing it with every value so far: a kinematic chain listing its 1000 joints costs 500,000
-    comparisons (0.7 s), the one quadratic step of loading. Values are only ever appended there, so
-    the ids seen so far are kept per value list and extended. A set says "absent" for certain; "present"
-    is confirmed by PyLD's own comparison, so the answer is PyLD's in every case. Scoped to one
-    expansion and restored afterwards, like translator/validate.py's SPARQL parse cache."""
+    Why: loading a 1000-joint tree spent most of its time in PyLD, and two parts of that grow badly.
+    - Duplicate check. Building the node map, PyLD asks for each value it adds whether the subject
+      already has it, by comparing it with every value so far: a kinematic chain listing its 1000
+      joints costs 500,000 comparisons (0.7 s), the one quadratic step of loading. Values are only
+      appended there, so the ids seen so far are kept per value list and extended. The set says
+      "absent" for certain; "present" is confirmed by PyLD's own comparison.
+    - Absolute-IRI test. PyLD matches a regular expression against each of 360,000 IRIs, most of
+      them repeats; it is a pure function of the string, so its answers are remembered.
+    Scoped to one expansion and restored afterwards, like translator/validate.py's SPARQL parse cache."""
 
     SMALL = 16     # below this, PyLD's scan is as fast as the bookkeeping
 
     def __enter__(self):
-        self._orig = orig = jsonld.JsonLdProcessor.has_value
+        self._has_value = orig_has = jsonld.JsonLdProcessor.has_value
+        self._is_abs = orig_abs = jsonld._is_absolute_iri
         seen = {}     # id(list) -> (the list, how many of its values are indexed, their @ids)
+        absolute = {}
 
         def has_value(subject, prop, value):
             if type(value) is dict and len(value) == 1 and "@id" in value and prop in subject:
@@ -168,13 +173,23 @@ class _NodeRefIndex:
                     seen[id(vals)] = (vals, len(vals), ids)
                     if value["@id"] not in ids:
                         return False
-            return orig(subject, prop, value)
+            return orig_has(subject, prop, value)
+
+        def is_absolute_iri(v):
+            if type(v) is not str:
+                return orig_abs(v)
+            hit = absolute.get(v)
+            if hit is None:
+                hit = absolute[v] = bool(orig_abs(v))
+            return hit
 
         jsonld.JsonLdProcessor.has_value = staticmethod(has_value)
+        jsonld._is_absolute_iri = is_absolute_iri
         return self
 
     def __exit__(self, *exc):
-        jsonld.JsonLdProcessor.has_value = staticmethod(self._orig)
+        jsonld.JsonLdProcessor.has_value = staticmethod(self._has_value)
+        jsonld._is_absolute_iri = self._is_abs
         return False
 
 
