@@ -1,10 +1,12 @@
 """Stable C identifiers derived from model IRIs (never random): the same model gives the same names."""
+import functools
 import hashlib
 import re
 
 from datalog.engine import Fn, Sym, term_text
 
 
+@functools.lru_cache(maxsize=1 << 16)    # IRIs recur in many terms (32,000 calls on a 1000-joint tree)
 def local_name(iri, segments=1):
     """The last `segments` path or fragment segments of an IRI, as a C identifier fragment."""
     parts = [p for p in re.split(r"[/#:]", str(iri).rstrip("/#")) if p] or ["x"]

@@ -20,10 +20,31 @@ KINLOG_CONTEXTS = "https://w3id.org/kinlog/metamodels/"
 COMP_ROB2B_CONTEXTS = CR
 
 
+def _namespace(iri):
+    """An rdflib Namespace that makes each of its terms once (flattening a 1000-joint model asks for
+    geom:origin and friends 90,000 times; rdflib builds and checks a new URIRef each time)."""
+    from rdflib import Namespace
+
+    class CachedNamespace(Namespace):
+        _terms = {}
+
+        def term(self, name):
+            t = self._terms.get(name)
+            if t is None:
+                t = self._terms[name] = Namespace.term(self, name)
+            return t
+
+        def __getattr__(self, name):
+            if name.startswith("__"):
+                raise AttributeError(name)
+            return self.term(name)
+
+    return CachedNamespace(iri)
+
+
 def __getattr__(name):
     if name in NAMESPACES:
-        from rdflib import Namespace
-        ns = globals()[name] = Namespace(NAMESPACES[name])
+        ns = globals()[name] = _namespace(NAMESPACES[name])
         return ns
     if name == "RDF":
         from rdflib import RDF
