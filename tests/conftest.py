@@ -56,7 +56,7 @@ def assert_close(actual, expected, rtol=1e-9, atol=1e-12, what=""):
 
 @pytest.fixture(scope="module")
 def private_cache(tmp_path_factory):
-    """Solver, SHACL and fact caches in a temporary directory, for this process and its subprocesses
+    """Solver, SHACL, fact and RDF caches in a temporary directory, for this process and its subprocesses
     (the modules read their cache folders at import, so they are patched as well as KINLOG_CACHE)."""
     from kinlog import api
     from translator import cache as facts_cache
@@ -67,6 +67,7 @@ def private_cache(tmp_path_factory):
         mp.setattr(api, "CACHE", cache / "solvers")
         mp.setattr(validate, "CACHE_DIR", cache / "shacl")
         mp.setattr(facts_cache, "CACHE_DIR", cache / "facts")
+        mp.setattr(facts_cache, "LOADED_DIR", cache / "rdf")
         yield cache
 
 

@@ -25,6 +25,14 @@ def _key(paths, cmap, validate_models):
     h = hashlib.sha256(b"kinlog-facts-1\0" + (b"validated" if validate_models else b"unvalidated"))
     for p in paths:
         h.update(str(Path(p).resolve()).encode() + b"\0" + Path(p).read_bytes() + b"\0")
+    h.update(environment_digest(cmap).encode())
+    return h.hexdigest()
+
+
+def environment_digest(cmap):
+    """What a translation depends on besides the model files: the translator's code, the shapes and
+    contexts (every file of every mapped directory), the context map and the limits."""
+    h = hashlib.sha256(b"kinlog-environment-1\0")
     trees = [ROOT / "translator", ROOT / "metamodels", ROOT / "datalog" / "terms.py"] + [Path(d) for _prefix, d in sorted(cmap.items())]
     for prefix, d in sorted(cmap.items()):
         h.update(f"{prefix}={d}\0".encode())
@@ -37,7 +45,53 @@ def _key(paths, cmap, validate_models):
                     h.update(str(f).encode() + b"\0" + f.read_bytes() + b"\0")
     for name in LIMITS:
         h.update(f"{name}={os.environ.get(name, '')}\0".encode())
+    h.update((ROOT / "requirements.txt").read_bytes())    # PyLD's pinned version: the RDF is its output
     return h.hexdigest()
+
+
+# -- one model file's RDF ------------------------------------------------------------------------------
+# JSON-LD expansion is most of a cold translation (PyLD: about 3.5 s of a 1000-joint model). Each file's
+# RDF is kept by content, so a new query, or an edit of one file of a robot, expands only what changed.
+# An entry also lists the documents its contexts came from (file:// contexts live outside the mapped
+# directories the environment digest covers), each checked against its hash on use.
+
+LOADED_DIR = CACHE_DIR.parent / "rdf"
+
+
+def _file_key(path, env):
+    return hashlib.sha256(b"kinlog-rdf-1\0" + env.encode() + b"\0" + str(path).encode() + b"\0"
+                          + Path(path).read_bytes()).hexdigest()
+
+
+def _digest(path):
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        return None
+
+
+def loaded_rdf(path, env):
+    """(terms, rows, warnings) of a model file expanded before, or None (translator/load.py _expand)."""
+    entry = LOADED_DIR / _file_key(path, env)
+    try:
+        doc = json.loads(entry.read_text())
+        if any(_digest(d) != h for d, h in doc["deps"].items()):
+            return None
+        return doc["terms"], doc["rows"], list(doc["warnings"])
+    except (OSError, ValueError, KeyError, TypeError):   # absent or damaged: expand again
+        return None
+
+
+def store_rdf(path, env, terms, rows, caught, deps):
+    try:
+        LOADED_DIR.mkdir(parents=True, exist_ok=True)
+        entry = LOADED_DIR / _file_key(path, env)
+        tmp = entry.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(json.dumps({"terms": terms, "rows": rows, "warnings": caught,
+                                   "deps": {str(d): _digest(d) for d in deps}}, separators=(",", ":")))
+        os.replace(tmp, entry)
+    except OSError:
+        pass                         # a read-only checkout still loads, just without the cache
 
 
 def facts_for(paths, extra_context_map=None, validate_models=True):

@@ -47,6 +47,7 @@ class OfflineLoader:
         self.cmap = dict(sorted(cmap.items(), key=lambda kv: -len(kv[0])))
         self.referrer = referrer  # the model file being loaded, for error messages
         self._cache = {}
+        self.read = []            # the files the documents came from (dependencies of the expansion)
 
     def resolve(self, url):
         for prefix, directory in self.cmap.items():
@@ -70,4 +71,5 @@ class OfflineLoader:
             except json.JSONDecodeError as e:
                 raise ModelError(path, None, f"context {url} is not valid JSON: {e}")
             self._cache[url] = doc
+            self.read.append(path)
         return {"contextUrl": None, "documentUrl": url, "document": self._cache[url]}

@@ -76,66 +76,105 @@ def read_json(path):
     return doc
 
 
-def _term(node, file_index, memo):
-    """An rdflib term for a PyLD RDF term; `memo` shares equal terms (IRIs recur in thousands of triples
-    and building each one again is most of the conversion's time)."""
-    kind, value = node["type"], node["value"]
+def _compact(node):
+    """A PyLD RDF term as kept in rows (and the cache): an IRI as its string, a blank node as
+    ["b", label], a literal as ["l", lexical form, datatype, language]."""
+    kind = node["type"]
     if kind == "IRI":
-        key = value
-    elif kind == "blank node":
-        key = (file_index, value)
-    else:
-        key = (value, node.get("datatype"), node.get("language"))
-    hit = memo.get(key)
-    if hit is not None:
+        return node["value"]
+    if kind == "blank node":
+        return ["b", node["value"]]
+    return ["l", node["value"], node.get("datatype"), node.get("language")]
+
+
+def _term(t, file_index, memo):
+    """The rdflib term of a compact term; `memo` shares equal terms (IRIs recur in thousands of triples
+    and building each one again was most of the conversion's time)."""
+    if type(t) is str:
+        hit = memo.get(t)
+        if hit is None:
+            hit = memo[t] = URIRef(t)
         return hit
-    if kind == "IRI":
-        out = URIRef(value)
-    elif kind == "blank node":
-        out = BNode(f"f{file_index}{value[2:]}")   # blank nodes are local to their file
-    else:
-        out = Literal(value, datatype=URIRef(node["datatype"]) if node.get("datatype") and not node.get("language") else None,
-                      lang=node.get("language"))
-    memo[key] = out
-    return out
+    key = (file_index, t[1]) if t[0] == "b" else tuple(t)
+    hit = memo.get(key)
+    if hit is None:
+        if t[0] == "b":
+            hit = BNode(f"f{file_index}{t[1][2:]}")   # blank nodes are local to their file
+        else:
+            _, value, datatype, lang = t
+            hit = Literal(value, datatype=URIRef(datatype) if datatype and not lang else None, lang=lang)
+        memo[key] = hit
+    return hit
 
 
-def load_models(paths, extra_context_map=None):
-    """Expand every file with PyLD through the offline loader and merge the RDF."""
+def load_models(paths, extra_context_map=None, use_cache=True):
+    """Expand every file with PyLD through the offline loader and merge the RDF. A file expanded
+    before (same bytes, path, contexts, translator) comes from the cache (translator/cache.py)."""
+    from translator import cache
     cmap = context_map(extra_context_map)
+    env = cache.environment_digest(cmap) if use_cache else None
     out = Loaded()
     memo = {}
     for i, path in enumerate(paths):
         path = Path(path).resolve()
-        doc = read_json(path)
-        loader = OfflineLoader(cmap, referrer=path)
-        dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
-        try:
-            proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
-            with _PyLDSpeedups():
-                dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
-        except ModelError:
-            raise
-        except RecursionError:   # hostile nesting; PyLD recurses per level
-            raise ModelError(path, None, "JSON-LD processing failed: the document is nested too deeply") from None
-        except jsonld.JsonLdError as e:
-            for cause in _causes(e):
-                if isinstance(cause, ModelError):
-                    raise cause from None
-            raise ModelError(path, None, f"JSON-LD processing failed: {_jsonld_message(e)}") from None
-        _check_terms(doc, path, dropped, loader)
+        hit = cache.loaded_rdf(path, env) if use_cache and path.is_file() else None
+        if hit is not None:
+            terms, rows, caught = hit
+        else:
+            terms, rows, caught, deps = _expand(path, cmap)
+            if use_cache:
+                cache.store_rdf(path, env, terms, rows, caught, deps)
+        for message in caught:
+            warnings.warn(KinlogWarning(message), stacklevel=2)
         out.files.append(path)
-        for graph_name, triples in sorted(dataset.items()):
-            for t in triples:
-                obj = t["object"]
-                if obj["type"] == "literal" and obj.get("datatype") in NUMERIC:
-                    # before rdflib sees it: rdflib logs a traceback for a lexical form it cannot convert
-                    _check_number(obj["value"], path, t["subject"]["value"], t["predicate"]["value"])
-                triple = (_term(t["subject"], i, memo), _term(t["predicate"], i, memo), _term(t["object"], i, memo))
-                if out.triples.add(triple):
-                    out.origin[triple] = (path, None if graph_name == "@default" else graph_name)
+        nodes = [None if t is None else _term(t, i, memo) for t in terms]
+        for g, s, p, o in rows:
+            triple = (nodes[s], nodes[p], nodes[o])
+            if out.triples.add(triple):
+                out.origin[triple] = (path, terms[g])
     check_joint_count(out)
     return out
+
+
+def _expand(path, cmap):
+    """One file's RDF: its distinct terms (compact, see _compact; None for the default graph), rows
+    [graph, s, p, o] of positions in that list, the warnings about it and the documents its contexts
+    were read from. Every error names the file."""
+    doc = read_json(path)
+    loader = OfflineLoader(cmap, referrer=path)
+    dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
+    try:
+        proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
+        with _PyLDSpeedups():
+            dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
+    except ModelError:
+        raise
+    except RecursionError:   # hostile nesting; PyLD recurses per level
+        raise ModelError(path, None, "JSON-LD processing failed: the document is nested too deeply") from None
+    except jsonld.JsonLdError as e:
+        for cause in _causes(e):
+            if isinstance(cause, ModelError):
+                raise cause from None
+        raise ModelError(path, None, f"JSON-LD processing failed: {_jsonld_message(e)}") from None
+    caught = _check_terms(doc, path, dropped, loader)
+    terms, index, rows = [None], {None: 0}, []
+
+    def ref(t):
+        key = t if type(t) is str else tuple(t)
+        at = index.get(key)
+        if at is None:
+            at = index[key] = len(terms)
+            terms.append(t)
+        return at
+    for graph_name, triples in sorted(dataset.items()):
+        g = 0 if graph_name == "@default" else ref(graph_name)
+        for t in triples:
+            obj = t["object"]
+            if obj["type"] == "literal" and obj.get("datatype") in NUMERIC:
+                # before rdflib sees it: rdflib logs a traceback for a lexical form it cannot convert
+                _check_number(obj["value"], path, t["subject"]["value"], t["predicate"]["value"])
+            rows.append((g, ref(_compact(t["subject"])), ref(_compact(t["predicate"])), ref(_compact(obj))))
+    return terms, rows, caught, loader.read
 
 
 class _PyLDSpeedups:
@@ -311,19 +350,20 @@ def _undefined_keys(doc, dropped, known):
 
 
 def _check_terms(doc, path, dropped, loader):
+    """Raise for an undefined term in a strict document; the warnings (a list of messages) otherwise."""
     strict = project_only(doc)
     known = _prefixes(doc, loader)
     bad = _undefined_keys(doc, dropped, known)
     if not bad:
-        return
+        return []
     if strict:
         term = bad[0]
         node = _expand_id(doc, _first_node_with(doc, term), path, loader)
         more = f" (also {', '.join(repr(b) for b in bad[1:])})" if len(bad) > 1 else ""
         raise ModelError(path, node, f"term '{term}' is not defined by the document's contexts (kinlog's "
                                      f"contexts are strict: a misspelt or unknown property){more}")
-    warnings.warn(KinlogWarning(f"{path}: ignored term{'s' if len(bad) > 1 else ''} not defined by the "
-                                f"document's contexts: {', '.join(sorted(set(bad)))}"), stacklevel=3)
+    return [f"{path}: ignored term{'s' if len(bad) > 1 else ''} not defined by the document's contexts: "
+            f"{', '.join(sorted(set(bad)))}"]
 
 
 def _causes(e):
