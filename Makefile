@@ -66,6 +66,7 @@ check-targets: $(addsuffix -proofs,$(TARGETS))
 # measurement, not a test (exits 0 when it ran). Table: build/bench/report.md. BENCH_ARGS=--quick for a short run.
 bench: .venv/.stamp $(DYN2B_LIB)
 	$(PY) bench/run.py $(BENCH_ARGS)
+	$(PY) bench/linalg.py
 
 clean:
 	rm -rf build .kinlog-cache

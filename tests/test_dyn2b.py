@@ -26,6 +26,7 @@ _RESTYPE = {
     "aba_u": ctypes.c_double,
     "aba_qdd": ctypes.c_double,
     "solve_spd": ctypes.c_int,
+    "cholesky_solve": ctypes.c_int,
     "solve_general": ctypes.c_int,
 }
 for _k in ("revolute", "prismatic"):
@@ -475,12 +476,19 @@ def test_solves(lib, rng):
         Sc, x = S.T.copy(), b.copy()  # .T: column-major buffer (copy: overwritten)
         assert lib.solve_spd(n, Sc, x) == 0
         close(x, np.linalg.solve(S, b), 1e-10)
+        Sc, x = S.T.copy(), b.copy()
+        assert lib.cholesky_solve(n, Sc, x) == 0
+        close(x, np.linalg.solve(S, b), 1e-10)
+        close(np.tril(Sc.T), np.linalg.cholesky(S), 1e-10)     # the factor left in A, as dposv's
         Ac, x, ipiv = A.T.copy(), b.copy(), np.zeros(n, np.int32)
         assert lib.solve_general(n, Ac, x, ipiv) == 0
         close(x, np.linalg.solve(A, b), 1e-9)
     Z = np.zeros((3, 3))
     assert lib.solve_general(3, Z.copy(), np.ones(3), np.zeros(3, np.int32)) > 0
     assert lib.solve_spd(3, -np.eye(3), np.ones(3)) > 0
+    assert lib.cholesky_solve(3, -np.eye(3), np.ones(3)) == 1
+    assert lib.cholesky_solve(2, np.array([[1.0, 2.0], [2.0, 1.0]]), np.ones(2)) == 2   # indefinite
+    assert lib.cholesky_solve(1, np.array([[np.nan]]), np.ones(1)) == 1
 
 
 # ---------------------------------------------------------------- whole robots

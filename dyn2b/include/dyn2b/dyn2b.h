@@ -29,7 +29,8 @@
  *
  * Headers: pose.h (poses), joint.h (joint poses/screws), screw.h (frame
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
- * aba.h (ABA kernels + call sequence), linalg.h (BLAS/LAPACK, in libdyn2b).
+ * aba.h (ABA kernels + call sequence), dense.h (small inline solves), linalg.h
+ * (BLAS/LAPACK, in libdyn2b).
  */
 #ifndef DYN2B_DYN2B_H
 #define DYN2B_DYN2B_H
@@ -40,6 +41,7 @@
 #include "joint.h"
 #include "inertia.h"
 #include "aba.h"
+#include "dense.h"
 #include "linalg.h"
 #include "loops.h"
 

@@ -1,0 +1,51 @@
+/* dyn2b/dense.h -- small dense solves, inline (no BLAS/LAPACK call).
+ *
+ * Why not LAPACK here: the constraint-space systems of hybrid dynamics are tiny (one 6-D end-effector
+ * constraint is m = 6). bench/linalg.c measured, with Debian's reference BLAS/LAPACK: dposv 454 ns
+ * against 129 ns for this Cholesky at m = 6, 1103 against 408 ns at m = 12, 3545 against 1797 ns at
+ * m = 24: below m = 48 the call overhead and the blocked code never pay off. LAPACK stays where it
+ * is needed: the rank-revealing least-squares solve of closed loops (dgelss, linalg.h).
+ *
+ * Layout as dyn2b_solve_spd: A is m x m column-major (only the lower triangle is read), overwritten
+ * by its Cholesky factor L; b is overwritten by x. */
+#ifndef DYN2B_DENSE_H
+#define DYN2B_DENSE_H
+
+#include "common.h"
+
+/* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when the leading
+ * minor of order j + 1 is not positive definite (LAPACK's info convention); x is then undefined. */
+DYN2B_INLINE int dyn2b_cholesky_solve(int m, double *A, double *b)
+{
+    int i, j, k;
+    for (j = 0; j < m; ++j) {
+        double d = A[j + m * j];
+        for (k = 0; k < j; ++k)
+            d -= A[j + m * k] * A[j + m * k];
+        if (!(d > 0.0))                    /* also NaN */
+            return j + 1;
+        d = sqrt(d);
+        A[j + m * j] = d;
+        for (i = j + 1; i < m; ++i) {
+            double s = A[i + m * j];
+            for (k = 0; k < j; ++k)
+                s -= A[i + m * k] * A[j + m * k];
+            A[i + m * j] = s / d;
+        }
+    }
+    for (i = 0; i < m; ++i) {              /* L y = b */
+        double s = b[i];
+        for (k = 0; k < i; ++k)
+            s -= A[i + m * k] * b[k];
+        b[i] = s / A[i + m * i];
+    }
+    for (i = m - 1; i >= 0; --i) {         /* L^T x = y */
+        double s = b[i];
+        for (k = i + 1; k < m; ++k)
+            s -= A[k + m * i] * b[k];
+        b[i] = s / A[i + m * i];
+    }
+    return 0;
+}
+
+#endif /* DYN2B_DENSE_H */
