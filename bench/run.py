@@ -40,7 +40,8 @@ TARGETS = [
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
-    ("synth-1000", "synthesis 1000-joint tree <= 5 s", 5.0, "s"),
+    ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
+    ("synth-1000-other", "synthesis 1000-joint tree <= 5 s (another query, RDF cached)", 5.0, "s"),
 ]
 
 
@@ -459,9 +460,10 @@ def _importtime(text):
 
 
 def bench_synth_trees(sizes, validate_upto):
+    """Each size in fresh processes sharing one fresh KINLOG_CACHE: RNEA cold (nothing cached), then ABA
+    (another query: the robot file's RDF cached, translator/cache.py), then RNEA again (facts cached)."""
     sys.path.insert(0, str(BENCH))
     from gentree import write_tree_urdf
-    from kinlog import pipeline
     from translator.urdf import import_urdf
     rows = []
     for n in sizes:
@@ -473,20 +475,40 @@ def bench_synth_trees(sizes, validate_upto):
         t0 = time.perf_counter()
         files = import_urdf(urdf, d / "model")
         t_import = time.perf_counter() - t0
-        models = [f for f in files if "queries" not in f.parts]
-        query = next(f for f in files if f.name.endswith("-rnea.jsonld"))
-        syn = pipeline.synthesize(models, query, robot=f"tree{n}", query="rnea", validate_models=False)
-        row = {"n": n, "import": t_import, "timings": syn.timings, "closures": len(syn.ir["schedule"])}
+        models = [str(f) for f in files if "queries" not in f.parts]
+        query = {q: str(next(f for f in files if f.name.endswith(f"-{q}.jsonld"))) for q in ("rnea", "aba")}
+        row = {"n": n, "import": t_import}
+        with tempfile.TemporaryDirectory() as cache:
+            env = dict(os.environ, KINLOG_CACHE=cache)
+            for label, q in (("cold", "rnea"), ("other_query", "aba"), ("again", "rnea")):
+                r = subprocess.run([PY, "-c", _TREE_SNIPPET, str(n), q, query[q], *models], cwd=ROOT, env=env,
+                                   capture_output=True, text=True)
+                if r.returncode != 0:
+                    raise RuntimeError(f"tree n={n} {label}: {r.stderr.strip()[-400:]}")
+                row[label] = json.loads(r.stdout.strip().splitlines()[-1])
+        row["closures"] = row["cold"]["closures"]
+        row["timings"] = row["cold"]["timings"]
         if n <= validate_upto:
             with tempfile.TemporaryDirectory() as cache:
-                r = subprocess.run([PY, "-c", _VALIDATE_SNIPPET, *map(str, models + [query])], cwd=ROOT,
+                r = subprocess.run([PY, "-c", _VALIDATE_SNIPPET, *map(str, models + [query["rnea"]])], cwd=ROOT,
                                    env=dict(os.environ, KINLOG_CACHE=cache), capture_output=True, text=True)
                 row["validate_cold"] = float(r.stdout.strip().splitlines()[-1]) if r.returncode == 0 else None
                 if r.returncode != 0:
                     row["validate_error"] = r.stderr.strip().splitlines()[-1][:200]
         rows.append(row)
-        log(f"bench: tree n={n}: {syn.timings}")
+        log(f"bench: tree n={n}: cold {row['cold']}, other query {row['other_query']['total']:.2f} s, "
+            f"again {row['again']['total']:.2f} s")
     return rows
+
+
+_TREE_SNIPPET = """
+import json, sys, time
+t0 = time.perf_counter()
+from kinlog import pipeline
+n, q, query, models = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+syn = pipeline.synthesize(models, query, robot=f"tree{n}", query=q, validate_models=False)
+print(json.dumps({"total": time.perf_counter() - t0, "timings": syn.timings, "closures": len(syn.ir["schedule"])}))
+"""
 
 
 _VALIDATE_SNIPPET = """
@@ -547,22 +569,28 @@ def report(rows, notes, synth, trees):
               ", ".join(f"{k} {v:.3f}" for k, v in synth["imports"].items()), ""]
         results["synth-warm"], results["synth-cold"] = synth["warm"][0], synth["cold"][0]
     if trees:
-        L += ["## Synthetic N-joint trees (in-process; duration of each stage, s; no SHACL)", "",
-              "| N | closures | URDF import | load | facts | rules | emit (total) | SHACL cold (separate) |",
-              "|---|---|---|---|---|---|---|---|"]
+        L += ["## Synthetic N-joint trees (`pipeline.synthesize`, JSON-LD in -> C out, no SHACL; s)", "",
+              "Each size in fresh processes sharing one fresh cache: **cold** = nothing cached (stages: facts = "
+              "JSON-LD expansion + flattening, rules = clingo, emit = IR + C); **another query** = ABA next, the "
+              "robot file's RDF cached; **again** = the same RNEA query, facts cached. Totals include imports.", "",
+              "| N | closures | URDF import | cold: facts | rules | emit | cold total | another query | again "
+              "| SHACL cold (separate) |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
         for t in trees:
             tm = t["timings"]
-            L.append(f"| {t['n']} | {t['closures']} | {t['import']:.3f} | {tm['load']:.3f} | "
-                     f"{tm['facts'] - tm['validate']:.3f} | {tm['rules'] - tm['facts']:.3f} | "
-                     f"{tm['emit'] - tm['rules']:.3f} ({tm['emit']:.3f}) | {_f(t.get('validate_cold'), '{:.2f}')} |")
+            L.append(f"| {t['n']} | {t['closures']} | {t['import']:.3f} | {tm['facts']:.3f} | "
+                     f"{tm['rules'] - tm['facts']:.3f} | {tm['emit'] - tm['rules']:.3f} | {t['cold']['total']:.3f} | "
+                     f"{t['other_query']['total']:.3f} | {t['again']['total']:.3f} | "
+                     f"{_f(t.get('validate_cold'), '{:.2f}')} |")
         big = [t for t in trees if t["n"] == 1000]
         if big:
-            results["synth-1000"] = big[0]["timings"]["emit"] + big[0]["import"] + \
-                (big[0].get("validate_cold") or 0.0)
+            results["synth-1000"] = big[0]["cold"]["total"]
+            results["synth-1000-other"] = big[0]["other_query"]["total"]
         if len(trees) >= 2:
             a, b = trees[0], trees[-1]
-            exp = np.log(b["timings"]["emit"] / a["timings"]["emit"]) / np.log(b["n"] / a["n"])
-            L += ["", f"growth exponent (log t / log N, {a['n']} -> {b['n']}): {exp:.2f} (1 = linear)"]
+            exp = np.log(b["cold"]["total"] / a["cold"]["total"]) / np.log(b["n"] / a["n"])
+            L += ["", f"growth exponent of the cold total (log t / log N, {a['n']} -> {b['n']}): {exp:.2f} "
+                  "(1 = linear; imports make small N look cheap)"]
         L.append("")
     L += ["## Targets (issue 8)", "", "| target | measured | result |", "|---|---|---|"]
     for key, desc, limit, unit in TARGETS:
