@@ -22,7 +22,8 @@ def cmd_synth(args):
     if not Path(query).suffix:
         # a named query needs the model's root frame (SHACL requires kl:root)
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
-        query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)))
+        query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
+                                          default_gravity=True)
     else:
         query_file, tmp = Path(query), None
     try:
@@ -86,7 +87,8 @@ def cmd_show(args):
         query, name = args.query, args.name
         if not Path(query).suffix:               # a solver name, as for synth
             name = name or query
-            query = pipeline.named_query(Path(tmp) / f"{query}.jsonld", query, args.models, cmap)
+            query = pipeline.named_query(Path(tmp) / f"{query}.jsonld", query, args.models, cmap,
+                                         default_gravity=True)
         out, syn, err = show.show(args.models, query, args.out, parts=parts, robot=args.robot, query=name,
                                   context_map=cmap, validate_models=not args.no_validate,
                                   progress=lambda what: _progress(args, what), dpi=args.dpi)
@@ -169,7 +171,9 @@ def parser():
 
     s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
     s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
-    s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd")
+    s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
+                   "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
+                   "0 0 -9.81 in the root frame, as the Python API does)")
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")
     s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")

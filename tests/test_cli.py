@@ -8,6 +8,7 @@
 * kinlog.synthesize: named numpy outputs, joint names and order, the content-hash cache (a second call
   must not synthesize), errors as exceptions with the CLI's messages.
 """
+import json
 import os
 import re
 import shutil
@@ -434,3 +435,18 @@ def test_explain_help_examples_run():
         r = kl("--quiet", "explain", *models, "--query", query, fact)
         assert r.returncode == 0, r.stderr
         assert r.stdout.startswith(fact)
+
+
+def test_cli_named_dynamics_query_gets_the_apis_gravity(tmp_path):
+    """`kinlog synth --query rnea` gives the model's own base acceleration, as kinlog.synthesize does:
+    the same IR as the hand-written query file that names it (models/queries/rnea.jsonld)."""
+    named, written = tmp_path / "named", tmp_path / "written"
+    r = kl("--quiet", "synth", *gen3(), "--query", "rnea", "--out", named, "--no-compile")
+    assert r.returncode == 0, r.stderr
+    r = kl("--quiet", "synth", *gen3(), "--query", ROOT / "models/queries/rnea.jsonld", "--out", written,
+           "--no-compile")
+    assert r.returncode == 0, r.stderr
+    a, b = (json.loads((d / "ir.json").read_text()) for d in (named, written))
+    base = [v for v in a["variables"].values() if v["role"] == "constant" and v["quantity"] == "acceleration"]
+    assert base and any(abs(x) > 9 for v in base for x in v["init"]), base     # gravity compensation
+    assert a["variables"] == b["variables"] and a["schedule"] == b["schedule"]
