@@ -679,6 +679,110 @@ static void test_linalg(void)
     }
 }
 
+/* ---- dyn2b_sincos against long double sinl/cosl -------------------------- */
+
+/* error of x in units of the last place of the double nearest to ref */
+static double ulp_err(double x, long double ref)
+{
+    const double r = (double)ref;
+    const double u = r == 0.0 || fabs(r) < 0x1p-1022 ? 0x1p-1074 : ldexp(1.0, ilogb(r) - 52);
+    return (double)(fabsl((long double)x - ref) / u);
+}
+
+struct trig_err { double ulp, abs_rel; };
+
+/* one q: worst ulp error so far, and worst |err| / max(1, |value|) */
+static void sincos_err(double q, struct trig_err *m)
+{
+    double s, c, e;
+    const long double rs = sinl((long double)q), rc = cosl((long double)q);
+    dyn2b_sincos(q, &s, &c);
+    e = ulp_err(s, rs);
+    if (e > m->ulp || e != e) m->ulp = e != e ? INFINITY : e;
+    e = ulp_err(c, rc);
+    if (e > m->ulp || e != e) m->ulp = e != e ? INFINITY : e;
+    e = (double)fabsl((long double)s - rs);
+    if (e > m->abs_rel || e != e) m->abs_rel = e != e ? INFINITY : e;
+    e = (double)fabsl((long double)c - rc);
+    if (e > m->abs_rel || e != e) m->abs_rel = e != e ? INFINITY : e;
+}
+
+static int same_double(double a, double b)
+{
+    return (a != a && b != b) || (a == b && signbit(a) == signbit(b));
+}
+
+static void test_sincos(void)
+{
+    struct trig_err m = {0.0, 0.0}, big = {0.0, 0.0}, edge = {0.0, 0.0};
+    double s, c, q;
+    long i;
+    int k;
+    /* the joint-angle range: within 1 ulp (and 2e-16 absolute) */
+    for (i = 0; i < 1000000; ++i)
+        sincos_err(100.0 * urand(), &m);
+    for (i = 0; i < 100000; ++i)
+        sincos_err(4.0 * urand(), &m);
+    printf("sincos |q| <= 100: max %.3f ulp, max abs err %.2e\n", m.ulp, m.abs_rel);
+    check(m.ulp <= 1.0, "sincos within 1 ulp on [-100, 100]", __LINE__);
+    check(m.abs_rel <= 2e-16, "sincos abs err <= 2e-16 on [-100, 100]", __LINE__);
+    /* up to the libm hand-over: absolute error still at the ulp level */
+    for (i = 0; i < 200000; ++i)
+        sincos_err(DYN2B_SINCOS_MAX * urand(), &big);
+    printf("sincos |q| <= 2^20: max %.3f ulp, max abs err %.2e\n", big.ulp, big.abs_rel);
+    check(big.abs_rel <= 2e-16, "sincos abs err <= 2e-16 on [-2^20, 2^20]", __LINE__);
+    /* multiples of pi/2 (cancellation in the reduction) and their neighbours,
+     * odd multiples of pi/4 (quadrant boundaries) and their neighbours */
+    for (k = -4096; k <= 4096; ++k) {
+        const double qs[2] = {k * 1.5707963267948966, (k + 0.5) * 1.5707963267948966};
+        int j, d;
+        for (j = 0; j < 2; ++j) {
+            q = qs[j];
+            for (d = 0; d < 3; ++d) {
+                sincos_err(q, &edge);
+                q = nextafter(q, INFINITY);
+            }
+            q = nextafter(qs[j], -INFINITY);
+            sincos_err(q, &edge);
+        }
+    }
+    printf("sincos near k pi/2, (k+1/2) pi/2, |k| <= 4096: max %.3f ulp, max abs err %.2e\n",
+           edge.ulp, edge.abs_rel);
+    check(edge.abs_rel <= 2e-16, "sincos abs err near multiples of pi/4", __LINE__);
+    check(edge.ulp <= 1.0, "sincos within 1 ulp near multiples of pi/4", __LINE__);
+    /* tiny: sin q = q exactly (sign of zero too), cos q = 1 */
+    {
+        const double tiny[] = {0.0, -0.0, 0x1p-1074, -0x1p-1074, 1e-300, 0x1p-27,
+                               -0x1p-27, 0x1p-26, 0x1.fffffffffffffp-27, 1e-9};
+        for (k = 0; k < (int)(sizeof tiny / sizeof tiny[0]); ++k) {
+            dyn2b_sincos(tiny[k], &s, &c);
+            check(same_double(s, sin(tiny[k])) && same_double(c, cos(tiny[k])),
+                  "sincos(tiny) == libm", __LINE__);
+        }
+    }
+    /* beyond the bound, Inf, NaN: exactly libm */
+    {
+        const double far[] = {DYN2B_SINCOS_MAX, -DYN2B_SINCOS_MAX,
+                              nextafter(DYN2B_SINCOS_MAX, INFINITY), 1e7, -3e9,
+                              1e22, 0x1p1023, INFINITY, -INFINITY, NAN, -NAN};
+        for (k = 0; k < (int)(sizeof far / sizeof far[0]); ++k) {
+            struct trig_err f = {0.0, 0.0};
+            dyn2b_sincos(far[k], &s, &c);
+            if (fabs(far[k]) > DYN2B_SINCOS_MAX || far[k] != far[k])
+                check(same_double(s, sin(far[k])) && same_double(c, cos(far[k])),
+                      "sincos beyond the bound == libm", __LINE__);
+            else {
+                sincos_err(far[k], &f);
+                check(f.abs_rel <= 2e-16, "sincos at the bound", __LINE__);
+            }
+        }
+        dyn2b_sincos(NAN, &s, &c);
+        check(s != s && c != c, "sincos(NaN) = NaN", __LINE__);
+        dyn2b_sincos(INFINITY, &s, &c);
+        check(s != s && c != c, "sincos(Inf) = NaN", __LINE__);
+    }
+}
+
 int main(void)
 {
     test_pose();
@@ -690,6 +794,7 @@ int main(void)
     test_aba_pendulum();
     test_aba_two_link();
     test_linalg();
+    test_sincos();
     printf("%d passed, %d failed\n", n_pass, n_fail);
     return n_fail ? 1 : 0;
 }

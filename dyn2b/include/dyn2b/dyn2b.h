@@ -27,7 +27,7 @@
  * - Outputs come last; outputs must not alias inputs unless a function's
  *   comment says so.  *_acc functions ADD into their output.
  *
- * Headers: pose.h (poses), joint.h (joint poses/screws), screw.h (frame
+ * Headers: trig.h (dyn2b_sincos), pose.h (poses), joint.h (joint poses/screws), screw.h (frame
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
  * aba.h (ABA kernels + call sequence), linalg.h (BLAS/LAPACK, in libdyn2b).
  */
@@ -35,6 +35,7 @@
 #define DYN2B_DYN2B_H
 
 #include "common.h"
+#include "trig.h"
 #include "pose.h"
 #include "screw.h"
 #include "joint.h"

@@ -7,6 +7,7 @@
 #define DYN2B_JOINT_H
 
 #include "common.h"
+#include "trig.h"
 
 /* ---- joint poses -------------------------------------------------------- */
 
@@ -14,7 +15,9 @@
 DYN2B_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
                                       double X[12])
 {
-    const double c = cos(q), s = sin(q), t = 1.0 - c;
+    double c, s, t;
+    dyn2b_sincos(q, &s, &c);
+    t = 1.0 - c;
     const double x = axis[0], y = axis[1], z = axis[2];
     X[0] = c + t * x * x;     X[1] = t * x * y - s * z; X[2] = t * x * z + s * y;
     X[3] = t * x * y + s * z; X[4] = c + t * y * y;     X[5] = t * y * z - s * x;
@@ -24,7 +27,8 @@ DYN2B_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
 
 DYN2B_INLINE void dyn2b_revolute_pose_x(double q, double X[12])
 {
-    const double c = cos(q), s = sin(q);
+    double c, s;
+    dyn2b_sincos(q, &s, &c);
     X[0] = 1.0; X[1] = 0.0; X[2] = 0.0;
     X[3] = 0.0; X[4] = c;   X[5] = -s;
     X[6] = 0.0; X[7] = s;   X[8] = c;
@@ -33,7 +37,8 @@ DYN2B_INLINE void dyn2b_revolute_pose_x(double q, double X[12])
 
 DYN2B_INLINE void dyn2b_revolute_pose_y(double q, double X[12])
 {
-    const double c = cos(q), s = sin(q);
+    double c, s;
+    dyn2b_sincos(q, &s, &c);
     X[0] = c;   X[1] = 0.0; X[2] = s;
     X[3] = 0.0; X[4] = 1.0; X[5] = 0.0;
     X[6] = -s;  X[7] = 0.0; X[8] = c;
@@ -42,7 +47,8 @@ DYN2B_INLINE void dyn2b_revolute_pose_y(double q, double X[12])
 
 DYN2B_INLINE void dyn2b_revolute_pose_z(double q, double X[12])
 {
-    const double c = cos(q), s = sin(q);
+    double c, s;
+    dyn2b_sincos(q, &s, &c);
     X[0] = c;   X[1] = -s;  X[2] = 0.0;
     X[3] = s;   X[4] = c;   X[5] = 0.0;
     X[6] = 0.0; X[7] = 0.0; X[8] = 1.0;
@@ -106,8 +112,9 @@ DYN2B_INLINE void dyn2b_pose_compose_revolute(const double A[12],
 DYN2B_INLINE void dyn2b_pose_compose_revolute_x(const double A[12], double q,
                                                 double C[12])
 {
-    const double c = cos(q), s = sin(q);
+    double c, s;
     int i;
+    dyn2b_sincos(q, &s, &c);
     for (i = 0; i < 3; ++i) {
         const double a1 = A[3 * i + 1], a2 = A[3 * i + 2];
         C[3 * i] = A[3 * i];
@@ -122,8 +129,9 @@ DYN2B_INLINE void dyn2b_pose_compose_revolute_x(const double A[12], double q,
 DYN2B_INLINE void dyn2b_pose_compose_revolute_y(const double A[12], double q,
                                                 double C[12])
 {
-    const double c = cos(q), s = sin(q);
+    double c, s;
     int i;
+    dyn2b_sincos(q, &s, &c);
     for (i = 0; i < 3; ++i) {
         const double a0 = A[3 * i], a2 = A[3 * i + 2];
         C[3 * i] = c * a0 - s * a2;
@@ -138,8 +146,9 @@ DYN2B_INLINE void dyn2b_pose_compose_revolute_y(const double A[12], double q,
 DYN2B_INLINE void dyn2b_pose_compose_revolute_z(const double A[12], double q,
                                                 double C[12])
 {
-    const double c = cos(q), s = sin(q);
+    double c, s;
     int i;
+    dyn2b_sincos(q, &s, &c);
     for (i = 0; i < 3; ++i) {
         const double a0 = A[3 * i], a1 = A[3 * i + 1];
         C[3 * i] = c * a0 + s * a1;
