@@ -13,6 +13,15 @@
  * linked together with libdyn2b. */
 #ifndef DYN2B_INLINE
 #define DYN2B_INLINE static inline
+/* Joint-motion kernels (sincos and what calls it) are forced inline in the
+ * generated solvers: with the inline sincos they exceed gcc's -O3 inlining
+ * budget, and an out-of-line call per joint cost more than sincos saved. */
+#if defined(__GNUC__)
+#define DYN2B_HOT_INLINE static inline __attribute__((always_inline))
+#endif
+#endif
+#ifndef DYN2B_HOT_INLINE
+#define DYN2B_HOT_INLINE DYN2B_INLINE
 #endif
 
 /* ---- helpers (exported too, but not part of the generator-facing API) --- */

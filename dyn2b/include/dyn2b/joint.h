@@ -12,7 +12,7 @@
 /* ---- joint poses -------------------------------------------------------- */
 
 /* Rodrigues: R = c 1 + s [a]x + (1-c) a a^T,  p = 0 */
-DYN2B_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
+DYN2B_HOT_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
                                       double X[12])
 {
     double c, s, t;
@@ -25,7 +25,7 @@ DYN2B_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
     X[9] = X[10] = X[11] = 0.0;
 }
 
-DYN2B_INLINE void dyn2b_revolute_pose_x(double q, double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_pose_x(double q, double X[12])
 {
     double c, s;
     dyn2b_sincos(q, &s, &c);
@@ -35,7 +35,7 @@ DYN2B_INLINE void dyn2b_revolute_pose_x(double q, double X[12])
     X[9] = X[10] = X[11] = 0.0;
 }
 
-DYN2B_INLINE void dyn2b_revolute_pose_y(double q, double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_pose_y(double q, double X[12])
 {
     double c, s;
     dyn2b_sincos(q, &s, &c);
@@ -45,7 +45,7 @@ DYN2B_INLINE void dyn2b_revolute_pose_y(double q, double X[12])
     X[9] = X[10] = X[11] = 0.0;
 }
 
-DYN2B_INLINE void dyn2b_revolute_pose_z(double q, double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_pose_z(double q, double X[12])
 {
     double c, s;
     dyn2b_sincos(q, &s, &c);
@@ -92,7 +92,7 @@ DYN2B_INLINE void dyn2b_prismatic_pose_z(double q, double X[12])
  * (in-place "X = X o joint(q)"), unlike dyn2b_pose_compose. */
 
 /* C = A o rev(axis, q):  R = Ra Rj,  p = pa (joint pose has p = 0) */
-DYN2B_INLINE void dyn2b_pose_compose_revolute(const double A[12],
+DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute(const double A[12],
                                               const double axis[3], double q,
                                               double C[12])
 {
@@ -109,7 +109,7 @@ DYN2B_INLINE void dyn2b_pose_compose_revolute(const double A[12],
 
 /* A rotation about e_k leaves column k of Ra untouched and mixes the other
  * two, so each fast path is 12 multiplies instead of 27. */
-DYN2B_INLINE void dyn2b_pose_compose_revolute_x(const double A[12], double q,
+DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_x(const double A[12], double q,
                                                 double C[12])
 {
     double c, s;
@@ -126,7 +126,7 @@ DYN2B_INLINE void dyn2b_pose_compose_revolute_x(const double A[12], double q,
     C[11] = A[11];
 }
 
-DYN2B_INLINE void dyn2b_pose_compose_revolute_y(const double A[12], double q,
+DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_y(const double A[12], double q,
                                                 double C[12])
 {
     double c, s;
@@ -143,7 +143,7 @@ DYN2B_INLINE void dyn2b_pose_compose_revolute_y(const double A[12], double q,
     C[11] = A[11];
 }
 
-DYN2B_INLINE void dyn2b_pose_compose_revolute_z(const double A[12], double q,
+DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_z(const double A[12], double q,
                                                 double C[12])
 {
     double c, s;

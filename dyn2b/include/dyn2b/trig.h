@@ -33,7 +33,7 @@
 /* |q| above this (or not finite) goes to libm: k P1, k P2 stop being exact */
 #define DYN2B_SINCOS_MAX 0x1p20
 
-DYN2B_INLINE void dyn2b_sincos(double q, double *s, double *c)
+DYN2B_HOT_INLINE void dyn2b_sincos(double q, double *s, double *c)
 {
 #ifndef __FAST_MATH__
     const double a = fabs(q);
