@@ -392,13 +392,18 @@ def test_abi_kernels(lib, rng):
         lib.abi_from_rbi(M, IA)
         close(IA.reshape(6, 6), mcI(m, c, R @ Ib @ R.T))
         X = rpose(rng)
-        G = rng.normal(size=36)  # not symmetric: the congruence is general
-        lib.abi_to_parent(X, G, IAp)
-        close(IAp.reshape(6, 6), XF_to_parent(X) @ G.reshape(6, 6) @ XF_to_parent(X).T)
+        # articulated inertias are symmetric: the kernels read the upper triangle only, so a
+        # garbage lower triangle must not change the result
+        G = rng.normal(size=(6, 6))
+        Gs = np.triu(G) + np.triu(G, 1).T
+        ref = XF_to_parent(X) @ Gs @ XF_to_parent(X).T
+        lib.abi_to_parent(X, G.ravel().copy(), IAp)
+        close(IAp.reshape(6, 6), ref)
+        assert np.array_equal(IAp.reshape(6, 6), IAp.reshape(6, 6).T)
         acc = rng.normal(size=36)
-        ref = acc.reshape(6, 6) + XF_to_parent(X) @ G.reshape(6, 6) @ XF_to_parent(X).T
-        lib.abi_to_parent_acc(X, G, acc)
-        close(acc.reshape(6, 6), ref)
+        ref_acc = acc.reshape(6, 6) + ref
+        lib.abi_to_parent_acc(X, G.ravel().copy(), acc)
+        close(acc.reshape(6, 6), ref_acc)
 
 
 def test_aba_project_reduce_bias(lib, rng):

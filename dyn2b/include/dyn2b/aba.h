@@ -55,53 +55,108 @@ DYN2B_INLINE void dyn2b_abi_from_rbi(const double M[13], double IA[36])
     IA[30] = h[1];   IA[31] = -h[0];  IA[32] = 0.0;
 }
 
-/* T = XF IAc XF^T with XF = [[R, [p]x R], [0, R]] (wrench_to_parent).
- * Done blockwise: rotate the four 3x3 blocks, then shift by p:
- *   [[A,B],[C,D]] -> [[A + px C - B px - px D px, B + px D], [C - D px, D]]
- * No symmetry assumed, so it is the exact congruence for any 6x6. */
+/* Upper triangle (00 01 02 11 12 22) of R S R^T for the symmetric 3x3
+ * block S of a row-major 6x6 at S (row stride 6); reads S's upper triangle. */
+DYN2B_INLINE void dyn2b_abi_rotate_sym(const double R[9], const double *S,
+                                       double out[6])
+{
+    double T[9];
+    int i, j, k, n = 0;
+    for (i = 0; i < 3; ++i)                     /* T = R S */
+        for (j = 0; j < 3; ++j) {
+            double t = R[3 * i] * S[j];              /* S_0j, row 0: upper */
+            for (k = 1; k < 3; ++k)
+                t += R[3 * i + k] * (k <= j ? S[6 * k + j] : S[6 * j + k]);
+            T[3 * i + j] = t;
+        }
+    for (i = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j)
+            out[n++] = T[3 * i] * R[3 * j] + T[3 * i + 1] * R[3 * j + 1]
+                     + T[3 * i + 2] * R[3 * j + 2];
+}
+
+/* Blocks of XF IAc XF^T, XF = [[R, [p]x R], [0, R]] (wrench_to_parent), for
+ * a SYMMETRIC IAc = [[A, B], [B^T, D]] (only its upper triangle is read):
+ * with A' = R A R^T, B' = R B R^T, D' = R D R^T and P = [p]x the result is
+ *   [[A' - F P + P B'^T, F], [F^T, D']],  F = B' + P D',
+ * symmetric, so a and d are upper triangles (00 01 02 11 12 22) and F the
+ * full top-right block: 21 numbers instead of the 36 of a general 6x6
+ * congruence (~186 multiplies instead of ~290). */
+DYN2B_INLINE void dyn2b_abi_to_parent_blocks(const double X[12],
+                                             const double IAc[36],
+                                             double a[6], double F[9],
+                                             double d[6])
+{
+    const double *p = X + 9;
+    double T[9], B[9], Dp[9];
+    int i, j, k, n;
+    dyn2b_abi_rotate_sym(X, IAc, a);
+    dyn2b_abi_rotate_sym(X, IAc + 21, d);
+    for (i = 0; i < 3; ++i)                      /* T = R Bc */
+        for (j = 0; j < 3; ++j)
+            T[3 * i + j] = X[3 * i] * IAc[3 + j] + X[3 * i + 1] * IAc[9 + j]
+                         + X[3 * i + 2] * IAc[15 + j];
+    for (i = 0; i < 3; ++i)                      /* B' = T R^T */
+        for (j = 0; j < 3; ++j)
+            B[3 * i + j] = T[3 * i] * X[3 * j] + T[3 * i + 1] * X[3 * j + 1]
+                         + T[3 * i + 2] * X[3 * j + 2];
+    for (i = 0, n = 0; i < 3; ++i)               /* D' in full */
+        for (j = i; j < 3; ++j, ++n)
+            Dp[3 * i + j] = Dp[3 * j + i] = d[n];
+    dyn2b_m3_cross_left(p, Dp, F);               /* F = P D' + B' */
+    for (k = 0; k < 9; ++k)
+        F[k] += B[k];
+    /* a += -(F P) + P B'^T on the upper triangle:
+     * (F P)_ij = (row i of F x p)_j,  (P B'^T)_ij = (p x row j of B')_i */
+    for (i = 0, n = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j, ++n) {
+            const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+            a[n] += -(F[3 * i + j1] * p[j2] - F[3 * i + j2] * p[j1])
+                  + (p[i1] * B[3 * j + i2] - p[i2] * B[3 * j + i1]);
+        }
+}
+
+/* IAp = XF IAc XF^T for a symmetric IAc (reads its upper triangle only);
+ * IAp is written symmetric. */
 DYN2B_INLINE void dyn2b_abi_to_parent(const double X[12], const double IAc[36],
                                       double IAp[36])
 {
-    const double *p = X + 9;
-    double blk[4][9], t[9], u[9];
-    int b, i, j;
-    for (b = 0; b < 4; ++b) {
-        const int r0 = (b >> 1) * 3, c0 = (b & 1) * 3;
-        for (i = 0; i < 3; ++i)
-            for (j = 0; j < 3; ++j)
-                t[3 * i + j] = IAc[6 * (r0 + i) + c0 + j];
-        dyn2b_m3_rotate(X, t, blk[b]);
-    }
-    /* blk: 0=A 1=B 2=C 3=D (rotated) */
-    for (i = 0; i < 3; ++i)
-        for (j = 0; j < 3; ++j)
-            IAp[6 * (i + 3) + j + 3] = blk[3][3 * i + j];
-    dyn2b_m3_cross_left(p, blk[3], t);             /* px D */
-    for (i = 0; i < 9; ++i)
-        t[i] += blk[1][i];                         /* B + px D (top-right) */
-    dyn2b_m3_cross_right(blk[3], p, u);            /* D px */
-    for (i = 0; i < 3; ++i)
-        for (j = 0; j < 3; ++j) {
-            IAp[6 * i + j + 3] = t[3 * i + j];
-            IAp[6 * (i + 3) + j] = blk[2][3 * i + j] - u[3 * i + j];
+    double a[6], F[9], d[6];
+    int i, j, n;
+    dyn2b_abi_to_parent_blocks(X, IAc, a, F, d);
+    for (i = 0, n = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j, ++n) {
+            IAp[6 * i + j] = IAp[6 * j + i] = a[n];
+            IAp[6 * (i + 3) + j + 3] = IAp[6 * (j + 3) + i + 3] = d[n];
         }
-    /* top-left = A + px C - (B + px D) px */
-    dyn2b_m3_cross_right(t, p, u);
-    dyn2b_m3_cross_left(p, blk[2], t);
     for (i = 0; i < 3; ++i)
         for (j = 0; j < 3; ++j)
-            IAp[6 * i + j] = blk[0][3 * i + j] + t[3 * i + j] - u[3 * i + j];
+            IAp[6 * i + j + 3] = IAp[6 * (j + 3) + i] = F[3 * i + j];
 }
 
-/* IAp += XF IAc XF^T (sum of children's contributions at a branch) */
+/* IAp += XF IAc XF^T (sum of children's contributions at a branch);
+ * IAc symmetric as for dyn2b_abi_to_parent. */
 DYN2B_INLINE void dyn2b_abi_to_parent_acc(const double X[12],
                                           const double IAc[36], double IAp[36])
 {
-    double T[36];
-    int i;
-    dyn2b_abi_to_parent(X, IAc, T);
-    for (i = 0; i < 36; ++i)
-        IAp[i] += T[i];
+    double a[6], F[9], d[6];
+    int i, j, n;
+    dyn2b_abi_to_parent_blocks(X, IAc, a, F, d);
+    for (i = 0, n = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j, ++n) {
+            IAp[6 * i + j] += a[n];
+            IAp[6 * (i + 3) + j + 3] += d[n];
+            if (j != i) {
+                IAp[6 * j + i] += a[n];
+                IAp[6 * (j + 3) + i + 3] += d[n];
+            }
+        }
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            IAp[6 * i + j + 3] += F[3 * i + j];
+            IAp[6 * (j + 3) + i] += F[3 * i + j];
+        }
 }
 
 /* U = IA S,  D = S^T U */
@@ -158,7 +213,9 @@ DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_prismatic_y, 4)
 DYN2B_ABA_PROJECT_AXIS(dyn2b_aba_project_prismatic_z, 5)
 #undef DYN2B_ABA_PROJECT_AXIS
 
-/* Ia = IA - U U^T Dinv  (Ia may alias IA: element-wise) */
+/* Ia = IA - U U^T Dinv  (Ia may alias IA: element-wise).  Left general on
+ * purpose: the full 36-entry loop vectorises; a mirrored upper triangle
+ * measured ~400 instructions more per Gen3 ABA. */
 DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
                                    double Dinv, double Ia[36])
 {
