@@ -133,7 +133,7 @@ def lower(ir):
     locals_ = [{"name": n, "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
 
-    steps = []
+    steps, trig = [], set()
     for cname in ir["schedule"]:
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
@@ -169,6 +169,18 @@ def lower(ir):
                 constants.append({"name": step["axis_const"], "size": 3, "quantity": "unit axis",
                                   "init": ", ".join(_fmt(x) for x in vec)})
             step["a"]["axis"] = step["axis_const"]
+        if c["operator"] in ("joint_pose", "pose_joint"):
+            # how the joint motion is passed: a revolute joint whose angle is an input element takes
+            # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
+            qvar = c["args"]["q"]
+            if var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
+                    and "index" in variables[qvar]:
+                i = variables[qvar]["index"]
+                trig.add(i)
+                step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
+                step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
+            else:
+                step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
         if c["operator"] == "pose_joint":
@@ -179,7 +191,8 @@ def lower(ir):
                 step["exprs"] = compose_literal(step["a"]["parent"], variables[c["args"]["offset"]]["init"])
                 del step["a"]["offset"]
                 if var["axis"]["axis"] != "general":    # fused: the temporaries, then the motion
-                    step["macro"] = "pose_joint_fused"
+                    step["macro"] = "pose_joint_fused" if "c" in step or var["kind"] != "revolute" \
+                        else "pose_joint_fused_q"
                     step["temps"] = step.pop("exprs")
                     step["exprs"] = joint_motion_exprs(var["kind"], var["axis"]["axis"],
                                                        [f"t{i}" for i in range(12)])
@@ -209,6 +222,12 @@ def lower(ir):
     return {
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
+        # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
+        # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
+        "trig_n": max(trig) + 1 if trig else 0,
+        "trig_calls": [f"dyn2b_sincos2(q + {i}, sq_ + {i}, cq_ + {i})" if i + 1 <= max(trig) else
+                       f"dyn2b_sincos(q[{i}], sq_ + {i}, cq_ + {i})" for i in range(0, max(trig) + 1, 2)]
+        if trig else [],
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],

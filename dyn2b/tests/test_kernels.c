@@ -778,6 +778,25 @@ static void test_sincos(void)
         }
         dyn2b_sincos(NAN, &s, &c);
         check(s != s && c != c, "sincos(NaN) = NaN", __LINE__);
+    }
+    /* sincos_n (pairs on the vector path) == sincos one by one, bit for bit,
+     * also when one of a pair needs the tiny or the libm path */
+    {
+        double qv[9], sv[9], cv[9], s1, c1;
+        int t, ok = 1;
+        for (t = 0; t < 2000; ++t) {
+            for (k = 0; k < 9; ++k)
+                qv[k] = 4.0 * urand();
+            qv[t % 9] = (t & 1) ? 1e-30 : 3e7;
+            if (t % 7 == 0)
+                qv[(t / 7) % 9] = (t & 2) ? NAN : -0.0;
+            dyn2b_sincos_n(1 + t % 9, qv, sv, cv);
+            for (k = 0; k < 1 + t % 9; ++k) {
+                dyn2b_sincos(qv[k], &s1, &c1);
+                ok &= same_double(sv[k], s1) && same_double(cv[k], c1);
+            }
+        }
+        check(ok, "sincos_n == sincos", __LINE__);
         dyn2b_sincos(INFINITY, &s, &c);
         check(s != s && c != c, "sincos(Inf) = NaN", __LINE__);
     }

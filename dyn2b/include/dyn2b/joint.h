@@ -11,13 +11,16 @@
 
 /* ---- joint poses -------------------------------------------------------- */
 
+/* Revolute joints come in two forms: *_revolute*(..., q, ...) and
+ * *_revolute_cs*(..., c, s, ...) with c = cos q, s = sin q already known
+ * (generated solvers compute all of them up front with dyn2b_sincos_n, which
+ * pairs the angles on SSE2). */
+
 /* Rodrigues: R = c 1 + s [a]x + (1-c) a a^T,  p = 0 */
-DYN2B_HOT_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
-                                      double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_cs_pose(const double axis[3], double c,
+                                             double s, double X[12])
 {
-    double c, s, t;
-    dyn2b_sincos(q, &s, &c);
-    t = 1.0 - c;
+    const double t = 1.0 - c;
     const double x = axis[0], y = axis[1], z = axis[2];
     X[0] = c + t * x * x;     X[1] = t * x * y - s * z; X[2] = t * x * z + s * y;
     X[3] = t * x * y + s * z; X[4] = c + t * y * y;     X[5] = t * y * z - s * x;
@@ -25,35 +28,49 @@ DYN2B_HOT_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
     X[9] = X[10] = X[11] = 0.0;
 }
 
-DYN2B_HOT_INLINE void dyn2b_revolute_pose_x(double q, double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_cs_pose_x(double c, double s, double X[12])
 {
-    double c, s;
-    dyn2b_sincos(q, &s, &c);
     X[0] = 1.0; X[1] = 0.0; X[2] = 0.0;
     X[3] = 0.0; X[4] = c;   X[5] = -s;
     X[6] = 0.0; X[7] = s;   X[8] = c;
     X[9] = X[10] = X[11] = 0.0;
 }
 
-DYN2B_HOT_INLINE void dyn2b_revolute_pose_y(double q, double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_cs_pose_y(double c, double s, double X[12])
 {
-    double c, s;
-    dyn2b_sincos(q, &s, &c);
     X[0] = c;   X[1] = 0.0; X[2] = s;
     X[3] = 0.0; X[4] = 1.0; X[5] = 0.0;
     X[6] = -s;  X[7] = 0.0; X[8] = c;
     X[9] = X[10] = X[11] = 0.0;
 }
 
-DYN2B_HOT_INLINE void dyn2b_revolute_pose_z(double q, double X[12])
+DYN2B_HOT_INLINE void dyn2b_revolute_cs_pose_z(double c, double s, double X[12])
 {
-    double c, s;
-    dyn2b_sincos(q, &s, &c);
     X[0] = c;   X[1] = -s;  X[2] = 0.0;
     X[3] = s;   X[4] = c;   X[5] = 0.0;
     X[6] = 0.0; X[7] = 0.0; X[8] = 1.0;
     X[9] = X[10] = X[11] = 0.0;
 }
+
+DYN2B_HOT_INLINE void dyn2b_revolute_pose(const double axis[3], double q,
+                                          double X[12])
+{
+    double c, s;
+    dyn2b_sincos(q, &s, &c);
+    dyn2b_revolute_cs_pose(axis, c, s, X);
+}
+
+#define DYN2B_REVOLUTE_POSE_AXIS(k)                                        \
+    DYN2B_HOT_INLINE void dyn2b_revolute_pose_##k(double q, double X[12])  \
+    {                                                                      \
+        double c, s;                                                       \
+        dyn2b_sincos(q, &s, &c);                                           \
+        dyn2b_revolute_cs_pose_##k(c, s, X);                               \
+    }
+DYN2B_REVOLUTE_POSE_AXIS(x)
+DYN2B_REVOLUTE_POSE_AXIS(y)
+DYN2B_REVOLUTE_POSE_AXIS(z)
+#undef DYN2B_REVOLUTE_POSE_AXIS
 
 /* R = 1, p = q axis */
 DYN2B_INLINE void dyn2b_prismatic_pose(const double axis[3], double q,
@@ -92,13 +109,14 @@ DYN2B_INLINE void dyn2b_prismatic_pose_z(double q, double X[12])
  * (in-place "X = X o joint(q)"), unlike dyn2b_pose_compose. */
 
 /* C = A o rev(axis, q):  R = Ra Rj,  p = pa (joint pose has p = 0) */
-DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute(const double A[12],
-                                              const double axis[3], double q,
-                                              double C[12])
+DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_cs(const double A[12],
+                                                     const double axis[3],
+                                                     double c, double s,
+                                                     double C[12])
 {
     double J[12], R[9];
     int i;
-    dyn2b_revolute_pose(axis, q, J);
+    dyn2b_revolute_cs_pose(axis, c, s, J);
     dyn2b_m3_mul(A, J, R); /* via R so that C may alias A */
     for (i = 0; i < 9; ++i)
         C[i] = R[i];
@@ -108,57 +126,50 @@ DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute(const double A[12],
 }
 
 /* A rotation about e_k leaves column k of Ra untouched and mixes the other
- * two, so each fast path is 12 multiplies instead of 27. */
-DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_x(const double A[12], double q,
-                                                double C[12])
+ * two (u, v) = (k+1, k+2) mod 3, so each fast path is 12 multiplies instead
+ * of 27. */
+#define DYN2B_POSE_COMPOSE_REVOLUTE_AXIS(name, k, u, v)                    \
+    DYN2B_HOT_INLINE void name(const double A[12], double c, double s,     \
+                               double C[12])                               \
+    {                                                                      \
+        int i;                                                             \
+        for (i = 0; i < 3; ++i) {                                          \
+            const double au = A[3 * i + (u)], av = A[3 * i + (v)];         \
+            C[3 * i + (k)] = A[3 * i + (k)];                               \
+            C[3 * i + (u)] = c * au + s * av;                              \
+            C[3 * i + (v)] = c * av - s * au;                              \
+        }                                                                  \
+        C[9] = A[9];                                                       \
+        C[10] = A[10];                                                     \
+        C[11] = A[11];                                                     \
+    }
+DYN2B_POSE_COMPOSE_REVOLUTE_AXIS(dyn2b_pose_compose_revolute_cs_x, 0, 1, 2)
+DYN2B_POSE_COMPOSE_REVOLUTE_AXIS(dyn2b_pose_compose_revolute_cs_y, 1, 2, 0)
+DYN2B_POSE_COMPOSE_REVOLUTE_AXIS(dyn2b_pose_compose_revolute_cs_z, 2, 0, 1)
+#undef DYN2B_POSE_COMPOSE_REVOLUTE_AXIS
+
+DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute(const double A[12],
+                                                  const double axis[3], double q,
+                                                  double C[12])
 {
     double c, s;
-    int i;
     dyn2b_sincos(q, &s, &c);
-    for (i = 0; i < 3; ++i) {
-        const double a1 = A[3 * i + 1], a2 = A[3 * i + 2];
-        C[3 * i] = A[3 * i];
-        C[3 * i + 1] = c * a1 + s * a2;
-        C[3 * i + 2] = c * a2 - s * a1;
-    }
-    C[9] = A[9];
-    C[10] = A[10];
-    C[11] = A[11];
+    dyn2b_pose_compose_revolute_cs(A, axis, c, s, C);
 }
 
-DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_y(const double A[12], double q,
-                                                double C[12])
-{
-    double c, s;
-    int i;
-    dyn2b_sincos(q, &s, &c);
-    for (i = 0; i < 3; ++i) {
-        const double a0 = A[3 * i], a2 = A[3 * i + 2];
-        C[3 * i] = c * a0 - s * a2;
-        C[3 * i + 1] = A[3 * i + 1];
-        C[3 * i + 2] = c * a2 + s * a0;
+#define DYN2B_POSE_COMPOSE_REVOLUTE_Q(k)                                   \
+    DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_##k(const double A[12], \
+                                                          double q,        \
+                                                          double C[12])    \
+    {                                                                      \
+        double c, s;                                                       \
+        dyn2b_sincos(q, &s, &c);                                           \
+        dyn2b_pose_compose_revolute_cs_##k(A, c, s, C);                    \
     }
-    C[9] = A[9];
-    C[10] = A[10];
-    C[11] = A[11];
-}
-
-DYN2B_HOT_INLINE void dyn2b_pose_compose_revolute_z(const double A[12], double q,
-                                                double C[12])
-{
-    double c, s;
-    int i;
-    dyn2b_sincos(q, &s, &c);
-    for (i = 0; i < 3; ++i) {
-        const double a0 = A[3 * i], a1 = A[3 * i + 1];
-        C[3 * i] = c * a0 + s * a1;
-        C[3 * i + 1] = c * a1 - s * a0;
-        C[3 * i + 2] = A[3 * i + 2];
-    }
-    C[9] = A[9];
-    C[10] = A[10];
-    C[11] = A[11];
-}
+DYN2B_POSE_COMPOSE_REVOLUTE_Q(x)
+DYN2B_POSE_COMPOSE_REVOLUTE_Q(y)
+DYN2B_POSE_COMPOSE_REVOLUTE_Q(z)
+#undef DYN2B_POSE_COMPOSE_REVOLUTE_Q
 
 /* C = A o pri(axis, q):  R = Ra,  p = pa + q Ra axis */
 DYN2B_INLINE void dyn2b_pose_compose_prismatic(const double A[12],

@@ -33,58 +33,109 @@
 /* |q| above this (or not finite) goes to libm: k P1, k P2 stop being exact */
 #define DYN2B_SINCOS_MAX 0x1p20
 
+/* The reduction and polynomials for DYN2B_SINCOS_MIN <= |q| <= DYN2B_SINCOS_MAX,
+ * no checks, for L = 1 or 2 angles.  Written stage by stage over the lanes
+ * so that for L = 2 gcc's SLP vectoriser runs both on SSE2 pairs. */
+DYN2B_HOT_INLINE void dyn2b_sincos_lanes(int L, const double *q, double *s,
+                                         double *c)
+{
+    const double
+        INV_PIO2 = 0x1.45f306dc9c883p-1,                /* 2/pi */
+        P1 = 0x1.921fb544p+0,                           /* 33 bits */
+        P2 = 0x1.0b4611a6p-34,                          /* 33 bits */
+        P3 = 0x1.3198a2e037073p-69,
+        S1 = -0x1.5555555555548p-3, S2 = 0x1.111111110f7d0p-7,
+        S3 = -0x1.a01a019bfdeb1p-13, S4 = 0x1.71de3567cfeeep-19,
+        S5 = -0x1.ae5e5a8edae60p-26, S6 = 0x1.5d8fd0e1a0253p-33,
+        C1 = 0x1.555555555554bp-5, C2 = -0x1.6c16c16c14f91p-10,
+        C3 = 0x1.a01a019c844aep-16, C4 = -0x1.27e4f7eac1707p-22,
+        C5 = 0x1.1ee9d7b297d45p-29, C6 = -0x1.8fa498d0932adp-37,
+        SHIFTER = 0x1.8p52; /* x + 1.5*2^52 - 1.5*2^52 rounds x to an integer */
+    double ks[2], rh[2], rl[2], sn[2], cn[2];
+    uint64_t n[2], bs[2], bc[2];
+    int i;
+    for (i = 0; i < L; ++i)
+        ks[i] = q[i] * INV_PIO2 + SHIFTER;
+    for (i = 0; i < L; ++i) {
+        const double k = ks[i] - SHIFTER;
+        const double r1 = q[i] - k * P1, t = k * P2;
+        const double rh0 = r1 - t;
+        const double bv = rh0 - r1; /* 2Sum: e = exact (r1 - t) - rh0 */
+        const double e = (r1 - (rh0 - bv)) - (t + bv);
+        const double lo = e - k * P3;
+        rh[i] = rh0 + lo;
+        rl[i] = lo - (rh[i] - rh0);
+    }
+    for (i = 0; i < L; ++i) {
+        const double r = rh[i], l = rl[i];
+        const double z = r * r, hz = 0.5 * z, w = 1.0 - hz;
+        const double ps = S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6))));
+        const double pc = C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))));
+        sn[i] = r + ((l - hz * l) + r * z * ps);
+        cn[i] = w + (((1.0 - w) - hz) + (z * z * pc - r * l));
+    }
+    /* quadrant k mod 4 = low bits of ks's significand, on the bit patterns
+     * (random angles would mispredict branches).  k odd: swap; sin negated
+     * for k = 2, 3 mod 4, cos for k = 1, 2 */
+    memcpy(n, ks, (size_t)L * sizeof n[0]);
+    memcpy(bs, sn, (size_t)L * sizeof bs[0]);
+    memcpy(bc, cn, (size_t)L * sizeof bc[0]);
+    for (i = 0; i < L; ++i) {
+        const uint64_t x = (bs[i] ^ bc[i]) & (0u - (n[i] & 1u));
+        bs[i] ^= x ^ ((n[i] & 2u) << 62);
+        bc[i] ^= x ^ (((n[i] + 1u) & 2u) << 62);
+    }
+    memcpy(s, bs, (size_t)L * sizeof bs[0]);
+    memcpy(c, bc, (size_t)L * sizeof bc[0]);
+}
+
+/* below: q^3/6 < ulp(q)/2 and q^2/2 < 2^-55 < ulp(1-)/2, so sin q rounds to q
+ * (keeping -0) and cos q to 1 */
+#define DYN2B_SINCOS_MIN 0x1p-27
+
 DYN2B_HOT_INLINE void dyn2b_sincos(double q, double *s, double *c)
 {
 #ifndef __FAST_MATH__
     const double a = fabs(q);
-    if (a < 0x1p-27) {
-        /* q^3/6 < ulp(q)/2, q^2/2 < 2^-55 < ulp(1-)/2: sin q rounds to q (keeps -0), cos q to 1 */
+    if (a < DYN2B_SINCOS_MIN) {
         *s = q;
         *c = 1.0;
         return;
     }
     if (a <= DYN2B_SINCOS_MAX) {
-        const double
-            INV_PIO2 = 0x1.45f306dc9c883p-1,                /* 2/pi */
-            P1 = 0x1.921fb544p+0,                           /* 33 bits */
-            P2 = 0x1.0b4611a6p-34,                          /* 33 bits */
-            P3 = 0x1.3198a2e037073p-69,
-            S1 = -0x1.5555555555548p-3, S2 = 0x1.111111110f7d0p-7,
-            S3 = -0x1.a01a019bfdeb1p-13, S4 = 0x1.71de3567cfeeep-19,
-            S5 = -0x1.ae5e5a8edae60p-26, S6 = 0x1.5d8fd0e1a0253p-33,
-            C1 = 0x1.555555555554bp-5, C2 = -0x1.6c16c16c14f91p-10,
-            C3 = 0x1.a01a019c844aep-16, C4 = -0x1.27e4f7eac1707p-22,
-            C5 = 0x1.1ee9d7b297d45p-29, C6 = -0x1.8fa498d0932adp-37,
-            SHIFTER = 0x1.8p52; /* x + 1.5*2^52 - 1.5*2^52 rounds x to an integer */
-        const double k = (q * INV_PIO2 + SHIFTER) - SHIFTER;
-        const int n = (int)k;
-        const double r1 = q - k * P1, t = k * P2;
-        const double rh0 = r1 - t;
-        const double bv = rh0 - r1; /* 2Sum: e = exact (r1 - t) - rh0 */
-        const double e = (r1 - (rh0 - bv)) - (t + bv);
-        const double lo = e - k * P3;
-        const double rh = rh0 + lo, rl = lo - (rh - rh0);
-        const double z = rh * rh, hz = 0.5 * z, w = 1.0 - hz;
-        const double ps = S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6))));
-        const double pc = C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))));
-        const double sn = rh + ((rl - hz * rl) + rh * z * ps);
-        const double cn = w + (((1.0 - w) - hz) + (z * z * pc - rh * rl));
-        /* quadrant on the bit patterns: random angles would mispredict
-         * branches.  k odd: swap; sin negated for k = 2, 3, cos for 1, 2 */
-        uint64_t bs, bc, x;
-        const uint64_t odd = 0u - (uint64_t)(n & 1);
-        memcpy(&bs, &sn, sizeof bs);
-        memcpy(&bc, &cn, sizeof bc);
-        x = (bs ^ bc) & odd;
-        bs ^= x ^ ((uint64_t)(n & 2) << 62);
-        bc ^= x ^ ((uint64_t)((n + 1) & 2) << 62);
-        memcpy(s, &bs, sizeof bs);
-        memcpy(c, &bc, sizeof bc);
+        dyn2b_sincos_lanes(1, &q, s, c);
         return;
     }
 #endif
     *s = sin(q); /* large, Inf, NaN: libm (NaN in, NaN out; Inf -> NaN) */
     *c = cos(q);
+}
+
+/* s[0..1], c[0..1] = sin, cos of q[0..1]: dyn2b_sincos for two angles, on
+ * SSE2 pairs when both are in the polynomial range */
+DYN2B_HOT_INLINE void dyn2b_sincos2(const double q[2], double s[2], double c[2])
+{
+#ifndef __FAST_MATH__
+    const double a0 = fabs(q[0]), a1 = fabs(q[1]);
+    if (a0 >= DYN2B_SINCOS_MIN && a0 <= DYN2B_SINCOS_MAX
+        && a1 >= DYN2B_SINCOS_MIN && a1 <= DYN2B_SINCOS_MAX) {
+        dyn2b_sincos_lanes(2, q, s, c);
+        return;
+    }
+#endif
+    dyn2b_sincos(q[0], s, c);
+    dyn2b_sincos(q[1], s + 1, c + 1);
+}
+
+/* s[i], c[i] = sin, cos of q[i] for i < n, two at a time */
+DYN2B_HOT_INLINE void dyn2b_sincos_n(int n, const double *q, double *s,
+                                     double *c)
+{
+    int i;
+    for (i = 0; i + 1 < n; i += 2)
+        dyn2b_sincos2(q + i, s + i, c + i);
+    if (i < n)
+        dyn2b_sincos(q[i], s + i, c + i);
 }
 
 #endif /* DYN2B_TRIG_H */
