@@ -134,6 +134,7 @@ def lower(ir):
                if v["role"] == "local" and "list" not in v]
 
     steps, trig = [], set()
+    literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
     for cname in ir["schedule"]:
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
@@ -184,12 +185,21 @@ def lower(ir):
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
         if c["operator"] == "pose_joint":
-            if var.get("offset") == "identity":
+            # parent = a . C (an earlier a . C-literals step, e.g. a joint frame that is an output too):
+            # recompute the parent from a and C's literals instead of reading it back, so the joint
+            # motion works on values the compiler still holds (it CSEs them with the earlier step);
+            # reading the just-stored pose back made the every-frame FPK ~20 % slower
+            src = literal_pose.get(c["args"]["parent"]) if var.get("offset") == "identity" \
+                and var["axis"]["axis"] != "general" else None
+            if var.get("offset") == "identity" and src is None:
                 step["macro"] = "pose_joint_origin"
             else:           # out = (parent . C) . J(q), C as literals, then J(q) in place
                 step["macro"] = "pose_joint_literal"
-                step["exprs"] = compose_literal(step["a"]["parent"], variables[c["args"]["offset"]]["init"])
-                del step["a"]["offset"]
+                if src is None:
+                    step["exprs"] = compose_literal(step["a"]["parent"], variables[c["args"]["offset"]]["init"])
+                    del step["a"]["offset"]
+                else:
+                    step["exprs"] = compose_literal(lv(src[0]), variables[src[1]]["init"])
                 if var["axis"]["axis"] != "general":    # fused: the temporaries, then the motion
                     step["macro"] = "pose_joint_fused" if "c" in step or var["kind"] != "revolute" \
                         else "pose_joint_fused_q"
@@ -198,6 +208,7 @@ def lower(ir):
                                                        [f"t{i}" for i in range(12)])
         if c["operator"] == "pose_compose" and not _is_identity(variables[c["args"]["a"]]) \
                 and variables[c["args"]["b"]]["role"] == "constant":
+            literal_pose[c["args"]["out"]] = (c["args"]["a"], c["args"]["b"])
             step["macro"] = "pose_literal"            # a . C with C's literals
             step["exprs"] = compose_literal(step["a"]["a"], variables[c["args"]["b"]]["init"])
             del step["a"]["a"], step["a"]["b"]
