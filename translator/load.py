@@ -12,6 +12,7 @@ from rdflib.namespace import XSD
 from kinlog.errors import KinlogWarning, ModelError
 from translator.contexts import OfflineLoader, context_map
 from translator.limits import check_joint_count, max_file_bytes
+from translator.patching import ScopedPatch
 from translator.triples import Triples
 from translator.vocab import KINLOG_CONTEXTS
 
@@ -145,7 +146,7 @@ def _expand(path, cmap):
     dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
     try:
         proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
-        with _PyLDSpeedups():
+        with _PYLD_SPEEDUPS:
             dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
     except ModelError:
         raise
@@ -177,8 +178,9 @@ def _expand(path, cmap):
     return terms, rows, caught, loader.read
 
 
-class _PyLDSpeedups:
-    """While active, two of PyLD's hot spots take shortcuts that give PyLD's own answers.
+def _pyld_speedups():
+    """Two of PyLD's hot spots take shortcuts that give PyLD's own answers (installed by the
+    ScopedPatch `_PYLD_SPEEDUPS` around each expansion).
 
     Why: loading a 1000-joint tree spent most of its time in PyLD, and two parts of that grow badly.
     - Duplicate check. Building the node map, PyLD asks for each value it adds whether the subject
@@ -187,49 +189,41 @@ class _PyLDSpeedups:
       appended there, so the ids seen so far are kept per value list and extended. The set says
       "absent" for certain; "present" is confirmed by PyLD's own comparison.
     - Absolute-IRI test. PyLD matches a regular expression against each of 360,000 IRIs, most of
-      them repeats; it is a pure function of the string, so its answers are remembered.
-    Scoped to one expansion and restored afterwards, like translator/validate.py's SPARQL parse cache."""
+      them repeats; it is a pure function of the string, so its answers are remembered."""
+    small = 16     # below this, PyLD's scan is as fast as the bookkeeping
+    orig_has, orig_abs = jsonld.JsonLdProcessor.has_value, jsonld._is_absolute_iri
+    seen = {}      # id(list) -> (the list, how many of its values are indexed, their @ids)
+    absolute = {}
 
-    SMALL = 16     # below this, PyLD's scan is as fast as the bookkeeping
+    def has_value(subject, prop, value):
+        if type(value) is dict and len(value) == 1 and "@id" in value and prop in subject:
+            vals = subject[prop]
+            if isinstance(vals, dict) and "@list" in vals:
+                vals = vals["@list"]
+            if isinstance(vals, list) and len(vals) > small:
+                entry = seen.get(id(vals))
+                if entry is None or entry[0] is not vals or entry[1] > len(vals):
+                    entry = (vals, 0, set())
+                ids = entry[2]
+                ids.update(v.get("@id") for v in vals[entry[1]:] if isinstance(v, dict))
+                seen[id(vals)] = (vals, len(vals), ids)
+                if value["@id"] not in ids:
+                    return False
+        return orig_has(subject, prop, value)
 
-    def __enter__(self):
-        self._has_value = orig_has = jsonld.JsonLdProcessor.has_value
-        self._is_abs = orig_abs = jsonld._is_absolute_iri
-        seen = {}     # id(list) -> (the list, how many of its values are indexed, their @ids)
-        absolute = {}
+    def is_absolute_iri(v):
+        if type(v) is not str:
+            return orig_abs(v)
+        hit = absolute.get(v)
+        if hit is None:
+            hit = absolute[v] = bool(orig_abs(v))
+        return hit
 
-        def has_value(subject, prop, value):
-            if type(value) is dict and len(value) == 1 and "@id" in value and prop in subject:
-                vals = subject[prop]
-                if isinstance(vals, dict) and "@list" in vals:
-                    vals = vals["@list"]
-                if isinstance(vals, list) and len(vals) > self.SMALL:
-                    entry = seen.get(id(vals))
-                    if entry is None or entry[0] is not vals or entry[1] > len(vals):
-                        entry = (vals, 0, set())
-                    ids = entry[2]
-                    ids.update(v.get("@id") for v in vals[entry[1]:] if isinstance(v, dict))
-                    seen[id(vals)] = (vals, len(vals), ids)
-                    if value["@id"] not in ids:
-                        return False
-            return orig_has(subject, prop, value)
+    return {(jsonld.JsonLdProcessor, "has_value"): staticmethod(has_value),
+            (jsonld, "_is_absolute_iri"): is_absolute_iri}
 
-        def is_absolute_iri(v):
-            if type(v) is not str:
-                return orig_abs(v)
-            hit = absolute.get(v)
-            if hit is None:
-                hit = absolute[v] = bool(orig_abs(v))
-            return hit
 
-        jsonld.JsonLdProcessor.has_value = staticmethod(has_value)
-        jsonld._is_absolute_iri = is_absolute_iri
-        return self
-
-    def __exit__(self, *exc):
-        jsonld.JsonLdProcessor.has_value = staticmethod(self._has_value)
-        jsonld._is_absolute_iri = self._is_abs
-        return False
+_PYLD_SPEEDUPS = ScopedPatch(_pyld_speedups)
 
 
 def _check_number(lit, path, s, p):

@@ -11,6 +11,7 @@ from rdflib import Graph, Namespace, RDF
 
 from kinlog.errors import ModelError
 from translator.contexts import PROJECT_METAMODELS
+from translator.patching import ScopedPatch
 
 SH = Namespace("http://www.w3.org/ns/shacl#")
 CACHE_DIR = Path(os.environ.get("KINLOG_CACHE", Path(__file__).resolve().parent.parent / ".kinlog-cache")) / "shacl"
@@ -44,37 +45,35 @@ class _T:
         return f"{self.s.n3()} {self.p.n3()} {self.o.n3()}"
 
 
-class _SparqlParseCache:
-    """While active, rdflib parses and translates each SPARQL query text once.
+def _sparql_parse_cache():
+    """rdflib parses and translates each SPARQL query text once (installed by the ScopedPatch
+    `_SPARQL_PARSE_CACHE` around each validation).
 
     Why: pyshacl hands every SPARQL-based constraint to rdflib as text once per focus node, and rdflib
     re-parses it each time (pyparsing): 175 parses took 8 of 13 s on the Gen3 and grow with the number
     of joints, so a large (or hostile) model made validation take minutes. A translated query is reusable
     with different initBindings (that is what rdflib's prepareQuery is for), so results are unchanged.
-    The patch is scoped to one validate() call and restored afterwards.
-    """
+    Per thread: evaluating a translated query writes into it (rdflib's Expr.ctx)."""
+    import threading
+    from rdflib.plugins.sparql import processor
+    from rdflib.plugins.sparql.algebra import translateQuery
+    from rdflib.plugins.sparql.parser import parseQuery
+    orig = processor.SPARQLProcessor.query
+    local = threading.local()
 
-    def __enter__(self):
-        from rdflib.plugins.sparql import processor
-        from rdflib.plugins.sparql.algebra import translateQuery
-        from rdflib.plugins.sparql.parser import parseQuery
-        self._cls, self._orig = processor.SPARQLProcessor, processor.SPARQLProcessor.query
-        cache, orig = {}, self._orig
+    def query(proc, q, initBindings=None, initNs=None, base=None, DEBUG=False):
+        if isinstance(q, str):
+            cache = local.__dict__.setdefault("cache", {})
+            key = (q, base, tuple(sorted((initNs or {}).items())))
+            if key not in cache:
+                cache[key] = translateQuery(parseQuery(q), base, initNs)
+            q = cache[key]
+        return orig(proc, q, initBindings, initNs, base, DEBUG)
 
-        def query(proc, q, initBindings=None, initNs=None, base=None, DEBUG=False):
-            if isinstance(q, str):
-                key = (q, base, tuple(sorted((initNs or {}).items())))
-                if key not in cache:
-                    cache[key] = translateQuery(parseQuery(q), base, initNs)
-                q = cache[key]
-            return orig(proc, q, initBindings, initNs, base, DEBUG)
+    return {(processor.SPARQLProcessor, "query"): query}
 
-        self._cls.query = query
-        return self
 
-    def __exit__(self, *exc):
-        self._cls.query = self._orig
-        return False
+_SPARQL_PARSE_CACHE = ScopedPatch(_sparql_parse_cache)
 
 
 def _detail(loaded, node, path, value, file):
@@ -108,7 +107,7 @@ def validate(loaded, use_cache=True):
     sg = Graph()
     for f in shapes:
         sg.parse(f, format="turtle")
-    with _SparqlParseCache():
+    with _SPARQL_PARSE_CACHE:
         conforms, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
                                                    advanced=True, allow_warnings=True)
     if not conforms:
