@@ -84,10 +84,16 @@ def test_a_changed_file_context_is_expanded_again(rdf_cache, tmp_path):
     assert first == {"urn:ex:p1"} and second == {"urn:ex:p2"}
 
 
-def test_a_damaged_entry_is_expanded_again(rdf_cache):
+@pytest.mark.parametrize("damage", [
+    lambda text: "{not json",
+    lambda text: json.dumps(dict(json.loads(text), rows=[[0, 10 ** 9, 1, 2]])),       # index out of range
+    lambda text: json.dumps(dict(json.loads(text), terms=[None, ["l"], 7])),          # malformed terms
+    lambda text: json.dumps(dict(json.loads(text), rows=[[0, 1]])),                   # short row
+])
+def test_a_damaged_entry_is_expanded_again(rdf_cache, damage):
     first = _snapshot(load_models(GEN3_FILES))
     for entry in rdf_cache.iterdir():
-        entry.write_text("{not json")
+        entry.write_text(damage(entry.read_text()))
     assert _snapshot(load_models(GEN3_FILES)) == first
 
 

@@ -119,22 +119,32 @@ def load_models(paths, extra_context_map=None, use_cache=True):
     for i, path in enumerate(paths):
         path = Path(path).resolve()
         hit = cache.loaded_rdf(path, env) if use_cache and path.is_file() else None
-        if hit is not None:
-            terms, rows, caught = hit
+        quads = _quads(*hit[:2], i, memo) if hit is not None else None
+        if quads is not None:
+            caught = hit[2]
         else:
             terms, rows, caught, deps = _expand(path, cmap)
             if use_cache:
                 cache.store_rdf(path, env, terms, rows, caught, deps)
+            quads = _quads(terms, rows, i, memo)
         for message in caught:
             warnings.warn(KinlogWarning(message), stacklevel=2)
         out.files.append(path)
-        nodes = [None if t is None else _term(t, i, memo) for t in terms]
-        for g, s, p, o in rows:
-            triple = (nodes[s], nodes[p], nodes[o])
-            if out.triples.add(triple):
-                out.origin[triple] = (path, terms[g])
+        for s, p, o, g in quads:
+            if out.triples.add((s, p, o)):
+                out.origin[(s, p, o)] = (path, g)
     check_joint_count(out)
     return out
+
+
+def _quads(terms, rows, file_index, memo):
+    """(s, p, o, graph name) of rows over a term list; None when they do not fit together (a damaged
+    cache entry is expanded again, not trusted)."""
+    try:
+        nodes = [None if t is None else _term(t, file_index, memo) for t in terms]
+        return [(nodes[s], nodes[p], nodes[o], terms[g]) for g, s, p, o in rows]
+    except (IndexError, TypeError, ValueError, KeyError):
+        return None
 
 
 def _expand(path, cmap):
