@@ -35,6 +35,9 @@ class Fn:
     def __repr__(self):
         return f"Fn(name={self.name!r}, args={self.args!r})"
 
+    def __reduce__(self):              # pickle and copy rebuild it through __init__ (no setattr)
+        return (Fn, (self.name, self.args))
+
     def __str__(self):
         if self._text is None:
             object.__setattr__(self, "_text", f"{self.name}({','.join(term_text(a) for a in self.args)})")
