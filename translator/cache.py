@@ -83,15 +83,21 @@ def loaded_rdf(path, env):
 
 
 def store_rdf(path, env, terms, rows, caught, deps):
+    write_entry(LOADED_DIR / _file_key(path, env),
+                json.dumps({"terms": terms, "rows": rows, "warnings": caught,
+                            "deps": {str(d): _digest(d) for d in deps}}, separators=(",", ":")))
+
+
+def write_entry(entry, text):
+    """Write a cache entry whole or not at all (a concurrent reader never sees half of one); a cache
+    that cannot be written (a read-only checkout) is skipped: synthesis works without it."""
     try:
-        LOADED_DIR.mkdir(parents=True, exist_ok=True)
-        entry = LOADED_DIR / _file_key(path, env)
+        entry.parent.mkdir(parents=True, exist_ok=True)
         tmp = entry.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(json.dumps({"terms": terms, "rows": rows, "warnings": caught,
-                                   "deps": {str(d): _digest(d) for d in deps}}, separators=(",", ":")))
+        tmp.write_text(text)
         os.replace(tmp, entry)
     except OSError:
-        pass                         # a read-only checkout still loads, just without the cache
+        pass
 
 
 def facts_for(paths, extra_context_map=None, validate_models=True):
@@ -116,13 +122,7 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
     caught = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
     for w in seen:
         warnings.warn(w.message, w.category, stacklevel=2)
-    try:
-        CACHE_DIR.mkdir(parents=True, exist_ok=True)
-        tmp = entry.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(json.dumps(_encode(facts, caught)))
-        os.replace(tmp, entry)
-    except OSError:
-        pass                         # a read-only checkout still synthesizes, just without the cache
+    write_entry(entry, json.dumps(_encode(facts, caught)))
     return facts
 
 

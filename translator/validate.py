@@ -129,8 +129,5 @@ def validate(loaded, use_cache=True):
             more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
             raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "")
                              + _detail(loaded, node, path, value, file) + more)
-    try:
-        CACHE_DIR.mkdir(parents=True, exist_ok=True)
-        stamp.write_text(json.dumps({"conforms": True}))
-    except OSError:
-        pass   # a read-only checkout still validates, just without the cache
+    from translator.cache import write_entry
+    write_entry(stamp, json.dumps({"conforms": True}))
