@@ -76,6 +76,22 @@ def compose_literal(a, K):
     return out
 
 
+def _sincos_calls(angles):
+    """The up-front cos/sin calls for the joint angles q[i], i in `angles` (only those a revolute joint
+    step reads): two neighbouring angles per dyn2b_sincos2 (an SSE2 pair), the rest one by one.
+    Explicit calls: gcc compiles a loop over the pairs much worse inside a large solver."""
+    calls, i, last = [], 0, max(angles, default=-1)
+    while i <= last:
+        if i in angles and i + 1 in angles:
+            calls.append(f"dyn2b_sincos2(q + {i}, sq_ + {i}, cq_ + {i})")
+            i += 2
+            continue
+        if i in angles:
+            calls.append(f"dyn2b_sincos(q[{i}], sq_ + {i}, cq_ + {i})")
+        i += 1
+    return calls
+
+
 def lower(ir):
     fn = ir["function"]
     nj = len(ir["joints"])
@@ -236,9 +252,7 @@ def lower(ir):
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
         "trig_n": max(trig) + 1 if trig else 0,
-        "trig_calls": [f"dyn2b_sincos2(q + {i}, sq_ + {i}, cq_ + {i})" if i + 1 <= max(trig) else
-                       f"dyn2b_sincos(q[{i}], sq_ + {i}, cq_ + {i})" for i in range(0, max(trig) + 1, 2)]
-        if trig else [],
+        "trig_calls": _sincos_calls(trig),
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
