@@ -486,8 +486,6 @@ def bench_synth_trees(sizes, validate_upto):
                 if r.returncode != 0:
                     raise RuntimeError(f"tree n={n} {label}: {r.stderr.strip()[-400:]}")
                 row[label] = json.loads(r.stdout.strip().splitlines()[-1])
-        row["closures"] = row["cold"]["closures"]
-        row["timings"] = row["cold"]["timings"]
         if n <= validate_upto:
             with tempfile.TemporaryDirectory() as cache:
                 r = subprocess.run([PY, "-c", _VALIDATE_SNIPPET, *map(str, models + [query["rnea"]])], cwd=ROOT,
@@ -577,8 +575,8 @@ def report(rows, notes, synth, trees):
               "| SHACL cold (separate) |",
               "|---|---|---|---|---|---|---|---|---|---|"]
         for t in trees:
-            tm = t["timings"]
-            L.append(f"| {t['n']} | {t['closures']} | {t['import']:.3f} | {tm['facts']:.3f} | "
+            tm = t["cold"]["timings"]
+            L.append(f"| {t['n']} | {t['cold']['closures']} | {t['import']:.3f} | {tm['facts']:.3f} | "
                      f"{tm['rules'] - tm['facts']:.3f} | {tm['emit'] - tm['rules']:.3f} | {t['cold']['total']:.3f} | "
                      f"{t['other_query']['total']:.3f} | {t['again']['total']:.3f} | "
                      f"{_f(t.get('validate_cold'), '{:.2f}')} |")
