@@ -2,7 +2,7 @@
 # `make test` runs every test. Both install what is missing first (apt packages, .venv).
 SHELL := /bin/bash
 PY    := .venv/bin/python
-APT_PACKAGES := gcc g++ make python3 python3-venv libblas-dev liblapack-dev graphviz valgrind
+APT_PACKAGES := gcc g++ clang make cmake pkg-config python3 python3-venv python3-dev libblas-dev liblapack-dev graphviz valgrind
 ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
@@ -25,19 +25,21 @@ build/.deps:
 	@mkdir -p build && touch $@
 deps: build/.deps
 
-# The local virtual environment with the pinned Python packages.
-.venv/.stamp: requirements.txt | build/.deps
+# The local virtual environment: kinlog itself installed as users install it (pip, editable, with the
+# test and import extras), its dependencies at the versions pinned in requirements.txt.
+.venv/.stamp: requirements.txt pyproject.toml | build/.deps
 	@test -x $(PY) || python3 -m venv .venv
-	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt -e '.[test,mjcf,xacro,case-study]'
 	@touch $@
 venv: .venv/.stamp
 
 demo: .venv/.stamp $(DYN2B_LIB)
-	$(PY) -m kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --robot gen3 --out build/gen3-fpk
+	.venv/bin/kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --robot gen3 --out build/gen3-fpk
 	build/gen3-fpk/gen3_fpk_demo
 
+# Tests keep their caches in build/ (KINLOG_CACHE), not in the user's cache.
 test: .venv/.stamp $(DYN2B_LIB)
-	$(PY) -m pytest -q tests
+	KINLOG_CACHE=$(CURDIR)/build/test-cache $(PY) -m pytest -q tests
 
 # make <robot>-<query>: build/<robot>-<query>/ with C sources, header, shared library, demo, IR, proofs.
 $(TARGETS): .venv/.stamp $(DYN2B_LIB)
@@ -70,3 +72,4 @@ bench: .venv/.stamp $(DYN2B_LIB)
 
 clean:
 	rm -rf build .kinlog-cache
+	@echo "(the user cache, $${KINLOG_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/kinlog}, is left as it is)"

@@ -132,7 +132,7 @@ def _pin_model(case):
 
 def _kinlog_models(case, work):
     """(model files, query file) for kinlog."""
-    from translator.urdf import import_urdf
+    from kinlog.translator.urdf import import_urdf
     if case["robot"] == "gen3":
         return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
             ROOT / "models" / "queries" / f"{case['query']}.jsonld"
@@ -194,7 +194,7 @@ def _child_link(model, j):
 def prepare_case(case):
     """Synthesize the kinlog solver (C only), dump the Pinocchio model, write inputs and case.h.
     Returns the case directory, or raises SkipCase."""
-    from codegen.names import c_identifier
+    from kinlog.codegen.names import c_identifier
     from kinlog import pipeline
     d = OUT / case["name"]
     d.mkdir(parents=True, exist_ok=True)
@@ -464,7 +464,7 @@ def bench_synth_trees(sizes, validate_upto):
     (another query: the robot file's RDF cached, translator/cache.py), then RNEA again (facts cached)."""
     sys.path.insert(0, str(BENCH))
     from gentree import write_tree_urdf
-    from translator.urdf import import_urdf
+    from kinlog.translator.urdf import import_urdf
     rows = []
     for n in sizes:
         d = OUT / "trees" / f"n{n}"
@@ -511,10 +511,10 @@ print(json.dumps({"total": time.perf_counter() - t0, "timings": syn.timings, "cl
 
 _VALIDATE_SNIPPET = """
 import sys, time
-from translator.load import load_models
-from translator.validate import validate
+from kinlog.translator.load import load_models
+from kinlog.translator.validate import validate
 loaded = load_models(sys.argv[1:], None)
-t = time.perf_counter(); validate(loaded, use_cache=False); print(time.perf_counter() - t)
+t = time.perf_counter(); validate(loaded); print(time.perf_counter() - t)
 """
 
 

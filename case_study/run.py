@@ -19,11 +19,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from codegen import algorithm_rdf, build  # noqa: E402
-from extensions import pipeline as ext  # noqa: E402
-from extensions.model import scenario  # noqa: E402
+from kinlog.codegen import algorithm_rdf, build  # noqa: E402
+from kinlog.extensions import pipeline as ext  # noqa: E402
+from kinlog.extensions.model import scenario  # noqa: E402
 from kinlog import pipeline  # noqa: E402
-from translator.load import load_models  # noqa: E402
+from kinlog.translator.load import load_models  # noqa: E402
 
 CS = ROOT / "models" / "case-study"
 TWIST = ("wx", "wy", "wz", "vx", "vy", "vz")
@@ -65,8 +65,8 @@ def synthesize(out):
 def sparql_splice(out, ruled_ir):
     """The same logger, spliced by SPARQL UPDATE into the unlogged algorithm's RDF model; must equal the
     IR the rules derived. Writes algorithm-unlogged.jsonld and algorithm-spliced.jsonld."""
-    from extensions.model import logger_spec
-    from extensions.sparql_logger import insert_logger
+    from kinlog.extensions.model import logger_spec
+    from kinlog.extensions.sparql_logger import insert_logger
     base = ext.case_study(logger=False).ir
     doc = algorithm_rdf.ir_to_jsonld(base)
     (out / "algorithm-unlogged.jsonld").write_text(json.dumps(doc, indent=1) + "\n")

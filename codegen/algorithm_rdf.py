@@ -39,7 +39,7 @@ from pyld import jsonld
 from rdflib import RDF, XSD, Graph, Literal, Namespace
 from rdflib.collection import Collection
 
-from translator.contexts import OfflineLoader, context_map
+from kinlog.translator.contexts import OfflineLoader, context_map
 
 ALGO = Namespace("https://comp-rob2b.github.io/metamodels/algorithm#")
 KL = Namespace("https://w3id.org/kinlog/vocab#")

@@ -1,16 +1,70 @@
-"""Compile generated solvers: C99, -Wall -Wextra -Werror, against dyn2b (headers + libdyn2b.a + BLAS/LAPACK)."""
+"""Compile generated solvers: C99, -Wall -Wextra -Werror -pedantic, with the dyn2b files they use.
+
+dyn2b is mostly static inline kernels in headers; the few functions defined in dyn2b/src (BLAS/LAPACK
+wrappers) are compiled in only when a solver calls them, and only then are BLAS and LAPACK linked. The
+same dependency scan says which files a self-contained package (codegen/package.py) must carry.
+"""
+import functools
 import os
+import re
 import subprocess
 from pathlib import Path
 
-from kinlog.errors import BuildError
+from kinlog.base.errors import BuildError
+from kinlog.base.paths import DYN2B, DYN2B_INCLUDE
 
-ROOT = Path(__file__).resolve().parent.parent
-DYN2B_INC = ROOT / "dyn2b" / "include"
-DYN2B_LIB = ROOT / "build" / "dyn2b" / "libdyn2b.a"
+DYN2B_INC = DYN2B_INCLUDE
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
-LDLIBS = ["-llapack", "-lblas", "-lm"]
+BLAS_LDLIBS = ["-llapack", "-lblas"]
+
+_DEFINED = re.compile(r"^(?:DYN2B_INLINE\s+|static\s+inline\s+)?(?:const\s+)?(?:void|int|double)\s*\*?\s*(dyn2b_\w+)\s*\(", re.M)
+_INCLUDE = re.compile(r'^#include\s+"([\w.]+)"', re.M)
+_CALLED = re.compile(r"\bdyn2b_\w+")
+
+
+@functools.lru_cache(maxsize=1)
+def dyn2b_index():
+    """{function: header file name} for every function dyn2b's headers define or declare, and
+    {source file: [functions it defines]} for dyn2b/src (the non-inline ones)."""
+    headers = {}
+    for h in sorted((DYN2B_INC / "dyn2b").glob("*.h")):
+        for name in _DEFINED.findall(h.read_text()):
+            headers.setdefault(name, h.name)
+    sources = {}
+    for c in sorted((DYN2B / "src").glob("*.c")):
+        if c.name != "export.c":       # export.c re-emits the inline kernels for libdyn2b.so only
+            sources[c.name] = _DEFINED.findall(c.read_text())
+    return headers, sources
+
+
+def header_closure(names):
+    """The dyn2b headers (file names) that `names` include, transitively, with themselves."""
+    todo, seen = list(names), set()
+    while todo:
+        h = todo.pop()
+        if h not in seen:
+            seen.add(h)
+            todo += _INCLUDE.findall((DYN2B_INC / "dyn2b" / h).read_text())
+    return sorted(seen)
+
+
+def headers_for(functions):
+    """The dyn2b headers that define `functions` (a name ending in '_' stands for every name it begins)."""
+    index, _ = dyn2b_index()
+    out = set()
+    for f in functions:
+        out |= {h for n, h in index.items() if n == f or (f.endswith("_") and n.startswith(f))}
+    return sorted(out)
+
+
+def sources_for(c_texts):
+    """The dyn2b/src files whose functions the C texts call."""
+    _, sources = dyn2b_index()
+    called = set()
+    for text in c_texts:
+        called |= set(_CALLED.findall(text))
+    return [DYN2B / "src" / s for s, defined in sources.items() if called & set(defined)]
 
 
 def _run(cmd, cwd=None):
@@ -20,20 +74,22 @@ def _run(cmd, cwd=None):
     return r
 
 
-def ensure_dyn2b():
-    """Build libdyn2b.a if missing (make knows when it is stale)."""
-    _run(["make", "-s", "-C", str(ROOT), "-f", "dyn2b/dyn2b.mk", "dyn2b"])
+def _link_inputs(sources):
+    """The dyn2b sources the given ones call but do not include, and the libraries to link."""
+    given = {Path(s).resolve() for s in sources}
+    needed = sources_for(Path(s).read_text() for s in sources)
+    return [str(s) for s in needed if s.resolve() not in given], (BLAS_LDLIBS if needed else []) + ["-lm"]
 
 
 def compile_shared(c_file, out_so, extra_flags=()):
-    ensure_dyn2b()
+    srcs, libs = _link_inputs([c_file])
     _run([CC, *CFLAGS, *extra_flags, "-shared", f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}",
-          str(c_file), "-o", str(out_so), str(DYN2B_LIB), *LDLIBS])
+          str(c_file), *srcs, "-o", str(out_so), *libs])
     return Path(out_so)
 
 
 def compile_program(sources, out_exe, extra_flags=()):
-    ensure_dyn2b()
+    srcs, libs = _link_inputs(sources)
     _run([CC, *CFLAGS, *extra_flags, f"-I{DYN2B_INC}", *[f"-I{Path(s).parent}" for s in sources],
-          *map(str, sources), "-o", str(out_exe), str(DYN2B_LIB), *LDLIBS])
+          *map(str, sources), *srcs, "-o", str(out_exe), *libs])
     return Path(out_exe)

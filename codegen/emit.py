@@ -1,12 +1,16 @@
 """Render the lowered IR through the Jinja2 templates into <function>.h / <function>.c."""
+import functools
 import json
-from pathlib import Path
+import re
 
 import jinja2
 
-from codegen.lower import interface, lower
+from kinlog.base.paths import TEMPLATES
+from kinlog.codegen.build import headers_for
+from kinlog.codegen.lower import interface, lower
 
-TEMPLATES = Path(__file__).resolve().parent / "templates"
+_MACRO = re.compile(r"\{%-?\s*macro\s+(\w+)\(.*?%\}(.*?)\{%-?\s*endmacro", re.S)
+_DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 
 
 class _TemplateBytecode(jinja2.FileSystemBytecodeCache):
@@ -41,15 +45,47 @@ _ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), undefi
                           bytecode_cache=_TemplateBytecode())
 
 
+@functools.lru_cache(maxsize=1)
+def macro_functions():
+    """{(module, macro): dyn2b names its body calls} for the operator templates (a name that the
+    template completes, dyn2b_pose_compose_{{ s.motion }}, stands as its prefix dyn2b_pose_compose_)."""
+    out = {}
+    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2")):
+        for macro, body in _MACRO.findall((TEMPLATES / name).read_text()):
+            out[(module, macro)] = set(_DYN2B_NAME.findall(body))
+    return out
+
+
+def dyn2b_headers(ctx):
+    """The dyn2b headers the solver's source includes: those defining what its steps call."""
+    used = set()
+    for step in ctx["steps"]:
+        used |= macro_functions()[(step["module"], step["macro"])]
+    for call in ctx["trig_calls"]:
+        used |= set(_DYN2B_NAME.findall(call))
+    return [h for h in headers_for(used) if h != "common.h"] or ["common.h"]
+
+
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
     ctx = lower(ir)
+    ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
     return {
         f"{fn}.h": _ENV.get_template("solver.h.j2").render(**ctx),
         f"{fn}.c": _ENV.get_template("solver.c.j2").render(**ctx),
         f"{fn}_demo.c": _ENV.get_template("demo.c.j2").render(**ctx),
         "interface.json": stable_json(interface(ctx)),
+    }
+
+
+def render_package(ctx):
+    """{relative path: text} of a solver package's build files (codegen/package.py gives the context)."""
+    fn = ctx["fn"]
+    return {
+        "CMakeLists.txt": _ENV.get_template("package/CMakeLists.txt.j2").render(**ctx),
+        f"cmake/{fn}Config.cmake.in": _ENV.get_template("package/Config.cmake.in.j2").render(**ctx),
+        f"{fn}.pc.in": _ENV.get_template("package/pc.in.j2").render(**ctx),
     }
 
 

@@ -4,11 +4,11 @@ The IR is the single source of everything the templates print. Numeric constants
 segment inertias, the base acceleration) are folded here from the fact base's numbers, following the
 derivations the rules made (static_offset, segment_inertia, constant).
 """
-from codegen import linalg3 as la
+from kinlog.codegen import linalg3 as la
 
-from codegen.names import Namer, term_name
-from datalog.engine import Fn, Sym, atom_text, term_text
-from kinlog.errors import ModelError, QueryError
+from kinlog.codegen.names import Namer, term_name
+from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
+from kinlog.base.errors import ModelError, QueryError
 
 IR_VERSION = 1
 

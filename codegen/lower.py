@@ -2,7 +2,7 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
-from codegen.extensions import OPERATORS as EXTENSION_OPERATORS
+from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}

@@ -3,7 +3,7 @@ import functools
 import hashlib
 import re
 
-from datalog.engine import Fn, Sym, term_text
+from kinlog.datalog.engine import Fn, Sym, term_text
 
 
 @functools.lru_cache(maxsize=1 << 16)    # IRIs recur in many terms (32,000 calls on a 1000-joint tree)

@@ -1,6 +1,6 @@
 """Independent proof checker for kinlog proof bundles.
 
-    python -m datalog.checker BUNDLE [--rules DIR] [--quiet]
+    python -m kinlog.datalog.checker BUNDLE [--rules DIR] [--quiet]
 
 Exit status 0: every proof step and IR invariant verified; 1: rejected (each failing step is
 printed with its fact and rule file:line); 2: the bundle cannot be read.
@@ -1453,7 +1453,7 @@ def main(argv=None):
         a = argv.pop(0)
         if a == "--rules":
             if not argv:
-                print("usage: python -m datalog.checker BUNDLE [--rules DIR] [--quiet]", file=sys.stderr)
+                print("usage: python -m kinlog.datalog.checker BUNDLE [--rules DIR] [--quiet]", file=sys.stderr)
                 return 2
             rules_dir = argv.pop(0)
         elif a in ("-q", "--quiet"):
@@ -1461,7 +1461,7 @@ def main(argv=None):
         else:
             pos.append(a)
     if len(pos) != 1:
-        print("usage: python -m datalog.checker BUNDLE [--rules DIR] [--quiet]", file=sys.stderr)
+        print("usage: python -m kinlog.datalog.checker BUNDLE [--rules DIR] [--quiet]", file=sys.stderr)
         return 2
     try:
         c = Checker(pos[0], rules_dir)

@@ -8,10 +8,11 @@ from pathlib import Path
 
 import clingo
 
-from datalog.terms import Fn, Sym, atom_text, term_text  # noqa: F401 (the term language, re-exported)
-from kinlog.errors import KinlogError
+from kinlog.datalog.terms import Fn, Sym, atom_text, term_text  # noqa: F401 (the term language, re-exported)
+from kinlog.base.errors import KinlogError
+from kinlog.base.paths import RULES
 
-RULES_DIR = Path(__file__).resolve().parent.parent / "rules"
+RULES_DIR = RULES
 
 
 _NUMBER, _STRING, _FUNCTION = clingo.SymbolType.Number, clingo.SymbolType.String, clingo.SymbolType.Function

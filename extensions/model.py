@@ -13,9 +13,9 @@ Every fact row keeps its source (file, graph, subject, property) like the transl
 from rdflib import RDF, Literal
 from rdflib.collection import Collection
 
-from kinlog.errors import ModelError
-from translator.facts import Const, Source
-from translator.vocab import KL
+from kinlog.base.errors import ModelError
+from kinlog.translator.facts import Const, Source
+from kinlog.translator.vocab import KL
 
 ENTRY_KINDS = (("twist-of", "twist"), ("wrench-of", "wrench"), ("position-of", "position"))
 

@@ -7,13 +7,15 @@ constant folding through its hooks.
 """
 from pathlib import Path
 
-from datalog import engine
-from datalog.engine import term_text
-from extensions.model import add_extension_facts
-from kinlog import pipeline
-from kinlog.errors import QueryError
+from kinlog.base.paths import PACKAGE
 
-ROOT = Path(__file__).resolve().parent.parent
+from kinlog.datalog import engine
+from kinlog.datalog.engine import term_text
+from kinlog.extensions.model import add_extension_facts
+from kinlog import pipeline
+from kinlog.base.errors import QueryError
+
+ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-packages/kinlog)
 EXTENSION_RULES = ROOT / "extensions" / "rules"
 CASE_STUDY = ROOT / "models" / "case-study"
 

@@ -15,9 +15,9 @@ The result is the IR the Datalog rule file rules/ext_logger.lp derives (tests/te
 """
 from rdflib import Literal
 
-from codegen.algorithm_rdf import ALGO, KL, OP
-from codegen.names import term_name
-from datalog.engine import Fn, term_text
+from kinlog.codegen.algorithm_rdf import ALGO, KL, OP
+from kinlog.codegen.names import term_name
+from kinlog.datalog.engine import Fn, term_text
 
 PREFIXES = f"""PREFIX algo: <{ALGO}>
 PREFIX kl: <{KL}>

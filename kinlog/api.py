@@ -2,24 +2,26 @@
 
     solver = kinlog.synthesize("panda.urdf", query="rnea")
     out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array(...)} -- named numpy arrays
+    out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, n) arrays: a batch, one C call per thread
     solver.joints                          # joint names, in the order of every joint array
 
-Solvers are cached by a hash of the model files, the query, the rules, templates and dyn2b, so a second
-synthesis of the same thing only loads the library.
+Solvers are cached by a hash of the model files, the query, and kinlog's own code and data, in the
+user's cache (KINLOG_CACHE overrides it), so a second synthesis of the same thing only loads the
+library. Any number of processes may share the cache: entries appear whole, by rename, and an entry
+another process finished first is used as it is.
 """
 import ctypes
 import hashlib
 import json
-import os
+import shutil
 from pathlib import Path
 
 import numpy as np
 
-from kinlog import pipeline
-from kinlog.errors import KinlogError, QueryError
-
-ROOT = Path(__file__).resolve().parent.parent
-CACHE = Path(os.environ.get("KINLOG_CACHE", ROOT / ".kinlog-cache")) / "solvers"
+from kinlog import native, pipeline
+from kinlog.base import atomic
+from kinlog.base.errors import KinlogError, QueryError
+from kinlog.base.paths import cache_dir, toolchain_files
 
 
 class Solver:
@@ -30,31 +32,59 @@ class Solver:
         self.interface = json.loads((self.directory / "interface.json").read_text())
         self.ir = json.loads((self.directory / "ir.json").read_text())
         fn = self.interface["function"]
+        self.name = fn
         self._lib = ctypes.CDLL(str(self.directory / f"lib{fn}.so"))
-        self._fn = getattr(self._lib, fn)
-        self._fn.restype = None
+        self._ffi = getattr(self._lib, f"{fn}_ffi")
+        self._ffi.restype = None
+        self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
         self.joints = list(self.interface["joints"])
         self.joint_iris = list(self.interface["joint_iris"])
         self.inputs = [i["name"] for i in self.interface["inputs"]]
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
-        self.name = fn
+        self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
+        self._out = [(o["name"], o["offset"], o["size"]) for o in self.interface["outputs"]]
+        address = ctypes.cast(self._ffi, ctypes.c_void_p).value
+        self._call = native.caller(address, fn, self._sizes, self._out, self.interface["out_size"]) \
+            or self._ctypes_call
 
-    def __call__(self, **arrays):
-        unknown = set(arrays) - set(self.inputs)
-        if unknown:
-            raise KinlogError(f"{self.name} takes {', '.join(self.inputs)}; not {', '.join(sorted(unknown))}")
-        args, keep = [], []
-        for spec in self.interface["inputs"]:
-            if spec["name"] not in arrays:
-                raise KinlogError(f"{self.name} needs input {spec['name']} ({spec['size']} values)")
-            a = np.ascontiguousarray(arrays[spec["name"]], dtype=np.float64).reshape(-1)
-            if a.size != spec["size"]:
-                raise KinlogError(f"{self.name}: {spec['name']} has {a.size} values, expected {spec['size']}")
+    def __call__(self, *arrays, **named):
+        """Inputs by name (or in the order of solver.inputs): 1-D arrays for one state, (N, size) arrays
+        for a batch of N (threads=k splits it). Returns {output name: array}."""
+        return self._call(*arrays, **named)
+
+    def _ctypes_call(self, *arrays, threads=None, **named):
+        """The same call through ctypes, where the compiled entry point could not be built."""
+        del threads                     # one C call for the whole batch
+        if len(arrays) > len(self.inputs):
+            raise TypeError(f"{self.name} takes at most {len(self.inputs)} inputs in order")
+        given = dict(zip(self.inputs, arrays))
+        for k, v in named.items():
+            if k not in self.inputs:
+                raise TypeError(f"{self.name} takes the inputs {tuple(self.inputs)} (and threads=); not {k!r}")
+            given[k] = v
+        rows, keep = None, []
+        for name, size in self._sizes:
+            if name not in given:
+                raise TypeError(f"{self.name} needs input {name} ({size} values, or (N, {size}) for a batch)")
+            a = np.asarray(given[name])
+            if a.dtype.kind not in "fiub":
+                raise TypeError(f"{self.name}: {name} must hold real numbers (float64), not dtype {a.dtype}")
+            a = np.ascontiguousarray(a, dtype=np.float64)
+            if a.shape not in ((size,),) and not (a.ndim == 2 and a.shape[1] == size):
+                raise ValueError(f"{self.name}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
+            r = -1 if a.ndim == 1 else a.shape[0]
+            if rows is not None and r != rows:
+                raise ValueError(f"{self.name}: {name} has {r} rows but {self.inputs[0]} has {rows} (-1: one state); "
+                                 "all inputs are one state or all a batch of the same N")
+            rows = r
             keep.append(a)
-            args.append(a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
-        out = np.zeros(max(self.interface["out_size"], 1))
-        self._fn(*args, out.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
-        return {name: out[o["offset"]:o["offset"] + o["size"]].copy() for name, o in self.outputs.items()}
+        rows = -1 if rows is None else rows
+        n = max(rows, 1)
+        out = np.empty((n, self.interface["out_size"]))
+        ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
+        self._ffi(n, ptrs, out.ctypes.data)
+        return {name: (out[0, off:off + size] if rows < 0 else out[:, off:off + size]).copy()
+                for name, off, size in self._out}
 
 
 def _digest(parts):
@@ -63,11 +93,6 @@ def _digest(parts):
         h.update(p if isinstance(p, bytes) else str(p).encode())
         h.update(b"\0")
     return h.hexdigest()[:24]
-
-
-def _toolchain_files():
-    for sub in ("rules", "codegen", "dyn2b/include", "translator", "metamodels", "kinlog"):
-        yield from sorted(p for p in (ROOT / sub).rglob("*") if p.is_file() and "__pycache__" not in p.parts)
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
@@ -89,9 +114,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
                                                     str(root), json.dumps(context_map, sort_keys=True, default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
-    key_parts += [p.read_bytes() for p in _toolchain_files()]
+    key_parts += [p.read_bytes() for p in toolchain_files()]
     key = _digest(key_parts)
-    target = CACHE / key
+    target = cache_dir("solvers") / key
     if cache and (target / "interface.json").exists():
         return Solver(target)
     q = Path(str(query))
@@ -102,29 +127,47 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if outputs or gravity is not None or root is not None:
             raise QueryError("outputs=, gravity= and root= apply to a named query (fpk, rnea, ...); "
                              f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
-    # Generated inputs (an imported URDF, a named query) stay next to the cache entry, so that an error
-    # message names a file that still exists.
-    work = CACHE / "inputs" / key
-    work.mkdir(parents=True, exist_ok=True)
-    if len(models) == 1 and models[0].suffix.lower() == ".urdf":
-        model_files, robot = _import(models[0], work, robot)
-    else:
-        model_files = models
-    if named:
-        q = pipeline.named_query(work / f"{query}.jsonld", str(query), model_files, context_map, root=root,
-                                 outputs=outputs, gravity=gravity, default_gravity=True)
-    syn = pipeline.synthesize(model_files, q, robot=robot or pipeline.default_robot_name(models),
+    # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
+    # an error message names a file that still exists; they are written whole before anyone reads them.
+    work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
+                   outputs, gravity)
+    model_files, robot = work["models"], work["robot"]
+    syn = pipeline.synthesize(model_files, work["query"] if named else q,
+                              robot=robot or pipeline.default_robot_name(models),
                               query=Path(str(query)).name.split(".")[0], context_map=context_map)
+    tmp = atomic.private_dir(target)
     try:
-        pipeline.write_outputs(syn, target)
-    except OSError:
-        if not (target / "interface.json").exists():   # another process finished the same entry first
-            raise
+        pipeline.write_outputs(syn, tmp / "entry")
+        atomic.publish_entry(tmp / "entry", target)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     return Solver(target)
 
 
-def _import(urdf, work, robot):
-    from translator.urdf import import_urdf
-    files = import_urdf(urdf, work / "model")
-    robot = robot or urdf.stem
-    return [f for f in files if "queries" not in Path(f).parts], robot
+def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
+    """The generated input files of one synthesis (the imported model, the named query's file), made in
+    a private directory and published as the cache entry `entry` (or the one another process made)."""
+    if not (entry / "done.json").exists():
+        tmp = atomic.private_dir(entry)
+        try:
+            files, name = pipeline.import_models(models, tmp / "model", robot)
+            query = None
+            if solver:
+                query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
+                                             outputs=outputs, gravity=gravity, default_gravity=True)
+            rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
+                   "query": _relative(query, tmp) if query else None}
+            (tmp / "done.json").write_text(json.dumps(rel))
+            atomic.publish_entry(tmp, entry)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+    rel = json.loads((entry / "done.json").read_text())
+    resolve = (lambda f: Path(f) if Path(f).is_absolute() else entry / f)
+    return {"models": [resolve(f) for f in rel["models"]], "robot": rel["robot"],
+            "query": resolve(rel["query"]) if rel["query"] else None}
+
+
+def _relative(f, base):
+    f = Path(f)
+    return str(f.relative_to(base)) if f.is_relative_to(base) else str(f)

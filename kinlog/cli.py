@@ -6,9 +6,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from kinlog.errors import KinlogError
 
-ROOT = Path(__file__).resolve().parent.parent
+from kinlog.base.errors import KinlogError
+
 
 
 def _context_map(args):
@@ -16,8 +16,24 @@ def _context_map(args):
 
 
 def cmd_synth(args):
+    import shutil
+    import tempfile
     from kinlog import pipeline
-    from translator.contexts import parse_map_entries
+    from kinlog.translator.contexts import parse_map_entries
+    out_parent = Path(args.out).resolve().parent
+    out_parent.mkdir(parents=True, exist_ok=True)
+    imported = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.model.", dir=out_parent))
+    try:
+        args.models, robot = pipeline.import_models(args.models, imported, args.robot)
+        args.robot = robot
+        return _synth(args)
+    finally:
+        shutil.rmtree(imported, ignore_errors=True)
+
+
+def _synth(args):
+    from kinlog import pipeline
+    from kinlog.translator.contexts import parse_map_entries
     query = args.query
     if not Path(query).suffix:
         # a named query needs the model's root frame (SHACL requires kl:root)
@@ -44,7 +60,7 @@ def cmd_synth(args):
 
 
 def cmd_import_urdf(args):
-    from translator.urdf import import_urdf
+    from kinlog.translator.urdf import import_urdf
     _progress(args, f"importing {args.urdf}")
     files = import_urdf(args.urdf, args.out, base_iri=args.base_iri)
     for f in files:
@@ -53,17 +69,21 @@ def cmd_import_urdf(args):
 
 
 def cmd_explain(args):
+    from kinlog import pipeline
     from kinlog.proofs import explain
+    from kinlog.translator.contexts import parse_map_entries
     if len(args.models) < 2:
         raise KinlogError("explain needs model files and then the fact to explain")
     *models, fact = args.models
     _progress(args, "synthesizing and explaining")
-    print(explain(models, args.query, fact, context_map=_context_map(args)))
+    syn = pipeline.synthesize(models, args.query, context_map=parse_map_entries(_context_map(args)),
+                              check_errors=False)
+    print(explain(syn, fact))
     return 0
 
 
 def cmd_check_proofs(args):
-    from datalog import checker
+    from kinlog.datalog import checker
     _progress(args, f"checking {args.bundle}")
     return checker.main([str(args.bundle)] + (["--rules", str(args.rules)] if args.rules else []))
 
@@ -79,7 +99,7 @@ def cmd_list(args):
 def cmd_show(args):
     import tempfile
     from kinlog import pipeline, show
-    from translator.contexts import parse_map_entries
+    from kinlog.translator.contexts import parse_map_entries
     cmap = parse_map_entries(_context_map(args))
     parts = show.PARTS if args.part == "all" else (args.part,)
     show.output_format(args.out)                 # a bad --out fails before any synthesis

@@ -4,18 +4,17 @@ Outputs are written to a temporary directory next to the target and renamed on s
 leaves no partial output behind.
 """
 import json
-import os
 import shutil
-import tempfile
 import time
 from pathlib import Path
 
-from codegen import build, emit
-from codegen.ir import build_ir
-from codegen.names import c_identifier
-from datalog import engine
-from kinlog.errors import KinlogError, QueryError
-from translator.cache import facts_for, translate
+from kinlog.base import atomic
+from kinlog.codegen import build, emit, package
+from kinlog.codegen.ir import build_ir
+from kinlog.codegen.names import c_identifier
+from kinlog.datalog import engine
+from kinlog.base.errors import KinlogError, QueryError
+from kinlog.translator.cache import facts_for, translate
 
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
 
@@ -136,14 +135,33 @@ def default_robot_name(model_files):
     return p.parent.name if p.parent.name not in ("", "models") else p.stem
 
 
+IMPORTERS = {".urdf": "urdf"}     # model formats kinlog imports into JSON-LD (translator/)
+
+
+def import_models(models, out_dir, robot=None):
+    """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF imported into out_dir.
+    Returns (files, robot name or None)."""
+    models = [Path(m) for m in models]
+    kinds = {m.suffix.lower() for m in models}
+    if not kinds & set(IMPORTERS):
+        return models, robot
+    if len(models) != 1:
+        raise KinlogError(f"{', '.join(map(str, models))}: a {'/'.join(sorted(kinds & set(IMPORTERS)))} robot is "
+                          "one file, not to be mixed with other model files")
+    from kinlog.translator.urdf import import_urdf
+    files = import_urdf(models[0], Path(out_dir))
+    return [Path(f) for f in files if "queries" not in Path(f).parts], robot or models[0].stem
+
+
 def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
-    """Write the files (the compiled library and demo, the proof bundle) atomically into out_dir."""
+    """Write the files (the compiled library and demo, the proof bundle, the self-contained C package's
+    build files and dyn2b subset) atomically into out_dir."""
     out_dir = Path(out_dir).resolve()
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
+    tmp = atomic.private_dir(out_dir)
     try:
         for name, text in syn.files.items():
             (tmp / name).write_text(text)
+        package.write_package(syn.ir, syn.files, tmp)
         if proofs:
             from kinlog.proofs import write_proofs
             write_proofs(syn, tmp / "proofs")
@@ -151,9 +169,7 @@ def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
         if compile_lib:
             build.compile_shared(tmp / f"{fn}.c", tmp / f"lib{fn}.so")
             build.compile_program([tmp / f"{fn}.c", tmp / f"{fn}_demo.c"], tmp / f"{fn}_demo")
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        os.replace(tmp, out_dir)
+        atomic.publish_dir(tmp, out_dir)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -3,9 +3,9 @@
 The explainer (datalog.provenance) re-derives the model itself and must agree with clingo's atoms;
 the bundle is verified by datalog.checker, which shares no code with either.
 """
-from datalog import engine
-from datalog.bundle import explain_text, write_bundle
-from datalog.provenance import Explainer
+from kinlog.datalog import engine
+from kinlog.datalog.bundle import explain_text, write_bundle
+from kinlog.datalog.provenance import Explainer
 
 
 def _clingo_atoms(model):
@@ -18,13 +18,10 @@ def write_proofs(syn, directory):
                         syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
 
 
-def explain(models, query, fact, context_map=None):
-    """The minimal-height proof tree of a derived fact, as text."""
-    from kinlog import pipeline
-    from kinlog.errors import KinlogError
-    from translator.contexts import parse_map_entries
-    syn = pipeline.synthesize(models, query, context_map=parse_map_entries(context_map or []),
-                              check_errors=False)
+def explain(syn, fact):
+    """The minimal-height proof tree of a fact derived in a synthesis (pipeline.synthesize with
+    check_errors=False, so that error facts can be explained too), as text."""
+    from kinlog.base.errors import KinlogError
     ex = Explainer([str(f) for f in engine.rule_files()], syn.facts.text(), syn.facts.sources(),
                    model=_clingo_atoms(syn.model))
     fact = fact.strip().rstrip(".")

@@ -22,7 +22,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from kinlog.errors import KinlogError
+from kinlog.base.errors import KinlogError
 
 FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf", ".dot": None, ".gv": None}
 PARTS = ("chain", "schedule")
@@ -248,7 +248,7 @@ def model_error(syn):
     """The first model error the rules derived (as the synthesis would raise it), or None."""
     if syn.ir is not None:
         return None
-    from codegen.ir import build_ir
+    from kinlog.codegen.ir import build_ir
     try:
         build_ir(syn.model, syn.facts, "x", "x")
     except KinlogError as e:

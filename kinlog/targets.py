@@ -2,7 +2,9 @@
 from dataclasses import dataclass
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from kinlog.base.paths import PACKAGE
+
+ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-packages/kinlog)
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
@@ -67,7 +69,7 @@ def model_files(robot, workdir):
     if robot in JSONLD_ROBOTS:
         folder = ROOT / "models" / robot
         return sorted(folder.glob("*.jsonld")), {q.stem: q for q in sorted((folder / "queries").glob("*.jsonld"))}
-    from translator.urdf import import_urdf
+    from kinlog.translator.urdf import import_urdf
     files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
     models = [f for f in files if "queries" not in f.parts]
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
@@ -80,7 +82,7 @@ def build_target(robot, query, out_dir, proofs=True):
     out_dir = Path(out_dir)
     models, queries = model_files(robot, out_dir.parent)
     if query not in queries:
-        from kinlog.errors import QueryError
+        from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
     syn = pipeline.synthesize(models, queries[query], robot=robot, query=query)
     return pipeline.write_outputs(syn, out_dir, proofs=proofs), syn
@@ -88,7 +90,7 @@ def build_target(robot, query, out_dir, proofs=True):
 
 def main(argv=None):
     import sys
-    from kinlog.errors import KinlogError
+    from kinlog.base.errors import KinlogError
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["list"]:
         for r in robots():

@@ -1,12 +1,10 @@
 """Shared fixtures: paths, the upstream reference (skipped with a reason when absent), oracles."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
 REFERENCE = (ROOT / ".." / "shared" / "reference" / "comp-rob2b").resolve()
 UPSTREAM_GEN3 = REFERENCE / "robot-models" / "kinova" / "gen3" / "7dof"
@@ -57,17 +55,10 @@ def assert_close(actual, expected, rtol=1e-9, atol=1e-12, what=""):
 @pytest.fixture(scope="module")
 def private_cache(tmp_path_factory):
     """Solver, SHACL, fact and RDF caches in a temporary directory, for this process and its subprocesses
-    (the modules read their cache folders at import, so they are patched as well as KINLOG_CACHE)."""
-    from kinlog import api
-    from translator import cache as facts_cache
-    from translator import validate
+    (every cache folder is read from KINLOG_CACHE when it is used: kinlog/base/paths.py)."""
     cache = tmp_path_factory.mktemp("kinlog-cache")
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("KINLOG_CACHE", str(cache))
-        mp.setattr(api, "CACHE", cache / "solvers")
-        mp.setattr(validate, "CACHE_DIR", cache / "shacl")
-        mp.setattr(facts_cache, "CACHE_DIR", cache / "facts")
-        mp.setattr(facts_cache, "LOADED_DIR", cache / "rdf")
         yield cache
 
 

@@ -6,8 +6,8 @@ import json
 
 import pytest
 
-from codegen import emit
-from codegen.algorithm_rdf import ALGO, graph_to_ir, ir_to_jsonld, jsonld_to_graph, jsonld_to_ir, statistics
+from kinlog.codegen import emit
+from kinlog.codegen.algorithm_rdf import ALGO, graph_to_ir, ir_to_jsonld, jsonld_to_graph, jsonld_to_ir, statistics
 from conftest import QUERIES, gen3_files
 from kinlog import pipeline
 

@@ -25,7 +25,7 @@ import pytest
 import kinlog
 from conftest import DATA, GEN3, QUERIES, ROOT, UPSTREAM_CONTEXTS, upstream_files
 from kinlog import pipeline
-from kinlog.errors import KinlogError, KinlogWarning, ModelError, QueryError
+from kinlog.base.errors import KinlogError, KinlogWarning, ModelError, QueryError
 
 PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 ROB = "https://w3id.org/kinlog/robots/kinova/gen3/7dof/"
@@ -490,7 +490,7 @@ def test_undefined_term_in_foreign_context_is_a_warning(tmp_path):
 def test_upstream_models_still_load():
     """Upstream comp-rob2b models carry terms their contexts do not define ("polarity", "of" on inertias):
     they load with warnings, not errors."""
-    from translator.load import load_models
+    from kinlog.translator.load import load_models
     files = upstream_files()
     with warnings.catch_warnings(record=True) as rec:
         warnings.simplefilter("always")

@@ -8,16 +8,16 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from codegen import algorithm_rdf, emit
+from kinlog.codegen import algorithm_rdf, emit
 from conftest import DATA, QUERIES, ROOT, assert_close, gen3_files
-from datalog import checker, engine
-from extensions import pipeline as ext
-from extensions.model import logger_spec, scenario
-from extensions.sparql_logger import insert_logger
+from kinlog.datalog import checker, engine
+from kinlog.extensions import pipeline as ext
+from kinlog.extensions.model import logger_spec, scenario
+from kinlog.extensions.sparql_logger import insert_logger
 from kinlog import pipeline
 from kinlog.api import Solver
-from translator.facts import flatten
-from translator.load import load_models
+from kinlog.translator.facts import flatten
+from kinlog.translator.load import load_models
 
 CS = ROOT / "models" / "case-study"
 SECONDS = 2.0            # simulated in the tests (the scenario's push starts later; see test_push)

@@ -22,7 +22,7 @@ import pytest
 import kinlog
 from conftest import GEN3, QUERIES, ROOT, gen3_files
 from kinlog import pipeline
-from kinlog.errors import KinlogError, QueryError
+from kinlog.base.errors import KinlogError, QueryError
 
 PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 GUIDE = ROOT / "docs" / "getting-started.md"
@@ -31,7 +31,6 @@ GEN3_JOINTS = [f"joint{i}" for i in range(1, 8)]
 
 def kl(*args, cwd=ROOT, env=None, timeout=600):
     e = dict(os.environ, **(env or {}))
-    e["PYTHONPATH"] = str(ROOT) + (os.pathsep + e["PYTHONPATH"] if e.get("PYTHONPATH") else "")
     return subprocess.run([PY, "-m", "kinlog", *map(str, args)], cwd=cwd, env=e, capture_output=True,
                           text=True, timeout=timeout)
 
@@ -282,7 +281,7 @@ def test_getting_started_commands(tmp_path):
     for name in (".venv", "dyn2b"):
         (work / name).symlink_to(ROOT / name)
     (work / "build" / "dyn2b").symlink_to(ROOT / "build" / "dyn2b")
-    env = dict(os.environ, PYTHONPATH=str(ROOT), KINLOG_CACHE=str(tmp_path / "cache"))
+    env = dict(os.environ, KINLOG_CACHE=str(tmp_path / "cache"))
     script = "set -euo pipefail\n" + "".join(f"echo '### block {i}' >&2\n{b}" for i, b in enumerate(sh))
     r = subprocess.run(["bash", "-c", script], cwd=work, env=env, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{r.stderr[-3000:]}\n{r.stdout[-2000:]}"

@@ -33,7 +33,7 @@ from hypothesis import strategies as st
 import kinlog
 from conftest import GEN3, QUERIES, assert_close, q_pin
 from kinlog import pipeline
-from kinlog.errors import BuildError, KinlogError
+from kinlog.base.errors import BuildError, KinlogError
 
 # No shrinking: one example costs seconds (SHACL, clingo, gcc), and shrinking a failure took > 5 minutes.
 # The failing example is printed as generated (and its mutations / URDF seed are in the message).
@@ -344,7 +344,7 @@ def add_loop_joints(doc, links, loops, seed):
 
 
 def _loop_case(urdf, d, loops, seed):
-    from translator.urdf import import_urdf
+    from kinlog.translator.urdf import import_urdf
     files = import_urdf(urdf, d / "model")
     robot = next(f for f in files if "queries" not in f.parts)
     doc = json.loads(robot.read_text())

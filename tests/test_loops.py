@@ -230,7 +230,7 @@ def test_two_roots_is_an_error(tmp_path):
 
 def kinlog_error(folder):
     from kinlog import pipeline
-    from kinlog.errors import KinlogError
+    from kinlog.base.errors import KinlogError
     try:
         pipeline.synthesize(sorted(folder.glob("*.jsonld")), folder / "queries" / "fpk.jsonld",
                             validate_models=False)   # the query shape requires a root; the rules must also say why

@@ -4,7 +4,7 @@ import types
 
 from pyld import jsonld
 
-from translator.patching import ScopedPatch
+from kinlog.translator.patching import ScopedPatch
 
 
 def _owner():
@@ -58,11 +58,11 @@ def test_threads_overlapping_out_of_order_restore_the_original():
 
 def test_loading_leaves_pyld_as_it_was(tmp_path):
     import json
-    from translator.load import load_models
+    from kinlog.translator.load import load_models
     before = (vars(jsonld.JsonLdProcessor)["has_value"], jsonld._is_absolute_iri)
     doc = tmp_path / "d.jsonld"
     doc.write_text(json.dumps({"@context": {"ex": "urn:ex:"}, "@id": "ex:s", "ex:p": [{"@id": f"ex:o{i}"}
                                                                                    for i in range(40)]}))
-    loaded = load_models([doc], use_cache=False)
+    loaded = load_models([doc])
     assert len(loaded.triples) == 40          # above the set-lookup threshold: every value kept once
     assert (vars(jsonld.JsonLdProcessor)["has_value"], jsonld._is_absolute_iri) == before

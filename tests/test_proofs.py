@@ -17,10 +17,10 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from datalog.bundle import explain_text, write_bundle  # noqa: E402
-from datalog.checker import check_bundle  # noqa: E402
-from datalog.provenance import Explainer, ModelMismatch  # noqa: E402
-from datalog.syntax import DatalogError  # noqa: E402
+from kinlog.datalog.bundle import explain_text, write_bundle  # noqa: E402
+from kinlog.datalog.checker import check_bundle  # noqa: E402
+from kinlog.datalog.provenance import Explainer, ModelMismatch  # noqa: E402
+from kinlog.datalog.syntax import DatalogError  # noqa: E402
 
 DATA = ROOT / "tests" / "data" / "proofs"
 PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
@@ -404,9 +404,9 @@ def test_bfs_bundle_verifies(tmp_path):
 # ------------------------------------------------------- kinlog rules on a robot
 def _robot(query="rnea"):
     try:
-        from datalog import engine
-        from translator.facts import flatten
-        from translator.load import load_models
+        from kinlog.datalog import engine
+        from kinlog.translator.facts import flatten
+        from kinlog.translator.load import load_models
     except ImportError as e:  # pragma: no cover
         pytest.skip(f"datalog.engine / translator not available: {e}")
     if not (ROOT / "rules" / "traversal.lp").exists():
@@ -442,7 +442,7 @@ def test_robot_traversal_proofs(tmp_path):
     assert "traversal.lp:" in txt
     ir = None
     try:
-        from codegen.ir import build_ir
+        from kinlog.codegen.ir import build_ir
         ir = build_ir(engine.run(facts), fb, "gen3", "rnea")
     except Exception:  # the IR builder is someone else's; proofs of traversal facts stand alone
         ir = {}

@@ -1,4 +1,4 @@
-"""The per-file RDF cache (translator/cache.py loaded_rdf/store_rdf): a file expanded before skips
+"""The per-file RDF cache (translator/cache.py RdfCache, through cache.load): a file expanded before skips
 PyLD, gives the same triples, and any change to what the expansion read makes it expand again."""
 import json
 import warnings
@@ -6,10 +6,10 @@ import warnings
 import pytest
 from pyld import jsonld
 
-from kinlog.errors import KinlogWarning
-from translator import cache
-from translator.facts import flatten
-from translator.load import load_models
+from kinlog.base.errors import KinlogWarning
+from kinlog.translator import cache
+from kinlog.translator.facts import flatten
+from kinlog.translator.load import load_models as load_uncached
 
 from conftest import GEN3
 
@@ -18,8 +18,12 @@ GEN3_FILES = sorted(GEN3.glob("*.jsonld"))
 
 @pytest.fixture
 def rdf_cache(tmp_path, monkeypatch):
-    monkeypatch.setattr(cache, "LOADED_DIR", tmp_path / "rdf")
+    monkeypatch.setenv("KINLOG_CACHE", str(tmp_path))
     return tmp_path / "rdf"
+
+
+def load_models(paths, extra_context_map=None):
+    return cache.load(paths, extra_context_map)
 
 
 def _snapshot(loaded):
@@ -29,7 +33,7 @@ def _snapshot(loaded):
 def test_hit_skips_pyld_and_gives_the_same_triples_and_facts(rdf_cache, monkeypatch):
     first = load_models(GEN3_FILES)
     assert len(list(rdf_cache.iterdir())) == len(GEN3_FILES)
-    uncached = load_models(GEN3_FILES, use_cache=False)
+    uncached = load_uncached(GEN3_FILES)
     def refuse(self, *a, **k):
         raise AssertionError("PyLD expansion ran for a cached file")
     monkeypatch.setattr(jsonld.JsonLdProcessor, "to_rdf", refuse)
@@ -111,7 +115,7 @@ def test_warnings_are_issued_again_on_a_hit(rdf_cache, tmp_path):
 
 
 def test_errors_are_not_cached(rdf_cache, tmp_path):
-    from kinlog.errors import ModelError
+    from kinlog.base.errors import ModelError
     doc = tmp_path / "bad.jsonld"
     doc.write_text(json.dumps({"@context": {"ex": "urn:ex:"}, "@id": "ex:s", "ex:m": {"@value": "abc",
                                "@type": "http://www.w3.org/2001/XMLSchema#double"}}))

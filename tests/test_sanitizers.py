@@ -20,12 +20,12 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from codegen import build
+from kinlog.codegen import build
 from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, pose12, q_pin, rng  # noqa: F401
 from kinlog.targets import urdf_path
 
 SAN_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g", "-O1"]
-DYN2B_SRC = sorted((build.ROOT / "dyn2b" / "src").glob("*.c"))
+DYN2B_SRC = sorted((build.DYN2B_INC.parent / "src").glob("*.c"))
 ALLOCATORS = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "memalign", "valloc",
               "pvalloc", "reallocarray", "strdup", "strndup"}
 N = 20

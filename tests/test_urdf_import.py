@@ -16,10 +16,10 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from translator.urdf import UrdfError, import_urdf  # noqa: E402
+from kinlog.translator.urdf import UrdfError, import_urdf  # noqa: E402
 
 try:
-    from kinlog.errors import ModelError
+    from kinlog.base.errors import ModelError
 except Exception:  # pragma: no cover
     ModelError = UrdfError
 

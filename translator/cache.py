@@ -1,4 +1,4 @@
-"""Fact bases cached by content: the same model files (bytes and paths), contexts, shapes, translator
+"""The translator's caches, wrapped around its pure stages (load, validate, flatten). Fact bases cached by content: the same model files (bytes and paths), contexts, shapes, translator
 code and limits give the same facts, so a repeated synthesis skips JSON-LD expansion, SHACL validation
 and flattening, and never imports PyLD, rdflib or pyshacl.
 
@@ -7,17 +7,21 @@ translator's warnings are stored with it and re-issued on a hit. Entries are JSO
 cache directory someone else can write to must not be a way to run code.
 """
 import hashlib
-import os
 import json
+import os
 import warnings
+from importlib import metadata
 from pathlib import Path
 
-from kinlog.errors import KinlogWarning
-from translator.contexts import context_map
-from translator.tables import Const, Fact, FactBase, Source
+from kinlog.base import paths as kpaths
+from kinlog.base.atomic import write_entry
+from kinlog.base.errors import KinlogWarning
+from kinlog.translator.contexts import context_map
+from kinlog.translator.tables import Const, Fact, FactBase, Source
 
-ROOT = Path(__file__).resolve().parent.parent
-CACHE_DIR = Path(os.environ.get("KINLOG_CACHE", ROOT / ".kinlog-cache")) / "facts"
+ROOT = kpaths.PACKAGE
+# The libraries whose output the cached RDF and validation results are: a new version is a new entry.
+LIBRARIES = ("PyLD", "rdflib", "pyshacl")
 LIMITS = ("KINLOG_MAX_JOINTS", "KINLOG_MAX_FILE_BYTES", "KINLOG_CONTEXT_MAP")
 
 
@@ -45,7 +49,11 @@ def environment_digest(cmap):
                     h.update(str(f).encode() + b"\0" + f.read_bytes() + b"\0")
     for name in LIMITS:
         h.update(f"{name}={os.environ.get(name, '')}\0".encode())
-    h.update((ROOT / "requirements.txt").read_bytes())    # PyLD's pinned version: the RDF is its output
+    for lib in LIBRARIES:
+        try:
+            h.update(f"{lib}={metadata.version(lib)}\0".encode())
+        except metadata.PackageNotFoundError:
+            h.update(f"{lib}=?\0".encode())
     return h.hexdigest()
 
 
@@ -54,8 +62,6 @@ def environment_digest(cmap):
 # RDF is kept by content, so a new query, or an edit of one file of a robot, expands only what changed.
 # An entry also lists the documents its contexts came from (file:// contexts live outside the mapped
 # directories the environment digest covers), each checked against its hash on use.
-
-LOADED_DIR = CACHE_DIR.parent / "rdf"
 
 
 def _file_key(path, env):
@@ -70,34 +76,46 @@ def _digest(path):
         return None
 
 
-def loaded_rdf(path, env):
-    """(terms, rows, warnings) of a model file expanded before, or None (translator/load.py _expand)."""
-    entry = LOADED_DIR / _file_key(path, env)
-    try:
-        doc = json.loads(entry.read_text())
-        if any(_digest(d) != h for d, h in doc["deps"].items()):
+class RdfCache:
+    """Each model file's RDF by content, for translator/load.py load_models (get/put)."""
+
+    def __init__(self, cmap):
+        self.env = environment_digest(cmap)
+        self.dir = kpaths.cache_dir("rdf")
+
+    def get(self, path):
+        """(terms, rows, warnings) of a model file expanded before, or None (translator/load.py _expand)."""
+        entry = self.dir / _file_key(path, self.env)
+        try:
+            doc = json.loads(entry.read_text())
+            if any(_digest(d) != h for d, h in doc["deps"].items()):
+                return None
+            return doc["terms"], doc["rows"], list(doc["warnings"])
+        except (OSError, ValueError, KeyError, TypeError):   # absent or damaged: expand again
             return None
-        return doc["terms"], doc["rows"], list(doc["warnings"])
-    except (OSError, ValueError, KeyError, TypeError):   # absent or damaged: expand again
-        return None
+
+    def put(self, path, terms, rows, caught, deps):
+        write_entry(self.dir / _file_key(path, self.env),
+                    json.dumps({"terms": terms, "rows": rows, "warnings": caught,
+                                "deps": {str(d): _digest(d) for d in deps}}, separators=(",", ":")))
 
 
-def store_rdf(path, env, terms, rows, caught, deps):
-    write_entry(LOADED_DIR / _file_key(path, env),
-                json.dumps({"terms": terms, "rows": rows, "warnings": caught,
-                            "deps": {str(d): _digest(d) for d in deps}}, separators=(",", ":")))
+def load(paths, extra_context_map=None):
+    """translator/load.py load_models with each file's RDF cached by content."""
+    from kinlog.translator.load import load_models
+    return load_models(paths, extra_context_map, rdf_cache=RdfCache(context_map(extra_context_map)))
 
 
-def write_entry(entry, text):
-    """Write a cache entry whole or not at all (a concurrent reader never sees half of one); a cache
-    that cannot be written (a read-only checkout) is skipped: synthesis works without it."""
-    try:
-        entry.parent.mkdir(parents=True, exist_ok=True)
-        tmp = entry.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(text)
-        os.replace(tmp, entry)
-    except OSError:
-        pass
+def validated(loaded):
+    """translator/validate.py validate, remembered by the digest of the shapes and the graph: a graph
+    that conformed once is not validated again. Only conforming results are stored."""
+    from kinlog.translator.validate import digest, shapes_files, validate
+    shapes = shapes_files()
+    stamp = kpaths.cache_dir("shacl") / digest(loaded, shapes)
+    if stamp.exists():
+        return
+    validate(loaded, shapes)
+    write_entry(stamp, json.dumps({"conforms": True}))
 
 
 def facts_for(paths, extra_context_map=None, validate_models=True):
@@ -106,7 +124,7 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
         if not Path(p).is_file():
             return translate(paths, extra_context_map, validate_models)[1]   # the loader names the problem
     key = _key(paths, context_map(extra_context_map), validate_models)
-    entry = CACHE_DIR / key
+    entry = kpaths.cache_dir("facts") / key
     if entry.exists():
         try:
             facts, caught = _decode(json.loads(entry.read_text()))
@@ -144,10 +162,8 @@ def _decode(doc):
 
 def translate(paths, extra_context_map=None, validate_models=True):
     """Load (PyLD, offline contexts), validate (SHACL) and flatten: (the loaded graph, the fact base)."""
-    from translator.facts import flatten
-    from translator.load import load_models
-    from translator.validate import validate
-    loaded = load_models(paths, extra_context_map)
+    from kinlog.translator.facts import flatten
+    loaded = load(paths, extra_context_map)
     if validate_models:
-        validate(loaded)
+        validated(loaded)
     return loaded, flatten(loaded)

@@ -8,10 +8,11 @@ import json
 import os
 from pathlib import Path
 
-from kinlog.errors import ModelError
-from translator.vocab import KINLOG_CONTEXTS
+from kinlog.base.errors import ModelError
+from kinlog.base.paths import METAMODELS
+from kinlog.translator.vocab import KINLOG_CONTEXTS
 
-PROJECT_METAMODELS = Path(__file__).resolve().parent.parent / "metamodels"
+PROJECT_METAMODELS = METAMODELS
 
 
 def parse_map_entries(entries):

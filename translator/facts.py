@@ -9,9 +9,9 @@ import math
 from rdflib import RDF, Literal
 from rdflib.collection import Collection
 
-from kinlog.errors import ModelError
-from translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
-from translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
+from kinlog.base.errors import ModelError
+from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
+from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
 

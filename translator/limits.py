@@ -2,7 +2,7 @@
 an environment variable, read per call (tests and users set them)."""
 import os
 
-from kinlog.errors import ModelError
+from kinlog.base.errors import ModelError
 
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_JOINTS = 20000
@@ -30,7 +30,7 @@ def check_joint_count(loaded):
     """Refuse a model with too many joints right after loading: before SHACL, whose time grows faster
     than the model, and before flattening, so the check holds with or without validation."""
     from rdflib import RDF   # only a cold load has a graph to count in
-    from translator.vocab import KC
+    from kinlog.translator.vocab import KC
     joints = sorted(set(loaded.triples.subjects(RDF.type, KC.Joint)), key=str)
     limit = max_joints()
     if len(joints) > limit:

@@ -9,12 +9,12 @@ from pyld import jsonld
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.namespace import XSD
 
-from kinlog.errors import KinlogWarning, ModelError
-from translator.contexts import OfflineLoader, context_map
-from translator.limits import check_joint_count, max_file_bytes
-from translator.patching import ScopedPatch
-from translator.triples import Triples
-from translator.vocab import KINLOG_CONTEXTS
+from kinlog.base.errors import KinlogWarning, ModelError
+from kinlog.translator.contexts import OfflineLoader, context_map
+from kinlog.translator.limits import check_joint_count, max_file_bytes
+from kinlog.translator.patching import ScopedPatch
+from kinlog.translator.triples import Triples
+from kinlog.translator.vocab import KINLOG_CONTEXTS
 
 NUMERIC = {str(XSD.double), str(XSD.decimal), str(XSD.float), str(XSD.integer), str(XSD.int), str(XSD.long)}
 
@@ -108,24 +108,23 @@ def _term(t, file_index, memo):
     return hit
 
 
-def load_models(paths, extra_context_map=None, use_cache=True):
-    """Expand every file with PyLD through the offline loader and merge the RDF. A file expanded
-    before (same bytes, path, contexts, translator) comes from the cache (translator/cache.py)."""
-    from translator import cache
+def load_models(paths, extra_context_map=None, rdf_cache=None):
+    """Expand every file with PyLD through the offline loader and merge the RDF. With an `rdf_cache`
+    (translator/cache.py RdfCache: get(path) -> (terms, rows, warnings) or None, put(path, terms, rows,
+    warnings, deps)), a file expanded before comes from it instead of PyLD."""
     cmap = context_map(extra_context_map)
-    env = cache.environment_digest(cmap) if use_cache else None
     out = Loaded()
     memo = {}
     for i, path in enumerate(paths):
         path = Path(path).resolve()
-        hit = cache.loaded_rdf(path, env) if use_cache and path.is_file() else None
+        hit = rdf_cache.get(path) if rdf_cache is not None and path.is_file() else None
         quads = _quads(*hit[:2], i, memo) if hit is not None else None
         if quads is not None:
             caught = hit[2]
         else:
             terms, rows, caught, deps = _expand(path, cmap)
-            if use_cache:
-                cache.store_rdf(path, env, terms, rows, caught, deps)
+            if rdf_cache is not None:
+                rdf_cache.put(path, terms, rows, caught, deps)
             quads = _quads(terms, rows, i, memo)
         for message in caught:
             warnings.warn(KinlogWarning(message), stacklevel=2)

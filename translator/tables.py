@@ -3,7 +3,7 @@
 Kept free of rdflib and PyLD so that a cached fact base loads without importing them."""
 from dataclasses import dataclass, field
 
-from datalog.terms import Sym as Const, atom_text  # noqa: F401 (Const: a clingo constant in a fact)
+from kinlog.datalog.terms import Sym as Const, atom_text  # noqa: F401 (Const: a clingo constant in a fact)
 
 
 @dataclass(frozen=True)

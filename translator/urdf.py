@@ -58,7 +58,7 @@ from pathlib import Path
 from urllib.parse import quote
 
 try:  # the project's error type, when present
-    from kinlog.errors import ModelError as _Base
+    from kinlog.base.errors import ModelError as _Base
 except Exception:  # pragma: no cover - fallback for a standalone importer
     _Base = None
 
@@ -422,11 +422,11 @@ def import_urdf(path, out_dir, base_iri=None) -> list[Path]:
     return [out_dir / rel for rel in texts]
 
 
-def main(argv=None):  # pragma: no cover - convenience CLI: python -m translator.urdf URDF OUT [BASE]
+def main(argv=None):  # pragma: no cover - convenience CLI: python -m kinlog.translator.urdf URDF OUT [BASE]
     import sys
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) not in (2, 3):
-        print("usage: python -m translator.urdf ROBOT.urdf OUT_DIR [BASE_IRI]", file=sys.stderr)
+        print("usage: python -m kinlog.translator.urdf ROBOT.urdf OUT_DIR [BASE_IRI]", file=sys.stderr)
         return 2
     for p in import_urdf(argv[0], argv[1], argv[2] if len(argv) == 3 else None):
         print(p)

@@ -1,27 +1,25 @@
-"""SHACL validation of the merged model graph against metamodels/*.shacl.ttl, cached by content hash.
+"""SHACL validation of the merged model graph against metamodels/*.shacl.ttl (cached by translator/cache.py).
 
 A violation becomes a ModelError naming the file, the focus node's @id, the path and the shape's message.
 """
 import hashlib
-import json
-import os
 from pathlib import Path
 
 from rdflib import Graph, Namespace, RDF
 
-from kinlog.errors import ModelError
-from translator.contexts import PROJECT_METAMODELS
-from translator.patching import ScopedPatch
+from kinlog.base.errors import ModelError
+from kinlog.translator.contexts import PROJECT_METAMODELS
+from kinlog.translator.patching import ScopedPatch
 
 SH = Namespace("http://www.w3.org/ns/shacl#")
-CACHE_DIR = Path(os.environ.get("KINLOG_CACHE", Path(__file__).resolve().parent.parent / ".kinlog-cache")) / "shacl"
 
 
 def shapes_files():
     return sorted(PROJECT_METAMODELS.glob("*.shacl.ttl"))
 
 
-def _digest(loaded, shapes):
+def digest(loaded, shapes):
+    """What a validation result depends on: the shapes and the graph (as sorted N-Triples)."""
     h = hashlib.sha256()
     for f in shapes:
         h.update(f.read_bytes())
@@ -93,14 +91,10 @@ def _detail(loaded, node, path, value, file):
     return ""
 
 
-def validate(loaded, use_cache=True):
+def validate(loaded, shapes=None):
     """Raise ModelError for the first violation (all of them listed in the message's tail)."""
-    shapes = shapes_files()
+    shapes = shapes_files() if shapes is None else shapes
     if not shapes:
-        return
-    key = _digest(loaded, shapes)
-    stamp = CACHE_DIR / key
-    if use_cache and stamp.exists():
         return
     import pyshacl  # slow import; only on a cache miss
 
@@ -129,5 +123,3 @@ def validate(loaded, use_cache=True):
             more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
             raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "")
                              + _detail(loaded, node, path, value, file) + more)
-    from translator.cache import write_entry
-    write_entry(stamp, json.dumps({"conforms": True}))

@@ -1,0 +1,28 @@
+"""Errors every kinlog stage raises: one message naming the file, the JSON-LD @id and the problem."""
+
+
+class KinlogError(Exception):
+    """A user-facing error: printed as-is by the CLI, raised as-is by the API."""
+
+
+class ModelError(KinlogError):
+    """A problem in an input model, located by file and @id (either may be None when unknown)."""
+
+    def __init__(self, file, node_id, message):
+        self.file = str(file) if file is not None else None
+        self.node_id = node_id
+        self.message = message
+        where = ": ".join(x for x in (self.file, f"<{node_id}>" if node_id else None) if x)
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+class QueryError(KinlogError):
+    """A query that cannot be answered for the given robot (unknown solver, output not in the model)."""
+
+
+class BuildError(KinlogError):
+    """The C compiler rejected generated code (a kinlog bug, not a user error)."""
+
+
+class KinlogWarning(UserWarning):
+    """A model problem kinlog tolerates (e.g. terms an upstream context leaves undefined): one line, file first."""

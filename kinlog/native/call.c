@@ -1,0 +1,322 @@
+/* call.c -- kinlog's compiled Python entry point to generated solvers.
+ *
+ * A Caller wraps one solver's FFI entry, declared in every generated header as
+ *     void <fn>_ffi(size_t n, const double *const *in, double *out);
+ * (n states; in[k] points to input k's n rows, row-major; out to n rows of the output struct). The
+ * Caller takes the inputs as numpy arrays or sequences, by keyword or in order: a 1-D array of the
+ * input's size is one state, an (N, size) array a batch of N. It checks shapes and dtypes, copies only
+ * what is not already C-contiguous float64, calls the solver once (or once per thread, on a split of
+ * the batch) and returns {output name: array}. Built once per Python and numpy version into the
+ * user's cache by kinlog/native/__init__.py. */
+#define PY_SSIZE_T_CLEAN
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <Python.h>
+#include <numpy/arrayobject.h>
+#include <pthread.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#define MAX_IO 64
+
+typedef void (*ffi_fn)(size_t n, const double *const *in, double *out);
+
+typedef struct {
+    PyObject_HEAD
+    vectorcallfunc vectorcall;
+    ffi_fn fn;
+    PyObject *name;                 /* str: the solver's function name, for messages */
+    Py_ssize_t n_in, n_out, out_size;
+    PyObject *in_names[MAX_IO];     /* interned str */
+    Py_ssize_t in_size[MAX_IO];
+    PyObject *out_names[MAX_IO];
+    Py_ssize_t out_offset[MAX_IO], out_len[MAX_IO];
+    PyObject *threads_name;
+} Caller;
+
+typedef struct {
+    ffi_fn fn;
+    size_t n;
+    const double *in[MAX_IO];
+    double *out;
+} Chunk;
+
+static void *run_chunk(void *arg)
+{
+    Chunk *c = (Chunk *)arg;
+    c->fn(c->n, c->in, c->out);
+    return NULL;
+}
+
+static void Caller_dealloc(Caller *self)
+{
+    Py_ssize_t k;
+    Py_XDECREF(self->name);
+    Py_XDECREF(self->threads_name);
+    for (k = 0; k < self->n_in; ++k) Py_XDECREF(self->in_names[k]);
+    for (k = 0; k < self->n_out; ++k) Py_XDECREF(self->out_names[k]);
+    PyObject_Free(self);
+}
+
+/* The input as a C-contiguous float64 array of shape (size,) or (N, size); sets *rows (-1: one state). */
+static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssize_t *rows)
+{
+    PyArrayObject *a;
+    Py_ssize_t size = self->in_size[k];
+    if (PyArray_Check(obj)) {
+        char kind = PyArray_DESCR((PyArrayObject *)obj)->kind;
+        if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
+            PyErr_Format(PyExc_TypeError, "%U: %U must hold real numbers (float64), not dtype %R",
+                         self->name, self->in_names[k], (PyObject *)PyArray_DESCR((PyArrayObject *)obj));
+            return NULL;
+        }
+    }
+    a = (PyArrayObject *)PyArray_FROMANY(obj, NPY_DOUBLE, 0, 0, NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
+    if (a == NULL) {
+        PyObject *type, *value, *tb;
+        PyErr_Fetch(&type, &value, &tb);
+        PyErr_Format(PyExc_TypeError, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
+                     self->name, self->in_names[k], size, size, value ? value : Py_None);
+        Py_XDECREF(type); Py_XDECREF(value); Py_XDECREF(tb);
+        return NULL;
+    }
+    if (PyArray_NDIM(a) == 1 && PyArray_DIM(a, 0) == size) {
+        *rows = -1;
+        return a;
+    }
+    if (PyArray_NDIM(a) == 2 && PyArray_DIM(a, 1) == size) {
+        *rows = PyArray_DIM(a, 0);
+        return a;
+    }
+    {
+        PyObject *shape = PyObject_GetAttrString((PyObject *)a, "shape");
+        PyErr_Format(PyExc_ValueError, "%U: %U has shape %S, expected (%zd,) or (N, %zd)",
+                     self->name, self->in_names[k], shape, size, size);
+        Py_XDECREF(shape);
+    }
+    Py_DECREF(a);
+    return NULL;
+}
+
+static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, PyObject *kwnames)
+{
+    Caller *self = (Caller *)callable;
+    Py_ssize_t nargs = PyVectorcall_NARGS(nargsf), nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+    PyObject *given[MAX_IO] = { 0 };
+    PyArrayObject *arr[MAX_IO] = { 0 };
+    PyObject *result = NULL, *threads_obj = NULL;
+    Py_ssize_t k, j, rows = -2, threads = 1;
+    const double *in[MAX_IO];
+    double *out;
+    double stack_out[512];
+    PyArrayObject *buffer = NULL;
+
+    if (nargs > self->n_in) {
+        PyErr_Format(PyExc_TypeError, "%U takes at most %zd inputs in order, got %zd", self->name, self->n_in, nargs);
+        return NULL;
+    }
+    for (k = 0; k < nargs; ++k) given[k] = args[k];
+    for (j = 0; j < nkw; ++j) {
+        PyObject *key = PyTuple_GET_ITEM(kwnames, j);
+        int found = 0;
+        for (k = 0; k < self->n_in; ++k) {
+            if (key == self->in_names[k] || PyUnicode_Compare(key, self->in_names[k]) == 0) {
+                if (given[k]) {
+                    PyErr_Format(PyExc_TypeError, "%U: %U given twice", self->name, key);
+                    return NULL;
+                }
+                given[k] = args[nargs + j];
+                found = 1;
+                break;
+            }
+        }
+        if (!found && (key == self->threads_name || PyUnicode_Compare(key, self->threads_name) == 0)) {
+            threads_obj = args[nargs + j];
+            found = 1;
+        }
+        if (!found) {
+            PyObject *names = PyTuple_New(self->n_in);
+            if (names) {
+                for (k = 0; k < self->n_in; ++k) { Py_INCREF(self->in_names[k]); PyTuple_SET_ITEM(names, k, self->in_names[k]); }
+                PyErr_Format(PyExc_TypeError, "%U takes the inputs %R (and threads=); not %R", self->name, names, key);
+                Py_DECREF(names);
+            }
+            return NULL;
+        }
+    }
+    if (threads_obj != NULL && threads_obj != Py_None) {
+        threads = PyLong_AsSsize_t(threads_obj);
+        if (threads == -1 && PyErr_Occurred()) return NULL;
+        if (threads < 1) {
+            PyErr_Format(PyExc_ValueError, "%U: threads must be at least 1, got %zd", self->name, threads);
+            return NULL;
+        }
+    }
+    for (k = 0; k < self->n_in; ++k) {
+        Py_ssize_t r;
+        if (!given[k]) {
+            PyErr_Format(PyExc_TypeError, "%U needs input %U (%zd values, or (N, %zd) for a batch)",
+                         self->name, self->in_names[k], self->in_size[k], self->in_size[k]);
+            goto done;
+        }
+        arr[k] = as_input(self, k, given[k], &r);
+        if (!arr[k]) goto done;
+        if (rows != -2 && r != rows) {
+            PyErr_Format(PyExc_ValueError, "%U: %U has %zd rows but %U has %zd (-1: one state); all inputs are "
+                         "one state or all a batch of the same N", self->name, self->in_names[k], r,
+                         self->in_names[0], rows);
+            goto done;
+        }
+        rows = r;
+        in[k] = (const double *)PyArray_DATA(arr[k]);
+    }
+    if (rows == -2) rows = -1;                  /* a solver without inputs: one state */
+    {
+        Py_ssize_t n = rows < 0 ? 1 : rows;
+        npy_intp dims[2];
+        int nd = rows < 0 ? 1 : 2;
+        dims[0] = rows < 0 ? self->out_size : n;
+        dims[1] = self->out_size;
+        if (self->n_out == 1 && self->out_len[0] == self->out_size) {
+            buffer = (PyArrayObject *)PyArray_SimpleNew(nd, dims, NPY_DOUBLE);
+            if (!buffer) goto done;
+            out = (double *)PyArray_DATA(buffer);
+        } else if (n * self->out_size <= (Py_ssize_t)(sizeof stack_out / sizeof stack_out[0])) {
+            out = stack_out;
+        } else {
+            npy_intp flat = n * self->out_size;
+            buffer = (PyArrayObject *)PyArray_SimpleNew(1, &flat, NPY_DOUBLE);
+            if (!buffer) goto done;
+            out = (double *)PyArray_DATA(buffer);
+        }
+        if (threads > n) threads = n;
+        if (threads <= 1 || n < 2) {
+            if (n > 0) {
+                Py_BEGIN_ALLOW_THREADS
+                self->fn((size_t)n, in, out);
+                Py_END_ALLOW_THREADS
+            }
+        } else {
+            Chunk chunks[64];
+            pthread_t tid[64];
+            int started[64] = { 0 };
+            Py_ssize_t t, first = 0;
+            if (threads > 64) threads = 64;
+            for (t = 0; t < threads; ++t) {
+                Py_ssize_t len = n / threads + (t < n % threads ? 1 : 0);
+                chunks[t].fn = self->fn;
+                chunks[t].n = (size_t)len;
+                for (k = 0; k < self->n_in; ++k) chunks[t].in[k] = in[k] + first * self->in_size[k];
+                chunks[t].out = out + first * self->out_size;
+                first += len;
+            }
+            Py_BEGIN_ALLOW_THREADS
+            for (t = 1; t < threads; ++t)
+                started[t] = pthread_create(&tid[t], NULL, run_chunk, &chunks[t]) == 0;
+            run_chunk(&chunks[0]);
+            for (t = 1; t < threads; ++t) {
+                if (started[t]) pthread_join(tid[t], NULL);
+                else { run_chunk(&chunks[t]); }
+            }
+            Py_END_ALLOW_THREADS
+        }
+        result = PyDict_New();
+        if (!result) goto done;
+        if (self->n_out == 1 && self->out_len[0] == self->out_size) {
+            if (PyDict_SetItem(result, self->out_names[0], (PyObject *)buffer) < 0) { Py_CLEAR(result); goto done; }
+        } else {
+            for (j = 0; j < self->n_out; ++j) {
+                npy_intp od[2];
+                PyArrayObject *o;
+                Py_ssize_t r, len = self->out_len[j], off = self->out_offset[j];
+                double *dst;
+                od[0] = rows < 0 ? len : n;
+                od[1] = len;
+                o = (PyArrayObject *)PyArray_SimpleNew(nd, od, NPY_DOUBLE);
+                if (!o) { Py_CLEAR(result); goto done; }
+                dst = (double *)PyArray_DATA(o);
+                for (r = 0; r < n; ++r)
+                    memcpy(dst + r * len, out + r * self->out_size + off, (size_t)len * sizeof(double));
+                if (PyDict_SetItem(result, self->out_names[j], (PyObject *)o) < 0) { Py_DECREF(o); Py_CLEAR(result); goto done; }
+                Py_DECREF(o);
+            }
+        }
+    }
+done:
+    for (k = 0; k < self->n_in; ++k) Py_XDECREF(arr[k]);
+    Py_XDECREF(buffer);
+    return result;
+}
+
+static PyObject *Caller_call(PyObject *self, PyObject *args, PyObject *kwargs)
+{
+    return PyVectorcall_Call(self, args, kwargs);
+}
+
+static PyTypeObject CallerType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "kinlog_native.Caller",
+    .tp_basicsize = sizeof(Caller),
+    .tp_dealloc = (destructor)Caller_dealloc,
+    .tp_vectorcall_offset = offsetof(Caller, vectorcall),
+    .tp_call = Caller_call,
+    .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_HAVE_VECTORCALL,
+    .tp_doc = "A compiled solver's Python entry point: call(**inputs, threads=1) -> {output: array}",
+};
+
+/* caller(address, name, ((input, size), ...), ((output, offset, size), ...), out_size) */
+static PyObject *make_caller(PyObject *mod, PyObject *args)
+{
+    unsigned long long address;
+    PyObject *name, *inputs, *outputs;
+    Py_ssize_t out_size, k;
+    Caller *c;
+    (void)mod;
+    if (!PyArg_ParseTuple(args, "KUO!O!n", &address, &name, &PyTuple_Type, &inputs, &PyTuple_Type, &outputs, &out_size))
+        return NULL;
+    if (PyTuple_GET_SIZE(inputs) > MAX_IO || PyTuple_GET_SIZE(outputs) > MAX_IO) {
+        PyErr_Format(PyExc_ValueError, "%U: more than %d inputs or outputs", name, MAX_IO);
+        return NULL;
+    }
+    c = PyObject_New(Caller, &CallerType);
+    if (!c) return NULL;
+    c->vectorcall = Caller_vectorcall;
+    c->fn = (ffi_fn)(uintptr_t)address;
+    Py_INCREF(name);
+    c->name = name;
+    c->n_in = c->n_out = 0;
+    c->out_size = out_size;
+    c->threads_name = PyUnicode_InternFromString("threads");
+    for (k = 0; k < PyTuple_GET_SIZE(inputs); ++k) {
+        PyObject *nm;
+        if (!PyArg_ParseTuple(PyTuple_GET_ITEM(inputs, k), "Un", &nm, &c->in_size[k])) { Py_DECREF(c); return NULL; }
+        Py_INCREF(nm);
+        PyUnicode_InternInPlace(&nm);
+        c->in_names[k] = nm;
+        c->n_in = k + 1;
+    }
+    for (k = 0; k < PyTuple_GET_SIZE(outputs); ++k) {
+        PyObject *nm;
+        if (!PyArg_ParseTuple(PyTuple_GET_ITEM(outputs, k), "Unn", &nm, &c->out_offset[k], &c->out_len[k])) { Py_DECREF(c); return NULL; }
+        Py_INCREF(nm);
+        c->out_names[k] = nm;
+        c->n_out = k + 1;
+    }
+    return (PyObject *)c;
+}
+
+static PyMethodDef methods[] = {
+    { "caller", make_caller, METH_VARARGS, "caller(address, name, inputs, outputs, out_size) -> Caller" },
+    { NULL, NULL, 0, NULL },
+};
+
+static struct PyModuleDef module = { PyModuleDef_HEAD_INIT, "kinlog_native", NULL, -1, methods, NULL, NULL, NULL, NULL };
+
+PyMODINIT_FUNC PyInit_kinlog_native(void)
+{
+    PyObject *m;
+    import_array();
+    if (PyType_Ready(&CallerType) < 0) return NULL;
+    m = PyModule_Create(&module);
+    return m;
+}
