@@ -7,7 +7,10 @@ ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
+# whole-body queries (joint-space inertia, frame Jacobians, centre of mass, nonlinear effects, gravity)
+WHOLE_BODY := crba jacobian com nle gravity
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
+           $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
 
 .PHONY: all demo test deps venv list check-targets clean bench case-study $(TARGETS) $(addsuffix -proofs,$(TARGETS))

@@ -170,14 +170,14 @@ def build_ir(model, fb, robot, query):
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
         if role == "constant":
             k = constants[v]
-            entry["init"] = _fold(fold, v, k)
+            entry["init"] = _fold(fold, v, k, size)
             entry["derived_from"] = atom_text("constant", (v, k))
         variables[namer[v]] = entry
 
     closures = {}
     for c in needed:
         op = str(ops[c])
-        a = {r: ({"var": namer[v.args[0]], "index": v.args[1]} if isinstance(v, Fn) and v.name == "elem" else namer[v])
+        a = {r: (_element(namer, v, joint_index) if isinstance(v, Fn) and v.name == "elem" else namer[v])
              for r, v in sorted(args.get(c, {}).items())}
         var = {}
         for k, x in sorted(variants.get(c, {}).items()):
@@ -214,11 +214,27 @@ def build_ir(model, fb, robot, query):
     }
 
 
-def _fold(fold, v, k):
+def _element(namer, v, joint_index):
+    """An argument elem(V, I): element I of array variable V. I is a number, or the joint-space place
+    the rules name: at(J1, J2) is row J1, column J2 of an nv x nv matrix; col(J) is column J (the
+    first row's element) of a matrix with nv columns. "offset" is its position in the array."""
+    idx = v.args[1]
+    if isinstance(idx, int):
+        return {"var": namer[v.args[0]], "index": idx}
+    if isinstance(idx, Fn) and idx.name == "at":
+        off = joint_index[idx.args[0]] * len(joint_index) + joint_index[idx.args[1]]
+    elif isinstance(idx, Fn) and idx.name == "col":
+        off = joint_index[idx.args[0]]
+    else:
+        raise QueryError(f"no array position for element {term_text(idx)}")
+    return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
+
+
+def _fold(fold, v, k, size):
     if k == "identity":
         return [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
     if k == "zero":
-        return [0.0] * 6
+        return [0.0] * size
     if k == "static_chain":
         return fold.pose12(v.args[0])
     if k == "segment_inertia":

@@ -18,6 +18,13 @@ UNITS = {
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
+    "joint_space_inertia": "M(q), nv x nv row-major, symmetric (kg m^2, kg m or kg by joint kinds); row and "
+                           "column i are joint i",
+    "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
+                "column i per unit qd[i]; see the query's reference frame",
+    "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
+    "position": "m, in root axes w.r.t. the root's origin",
+    "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
 }
 
 
@@ -127,7 +134,7 @@ def lower(ir):
 
     def lv(name):
         if isinstance(name, dict):          # element of an array variable
-            return f"{lv(name['var'])}[{name['index']}]"
+            return f"{lv(name['var'])}[{name.get('offset', name['index'])}]"
         v = variables[name]
         if name in out_joint:
             return out_joint[name]
@@ -137,6 +144,8 @@ def lower(ir):
             return f"out->{name}"
         if v["role"] == "input":
             return name
+        if v["role"] == "constant" and v["size"] == 1:     # a scalar constant (qdd = 0 of nle): its value
+            return f"({_fmt(v['init'][0])})"
         if v["role"] == "constant":
             return f"K_{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
@@ -173,6 +182,14 @@ def lower(ir):
                 step["axis_arg"] = ""
         if "m" in var:
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
+        if "n" in var:
+            step["n"] = var["n"]
+        if "stride" in var:                 # a Jacobian column: its elements are `stride` apart
+            step["stride"] = var["stride"]
+        if c["operator"] == "mass_entry" and var.get("once"):
+            step["macro"] = "mass_entry_diagonal"
+        if c["operator"] == "jacobian_column":
+            step["macro"] = "jacobian_column_" + var["reference"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_diagonal"
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":

@@ -96,14 +96,18 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True):
+               cache=True, frames=None, reference=None):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
-    query: a solver name (fpk, fvk, fak, rnea, aba) or a query .jsonld file.
+    query: a solver name (fpk, fvk, fak, rnea, aba, hd, crba, jacobian, com, nle, gravity) or a query .jsonld file.
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
+    frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
+        by default the leaf frames.
+    reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
+        ReferenceFrame).
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -111,7 +115,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
     key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
-                                                    str(root), json.dumps(context_map, sort_keys=True, default=str)]
+                                                    str(root), json.dumps(context_map, sort_keys=True, default=str),
+                                                    json.dumps(frames), str(reference)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -124,13 +129,13 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     if not named:
         if not q.exists():
             raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None:
+        if outputs or gravity is not None or root is not None or frames or reference:
             raise QueryError("outputs=, gravity= and root= apply to a named query (fpk, rnea, ...); "
                              f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity)
+                   outputs, gravity, frames, reference)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
@@ -144,7 +149,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     return Solver(target)
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
+def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, frames=None, reference=None):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
     if not (entry / "done.json").exists():
@@ -154,7 +159,8 @@ def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
             query = None
             if solver:
                 query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
-                                             outputs=outputs, gravity=gravity, default_gravity=True)
+                                             outputs=outputs, gravity=gravity, default_gravity=True,
+                                             frames=frames, reference=reference)
             rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
                    "query": _relative(query, tmp) if query else None}
             (tmp / "done.json").write_text(json.dumps(rel))

@@ -39,7 +39,7 @@ def _synth(args):
         # a named query needs the model's root frame (SHACL requires kl:root)
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
         query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
-                                          default_gravity=True)
+                                          default_gravity=True, frames=args.frame, reference=args.reference)
     else:
         query_file, tmp = Path(query), None
     try:
@@ -192,12 +192,18 @@ def parser():
     s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
     s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
+                   "crba jacobian com nle gravity "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")
     s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
+    s.add_argument("--frame", action="append", metavar="FRAME",
+                   help="--query jacobian: a frame (IRI, frame or link name) whose Jacobian to compute; repeatable "
+                        "(default: the leaf frames)")
+    s.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
+                   help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
     ctx(s)

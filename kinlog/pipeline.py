@@ -16,7 +16,10 @@ from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.translator.cache import facts_for, translate
 
-SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
+SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
+                "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
+                "gravity": "GeneralizedGravity"}
+REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
 class Synthesis:
@@ -26,7 +29,7 @@ class Synthesis:
         self.facts, self.model, self.ir, self.files, self.timings = facts, model, ir, files, timings
 
 
-def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None):
+def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, reference=None):
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
@@ -46,7 +49,12 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
         node["kl:base-acceleration"] = {"@id": acc["@id"]}
     elif base_acceleration is not None:
         node["kl:base-acceleration"] = {"@id": base_acceleration}
-    kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of"}
+    if reference is not None:
+        if reference not in REFERENCES:
+            raise QueryError(f"unknown reference '{reference}'; known: {', '.join(REFERENCES)}")
+        node["kl:reference"] = {"@id": "kl:" + REFERENCES[reference]}
+    kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of",
+             "jacobian": "kl:jacobian-of"}
     for kind, iri in outputs or []:
         if kind not in kinds:
             raise QueryError(f"unknown output kind '{kind}'; known: {', '.join(kinds)}")
@@ -90,11 +98,11 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     return Synthesis(facts, model, ir, files, timings)
 
 
-DYNAMICS = ("rnea", "aba", "hd")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "nle", "gravity")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
-                default_gravity=False):
+                default_gravity=False, frames=None, reference=None):
     """Write the query file of a solver named on the command line or in the API: the root frame found
     by the rules unless given; with default_gravity, a dynamics query gets the model's own base
     acceleration when it has one, else gravity (0, 0, -9.81) in the root frame."""
@@ -106,8 +114,36 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     if default_gravity and gravity is None and solver in DYNAMICS:
         base = base_acceleration(model_files, context_map)
         gravity = None if base else (0.0, 0.0, -9.81)
+    if (frames or reference) and solver != "jacobian":
+        raise QueryError(f"frames= and reference= are for the jacobian query, not {solver}")
+    outputs = list(outputs or []) + [("jacobian", f) for f in frame_iris(model_files, frames or [], context_map)]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base)
+    return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,
+                       reference=reference)
+
+
+def frame_iris(model_files, names, context_map=None):
+    """The frame IRIs for frame or link names: a frame's IRI itself, or the one frame whose IRI ends in
+    /name/root, name-root, /name or :name (a link by its name is its root frame, as Pinocchio's BODY
+    frame). A name that fits no frame, or several, is a QueryError naming the candidates."""
+    if not names:
+        return []
+    facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
+    frames = sorted(f for (f,) in facts.table("frame"))
+    out = []
+    for name in names:
+        if name in frames:
+            out.append(name)
+            continue
+        for tails in ((f"{name}/root", f"{name}-root"), (name,)):       # a link's root frame first
+            hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
+            if hits:
+                break
+        if len(hits) != 1:
+            raise QueryError(f"frame '{name}': {'no frame of the model' if not hits else 'several frames'} "
+                             f"({', '.join(hits[:5]) or 'known: ' + ', '.join(frames[:8]) + ' ...'})")
+        out.append(hits[0])
+    return out
 
 
 def root_frame(model_files, context_map=None):

@@ -6,6 +6,8 @@ from kinlog.base.paths import PACKAGE
 
 ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-packages/kinlog)
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
+WHOLE_BODY = ["crba", "jacobian", "com", "nle", "gravity"]     # named whole-body queries
+WHOLE_BODY_ROBOTS = ("ur5", "panda")                           # URDF robots with make targets for them
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -55,9 +57,11 @@ def robots():
 def robot_queries(robot):
     """The queries `make <robot>-<query>` offers for a robot."""
     if robot == "gen3":
-        return QUERY_NAMES + ["achd"]
+        return QUERY_NAMES + ["achd"] + WHOLE_BODY
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
+    if robot in WHOLE_BODY_ROBOTS:
+        return QUERY_NAMES + WHOLE_BODY
     return list(QUERY_NAMES)
 
 
@@ -73,6 +77,11 @@ def model_files(robot, workdir):
     files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
     models = [f for f in files if "queries" not in f.parts]
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
+    if robot in WHOLE_BODY_ROBOTS:        # the importer writes the classic set; these are named queries
+        from kinlog import pipeline
+        for q in WHOLE_BODY:
+            queries[q] = pipeline.named_query(Path(workdir) / "models" / robot / "queries" / f"{robot}-{q}.jsonld",
+                                              q, models, default_gravity=True)
     return models, queries
 
 

@@ -13,7 +13,10 @@ from kinlog.base.errors import ModelError
 from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
-SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
+SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd",
+           "CRBA": "crba", "Jacobian": "jacobian", "CenterOfMass": "com", "NonLinearEffects": "nle",
+           "GeneralizedGravity": "gravity"}
+REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
 
 
 class _Flattener:
@@ -170,10 +173,18 @@ class _Flattener:
             acc = self.one(q, KL["base-acceleration"], required=False)
             if acc is not None:
                 fb.add(self.src(q, KL["base-acceleration"]), "base_acceleration", str(q), str(acc))
+            ref = self.one(q, KL.reference, required=False)   # frame Jacobians: Pinocchio's ReferenceFrame
+            if ref is not None:
+                name = str(ref).rsplit("#", 1)[-1]
+                if name not in REFERENCES:
+                    self.fail(q, f"unknown reference {ref}; known: {', '.join('kl:' + r for r in REFERENCES)}",
+                              KL.reference)
+                fb.add(self.src(q, KL.reference), "jacobian_reference", str(q), Const(REFERENCES[name]))
             for d in sorted(set(g.objects(q, KL.driver)), key=str):
                 self._driver(q, d)
             for p, kind in ((KL["pose-of"], "pose"), (KL["twist-of"], "twist"),
-                            (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque")):
+                            (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque"),
+                            (KL["jacobian-of"], "jacobian")):
                 for e in sorted(set(g.objects(q, p)), key=str):
                     fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
 

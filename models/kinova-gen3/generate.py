@@ -204,6 +204,11 @@ def queries(base=BASE, qbase=QBASE):
         "rnea": q("rnea", "RNEA", **{"base-acceleration": "rob:" + ACC}),
         "aba": q("aba", "ABA", **{"base-acceleration": "rob:" + ACC}),
         "fpk-ee": q("fpk-ee", "FPK", **{"pose-of": ["rob:link7-root"]}),
+        "crba": q("crba", "CRBA"),
+        "jacobian": q("jacobian", "Jacobian", **{"jacobian-of": ["rob:link7-root"], "reference": "World"}),
+        "com": q("com", "CenterOfMass"),
+        "nle": q("nle", "NonLinearEffects", **{"base-acceleration": "rob:" + ACC}),
+        "gravity": q("gravity", "GeneralizedGravity", **{"base-acceleration": "rob:" + ACC}),
     }
 
 

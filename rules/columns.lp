@@ -1,0 +1,16 @@
+% columns.lp -- each joint's motion subspace seen from the root: the columns of the Jacobians.
+%
+%   col(R) = Ad(pose(R)) S_R      a twist [angular; linear] in root axes, reference point the root's
+%                                 origin, per unit of the joint's coordinate (sign included)
+% Built for the segments a query's Jacobian or centre of mass needs (demand.lp keeps only those).
+
+var(col(R), twist, 6) :- seg_parent(R, _).
+
+closure(joint_column(R), joint_column) :- seg_parent(R, _), active(columns).
+arg(joint_column(R), pose, pose(R)) :- closure(joint_column(R), _).
+arg(joint_column(R), out, col(R)) :- closure(joint_column(R), _).
+variant(joint_column(R), V, X) :- closure(joint_column(R), _), seg_variant(R, V, X).
+
+site(joint_column(R), R, outward, 7) :- closure(joint_column(R), _).
+
+role(joint_column, pose, in).        role(joint_column, out, out).
