@@ -1224,6 +1224,14 @@ class Checker:
             return None
         return a
 
+    def check_offset(self, where, rname, var, offset):
+        """An element's array position follows from its index and the IR's joint order."""
+        idx = var[2][1] if var[0] == "f" and len(var[2]) == 2 else None
+        want = _joint_offset(self.ir, idx) if idx is not None else None
+        if want is None or want != offset:
+            self.fail(f"{where}: argument {rname} is at offset {offset} in the IR, but {show(var)} is at "
+                      f"{want if want is not None else 'no joint-space position'}")
+
     def check_ir(self):
         ir = self.ir
         if not isinstance(ir, dict):
@@ -1317,6 +1325,8 @@ class Checker:
                         want = f"elem({vterm.get(args[rname].get('var'))},{args[rname].get('index')})"
                         if want != show(var):
                             self.fail(f"{where}: argument {rname} is {want} in the IR but {show(var)} in {t}")
+                        elif "offset" in args[rname]:
+                            self.check_offset(where, rname, var, args[rname]["offset"])
                     elif vterm.get(args[rname], args[rname]) != show(var) and not tmatch(var, args[rname]):
                         self.fail(f"{where}: argument {rname} is {args[rname]} "
                                   f"({vterm.get(args[rname])}) in the IR but {show(var)} in {t}")
@@ -1426,6 +1436,19 @@ class Checker:
         for v, ent in sorted(variables.items()):
             if ent.get("role") == "output" and v not in writers:
                 self.fail(f"IR variables.{v}: output is written by no closure")
+
+
+def _joint_offset(ir, idx):
+    """The array position of a joint-space element index: at(J1, J2) is row J1, column J2 of an
+    nv x nv matrix, col(J) the column J of the first row; the joints' order is the IR's joint list."""
+    joints = {j.get("iri"): j.get("index") for j in ir.get("joints") or [] if isinstance(j, dict)}
+    if idx[0] != "f" or not all(a[0] == "s" and a[1] in joints for a in idx[2]):
+        return None
+    if idx[1] == "at" and len(idx[2]) == 2:
+        return joints[idx[2][0][1]] * len(joints) + joints[idx[2][1][1]]
+    if idx[1] == "col" and len(idx[2]) == 1:
+        return joints[idx[2][0][1]]
+    return None
 
 
 def parse_term(text):

@@ -219,3 +219,42 @@ def test_bad_frame_name():
         kinlog.synthesize(urdf_path("ur5"), query="jacobian", frames=["no-such-link"])
     with pytest.raises(QueryError, match="reference"):
         kinlog.synthesize(urdf_path("ur5"), query="jacobian", reference="body")
+
+
+@pytest.mark.parametrize("query", ["crba", "jacobian", "com", "nle", "gravity"])
+def test_proofs_verify_and_tampering_is_rejected(tmp_path, query):
+    import json
+    import subprocess
+    import sys
+    from conftest import ROOT
+    kl = [sys.executable, "-m", "kinlog"]
+    out = tmp_path / query
+    r = subprocess.run(kl + ["synth", *map(str, gen3_files()), "--query", str(QUERIES / f"{query}.jsonld"),
+                             "--robot", "gen3", "--proofs", "--no-compile", "--out", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    check = kl + ["check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")]
+    r = subprocess.run(check, capture_output=True, text=True)
+    assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr
+    # an element moved to another place of its matrix (the IR's array offset) is rejected
+    ir_path = out / "proofs" / "ir.json"
+    original = ir_path.read_text()
+    ir = json.loads(original)
+    moved = False
+    for c in ir["closures"].values():
+        for a in c["args"].values():
+            if isinstance(a, dict) and "offset" in a and not moved:
+                a["offset"] += 1
+                moved = True
+    if moved:
+        ir_path.write_text(json.dumps(ir))
+        r = subprocess.run(check, capture_output=True, text=True)
+        assert r.returncode != 0 and "is at offset" in r.stdout, r.stdout
+        ir_path.write_text(original)
+    # a rule file of the query edited after synthesis is rejected
+    rules = {"crba": "composite.lp", "jacobian": "jacobian.lp", "com": "com.lp", "nle": "solver_nle.lp",
+             "gravity": "solver_gravity.lp"}[query]
+    p = out / "proofs" / "rules" / rules
+    p.write_text(p.read_text().replace(":- ", ":- dummy_premise, ", 1))
+    r = subprocess.run(check, capture_output=True, text=True)
+    assert r.returncode != 0 and f"rule file {rules}" in r.stdout, r.stdout
