@@ -21,10 +21,17 @@ UNITS = {
     "joint_space_inertia": "M(q), nv x nv row-major, symmetric (kg m^2, kg m or kg by joint kinds); row and "
                            "column i are joint i",
     "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
-                "column i per unit qd[i]; see the query's reference frame",
+                "column i per unit qd[i]",
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
     "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
+}
+
+
+REFERENCE_DOC = {
+    "world": "reference WORLD: root axes, velocity of the point at the root's origin",
+    "local": "reference LOCAL: the frame's own axes, velocity of its origin",
+    "local_world_aligned": "reference LOCAL_WORLD_ALIGNED: root axes, velocity of the frame's origin",
 }
 
 
@@ -126,10 +133,14 @@ def lower(ir):
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": UNITS[variables[names[0][1]]["quantity"]]})
             offset += len(names)
+    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
+            doc = UNITS.get(v["quantity"], v["quantity"])
+            if v["quantity"] == "jacobian":
+                doc += f"; {REFERENCE_DOC[next(iter(refs))] if refs else 'no joint supports this frame: zero'}"
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
-                            "joints": [], "doc": UNITS.get(v["quantity"], v["quantity"])})
+                            "joints": [], "doc": doc})
             offset += v["size"]
 
     def lv(name):
