@@ -83,6 +83,12 @@ static int check(PinSide* p, const Inputs& in)
         }
 #elif CASE_KIND == KIND_RNEA
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_tau(p)[k]);
+#elif CASE_KIND == KIND_CRBA
+        for (int c = 0; c < in.nv; ++c)
+            for (int r = 0; r <= c; ++r) cmp(o[OUT_OFF + PERM[r] * in.nk + PERM[c]], pin_matrix(p)[c * in.nv + r]);
+#elif CASE_KIND == KIND_JAC
+        for (int c = 0; c < in.nv; ++c)
+            for (int r = 0; r < 6; ++r) cmp(o[OUT_OFF + r * in.nk + PERM[c]], pin_matrix(p)[c * 6 + r]);
 #else
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_ddq(p)[k]);
 #endif

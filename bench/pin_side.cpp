@@ -1,10 +1,14 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
-//   -DPIN_KIND=1|2|3 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau)),
+//   -DPIN_KIND=1|2|3|4|5 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) | crba(q) |
+//   computeFrameJacobian(q) of a frame on the last joint, WORLD),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
 // bench/driver.cpp talks to it through bench/pin_side.h only, so the driver needs no Pinocchio headers.
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
@@ -15,7 +19,16 @@
 struct PinSide {
     pinocchio::Model model;
     pinocchio::Data data;
-    explicit PinSide(const char* path) : model(bench::load_model(path)), data(model) {}
+    pinocchio::Data::Matrix6x J;
+    pinocchio::FrameIndex frame = 0;
+    explicit PinSide(const char* path) : model(bench::load_model(path)), data(model)
+    {
+        // the Jacobian case's frame: the last joint's own frame (the link frame of a URDF chain's tip)
+        frame = model.addFrame(pinocchio::Frame("bench_tip", (pinocchio::JointIndex)(model.njoints - 1),
+                                                pinocchio::SE3::Identity(), pinocchio::OP_FRAME));
+        data = pinocchio::Data(model);
+        J = pinocchio::Data::Matrix6x::Zero(6, model.nv);
+    }
 };
 
 PinSide* pin_load(const char* model_path) { return new PinSide(model_path); }
@@ -38,14 +51,21 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
 #elif PIN_KIND == 2
     const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
     pinocchio::rnea(m, p->data, qm, vm, am);
-#else
+#elif PIN_KIND == 3
     const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
     pinocchio::aba(m, p->data, qm, vm, am);   // default convention (LOCAL in 4.1)
+#elif PIN_KIND == 4
+    (void)v; (void)a;
+    pinocchio::crba(m, p->data, qm);          // the upper triangle of data.M
+#else
+    (void)v; (void)a;
+    pinocchio::computeFrameJacobian(m, p->data, qm, p->frame, pinocchio::WORLD, p->J);
 #endif
 }
 
 const double* pin_tau(const PinSide* p) { return p->data.tau.data(); }
 const double* pin_ddq(const PinSide* p) { return p->data.ddq.data(); }
+const double* pin_matrix(const PinSide* p) { return PIN_KIND == 4 ? p->data.M.data() : p->J.data(); }
 
 void pin_pose(const PinSide* p, int j, double X[12])
 {

@@ -8,5 +8,6 @@ int pin_njoints(const PinSide*);
 void pin_call(PinSide*, const double* q, const double* v, const double* a);   // the algorithm, out of line
 const double* pin_tau(const PinSide*);
 const double* pin_ddq(const PinSide*);
+const double* pin_matrix(const PinSide*);   // column-major: data.M (crba, upper triangle) or the 6 x nv Jacobian
 void pin_pose(const PinSide*, int joint, double X[12]);   // data.oMi[joint] as kinlog's R row-major, p
 const char* pin_mode();

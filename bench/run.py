@@ -38,6 +38,8 @@ TARGETS = [
     ("gen3-fpk", "FPK 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
     ("gen3-aba", "ABA 7-DoF (Gen3) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
+    ("gen3-crba", "CRBA 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
+    ("gen3-jacobian", "Jacobian of one frame, world, 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
@@ -165,6 +167,9 @@ CASES = [
      "what": "Panda full (9 joints incl. fingers) RNEA"},
     {"name": "talos-rnea", "robot": "talos", "urdf": "talos", "query": "rnea", "kind": "RNEA",
      "what": "Talos full v2 (44 joints) RNEA"},
+    {"name": "gen3-crba", "robot": "gen3", "query": "crba", "kind": "CRBA", "what": "Gen3 CRBA vs crba (M full)"},
+    {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
+     "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
 ]
 
 
@@ -231,6 +236,7 @@ def prepare_case(case):
             for _ in range(model.joints[j].nv)]
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
+            "#define KIND_CRBA 4", "#define KIND_JAC 5",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
@@ -246,6 +252,9 @@ def prepare_case(case):
             offs.append(outs[_pose_output(list(outs), link)]["offset"])
         glue.append(f"static const int POSE_OFF[] = {{{', '.join(map(str, offs))}}};")
         glue.append("#define OUT_OFF 0")
+    elif case["kind"] in ("CRBA", "JAC"):
+        (key,) = [n for n, o in outs.items() if o["quantity"] in ("joint_space_inertia", "jacobian")]
+        glue.append(f"#define OUT_OFF {outs[key]['offset']}")
     else:
         key = "tau" if case["kind"] == "RNEA" else "qdd"
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
@@ -284,8 +293,8 @@ class SkipCase(Exception):
     pass
 
 
-KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3}
-PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba"}
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "CRBA": 4, "JAC": 5}
+PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "CRBA": "crba", "JAC": "computeFrameJacobian"}
 
 
 def pin_side_object(kind, mode):
