@@ -197,6 +197,8 @@ def lower(ir):
             step["n"] = var["n"]
         if "stride" in var:                 # a Jacobian column: its elements are `stride` apart
             step["stride"] = var["stride"]
+        if c["operator"] in ("inertia_column", "joint_column") and step["neg"]:
+            step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
             step["macro"] = "mass_entry_diagonal"
         if c["operator"] == "jacobian_column":

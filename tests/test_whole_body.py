@@ -42,10 +42,15 @@ class Robot:
         self.name, self.model = name, _pin_model(name)
         self.frames = _leaf_links(self.model)
         self.solvers = {q: kinlog.synthesize(_model(name), query=q, robot=name)
-                        for q in ("crba", "com", "nle", "gravity", "rnea", "fvk")}
+                        for q in ("crba", "com", "nle", "gravity", "rnea")}
         for ref in REFERENCES:
             self.solvers["jacobian-" + ref] = kinlog.synthesize(_model(name), query="jacobian", robot=name,
                                                                 frames=self.frames, reference=ref)
+        # FVK of just these frames' twists (every link's would exceed the Python entry point's 64 outputs)
+        iris = [v["term"][len('jac("'):-2] for v in self.solvers["jacobian-local"].ir["variables"].values()
+                if v["role"] == "output"]
+        self.solvers["fvk"] = kinlog.synthesize(_model(name), query="fvk", robot=name,
+                                                outputs=[("twist", i) for i in sorted(iris)])
         s = self.solvers["crba"]
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         assert sorted(s.joints) == sorted(names), "same joints as Pinocchio"

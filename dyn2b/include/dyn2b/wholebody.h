@@ -26,6 +26,99 @@ DYN2B_INLINE void dyn2b_inertia_to_parent_acc(const double X[12],
     dyn2b_inertia_add(Mp, t, Mp);
 }
 
+/* f = M S for a joint's motion subspace S (its column of the 6x6 inertia, the CRBA column force):
+ * revolute S = [a; 0]: f = [I a; a x h];  prismatic S = [0; a]: f = [h x a; m a].
+ * Explicit kernels: the compiler may not fold M times a constant unit vector (x * 0.0 is not 0 in IEEE). */
+DYN2B_INLINE void dyn2b_inertia_column_revolute(const double axis[3], const double M[13], double f[6])
+{
+    dyn2b_m3_mul_v(M, axis, f);
+    dyn2b_v3_cross(axis, M + 9, f + 3);
+}
+
+DYN2B_INLINE void dyn2b_inertia_column_prismatic(const double axis[3], const double M[13], double f[6])
+{
+    dyn2b_v3_cross(M + 9, axis, f);
+    f[3] = M[12] * axis[0];
+    f[4] = M[12] * axis[1];
+    f[5] = M[12] * axis[2];
+}
+
+/* e_x, e_y, e_z: column k of I; e_k x h */
+DYN2B_INLINE void dyn2b_inertia_column_revolute_x(const double M[13], double f[6])
+{
+    f[0] = M[0]; f[1] = M[3]; f[2] = M[6];
+    f[3] = 0.0; f[4] = -M[11]; f[5] = M[10];
+}
+
+DYN2B_INLINE void dyn2b_inertia_column_revolute_y(const double M[13], double f[6])
+{
+    f[0] = M[1]; f[1] = M[4]; f[2] = M[7];
+    f[3] = M[11]; f[4] = 0.0; f[5] = -M[9];
+}
+
+DYN2B_INLINE void dyn2b_inertia_column_revolute_z(const double M[13], double f[6])
+{
+    f[0] = M[2]; f[1] = M[5]; f[2] = M[8];
+    f[3] = -M[10]; f[4] = M[9]; f[5] = 0.0;
+}
+
+/* h x e_k; m e_k */
+DYN2B_INLINE void dyn2b_inertia_column_prismatic_x(const double M[13], double f[6])
+{
+    f[0] = 0.0; f[1] = M[11]; f[2] = -M[10];
+    f[3] = M[12]; f[4] = 0.0; f[5] = 0.0;
+}
+
+DYN2B_INLINE void dyn2b_inertia_column_prismatic_y(const double M[13], double f[6])
+{
+    f[0] = -M[11]; f[1] = 0.0; f[2] = M[9];
+    f[3] = 0.0; f[4] = M[12]; f[5] = 0.0;
+}
+
+DYN2B_INLINE void dyn2b_inertia_column_prismatic_z(const double M[13], double f[6])
+{
+    f[0] = M[10]; f[1] = -M[9]; f[2] = 0.0;
+    f[3] = 0.0; f[4] = 0.0; f[5] = M[12];
+}
+
+/* f = -f (a joint walked backwards: S = -S) */
+DYN2B_INLINE void dyn2b_screw_negate(double f[6])
+{
+    int i;
+    for (i = 0; i < 6; ++i)
+        f[i] = -f[i];
+}
+
+/* col = Ad(X) S: a joint's motion subspace S, in its frame, seen from the frame X is expressed in
+ * (its root): revolute S = [a; 0] -> [R a; p x R a];  prismatic S = [0; a] -> [0; R a]. */
+DYN2B_INLINE void dyn2b_joint_column_revolute(const double axis[3], const double X[12], double col[6])
+{
+    dyn2b_m3_mul_v(X, axis, col);
+    dyn2b_v3_cross(X + 9, col, col + 3);
+}
+
+DYN2B_INLINE void dyn2b_joint_column_prismatic(const double axis[3], const double X[12], double col[6])
+{
+    col[0] = col[1] = col[2] = 0.0;
+    dyn2b_m3_mul_v(X, axis, col + 3);
+}
+
+#define DYN2B_JOINT_COLUMN_AXIS(k, c)                                                   \
+    DYN2B_INLINE void dyn2b_joint_column_revolute_##k(const double X[12], double col[6])  \
+    {                                                                                   \
+        col[0] = X[(c)]; col[1] = X[3 + (c)]; col[2] = X[6 + (c)];                      \
+        dyn2b_v3_cross(X + 9, col, col + 3);                                            \
+    }                                                                                   \
+    DYN2B_INLINE void dyn2b_joint_column_prismatic_##k(const double X[12], double col[6]) \
+    {                                                                                   \
+        col[0] = col[1] = col[2] = 0.0;                                                 \
+        col[3] = X[(c)]; col[4] = X[3 + (c)]; col[5] = X[6 + (c)];                      \
+    }
+DYN2B_JOINT_COLUMN_AXIS(x, 0)
+DYN2B_JOINT_COLUMN_AXIS(y, 1)
+DYN2B_JOINT_COLUMN_AXIS(z, 2)
+#undef DYN2B_JOINT_COLUMN_AXIS
+
 /* out[0 .. n-1] = 0 */
 DYN2B_INLINE void dyn2b_zero_n(int n, double *out)
 {
