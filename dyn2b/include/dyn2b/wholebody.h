@@ -17,13 +17,32 @@ DYN2B_INLINE void dyn2b_inertia_copy(const double A[13], double B[13])
         B[i] = A[i];
 }
 
-/* Mp += Mc expressed in the parent (X = X_p_c): the composite-inertia step of CRBA */
+/* Mp += Mc expressed in the parent (X = X_p_c): the composite-inertia step of CRBA. As
+ * dyn2b_inertia_to_parent, but R I R^T and the parallel-axis terms only for the upper triangle
+ * (I is symmetric), mirrored. */
 DYN2B_INLINE void dyn2b_inertia_to_parent_acc(const double X[12],
                                               const double Mc[13], double Mp[13])
 {
-    double t[13];
-    dyn2b_inertia_to_parent(X, Mc, t);
-    dyn2b_inertia_add(Mp, t, Mp);
+    const double *p = X + 9;
+    const double m = Mc[12];
+    double T[9], h[3], d;
+    int i, j;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            T[3 * i + j] = X[3 * i] * Mc[j] + X[3 * i + 1] * Mc[3 + j] + X[3 * i + 2] * Mc[6 + j];
+    dyn2b_m3_mul_v(X, Mc + 9, h);
+    d = m * dyn2b_v3_dot(p, p) + 2.0 * dyn2b_v3_dot(h, p);
+    for (i = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j) {
+            const double v = T[3 * i] * X[3 * j] + T[3 * i + 1] * X[3 * j + 1] + T[3 * i + 2] * X[3 * j + 2]
+                           + (i == j ? d : 0.0) - m * p[i] * p[j] - p[i] * h[j] - h[i] * p[j];
+            Mp[3 * i + j] += v;
+            if (j != i)
+                Mp[3 * j + i] += v;
+        }
+    for (i = 0; i < 3; ++i)
+        Mp[9 + i] += h[i] + m * p[i];
+    Mp[12] += m;
 }
 
 /* f = M S for a joint's motion subspace S (its column of the 6x6 inertia, the CRBA column force):
