@@ -69,6 +69,7 @@ check-targets: $(addsuffix -proofs,$(TARGETS))
 bench: .venv/.stamp $(DYN2B_LIB)
 	$(PY) bench/run.py $(BENCH_ARGS)
 	$(PY) bench/linalg.py
+	$(PY) bench/python_calls.py $(BENCH_ARGS)
 
 clean:
 	rm -rf build .kinlog-cache

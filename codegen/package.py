@@ -13,14 +13,16 @@ from kinlog.codegen.emit import render_package
 
 VERSION = "0.2.0"
 _DYN2B_INCLUDE = re.compile(r"^#include\s+<dyn2b/([\w.]+)>", re.M)
+_QUOTED_DYN2B = re.compile(r'^#include\s+"dyn2b/([\w.]+)"', re.M)
 
 
 def package_files(ir, files):
     """{relative path: text} of the build files, and [(relative path, source file)] to copy."""
     fn = ir["function"]
     source = files[f"{fn}.c"]
-    headers = header_closure(_DYN2B_INCLUDE.findall(source))
     sources = sources_for([source])
+    included = _DYN2B_INCLUDE.findall(source) + [h for s in sources for h in _QUOTED_DYN2B.findall(s.read_text())]
+    headers = header_closure(included)
     copies = [(f"dyn2b/include/dyn2b/{h}", DYN2B_INCLUDE / "dyn2b" / h) for h in headers]
     copies += [(f"dyn2b/src/{s.name}", s) for s in sources]
     blas = bool(sources)

@@ -13,6 +13,7 @@ another process finished first is used as it is.
 import ctypes
 import hashlib
 import json
+import operator
 import shutil
 from pathlib import Path
 
@@ -47,10 +48,10 @@ class Solver:
         self._call = native.caller(address, fn, self._sizes, self._out, self.interface["out_size"]) \
             or self._ctypes_call
 
-    def __call__(self, *arrays, **named):
-        """Inputs by name (or in the order of solver.inputs): 1-D arrays for one state, (N, size) arrays
-        for a batch of N (threads=k splits it). Returns {output name: array}."""
-        return self._call(*arrays, **named)
+    # solver(*inputs, **inputs) is self._call itself, fetched by a C-level getter, so that a call costs no
+    # Python frame of its own: inputs by name (or in the order of solver.inputs), 1-D arrays for one
+    # state or (N, size) arrays for a batch of N (threads=k splits it); returns {output name: array}.
+    __call__ = property(operator.attrgetter("_call"))
 
     def _ctypes_call(self, *arrays, threads=None, **named):
         """The same call through ctypes, where the compiled entry point could not be built."""

@@ -1,6 +1,7 @@
 /* BLAS/LAPACK-backed collection transforms and linear solves. */
 #include <stddef.h>
-#include "dyn2b/dyn2b.h"
+#include "dyn2b/screw.h"
+#include "dyn2b/linalg.h"
 
 /* Fortran prototypes (reference BLAS/LAPACK, 32-bit integers).  The trailing
  * size_t arguments are the hidden CHARACTER lengths gfortran expects; passing

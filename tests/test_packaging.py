@@ -1,0 +1,208 @@
+"""kinlog as users install it: a wheel with everything under kinlog/, the `kinlog` command from any
+directory, and generated C packages that build with CMake (gcc and clang) and pkg-config far from the
+checkout, linking BLAS/LAPACK only when the solver calls them."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import sysconfig
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import DATA, ROOT
+
+GEN3_URDF = DATA / "gen3.urdf"
+
+
+def _run(cmd, **kw):
+    r = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=900, **kw)
+    assert r.returncode == 0, f"{' '.join(map(str, cmd))}\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
+    return r
+
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory):
+    """A wheel built from a clean clone of the committed tree (what `pip install <clone>` builds)."""
+    tmp = tmp_path_factory.mktemp("wheel")
+    clone = tmp / "clone"
+    _run(["git", "clone", "-q", "--no-hardlinks", ROOT, clone])
+    # the working tree's uncommitted state is what is under test: lay it over the clone
+    tracked = _run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT).stdout.split()
+    for f in tracked:
+        src = ROOT / f
+        if src.is_file():
+            (clone / f).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(src, clone / f)
+    _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w", tmp / "dist", clone])
+    (whl,) = (tmp / "dist").glob("kinlog-*.whl")
+    return whl
+
+
+def test_wheel_holds_only_kinlog_and_its_data(wheel):
+    names = zipfile.ZipFile(wheel).namelist()
+    tops = {n.split("/")[0] for n in names}
+    assert tops == {"kinlog", next(t for t in tops if t.endswith(".dist-info"))}, tops
+    for needed in ("kinlog/rules/force.lp", "kinlog/metamodels/kinematic-chain.shacl.ttl",
+                   "kinlog/metamodels/query.jsonld", "kinlog/codegen/templates/solver.c.j2",
+                   "kinlog/codegen/templates/package/CMakeLists.txt.j2", "kinlog/dyn2b/include/dyn2b/aba.h",
+                   "kinlog/dyn2b/src/linalg.c", "kinlog/models/queries/rnea.jsonld",
+                   "kinlog/models/kinova-gen3/robot.kin-chain.jsonld", "kinlog/native/call.c",
+                   "kinlog/translator/cache.py", "kinlog/base/errors.py", "kinlog/datalog/checker.py"):
+        assert needed in names, needed
+    meta = next(n for n in names if n.endswith(".dist-info/METADATA"))
+    text = zipfile.ZipFile(wheel).read(meta).decode()
+    requires = [line.split(":", 1)[1].strip() for line in text.splitlines() if line.startswith("Requires-Dist:")]
+    runtime = sorted(r.split()[0].split(">")[0].split("<")[0].split("=")[0].lower() for r in requires if "extra ==" not in r)
+    assert runtime == ["clingo", "jinja2", "numpy", "pyld", "pyshacl", "rdflib"], runtime
+    extras = " ".join(r for r in requires if "extra ==" in r)
+    for test_only in ("pin", "example-robot-data", "hypothesis", "matplotlib", "pytest"):
+        assert test_only in extras
+
+
+@pytest.fixture(scope="module")
+def installed(wheel, tmp_path_factory):
+    """A fresh virtual environment with the wheel installed (its dependencies from the test venv's
+    site-packages, so the test needs no network), used from a directory far from the checkout."""
+    tmp = tmp_path_factory.mktemp("venv")
+    venv = tmp / "venv"
+    _run([sys.executable, "-m", "venv", "--without-pip", venv])
+    py = venv / "bin" / "python"
+    purelib = _run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"]).stdout.strip()
+    (Path(purelib) / "deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    _run([sys.executable, "-m", "pip", "--python", py, "install", "-q", "--no-deps", wheel])
+    away = tmp / "elsewhere"
+    away.mkdir()
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    env["KINLOG_CACHE"] = str(tmp / "cache")
+    env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env['PATH']}"
+    return {"py": py, "bin": venv / "bin", "cwd": away, "env": env}
+
+
+def test_installed_kinlog_imports_from_anywhere(installed):
+    r = _run([installed["py"], "-c", "import kinlog, kinlog.translator, kinlog.codegen, kinlog.datalog;"
+              "print(kinlog.__file__)"], cwd=installed["cwd"], env=installed["env"])
+    assert "site-packages/kinlog/__init__.py" in r.stdout and str(ROOT) not in r.stdout
+    for generic in ("translator", "codegen", "datalog", "extensions", "base"):
+        r = subprocess.run([installed["py"], "-c", f"import {generic}"], cwd=installed["cwd"],
+                           env=installed["env"], capture_output=True, text=True)
+        assert r.returncode != 0, f"'{generic}' is importable as a top-level name"
+
+
+@pytest.fixture(scope="module")
+def package(installed, tmp_path_factory):
+    """`kinlog synth robot.urdf --query rnea --out pkg` with the installed command, then pkg moved away."""
+    r = _run([installed["bin"] / "kinlog", "--quiet", "synth", GEN3_URDF, "--query", "rnea", "--out", "pkg"],
+             cwd=installed["cwd"], env=installed["env"])
+    assert "gen3_rnea" in r.stdout
+    moved = tmp_path_factory.mktemp("moved") / "gen3_rnea_pkg"
+    shutil.move(str(installed["cwd"] / "pkg"), moved)
+    return moved
+
+
+def test_generated_package_is_self_contained(package):
+    files = sorted(str(p.relative_to(package)) for p in package.rglob("*") if p.is_file())
+    for f in ("CMakeLists.txt", "gen3_rnea.c", "gen3_rnea.h", "gen3_rnea_demo.c", "gen3_rnea.pc.in",
+              "cmake/gen3_rneaConfig.cmake.in"):
+        assert f in files
+    text = "".join((package / f).read_text(errors="ignore") for f in files
+                   if f.endswith((".c", ".h", ".txt", ".in", ".json")))
+    assert str(ROOT) not in text and "site-packages" not in text
+    # only the dyn2b headers the solver includes (transitively), and no BLAS sources for RNEA
+    includes = {l.split("<dyn2b/")[1].rstrip(">\n") for l in (package / "gen3_rnea.c").read_text().splitlines()
+                if l.startswith("#include <dyn2b/")}
+    shipped = {Path(f).name for f in files if f.startswith("dyn2b/include/")}
+    assert includes <= shipped and "linalg.h" not in shipped and "loops.h" not in shipped
+    assert not any(f.startswith("dyn2b/src/") for f in files)
+    assert "LAPACK" not in (package / "CMakeLists.txt").read_text()
+
+
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+def test_package_builds_with_cmake_installs_and_is_found(package, tmp_path, cc):
+    if shutil.which(cc) is None:
+        pytest.skip(f"{cc} not installed (make deps installs it)")
+    env = dict(os.environ, CC=cc)
+    b = tmp_path / "build"
+    _run(["cmake", "-S", package, "-B", b, "-DCMAKE_C_FLAGS=-std=c99 -pedantic -Wall -Wextra -Werror"], env=env)
+    _run(["cmake", "--build", b, "-j2"], env=env)
+    demo = _run([b / "gen3_rnea_demo"]).stdout
+    assert demo.count("tau =") == 3
+    libs = _run(["readelf", "-d", b / "libgen3_rnea.so"]).stdout
+    assert "blas" not in libs and "lapack" not in libs
+    prefix = tmp_path / "prefix"
+    _run(["cmake", "--install", b, "--prefix", prefix])
+    # a consumer project: find_package, and pkg-config, against the installed package only
+    consumer = tmp_path / "consumer"
+    consumer.mkdir()
+    (consumer / "main.c").write_text(
+        '#include <stdio.h>\n#include "gen3_rnea.h"\n'
+        "int main(void) { double q[GEN3_RNEA_NJ] = {0}, qd[GEN3_RNEA_NJ] = {0}, qdd[GEN3_RNEA_NJ] = {0};\n"
+        "gen3_rnea_out out; q[1] = 1.0; gen3_rnea(q, qd, qdd, &out); printf(\"%.17g\\n\", out.tau[1]); return 0; }\n")
+    (consumer / "CMakeLists.txt").write_text(
+        "cmake_minimum_required(VERSION 3.16)\nproject(consumer C)\nfind_package(gen3_rnea REQUIRED)\n"
+        "add_executable(consumer main.c)\ntarget_link_libraries(consumer PRIVATE gen3_rnea::gen3_rnea_static)\n")
+    cb = tmp_path / "consumer-build"
+    _run(["cmake", "-S", consumer, "-B", cb, f"-DCMAKE_PREFIX_PATH={prefix}"], env=env)
+    _run(["cmake", "--build", cb], env=env)
+    via_cmake = float(_run([cb / "consumer"]).stdout)
+    pc_env = dict(env, PKG_CONFIG_PATH=str(next(prefix.rglob("pkgconfig"))))
+    flags = _run(["pkg-config", "--cflags", "--libs", "--static", "gen3_rnea"], env=pc_env).stdout.split()
+    exe = tmp_path / "consumer-pc"
+    _run([cc, "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", consumer / "main.c", "-o", exe,
+          *flags, f"-Wl,-rpath,{next(prefix.rglob('libgen3_rnea.so')).parent}"])
+    assert float(_run([exe]).stdout) == via_cmake
+    assert abs(via_cmake) > 1.0          # gravity acts on joint 2, the arm leaning by 1 rad
+
+
+def test_loop_solver_package_links_lapack(tmp_path, private_cache):
+    """A closed chain's constrained dynamics calls dyn2b's LAPACK solve: its package carries that
+    source and links LAPACK (found by CMake)."""
+    import kinlog
+    fourbar = sorted((ROOT / "models" / "fourbar").glob("*.jsonld"))
+    s = kinlog.synthesize(fourbar, query=ROOT / "models" / "fourbar" / "queries" / "fd.jsonld")
+    fn = s.name
+    assert (s.directory / "dyn2b" / "src" / "linalg.c").exists()
+    assert "find_package(LAPACK REQUIRED)" in (s.directory / "CMakeLists.txt").read_text()
+    pkg = tmp_path / "pkg"
+    shutil.copytree(s.directory, pkg, ignore=shutil.ignore_patterns("*.so", "*_demo", "proofs"))
+    _run(["cmake", "-S", pkg, "-B", tmp_path / "b"])
+    _run(["cmake", "--build", tmp_path / "b"])
+    assert "lapack" in _run(["readelf", "-d", tmp_path / "b" / f"lib{fn}.so"]).stdout
+    _run([tmp_path / "b" / f"{fn}_demo"])
+
+
+def test_package_sources_compile_pedantic_with_both_compilers(tmp_path, private_cache):
+    import kinlog
+    s = kinlog.synthesize(GEN3_URDF, query="aba")
+    for cc in ("gcc", "clang"):
+        if shutil.which(cc) is None:
+            continue
+        _run([cc, "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", f"-I{s.directory}",
+              f"-I{s.directory / 'dyn2b' / 'include'}", s.directory / f"{s.name}.c", s.directory / f"{s.name}_demo.c",
+              "-o", tmp_path / f"demo-{cc}", "-lm"])
+        assert _run([tmp_path / f"demo-{cc}"]).stdout.count("qdd =") == 3
+
+
+def test_user_cache_follows_xdg(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "KINLOG_CACHE"}
+    env["XDG_CACHE_HOME"] = str(tmp_path / "xdg")
+    r = _run([sys.executable, "-c", "from kinlog.base.paths import cache_root; print(cache_root())"], env=env)
+    assert r.stdout.strip() == str(tmp_path / "xdg" / "kinlog")
+    env.pop("XDG_CACHE_HOME")
+    env["HOME"] = str(tmp_path / "home")
+    r = _run([sys.executable, "-c", "from kinlog.base.paths import cache_root; print(cache_root())"], env=env)
+    assert r.stdout.strip() == str(tmp_path / "home" / ".cache" / "kinlog")
+    env["KINLOG_CACHE"] = str(tmp_path / "explicit")
+    r = _run([sys.executable, "-c", "from kinlog.base.paths import cache_root; print(cache_root())"], env=env)
+    assert r.stdout.strip() == str(tmp_path / "explicit")
+
+
+def test_interface_json_is_what_the_package_describes(package):
+    interface = json.loads((package / "interface.json").read_text())
+    assert interface["function"] == "gen3_rnea" and [i["name"] for i in interface["inputs"]] == ["q", "qd", "qdd"]
+    header = (package / "gen3_rnea.h").read_text()
+    assert "void gen3_rnea_batch(size_t n," in header and "void gen3_rnea_ffi(size_t n," in header
+    assert np.isfinite(interface["out_size"])
