@@ -148,6 +148,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
 def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
+    if not solver and not pipeline.imported(models):
+        return {"models": models, "robot": robot, "query": None}       # nothing to generate
     if not (entry / "done.json").exists():
         tmp = atomic.private_dir(entry)
         try:

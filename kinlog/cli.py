@@ -16,44 +16,30 @@ def _context_map(args):
 
 
 def cmd_synth(args):
+    """Import the model if it is a URDF, write a named query's file, synthesize, write the package.
+    Generated inputs live in a private temporary folder beside --out, removed afterwards."""
     import shutil
     import tempfile
     from kinlog import pipeline
     from kinlog.translator.contexts import parse_map_entries
     out_parent = Path(args.out).resolve().parent
     out_parent.mkdir(parents=True, exist_ok=True)
-    imported = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.model.", dir=out_parent))
+    work = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.inputs.", dir=out_parent))
     try:
-        args.models, robot = pipeline.import_models(args.models, imported, args.robot)
-        args.robot = robot
-        return _synth(args)
-    finally:
-        shutil.rmtree(imported, ignore_errors=True)
-
-
-def _synth(args):
-    from kinlog import pipeline
-    from kinlog.translator.contexts import parse_map_entries
-    query = args.query
-    if not Path(query).suffix:
-        # a named query needs the model's root frame (SHACL requires kl:root)
-        tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
-        query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
-                                          default_gravity=True)
-    else:
-        query_file, tmp = Path(query), None
-    try:
+        cmap = parse_map_entries(_context_map(args))
+        models, robot = pipeline.import_models(args.models, work / "model", args.robot)
+        query, named = args.query, not Path(args.query).suffix
+        if named:             # a named query needs the model's root frame (SHACL requires kl:root)
+            query_file = pipeline.named_query(work / f"{query}.jsonld", query, models, cmap, default_gravity=True)
+        else:
+            query_file = Path(query)
         _progress(args, "synthesizing")
-        # a named query's temporary file is ".<out>.query.jsonld": its stem would name the function "x"
-        syn = pipeline.synthesize(args.models, query_file, robot=args.robot,
-                                  query=args.name or (query if tmp is not None else None),
-                                  context_map=parse_map_entries(_context_map(args)),
-                                  validate_models=not args.no_validate)
+        syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
+                                  context_map=cmap, validate_models=not args.no_validate)
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
-        if tmp is not None and tmp.exists():
-            tmp.unlink()
+        shutil.rmtree(work, ignore_errors=True)
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
@@ -137,8 +123,11 @@ EPILOG = {
   kinlog synth models/kinova-gen3/*.jsonld --query rnea --out build/gen3-rnea
   kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out build/gen3-fpk
   kinlog synth build/models/panda/*.jsonld --query aba --robot panda --out build/panda-aba
+  kinlog synth panda.urdf --query rnea --out panda_rnea && cmake -S panda_rnea -B b && cmake --build b
 
-writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json""",
+writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json, and
+makes OUT a C package that builds on its own: the dyn2b files it uses, CMakeLists.txt (shared and
+static libraries, install rules, find_package(<robot>_<query>)) and a pkg-config file""",
     "import-urdf": """examples:
   kinlog import-urdf panda.urdf --out build/models/panda
   kinlog synth build/models/panda/*.jsonld --query rnea --out build/panda-rnea
@@ -189,8 +178,8 @@ def parser():
                         help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
                              "also KINLOG_CONTEXT_MAP='P=D;P=D')")
 
-    s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
+    s = add("synth", "synthesize a solver in C from a robot model (URDF or JSON-LD) and a query")
+    s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files, or one URDF")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")

@@ -138,12 +138,17 @@ def default_robot_name(model_files):
 IMPORTERS = {".urdf": "urdf"}     # model formats kinlog imports into JSON-LD (translator/)
 
 
+def imported(models):
+    """Whether `models` are in a format kinlog imports (rather than JSON-LD read as it is)."""
+    return any(Path(m).suffix.lower() in IMPORTERS for m in models)
+
+
 def import_models(models, out_dir, robot=None):
     """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF imported into out_dir.
     Returns (files, robot name or None)."""
     models = [Path(m) for m in models]
     kinds = {m.suffix.lower() for m in models}
-    if not kinds & set(IMPORTERS):
+    if not imported(models):
         return models, robot
     if len(models) != 1:
         raise KinlogError(f"{', '.join(map(str, models))}: a {'/'.join(sorted(kinds & set(IMPORTERS)))} robot is "
