@@ -42,6 +42,9 @@ TARGETS = [
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
     ("synth-1000-other", "synthesis 1000-joint tree <= 5 s (another query, RDF cached)", 5.0, "s"),
+    # issue 18: the validated path users take (kinlog.synthesize defaults), ratios within this run
+    ("validated-exponent", "validated cold synthesis growth exponent 100 -> 1000 joints <= 1.1", 1.1, "ratio"),
+    ("validated-second-1000", "second query on the same 1000-joint model <= 0.3x the first", 0.3, "ratio"),
 ]
 
 
@@ -518,6 +521,66 @@ t = time.perf_counter(); validate(loaded); print(time.perf_counter() - t)
 """
 
 
+def bench_validated_trees(sizes):
+    """What a user runs: kinlog.synthesize(tree.urdf, query="rnea") with its defaults (SHACL validation
+    on, the solver compiled), in a fresh process with a fresh KINLOG_CACHE; then query="aba" on the same
+    file in another fresh process sharing that cache (the robot's RDF and validation cached). Each child
+    reports its wall-clock and CPU time, the time inside SHACL validation and inside the C compiler, and
+    its peak memory (ru_maxrss)."""
+    sys.path.insert(0, str(BENCH))
+    from gentree import write_tree_urdf
+    rows = []
+    for n in sizes:
+        d = OUT / "vtrees" / f"n{n}"
+        if d.exists():
+            shutil.rmtree(d)
+        d.mkdir(parents=True)
+        urdf = write_tree_urdf(d / f"tree{n}.urdf", n, seed=n)
+        row = {"n": n}
+        with tempfile.TemporaryDirectory() as cache:
+            env = dict(os.environ, KINLOG_CACHE=cache)
+            for label, q in (("cold", "rnea"), ("second", "aba")):
+                r = subprocess.run([PY, "-c", _VALIDATED_SNIPPET, str(urdf), q], cwd=ROOT, env=env,
+                                   capture_output=True, text=True)
+                if r.returncode != 0:
+                    row[label] = {"error": r.stderr.strip()[-300:]}
+                    log(f"bench: validated tree n={n} {label}: {row[label]['error']}")
+                    break
+                row[label] = json.loads(r.stdout.strip().splitlines()[-1])
+        rows.append(row)
+        log(f"bench: validated tree n={n}: {row}")
+    return rows
+
+
+_VALIDATED_SNIPPET = """
+import json, resource, sys, time
+t0, c0 = time.perf_counter(), time.process_time()
+import kinlog
+from kinlog.codegen import build
+from kinlog.translator import validate as V
+spent = {"validate": 0.0, "compile": 0.0, "validations": 0}
+def timed(mod, name, key):
+    orig = getattr(mod, name)
+    def f(*a, **k):
+        t = time.perf_counter()
+        try:
+            return orig(*a, **k)
+        finally:
+            spent[key] += time.perf_counter() - t
+            if key == "validate":
+                spent["validations"] += 1
+    setattr(mod, name, f)
+timed(V, "_run", "validate")
+timed(build, "compile_shared", "compile")
+timed(build, "compile_program", "compile")
+s = kinlog.synthesize(sys.argv[1], query=sys.argv[2])
+kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(json.dumps({"total": time.perf_counter() - t0, "cpu": time.process_time() - c0,
+                  "compiler_cpu": kids.ru_utime + kids.ru_stime, **spent,
+                  "maxrss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}))
+"""
+
+
 # --------------------------------------------------------------------------------------------------
 # report
 # --------------------------------------------------------------------------------------------------
@@ -526,7 +589,7 @@ def _f(x, fmt="{:.1f}"):
     return "-" if x is None else fmt.format(x)
 
 
-def report(rows, notes, synth, trees):
+def report(rows, notes, synth, trees, vtrees=()):
     L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
          f"{N_STATES} random states, median of batches)", ""]
     results = {}
@@ -566,6 +629,32 @@ def report(rows, notes, synth, trees):
         L += ["", f"python startup alone: {synth['python_startup']:.3f} s; top-level imports (cumulative s): " +
               ", ".join(f"{k} {v:.3f}" for k, v in synth["imports"].items()), ""]
         results["synth-warm"], results["synth-cold"] = synth["warm"][0], synth["cold"][0]
+    if vtrees:
+        L += ["## Synthesis as users run it: `kinlog.synthesize(tree.urdf, query=...)`, SHACL on, solver compiled", "",
+              "Each size: **cold** = RNEA in a fresh process with a fresh cache; **second** = ABA on the same URDF in "
+              "another fresh process sharing that cache (the robot's RDF and validation cached, the query validated "
+              "alone). Wall-clock s (this machine is shared: CPU s beside it); validate = inside pyshacl; compile = "
+              "the C compiler (wall s); maxrss = peak memory of the Python process.", "",
+              "| N | cold wall | cold CPU | validate | compile | maxrss MB | second wall | second CPU | second validate "
+              "| second / cold |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for t in vtrees:
+            c, o = t.get("cold", {}), t.get("second", {})
+            if "error" in c:
+                L.append(f"| {t['n']} | failed: {c['error'][-120:]} | | | | | | | | |")
+                continue
+            ratio = o["total"] / c["total"] if "total" in o else None
+            L.append(f"| {t['n']} | {c['total']:.2f} | {c['cpu']:.2f} | {c['validate']:.2f} | {c['compile']:.2f} | "
+                     f"{c['maxrss_mb']:.0f} | {_f(o.get('total'), '{:.2f}')} | {_f(o.get('cpu'), '{:.2f}')} | "
+                     f"{_f(o.get('validate'), '{:.2f}')} | {_f(ratio, '{:.2f}')} |")
+        ok = {t["n"]: t for t in vtrees if "total" in t.get("cold", {})}
+        if 100 in ok and 1000 in ok:
+            for key in ("total", "cpu"):
+                e = np.log(ok[1000]["cold"][key] / ok[100]["cold"][key]) / np.log(10.0)
+                L.append(f"\ngrowth exponent of the cold {key} 100 -> 1000 joints: {e:.2f}")
+            results["validated-exponent"] = np.log(ok[1000]["cold"]["total"] / ok[100]["cold"]["total"]) / np.log(10.0)
+        if 1000 in ok and "total" in ok[1000].get("second", {}):
+            results["validated-second-1000"] = ok[1000]["second"]["total"] / ok[1000]["cold"]["total"]
+        L.append("")
     if trees:
         L += ["## Synthetic N-joint trees (`pipeline.synthesize`, JSON-LD in -> C out, no SHACL; s)", "",
               "Each size in fresh processes sharing one fresh cache: **cold** = nothing cached (stages: facts = "
@@ -590,7 +679,7 @@ def report(rows, notes, synth, trees):
             L += ["", f"growth exponent of the cold total (log t / log N, {a['n']} -> {b['n']}): {exp:.2f} "
                   "(1 = linear; imports make small N look cheap)"]
         L.append("")
-    L += ["## Targets (issue 8)", "", "| target | measured | result |", "|---|---|---|"]
+    L += ["## Targets (issues 8 and 18)", "", "| target | measured | result |", "|---|---|---|"]
     for key, desc, limit, unit in TARGETS:
         if key in results:
             v = results[key]
@@ -609,21 +698,25 @@ def main(argv=None):
     ap.add_argument("--cases", help="comma-separated case names")
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--trees", default="100,200,500,1000")
+    ap.add_argument("--validated-trees", default="100,1000,2000",
+                    help="tree sizes for the headline: kinlog.synthesize with its defaults (validated, compiled)")
     ap.add_argument("--validate-trees-upto", type=int, default=100,
                     help="also time cold SHACL validation for trees up to this size (it is slow)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    rows, notes, synth, trees = [], [], None, []
+    rows, notes, synth, trees, vtrees = [], [], None, [], []
     if args.only in (None, "solvers"):
         rows, notes = bench_solvers(args)
     if args.only in (None, "synth"):
         log("bench: synthesis speed (Gen3 RNEA, cold/warm)")
         synth = bench_synth_gen3(args.quick)
         sizes = [int(x) for x in args.trees.split(",")]
+        vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
-    text = report(rows, notes, synth, trees)
+    text = report(rows, notes, synth, trees, vtrees)
     (OUT / "report.md").write_text(text)
-    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "notes": notes},
+    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "vtrees": vtrees,
+                                                  "notes": notes},
                                                  indent=1, default=str))
     print(text)
     return 0

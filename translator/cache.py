@@ -107,15 +107,103 @@ def load(paths, extra_context_map=None):
 
 
 def validated(loaded):
-    """translator/validate.py validate, remembered by the digest of the shapes and the graph: a graph
-    that conformed once is not validated again. Only conforming results are stored."""
-    from kinlog.translator.validate import digest, shapes_files, validate
+    """translator/validate.py validate, split in two so a robot is validated once whatever is asked of it.
+
+    - The model files (every file but the query's) are validated alone, remembered by the digest of
+      the shapes and of their graph (what their content means): a new query on a robot validated
+      before does not validate the robot again.
+    - The query file's nodes are then validated alone (validate.py focus_nodes), on the query's triples
+      and what its shapes read from the robot: the triples about each node the query names (sh:class
+      reads their types).
+    Together they say what validating the union says when the query file is a query only: its subjects
+    are its own (no model node gets a triple from it) and typed only as query-vocabulary classes (so no
+    model shape's pattern can match them). Otherwise the union is validated as before. Either part that
+    does not conform validates the union, so the error (first violation and count) is the one the union
+    gives. Only conforming results are stored."""
+    from kinlog.translator.validate import conforms, digest, shapes_files, validate
     shapes = shapes_files()
+    query_files, focus = _query_part(loaded)
+    if not query_files:
+        return _validated_union(loaded, shapes)
+    model = subset(loaded, [f for f in loaded.files if f not in query_files])
+    stamp = kpaths.cache_dir("shacl") / ("models-" + digest(model, shapes))
+    if not stamp.exists():
+        if not conforms(model, shapes):
+            validate(loaded, shapes)            # raises the union's error
+        write_entry(stamp, json.dumps({"conforms": True}))
+    if not conforms(_query_graph(loaded, query_files), shapes, focus_nodes=focus):
+        validate(loaded, shapes)
+        # the union conforms although the query part alone did not (a shape reads more of the robot
+        # than the triples about the nodes the query names): the union's verdict stands
+    return None
+
+
+def _validated_union(loaded, shapes):
+    from kinlog.translator.validate import digest, validate
     stamp = kpaths.cache_dir("shacl") / digest(loaded, shapes)
     if stamp.exists():
         return
     validate(loaded, shapes)
     write_entry(stamp, json.dumps({"conforms": True}))
+
+
+# Classes a query file may type its nodes as (what pipeline.write_query emits and models/queries use).
+QUERY_CLASSES = ("https://w3id.org/kinlog/vocab#Query",
+                 "https://comp-rob2b.github.io/metamodels/geometry/coordinates#AccelerationTwistCoordinate")
+
+
+def _query_part(loaded):
+    """(the query files, their typed nodes): the files with a kl:Query whose subjects no other file
+    states anything about and whose typed nodes are of QUERY_CLASSES only; ((), ()) when there is no such
+    split (then the union is validated)."""
+    from rdflib import RDF, URIRef
+    subjects = {}                                   # file -> its subjects
+    for (s, _p, _o), (f, _g) in loaded.origin.items():
+        subjects.setdefault(f, set()).add(s)
+    query_type = URIRef(QUERY_CLASSES[0])
+    files = [f for f in loaded.files
+             if any(query_type in loaded.triples.objects(s, RDF.type) for s in subjects.get(f, ()))]
+    if not files or len(files) == len(loaded.files):
+        return (), ()
+    mine = set().union(*(subjects.get(f, set()) for f in files))
+    others = set().union(*(subjects.get(f, set()) for f in loaded.files if f not in files))
+    if mine & others:
+        return (), ()
+    focus = []
+    allowed = {URIRef(c) for c in QUERY_CLASSES}
+    for s in sorted(mine, key=str):
+        types = set(loaded.triples.objects(s, RDF.type))
+        if types - allowed:
+            return (), ()
+        if types:
+            if not isinstance(s, URIRef):          # pyshacl's focus_nodes takes IRIs
+                return (), ()
+            focus.append(s)
+    return files, focus
+
+
+def subset(loaded, files):
+    """A Loaded of the triples the given files state (the first file to state a triple keeps it)."""
+    from kinlog.translator.load import Loaded
+    keep = {Path(f) for f in files}
+    out = Loaded()
+    out.files = [f for f in loaded.files if f in keep]
+    for t, loc in loaded.origin.items():
+        if loc[0] in keep:
+            out.triples.add(t)
+            out.origin[t] = loc
+    return out
+
+
+def _query_graph(loaded, query_files):
+    """The query files' triples and, for every node they name, the triples about it."""
+    out = subset(loaded, query_files)
+    named = {o for s, p, o in list(out.triples)}
+    for t, loc in loaded.origin.items():
+        if t[0] in named and loc[0] not in query_files:
+            out.triples.add(t)
+            out.origin[t] = loc
+    return out
 
 
 def facts_for(paths, extra_context_map=None, validate_models=True):

@@ -96,15 +96,8 @@ def validate(loaded, shapes=None):
     shapes = shapes_files() if shapes is None else shapes
     if not shapes:
         return
-    import pyshacl  # slow import; only on a cache miss
-
-    sg = Graph()
-    for f in shapes:
-        sg.parse(f, format="turtle")
-    with _SPARQL_PARSE_CACHE:
-        conforms, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
-                                                   advanced=True, allow_warnings=True)
-    if not conforms:
+    ok, report = _run(loaded, shapes)
+    if not ok:
         problems = []
         for r in sorted(report.subjects(RDF.type, SH.ValidationResult), key=str):
             sev = report.value(r, SH.resultSeverity)
@@ -123,3 +116,25 @@ def validate(loaded, shapes=None):
             more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
             raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "")
                              + _detail(loaded, node, path, value, file) + more)
+
+
+def conforms(loaded, shapes=None, focus_nodes=None):
+    """Whether the graph conforms (Warnings do not count), checking only `focus_nodes` when given
+    (pyshacl's focus_nodes: those nodes against the shapes that target them)."""
+    shapes = shapes_files() if shapes is None else shapes
+    if not shapes or focus_nodes is not None and not focus_nodes:
+        return True
+    return _run(loaded, shapes, focus_nodes)[0]
+
+
+def _run(loaded, shapes, focus_nodes=None):
+    import pyshacl  # slow import; only on a cache miss
+
+    sg = Graph()
+    for f in shapes:
+        sg.parse(f, format="turtle")
+    extra = {"focus_nodes": list(focus_nodes)} if focus_nodes else {}
+    with _SPARQL_PARSE_CACHE:
+        ok, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
+                                             advanced=True, allow_warnings=True, inplace=True, **extra)
+    return ok, report
