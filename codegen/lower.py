@@ -21,6 +21,12 @@ UNITS = {
 }
 
 
+def _wrapped(names, per_line=16):
+    """An output's joint names for the header comment, per_line to a line: no line of the header may grow
+    with the model (a compiler reads C99 lines and literals of up to 4095 characters)."""
+    return ",\n *        ".join(", ".join(names[i:i + per_line]) for i in range(0, len(names), per_line))
+
+
 def _fmt(x):
     return repr(float(x))
 
@@ -116,6 +122,7 @@ def lower(ir):
                 out_joint[n] = f"out->{arr}[{k}]"
             outputs.append({"name": arr, "size": len(names), "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
+                            "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": UNITS[variables[names[0][1]]["quantity"]]})
             offset += len(names)

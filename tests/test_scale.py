@@ -113,24 +113,27 @@ def _drop_first(doc, key):
     raise AssertionError(f"no {key} in the document")
 
 
-def test_large_tree_c_has_no_overlong_line_or_string(tmp_path, monkeypatch):
-    """C99 guarantees string literals of 4095 characters; the demo's printf format used to hold one
-    conversion per output value (about 500 joints broke the build). A 600-joint tree's generated files
-    (solver, header, demo) have every line, hence every literal, shorter."""
+def test_large_tree_c_has_no_line_growing_with_the_model(tmp_path, monkeypatch):
+    """C99 guarantees lines and string literals of 4095 characters; the demo's printf format held one
+    conversion per output value and the header's comment one name per joint (about 500 and 700 joints
+    broke the build). A 150-joint tree's C (solver, header, demo) has no line over 300 characters: a line
+    growing by a few characters per joint would be over 600 here, so this fails on the old templates."""
     monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
     sys.path.insert(0, str(ROOT / "bench"))
     from gentree import write_tree_urdf
     from kinlog import pipeline
     from kinlog.translator.urdf import import_urdf
-    n = 600
+    n = 150
     files = import_urdf(write_tree_urdf(tmp_path / "t.urdf", n, seed=3), tmp_path / "model")
     models = [f for f in files if "queries" not in f.parts]
     query = next(f for f in files if f.name.endswith("-rnea.jsonld"))
     syn = pipeline.synthesize(models, query, robot="tree", query="rnea", validate_models=False)
-    assert syn.ir["nv"] if "nv" in syn.ir else True
-    for name, text in syn.files.items():
+    c_files = {k: t for k, t in syn.files.items() if k.endswith((".c", ".h"))}
+    assert len(c_files) >= 3
+    for name, text in c_files.items():
         longest = max(text.splitlines(), key=len)
-        assert len(longest) < 4095, f"{name}: a line of {len(longest)} characters"
-    demo = syn.files["tree_rnea_demo.c"] if "tree_rnea_demo.c" in syn.files else next(
-        t for k, t in syn.files.items() if k.endswith("_demo.c"))
+        assert len(longest) < 300, f"{name}: a line of {len(longest)} characters"
+    demo = next(t for k, t in c_files.items() if k.endswith("_demo.c"))
     assert f"i < {n}" in demo            # the torques are printed by a loop over all n joints
+    header = next(t for k, t in c_files.items() if k.endswith(".h"))
+    assert all(j["name"] in header for j in syn.ir["joints"])   # every joint still named in the header
