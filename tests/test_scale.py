@@ -116,14 +116,15 @@ def _drop_first(doc, key):
 def test_large_tree_c_has_no_line_growing_with_the_model(tmp_path, monkeypatch):
     """C99 guarantees lines and string literals of 4095 characters; the demo's printf format held one
     conversion per output value and the header's comment one name per joint (about 500 and 700 joints
-    broke the build). A 150-joint tree's C (solver, header, demo) has no line over 300 characters: a line
-    growing by a few characters per joint would be over 600 here, so this fails on the old templates."""
+    broke the build). A 200-joint tree's C (solver, header, demo) has no line over 1000 characters (a
+    constant of 12 doubles is the longest fixed line, ~400); the old lines, ~6 characters per joint, were
+    ~1200 here, so this fails on the old templates."""
     monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
     sys.path.insert(0, str(ROOT / "bench"))
     from gentree import write_tree_urdf
     from kinlog import pipeline
     from kinlog.translator.urdf import import_urdf
-    n = 150
+    n = 200
     files = import_urdf(write_tree_urdf(tmp_path / "t.urdf", n, seed=3), tmp_path / "model")
     models = [f for f in files if "queries" not in f.parts]
     query = next(f for f in files if f.name.endswith("-rnea.jsonld"))
@@ -132,7 +133,7 @@ def test_large_tree_c_has_no_line_growing_with_the_model(tmp_path, monkeypatch):
     assert len(c_files) >= 3
     for name, text in c_files.items():
         longest = max(text.splitlines(), key=len)
-        assert len(longest) < 300, f"{name}: a line of {len(longest)} characters"
+        assert len(longest) < 1000, f"{name}: a line of {len(longest)} characters"
     demo = next(t for k, t in c_files.items() if k.endswith("_demo.c"))
     assert f"i < {n}" in demo            # the torques are printed by a loop over all n joints
     header = next(t for k, t in c_files.items() if k.endswith(".h"))

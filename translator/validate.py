@@ -64,7 +64,8 @@ def _sparql_parse_cache():
             cache = local.__dict__.setdefault("cache", {})
             key = (q, base, tuple(sorted((initNs or {}).items())))
             if key not in cache:
-                cache[key] = translateQuery(parseQuery(q), base, initNs)
+                with _written_order():
+                    cache[key] = translateQuery(parseQuery(q), base, initNs)
             q = cache[key]
         return orig(proc, q, initBindings, initNs, base, DEBUG)
 
@@ -72,6 +73,29 @@ def _sparql_parse_cache():
 
 
 _SPARQL_PARSE_CACHE = ScopedPatch(_sparql_parse_cache)
+
+_ORDER_LOCK = __import__("threading").Lock()
+
+
+class _written_order:
+    """Translate a shape's query with its triple patterns in the order written.
+
+    Why: rdflib orders a group's patterns by how many variables each has when the query is translated,
+    before pyshacl binds $this, so `?b a geom:RigidBody ; geom:simplices ?p` starts from every rigid body
+    and each focus node's check costs the size of the robot (validation grew as N^2). The shapes write
+    each pattern after the one that binds its variables ($this first, then what it reaches), which is
+    an index lookup per step. The order of a conjunction does not change its answers."""
+
+    def __enter__(self):
+        from rdflib.plugins.sparql import algebra
+        _ORDER_LOCK.acquire()
+        self._orig, algebra.reorderTriples = algebra.reorderTriples, list
+        return self
+
+    def __exit__(self, *exc):
+        from rdflib.plugins.sparql import algebra
+        algebra.reorderTriples = self._orig
+        _ORDER_LOCK.release()
 
 
 def _detail(loaded, node, path, value, file):
