@@ -64,7 +64,8 @@ def _sparql_parse_cache():
             cache = local.__dict__.setdefault("cache", {})
             key = (q, base, tuple(sorted((initNs or {}).items())))
             if key not in cache:
-                cache[key] = translateQuery(parseQuery(q), base, initNs)
+                with _written_order():
+                    cache[key] = translateQuery(parseQuery(q), base, initNs)
             q = cache[key]
         return orig(proc, q, initBindings, initNs, base, DEBUG)
 
@@ -72,6 +73,29 @@ def _sparql_parse_cache():
 
 
 _SPARQL_PARSE_CACHE = ScopedPatch(_sparql_parse_cache)
+
+_ORDER_LOCK = __import__("threading").Lock()
+
+
+class _written_order:
+    """Translate a shape's query with its triple patterns in the order written.
+
+    Why: rdflib orders a group's patterns by how many variables each has when the query is translated,
+    before pyshacl binds $this, so `?b a geom:RigidBody ; geom:simplices ?p` starts from every rigid body
+    and each focus node's check costs the size of the robot (validation grew as N^2). The shapes write
+    each pattern after the one that binds its variables ($this first, then what it reaches), which is
+    an index lookup per step. The order of a conjunction does not change its answers."""
+
+    def __enter__(self):
+        from rdflib.plugins.sparql import algebra
+        _ORDER_LOCK.acquire()
+        self._orig, algebra.reorderTriples = algebra.reorderTriples, list
+        return self
+
+    def __exit__(self, *exc):
+        from rdflib.plugins.sparql import algebra
+        algebra.reorderTriples = self._orig
+        _ORDER_LOCK.release()
 
 
 def _detail(loaded, node, path, value, file):
@@ -96,15 +120,8 @@ def validate(loaded, shapes=None):
     shapes = shapes_files() if shapes is None else shapes
     if not shapes:
         return
-    import pyshacl  # slow import; only on a cache miss
-
-    sg = Graph()
-    for f in shapes:
-        sg.parse(f, format="turtle")
-    with _SPARQL_PARSE_CACHE:
-        conforms, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
-                                                   advanced=True, allow_warnings=True)
-    if not conforms:
+    ok, report = _run(loaded, shapes)
+    if not ok:
         problems = []
         for r in sorted(report.subjects(RDF.type, SH.ValidationResult), key=str):
             sev = report.value(r, SH.resultSeverity)
@@ -123,3 +140,25 @@ def validate(loaded, shapes=None):
             more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
             raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "")
                              + _detail(loaded, node, path, value, file) + more)
+
+
+def conforms(loaded, shapes=None, focus_nodes=None):
+    """Whether the graph conforms (Warnings do not count), checking only `focus_nodes` when given
+    (pyshacl's focus_nodes: those nodes against the shapes that target them)."""
+    shapes = shapes_files() if shapes is None else shapes
+    if not shapes or focus_nodes is not None and not focus_nodes:
+        return True
+    return _run(loaded, shapes, focus_nodes)[0]
+
+
+def _run(loaded, shapes, focus_nodes=None):
+    import pyshacl  # slow import; only on a cache miss
+
+    sg = Graph()
+    for f in shapes:
+        sg.parse(f, format="turtle")
+    extra = {"focus_nodes": list(focus_nodes)} if focus_nodes else {}
+    with _SPARQL_PARSE_CACHE:
+        ok, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
+                                             advanced=True, allow_warnings=True, inplace=True, **extra)
+    return ok, report
