@@ -20,6 +20,14 @@ class QueryError(KinlogError):
     """A query that cannot be answered for the given robot (unknown solver, output not in the model)."""
 
 
+class CallError(KinlogError, TypeError):
+    """A solver called with inputs it does not take, lacks, or cannot read as real numbers."""
+
+
+class ShapeError(KinlogError, ValueError):
+    """A solver input of the wrong shape, or batch inputs of different lengths."""
+
+
 class BuildError(KinlogError):
     """The C compiler rejected generated code (a kinlog bug, not a user error)."""
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from kinlog import native, pipeline
 from kinlog.base import atomic
-from kinlog.base.errors import KinlogError, QueryError
+from kinlog.base.errors import CallError, KinlogError, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
 
 
@@ -57,25 +57,25 @@ class Solver:
         """The same call through ctypes, where the compiled entry point could not be built."""
         del threads                     # one C call for the whole batch
         if len(arrays) > len(self.inputs):
-            raise TypeError(f"{self.name} takes at most {len(self.inputs)} inputs in order")
+            raise CallError(f"{self.name} takes at most {len(self.inputs)} inputs in order")
         given = dict(zip(self.inputs, arrays))
         for k, v in named.items():
             if k not in self.inputs:
-                raise TypeError(f"{self.name} takes the inputs {tuple(self.inputs)} (and threads=); not {k!r}")
+                raise CallError(f"{self.name} takes the inputs {tuple(self.inputs)} (and threads=); not {k!r}")
             given[k] = v
         rows, keep = None, []
         for name, size in self._sizes:
             if name not in given:
-                raise TypeError(f"{self.name} needs input {name} ({size} values, or (N, {size}) for a batch)")
+                raise CallError(f"{self.name} needs input {name} ({size} values, or (N, {size}) for a batch)")
             a = np.asarray(given[name])
             if a.dtype.kind not in "fiub":
-                raise TypeError(f"{self.name}: {name} must hold real numbers (float64), not dtype {a.dtype}")
+                raise CallError(f"{self.name}: {name} must hold real numbers (float64), not dtype {a.dtype}")
             a = np.ascontiguousarray(a, dtype=np.float64)
             if a.shape not in ((size,),) and not (a.ndim == 2 and a.shape[1] == size):
-                raise ValueError(f"{self.name}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
+                raise ShapeError(f"{self.name}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
             r = -1 if a.ndim == 1 else a.shape[0]
             if rows is not None and r != rows:
-                raise ValueError(f"{self.name}: {name} has {r} rows but {self.inputs[0]} has {rows} (-1: one state); "
+                raise ShapeError(f"{self.name}: {name} has {r} rows but {self.inputs[0]} has {rows} (-1: one state); "
                                  "all inputs are one state or all a batch of the same N")
             rows = r
             keep.append(a)

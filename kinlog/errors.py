@@ -1,2 +1,3 @@
 """kinlog's errors and warnings (defined on the ground floor, kinlog.base.errors, for every layer)."""
-from kinlog.base.errors import BuildError, KinlogError, KinlogWarning, ModelError, QueryError  # noqa: F401
+from kinlog.base.errors import (BuildError, CallError, KinlogError, KinlogWarning, ModelError,  # noqa: F401
+                                QueryError, ShapeError)

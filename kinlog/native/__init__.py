@@ -14,7 +14,7 @@ import warnings
 from pathlib import Path
 
 from kinlog.base import atomic
-from kinlog.base.errors import KinlogWarning
+from kinlog.base.errors import CallError, KinlogWarning, ShapeError
 from kinlog.base.paths import cache_dir
 
 SOURCE = Path(__file__).resolve().parent / "call.c"
@@ -43,6 +43,7 @@ def _build():
     spec = importlib.util.spec_from_file_location("kinlog_native", so)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
+    module.set_errors(CallError, ShapeError)
     return module
 
 

@@ -19,6 +19,10 @@
 
 #define MAX_IO 64
 
+/* kinlog.base.errors.CallError and ShapeError (subclasses of TypeError and ValueError), set by
+ * kinlog/native/__init__.py through set_errors(); the builtins until then. */
+static PyObject *CallErr, *ShapeErr;
+
 typedef void (*ffi_fn)(size_t n, const double *const *in, double *out);
 
 typedef struct {
@@ -66,7 +70,7 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     if (PyArray_Check(obj)) {
         char kind = PyArray_DESCR((PyArrayObject *)obj)->kind;
         if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
-            PyErr_Format(PyExc_TypeError, "%U: %U must hold real numbers (float64), not dtype %R",
+            PyErr_Format(CallErr, "%U: %U must hold real numbers (float64), not dtype %R",
                          self->name, self->in_names[k], (PyObject *)PyArray_DESCR((PyArrayObject *)obj));
             return NULL;
         }
@@ -81,7 +85,7 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     if (a == NULL) {
         PyObject *type, *value, *tb;
         PyErr_Fetch(&type, &value, &tb);
-        PyErr_Format(PyExc_TypeError, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
+        PyErr_Format(CallErr, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
                      self->name, self->in_names[k], size, size, value ? value : Py_None);
         Py_XDECREF(type); Py_XDECREF(value); Py_XDECREF(tb);
         return NULL;
@@ -96,7 +100,7 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     }
     {
         PyObject *shape = PyObject_GetAttrString((PyObject *)a, "shape");
-        PyErr_Format(PyExc_ValueError, "%U: %U has shape %S, expected (%zd,) or (N, %zd)",
+        PyErr_Format(ShapeErr, "%U: %U has shape %S, expected (%zd,) or (N, %zd)",
                      self->name, self->in_names[k], shape, size, size);
         Py_XDECREF(shape);
     }
@@ -118,7 +122,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
     PyArrayObject *buffer = NULL;
 
     if (nargs > self->n_in) {
-        PyErr_Format(PyExc_TypeError, "%U takes at most %zd inputs in order, got %zd", self->name, self->n_in, nargs);
+        PyErr_Format(CallErr, "%U takes at most %zd inputs in order, got %zd", self->name, self->n_in, nargs);
         return NULL;
     }
     for (k = 0; k < nargs; ++k) given[k] = args[k];
@@ -128,7 +132,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
         for (k = 0; k < self->n_in; ++k) {
             if (key == self->in_names[k] || PyUnicode_Compare(key, self->in_names[k]) == 0) {
                 if (given[k]) {
-                    PyErr_Format(PyExc_TypeError, "%U: %U given twice", self->name, key);
+                    PyErr_Format(CallErr, "%U: %U given twice", self->name, key);
                     return NULL;
                 }
                 given[k] = args[nargs + j];
@@ -144,7 +148,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
             PyObject *names = PyTuple_New(self->n_in);
             if (names) {
                 for (k = 0; k < self->n_in; ++k) { Py_INCREF(self->in_names[k]); PyTuple_SET_ITEM(names, k, self->in_names[k]); }
-                PyErr_Format(PyExc_TypeError, "%U takes the inputs %R (and threads=); not %R", self->name, names, key);
+                PyErr_Format(CallErr, "%U takes the inputs %R (and threads=); not %R", self->name, names, key);
                 Py_DECREF(names);
             }
             return NULL;
@@ -154,21 +158,21 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
         threads = PyLong_AsSsize_t(threads_obj);
         if (threads == -1 && PyErr_Occurred()) return NULL;
         if (threads < 1) {
-            PyErr_Format(PyExc_ValueError, "%U: threads must be at least 1, got %zd", self->name, threads);
+            PyErr_Format(ShapeErr, "%U: threads must be at least 1, got %zd", self->name, threads);
             return NULL;
         }
     }
     for (k = 0; k < self->n_in; ++k) {
         Py_ssize_t r;
         if (!given[k]) {
-            PyErr_Format(PyExc_TypeError, "%U needs input %U (%zd values, or (N, %zd) for a batch)",
+            PyErr_Format(CallErr, "%U needs input %U (%zd values, or (N, %zd) for a batch)",
                          self->name, self->in_names[k], self->in_size[k], self->in_size[k]);
             goto done;
         }
         arr[k] = as_input(self, k, given[k], &r);
         if (!arr[k]) goto done;
         if (rows != -2 && r != rows) {
-            PyErr_Format(PyExc_ValueError, "%U: %U has %zd rows but %U has %zd (-1: one state); all inputs are "
+            PyErr_Format(ShapeErr, "%U: %U has %zd rows but %U has %zd (-1: one state); all inputs are "
                          "one state or all a batch of the same N", self->name, self->in_names[k], r,
                          self->in_names[0], rows);
             goto done;
@@ -281,7 +285,7 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     if (!PyArg_ParseTuple(args, "KUO!O!n", &address, &name, &PyTuple_Type, &inputs, &PyTuple_Type, &outputs, &out_size))
         return NULL;
     if (PyTuple_GET_SIZE(inputs) > MAX_IO || PyTuple_GET_SIZE(outputs) > MAX_IO) {
-        PyErr_Format(PyExc_ValueError, "%U: more than %d inputs or outputs", name, MAX_IO);
+        PyErr_Format(ShapeErr, "%U: more than %d inputs or outputs", name, MAX_IO);
         return NULL;
     }
     c = PyObject_New(Caller, &CallerType);
@@ -311,7 +315,20 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     return (PyObject *)c;
 }
 
+static PyObject *set_errors(PyObject *mod, PyObject *args)
+{
+    PyObject *call, *shape;
+    (void)mod;
+    if (!PyArg_ParseTuple(args, "OO", &call, &shape)) return NULL;
+    Py_INCREF(call);
+    Py_INCREF(shape);
+    Py_XSETREF(CallErr, call);
+    Py_XSETREF(ShapeErr, shape);
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
+    { "set_errors", set_errors, METH_VARARGS, "set_errors(call_error, shape_error): the exception types raised" },
     { "caller", make_caller, METH_VARARGS, "caller(address, name, inputs, outputs, out_size) -> Caller" },
     { NULL, NULL, 0, NULL },
 };
@@ -322,6 +339,8 @@ PyMODINIT_FUNC PyInit_kinlog_native(void)
 {
     PyObject *m;
     import_array();
+    if (!CallErr) { Py_INCREF(PyExc_TypeError); CallErr = PyExc_TypeError; }
+    if (!ShapeErr) { Py_INCREF(PyExc_ValueError); ShapeErr = PyExc_ValueError; }
     if (PyType_Ready(&CallerType) < 0) return NULL;
     m = PyModule_Create(&module);
     return m;
