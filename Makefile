@@ -7,7 +7,10 @@ ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
+# solo12 and talos also with a floating base (a free flyer from the world to the root link): <robot>-ff-<query>.
+FF_ROBOTS := solo12 talos
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
+           $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
 
 .PHONY: all demo test deps venv list check-targets clean bench case-study $(TARGETS) $(addsuffix -proofs,$(TARGETS))

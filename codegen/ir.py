@@ -147,6 +147,13 @@ def build_ir(model, fb, robot, query):
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
     joint_index = {j: i for i, j in enumerate(joints)}
+    # Each joint's slice of q (nq coordinates) and of qd, qdd, tau (nv): 1, 1 for a one-DoF joint, 7, 6
+    # for a free flyer (Pinocchio's layout: joints in this order, slices back to back).
+    dof = {j: (nq, nv) for j, nq, nv in model.get("joint_dof")}
+    idx_q, idx_v, at_q, at_v = {}, {}, 0, 0
+    for j in joints:
+        idx_q[j], idx_v[j] = at_q, at_v
+        at_q, at_v = at_q + dof.get(j, (1, 1))[0], at_v + dof.get(j, (1, 1))[1]
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
@@ -166,6 +173,7 @@ def build_ir(model, fb, robot, query):
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = namer[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
+            entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
         if role == "constant":
@@ -203,7 +211,9 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i} for i, j in enumerate(joints)],
+        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i, "nq": dof.get(j, (1, 1))[0],
+                    "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
+                   for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],
@@ -254,7 +264,10 @@ MESSAGES = {
     "unknown_frame": "joint names an attachment {d} that is not a frame in the model",
     "attachment_count": "joint must be between exactly 2 frames, has {d}",
     "missing_origin_offset": "joint's origin-offset does not relate the origins of its two attachment frames",
-    "unknown_kind": "joint is neither revolute nor prismatic",
+    "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer",
+    "free_flyer_axis": "free-flyer joint has a common axis; a free flyer has six DoF and no axis",
+    "free_flyer_reversed": "free-flyer joint is walked from its child to its parent; its parent side must face the root",
+    "free_flyer_drivers": "hybrid dynamics (motion drivers) does not support a free-flyer joint yet",
     "joint_within_body": "joint connects two frames of the same body {d}",
     "frame_in_two_bodies": "frame belongs to two bodies (also {d})",
     "two_roots": "is one of {d} root frames (frames no pose or joint leads to); exactly one is needed",

@@ -15,10 +15,26 @@ UNITS = {
     "joint_velocity": "rad/s or m/s",
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
+    "cholesky_factor": "Cholesky factor of a 6x6 articulated inertia (lower triangle, row-major)",
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
 }
+# A free flyer's slices (Pinocchio's JointModelFreeFlyer), appended to the units above when there is one.
+FREE_UNITS = {
+    "joint_position": "; a free flyer: [x, y, z (m), qx, qy, qz, qw] (position, then quaternion)",
+    "joint_velocity": "; a free flyer: [linear (m/s); angular (rad/s)] in its child frame",
+    "joint_acceleration": "; a free flyer: [linear (m/s^2); angular (rad/s^2)] in its child frame",
+    "joint_force": "; a free flyer: [force (N); torque (N m)] in its child frame",
+}
+FREE_DOC = [
+    "A free flyer (a floating base) has Pinocchio's JointModelFreeFlyer layout, so vectors pass between",
+    "the two unchanged: its slice of q is [x, y, z, qx, qy, qz, qw], the position (m) of its child frame",
+    "in its parent frame and the orientation as a quaternion, scalar last; its slices of qd and qdd are",
+    "[linear; angular] velocity (acceleration) of the child frame relative to the parent, in child-frame",
+    "axes; its slice of tau is the wrench [force; torque] on the child, in child-frame axes. A quaternion",
+    "that is not of unit length is normalised (R is that of q/|q|); a zero quaternion gives NaN.",
+]
 
 
 def _fmt(x):
@@ -92,17 +108,43 @@ def _sincos_calls(angles):
     return calls
 
 
+FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
+               "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free"}
+
+
+def _joint_doc(joints, free):
+    """The header's joint list: the index into every joint array; with a free flyer, each joint's
+    slices of q and of qd/qdd/tau."""
+    if not free:
+        return [f"[{j['index']}] {j['name']} ({j['kind']}) <{j['iri']}>" for j in joints]
+    out = []
+    for j in joints:
+        if j.get("nv", 1) == 1:
+            out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {j['name']} ({j['kind']}) <{j['iri']}>")
+        else:
+            out.append(f"q[{j['idx_q']}..{j['idx_q'] + j['nq'] - 1}], qd/qdd/tau[{j['idx_v']}..{j['idx_v'] + j['nv'] - 1}]: "
+                       f"{j['name']} (free flyer) <{j['iri']}>")
+    return out
+
+
 def lower(ir):
     fn = ir["function"]
     nj = len(ir["joints"])
     variables = ir["variables"]
+    # q holds nq coordinates, qd, qdd and tau nv (nq = nv = nj without a free flyer)
+    nq = sum(j.get("nq", 1) for j in ir["joints"])
+    nv = sum(j.get("nv", 1) for j in ir["joints"])
+    free = any(j["kind"] == "free" for j in ir["joints"])
+
+    def units(quantity):
+        return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "")
 
     # The interface: input arrays in a fixed order, then one output struct.
     inputs = []
     for arr in JOINT_ARRAYS:
         if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
-            inputs.append({"name": arr, "size": nj,
-                           "doc": UNITS[next(k for k, a in JOINT_QUANTITY.items() if a == arr)]})
+            inputs.append({"name": arr, "size": nq if arr == "q" else nv,
+                           "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr))})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"])})
@@ -112,13 +154,16 @@ def lower(ir):
         names = sorted((v["index"], n) for n, v in variables.items()
                        if v["role"] == "output" and JOINT_QUANTITY.get(v["quantity"]) == arr)
         if names:
-            for k, (_i, n) in enumerate(names):
-                out_joint[n] = f"out->{arr}[{k}]"
-            outputs.append({"name": arr, "size": len(names), "offset": offset,
+            k = 0           # the joints' slices back to back (a free flyer's is 6 long)
+            for _i, n in names:
+                size = variables[n]["size"]
+                out_joint[n] = f"out->{arr}[{k}]" if size == 1 else f"(out->{arr} + {k})"
+                k += size
+            outputs.append({"name": arr, "size": k, "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
                             "quantity": variables[names[0][1]]["quantity"],
-                            "doc": UNITS[variables[names[0][1]]["quantity"]]})
-            offset += len(names)
+                            "doc": units(variables[names[0][1]]["quantity"])})
+            offset += k
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
@@ -132,7 +177,9 @@ def lower(ir):
         if name in out_joint:
             return out_joint[name]
         if "index" in v and v["role"] == "input":
-            return f"{JOINT_QUANTITY[v['quantity']]}[{v['index']}]"
+            at = v.get("at", v["index"])
+            arr = JOINT_QUANTITY[v["quantity"]]
+            return f"{arr}[{at}]" if v["size"] == 1 else f"({arr} + {at})"
         if v["role"] == "output":
             return f"out->{name}"
         if v["role"] == "input":
@@ -158,7 +205,11 @@ def lower(ir):
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
-        if "kind" in var:
+        if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
+            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "free", "", "", ""
+            if c["operator"] in FREE_MACROS:
+                step["macro"] = FREE_MACROS[c["operator"]]
+        elif "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]
             step["kind"] = var["kind"]
@@ -190,9 +241,11 @@ def lower(ir):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
             qvar = c["args"]["q"]
-            if var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
+            if var["kind"] == "free":
+                step["motion"], step["motion_arg"] = "free", a["q"]
+            elif var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
                     and "index" in variables[qvar]:
-                i = variables[qvar]["index"]
+                i = variables[qvar]["at"]
                 trig.add(i)
                 step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
@@ -205,8 +258,9 @@ def lower(ir):
             # recompute the parent from a and C's literals instead of reading it back, so the joint
             # motion works on values the compiler still holds (it CSEs them with the earlier step);
             # reading the just-stored pose back made the every-frame FPK ~20 % slower
+            general = var["kind"] == "free" or var["axis"]["axis"] == "general"
             src = literal_pose.get(c["args"]["parent"]) if var.get("offset") == "identity" \
-                and var["axis"]["axis"] != "general" else None
+                and not general else None
             if var.get("offset") == "identity" and src is None:
                 step["macro"] = "pose_joint_origin"
             else:           # out = (parent . C) . J(q), C as literals, then J(q) in place
@@ -216,7 +270,7 @@ def lower(ir):
                     del step["a"]["offset"]
                 else:
                     step["exprs"] = compose_literal(lv(src[0]), variables[src[1]]["init"])
-                if var["axis"]["axis"] != "general":    # fused: the temporaries, then the motion
+                if not general:    # fused: the temporaries, then the motion
                     step["macro"] = "pose_joint_fused" if "c" in step or var["kind"] != "revolute" \
                         else "pose_joint_fused_q"
                     step["temps"] = step.pop("exprs")
@@ -248,6 +302,7 @@ def lower(ir):
 
     return {
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": FREE_DOC if free else [],
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
@@ -261,7 +316,7 @@ def lower(ir):
 
 def interface(ctx):
     """What the Python wrapper needs to call the library: argument order and output layout."""
-    return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]],
+    return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]], "nq": ctx["nq"], "nv": ctx["nv"],
             "joint_iris": [j["iri"] for j in ctx["joints"]],
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
             "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}

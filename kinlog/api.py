@@ -96,7 +96,7 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True):
+               cache=True, floating_base=False):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -104,6 +104,11 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
+    floating_base: put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a
+        world frame and the model's root frame, and make the world the query's root. q then starts with
+        the base pose [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity
+        (acceleration) in the base frame, tau with the base wrench [force; torque] in the base frame.
+        Gravity defaults to (0, 0, -9.81) in the world frame; a mounting of the model is ignored.
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -112,6 +117,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
             raise KinlogError(f"{m}: no such file")
     key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
                                                     str(root), json.dumps(context_map, sort_keys=True, default=str)]
+    if floating_base:
+        key_parts.append("floating-base")
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -124,13 +131,13 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     if not named:
         if not q.exists():
             raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None:
-            raise QueryError("outputs=, gravity= and root= apply to a named query (fpk, rnea, ...); "
+        if outputs or gravity is not None or root is not None or floating_base:
+            raise QueryError("outputs=, gravity=, root= and floating_base= apply to a named query (fpk, rnea, ...); "
                              f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity)
+                   outputs, gravity, floating_base)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
@@ -144,13 +151,20 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     return Solver(target)
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
+def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, floating_base=False):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
     if not (entry / "done.json").exists():
         tmp = atomic.private_dir(entry)
         try:
             files, name = pipeline.import_models(models, tmp / "model", robot)
+            if floating_base:       # the world is the root; the base's own frame is where root= pointed
+                if root is not None:
+                    raise QueryError("root= and floating_base= do not go together: with a floating base the "
+                                     "query's root is the world frame")
+                files, root = pipeline.add_floating_base(files, tmp / "model", context_map)
+                if gravity is None:
+                    gravity = (0.0, 0.0, -9.81)
             query = None
             if solver:
                 query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,

@@ -26,6 +26,14 @@ def cmd_synth(args):
     try:
         args.models, robot = pipeline.import_models(args.models, imported, args.robot)
         args.robot = robot
+        args.world = None
+        if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
+            if Path(args.query).suffix:
+                from kinlog.base.errors import QueryError
+                raise QueryError("--floating-base applies to a named query (fpk, rnea, ...); a query file "
+                                 "names its own root")
+            args.models, args.world = pipeline.add_floating_base(args.models, imported,
+                                                                 parse_map_entries(_context_map(args)))
         return _synth(args)
     finally:
         shutil.rmtree(imported, ignore_errors=True)
@@ -38,8 +46,10 @@ def _synth(args):
     if not Path(query).suffix:
         # a named query needs the model's root frame (SHACL requires kl:root)
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
+        world = getattr(args, "world", None)
         query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
-                                          default_gravity=True)
+                                          default_gravity=True, root=world,
+                                          gravity=(0.0, 0.0, -9.81) if world else None)
     else:
         query_file, tmp = Path(query), None
     try:
@@ -198,6 +208,11 @@ def parser():
     s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
+    s.add_argument("--floating-base", action="store_true",
+                   help="a free-flyer joint (Pinocchio's JointModelFreeFlyer, root_joint) from a world frame to "
+                        "the model's root frame; q starts with the base pose [x y z qx qy qz qw], qd/qdd/tau "
+                        "with the base's [linear; angular] (tau: [force; torque]) in the base frame; gravity "
+                        "(0, 0, -9.81) in the world frame")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
     ctx(s)

@@ -110,6 +110,20 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base)
 
 
+def add_floating_base(model_files, out_dir, context_map=None):
+    """The model files plus one that puts a free-flyer joint between a new world frame and the model's
+    root frame (translator/floating_base.py); returns (files, world frame IRI), the world being the
+    root of the floating-base robot's queries."""
+    from kinlog.translator.floating_base import floating_base, world_frame
+    root = root_frame(model_files, context_map)
+    origins = {f: o for f, o in facts_for([Path(m) for m in model_files], context_map,
+                                          validate_models=False).table("frame_origin")}
+    if root not in origins:
+        raise QueryError(f"cannot add a floating base: the root frame {root} has no origin point")
+    path = floating_base(root, origins[root], Path(out_dir) / "floating-base.jsonld")
+    return list(model_files) + [path], world_frame(root)
+
+
 def root_frame(model_files, context_map=None):
     """The model's root frame (a query names one; SHACL requires it), found by the rules: the one frame
     no pose or joint leads to. A clear error when there are none or several."""

@@ -6,6 +6,10 @@ from kinlog.base.paths import PACKAGE
 
 ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-packages/kinlog)
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
+# Legged robots also come with a floating base: make <robot>-ff-<query> (a free flyer from the world to
+# the root link, Pinocchio's JointModelFreeFlyer layout).
+FLOATING_ROBOTS = ["solo12", "talos"]
+FF = "ff-"
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -58,7 +62,7 @@ def robot_queries(robot):
         return QUERY_NAMES + ["achd"]
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
-    return list(QUERY_NAMES)
+    return list(QUERY_NAMES) + ([FF + q for q in QUERY_NAMES] if robot in FLOATING_ROBOTS else [])
 
 
 def model_files(robot, workdir):
@@ -81,6 +85,11 @@ def build_target(robot, query, out_dir, proofs=True):
     from kinlog import pipeline
     out_dir = Path(out_dir)
     models, queries = model_files(robot, out_dir.parent)
+    if query.startswith(FF) and robot in FLOATING_ROBOTS and query[len(FF):] in QUERY_NAMES:
+        work = out_dir.parent / "models" / f"{robot}-floating"
+        models, world = pipeline.add_floating_base(models, work)
+        queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", query[len(FF):], models,
+                                               root=world, gravity=(0.0, 0.0, -9.81))}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")

@@ -5,7 +5,7 @@
 % acc(root) is the base acceleration of the query (zero when absent; RNEA puts -gravity there).
 
 var(acc(R), acceleration, 6) :- segment_ref(R).
-var(qdd(J), joint_acceleration, 1) :- tree_joint(J).
+var(qdd(J), joint_acceleration, N) :- tree_joint(J), joint_dof(J, _, N).
 constant(acc(R), base_acceleration(A)) :- root(R), segment_ref(R), base_acceleration(_, A).
 has_base_acceleration :- base_acceleration(_, _).
 constant(acc(R), zero) :- root(R), segment_ref(R), not has_base_acceleration.

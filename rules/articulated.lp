@@ -4,6 +4,9 @@
 %   inward:   U = IA S;  D = S^T U;  u = tau - S^T pA
 %             IA(Rp) += X* (IA - U U^T / D) X^-1;   pA(Rp) += X* (pA + Ia c + U u / D)
 %   final:    a(R) = X^-1 a(Rp) + c;  qdd = (u - U^T a) / D;  a(R) += S qdd
+% A free flyer (S = identity, seg_free) has U = D = IA:  dinv(R) holds the Cholesky factor of IA (36),
+% u_vec(R) the 6-vector u = tau - pA, and there is no scalar u(R); it passes X* tau to its parent
+% (IA - U U^T / D = 0) and its acceleration is a(R) = IA^-1 u, qdd = a(R) - (X^-1 a(Rp) + c).
 % acc(root) is the base acceleration (-gravity). A joint whose sign is -1 (a negative principal axis or
 % a joint walked backwards) runs in the coordinate q' = -q along +axis (see the templates).
 
@@ -11,8 +14,9 @@ var(ia(R), articulated_inertia, 36) :- seg_parent(R, _).
 var(pa(R), wrench, 6) :- seg_parent(R, _).
 var(bias_acc(R), acceleration, 6) :- seg_parent(R, _).
 var(u_vec(R), wrench, 6) :- seg_parent(R, _).
-var(dinv(R), scalar, 1) :- seg_parent(R, _).
-var(u(R), scalar, 1) :- seg_parent(R, _).
+var(dinv(R), scalar, 1) :- seg_parent(R, _), not seg_free(R).
+var(dinv(R), cholesky_factor, 36) :- seg_free(R).
+var(u(R), scalar, 1) :- seg_parent(R, _), not seg_free(R).
 
 closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated).
 arg(aba_init(R), inertia, inertia(R)) :- closure(aba_init(R), _).
@@ -29,7 +33,7 @@ arg(aba_project(R), pa, pa(R)) :- closure(aba_project(R), _).
 arg(aba_project(R), tau, tau(J)) :- closure(aba_project(R), _), seg_joint(R, J, _, _).
 arg(aba_project(R), u_vec, u_vec(R)) :- closure(aba_project(R), _).
 arg(aba_project(R), dinv, dinv(R)) :- closure(aba_project(R), _).
-arg(aba_project(R), u, u(R)) :- closure(aba_project(R), _).
+arg(aba_project(R), u, u(R)) :- closure(aba_project(R), _), not seg_free(R).
 variant(aba_project(R), V, X) :- closure(aba_project(R), _), seg_variant(R, V, X).
 
 % Only segments whose parent moves pass their articulated inertia on.
@@ -40,7 +44,7 @@ arg(aba_to_parent(R), pa, pa(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), bias, bias_acc(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), u_vec, u_vec(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), dinv, dinv(R)) :- closure(aba_to_parent(R), _).
-arg(aba_to_parent(R), u, u(R)) :- closure(aba_to_parent(R), _).
+arg(aba_to_parent(R), u, u(R)) :- closure(aba_to_parent(R), _), not seg_free(R).
 arg(aba_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 arg(aba_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 
@@ -50,12 +54,15 @@ arg(aba_accel(R), parent, acc(Rp)) :- closure(aba_accel(R), _), seg_parent(R, Rp
 arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), dinv, dinv(R)) :- closure(aba_accel(R), _).
-arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _), not active(drivers).
+arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _), not active(drivers), not seg_free(R).
 arg(aba_accel(R), u, ut(R)) :- closure(aba_accel(R), _), active(drivers), not constraints(_).  % drivers.lp
 arg(aba_accel(R), u, uc(R)) :- closure(aba_accel(R), _), constraints(_).
 arg(aba_accel(R), out, acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), qdd, qdd(J)) :- closure(aba_accel(R), _), seg_joint(R, J, _, _).
 variant(aba_accel(R), V, X) :- closure(aba_accel(R), _), seg_variant(R, V, X).
+
+% Hybrid dynamics (drivers.lp) projects its constraint forces onto one-DoF joints only.
+error(free_flyer_drivers, J, none) :- seg_free(R), seg_joint(R, J, _, _), active(drivers).
 
 site(aba_init(R), R, outward, 5) :- closure(aba_init(R), _).
 site(aba_project(R), R, inward, 1) :- closure(aba_project(R), _).

@@ -6,7 +6,7 @@
 % Gravity enters as the base acceleration (acc(root) = -g).
 
 var(wrench(R), wrench, 6) :- segment_ref(R).
-var(tau(J), joint_force, 1) :- tree_joint(J).
+var(tau(J), joint_force, N) :- tree_joint(J), joint_dof(J, _, N).
 
 closure(body_wrench(R), body_wrench) :- seg_parent(R, _), active(force).
 arg(body_wrench(R), inertia, inertia(R)) :- seg_parent(R, _), active(force).

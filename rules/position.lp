@@ -18,7 +18,7 @@ rel_of(R, rel(R)) :- seg_parent(R, Rp), not root(Rp).
 rel_of(R, pose(R)) :- seg_parent(R, Rp), root(Rp).
 needs_rel :- active(velocity).
 var(const_pose(F), pose, 12) :- seg(F, R), F != R.
-var(q(J), joint_position, 1) :- tree_joint(J).
+var(q(J), joint_position, N) :- tree_joint(J), joint_dof(J, N, _).
 constant(pose(R), identity) :- root(R), segment_ref(R).
 constant(const_pose(F), static_chain) :- seg(F, R), F != R.
 

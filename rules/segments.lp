@@ -28,12 +28,17 @@ seg_variant(R, kind, K) :- seg_joint(R, J, _, _), joint_kind(J, K).
 seg_variant(R, axis, A) :- seg_joint(R, J, _, _), joint_axis(J, A).
 seg_variant(R, sign, S) :- seg_joint(R, J, _, _), joint_sign(J, S).
 
+% seg_free(R): segment R is moved by a free flyer (six DoF, S the identity).
+seg_free(R) :- seg_joint(R, J, _, _), joint_kind(J, free).
+
 % seg_parent(R, Rp): the parent segment of R.
 seg_parent(R, Rp) :- seg_joint(R, _, P, _), seg(P, Rp).
 
 % joint_sign(J, S): +1 when the tree walks J in its own direction, -1 when backwards (q negated).
 joint_sign(J, 1)  :- seg_joint(_, J, _, fwd).
 joint_sign(J, -1) :- seg_joint(_, J, _, inv).
+% A free flyer's pose is of its child w.r.t. its parent: the tree must walk it in its own direction.
+error(free_flyer_reversed, J, none) :- seg_joint(_, J, _, inv), joint_kind(J, free).
 
 % seg_depth(R, D): depth of a segment in the tree of segments (the root segment has depth 0).
 seg_depth(R, D) :- segment_ref(R), depth(R, D).

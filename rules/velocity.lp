@@ -1,12 +1,14 @@
 % velocity.lp -- forward velocity kinematics: the twist of every segment w.r.t. the root,
 % expressed in the segment's reference frame (reference point: its origin).
 %
-%   twist(R) = rel(R)^-1 twist(Rp) + S qd       S = [axis; 0] (revolute) or [0; axis] (prismatic)
+%   twist(R) = rel(R)^-1 twist(Rp) + S qd       S = [axis; 0] (revolute) or [0; axis] (prismatic), or
+%                                               for a free flyer the identity (its qd = [v; w] in
+%                                               Pinocchio's order, swapped into [w; v] by its kernels)
 %   twist(F) = C(F)^-1 twist(R)                  a frame F of segment R, on demand
 % The root does not move: twist(root) is zero.
 
 var(twist(R), twist, 6) :- segment_ref(R).
-var(qd(J), joint_velocity, 1) :- tree_joint(J).
+var(qd(J), joint_velocity, N) :- tree_joint(J), joint_dof(J, _, N).
 var(twist_frame(F), twist, 6) :- seg(F, R), F != R.
 constant(twist(R), zero) :- root(R), segment_ref(R).
 

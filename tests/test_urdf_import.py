@@ -297,8 +297,8 @@ BAD = {
                     ["j2", "not numeric"]),
     "nan": ('<joint name="j3" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>'
             '<limit lower="nan" upper="1" effort="1" velocity="1"/></joint>', ["j3", "finite"]),
-    "floating": ('<joint name="j4" type="floating"><parent link="a"/><child link="b"/></joint>',
-                 ["j4", "floating"]),
+    "planar": ('<joint name="j4" type="planar"><parent link="a"/><child link="b"/></joint>',
+               ["j4", "planar"]),
     "zero axis": ('<joint name="j5" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/>'
                   '<limit lower="0" upper="1" effort="1" velocity="1"/></joint>', ["j5", "zero"]),
     "no limit": ('<joint name="j6" type="revolute"><parent link="a"/><child link="b"/></joint>', ["j6", "limit"]),

@@ -115,7 +115,8 @@ class _Flattener:
         joints = self.of_type(KC.Joint)       # their number was checked when loading (translator/limits.py)
         for j in joints:
             fb.add(self.src(j, RDF.type), "joint", str(j))
-            for cls, pred in ((KC.RevoluteJoint, "revolute"), (KC.PrismaticJoint, "prismatic")):
+            for cls, pred in ((KC.RevoluteJoint, "revolute"), (KC.PrismaticJoint, "prismatic"),
+                              (KL.FreeFlyerJoint, "free_flyer")):
                 if (j, RDF.type, cls) in g:
                     fb.add(self.src(j, RDF.type), pred, str(j))
             for fr in sorted(set(g.objects(j, KC["between-attachments"])), key=str):

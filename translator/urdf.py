@@ -37,8 +37,11 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                 kl:mimic-offset (information only: the joint stays independent).
                 fixed -> no joint: rob:joint/J/pose, the identity pose of rob:link/C/root w.r.t.
                 rob:link/P/joint/J (frames of two bodies: a rigid connection).
-                floating, planar -> error (kinlog models fixed-base robots; the URDF root link is
-                the base, and Pinocchio adds a free-flyer only when asked to).
+                floating -> kl:FreeFlyerJoint between the same attachments, with the same origin
+                offset and no axis or limits (six DoF; Pinocchio's JointModelFreeFlyer layout).
+                planar -> error. A floating base for the root link is not written here: ask for
+                one (API floating_base=True, translator/floating_base.py), as Pinocchio adds its
+                free flyer only when asked to.
   mounting      rob:mounting/base-acceleration-coord, an AccelerationTwistCoordinate seen by the
                 root link's frame: angular [0, 0, 0], linear [0, 0, 9.81].
 
@@ -185,10 +188,10 @@ def _parse(path: Path, base_iri: str | None):
             raise rd.err("joint", jn, "is defined twice")
         seen.add(jn)
         jt = el.get("type")
-        if jt in ("floating", "planar"):
-            raise rd.err("joint", jn, f"type '{jt}' is not supported (kinlog models fixed-base chains "
-                         "of revolute, continuous, prismatic and fixed joints)")
-        if jt not in ("revolute", "continuous", "prismatic", "fixed"):
+        if jt == "planar":
+            raise rd.err("joint", jn, f"type '{jt}' is not supported (kinlog models chains of revolute, "
+                         "continuous, prismatic, floating and fixed joints)")
+        if jt not in ("revolute", "continuous", "prismatic", "fixed", "floating"):
             raise rd.err("joint", jn, f"unknown joint type '{jt}'")
         pe, ce = el.find("parent"), el.find("child")
         parent = pe.get("link") if pe is not None else None
@@ -203,7 +206,7 @@ def _parse(path: Path, base_iri: str | None):
             raise rd.err("joint", jn, f"connects link '{parent}' to itself")
         xyz, rpy = _origin(rd, el, "joint", jn)
         j = {"name": jn, "type": jt, "parent": parent, "child": child, "xyz": xyz, "rpy": rpy}
-        if jt != "fixed":
+        if jt not in ("fixed", "floating"):
             ax = rd.floats(el.find("axis"), "xyz", 3, "joint", jn, [1.0, 0.0, 0.0]) \
                 if el.find("axis") is not None else [1.0, 0.0, 0.0]
             n = math.sqrt(sum(a * a for a in ax))
@@ -321,6 +324,11 @@ def _build(name, base, links, joints, root_link):
         cf = L[C] + "/root"
         if j["type"] == "fixed":
             pose(cf, jf, J + "/pose", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0])
+            continue
+        if j["type"] == "floating":
+            node(None, J, ["Joint", "FreeFlyerJoint"], **{"between-attachments": [jf, cf], "origin-offset": J + "/offset"})
+            node(None, J + "/offset", "Position", **{"of": cf + "/origin", "with-respect-to": jf + "/origin"})
+            joint_iris.append(J)
             continue
         axis = j["axis"]
         principal = PRINCIPAL.get(tuple(axis))

@@ -40,6 +40,7 @@
 #include "pose.h"
 #include "screw.h"
 #include "joint.h"
+#include "free.h"
 #include "inertia.h"
 #include "aba.h"
 #include "dense.h"

@@ -1,0 +1,229 @@
+"""Floating-base robots (a free-flyer joint between the world and the base) against Pinocchio's
+buildModelFromUrdf(urdf, pin.JointModelFreeFlyer()) on solo12 and talos_full_v2: RNEA, ABA, FPK and FVK
+of every link, random states with random unit quaternions, 1e-9 relative. The joint-space layout is
+Pinocchio's free flyer: q = [x, y, z, qx, qy, qz, qw, joints...], qd/qdd/tau = [base linear; base
+angular; joints...] in the base frame; the joints after the base are in kinlog's order (solver.joints),
+mapped to Pinocchio's by name."""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import assert_close, pin_screw, rng
+from kinlog.targets import urdf_path
+
+N = 25
+ROBOTS = ["solo12", "talos"]
+
+
+@pytest.fixture(scope="module", params=ROBOTS)
+def robot(request):
+    name = request.param
+    model = pin.buildModelFromUrdf(str(urdf_path(name)), pin.JointModelFreeFlyer())
+    solvers = {q: kinlog.synthesize(urdf_path(name), query=q, robot=name + "_ff", floating_base=True)
+               for q in ("fpk", "fvk", "rnea", "aba")}
+    return name, model, solvers
+
+
+class Layout:
+    """Kinlog's joint arrays <-> Pinocchio's q and v, from the solver's IR (each joint's slices)."""
+
+    def __init__(self, model, solver):
+        joints = solver.ir["joints"]
+        assert joints[0]["kind"] == "free" and joints[0]["name"] == model.names[1], "the base comes first"
+        assert sorted(j["name"] for j in joints) == sorted(model.names[1:]), "same joints as Pinocchio"
+        self.nq, self.nv = model.nq, model.nv
+        assert solver.interface["nv"] == model.nv
+        self.pv = np.empty(model.nv, int)      # kinlog index -> Pinocchio's
+        self.slices = []                         # (kinlog q index, nq, Pinocchio q index, its nq)
+        for j in joints:
+            pj = model.joints[model.getJointId(j["name"])]
+            assert pj.nv == j["nv"] and (pj.nq == j["nq"] or (pj.nq, j["nq"]) == (2, 1))  # 2: continuous
+            self.slices.append((j["idx_q"], j["nq"], pj.idx_q, pj.nq))
+            self.pv[j["idx_v"]:j["idx_v"] + j["nv"]] = np.arange(pj.idx_v, pj.idx_v + pj.nv)
+        self.n_continuous = sum(1 for s in self.slices if s[3] == 2 and s[1] == 1)
+
+    def q_to_pin(self, qk):
+        out = np.empty(self.nq)
+        for ik, nk, ip, npin in self.slices:
+            if npin == 2 and nk == 1:           # Pinocchio's continuous joint: cos, sin
+                out[ip], out[ip + 1] = np.cos(qk[ik]), np.sin(qk[ik])
+            else:
+                out[ip:ip + npin] = qk[ik:ik + nk]
+        return out
+
+    def v_to_pin(self, vk):
+        out = np.empty(self.nv)
+        out[self.pv] = vk
+        return out
+
+    def v_from_pin(self, vp):
+        return vp[self.pv]
+
+
+def random_state(r, nq, nv, scale_quat=1.0):
+    """Kinlog-layout q (base pose with a random unit quaternion, joint angles), qd, qdd, tau."""
+    quat = r.normal(size=4)
+    quat /= np.linalg.norm(quat)
+    q = np.concatenate([r.uniform(-1, 1, 3), scale_quat * quat, r.uniform(-np.pi, np.pi, nq - 7)])
+    return q, r.uniform(-2, 2, nv), r.uniform(-5, 5, nv), r.uniform(-20, 20, nv), quat
+
+
+def test_interface_sizes(robot):
+    name, model, solvers = robot
+    for s in solvers.values():
+        sizes = {i["name"]: i["size"] for i in s.interface["inputs"]}
+        assert sizes["q"] == model.nq - Layout(model, s).n_continuous
+        for k in ("qd", "qdd", "tau"):
+            if k in sizes:
+                assert sizes[k] == model.nv
+    header = (solvers["rnea"].directory / f"{solvers['rnea'].name}.h").read_text()
+    assert "JointModelFreeFlyer" in header and "normalised" in header and "root_joint (free flyer)" in header
+
+
+def test_rnea(robot):
+    name, model, solvers = robot
+    s = solvers["rnea"]
+    L = Layout(model, s)
+    data = model.createData()
+    for i in range(N):
+        q, qd, qdd, _tau, _ = random_state(rng(i), s.interface["nq"], model.nv)
+        tau = pin.rnea(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(qdd))
+        out = s(q=q, qd=qd, qdd=qdd)["tau"]
+        assert_close(out, L.v_from_pin(tau), rtol=1e-9, atol=1e-9, what=f"{name} floating-base RNEA")
+
+
+def test_aba(robot):
+    name, model, solvers = robot
+    s = solvers["aba"]
+    L = Layout(model, s)
+    data = model.createData()
+    for i in range(N):
+        q, qd, _qdd, tau, _ = random_state(rng(100 + i), s.interface["nq"], model.nv)
+        qdd = pin.aba(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(tau))
+        out = s(q=q, qd=qd, tau=tau)["qdd"]
+        assert_close(out, L.v_from_pin(qdd), rtol=1e-9, atol=1e-8, what=f"{name} floating-base ABA")
+
+
+def test_rnea_aba_roundtrip(robot):
+    """ABA inverts RNEA, base included (an identity independent of Pinocchio)."""
+    name, model, solvers = robot
+    nq = solvers["rnea"].interface["nq"]
+    for i in range(5):
+        q, qd, qdd, _tau, _ = random_state(rng(200 + i), nq, model.nv)
+        tau = solvers["rnea"](q=q, qd=qd, qdd=qdd)["tau"]
+        assert_close(solvers["aba"](q=q, qd=qd, tau=tau)["qdd"], qdd, rtol=1e-8, atol=1e-8, what=f"{name} ABA(RNEA)")
+
+
+def _link_frames(model, out, prefix):
+    """(Pinocchio joint id, kinlog output key) of every link a joint moves: key ends in <link>_root."""
+    pairs = []
+    for j in range(1, model.njoints):
+        link = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
+        pairs.append((j, next(k for k in out if k.startswith(prefix) and k.endswith(f"{link}_root"))))
+    return pairs
+
+
+def test_fpk_fvk(robot):
+    name, model, solvers = robot
+    fpk, fvk = solvers["fpk"], solvers["fvk"]
+    L = Layout(model, fvk)
+    data = model.createData()
+    for i in range(N):
+        q, qd, _qdd, _tau, _ = random_state(rng(300 + i), fvk.interface["nq"], model.nv)
+        pin.forwardKinematics(model, data, L.q_to_pin(q), L.v_to_pin(qd))
+        p, v = fpk(q=q), fvk(q=q, qd=qd)
+        for j, key in _link_frames(model, v, "twist_"):
+            frame = key[len("twist_"):]
+            M = data.oMi[j]
+            for out in (p, v):
+                assert_close(out["pose_" + frame][:9], np.asarray(M.rotation).reshape(9), rtol=1e-9, atol=1e-12,
+                             what=f"{name} R {frame}")
+                assert_close(out["pose_" + frame][9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} p {frame}")
+            assert_close(v[key], pin_screw(data.v[j]), rtol=1e-9, atol=1e-10, what=f"{name} twist {frame}")
+        # every other frame FPK outputs (joint frames, fixed links) against Pinocchio's frames
+        pin.updateFramePlacements(model, data)
+        names = {f.name: k for k, f in enumerate(model.frames)}
+        for key, val in p.items():
+            link = key[len("pose_"):]
+            if link.endswith("_root") and link[:-len("_root")] in names:
+                M = data.oMf[names[link[:-len("_root")]]]
+                assert_close(val[9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} frame {link}")
+
+
+def test_quaternion_is_normalised(robot):
+    """A non-unit quaternion is normalised: scaling it changes nothing (documented in the header)."""
+    name, model, solvers = robot
+    s = solvers["rnea"]
+    for i in range(3):
+        r = rng(400 + i)
+        q, qd, qdd, _tau, _ = random_state(r, s.interface["nq"], model.nv)
+        q2 = q.copy()
+        q2[3:7] *= 0.37 + 3 * i
+        assert_close(s(q=q2, qd=qd, qdd=qdd)["tau"], s(q=q, qd=qd, qdd=qdd)["tau"], rtol=1e-12, atol=1e-12,
+                     what=f"{name} scaled quaternion")
+        assert_close(solvers["fpk"](q=q2)[next(iter(solvers["fpk"].outputs))],
+                     solvers["fpk"](q=q)[next(iter(solvers["fpk"].outputs))], rtol=1e-12, atol=1e-12,
+                     what=f"{name} scaled quaternion FPK")
+
+
+URDF_FLOATING = """<robot name="flyer">
+  <link name="world"/>
+  <link name="base"><inertial><origin xyz="0.01 -0.02 0.03" rpy="0.1 0.2 0.3"/><mass value="2.5"/>
+    <inertia ixx="0.05" ixy="0.001" ixz="-0.002" iyy="0.04" iyz="0.003" izz="0.06"/></inertial></link>
+  <link name="arm"><inertial><origin xyz="0.1 0 0"/><mass value="0.7"/>
+    <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="hand"><inertial><origin xyz="0.05 0.01 0"/><mass value="0.3"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial></link>
+  <joint name="float" type="floating"><parent link="world"/><child link="base"/>
+    <origin xyz="0.3 -0.1 0.5" rpy="0.2 -0.4 0.9"/></joint>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0.1 0.05 0" rpy="0 0.3 0"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="10" velocity="5"/></joint>
+  <joint name="wrist" type="prismatic"><parent link="arm"/><child link="hand"/><origin xyz="0.2 0 0"/>
+    <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="10" velocity="5"/></joint>
+</robot>
+"""
+
+
+def test_urdf_floating_joint(tmp_path):
+    """A URDF floating joint is a free flyer (with its <origin> before it), as Pinocchio reads it."""
+    urdf = tmp_path / "flyer.urdf"
+    urdf.write_text(URDF_FLOATING)
+    model = pin.buildModelFromUrdf(str(urdf))
+    assert model.joints[1].shortname() == "JointModelFreeFlyer"
+    data = model.createData()
+    rnea = kinlog.synthesize(urdf, query="rnea", robot="flyer", gravity=(0.3, -0.2, -9.81))
+    aba = kinlog.synthesize(urdf, query="aba", robot="flyer", gravity=(0.3, -0.2, -9.81))
+    model.gravity = pin.Motion(np.array([0.3, -0.2, -9.81, 0, 0, 0]))
+    L = Layout(model, rnea)
+    for i in range(10):
+        q, qd, qdd, tau, _ = random_state(rng(600 + i), model.nq, model.nv)
+        assert_close(rnea(q=q, qd=qd, qdd=qdd)["tau"],
+                     L.v_from_pin(pin.rnea(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(qdd))),
+                     rtol=1e-9, atol=1e-10, what="URDF floating joint RNEA")
+        assert_close(aba(q=q, qd=qd, tau=tau)["qdd"],
+                     L.v_from_pin(pin.aba(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(tau))),
+                     rtol=1e-9, atol=1e-9, what="URDF floating joint ABA")
+
+
+def test_make_targets():
+    from kinlog import targets
+    for r in ("solo12", "talos"):
+        assert {f"ff-{q}" for q in ("fpk", "fvk", "fak", "rnea", "aba")} <= set(targets.robot_queries(r))
+
+
+def test_cli_proofs(tmp_path):
+    """kinlog synth --floating-base --proofs: the bundle verifies with the independent checker."""
+    import subprocess
+    import sys
+    from conftest import ROOT
+    out = tmp_path / "solo12-ff-aba"
+    cmd = [sys.executable, "-m", "kinlog", "--quiet", "synth", str(urdf_path("solo12")), "--query", "aba",
+           "--floating-base", "--robot", "solo12", "--name", "ff_aba", "--proofs", "--out", str(out)]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    header = (out / "solo12_ff_aba.h").read_text()
+    assert "SOLO12_FF_ABA_NQ 19" in header and "SOLO12_FF_ABA_NV 18" in header
+    r = subprocess.run([sys.executable, "-m", "kinlog", "check-proofs", str(out / "proofs"), "--rules",
+                        str(ROOT / "rules")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
