@@ -144,10 +144,14 @@ def lower(ir):
     for arr in JOINT_ARRAYS:
         if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
             inputs.append({"name": arr, "size": nq if arr == "q" else nv,
-                           "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr))})
+                           "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr)),
+                           # the demo's qw of a free flyer is 1: a zero quaternion is no orientation
+                           "demo_set": [(j["idx_q"] + 6, "1.0") for j in ir["joints"]
+                                        if arr == "q" and j["kind"] == "free"]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
-            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"])})
+            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
+                           "demo_set": []})
     outputs, offset = [], 0
     out_joint = {}
     for arr in JOINT_ARRAYS:

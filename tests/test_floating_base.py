@@ -1,6 +1,6 @@
 """Floating-base robots (a free-flyer joint between the world and the base) against Pinocchio's
-buildModelFromUrdf(urdf, pin.JointModelFreeFlyer()) on solo12 and talos_full_v2: RNEA, ABA, FPK and FVK
-of every link, random states with random unit quaternions, 1e-9 relative. The joint-space layout is
+buildModelFromUrdf(urdf, pin.JointModelFreeFlyer()) on solo12 and talos_full_v2: RNEA, ABA, FPK, FVK and
+FAK of every link, random states with random unit quaternions, 1e-9 relative. The joint-space layout is
 Pinocchio's free flyer: q = [x, y, z, qx, qy, qz, qw, joints...], qd/qdd/tau = [base linear; base
 angular; joints...] in the base frame; the joints after the base are in kinlog's order (solver.joints),
 mapped to Pinocchio's by name."""
@@ -21,7 +21,7 @@ def robot(request):
     name = request.param
     model = pin.buildModelFromUrdf(str(urdf_path(name)), pin.JointModelFreeFlyer())
     solvers = {q: kinlog.synthesize(urdf_path(name), query=q, robot=name + "_ff", floating_base=True)
-               for q in ("fpk", "fvk", "rnea", "aba")}
+               for q in ("fpk", "fvk", "fak", "rnea", "aba")}
     return name, model, solvers
 
 
@@ -124,15 +124,17 @@ def _link_frames(model, out, prefix):
     return pairs
 
 
-def test_fpk_fvk(robot):
+def test_fpk_fvk_fak(robot):
     name, model, solvers = robot
-    fpk, fvk = solvers["fpk"], solvers["fvk"]
+    fpk, fvk, fak = solvers["fpk"], solvers["fvk"], solvers["fak"]
     L = Layout(model, fvk)
     data = model.createData()
     for i in range(N):
-        q, qd, _qdd, _tau, _ = random_state(rng(300 + i), fvk.interface["nq"], model.nv)
-        pin.forwardKinematics(model, data, L.q_to_pin(q), L.v_to_pin(qd))
-        p, v = fpk(q=q), fvk(q=q, qd=qd)
+        q, qd, qdd, _tau, _ = random_state(rng(300 + i), fvk.interface["nq"], model.nv)
+        pin.forwardKinematics(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(qdd))
+        p, v, a = fpk(q=q), fvk(q=q, qd=qd), fak(q=q, qd=qd, qdd=qdd)
+        for j, key in _link_frames(model, a, "acc_"):
+            assert_close(a[key], pin_screw(data.a[j]), rtol=1e-9, atol=1e-10, what=f"{name} acc {key}")
         for j, key in _link_frames(model, v, "twist_"):
             frame = key[len("twist_"):]
             M = data.oMi[j]
