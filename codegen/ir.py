@@ -267,7 +267,6 @@ MESSAGES = {
     "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer",
     "free_flyer_axis": "free-flyer joint has a common axis; a free flyer has six DoF and no axis",
     "free_flyer_reversed": "free-flyer joint is walked from its child to its parent; its parent side must face the root",
-    "free_flyer_drivers": "hybrid dynamics (motion drivers) does not support a free-flyer joint yet",
     "joint_within_body": "joint connects two frames of the same body {d}",
     "frame_in_two_bodies": "frame belongs to two bodies (also {d})",
     "two_roots": "is one of {d} root frames (frames no pose or joint leads to); exactly one is needed",

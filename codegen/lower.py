@@ -109,7 +109,11 @@ def _sincos_calls(angles):
 
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
-               "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free"}
+               "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free",
+               # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
+               "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
+               "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
+               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free"}
 
 
 def _joint_doc(joints, free):
@@ -213,6 +217,8 @@ def lower(ir):
             step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "free", "", "", ""
             if c["operator"] in FREE_MACROS:
                 step["macro"] = FREE_MACROS[c["operator"]]
+            if c["operator"] == "aba_accel":     # u = tau - pA, or with drivers ut / uc
+                step["a"]["u_free"] = a.get("u", a["u_vec"])
         elif "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]
@@ -229,7 +235,8 @@ def lower(ir):
         if "m" in var:
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
-            step["macro"] = "constraint_coupling_diagonal"
+            step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
+                else "constraint_coupling_diagonal"
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
         if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not

@@ -61,9 +61,6 @@ arg(aba_accel(R), out, acc(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), qdd, qdd(J)) :- closure(aba_accel(R), _), seg_joint(R, J, _, _).
 variant(aba_accel(R), V, X) :- closure(aba_accel(R), _), seg_variant(R, V, X).
 
-% Hybrid dynamics (drivers.lp) projects its constraint forces onto one-DoF joints only.
-error(free_flyer_drivers, J, none) :- seg_free(R), seg_joint(R, J, _, _), active(drivers).
-
 site(aba_init(R), R, outward, 5) :- closure(aba_init(R), _).
 site(aba_project(R), R, inward, 1) :- closure(aba_project(R), _).
 site(aba_to_parent(R), R, inward, 2) :- closure(aba_to_parent(R), _).

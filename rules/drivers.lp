@@ -15,6 +15,9 @@
 %   L nu = rhs - e      rhs = beta (query constraints) or the joint's velocity-product term (loops)
 %   final:  uc(R) = ut(R) + sum of sd(I, R) nu(K) over constraint instances I of K at R; ABA's final
 %           sweep uses uc (or ut without constraints).
+% At a free flyer (seg_free, S the identity) sd, ut and uc are 6-vectors (screw order), sd = d, and
+% U = D = IA: a driver's force does not pass on (d(I, Rp) = 0), e += d^T IA^-1 ut, L += d1^T IA^-1 d2;
+% its closures carry the free kind as a variant.
 % The solve is Cholesky (LAPACK dposv) for query constraints, minimum-norm least squares (dgelss)
 % when there are loops: a planar loop in 3D names more constraint directions than it removes.
 
@@ -65,9 +68,9 @@ var(fext(K), wrench, 6) :- instance(K, external, _, _, _).
 var(cdir(K), wrench, 6) :- constraint(K).
 constant(cdir(K), constraint_direction(K)) :- hd_driver(K, acceleration_constraint, _).
 var(d(I, R), wrench, 6) :- drv_force(I, R, d(I, R)).
-var(sd(I, R), scalar, 1) :- drv_at(I, R), seg_parent(R, _).
-var(ut(R), scalar, 1) :- seg_parent(R, _), active(drivers).
-var(uc(R), scalar, 1) :- seg_parent(R, _), constraints(_).
+var(sd(I, R), scalar, N) :- drv_at(I, R), seg_parent(R, _), seg_nv(R, N).
+var(ut(R), scalar, N) :- seg_parent(R, _), active(drivers), seg_nv(R, N).
+var(uc(R), scalar, N) :- seg_parent(R, _), constraints(_), seg_nv(R, N).
 var(lmat, constraint_matrix, M * M) :- constraints(M).
 var(evec, acceleration_energy, M) :- constraints(M).
 var(rhs, acceleration_energy, M) :- constraints(M).
@@ -76,7 +79,8 @@ var(nu, constraint_force, M) :- constraints(M).
 
 % ut(R) starts from ABA's u(R) and collects the known driver forces.
 closure(u_total(R), copy_scalar) :- seg_parent(R, _), active(drivers).
-arg(u_total(R), in, u(R)) :- closure(u_total(R), _).
+arg(u_total(R), in, u(R)) :- closure(u_total(R), _), not seg_free(R).
+arg(u_total(R), in, u_vec(R)) :- closure(u_total(R), _), seg_free(R).
 arg(u_total(R), out, ut(R)) :- closure(u_total(R), _).
 
 closure(driver_project(I, R), joint_project) :- drv_at(I, R), seg_parent(R, _).
@@ -168,3 +172,12 @@ site(u_constrained(R), R, final, 2) :- closure(u_constrained(R), _).
 site(constraint_u(I, R), R, final, 3) :- closure(constraint_u(I, R), _).
 
 output(nu) :- constraints(_), solver(_, hd).
+
+% The steps at a free flyer's segment work on its 6-vectors (the operators' free variants).
+variant(u_total(R), kind, free) :- closure(u_total(R), _), seg_free(R).
+variant(driver_u(I, R), kind, free) :- closure(driver_u(I, R), _), seg_free(R).
+variant(driver_to_parent(I, R), kind, free) :- closure(driver_to_parent(I, R), _), seg_free(R).
+variant(energy(I, R), kind, free) :- closure(energy(I, R), _), seg_free(R).
+variant(coupling(I1, I2, R), kind, free) :- closure(coupling(I1, I2, R), _), seg_free(R).
+variant(u_constrained(R), kind, free) :- closure(u_constrained(R), _), seg_free(R).
+variant(constraint_u(I, R), kind, free) :- closure(constraint_u(I, R), _), seg_free(R).

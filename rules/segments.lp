@@ -31,6 +31,9 @@ seg_variant(R, sign, S) :- seg_joint(R, J, _, _), joint_sign(J, S).
 % seg_free(R): segment R is moved by a free flyer (six DoF, S the identity).
 seg_free(R) :- seg_joint(R, J, _, _), joint_kind(J, free).
 
+% seg_nv(R, N): the joint moving segment R has N velocity DoF.
+seg_nv(R, N) :- seg_joint(R, J, _, _), joint_dof(J, _, N).
+
 % seg_parent(R, Rp): the parent segment of R.
 seg_parent(R, Rp) :- seg_joint(R, _, P, _), seg(P, Rp).
 

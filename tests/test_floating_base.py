@@ -229,3 +229,89 @@ def test_cli_proofs(tmp_path):
     r = subprocess.run([sys.executable, "-m", "kinlog", "check-proofs", str(out / "proofs"), "--rules",
                         str(ROOT / "rules")], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_kernels():
+    """dyn2b/free.h against Pinocchio's quaternion and numpy's solve (through libdyn2b.so)."""
+    import ctypes
+    import subprocess
+    from conftest import ROOT
+    r = subprocess.run(["make", "-C", str(ROOT / "dyn2b"), "shared"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    lib = ctypes.CDLL(str(ROOT / "build" / "dyn2b" / "libdyn2b.so"))
+    P = ctypes.POINTER(ctypes.c_double)
+
+    def ptr(a):
+        return a.ctypes.data_as(P)
+    for i in range(20):
+        g = rng(700 + i)
+        quat = g.normal(size=4)
+        scale = g.uniform(0.2, 5.0)
+        R = np.empty(9)
+        lib.dyn2b_quat_to_rot(ptr(np.ascontiguousarray(scale * quat)), ptr(R))
+        x, y, z, w = quat / np.linalg.norm(quat)
+        assert_close(R.reshape(3, 3), pin.Quaternion(w, x, y, z).matrix(), rtol=0, atol=1e-14, what="quat_to_rot")
+        A = g.normal(size=(6, 6))
+        IA = np.ascontiguousarray(A @ A.T + 6 * np.eye(6))
+        pA, tau = g.normal(size=6), g.normal(size=6)
+        L, u, X = np.zeros(36), np.empty(6), np.empty(12)
+        lib.dyn2b_aba_project_free(ptr(IA), ptr(pA), ptr(tau), ptr(L), ptr(u))
+        assert_close(u, np.concatenate([tau[3:], tau[:3]]) - pA, rtol=1e-15, atol=1e-15, what="u = tau - pA")
+        assert_close(np.tril(L.reshape(6, 6)), np.linalg.cholesky(IA), rtol=1e-12, atol=1e-14, what="chol(IA)")
+        sol = np.empty(6)
+        lib.dyn2b_chol6_solve(ptr(L), ptr(u), ptr(sol))
+        assert_close(sol, np.linalg.solve(IA, u), rtol=1e-10, atol=1e-12, what="IA^-1 u")
+        q7 = np.concatenate([g.normal(size=3), quat])
+        lib.dyn2b_free_pose(ptr(q7), ptr(X))
+        assert_close(X[:9], R, rtol=0, atol=1e-14, what="free_pose R")
+        assert_close(X[9:], q7[:3], rtol=0, atol=0, what="free_pose p")
+
+
+def test_hybrid_dynamics_foot_constraint(tmp_path):
+    """Hybrid dynamics on the floating solo12: a Cartesian acceleration constraint on a lower leg (its
+    origin's linear acceleration along x, y, z) against a numpy KKT solve built from Pinocchio's
+    free-flyer crba, rnea and joint Jacobian."""
+    import json
+    from kinlog.translator.floating_base import floating_base, world_frame
+    from kinlog.translator.urdf import import_urdf
+    files = import_urdf(urdf_path("solo12"), tmp_path / "solo")
+    rob = "https://w3id.org/kinlog/robots/solo/"
+    root = rob + "link/base_link/root"
+    models = [f for f in files if "queries" not in f.parts]
+    models.append(floating_base(root, root + "/origin", tmp_path / "floating-base.jsonld"))
+    world, leg = world_frame(root), rob + "link/FL_LOWER_LEG/root"
+    G = "https://comp-rob2b.github.io/metamodels/geometry/coordinates#"
+    K = "https://w3id.org/kinlog/vocab#"
+    acc = {"@id": "urn:q:g", "@type": G + "AccelerationTwistCoordinate", G + "as-seen-by": {"@id": world},
+           G + "angular-acceleration": {"@list": [0.0, 0.0, 0.0]}, G + "linear-acceleration": {"@list": [0.0, 0.0, 9.81]}}
+    drivers = [{"@id": f"urn:q:c{k}", "@type": K + "AccelerationConstraint", K + "acts-on": {"@id": leg},
+                K + "direction": {"@list": [0.0] * (3 + k) + [1.0] + [0.0] * (2 - k)}} for k in range(3)]
+    query = {"@id": "urn:q:hd", "@type": K + "Query", K + "solver": {"@id": K + "HybridDynamics"},
+             K + "root": {"@id": world}, K + "base-acceleration": {"@id": "urn:q:g"},
+             K + "driver": [{"@id": d["@id"]} for d in drivers]}
+    qfile = tmp_path / "ff_hd.jsonld"
+    qfile.write_text(json.dumps({"@graph": [query, acc] + drivers}))
+    hd = kinlog.synthesize(models, query=qfile, robot="solo12")
+    model = pin.buildModelFromUrdf(str(urdf_path("solo12")), pin.JointModelFreeFlyer())
+    data = model.createData()
+    L = Layout(model, hd)
+    j = model.getJointId("FL_KFE")
+    A = np.zeros((6, 3))
+    A[3:, :] = np.eye(3)                              # unit forces along the leg frame's x, y, z
+    for i in range(N):
+        q, qd, _qdd, tau, _ = random_state(rng(900 + i), hd.interface["nq"], model.nv)
+        beta = rng(950 + i).uniform(-3, 3, 3)
+        qp, vp, tp = L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(tau)
+        M = pin.crba(model, data, qp)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.rnea(model, data, qp, vp, np.zeros(model.nv))
+        pin.computeJointJacobians(model, data, qp)
+        J = pin.getJointJacobian(model, data, j, pin.LOCAL)
+        Jc = A.T @ np.vstack([J[3:], J[:3]])
+        pin.forwardKinematics(model, data, qp, vp, np.zeros(model.nv))
+        drift = pin_screw(data.a[j]) + np.concatenate([np.zeros(3), data.oMi[j].rotation.T @ [0, 0, 9.81]])
+        KKT = np.block([[M, -Jc.T], [Jc, np.zeros((3, 3))]])
+        sol = np.linalg.solve(KKT, np.concatenate([tp - h, beta - A.T @ drift]))
+        out = hd(q=q, qd=qd, tau=tau, beta=beta)
+        assert_close(out["qdd"], L.v_from_pin(sol[:model.nv]), rtol=1e-9, atol=1e-8, what="floating HD qdd vs KKT")
+        assert_close(out["nu"], sol[model.nv:], rtol=1e-9, atol=1e-8, what="floating HD constraint forces vs KKT")

@@ -140,6 +140,20 @@ DYN2B_INLINE void dyn2b_chol6_solve(const double L[36], const double b[6],
     }
 }
 
+/* a^T IA^-1 b from the factor L (hybrid dynamics: a constraint's energy
+ * d^T IA^-1 u and the coupling d1^T IA^-1 d2 of two constraint forces at a
+ * free flyer, where the terms with U = IA cancel). */
+DYN2B_INLINE double dyn2b_chol6_form(const double L[36], const double a[6],
+                                     const double b[6])
+{
+    double x[6], y = 0.0;
+    int i;
+    dyn2b_chol6_solve(L, b, x);
+    for (i = 0; i < 6; ++i)
+        y += a[i] * x[i];
+    return y;
+}
+
 /* pA_parent += X* (pA + u)  (= X* tau: the joint's wrench on the parent). */
 DYN2B_INLINE void dyn2b_aba_free_to_parent(const double X[12],
                                            const double pA[6],
