@@ -108,7 +108,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         world frame and the model's root frame, and make the world the query's root. q then starts with
         the base pose [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity
         (acceleration) in the base frame, tau with the base wrench [force; torque] in the base frame.
-        Gravity defaults to (0, 0, -9.81) in the world frame; a mounting of the model is ignored.
+        Dynamics queries get gravity (0, 0, -9.81) in the world frame by default; a mounting is ignored.
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -163,7 +163,7 @@ def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, f
                     raise QueryError("root= and floating_base= do not go together: with a floating base the "
                                      "query's root is the world frame")
                 files, root = pipeline.add_floating_base(files, tmp / "model", context_map)
-                if gravity is None:
+                if gravity is None and solver in pipeline.DYNAMICS:   # kinematics has no gravity
                     gravity = (0.0, 0.0, -9.81)
             query = None
             if solver:

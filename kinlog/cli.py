@@ -49,7 +49,7 @@ def _synth(args):
         world = getattr(args, "world", None)
         query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
                                           default_gravity=True, root=world,
-                                          gravity=(0.0, 0.0, -9.81) if world else None)
+                                          gravity=(0.0, 0.0, -9.81) if world and query in pipeline.DYNAMICS else None)
     else:
         query_file, tmp = Path(query), None
     try:

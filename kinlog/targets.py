@@ -89,7 +89,8 @@ def build_target(robot, query, out_dir, proofs=True):
         work = out_dir.parent / "models" / f"{robot}-floating"
         models, world = pipeline.add_floating_base(models, work)
         queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", query[len(FF):], models,
-                                               root=world, gravity=(0.0, 0.0, -9.81))}
+                                               root=world, gravity=(0.0, 0.0, -9.81)
+                                               if query[len(FF):] in pipeline.DYNAMICS else None)}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
