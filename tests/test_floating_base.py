@@ -264,7 +264,7 @@ def test_kernels():
         q7 = np.concatenate([g.normal(size=3), quat])
         lib.dyn2b_free_pose(ptr(q7), ptr(X))
         assert_close(X[:9], R, rtol=0, atol=1e-14, what="free_pose R")
-        assert_close(X[9:], q7[:3], rtol=0, atol=0, what="free_pose p")
+        assert_close(X[9:], q7[:3], rtol=0, atol=1e-300, what="free_pose p")
 
 
 def test_hybrid_dynamics_foot_constraint(tmp_path):
@@ -315,3 +315,22 @@ def test_hybrid_dynamics_foot_constraint(tmp_path):
         out = hd(q=q, qd=qd, tau=tau, beta=beta)
         assert_close(out["qdd"], L.v_from_pin(sol[:model.nv]), rtol=1e-9, atol=1e-8, what="floating HD qdd vs KKT")
         assert_close(out["nu"], sol[model.nv:], rtol=1e-9, atol=1e-8, what="floating HD constraint forces vs KKT")
+
+
+def test_free_flyer_with_an_axis_is_an_error(tmp_path):
+    """A kl:FreeFlyerJoint has no axis: a kc:common-axis on one is a model error naming the joint."""
+    import json
+    from kinlog.base.errors import KinlogError
+    from kinlog.translator.floating_base import floating_base_doc
+    from kinlog.translator.urdf import import_urdf
+    files = import_urdf(urdf_path("solo12"), tmp_path / "solo")
+    root = "https://w3id.org/kinlog/robots/solo/link/base_link/root"
+    doc = floating_base_doc(root, root + "/origin")
+    joint = next(n for n in doc["@graph"] if "FreeFlyerJoint" in n["@type"])
+    joint["common-axis"] = "https://w3id.org/kinlog/robots/solo/joint/FL_HAA/common-axis"
+    bad = tmp_path / "floating-base.jsonld"
+    bad.write_text(json.dumps(doc))
+    with pytest.raises(KinlogError) as e:
+        kinlog.synthesize([f for f in files if "queries" not in f.parts] + [bad],
+                          query=next(f for f in files if f.name.endswith("-fpk.jsonld")), robot="bad")
+    assert joint["@id"] in str(e.value) and "axis" in str(e.value)
