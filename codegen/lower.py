@@ -37,6 +37,12 @@ FREE_DOC = [
 ]
 
 
+def _wrapped(names, per_line=16):
+    """An output's joint names for the header comment, per_line to a line: no line of the header may grow
+    with the model (a compiler reads C99 lines and literals of up to 4095 characters)."""
+    return ",\n *        ".join(", ".join(names[i:i + per_line]) for i in range(0, len(names), per_line))
+
+
 def _fmt(x):
     return repr(float(x))
 
@@ -169,6 +175,7 @@ def lower(ir):
                 k += size
             outputs.append({"name": arr, "size": k, "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
+                            "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": units(variables[names[0][1]]["quantity"])})
             offset += k
