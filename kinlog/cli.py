@@ -29,8 +29,17 @@ def cmd_synth(args):
         cmap = parse_map_entries(_context_map(args))
         models, robot = pipeline.import_models(args.models, work / "model", args.robot)
         query, named = args.query, not Path(args.query).suffix
+        world = None
+        if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
+            if not named:
+                from kinlog.base.errors import QueryError
+                raise QueryError("--floating-base applies to a named query (fpk, rnea, ...); a query file "
+                                 "names its own root")
+            models, world = pipeline.add_floating_base(models, work / "floating", cmap)
         if named:             # a named query needs the model's root frame (SHACL requires kl:root)
-            query_file = pipeline.named_query(work / f"{query}.jsonld", query, models, cmap, default_gravity=True)
+            query_file = pipeline.named_query(work / f"{query}.jsonld", query, models, cmap, default_gravity=True,
+                                              root=world, gravity=(0.0, 0.0, -9.81)
+                                              if world and query in pipeline.DYNAMICS else None)
         else:
             query_file = Path(query)
         _progress(args, "synthesizing")
@@ -187,6 +196,11 @@ def parser():
     s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
+    s.add_argument("--floating-base", action="store_true",
+                   help="a free-flyer joint (Pinocchio's JointModelFreeFlyer, root_joint) from a world frame to "
+                        "the model's root frame; q starts with the base pose [x y z qx qy qz qw], qd/qdd/tau "
+                        "with the base's [linear; angular] (tau: [force; torque]) in the base frame; gravity "
+                        "(0, 0, -9.81) in the world frame")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
     ctx(s)
