@@ -71,10 +71,11 @@ def render(ir):
     ctx = lower(ir)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
+    kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
     return {
-        f"{fn}.h": _ENV.get_template("solver.h.j2").render(**ctx),
-        f"{fn}.c": _ENV.get_template("solver.c.j2").render(**ctx),
-        f"{fn}_demo.c": _ENV.get_template("demo.c.j2").render(**ctx),
+        f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
+        f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
+        f"{fn}_demo.c": _ENV.get_template(f"demo{kind}.c.j2").render(**ctx),
         "interface.json": stable_json(interface(ctx)),
     }
 

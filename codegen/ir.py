@@ -156,6 +156,11 @@ def build_ir(model, fb, robot, query):
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
 
+    # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
+    stages = {c: str(k) for c, k in model.get("stage")}
+    cached = {v for (v,) in model.get("cached")}
+    policies = {str(n): str(v) for n, v in model.get("policy")}
+
     variables = {}
     for v in sorted(needed_vars, key=term_text):
         q, size = qty[v]
@@ -168,6 +173,8 @@ def build_ir(model, fb, robot, query):
             entry["index"] = joint_index[v.args[0]]
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
+        if v in cached:
+            entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
             entry["init"] = _fold(fold, v, k)
@@ -197,6 +204,9 @@ def build_ir(model, fb, robot, query):
             + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
             + [atom_text("order", (c, s, lvl, rank))],
         }
+        if c in stages:
+            closures[namer[c]]["stage"] = stages[c]
+            closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
 
     return {
         "kinlog_ir": IR_VERSION,
@@ -207,6 +217,7 @@ def build_ir(model, fb, robot, query):
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],
+        "policies": policies,
         "traversal": {
             "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
@@ -274,6 +285,12 @@ MESSAGES = {
     "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
     "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",
+    "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
+    "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
+    "conflicting_policy": "policy {d} is given two different values",
+    "split_write": "is written both at the update and at the solve of a split solver",
+    "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
+                    "the cached policies are for outputs that depend on qd or tau",
 }
 
 

@@ -2,6 +2,8 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
+import re
+
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
@@ -139,6 +141,8 @@ def lower(ir):
             return name
         if v["role"] == "constant":
             return f"K_{name}"
+        if v["role"] == "cache":             # a split solver's cache member (stages.lp)
+            return f"cache->{name}[0]" if v["size"] == 1 else f"cache->{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
             return f"({v['list']} + {v['offset']})"
         return f"{name}[0]" if v["size"] == 1 else name
@@ -194,6 +198,7 @@ def lower(ir):
                     and "index" in variables[qvar]:
                 i = variables[qvar]["index"]
                 trig.add(i)
+                step["trig"] = i
                 step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
@@ -246,7 +251,7 @@ def lower(ir):
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
-    return {
+    return _split({
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
@@ -256,11 +261,71 @@ def lower(ir):
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
-    }
+    })
+
+
+def _split(ctx):
+    """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
+    <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
+    the first writes and the second reads. Without a split the context is returned as it is."""
+    ir = ctx["ir"]
+    stage = {n: c.get("stage") for n, c in ir["closures"].items()}
+    if not any(stage.values()):
+        ctx["split"] = None
+        return ctx
+    variables = ir["variables"]
+    update = [s for s in ctx["steps"] if stage[s["name"]] == "update"]
+    solve = [s for s in ctx["steps"] if stage[s["name"]] != "update"]
+
+    def names(steps):
+        return set().union(*(_identifiers(s) for s in steps)) if steps else set()
+
+    def part(steps, inputs):
+        used = names(steps)
+        trig = {s["trig"] for s in steps if "trig" in s}
+        return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
+                "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
+                "unused": [i["name"] for i in inputs if i["name"] not in used and not (i["name"] == "q" and trig)]}
+
+    q_in = [i for i in ctx["inputs"] if i["name"] == "q"]
+    cache = [{"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]), "term": v["term"]}
+             for n, v in sorted(variables.items()) if v["role"] == "cache"]
+    off = 0
+    for c in cache:
+        c["offset"], off = off, off + c["size"]
+    ctx["split"] = {"update_fn": part(update, q_in), "update_inputs": q_in, "solve_fn": part(solve, ctx["inputs"]),
+                    "cache": cache, "cache_size": off, "policies": ir.get("policies", {})}
+    return ctx
+
+
+def _identifiers(step):
+    """The C identifiers a lowered step prints (its arguments, literal expressions, cos/sin)."""
+    texts = []
+    for v in step.values():
+        if isinstance(v, str):
+            texts.append(v)
+        elif isinstance(v, dict):
+            texts += [x for x in v.values() if isinstance(x, str)]
+        elif isinstance(v, list):
+            texts += [x for x in v if isinstance(x, str)]
+    return set(_IDENT.findall(" ".join(texts)))
+
+
+_IDENT = re.compile(r"[A-Za-z_]\w*")
 
 
 def interface(ctx):
-    """What the Python wrapper needs to call the library: argument order and output layout."""
+    """What the Python wrapper needs to call the library: argument order and output layout (and, for a
+    split solver, the update function's inputs and the cache's size in doubles)."""
+    out = _interface(ctx)
+    if ctx.get("split"):
+        out["update"] = {"function": ctx["fn"] + "_update_ffi",
+                         "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["split"]["update_inputs"]],
+                         "cache_size": ctx["split"]["cache_size"]}
+    return out
+
+
+def _interface(ctx):
     return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]],
             "joint_iris": [j["iri"] for j in ctx["joints"]],
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],

@@ -43,9 +43,50 @@ class Solver:
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
         self._out = [(o["name"], o["offset"], o["size"]) for o in self.interface["outputs"]]
+        self._cache = None
+        if "update" in self.interface:      # a split solver (policies, rules/stages.lp): update, then solve
+            up = self.interface["update"]
+            self._update = getattr(self._lib, up["function"])
+            self._update.restype = None
+            self._update.argtypes = [ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
+            self._update_sizes = [(i["name"], i["size"]) for i in up["inputs"]]
+            self.update_inputs = [i["name"] for i in up["inputs"]]
+            self._cache = np.full(max(up["cache_size"], 1), np.nan)
+            self._updated = False
+            self._call = self._ctypes_call
+            return
         address = ctypes.cast(self._ffi, ctypes.c_void_p).value
         self._call = native.caller(address, fn, self._sizes, self._out, self.interface["out_size"]) \
             or self._ctypes_call
+
+    def update(self, *arrays, **named):
+        """A split solver's configuration-dependent part (e.g. the articulated inertias) at q: kept in
+        this solver's cache, which every later call reads until the next update."""
+        if self._cache is None:
+            raise TypeError(f"{self.name} has no update: it is not split (policies articulated_inertia=cached "
+                            "or kinematics=cached split a solver)")
+        if len(arrays) > len(self.update_inputs):
+            raise TypeError(f"{self.name}.update takes {tuple(self.update_inputs)}")
+        given = dict(zip(self.update_inputs, arrays), **named)
+        keep = []
+        for name, size in self._update_sizes:
+            if name not in given:
+                raise TypeError(f"{self.name}.update needs {name} ({size} values)")
+            a = np.ascontiguousarray(given.pop(name), dtype=np.float64)
+            if a.shape != (size,):
+                raise ValueError(f"{self.name}.update: {name} has shape {a.shape}, expected ({size},)")
+            keep.append(a)
+        if given:
+            raise TypeError(f"{self.name}.update takes {tuple(self.update_inputs)}, not {tuple(given)}")
+        ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
+        self._update(ptrs, self._cache.ctypes.data)
+        self._updated = True
+        return self
+
+    @property
+    def cache(self):
+        """A copy of a split solver's cache (the C struct's doubles, in its header's order)."""
+        return None if self._cache is None else self._cache.copy()
 
     def __call__(self, *arrays, **named):
         """Inputs by name (or in the order of solver.inputs): 1-D arrays for one state, (N, size) arrays
@@ -81,6 +122,10 @@ class Solver:
         rows = -1 if rows is None else rows
         n = max(rows, 1)
         out = np.empty((n, self.interface["out_size"]))
+        if self._cache is not None:          # a split solver reads its cache after the inputs
+            if not self._updated:
+                raise RuntimeError(f"{self.name}: call solver.update({', '.join(self.update_inputs)}=...) first")
+            keep.append(self._cache)
         ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
         self._ffi(n, ptrs, out.ctypes.data)
         return {name: (out[0, off:off + size] if rows < 0 else out[:, off:off + size]).copy()
@@ -96,7 +141,7 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True):
+               cache=True, policies=None):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -104,6 +149,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
+    policies: computational policies {name: value}, e.g. {"articulated_inertia": "cached"} (a split
+        solver: solver.update(q=...) then solver(q=, qd=, tau=)), {"constraint_solve": "damped(1e-6)"};
+        the names, values and defaults are in rules/policy_<name>.lp.
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -111,7 +159,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
     key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
-                                                    str(root), json.dumps(context_map, sort_keys=True, default=str)]
+                                                    str(root), json.dumps(context_map, sort_keys=True, default=str),
+                                                    json.dumps(policies, sort_keys=True, default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -129,12 +178,14 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
                              f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
+    pipeline.parse_policies(policies)               # a syntax error before any work
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity)
+                   outputs, gravity, policies)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
-                              query=Path(str(query)).name.split(".")[0], context_map=context_map)
+                              query=Path(str(query)).name.split(".")[0], context_map=context_map,
+                              policies=None if named else policies)
     tmp = atomic.private_dir(target)
     try:
         pipeline.write_outputs(syn, tmp / "entry")
@@ -144,7 +195,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     return Solver(target)
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
+def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, policies=None):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
     if not (entry / "done.json").exists():
@@ -154,7 +205,8 @@ def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
             query = None
             if solver:
                 query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
-                                             outputs=outputs, gravity=gravity, default_gravity=True)
+                                             outputs=outputs, gravity=gravity, default_gravity=True,
+                                             policies=policies)
             rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
                    "query": _relative(query, tmp) if query else None}
             (tmp / "done.json").write_text(json.dumps(rel))

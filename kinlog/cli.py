@@ -15,6 +15,18 @@ def _context_map(args):
     return list(args.context_map or [])
 
 
+def _policies(args):
+    """--policy NAME=VALUE options as {name: value} (pipeline.parse_policies checks them)."""
+    from kinlog.base.errors import QueryError
+    out = {}
+    for p in getattr(args, "policy", None) or []:
+        name, sep, value = p.partition("=")
+        if not sep or name in out:
+            raise QueryError(f"--policy {p}: expected NAME=VALUE, each name once (e.g. articulated_inertia=cached)")
+        out[name.strip()] = value.strip()
+    return out
+
+
 def cmd_synth(args):
     import shutil
     import tempfile
@@ -39,7 +51,7 @@ def _synth(args):
         # a named query needs the model's root frame (SHACL requires kl:root)
         tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
         query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
-                                          default_gravity=True)
+                                          default_gravity=True, policies=_policies(args))
     else:
         query_file, tmp = Path(query), None
     try:
@@ -48,7 +60,8 @@ def _synth(args):
         syn = pipeline.synthesize(args.models, query_file, robot=args.robot,
                                   query=args.name or (query if tmp is not None else None),
                                   context_map=parse_map_entries(_context_map(args)),
-                                  validate_models=not args.no_validate)
+                                  validate_models=not args.no_validate,
+                                  policies=_policies(args) if tmp is None else None)
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
@@ -200,6 +213,9 @@ def parser():
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
+    s.add_argument("--policy", action="append", metavar="NAME=VALUE",
+                   help="a computational policy, e.g. articulated_inertia=cached, constraint_solve=damped(1e-6) "
+                        "(rules/policy_<name>.lp lists each one's values and default); repeatable")
     ctx(s)
     s.set_defaults(func=cmd_synth)
 

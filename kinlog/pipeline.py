@@ -4,7 +4,10 @@ Outputs are written to a temporary directory next to the target and renamed on s
 leaves no partial output behind.
 """
 import json
+import math
+import re
 import shutil
+import tempfile
 import time
 from pathlib import Path
 
@@ -26,7 +29,44 @@ class Synthesis:
         self.facts, self.model, self.ir, self.files, self.timings = facts, model, ir, files, timings
 
 
-def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None):
+_POLICY = re.compile(r"([a-z][a-z0-9_]*)(?:\(([^()]*)\))?")
+
+
+def parse_policies(policies):
+    """{name: "value" | "value(number)"} (the API's policies=, the CLI's --policy NAME=VALUE) as
+    {name: (value, number or None)}; which names and values exist is the rules' business
+    (rules/policy_<name>.lp), the syntax is checked here."""
+    out = {}
+    for name, text in (policies or {}).items():
+        m = _POLICY.fullmatch(str(text).strip())
+        if not re.fullmatch(r"[a-z][a-z0-9_]*", str(name)) or not m:
+            raise QueryError(f"policy {name}={text}: expected NAME=VALUE or NAME=VALUE(NUMBER) in lower case, "
+                             "e.g. articulated_inertia=cached, constraint_solve=damped(1e-6)")
+        param = None
+        if m.group(2) is not None:
+            try:
+                param = float(m.group(2))
+            except ValueError:
+                raise QueryError(f"policy {name}={text}: '{m.group(2)}' is not a number") from None
+            if not math.isfinite(param):
+                raise QueryError(f"policy {name}={text}: the parameter must be finite")
+        out[str(name)] = (m.group(1), param)
+    return out
+
+
+def policy_nodes(query_iri, policies):
+    """The kl:Policy nodes of parse_policies' result, for query `query_iri` (JSON-LD, kl: prefix)."""
+    nodes = []
+    for name, (value, param) in sorted(parse_policies(policies).items()):
+        node = {"@id": f"{query_iri}:policy:{name}", "@type": "kl:Policy",
+                "kl:policy-name": {"@id": "kl:" + name}, "kl:policy-value": {"@id": "kl:" + value}}
+        if param is not None:
+            node["kl:policy-parameter"] = {"@value": param, "@type": "http://www.w3.org/2001/XMLSchema#double"}
+        nodes.append(node)
+    return nodes
+
+
+def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None):
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
@@ -51,21 +91,31 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
         if kind not in kinds:
             raise QueryError(f"unknown output kind '{kind}'; known: {', '.join(kinds)}")
         node.setdefault(kinds[kind], []).append({"@id": iri})
+    pnodes = policy_nodes(node["@id"], policies)
+    if pnodes:
+        node["kl:policy"] = [{"@id": p["@id"]} for p in pnodes]
+        graph += pnodes
     Path(path).write_text(json.dumps({"@context": {"kl": "https://w3id.org/kinlog/vocab#"}, "@graph": graph}, indent=1))
     return Path(path)
 
 
 def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True,
-               check_errors=True, extension_files=(), fact_hooks=(), rule_files=None, ir_hooks=()):
+               check_errors=True, extension_files=(), fact_hooks=(), rule_files=None, ir_hooks=(), policies=None):
     """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files.
     With check_errors=False a model the rules find errors in still returns (IR None), for `explain`.
     Application extensions (extensions/) add model files, facts (fact_hooks(loaded, facts)), rule files
-    and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own."""
+    and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own.
+    policies: {name: value} added to the query file's kl:Query (issue 19; see parse_policies)."""
     t = {"start": time.perf_counter()}
     paths = [Path(p) for p in model_files] + [Path(query_file)] + [Path(p) for p in extension_files]
     for p in paths:
         if not p.exists():
             raise KinlogError(f"{p}: no such file")
+    if policies:
+        with tempfile.TemporaryDirectory(prefix="kinlog-policies.") as tmp:
+            return synthesize(model_files, query_file, robot, query, context_map, validate_models, check_errors,
+                              tuple(extension_files) + (_policy_file(Path(tmp), paths, context_map, policies),),
+                              fact_hooks, rule_files, ir_hooks)
     if fact_hooks:              # extensions read the RDF graph itself: no cached facts
         loaded, facts = translate(paths, context_map, validate_models)
         for hook in fact_hooks:
@@ -90,11 +140,24 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     return Synthesis(facts, model, ir, files, timings)
 
 
+def _policy_file(directory, paths, context_map, policies):
+    """A JSON-LD file giving the query file's kl:Query the policies (the query model stays as it is)."""
+    parse_policies(policies)
+    queries = [q for (q,) in facts_for(paths, context_map, validate_models=False).table("query")]
+    if len(queries) != 1:
+        raise QueryError(f"policies need exactly one kl:Query in the query file, found {len(queries)}")
+    nodes = policy_nodes(queries[0], policies)
+    graph = [{"@id": queries[0], "kl:policy": [{"@id": p["@id"]} for p in nodes]}] + nodes
+    out = directory / "policies.jsonld"
+    out.write_text(json.dumps({"@context": {"kl": "https://w3id.org/kinlog/vocab#"}, "@graph": graph}, indent=1))
+    return out
+
+
 DYNAMICS = ("rnea", "aba", "hd")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
-                default_gravity=False):
+                default_gravity=False, policies=None):
     """Write the query file of a solver named on the command line or in the API: the root frame found
     by the rules unless given; with default_gravity, a dynamics query gets the model's own base
     acceleration when it has one, else gravity (0, 0, -9.81) in the root frame."""
@@ -107,7 +170,8 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
         base = base_acceleration(model_files, context_map)
         gravity = None if base else (0.0, 0.0, -9.81)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base)
+    return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,
+                       policies=policies)
 
 
 def root_frame(model_files, context_map=None):

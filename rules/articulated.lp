@@ -6,6 +6,8 @@
 %   final:    a(R) = X^-1 a(Rp) + c;  qdd = (u - U^T a) / D;  a(R) += S qdd
 % acc(root) is the base acceleration (-gravity). A joint whose sign is -1 (a negative principal axis or
 % a joint walked backwards) runs in the coordinate q' = -q along +axis (see the templates).
+% With policy articulated_inertia: cached, policy_articulated_inertia.lp splits the first three closures
+% (aba_split) into their q-only and their qd/tau parts.
 
 var(ia(R), articulated_inertia, 36) :- seg_parent(R, _).
 var(pa(R), wrench, 6) :- seg_parent(R, _).
@@ -14,7 +16,7 @@ var(u_vec(R), wrench, 6) :- seg_parent(R, _).
 var(dinv(R), scalar, 1) :- seg_parent(R, _).
 var(u(R), scalar, 1) :- seg_parent(R, _).
 
-closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated).
+closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated), not aba_split.
 arg(aba_init(R), inertia, inertia(R)) :- closure(aba_init(R), _).
 arg(aba_init(R), twist, twist(R)) :- closure(aba_init(R), _).
 arg(aba_init(R), qd, qd(J)) :- closure(aba_init(R), _), seg_joint(R, J, _, _).
@@ -23,7 +25,7 @@ arg(aba_init(R), pa, pa(R)) :- closure(aba_init(R), _).
 arg(aba_init(R), bias, bias_acc(R)) :- closure(aba_init(R), _).
 variant(aba_init(R), V, X) :- closure(aba_init(R), _), seg_variant(R, V, X).
 
-closure(aba_project(R), aba_project) :- seg_parent(R, _), active(articulated).
+closure(aba_project(R), aba_project) :- seg_parent(R, _), active(articulated), not aba_split.
 arg(aba_project(R), ia, ia(R)) :- closure(aba_project(R), _).
 arg(aba_project(R), pa, pa(R)) :- closure(aba_project(R), _).
 arg(aba_project(R), tau, tau(J)) :- closure(aba_project(R), _), seg_joint(R, J, _, _).
@@ -33,7 +35,8 @@ arg(aba_project(R), u, u(R)) :- closure(aba_project(R), _).
 variant(aba_project(R), V, X) :- closure(aba_project(R), _), seg_variant(R, V, X).
 
 % Only segments whose parent moves pass their articulated inertia on.
-closure(aba_to_parent(R), aba_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated).
+closure(aba_to_parent(R), aba_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated),
+                                            not aba_split.
 arg(aba_to_parent(R), rel, V) :- closure(aba_to_parent(R), _), rel_of(R, V).
 arg(aba_to_parent(R), ia, ia(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), pa, pa(R)) :- closure(aba_to_parent(R), _).

@@ -5,6 +5,7 @@ integer. Numbers stay here, keyed by the coordinate's @id, and are folded into t
 Each fact row keeps its source (file, graph, subject @id, property): the leaves of every proof.
 """
 import math
+import re
 
 from rdflib import RDF, Literal
 from rdflib.collection import Collection
@@ -13,6 +14,7 @@ from kinlog.base.errors import ModelError
 from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
+_POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
 
 
@@ -176,7 +178,27 @@ class _Flattener:
                             (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque")):
                 for e in sorted(set(g.objects(q, p)), key=str):
                     fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
+            for p in sorted(set(g.objects(q, KL.policy)), key=str):
+                self._policy(q, p)
 
+
+    def _policy(self, q, p):
+        """A computational policy of the query (issue 19): kl:policy-name and kl:policy-value are kl:
+        terms (the rules know which exist, rules/policy.lp); an optional kl:policy-parameter is a number
+        (a damping, a tolerance) kept in the numeric tables under the policy's @id."""
+        fb = self.fb
+        terms = []
+        for prop in (KL["policy-name"], KL["policy-value"]):
+            v = str(self.one(p, prop))
+            local = v[len(str(KL)):] if v.startswith(str(KL)) else ""
+            if not _POLICY_TERM.fullmatch(local):
+                self.fail(p, f"{prop} must be a kl: term in lower case (e.g. kl:cached), not {v}", prop)
+            terms.append(Const(local))
+        fb.add(self.src(p, KL["policy-name"]), "query_policy", str(q), str(p), *terms)
+        x = self.one(p, KL["policy-parameter"], required=False)
+        if x is not None:
+            fb.numbers[str(p)] = {"parameter": self._float(p, KL["policy-parameter"], x)}
+            fb.add(self.src(p, KL["policy-parameter"]), "policy_parameter", str(p))
 
     def _driver(self, q, d):
         """A motion driver of a hybrid-dynamics query: an external wrench (a runtime input) or a

@@ -1,0 +1,89 @@
+% policy_articulated_inertia.lp -- articulated_inertia: recomputed | cached (ABA, hybrid dynamics).
+%
+% The articulated-body inertia depends on q alone; the bias force on qd and tau (articulated.lp):
+%   IA(R) = I(R);  U = IA S;  D = S^T U;  Ia = IA - U U^T / D;  IA(Rp) += X* Ia X^-1      (q only)
+%   pA(R) = twist x* I twist;  u = tau - S^T pA;  pA(Rp) += X* (pA + Ia c + U u / D)     (qd, tau)
+%   recomputed (default): articulated.lp's closures, which compute both in one sweep.
+%   cached: the same sweeps with each closure split in two along that line, so that stages.lp puts
+%           the inertias, U, 1/D and Ia in <fn>_update(q, cache) (Schneider and Bruyninckx 2019: the
+%           inertia changes little between neighbouring configurations and may run at a lower rate),
+%           and the bias forces and accelerations in <fn>(cache, q, qd, tau, out).
+
+policy_default(articulated_inertia, recomputed).
+policy_value(articulated_inertia, recomputed).
+policy_value(articulated_inertia, cached).
+
+aba_split :- policy(articulated_inertia, cached).
+
+% The operators of the split closures (as in operators.lp).
+role(aba_init_ia, inertia, in).      role(aba_init_ia, ia, out).
+role(aba_init_bias, inertia, in).    role(aba_init_bias, twist, in).  role(aba_init_bias, qd, in).
+role(aba_init_bias, pa, out).        role(aba_init_bias, bias, out).
+role(aba_factor, ia, in).            role(aba_factor, u_vec, out).    role(aba_factor, dinv, out).
+role(aba_project_u, pa, in).         role(aba_project_u, tau, in).    role(aba_project_u, u, out).
+role(aba_ia_to_parent, rel, in).     role(aba_ia_to_parent, ia, in).  role(aba_ia_to_parent, u_vec, in).
+role(aba_ia_to_parent, dinv, in).    role(aba_ia_to_parent, ia_red, out).
+role(aba_ia_to_parent, parent_ia, acc).
+role(aba_pa_to_parent, rel, in).     role(aba_pa_to_parent, pa, in).  role(aba_pa_to_parent, ia_red, in).
+role(aba_pa_to_parent, bias, in).    role(aba_pa_to_parent, u_vec, in). role(aba_pa_to_parent, dinv, in).
+role(aba_pa_to_parent, u, in).       role(aba_pa_to_parent, parent_pa, acc).
+split_schedule :- aba_split.
+
+% ia_red(R): the reduced articulated inertia Ia = IA - U U^T / D that R passes to its parent.
+var(ia_red(R), articulated_inertia, 36) :- seg_parent(R, Rp), seg_parent(Rp, _), aba_split.
+
+% IA(R) = I(R)
+closure(aba_init_ia(R), aba_init_ia) :- seg_parent(R, _), active(articulated), aba_split.
+arg(aba_init_ia(R), inertia, inertia(R)) :- closure(aba_init_ia(R), _).
+arg(aba_init_ia(R), ia, ia(R)) :- closure(aba_init_ia(R), _).
+
+% pA(R) = twist x* I twist;  c(R) = twist x (S qd)
+closure(aba_init_bias(R), aba_init_bias) :- seg_parent(R, _), active(articulated), aba_split.
+arg(aba_init_bias(R), inertia, inertia(R)) :- closure(aba_init_bias(R), _).
+arg(aba_init_bias(R), twist, twist(R)) :- closure(aba_init_bias(R), _).
+arg(aba_init_bias(R), qd, qd(J)) :- closure(aba_init_bias(R), _), seg_joint(R, J, _, _).
+arg(aba_init_bias(R), pa, pa(R)) :- closure(aba_init_bias(R), _).
+arg(aba_init_bias(R), bias, bias_acc(R)) :- closure(aba_init_bias(R), _).
+variant(aba_init_bias(R), V, X) :- closure(aba_init_bias(R), _), seg_variant(R, V, X).
+
+% U = IA S;  1/D
+closure(aba_factor(R), aba_factor) :- seg_parent(R, _), active(articulated), aba_split.
+arg(aba_factor(R), ia, ia(R)) :- closure(aba_factor(R), _).
+arg(aba_factor(R), u_vec, u_vec(R)) :- closure(aba_factor(R), _).
+arg(aba_factor(R), dinv, dinv(R)) :- closure(aba_factor(R), _).
+variant(aba_factor(R), V, X) :- closure(aba_factor(R), _), seg_variant(R, V, X).
+
+% u = tau - S^T pA
+closure(aba_project_u(R), aba_project_u) :- seg_parent(R, _), active(articulated), aba_split.
+arg(aba_project_u(R), pa, pa(R)) :- closure(aba_project_u(R), _).
+arg(aba_project_u(R), tau, tau(J)) :- closure(aba_project_u(R), _), seg_joint(R, J, _, _).
+arg(aba_project_u(R), u, u(R)) :- closure(aba_project_u(R), _).
+variant(aba_project_u(R), V, X) :- closure(aba_project_u(R), _), seg_variant(R, V, X).
+
+% Ia = IA - U U^T / D;  IA(Rp) += X* Ia X^-1
+closure(aba_ia_to_parent(R), aba_ia_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated), aba_split.
+arg(aba_ia_to_parent(R), rel, V) :- closure(aba_ia_to_parent(R), _), rel_of(R, V).
+arg(aba_ia_to_parent(R), ia, ia(R)) :- closure(aba_ia_to_parent(R), _).
+arg(aba_ia_to_parent(R), u_vec, u_vec(R)) :- closure(aba_ia_to_parent(R), _).
+arg(aba_ia_to_parent(R), dinv, dinv(R)) :- closure(aba_ia_to_parent(R), _).
+arg(aba_ia_to_parent(R), ia_red, ia_red(R)) :- closure(aba_ia_to_parent(R), _).
+arg(aba_ia_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_ia_to_parent(R), _), seg_parent(R, Rp).
+
+% pA(Rp) += X* (pA + Ia c + U u / D)
+closure(aba_pa_to_parent(R), aba_pa_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated), aba_split.
+arg(aba_pa_to_parent(R), rel, V) :- closure(aba_pa_to_parent(R), _), rel_of(R, V).
+arg(aba_pa_to_parent(R), pa, pa(R)) :- closure(aba_pa_to_parent(R), _).
+arg(aba_pa_to_parent(R), ia_red, ia_red(R)) :- closure(aba_pa_to_parent(R), _).
+arg(aba_pa_to_parent(R), bias, bias_acc(R)) :- closure(aba_pa_to_parent(R), _).
+arg(aba_pa_to_parent(R), u_vec, u_vec(R)) :- closure(aba_pa_to_parent(R), _).
+arg(aba_pa_to_parent(R), dinv, dinv(R)) :- closure(aba_pa_to_parent(R), _).
+arg(aba_pa_to_parent(R), u, u(R)) :- closure(aba_pa_to_parent(R), _).
+arg(aba_pa_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_pa_to_parent(R), _), seg_parent(R, Rp).
+
+% The same places in the sweeps as the closures they split (articulated.lp).
+site(aba_init_ia(R), R, outward, 5) :- closure(aba_init_ia(R), _).
+site(aba_init_bias(R), R, outward, 6) :- closure(aba_init_bias(R), _).
+site(aba_factor(R), R, inward, 1) :- closure(aba_factor(R), _).
+site(aba_project_u(R), R, inward, 1) :- closure(aba_project_u(R), _).
+site(aba_ia_to_parent(R), R, inward, 2) :- closure(aba_ia_to_parent(R), _).
+site(aba_pa_to_parent(R), R, inward, 3) :- closure(aba_pa_to_parent(R), _).

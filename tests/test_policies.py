@@ -1,0 +1,179 @@
+"""Computational policies chosen in the query (issue 19), each checked against the default solver or
+against Pinocchio / numpy.
+
+* the plumbing: policies={...} in the API, --policy NAME=VALUE on the CLI, kl:Policy nodes in a query
+  file; a default equal to today's solver; clear errors for unknown names and values;
+* articulated_inertia: cached splits ABA into <fn>_update(q, cache) and <fn>(cache, q, qd, tau, out);
+* kinematics: cached splits RNEA / FVK / FAK the same way (the poses at the update).
+"""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import DATA, QUERIES, ROOT, assert_close, gen3_files, rng
+from kinlog import pipeline
+from kinlog.base.errors import KinlogError, QueryError
+
+PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
+N = 30
+
+
+def states(seed, n=N, nv=7):
+    r = rng(seed)
+    for _ in range(n):
+        yield r.uniform(-np.pi, np.pi, nv), r.uniform(-2, 2, nv), r.uniform(-20, 20, nv)
+
+
+@pytest.fixture(scope="module")
+def aba_plain():
+    return kinlog.synthesize(gen3_files(), query=QUERIES / "aba.jsonld")
+
+
+@pytest.fixture(scope="module")
+def aba_cached():
+    return kinlog.synthesize(gen3_files(), query=QUERIES / "aba.jsonld", policies={"articulated_inertia": "cached"})
+
+
+# ---------------------------------------------------------------- plumbing
+
+def test_policy_facts_reach_the_rules():
+    syn = pipeline.synthesize(gen3_files(), QUERIES / "aba.jsonld", robot="gen3",
+                              policies={"articulated_inertia": "cached"})
+    got = {(str(n), str(v)) for n, v in syn.model.get("policy")}
+    assert ("articulated_inertia", "cached") in got
+    assert ("kinematics", "recomputed") in got              # the default of a policy not chosen
+    assert syn.ir["policies"]["articulated_inertia"] == "cached"
+
+
+def test_default_policy_is_todays_solver():
+    plain = pipeline.synthesize(gen3_files(), QUERIES / "aba.jsonld", robot="gen3")
+    chosen = pipeline.synthesize(gen3_files(), QUERIES / "aba.jsonld", robot="gen3",
+                                 policies={"articulated_inertia": "recomputed", "kinematics": "recomputed"})
+    assert plain.files["gen3_aba.c"] == chosen.files["gen3_aba.c"]
+    assert plain.files["gen3_aba.h"] == chosen.files["gen3_aba.h"]
+
+
+@pytest.mark.parametrize("policies, words", [
+    ({"articulated_inertia": "sometimes"}, ["sometimes"]),
+    ({"no_such_policy": "cached"}, ["no_such_policy"]),
+])
+def test_unknown_policy_is_a_clear_error(policies, words):
+    with pytest.raises(KinlogError) as e:
+        pipeline.synthesize(gen3_files(), QUERIES / "aba.jsonld", robot="gen3", policies=policies,
+                            validate_models=False)
+    for w in words:
+        assert w in str(e.value)
+
+
+@pytest.mark.parametrize("text", ["Cached", "damped(x)", "damped(1e-3", "a b"])
+def test_policy_syntax(text):
+    with pytest.raises(QueryError):
+        pipeline.parse_policies({"constraint_solve": text})
+
+
+def test_parse_policies_parameter():
+    assert pipeline.parse_policies({"constraint_solve": "damped(1e-6)"}) == {"constraint_solve": ("damped", 1e-6)}
+    assert pipeline.parse_policies({"articulated_inertia": " cached "}) == {"articulated_inertia": ("cached", None)}
+
+
+def test_shacl_rejects_an_unknown_value_in_a_query_file(tmp_path):
+    q = json.loads((QUERIES / "aba.jsonld").read_text())
+    q["@graph"][0]["policy"] = ["q:aba-policy"]
+    q["@graph"].append({"@id": "q:aba-policy", "@type": "Policy", "policy-name": "articulated_inertia",
+                        "policy-value": "kl:often"})
+    f = tmp_path / "aba-often.jsonld"
+    f.write_text(json.dumps(q))
+    with pytest.raises(KinlogError) as e:
+        pipeline.synthesize(gen3_files(), f, robot="gen3")
+    assert "policy" in str(e.value)
+
+
+def test_query_file_policy_equals_api_policy(tmp_path, aba_cached):
+    q = json.loads((QUERIES / "aba.jsonld").read_text())
+    q["@graph"][0]["policy"] = ["q:aba-cached"]
+    q["@graph"].append({"@id": "q:aba-cached", "@type": "Policy", "policy-name": "articulated_inertia",
+                        "policy-value": "cached"})
+    f = tmp_path / "aba.jsonld"
+    f.write_text(json.dumps(q))
+    syn = pipeline.synthesize(gen3_files(), f, robot=aba_cached.ir["robot"])
+    fn = aba_cached.name
+    assert syn.files[f"{fn}.c"] == (aba_cached.directory / f"{fn}.c").read_text()
+
+
+def test_cli_policy(tmp_path):
+    env = dict(os.environ, KINLOG_CACHE=os.environ.get("KINLOG_CACHE", str(tmp_path / "cache")))
+    out = tmp_path / "aba"
+    r = subprocess.run([PY, "-m", "kinlog", "synth", *map(str, gen3_files()), "--query", str(QUERIES / "aba.jsonld"),
+                        "--robot", "gen3", "--policy", "articulated_inertia=cached", "--no-compile", "--out", str(out)],
+                       capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 0, r.stderr
+    h = (out / "gen3_aba.h").read_text()
+    assert "void gen3_aba_update(const double q[7], gen3_aba_cache *cache);" in h
+    r = subprocess.run([PY, "-m", "kinlog", "synth", *map(str, gen3_files()), "--query", "aba", "--robot", "gen3",
+                        "--policy", "articulated_inertia", "--no-compile", "--out", str(tmp_path / "bad")],
+                       capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 2 and "NAME=VALUE" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "bad").exists()
+
+
+# ---------------------------------------------------------------- articulated_inertia: cached
+
+def test_cached_aba_equals_plain_aba_and_pinocchio(aba_plain, aba_cached, gen3_pin):
+    data = gen3_pin.createData()
+    for q, qd, tau in states(1900):
+        aba_cached.update(q=q)
+        got = aba_cached(q=q, qd=qd, tau=tau)["qdd"]
+        assert_close(got, aba_plain(q=q, qd=qd, tau=tau)["qdd"], rtol=1e-12, atol=1e-12, what="cached vs plain ABA")
+        assert_close(got, pin.aba(gen3_pin, data, q, qd, tau), rtol=1e-9, atol=1e-9, what="cached ABA vs Pinocchio")
+
+
+def test_old_cache_uses_the_old_inertias(aba_plain, aba_cached):
+    (q0, qd, tau), (q1, _, _) = list(states(1901, 2))
+    aba_cached.update(q=q0)
+    stale = aba_cached(q=q1, qd=qd, tau=tau)["qdd"]
+    # the configuration-dependent part (poses, inertias, factorizations) is the one of q0 ...
+    assert_close(stale, aba_plain(q=q0, qd=qd, tau=tau)["qdd"], rtol=1e-12, atol=1e-12, what="stale cache")
+    # ... which is not the answer at q1; an update at q1 gives that one
+    assert np.abs(stale - aba_plain(q=q1, qd=qd, tau=tau)["qdd"]).max() > 1e-3
+    aba_cached.update(q=q1)
+    assert_close(aba_cached(q=q1, qd=qd, tau=tau)["qdd"], aba_plain(q=q1, qd=qd, tau=tau)["qdd"],
+                 rtol=1e-12, atol=1e-12, what="updated cache")
+
+
+def test_cached_aba_split_follows_the_dependency_classes(aba_cached):
+    ir = aba_cached.ir
+    stage = {c["operator"]: set() for c in ir["closures"].values()}
+    for c in ir["closures"].values():
+        stage[c["operator"]].add(c["stage"])
+    assert stage["aba_init_ia"] == stage["aba_factor"] == stage["aba_ia_to_parent"] == {"update"}
+    assert stage["aba_init_bias"] == stage["aba_project_u"] == stage["aba_pa_to_parent"] == {"solve"}
+    assert stage["aba_accel"] == stage["twist_outward"] == {"solve"}
+    # the cache is what the update writes and the solve reads: inertias' factors, reduced inertias, poses
+    cache = {v["quantity"] for v in ir["variables"].values() if v["role"] == "cache"}
+    assert cache == {"articulated_inertia", "wrench", "scalar", "pose"}
+    h = (aba_cached.directory / f"{aba_cached.name}.h").read_text()
+    assert f"{aba_cached.name}_update(q, &cache)" in h and "lower rate" in h
+
+
+def test_split_solver_needs_an_update_first():
+    s = kinlog.synthesize(gen3_files(), query=QUERIES / "aba.jsonld", policies={"articulated_inertia": "cached"},
+                          cache=True)
+    fresh = type(s)(s.directory)
+    with pytest.raises(RuntimeError):
+        fresh(q=np.zeros(7), qd=np.zeros(7), tau=np.zeros(7))
+
+
+def test_cached_aba_batch_shares_one_cache(aba_plain, aba_cached):
+    (q, _, _), = list(states(1902, 1))
+    r = rng(1903)
+    QD, TAU = r.uniform(-2, 2, (5, 7)), r.uniform(-20, 20, (5, 7))
+    aba_cached.update(q=q)
+    got = aba_cached(q=np.tile(q, (5, 1)), qd=QD, tau=TAU)["qdd"]
+    for k in range(5):
+        assert_close(got[k], aba_plain(q=q, qd=QD[k], tau=TAU[k])["qdd"], rtol=1e-12, atol=1e-12, what="batch row")
