@@ -38,6 +38,7 @@ TARGETS = [
     ("gen3-fpk", "FPK 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
     ("gen3-aba", "ABA 7-DoF (Gen3) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
+    ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
@@ -410,6 +411,27 @@ def bench_solvers(args):
     return rows, notes
 
 
+def bench_policies(quick):
+    """Issue 19: Gen3 ABA with articulated_inertia=cached, its solve part alone (one update, then new qd
+    and tau) against the full default ABA, both generated C at OPT, in one process (bench/policy_driver.c)."""
+    from kinlog import pipeline
+    from kinlog.base.paths import DYN2B_INCLUDE as DYN2B_INC
+    d = OUT / "policies"
+    d.mkdir(parents=True, exist_ok=True)
+    models = sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))
+    query = ROOT / "models" / "queries" / "aba.jsonld"
+    srcs = []
+    for name, policies in (("aba", None), ("aba_cached", {"articulated_inertia": "cached"})):
+        syn = pipeline.synthesize(models, query, robot="gen3", query=name, validate_models=False, policies=policies)
+        pipeline.write_outputs(syn, d / name, compile_lib=False)
+        srcs.append(d / name / f"gen3_{name}.c")
+    exe = d / "policy_bench"
+    run([CC, "-std=c99", OPT, "-Wall", "-Wextra", f"-I{DYN2B_INC}", *[f"-I{s.parent}" for s in srcs],
+         BENCH / "policy_driver.c", *srcs, "-o", exe, "-lm"])
+    out = json.loads(run([exe, 21 if quick else 101]).stdout.strip().splitlines()[-1])
+    return [{"case": "gen3-aba-cached-solve", **out}]
+
+
 # --------------------------------------------------------------------------------------------------
 # synthesis speed
 # --------------------------------------------------------------------------------------------------
@@ -526,7 +548,7 @@ def _f(x, fmt="{:.1f}"):
     return "-" if x is None else fmt.format(x)
 
 
-def report(rows, notes, synth, trees):
+def report(rows, notes, synth, trees, policy_rows=()):
     L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
          f"{N_STATES} random states, median of batches)", ""]
     results = {}
@@ -590,6 +612,20 @@ def report(rows, notes, synth, trees):
             L += ["", f"growth exponent of the cold total (log t / log N, {a['n']} -> {b['n']}): {exp:.2f} "
                   "(1 = linear; imports make small N look cheap)"]
         L.append("")
+    if policy_rows:
+        L += ["## Policies (issue 19; generated C only, one process, median ns per call)", "",
+              "| case | full ABA ns | solve part ns | update ns | solve / full | best-batch: full / solve / update ns "
+              "| best-batch ratio | max abs diff (update at q) |",
+              "|---|---|---|---|---|---|---|---|"]
+        for r in policy_rows:
+            L.append(f"| {r['case']} | {r['full_ns']:.0f} | {r['solve_ns']:.0f} | {r['update_ns']:.0f} | "
+                     f"{r['ratio']:.2f} | {r['full_min_ns']:.0f} / {r['solve_min_ns']:.0f} / {r['update_min_ns']:.0f} "
+                     f"| {r['ratio_min']:.2f} | {r['max_abs_diff']:.1e} |")
+            results[r["case"]] = r["ratio_min"]
+        L += ["", "solve part = gen3_aba_cached(&cache, ...) at new (qd, tau) with one cache "
+              "(articulated_inertia=cached: poses, articulated inertias and their factorizations at the update); "
+              "full = the default gen3_aba. The target uses the best-batch ratio (the fastest batch of 1000 calls "
+              "of each), which preemption on a shared machine inflates least.", ""]
     L += ["## Targets (issue 8)", "", "| target | measured | result |", "|---|---|---|"]
     for key, desc, limit, unit in TARGETS:
         if key in results:
@@ -605,7 +641,7 @@ def report(rows, notes, synth, trees):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer batches/repetitions, fewer tree sizes")
-    ap.add_argument("--only", choices=["solvers", "synth"])
+    ap.add_argument("--only", choices=["solvers", "synth", "policies"])
     ap.add_argument("--cases", help="comma-separated case names")
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--trees", default="100,200,500,1000")
@@ -616,14 +652,19 @@ def main(argv=None):
     rows, notes, synth, trees = [], [], None, []
     if args.only in (None, "solvers"):
         rows, notes = bench_solvers(args)
+    policy_rows = []
+    if args.only in (None, "policies"):
+        log("bench: policies (Gen3 cached ABA)")
+        policy_rows = bench_policies(args.quick)
     if args.only in (None, "synth"):
         log("bench: synthesis speed (Gen3 RNEA, cold/warm)")
         synth = bench_synth_gen3(args.quick)
         sizes = [int(x) for x in args.trees.split(",")]
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
-    text = report(rows, notes, synth, trees)
+    text = report(rows, notes, synth, trees, policy_rows)
     (OUT / "report.md").write_text(text)
-    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "notes": notes},
+    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "notes": notes,
+                                                  "policies": policy_rows},
                                                  indent=1, default=str))
     print(text)
     return 0
