@@ -177,3 +177,42 @@ def test_cached_aba_batch_shares_one_cache(aba_plain, aba_cached):
     got = aba_cached(q=np.tile(q, (5, 1)), qd=QD, tau=TAU)["qdd"]
     for k in range(5):
         assert_close(got[k], aba_plain(q=q, qd=QD[k], tau=TAU[k])["qdd"], rtol=1e-12, atol=1e-12, what="batch row")
+
+
+# ---------------------------------------------------------------- kinematics: cached
+
+def _twist_outputs(solver):
+    return [("twist", v["term"][len('twist("'):-2]) for v in solver.ir["variables"].values()
+            if v["role"] == "output" and v["quantity"] == "twist"]
+
+
+def test_cached_kinematics_rnea_reuses_the_poses(gen3_pin):
+    plain = kinlog.synthesize(DATA / "gen3.urdf", query="rnea")
+    cached = kinlog.synthesize(DATA / "gen3.urdf", query="rnea", policies={"kinematics": "cached"})
+    assert {c["operator"] for c in cached.ir["closures"].values() if c["stage"] == "update"} <= \
+        {"joint_pose", "pose_joint", "pose_compose"}
+    data = gen3_pin.createData()
+    for k, (q, qd, qdd) in enumerate(states(1910, 10)):
+        cached.update(q=q)
+        for qd2, qdd2 in ((qd, qdd), (qd[::-1], -qdd), (2 * qd, qdd + 1)):   # several evaluations at one q
+            got = cached(q=q, qd=qd2, qdd=qdd2)["tau"]
+            assert_close(got, plain(q=q, qd=qd2, qdd=qdd2)["tau"], rtol=1e-12, atol=1e-12, what="cached RNEA")
+            assert_close(got, pin.rnea(gen3_pin, data, q, qd2, qdd2), rtol=1e-9, atol=1e-9, what="vs Pinocchio")
+
+
+def test_cached_kinematics_fvk_twists():
+    plain = kinlog.synthesize(DATA / "gen3.urdf", query="fvk")
+    outputs = _twist_outputs(plain)
+    plain = kinlog.synthesize(DATA / "gen3.urdf", query="fvk", outputs=outputs)
+    cached = kinlog.synthesize(DATA / "gen3.urdf", query="fvk", outputs=outputs, policies={"kinematics": "cached"})
+    for q, qd, _ in states(1911, 10):
+        cached.update(q=q)
+        a, b = cached(q=q, qd=qd), plain(q=q, qd=qd)
+        for name in b:
+            assert_close(a[name], b[name], rtol=1e-12, atol=1e-12, what=f"cached FVK {name}")
+
+
+def test_cached_kinematics_pose_outputs_are_a_clear_error():
+    # FVK's default outputs include the poses, which depend on q alone: they would be computed at the update
+    with pytest.raises(KinlogError, match="update of a split solver"):
+        kinlog.synthesize(DATA / "gen3.urdf", query="fvk", policies={"kinematics": "cached"})
