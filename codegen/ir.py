@@ -243,6 +243,10 @@ def _fold(fold, v, k):
         R, p = fold.frame_pose(k.args[1])            # the cut's frame in its segment: X* d
         f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
         return la.add(n, la.cross(p, f)) + f
+    if isinstance(k, Fn) and k.name == "policy_parameter":      # policy_constraint_solve.lp
+        return [float(fold.fb.numbers[k.args[0]]["parameter"])]
+    if k == "cholesky_rtol":
+        return [1e-12]
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
@@ -285,6 +289,7 @@ MESSAGES = {
     "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
     "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",
+    "policy_parameter_missing": "policy {d} needs a parameter (kl:policy-parameter; API/CLI: {d}(NUMBER))",
     "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
     "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
     "conflicting_policy": "policy {d} is given two different values",

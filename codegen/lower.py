@@ -20,6 +20,9 @@ UNITS = {
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
+    "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
+                    "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
+                    "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
 }
 
 
@@ -179,6 +182,8 @@ def lower(ir):
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_diagonal"
+        if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
+            step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
         if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not

@@ -134,7 +134,7 @@ closure(beta_rhs(K), copy_scalar) :- rhs_kind(K, beta).
 arg(beta_rhs(K), in, elem(beta, X)) :- closure(beta_rhs(K), _), bindex(K, X).
 arg(beta_rhs(K), out, elem(rhs, X)) :- closure(beta_rhs(K), _), cindex(K, X).
 
-closure(constraint_solve, constraint_solve) :- constraints(_).
+closure(constraint_solve, constraint_solve) :- constraints(_), not explicit_solve_chosen.  % policy_constraint_solve.lp
 arg(constraint_solve, lmat, lmat) :- closure(constraint_solve, _).
 arg(constraint_solve, evec, evec) :- closure(constraint_solve, _).
 arg(constraint_solve, rhs, rhs) :- closure(constraint_solve, _).

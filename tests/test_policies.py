@@ -216,3 +216,90 @@ def test_cached_kinematics_pose_outputs_are_a_clear_error():
     # FVK's default outputs include the poses, which depend on q alone: they would be computed at the update
     with pytest.raises(KinlogError, match="update of a split solver"):
         kinlog.synthesize(DATA / "gen3.urdf", query="fvk", policies={"kinematics": "cached"})
+
+
+# ---------------------------------------------------------------- constraint_solve
+
+FULL = [("AccelerationConstraint", "link7", [1.0 if i == k else 0.0 for i in range(6)]) for k in range(6)]
+
+
+def _constraint_space(model, data, q, qd, tau, A, beta, fext):
+    """numpy: L = Jc M^-1 Jc^T and b with L nu = b, the free acceleration and M^-1 Jc^T (test_hybrid's KKT)."""
+    from conftest import pin_screw
+    pin.computeJointJacobians(model, data, q)
+    J7 = pin.getJointJacobian(model, data, 7, pin.LOCAL)
+    Jc = A.T @ np.vstack([J7[3:], J7[:3]])                 # [angular; linear] rows, like kinlog
+    pin.forwardKinematics(model, data, q, qd, np.zeros(model.nv))
+    R = data.oMi[7].rotation
+    drift = pin_screw(data.a[7]) + np.concatenate([np.zeros(3), R.T @ np.array([0, 0, 9.81])])
+    M = pin.crba(model, data, q)
+    M = np.triu(M) + np.triu(M, 1).T
+    rhs = tau - pin.rnea(model, data, q, qd, np.zeros(model.nv))
+    for j, w in fext.items():
+        J = pin.getJointJacobian(model, data, j, pin.LOCAL)
+        rhs = rhs + np.vstack([J[3:], J[:3]]).T @ w
+    free = np.linalg.solve(M, rhs)
+    MiJt = np.linalg.solve(M, Jc.T)
+    return Jc @ MiJt, beta - A.T @ drift - Jc @ free, free, MiJt
+
+
+@pytest.mark.parametrize("policy", ["damped(0.05)", "svd(1e-6)", "cholesky"])
+def test_constraint_solve_policies_equal_numpy(policy, gen3_pin):
+    s = kinlog.synthesize(gen3_files(), query=QUERIES / "achd.jsonld", policies={"constraint_solve": policy})
+    data = gen3_pin.createData()
+    A = np.zeros((6, 2))
+    A[3, 0] = A[5, 1] = 1.0          # achd.jsonld's constraints, ordered by IRI: ee-x, ee-z
+    fname = next(n for n in s.inputs if n.startswith("fext_"))
+    method, param = pipeline.parse_policies({"p": policy})["p"]
+    for i in range(20):
+        r = rng(1920 + i)
+        q, qd, tau = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-20, 20, 7)
+        beta, w = r.uniform(-3, 3, 2), r.uniform(-10, 10, 6)
+        L, b, free, MiJt = _constraint_space(gen3_pin, data, q, qd, tau, A, beta, {4: w})
+        if method == "damped":
+            nu = np.linalg.solve(L.T @ L + param ** 2 * np.eye(2), L.T @ b)
+        elif method == "svd":
+            nu = np.linalg.pinv(L, rcond=param)
+            nu = nu @ b
+        else:
+            nu = np.linalg.solve(L, b)
+        out = s(q=q, qd=qd, tau=tau, beta=beta, **{fname: w})
+        assert out["solve_status"][0] == 0
+        assert_close(out["nu"], nu, rtol=1e-9, atol=1e-8, what=f"{policy} nu vs numpy")
+        assert_close(out["qdd"], free + MiJt @ nu, rtol=1e-9, atol=1e-8, what=f"{policy} qdd vs numpy")
+
+
+def test_cholesky_reports_a_singular_configuration(gen3_pin, tmp_path):
+    from test_hybrid import _query
+    query = _query(tmp_path, "full", FULL)         # a full Cartesian constraint on the stretched arm
+    chol = kinlog.synthesize(gen3_files(), query=query, policies={"constraint_solve": "cholesky"})
+    svd = kinlog.synthesize(gen3_files(), query=query, policies={"constraint_solve": "svd(1e-8)"})
+    aba = kinlog.synthesize(gen3_files(), query=QUERIES / "aba.jsonld")
+    assert "solve_status" in (chol.directory / f"{chol.name}.h").read_text()
+    data = gen3_pin.createData()
+    q, qd, tau, beta = np.zeros(7), np.zeros(7), rng(1930).uniform(-5, 5, 7), rng(1931).uniform(-1, 1, 6)
+    out = chol(q=q, qd=qd, tau=tau, beta=beta)
+    assert out["solve_status"][0] > 0                     # which pivot failed
+    assert np.all(np.isfinite(out["qdd"])) and np.all(out["nu"] == 0)
+    assert_close(out["qdd"], aba(q=q, qd=qd, tau=tau)["qdd"], rtol=1e-12, atol=1e-12, what="unconstrained motion")
+    # the truncated SVD answers at the singularity, and counts what it cut
+    A = np.eye(6)
+    L, b, free, MiJt = _constraint_space(gen3_pin, data, q, qd, tau, A, beta, {})
+    assert np.linalg.matrix_rank(L, tol=1e-8 * np.abs(L).max()) < 6
+    out = svd(q=q, qd=qd, tau=tau, beta=beta)
+    nu = np.linalg.pinv(L, rcond=1e-8) @ b
+    assert out["solve_status"][0] == 6 - np.linalg.matrix_rank(L, tol=1e-8 * np.linalg.norm(L, 2))
+    assert_close(out["nu"], nu, rtol=1e-7, atol=1e-7, what="svd nu at the singularity vs numpy")
+    assert_close(out["qdd"], free + MiJt @ nu, rtol=1e-7, atol=1e-7, what="svd qdd at the singularity")
+    # away from it, cholesky solves as the default does
+    q = rng(1932).uniform(-1, 1, 7)
+    out = chol(q=q, qd=qd, tau=tau, beta=beta)
+    L, b, free, MiJt = _constraint_space(gen3_pin, data, q, qd, tau, A, beta, {})
+    assert out["solve_status"][0] == 0
+    assert_close(out["nu"], np.linalg.solve(L, b), rtol=1e-8, atol=1e-8, what="cholesky away from the singularity")
+
+
+def test_damped_needs_its_parameter():
+    with pytest.raises(KinlogError, match="needs a parameter"):
+        pipeline.synthesize(gen3_files(), QUERIES / "achd.jsonld", robot="gen3", validate_models=False,
+                            policies={"constraint_solve": "damped"})
