@@ -208,8 +208,10 @@ def build_ir(model, fb, robot, query):
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
 
+    ir_drivers = _drivers(model, fb, variables, namer)
     return {
         "kinlog_ir": IR_VERSION,
+        **({"drivers": ir_drivers} if ir_drivers else {}),
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
@@ -223,6 +225,32 @@ def build_ir(model, fb, robot, query):
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
         },
     }
+
+
+def _drivers(model, fb, variables, namer):
+    """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
+    them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
+    frames = {k: r for _q, k, _kind, r in model.get("driver")}
+    out = {}
+    for rel, arr in (("bindex", "beta"), ("cindex", "nu")):
+        if arr not in variables:
+            continue
+        rows = []
+        for k, x in sorted(model.get(rel), key=lambda r: r[1]):
+            row = {"index": x, "driver": term_text(k).strip('"') if not isinstance(k, str) else k}
+            if isinstance(k, str):
+                row["acts_on"] = frames.get(k)
+                row["direction"] = fb.numbers.get(k, {}).get("direction")
+            rows.append(row)
+        out[arr] = rows
+    fext = []
+    for (v,) in sorted(model.get("input"), key=term_text):
+        if isinstance(v, Fn) and v.name == "fext" and v in namer.names:
+            k = v.args[0]
+            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k)})
+    if fext:
+        out["fext"] = fext
+    return out
 
 
 def _fold(fold, v, k):

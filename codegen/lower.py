@@ -257,6 +257,7 @@ def lower(ir):
     constants = [k for k in constants if k["name"] in used]
 
     return _split({
+        "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
@@ -267,6 +268,25 @@ def lower(ir):
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
     })
+
+
+def _driver_doc(ir):
+    """Header lines naming the driver of every beta[k], nu[k] and fext_* entry (IRI, frame, direction)."""
+    d = ir.get("drivers") or {}
+    lines = []
+    what = {"beta": "acceleration energy of constraint", "nu": "force magnitude of constraint"}
+    for arr in ("beta", "nu"):
+        for row in d.get(arr, []):
+            extra = ""
+            if row.get("acts_on"):
+                extra += f" on <{row['acts_on']}>"
+            if row.get("direction"):
+                extra += " along [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([torque; force] unit wrench in that frame's axes)"
+            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{row['driver']}>{extra}")
+    for row in d.get("fext", []):
+        lines.append(f"{row['input']}: external wrench <{row['driver']}> on <{row['acts_on']}> "
+                     "([torque; force] in that frame's axes)")
+    return lines
 
 
 def _split(ctx):

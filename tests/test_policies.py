@@ -303,3 +303,22 @@ def test_damped_needs_its_parameter():
     with pytest.raises(KinlogError, match="needs a parameter"):
         pipeline.synthesize(gen3_files(), QUERIES / "achd.jsonld", robot="gen3", validate_models=False,
                             policies={"constraint_solve": "damped"})
+
+
+# ---------------------------------------------------------------- the hybrid-dynamics header names its drivers
+
+def test_hd_header_names_every_beta_nu_and_fext_entry():
+    syn = pipeline.synthesize(gen3_files(), QUERIES / "achd.jsonld", robot="gen3", validate_models=False)
+    h = syn.files["gen3_achd.h"]
+    query = json.loads((QUERIES / "achd.jsonld").read_text())
+    base = query["@context"][1]["q"]
+    # the query lists ee-z before ee-x; the constraints are ordered by IRI, and the header says so
+    assert [d for d in query["@graph"][0]["driver"] if "ee-" in d] == ["q:achd-ee-z", "q:achd-ee-x"]
+    for arr in ("beta", "nu"):
+        assert f" *   {arr}[0]: " in h and f"<{base}achd-ee-x> on <" in h
+        line0 = next(line for line in h.splitlines() if line.startswith(f" *   {arr}[0]: "))
+        line1 = next(line for line in h.splitlines() if line.startswith(f" *   {arr}[1]: "))
+        assert f"<{base}achd-ee-x>" in line0 and "along [0, 0, 0, 1, 0, 0]" in line0
+        assert f"<{base}achd-ee-z>" in line1 and "along [0, 0, 0, 0, 0, 1]" in line1
+    fext = next(line for line in h.splitlines() if line.startswith(" *   fext_") and "external wrench" in line)
+    assert f"<{base}achd-push-link4>" in fext and "link4-root>" in fext
