@@ -159,6 +159,7 @@ def build_ir(model, fb, robot, query):
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
     cached = {v for (v,) in model.get("cached")}
+    parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
     policies = {str(n): str(v) for n, v in model.get("policy")}
 
     variables = {}
@@ -179,6 +180,8 @@ def build_ir(model, fb, robot, query):
             k = constants[v]
             entry["init"] = _fold(fold, v, k)
             entry["derived_from"] = atom_text("constant", (v, k))
+            if v in parameters:             # a runtime parameter, its folded value the default
+                entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
         variables[namer[v]] = entry
 
     closures = {}

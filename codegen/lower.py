@@ -111,6 +111,19 @@ def lower(ir):
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"])})
+    # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
+    params, psize = [], 0
+    for n, v in sorted(variables.items()):
+        if v["role"] == "parameter":
+            params.append({"name": n, "term": v["term"], "size": v["size"], "offset": psize,
+                           "quantity": v["quantity"], "init": ", ".join(_fmt(x) for x in v["init"]),
+                           "doc": PARAMETER_DOC.get(v["quantity"], v["quantity"])})
+            psize += v["size"]
+    param_offset = {p["name"]: p["offset"] for p in params}
+    if params:
+        inputs.append({"name": "params", "size": psize,
+                       "doc": "model parameters (policy parameters=runtime; layout below, "
+                              f"defaults from {fn}_default_params)"})
     outputs, offset = [], 0
     out_joint = {}
     for arr in JOINT_ARRAYS:
@@ -144,6 +157,8 @@ def lower(ir):
             return name
         if v["role"] == "constant":
             return f"K_{name}"
+        if v["role"] == "parameter":
+            return f"(params + {param_offset[name]})"
         if v["role"] == "cache":             # a split solver's cache member (stages.lp)
             return f"cache->{name}[0]" if v["size"] == 1 else f"cache->{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
@@ -257,6 +272,7 @@ def lower(ir):
     constants = [k for k in constants if k["name"] in used]
 
     return _split({
+        "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
@@ -268,6 +284,13 @@ def lower(ir):
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
     })
+
+
+PARAMETER_DOC = {
+    "rigid_body_inertia": "segment inertia about the segment frame's origin, in its axes: I (3x3 row-major, "
+                          "kg m^2), then the first moment of mass m c (kg m), then the mass m (kg)",
+    "acceleration": "base acceleration (the negated gravity) [angular (rad/s^2); linear (m/s^2)] in root axes",
+}
 
 
 def _driver_doc(ir):
@@ -343,6 +366,10 @@ def interface(ctx):
     """What the Python wrapper needs to call the library: argument order and output layout (and, for a
     split solver, the update function's inputs and the cache's size in doubles)."""
     out = _interface(ctx)
+    if ctx.get("params"):
+        out["params"] = {"function": ctx["fn"] + "_default_params", "size": ctx["params"]["size"],
+                         "members": [{k: p[k] for k in ("name", "term", "offset", "size", "quantity")}
+                                     for p in ctx["params"]["members"]]}
     if ctx.get("split"):
         out["update"] = {"function": ctx["fn"] + "_update_ffi",
                          "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["split"]["update_inputs"]],

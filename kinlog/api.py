@@ -43,6 +43,7 @@ class Solver:
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
         self._out = [(o["name"], o["offset"], o["size"]) for o in self.interface["outputs"]]
+        self.parameters = self.interface.get("params")     # policy parameters=runtime
         self._cache = None
         if "update" in self.interface:      # a split solver (policies, rules/stages.lp): update, then solve
             up = self.interface["update"]
@@ -58,6 +59,16 @@ class Solver:
         address = ctypes.cast(self._ffi, ctypes.c_void_p).value
         self._call = native.caller(address, fn, self._sizes, self._out, self.interface["out_size"]) \
             or self._ctypes_call
+
+    def default_params(self):
+        """A runtime-parameter solver's params array filled with the model's values (see its header)."""
+        if not self.parameters:
+            raise TypeError(f"{self.name} has no runtime parameters (policy parameters=runtime)")
+        fn = getattr(self._lib, self.parameters["function"])
+        fn.restype, fn.argtypes = None, [ctypes.c_void_p]
+        out = np.empty(self.parameters["size"])
+        fn(out.ctypes.data)
+        return out
 
     def update(self, *arrays, **named):
         """A split solver's configuration-dependent part (e.g. the articulated inertias) at q: kept in

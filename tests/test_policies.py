@@ -322,3 +322,53 @@ def test_hd_header_names_every_beta_nu_and_fext_entry():
         assert f"<{base}achd-ee-z>" in line1 and "along [0, 0, 0, 0, 0, 1]" in line1
     fext = next(line for line in h.splitlines() if line.startswith(" *   fext_") and "external wrench" in line)
     assert f"<{base}achd-push-link4>" in fext and "link4-root>" in fext
+
+
+# ---------------------------------------------------------------- parameters: runtime
+
+def _params_for(solver, model, rnd):
+    """Random other inertias for every segment and another base acceleration: kinlog's params array
+    and Pinocchio's model with the same values (segment linkK <-> Pinocchio joint K on the Gen3)."""
+    params = solver.default_params()
+    model = model.copy()
+    for m in solver.parameters["members"]:
+        off, size = m["offset"], m["size"]
+        if m["quantity"] == "acceleration":
+            g = rnd.uniform(-3, 3, 3) + np.array([0, 0, -9.81])
+            model.gravity = pin.Motion(g, np.zeros(3))
+            params[off:off + 6] = np.concatenate([np.zeros(3), -g])
+            continue
+        k = int(m["term"].split("/link")[-1].split("/")[0])           # inertia(".../link/linkK/root")
+        assert model.names[k] == f"joint{k}"
+        mass, c = rnd.uniform(0.5, 3.0), rnd.uniform(-0.1, 0.1, 3)
+        B = rnd.uniform(-0.02, 0.02, (3, 3))
+        Ic = B @ B.T + 0.01 * np.eye(3)
+        model.inertias[k] = pin.Inertia(mass, c, Ic)
+        I0 = Ic + mass * (c @ c * np.eye(3) - np.outer(c, c))        # about the segment frame's origin
+        params[off:off + size] = np.concatenate([I0.ravel(), mass * c, [mass]])
+    return params, model
+
+
+@pytest.mark.parametrize("query", ["rnea", "aba"])
+def test_runtime_parameters(query, gen3_pin):
+    folded = kinlog.synthesize(DATA / "gen3.urdf", query=query)
+    runtime = kinlog.synthesize(DATA / "gen3.urdf", query=query, policies={"parameters": "runtime"})
+    assert "params" in runtime.inputs and "static const double K_inertia" not in \
+        (runtime.directory / f"{runtime.name}.c").read_text().split("_default_params")[0]
+    h = (runtime.directory / f"{runtime.name}.h").read_text()
+    assert f"void {runtime.name}_default_params(double params[" in h
+    default = runtime.default_params()
+    third = "qdd" if query == "rnea" else "tau"
+    for k, (q, qd, x) in enumerate(states(1940, 10)):
+        ins = {"q": q, "qd": qd, third: x}
+        out = runtime(params=default, **ins)
+        ref = folded(**ins)
+        for name in ref:
+            assert_close(out[name], ref[name], rtol=1e-12, atol=1e-12, what=f"runtime {query} with default params")
+        params, model = _params_for(runtime, gen3_pin, rng(1950 + k))
+        data = model.createData()
+        got = runtime(params=params, **ins)
+        expected = pin.rnea(model, data, q, qd, x) if query == "rnea" else pin.aba(model, data, q, qd, x)
+        assert_close(got["tau" if query == "rnea" else "qdd"], expected, rtol=1e-9, atol=1e-9,
+                     what=f"runtime {query} with other inertias vs Pinocchio")
+        assert np.abs(got["tau" if query == "rnea" else "qdd"] - ref["tau" if query == "rnea" else "qdd"]).max() > 1e-6
