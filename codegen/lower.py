@@ -335,7 +335,7 @@ def _split(ctx):
                 "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
                 "unused": [i["name"] for i in inputs if i["name"] not in used and not (i["name"] == "q" and trig)]}
 
-    q_in = [i for i in ctx["inputs"] if i["name"] == "q"]
+    q_in = [i for i in ctx["inputs"] if i["name"] in ("q", "params")]   # params: policy parameters=runtime
     cache = [{"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]), "term": v["term"]}
              for n, v in sorted(variables.items()) if v["role"] == "cache"]
     off = 0

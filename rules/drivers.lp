@@ -97,7 +97,7 @@ arg(driver_to_parent(I, R), dinv, dinv(R)) :- closure(driver_to_parent(I, R), _)
 arg(driver_to_parent(I, R), out, V) :- closure(driver_to_parent(I, R), _), seg_parent(R, Rp), drv_force(I, Rp, V).
 
 % The constraint-space system: zeroed once, accumulated per segment, solved at the root.
-closure(hd_init, zero_system) :- constraints(_).
+closure(hd_init, zero_system) :- constraints(_), not aba_split.   % split: policy_articulated_inertia.lp
 arg(hd_init, lmat, lmat) :- closure(hd_init, _).
 arg(hd_init, evec, evec) :- closure(hd_init, _).
 variant(hd_init, m, M) :- constraints(M).

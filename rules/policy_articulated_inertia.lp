@@ -87,3 +87,15 @@ site(aba_factor(R), R, inward, 1) :- closure(aba_factor(R), _).
 site(aba_project_u(R), R, inward, 1) :- closure(aba_project_u(R), _).
 site(aba_ia_to_parent(R), R, inward, 2) :- closure(aba_ia_to_parent(R), _).
 site(aba_pa_to_parent(R), R, inward, 3) :- closure(aba_pa_to_parent(R), _).
+
+% Hybrid dynamics: the constraint matrix L (q only) and the acceleration energies e (qd, tau, drivers)
+% are zeroed by one closure in drivers.lp; split, L is summed at the update and e at the solve.
+role(zero_matrix, out, out).         role(zero_vector, out, out).
+closure(hd_init_lmat, zero_matrix) :- constraints(_), aba_split.
+arg(hd_init_lmat, out, lmat) :- closure(hd_init_lmat, _).
+variant(hd_init_lmat, m, M) :- closure(hd_init_lmat, _), constraints(M).
+closure(hd_init_evec, zero_vector) :- constraints(_), aba_split.
+arg(hd_init_evec, out, evec) :- closure(hd_init_evec, _).
+variant(hd_init_evec, m, M) :- closure(hd_init_evec, _), constraints(M).
+site(hd_init_lmat, R, outward, 0) :- closure(hd_init_lmat, _), root_site(R).
+site(hd_init_evec, R, outward, 0) :- closure(hd_init_evec, _), root_site(R).

@@ -16,6 +16,10 @@ input_class(V, other) :- input(V), var(V, Kind, _), Kind != joint_position, Kind
 depends(V, K) :- input_class(V, K).
 depends(C, K) :- needed_closure(C), reads(C, V), depends(V, K).
 depends(V, K) :- needed_closure(C), writes(C, V), depends(C, K).
+% the writers of one variable share its classes (a zeroing closure runs where its accumulators do)
+depends(C, K) :- needed_closure(C), writes(C, V), depends(V, K).
+% Runtime parameters (policy_parameters.lp) are constants to these rules: read at the update as well as
+% at the solve, so a parameter change takes effect at the next update.
 
 rate_dependent(C) :- depends(C, qd).
 rate_dependent(C) :- depends(C, other).

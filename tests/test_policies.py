@@ -372,3 +372,29 @@ def test_runtime_parameters(query, gen3_pin):
         assert_close(got["tau" if query == "rnea" else "qdd"], expected, rtol=1e-9, atol=1e-9,
                      what=f"runtime {query} with other inertias vs Pinocchio")
         assert np.abs(got["tau" if query == "rnea" else "qdd"] - ref["tau" if query == "rnea" else "qdd"]).max() > 1e-6
+
+
+def test_cached_hybrid_dynamics_equals_default(gen3_pin):
+    plain = kinlog.synthesize(gen3_files(), query=QUERIES / "achd.jsonld")
+    cached = kinlog.synthesize(gen3_files(), query=QUERIES / "achd.jsonld", policies={"articulated_inertia": "cached"})
+    update_ops = {c["operator"] for c in cached.ir["closures"].values() if c["stage"] == "update"}
+    assert {"aba_factor", "constraint_coupling"} <= update_ops          # inertias and the constraint matrix
+    assert "constraint_solve" not in update_ops and "constraint_energy" not in update_ops
+    r = rng(1960)
+    for _ in range(10):
+        ins = {n: r.uniform(-2, 2, size) for n, size in plain._sizes}
+        cached.update(q=ins["q"])
+        a, b = cached(**ins), plain(**ins)
+        for name in b:
+            assert_close(a[name], b[name], rtol=1e-12, atol=1e-12, what=f"cached HD {name}")
+
+
+def test_cached_aba_with_runtime_parameters(aba_plain):
+    s = kinlog.synthesize(gen3_files(), query=QUERIES / "aba.jsonld",
+                          policies={"articulated_inertia": "cached", "parameters": "runtime"})
+    assert s.update_inputs == ["q", "params"]        # the inertias are read at the update
+    p = s.default_params()
+    for q, qd, tau in states(1961, 5):
+        s.update(q=q, params=p)
+        assert_close(s(q=q, qd=qd, tau=tau, params=p)["qdd"], aba_plain(q=q, qd=qd, tau=tau)["qdd"],
+                     rtol=1e-12, atol=1e-12, what="cached ABA with runtime parameters")
