@@ -10,7 +10,7 @@ QUERIES := fpk fvk fak rnea aba
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
 
-.PHONY: all demo test deps venv list check-targets clean bench case-study $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench case-study case-study-proofs $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -53,6 +53,10 @@ $(addsuffix -proofs,$(TARGETS)): %-proofs: %
 # robot (ABA plant, 1 kHz), 10 s with a push down; build/case-study/log.csv and plot.png.
 case-study: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.run --out build/case-study
+
+# make case-study-proofs: the case study's control solver's proof bundle, checked with the extension rules.
+case-study-proofs: case-study
+	$(PY) -m kinlog check-proofs build/case-study/control/proofs --rules rules --rules extensions/rules
 
 list: .venv/.stamp
 	@echo $(TARGETS) | tr ' ' '\n'

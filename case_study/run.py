@@ -53,7 +53,8 @@ def synthesize(out):
     """The three solvers, written and compiled under out/; returns their IRs."""
     gen3 = ext.gen3_files()
     control = ext.case_study(logger=True)
-    pipeline.write_outputs(control, out / "control")
+    # with its proof bundle: `make case-study-proofs` checks it against rules/ and extensions/rules/
+    pipeline.write_outputs(control, out / "control", proofs=True)
     plant = pipeline.synthesize(gen3, ROOT / "models" / "queries" / "aba.jsonld", robot="gen3", query="aba")
     pipeline.write_outputs(plant, out / "plant")
     dist = pipeline.synthesize(gen3, CS / "disturbance.jsonld", robot="gen3", query="disturbance")

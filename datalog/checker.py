@@ -995,12 +995,18 @@ class Checker:
                 self.fail(f"rule file {name}: sha256 {digest} does not match the manifest {ent['sha256']}")
             files.append((name, text))
         if self.rules_dir is not None:
-            disk = sorted(f for f in os.listdir(self.rules_dir) if f.endswith(".lp"))
+            dirs = self.rules_dir if isinstance(self.rules_dir, list) else [self.rules_dir]
+            where = {}
+            for d in reversed(dirs):            # the first directory holding a name wins
+                for f in os.listdir(d):
+                    if f.endswith(".lp"):
+                        where[f] = os.path.join(d, f)
+            disk = sorted(where)
             names = [n for n, _ in files]
             for n in sorted(set(disk) - set(names)):
-                self.fail(f"rule file {n}: on disk in {self.rules_dir} but not in the bundle")
+                self.fail(f"rule file {n}: on disk in {', '.join(dirs)} but not in the bundle")
             for n, text in files:
-                p = os.path.join(self.rules_dir, n)
+                p = where.get(n, os.path.join(dirs[0], n))
                 if not os.path.exists(p):
                     self.fail(f"rule file {n}: in the bundle but not in {self.rules_dir}")
                     continue
@@ -1039,7 +1045,7 @@ class Checker:
                 if k != "pos":
                     w.add(bp)
         for p in (("reads", 2), ("writes", 2), ("output", 1), ("input", 1), ("constant", 2),
-                  ("needed_closure", 1)):
+                  ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -1271,14 +1277,20 @@ class Checker:
                 self.fail(f"{where}: bad term: {e}")
                 continue
             role = v.get("role")
+            # an extension's constant (extensions/pipeline.py folds ext_constant inputs into constants)
+            ext_c = role == "constant" and any(row[0] == g for row in st.get(("ext_constant", 3)))
+            if role == "parameter" and (g,) not in st.get(("parameter", 1)):     # policy_parameters.lp
+                self.fail(f"{where}: role 'parameter' but parameter({term}) is not derived")
             for pred, r in ((("output", 1), "output"), (("input", 1), "input")):
+                if ext_c and r == "input":
+                    continue
                 if pred in self.model.store.rows or any((x["head"][0], len(x["head"][1])) == pred for x in self.rules):
                     if (role == r) != ((g,) in st.get(pred)):
                         self.fail(f"{where}: role {role!r} but {r}({term}) is "
                                   f"{'derived' if (g,) in st.get(pred) else 'not derived'}")
             if any((x["head"][0], len(x["head"][1])) == ("constant", 2) for x in self.rules):
-                isc = any(row[0] == g for row in st.get(("constant", 2)))
-                if (role == "constant") != isc and role != "output":
+                isc = any(row[0] == g for row in st.get(("constant", 2))) or ext_c
+                if (role in ("constant", "parameter")) != isc and role != "output":
                     self.fail(f"{where}: role {role!r} but constant({term},_) is {'derived' if isc else 'not derived'}")
 
         # closures
@@ -1399,7 +1411,7 @@ class Checker:
             writes = set(c.get("writes") or [])
             for v in reads:
                 role = (variables.get(v) or {}).get("role")
-                if role in ("input", "constant"):
+                if role in ("input", "constant", "parameter"):
                     continue
                 if v not in variables:
                     self.fail(f"IR schedule[{i}] {name}: reads undeclared variable {v}")
@@ -1418,7 +1430,7 @@ class Checker:
                     self.fail(f"IR schedule[{i}] {name}: reads {v} before its writer(s) {', '.join(late)}")
             for v in writes:
                 role = (variables.get(v) or {}).get("role")
-                if role in ("input", "constant"):
+                if role in ("input", "constant", "parameter"):
                     self.fail(f"IR schedule[{i}] {name}: writes {role} variable {v}")
                 written_by.setdefault(v, []).append(name)
             done.add(name)
@@ -1455,7 +1467,7 @@ def main(argv=None):
             if not argv:
                 print("usage: python -m kinlog.datalog.checker BUNDLE [--rules DIR] [--quiet]", file=sys.stderr)
                 return 2
-            rules_dir = argv.pop(0)
+            rules_dir = (rules_dir or []) + [argv.pop(0)]
         elif a in ("-q", "--quiet"):
             quiet = True
         else:

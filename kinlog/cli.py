@@ -98,7 +98,8 @@ def cmd_explain(args):
 def cmd_check_proofs(args):
     from kinlog.datalog import checker
     _progress(args, f"checking {args.bundle}")
-    return checker.main([str(args.bundle)] + (["--rules", str(args.rules)] if args.rules else []))
+    rules = args.rules if isinstance(args.rules, list) else [args.rules] if args.rules else []
+    return checker.main([str(args.bundle)] + [x for r in rules for x in ("--rules", str(r))])
 
 
 def cmd_list(args):
@@ -234,7 +235,9 @@ def parser():
 
     c = add("check-proofs", "independently verify a proof bundle written by synth --proofs")
     c.add_argument("bundle", metavar="BUNDLE", help="the bundle directory (OUT/proofs of synth --proofs)")
-    c.add_argument("--rules", help="also require the bundle's rules to equal this rules directory")
+    c.add_argument("--rules", action="append",
+                   help="also require the bundle's rules to equal the .lp files of this directory; repeatable "
+                        "(an extension's bundle: --rules rules --rules extensions/rules)")
     c.set_defaults(func=cmd_check_proofs)
 
     lst = add("list", "list the robots and queries available as make <robot>-<query> targets")

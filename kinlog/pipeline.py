@@ -25,8 +25,9 @@ SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba":
 class Synthesis:
     """Everything one synthesis produced, in memory."""
 
-    def __init__(self, facts, model, ir, files, timings):
+    def __init__(self, facts, model, ir, files, timings, rule_files=None):
         self.facts, self.model, self.ir, self.files, self.timings = facts, model, ir, files, timings
+        self.rule_files = rule_files        # None: rules/*.lp; extensions add theirs (proof bundles need them)
 
 
 _POLICY = re.compile(r"([a-z][a-z0-9_]*)(?:\(([^()]*)\))?")
@@ -137,7 +138,7 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
     t["emit"] = time.perf_counter()
     timings = {k: round(t[k] - t["start"], 4) for k in t if k != "start"}
-    return Synthesis(facts, model, ir, files, timings)
+    return Synthesis(facts, model, ir, files, timings, rule_files=rule_files)
 
 
 def _policy_file(directory, paths, context_map, policies):

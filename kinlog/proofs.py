@@ -14,7 +14,8 @@ def _clingo_atoms(model):
 
 def write_proofs(syn, directory):
     """A proof bundle for every IR element of the synthesis, in directory."""
-    return write_bundle(str(directory), [str(f) for f in engine.rule_files()], syn.facts.text(),
+    rules = getattr(syn, "rule_files", None) or engine.rule_files()      # with an extension's rules
+    return write_bundle(str(directory), [str(f) for f in rules], syn.facts.text(),
                         syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
 
 

@@ -398,3 +398,30 @@ def test_cached_aba_with_runtime_parameters(aba_plain):
         s.update(q=q, params=p)
         assert_close(s(q=q, qd=qd, tau=tau, params=p)["qdd"], aba_plain(q=q, qd=qd, tau=tau)["qdd"],
                      rtol=1e-12, atol=1e-12, what="cached ABA with runtime parameters")
+
+
+# ---------------------------------------------------------------- proof bundles
+
+def test_policy_proofs_verify(tmp_path):
+    from kinlog.datalog.checker import check_bundle
+    syn = pipeline.synthesize(gen3_files(), QUERIES / "achd.jsonld", robot="gen3", validate_models=False,
+                              policies={"articulated_inertia": "cached", "parameters": "runtime",
+                                        "constraint_solve": "svd(1e-9)"})
+    pipeline.write_outputs(syn, tmp_path / "hd", compile_lib=False, proofs=True)
+    ok, failures, _ = check_bundle(str(tmp_path / "hd" / "proofs"), [str(ROOT / "rules")])
+    assert ok, failures
+    roles = {v["role"] for v in syn.ir["variables"].values()}
+    assert {"cache", "parameter"} <= roles
+    assert all(any(d.startswith("stage(") for d in c["derived_from"]) for c in syn.ir["closures"].values())
+
+
+def test_case_study_proofs_verify_with_the_extension_rules(tmp_path):
+    from kinlog.datalog.checker import check_bundle
+    from kinlog.extensions import pipeline as ext
+    syn = ext.case_study(logger=True)
+    pipeline.write_outputs(syn, tmp_path / "control", compile_lib=False, proofs=True)
+    bundle = str(tmp_path / "control" / "proofs")
+    ok, failures, _ = check_bundle(bundle, [str(ROOT / "rules"), str(ROOT / "extensions" / "rules")])
+    assert ok, failures
+    ok, failures, _ = check_bundle(bundle, [str(ROOT / "rules")])      # the extension's rules are part of it
+    assert not ok and any("ext_damping.lp" in f for f in failures)
