@@ -425,3 +425,32 @@ def test_case_study_proofs_verify_with_the_extension_rules(tmp_path):
     assert ok, failures
     ok, failures, _ = check_bundle(bundle, [str(ROOT / "rules")])      # the extension's rules are part of it
     assert not ok and any("ext_damping.lp" in f for f in failures)
+
+
+def test_fourbar_constraint_solve_policies():
+    """The planar four-bar's cut gives 5 constraints on a 3-DoF tree: L is singular everywhere (the
+    in-plane constraints are redundant). cholesky says so; svd gives the unique accelerations, as the
+    default's least squares and a KKT solve do; damped approaches them as lambda -> 0."""
+    from test_loops import FOURBAR, _files
+    files, query = _files("fourbar"), FOURBAR / "queries" / "fd.jsonld"
+    default = kinlog.synthesize(files, query=query, robot="fourbar")
+    svd = kinlog.synthesize(files, query=query, robot="fourbar", policies={"constraint_solve": "svd(1e-9)"})
+    chol = kinlog.synthesize(files, query=query, robot="fourbar", policies={"constraint_solve": "cholesky"})
+    damped = kinlog.synthesize(files, query=query, robot="fourbar", policies={"constraint_solve": "damped(1e-6)"})
+    from test_loops import _consistent_state, _constraint, _pin_fourbar
+    m, fo, fw = _pin_fourbar()
+    d = m.createData()
+    pin_index = {"ja": (0, 1.0), "jb": (1, 1.0), "jd": (2, -1.0)}
+    to_kl = lambda x: np.array([pin_index[j][1] * x[pin_index[j][0]] for j in default.joints])   # noqa: E731
+    for i in range(10):
+        q, r = _consistent_state(i)
+        Jc0, _ = _constraint(m, d, q, np.zeros(3), fo, fw)
+        v = np.linalg.svd(Jc0)[2][-1] * r.uniform(-3, 3)
+        ins = {"q": to_kl(q), "qd": to_kl(v), "tau": to_kl(r.uniform(-5, 5, 3))}
+        ref = default(**ins)["qdd"]
+        out = svd(**ins)
+        assert out["solve_status"][0] >= 2                  # the redundant in-plane constraints are cut
+        assert_close(out["qdd"], ref, rtol=1e-7, atol=1e-7, what="four-bar svd vs least squares")
+        out = chol(**ins)
+        assert out["solve_status"][0] > 0 and np.all(np.isfinite(out["qdd"]))
+        assert_close(damped(**ins)["qdd"], ref, rtol=1e-4, atol=1e-4, what="four-bar damped")
