@@ -160,7 +160,10 @@ def build_ir(model, fb, robot, query):
     stages = {c: str(k) for c, k in model.get("stage")}
     cached = {v for (v,) in model.get("cached")}
     parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
+    # the policies in force, when any differs from its default (a default IR stays as it was)
     policies = {str(n): str(v) for n, v in model.get("policy")}
+    if {(n, v) for n, v in model.get("policy")} <= set(model.get("policy_default")):
+        policies = None
 
     variables = {}
     for v in sorted(needed_vars, key=term_text):
@@ -222,7 +225,7 @@ def build_ir(model, fb, robot, query):
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],
-        "policies": policies,
+        **({"policies": policies} if policies else {}),
         "traversal": {
             "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},

@@ -9,9 +9,10 @@
 % every closure is in the one function, as before. Variables an update closure writes and a solve
 % closure reads live in the caller-owned cache.
 
-input_class(V, q) :- input(V), var(V, joint_position, _).
-input_class(V, qd) :- input(V), var(V, joint_velocity, _).
-input_class(V, other) :- input(V), var(V, Kind, _), Kind != joint_position, Kind != joint_velocity.
+% (derived only for a split: nothing here costs a solver without one)
+input_class(V, q) :- split_schedule, input(V), var(V, joint_position, _).
+input_class(V, qd) :- split_schedule, input(V), var(V, joint_velocity, _).
+input_class(V, other) :- split_schedule, input(V), var(V, Kind, _), Kind != joint_position, Kind != joint_velocity.
 
 depends(V, K) :- input_class(V, K).
 depends(C, K) :- needed_closure(C), reads(C, V), depends(V, K).
