@@ -163,6 +163,15 @@ def build_ir(model, fb, robot, query):
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
 
+    # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
+    stages = {c: str(k) for c, k in model.get("stage")}
+    cached = {v for (v,) in model.get("cached")}
+    parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
+    # the policies in force, when any differs from its default (a default IR stays as it was)
+    policies = {str(n): str(v) for n, v in model.get("policy")}
+    if {(n, v) for n, v in model.get("policy")} <= set(model.get("policy_default")):
+        policies = None
+
     variables = {}
     for v in sorted(needed_vars, key=term_text):
         q, size = qty[v]
@@ -176,10 +185,14 @@ def build_ir(model, fb, robot, query):
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
+        if v in cached:
+            entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
             entry["init"] = _fold(fold, v, k)
             entry["derived_from"] = atom_text("constant", (v, k))
+            if v in parameters:             # a runtime parameter, its folded value the default
+                entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
         variables[namer[v]] = entry
 
     closures = {}
@@ -205,9 +218,14 @@ def build_ir(model, fb, robot, query):
             + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
             + [atom_text("order", (c, s, lvl, rank))],
         }
+        if c in stages:
+            closures[namer[c]]["stage"] = stages[c]
+            closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
 
+    ir_drivers = _drivers(model, fb, variables, namer)
     return {
         "kinlog_ir": IR_VERSION,
+        **({"drivers": ir_drivers} if ir_drivers else {}),
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
@@ -217,11 +235,38 @@ def build_ir(model, fb, robot, query):
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],
+        **({"policies": policies} if policies else {}),
         "traversal": {
             "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
         },
     }
+
+
+def _drivers(model, fb, variables, namer):
+    """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
+    them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
+    frames = {k: r for _q, k, _kind, r in model.get("driver")}
+    out = {}
+    for rel, arr in (("bindex", "beta"), ("cindex", "nu")):
+        if arr not in variables:
+            continue
+        rows = []
+        for k, x in sorted(model.get(rel), key=lambda r: r[1]):
+            row = {"index": x, "driver": term_text(k).strip('"') if not isinstance(k, str) else k}
+            if isinstance(k, str):
+                row["acts_on"] = frames.get(k)
+                row["direction"] = fb.numbers.get(k, {}).get("direction")
+            rows.append(row)
+        out[arr] = rows
+    fext = []
+    for (v,) in sorted(model.get("input"), key=term_text):
+        if isinstance(v, Fn) and v.name == "fext" and v in namer.names:
+            k = v.args[0]
+            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k)})
+    if fext:
+        out["fext"] = fext
+    return out
 
 
 def _fold(fold, v, k):
@@ -242,6 +287,10 @@ def _fold(fold, v, k):
         R, p = fold.frame_pose(k.args[1])            # the cut's frame in its segment: X* d
         f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
         return la.add(n, la.cross(p, f)) + f
+    if isinstance(k, Fn) and k.name == "policy_parameter":      # policy_constraint_solve.lp
+        return [float(fold.fb.numbers[k.args[0]]["parameter"])]
+    if k == "cholesky_rtol":
+        return [1e-12]
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
@@ -286,6 +335,13 @@ MESSAGES = {
     "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
     "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",
+    "policy_parameter_missing": "policy {d} needs a parameter (kl:policy-parameter; API/CLI: {d}(NUMBER))",
+    "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
+    "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
+    "conflicting_policy": "policy {d} is given two different values",
+    "split_write": "is written both at the update and at the solve of a split solver",
+    "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
+                    "the cached policies are for outputs that depend on qd or tau",
 }
 
 

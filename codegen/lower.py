@@ -2,6 +2,8 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
+import re
+
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
@@ -19,6 +21,9 @@ UNITS = {
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
+    "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
+                    "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
+                    "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
 }
 # A free flyer's slices (Pinocchio's JointModelFreeFlyer), appended to the units above when there is one.
 FREE_UNITS = {
@@ -162,6 +167,19 @@ def lower(ir):
         if v["role"] == "input" and "index" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
                            "demo_set": []})
+    # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
+    params, psize = [], 0
+    for n, v in sorted(variables.items()):
+        if v["role"] == "parameter":
+            params.append({"name": n, "term": v["term"], "size": v["size"], "offset": psize,
+                           "quantity": v["quantity"], "init": ", ".join(_fmt(x) for x in v["init"]),
+                           "doc": PARAMETER_DOC.get(v["quantity"], v["quantity"])})
+            psize += v["size"]
+    param_offset = {p["name"]: p["offset"] for p in params}
+    if params:
+        inputs.append({"name": "params", "size": psize,
+                       "doc": "model parameters (policy parameters=runtime; layout below, "
+                              f"defaults from {fn}_default_params)", "demo_set": []})
     outputs, offset = [], 0
     out_joint = {}
     for arr in JOINT_ARRAYS:
@@ -201,6 +219,10 @@ def lower(ir):
             return name
         if v["role"] == "constant":
             return f"K_{name}"
+        if v["role"] == "parameter":
+            return f"(params + {param_offset[name]})"
+        if v["role"] == "cache":             # a split solver's cache member (stages.lp)
+            return f"cache->{name}[0]" if v["size"] == 1 else f"cache->{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
             return f"({v['list']} + {v['offset']})"
         return f"{name}[0]" if v["size"] == 1 else name
@@ -244,6 +266,8 @@ def lower(ir):
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
+        if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
+            step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
         if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
@@ -265,6 +289,7 @@ def lower(ir):
                     and "index" in variables[qvar]:
                 i = variables[qvar]["at"]
                 trig.add(i)
+                step["trig"] = i
                 step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
@@ -318,7 +343,9 @@ def lower(ir):
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
-    return {
+    return _split({
+        "params": {"size": psize, "members": params} if params else None,
+        "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
         "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": FREE_DOC if free else [],
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
@@ -329,11 +356,101 @@ def lower(ir):
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
-    }
+    })
+
+
+PARAMETER_DOC = {
+    "rigid_body_inertia": "segment inertia about the segment frame's origin, in its axes: I (3x3 row-major, "
+                          "kg m^2), then the first moment of mass m c (kg m), then the mass m (kg)",
+    "acceleration": "base acceleration (the negated gravity) [angular (rad/s^2); linear (m/s^2)] in root axes",
+}
+
+
+def _driver_doc(ir):
+    """Header lines naming the driver of every beta[k], nu[k] and fext_* entry (IRI, frame, direction)."""
+    d = ir.get("drivers") or {}
+    lines = []
+    what = {"beta": "acceleration energy of constraint", "nu": "force magnitude of constraint"}
+    for arr in ("beta", "nu"):
+        for row in d.get(arr, []):
+            extra = ""
+            if row.get("acts_on"):
+                extra += f" on <{row['acts_on']}>"
+            if row.get("direction"):
+                extra += " along [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([torque; force] unit wrench in that frame's axes)"
+            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{row['driver']}>{extra}")
+    for row in d.get("fext", []):
+        lines.append(f"{row['input']}: external wrench <{row['driver']}> on <{row['acts_on']}> "
+                     "([torque; force] in that frame's axes)")
+    return lines
+
+
+def _split(ctx):
+    """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
+    <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
+    the first writes and the second reads. Without a split the context is returned as it is."""
+    ir = ctx["ir"]
+    stage = {n: c.get("stage") for n, c in ir["closures"].items()}
+    if not any(stage.values()):
+        ctx["split"] = None
+        return ctx
+    variables = ir["variables"]
+    update = [s for s in ctx["steps"] if stage[s["name"]] == "update"]
+    solve = [s for s in ctx["steps"] if stage[s["name"]] != "update"]
+
+    def names(steps):
+        return set().union(*(_identifiers(s) for s in steps)) if steps else set()
+
+    def part(steps, inputs):
+        used = names(steps)
+        trig = {s["trig"] for s in steps if "trig" in s}
+        return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
+                "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
+                "unused": [i["name"] for i in inputs if i["name"] not in used and not (i["name"] == "q" and trig)]}
+
+    q_in = [i for i in ctx["inputs"] if i["name"] in ("q", "params")]   # params: policy parameters=runtime
+    cache = [{"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]), "term": v["term"]}
+             for n, v in sorted(variables.items()) if v["role"] == "cache"]
+    off = 0
+    for c in cache:
+        c["offset"], off = off, off + c["size"]
+    ctx["split"] = {"update_fn": part(update, q_in), "update_inputs": q_in, "solve_fn": part(solve, ctx["inputs"]),
+                    "cache": cache, "cache_size": off, "policies": ir.get("policies", {})}
+    return ctx
+
+
+def _identifiers(step):
+    """The C identifiers a lowered step prints (its arguments, literal expressions, cos/sin)."""
+    texts = []
+    for v in step.values():
+        if isinstance(v, str):
+            texts.append(v)
+        elif isinstance(v, dict):
+            texts += [x for x in v.values() if isinstance(x, str)]
+        elif isinstance(v, list):
+            texts += [x for x in v if isinstance(x, str)]
+    return set(_IDENT.findall(" ".join(texts)))
+
+
+_IDENT = re.compile(r"[A-Za-z_]\w*")
 
 
 def interface(ctx):
-    """What the Python wrapper needs to call the library: argument order and output layout."""
+    """What the Python wrapper needs to call the library: argument order and output layout (and, for a
+    split solver, the update function's inputs and the cache's size in doubles)."""
+    out = _interface(ctx)
+    if ctx.get("params"):
+        out["params"] = {"function": ctx["fn"] + "_default_params", "size": ctx["params"]["size"],
+                         "members": [{k: p[k] for k in ("name", "term", "offset", "size", "quantity")}
+                                     for p in ctx["params"]["members"]]}
+    if ctx.get("split"):
+        out["update"] = {"function": ctx["fn"] + "_update_ffi",
+                         "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["split"]["update_inputs"]],
+                         "cache_size": ctx["split"]["cache_size"]}
+    return out
+
+
+def _interface(ctx):
     return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]], "nq": ctx["nq"], "nv": ctx["nv"],
             "joint_iris": [j["iri"] for j in ctx["joints"]],
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],

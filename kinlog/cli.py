@@ -15,6 +15,18 @@ def _context_map(args):
     return list(args.context_map or [])
 
 
+def _policies(args):
+    """--policy NAME=VALUE options as {name: value} (pipeline.parse_policies checks them)."""
+    from kinlog.base.errors import QueryError
+    out = {}
+    for p in getattr(args, "policy", None) or []:
+        name, sep, value = p.partition("=")
+        if not sep or name in out:
+            raise QueryError(f"--policy {p}: expected NAME=VALUE, each name once (e.g. articulated_inertia=cached)")
+        out[name.strip()] = value.strip()
+    return out
+
+
 def cmd_synth(args):
     """Import the model if it is a URDF, write a named query's file, synthesize, write the package.
     Generated inputs live in a private temporary folder beside --out, removed afterwards."""
@@ -39,12 +51,14 @@ def cmd_synth(args):
         if named:             # a named query needs the model's root frame (SHACL requires kl:root)
             query_file = pipeline.named_query(work / f"{query}.jsonld", query, models, cmap, default_gravity=True,
                                               root=world, gravity=(0.0, 0.0, -9.81)
-                                              if world and query in pipeline.DYNAMICS else None)
+                                              if world and query in pipeline.DYNAMICS else None,
+                                              policies=_policies(args))
         else:
             query_file = Path(query)
         _progress(args, "synthesizing")
         syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
-                                  context_map=cmap, validate_models=not args.no_validate)
+                                  context_map=cmap, validate_models=not args.no_validate,
+                                  policies=None if named else _policies(args))
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
@@ -80,7 +94,8 @@ def cmd_explain(args):
 def cmd_check_proofs(args):
     from kinlog.datalog import checker
     _progress(args, f"checking {args.bundle}")
-    return checker.main([str(args.bundle)] + (["--rules", str(args.rules)] if args.rules else []))
+    rules = args.rules if isinstance(args.rules, list) else [args.rules] if args.rules else []
+    return checker.main([str(args.bundle)] + [x for r in rules for x in ("--rules", str(r))])
 
 
 def cmd_list(args):
@@ -203,6 +218,9 @@ def parser():
                         "(0, 0, -9.81) in the world frame")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
+    s.add_argument("--policy", action="append", metavar="NAME=VALUE",
+                   help="a computational policy, e.g. articulated_inertia=cached, constraint_solve=damped(1e-6) "
+                        "(rules/policy_<name>.lp lists each one's values and default); repeatable")
     ctx(s)
     s.set_defaults(func=cmd_synth)
 
@@ -221,7 +239,9 @@ def parser():
 
     c = add("check-proofs", "independently verify a proof bundle written by synth --proofs")
     c.add_argument("bundle", metavar="BUNDLE", help="the bundle directory (OUT/proofs of synth --proofs)")
-    c.add_argument("--rules", help="also require the bundle's rules to equal this rules directory")
+    c.add_argument("--rules", action="append",
+                   help="also require the bundle's rules to equal the .lp files of this directory; repeatable "
+                        "(an extension's bundle: --rules rules --rules extensions/rules)")
     c.set_defaults(func=cmd_check_proofs)
 
     lst = add("list", "list the robots and queries available as make <robot>-<query> targets")

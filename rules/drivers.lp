@@ -101,7 +101,7 @@ arg(driver_to_parent(I, R), dinv, dinv(R)) :- closure(driver_to_parent(I, R), _)
 arg(driver_to_parent(I, R), out, V) :- closure(driver_to_parent(I, R), _), seg_parent(R, Rp), drv_force(I, Rp, V).
 
 % The constraint-space system: zeroed once, accumulated per segment, solved at the root.
-closure(hd_init, zero_system) :- constraints(_).
+closure(hd_init, zero_system) :- constraints(_), not aba_split.   % split: policy_articulated_inertia.lp
 arg(hd_init, lmat, lmat) :- closure(hd_init, _).
 arg(hd_init, evec, evec) :- closure(hd_init, _).
 variant(hd_init, m, M) :- constraints(M).
@@ -138,7 +138,7 @@ closure(beta_rhs(K), copy_scalar) :- rhs_kind(K, beta).
 arg(beta_rhs(K), in, elem(beta, X)) :- closure(beta_rhs(K), _), bindex(K, X).
 arg(beta_rhs(K), out, elem(rhs, X)) :- closure(beta_rhs(K), _), cindex(K, X).
 
-closure(constraint_solve, constraint_solve) :- constraints(_).
+closure(constraint_solve, constraint_solve) :- constraints(_), not explicit_solve_chosen.  % policy_constraint_solve.lp
 arg(constraint_solve, lmat, lmat) :- closure(constraint_solve, _).
 arg(constraint_solve, evec, evec) :- closure(constraint_solve, _).
 arg(constraint_solve, rhs, rhs) :- closure(constraint_solve, _).
