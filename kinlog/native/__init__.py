@@ -60,12 +60,12 @@ def module():
     return _MODULE
 
 
-MAX_IO = 64     # the compiled caller's limit on inputs and on outputs (MAX_IO in call.c); ctypes beyond
+MAX_INPUTS = 64     # the compiled caller's limit on inputs (MAX_IO in call.c); ctypes beyond. Outputs: any number
 
 
 def caller(address, name, inputs, outputs, out_size):
     """A compiled caller of a solver's <fn>_ffi at `address`, or None (see module())."""
-    if len(inputs) > MAX_IO or len(outputs) > MAX_IO:     # e.g. FPK of every frame of a humanoid
+    if len(inputs) > MAX_INPUTS:
         return None
     m = module()
     return None if m is None else m.caller(address, name, tuple(inputs), tuple(outputs), out_size)

@@ -17,7 +17,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#define MAX_IO 64
+#define MAX_IO 64                   /* inputs; outputs are any number */
 
 /* kinlog.base.errors.CallError and ShapeError (subclasses of TypeError and ValueError), set by
  * kinlog/native/__init__.py through set_errors(); the builtins until then. */
@@ -33,8 +33,8 @@ typedef struct {
     Py_ssize_t n_in, n_out, out_size;
     PyObject *in_names[MAX_IO];     /* interned str */
     Py_ssize_t in_size[MAX_IO];
-    PyObject *out_names[MAX_IO];
-    Py_ssize_t out_offset[MAX_IO], out_len[MAX_IO];
+    PyObject **out_names;           /* n_out of each, from PyMem */
+    Py_ssize_t *out_offset, *out_len;
     PyObject *threads_name;
 } Caller;
 
@@ -59,6 +59,9 @@ static void Caller_dealloc(Caller *self)
     Py_XDECREF(self->threads_name);
     for (k = 0; k < self->n_in; ++k) Py_XDECREF(self->in_names[k]);
     for (k = 0; k < self->n_out; ++k) Py_XDECREF(self->out_names[k]);
+    PyMem_Free(self->out_names);
+    PyMem_Free(self->out_offset);
+    PyMem_Free(self->out_len);
     PyObject_Free(self);
 }
 
@@ -284,8 +287,8 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     (void)mod;
     if (!PyArg_ParseTuple(args, "KUO!O!n", &address, &name, &PyTuple_Type, &inputs, &PyTuple_Type, &outputs, &out_size))
         return NULL;
-    if (PyTuple_GET_SIZE(inputs) > MAX_IO || PyTuple_GET_SIZE(outputs) > MAX_IO) {
-        PyErr_Format(ShapeErr, "%U: more than %d inputs or outputs", name, MAX_IO);
+    if (PyTuple_GET_SIZE(inputs) > MAX_IO) {
+        PyErr_Format(ShapeErr, "%U: more than %d inputs", name, MAX_IO);
         return NULL;
     }
     c = PyObject_New(Caller, &CallerType);
@@ -295,8 +298,15 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     Py_INCREF(name);
     c->name = name;
     c->n_in = c->n_out = 0;
+    c->out_names = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(PyObject *));
+    c->out_offset = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(Py_ssize_t));
+    c->out_len = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(Py_ssize_t));
     c->out_size = out_size;
     c->threads_name = PyUnicode_InternFromString("threads");
+    if (!c->out_names || !c->out_offset || !c->out_len || !c->threads_name) {
+        Py_DECREF(c);
+        return PyErr_NoMemory();
+    }
     for (k = 0; k < PyTuple_GET_SIZE(inputs); ++k) {
         PyObject *nm;
         if (!PyArg_ParseTuple(PyTuple_GET_ITEM(inputs, k), "Un", &nm, &c->in_size[k])) { Py_DECREF(c); return NULL; }
