@@ -50,7 +50,7 @@ def macro_functions():
     """{(module, macro): dyn2b names its body calls} for the operator templates (a name that the
     template completes, dyn2b_pose_compose_{{ s.motion }}, stands as its prefix dyn2b_pose_compose_)."""
     out = {}
-    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2")):
+    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2"), ("deriv", "derivatives.c.j2")):
         for macro, body in _MACRO.findall((TEMPLATES / name).read_text()):
             out[(module, macro)] = set(_DYN2B_NAME.findall(body))
     return out

@@ -147,6 +147,11 @@ def build_ir(model, fb, robot, query):
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
     joint_index = {j: i for i, j in enumerate(joints)}
+    # Matrices over the DoFs (derivatives.lp) index rows and columns by the rules' dof_index; the C code
+    # stores them in the joint order above: matrix_order[rule index] = joint index.
+    seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
+    dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
+    matrix_order = [ji for _i, ji in dof_rows]
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
@@ -166,6 +171,8 @@ def build_ir(model, fb, robot, query):
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = namer[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
+        if str(q) in MATRIX_QUANTITIES:
+            entry["matrix"] = len(joints)
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
         if role == "constant":
@@ -207,6 +214,7 @@ def build_ir(model, fb, robot, query):
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],
+        **({"matrix_order": matrix_order} if matrix_order else {}),
         "traversal": {
             "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
@@ -223,6 +231,8 @@ def _fold(fold, v, k):
         return fold.pose12(v.args[0])
     if k == "segment_inertia":
         return fold.segment_inertia(v.args[0])
+    if isinstance(k, Fn) and k.name == "joint_subspace":
+        return _subspace(fold, *k.args)
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
     if isinstance(k, Fn) and k.name in ("loop_direction", "loop_direction_local"):
@@ -235,6 +245,21 @@ def _fold(fold, v, k):
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+# n x n matrices over the degrees of freedom (derivatives.lp, minverse.lp), row-major.
+MATRIX_QUANTITIES = ("torque_position_derivative", "torque_velocity_derivative", "inverse_inertia",
+                     "acceleration_position_derivative", "acceleration_velocity_derivative")
+
+
+def _subspace(fold, kind, axis, sign):
+    """S = sign [axis; 0] (revolute) or sign [0; axis] (prismatic), the joint's motion subspace."""
+    if axis.name == "principal":
+        u = [float(axis.args[1]) if a == str(axis.args[0]) else 0.0 for a in "xyz"]
+    else:
+        u = fold.axis(axis.args[0])
+    u = [float(sign) * x + 0.0 for x in u]
+    return u + [0.0] * 3 if str(kind) == "revolute" else [0.0] * 3 + u
 
 
 def _unit_wrench(direction):

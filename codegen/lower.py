@@ -18,7 +18,18 @@ UNITS = {
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
+    # n x n row-major matrices, entry [i * n + j] = d output_i / d input_j, i and j joint indices above
+    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (N m/rad, N/m, ...)",
+    "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (N m s/rad, ...)",
+    "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (symmetric)",
+    "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (1/s^2)",
+    "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (1/s)",
 }
+# Operators of the derivative sweeps (templates/derivatives.c.j2).
+DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
+                        "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
+                        "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
+                        "minv_row", "minv_row_cross", "mat_neg_mul")
 
 
 def _fmt(x):
@@ -127,6 +138,10 @@ def lower(ir):
 
     def lv(name):
         if isinstance(name, dict):          # element of an array variable
+            m = variables[name["var"]].get("matrix")
+            if m:                           # rules' (row, column) -> the joint order of the C arrays
+                i, j = divmod(name["index"], m)
+                return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
             return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
         if name in out_joint:
@@ -156,6 +171,8 @@ def lower(ir):
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
+        if c["operator"] in DERIVATIVE_OPERATORS:
+            step["module"] = "deriv"
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if "kind" in var:

@@ -16,7 +16,8 @@ from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.translator.cache import facts_for, translate
 
-SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
+SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
+                "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse"}
 
 
 class Synthesis:
@@ -90,7 +91,7 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     return Synthesis(facts, model, ir, files, timings)
 
 
-DYNAMICS = ("rnea", "aba", "hd")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,

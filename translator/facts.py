@@ -13,7 +13,8 @@ from kinlog.base.errors import ModelError
 from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
-SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
+SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd",
+           "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv"}
 
 
 class _Flattener:

@@ -45,5 +45,6 @@
 #include "dense.h"
 #include "linalg.h"
 #include "loops.h"
+#include "deriv.h"
 
 #endif /* DYN2B_DYN2B_H */

@@ -1,0 +1,132 @@
+% minverse.lp -- the inverse joint-space inertia matrix M^-1 by the articulated-body recursion
+% (Carpentier, "Analytical inverse of the joint space inertia matrix", 2018; Featherstone's ABA).
+%
+% Without velocity and gravity the ABA is linear in tau: qdd = M^-1 tau. Run on the unit torques e_k of
+% all columns at once, its bias force becomes a 6 x n matrix F(R, .) (column k non-zero for K at or
+% below R) and qdd_R a row of M^-1:
+%   d_outward:  IA(R) = I(R)
+%   d_inward:   U = IA S;  Dinv = 1 / (S^T U);  mu(R, K) = Dinv (delta_RK - S^T F(R, K))   K at/below R
+%               IA(Rp) += X* (IA - U Dinv U^T) X^-1;  F(Rp, K) = X* (F(R, K) + U mu(R, K))  (F(R, R) = 0)
+%   d_final:    ap = X a(Rp, K) (zero below the fixed root);  Minv(R, K) = mu(R, K) - Dinv U^T ap
+%               a(R, K) = ap + S Minv(R, K)       K in R's top branch, not strictly above R
+%               Minv(R, K) = Minv(K, R) for K strictly above R (symmetry); zero across top branches.
+% (mu(R, K) = 0 for K outside R's subtree; the sweeps are derivatives.lp's.)
+
+needs_rel :- active(minverse).
+
+% top(R, T): T is the segment below the root whose subtree holds R.
+top(R, R) :- seg_parent(R, Rp), root(Rp), active(minverse).
+top(R, T) :- seg_parent(R, Rp), top(Rp, T).
+% minv_col(R, K): entry (R, K) is computed by the recursion (the rest mirrored or zero).
+minv_col(R, K) :- top(R, T), top(K, T), not strictly_below(R, K).
+
+var(minv, inverse_inertia, N * N) :- active(minverse), dofs(N).
+var(mia(R), articulated_inertia, 36) :- seg_parent(R, _), active(minverse).
+var(mu_vec(R), wrench, 6) :- seg_parent(R, _), active(minverse).
+var(mdinv(R), scalar, 1) :- seg_parent(R, _), active(minverse).
+var(mforce(R, K), wrench, 6) :- strictly_below(K, R), active(minverse).
+var(mu(R, K), scalar, 1) :- below(K, R), active(minverse).
+var(macc(R, K), acceleration, 6) :- minv_col(R, K).
+
+closure(minv_init(R), minv_init) :- seg_parent(R, _), active(minverse).
+arg(minv_init(R), inertia, inertia(R)) :- closure(minv_init(R), _).
+arg(minv_init(R), ia, mia(R)) :- closure(minv_init(R), _).
+
+closure(minv_project(R), minv_project) :- seg_parent(R, _), active(minverse).
+arg(minv_project(R), ia, mia(R)) :- closure(minv_project(R), _).
+arg(minv_project(R), subspace, subspace(R)) :- closure(minv_project(R), _).
+arg(minv_project(R), u_vec, mu_vec(R)) :- closure(minv_project(R), _).
+arg(minv_project(R), dinv, mdinv(R)) :- closure(minv_project(R), _).
+
+closure(minv_unit(R), copy_scalar) :- seg_parent(R, _), active(minverse).
+arg(minv_unit(R), in, mdinv(R)) :- closure(minv_unit(R), _).
+arg(minv_unit(R), out, mu(R, R)) :- closure(minv_unit(R), _).
+
+closure(minv_u(R, K), minv_u) :- strictly_below(K, R), active(minverse).
+arg(minv_u(R, K), subspace, subspace(R)) :- closure(minv_u(R, K), _).
+arg(minv_u(R, K), dinv, mdinv(R)) :- closure(minv_u(R, K), _).
+arg(minv_u(R, K), force, mforce(R, K)) :- closure(minv_u(R, K), _).
+arg(minv_u(R, K), out, mu(R, K)) :- closure(minv_u(R, K), _).
+
+closure(minv_reduce(R), minv_reduce) :- seg_parent(R, Rp), seg_parent(Rp, _), active(minverse).
+arg(minv_reduce(R), rel, V) :- closure(minv_reduce(R), _), rel_of(R, V).
+arg(minv_reduce(R), ia, mia(R)) :- closure(minv_reduce(R), _).
+arg(minv_reduce(R), u_vec, mu_vec(R)) :- closure(minv_reduce(R), _).
+arg(minv_reduce(R), dinv, mdinv(R)) :- closure(minv_reduce(R), _).
+arg(minv_reduce(R), parent_ia, mia(Rp)) :- closure(minv_reduce(R), _), seg_parent(R, Rp).
+
+closure(minv_up(R, R), minv_up_unit) :- seg_parent(R, Rp), seg_parent(Rp, _), active(minverse).
+closure(minv_up(R, K), minv_up) :- strictly_below(K, R), seg_parent(R, Rp), seg_parent(Rp, _), active(minverse).
+arg(minv_up(R, K), rel, V) :- closure(minv_up(R, K), _), rel_of(R, V).
+arg(minv_up(R, K), force, mforce(R, K)) :- closure(minv_up(R, K), minv_up).
+arg(minv_up(R, K), u_vec, mu_vec(R)) :- closure(minv_up(R, K), _).
+arg(minv_up(R, K), mu, mu(R, K)) :- closure(minv_up(R, K), _).
+arg(minv_up(R, K), out, mforce(Rp, K)) :- closure(minv_up(R, K), _), seg_parent(R, Rp).
+
+% minv_row(R, K): at a top segment from rest; below, with the parent's column acceleration and mu (zero
+% for K outside R's subtree).
+closure(minv_row(R, K), minv_row_top) :- minv_col(R, K), top(R, R).
+closure(minv_row(R, K), minv_row) :- minv_col(R, K), not top(R, R), below(K, R).
+closure(minv_row(R, K), minv_row_cross) :- minv_col(R, K), not top(R, R), not below(K, R).
+arg(minv_row(R, K), rel, V) :- closure(minv_row(R, K), Op), Op != minv_row_top, rel_of(R, V).
+arg(minv_row(R, K), parent, macc(Rp, K)) :- closure(minv_row(R, K), Op), Op != minv_row_top, seg_parent(R, Rp).
+arg(minv_row(R, K), subspace, subspace(R)) :- closure(minv_row(R, K), _).
+arg(minv_row(R, K), u_vec, mu_vec(R)) :- closure(minv_row(R, K), Op), Op != minv_row_top.
+arg(minv_row(R, K), dinv, mdinv(R)) :- closure(minv_row(R, K), Op), Op != minv_row_top.
+arg(minv_row(R, K), mu, mu(R, K)) :- closure(minv_row(R, K), Op), Op != minv_row_cross.
+arg(minv_row(R, K), acc, macc(R, K)) :- closure(minv_row(R, K), _).
+arg(minv_row(R, K), out, elem(minv, I * N + C)) :- closure(minv_row(R, K), _), dofs(N),
+                                                   dof_index(R, I), dof_index(K, C).
+
+closure(minv_mirror(R, K), copy_scalar) :- strictly_below(R, K), active(minverse).
+arg(minv_mirror(R, K), in, elem(minv, C * N + I)) :- closure(minv_mirror(R, K), _), dofs(N),
+                                                    dof_index(R, I), dof_index(K, C).
+arg(minv_mirror(R, K), out, elem(minv, I * N + C)) :- closure(minv_mirror(R, K), _), dofs(N),
+                                                     dof_index(R, I), dof_index(K, C).
+
+minv_some_zero :- top(_, T1), top(_, T2), T1 != T2.
+closure(minv_zero, zero_matrix) :- active(minverse), minv_some_zero.
+arg(minv_zero, out, minv) :- closure(minv_zero, _).
+variant(minv_zero, m, N) :- closure(minv_zero, _), dofs(N).
+
+site(minv_zero, R, d_outward, 0) :- closure(minv_zero, _), root(R), segment_ref(R).
+site(minv_init(R), R, d_outward, 3) :- closure(minv_init(R), _).
+site(minv_project(R), R, d_inward, 4) :- closure(minv_project(R), _).
+site(minv_unit(R), R, d_inward, 5) :- closure(minv_unit(R), _).
+site(minv_u(R, K), R, d_inward, 5) :- closure(minv_u(R, K), _).
+site(minv_reduce(R), R, d_inward, 6) :- closure(minv_reduce(R), _).
+site(minv_up(R, K), R, d_inward, 6) :- closure(minv_up(R, K), _).
+site(minv_row(R, K), R, d_final, 1) :- closure(minv_row(R, K), _).
+site(minv_mirror(R, K), R, d_final, 9) :- closure(minv_mirror(R, K), _).
+
+% -- forward dynamics derivatives: dqdd/dx = -M^-1 dtau/dx at qdd = ABA(q, qd, tau) (dqdd/dtau = M^-1)
+fd_wrt(q, dtau_dq, dqdd_dq, acceleration_position_derivative).
+fd_wrt(qd, dtau_dqd, dqdd_dqd, acceleration_velocity_derivative).
+var(D, Q, N * N) :- fd_wrt(_, _, D, Q), active(derivatives), active(minverse), dofs(N).
+closure(fd_derivative(W), mat_neg_mul) :- fd_wrt(W, _, _, _), active(derivatives), active(minverse).
+arg(fd_derivative(W), a, minv) :- closure(fd_derivative(W), _).
+arg(fd_derivative(W), b, T) :- closure(fd_derivative(W), _), fd_wrt(W, T, _, _).
+arg(fd_derivative(W), out, D) :- closure(fd_derivative(W), _), fd_wrt(W, _, D, _).
+variant(fd_derivative(W), m, N) :- closure(fd_derivative(W), _), dofs(N).
+site(fd_derivative(W), R, d_product, 1) :- closure(fd_derivative(W), _), root(R), segment_ref(R).
+
+role(minv_init, inertia, in).        role(minv_init, ia, out).
+role(minv_project, ia, in).          role(minv_project, subspace, in). role(minv_project, u_vec, out).
+role(minv_project, dinv, out).
+role(minv_u, subspace, in).          role(minv_u, dinv, in).          role(minv_u, force, in).
+role(minv_u, out, out).
+role(minv_reduce, rel, in).          role(minv_reduce, ia, in).       role(minv_reduce, u_vec, in).
+role(minv_reduce, dinv, in).         role(minv_reduce, parent_ia, acc).
+role(minv_up, rel, in).              role(minv_up, force, in).        role(minv_up, u_vec, in).
+role(minv_up, mu, in).               role(minv_up, out, out).
+role(minv_up_unit, rel, in).         role(minv_up_unit, u_vec, in).   role(minv_up_unit, mu, in).
+role(minv_up_unit, out, out).
+role(minv_row_top, subspace, in).    role(minv_row_top, mu, in).      role(minv_row_top, acc, out).
+role(minv_row_top, out, out).
+role(minv_row, rel, in).             role(minv_row, parent, in).      role(minv_row, subspace, in).
+role(minv_row, u_vec, in).           role(minv_row, dinv, in).        role(minv_row, mu, in).
+role(minv_row, acc, out).            role(minv_row, out, out).
+role(minv_row_cross, rel, in).       role(minv_row_cross, parent, in). role(minv_row_cross, subspace, in).
+role(minv_row_cross, u_vec, in).     role(minv_row_cross, dinv, in).  role(minv_row_cross, acc, out).
+role(minv_row_cross, out, out).
+role(mat_neg_mul, a, in).            role(mat_neg_mul, b, in).        role(mat_neg_mul, out, out).

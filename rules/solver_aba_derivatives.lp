@@ -1,0 +1,12 @@
+% solver_aba_derivatives.lp -- forward dynamics and its partial derivatives: qdd (ABA), then
+% dqdd/dq = -M^-1 dtau/dq and dqdd/dqd = -M^-1 dtau/dqd at that qdd (derivatives.lp, minverse.lp),
+% and dqdd/dtau = M^-1.
+active(position) :- solver(_, aba_derivatives).
+active(velocity) :- solver(_, aba_derivatives).
+active(articulated) :- solver(_, aba_derivatives).
+active(derivatives) :- solver(_, aba_derivatives).
+active(minverse) :- solver(_, aba_derivatives).
+output(qdd(J)) :- solver(_, aba_derivatives), not explicit_outputs, tree_joint(J).
+output(dqdd_dq) :- solver(_, aba_derivatives), not explicit_outputs.
+output(dqdd_dqd) :- solver(_, aba_derivatives), not explicit_outputs.
+output(minv) :- solver(_, aba_derivatives), not explicit_outputs.
