@@ -7,8 +7,10 @@ ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
+# Analytical derivatives of the dynamics and M^-1 (issue 17; any robot builds with python -m kinlog.targets).
+DERIVATIVE_TARGETS := gen3-rnea-derivatives gen3-aba-derivatives gen3-minv panda-rnea-derivatives panda-aba-derivatives
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
-           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
 
 .PHONY: all demo test deps venv list check-targets clean bench case-study $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo

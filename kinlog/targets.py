@@ -6,6 +6,9 @@ from kinlog.base.paths import PACKAGE
 
 ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-packages/kinlog)
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
+# Derivative queries (issue 17): target name -> named query; URDF robots get their query files from
+# pipeline.named_query (the importer writes the five above), gen3 has them in models/queries/.
+DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives", "minv": "minv"}
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -55,10 +58,10 @@ def robots():
 def robot_queries(robot):
     """The queries `make <robot>-<query>` offers for a robot."""
     if robot == "gen3":
-        return QUERY_NAMES + ["achd"]
+        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES)
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
-    return list(QUERY_NAMES)
+    return QUERY_NAMES + list(DERIVATIVE_QUERIES)
 
 
 def model_files(robot, workdir):
@@ -73,6 +76,10 @@ def model_files(robot, workdir):
     files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
     models = [f for f in files if "queries" not in f.parts]
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
+    from kinlog import pipeline
+    for short, solver in DERIVATIVE_QUERIES.items():
+        path = Path(workdir) / "models" / robot / "queries" / f"{robot}-{short}.jsonld"
+        queries[short] = pipeline.named_query(path, solver, models, default_gravity=True)
     return models, queries
 
 
