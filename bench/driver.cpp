@@ -83,8 +83,17 @@ static int check(PinSide* p, const Inputs& in)
         }
 #elif CASE_KIND == KIND_RNEA
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_tau(p)[k]);
-#else
+#elif CASE_KIND == KIND_ABA
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_ddq(p)[k]);
+#else   // derivatives: the vector, then both n x n row-major matrices (kinlog's joint order)
+        const int n = in.nv, w = CASE_KIND == KIND_RNEA_D ? 0 : 2;
+        const double* vec = CASE_KIND == KIND_RNEA_D ? pin_tau(p) : pin_ddq(p);
+        for (int k = 0; k < n; ++k) cmp(o[OUT_OFF + PERM[k]], vec[k]);
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < n; ++c) {
+                cmp(o[DX_OFF + PERM[r] * n + PERM[c]], pin_derivative(p, w, r, c));
+                cmp(o[DV_OFF + PERM[r] * n + PERM[c]], pin_derivative(p, w + 1, r, c));
+            }
 #endif
     }
     const bool ok = worst <= 1e-9;

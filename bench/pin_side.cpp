@@ -1,11 +1,14 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
-//   -DPIN_KIND=1|2|3 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau)),
+//   -DPIN_KIND=1|2|3|4|5 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
+//                         computeRNEADerivatives(q, v, a) | computeABADerivatives(q, v, tau)),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
 // bench/driver.cpp talks to it through bench/pin_side.h only, so the driver needs no Pinocchio headers.
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 
@@ -38,14 +41,27 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
 #elif PIN_KIND == 2
     const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
     pinocchio::rnea(m, p->data, qm, vm, am);
-#else
+#elif PIN_KIND == 3
     const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
     pinocchio::aba(m, p->data, qm, vm, am);   // default convention (LOCAL in 4.1)
+#elif PIN_KIND == 4
+    const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
+    pinocchio::computeRNEADerivatives(m, p->data, qm, vm, am);   // tau, dtau_dq, dtau_dv (and M)
+#else
+    const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
+    pinocchio::computeABADerivatives(m, p->data, qm, vm, am);    // ddq, ddq_dq, ddq_dv, Minv
 #endif
 }
 
 const double* pin_tau(const PinSide* p) { return p->data.tau.data(); }
 const double* pin_ddq(const PinSide* p) { return p->data.ddq.data(); }
+
+// which: 0 dtau_dq, 1 dtau_dv, 2 ddq_dq, 3 ddq_dv (row r, column c in Pinocchio's v order)
+double pin_derivative(const PinSide* p, int which, int r, int c)
+{
+    const auto& d = p->data;
+    return which == 0 ? d.dtau_dq(r, c) : which == 1 ? d.dtau_dv(r, c) : which == 2 ? d.ddq_dq(r, c) : d.ddq_dv(r, c);
+}
 
 void pin_pose(const PinSide* p, int j, double X[12])
 {

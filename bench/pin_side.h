@@ -8,5 +8,6 @@ int pin_njoints(const PinSide*);
 void pin_call(PinSide*, const double* q, const double* v, const double* a);   // the algorithm, out of line
 const double* pin_tau(const PinSide*);
 const double* pin_ddq(const PinSide*);
+double pin_derivative(const PinSide*, int which, int r, int c);   // 0 dtau_dq, 1 dtau_dv, 2 ddq_dq, 3 ddq_dv
 void pin_pose(const PinSide*, int joint, double X[12]);   // data.oMi[joint] as kinlog's R row-major, p
 const char* pin_mode();

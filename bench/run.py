@@ -38,6 +38,8 @@ TARGETS = [
     ("gen3-fpk", "FPK 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
     ("gen3-aba", "ABA 7-DoF (Gen3) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
+    ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
+    ("gen3-aba-derivatives", "ABA derivatives 7-DoF (Gen3) <= 0.7x computeABADerivatives", 0.7, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
@@ -155,6 +157,10 @@ CASES = [
      "what": "Gen3 FPK, only the 7 link poses Pinocchio computes (query pose-of)"},
     {"name": "gen3-rnea", "robot": "gen3", "query": "rnea", "kind": "RNEA", "what": "Gen3 RNEA vs rnea"},
     {"name": "gen3-aba", "robot": "gen3", "query": "aba", "kind": "ABA", "what": "Gen3 ABA vs aba"},
+    {"name": "gen3-rnea-derivatives", "robot": "gen3", "query": "rnea-derivatives", "kind": "RNEA_D",
+     "what": "Gen3 tau, dtau/dq, dtau/dqd vs computeRNEADerivatives"},
+    {"name": "gen3-aba-derivatives", "robot": "gen3", "query": "aba-derivatives", "kind": "ABA_D",
+     "what": "Gen3 qdd, dqdd/dq, dqdd/dqd, Minv vs computeABADerivatives"},
     {"name": "panda7-fpk", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK",
      "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, FPK"},
     {"name": "panda7-fpk-links", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK", "links_only": True,
@@ -231,6 +237,7 @@ def prepare_case(case):
             for _ in range(model.joints[j].nv)]
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
+            "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
@@ -247,8 +254,11 @@ def prepare_case(case):
         glue.append(f"static const int POSE_OFF[] = {{{', '.join(map(str, offs))}}};")
         glue.append("#define OUT_OFF 0")
     else:
-        key = "tau" if case["kind"] == "RNEA" else "qdd"
+        key = "tau" if case["kind"] in ("RNEA", "RNEA_D") else "qdd"
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
+        if case["kind"] in ("RNEA_D", "ABA_D"):
+            dx, dv = ("dtau_dq", "dtau_dqd") if case["kind"] == "RNEA_D" else ("dqdd_dq", "dqdd_dqd")
+            glue += [f"#define DX_OFF {outs[dx]['offset']}", f"#define DV_OFF {outs[dv]['offset']}"]
     (d / "case.h").write_text("\n".join(glue) + "\n")
 
     # identical random states for both sides (kinlog joint order / Pinocchio's q, v order)
@@ -284,8 +294,9 @@ class SkipCase(Exception):
     pass
 
 
-KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3}
-PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba"}
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5}
+PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
+              "ABA_D": "computeABADerivatives"}
 
 
 def pin_side_object(kind, mode):

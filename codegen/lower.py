@@ -3,6 +3,7 @@
 Everything the templates print is decided here, so the templates stay free of logic.
 """
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
+from kinlog.codegen.ir import MATRIX_QUANTITIES
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
@@ -272,7 +273,8 @@ def lower(ir):
         "trig_calls": _sincos_calls(trig),
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
-        "demo_outputs": outputs[-3:],
+        # An n x n matrix shows its first row (its whole printf would outgrow C99's 4095-character strings).
+        "demo_outputs": [dict(o, size=nj) if o["quantity"] in MATRIX_QUANTITIES else o for o in outputs[-3:]],
     }
 
 
