@@ -100,7 +100,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
-    query: a solver name (fpk, fvk, fak, rnea, aba) or a query .jsonld file.
+    query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv) or a query
+        .jsonld file. Derivative outputs are n x n row-major (rows outputs, columns inputs, solver.joints
+        order): out["dtau_dq"].reshape(n, n).
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).

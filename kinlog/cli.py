@@ -192,6 +192,7 @@ def parser():
     s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
     s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
+                   "rnea_derivatives aba_derivatives minv "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")
@@ -226,7 +227,8 @@ def parser():
 
     w = add("show", "draw the kinematic chain and the schedule of a synthesis with graphviz")
     w.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
-    w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd")
+    w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
+                   "rnea_derivatives aba_derivatives minv")
     w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot")
     w.add_argument("--part", choices=("all", "chain", "schedule"), default="all",
                    help="what to draw (default: all -- the chain and the schedule as two clusters)")

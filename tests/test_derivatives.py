@@ -184,3 +184,20 @@ def test_header_documents_the_layout():
     for name in ("dqdd_dq", "dqdd_dqd", "minv"):
         line = next(x for x in header.splitlines() if f" {name}[49];" in x)
         assert "n x n row-major" in line and "[i*n + j]" in line, line
+
+
+@pytest.mark.parametrize("query", ["rnea-derivatives", "aba-derivatives", "minv"])
+def test_proof_bundles_verify(query, tmp_path):
+    """The derivative rules (derivatives.lp, minverse.lp) are in the independent checker's subset."""
+    import subprocess
+    import sys
+    from conftest import GEN3, ROOT
+    kl = [sys.executable, "-m", "kinlog", "--quiet"]
+    out = tmp_path / query
+    r = subprocess.run([*kl, "synth", *map(str, sorted(GEN3.glob("*.jsonld"))), "--query",
+                        str(QUERIES / f"{query}.jsonld"), "--out", str(out), "--proofs", "--no-compile"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([*kl, "check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr
