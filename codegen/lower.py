@@ -30,7 +30,7 @@ UNITS = {
 DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
                         "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
                         "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
-                        "minv_row", "minv_row_cross", "mat_neg_mul")
+                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add")
 
 
 def _fmt(x):
@@ -174,6 +174,14 @@ def lower(ir):
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
         if c["operator"] in DERIVATIVE_OPERATORS:
             step["module"] = "deriv"
+            sub = c["args"].get("subspace")
+            init = variables[sub]["init"] if sub else []
+            nz = [i for i, x in enumerate(init) if x != 0.0]
+            if len(nz) == 1 and abs(init[nz[0]]) == 1.0:
+                # a principal-axis joint, S = sgn e_k: the _e kernels with k and sgn as literals
+                step["macro"] += "_e"
+                step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
+                del step["a"]["subspace"]
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if "kind" in var:

@@ -6,7 +6,7 @@
 %   seed at K:               dv = v x S,  da = a x S              (x = q_k)
 %                            dv = S,      da = v x S              (x = qd_k)
 %   outward, R below K:      dv(R) = X dv(Rp);  da(R) = X da(Rp) + (dv(R) x S) qd_R
-%   body, R at or below K:   dF(R) = I da + dv x* I v + v x* I dv          (then children added)
+%   body, R at or below K:   dF(R) = I da + dv x* h + v x* I dv,  h = I v  (then children added)
 %   inward, R below K:       dF(Rp) += X* dF(R)
 %   inward from K:           dF(Rp)  = X* (dF(K) + S x* F(K))  (x = q_k);  X* dF(K)  (x = qd_k)
 %   inward, above K:         dF(Rp)  = X* dF(R)                (one child of Rp leads to K)
@@ -62,12 +62,19 @@ arg(fd_wrench_up(R), child, fd_wrench(R)) :- closure(fd_wrench_up(R), _).
 arg(fd_wrench_up(R), parent, fd_wrench(Rp)) :- closure(fd_wrench_up(R), _), seg_parent(R, Rp).
 
 % -- outward: seeds and propagation -------------------------------------------------------------------
+% momentum(R) = I v, shared by every column's body term.
+var(momentum(R), wrench, 6) :- seg_parent(R, _), active(derivatives).
+closure(dmomentum(R), momentum) :- seg_parent(R, _), active(derivatives).
+arg(dmomentum(R), inertia, inertia(R)) :- closure(dmomentum(R), _).
+arg(dmomentum(R), twist, twist(R)) :- closure(dmomentum(R), _).
+arg(dmomentum(R), out, momentum(R)) :- closure(dmomentum(R), _).
 closure(dseed(K, q), dseed_position) :- below(K, K), active(derivatives).
 closure(dseed(K, qd), dseed_velocity) :- below(K, K), active(derivatives).
 arg(dseed(K, W), subspace, subspace(K)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), twist, twist(K)) :- closure(dseed(K, W), _).
 arg(dseed(K, q), acc, acc(K)) :- closure(dseed(K, q), _).
 arg(dseed(K, W), inertia, inertia(K)) :- closure(dseed(K, W), _).
+arg(dseed(K, W), momentum, momentum(K)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), dv, dv(K, K, W)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), da, da(K, K, W)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), out, dwrench(K, K, W)) :- closure(dseed(K, W), _).
@@ -78,6 +85,7 @@ arg(doutward(R, K, W), subspace, subspace(R)) :- closure(doutward(R, K, W), _).
 arg(doutward(R, K, W), qd, qd(J)) :- closure(doutward(R, K, W), _), seg_joint(R, J, _, _).
 arg(doutward(R, K, W), twist, twist(R)) :- closure(doutward(R, K, W), _).
 arg(doutward(R, K, W), inertia, inertia(R)) :- closure(doutward(R, K, W), _).
+arg(doutward(R, K, W), momentum, momentum(R)) :- closure(doutward(R, K, W), _).
 arg(doutward(R, K, W), parent_dv, dv(Rp, K, W)) :- closure(doutward(R, K, W), _), seg_parent(R, Rp).
 arg(doutward(R, K, W), parent_da, da(Rp, K, W)) :- closure(doutward(R, K, W), _), seg_parent(R, Rp).
 arg(doutward(R, K, W), dv, dv(R, K, W)) :- closure(doutward(R, K, W), _).
@@ -86,7 +94,7 @@ arg(doutward(R, K, W), out, dwrench(R, K, W)) :- closure(doutward(R, K, W), _).
 
 % -- inward: composite wrench derivatives and the torque rows ---------------------------------------
 % dwrench_up(R, K, W): R's column entry moves into its parent (which moves).
-closure(dwrench_up(R, K, W), wrench_to_parent) :- strictly_below(R, K), wrt(W, _, _), active(derivatives).
+closure(dwrench_up(R, K, W), wrench_to_parent_add) :- strictly_below(R, K), wrt(W, _, _), active(derivatives).
 closure(dwrench_up(R, R, q), derivative_seed_to_parent) :- below(R, R), seg_parent(R, Rp), seg_parent(Rp, _),
                                                           active(derivatives).
 closure(dwrench_up(R, R, qd), wrench_to_parent_write) :- below(R, R), seg_parent(R, Rp), seg_parent(Rp, _),
@@ -116,6 +124,7 @@ variant(dzero(M), m, N) :- closure(dzero(M), _), dofs(N).
 
 site(dzero(M), R, d_outward, 0) :- closure(dzero(M), _), root(R), segment_ref(R).
 site(fd_body_wrench(R), R, d_outward, 1) :- closure(fd_body_wrench(R), _).
+site(dmomentum(R), R, d_outward, 1) :- closure(dmomentum(R), _).
 site(dseed(K, W), K, d_outward, 2) :- closure(dseed(K, W), _).
 site(doutward(R, K, W), R, d_outward, 2) :- closure(doutward(R, K, W), _).
 site(dtorque(R, K, W), R, d_inward, 1) :- closure(dtorque(R, K, W), _).
@@ -136,7 +145,9 @@ order(C, S, D, K) :- needed_closure(C), site(C, R, d_product, K), sweep_rank(d_p
 % -- operators ----------------------------------------------------------------------------------------
 role(dseed_position, subspace, in).  role(dseed_position, twist, in).  role(dseed_position, acc, in).
 role(dseed_position, inertia, in).   role(dseed_position, dv, out).    role(dseed_position, da, out).
-role(dseed_position, out, out).
+role(dseed_position, out, out).       role(dseed_position, momentum, in).
+role(momentum, inertia, in).         role(momentum, twist, in).        role(momentum, out, out).
+role(dseed_velocity, momentum, in).  role(derivative_outward, momentum, in).
 role(dseed_velocity, subspace, in).  role(dseed_velocity, twist, in).  role(dseed_velocity, inertia, in).
 role(dseed_velocity, dv, out).       role(dseed_velocity, da, out).    role(dseed_velocity, out, out).
 role(derivative_outward, rel, in).   role(derivative_outward, subspace, in). role(derivative_outward, qd, in).
@@ -148,6 +159,8 @@ role(derivative_seed_to_parent, wrench, in). role(derivative_seed_to_parent, chi
 role(derivative_seed_to_parent, parent, out).
 role(wrench_to_parent_write, rel, in). role(wrench_to_parent_write, child, in).
 role(wrench_to_parent_write, parent, out).
+role(wrench_to_parent_add, rel, in). role(wrench_to_parent_add, child, in).
+role(wrench_to_parent_add, parent, acc).
 role(joint_torque_generic, subspace, in). role(joint_torque_generic, wrench, in).
 role(joint_torque_generic, out, out).
 role(zero_matrix, out, out).

@@ -13,13 +13,116 @@
 #include "screw.h"
 #include "inertia.h"
 
+/* The per-column kernels run O(n depth) times in one solver: out of line
+ * (each solver's copy, specialised by gcc's constant propagation), they keep
+ * big solvers quick to compile and were no slower than inlined into one huge
+ * function (Gen3 dtau/dq, callgrind). */
+#ifndef DYN2B_OUTLINE       /* src/export.c defines it empty, as DYN2B_INLINE */
+#if defined(__GNUC__)
+#define DYN2B_OUTLINE static __attribute__((noinline, unused))
+#else
+#define DYN2B_OUTLINE static
+#endif
+#endif
+
+/* ---- always-inline copies of screw.h / inertia.h operations, used inside
+ * the out-of-line kernels below: in a big solver gcc stops inlining the
+ * plain kernels there too (then every one is a call). ---------------------- */
+
+#define DYN2B_D_CROSS(a, b, o)                                             \
+    do {                                                                   \
+        (o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1];                        \
+        (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2];                        \
+        (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0];                        \
+    } while (0)
+
+/* tc = ^cX_p tp (dyn2b_twist_to_child) */
+DYN2B_HOT_INLINE void dyn2b_d_twist_to_child(const double X[12],
+                                             const double tp[6], double tc[restrict 6])
+{
+    double u[3];
+    DYN2B_D_CROSS(tp, X + 9, u);
+    u[0] += tp[3];
+    u[1] += tp[4];
+    u[2] += tp[5];
+    tc[0] = X[0] * tp[0] + X[3] * tp[1] + X[6] * tp[2];
+    tc[1] = X[1] * tp[0] + X[4] * tp[1] + X[7] * tp[2];
+    tc[2] = X[2] * tp[0] + X[5] * tp[1] + X[8] * tp[2];
+    tc[3] = X[0] * u[0] + X[3] * u[1] + X[6] * u[2];
+    tc[4] = X[1] * u[0] + X[4] * u[1] + X[7] * u[2];
+    tc[5] = X[2] * u[0] + X[5] * u[1] + X[8] * u[2];
+}
+
+/* fp = ^pX*_c fc (dyn2b_wrench_to_parent) */
+DYN2B_HOT_INLINE void dyn2b_d_wrench_to_parent(const double X[12],
+                                               const double fc[6], double fp[restrict 6])
+{
+    double u[3];
+    fp[3] = X[0] * fc[3] + X[1] * fc[4] + X[2] * fc[5];
+    fp[4] = X[3] * fc[3] + X[4] * fc[4] + X[5] * fc[5];
+    fp[5] = X[6] * fc[3] + X[7] * fc[4] + X[8] * fc[5];
+    DYN2B_D_CROSS(X + 9, fp + 3, u);
+    fp[0] = X[0] * fc[0] + X[1] * fc[1] + X[2] * fc[2] + u[0];
+    fp[1] = X[3] * fc[0] + X[4] * fc[1] + X[5] * fc[2] + u[1];
+    fp[2] = X[6] * fc[0] + X[7] * fc[1] + X[8] * fc[2] + u[2];
+}
+
+/* f = M a (dyn2b_inertia_mul_twist) */
+DYN2B_HOT_INLINE void dyn2b_d_inertia_mul(const double M[13], const double a[6],
+                                          double f[restrict 6])
+{
+    double t[3], r[3];
+    DYN2B_D_CROSS(M + 9, a + 3, t);
+    DYN2B_D_CROSS(M + 9, a, r);
+    f[0] = M[0] * a[0] + M[1] * a[1] + M[2] * a[2] + t[0];
+    f[1] = M[3] * a[0] + M[4] * a[1] + M[5] * a[2] + t[1];
+    f[2] = M[6] * a[0] + M[7] * a[1] + M[8] * a[2] + t[2];
+    f[3] = M[12] * a[3] - r[0];
+    f[4] = M[12] * a[4] - r[1];
+    f[5] = M[12] * a[5] - r[2];
+}
+
+/* out += v xf f (dyn2b_screw_cross_force, added) */
+DYN2B_HOT_INLINE void dyn2b_d_cross_force_add(const double v[6],
+                                              const double f[6], double out[restrict 6])
+{
+    double a[3], b[3], c[3];
+    DYN2B_D_CROSS(v, f, a);
+    DYN2B_D_CROSS(v + 3, f + 3, b);
+    DYN2B_D_CROSS(v, f + 3, c);
+    out[0] += a[0] + b[0];
+    out[1] += a[1] + b[1];
+    out[2] += a[2] + b[2];
+    out[3] += c[0];
+    out[4] += c[1];
+    out[5] += c[2];
+}
+
+/* dFp = X* dF and dFp += X* dF: a column's entry moving inward */
+DYN2B_OUTLINE void dyn2b_derivative_to_parent(const double X[12],
+                                              const double dF[6], double dFp[restrict 6])
+{
+    dyn2b_d_wrench_to_parent(X, dF, dFp);
+}
+
+DYN2B_OUTLINE void dyn2b_derivative_to_parent_acc(const double X[12],
+                                                  const double dF[6],
+                                                  double dFp[restrict 6])
+{
+    double t[6];
+    int i;
+    dyn2b_d_wrench_to_parent(X, dF, t);
+    for (i = 0; i < 6; ++i)
+        dFp[i] += t[i];
+}
+
 /* df = M da + dv xf (M v) + v xf (M dv): the derivative of the body wrench
  * M a + v xf M v along a direction in which v and a change by dv, da. */
-DYN2B_INLINE void dyn2b_body_wrench_derivative(const double M[13],
+DYN2B_OUTLINE void dyn2b_body_wrench_derivative(const double M[13],
                                                const double v[6],
                                                const double dv[6],
                                                const double da[6],
-                                               double df[6])
+                                               double df[restrict 6])
 {
     double h[6], t[6];
     int i;
@@ -36,28 +139,28 @@ DYN2B_INLINE void dyn2b_body_wrench_derivative(const double M[13],
 
 /* Seed of the column of q_k at the segment k moves:
  * dv = v x S, da = a x S (a the segment's acceleration, gravity included). */
-DYN2B_INLINE void dyn2b_seed_position(const double S[6], const double v[6],
-                                      const double a[6], double dv[6],
-                                      double da[6])
+DYN2B_OUTLINE void dyn2b_seed_position(const double S[6], const double v[6],
+                                      const double a[6], double dv[restrict 6],
+                                      double da[restrict 6])
 {
     dyn2b_screw_cross_motion(v, S, dv);
     dyn2b_screw_cross_motion(a, S, da);
 }
 
 /* Seed of the column of qd_k: dv = S, da = v x S. */
-DYN2B_INLINE void dyn2b_seed_velocity(const double S[6], const double v[6],
-                                      double dv[6], double da[6])
+DYN2B_OUTLINE void dyn2b_seed_velocity(const double S[6], const double v[6],
+                                      double dv[restrict 6], double da[restrict 6])
 {
     dyn2b_screw_copy(S, dv);
     dyn2b_screw_cross_motion(v, S, da);
 }
 
 /* Outward below the seed: dv = X dvp, da = X dap + (dv x S) qd. */
-DYN2B_INLINE void dyn2b_derivative_outward(const double X[12],
+DYN2B_OUTLINE void dyn2b_derivative_outward(const double X[12],
                                            const double S[6], double qd,
                                            const double dvp[6],
-                                           const double dap[6], double dv[6],
-                                           double da[6])
+                                           const double dap[6], double dv[restrict 6],
+                                           double da[restrict 6])
 {
     double t[6];
     dyn2b_twist_to_child(X, dvp, dv);
@@ -69,11 +172,11 @@ DYN2B_INLINE void dyn2b_derivative_outward(const double X[12],
 /* Inward from the seed of q_k: dFp = X* (dF + S xf F), F the segment's
  * composite wrench (the joint transform itself turns with q_k:
  * d/dq X* = d/dq X^T = (-crm(S) X)^T = X^T crf(S)). */
-DYN2B_INLINE void dyn2b_derivative_seed_to_parent(const double X[12],
+DYN2B_OUTLINE void dyn2b_derivative_seed_to_parent(const double X[12],
                                                   const double S[6],
                                                   const double F[6],
                                                   const double dF[6],
-                                                  double dFp[6])
+                                                  double dFp[restrict 6])
 {
     double t[6];
     int i;
@@ -81,6 +184,110 @@ DYN2B_INLINE void dyn2b_derivative_seed_to_parent(const double X[12],
     for (i = 0; i < 6; ++i)
         t[i] = dF[i] + t[i];
     dyn2b_wrench_to_parent(X, t, dFp);
+}
+
+/* ---- S = sgn e_k (a joint along a principal axis: k = 0..2 revolute about
+ * x, y, z; 3..5 prismatic along them).  Called with literal k and sgn, the
+ * inlined switches fold away and no product with a zero of S is left (the
+ * compiler may not drop x * 0.0 itself). ---------------------------------- */
+
+/* out = sgn (w x e_a) */
+DYN2B_HOT_INLINE void dyn2b_v3_cross_e(const double w[3], int a, double sgn,
+                                   double out[restrict 3])
+{
+    switch (a) {
+    case 0: out[0] = 0.0;       out[1] = sgn * w[2];  out[2] = -sgn * w[1]; break;
+    case 1: out[0] = -sgn * w[2]; out[1] = 0.0;       out[2] = sgn * w[0];  break;
+    default: out[0] = sgn * w[1]; out[1] = -sgn * w[0]; out[2] = 0.0;       break;
+    }
+}
+
+/* out = m x (sgn e_k) = crm(m) S */
+DYN2B_HOT_INLINE void dyn2b_cross_motion_e(const double m[6], int k, double sgn,
+                                       double out[restrict 6])
+{
+    if (k < 3) {
+        dyn2b_v3_cross_e(m, k, sgn, out);
+        dyn2b_v3_cross_e(m + 3, k, sgn, out + 3);
+    } else {
+        out[0] = out[1] = out[2] = 0.0;
+        dyn2b_v3_cross_e(m, k - 3, sgn, out + 3);
+    }
+}
+
+/* out = (sgn e_k) xf f = crf(S) f */
+DYN2B_HOT_INLINE void dyn2b_cross_force_e(int k, double sgn, const double f[6],
+                                      double out[restrict 6])
+{
+    if (k < 3) {            /* [e x n; e x f] = -[n x e; f x e] */
+        dyn2b_v3_cross_e(f, k, -sgn, out);
+        dyn2b_v3_cross_e(f + 3, k, -sgn, out + 3);
+    } else {                /* [e x f; 0] */
+        dyn2b_v3_cross_e(f + 3, k - 3, -sgn, out);
+        out[3] = out[4] = out[5] = 0.0;
+    }
+}
+
+DYN2B_OUTLINE void dyn2b_seed_position_e(int k, double sgn, const double v[6],
+                                        const double a[6], double dv[restrict 6],
+                                        double da[restrict 6])
+{
+    dyn2b_cross_motion_e(v, k, sgn, dv);
+    dyn2b_cross_motion_e(a, k, sgn, da);
+}
+
+DYN2B_OUTLINE void dyn2b_seed_velocity_e(int k, double sgn, const double v[6],
+                                        double dv[restrict 6], double da[restrict 6])
+{
+    dyn2b_screw_zero(dv);
+    dv[k] = sgn;
+    dyn2b_cross_motion_e(v, k, sgn, da);
+}
+
+DYN2B_OUTLINE void dyn2b_derivative_outward_e(const double X[12], int k,
+                                                 double sgn, double qd,
+                                                 const double dvp[6],
+                                                 const double dap[6],
+                                                 double dv[restrict 6], double da[restrict 6])
+{
+    double t[6];
+    int i;
+    dyn2b_d_twist_to_child(X, dvp, dv);
+    dyn2b_d_twist_to_child(X, dap, da);
+    dyn2b_cross_motion_e(dv, k, sgn, t);
+    for (i = 0; i < 6; ++i)
+        da[i] += qd * t[i];
+}
+
+DYN2B_OUTLINE void dyn2b_derivative_seed_to_parent_e(const double X[12],
+                                                        int k, double sgn,
+                                                        const double F[6],
+                                                        const double dF[6],
+                                                        double dFp[restrict 6])
+{
+    double t[6];
+    int i;
+    dyn2b_cross_force_e(k, sgn, F, t);
+    for (i = 0; i < 6; ++i)
+        t[i] += dF[i];
+    dyn2b_d_wrench_to_parent(X, t, dFp);
+}
+
+
+/* df = M da + dv xf h + v xf (M dv), h = M v the segment's momentum (the
+ * same for every column, computed once) */
+DYN2B_OUTLINE void dyn2b_body_wrench_derivative_h(const double M[13],
+                                                  const double v[6],
+                                                  const double h[6],
+                                                  const double dv[6],
+                                                  const double da[6],
+                                                  double df[restrict 6])
+{
+    double g[6];
+    dyn2b_d_inertia_mul(M, da, df);
+    dyn2b_d_cross_force_add(dv, h, df);
+    dyn2b_d_inertia_mul(M, dv, g);
+    dyn2b_d_cross_force_add(v, g, df);
 }
 
 /* ---- M^-1 (ABA on unit torques, all columns at once) ------------------- */
@@ -94,10 +301,10 @@ DYN2B_INLINE double dyn2b_minv_u(const double S[6], double Dinv,
 }
 
 /* Fp = X* (F + U mu); F NULL for the segment's own column (F = 0 there). */
-DYN2B_INLINE void dyn2b_minv_column_to_parent(const double X[12],
+DYN2B_OUTLINE void dyn2b_minv_column_to_parent(const double X[12],
                                               const double F[6],
                                               const double U[6], double mu,
-                                              double Fp[6])
+                                              double Fp[restrict 6])
 {
     double t[6];
     int i;
@@ -108,9 +315,9 @@ DYN2B_INLINE void dyn2b_minv_column_to_parent(const double X[12],
 
 /* Outward: ap = X a_parent; m = mu - Dinv U^T ap; a = ap + S m.  Returns m,
  * the entry of M^-1.  a_parent NULL: a top segment (its parent is fixed). */
-DYN2B_INLINE double dyn2b_minv_row(const double X[12], const double ap_[6],
+DYN2B_OUTLINE double dyn2b_minv_row(const double X[12], const double ap_[6],
                                    const double S[6], const double U[6],
-                                   double Dinv, double mu, double a[6])
+                                   double Dinv, double mu, double a[restrict 6])
 {
     double m;
     int i;
@@ -126,10 +333,36 @@ DYN2B_INLINE double dyn2b_minv_row(const double X[12], const double ap_[6],
     return m;
 }
 
+/* The same with S = sgn e_k: U = sgn IA e_k, D = IA[k][k]. */
+DYN2B_INLINE void dyn2b_minv_project_e(const double IA[36], int k, double sgn,
+                                       double U[restrict 6], double *D)
+{
+    int i;
+    for (i = 0; i < 6; ++i)
+        U[i] = sgn * IA[6 * i + k];
+    *D = IA[7 * k];
+}
+
+DYN2B_OUTLINE double dyn2b_minv_row_e(const double X[12], const double ap_[6],
+                                     int k, double sgn, const double U[6],
+                                     double Dinv, double mu, double a[restrict 6])
+{
+    double m;
+    if (!ap_) {
+        dyn2b_screw_zero(a);
+        a[k] = sgn * mu;
+        return mu;
+    }
+    dyn2b_twist_to_child(X, ap_, a);
+    m = mu - Dinv * dyn2b_screw_dot(U, a);
+    a[k] += sgn * m;
+    return m;
+}
+
 /* ---- dense n x n (row-major) ------------------------------------------- */
 
 /* C = -A B (C must not alias A or B) */
-DYN2B_INLINE void dyn2b_mat_neg_mul(int n, const double *A, const double *B,
+DYN2B_OUTLINE void dyn2b_mat_neg_mul(int n, const double *A, const double *B,
                                     double *C)
 {
     int i, j, k;
