@@ -20,11 +20,11 @@ UNITS = {
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
     # n x n row-major matrices, entry [i * n + j] = d output_i / d input_j, i and j joint indices above
-    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (N m/rad, N/m, ...)",
-    "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (N m s/rad, ...)",
-    "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (symmetric)",
-    "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (1/s^2)",
-    "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (1/s)",
+    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (joint indices above)",
+    "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (joint indices above)",
+    "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (joint indices above), symmetric",
+    "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (joint indices above)",
+    "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (joint indices above)",
 }
 # Operators of the derivative sweeps (templates/derivatives.c.j2).
 DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
