@@ -201,3 +201,24 @@ def test_proof_bundles_verify(query, tmp_path):
     r = subprocess.run([*kl, "check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr
+
+
+def test_matrix_entries_follow_the_joint_order():
+    """The rules index matrix rows and columns by dof_index (depth, joint term); the C arrays use the IR's
+    joint order: lowering maps rule (i, j) to [order[i] * n + order[j]] (identity on the robots above, so
+    a reversed order is checked here on the Gen3 IR)."""
+    import copy
+    from kinlog.codegen.lower import lower
+    ir = copy.deepcopy(robot("gen3").rnea_d.ir)
+    n = len(ir["joints"])
+    assert ir["matrix_order"] == list(range(n))
+    ir["matrix_order"] = list(reversed(range(n)))
+    steps = {s["name"]: s for s in lower(ir)["steps"]}
+    seen = 0
+    for name, c in ir["closures"].items():
+        out = c["args"].get("out")
+        if isinstance(out, dict) and out["var"] == "dtau_dq":
+            i, j = divmod(out["index"], n)
+            assert steps[name]["a"]["out"] == f"out->dtau_dq[{(n - 1 - i) * n + (n - 1 - j)}]"
+            seen += 1
+    assert seen == n * n          # a chain: every entry is written
