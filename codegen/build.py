@@ -18,7 +18,7 @@ CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
 BLAS_LDLIBS = ["-llapack", "-lblas"]
 
-_DEFINED = re.compile(r"^(?:DYN2B_(?:HOT_INLINE|INLINE|OUTLINE)\s+|static\s+inline\s+)?(?:const\s+)?(?:void|int|double)\s*\*?\s*(dyn2b_\w+)\s*\(", re.M)
+_DEFINED = re.compile(r"^(?:DYN2B_(?:INLINE|OUTLINE)\s+|static\s+inline\s+)?(?:const\s+)?(?:void|int|double)\s*\*?\s*(dyn2b_\w+)\s*\(", re.M)
 _INCLUDE = re.compile(r'^#include\s+"([\w.]+)"', re.M)
 _CALLED = re.compile(r"\bdyn2b_\w+")
 
