@@ -9,9 +9,11 @@ QUERIES := fpk fvk fak rnea aba
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
 # solo12 and talos also with a floating base (a free flyer from the world to the root link): <robot>-ff-<query>.
 FF_ROBOTS := solo12 talos
+# Analytical derivatives of the dynamics and M^-1 (issue 17; any robot builds with python -m kinlog.targets).
+DERIVATIVE_TARGETS := gen3-rnea-derivatives gen3-aba-derivatives gen3-minv panda-rnea-derivatives panda-aba-derivatives
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
-           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
 
 .PHONY: all demo test deps venv list check-targets clean bench case-study case-study-proofs $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo

@@ -5,6 +5,7 @@ Everything the templates print is decided here, so the templates stay free of lo
 import re
 
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
+from kinlog.codegen.ir import MATRIX_QUANTITIES
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
@@ -24,6 +25,12 @@ UNITS = {
     "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
                     "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
+    # n x n row-major matrices, entry [i * n + j] = d output_i / d input_j, i and j joint indices above
+    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (joint indices above)",
+    "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (joint indices above)",
+    "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (joint indices above), symmetric",
+    "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (joint indices above)",
+    "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (joint indices above)",
 }
 # A free flyer's slices (Pinocchio's JointModelFreeFlyer), appended to the units above when there is one.
 FREE_UNITS = {
@@ -46,6 +53,13 @@ def _wrapped(names, per_line=16):
     """An output's joint names for the header comment, per_line to a line: no line of the header may grow
     with the model (a compiler reads C99 lines and literals of up to 4095 characters)."""
     return ",\n *        ".join(", ".join(names[i:i + per_line]) for i in range(0, len(names), per_line))
+
+
+# Operators of the derivative sweeps (templates/derivatives.c.j2).
+DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
+                        "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
+                        "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
+                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add")
 
 
 def _fmt(x):
@@ -205,6 +219,10 @@ def lower(ir):
 
     def lv(name):
         if isinstance(name, dict):          # element of an array variable
+            m = variables[name["var"]].get("matrix")
+            if m:                           # rules' (row, column) -> the joint order of the C arrays
+                i, j = divmod(name["index"], m)
+                return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
             return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
         if name in out_joint:
@@ -240,6 +258,16 @@ def lower(ir):
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
+        if c["operator"] in DERIVATIVE_OPERATORS:
+            step["module"] = "deriv"
+            sub = c["args"].get("subspace")
+            init = variables[sub]["init"] if sub else []
+            nz = [i for i, x in enumerate(init) if x != 0.0]
+            if len(nz) == 1 and abs(init[nz[0]]) == 1.0:
+                # a principal-axis joint, S = sgn e_k: the _e kernels with k and sgn as literals
+                step["macro"] += "_e"
+                step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
+                del step["a"]["subspace"]
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign

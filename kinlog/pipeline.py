@@ -19,7 +19,8 @@ from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.translator.cache import facts_for, translate
 
-SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
+SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
+                "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse"}
 
 
 class Synthesis:
@@ -154,7 +155,7 @@ def _policy_file(directory, paths, context_map, policies):
     return out
 
 
-DYNAMICS = ("rnea", "aba", "hd")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,

@@ -15,7 +15,8 @@ from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
 _POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
-SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd"}
+SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd",
+           "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv"}
 
 
 class _Flattener:
