@@ -7,13 +7,18 @@ ROBOTS  := gen3 ur5 panda kinova solo12 talos
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
+# solo12 and talos also with a floating base (a free flyer from the world to the root link): <robot>-ff-<query>.
+FF_ROBOTS := solo12 talos
+# Analytical derivatives of the dynamics and M^-1 (issue 17; any robot builds with python -m kinlog.targets).
+DERIVATIVE_TARGETS := gen3-rnea-derivatives gen3-aba-derivatives gen3-minv panda-rnea-derivatives panda-aba-derivatives
 # whole-body queries (joint-space inertia, frame Jacobians, centre of mass, nonlinear effects, gravity)
 WHOLE_BODY := crba jacobian com nle gravity
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
+           $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
-           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
 
-.PHONY: all demo test deps venv list check-targets clean bench case-study $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench case-study case-study-proofs $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -57,6 +62,10 @@ $(addsuffix -proofs,$(TARGETS)): %-proofs: %
 case-study: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.run --out build/case-study
 
+# make case-study-proofs: the case study's control solver's proof bundle, checked with the extension rules.
+case-study-proofs: case-study
+	$(PY) -m kinlog check-proofs build/case-study/control/proofs --rules rules --rules extensions/rules
+
 list: .venv/.stamp
 	@echo $(TARGETS) | tr ' ' '\n'
 
@@ -72,6 +81,7 @@ check-targets: $(addsuffix -proofs,$(TARGETS))
 bench: .venv/.stamp $(DYN2B_LIB)
 	$(PY) bench/run.py $(BENCH_ARGS)
 	$(PY) bench/linalg.py
+	$(PY) bench/python_calls.py $(BENCH_ARGS)
 
 clean:
 	rm -rf build .kinlog-cache

@@ -40,10 +40,16 @@ TARGETS = [
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("gen3-crba", "CRBA 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
     ("gen3-jacobian", "Jacobian of one frame, world, 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
+    ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
+    ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
+    ("gen3-aba-derivatives", "ABA derivatives 7-DoF (Gen3) <= 0.7x computeABADerivatives", 0.7, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
     ("synth-1000-other", "synthesis 1000-joint tree <= 5 s (another query, RDF cached)", 5.0, "s"),
+    # issue 18: the validated path users take (kinlog.synthesize defaults), ratios within this run
+    ("validated-exponent", "validated cold synthesis growth exponent 100 -> 1000 joints <= 1.1", 1.1, "ratio"),
+    ("validated-second-1000", "second query on the same 1000-joint model <= 0.3x the first", 0.3, "ratio"),
 ]
 
 
@@ -157,6 +163,10 @@ CASES = [
      "what": "Gen3 FPK, only the 7 link poses Pinocchio computes (query pose-of)"},
     {"name": "gen3-rnea", "robot": "gen3", "query": "rnea", "kind": "RNEA", "what": "Gen3 RNEA vs rnea"},
     {"name": "gen3-aba", "robot": "gen3", "query": "aba", "kind": "ABA", "what": "Gen3 ABA vs aba"},
+    {"name": "gen3-rnea-derivatives", "robot": "gen3", "query": "rnea-derivatives", "kind": "RNEA_D",
+     "what": "Gen3 tau, dtau/dq, dtau/dqd vs computeRNEADerivatives"},
+    {"name": "gen3-aba-derivatives", "robot": "gen3", "query": "aba-derivatives", "kind": "ABA_D",
+     "what": "Gen3 qdd, dqdd/dq, dqdd/dqd, Minv vs computeABADerivatives"},
     {"name": "panda7-fpk", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK",
      "lock": ["panda_finger_joint1", "panda_finger_joint2"], "what": "Panda, fingers locked, FPK"},
     {"name": "panda7-fpk-links", "robot": "panda7", "urdf": "panda", "query": "fpk", "kind": "FPK", "links_only": True,
@@ -236,7 +246,7 @@ def prepare_case(case):
             for _ in range(model.joints[j].nv)]
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
-            "#define KIND_CRBA 4", "#define KIND_JAC 5",
+            "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5", "#define KIND_CRBA 6", "#define KIND_JAC 7",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
@@ -256,8 +266,11 @@ def prepare_case(case):
         (key,) = [n for n, o in outs.items() if o["quantity"] in ("joint_space_inertia", "jacobian")]
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
     else:
-        key = "tau" if case["kind"] == "RNEA" else "qdd"
+        key = "tau" if case["kind"] in ("RNEA", "RNEA_D") else "qdd"
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
+        if case["kind"] in ("RNEA_D", "ABA_D"):
+            dx, dv = ("dtau_dq", "dtau_dqd") if case["kind"] == "RNEA_D" else ("dqdd_dq", "dqdd_dqd")
+            glue += [f"#define DX_OFF {outs[dx]['offset']}", f"#define DV_OFF {outs[dv]['offset']}"]
     (d / "case.h").write_text("\n".join(glue) + "\n")
 
     # identical random states for both sides (kinlog joint order / Pinocchio's q, v order)
@@ -293,8 +306,9 @@ class SkipCase(Exception):
     pass
 
 
-KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "CRBA": 4, "JAC": 5}
-PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "CRBA": "crba", "JAC": "computeFrameJacobian"}
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7}
+PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
+              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian"}
 
 
 def pin_side_object(kind, mode):
@@ -419,6 +433,27 @@ def bench_solvers(args):
     return rows, notes
 
 
+def bench_policies(quick):
+    """Issue 19: Gen3 ABA with articulated_inertia=cached, its solve part alone (one update, then new qd
+    and tau) against the full default ABA, both generated C at OPT, in one process (bench/policy_driver.c)."""
+    from kinlog import pipeline
+    from kinlog.base.paths import DYN2B_INCLUDE as DYN2B_INC
+    d = OUT / "policies"
+    d.mkdir(parents=True, exist_ok=True)
+    models = sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))
+    query = ROOT / "models" / "queries" / "aba.jsonld"
+    srcs = []
+    for name, policies in (("aba", None), ("aba_cached", {"articulated_inertia": "cached"})):
+        syn = pipeline.synthesize(models, query, robot="gen3", query=name, validate_models=False, policies=policies)
+        pipeline.write_outputs(syn, d / name, compile_lib=False)
+        srcs.append(d / name / f"gen3_{name}.c")
+    exe = d / "policy_bench"
+    run([CC, "-std=c99", OPT, "-Wall", "-Wextra", f"-I{DYN2B_INC}", *[f"-I{s.parent}" for s in srcs],
+         BENCH / "policy_driver.c", *srcs, "-o", exe, "-lm"])
+    out = json.loads(run([exe, 21 if quick else 101]).stdout.strip().splitlines()[-1])
+    return [{"case": "gen3-aba-cached-solve", **out}]
+
+
 # --------------------------------------------------------------------------------------------------
 # synthesis speed
 # --------------------------------------------------------------------------------------------------
@@ -527,6 +562,66 @@ t = time.perf_counter(); validate(loaded); print(time.perf_counter() - t)
 """
 
 
+def bench_validated_trees(sizes):
+    """What a user runs: kinlog.synthesize(tree.urdf, query="rnea") with its defaults (SHACL validation
+    on, the solver compiled), in a fresh process with a fresh KINLOG_CACHE; then query="aba" on the same
+    file in another fresh process sharing that cache (the robot's RDF and validation cached). Each child
+    reports its wall-clock and CPU time, the time inside SHACL validation and inside the C compiler, and
+    its peak memory (ru_maxrss)."""
+    sys.path.insert(0, str(BENCH))
+    from gentree import write_tree_urdf
+    rows = []
+    for n in sizes:
+        d = OUT / "vtrees" / f"n{n}"
+        if d.exists():
+            shutil.rmtree(d)
+        d.mkdir(parents=True)
+        urdf = write_tree_urdf(d / f"tree{n}.urdf", n, seed=n)
+        row = {"n": n}
+        with tempfile.TemporaryDirectory() as cache:
+            env = dict(os.environ, KINLOG_CACHE=cache)
+            for label, q in (("cold", "rnea"), ("second", "aba")):
+                r = subprocess.run([PY, "-c", _VALIDATED_SNIPPET, str(urdf), q], cwd=ROOT, env=env,
+                                   capture_output=True, text=True)
+                if r.returncode != 0:
+                    row[label] = {"error": r.stderr.strip()[-300:]}
+                    log(f"bench: validated tree n={n} {label}: {row[label]['error']}")
+                    break
+                row[label] = json.loads(r.stdout.strip().splitlines()[-1])
+        rows.append(row)
+        log(f"bench: validated tree n={n}: {row}")
+    return rows
+
+
+_VALIDATED_SNIPPET = """
+import json, resource, sys, time
+t0, c0 = time.perf_counter(), time.process_time()
+import kinlog
+from kinlog.codegen import build
+from kinlog.translator import validate as V
+spent = {"validate": 0.0, "compile": 0.0, "validations": 0}
+def timed(mod, name, key):
+    orig = getattr(mod, name)
+    def f(*a, **k):
+        t = time.perf_counter()
+        try:
+            return orig(*a, **k)
+        finally:
+            spent[key] += time.perf_counter() - t
+            if key == "validate":
+                spent["validations"] += 1
+    setattr(mod, name, f)
+timed(V, "_run", "validate")
+timed(build, "compile_shared", "compile")
+timed(build, "compile_program", "compile")
+s = kinlog.synthesize(sys.argv[1], query=sys.argv[2])
+kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(json.dumps({"total": time.perf_counter() - t0, "cpu": time.process_time() - c0,
+                  "compiler_cpu": kids.ru_utime + kids.ru_stime, **spent,
+                  "maxrss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}))
+"""
+
+
 # --------------------------------------------------------------------------------------------------
 # report
 # --------------------------------------------------------------------------------------------------
@@ -535,7 +630,7 @@ def _f(x, fmt="{:.1f}"):
     return "-" if x is None else fmt.format(x)
 
 
-def report(rows, notes, synth, trees):
+def report(rows, notes, synth, trees, vtrees=(), policy_rows=()):
     L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
          f"{N_STATES} random states, median of batches)", ""]
     results = {}
@@ -575,6 +670,32 @@ def report(rows, notes, synth, trees):
         L += ["", f"python startup alone: {synth['python_startup']:.3f} s; top-level imports (cumulative s): " +
               ", ".join(f"{k} {v:.3f}" for k, v in synth["imports"].items()), ""]
         results["synth-warm"], results["synth-cold"] = synth["warm"][0], synth["cold"][0]
+    if vtrees:
+        L += ["## Synthesis as users run it: `kinlog.synthesize(tree.urdf, query=...)`, SHACL on, solver compiled", "",
+              "Each size: **cold** = RNEA in a fresh process with a fresh cache; **second** = ABA on the same URDF in "
+              "another fresh process sharing that cache (the robot's RDF and validation cached, the query validated "
+              "alone). Wall-clock s (this machine is shared: CPU s beside it); validate = inside pyshacl; compile = "
+              "the C compiler (wall s); maxrss = peak memory of the Python process.", "",
+              "| N | cold wall | cold CPU | validate | compile | maxrss MB | second wall | second CPU | second validate "
+              "| second / cold |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for t in vtrees:
+            c, o = t.get("cold", {}), t.get("second", {})
+            if "error" in c:
+                L.append(f"| {t['n']} | failed: {c['error'][-120:]} | | | | | | | | |")
+                continue
+            ratio = o["total"] / c["total"] if "total" in o else None
+            L.append(f"| {t['n']} | {c['total']:.2f} | {c['cpu']:.2f} | {c['validate']:.2f} | {c['compile']:.2f} | "
+                     f"{c['maxrss_mb']:.0f} | {_f(o.get('total'), '{:.2f}')} | {_f(o.get('cpu'), '{:.2f}')} | "
+                     f"{_f(o.get('validate'), '{:.2f}')} | {_f(ratio, '{:.2f}')} |")
+        ok = {t["n"]: t for t in vtrees if "total" in t.get("cold", {})}
+        if 100 in ok and 1000 in ok:
+            for key in ("total", "cpu"):
+                e = np.log(ok[1000]["cold"][key] / ok[100]["cold"][key]) / np.log(10.0)
+                L.append(f"\ngrowth exponent of the cold {key} 100 -> 1000 joints: {e:.2f}")
+            results["validated-exponent"] = np.log(ok[1000]["cold"]["total"] / ok[100]["cold"]["total"]) / np.log(10.0)
+        if 1000 in ok and "total" in ok[1000].get("second", {}):
+            results["validated-second-1000"] = ok[1000]["second"]["total"] / ok[1000]["cold"]["total"]
+        L.append("")
     if trees:
         L += ["## Synthetic N-joint trees (`pipeline.synthesize`, JSON-LD in -> C out, no SHACL; s)", "",
               "Each size in fresh processes sharing one fresh cache: **cold** = nothing cached (stages: facts = "
@@ -599,7 +720,21 @@ def report(rows, notes, synth, trees):
             L += ["", f"growth exponent of the cold total (log t / log N, {a['n']} -> {b['n']}): {exp:.2f} "
                   "(1 = linear; imports make small N look cheap)"]
         L.append("")
-    L += ["## Targets (issue 8)", "", "| target | measured | result |", "|---|---|---|"]
+    if policy_rows:
+        L += ["## Policies (issue 19; generated C only, one process, median ns per call)", "",
+              "| case | full ABA ns | solve part ns | update ns | solve / full | best-batch: full / solve / update ns "
+              "| best-batch ratio | max abs diff (update at q) |",
+              "|---|---|---|---|---|---|---|---|"]
+        for r in policy_rows:
+            L.append(f"| {r['case']} | {r['full_ns']:.0f} | {r['solve_ns']:.0f} | {r['update_ns']:.0f} | "
+                     f"{r['ratio']:.2f} | {r['full_min_ns']:.0f} / {r['solve_min_ns']:.0f} / {r['update_min_ns']:.0f} "
+                     f"| {r['ratio_min']:.2f} | {r['max_abs_diff']:.1e} |")
+            results[r["case"]] = r["ratio_min"]
+        L += ["", "solve part = gen3_aba_cached(&cache, ...) at new (qd, tau) with one cache "
+              "(articulated_inertia=cached: poses, articulated inertias and their factorizations at the update); "
+              "full = the default gen3_aba. The target uses the best-batch ratio (the fastest batch of 1000 calls "
+              "of each), which preemption on a shared machine inflates least.", ""]
+    L += ["## Targets (issues 8, 18 and 19)", "", "| target | measured | result |", "|---|---|---|"]
     for key, desc, limit, unit in TARGETS:
         if key in results:
             v = results[key]
@@ -614,25 +749,33 @@ def report(rows, notes, synth, trees):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer batches/repetitions, fewer tree sizes")
-    ap.add_argument("--only", choices=["solvers", "synth"])
+    ap.add_argument("--only", choices=["solvers", "synth", "policies"])
     ap.add_argument("--cases", help="comma-separated case names")
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--trees", default="100,200,500,1000")
+    ap.add_argument("--validated-trees", default="100,1000,2000",
+                    help="tree sizes for the headline: kinlog.synthesize with its defaults (validated, compiled)")
     ap.add_argument("--validate-trees-upto", type=int, default=100,
                     help="also time cold SHACL validation for trees up to this size (it is slow)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    rows, notes, synth, trees = [], [], None, []
+    rows, notes, synth, trees, vtrees = [], [], None, [], []
     if args.only in (None, "solvers"):
         rows, notes = bench_solvers(args)
+    policy_rows = []
+    if args.only in (None, "policies"):
+        log("bench: policies (Gen3 cached ABA)")
+        policy_rows = bench_policies(args.quick)
     if args.only in (None, "synth"):
         log("bench: synthesis speed (Gen3 RNEA, cold/warm)")
         synth = bench_synth_gen3(args.quick)
         sizes = [int(x) for x in args.trees.split(",")]
+        vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
-    text = report(rows, notes, synth, trees)
+    text = report(rows, notes, synth, trees, vtrees, policy_rows)
     (OUT / "report.md").write_text(text)
-    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "notes": notes},
+    (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "vtrees": vtrees,
+                                                  "notes": notes, "policies": policy_rows},
                                                  indent=1, default=str))
     print(text)
     return 0

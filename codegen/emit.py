@@ -50,7 +50,7 @@ def macro_functions():
     """{(module, macro): dyn2b names its body calls} for the operator templates (a name that the
     template completes, dyn2b_pose_compose_{{ s.motion }}, stands as its prefix dyn2b_pose_compose_)."""
     out = {}
-    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2")):
+    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2"), ("deriv", "derivatives.c.j2")):
         for macro, body in _MACRO.findall((TEMPLATES / name).read_text()):
             out[(module, macro)] = set(_DYN2B_NAME.findall(body))
     return out
@@ -71,10 +71,11 @@ def render(ir):
     ctx = lower(ir)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
+    kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
     return {
-        f"{fn}.h": _ENV.get_template("solver.h.j2").render(**ctx),
-        f"{fn}.c": _ENV.get_template("solver.c.j2").render(**ctx),
-        f"{fn}_demo.c": _ENV.get_template("demo.c.j2").render(**ctx),
+        f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
+        f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
+        f"{fn}_demo.c": _ENV.get_template(f"demo{kind}.c.j2").render(**ctx),
         "interface.json": stable_json(interface(ctx)),
     }
 

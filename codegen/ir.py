@@ -147,6 +147,18 @@ def build_ir(model, fb, robot, query):
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
     joint_index = {j: i for i, j in enumerate(joints)}
+    # Each joint's slice of q (nq coordinates) and of qd, qdd, tau (nv): 1, 1 for a one-DoF joint, 7, 6
+    # for a free flyer (Pinocchio's layout: joints in this order, slices back to back).
+    dof = {j: (nq, nv) for j, nq, nv in model.get("joint_dof")}
+    idx_q, idx_v, at_q, at_v = {}, {}, 0, 0
+    for j in joints:
+        idx_q[j], idx_v[j] = at_q, at_v
+        at_q, at_v = at_q + dof.get(j, (1, 1))[0], at_v + dof.get(j, (1, 1))[1]
+    # Matrices over the DoFs (derivatives.lp) index rows and columns by the rules' dof_index; the C code
+    # stores them in the joint order above: matrix_order[rule index] = joint index.
+    seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
+    dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
+    matrix_order = [ji for _i, ji in dof_rows]
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
@@ -155,6 +167,15 @@ def build_ir(model, fb, robot, query):
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
+
+    # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
+    stages = {c: str(k) for c, k in model.get("stage")}
+    cached = {v for (v,) in model.get("cached")}
+    parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
+    # the policies in force, when any differs from its default (a default IR stays as it was)
+    policies = {str(n): str(v) for n, v in model.get("policy")}
+    if {(n, v) for n, v in model.get("policy")} <= set(model.get("policy_default")):
+        policies = None
 
     variables = {}
     for v in sorted(needed_vars, key=term_text):
@@ -166,18 +187,25 @@ def build_ir(model, fb, robot, query):
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = namer[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
+            entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
+        if str(q) in MATRIX_QUANTITIES:
+            entry["matrix"] = at_v   # nv: rows and columns over the velocity DoFs
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
+        if v in cached:
+            entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
             entry["init"] = _fold(fold, v, k, size)
             entry["derived_from"] = atom_text("constant", (v, k))
+            if v in parameters:             # a runtime parameter, its folded value the default
+                entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
         variables[namer[v]] = entry
 
     closures = {}
     for c in needed:
         op = str(ops[c])
-        a = {r: (_element(namer, v, joint_index) if isinstance(v, Fn) and v.name == "elem" else namer[v])
+        a = {r: (_element(namer, v, idx_v, at_v) if isinstance(v, Fn) and v.name == "elem" else namer[v])
              for r, v in sorted(args.get(c, {}).items())}
         var = {}
         for k, x in sorted(variants.get(c, {}).items()):
@@ -197,16 +225,25 @@ def build_ir(model, fb, robot, query):
             + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
             + [atom_text("order", (c, s, lvl, rank))],
         }
+        if c in stages:
+            closures[namer[c]]["stage"] = stages[c]
+            closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
 
+    ir_drivers = _drivers(model, fb, variables, namer)
     return {
         "kinlog_ir": IR_VERSION,
+        **({"drivers": ir_drivers} if ir_drivers else {}),
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i} for i, j in enumerate(joints)],
+        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i, "nq": dof.get(j, (1, 1))[0],
+                    "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
+                   for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],
+        **({"policies": policies} if policies else {}),
+        **({"matrix_order": matrix_order} if matrix_order else {}),
         "traversal": {
             "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
@@ -214,20 +251,47 @@ def build_ir(model, fb, robot, query):
     }
 
 
-def _element(namer, v, joint_index):
+def _element(namer, v, idx_v, nv):
     """An argument elem(V, I): element I of array variable V. I is a number, or the joint-space place
-    the rules name: at(J1, J2) is row J1, column J2 of an nv x nv matrix; col(J) is column J (the
-    first row's element) of a matrix with nv columns. "offset" is its position in the array."""
+    the rules name: at(J1, J2) is the block at J1's rows and J2's columns of an nv x nv matrix (row-major);
+    col(J) is J's first column (in the first row) of a matrix with nv columns. Rows and columns count
+    velocity DoFs (a joint's block starts at its idx_v). "offset" is the block's first element."""
     idx = v.args[1]
     if isinstance(idx, int):
         return {"var": namer[v.args[0]], "index": idx}
     if isinstance(idx, Fn) and idx.name == "at":
-        off = joint_index[idx.args[0]] * len(joint_index) + joint_index[idx.args[1]]
+        off = idx_v[idx.args[0]] * nv + idx_v[idx.args[1]]
     elif isinstance(idx, Fn) and idx.name == "col":
-        off = joint_index[idx.args[0]]
+        off = idx_v[idx.args[0]]
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
+
+
+def _drivers(model, fb, variables, namer):
+    """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
+    them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
+    frames = {k: r for _q, k, _kind, r in model.get("driver")}
+    out = {}
+    for rel, arr in (("bindex", "beta"), ("cindex", "nu")):
+        if arr not in variables:
+            continue
+        rows = []
+        for k, x in sorted(model.get(rel), key=lambda r: r[1]):
+            row = {"index": x, "driver": term_text(k).strip('"') if not isinstance(k, str) else k}
+            if isinstance(k, str):
+                row["acts_on"] = frames.get(k)
+                row["direction"] = fb.numbers.get(k, {}).get("direction")
+            rows.append(row)
+        out[arr] = rows
+    fext = []
+    for (v,) in sorted(model.get("input"), key=term_text):
+        if isinstance(v, Fn) and v.name == "fext" and v in namer.names:
+            k = v.args[0]
+            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k)})
+    if fext:
+        out["fext"] = fext
+    return out
 
 
 def _fold(fold, v, k, size):
@@ -239,6 +303,8 @@ def _fold(fold, v, k, size):
         return fold.pose12(v.args[0])
     if k == "segment_inertia":
         return fold.segment_inertia(v.args[0])
+    if isinstance(k, Fn) and k.name == "joint_subspace":
+        return _subspace(fold, *k.args)
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
     if isinstance(k, Fn) and k.name in ("loop_direction", "loop_direction_local"):
@@ -248,9 +314,28 @@ def _fold(fold, v, k, size):
         R, p = fold.frame_pose(k.args[1])            # the cut's frame in its segment: X* d
         f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
         return la.add(n, la.cross(p, f)) + f
+    if isinstance(k, Fn) and k.name == "policy_parameter":      # policy_constraint_solve.lp
+        return [float(fold.fb.numbers[k.args[0]]["parameter"])]
+    if k == "cholesky_rtol":
+        return [1e-12]
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+# n x n matrices over the degrees of freedom (derivatives.lp, minverse.lp), row-major.
+MATRIX_QUANTITIES = ("torque_position_derivative", "torque_velocity_derivative", "inverse_inertia",
+                     "acceleration_position_derivative", "acceleration_velocity_derivative")
+
+
+def _subspace(fold, kind, axis, sign):
+    """S = sign [axis; 0] (revolute) or sign [0; axis] (prismatic), the joint's motion subspace."""
+    if axis.name == "principal":
+        u = [float(axis.args[1]) if a == str(axis.args[0]) else 0.0 for a in "xyz"]
+    else:
+        u = fold.axis(axis.args[0])
+    u = [float(sign) * x + 0.0 for x in u]
+    return u + [0.0] * 3 if str(kind) == "revolute" else [0.0] * 3 + u
 
 
 def _unit_wrench(direction):
@@ -270,7 +355,9 @@ MESSAGES = {
     "unknown_frame": "joint names an attachment {d} that is not a frame in the model",
     "attachment_count": "joint must be between exactly 2 frames, has {d}",
     "missing_origin_offset": "joint's origin-offset does not relate the origins of its two attachment frames",
-    "unknown_kind": "joint is neither revolute nor prismatic",
+    "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer",
+    "free_flyer_axis": "free-flyer joint has a common axis; a free flyer has six DoF and no axis",
+    "free_flyer_reversed": "free-flyer joint is walked from its child to its parent; its parent side must face the root",
     "joint_within_body": "joint connects two frames of the same body {d}",
     "frame_in_two_bodies": "frame belongs to two bodies (also {d})",
     "two_roots": "is one of {d} root frames (frames no pose or joint leads to); exactly one is needed",
@@ -290,6 +377,13 @@ MESSAGES = {
     "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
     "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
     "unscheduled": "closure has no place in the schedule",
+    "policy_parameter_missing": "policy {d} needs a parameter (kl:policy-parameter; API/CLI: {d}(NUMBER))",
+    "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
+    "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
+    "conflicting_policy": "policy {d} is given two different values",
+    "split_write": "is written both at the update and at the solve of a split solver",
+    "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
+                    "the cached policies are for outputs that depend on qd or tau",
 }
 
 

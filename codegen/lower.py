@@ -2,7 +2,10 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
+import re
+
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
+from kinlog.codegen.ir import MATRIX_QUANTITIES
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
@@ -15,16 +18,26 @@ UNITS = {
     "joint_velocity": "rad/s or m/s",
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
+    "cholesky_factor": "Cholesky factor of a 6x6 articulated inertia (lower triangle, row-major)",
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
     "joint_space_inertia": "M(q), nv x nv row-major, symmetric (kg m^2, kg m or kg by joint kinds); row and "
-                           "column i are joint i",
+                           "column i are qd[i] (the joints' slices in the order of qd)",
     "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
                 "column i per unit qd[i]",
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
     "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
+    "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
+                    "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
+                    "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
+    # n x n row-major matrices, entry [i * n + j] = d output_i / d input_j, i and j joint indices above
+    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (joint indices above)",
+    "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (joint indices above)",
+    "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (joint indices above), symmetric",
+    "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (joint indices above)",
+    "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (joint indices above)",
 }
 
 
@@ -33,6 +46,34 @@ REFERENCE_DOC = {
     "local": "reference LOCAL: the frame's own axes, velocity of its origin",
     "local_world_aligned": "reference LOCAL_WORLD_ALIGNED: root axes, velocity of the frame's origin",
 }
+# A free flyer's slices (Pinocchio's JointModelFreeFlyer), appended to the units above when there is one.
+FREE_UNITS = {
+    "joint_position": "; a free flyer: [x, y, z (m), qx, qy, qz, qw] (position, then quaternion)",
+    "joint_velocity": "; a free flyer: [linear (m/s); angular (rad/s)] in its child frame",
+    "joint_acceleration": "; a free flyer: [linear (m/s^2); angular (rad/s^2)] in its child frame",
+    "joint_force": "; a free flyer: [force (N); torque (N m)] in its child frame",
+}
+FREE_DOC = [
+    "A free flyer (a floating base) has Pinocchio's JointModelFreeFlyer layout, so vectors pass between",
+    "the two unchanged: its slice of q is [x, y, z, qx, qy, qz, qw], the position (m) of its child frame",
+    "in its parent frame and the orientation as a quaternion, scalar last; its slices of qd and qdd are",
+    "[linear; angular] velocity (acceleration) of the child frame relative to the parent, in child-frame",
+    "axes; its slice of tau is the wrench [force; torque] on the child, in child-frame axes. A quaternion",
+    "that is not of unit length is normalised (R is that of q/|q|); a zero quaternion gives NaN.",
+]
+
+
+def _wrapped(names, per_line=16):
+    """An output's joint names for the header comment, per_line to a line: no line of the header may grow
+    with the model (a compiler reads C99 lines and literals of up to 4095 characters)."""
+    return ",\n *        ".join(", ".join(names[i:i + per_line]) for i in range(0, len(names), per_line))
+
+
+# Operators of the derivative sweeps (templates/derivatives.c.j2).
+DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
+                        "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
+                        "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
+                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add")
 
 
 def _fmt(x):
@@ -106,33 +147,84 @@ def _sincos_calls(angles):
     return calls
 
 
+FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
+               "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free",
+               # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
+               "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
+               "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
+               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free"}
+
+
+def _joint_doc(joints, free):
+    """The header's joint list: the index into every joint array; with a free flyer, each joint's
+    slices of q and of qd/qdd/tau."""
+    if not free:
+        return [f"[{j['index']}] {j['name']} ({j['kind']}) <{j['iri']}>" for j in joints]
+    out = []
+    for j in joints:
+        if j.get("nv", 1) == 1:
+            out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {j['name']} ({j['kind']}) <{j['iri']}>")
+        else:
+            out.append(f"q[{j['idx_q']}..{j['idx_q'] + j['nq'] - 1}], qd/qdd/tau[{j['idx_v']}..{j['idx_v'] + j['nv'] - 1}]: "
+                       f"{j['name']} (free flyer) <{j['iri']}>")
+    return out
+
+
 def lower(ir):
     fn = ir["function"]
     nj = len(ir["joints"])
     variables = ir["variables"]
+    # q holds nq coordinates, qd, qdd and tau nv (nq = nv = nj without a free flyer)
+    nq = sum(j.get("nq", 1) for j in ir["joints"])
+    nv = sum(j.get("nv", 1) for j in ir["joints"])
+    free = any(j["kind"] == "free" for j in ir["joints"])
+
+    def units(quantity):
+        return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "")
 
     # The interface: input arrays in a fixed order, then one output struct.
     inputs = []
     for arr in JOINT_ARRAYS:
         if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
-            inputs.append({"name": arr, "size": nj,
-                           "doc": UNITS[next(k for k, a in JOINT_QUANTITY.items() if a == arr)]})
+            inputs.append({"name": arr, "size": nq if arr == "q" else nv,
+                           "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr)),
+                           # the demo's qw of a free flyer is 1: a zero quaternion is no orientation
+                           "demo_set": [(j["idx_q"] + 6, "1.0") for j in ir["joints"]
+                                        if arr == "q" and j["kind"] == "free"]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
-            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"])})
+            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
+                           "demo_set": []})
+    # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
+    params, psize = [], 0
+    for n, v in sorted(variables.items()):
+        if v["role"] == "parameter":
+            params.append({"name": n, "term": v["term"], "size": v["size"], "offset": psize,
+                           "quantity": v["quantity"], "init": ", ".join(_fmt(x) for x in v["init"]),
+                           "doc": PARAMETER_DOC.get(v["quantity"], v["quantity"])})
+            psize += v["size"]
+    param_offset = {p["name"]: p["offset"] for p in params}
+    if params:
+        inputs.append({"name": "params", "size": psize,
+                       "doc": "model parameters (policy parameters=runtime; layout below, "
+                              f"defaults from {fn}_default_params)", "demo_set": []})
     outputs, offset = [], 0
     out_joint = {}
     for arr in JOINT_ARRAYS:
         names = sorted((v["index"], n) for n, v in variables.items()
                        if v["role"] == "output" and JOINT_QUANTITY.get(v["quantity"]) == arr)
         if names:
-            for k, (_i, n) in enumerate(names):
-                out_joint[n] = f"out->{arr}[{k}]"
-            outputs.append({"name": arr, "size": len(names), "offset": offset,
+            k = 0           # the joints' slices back to back (a free flyer's is 6 long)
+            for _i, n in names:
+                size = variables[n]["size"]
+                out_joint[n] = f"out->{arr}[{k}]" if size == 1 else f"(out->{arr} + {k})"
+                k += size
+            outputs.append({"name": arr, "size": k, "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
+                            "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
-                            "doc": UNITS[variables[names[0][1]]["quantity"]]})
-            offset += len(names)
+                            "doc": units(variables[names[0][1]]["quantity"])})
+            offset += k
     refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
@@ -145,12 +237,20 @@ def lower(ir):
 
     def lv(name):
         if isinstance(name, dict):          # element of an array variable
-            return f"{lv(name['var'])}[{name.get('offset', name['index'])}]"
+            if "offset" in name:            # a joint-space place of the whole-body rules (ir._element)
+                return f"{lv(name['var'])}[{name['offset']}]"
+            m = variables[name["var"]].get("matrix")
+            if m:                           # rules' (row, column) -> the joint order of the C arrays
+                i, j = divmod(name["index"], m)
+                return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
+            return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
         if name in out_joint:
             return out_joint[name]
         if "index" in v and v["role"] == "input":
-            return f"{JOINT_QUANTITY[v['quantity']]}[{v['index']}]"
+            at = v.get("at", v["index"])
+            arr = JOINT_QUANTITY[v["quantity"]]
+            return f"{arr}[{at}]" if v["size"] == 1 else f"({arr} + {at})"
         if v["role"] == "output":
             return f"out->{name}"
         if v["role"] == "input":
@@ -159,6 +259,10 @@ def lower(ir):
             return f"({_fmt(v['init'][0])})"
         if v["role"] == "constant":
             return f"K_{name}"
+        if v["role"] == "parameter":
+            return f"(params + {param_offset[name]})"
+        if v["role"] == "cache":             # a split solver's cache member (stages.lp)
+            return f"cache->{name}[0]" if v["size"] == 1 else f"cache->{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
             return f"({v['list']} + {v['offset']})"
         return f"{name}[0]" if v["size"] == 1 else name
@@ -176,9 +280,25 @@ def lower(ir):
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
+        if c["operator"] in DERIVATIVE_OPERATORS:
+            step["module"] = "deriv"
+            sub = c["args"].get("subspace")
+            init = variables[sub]["init"] if sub else []
+            nz = [i for i, x in enumerate(init) if x != 0.0]
+            if len(nz) == 1 and abs(init[nz[0]]) == 1.0:
+                # a principal-axis joint, S = sgn e_k: the _e kernels with k and sgn as literals
+                step["macro"] += "_e"
+                step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
+                del step["a"]["subspace"]
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
-        if "kind" in var:
+        if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
+            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "free", "", "", ""
+            if c["operator"] in FREE_MACROS:
+                step["macro"] = FREE_MACROS[c["operator"]]
+            if c["operator"] == "aba_accel":     # u = tau - pA, or with drivers ut / uc
+                step["a"]["u_free"] = a.get("u", a["u_vec"])
+        elif "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]
             step["kind"] = var["kind"]
@@ -204,7 +324,10 @@ def lower(ir):
         if c["operator"] == "jacobian_column":
             step["macro"] = "jacobian_column_" + var["reference"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
-            step["macro"] = "constraint_coupling_diagonal"
+            step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
+                else "constraint_coupling_diagonal"
+        if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
+            step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
         if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
@@ -220,10 +343,13 @@ def lower(ir):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
             qvar = c["args"]["q"]
-            if var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
+            if var["kind"] == "free":
+                step["motion"], step["motion_arg"] = "free", a["q"]
+            elif var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
                     and "index" in variables[qvar]:
-                i = variables[qvar]["index"]
+                i = variables[qvar]["at"]
                 trig.add(i)
+                step["trig"] = i
                 step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
@@ -235,8 +361,9 @@ def lower(ir):
             # recompute the parent from a and C's literals instead of reading it back, so the joint
             # motion works on values the compiler still holds (it CSEs them with the earlier step);
             # reading the just-stored pose back made the every-frame FPK ~20 % slower
+            general = var["kind"] == "free" or var["axis"]["axis"] == "general"
             src = literal_pose.get(c["args"]["parent"]) if var.get("offset") == "identity" \
-                and var["axis"]["axis"] != "general" else None
+                and not general else None
             if var.get("offset") == "identity" and src is None:
                 step["macro"] = "pose_joint_origin"
             else:           # out = (parent . C) . J(q), C as literals, then J(q) in place
@@ -246,7 +373,7 @@ def lower(ir):
                     del step["a"]["offset"]
                 else:
                     step["exprs"] = compose_literal(lv(src[0]), variables[src[1]]["init"])
-                if var["axis"]["axis"] != "general":    # fused: the temporaries, then the motion
+                if not general:    # fused: the temporaries, then the motion
                     step["macro"] = "pose_joint_fused" if "c" in step or var["kind"] != "revolute" \
                         else "pose_joint_fused_q"
                     step["temps"] = step.pop("exprs")
@@ -276,8 +403,11 @@ def lower(ir):
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
-    return {
+    return _split({
+        "params": {"size": psize, "members": params} if params else None,
+        "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": FREE_DOC if free else [],
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
@@ -286,12 +416,102 @@ def lower(ir):
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
-    }
+    })
+
+
+PARAMETER_DOC = {
+    "rigid_body_inertia": "segment inertia about the segment frame's origin, in its axes: I (3x3 row-major, "
+                          "kg m^2), then the first moment of mass m c (kg m), then the mass m (kg)",
+    "acceleration": "base acceleration (the negated gravity) [angular (rad/s^2); linear (m/s^2)] in root axes",
+}
+
+
+def _driver_doc(ir):
+    """Header lines naming the driver of every beta[k], nu[k] and fext_* entry (IRI, frame, direction)."""
+    d = ir.get("drivers") or {}
+    lines = []
+    what = {"beta": "acceleration energy of constraint", "nu": "force magnitude of constraint"}
+    for arr in ("beta", "nu"):
+        for row in d.get(arr, []):
+            extra = ""
+            if row.get("acts_on"):
+                extra += f" on <{row['acts_on']}>"
+            if row.get("direction"):
+                extra += " along [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([torque; force] unit wrench in that frame's axes)"
+            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{row['driver']}>{extra}")
+    for row in d.get("fext", []):
+        lines.append(f"{row['input']}: external wrench <{row['driver']}> on <{row['acts_on']}> "
+                     "([torque; force] in that frame's axes)")
+    return lines
+
+
+def _split(ctx):
+    """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
+    <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
+    the first writes and the second reads. Without a split the context is returned as it is."""
+    ir = ctx["ir"]
+    stage = {n: c.get("stage") for n, c in ir["closures"].items()}
+    if not any(stage.values()):
+        ctx["split"] = None
+        return ctx
+    variables = ir["variables"]
+    update = [s for s in ctx["steps"] if stage[s["name"]] == "update"]
+    solve = [s for s in ctx["steps"] if stage[s["name"]] != "update"]
+
+    def names(steps):
+        return set().union(*(_identifiers(s) for s in steps)) if steps else set()
+
+    def part(steps, inputs):
+        used = names(steps)
+        trig = {s["trig"] for s in steps if "trig" in s}
+        return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
+                "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
+                "unused": [i["name"] for i in inputs if i["name"] not in used and not (i["name"] == "q" and trig)]}
+
+    q_in = [i for i in ctx["inputs"] if i["name"] in ("q", "params")]   # params: policy parameters=runtime
+    cache = [{"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]), "term": v["term"]}
+             for n, v in sorted(variables.items()) if v["role"] == "cache"]
+    off = 0
+    for c in cache:
+        c["offset"], off = off, off + c["size"]
+    ctx["split"] = {"update_fn": part(update, q_in), "update_inputs": q_in, "solve_fn": part(solve, ctx["inputs"]),
+                    "cache": cache, "cache_size": off, "policies": ir.get("policies", {})}
+    return ctx
+
+
+def _identifiers(step):
+    """The C identifiers a lowered step prints (its arguments, literal expressions, cos/sin)."""
+    texts = []
+    for v in step.values():
+        if isinstance(v, str):
+            texts.append(v)
+        elif isinstance(v, dict):
+            texts += [x for x in v.values() if isinstance(x, str)]
+        elif isinstance(v, list):
+            texts += [x for x in v if isinstance(x, str)]
+    return set(_IDENT.findall(" ".join(texts)))
+
+
+_IDENT = re.compile(r"[A-Za-z_]\w*")
 
 
 def interface(ctx):
-    """What the Python wrapper needs to call the library: argument order and output layout."""
-    return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]],
+    """What the Python wrapper needs to call the library: argument order and output layout (and, for a
+    split solver, the update function's inputs and the cache's size in doubles)."""
+    out = _interface(ctx)
+    if ctx.get("params"):
+        out["params"] = {"function": ctx["fn"] + "_default_params", "size": ctx["params"]["size"],
+                         "members": [{k: p[k] for k in ("name", "term", "offset", "size", "quantity")}
+                                     for p in ctx["params"]["members"]]}
+    if ctx.get("split"):
+        out["update"] = {"function": ctx["fn"] + "_update_ffi",
+                         "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["split"]["update_inputs"]],
+                         "cache_size": ctx["split"]["cache_size"]}
+    return out
+
+
+def _interface(ctx):
+    return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]], "nq": ctx["nq"], "nv": ctx["nv"],
             "joint_iris": [j["iri"] for j in ctx["joints"]],
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
             "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}

@@ -13,6 +13,7 @@ another process finished first is used as it is.
 import ctypes
 import hashlib
 import json
+import operator
 import shutil
 from pathlib import Path
 
@@ -20,7 +21,7 @@ import numpy as np
 
 from kinlog import native, pipeline
 from kinlog.base import atomic
-from kinlog.base.errors import KinlogError, QueryError
+from kinlog.base.errors import CallError, KinlogError, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
 
 
@@ -43,44 +44,100 @@ class Solver:
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
         self._out = [(o["name"], o["offset"], o["size"]) for o in self.interface["outputs"]]
+        self.parameters = self.interface.get("params")     # policy parameters=runtime
+        self._cache = None
+        if "update" in self.interface:      # a split solver (policies, rules/stages.lp): update, then solve
+            up = self.interface["update"]
+            self._update = getattr(self._lib, up["function"])
+            self._update.restype = None
+            self._update.argtypes = [ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
+            self._update_sizes = [(i["name"], i["size"]) for i in up["inputs"]]
+            self.update_inputs = [i["name"] for i in up["inputs"]]
+            self._cache = np.full(max(up["cache_size"], 1), np.nan)
+            self._updated = False
+            self._call = self._ctypes_call
+            return
         address = ctypes.cast(self._ffi, ctypes.c_void_p).value
         self._call = native.caller(address, fn, self._sizes, self._out, self.interface["out_size"]) \
             or self._ctypes_call
 
-    def __call__(self, *arrays, **named):
-        """Inputs by name (or in the order of solver.inputs): 1-D arrays for one state, (N, size) arrays
-        for a batch of N (threads=k splits it). Returns {output name: array}."""
-        return self._call(*arrays, **named)
+    def default_params(self):
+        """A runtime-parameter solver's params array filled with the model's values (see its header)."""
+        if not self.parameters:
+            raise TypeError(f"{self.name} has no runtime parameters (policy parameters=runtime)")
+        fn = getattr(self._lib, self.parameters["function"])
+        fn.restype, fn.argtypes = None, [ctypes.c_void_p]
+        out = np.empty(self.parameters["size"])
+        fn(out.ctypes.data)
+        return out
+
+    def update(self, *arrays, **named):
+        """A split solver's configuration-dependent part (e.g. the articulated inertias) at q: kept in
+        this solver's cache, which every later call reads until the next update."""
+        if self._cache is None:
+            raise TypeError(f"{self.name} has no update: it is not split (policies articulated_inertia=cached "
+                            "or kinematics=cached split a solver)")
+        if len(arrays) > len(self.update_inputs):
+            raise TypeError(f"{self.name}.update takes {tuple(self.update_inputs)}")
+        given = dict(zip(self.update_inputs, arrays), **named)
+        keep = []
+        for name, size in self._update_sizes:
+            if name not in given:
+                raise TypeError(f"{self.name}.update needs {name} ({size} values)")
+            a = np.ascontiguousarray(given.pop(name), dtype=np.float64)
+            if a.shape != (size,):
+                raise ValueError(f"{self.name}.update: {name} has shape {a.shape}, expected ({size},)")
+            keep.append(a)
+        if given:
+            raise TypeError(f"{self.name}.update takes {tuple(self.update_inputs)}, not {tuple(given)}")
+        ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
+        self._update(ptrs, self._cache.ctypes.data)
+        self._updated = True
+        return self
+
+    @property
+    def cache(self):
+        """A copy of a split solver's cache (the C struct's doubles, in its header's order)."""
+        return None if self._cache is None else self._cache.copy()
+
+    # solver(*inputs, **inputs) is self._call itself, fetched by a C-level getter, so that a call costs no
+    # Python frame of its own: inputs by name (or in the order of solver.inputs), 1-D arrays for one
+    # state or (N, size) arrays for a batch of N (threads=k splits it); returns {output name: array}.
+    __call__ = property(operator.attrgetter("_call"))
 
     def _ctypes_call(self, *arrays, threads=None, **named):
         """The same call through ctypes, where the compiled entry point could not be built."""
         del threads                     # one C call for the whole batch
         if len(arrays) > len(self.inputs):
-            raise TypeError(f"{self.name} takes at most {len(self.inputs)} inputs in order")
+            raise CallError(f"{self.name} takes at most {len(self.inputs)} inputs in order")
         given = dict(zip(self.inputs, arrays))
         for k, v in named.items():
             if k not in self.inputs:
-                raise TypeError(f"{self.name} takes the inputs {tuple(self.inputs)} (and threads=); not {k!r}")
+                raise CallError(f"{self.name} takes the inputs {tuple(self.inputs)} (and threads=); not {k!r}")
             given[k] = v
         rows, keep = None, []
         for name, size in self._sizes:
             if name not in given:
-                raise TypeError(f"{self.name} needs input {name} ({size} values, or (N, {size}) for a batch)")
+                raise CallError(f"{self.name} needs input {name} ({size} values, or (N, {size}) for a batch)")
             a = np.asarray(given[name])
             if a.dtype.kind not in "fiub":
-                raise TypeError(f"{self.name}: {name} must hold real numbers (float64), not dtype {a.dtype}")
+                raise CallError(f"{self.name}: {name} must hold real numbers (float64), not dtype {a.dtype}")
             a = np.ascontiguousarray(a, dtype=np.float64)
             if a.shape not in ((size,),) and not (a.ndim == 2 and a.shape[1] == size):
-                raise ValueError(f"{self.name}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
+                raise ShapeError(f"{self.name}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
             r = -1 if a.ndim == 1 else a.shape[0]
             if rows is not None and r != rows:
-                raise ValueError(f"{self.name}: {name} has {r} rows but {self.inputs[0]} has {rows} (-1: one state); "
+                raise ShapeError(f"{self.name}: {name} has {r} rows but {self.inputs[0]} has {rows} (-1: one state); "
                                  "all inputs are one state or all a batch of the same N")
             rows = r
             keep.append(a)
         rows = -1 if rows is None else rows
         n = max(rows, 1)
         out = np.empty((n, self.interface["out_size"]))
+        if self._cache is not None:          # a split solver reads its cache after the inputs
+            if not self._updated:
+                raise RuntimeError(f"{self.name}: call solver.update({', '.join(self.update_inputs)}=...) first")
+            keep.append(self._cache)
         ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
         self._ffi(n, ptrs, out.ctypes.data)
         return {name: (out[0, off:off + size] if rows < 0 else out[:, off:off + size]).copy()
@@ -96,14 +153,24 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True, frames=None, reference=None):
+               cache=True, floating_base=False, policies=None, frames=None, reference=None):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
-    query: a solver name (fpk, fvk, fak, rnea, aba, hd, crba, jacobian, com, nle, gravity) or a query .jsonld file.
+    query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv; crba,
+        jacobian, com, nle, gravity) or a query .jsonld file. Derivative outputs are n x n row-major (rows
+        outputs, columns inputs, solver.joints order): out["dtau_dq"].reshape(n, n).
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
+    floating_base: put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a
+        world frame and the model's root frame, and make the world the query's root. q then starts with
+        the base pose [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity
+        (acceleration) in the base frame, tau with the base wrench [force; torque] in the base frame.
+        Dynamics queries get gravity (0, 0, -9.81) in the world frame by default; a mounting is ignored.
+    policies: computational policies {name: value}, e.g. {"articulated_inertia": "cached"} (a split
+        solver: solver.update(q=...) then solver(q=, qd=, tau=)), {"constraint_solve": "damped(1e-6)"};
+        the names, values and defaults are in rules/policy_<name>.lp.
     frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
         by default the leaf frames.
     reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
@@ -116,7 +183,10 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
             raise KinlogError(f"{m}: no such file")
     key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
                                                     str(root), json.dumps(context_map, sort_keys=True, default=str),
+                                                    json.dumps(policies, sort_keys=True, default=str),
                                                     json.dumps(frames), str(reference)]
+    if floating_base:
+        key_parts.append("floating-base")
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -129,17 +199,20 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     if not named:
         if not q.exists():
             raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None or frames or reference:
-            raise QueryError("outputs=, gravity= and root= apply to a named query (fpk, rnea, ...); "
+        if outputs or gravity is not None or root is not None or floating_base or frames or reference:
+            raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
+                             "query (fpk, rnea, ...); "
                              f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
+    pipeline.parse_policies(policies)               # a syntax error before any work
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, frames, reference)
+                   outputs, gravity, floating_base, policies, frames, reference)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
-                              query=Path(str(query)).name.split(".")[0], context_map=context_map)
+                              query=Path(str(query)).name.split(".")[0], context_map=context_map,
+                              policies=None if named else policies)
     tmp = atomic.private_dir(target)
     try:
         pipeline.write_outputs(syn, tmp / "entry")
@@ -149,18 +222,28 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     return Solver(target)
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, frames=None, reference=None):
+def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
+            policies=None, frames=None, reference=None):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
+    if not solver and not pipeline.imported(models):
+        return {"models": models, "robot": robot, "query": None}       # nothing to generate
     if not (entry / "done.json").exists():
         tmp = atomic.private_dir(entry)
         try:
             files, name = pipeline.import_models(models, tmp / "model", robot)
+            if floating_base:       # the world is the root; the base's own frame is where root= pointed
+                if root is not None:
+                    raise QueryError("root= and floating_base= do not go together: with a floating base the "
+                                     "query's root is the world frame")
+                files, root = pipeline.add_floating_base(files, tmp / "model", context_map)
+                if gravity is None and solver in pipeline.DYNAMICS:   # kinematics has no gravity
+                    gravity = (0.0, 0.0, -9.81)
             query = None
             if solver:
                 query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
                                              outputs=outputs, gravity=gravity, default_gravity=True,
-                                             frames=frames, reference=reference)
+                                             policies=policies, frames=frames, reference=reference)
             rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
                    "query": _relative(query, tmp) if query else None}
             (tmp / "done.json").write_text(json.dumps(rel))

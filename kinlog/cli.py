@@ -15,45 +15,59 @@ def _context_map(args):
     return list(args.context_map or [])
 
 
+def _policies(args):
+    """--policy NAME=VALUE options as {name: value} (pipeline.parse_policies checks them)."""
+    from kinlog.base.errors import QueryError
+    out = {}
+    for p in getattr(args, "policy", None) or []:
+        name, sep, value = p.partition("=")
+        if not sep or name in out:
+            raise QueryError(f"--policy {p}: expected NAME=VALUE, each name once (e.g. articulated_inertia=cached)")
+        out[name.strip()] = value.strip()
+    return out
+
+
 def cmd_synth(args):
+    """Import the model if it is a URDF, write a named query's file, synthesize, write the package.
+    Generated inputs live in a private temporary folder beside --out, removed afterwards."""
     import shutil
     import tempfile
     from kinlog import pipeline
     from kinlog.translator.contexts import parse_map_entries
     out_parent = Path(args.out).resolve().parent
     out_parent.mkdir(parents=True, exist_ok=True)
-    imported = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.model.", dir=out_parent))
+    work = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.inputs.", dir=out_parent))
     try:
-        args.models, robot = pipeline.import_models(args.models, imported, args.robot)
-        args.robot = robot
-        return _synth(args)
-    finally:
-        shutil.rmtree(imported, ignore_errors=True)
-
-
-def _synth(args):
-    from kinlog import pipeline
-    from kinlog.translator.contexts import parse_map_entries
-    query = args.query
-    if not Path(query).suffix:
-        # a named query needs the model's root frame (SHACL requires kl:root)
-        tmp = Path(args.out).resolve().parent / f".{Path(args.out).name}.query.jsonld"
-        query_file = pipeline.named_query(tmp, query, args.models, parse_map_entries(_context_map(args)),
-                                          default_gravity=True, frames=args.frame, reference=args.reference)
-    else:
-        query_file, tmp = Path(query), None
-    try:
+        cmap = parse_map_entries(_context_map(args))
+        models, robot = pipeline.import_models(args.models, work / "model", args.robot)
+        query, named = args.query, not Path(args.query).suffix
+        world = None
+        if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
+            if not named:
+                from kinlog.base.errors import QueryError
+                raise QueryError("--floating-base applies to a named query (fpk, rnea, ...); a query file "
+                                 "names its own root")
+            models, world = pipeline.add_floating_base(models, work / "floating", cmap)
+        if named:             # a named query needs the model's root frame (SHACL requires kl:root)
+            query_file = pipeline.named_query(work / f"{query}.jsonld", query, models, cmap, default_gravity=True,
+                                              root=world, gravity=(0.0, 0.0, -9.81)
+                                              if world and query in pipeline.DYNAMICS else None,
+                                              policies=_policies(args), frames=args.frame,
+                                              reference=args.reference)
+        else:
+            if args.frame or args.reference:
+                from kinlog.base.errors import QueryError
+                raise QueryError("--frame and --reference apply to the named query jacobian; a query file "
+                                 "names its frames (kl:jacobian-of) and reference (kl:reference) itself")
+            query_file = Path(query)
         _progress(args, "synthesizing")
-        # a named query's temporary file is ".<out>.query.jsonld": its stem would name the function "x"
-        syn = pipeline.synthesize(args.models, query_file, robot=args.robot,
-                                  query=args.name or (query if tmp is not None else None),
-                                  context_map=parse_map_entries(_context_map(args)),
-                                  validate_models=not args.no_validate)
+        syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
+                                  context_map=cmap, validate_models=not args.no_validate,
+                                  policies=None if named else _policies(args))
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
-        if tmp is not None and tmp.exists():
-            tmp.unlink()
+        shutil.rmtree(work, ignore_errors=True)
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
@@ -85,7 +99,8 @@ def cmd_explain(args):
 def cmd_check_proofs(args):
     from kinlog.datalog import checker
     _progress(args, f"checking {args.bundle}")
-    return checker.main([str(args.bundle)] + (["--rules", str(args.rules)] if args.rules else []))
+    rules = args.rules if isinstance(args.rules, list) else [args.rules] if args.rules else []
+    return checker.main([str(args.bundle)] + [x for r in rules for x in ("--rules", str(r))])
 
 
 def cmd_list(args):
@@ -137,8 +152,11 @@ EPILOG = {
   kinlog synth models/kinova-gen3/*.jsonld --query rnea --out build/gen3-rnea
   kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out build/gen3-fpk
   kinlog synth build/models/panda/*.jsonld --query aba --robot panda --out build/panda-aba
+  kinlog synth panda.urdf --query rnea --out panda_rnea && cmake -S panda_rnea -B b && cmake --build b
 
-writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json""",
+writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json, and
+makes OUT a C package that builds on its own: the dyn2b files it uses, CMakeLists.txt (shared and
+static libraries, install rules, find_package(<robot>_<query>)) and a pkg-config file""",
     "import-urdf": """examples:
   kinlog import-urdf panda.urdf --out build/models/panda
   kinlog synth build/models/panda/*.jsonld --query rnea --out build/panda-rnea
@@ -189,10 +207,10 @@ def parser():
                         help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
                              "also KINLOG_CONTEXT_MAP='P=D;P=D')")
 
-    s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
+    s = add("synth", "synthesize a solver in C from a robot model (URDF or JSON-LD) and a query")
+    s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files, or one URDF")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
-                   "crba jacobian com nle gravity "
+                   "rnea_derivatives aba_derivatives minv crba jacobian com nle gravity "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")
@@ -204,8 +222,16 @@ def parser():
                         "(default: the leaf frames)")
     s.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
                    help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
+    s.add_argument("--floating-base", action="store_true",
+                   help="a free-flyer joint (Pinocchio's JointModelFreeFlyer, root_joint) from a world frame to "
+                        "the model's root frame; q starts with the base pose [x y z qx qy qz qw], qd/qdd/tau "
+                        "with the base's [linear; angular] (tau: [force; torque]) in the base frame; gravity "
+                        "(0, 0, -9.81) in the world frame")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
+    s.add_argument("--policy", action="append", metavar="NAME=VALUE",
+                   help="a computational policy, e.g. articulated_inertia=cached, constraint_solve=damped(1e-6) "
+                        "(rules/policy_<name>.lp lists each one's values and default); repeatable")
     ctx(s)
     s.set_defaults(func=cmd_synth)
 
@@ -224,7 +250,9 @@ def parser():
 
     c = add("check-proofs", "independently verify a proof bundle written by synth --proofs")
     c.add_argument("bundle", metavar="BUNDLE", help="the bundle directory (OUT/proofs of synth --proofs)")
-    c.add_argument("--rules", help="also require the bundle's rules to equal this rules directory")
+    c.add_argument("--rules", action="append",
+                   help="also require the bundle's rules to equal the .lp files of this directory; repeatable "
+                        "(an extension's bundle: --rules rules --rules extensions/rules)")
     c.set_defaults(func=cmd_check_proofs)
 
     lst = add("list", "list the robots and queries available as make <robot>-<query> targets")
@@ -232,7 +260,8 @@ def parser():
 
     w = add("show", "draw the kinematic chain and the schedule of a synthesis with graphviz")
     w.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
-    w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd")
+    w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
+                   "rnea_derivatives aba_derivatives minv")
     w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot")
     w.add_argument("--part", choices=("all", "chain", "schedule"), default="all",
                    help="what to draw (default: all -- the chain and the schedule as two clusters)")

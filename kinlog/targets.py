@@ -8,6 +8,13 @@ ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-pa
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
 WHOLE_BODY = ["crba", "jacobian", "com", "nle", "gravity"]     # named whole-body queries
 WHOLE_BODY_ROBOTS = ("ur5", "panda")                           # URDF robots with make targets for them
+# Legged robots also come with a floating base: make <robot>-ff-<query> (a free flyer from the world to
+# the root link, Pinocchio's JointModelFreeFlyer layout).
+FLOATING_ROBOTS = ["solo12", "talos"]
+FF = "ff-"
+# Derivative queries (issue 17): target name -> named query; URDF robots get their query files from
+# pipeline.named_query (the importer writes the five above), gen3 has them in models/queries/.
+DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives", "minv": "minv"}
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -57,12 +64,11 @@ def robots():
 def robot_queries(robot):
     """The queries `make <robot>-<query>` offers for a robot."""
     if robot == "gen3":
-        return QUERY_NAMES + ["achd"] + WHOLE_BODY
+        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
-    if robot in WHOLE_BODY_ROBOTS:
-        return QUERY_NAMES + WHOLE_BODY
-    return list(QUERY_NAMES)
+    return (list(QUERY_NAMES) + list(DERIVATIVE_QUERIES) + (WHOLE_BODY if robot in WHOLE_BODY_ROBOTS else [])
+            + ([FF + q for q in QUERY_NAMES] if robot in FLOATING_ROBOTS else []))
 
 
 def model_files(robot, workdir):
@@ -77,8 +83,11 @@ def model_files(robot, workdir):
     files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
     models = [f for f in files if "queries" not in f.parts]
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
+    from kinlog import pipeline
+    for short, solver in DERIVATIVE_QUERIES.items():
+        path = Path(workdir) / "models" / robot / "queries" / f"{robot}-{short}.jsonld"
+        queries[short] = pipeline.named_query(path, solver, models, default_gravity=True)
     if robot in WHOLE_BODY_ROBOTS:        # the importer writes the classic set; these are named queries
-        from kinlog import pipeline
         for q in WHOLE_BODY:
             queries[q] = pipeline.named_query(Path(workdir) / "models" / robot / "queries" / f"{robot}-{q}.jsonld",
                                               q, models, default_gravity=True)
@@ -90,6 +99,12 @@ def build_target(robot, query, out_dir, proofs=True):
     from kinlog import pipeline
     out_dir = Path(out_dir)
     models, queries = model_files(robot, out_dir.parent)
+    if query.startswith(FF) and robot in FLOATING_ROBOTS and query[len(FF):] in QUERY_NAMES:
+        work = out_dir.parent / "models" / f"{robot}-floating"
+        models, world = pipeline.add_floating_base(models, work)
+        queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", query[len(FF):], models,
+                                               root=world, gravity=(0.0, 0.0, -9.81)
+                                               if query[len(FF):] in pipeline.DYNAMICS else None)}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")

@@ -17,7 +17,7 @@ output(com) :- active(com).
 output(mass) :- active(com).
 output(jcom) :- active(com).
 
-closure(com_zero, zero_matrix) :- active(com).
+closure(com_zero, zero_array) :- active(com).
 arg(com_zero, out, subtree_mass(R)) :- closure(com_zero, _), root(R), segment_ref(R).
 variant(com_zero, n, 4) :- closure(com_zero, _).
 

@@ -15,7 +15,7 @@ var(cforce(R, A), wrench, 6) :- supports(R, A).
 var(mass_matrix, joint_space_inertia, N * N) :- active(composite), nv(N).
 
 % The entries no pair writes are zero: the matrix is cleared once.
-closure(crba_zero, zero_matrix) :- active(composite).
+closure(crba_zero, zero_array) :- active(composite).
 arg(crba_zero, out, mass_matrix) :- closure(crba_zero, _).
 variant(crba_zero, n, N * N) :- closure(crba_zero, _), nv(N).
 
@@ -56,7 +56,7 @@ site(composite_up(R), R, inward, 6) :- closure(composite_up(R), _).
 
 error(no_joints, none, none) :- active(composite), nv(0).
 
-role(zero_matrix, out, out).
+role(zero_array, out, out).
 role(inertia_copy, in, in).          role(inertia_copy, out, out).
 role(inertia_to_parent, rel, in).    role(inertia_to_parent, child, in). role(inertia_to_parent, parent, acc).
 role(inertia_column, inertia, in).   role(inertia_column, out, out).

@@ -26,7 +26,7 @@ jac_support(F, Ap) :- jac_support(F, A), seg_parent(A, Ap), seg_parent(Ap, _).
 
 var(jac(F), jacobian, 6 * N) :- jac_frame(F), nv(N).
 
-closure(jac_zero(F), zero_matrix) :- jac_frame(F).
+closure(jac_zero(F), zero_array) :- jac_frame(F).
 arg(jac_zero(F), out, jac(F)) :- closure(jac_zero(F), _).
 variant(jac_zero(F), n, 6 * N) :- closure(jac_zero(F), _), nv(N).
 

@@ -2,11 +2,11 @@
 %
 %   supports(R, A):  the joint moving segment A supports segment R (A is R or an ancestor of R that
 %                    a joint moves); exactly the nonzeros (i, j), j <= i in the tree, of M
-%   nv(N):           N joint-space coordinates (one per tree joint)
+%   nv(N):           N velocity DoFs, the joints' nv summed (1 a revolute or prismatic joint, 6 a free flyer)
 % Derived from R upwards, one step per parent: linear in depth per joint, and only when a query asks
 % for the whole joint-space matrix (active(support)).
 
-nv(N) :- N = #count{ J : tree_joint(J) }.
+nv(N) :- N = #sum{ D, J : tree_joint(J), joint_dof(J, _, D) }.
 
 supports(R, R) :- seg_parent(R, _), active(support).
 supports(R, Ap) :- supports(R, A), seg_parent(A, Ap), seg_parent(Ap, _).

@@ -14,7 +14,7 @@ import warnings
 from pathlib import Path
 
 from kinlog.base import atomic
-from kinlog.base.errors import KinlogWarning
+from kinlog.base.errors import CallError, KinlogWarning, ShapeError
 from kinlog.base.paths import cache_dir
 
 SOURCE = Path(__file__).resolve().parent / "call.c"
@@ -43,6 +43,7 @@ def _build():
     spec = importlib.util.spec_from_file_location("kinlog_native", so)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
+    module.set_errors(CallError, ShapeError)
     return module
 
 
@@ -59,7 +60,12 @@ def module():
     return _MODULE
 
 
+MAX_INPUTS = 64     # the compiled caller's limit on inputs (MAX_IO in call.c); ctypes beyond. Outputs: any number
+
+
 def caller(address, name, inputs, outputs, out_size):
     """A compiled caller of a solver's <fn>_ffi at `address`, or None (see module())."""
+    if len(inputs) > MAX_INPUTS:
+        return None
     m = module()
     return None if m is None else m.caller(address, name, tuple(inputs), tuple(outputs), out_size)

@@ -17,7 +17,11 @@
 #include <stdint.h>
 #include <string.h>
 
-#define MAX_IO 64
+#define MAX_IO 64                   /* inputs; outputs are any number */
+
+/* kinlog.base.errors.CallError and ShapeError (subclasses of TypeError and ValueError), set by
+ * kinlog/native/__init__.py through set_errors(); the builtins until then. */
+static PyObject *CallErr, *ShapeErr;
 
 typedef void (*ffi_fn)(size_t n, const double *const *in, double *out);
 
@@ -29,8 +33,8 @@ typedef struct {
     Py_ssize_t n_in, n_out, out_size;
     PyObject *in_names[MAX_IO];     /* interned str */
     Py_ssize_t in_size[MAX_IO];
-    PyObject *out_names[MAX_IO];
-    Py_ssize_t out_offset[MAX_IO], out_len[MAX_IO];
+    PyObject **out_names;           /* n_out of each, from PyMem */
+    Py_ssize_t *out_offset, *out_len;
     PyObject *threads_name;
 } Caller;
 
@@ -55,6 +59,9 @@ static void Caller_dealloc(Caller *self)
     Py_XDECREF(self->threads_name);
     for (k = 0; k < self->n_in; ++k) Py_XDECREF(self->in_names[k]);
     for (k = 0; k < self->n_out; ++k) Py_XDECREF(self->out_names[k]);
+    PyMem_Free(self->out_names);
+    PyMem_Free(self->out_offset);
+    PyMem_Free(self->out_len);
     PyObject_Free(self);
 }
 
@@ -66,16 +73,22 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     if (PyArray_Check(obj)) {
         char kind = PyArray_DESCR((PyArrayObject *)obj)->kind;
         if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
-            PyErr_Format(PyExc_TypeError, "%U: %U must hold real numbers (float64), not dtype %R",
+            PyErr_Format(CallErr, "%U: %U must hold real numbers (float64), not dtype %R",
                          self->name, self->in_names[k], (PyObject *)PyArray_DESCR((PyArrayObject *)obj));
             return NULL;
         }
     }
-    a = (PyArrayObject *)PyArray_FROMANY(obj, NPY_DOUBLE, 0, 0, NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
+    if (PyArray_CheckExact(obj) && PyArray_TYPE((PyArrayObject *)obj) == NPY_DOUBLE
+        && PyArray_ISCARRAY_RO((PyArrayObject *)obj) && PyArray_ISNOTSWAPPED((PyArrayObject *)obj)) {
+        Py_INCREF(obj);                 /* already what the solver reads: no conversion */
+        a = (PyArrayObject *)obj;
+    } else {
+        a = (PyArrayObject *)PyArray_FROMANY(obj, NPY_DOUBLE, 0, 0, NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
+    }
     if (a == NULL) {
         PyObject *type, *value, *tb;
         PyErr_Fetch(&type, &value, &tb);
-        PyErr_Format(PyExc_TypeError, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
+        PyErr_Format(CallErr, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
                      self->name, self->in_names[k], size, size, value ? value : Py_None);
         Py_XDECREF(type); Py_XDECREF(value); Py_XDECREF(tb);
         return NULL;
@@ -90,7 +103,7 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     }
     {
         PyObject *shape = PyObject_GetAttrString((PyObject *)a, "shape");
-        PyErr_Format(PyExc_ValueError, "%U: %U has shape %S, expected (%zd,) or (N, %zd)",
+        PyErr_Format(ShapeErr, "%U: %U has shape %S, expected (%zd,) or (N, %zd)",
                      self->name, self->in_names[k], shape, size, size);
         Py_XDECREF(shape);
     }
@@ -112,7 +125,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
     PyArrayObject *buffer = NULL;
 
     if (nargs > self->n_in) {
-        PyErr_Format(PyExc_TypeError, "%U takes at most %zd inputs in order, got %zd", self->name, self->n_in, nargs);
+        PyErr_Format(CallErr, "%U takes at most %zd inputs in order, got %zd", self->name, self->n_in, nargs);
         return NULL;
     }
     for (k = 0; k < nargs; ++k) given[k] = args[k];
@@ -122,7 +135,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
         for (k = 0; k < self->n_in; ++k) {
             if (key == self->in_names[k] || PyUnicode_Compare(key, self->in_names[k]) == 0) {
                 if (given[k]) {
-                    PyErr_Format(PyExc_TypeError, "%U: %U given twice", self->name, key);
+                    PyErr_Format(CallErr, "%U: %U given twice", self->name, key);
                     return NULL;
                 }
                 given[k] = args[nargs + j];
@@ -138,7 +151,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
             PyObject *names = PyTuple_New(self->n_in);
             if (names) {
                 for (k = 0; k < self->n_in; ++k) { Py_INCREF(self->in_names[k]); PyTuple_SET_ITEM(names, k, self->in_names[k]); }
-                PyErr_Format(PyExc_TypeError, "%U takes the inputs %R (and threads=); not %R", self->name, names, key);
+                PyErr_Format(CallErr, "%U takes the inputs %R (and threads=); not %R", self->name, names, key);
                 Py_DECREF(names);
             }
             return NULL;
@@ -148,21 +161,21 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
         threads = PyLong_AsSsize_t(threads_obj);
         if (threads == -1 && PyErr_Occurred()) return NULL;
         if (threads < 1) {
-            PyErr_Format(PyExc_ValueError, "%U: threads must be at least 1, got %zd", self->name, threads);
+            PyErr_Format(ShapeErr, "%U: threads must be at least 1, got %zd", self->name, threads);
             return NULL;
         }
     }
     for (k = 0; k < self->n_in; ++k) {
         Py_ssize_t r;
         if (!given[k]) {
-            PyErr_Format(PyExc_TypeError, "%U needs input %U (%zd values, or (N, %zd) for a batch)",
+            PyErr_Format(CallErr, "%U needs input %U (%zd values, or (N, %zd) for a batch)",
                          self->name, self->in_names[k], self->in_size[k], self->in_size[k]);
             goto done;
         }
         arr[k] = as_input(self, k, given[k], &r);
         if (!arr[k]) goto done;
         if (rows != -2 && r != rows) {
-            PyErr_Format(PyExc_ValueError, "%U: %U has %zd rows but %U has %zd (-1: one state); all inputs are "
+            PyErr_Format(ShapeErr, "%U: %U has %zd rows but %U has %zd (-1: one state); all inputs are "
                          "one state or all a batch of the same N", self->name, self->in_names[k], r,
                          self->in_names[0], rows);
             goto done;
@@ -274,8 +287,8 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     (void)mod;
     if (!PyArg_ParseTuple(args, "KUO!O!n", &address, &name, &PyTuple_Type, &inputs, &PyTuple_Type, &outputs, &out_size))
         return NULL;
-    if (PyTuple_GET_SIZE(inputs) > MAX_IO || PyTuple_GET_SIZE(outputs) > MAX_IO) {
-        PyErr_Format(PyExc_ValueError, "%U: more than %d inputs or outputs", name, MAX_IO);
+    if (PyTuple_GET_SIZE(inputs) > MAX_IO) {
+        PyErr_Format(ShapeErr, "%U: more than %d inputs", name, MAX_IO);
         return NULL;
     }
     c = PyObject_New(Caller, &CallerType);
@@ -285,8 +298,15 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     Py_INCREF(name);
     c->name = name;
     c->n_in = c->n_out = 0;
+    c->out_names = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(PyObject *));
+    c->out_offset = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(Py_ssize_t));
+    c->out_len = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(Py_ssize_t));
     c->out_size = out_size;
     c->threads_name = PyUnicode_InternFromString("threads");
+    if (!c->out_names || !c->out_offset || !c->out_len || !c->threads_name) {
+        Py_DECREF(c);
+        return PyErr_NoMemory();
+    }
     for (k = 0; k < PyTuple_GET_SIZE(inputs); ++k) {
         PyObject *nm;
         if (!PyArg_ParseTuple(PyTuple_GET_ITEM(inputs, k), "Un", &nm, &c->in_size[k])) { Py_DECREF(c); return NULL; }
@@ -305,7 +325,20 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     return (PyObject *)c;
 }
 
+static PyObject *set_errors(PyObject *mod, PyObject *args)
+{
+    PyObject *call, *shape;
+    (void)mod;
+    if (!PyArg_ParseTuple(args, "OO", &call, &shape)) return NULL;
+    Py_INCREF(call);
+    Py_INCREF(shape);
+    Py_XSETREF(CallErr, call);
+    Py_XSETREF(ShapeErr, shape);
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
+    { "set_errors", set_errors, METH_VARARGS, "set_errors(call_error, shape_error): the exception types raised" },
     { "caller", make_caller, METH_VARARGS, "caller(address, name, inputs, outputs, out_size) -> Caller" },
     { NULL, NULL, 0, NULL },
 };
@@ -316,6 +349,8 @@ PyMODINIT_FUNC PyInit_kinlog_native(void)
 {
     PyObject *m;
     import_array();
+    if (!CallErr) { Py_INCREF(PyExc_TypeError); CallErr = PyExc_TypeError; }
+    if (!ShapeErr) { Py_INCREF(PyExc_ValueError); ShapeErr = PyExc_ValueError; }
     if (PyType_Ready(&CallerType) < 0) return NULL;
     m = PyModule_Create(&module);
     return m;

@@ -40,11 +40,13 @@
 #include "pose.h"
 #include "screw.h"
 #include "joint.h"
+#include "free.h"
 #include "inertia.h"
 #include "aba.h"
 #include "dense.h"
 #include "linalg.h"
 #include "loops.h"
 #include "wholebody.h"
+#include "deriv.h"
 
 #endif /* DYN2B_DYN2B_H */
