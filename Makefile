@@ -10,7 +10,7 @@ QUERIES := fpk fvk fak rnea aba
 # solo12 and talos also with a floating base (a free flyer from the world to the root link): <robot>-ff-<query>.
 FF_ROBOTS := solo12 talos
 # Analytical derivatives of the dynamics and M^-1 (issue 17; any robot builds with python -m kinlog.targets).
-DERIVATIVE_TARGETS := gen3-rnea-derivatives gen3-aba-derivatives gen3-minv panda-rnea-derivatives panda-aba-derivatives
+DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-derivatives $(r)-minv)
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
