@@ -13,16 +13,20 @@
 
 #include "common.h"
 
-/* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when the leading
- * minor of order j + 1 is not positive definite (LAPACK's info convention); x is then undefined. */
-DYN2B_INLINE int dyn2b_cholesky_solve(int m, double *A, double *b)
+/* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when pivot j is not
+ * above rtol times the largest diagonal entry of A (rtol = 0: the leading minor of order j + 1 is not
+ * positive definite, LAPACK's info convention); b is then untouched and A partly overwritten. */
+DYN2B_INLINE int dyn2b_cholesky_solve_checked(int m, double *A, double *b, double rtol)
 {
     int i, j, k;
+    double top = 0.0;
+    for (j = 0; j < m; ++j)
+        if (fabs(A[j + m * j]) > top) top = fabs(A[j + m * j]);
     for (j = 0; j < m; ++j) {
         double d = A[j + m * j];
         for (k = 0; k < j; ++k)
             d -= A[j + m * k] * A[j + m * k];
-        if (!(d > 0.0))                    /* also NaN */
+        if (!(d > (rtol > 0.0 ? rtol * top : 0.0)))   /* also NaN */
             return j + 1;
         d = sqrt(d);
         A[j + m * j] = d;
@@ -33,19 +37,24 @@ DYN2B_INLINE int dyn2b_cholesky_solve(int m, double *A, double *b)
             A[i + m * j] = s / d;
         }
     }
-    for (i = 0; i < m; ++i) {              /* L y = b */
+    for (i = 0; i < m; ++i) {
         double s = b[i];
         for (k = 0; k < i; ++k)
             s -= A[i + m * k] * b[k];
         b[i] = s / A[i + m * i];
     }
-    for (i = m - 1; i >= 0; --i) {         /* L^T x = y */
+    for (i = m - 1; i >= 0; --i) {
         double s = b[i];
         for (k = i + 1; k < m; ++k)
             s -= A[k + m * i] * b[k];
         b[i] = s / A[i + m * i];
     }
     return 0;
+}
+
+DYN2B_INLINE int dyn2b_cholesky_solve(int m, double *A, double *b)
+{
+    return dyn2b_cholesky_solve_checked(m, A, b, 0.0);
 }
 
 #endif /* DYN2B_DENSE_H */

@@ -3,7 +3,7 @@
  * hybrid dynamics and loop constraints, m x m column-major. All inline, no BLAS/LAPACK; A, b and the
  * work arrays are overwritten.
  *
- *   cholesky: nu = L^-1 b; returns j + 1 when pivot j is not above rtol times the largest diagonal
+ *   cholesky: nu = L^-1 b (dense.h dyn2b_cholesky_solve_checked); returns j + 1 when pivot j is not above rtol times the largest diagonal
  *             entry (a singular or nearly singular L, e.g. a stretched arm under a full Cartesian
  *             constraint), and leaves b untouched for the caller to report.
  *   damped:   damped least squares, nu = argmin |L nu - b|^2 + lambda^2 |nu|^2 = (L^T L + lambda^2 I)^-1 L^T b.
@@ -14,42 +14,6 @@
 
 #include "common.h"
 #include "dense.h"
-
-DYN2B_INLINE int dyn2b_cholesky_solve_checked(int m, double *A, double *b, double rtol)
-{
-    int i, j, k;
-    double top = 0.0;
-    for (j = 0; j < m; ++j)
-        if (fabs(A[j + m * j]) > top) top = fabs(A[j + m * j]);
-    for (j = 0; j < m; ++j) {
-        double d = A[j + m * j];
-        for (k = 0; k < j; ++k)
-            d -= A[j + m * k] * A[j + m * k];
-        if (!(d > rtol * top))             /* also NaN */
-            return j + 1;
-        d = sqrt(d);
-        A[j + m * j] = d;
-        for (i = j + 1; i < m; ++i) {
-            double s = A[i + m * j];
-            for (k = 0; k < j; ++k)
-                s -= A[i + m * k] * A[j + m * k];
-            A[i + m * j] = s / d;
-        }
-    }
-    for (i = 0; i < m; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k)
-            s -= A[i + m * k] * b[k];
-        b[i] = s / A[i + m * i];
-    }
-    for (i = m - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < m; ++k)
-            s -= A[k + m * i] * b[k];
-        b[i] = s / A[i + m * i];
-    }
-    return 0;
-}
 
 /* work: m * m + m doubles. */
 DYN2B_INLINE int dyn2b_damped_solve(int m, const double *L, double *b, double lambda, double *work)
