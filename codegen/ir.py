@@ -159,6 +159,12 @@ def build_ir(model, fb, robot, query):
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
     dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
     matrix_order = [ji for _i, ji in dof_rows]
+    # CRBA moves a column force up the tree per DoF of its joint: six of a free flyer's only when nothing
+    # moves it, i.e. a floating base (composite.lp); a free flyer below a moving joint is not supported.
+    for c in needed:
+        if isinstance(c, Fn) and c.name == "crba_up" and kind.get(seg_joint_of.get(c.args[0])) == "free":
+            raise QueryError(f"crba: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
+                             "joint; a free flyer is supported only as the floating base (its parent fixed)")
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.

@@ -323,6 +323,13 @@ def lower(ir):
             step["macro"] = "mass_entry_diagonal"
         if c["operator"] == "jacobian_column":
             step["macro"] = "jacobian_column_" + var["reference"]
+        if var.get("kind") == "free":          # a free flyer's six columns side by side (dyn2b/wholebody.h)
+            if c["operator"] == "mass_entry":
+                step["macro"] = "mass_block_free" if var.get("once") else "mass_entry_free"
+            elif c["operator"] == "jacobian_column":
+                step["macro"] = "jacobian_columns_free_" + var["reference"]
+            elif c["operator"] == "com_column":
+                step["macro"] = "com_columns_free"
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"

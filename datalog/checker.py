@@ -1451,15 +1451,20 @@ class Checker:
 
 
 def _joint_offset(ir, idx):
-    """The array position of a joint-space element index: at(J1, J2) is row J1, column J2 of an
-    nv x nv matrix, col(J) the column J of the first row; the joints' order is the IR's joint list."""
-    joints = {j.get("iri"): j.get("index") for j in ir.get("joints") or [] if isinstance(j, dict)}
-    if idx[0] != "f" or not all(a[0] == "s" and a[1] in joints for a in idx[2]):
+    """The array position of a joint-space element index: at(J1, J2) is the block at J1's rows and J2's
+    columns of an nv x nv matrix, col(J) J's first column in the first row. Rows and columns count
+    velocity DoFs: a joint's block starts at the sum of the nv of the joints before it in the IR's list."""
+    joints = [j for j in ir.get("joints") or [] if isinstance(j, dict)]
+    start, nv = {}, 0
+    for j in sorted(joints, key=lambda j: j.get("index", 0)):
+        start[j.get("iri")] = nv
+        nv += j.get("nv", 1)
+    if idx[0] != "f" or not all(a[0] == "s" and a[1] in start for a in idx[2]):
         return None
     if idx[1] == "at" and len(idx[2]) == 2:
-        return joints[idx[2][0][1]] * len(joints) + joints[idx[2][1][1]]
+        return start[idx[2][0][1]] * nv + start[idx[2][1][1]]
     if idx[1] == "col" and len(idx[2]) == 1:
-        return joints[idx[2][0][1]]
+        return start[idx[2][0][1]]
     return None
 
 

@@ -6,12 +6,15 @@
 %   entries:  M(R, A) = M(A, R) = S_A^T F(R, A)  one per supporting pair: the sparsity of M
 % M is nv x nv, full (both triangles written) and row-major; entries of no supporting pair are zero.
 % Signs: S is the joint's own coordinate along +axis times its sign (see articulated.lp).
+% A free flyer (six DoF, S = [0 I; I 0] for qd = [linear; angular]) has a 6 x 6 block and six column
+% forces F(R, R) = Ic(R) S; its entries with the joints it supports are six values along M's row and
+% column (variant stride: nv, the row length). Rows and columns count DoFs (nv(N), support.lp).
 
 needs_rel :- active(composite).
 active(support) :- active(composite).
 
 var(ic(R), rigid_body_inertia, 13) :- seg_parent(R, _).
-var(cforce(R, A), wrench, 6) :- supports(R, A).
+var(cforce(R, A), wrench, 6 * D) :- supports(R, A), seg_nv(R, D).
 var(mass_matrix, joint_space_inertia, N * N) :- active(composite), nv(N).
 
 % The entries no pair writes are zero: the matrix is cleared once.
@@ -46,6 +49,7 @@ arg(crba_entry(R, A), out_sym, elem(mass_matrix, at(JA, J))) :- closure(crba_ent
                                                                seg_joint(R, J, _, _), seg_joint(A, JA, _, _).
 variant(crba_entry(R, A), V, X) :- closure(crba_entry(R, A), _), seg_variant(A, V, X).
 variant(crba_entry(R, R), once, 1) :- closure(crba_entry(R, R), _).
+variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_variant(A, kind, free), nv(N).
 
 site(crba_zero, R, outward, 0) :- closure(crba_zero, _), root(R), segment_ref(R).
 site(composite_init(R), R, outward, 6) :- closure(composite_init(R), _).

@@ -229,4 +229,82 @@ DYN2B_INLINE void dyn2b_com_column(const double col[6], const double s[4], const
     out[2 * stride] = (s[3] * col[5] + t[2]) * r;
 }
 
+/* ---- a free flyer (Pinocchio's JointModelFreeFlyer): qd = [linear; angular], so its motion subspace
+ * S = [0 I; I 0] maps unit qd[k] to the twist [0; e_k] (k < 3: a prismatic joint along e_k) or
+ * [e_(k-3); 0] (k >= 3: a revolute one). Its six columns are those one-DoF kernels, side by side. */
+
+/* F = Ic S: six wrenches F[6k .. 6k+5] */
+DYN2B_INLINE void dyn2b_inertia_column_free(const double M[13], double F[36])
+{
+    dyn2b_inertia_column_prismatic_x(M, F);
+    dyn2b_inertia_column_prismatic_y(M, F + 6);
+    dyn2b_inertia_column_prismatic_z(M, F + 12);
+    dyn2b_inertia_column_revolute_x(M, F + 18);
+    dyn2b_inertia_column_revolute_y(M, F + 24);
+    dyn2b_inertia_column_revolute_z(M, F + 30);
+}
+
+/* M's entries between a one-DoF joint (row `row`) and a free flyer that supports it: S^T f, the
+ * 6-vector [force; torque] of wrench f, written along the row (row[k]) and down the column (col[k nv]) */
+DYN2B_INLINE void dyn2b_mass_entry_free(const double f[6], double *row, double *col, int nv)
+{
+    row[0] = col[0] = f[3];
+    row[1] = col[nv] = f[4];
+    row[2] = col[2 * nv] = f[5];
+    row[3] = col[3 * nv] = f[0];
+    row[4] = col[4 * nv] = f[1];
+    row[5] = col[5 * nv] = f[2];
+}
+
+/* The free flyer's 6 x 6 diagonal block S^T Ic S from F = Ic S: out[i nv + k] = (S^T F_k)[i] */
+DYN2B_INLINE void dyn2b_mass_block_free(const double F[36], double *out, int nv)
+{
+    int i, k;
+    for (k = 0; k < 6; ++k)
+        for (i = 0; i < 3; ++i) {
+            out[i * nv + k] = F[6 * k + 3 + i];
+            out[(i + 3) * nv + k] = F[6 * k + i];
+        }
+}
+
+/* Ad(X) S: the free flyer's six columns col[6k .. 6k+5] in root axes and origin */
+DYN2B_INLINE void dyn2b_joint_column_free(const double X[12], double col[36])
+{
+    dyn2b_joint_column_prismatic_x(X, col);
+    dyn2b_joint_column_prismatic_y(X, col + 6);
+    dyn2b_joint_column_prismatic_z(X, col + 12);
+    dyn2b_joint_column_revolute_x(X, col + 18);
+    dyn2b_joint_column_revolute_y(X, col + 24);
+    dyn2b_joint_column_revolute_z(X, col + 30);
+}
+
+/* Six Jacobian (or Jcom) columns of a free flyer, side by side from out */
+DYN2B_INLINE void dyn2b_jacobian_columns_free_world(const double col[36], double *out, int stride)
+{
+    int k;
+    for (k = 0; k < 6; ++k)
+        dyn2b_jacobian_column_world(col + 6 * k, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_free_local_world_aligned(const double col[36], const double X[12],
+                                                                  double *out, int stride)
+{
+    int k;
+    for (k = 0; k < 6; ++k)
+        dyn2b_jacobian_column_local_world_aligned(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_free_local(const double col[36], const double X[12],
+                                                    double *out, int stride)
+{
+    int k;
+    for (k = 0; k < 6; ++k)
+        dyn2b_jacobian_column_local(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_com_columns_free(const double col[36], const double s[4], const double mass[1],
+                                        double *out, int stride)
+{
+    int k;
+    for (k = 0; k < 6; ++k)
+        dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
+}
+
 #endif /* DYN2B_WHOLEBODY_H */
