@@ -85,7 +85,8 @@ class ConstantFolder:
             point = la.add(pw, la.matvec(Rps, la.vec(self.fb.numbers[yc]["p"])))   # the "about" point in R
             hp = la.matvec(Rs, la.vec(n["h"]))                                      # first moment about it
             Ip = la.matmul(la.matmul(Rs, Ic), la.transpose(Rs))
-            cp = la.scale(1.0 / mass, hp)                                            # COM relative to the point
+            # COM relative to the point (a massless inertia: rotational only, about its point)
+            cp = la.scale(1.0 / mass, hp) if mass != 0.0 else [0.0, 0.0, 0.0]
             Icom = la.madd(Ip, la.parallel_axis(cp, mass), -1.0)
             c = la.add(point, cp)
             I = la.madd(I, la.madd(Icom, la.parallel_axis(c, mass)))

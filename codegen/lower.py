@@ -266,4 +266,6 @@ def interface(ctx):
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
             "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
                         for o in ctx["outputs"]],
-            "out_size": ctx["out_size"]}
+            "out_size": ctx["out_size"],
+            # accepted model problems (e.g. non-physical inertias), for a reviewer to see
+            "warnings": list(ctx["ir"].get("warnings", []))}

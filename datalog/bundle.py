@@ -107,6 +107,7 @@ def write_bundle(path, rule_files, facts_text, sources, ir_json, targets=None, m
         "ir": "ir.json",
         "proofs": "proofs.json",
         "targets": dag["roots"],
+        "warnings": list((ir or {}).get("warnings", [])),
     }
     dump("manifest.json", manifest)
     return {"path": path, "targets": len(dag["roots"]), "nodes": len(dag["nodes"])}

@@ -20,7 +20,7 @@ import numpy as np
 
 from kinlog import native, pipeline
 from kinlog.base import atomic
-from kinlog.base.errors import KinlogError, QueryError
+from kinlog.base.errors import KinlogError, KinlogWarning, QueryError
 from kinlog.base.paths import cache_dir, toolchain_files
 
 
@@ -39,6 +39,9 @@ class Solver:
         self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
         self.joints = list(self.interface["joints"])
         self.joint_iris = list(self.interface["joint_iris"])
+        # C identifiers of the joints (the header's), beside the model's own names in self.joints
+        self.c_names = dict(self.interface.get("c_names", {}))
+        self.warnings = list(self.interface.get("warnings", []))
         self.inputs = [i["name"] for i in self.interface["inputs"]]
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
@@ -96,7 +99,7 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True):
+               cache=True, strict_inertia=False, package_path=None):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -104,6 +107,10 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
+    strict_inertia: refuse non-physical or degenerate inertias (translator/inertia.py) instead of
+        accepting them with a KinlogWarning each (the accepted ones are in solver.warnings).
+    package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
+        ROS_PACKAGE_PATH); nothing is fetched.
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -111,14 +118,16 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
     key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
-                                                    str(root), json.dumps(context_map, sort_keys=True, default=str)]
+                                                    str(root), json.dumps(context_map, sort_keys=True, default=str),
+                                                    f"strict_inertia={bool(strict_inertia)}",
+                                                    json.dumps(package_path, sort_keys=True, default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
     key = _digest(key_parts)
     target = cache_dir("solvers") / key
     if cache and (target / "interface.json").exists():
-        return Solver(target)
+        return _warned(Solver(target))
     q = Path(str(query))
     named = q.suffix not in (".jsonld", ".json")
     if not named:
@@ -130,11 +139,12 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity)
+                   outputs, gravity, {"package_path": package_path})
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
-                              query=Path(str(query)).name.split(".")[0], context_map=context_map)
+                              query=Path(str(query)).name.split(".")[0], context_map=context_map,
+                              strict_inertia=strict_inertia, recorded=work["warnings"])
     tmp = atomic.private_dir(target)
     try:
         pipeline.write_outputs(syn, tmp / "entry")
@@ -144,19 +154,28 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     return Solver(target)
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
+def _warned(solver):
+    """A cached solver re-issues the warnings its synthesis gave (e.g. accepted inertias)."""
+    import warnings
+    for message in solver.warnings:
+        warnings.warn(KinlogWarning(message), stacklevel=3)
+    return solver
+
+
+def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, options=None):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
     if not (entry / "done.json").exists():
         tmp = atomic.private_dir(entry)
         try:
-            files, name = pipeline.import_models(models, tmp / "model", robot)
+            recorded = []
+            files, name = pipeline.import_models(models, tmp / "model", robot, record=recorded, **(options or {}))
             query = None
             if solver:
                 query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
                                              outputs=outputs, gravity=gravity, default_gravity=True)
             rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
-                   "query": _relative(query, tmp) if query else None}
+                   "query": _relative(query, tmp) if query else None, "warnings": recorded}
             (tmp / "done.json").write_text(json.dumps(rel))
             atomic.publish_entry(tmp, entry)
         except BaseException:
@@ -165,7 +184,7 @@ def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity):
     rel = json.loads((entry / "done.json").read_text())
     resolve = (lambda f: Path(f) if Path(f).is_absolute() else entry / f)
     return {"models": [resolve(f) for f in rel["models"]], "robot": rel["robot"],
-            "query": resolve(rel["query"]) if rel["query"] else None}
+            "query": resolve(rel["query"]) if rel["query"] else None, "warnings": rel.get("warnings", [])}
 
 
 def _relative(f, base):

@@ -11,6 +11,17 @@ from kinlog.base.errors import KinlogError
 
 
 
+def parse_package_paths(entries):
+    """--package-path NAME=DIR entries as {name: dir}."""
+    out = {}
+    for e in entries or []:
+        name, sep, d = e.partition("=")
+        if not sep or not name or not d:
+            raise KinlogError(f"--package-path {e!r}: expected NAME=DIR")
+        out[name] = d
+    return out
+
+
 def _context_map(args):
     return list(args.context_map or [])
 
@@ -24,7 +35,10 @@ def cmd_synth(args):
     out_parent.mkdir(parents=True, exist_ok=True)
     imported = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.model.", dir=out_parent))
     try:
-        args.models, robot = pipeline.import_models(args.models, imported, args.robot)
+        args.recorded = []
+        args.models, robot = pipeline.import_models(args.models, imported, args.robot,
+                                                    package_path=parse_package_paths(args.package_path),
+                                                    record=args.recorded)
         args.robot = robot
         return _synth(args)
     finally:
@@ -48,7 +62,8 @@ def _synth(args):
         syn = pipeline.synthesize(args.models, query_file, robot=args.robot,
                                   query=args.name or (query if tmp is not None else None),
                                   context_map=parse_map_entries(_context_map(args)),
-                                  validate_models=not args.no_validate)
+                                  validate_models=not args.no_validate,
+                                  strict_inertia=args.strict_inertia, recorded=args.recorded)
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
@@ -190,7 +205,8 @@ def parser():
                              "also KINLOG_CONTEXT_MAP='P=D;P=D')")
 
     s = add("synth", "synthesize a solver in C from JSON-LD models and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
+    s.add_argument("models", nargs="+", metavar="MODEL",
+                   help="JSON-LD model files, or one .urdf, .xacro or MJCF .xml robot description")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")
@@ -200,6 +216,12 @@ def parser():
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
     s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
+    s.add_argument("--strict-inertia", action="store_true",
+                   help="refuse non-physical or degenerate inertias (negative or zero principal moments, "
+                        "triangle inequality violated) instead of accepting each with a warning")
+    s.add_argument("--package-path", action="append", metavar="NAME=DIR",
+                   help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
+                        "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
     ctx(s)
     s.set_defaults(func=cmd_synth)
 

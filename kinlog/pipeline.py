@@ -14,6 +14,7 @@ from kinlog.codegen.ir import build_ir
 from kinlog.codegen.names import c_identifier
 from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
+from kinlog.translator import inertia
 from kinlog.translator.cache import facts_for, translate
 
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics"}
@@ -56,11 +57,15 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
 
 
 def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True,
-               check_errors=True, extension_files=(), fact_hooks=(), rule_files=None, ir_hooks=()):
+               check_errors=True, extension_files=(), fact_hooks=(), rule_files=None, ir_hooks=(),
+               strict_inertia=False, recorded=()):
     """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files.
     With check_errors=False a model the rules find errors in still returns (IR None), for `explain`.
     Application extensions (extensions/) add model files, facts (fact_hooks(loaded, facts)), rule files
-    and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own."""
+    and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own.
+    The inertia policy (translator/inertia.py) runs on the facts: impossible inertias are errors,
+    non-physical ones warnings (recorded in the IR, interface.json and proofs) or, strict, errors.
+    recorded: warnings of an earlier stage (an importer's) to record with them."""
     t = {"start": time.perf_counter()}
     paths = [Path(p) for p in model_files] + [Path(query_file)] + [Path(p) for p in extension_files]
     for p in paths:
@@ -72,6 +77,7 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
             hook(loaded, facts)
     else:
         facts = facts_for(paths, context_map, validate_models)
+    accepted = inertia.check(facts, strict=strict_inertia)
     t["facts"] = time.perf_counter()
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
@@ -84,6 +90,7 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     ir = build_ir(model, facts, robot, query)
     for hook in ir_hooks:
         ir = hook(ir, model, facts)
+    ir["warnings"] = list(recorded) + list(accepted)
     files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
     t["emit"] = time.perf_counter()
     timings = {k: round(t[k] - t["start"], 4) for k in t if k != "start"}
@@ -135,12 +142,16 @@ def default_robot_name(model_files):
     return p.parent.name if p.parent.name not in ("", "models") else p.stem
 
 
-IMPORTERS = {".urdf": "urdf"}     # model formats kinlog imports into JSON-LD (translator/)
+# model formats kinlog imports into JSON-LD (translator/): suffix -> importer module
+IMPORTERS = {".urdf": "urdf", ".xacro": "xacro", ".xml": "mjcf"}
 
 
-def import_models(models, out_dir, robot=None):
-    """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF imported into out_dir.
-    Returns (files, robot name or None)."""
+def import_models(models, out_dir, robot=None, package_path=None, record=None):
+    """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF, xacro or MJCF file
+    imported into out_dir (package_path: xacro's package map {name: dir}). The importers' KinlogWarnings are issued and, with record (a list), appended to it, so that
+    the synthesis can record them. Returns (files, robot name or None)."""
+    import warnings
+    from kinlog.base.errors import KinlogWarning
     models = [Path(m) for m in models]
     kinds = {m.suffix.lower() for m in models}
     if not kinds & set(IMPORTERS):
@@ -148,9 +159,26 @@ def import_models(models, out_dir, robot=None):
     if len(models) != 1:
         raise KinlogError(f"{', '.join(map(str, models))}: a {'/'.join(sorted(kinds & set(IMPORTERS)))} robot is "
                           "one file, not to be mixed with other model files")
-    from kinlog.translator.urdf import import_urdf
-    files = import_urdf(models[0], Path(out_dir))
-    return [Path(f) for f in files if "queries" not in Path(f).parts], robot or models[0].stem
+    src, kind = models[0], IMPORTERS[models[0].suffix.lower()]
+    if not src.exists():
+        raise KinlogError(f"{src}: no such file")
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        if kind == "urdf":
+            from kinlog.translator.urdf import import_urdf
+            files = import_urdf(src, Path(out_dir))
+        elif kind == "xacro":
+            from kinlog.translator.xacro import import_xacro
+            files = import_xacro(src, Path(out_dir), package_path=package_path)
+        else:
+            from kinlog.translator.mjcf import import_mjcf
+            files = import_mjcf(src, Path(out_dir))
+    for w in seen:
+        warnings.warn(w.message, w.category, stacklevel=2)
+        if record is not None and issubclass(w.category, KinlogWarning):
+            record.append(str(w.message))
+    name = src.name[:-len(".urdf.xacro")] if src.name.lower().endswith(".urdf.xacro") else src.stem
+    return [Path(f) for f in files if "queries" not in Path(f).parts], robot or name
 
 
 def write_outputs(syn, out_dir, compile_lib=True, proofs=False):

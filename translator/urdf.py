@@ -19,7 +19,9 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                 and its coordinate rob:link/L/inertia-coord, seen by the ROOT frame: a rotated
                 inertial frame (<inertial><origin rpy>) is applied to the inertia tensor,
                 I_link = R I R^T, so no inertial frame appears in the output.  Links without an
-                inertial or with mass 0 get no COM/inertia (massless, as in Pinocchio).
+                inertial, or with mass 0 and no rotational inertia, get no COM/inertia; a link with
+                mass 0 but a rotational inertia keeps it (as Pinocchio does, which merges it into
+                the parent through fixed joints); translator/inertia.py reports it.
   joint J (P -> C)
                 frame rob:link/P/joint/J on body P, its pose rob:link/P/joint/J/pose w.r.t.
                 rob:link/P/root with coordinate .../pose-coord = the URDF <origin> (xyz, rpy);
@@ -34,7 +36,9 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                              the vector belongs to; the unit axis, normalised from the URDF);
                 limits kl:lower-limit, kl:upper-limit (not for continuous), kl:velocity-limit,
                 kl:effort-limit; <mimic> -> kl:mimics rob:joint/M, kl:mimic-multiplier,
-                kl:mimic-offset (information only: the joint stays independent).
+                kl:mimic-offset (information only: the joint stays independent, as Pinocchio's
+                buildModelFromUrdf(..., mimic=False)); a <mimic> naming no movable joint of the
+                robot is dropped with a KinlogWarning naming it.
                 fixed -> no joint: rob:joint/J/pose, the identity pose of rob:link/C/root w.r.t.
                 rob:link/P/joint/J (frames of two bodies: a rigid connection).
                 floating, planar -> error (kinlog models fixed-base robots; the URDF root link is
@@ -78,6 +82,15 @@ CTX = "https://w3id.org/kinlog/metamodels/"
 GRAVITY = [0.0, 0.0, 9.81]
 SOLVERS = [("fpk", "FPK"), ("fvk", "FVK"), ("fak", "FAK"), ("rnea", "RNEA"), ("aba", "ABA")]
 PRINCIPAL = {(1.0, 0.0, 0.0): "x", (0.0, 1.0, 0.0): "y", (0.0, 0.0, 1.0): "z"}
+
+
+def _warn(message):
+    import warnings
+    try:
+        from kinlog.base.errors import KinlogWarning as category
+    except Exception:  # pragma: no cover
+        category = UserWarning
+    warnings.warn(category(message), stacklevel=4)
 
 
 def _enc(name: str) -> str:
@@ -232,7 +245,10 @@ def _parse(path: Path, base_iri: str | None):
     names = {j["name"]: j for j in joints}
     for j in joints:
         if "mimic" in j and (j["mimic"][0] not in names or names[j["mimic"][0]]["type"] == "fixed"):
-            raise rd.err("joint", j["name"], f"mimics joint '{j['mimic'][0]}', which is not a movable joint")
+            # the joints are independent anyway: a dangling reference loses nothing, but say so
+            _warn(str(rd.err("joint", j["name"], f"<mimic> names joint '{j['mimic'][0]}', which is not a "
+                             "movable joint of the robot; the reference is dropped (the joint is independent)")))
+            del j["mimic"]
     parent_of = {}
     for j in joints:
         if j["child"] in parent_of:
@@ -288,7 +304,7 @@ def _build(name, base, links, joints, root_link):
         root_frames[ln] = frame(ln, L[ln] + "/root")
     for ln, link in links.items():
         inert = link["inertial"]
-        if inert is None or inert[2] == 0.0:
+        if inert is None or (inert[2] == 0.0 and not any(inert[3].values())):
             continue
         xyz, rpy, mass, v = inert
         I = [[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]], [v["ixz"], v["iyz"], v["izz"]]]
