@@ -108,7 +108,7 @@ def ir_to_jsonld(ir):
             "kl:robot": ir["robot"], "kl:query": ir["query"], "kl:function": fn, "kl:solver": ir["solver"],
             "kl:root": _ref(ir["root"]), "kl:schedule": _ref(base + "schedule"),
             "kl:joint": {"@list": [
-                {"@id": f"{base}joint/{j['name']}", "@type": "kl:Joint", "kl:name": j["name"],
+                {"@id": f"{base}joint/{j.get('c_name', j['name'])}", "@type": "kl:Joint", "kl:name": j["name"],
                  "kl:iri": _ref(j["iri"]), "kl:index": j["index"],
                  **({"kl:kind": j["kind"]} if j.get("kind") is not None else {}),
                  **({"kl:extra": _extras(j, ("name", "iri", "kind", "index"))}

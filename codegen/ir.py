@@ -6,7 +6,7 @@ derivations the rules made (static_offset, segment_inertia, constant).
 """
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, term_name
+from kinlog.codegen.names import Namer, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
 
@@ -156,6 +156,7 @@ def build_ir(model, fb, robot, query):
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
+    own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
 
     variables = {}
     for v in sorted(needed_vars, key=term_text):
@@ -165,7 +166,7 @@ def build_ir(model, fb, robot, query):
         entry = {"quantity": str(q), "size": size, "role": role, "term": term_text(v),
                  "derived_from": atom_text("var", (v, Sym(q), size))}
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
-            entry["joint"] = namer[v.args[0]]
+            entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
@@ -204,7 +205,8 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i} for i, j in enumerate(joints)],
+        "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i}
+                   for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
         "schedule": [namer[c] for c in schedule],

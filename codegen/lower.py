@@ -25,6 +25,11 @@ def _fmt(x):
     return repr(float(x))
 
 
+def _comment_text(text):
+    import json
+    return json.dumps(str(text))[1:-1].replace("*/", "*\\/")
+
+
 def _is_identity(v):
     return v["role"] == "constant" and v["init"] == [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
 
@@ -116,6 +121,7 @@ def lower(ir):
                 out_joint[n] = f"out->{arr}[{k}]"
             outputs.append({"name": arr, "size": len(names), "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
+                            "joint_labels": [_comment_text(variables[n]["joint"]) for _i, n in names],
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": UNITS[variables[names[0][1]]["quantity"]]})
             offset += len(names)
@@ -124,6 +130,15 @@ def lower(ir):
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
                             "joints": [], "doc": UNITS.get(v["quantity"], v["quantity"])})
             offset += v["size"]
+
+    # A robot without movable joints has nothing to compute: C99 has no empty struct, so the output
+    # struct gets one placeholder double (always 0; not in interface.json) that a step writes.
+    placeholder = not outputs
+    if placeholder:
+        outputs.append({"name": "none", "size": 1, "offset": 0, "quantity": "none", "joints": [],
+                        "placeholder": True,
+                        "doc": "placeholder, always 0: the robot has no movable joints, so no outputs"})
+        offset = 1
 
     def lv(name):
         if isinstance(name, dict):          # element of an array variable
@@ -242,6 +257,9 @@ def lower(ir):
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
         steps.append(step)
+    if placeholder:
+        steps.append({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
+                      "a": {"out": "out->none[0]"}})
 
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
@@ -253,9 +271,11 @@ def lower(ir):
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
         "trig_n": max(trig) + 1 if trig else 0,
         "trig_calls": _sincos_calls(trig),
-        "joints": ir["joints"],
+        # the model's own names go into C comments: no comment end, printable ASCII (JSON escapes)
+        "joints": [dict(j, label=_comment_text(j["name"])) for j in ir["joints"]],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
+        "demo_vars": "int k, i;" if inputs else "int k;",
     }
 
 
@@ -263,9 +283,11 @@ def interface(ctx):
     """What the Python wrapper needs to call the library: argument order and output layout."""
     return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]],
             "joint_iris": [j["iri"] for j in ctx["joints"]],
+            # the C identifier of each joint (the header's), by the model's own name
+            "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
             "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
-                        for o in ctx["outputs"]],
+                        for o in ctx["outputs"] if not o.get("placeholder")],
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}

@@ -55,3 +55,29 @@ class Namer:
 def c_identifier(text):
     s = re.sub(r"[^A-Za-z0-9]+", "_", text).strip("_").lower() or "x"
     return ("k" + s) if s[0].isdigit() else s
+
+
+def own_names(iris):
+    """{IRI: the model's own name}: the IRI's last path segment, percent-decoded (a URDF joint 'j.0'
+    is rob:joint/j.0, 'a b' rob:joint/a%20b). Where two IRIs share it, as many trailing segments as
+    it takes, joined by '/'. Not a C identifier: those come from Namer."""
+    from urllib.parse import unquote
+
+    def tail(iri, k):
+        parts = [p for p in re.split(r"[/#]", str(iri).rstrip("/#")) if p] or [str(iri)]
+        return "/".join(unquote(p) for p in parts[-k:])
+
+    out, todo, k = {}, set(iris), 1
+    while todo:
+        by = {}
+        for i in todo:
+            by.setdefault(tail(i, k), []).append(i)
+        todo = set()
+        for name, group in by.items():
+            if len(group) == 1 or k >= 32:
+                for i in group:
+                    out[i] = name if len(group) == 1 else str(i)
+            else:
+                todo |= set(group)
+        k += 1
+    return out

@@ -144,7 +144,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
                               query=Path(str(query)).name.split(".")[0], context_map=context_map,
-                              strict_inertia=strict_inertia, recorded=work["warnings"])
+                              strict_inertia=strict_inertia, recorded=work["warnings"],
+                              origins=pipeline.origins_of(models, model_files))
     tmp = atomic.private_dir(target)
     try:
         pipeline.write_outputs(syn, tmp / "entry")

@@ -35,11 +35,12 @@ def cmd_synth(args):
     out_parent.mkdir(parents=True, exist_ok=True)
     imported = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.model.", dir=out_parent))
     try:
-        args.recorded = []
+        args.recorded, given = [], list(args.models)
         args.models, robot = pipeline.import_models(args.models, imported, args.robot,
                                                     package_path=parse_package_paths(args.package_path),
                                                     record=args.recorded)
         args.robot = robot
+        args.origins = pipeline.origins_of(given, args.models)
         return _synth(args)
     finally:
         shutil.rmtree(imported, ignore_errors=True)
@@ -63,7 +64,8 @@ def _synth(args):
                                   query=args.name or (query if tmp is not None else None),
                                   context_map=parse_map_entries(_context_map(args)),
                                   validate_models=not args.no_validate,
-                                  strict_inertia=args.strict_inertia, recorded=args.recorded)
+                                  strict_inertia=args.strict_inertia, recorded=args.recorded,
+                                  origins=args.origins)
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:

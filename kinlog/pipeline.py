@@ -58,14 +58,15 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
 
 def synthesize(model_files, query_file, robot=None, query=None, context_map=None, validate_models=True,
                check_errors=True, extension_files=(), fact_hooks=(), rule_files=None, ir_hooks=(),
-               strict_inertia=False, recorded=()):
+               strict_inertia=False, recorded=(), origins=None):
     """Run the pipeline in memory; returns a Synthesis with the IR and the rendered files.
     With check_errors=False a model the rules find errors in still returns (IR None), for `explain`.
     Application extensions (extensions/) add model files, facts (fact_hooks(loaded, facts)), rule files
     and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own.
     The inertia policy (translator/inertia.py) runs on the facts: impossible inertias are errors,
     non-physical ones warnings (recorded in the IR, interface.json and proofs) or, strict, errors.
-    recorded: warnings of an earlier stage (an importer's) to record with them."""
+    recorded: warnings of an earlier stage (an importer's) to record with them; origins: {imported
+    JSON-LD file: the robot description it came from}, for messages."""
     t = {"start": time.perf_counter()}
     paths = [Path(p) for p in model_files] + [Path(query_file)] + [Path(p) for p in extension_files]
     for p in paths:
@@ -77,7 +78,8 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
             hook(loaded, facts)
     else:
         facts = facts_for(paths, context_map, validate_models)
-    accepted = inertia.check(facts, strict=strict_inertia)
+    accepted = inertia.check(facts, strict=strict_inertia,
+                             origins={str(Path(k)): str(v) for k, v in (origins or {}).items()})
     t["facts"] = time.perf_counter()
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
@@ -179,6 +181,14 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None):
             record.append(str(w.message))
     name = src.name[:-len(".urdf.xacro")] if src.name.lower().endswith(".urdf.xacro") else src.stem
     return [Path(f) for f in files if "queries" not in Path(f).parts], robot or name
+
+
+def origins_of(original, imported):
+    """{imported JSON-LD file: the description it came from} (empty when nothing was imported)."""
+    original = [Path(m) for m in original]
+    if len(original) != 1 or original[0].suffix.lower() not in IMPORTERS:
+        return {}
+    return {str(f): str(original[0]) for f in imported}
 
 
 def write_outputs(syn, out_dir, compile_lib=True, proofs=False):

@@ -46,9 +46,8 @@ def max_rel_errors(path, states=5, seed=0, model=None, **synth):
         k = [np.empty(model.nv) for _ in range(3)]
         for dst, src in zip(k, (q, qd, qdd)):
             dst[p] = src
-        if model.nv == 0:
-            out = rnea()["tau"] if rnea.inputs == [] else rnea(q=k[0], qd=k[1], qdd=k[2])["tau"]
-            assert out.size == 0
+        if model.nv == 0:     # nothing to compute: no inputs, no outputs
+            assert rnea.inputs == [] and aba.inputs == [] and rnea() == {} and aba() == {}
             continue
         out = rnea(q=k[0], qd=k[1], qdd=k[2])["tau"][p]
         err["rnea"] = max(err["rnea"], float(np.max(np.abs(out - tau) / (1 + np.abs(tau)))))

@@ -65,10 +65,11 @@ def _moments(lam):
     return "principal moments [" + ", ".join(f"{x:.6g}" for x in lam) + "] kg m^2"
 
 
-def check(facts, strict=False):
+def check(facts, strict=False, origins=None):
     """Apply the policy to every inertia coordinate of the fact base. Raises ModelError for the
     impossible class (and, when strict, the non-physical class); issues one KinlogWarning per accepted
-    non-physical inertia and returns their messages (sorted by @id), for interface.json and proofs."""
+    non-physical inertia and returns their messages (sorted by @id), for interface.json and proofs.
+    origins: {JSON-LD file: the file it was imported from} so that messages name the user's file."""
     accepted = []
     for c, i, seen in facts.table("inertia_coord"):
         n = facts.numbers.get(c)
@@ -76,6 +77,8 @@ def check(facts, strict=False):
             continue
         src = facts.facts.get(Fact("inertia_coord", (c, i, seen)))
         file = src.file if src is not None else None
+        if file is not None and origins and file in origins:
+            file = f"{origins[file]} (imported as {file})"
         impossible, odd, lam = _problems(n)
         if impossible:
             raise ModelError(file, c, "impossible inertia: " + "; ".join(impossible))

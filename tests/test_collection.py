@@ -1,0 +1,95 @@
+"""Every URDF of example-robot-data through kinlog's RNEA and ABA against Pinocchio's
+buildModelFromUrdf (fixed base), random states, 1e-9 relative (issue 15).
+
+Each file either matches, or is refused with the reason this test names and asserts:
+  - Pinocchio cannot load it either (kinlog must refuse it too, with a ModelError), or
+  - it has a floating or planar joint (EXPECTED_REFUSALS): fixed-base kinlog refuses those until the
+    floating-base work lands (then the entry goes and the file must match).
+Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2); solvers are cached by content
+(kinlog.synthesize), so a second run only loads libraries. The cold run took about TIME (see the
+report of issue 15); nothing here is timed.
+"""
+import os
+import warnings
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pytest
+
+from kinlog.targets import example_robot_data
+
+ROBOTS = example_robot_data()
+TOL = 1e-9
+STATES = 4
+FLOATING = "type 'floating' is not supported"
+PLANAR = "type 'planar' is not supported"
+# file (relative to example-robot-data/robots) -> words the refusal must contain
+EXPECTED_REFUSALS = {
+    "g1_description/urdf/g1_29dof_rev_1_0.urdf": FLOATING,
+    "g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf": FLOATING,
+}
+
+
+def _files():
+    return sorted(str(p.relative_to(ROBOTS)) for p in ROBOTS.rglob("*.urdf")) if ROBOTS else []
+
+
+def _sweep_one(rel):
+    """(kind, detail) for one file: ('pinocchio', message) when Pinocchio cannot load it, then
+    ('refused', message) or ('compared', {'rnea': e, 'aba': e})."""
+    import pinocchio as pin
+    from kinlog.base.errors import KinlogError
+    from pin_oracle import max_rel_errors
+    path = ROBOTS / rel
+    try:
+        model = pin.buildModelFromUrdf(str(path))
+    except Exception as e:  # noqa: BLE001 - any Pinocchio failure is "cannot load"
+        model, pin_error = None, f"{type(e).__name__}: {e}"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            if model is None:
+                import kinlog
+                kinlog.synthesize(path, query="rnea")
+                return ("pinocchio", pin_error, None)
+            return ("compared", max_rel_errors(path, states=STATES, model=model), None)
+        except (KinlogError, OSError, ValueError) as e:
+            return ("refused", str(e), None if model is not None else pin_error)
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    if ROBOTS is None:
+        pytest.skip("example-robot-data is not installed")
+    jobs = int(os.environ.get("KINLOG_SWEEP_JOBS", "2"))
+    files = _files()
+    if jobs <= 1:
+        return dict(zip(files, map(_sweep_one, files)))
+    import multiprocessing
+    ctx = multiprocessing.get_context("spawn")        # no forked clingo / rdflib state
+    tests = str(Path(__file__).parent)
+    with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init, initargs=(tests,)) as pool:
+        return dict(zip(files, pool.map(_sweep_one, files)))
+
+
+def _init(tests):
+    import sys
+    sys.path.insert(0, tests)
+
+
+@pytest.mark.parametrize("rel", _files() or ["(example-robot-data absent)"])
+def test_collection_file(sweep, rel):
+    kind, detail, pin_error = sweep[rel]
+    if rel in EXPECTED_REFUSALS:
+        assert kind == "refused" and EXPECTED_REFUSALS[rel] in detail, (kind, detail)
+        return
+    if kind == "refused" and pin_error is not None:
+        return                          # Pinocchio cannot load it either: refused by both
+    assert kind != "pinocchio", f"{rel}: Pinocchio refuses it ({detail}) but kinlog accepted it"
+    assert kind == "compared", f"{rel}: refused without an expected reason: {detail}"
+    assert detail["rnea"] < TOL and detail["aba"] < TOL, f"{rel}: {detail}"
+
+
+def test_expected_refusals_exist(sweep):
+    """The expected-refusal list names real files of the collection (no stale entries)."""
+    assert set(EXPECTED_REFUSALS) <= set(sweep)
