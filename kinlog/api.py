@@ -99,7 +99,7 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True, strict_inertia=False, package_path=None):
+               cache=True, strict_inertia=False, package_path=None, validate=True):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -109,6 +109,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
     strict_inertia: refuse non-physical or degenerate inertias (translator/inertia.py) instead of
         accepting them with a KinlogWarning each (the accepted ones are in solver.warnings).
+    validate: SHACL validation of the models (validate=False is the CLI's --no-validate: for imported
+        descriptions in bulk, where the importer's output is known to conform; the inertia policy and
+        the rules' own checks still run).
     package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
         ROS_PACKAGE_PATH); nothing is fetched.
     """
@@ -117,9 +120,10 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     for m in models:
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
-    key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
+    # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
+    key_parts = [m.read_bytes() for m in models] + [str(m) for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
                                                     str(root), json.dumps(context_map, sort_keys=True, default=str),
-                                                    f"strict_inertia={bool(strict_inertia)}",
+                                                    f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
                                                     json.dumps(package_path, sort_keys=True, default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
@@ -144,7 +148,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
                               query=Path(str(query)).name.split(".")[0], context_map=context_map,
-                              strict_inertia=strict_inertia, recorded=work["warnings"],
+                              strict_inertia=strict_inertia, recorded=work["warnings"], validate_models=validate,
                               origins=pipeline.origins_of(models, model_files))
     tmp = atomic.private_dir(target)
     try:

@@ -5,7 +5,10 @@ Each file either matches, or is refused with the reason this test names and asse
   - Pinocchio cannot load it either (kinlog must refuse it too, with a ModelError), or
   - it has a floating or planar joint (EXPECTED_REFUSALS): fixed-base kinlog refuses those until the
     floating-base work lands (then the entry goes and the file must match).
-Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2); solvers are cached by content
+SHACL validation is skipped (validate=False, the CLI's --no-validate): it is most of a cold synthesis
+(seconds to minutes per robot and query), the importer's output conforming is tested by
+tests/test_urdf_import.py, and what is compared here is the numbers; the inertia policy and the rules'
+checks still run. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2); solvers are cached by content
 (kinlog.synthesize), so a second run only loads libraries. The cold run took about TIME (see the
 report of issue 15); nothing here is timed.
 """
@@ -50,9 +53,9 @@ def _sweep_one(rel):
         try:
             if model is None:
                 import kinlog
-                kinlog.synthesize(path, query="rnea")
+                kinlog.synthesize(path, query="rnea", validate=False)
                 return ("pinocchio", pin_error, None)
-            return ("compared", max_rel_errors(path, states=STATES, model=model), None)
+            return ("compared", max_rel_errors(path, states=STATES, model=model, validate=False), None)
         except (KinlogError, OSError, ValueError) as e:
             return ("refused", str(e), None if model is not None else pin_error)
 

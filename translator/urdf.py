@@ -272,8 +272,10 @@ def _parse(path: Path, base_iri: str | None):
     return name, base, links, joints, roots[0]
 
 
-def _build(name, base, links, joints, root_link):
-    """The JSON-LD documents: {relative file name: document}."""
+def _build(name, base, links, joints, root_link, base_acceleration=None):
+    """The JSON-LD documents: {relative file name: document}. (translator/mjcf.py builds through this
+    too: a joint may give its origin's rotation as "R" instead of "rpy", and "params", extra joint
+    properties; base_acceleration replaces the default [0, 0, 9.81].)"""
     graph = []
     simplices = {ln: [] for ln in links}
     L = {ln: f"rob:link/{_enc(ln)}" for ln in links}
@@ -333,7 +335,7 @@ def _build(name, base, links, joints, root_link):
         P, C, J = j["parent"], j["child"], f"rob:joint/{_enc(j['name'])}"
         jf = f"{L[P]}/joint/{_enc(j['name'])}"
         pf = frame(P, jf)
-        pose(jf, L[P] + "/root", jf + "/pose", _rpy_matrix(*j["rpy"]), j["xyz"])
+        pose(jf, L[P] + "/root", jf + "/pose", j["R"] if "R" in j else _rpy_matrix(*j["rpy"]), j["xyz"])
         cf = L[C] + "/root"
         if j["type"] == "fixed":
             pose(cf, jf, J + "/pose", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0])
@@ -355,6 +357,7 @@ def _build(name, base, links, joints, root_link):
         props = {"between-attachments": [jf, cf], "common-axis": J + "/common-axis",
                  "origin-offset": J + "/offset"}
         props.update(j["limits"])
+        props.update(j.get("params", {}))
         if j["type"] == "continuous":
             props["continuous"] = True
         if "mimic" in j:
@@ -372,7 +375,7 @@ def _build(name, base, links, joints, root_link):
     node(None, acc, ["AccelerationTwistCoordinate", "AngularAccelerationVectorXYZ",
                      "LinearAccelerationVectorXYZ"], **{
         "as-seen-by": root_frame, "angular-acceleration": [0.0, 0.0, 0.0],
-        "linear-acceleration": list(GRAVITY)})
+        "linear-acceleration": [_clean(float(a)) for a in (base_acceleration or GRAVITY)]})
     if joint_iris:
         node(None, "rob:chain", "KinematicChain", joints=joint_iris)
 
@@ -410,8 +413,12 @@ def dumps(doc) -> str:
 
 def import_urdf(path, out_dir, base_iri=None) -> list[Path]:
     """Translate the URDF at `path`; write the JSON-LD files under `out_dir`; return their paths."""
-    path, out_dir = Path(path), Path(out_dir)
-    docs = _build(*_parse(path, base_iri))
+    return write_docs(_build(*_parse(path, base_iri)), out_dir)
+
+
+def write_docs(docs, out_dir) -> list[Path]:
+    """Write the documents of _build under out_dir (whole, or not at all); return their paths."""
+    out_dir = Path(out_dir)
     texts = {rel: dumps(doc) for rel, doc in docs.items()}
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     if not out_dir.exists():

@@ -1,0 +1,190 @@
+"""MJCF models read through MuJoCo's compiler (issue 15), against MuJoCo itself: RNEA against mj_rne
+(armature, damping, springs and gravity compensation zeroed; gravity as in the model), ABA against
+M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Models with free or ball
+joints are refused (the floating-base work will add them); MuJoCo's errors come through with the file."""
+import json
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import kinlog
+from kinlog.base.errors import KinlogWarning, ModelError
+from kinlog.cli import main
+
+mujoco = pytest.importorskip("mujoco")
+dm_control = pytest.importorskip("dm_control")
+SUITE = Path(dm_control.__file__).parent / "suite"
+TOL = 1e-9
+
+
+def _oracle_model(path):
+    m = mujoco.MjModel.from_xml_path(str(path))
+    m.dof_armature[:] = 0.0
+    m.dof_damping[:] = 0.0
+    m.jnt_stiffness[:] = 0.0
+    m.body_gravcomp[:] = 0.0
+    return m
+
+
+def _names(m):
+    return [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) or f"joint{j}" for j in range(m.njnt)]
+
+
+def compare(path, states=4, seed=0):
+    """Largest relative errors of kinlog's RNEA and ABA against MuJoCo over random states."""
+    m = _oracle_model(path)
+    d = mujoco.MjData(m)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", KinlogWarning)       # tendons/actuators not modelled
+        rnea, aba = kinlog.synthesize(path, query="rnea"), kinlog.synthesize(path, query="aba")
+    names = _names(m)                  # hinge/slide only: one dof per joint, in joint order
+    assert sorted(rnea.joints) == sorted(names) and sorted(aba.joints) == sorted(names)
+    p = np.array([rnea.joints.index(n) for n in names], dtype=int)
+    pa = np.array([aba.joints.index(n) for n in names], dtype=int)
+    r = np.random.default_rng(seed)
+    err = {"rnea": 0.0, "aba": 0.0}
+    for _ in range(states):
+        q = r.uniform(-np.pi, np.pi, m.nv)
+        for j in range(m.njnt):
+            if m.jnt_limited[j]:
+                q[j] = r.uniform(*m.jnt_range[j])
+        qd, qdd = r.uniform(-2, 2, m.nv), r.uniform(-5, 5, m.nv)
+        d.qpos[:], d.qvel[:] = q, qd
+        mujoco.mj_forward(m, d)
+        d.qacc[:] = qdd
+        tau = np.zeros(m.nv)
+        mujoco.mj_rne(m, d, 1, tau)
+        bias = np.zeros(m.nv)
+        mujoco.mj_rne(m, d, 0, bias)
+        M = np.zeros((m.nv, m.nv))
+        mujoco.mj_fullM(m, d, M)         # MuJoCo 3.4+: (m, d, dst)
+        ref_acc = np.linalg.solve(M, tau - bias)       # = qdd, computed from M and the bias
+        k = [np.empty(m.nv) for _ in range(3)]
+        for dst, src in zip(k, (q, qd, qdd)):
+            dst[p] = src
+        out = rnea(q=k[0], qd=k[1], qdd=k[2])["tau"][p]
+        err["rnea"] = max(err["rnea"], float(np.max(np.abs(out - tau) / (1 + np.abs(tau)))))
+        ka = [np.empty(m.nv) for _ in range(3)]
+        for dst, src in zip(ka, (q, qd, tau)):
+            dst[pa] = src
+        acc = aba(q=ka[0], qd=ka[1], tau=ka[2])["qdd"][pa]
+        err["aba"] = max(err["aba"], float(np.max(np.abs(acc - ref_acc) / (1 + np.abs(ref_acc)))))
+    return err
+
+
+def _kinds(path):
+    m = mujoco.MjModel.from_xml_path(str(path))
+    return {int(t) for t in m.jnt_type}, m.nv
+
+
+FLOATING = {int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL)}
+SUITE_FILES = sorted(p.name for p in SUITE.glob("*.xml"))
+
+
+@pytest.mark.parametrize("name", SUITE_FILES)
+def test_dm_control_suite(name):
+    path = SUITE / name
+    kinds, nv = _kinds(path)
+    if kinds & FLOATING:
+        with pytest.raises(ModelError, match="(free|ball) joint: not supported yet") as e:
+            kinlog.synthesize(path, query="rnea")
+        assert e.value.file == str(path)
+        return
+    if nv == 0:
+        s = kinlog.synthesize(path, query="rnea")
+        assert s.joints == [] and s() == {}
+        return
+    err = compare(path)
+    assert err["rnea"] < TOL and err["aba"] < TOL, err
+
+
+MULTI = """<mujoco model="multi">
+  <compiler angle="degree"/>
+  <option gravity="0.3 -1.2 -9.0"/>
+  <default><joint damping="0.4" armature="0.02" frictionloss="0.1" stiffness="3"/><geom density="800"/></default>
+  <worldbody>
+    <body name="fixed_top" pos="0.3 0 1" euler="10 20 30">
+      <geom type="box" size="0.1 0.2 0.05"/>
+      <body name="arm" pos="0 0.1 0.2" quat="0.9 0.1 0.3 -0.2">
+        <joint name="j.0" type="hinge" axis="0.3 1 0.2" pos="0.05 0 0.02" ref="25"/>
+        <joint name="j__1" type="slide" axis="1 0 0.5" ref="0.1" range="-0.3 0.4" limited="true"/>
+        <joint name="j2" type="hinge" axis="0 0 1" pos="0 0.1 0" ref="-40"/>
+        <geom type="capsule" fromto="0 0 0 0.3 0.1 0" size="0.03"/>
+        <body name="welded" pos="0.3 0.1 0" euler="0 90 0">
+          <geom type="sphere" size="0.05" pos="0.02 0 0.03"/>
+          <body name="tip" pos="0 0 0.1">
+            <joint name="j3" type="hinge" axis="1 0 0"/>
+            <geom type="ellipsoid" size="0.03 0.05 0.08" pos="0 0.05 0" euler="30 0 10"/>
+          </body>
+        </body>
+      </body>
+    </body>
+    <body name="second" pos="-0.5 0 0.5">
+      <joint name="slider" type="slide" axis="0 0 1" ref="-0.2"/>
+      <geom type="cylinder" size="0.05 0.1" pos="0.01 0.02 0"/>
+    </body>
+  </worldbody>
+  <actuator><motor joint="j3"/></actuator>
+</mujoco>
+"""
+
+
+def test_hinge_slide_ref_fixed_bodies_several_top_level(tmp_path):
+    f = tmp_path / "multi.xml"
+    f.write_text(MULTI)
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        kinlog.synthesize(f, query="fpk")
+    msgs = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
+    assert len(msgs) == 1 and "1 actuator(s) not modelled" in msgs[0] and str(f) in msgs[0], msgs
+    err = compare(f, states=6)
+    assert err["rnea"] < TOL and err["aba"] < TOL, err
+    # the joint parameters are kept in the JSON-LD as MuJoCo compiled them
+    out = tmp_path / "model"
+    files, _ = kinlog.pipeline.import_models([f], out)
+    doc = json.loads(files[0].read_text())
+    j0 = next(n for n in doc["@graph"] if n["@id"] == "rob:joint/j.0")
+    assert j0["armature"] == 0.02 and j0["damping"] == 0.4 and j0["friction-loss"] == 0.1
+    assert abs(j0["reference-position"] - np.radians(25)) < 1e-15 and j0["spring-stiffness"] == 3.0
+    j1 = next(n for n in doc["@graph"] if n["@id"] == "rob:joint/j__1")
+    assert (j1["lower-limit"], j1["upper-limit"]) == (-0.3, 0.4)
+
+
+def test_free_and_ball_joints_refused(tmp_path, capsys):
+    for kind in ("free", "ball"):
+        f = tmp_path / f"{kind}.xml"
+        f.write_text(f'<mujoco><worldbody><body name="b"><joint name="jj" type="{kind}"/>'
+                     '<geom size="0.1"/></body></worldbody></mujoco>')
+        out = tmp_path / f"{kind}-out"
+        assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert str(f) in err and f"'jj'" in err and f"{kind} joint" in err and not out.exists()
+
+
+def test_mujoco_error_passed_through(tmp_path, capsys):
+    f = tmp_path / "bad.xml"
+    f.write_text('<mujoco><worldbody><body name="b"><joint type="hinge"/><geom type="nosuchgeom"/></body>'
+                 '</worldbody></mujoco>')
+    with pytest.raises(ModelError, match="MuJoCo cannot compile it") as e:
+        kinlog.synthesize(f, query="rnea")
+    assert e.value.file == str(f) and "nosuchgeom" in str(e.value)
+    out = tmp_path / "out"
+    assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 2
+    msg = capsys.readouterr().err
+    assert msg.startswith(f"kinlog: error: {f}") and "nosuchgeom" in msg
+    assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["bad.xml"]
+
+
+@pytest.mark.skipif(not (SUITE.parent / "third_party" / "kinova").exists(), reason="dm_control third_party absent")
+def test_dm_control_third_party_kinova():
+    files = sorted((SUITE.parent / "third_party" / "kinova").glob("*.xml"))
+    assert files
+    for f in files:
+        kinds, nv = _kinds(f)
+        if kinds & FLOATING or nv == 0:
+            continue
+        err = compare(f, states=3)
+        assert err["rnea"] < TOL and err["aba"] < TOL, (f.name, err)

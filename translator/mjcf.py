@@ -1,0 +1,173 @@
+"""MJCF (MuJoCo XML) -> JSON-LD, through MuJoCo's own compiler.
+
+    import_mjcf(path, out_dir, base_iri=None) -> [Path, ...]
+
+The file is compiled by `mujoco.MjModel.from_xml_path`, so defaults, classes, includes, angle units,
+`ref`, and inertias computed from geoms are exactly MuJoCo's; nothing of MJCF is interpreted here.
+The compiled model is then written as translator/urdf.py writes a URDF robot (same IRIs, same
+documents and queries), with:
+
+  body B            link rob:link/B (unnamed bodies: body<i>); its frame is MuJoCo's body frame, its
+                    inertia body_mass, body_ipos and the principal inertia body_inertia rotated by
+                    body_iquat. The world body is the root link (its geoms are fixed: no inertia).
+  joint J of B      hinge -> a revolute joint, slide -> a prismatic joint, named as in MuJoCo
+                    (unnamed: joint<i>). Its frame (a massless link rob:link/J%3Aframe... named
+                    "joint:J") sits at the joint's anchor with the body frame's axes, turned back by
+                    `ref`, so that q = MuJoCo's qpos (the body is in its model pose at q = ref). Several
+                    joints of one body follow one another as MuJoCo applies them; the body's link
+                    hangs off the last joint frame by a fixed pose (a fixed joint "B:weld").
+                    kl:reference-position (ref), kl:armature, kl:damping, kl:friction-loss,
+                    kl:spring-stiffness, kl:spring-reference are kept as joint parameters (the
+                    rigid-body solvers leave them out), kl:lower-limit/kl:upper-limit when limited.
+  a body without joints is welded to its parent (a fixed pose). Several top-level bodies hang off
+                    the world.
+  gravity           the base acceleration -opt.gravity in the world frame.
+
+Refused for now (a ModelError naming the file and joint): free and ball joints (floating bases are
+another issue's work). Tendons, equality constraints and actuators are reported in one KinlogWarning
+as not modelled. MuJoCo's own compiler errors are passed through with the file.
+"""
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from kinlog.base.errors import KinlogWarning, ModelError
+
+
+def _quat_matrix(q):
+    w, x, y, z = (float(a) for a in q)
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
+
+
+def _axis_angle(a, t):
+    """Rotation by angle t about the unit axis a (Rodrigues), row-major."""
+    a = np.asarray(a, float)
+    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return (np.eye(3) + math.sin(t) * K + (1 - math.cos(t)) * K @ K).tolist()
+
+
+I3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+
+
+def compile_model(path):
+    import mujoco
+    try:
+        return mujoco.MjModel.from_xml_path(str(path))
+    except Exception as e:  # noqa: BLE001 - MuJoCo raises ValueError with its compiler's message
+        raise ModelError(str(path), None, f"MuJoCo cannot compile it: {str(e).strip()}") from None
+
+
+def read(path, base_iri=None):
+    """(name, base, links, joints, root link, base acceleration) for translator/urdf.py's _build."""
+    import mujoco
+    from kinlog.translator.urdf import _enc
+    path = Path(path)
+    m = compile_model(path)
+    obj = mujoco.mjtObj
+
+    def name(kind, i, prefix):
+        n = mujoco.mj_id2name(m, kind, i)
+        return n if n else f"{prefix}{i}"
+
+    robot = Path(path).stem
+    model_name = getattr(m, "names", b"")[:].split(b"\0", 1)[0].decode() if hasattr(m, "names") else ""
+    robot = model_name or robot
+    base = base_iri or f"https://w3id.org/kinlog/robots/{_enc(robot)}/"
+    if not base.endswith(("/", "#")):
+        base += "/"
+    bodies = [name(obj.mjOBJ_BODY, b, "body") for b in range(m.nbody)]
+    if len(set(bodies)) != len(bodies):
+        raise ModelError(str(path), None, "two bodies have the same name")
+    jnames = [name(obj.mjOBJ_JOINT, j, "joint") for j in range(m.njnt)]
+    kinds = {int(mujoco.mjtJoint.mjJNT_HINGE): "revolute", int(mujoco.mjtJoint.mjJNT_SLIDE): "prismatic",
+             int(mujoco.mjtJoint.mjJNT_FREE): "free", int(mujoco.mjtJoint.mjJNT_BALL): "ball"}
+    for j in range(m.njnt):
+        k = kinds[int(m.jnt_type[j])]
+        if k in ("free", "ball"):
+            raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
+                             f"joint '{jnames[j]}' of body '{bodies[m.jnt_bodyid[j]]}' is a {k} joint: not "
+                             "supported yet (kinlog models fixed-base chains of hinge and slide joints; "
+                             "floating bases are to come)")
+    links, joints = {}, []
+    links[bodies[0]] = {"name": bodies[0], "inertial": None}
+    for b in range(1, m.nbody):
+        B, P = bodies[b], bodies[int(m.body_parentid[b])]
+        # MuJoCo: B(q) = T_PB J_1 ... J_n, each joint in the body's current coordinates (hinge: a
+        # rotation by q - ref about its anchor; slide: a shift by q - ref). Kept as X = F G: F the
+        # current frame (a link), G a constant pose; each joint consumes G into its origin.
+        cur, RG, pG = P, np.asarray(_quat_matrix(m.body_quat[b])), np.asarray(m.body_pos[b], float)
+        for j in range(int(m.body_jntadr[b]), int(m.body_jntadr[b]) + int(m.body_jntnum[b])):
+            k, a = kinds[int(m.jnt_type[j])], np.asarray(_unit(m.jnt_axis[j]))
+            ref = float(m.qpos0[m.jnt_qposadr[j]])
+            if k == "revolute":        # origin G Trans(p) Rot(a, -ref); afterwards G = Trans(-p)
+                p = np.asarray(m.jnt_pos[j], float)
+                xyz, R = pG + RG @ p, RG @ np.asarray(_axis_angle(a, -ref))
+                RG, pG = np.eye(3), -p
+            else:                      # origin G Trans(-a ref); afterwards G = identity
+                xyz, R = pG - RG @ (a * ref), RG
+                RG, pG = np.eye(3), np.zeros(3)
+            child = f"joint:{jnames[j]}"
+            if child in links or child in bodies:
+                raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
+            links[child] = {"name": child, "inertial": None}
+            dof = int(m.jnt_dofadr[j])
+            params = {"reference-position": ref, "armature": float(m.dof_armature[dof]),
+                      "damping": float(m.dof_damping[dof]), "friction-loss": float(m.dof_frictionloss[dof]),
+                      "spring-stiffness": float(m.jnt_stiffness[j]),
+                      "spring-reference": float(m.qpos_spring[m.jnt_qposadr[j]])}
+            limits = {}
+            if m.jnt_limited[j]:
+                limits = {"lower-limit": float(m.jnt_range[j][0]), "upper-limit": float(m.jnt_range[j][1])}
+            joints.append({"name": jnames[j], "type": k, "parent": cur, "child": child, "xyz": _list(xyz),
+                           "R": [_list(r) for r in R], "axis": _list(a), "limits": limits, "params": params})
+            cur = child
+        links[B] = {"name": B, "inertial": _inertial(m, b)}
+        joints.append({"name": f"{B}:weld", "type": "fixed", "parent": cur, "child": B, "xyz": _list(pG),
+                       "R": [_list(r) for r in RG]})
+    _report_unmodelled(path, m)
+    g = [float(x) for x in m.opt.gravity]
+    return robot, base, links, joints, bodies[0], [-x for x in g]
+
+
+def _unit(a):
+    a = [float(x) for x in a]
+    n = math.sqrt(sum(x * x for x in a))
+    return [x / n for x in a]
+
+
+def _list(v):
+    return [0.0 if float(x) == 0.0 else float(x) for x in v]
+
+
+def _inertial(m, b):
+    mass = float(m.body_mass[b])
+    d = [float(x) for x in m.body_inertia[b]]
+    if mass == 0.0 and not any(d):
+        return None
+    R = np.asarray(_quat_matrix(m.body_iquat[b]))
+    I = R @ np.diag(d) @ R.T
+    I = (I + I.T) / 2
+    vals = {"ixx": I[0, 0], "iyy": I[1, 1], "izz": I[2, 2], "ixy": I[0, 1], "ixz": I[0, 2], "iyz": I[1, 2]}
+    return ([float(x) for x in m.body_ipos[b]], [0.0, 0.0, 0.0], mass, {k: float(v) for k, v in vals.items()})
+
+
+def _report_unmodelled(path, m):
+    parts = [f"{n} {what}" for n, what in ((m.ntendon, "tendon(s)"), (m.neq, "equality constraint(s)"),
+                                           (m.nu, "actuator(s)")) if n]
+    if parts:
+        warnings.warn(KinlogWarning(f"{path}: {', '.join(parts)} not modelled (kinlog reads the rigid-body "
+                                    "tree; joint torques are the solvers' inputs and outputs)"), stacklevel=3)
+
+
+def import_mjcf(path, out_dir, base_iri=None):
+    """Compile the MJCF file with MuJoCo and write its JSON-LD (and queries) under out_dir."""
+    from kinlog.translator import urdf
+    name, base, links, joints, root, acc = read(path, base_iri)
+    docs = urdf._build(name, base, links, joints, root, base_acceleration=acc)
+    return urdf.write_docs(docs, out_dir)
