@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 PY    := .venv/bin/python
 APT_PACKAGES := gcc g++ clang make cmake pkg-config python3 python3-venv python3-dev libblas-dev liblapack-dev graphviz valgrind
-ROBOTS  := gen3 ur5 panda kinova solo12 talos
+ROBOTS  := gen3 ur5 panda kinova solo12 talos acrobot
 QUERIES := fpk fvk fak rnea aba
 # gen3 also has the hybrid-dynamics query with motion drivers (models/queries/achd.jsonld).
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.

@@ -17,11 +17,17 @@ URDF_ROBOTS = {
 }
 
 
+# MJCF robots shipped by dm_control (path below its package folder), read through MuJoCo's compiler.
+MJCF_ROBOTS = {
+    "acrobot": ("suite/acrobot.xml", "dm_control's acrobot (MJCF through MuJoCo's compiler), 2 hinges"),
+}
+
+
 @dataclass
 class Robot:
     name: str
     description: str
-    kind: str          # "jsonld" or "urdf"
+    kind: str          # "jsonld", "urdf" or "mjcf"
 
 
 def example_robot_data():
@@ -38,6 +44,17 @@ def urdf_path(name):
     return example_robot_data() / URDF_ROBOTS[name][0]
 
 
+def description_path(name):
+    """The robot description file (URDF or MJCF) of a robot of URDF_ROBOTS or MJCF_ROBOTS."""
+    if name in URDF_ROBOTS:
+        return urdf_path(name)
+    import importlib.util
+    spec = importlib.util.find_spec("dm_control")
+    if spec is None or not spec.submodule_search_locations:
+        raise FileNotFoundError("dm_control is not installed (pip install dm-control): its MJCF models are needed")
+    return Path(list(spec.submodule_search_locations)[0]) / MJCF_ROBOTS[name][0]
+
+
 # JSON-LD robots in models/<folder>/ with their queries in models/<folder>/queries/.
 JSONLD_ROBOTS = {
     "fourbar": "planar four-bar linkage, a closed chain (models/fourbar)",
@@ -49,6 +66,7 @@ def robots():
     out = [Robot("gen3", "Kinova Gen3 7-DoF, the project's JSON-LD model (models/kinova-gen3)", "jsonld")]
     out += [Robot(n, d, "jsonld") for n, d in JSONLD_ROBOTS.items()]
     out += [Robot(n, d, "urdf") for n, (_p, d) in URDF_ROBOTS.items()]
+    out += [Robot(n, d, "mjcf") for n, (_p, d) in MJCF_ROBOTS.items()]
     return out
 
 
@@ -62,17 +80,18 @@ def robot_queries(robot):
 
 
 def model_files(robot, workdir):
-    """(model files, {query: query file}) for a robot; URDF robots are imported into workdir first."""
+    """(model files, {query: query file}) for a robot; URDF and MJCF robots are imported into workdir
+    first (pipeline.import_models, as the CLI and the API do)."""
     if robot == "gen3":
         return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
             {q.stem: q for q in sorted((ROOT / "models" / "queries").glob("*.jsonld"))}
     if robot in JSONLD_ROBOTS:
         folder = ROOT / "models" / robot
         return sorted(folder.glob("*.jsonld")), {q.stem: q for q in sorted((folder / "queries").glob("*.jsonld"))}
-    from kinlog.translator.urdf import import_urdf
-    files = import_urdf(urdf_path(robot), Path(workdir) / "models" / robot)
-    models = [f for f in files if "queries" not in f.parts]
-    queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
+    from kinlog import pipeline
+    out = Path(workdir) / "models" / robot
+    models, _name = pipeline.import_models([description_path(robot)], out)
+    queries = {f.stem.split("-", 1)[1]: f for f in sorted((out / "queries").glob("*.jsonld"))}
     return models, queries
 
 

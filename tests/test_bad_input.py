@@ -116,6 +116,7 @@ class Expect:
     error: type = ModelError
     same_message: bool = True   # the API's message is the CLI's line
     api_kwargs: dict = field(default_factory=dict)
+    cli_args: list = field(default_factory=list)   # extra `kinlog synth` options (the API's api_kwargs)
 
 
 # -- the cases: each mutates the model and returns what the error must say ----------------------------------
@@ -174,13 +175,16 @@ def case_non_unit_axis(m):
 
 def case_negative_mass(m):
     m.update(DYN, "rob:link3-rbi-com-coord", mass=-2.0)
-    return Expect(DYN, ROB + "link3-rbi-com-coord", ["mass -2", "greater than zero"], query="rnea.jsonld")
+    # the inertia policy (translator/inertia.py): impossible, always an error
+    return Expect(DYN, ROB + "link3-rbi-com-coord", ["impossible inertia", "mass -2", "negative"], query="rnea.jsonld")
 
 
 def case_inertia_not_positive_definite(m):
     # moments satisfy the triangle inequality; the large product of inertia makes the tensor indefinite
     m.update(DYN, "rob:link5-rbi-com-coord", ixx=0.01, iyy=0.01, izz=0.01, ixy=0.05)
-    return Expect(DYN, ROB + "link5-rbi-com-coord", ["not positive definite"], query="rnea.jsonld")
+    # non-physical: accepted with a warning by default (tests/test_import_fidelity.py), refused when strict
+    return Expect(DYN, ROB + "link5-rbi-com-coord", ["not positive semi-definite", "strict inertia", "principal moments"],
+                  query="rnea.jsonld", cli_args=["--strict-inertia"], api_kwargs={"strict_inertia": True})
 
 
 def _joint2_within_link1(m):
@@ -333,7 +337,7 @@ def start_cli(m, exp, sitedir, argv=None):
     if argv is None:
         models, q = _inputs(m, exp)
         argv = ["synth", *map(str, models), "--query", str(q), "--out", str(out)] + \
-            (["--no-validate"] if exp.no_validate else [])
+            (["--no-validate"] if exp.no_validate else []) + list(exp.cli_args)
     env = {**os.environ, **exp.env, "PYTHONPATH": str(sitedir), "KINLOG_TEST_NET_LOG": str(m.dir.parent / "net.log")}
     p = subprocess.Popen([PY, "-m", "kinlog", "--quiet", *argv], cwd=ROOT, env=env, text=True,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)

@@ -21,7 +21,10 @@ import pytest
 
 from kinlog.targets import example_robot_data
 
-ROBOTS = example_robot_data()
+try:
+    ROBOTS = example_robot_data()
+except FileNotFoundError:
+    ROBOTS = None
 TOL = 1e-9
 STATES = 4
 FLOATING = "type 'floating' is not supported"

@@ -4,6 +4,7 @@ one warning each, or refused under strict mode), dangling <mimic>, 0-DoF robots,
 dots and double underscores. Bad inputs exit 2 on the CLI and leave no output directory."""
 import json
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -16,6 +17,7 @@ from kinlog.targets import example_robot_data
 from pin_oracle import max_rel_errors
 
 TOL = 1e-9
+RULES = Path(__file__).resolve().parent.parent / "rules"
 
 LINK = """  <link name="{name}">
     <inertial><origin xyz="{c}" rpy="{rpy}"/><mass value="{m}"/>
@@ -121,7 +123,7 @@ def test_nonphysical_inertia_accepted_with_one_warning(tmp_path, moments, words)
     src = LINK.format(name="bad", m=0.9, ixx=ixx, iyy=iyy, izz=izz, ixy=ixy, c="0 0 0.05", rpy="0 0 0")
     if moments == (0.0, 0.0, 0.0, 0.0) or moments[1] == 0.0:   # all products zero too
         src = src.replace('ixz="0.001"', 'ixz="0"').replace('iyz="-0.002"', 'iyz="0"')
-    p = robot(tmp_path, "np" + str(abs(hash(words)) % 1000), extra=extra)
+    p = robot(tmp_path, "np" + str([w for _m, w in NONPHYSICAL].index(words)), extra=extra)
     p.write_text(p.read_text().replace("</robot>", src + "</robot>"))
     del lk
     err, seen = _synth_warnings(p)
@@ -142,6 +144,7 @@ def test_nonphysical_inertia_accepted_with_one_warning(tmp_path, moments, words)
     assert main(["--quiet", "synth", str(p), "--query", "rnea", "--proofs", "--no-compile", "--out", str(ok)]) == 0
     manifest = json.loads((ok / "proofs" / "manifest.json").read_text())
     assert any(words in w for w in manifest["warnings"])
+    assert main(["--quiet", "check-proofs", str(ok / "proofs"), "--rules", str(RULES)]) == 0   # still verifies
 
 
 def test_impossible_inertia_is_an_error(tmp_path, capsys):

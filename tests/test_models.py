@@ -307,22 +307,32 @@ def test_catches_non_unit_axis():
     assert hits
 
 
-def test_catches_negative_mass():
-    def f(by_id, docs):
-        by_id["rob:link2-rbi-com-coord"]["mass"] = -1.1636
-    expect_violation(mutate(f), KL_BASE + "link2-rbi-com-coord", ["mass", "-1.1636"])
+def _no_violation_on(graph, focus):
+    conforms, results, text = validate(graph)
+    assert not [r for r in results if r["focus"] == focus and r["severity"].endswith("Violation")], text
 
 
-def test_catches_non_positive_definite_inertia():
-    def f(by_id, docs):
-        by_id["rob:link5-rbi-com-coord"]["ixy"] = 0.01  # |ixy| > sqrt(ixx iyy): indefinite
-    expect_violation(mutate(f), KL_BASE + "link5-rbi-com-coord", ["positive definite"])
+# Since issue 15 SHACL checks an inertia's structure only; its arithmetic (negative mass: an error;
+# indefinite or triangle-violating rotational inertia: a warning, an error under strict inertia) is
+# translator/inertia.py's, tested in tests/test_import_fidelity.py and tests/test_bad_input.py.
+def test_inertia_arithmetic_is_not_shacl():
+    for key, value, node in (("mass", -1.1636, "rob:link2-rbi-com-coord"), ("ixy", 0.01, "rob:link5-rbi-com-coord"),
+                             ("izz", 0.01, "rob:link6-rbi-com-coord")):
+        def f(by_id, docs, key=key, value=value, node=node):
+            by_id[node][key] = value
+        _no_violation_on(mutate(f), KL_BASE + node.split(":", 1)[1])
 
 
-def test_catches_triangle_inequality():
-    def f(by_id, docs):
-        by_id["rob:link6-rbi-com-coord"]["izz"] = 0.01  # > ixx + iyy, still positive definite
-    expect_violation(mutate(f), KL_BASE + "link6-rbi-com-coord", ["triangle"])
+def test_inertia_stage_classes():
+    from kinlog.translator.inertia import _problems
+    good = {"mass": 1.0, "ixx": 0.1, "iyy": 0.2, "izz": 0.25, "ixy": 0.0, "ixz": 0.0, "iyz": 0.0, "h": [0.0] * 3}
+    assert _problems(good)[:2] == ([], [])
+    assert "negative" in _problems({**good, "mass": -1.0})[0][0]
+    assert "non-finite" in _problems({**good, "ixx": math.inf})[0][0]
+    assert "triangle" in " ".join(_problems({**good, "izz": 0.5})[1])
+    assert "not positive semi-definite" in " ".join(_problems({**good, "ixy": 0.3})[1])
+    lam = _problems({**good, "ixy": 0.3})[2]
+    assert np.allclose(lam, np.linalg.eigvalsh([[0.1, 0.3, 0], [0.3, 0.2, 0], [0, 0, 0.25]]))
 
 
 def test_catches_nan():

@@ -78,7 +78,7 @@ def check(facts, strict=False, origins=None):
         src = facts.facts.get(Fact("inertia_coord", (c, i, seen)))
         file = src.file if src is not None else None
         if file is not None and origins and file in origins:
-            file = f"{origins[file]} (imported as {file})"
+            file = origins[file]        # the user's description, not the imported JSON-LD
         impossible, odd, lam = _problems(n)
         if impossible:
             raise ModelError(file, c, "impossible inertia: " + "; ".join(impossible))
