@@ -21,7 +21,8 @@ documents and queries), with:
                     rigid-body solvers leave them out), kl:lower-limit/kl:upper-limit when limited.
   a body without joints is welded to its parent (a fixed pose). Several top-level bodies hang off
                     the world.
-  gravity           the base acceleration -opt.gravity in the world frame.
+  gravity           the base acceleration -opt.gravity in the world frame (zero when the model
+                    disables gravity, <flag gravity="disable"/>).
 
 Refused for now (a ModelError naming the file and joint): free and ball joints (floating bases are
 another issue's work). Tendons, equality constraints and actuators are reported in one KinlogWarning
@@ -132,6 +133,8 @@ def read(path, base_iri=None):
                        "R": [_list(r) for r in RG]})
     _report_unmodelled(path, m)
     g = [float(x) for x in m.opt.gravity]
+    if m.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_GRAVITY):   # <flag gravity="disable"/>
+        g = [0.0, 0.0, 0.0]
     return robot, base, links, joints, bodies[0], [-x for x in g]
 
 
