@@ -236,8 +236,8 @@ def _name(g, node):
     return str(n) if n is not None else str(node).rsplit("/", 1)[-1]
 
 
-def _apply_extras(g, s, d):
-    for e in g.objects(s, KL["extra"]):
+def _apply_extras(g, s, d, prop="extra"):
+    for e in g.objects(s, KL[prop]):
         d[str(_one(g, e, KL["key"]))] = json.loads(str(_one(g, e, KL["json"])))
 
 
@@ -325,7 +325,7 @@ def graph_to_ir(g):
         traversal["edge_class"][_val(g, d, KL["name"])] = _val(g, d, KL["class"])
     traversal = {k: dict(sorted(v.items())) for k, v in traversal.items()}
     extras = {}
-    _apply_extras(g, a, extras)
+    _apply_extras(g, a, extras, "ir-extra")      # the algorithm's own: kl:ir-extra (as written above)
     traversal.update(extras.pop("traversal.other", {}))
     if not extras.pop("traversal.absent", False):
         ir["traversal"] = traversal
