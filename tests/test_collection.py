@@ -14,7 +14,8 @@ report of issue 15); nothing here is timed.
 """
 import os
 import warnings
-from concurrent.futures import ProcessPoolExecutor
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import pytest
@@ -37,7 +38,10 @@ EXPECTED_REFUSALS = {
 
 
 def _files():
-    return sorted(str(p.relative_to(ROBOTS)) for p in ROBOTS.rglob("*.urdf")) if ROBOTS else []
+    """Every URDF of the collection (KINLOG_SWEEP_ONLY=word,word: only paths containing one of them)."""
+    files = sorted(str(p.relative_to(ROBOTS)) for p in ROBOTS.rglob("*.urdf")) if ROBOTS else []
+    only = [w for w in os.environ.get("KINLOG_SWEEP_ONLY", "").split(",") if w]
+    return [f for f in files if any(w in f for w in only)] if only else files
 
 
 def _sweep_one(rel):
@@ -74,8 +78,20 @@ def sweep():
     import multiprocessing
     ctx = multiprocessing.get_context("spawn")        # no forked clingo / rdflib state
     tests = str(Path(__file__).parent)
-    with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init, initargs=(tests,)) as pool:
-        return dict(zip(files, pool.map(_sweep_one, files)))
+    # each result is logged as it comes (KINLOG_CACHE/collection-sweep.log): a long cold run shows progress
+    from kinlog.base.paths import cache_dir
+    log = cache_dir("sweep") / "collection-sweep.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    t0, out = time.perf_counter(), {}
+    with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init, initargs=(tests,)) as pool, \
+            open(log, "a") as f:
+        futures = {pool.submit(_sweep_one, rel): rel for rel in files}
+        for fut in as_completed(futures):
+            out[futures[fut]] = fut.result()
+            kind, detail, _pin = out[futures[fut]]
+            f.write(f"{time.perf_counter() - t0:8.1f} s  {futures[fut]}: {kind} {str(detail)[:200]}\n")
+            f.flush()
+    return out
 
 
 def _init(tests):
