@@ -31,10 +31,9 @@ STATES = 4
 FLOATING = "type 'floating' is not supported"
 PLANAR = "type 'planar' is not supported"
 # file (relative to example-robot-data/robots) -> words the refusal must contain
-EXPECTED_REFUSALS = {
-    "g1_description/urdf/g1_29dof_rev_1_0.urdf": FLOATING,
-    "g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf": FLOATING,
-}
+# (none today: the collection's two files that mention a floating joint, g1_29dof*, have it only in
+# an XML comment; Pinocchio and kinlog load them and match)
+EXPECTED_REFUSALS = {}
 
 
 def _files():
