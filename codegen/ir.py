@@ -6,7 +6,7 @@ derivations the rules made (static_offset, segment_inertia, constant).
 """
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, term_name
+from kinlog.codegen.names import Namer, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
 
@@ -85,7 +85,8 @@ class ConstantFolder:
             point = la.add(pw, la.matvec(Rps, la.vec(self.fb.numbers[yc]["p"])))   # the "about" point in R
             hp = la.matvec(Rs, la.vec(n["h"]))                                      # first moment about it
             Ip = la.matmul(la.matmul(Rs, Ic), la.transpose(Rs))
-            cp = la.scale(1.0 / mass, hp)                                            # COM relative to the point
+            # COM relative to the point (a massless inertia: rotational only, about its point)
+            cp = la.scale(1.0 / mass, hp) if mass != 0.0 else [0.0, 0.0, 0.0]
             Icom = la.madd(Ip, la.parallel_axis(cp, mass), -1.0)
             c = la.add(point, cp)
             I = la.madd(I, la.madd(Icom, la.parallel_axis(c, mass)))
@@ -167,6 +168,7 @@ def build_ir(model, fb, robot, query):
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
+    own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
 
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
@@ -185,7 +187,7 @@ def build_ir(model, fb, robot, query):
         entry = {"quantity": str(q), "size": size, "role": role, "term": term_text(v),
                  "derived_from": atom_text("var", (v, Sym(q), size))}
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
-            entry["joint"] = namer[v.args[0]]
+            entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
         if str(q) in MATRIX_QUANTITIES:
@@ -236,8 +238,8 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i, "nq": dof.get(j, (1, 1))[0],
-                    "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
+        "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
+                    "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,

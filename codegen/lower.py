@@ -66,6 +66,11 @@ def _fmt(x):
     return repr(float(x))
 
 
+def _comment_text(text):
+    import json
+    return json.dumps(str(text))[1:-1].replace("*/", "*\\/")
+
+
 def _is_identity(v):
     return v["role"] == "constant" and v["init"] == [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
 
@@ -144,15 +149,17 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
 def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
+    def named(j, kind):
+        return f"{_comment_text(j['name'])} ({kind}; C identifier {j['c_name']}) <{j['iri']}>"
     if not free:
-        return [f"[{j['index']}] {j['name']} ({j['kind']}) <{j['iri']}>" for j in joints]
+        return [f"[{j['index']}] {named(j, j['kind'])}" for j in joints]
     out = []
     for j in joints:
         if j.get("nv", 1) == 1:
-            out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {j['name']} ({j['kind']}) <{j['iri']}>")
+            out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {named(j, j['kind'])}")
         else:
             out.append(f"q[{j['idx_q']}..{j['idx_q'] + j['nq'] - 1}], qd/qdd/tau[{j['idx_v']}..{j['idx_v'] + j['nv'] - 1}]: "
-                       f"{j['name']} (free flyer) <{j['iri']}>")
+                       f"{named(j, 'free flyer')}")
     return out
 
 
@@ -207,7 +214,7 @@ def lower(ir):
                 k += size
             outputs.append({"name": arr, "size": k, "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
-                            "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
+                            "joints_text": _wrapped([_comment_text(variables[n]["joint"]) for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": units(variables[names[0][1]]["quantity"])})
             offset += k
@@ -216,6 +223,15 @@ def lower(ir):
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
                             "joints": [], "doc": UNITS.get(v["quantity"], v["quantity"])})
             offset += v["size"]
+
+    # A robot without movable joints has nothing to compute: C99 has no empty struct, so the output
+    # struct gets one placeholder double (always 0; not in interface.json) that a step writes.
+    placeholder = not outputs
+    if placeholder:
+        outputs.append({"name": "none", "size": 1, "offset": 0, "quantity": "none", "joints": [],
+                        "placeholder": True,
+                        "doc": "placeholder, always 0: the robot has no movable joints, so no outputs"})
+        offset = 1
 
     def lv(name):
         if isinstance(name, dict):          # element of an array variable
@@ -367,6 +383,9 @@ def lower(ir):
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
         steps.append(step)
+    if placeholder:
+        steps.append({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
+                      "a": {"out": "out->none[0]"}})
 
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
@@ -381,9 +400,12 @@ def lower(ir):
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
         "trig_n": max(trig) + 1 if trig else 0,
         "trig_calls": _sincos_calls(trig),
-        "joints": ir["joints"],
+        # the model's own names go into C comments: no comment end, printable ASCII (JSON escapes)
+        "joints": [dict(j, label=_comment_text(j["name"])) for j in ir["joints"]],
         # The demo prints the last few outputs (e.g. the end effector for FPK).
         "demo_outputs": outputs[-3:],
+        # the demo's loop counters: i also runs over each output's values
+        "demo_vars": "int k, i;",
     })
 
 
@@ -481,7 +503,11 @@ def interface(ctx):
 def _interface(ctx):
     return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]], "nq": ctx["nq"], "nv": ctx["nv"],
             "joint_iris": [j["iri"] for j in ctx["joints"]],
+            # the C identifier of each joint (the header's), by the model's own name
+            "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
             "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
-                        for o in ctx["outputs"]],
-            "out_size": ctx["out_size"]}
+                        for o in ctx["outputs"] if not o.get("placeholder")],
+            "out_size": ctx["out_size"],
+            # accepted model problems (e.g. non-physical inertias), for a reviewer to see
+            "warnings": list(ctx["ir"].get("warnings", []))}

@@ -21,7 +21,7 @@ import numpy as np
 
 from kinlog import native, pipeline
 from kinlog.base import atomic
-from kinlog.base.errors import CallError, KinlogError, QueryError, ShapeError
+from kinlog.base.errors import CallError, KinlogError, KinlogWarning, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
 
 
@@ -40,6 +40,9 @@ class Solver:
         self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
         self.joints = list(self.interface["joints"])
         self.joint_iris = list(self.interface["joint_iris"])
+        # C identifiers of the joints (the header's), beside the model's own names in self.joints
+        self.c_names = dict(self.interface.get("c_names", {}))
+        self.warnings = list(self.interface.get("warnings", []))
         self.inputs = [i["name"] for i in self.interface["inputs"]]
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
@@ -153,7 +156,8 @@ def _digest(parts):
 
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True, floating_base=False, policies=None):
+               cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
+               validate=True):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -171,24 +175,32 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     policies: computational policies {name: value}, e.g. {"articulated_inertia": "cached"} (a split
         solver: solver.update(q=...) then solver(q=, qd=, tau=)), {"constraint_solve": "damped(1e-6)"};
         the names, values and defaults are in rules/policy_<name>.lp.
+    strict_inertia: refuse non-physical or degenerate inertias (translator/inertia.py) instead of
+        accepting them with a KinlogWarning each (the accepted ones are in solver.warnings).
+    validate: SHACL validation of the models (validate=False is the CLI's --no-validate: for imported
+        descriptions in bulk, where the importer's output is known to conform; the inertia policy and
+        the rules' own checks still run).
+    package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
+        ROS_PACKAGE_PATH); nothing is fetched.
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
     for m in models:
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
-    key_parts = [m.read_bytes() for m in models] + [str(query), json.dumps(outputs), str(robot), str(gravity),
-                                                    str(root), json.dumps(context_map, sort_keys=True, default=str),
-                                                    json.dumps(policies, sort_keys=True, default=str)]
-    if floating_base:
-        key_parts.append("floating-base")
+    # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
+    key_parts = [m.read_bytes() for m in models] + [str(m) for m in models] + [
+        str(query), json.dumps(outputs), str(robot), str(gravity), str(root),
+        json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
+        f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
+        json.dumps(package_path, sort_keys=True, default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
     key = _digest(key_parts)
     target = cache_dir("solvers") / key
     if cache and (target / "interface.json").exists():
-        return Solver(target)
+        return _warned(Solver(target))
     q = Path(str(query))
     named = q.suffix not in (".jsonld", ".json")
     if not named:
@@ -201,12 +213,14 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, floating_base, policies)
+                   outputs, gravity, floating_base, policies, {"package_path": package_path})
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
                               query=Path(str(query)).name.split(".")[0], context_map=context_map,
-                              policies=None if named else policies)
+                              policies=None if named else policies,
+                              strict_inertia=strict_inertia, recorded=work["warnings"], validate_models=validate,
+                              origins=pipeline.origins_of(models, model_files))
     tmp = atomic.private_dir(target)
     try:
         pipeline.write_outputs(syn, tmp / "entry")
@@ -216,16 +230,25 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     return Solver(target)
 
 
+def _warned(solver):
+    """A cached solver re-issues the warnings its synthesis gave (e.g. accepted inertias)."""
+    import warnings
+    for message in solver.warnings:
+        warnings.warn(KinlogWarning(message), stacklevel=3)
+    return solver
+
+
 def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
-            policies=None):
+            policies=None, options=None):
     """The generated input files of one synthesis (the imported model, the named query's file), made in
     a private directory and published as the cache entry `entry` (or the one another process made)."""
     if not solver and not pipeline.imported(models):
-        return {"models": models, "robot": robot, "query": None}       # nothing to generate
+        return {"models": models, "robot": robot, "query": None, "warnings": []}   # nothing to generate
     if not (entry / "done.json").exists():
         tmp = atomic.private_dir(entry)
         try:
-            files, name = pipeline.import_models(models, tmp / "model", robot)
+            recorded = []
+            files, name = pipeline.import_models(models, tmp / "model", robot, record=recorded, **(options or {}))
             if floating_base:       # the world is the root; the base's own frame is where root= pointed
                 if root is not None:
                     raise QueryError("root= and floating_base= do not go together: with a floating base the "
@@ -239,7 +262,7 @@ def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, f
                                              outputs=outputs, gravity=gravity, default_gravity=True,
                                              policies=policies)
             rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
-                   "query": _relative(query, tmp) if query else None}
+                   "query": _relative(query, tmp) if query else None, "warnings": recorded}
             (tmp / "done.json").write_text(json.dumps(rel))
             atomic.publish_entry(tmp, entry)
         except BaseException:
@@ -248,7 +271,7 @@ def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, f
     rel = json.loads((entry / "done.json").read_text())
     resolve = (lambda f: Path(f) if Path(f).is_absolute() else entry / f)
     return {"models": [resolve(f) for f in rel["models"]], "robot": rel["robot"],
-            "query": resolve(rel["query"]) if rel["query"] else None}
+            "query": resolve(rel["query"]) if rel["query"] else None, "warnings": rel.get("warnings", [])}
 
 
 def _relative(f, base):

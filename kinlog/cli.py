@@ -11,6 +11,17 @@ from kinlog.base.errors import KinlogError
 
 
 
+def parse_package_paths(entries):
+    """--package-path NAME=DIR entries as {name: dir}."""
+    out = {}
+    for e in entries or []:
+        name, sep, d = e.partition("=")
+        if not sep or not name or not d:
+            raise KinlogError(f"--package-path {e!r}: expected NAME=DIR")
+        out[name] = d
+    return out
+
+
 def _context_map(args):
     return list(args.context_map or [])
 
@@ -39,7 +50,9 @@ def cmd_synth(args):
     work = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.inputs.", dir=out_parent))
     try:
         cmap = parse_map_entries(_context_map(args))
-        models, robot = pipeline.import_models(args.models, work / "model", args.robot)
+        recorded = []
+        models, robot = pipeline.import_models(args.models, work / "model", args.robot,
+                                               package_path=parse_package_paths(args.package_path), record=recorded)
         query, named = args.query, not Path(args.query).suffix
         world = None
         if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
@@ -58,7 +71,9 @@ def cmd_synth(args):
         _progress(args, "synthesizing")
         syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
                                   context_map=cmap, validate_models=not args.no_validate,
-                                  policies=None if named else _policies(args))
+                                  policies=None if named else _policies(args),
+                                  strict_inertia=args.strict_inertia, recorded=recorded,
+                                  origins=pipeline.origins_of(args.models, models))
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
@@ -202,8 +217,9 @@ def parser():
                         help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
                              "also KINLOG_CONTEXT_MAP='P=D;P=D')")
 
-    s = add("synth", "synthesize a solver in C from a robot model (URDF or JSON-LD) and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files, or one URDF")
+    s = add("synth", "synthesize a solver in C from a robot model (URDF, xacro, MJCF or JSON-LD) and a query")
+    s.add_argument("models", nargs="+", metavar="MODEL",
+                   help="JSON-LD model files, or one .urdf, .xacro or MJCF .xml robot description")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
                    "rnea_derivatives aba_derivatives minv "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
@@ -222,6 +238,12 @@ def parser():
     s.add_argument("--policy", action="append", metavar="NAME=VALUE",
                    help="a computational policy, e.g. articulated_inertia=cached, constraint_solve=damped(1e-6) "
                         "(rules/policy_<name>.lp lists each one's values and default); repeatable")
+    s.add_argument("--strict-inertia", action="store_true",
+                   help="refuse non-physical or degenerate inertias (negative or zero principal moments, "
+                        "triangle inequality violated) instead of accepting each with a warning")
+    s.add_argument("--package-path", action="append", metavar="NAME=DIR",
+                   help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
+                        "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
     ctx(s)
     s.set_defaults(func=cmd_synth)
 

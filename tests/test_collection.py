@@ -1,0 +1,116 @@
+"""Every URDF of example-robot-data through kinlog's RNEA and ABA against Pinocchio's
+buildModelFromUrdf (fixed base), random states, 1e-9 relative (issue 15).
+
+Each file either matches, or is refused with the reason this test names and asserts:
+  - Pinocchio cannot load it either (kinlog must refuse it too, with a ModelError), or
+  - it has a floating or planar joint (EXPECTED_REFUSALS): fixed-base kinlog refuses those until the
+    floating-base work lands (then the entry goes and the file must match).
+SHACL validation is skipped (validate=False, the CLI's --no-validate): it is most of a cold synthesis
+(seconds to minutes per robot and query), the importer's output conforming is tested by
+tests/test_urdf_import.py, and what is compared here is the numbers; the inertia policy and the rules'
+checks still run. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2); solvers are cached by content
+(kinlog.synthesize), so a second run only loads libraries. The cold run took about TIME (see the
+report of issue 15); nothing here is timed.
+"""
+import os
+import warnings
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import pytest
+
+from kinlog.targets import example_robot_data
+
+try:
+    ROBOTS = example_robot_data()
+except FileNotFoundError:
+    ROBOTS = None
+TOL = 1e-9
+STATES = 4
+FLOATING = "type 'floating' is not supported"
+PLANAR = "type 'planar' is not supported"
+# file (relative to example-robot-data/robots) -> words the refusal must contain
+# (none today: the collection's two files that mention a floating joint, g1_29dof*, have it only in
+# an XML comment; Pinocchio and kinlog load them and match)
+EXPECTED_REFUSALS = {}
+
+
+def _files():
+    """Every URDF of the collection (KINLOG_SWEEP_ONLY=word,word: only paths containing one of them)."""
+    files = sorted(str(p.relative_to(ROBOTS)) for p in ROBOTS.rglob("*.urdf")) if ROBOTS else []
+    only = [w for w in os.environ.get("KINLOG_SWEEP_ONLY", "").split(",") if w]
+    return [f for f in files if any(w in f for w in only)] if only else files
+
+
+def _sweep_one(rel):
+    """(kind, detail) for one file: ('pinocchio', message) when Pinocchio cannot load it, then
+    ('refused', message) or ('compared', {'rnea': e, 'aba': e})."""
+    import pinocchio as pin
+    from kinlog.base.errors import KinlogError
+    from pin_oracle import max_rel_errors
+    path = ROBOTS / rel
+    try:
+        model = pin.buildModelFromUrdf(str(path))
+    except Exception as e:  # noqa: BLE001 - any Pinocchio failure is "cannot load"
+        model, pin_error = None, f"{type(e).__name__}: {e}"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            if model is None:
+                import kinlog
+                kinlog.synthesize(path, query="rnea", validate=False)
+                return ("pinocchio", pin_error, None)
+            return ("compared", max_rel_errors(path, states=STATES, model=model, validate=False), None)
+        except (KinlogError, OSError, ValueError) as e:
+            return ("refused", str(e), None if model is not None else pin_error)
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    if ROBOTS is None:
+        pytest.skip("example-robot-data is not installed")
+    jobs = int(os.environ.get("KINLOG_SWEEP_JOBS", "2"))
+    files = _files()
+    if jobs <= 1:
+        return dict(zip(files, map(_sweep_one, files)))
+    import multiprocessing
+    ctx = multiprocessing.get_context("spawn")        # no forked clingo / rdflib state
+    tests = str(Path(__file__).parent)
+    # each result is logged as it comes (KINLOG_CACHE/collection-sweep.log): a long cold run shows progress
+    from kinlog.base.paths import cache_dir
+    log = cache_dir("sweep") / "collection-sweep.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    t0, out = time.perf_counter(), {}
+    with ProcessPoolExecutor(jobs, mp_context=ctx, initializer=_init, initargs=(tests,)) as pool, \
+            open(log, "a") as f:
+        futures = {pool.submit(_sweep_one, rel): rel for rel in files}
+        for fut in as_completed(futures):
+            out[futures[fut]] = fut.result()
+            kind, detail, _pin = out[futures[fut]]
+            f.write(f"{time.perf_counter() - t0:8.1f} s  {futures[fut]}: {kind} {str(detail)[:200]}\n")
+            f.flush()
+    return out
+
+
+def _init(tests):
+    import sys
+    sys.path.insert(0, tests)
+
+
+@pytest.mark.parametrize("rel", _files() or ["(example-robot-data absent)"])
+def test_collection_file(sweep, rel):
+    kind, detail, pin_error = sweep[rel]
+    if rel in EXPECTED_REFUSALS:
+        assert kind == "refused" and EXPECTED_REFUSALS[rel] in detail, (kind, detail)
+        return
+    if kind == "refused" and pin_error is not None:
+        return                          # Pinocchio cannot load it either: refused by both
+    assert kind != "pinocchio", f"{rel}: Pinocchio refuses it ({detail}) but kinlog accepted it"
+    assert kind == "compared", f"{rel}: refused without an expected reason: {detail}"
+    assert detail["rnea"] < TOL and detail["aba"] < TOL, f"{rel}: {detail}"
+
+
+def test_expected_refusals_exist(sweep):
+    """The expected-refusal list names real files of the collection (no stale entries)."""
+    assert set(EXPECTED_REFUSALS) <= set(sweep)
