@@ -109,6 +109,24 @@ def _quantity_index(model):
     return {v: (q, size) for v, q, size in model.get("var")}
 
 
+def _depth_first_key(joint_seg, model):
+    """A sort key of joints for a depth-first (pre-order) traversal of the segment tree, the children of
+    a segment by the model's own joint name, then IRI."""
+    parent = {r: rp for r, rp in model.get("seg_parent")}
+    joint_of_seg = {r: j for j, (r, _d) in joint_seg.items()}
+    own = own_names(list(joint_seg))
+    children = {}
+    for r, j in joint_of_seg.items():
+        children.setdefault(parent.get(r), []).append((own[j], str(j), r))
+    roots = [r for r in set(parent.values()) | {None} if r not in joint_of_seg]
+    rank, stack = {}, [x for r in roots for x in sorted(children.get(r, []), reverse=True)]
+    while stack:                            # iterative: chains may be thousands of segments deep
+        _name, _iri, r = stack.pop()
+        rank[joint_of_seg[r]] = len(rank)
+        stack += sorted(children.get(r, []), reverse=True)
+    return lambda j: rank[j]
+
+
 def build_ir(model, fb, robot, query):
     """The IR of the needed closures; raises on model errors the rules derived."""
     # The most basic problem first: a bad joint explains a split body or a disconnected frame.
@@ -141,10 +159,12 @@ def build_ir(model, fb, robot, query):
     constants = {v: k for v, k in model.get("constant")}
     qty = _quantity_index(model)
 
-    # Joints in a stable order: by segment depth, then name.
+    # Joints in Pinocchio's order, so that joint vectors pass between the two unchanged: depth first from
+    # the root, the children of a segment by joint name (as Pinocchio's URDF reader visits them). The key
+    # of a joint is the path of joint names from the root to it; sorting the paths is that traversal.
     seg_depth = {r: d for r, d in model.get("seg_depth")}
     joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
-    joints = sorted(joint_seg, key=lambda j: (seg_depth[joint_seg[j][0]], term_name(j), j))
+    joints = sorted(joint_seg, key=_depth_first_key(joint_seg, model))
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
     joint_index = {j: i for i, j in enumerate(joints)}
