@@ -393,9 +393,9 @@ def test_api_call_errors(panda_rnea):
     s = panda_rnea
     with pytest.raises(KinlogError, match="needs input qdd"):
         s(q=np.zeros(9), qd=np.zeros(9))
-    with pytest.raises(KinlogError, match="qd has 8 values, expected 9"):
+    with pytest.raises(KinlogError, match=r"qd has shape \(8,\), expected \(9,\) or \(N, 9\)"):
         s(q=np.zeros(9), qd=np.zeros(8), qdd=np.zeros(9))
-    with pytest.raises(KinlogError, match="not tau"):
+    with pytest.raises(KinlogError, match="not 'tau'"):
         s(q=np.zeros(9), qd=np.zeros(9), qdd=np.zeros(9), tau=np.zeros(9))
 
 
