@@ -6,7 +6,7 @@ derivations the rules made (static_offset, segment_inertia, constant).
 """
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, term_name
+from kinlog.codegen.names import Namer, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
 
@@ -85,7 +85,8 @@ class ConstantFolder:
             point = la.add(pw, la.matvec(Rps, la.vec(self.fb.numbers[yc]["p"])))   # the "about" point in R
             hp = la.matvec(Rs, la.vec(n["h"]))                                      # first moment about it
             Ip = la.matmul(la.matmul(Rs, Ic), la.transpose(Rs))
-            cp = la.scale(1.0 / mass, hp)                                            # COM relative to the point
+            # COM relative to the point (a massless inertia: rotational only, about its point)
+            cp = la.scale(1.0 / mass, hp) if mass != 0.0 else [0.0, 0.0, 0.0]
             Icom = la.madd(Ip, la.parallel_axis(cp, mass), -1.0)
             c = la.add(point, cp)
             I = la.madd(I, la.madd(Icom, la.parallel_axis(c, mass)))
@@ -106,6 +107,24 @@ class ConstantFolder:
 
 def _quantity_index(model):
     return {v: (q, size) for v, q, size in model.get("var")}
+
+
+def _depth_first_key(joint_seg, model):
+    """A sort key of joints for a depth-first (pre-order) traversal of the segment tree, the children of
+    a segment by the model's own joint name, then IRI."""
+    parent = {r: rp for r, rp in model.get("seg_parent")}
+    joint_of_seg = {r: j for j, (r, _d) in joint_seg.items()}
+    own = own_names(list(joint_seg))
+    children = {}
+    for r, j in joint_of_seg.items():
+        children.setdefault(parent.get(r), []).append((own[j], str(j), r))
+    roots = [r for r in set(parent.values()) | {None} if r not in joint_of_seg]
+    rank, stack = {}, [x for r in roots for x in sorted(children.get(r, []), reverse=True)]
+    while stack:                            # iterative: chains may be thousands of segments deep
+        _name, _iri, r = stack.pop()
+        rank[joint_of_seg[r]] = len(rank)
+        stack += sorted(children.get(r, []), reverse=True)
+    return lambda j: rank[j]
 
 
 def build_ir(model, fb, robot, query):
@@ -140,10 +159,12 @@ def build_ir(model, fb, robot, query):
     constants = {v: k for v, k in model.get("constant")}
     qty = _quantity_index(model)
 
-    # Joints in a stable order: by segment depth, then name.
+    # Joints in Pinocchio's order, so that joint vectors pass between the two unchanged: depth first from
+    # the root, the children of a segment by joint name (as Pinocchio's URDF reader visits them). The key
+    # of a joint is the path of joint names from the root to it; sorting the paths is that traversal.
     seg_depth = {r: d for r, d in model.get("seg_depth")}
     joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
-    joints = sorted(joint_seg, key=lambda j: (seg_depth[joint_seg[j][0]], term_name(j), j))
+    joints = sorted(joint_seg, key=_depth_first_key(joint_seg, model))
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
     joint_index = {j: i for i, j in enumerate(joints)}
@@ -173,6 +194,7 @@ def build_ir(model, fb, robot, query):
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
+    own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
 
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
@@ -191,7 +213,7 @@ def build_ir(model, fb, robot, query):
         entry = {"quantity": str(q), "size": size, "role": role, "term": term_text(v),
                  "derived_from": atom_text("var", (v, Sym(q), size))}
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
-            entry["joint"] = namer[v.args[0]]
+            entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
         if str(q) in MATRIX_QUANTITIES:
@@ -242,8 +264,8 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": namer[j], "iri": j, "kind": kind.get(j), "index": i, "nq": dof.get(j, (1, 1))[0],
-                    "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
+        "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
+                    "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,

@@ -19,7 +19,9 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                 and its coordinate rob:link/L/inertia-coord, seen by the ROOT frame: a rotated
                 inertial frame (<inertial><origin rpy>) is applied to the inertia tensor,
                 I_link = R I R^T, so no inertial frame appears in the output.  Links without an
-                inertial or with mass 0 get no COM/inertia (massless, as in Pinocchio).
+                inertial, or with mass 0 and no rotational inertia, get no COM/inertia; a link with
+                mass 0 but a rotational inertia keeps it (as Pinocchio does, which merges it into
+                the parent through fixed joints); translator/inertia.py reports it.
   joint J (P -> C)
                 frame rob:link/P/joint/J on body P, its pose rob:link/P/joint/J/pose w.r.t.
                 rob:link/P/root with coordinate .../pose-coord = the URDF <origin> (xyz, rpy);
@@ -34,7 +36,9 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                              the vector belongs to; the unit axis, normalised from the URDF);
                 limits kl:lower-limit, kl:upper-limit (not for continuous), kl:velocity-limit,
                 kl:effort-limit; <mimic> -> kl:mimics rob:joint/M, kl:mimic-multiplier,
-                kl:mimic-offset (information only: the joint stays independent).
+                kl:mimic-offset (information only: the joint stays independent, as Pinocchio's
+                buildModelFromUrdf(..., mimic=False)); a <mimic> naming no movable joint of the
+                robot is dropped with a KinlogWarning naming it.
                 fixed -> no joint: rob:joint/J/pose, the identity pose of rob:link/C/root w.r.t.
                 rob:link/P/joint/J (frames of two bodies: a rigid connection).
                 floating -> kl:FreeFlyerJoint between the same attachments, with the same origin
@@ -81,6 +85,15 @@ CTX = "https://w3id.org/kinlog/metamodels/"
 GRAVITY = [0.0, 0.0, 9.81]
 SOLVERS = [("fpk", "FPK"), ("fvk", "FVK"), ("fak", "FAK"), ("rnea", "RNEA"), ("aba", "ABA")]
 PRINCIPAL = {(1.0, 0.0, 0.0): "x", (0.0, 1.0, 0.0): "y", (0.0, 0.0, 1.0): "z"}
+
+
+def _warn(message):
+    import warnings
+    try:
+        from kinlog.base.errors import KinlogWarning as category
+    except Exception:  # pragma: no cover
+        category = UserWarning
+    warnings.warn(category(message), stacklevel=4)
 
 
 def _enc(name: str) -> str:
@@ -235,7 +248,10 @@ def _parse(path: Path, base_iri: str | None):
     names = {j["name"]: j for j in joints}
     for j in joints:
         if "mimic" in j and (j["mimic"][0] not in names or names[j["mimic"][0]]["type"] == "fixed"):
-            raise rd.err("joint", j["name"], f"mimics joint '{j['mimic'][0]}', which is not a movable joint")
+            # the joints are independent anyway: a dangling reference loses nothing, but say so
+            _warn(str(rd.err("joint", j["name"], f"<mimic> names joint '{j['mimic'][0]}', which is not a "
+                             "movable joint of the robot; the reference is dropped (the joint is independent)")))
+            del j["mimic"]
     parent_of = {}
     for j in joints:
         if j["child"] in parent_of:
@@ -259,8 +275,10 @@ def _parse(path: Path, base_iri: str | None):
     return name, base, links, joints, roots[0]
 
 
-def _build(name, base, links, joints, root_link):
-    """The JSON-LD documents: {relative file name: document}."""
+def _build(name, base, links, joints, root_link, base_acceleration=None):
+    """The JSON-LD documents: {relative file name: document}. (translator/mjcf.py builds through this
+    too: a joint may give its origin's rotation as "R" instead of "rpy", and "params", extra joint
+    properties; base_acceleration replaces the default [0, 0, 9.81].)"""
     graph = []
     simplices = {ln: [] for ln in links}
     L = {ln: f"rob:link/{_enc(ln)}" for ln in links}
@@ -291,7 +309,7 @@ def _build(name, base, links, joints, root_link):
         root_frames[ln] = frame(ln, L[ln] + "/root")
     for ln, link in links.items():
         inert = link["inertial"]
-        if inert is None or inert[2] == 0.0:
+        if inert is None or (inert[2] == 0.0 and not any(inert[3].values())):
             continue
         xyz, rpy, mass, v = inert
         I = [[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]], [v["ixz"], v["iyz"], v["izz"]]]
@@ -320,7 +338,7 @@ def _build(name, base, links, joints, root_link):
         P, C, J = j["parent"], j["child"], f"rob:joint/{_enc(j['name'])}"
         jf = f"{L[P]}/joint/{_enc(j['name'])}"
         pf = frame(P, jf)
-        pose(jf, L[P] + "/root", jf + "/pose", _rpy_matrix(*j["rpy"]), j["xyz"])
+        pose(jf, L[P] + "/root", jf + "/pose", j["R"] if "R" in j else _rpy_matrix(*j["rpy"]), j["xyz"])
         cf = L[C] + "/root"
         if j["type"] == "fixed":
             pose(cf, jf, J + "/pose", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0])
@@ -347,6 +365,7 @@ def _build(name, base, links, joints, root_link):
         props = {"between-attachments": [jf, cf], "common-axis": J + "/common-axis",
                  "origin-offset": J + "/offset"}
         props.update(j["limits"])
+        props.update(j.get("params", {}))
         if j["type"] == "continuous":
             props["continuous"] = True
         if "mimic" in j:
@@ -364,7 +383,7 @@ def _build(name, base, links, joints, root_link):
     node(None, acc, ["AccelerationTwistCoordinate", "AngularAccelerationVectorXYZ",
                      "LinearAccelerationVectorXYZ"], **{
         "as-seen-by": root_frame, "angular-acceleration": [0.0, 0.0, 0.0],
-        "linear-acceleration": list(GRAVITY)})
+        "linear-acceleration": [_clean(float(a)) for a in (base_acceleration or GRAVITY)]})
     if joint_iris:
         node(None, "rob:chain", "KinematicChain", joints=joint_iris)
 
@@ -402,8 +421,12 @@ def dumps(doc) -> str:
 
 def import_urdf(path, out_dir, base_iri=None) -> list[Path]:
     """Translate the URDF at `path`; write the JSON-LD files under `out_dir`; return their paths."""
-    path, out_dir = Path(path), Path(out_dir)
-    docs = _build(*_parse(path, base_iri))
+    return write_docs(_build(*_parse(path, base_iri)), out_dir)
+
+
+def write_docs(docs, out_dir) -> list[Path]:
+    """Write the documents of _build under out_dir (whole, or not at all); return their paths."""
+    out_dir = Path(out_dir)
     texts = {rel: dumps(doc) for rel, doc in docs.items()}
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     if not out_dir.exists():
