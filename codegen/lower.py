@@ -271,7 +271,7 @@ def lower(ir):
             return f"out->{name}"
         if v["role"] == "input":
             return name
-        if v["role"] == "constant" and v["size"] == 1:     # a scalar constant (qdd = 0 of nle): its value
+        if v["role"] == "constant" and v["size"] == 1 and "index" in v:   # a joint's scalar (qdd = 0 of nle)
             return f"({_fmt(v['init'][0])})"
         if v["role"] == "constant":
             return f"K_{name}"
