@@ -78,7 +78,7 @@ def test_interface_sizes(robot):
             if k in sizes:
                 assert sizes[k] == model.nv
     header = (solvers["rnea"].directory / f"{solvers['rnea'].name}.h").read_text()
-    assert "JointModelFreeFlyer" in header and "normalised" in header and "root_joint (free flyer)" in header
+    assert "JointModelFreeFlyer" in header and "normalised" in header and "root_joint (free flyer; C identifier root_joint)" in header
 
 
 def test_rnea(robot):
