@@ -162,7 +162,6 @@ def build_ir(model, fb, robot, query):
     # Joints in Pinocchio's order, so that joint vectors pass between the two unchanged: depth first from
     # the root, the children of a segment by joint name (as Pinocchio's URDF reader visits them). The key
     # of a joint is the path of joint names from the root to it; sorting the paths is that traversal.
-    seg_depth = {r: d for r, d in model.get("seg_depth")}
     joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
     joints = sorted(joint_seg, key=_depth_first_key(joint_seg, model))
     kind = {j: str(k) for j, k in model.get("joint_kind")}

@@ -5,7 +5,6 @@ Everything the templates print is decided here, so the templates stay free of lo
 import re
 
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
-from kinlog.codegen.ir import MATRIX_QUANTITIES
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}

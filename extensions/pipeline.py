@@ -5,10 +5,7 @@ IR (kinlog's build_ir, then the extension parameters folded into constants) -> C
 kinlog.pipeline.synthesize does the work; this module supplies the extension's facts, rules and
 constant folding through its hooks.
 """
-from pathlib import Path
-
 from kinlog.base.paths import PACKAGE
-
 from kinlog.datalog import engine
 from kinlog.datalog.engine import term_text
 from kinlog.extensions.model import add_extension_facts
