@@ -360,11 +360,13 @@ def test_catches_bad_rotation_and_bad_query():
     assert "https://w3id.org/kinlog/queries/kinova-gen3/fpk-ee" in focus, text
 
 
-def test_point_mass_is_only_a_warning():
+def test_point_mass_conforms_to_the_shapes():
+    """A point mass (zero rotational inertia) is not the shapes' business: the inertia policy
+    (translator/inertia.py, tests/test_import_fidelity.py) accepts it with a warning, or refuses it
+    under strict mode, because SHACL cannot compute principal moments."""
     def f(by_id, docs):
         c = by_id["rob:link7-rbi-com-coord"]
         for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz"):
             c[k] = 0.0
     conforms, results, text = validate(mutate(f))
-    assert [r["severity"].rsplit("#", 1)[1] for r in results] == ["Warning"], text
-    assert KL_BASE + "link7-rbi-com-coord" in results[0]["messages"][0]
+    assert conforms and results == [], text
