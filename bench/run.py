@@ -503,19 +503,24 @@ def _importtime(text):
     return dict(sorted(tops.items(), key=lambda kv: -kv[1])[:8])
 
 
+def _fresh_tree(folder, n):
+    """An empty OUT/<folder>/n<N>/ holding a random N-joint tree URDF (bench/gentree.py, seed N)."""
+    sys.path.insert(0, str(BENCH))
+    from gentree import write_tree_urdf
+    d = OUT / folder / f"n{n}"
+    if d.exists():
+        shutil.rmtree(d)
+    d.mkdir(parents=True)
+    return d, write_tree_urdf(d / f"tree{n}.urdf", n, seed=n)
+
+
 def bench_synth_trees(sizes, validate_upto):
     """Each size in fresh processes sharing one fresh KINLOG_CACHE: RNEA cold (nothing cached), then ABA
     (another query: the robot file's RDF cached, translator/cache.py), then RNEA again (facts cached)."""
-    sys.path.insert(0, str(BENCH))
-    from gentree import write_tree_urdf
     from kinlog.translator.urdf import import_urdf
     rows = []
     for n in sizes:
-        d = OUT / "trees" / f"n{n}"
-        if d.exists():
-            shutil.rmtree(d)
-        d.mkdir(parents=True)
-        urdf = write_tree_urdf(d / f"tree{n}.urdf", n, seed=n)
+        d, urdf = _fresh_tree("trees", n)
         t0 = time.perf_counter()
         files = import_urdf(urdf, d / "model")
         t_import = time.perf_counter() - t0
@@ -568,15 +573,9 @@ def bench_validated_trees(sizes):
     file in another fresh process sharing that cache (the robot's RDF and validation cached). Each child
     reports its wall-clock and CPU time, the time inside SHACL validation and inside the C compiler, and
     its peak memory (ru_maxrss)."""
-    sys.path.insert(0, str(BENCH))
-    from gentree import write_tree_urdf
     rows = []
     for n in sizes:
-        d = OUT / "vtrees" / f"n{n}"
-        if d.exists():
-            shutil.rmtree(d)
-        d.mkdir(parents=True)
-        urdf = write_tree_urdf(d / f"tree{n}.urdf", n, seed=n)
+        d, urdf = _fresh_tree("vtrees", n)
         row = {"n": n}
         with tempfile.TemporaryDirectory() as cache:
             env = dict(os.environ, KINLOG_CACHE=cache)
