@@ -25,7 +25,7 @@
 #endif
 
 struct Inputs {
-    int n = 0, nk = 0, nq = 0, nv = 0;
+    int n = 0, nkq = 0, nk = 0, nq = 0, nv = 0;   // nkq, nk: kinlog's q and v sizes
     std::vector<double> kq, kqd, kqdd, pq, pv, pa;   // kinlog order (nk per state) / Pinocchio order
 };
 
@@ -33,11 +33,11 @@ static Inputs read_inputs(const char* path)
 {
     Inputs in;
     std::ifstream f(path, std::ios::binary);
-    int32_t h[4];
+    int32_t h[5];
     f.read((char*)h, sizeof h);
-    in.n = h[0]; in.nk = h[1]; in.nq = h[2]; in.nv = h[3];
+    in.n = h[0]; in.nkq = h[1]; in.nk = h[2]; in.nq = h[3]; in.nv = h[4];
     auto rd = [&](std::vector<double>& v, size_t k) { v.resize(k); f.read((char*)v.data(), k * sizeof(double)); };
-    rd(in.kq, (size_t)in.n * in.nk); rd(in.kqd, (size_t)in.n * in.nk); rd(in.kqdd, (size_t)in.n * in.nk);
+    rd(in.kq, (size_t)in.n * in.nkq); rd(in.kqd, (size_t)in.n * in.nk); rd(in.kqdd, (size_t)in.n * in.nk);
     rd(in.pq, (size_t)in.n * in.nq); rd(in.pv, (size_t)in.n * in.nv); rd(in.pa, (size_t)in.n * in.nv);
     if (!f) { std::fprintf(stderr, "bench: truncated %s\n", path); std::exit(2); }
     return in;
@@ -47,7 +47,7 @@ static Inputs read_inputs(const char* path)
 // but the generated function lives in its own object, just like pin_call).
 __attribute__((noinline)) static void call_kinlog(const Inputs& in, int i, kl_out* out)
 {
-    kl_call(&in.kq[(size_t)i * in.nk], &in.kqd[(size_t)i * in.nk], &in.kqdd[(size_t)i * in.nk], out);
+    kl_call(&in.kq[(size_t)i * in.nkq], &in.kqd[(size_t)i * in.nk], &in.kqdd[(size_t)i * in.nk], out);
 }
 
 static inline void call_pin(PinSide* p, const Inputs& in, int i)

@@ -37,6 +37,7 @@ inline pinocchio::JointModel make_joint(const std::string& t, const Eigen::Vecto
     if (t == "JointModelRUBX") return JointModelRUBX();
     if (t == "JointModelRUBY") return JointModelRUBY();
     if (t == "JointModelRUBZ") return JointModelRUBZ();
+    if (t == "JointModelFreeFlyer") return JointModelFreeFlyer();
     if (t == "JointModelRevoluteUnaligned") return JointModelRevoluteUnaligned(ax);
     if (t == "JointModelPrismaticUnaligned") return JointModelPrismaticUnaligned(ax);
     if (t == "JointModelRevoluteUnboundedUnaligned") return JointModelRevoluteUnboundedUnaligned(ax);

@@ -39,6 +39,8 @@ TARGETS = [
     ("gen3-aba", "ABA 7-DoF (Gen3) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("gen3-crba", "CRBA 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
+    ("talos-ff-rnea", "RNEA Talos, free-flyer base <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
+    ("talos-ff-aba", "ABA Talos, free-flyer base <= 0.6x Pinocchio (issue 16)", 0.6, "ratio"),
     ("gen3-jacobian", "Jacobian of one frame, world, 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
     ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
     ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
@@ -131,6 +133,8 @@ def _pin_model(case):
     import pinocchio as pin
     if case["robot"] == "gen3":
         return pin.buildModelFromUrdf(str(ROOT / "tests" / "data" / "gen3.urdf"))
+    if case.get("floating"):
+        return pin.buildModelFromUrdf(str(_urdf(case["urdf"])), pin.JointModelFreeFlyer())
     model = pin.buildModelFromUrdf(str(_urdf(case["urdf"])))
     if case.get("lock"):
         ids = [model.getJointId(j) for j in case["lock"]]
@@ -152,6 +156,11 @@ def _kinlog_models(case, work):
         shutil.rmtree(mdir)
     files = import_urdf(urdf, mdir)
     models = [f for f in files if "queries" not in f.parts]
+    if case.get("floating"):        # what `make <robot>-ff-<query>` does: a free flyer from the world
+        from kinlog import pipeline
+        models, world = pipeline.add_floating_base(models, work / "floating")
+        return models, pipeline.named_query(work / "floating" / f"ff-{case['query']}.jsonld", case["query"], models,
+                                            root=world, gravity=(0.0, 0.0, -9.81))
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
     return models, queries[case["query"]]
 
@@ -177,6 +186,10 @@ CASES = [
      "what": "Panda full (9 joints incl. fingers) RNEA"},
     {"name": "talos-rnea", "robot": "talos", "urdf": "talos", "query": "rnea", "kind": "RNEA",
      "what": "Talos full v2 (44 joints) RNEA"},
+    {"name": "talos-ff-rnea", "robot": "talos", "urdf": "talos", "query": "rnea", "kind": "RNEA", "floating": True,
+     "what": "Talos full v2, free-flyer base (44 joints + 6) RNEA"},
+    {"name": "talos-ff-aba", "robot": "talos", "urdf": "talos", "query": "aba", "kind": "ABA", "floating": True,
+     "what": "Talos full v2, free-flyer base (44 joints + 6) ABA"},
     {"name": "gen3-crba", "robot": "gen3", "query": "crba", "kind": "CRBA", "what": "Gen3 CRBA vs crba (M full)"},
     {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
      "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
@@ -242,8 +255,11 @@ def prepare_case(case):
     pin_names = [model.names[j] for j in range(1, model.njoints)]
     if sorted(pin_names) != sorted(itf["joints"]):
         raise SkipCase(f"joints differ: kinlog {itf['joints']} vs Pinocchio {pin_names}")
-    perm = [itf["joints"].index(model.names[j]) for j in range(1, model.njoints)
-            for _ in range(model.joints[j].nv)]
+    # velocity entry of Pinocchio's v -> kinlog's (each joint's nv entries; equal orders give the identity)
+    nv_of = {model.names[j]: model.joints[j].nv for j in range(1, model.njoints)}
+    kv = np.cumsum([0] + [nv_of[n] for n in itf["joints"]])
+    perm = [int(kv[itf["joints"].index(model.names[j])]) + k for j in range(1, model.njoints)
+            for k in range(model.joints[j].nv)]
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
             "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5", "#define KIND_CRBA 6", "#define KIND_JAC 7",
@@ -275,19 +291,26 @@ def prepare_case(case):
 
     # identical random states for both sides (kinlog joint order / Pinocchio's q, v order)
     rng = np.random.default_rng(8)
-    nk = len(itf["joints"])
-    kq, kqd, kqdd = (rng.uniform(-np.pi, np.pi, (N_STATES, nk)), rng.uniform(-2, 2, (N_STATES, nk)),
-                     rng.uniform(-5, 5, (N_STATES, nk)))
-    pq = np.empty((N_STATES, model.nq))
-    for j in range(1, model.njoints):
-        jm, x = model.joints[j], kq[:, itf["joints"].index(model.names[j])]
-        if jm.nq == 2:
-            pq[:, jm.idx_q], pq[:, jm.idx_q + 1] = np.cos(x), np.sin(x)
-        else:
-            pq[:, jm.idx_q] = x
+    nk, nkq = itf.get("nv", len(itf["joints"])), itf.get("nq", len(itf["joints"]))
+    kqd, kqdd = rng.uniform(-2, 2, (N_STATES, nk)), rng.uniform(-5, 5, (N_STATES, nk))
+    if case.get("floating"):     # kinlog's q is Pinocchio's free-flyer q: [x y z, qx qy qz qw, joints]
+        kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
+        kq[:, 3:7] /= np.linalg.norm(kq[:, 3:7], axis=1, keepdims=True)
+        if perm != list(range(nk)):
+            raise SkipCase("floating-base case needs kinlog's joint order to be Pinocchio's")
+        pq = kq.copy()
+    else:
+        kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
+        pq = np.empty((N_STATES, model.nq))
+        for j in range(1, model.njoints):
+            jm, x = model.joints[j], kq[:, itf["joints"].index(model.names[j])]
+            if jm.nq == 2:
+                pq[:, jm.idx_q], pq[:, jm.idx_q + 1] = np.cos(x), np.sin(x)
+            else:
+                pq[:, jm.idx_q] = x
     pv, pa = kqd[:, perm], kqdd[:, perm]
     with open(d / "inputs.bin", "wb") as f:
-        f.write(np.array([N_STATES, nk, model.nq, model.nv], dtype=np.int32).tobytes())
+        f.write(np.array([N_STATES, nkq, nk, model.nq, model.nv], dtype=np.int32).tobytes())
         for a in (kq, kqd, kqdd, pq, pv, pa):
             f.write(np.ascontiguousarray(a, dtype=np.float64).tobytes())
     case["fn"], case["nj"], case["closures"] = itf["function"], nk, len(syn.ir["schedule"])
