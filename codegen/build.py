@@ -8,6 +8,7 @@ import functools
 import os
 import re
 import subprocess
+import tempfile
 from pathlib import Path
 
 from kinlog.base.errors import BuildError
@@ -86,6 +87,20 @@ def compile_shared(c_file, out_so, extra_flags=()):
     _run([CC, *CFLAGS, *extra_flags, "-shared", f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}",
           str(c_file), *srcs, "-o", str(out_so), *libs])
     return Path(out_so)
+
+
+def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
+    """The solver's shared library and its demo program from one compile of the solver: the object is
+    linked into both (the demo stands alone, with no run-time path to the library). Compiling the
+    solver twice was half the C time of a synthesis."""
+    srcs, libs = _link_inputs([c_file])
+    inc = [f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}"]
+    with tempfile.TemporaryDirectory(dir=Path(out_so).parent) as tmp:
+        obj = Path(tmp) / (Path(c_file).stem + ".o")
+        _run([CC, *CFLAGS, *extra_flags, *inc, "-c", str(c_file), "-o", str(obj)])
+        _run([CC, *CFLAGS, *extra_flags, "-shared", str(obj), *srcs, "-o", str(out_so), *libs])
+        _run([CC, *CFLAGS, *extra_flags, *inc, str(demo_c), str(obj), *srcs, "-o", str(out_exe), *libs])
+    return Path(out_so), Path(out_exe)
 
 
 def compile_program(sources, out_exe, extra_flags=()):

@@ -218,7 +218,11 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
-    work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
+    model_key = _digest([m.read_bytes() for m in models] + [str(m) for m in models] + [
+        str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
+                                                                                     default=str)]
+        + [p.read_bytes() for p in toolchain_files()])
+    work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
                    outputs, gravity, floating_base, policies, {"package_path": package_path},
                    frames, reference)
     model_files, robot = work["models"], work["robot"]
@@ -245,40 +249,70 @@ def _warned(solver):
     return solver
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
+def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
             policies=None, options=None, frames=None, reference=None):
-    """The generated input files of one synthesis (the imported model, the named query's file), made in
-    a private directory and published as the cache entry `entry` (or the one another process made)."""
+    """The generated input files of one synthesis, each a cache entry of its own (cache/inputs), made in
+    a private directory and published whole (or the one another process made is used):
+      import-<model_key>  the imported model (URDF, xacro, MJCF);
+      ff-<model_key>      the free flyer added to it (floating_base);
+      query-<key>         the named query's file.
+    The model entries are keyed by the model alone, so every query on a robot reads the same files: their
+    RDF, validation and facts are cached by content and path (translator/cache.py), and a query built
+    after the model is published loads the model from where the synthesis will load it again."""
     if not solver and not pipeline.imported(models):
         return {"models": models, "robot": robot, "query": None, "warnings": []}   # nothing to generate
-    if not (entry / "done.json").exists():
-        tmp = atomic.private_dir(entry)
-        try:
+    inputs = cache_dir("inputs")
+    model = {"models": [str(m) for m in models], "robot": robot, "root": None, "warnings": []}
+    if pipeline.imported(models):
+        def build_import(tmp):
             recorded = []
             files, name = pipeline.import_models(models, tmp / "model", robot, record=recorded, **(options or {}))
-            if floating_base:       # the world is the root; the base's own frame is where root= pointed
-                if root is not None:
-                    raise QueryError("root= and floating_base= do not go together: with a floating base the "
-                                     "query's root is the world frame")
-                files, root = pipeline.add_floating_base(files, tmp / "model", context_map)
-                if gravity is None and solver in pipeline.DYNAMICS:   # kinematics has no gravity
-                    gravity = (0.0, 0.0, -9.81)
-            query = None
-            if solver:
-                query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
-                                             outputs=outputs, gravity=gravity, default_gravity=True,
-                                             policies=policies, frames=frames, reference=reference)
-            rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
-                   "query": _relative(query, tmp) if query else None, "warnings": recorded}
+            return {"models": [str(f) for f in files], "robot": name, "root": None, "warnings": recorded}
+        model = _entry(inputs / f"import-{model_key}", build_import)
+    if floating_base:       # the world is the root; the base's own frame is where root= pointed
+        if root is not None:
+            raise QueryError("root= and floating_base= do not go together: with a floating base the "
+                             "query's root is the world frame")
+
+        def build_floating(tmp):
+            files, world = pipeline.add_floating_base(model["models"], tmp, context_map)
+            return dict(model, models=[str(f) for f in files], root=world)
+        model = _entry(inputs / f"ff-{model_key}", build_floating)
+        root = model["root"]
+        if gravity is None and solver in pipeline.DYNAMICS:   # kinematics has no gravity
+            gravity = (0.0, 0.0, -9.81)
+    files = [Path(f) for f in model["models"]]
+    work = {"models": files, "robot": model["robot"], "query": None, "warnings": model["warnings"]}
+    if solver:
+        def build_query(tmp):
+            query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
+                                         outputs=outputs, gravity=gravity, default_gravity=True,
+                                         policies=policies, frames=frames, reference=reference)
+            return {"query": str(query)}
+        work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
+    return work
+
+
+def _entry(entry, build):
+    """The record of the cache entry `entry`, building it first with build(private dir) -> record when no
+    one has. Paths in the record that lie in the private directory are stored relative to it and read
+    back under `entry`, where the directory is published."""
+    done = entry / "done.json"
+    if not done.exists():
+        tmp = atomic.private_dir(entry)
+        try:
+            record = build(tmp)
+            rel = {k: ([_relative(f, tmp) for f in v] if k == "models" else _relative(v, tmp) if k == "query"
+                       else v) for k, v in record.items()}
             (tmp / "done.json").write_text(json.dumps(rel))
             atomic.publish_entry(tmp, entry)
         except BaseException:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
-    rel = json.loads((entry / "done.json").read_text())
-    resolve = (lambda f: Path(f) if Path(f).is_absolute() else entry / f)
-    return {"models": [resolve(f) for f in rel["models"]], "robot": rel["robot"],
-            "query": resolve(rel["query"]) if rel["query"] else None, "warnings": rel.get("warnings", [])}
+    rel = json.loads(done.read_text())
+    resolve = (lambda f: str(Path(f) if Path(f).is_absolute() else entry / f))
+    return {k: ([resolve(f) for f in v] if k == "models" else resolve(v) if k == "query" else v)
+            for k, v in rel.items()}
 
 
 def _relative(f, base):
