@@ -290,6 +290,9 @@ def _element(namer, v, idx_v, nv):
         off = idx_v[idx.args[0]] * nv + idx_v[idx.args[1]]
     elif isinstance(idx, Fn) and idx.name == "col":
         off = idx_v[idx.args[0]]
+    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, K's W columns
+        w = idx.args[2]                                           # of an nv x W nv matrix (regressor.lp)
+        off = idx_v[idx.args[0]] * w * nv + w * idx_v[idx.args[1]]
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
@@ -409,6 +412,7 @@ MESSAGES = {
     "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
     "conflicting_policy": "policy {d} is given two different values",
     "split_write": "is written both at the update and at the solve of a split solver",
+    "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

@@ -27,6 +27,10 @@ UNITS = {
                 "column i per unit qd[i]",
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
+    "torque_regressor": "Y(q, qd, qdd), nv x 10 nv row-major, tau = Y pi: row i is qd[i]'s joint, columns "
+                        "10 k .. 10 k + 9 the inertial parameters of the segment joint k moves, about its frame's "
+                        "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "
+                        "(Pinocchio's computeJointTorqueRegressor and Inertia::toDynamicParameters)",
     "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
     "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "

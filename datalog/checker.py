@@ -1452,13 +1452,19 @@ class Checker:
 
 def _joint_offset(ir, idx):
     """The array position of a joint-space element index: at(J1, J2) is the block at J1's rows and J2's
-    columns of an nv x nv matrix, col(J) J's first column in the first row. Rows and columns count
+    columns of an nv x nv matrix, col(J) J's first column in the first row, row_block(J, K, W) as ir._element. Rows and columns count
     velocity DoFs: a joint's block starts at the sum of the nv of the joints before it in the IR's list."""
     joints = [j for j in ir.get("joints") or [] if isinstance(j, dict)]
     start, nv = {}, 0
     for j in sorted(joints, key=lambda j: j.get("index", 0)):
         start[j.get("iri")] = nv
         nv += j.get("nv", 1)
+    if idx[0] == "f" and idx[1] == "row_block" and len(idx[2]) == 3 and idx[2][2][0] == "n":
+        # row_block(J, K, W): J's row, the W columns of K's block, of an nv x W nv matrix (regressor.lp)
+        (a, j), (b, k), (_, w) = idx[2]
+        if a == "s" and b == "s" and j in start and k in start and isinstance(w, int):
+            return start[j] * w * nv + w * start[k]
+        return None
     if idx[0] != "f" or not all(a[0] == "s" and a[1] in start for a in idx[2]):
         return None
     if idx[1] == "at" and len(idx[2]) == 2:

@@ -162,7 +162,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
 
     models: a URDF path, or one or more JSON-LD model files.
     query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv; crba,
-        jacobian, com, nle, gravity) or a query .jsonld file. Derivative outputs are n x n row-major (rows
+        jacobian, com, nle, gravity; regressor: Y with tau = Y pi, nv x 10 nv) or a query .jsonld file. Derivative outputs are n x n row-major (rows
         outputs, columns inputs, solver.joints order): out["dtau_dq"].reshape(n, n).
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own

@@ -226,7 +226,7 @@ def parser():
     s.add_argument("models", nargs="+", metavar="MODEL",
                    help="JSON-LD model files, or one .urdf, .xacro or MJCF .xml robot description")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
-                   "rnea_derivatives aba_derivatives minv crba jacobian com nle gravity "
+                   "rnea_derivatives aba_derivatives minv crba jacobian com nle gravity regressor "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")

@@ -23,7 +23,7 @@ from kinlog.translator.cache import facts_for, translate
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
-                "gravity": "GeneralizedGravity"}
+                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -173,7 +173,7 @@ def _policy_file(directory, paths, context_map, policies):
     return out
 
 
-DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,

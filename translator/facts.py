@@ -18,7 +18,8 @@ _POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd",
            "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv",
            "CRBA": "crba", "Jacobian": "jacobian", "CenterOfMass": "com", "NonLinearEffects": "nle",
-           "GeneralizedGravity": "gravity"}
+           "GeneralizedGravity": "gravity",
+           "JointTorqueRegressor": "regressor"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
 
 
