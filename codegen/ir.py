@@ -412,6 +412,8 @@ MESSAGES = {
     "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
     "conflicting_policy": "policy {d} is given two different values",
     "split_write": "is written both at the update and at the solve of a split solver",
+    "frame_root_unsupported": "policy frame: root is not derived for {d} (fvk, fak, rnea, nle and aba of a "
+                              "fixed-base robot without drivers)",
     "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",

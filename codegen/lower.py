@@ -27,6 +27,12 @@ UNITS = {
                 "column i per unit qd[i]",
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
+    # policy frame: root (policy_frame.lp): Pinocchio's WORLD quantities
+    "twist_root": "[angular (rad/s); linear (m/s)] in root axes, reference point the root's origin (policy "
+                  "frame: root; Pinocchio's WORLD velocity)",
+    "acceleration_root": "[angular (rad/s^2); linear (m/s^2)], spatial acceleration in root axes, reference point "
+                         "the root's origin (policy frame: root; Pinocchio's WORLD acceleration)",
+    "wrench_root": "[torque (N m); force (N)] in root axes, reference point the root's origin (policy frame: root)",
     "torque_regressor": "Y(q, qd, qdd), nv x 10 nv row-major, tau = Y pi: row i is qd[i]'s joint, columns "
                         "10 k .. 10 k + 9 the inertial parameters of the segment joint k moves, about its frame's "
                         "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "

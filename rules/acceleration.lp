@@ -4,13 +4,13 @@
 %   acc(R) = rel(R)^-1 acc(Rp) + S qdd + twist(R) x (S qd)
 % acc(root) is the base acceleration of the query (zero when absent; RNEA puts -gravity there).
 
-var(acc(R), acceleration, 6) :- segment_ref(R).
+var(acc(R), acceleration, 6) :- segment_ref(R), not frame_root.     % root: policy_frame.lp
 var(qdd(J), joint_acceleration, N) :- tree_joint(J), joint_dof(J, _, N).
 constant(acc(R), base_acceleration(A)) :- root(R), segment_ref(R), base_acceleration(_, A).
 has_base_acceleration :- base_acceleration(_, _).
 constant(acc(R), zero) :- root(R), segment_ref(R), not has_base_acceleration.
 
-closure(acc_segment(R), acc_outward) :- seg_parent(R, _), active(acceleration).
+closure(acc_segment(R), acc_outward) :- seg_parent(R, _), active(acceleration), not frame_root.
 arg(acc_segment(R), rel, V) :- seg_parent(R, _), active(acceleration), rel_of(R, V).
 arg(acc_segment(R), parent, acc(Rp)) :- seg_parent(R, Rp), active(acceleration).
 arg(acc_segment(R), twist, twist(R)) :- seg_parent(R, _), active(acceleration).

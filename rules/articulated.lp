@@ -10,7 +10,8 @@
 % acc(root) is the base acceleration (-gravity). A joint whose sign is -1 (a negative principal axis or
 % a joint walked backwards) runs in the coordinate q' = -q along +axis (see the templates).
 % With policy articulated_inertia: cached, policy_articulated_inertia.lp splits the first three closures
-% (aba_split) into their q-only and their qd/tau parts.
+% (aba_split) into their q-only and their qd/tau parts. With policy frame: root, policy_frame.lp's closures
+% replace these (every screw in the root frame).
 
 var(ia(R), articulated_inertia, 36) :- seg_parent(R, _).
 var(pa(R), wrench, 6) :- seg_parent(R, _).
@@ -20,7 +21,7 @@ var(dinv(R), scalar, 1) :- seg_parent(R, _), not seg_free(R).
 var(dinv(R), cholesky_factor, 36) :- seg_free(R).
 var(u(R), scalar, 1) :- seg_parent(R, _), not seg_free(R).
 
-closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated), not aba_split.
+closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated), not aba_split, not frame_root.
 arg(aba_init(R), inertia, inertia(R)) :- closure(aba_init(R), _).
 arg(aba_init(R), twist, twist(R)) :- closure(aba_init(R), _).
 arg(aba_init(R), qd, qd(J)) :- closure(aba_init(R), _), seg_joint(R, J, _, _).
@@ -29,7 +30,7 @@ arg(aba_init(R), pa, pa(R)) :- closure(aba_init(R), _).
 arg(aba_init(R), bias, bias_acc(R)) :- closure(aba_init(R), _).
 variant(aba_init(R), V, X) :- closure(aba_init(R), _), seg_variant(R, V, X).
 
-closure(aba_project(R), aba_project) :- seg_parent(R, _), active(articulated), not aba_split.
+closure(aba_project(R), aba_project) :- seg_parent(R, _), active(articulated), not aba_split, not frame_root.
 arg(aba_project(R), ia, ia(R)) :- closure(aba_project(R), _).
 arg(aba_project(R), pa, pa(R)) :- closure(aba_project(R), _).
 arg(aba_project(R), tau, tau(J)) :- closure(aba_project(R), _), seg_joint(R, J, _, _).
@@ -40,7 +41,7 @@ variant(aba_project(R), V, X) :- closure(aba_project(R), _), seg_variant(R, V, X
 
 % Only segments whose parent moves pass their articulated inertia on.
 closure(aba_to_parent(R), aba_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(articulated),
-                                            not aba_split.
+                                            not aba_split, not frame_root.
 arg(aba_to_parent(R), rel, V) :- closure(aba_to_parent(R), _), rel_of(R, V).
 arg(aba_to_parent(R), ia, ia(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), pa, pa(R)) :- closure(aba_to_parent(R), _).
@@ -51,7 +52,7 @@ arg(aba_to_parent(R), u, u(R)) :- closure(aba_to_parent(R), _), not seg_free(R).
 arg(aba_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 arg(aba_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 
-closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated).
+closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated), not frame_root.
 arg(aba_accel(R), rel, V) :- closure(aba_accel(R), _), rel_of(R, V).
 arg(aba_accel(R), parent, acc(Rp)) :- closure(aba_accel(R), _), seg_parent(R, Rp).
 arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).

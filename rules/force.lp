@@ -5,22 +5,22 @@
 %   tau(J)     = S^T wrench(R)                                  R the segment J moves
 % Gravity enters as the base acceleration (acc(root) = -g).
 
-var(wrench(R), wrench, 6) :- segment_ref(R).
+var(wrench(R), wrench, 6) :- segment_ref(R), not frame_root.     % root: policy_frame.lp
 var(tau(J), joint_force, N) :- tree_joint(J), joint_dof(J, _, N).
 
-closure(body_wrench(R), body_wrench) :- seg_parent(R, _), active(force).
+closure(body_wrench(R), body_wrench) :- seg_parent(R, _), active(force), not frame_root.
 arg(body_wrench(R), inertia, inertia(R)) :- seg_parent(R, _), active(force).
 arg(body_wrench(R), twist, twist(R)) :- seg_parent(R, _), active(force).
 arg(body_wrench(R), acc, acc(R)) :- seg_parent(R, _), active(force).
 arg(body_wrench(R), out, wrench(R)) :- seg_parent(R, _), active(force).
 
 % Accumulation into the parent; the root segment's wrench is not needed by any torque.
-closure(wrench_up(R), wrench_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(force).
+closure(wrench_up(R), wrench_to_parent) :- seg_parent(R, Rp), seg_parent(Rp, _), active(force), not frame_root.
 arg(wrench_up(R), rel, V) :- closure(wrench_up(R), _), rel_of(R, V).
 arg(wrench_up(R), child, wrench(R)) :- closure(wrench_up(R), _).
 arg(wrench_up(R), parent, wrench(Rp)) :- closure(wrench_up(R), _), seg_parent(R, Rp).
 
-closure(torque(J), joint_torque) :- seg_joint(_, J, _, _), active(force).
+closure(torque(J), joint_torque) :- seg_joint(_, J, _, _), active(force), not frame_root.
 arg(torque(J), wrench, wrench(R)) :- seg_joint(R, J, _, _), active(force).
 arg(torque(J), out, tau(J)) :- seg_joint(_, J, _, _), active(force).
 variant(torque(J), V, X) :- seg_joint(R, J, _, _), seg_variant(R, V, X), active(force).
