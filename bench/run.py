@@ -454,6 +454,42 @@ def bench_policies(quick):
     return [{"case": "gen3-aba-cached-solve", **out}]
 
 
+FRAME_QUERIES = {"fvk": ("qd", 0), "fak": ("qdd", 0), "rnea": ("qdd", 1), "aba": ("tau", 1)}
+
+
+def bench_frames(quick):
+    """Issue 19: Gen3 FVK, FAK, RNEA and ABA under the policies frame: body (the default) and frame: root,
+    generated C at OPT, both in one process per query (bench/frame_driver.c)."""
+    from kinlog import pipeline
+    from kinlog.base.paths import DYN2B_INCLUDE as DYN2B_INC
+    rows = []
+    models = sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))
+    for query, (third, same) in FRAME_QUERIES.items():
+        d = OUT / "frames" / query
+        d.mkdir(parents=True, exist_ok=True)
+        srcs, call = [], {}
+        for frame in ("body", "root"):
+            name = f"{query}_{frame}"
+            syn = pipeline.synthesize(models, ROOT / "models" / "queries" / f"{query}.jsonld", robot="gen3",
+                                      query=name, validate_models=False, policies={"frame": frame})
+            pipeline.write_outputs(syn, d / name, compile_lib=False)
+            srcs.append(d / name / f"gen3_{name}.c")
+            args = "q[k], qd[k]" + (", x[k]" if query != "fvk" else "")
+            call[frame] = (f"gen3_{name}", args)
+        lines = [f'#include "gen3_{query}_{f}.h"' for f in ("body", "root")] + ["#define NJ 7"]
+        for f in ("body", "root"):
+            fn, args = call[f]
+            lines += [f"#define CALL_{f.upper()}(k, o) {fn}({args}, &(o))", f"#define OUT_{f.upper()} {fn}_out"]
+        lines.append(f"#define SAME_RESULT {same}")
+        (d / "frame_bench.h").write_text("\n".join(lines) + "\n")
+        exe = d / "frame_bench"
+        run([CC, "-std=c99", OPT, "-Wall", "-Wextra", f"-I{DYN2B_INC}", f"-I{d}", *[f"-I{s.parent}" for s in srcs],
+             BENCH / "frame_driver.c", *srcs, "-o", exe, "-lm"])
+        out = json.loads(run([exe, 21 if quick else 101]).stdout.strip().splitlines()[-1])
+        rows.append({"case": f"gen3-{query}-frame", "query": query, **out})
+    return rows
+
+
 # --------------------------------------------------------------------------------------------------
 # synthesis speed
 # --------------------------------------------------------------------------------------------------
@@ -629,7 +665,7 @@ def _f(x, fmt="{:.1f}"):
     return "-" if x is None else fmt.format(x)
 
 
-def report(rows, notes, synth, trees, vtrees=(), policy_rows=()):
+def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
     L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
          f"{N_STATES} random states, median of batches)", ""]
     results = {}
@@ -733,6 +769,18 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=()):
               "(articulated_inertia=cached: poses, articulated inertias and their factorizations at the update); "
               "full = the default gen3_aba. The target uses the best-batch ratio (the fastest batch of 1000 calls "
               "of each), which preemption on a shared machine inflates least.", ""]
+    if frame_rows:
+        L += ["## Policy frame: body | root (issue 19; Gen3, generated C only, ns per call)", "",
+              "| query | frame: body ns | frame: root ns | best-batch body / root ns | root / body (best) "
+              "| max relative diff |", "|---|---|---|---|---|---|"]
+        for r in frame_rows:
+            diff = f"{r['max_rel_diff']:.1e}" if r["same_result"] else "n/a (different frames)"
+            L.append(f"| {r['query']} | {r['body_ns']:.0f} | {r['root_ns']:.0f} | {r['body_min_ns']:.0f} / "
+                     f"{r['root_min_ns']:.0f} | {r['ratio_min']:.2f} | {diff} |")
+        L += ["", "frame: body accumulates every screw in its segment's frame (the default); frame: root in the "
+              "root frame (Pinocchio's WORLD), with the joint columns Ad(pose) S instead of the frame changes. "
+              "RNEA and ABA give the same numbers (largest difference over 1000 states, relative to the value or 1); FVK and FAK output their "
+              "twists and accelerations in the chosen frame.", ""]
     L += ["## Targets (issues 8, 18 and 19)", "", "| target | measured | result |", "|---|---|---|"]
     for key, desc, limit, unit in TARGETS:
         if key in results:
@@ -761,20 +809,23 @@ def main(argv=None):
     rows, notes, synth, trees, vtrees = [], [], None, [], []
     if args.only in (None, "solvers"):
         rows, notes = bench_solvers(args)
-    policy_rows = []
+    policy_rows, frame_rows = [], []
     if args.only in (None, "policies"):
         log("bench: policies (Gen3 cached ABA)")
         policy_rows = bench_policies(args.quick)
+        log("bench: policy frame body | root (Gen3 fvk, fak, rnea, aba)")
+        frame_rows = bench_frames(args.quick)
     if args.only in (None, "synth"):
         log("bench: synthesis speed (Gen3 RNEA, cold/warm)")
         synth = bench_synth_gen3(args.quick)
         sizes = [int(x) for x in args.trees.split(",")]
         vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
-    text = report(rows, notes, synth, trees, vtrees, policy_rows)
+    text = report(rows, notes, synth, trees, vtrees, policy_rows, frame_rows)
     (OUT / "report.md").write_text(text)
     (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "vtrees": vtrees,
-                                                  "notes": notes, "policies": policy_rows},
+                                                  "notes": notes, "policies": policy_rows,
+                                                  "frames": frame_rows},
                                                  indent=1, default=str))
     print(text)
     return 0
