@@ -18,6 +18,8 @@
 % At a free flyer (seg_free, S the identity) sd, ut and uc are 6-vectors (screw order), sd = d, and
 % U = D = IA: a driver's force does not pass on (d(I, Rp) = 0), e += d^T IA^-1 ut, L += d1^T IA^-1 d2;
 % its closures carry the free kind as a variant.
+% With policy drivers: eager (policy_drivers.lp) an external wrench enters its segment's bias force at
+% the outward sweep instead, and is no instance here.
 % The solve is Cholesky (LAPACK dposv) for query constraints, minimum-norm least squares (dgelss)
 % when there are loops: a planar loop in 3D names more constraint directions than it removes.
 
@@ -34,7 +36,7 @@ rhs_kind(K, loop) :- loop_constraint(K, _, _, _).
 has_loops :- loop_constraint(_, _, _, _).
 
 % instance(I, Kind, R, V, K): driver instance I acts on segment R with force variable V, for driver K.
-instance(K, external, R, fext(K), K) :- hd_driver(K, external_wrench, R).
+instance(K, external, R, fext(K), K) :- hd_driver(K, external_wrench, R), not drivers_eager.   % policy_drivers.lp
 instance(K, constraint, R, cdir(K), K) :- hd_driver(K, acceleration_constraint, R).
 instance(side(K, of), constraint, Ro, cdir(K), K) :- loop_constraint(K, J, _, _), cut_segments(J, Ro, _).
 instance(side(K, wrt), constraint, Rw, cdir_wrt(K), K) :- loop_constraint(K, J, _, _), cut_segments(J, _, Rw).
