@@ -18,7 +18,7 @@ TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
 
-.PHONY: all demo test deps venv list check-targets clean bench case-study case-study-proofs $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench case-study case-study-proofs case-study-multirate $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -61,6 +61,12 @@ $(addsuffix -proofs,$(TARGETS)): %-proofs: %
 # robot (ABA plant, 1 kHz), 10 s with a push down; build/case-study/log.csv and plot.png.
 case-study: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.run --out build/case-study
+
+# make case-study-multirate (issue 19): the same case study with the plant's articulated inertia at 100 Hz
+# in the 1 kHz loop (articulated_inertia=cached) beside the full-rate run; build/case-study-multirate/:
+# multirate.csv, multirate.png, multirate-summary.json (torque difference, time saved per period).
+case-study-multirate: .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m case_study.multirate --out build/case-study-multirate
 
 # make case-study-proofs: the case study's control solver's proof bundle, checked with the extension rules.
 case-study-proofs: case-study
