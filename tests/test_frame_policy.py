@@ -124,3 +124,21 @@ def test_default_is_body():
 def test_root_frame_refuses_what_it_does_not_cover(query, kw):
     with pytest.raises(KinlogError, match="frame: root"):
         kinlog.synthesize(urdf_path("ur5"), query=query, robot="ur5_frame", policies={"frame": "root"}, **kw)
+
+
+def test_root_frame_with_cached_kinematics():
+    """The joint columns and the root inertias depend on q alone: kinematics=cached moves them to the
+    update, and the solve at that q gives RNEA's torques."""
+    split = kinlog.synthesize(DATA / "gen3.urdf", query="rnea", robot="gen3",
+                              policies={"frame": "root", "kinematics": "cached"})
+    plain = kinlog.synthesize(DATA / "gen3.urdf", query="rnea", robot="gen3")
+    stage = {c["operator"]: c.get("stage") for c in split.ir["closures"].values()}
+    assert stage["joint_column"] == stage["inertia_to_root"] == "update"
+    assert stage["twist_root"] == stage["joint_torque_root"] == "solve"
+    for seed in range(10):
+        r = rng(300 + seed)
+        q, qd, qdd = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-20, 20, 7)
+        split.update(q=q)
+        tau = plain(q=q, qd=qd, qdd=qdd)["tau"]
+        assert_close(split(q=q, qd=qd, qdd=qdd)["tau"], tau, rtol=1e-10, atol=1e-10 * max(1.0, np.abs(tau).max()),
+                     what="root frame, cached kinematics")
