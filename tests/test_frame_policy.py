@@ -142,3 +142,15 @@ def test_root_frame_with_cached_kinematics():
         tau = plain(q=q, qd=qd, qdd=qdd)["tau"]
         assert_close(split(q=q, qd=qd, qdd=qdd)["tau"], tau, rtol=1e-10, atol=1e-10 * max(1.0, np.abs(tau).max()),
                      what="root frame, cached kinematics")
+
+
+@pytest.mark.parametrize("query", ["aba", "rnea"])
+def test_root_frame_proofs_verify(tmp_path, query):
+    from conftest import QUERIES, ROOT, gen3_files
+    from kinlog import pipeline
+    from kinlog.datalog.checker import check_bundle
+    syn = pipeline.synthesize(gen3_files(), QUERIES / f"{query}.jsonld", robot="gen3", validate_models=False,
+                              policies={"frame": "root"})
+    pipeline.write_outputs(syn, tmp_path / query, compile_lib=False, proofs=True)
+    ok, failures, _ = check_bundle(str(tmp_path / query / "proofs"), [str(ROOT / "rules")])
+    assert ok, failures[:5]
