@@ -670,6 +670,7 @@ def timed(mod, name, key):
                 spent["validations"] += 1
     setattr(mod, name, f)
 timed(V, "_run", "validate")
+timed(build, "compile_solver", "compile")
 timed(build, "compile_shared", "compile")
 timed(build, "compile_program", "compile")
 s = kinlog.synthesize(sys.argv[1], query=sys.argv[2])
