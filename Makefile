@@ -45,9 +45,12 @@ demo: .venv/.stamp $(DYN2B_LIB)
 	.venv/bin/kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --robot gen3 --out build/gen3-fpk
 	build/gen3-fpk/gen3_fpk_demo
 
-# Tests keep their caches in build/ (KINLOG_CACHE), not in the user's cache.
-test: .venv/.stamp $(DYN2B_LIB)
-	KINLOG_CACHE=$(CURDIR)/build/test-cache $(PY) -m pytest -q tests
+# Tests keep their caches in build/ (KINLOG_CACHE), not in the user's cache. They run in one worker
+# process per CPU (pytest-xdist), a test file per worker (--dist loadfile: a file's module fixtures are
+# built once); the cache is safe to share (every entry is published whole). TEST_JOBS=0: no workers.
+TEST_JOBS ?= auto
+test: .venv/.stamp $(DYN2B_LIB) $(DYN2B_SO)
+	KINLOG_CACHE=$(CURDIR)/build/test-cache $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile tests
 
 # make <robot>-<query>: build/<robot>-<query>/ with C sources, header, shared library, demo, IR, proofs.
 $(TARGETS): .venv/.stamp $(DYN2B_LIB)

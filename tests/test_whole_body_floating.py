@@ -1,6 +1,6 @@
 """Whole-body queries with a floating base (floating_base=True: a free flyer from the world to the root
-link) against Pinocchio's buildModelFromUrdf(urdf, pin.JointModelFreeFlyer()): crba (pin.crba, both
-triangles), jacobian of the feet in WORLD, LOCAL and LOCAL_WORLD_ALIGNED (computeFrameJacobian), com
+link) on solo12 and talos_full_v2 against Pinocchio's buildModelFromUrdf(urdf, pin.JointModelFreeFlyer()):
+crba (pin.crba, both triangles), jacobian of the feet in WORLD, LOCAL and LOCAL_WORLD_ALIGNED (computeFrameJacobian), com
 (centerOfMass, jacobianCenterOfMass, data.mass[0]), nle and gravity, 1e-9 relative on random states with
 random unit quaternions. Rows and columns are velocity DoFs: the base's six first, each joint's block
 at its idx_v (mapped to Pinocchio's v order by name, test_floating_base.Layout)."""
@@ -16,7 +16,7 @@ from test_floating_base import Layout, random_state
 from test_whole_body import REFERENCES, _leaf_links
 
 N = 10
-ROBOTS = ["solo12"]
+ROBOTS = ["solo12", "talos"]
 
 
 @pytest.fixture(scope="module", params=ROBOTS)
