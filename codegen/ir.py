@@ -101,6 +101,10 @@ class ConstantFolder:
         w, v = la.matvec(R, la.vec(n["w"])), la.matvec(R, la.vec(n["v"]))
         return w + la.add(v, la.cross(p, w))
 
+    def number(self, s, name):
+        """A scalar of the numeric tables under @id s (e.g. a mimic joint's kl:mimic-multiplier)."""
+        return float(self.fb.numbers[str(s).strip('"')][name])
+
     def axis(self, d):
         return [float(x) for x in self.fb.numbers[d]["u"]]
 
@@ -132,8 +136,14 @@ def build_ir(model, fb, robot, query):
     # The most basic problem first: a bad joint explains a split body or a disconnected frame.
     errors = sorted(model.get("error"), key=lambda e: (ERROR_ORDER.index(str(e[0])) if str(e[0]) in ERROR_ORDER
                                                        else len(ERROR_ORDER), repr(e)))
+    unsupported = sorted({(str(s), term_name(f)) for c, f, s in errors if str(c) == "mimic_unsupported"})
+    errors = [e for e in errors if str(e[0]) != "mimic_unsupported"]
     if errors:
         raise _model_error(errors[0], fb, len(errors))
+    if unsupported:     # rules/mimic.lp: the coupling is no tree recursion for these queries
+        raise QueryError(f"{unsupported[0][0]}: not supported with mimic joints (followers "
+                         f"{', '.join(f for _s, f in unsupported)}); with mimic=True kinlog runs fpk, fvk, fak, "
+                         "rnea, nle and gravity (Pinocchio runs no aba on mimic joints either)")
     fold = ConstantFolder(model, fb)
     needed = sorted({c for (c,) in model.get("needed_closure")}, key=term_text)
     ops = {c: op for c, op in model.get("closure")}
@@ -170,6 +180,10 @@ def build_ir(model, fb, robot, query):
     # Each joint's slice of q (nq coordinates) and of qd, qdd, tau (nv): 1, 1 for a one-DoF joint, 7, 6
     # for a free flyer (Pinocchio's layout: joints in this order, slices back to back).
     dof = {j: (nq, nv) for j, nq, nv in model.get("joint_dof")}
+    # a mimic follower (rules/mimic.lp) has no slice of its own: Pinocchio's JointModelMimic, nq = nv = 0
+    leader = {f: l for f, l in model.get("mimic_leader")}
+    for f in leader:
+        dof[f] = (0, 0)
     idx_q, idx_v, at_q, at_v = {}, {}, 0, 0
     for j in joints:
         idx_q[j], idx_v[j] = at_q, at_v
@@ -264,7 +278,9 @@ def build_ir(model, fb, robot, query):
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
-                    "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
+                    "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
+                    **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
+                        "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
@@ -343,6 +359,8 @@ def _fold(fold, v, k, size):
         return la.add(n, la.cross(p, f)) + f
     if isinstance(k, Fn) and k.name == "policy_parameter":      # policy_constraint_solve.lp
         return [float(fold.fb.numbers[k.args[0]]["parameter"])]
+    if isinstance(k, Fn) and k.name in ("mimic_multiplier", "mimic_offset"):     # rules/mimic.lp
+        return [fold.number(k.args[0], k.name.replace("_", "-"))]
     if k == "cholesky_rtol":
         return [1e-12]
     if isinstance(k, Fn) and k.name == "constraint_direction":
@@ -408,6 +426,8 @@ MESSAGES = {
     "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
     "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
     "conflicting_policy": "policy {d} is given two different values",
+    "mimic_leader": "mimic joint follows {d}, which is not a one-DoF joint of the tree with coordinates of its own "
+                    "(a follower of a follower, or no joint of the robot)",
     "split_write": "is written both at the update and at the solve of a split solver",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",

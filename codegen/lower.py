@@ -151,6 +151,8 @@ def _sincos_calls(angles):
     return calls
 
 
+MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
+
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free",
                # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
@@ -164,11 +166,14 @@ def _joint_doc(joints, free):
     slices of q and of qd/qdd/tau."""
     def named(j, kind):
         return f"{_comment_text(j['name'])} ({kind}; C identifier {j['c_name']}) <{j['iri']}>"
-    if not free:
+    if not free and not any("mimics" in j for j in joints):
         return [f"[{j['index']}] {named(j, j['kind'])}" for j in joints]
     out = []
     for j in joints:
-        if j.get("nv", 1) == 1:
+        if "mimics" in j:       # rules/mimic.lp: no slice of its own
+            out.append(f"(none; follows {_comment_text(j['mimics'])}: q = {_fmt(j['multiplier'])} q_leader + "
+                       f"{_fmt(j['offset'])}, its torque onto the leader's): {named(j, j['kind'])}")
+        elif j.get("nv", 1) == 1:
             out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {named(j, j['kind'])}")
         else:
             out.append(f"q[{j['idx_q']}..{j['idx_q'] + j['nq'] - 1}], qd/qdd/tau[{j['idx_v']}..{j['idx_v'] + j['nv'] - 1}]: "
@@ -270,7 +275,8 @@ def lower(ir):
             return f"out->{name}"
         if v["role"] == "input":
             return name
-        if v["role"] == "constant" and v["size"] == 1 and "index" in v:   # a joint's scalar (qdd = 0 of nle)
+        if v["role"] == "constant" and v["size"] == 1 and ("index" in v or v["quantity"] in MIMIC_CONSTANTS):
+            # a joint's scalar (qdd = 0 of nle), a mimic joint's multiplier and offset (rules/mimic.lp)
             return f"({_fmt(v['init'][0])})"
         if v["role"] == "constant":
             return f"K_{name}"
@@ -539,8 +545,13 @@ def interface(ctx):
 
 
 def _interface(ctx):
-    return {"function": ctx["fn"], "joints": [j["name"] for j in ctx["joints"]], "nq": ctx["nq"], "nv": ctx["nv"],
-            "joint_iris": [j["iri"] for j in ctx["joints"]],
+    # the joints of the joint arrays; mimic followers (no slice of their own) separately
+    own = [j for j in ctx["joints"] if "mimics" not in j]
+    mimic = {j["name"]: {"leader": j["mimics"], "multiplier": j["multiplier"], "offset": j["offset"]}
+             for j in ctx["joints"] if "mimics" in j}
+    return {"function": ctx["fn"], "joints": [j["name"] for j in own], "nq": ctx["nq"], "nv": ctx["nv"],
+            "joint_iris": [j["iri"] for j in own],
+            **({"mimic_joints": mimic} if mimic else {}),
             # the C identifier of each joint (the header's), by the model's own name
             "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
             "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],

@@ -4,6 +4,7 @@
     out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array(...)} -- named numpy arrays
     out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, n) arrays: a batch, one C call per thread
     solver.joints                          # joint names, in the order of every joint array
+    solver.mimic_joints                    # mimic=True: {follower: {leader, multiplier, offset}}
 
 Solvers are cached by a hash of the model files, the query, and kinlog's own code and data, in the
 user's cache (KINLOG_CACHE overrides it), so a second synthesis of the same thing only loads the
@@ -40,6 +41,8 @@ class Solver:
         self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
         self.joints = list(self.interface["joints"])
         self.joint_iris = list(self.interface["joint_iris"])
+        # URDF mimic joints (mimic=True): {follower: {leader, multiplier, offset}}; not in self.joints
+        self.mimic_joints = dict(self.interface.get("mimic_joints", {}))
         # C identifiers of the joints (the header's), beside the model's own names in self.joints
         self.c_names = dict(self.interface.get("c_names", {}))
         self.warnings = list(self.interface.get("warnings", []))
@@ -157,7 +160,7 @@ def _digest(parts):
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
                cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
-               validate=True, frames=None, reference=None):
+               validate=True, frames=None, reference=None, mimic=False):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -180,6 +183,10 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     validate: SHACL validation of the models (validate=False is the CLI's --no-validate: for imported
         descriptions in bulk, where the importer's output is known to conform; the inertia policy and
         the rules' own checks still run).
+    mimic: URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, qd, qdd scaled by k, the
+        follower's torque k S^T f added to its leader's), with no entry of their own in q, qd, qdd, tau, as
+        Pinocchio's buildModelFromUrdf(..., mimic=True); a <mimic> naming no movable joint is then an error.
+        Default: independent joints (Pinocchio's mimic=False). Queries: fpk, fvk, fak, rnea, nle, gravity.
     package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
         ROS_PACKAGE_PATH); nothing is fetched.
     frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
@@ -198,7 +205,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
-        json.dumps(frames), str(reference)]
+        json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -219,7 +226,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
     work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, floating_base, policies, {"package_path": package_path},
+                   outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
                    frames, reference)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,

@@ -52,7 +52,8 @@ def cmd_synth(args):
         cmap = parse_map_entries(_context_map(args))
         recorded = []
         models, robot = pipeline.import_models(args.models, work / "model", args.robot,
-                                               package_path=parse_package_paths(args.package_path), record=recorded)
+                                               package_path=parse_package_paths(args.package_path), record=recorded,
+                                               mimic=args.mimic)
         query, named = args.query, not Path(args.query).suffix
         world = None
         if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
@@ -251,6 +252,10 @@ def parser():
     s.add_argument("--strict-inertia", action="store_true",
                    help="refuse non-physical or degenerate inertias (negative or zero principal moments, "
                         "triangle inequality violated) instead of accepting each with a warning")
+    s.add_argument("--mimic", action="store_true",
+                   help="URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, no entry of "
+                        "their own in q/qd/tau; Pinocchio's mimic=True); a dangling <mimic> is then an error. "
+                        "Default: independent joints (Pinocchio's mimic=False)")
     s.add_argument("--package-path", action="append", metavar="NAME=DIR",
                    help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
                         "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")

@@ -269,9 +269,10 @@ def imported(models):
     return any(Path(m).suffix.lower() in IMPORTERS for m in models)
 
 
-def import_models(models, out_dir, robot=None, package_path=None, record=None):
+def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False):
     """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF, xacro or MJCF file
-    imported into out_dir (package_path: xacro's package map {name: dir}). The importers'
+    imported into out_dir (package_path: xacro's package map {name: dir}; mimic: URDF <mimic> joints
+    follow their leaders, Pinocchio's mimic=True, instead of being independent). The importers'
     KinlogWarnings are issued and, with record (a list), appended to it, so that the synthesis can
     record them. Returns (files, robot name or None)."""
     import warnings
@@ -290,10 +291,10 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None):
         warnings.simplefilter("always")
         if kind == "urdf":
             from kinlog.translator.urdf import import_urdf
-            files = import_urdf(src, Path(out_dir))
+            files = import_urdf(src, Path(out_dir), mimic=mimic)
         elif kind == "xacro":
             from kinlog.translator.xacro import import_xacro
-            files = import_xacro(src, Path(out_dir), package_path=package_path)
+            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic)
         else:
             from kinlog.translator.mjcf import import_mjcf
             files = import_mjcf(src, Path(out_dir))

@@ -7,7 +7,7 @@ output(pose(F)) :- wants(_, pose, F), seg(F, _).
 output(twist(F)) :- wants(_, twist, F), segment_ref(F).
 output(twist_frame(F)) :- wants(_, twist, F), seg(F, R), F != R.
 output(acc(F)) :- wants(_, acceleration, F), segment_ref(F).
-output(tau(J)) :- wants(_, torque, J), tree_joint(J).
+output(tau(J)) :- wants(_, torque, J), tree_joint(J), not follower(J).
 explicit_outputs :- wants(_, _, _).
 
 % An output the robot does not have is an error naming it.

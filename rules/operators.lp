@@ -32,6 +32,9 @@ role(loop_error, wrt, in).           role(loop_error, of, in).        role(loop_
 role(wrench_subtract, in, in).       role(wrench_subtract, out, acc).
 role(copy_scalar, in, in).           role(copy_scalar, out, out).
 role(add_scalar, in, in).            role(add_scalar, out, acc).
+role(affine_scalar, in, in).       role(affine_scalar, scale, in). role(affine_scalar, offset, in).
+role(affine_scalar, out, out).
+role(scale_scalar, in, in).        role(scale_scalar, scale, in).  role(scale_scalar, out, out).
 role(scale_add_scalar, in, in).      role(scale_add_scalar, scale, in). role(scale_add_scalar, out, acc).
 role(joint_project, wrench, in).     role(joint_project, out, out).
 role(driver_to_parent, rel, in).     role(driver_to_parent, wrench, in). role(driver_to_parent, sd, in).

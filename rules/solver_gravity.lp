@@ -7,4 +7,4 @@ needs_rel :- solver(_, gravity).
 constant(qd(J), zero) :- solver(_, gravity), tree_joint(J).
 constant(qdd(J), zero) :- solver(_, gravity), tree_joint(J).
 constant(twist(R), zero) :- solver(_, gravity), segment_ref(R), not root(R).
-output(tau(J)) :- solver(_, gravity), not explicit_outputs, tree_joint(J).
+output(tau(J)) :- solver(_, gravity), not explicit_outputs, tree_joint(J), not follower(J).

@@ -5,4 +5,4 @@ active(velocity) :- solver(_, nle).
 active(acceleration) :- solver(_, nle).
 active(force) :- solver(_, nle).
 constant(qdd(J), zero) :- solver(_, nle), tree_joint(J).
-output(tau(J)) :- solver(_, nle), not explicit_outputs, tree_joint(J).
+output(tau(J)) :- solver(_, nle), not explicit_outputs, tree_joint(J), not follower(J).

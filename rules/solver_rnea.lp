@@ -3,4 +3,4 @@ active(position) :- solver(_, rnea).
 active(velocity) :- solver(_, rnea).
 active(acceleration) :- solver(_, rnea).
 active(force) :- solver(_, rnea).
-output(tau(J)) :- solver(_, rnea), not explicit_outputs, tree_joint(J).
+output(tau(J)) :- solver(_, rnea), not explicit_outputs, tree_joint(J), not follower(J).

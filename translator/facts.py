@@ -130,6 +130,17 @@ class _Flattener:
             for p, pred in ((KC["common-axis"], "common_axis"), (KC["origin-offset"], "origin_offset")):
                 for o in sorted(set(g.objects(j, p)), key=str):
                     fb.add(self.src(j, p), pred, str(j), str(o))
+            coupled = self.one(j, KL["mimic-coupled"], required=False)
+            if coupled is not None and str(coupled).lower() == "true":
+                # a follower (rules/mimic.lp): q = k q_leader + o; k, o in the numeric tables
+                leader = self.one(j, KL.mimics, required=False)
+                if leader is None:
+                    self.fail(j, "is kl:mimic-coupled but names no leader (kl:mimics)", KL["mimic-coupled"])
+                fb.add(self.src(j, KL["mimic-coupled"]), "mimic_joint", str(j), str(leader))
+                fb.numbers.setdefault(str(j), {}).update({
+                    "mimic-multiplier": self.number(j, KL["mimic-multiplier"]),
+                    "mimic-offset": self._float(j, KL["mimic-offset"], self.one(j, KL["mimic-offset"]))
+                    if self.one(j, KL["mimic-offset"], required=False) is not None else 0.0})
             for name in ("lower-limit", "upper-limit", "velocity-limit", "effort-limit"):
                 v = self.one(j, KL[name], required=False)
                 if v is not None:

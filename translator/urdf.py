@@ -36,9 +36,12 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                              the vector belongs to; the unit axis, normalised from the URDF);
                 limits kl:lower-limit, kl:upper-limit (not for continuous), kl:velocity-limit,
                 kl:effort-limit; <mimic> -> kl:mimics rob:joint/M, kl:mimic-multiplier,
-                kl:mimic-offset (information only: the joint stays independent, as Pinocchio's
-                buildModelFromUrdf(..., mimic=False)); a <mimic> naming no movable joint of the
-                robot is dropped with a KinlogWarning naming it.
+                kl:mimic-offset. By default information only: the joint stays independent, as
+                Pinocchio's buildModelFromUrdf(..., mimic=False), and a <mimic> naming no movable
+                joint of the robot is dropped with a KinlogWarning naming it. With mimic=True (as
+                Pinocchio's mimic=True) also kl:mimic-coupled true: the joint follows its leader
+                (q = k q_leader + o, rules/mimic.lp) and has no coordinates of its own; a leader that
+                is missing, fixed, floating or a mimic joint itself is an error.
                 fixed -> no joint: rob:joint/J/pose, the identity pose of rob:link/C/root w.r.t.
                 rob:link/P/joint/J (frames of two bodies: a rigid connection).
                 floating -> kl:FreeFlyerJoint between the same attachments, with the same origin
@@ -153,7 +156,7 @@ def _origin(rd, el, what, name):
     return xyz, rpy
 
 
-def _parse(path: Path, base_iri: str | None):
+def _parse(path: Path, base_iri: str | None, mimic: bool = False):
     try:
         root = ET.parse(path).getroot()
     except (ET.ParseError, OSError) as e:
@@ -247,7 +250,20 @@ def _parse(path: Path, base_iri: str | None):
 
     names = {j["name"]: j for j in joints}
     for j in joints:
-        if "mimic" in j and (j["mimic"][0] not in names or names[j["mimic"][0]]["type"] == "fixed"):
+        if "mimic" not in j:
+            continue
+        leader = names.get(j["mimic"][0])
+        if mimic:       # Pinocchio's mimic=True: the joint follows its leader, which must be there
+            if leader is None or leader["type"] not in ("revolute", "continuous", "prismatic"):
+                raise rd.err("joint", j["name"], f"<mimic> names joint '{j['mimic'][0]}', which is not a "
+                             "revolute, continuous or prismatic joint of the robot (mimic=True couples the "
+                             "joint to it)")
+            if "mimic" in leader:
+                raise rd.err("joint", j["name"], f"<mimic> names joint '{j['mimic'][0]}', which is a mimic "
+                             "joint itself; a leader must have coordinates of its own")
+            j["coupled"] = True
+            continue
+        if leader is None or leader["type"] == "fixed":
             # the joints are independent anyway: a dangling reference loses nothing, but say so
             _warn(str(rd.err("joint", j["name"], f"<mimic> names joint '{j['mimic'][0]}', which is not a "
                              "movable joint of the robot; the reference is dropped (the joint is independent)")))
@@ -371,6 +387,8 @@ def _build(name, base, links, joints, root_link, base_acceleration=None):
         if "mimic" in j:
             props["mimics"] = f"rob:joint/{_enc(j['mimic'][0])}"
             props["mimic-multiplier"], props["mimic-offset"] = j["mimic"][1], j["mimic"][2]
+            if j.get("coupled"):
+                props["mimic-coupled"] = True
         node(None, J, ["Joint", kind], **props)
         node(None, J + "/common-axis", "LineCollinearity", lines=lines)
         node(None, J + "/offset", "Position", **{"of": cf + "/origin", "with-respect-to": jf + "/origin"})
@@ -419,9 +437,10 @@ def dumps(doc) -> str:
     return enc(doc, 0) + "\n"
 
 
-def import_urdf(path, out_dir, base_iri=None) -> list[Path]:
-    """Translate the URDF at `path`; write the JSON-LD files under `out_dir`; return their paths."""
-    return write_docs(_build(*_parse(path, base_iri)), out_dir)
+def import_urdf(path, out_dir, base_iri=None, mimic=False) -> list[Path]:
+    """Translate the URDF at `path`; write the JSON-LD files under `out_dir`; return their paths.
+    mimic: read <mimic> as Pinocchio's mimic=True (the joint follows its leader, kl:mimic-coupled)."""
+    return write_docs(_build(*_parse(path, base_iri, mimic)), out_dir)
 
 
 def write_docs(docs, out_dir) -> list[Path]:

@@ -94,7 +94,7 @@ def expand(path, package_path=None, args=None):
             xacro.all_includes = []
 
 
-def import_xacro(path, out_dir, package_path=None, args=None, base_iri=None):
+def import_xacro(path, out_dir, package_path=None, args=None, base_iri=None, mimic=False):
     """Expand the xacro file and import the URDF it gives (translator/urdf.py) into out_dir."""
     import tempfile
     from kinlog.translator.urdf import import_urdf
@@ -106,6 +106,6 @@ def import_xacro(path, out_dir, package_path=None, args=None, base_iri=None):
         urdf = Path(tmp) / name
         urdf.write_text(text)
         try:
-            return import_urdf(urdf, out_dir, base_iri=base_iri)
+            return import_urdf(urdf, out_dir, base_iri=base_iri, mimic=mimic)
         except ModelError as e:         # name the user's file, not the temporary expansion
             raise ModelError(f"{path} (expanded by xacro)", e.node_id, e.message) from None

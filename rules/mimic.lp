@@ -1,0 +1,62 @@
+% mimic.lp -- mimic joints (URDF <mimic> read as Pinocchio's buildModelFromUrdf(..., mimic=True)).
+%
+% A follower F has no coordinates of its own (nq = nv = 0: no entry in q, qd, qdd, tau); it moves with
+% its leader L, k = kl:mimic-multiplier, o = kl:mimic-offset:
+%   q(F)   = k q(L) + o
+%   qd(F)  = k qd(L)
+%   qdd(F) = k qdd(L)
+%   tau(L) += k tau(F)        tau(F) = S_F^T f_F, the follower's effort mapped onto its leader
+% i.e. qd_ext = G qd and tau = G^T tau_ext, G the (extended joints x joints) coupling matrix.
+% The coupling is not a tree recursion for the articulated-body and mass-matrix steps: queries other
+% than the kinematics and the Newton-Euler ones are refused (error mimic_unsupported).
+%
+% Input facts: mimic_joint(F, L) (F is a kl:mimic-coupled joint that kl:mimics L; k and o are in the
+% numeric tables under F's @id).
+
+% follower(F): F is coupled to a leader and has no coordinates of its own.
+follower(F) :- mimic_joint(F, _), tree_joint(F).
+% mimic_leader(F, L): follower F moves with leader L (a one-DoF joint of the tree, itself no follower).
+mimic_leader(F, L) :- mimic_joint(F, L), follower(F), tree_joint(L), not follower(L).
+
+var(mimic_multiplier(F), mimic_multiplier, 1) :- mimic_leader(F, _).
+var(mimic_offset(F), mimic_offset, 1) :- mimic_leader(F, _).
+constant(mimic_multiplier(F), mimic_multiplier(F)) :- mimic_leader(F, _).
+constant(mimic_offset(F), mimic_offset(F)) :- mimic_leader(F, _).
+
+% q(F) = k q(L) + o, before anything of F's segment moves (rank 0 of the outward sweep).
+closure(mimic_position(F), affine_scalar) :- mimic_leader(F, _).
+arg(mimic_position(F), in, q(L)) :- mimic_leader(F, L).
+arg(mimic_position(F), scale, mimic_multiplier(F)) :- mimic_leader(F, _).
+arg(mimic_position(F), offset, mimic_offset(F)) :- mimic_leader(F, _).
+arg(mimic_position(F), out, q(F)) :- mimic_leader(F, _).
+
+% qd(F) = k qd(L), qdd(F) = k qdd(L) (unless the query holds them at zero: nle, gravity).
+closure(mimic_velocity(F), scale_scalar) :- mimic_leader(F, _), not constant(qd(F), _).
+arg(mimic_velocity(F), in, qd(L)) :- mimic_leader(F, L).
+arg(mimic_velocity(F), scale, mimic_multiplier(F)) :- mimic_leader(F, _).
+arg(mimic_velocity(F), out, qd(F)) :- mimic_leader(F, _).
+closure(mimic_acceleration(F), scale_scalar) :- mimic_leader(F, _), not constant(qdd(F), _).
+arg(mimic_acceleration(F), in, qdd(L)) :- mimic_leader(F, L).
+arg(mimic_acceleration(F), scale, mimic_multiplier(F)) :- mimic_leader(F, _).
+arg(mimic_acceleration(F), out, qdd(F)) :- mimic_leader(F, _).
+
+% tau(L) += k tau(F), after every torque (the final sweep).
+closure(mimic_effort(F), scale_add_scalar) :- mimic_leader(F, _).
+arg(mimic_effort(F), in, tau(F)) :- mimic_leader(F, _).
+arg(mimic_effort(F), scale, mimic_multiplier(F)) :- mimic_leader(F, _).
+arg(mimic_effort(F), out, tau(L)) :- mimic_leader(F, L).
+
+site(mimic_position(F), R, outward, 0) :- closure(mimic_position(F), _), seg_joint(R, F, _, _).
+site(mimic_velocity(F), R, outward, 0) :- closure(mimic_velocity(F), _), seg_joint(R, F, _, _).
+site(mimic_acceleration(F), R, outward, 0) :- closure(mimic_acceleration(F), _), seg_joint(R, F, _, _).
+site(mimic_effort(F), R, final, 9) :- closure(mimic_effort(F), _), seg_joint(R, F, _, _).
+
+% -- errors ----------------------------------------------------------------------------------------------
+% A follower of a follower, or of a joint outside the tree, has no leader coordinate.
+error(mimic_leader, F, L) :- mimic_joint(F, L), follower(F), not mimic_leader(F, L).
+% Pinocchio runs its recursive Newton-Euler and kinematics on mimic joints, not the articulated-body
+% (aba, hd, minv, their derivatives) and derivative algorithms; kinlog's mass matrix, Jacobian and
+% centre-of-mass steps do not map their columns onto leaders either.
+mimic_solver(fpk). mimic_solver(fvk). mimic_solver(fak). mimic_solver(rnea). mimic_solver(nle).
+mimic_solver(gravity).
+error(mimic_unsupported, F, S) :- follower(F), solver(_, S), not mimic_solver(S).
