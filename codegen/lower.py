@@ -52,6 +52,12 @@ FREE_UNITS = {
     "joint_acceleration": "; a free flyer: [linear (m/s^2); angular (rad/s^2)] in its child frame",
     "joint_force": "; a free flyer: [force (N); torque (N m)] in its child frame",
 }
+MIMIC_DOC = [
+    "A mimic joint (URDF <mimic>, read as Pinocchio's mimic=True) has no slice of q, qd, qdd or tau: it",
+    "moves as q = k q_leader + offset (qd, qdd scaled by k), and k times its own joint torque is added to",
+    "its leader's, as in Pinocchio's JointModelMimic (nq = nv = 0).",
+]
+
 FREE_DOC = [
     "A free flyer (a floating base) has Pinocchio's JointModelFreeFlyer layout, so vectors pass between",
     "the two unchanged: its slice of q is [x, y, z, qx, qy, qz, qw], the position (m) of its child frame",
@@ -189,6 +195,7 @@ def lower(ir):
     nq = sum(j.get("nq", 1) for j in ir["joints"])
     nv = sum(j.get("nv", 1) for j in ir["joints"])
     free = any(j["kind"] == "free" for j in ir["joints"])
+    mimic = any("mimics" in j for j in ir["joints"])
 
     def units(quantity):
         return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "")
@@ -438,7 +445,7 @@ def lower(ir):
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
-        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": FREE_DOC if free else [],
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": (FREE_DOC if free else []) + (MIMIC_DOC if mimic else []),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver

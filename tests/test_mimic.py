@@ -1,0 +1,171 @@
+"""URDF <mimic> joints, Pinocchio's two readings (issue 15), against Pinocchio, random states, 1e-9 relative.
+
+mimic=True (buildModelFromUrdf(..., mimic=True)): a follower moves as k q_leader + o and has no entry of
+its own in q, qd, qdd, tau; its torque k S^T f is added to the leader's (rules/mimic.lp). kinlog's joint
+vectors are Pinocchio's, unpermuted. Pinocchio 4.1 runs rnea, nle, gravity and kinematics on mimic
+joints and refuses aba (and computeMinverse, the derivatives); kinlog refuses aba, crba and the rest with
+a QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
+A leader visited after its follower (Pinocchio cannot build that) is checked against Pinocchio's
+independent model through the coupling matrix G: qd_ext = G qd, tau = G^T tau_ext."""
+import re
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import assert_close, pose12, rng
+from kinlog.base.errors import KinlogWarning, ModelError, QueryError
+from kinlog.cli import main
+from kinlog.targets import urdf_path
+
+pytestmark = pytest.mark.usefixtures("private_cache")
+
+DATA = Path(__file__).resolve().parent / "data"
+CHAIN = DATA / "mimic_chain.urdf"
+RULES = Path(__file__).resolve().parent.parent / "rules"
+
+
+def state(model, i):
+    r = rng(i)
+    return r.uniform(-1.5, 1.5, model.nq), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+
+
+def followers(model):
+    """{follower name: (leader name, scaling, offset)} of a Pinocchio model built with mimic=True."""
+    out = {}
+    for f, l in zip(model.mimicking_joints, model.mimicked_joints):
+        j = model.joints[f].extract()
+        out[model.names[f]] = (model.names[l], j.scaling, j.offset)
+    return out
+
+
+@pytest.mark.parametrize("urdf", [CHAIN, "panda"])
+def test_layout_is_pinocchios(urdf):
+    path = urdf_path(urdf) if isinstance(urdf, str) else urdf
+    model = pin.buildModelFromUrdf(str(path), mimic=True)
+    s = kinlog.synthesize(path, query="rnea", mimic=True)
+    assert s.joints == [model.names[j] for j in range(1, model.njoints) if model.joints[j].nv > 0]
+    assert s.interface["nq"] == model.nq and s.interface["nv"] == model.nv
+    assert {f: (m["leader"], m["multiplier"], m["offset"]) for f, m in s.mimic_joints.items()} == followers(model)
+    assert followers(model)          # the robot has mimic joints
+
+
+@pytest.mark.parametrize("query", ["rnea", "nle", "gravity"])
+@pytest.mark.parametrize("urdf", [CHAIN, "panda"])
+def test_torques_match_pinocchio(urdf, query):
+    path = urdf_path(urdf) if isinstance(urdf, str) else urdf
+    model = pin.buildModelFromUrdf(str(path), mimic=True)
+    data = model.createData()
+    s = kinlog.synthesize(path, query=query, mimic=True)
+    for i in range(10):
+        q, qd, qdd = state(model, i)
+        if query == "rnea":
+            out, ref = s(q=q, qd=qd, qdd=qdd), pin.rnea(model, data, q, qd, qdd)
+        elif query == "nle":
+            out, ref = s(q=q, qd=qd), pin.nonLinearEffects(model, data, q, qd)
+        else:
+            out, ref = s(q=q), pin.computeGeneralizedGravity(model, data, q)
+        assert_close(out["tau"], ref, what=f"{path.name} {query} state {i}")
+
+
+@pytest.mark.parametrize("urdf", [CHAIN, "panda"])
+def test_every_link_pose_matches_pinocchio(urdf):
+    path = urdf_path(urdf) if isinstance(urdf, str) else urdf
+    model = pin.buildModelFromUrdf(str(path), mimic=True)
+    data = model.createData()
+    probe = kinlog.synthesize(path, query="rnea", mimic=True)
+    base = probe.joint_iris[0].rsplit("joint/", 1)[0]
+    links = {j: next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
+             for j in range(1, model.njoints)}
+    s = kinlog.synthesize(path, query="fpk", mimic=True,
+                          outputs=[("pose", f"{base}link/{n}/root") for n in links.values()])
+    for i in range(10):
+        q, _qd, _qdd = state(model, i)
+        out = s(q=q)
+        pin.forwardKinematics(model, data, q)
+        for j, n in links.items():
+            key = next(k for k in out if k.endswith(f"{re.sub(r'[^A-Za-z0-9_]', '_', n)}_root"))
+            assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{path.name} {n} state {i}")
+
+
+def test_leader_after_its_follower(tmp_path):
+    """A follower visited before its leader (Pinocchio's reader refuses it): kinlog couples them all the
+    same; checked against Pinocchio's independent model, tau = G^T rnea_ext(q_ext, G qd, G qdd)."""
+    p = tmp_path / "late_leader.urdf"
+    p.write_text(CHAIN.read_text().replace('name="z_side"', 'name="Aside"'))
+    with pytest.raises(ValueError, match="not in the kinematic tree"):
+        pin.buildModelFromUrdf(str(p), mimic=True)
+    ext = pin.buildModelFromUrdf(str(p))
+    data = ext.createData()
+    s = kinlog.synthesize(p, query="rnea", mimic=True)
+    names = [ext.names[j] for j in range(1, ext.njoints)]
+    col = {n: s.joints.index(n) for n in s.joints}
+    G, o = np.zeros((ext.nv, len(s.joints))), np.zeros(ext.nv)
+    for i, n in enumerate(names):
+        m = s.mimic_joints.get(n)
+        if m:
+            G[i, col[m["leader"]]], o[i] = m["multiplier"], m["offset"]
+        else:
+            G[i, col[n]] = 1.0
+    assert set(s.mimic_joints) == {"Aside", "c", "d"}
+    for i in range(10):
+        r = rng(i)
+        q, qd, qdd = r.uniform(-1.5, 1.5, 3), r.uniform(-2, 2, 3), r.uniform(-5, 5, 3)
+        ref = G.T @ pin.rnea(ext, data, G @ q + o, G @ qd, G @ qdd)
+        assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], ref, what=f"state {i}")
+
+
+def test_default_reading_is_independent():
+    """mimic=False (the default): every joint has its own coordinate, as Pinocchio's default reading."""
+    model = pin.buildModelFromUrdf(str(CHAIN))
+    data = model.createData()
+    s = kinlog.synthesize(CHAIN, query="rnea")
+    assert s.joints == [model.names[j] for j in range(1, model.njoints)] and not s.mimic_joints
+    for i in range(5):
+        q, qd, qdd = state(model, i)
+        assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(model, data, q, qd, qdd), what=f"state {i}")
+
+
+@pytest.mark.parametrize("query", ["aba", "crba", "minv", "jacobian"])
+def test_unsupported_queries_are_refused(query):
+    with pytest.raises(QueryError) as e:
+        kinlog.synthesize(CHAIN, query=query, mimic=True)
+    assert "c, d, z_side" in str(e.value) and query in str(e.value)
+
+
+def test_pinocchio_refuses_aba_on_mimic_joints():
+    """What kinlog's refusal mirrors (if a later Pinocchio runs aba on mimic joints, this fails)."""
+    model = pin.buildModelFromUrdf(str(CHAIN), mimic=True)
+    with pytest.raises(Exception, match="does not support Joint Mimic"):
+        pin.aba(model, model.createData(), *state(model, 0))
+
+
+def test_dangling_mimic_is_an_error_under_mimic(tmp_path, capsys):
+    p = tmp_path / "dangling.urdf"
+    p.write_text(CHAIN.read_text().replace('<mimic joint="b"', '<mimic joint="no_such_joint"'))
+    with pytest.raises(ModelError) as e:
+        kinlog.synthesize(p, query="rnea", mimic=True)
+    assert e.value.file == str(p) and e.value.node_id.endswith("/joint/c"), (e.value.file, e.value.node_id)
+    assert "no_such_joint" in e.value.message
+    out = tmp_path / "out"
+    assert main(["--quiet", "synth", str(p), "--query", "rnea", "--mimic", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "no_such_joint" in err and str(p) in err and not out.exists()
+    with pytest.warns(KinlogWarning, match="no_such_joint"):      # the default reading: a warning
+        kinlog.synthesize(p, query="rnea")
+
+
+def test_mimic_of_a_mimic_is_an_error(tmp_path):
+    p = tmp_path / "chained.urdf"
+    p.write_text(CHAIN.read_text().replace('<mimic joint="g"', '<mimic joint="c"'))
+    with pytest.raises(ModelError, match="mimic joint itself"):
+        kinlog.synthesize(p, query="rnea", mimic=True)
+
+
+def test_proofs_verify(tmp_path):
+    out = tmp_path / "out"
+    assert main(["--quiet", "synth", str(CHAIN), "--query", "rnea", "--mimic", "--proofs", "--no-compile",
+                 "--out", str(out)]) == 0
+    assert main(["--quiet", "check-proofs", str(out / "proofs"), "--rules", str(RULES)]) == 0
