@@ -24,8 +24,17 @@ documents and queries), with:
   gravity           the base acceleration -opt.gravity in the world frame (zero when the model
                     disables gravity, <flag gravity="disable"/>).
 
-Refused for now (a ModelError naming the file and joint): free and ball joints (floating bases are
-another issue's work). Tendons, equality constraints and actuators are reported in one KinlogWarning
+  free joint J    (MuJoCo: top-level bodies only) a kl:FreeFlyerJoint from the world to the body frame,
+                    the origin the world's: q = the body frame's pose in the world (body_pos/body_quat
+                    are only MuJoCo's qpos0). Layouts differ (docs/imports.md; tests/test_mjcf_free.py
+                    converts): MuJoCo qpos = [x y z, qw qx qy qz], qvel = [linear velocity of the body
+                    origin in world axes, angular velocity in body axes], qfrc = [force in world axes,
+                    torque in body axes]; kinlog (Pinocchio's free flyer) q = [x y z, qx qy qz qw],
+                    qd = [linear, angular] both in body axes, tau = [force, torque] in body axes. With
+                    R the body's orientation: v_kinlog = R^T v_mujoco, f_kinlog = R^T f_mujoco, and
+                    qdd's linear part R^T a_mujoco - w x v_kinlog (angular parts equal).
+
+Refused for now (a ModelError naming the file and joint): ball joints. Tendons, equality constraints and actuators are reported in one KinlogWarning
 as not modelled. MuJoCo's own compiler errors are passed through with the file.
 """
 import math
@@ -89,12 +98,16 @@ def read(path, base_iri=None):
     kinds = {int(mujoco.mjtJoint.mjJNT_HINGE): "revolute", int(mujoco.mjtJoint.mjJNT_SLIDE): "prismatic",
              int(mujoco.mjtJoint.mjJNT_FREE): "free", int(mujoco.mjtJoint.mjJNT_BALL): "ball"}
     for j in range(m.njnt):
-        k = kinds[int(m.jnt_type[j])]
-        if k in ("free", "ball"):
+        k, b = kinds[int(m.jnt_type[j])], int(m.jnt_bodyid[j])
+        if k == "ball":
             raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
-                             f"joint '{jnames[j]}' of body '{bodies[m.jnt_bodyid[j]]}' is a {k} joint: not "
-                             "supported yet (kinlog models fixed-base chains of hinge and slide joints; "
-                             "floating bases are to come)")
+                             f"joint '{jnames[j]}' of body '{bodies[b]}' is a ball joint: not supported yet "
+                             "(kinlog models hinge, slide and free joints)")
+        # MuJoCo allows free joints on top-level bodies only; kinlog's free flyer must be the body's first
+        if k == "free" and (int(m.body_parentid[b]) != 0 or j != int(m.body_jntadr[b])):
+            raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
+                             f"free joint '{jnames[j]}' of body '{bodies[b]}' follows another joint of the "
+                             "body; a free joint is supported as the body's first joint under the world")
     links, joints = {}, []
     links[bodies[0]] = {"name": bodies[0], "inertial": None}
     for b in range(1, m.nbody):
@@ -106,6 +119,15 @@ def read(path, base_iri=None):
         for j in range(int(m.body_jntadr[b]), int(m.body_jntadr[b]) + int(m.body_jntnum[b])):
             k, a = kinds[int(m.jnt_type[j])], np.asarray(_unit(m.jnt_axis[j]))
             ref = float(m.qpos0[m.jnt_qposadr[j]])
+            if k == "free":            # q is the body frame's pose in the world: origin identity, no ref
+                child = f"joint:{jnames[j]}"
+                if child in links or child in bodies:
+                    raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
+                links[child] = {"name": child, "inertial": None}
+                joints.append({"name": jnames[j], "type": "floating", "parent": cur, "child": child,
+                               "xyz": [0.0, 0.0, 0.0], "R": [list(r) for r in I3]})
+                cur, RG, pG = child, np.eye(3), np.zeros(3)
+                continue
             if k == "revolute":        # origin G Trans(p) Rot(a, -ref); afterwards G = Trans(-p)
                 p = np.asarray(m.jnt_pos[j], float)
                 xyz, R = pG + RG @ p, RG @ np.asarray(_axis_angle(a, -ref))
