@@ -1,7 +1,8 @@
 """MJCF models read through MuJoCo's compiler (issue 15), against MuJoCo itself: RNEA against mj_rne
 (armature, damping, springs and gravity compensation zeroed; gravity as in the model), ABA against
-M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Models with free or ball
-joints are refused (the floating-base work will add them); MuJoCo's errors come through with the file."""
+M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Models with ball joints are
+refused; free joints (the floating base) are compared in tests/test_mjcf_free.py, which converts MuJoCo's
+free-joint layout; MuJoCo's errors come through with the file."""
 import json
 import os
 import warnings
@@ -88,11 +89,13 @@ SUITE_FILES = sorted(p.name for p in SUITE.glob("*.xml"))
 def test_dm_control_suite(name):
     path = SUITE / name
     kinds, nv = _kinds(path)
-    if kinds & FLOATING:
-        with pytest.raises(ModelError, match="(free|ball) joint: not supported yet") as e:
+    if int(mujoco.mjtJoint.mjJNT_BALL) in kinds:
+        with pytest.raises(ModelError, match="ball joint: not supported yet") as e:
             kinlog.synthesize(path, query="rnea")
         assert e.value.file == str(path)
         return
+    if kinds & FLOATING:
+        pytest.skip("a free joint: compared against MuJoCo in tests/test_mjcf_free.py (layouts converted)")
     if nv == 0:
         s = kinlog.synthesize(path, query="rnea")
         assert s.joints == [] and s() == {}
@@ -153,8 +156,8 @@ def test_hinge_slide_ref_fixed_bodies_several_top_level(tmp_path):
     assert (j1["lower-limit"], j1["upper-limit"]) == (-0.3, 0.4)
 
 
-def test_free_and_ball_joints_refused(tmp_path, capsys):
-    for kind in ("free", "ball"):
+def test_ball_joints_refused(tmp_path, capsys):
+    for kind in ("ball",):
         f = tmp_path / f"{kind}.xml"
         f.write_text(f'<mujoco><worldbody><body name="b"><joint name="jj" type="{kind}"/>'
                      '<geom size="0.1"/></body></worldbody></mujoco>')

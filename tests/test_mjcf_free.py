@@ -1,0 +1,203 @@
+"""MJCF free joints as kinlog's floating base (Pinocchio's free flyer), against MuJoCo (issue 15).
+
+RNEA against mj_rne (armature, damping, springs, gravity compensation zeroed), ABA against
+M^-1 (tau - bias) from mj_fullM and mj_rne; random states (random base poses and velocities),
+1e-9 relative. The states are converted between the layouts (docs/imports.md):
+
+  MuJoCo  qpos [x y z, qw qx qy qz]   qvel [v (world axes), w (body axes)]   qfrc [f (world), n (body)]
+  kinlog  q    [x y z, qx qy qz qw]   qd   [R^T v, w] (body axes)            tau  [R^T f, n] (body)
+          qdd  [R^T a - w x R^T v, dw]     (a = d/dt v, MuJoCo's qacc; R the body's orientation)
+
+The conversion itself is checked against MuJoCo's own body velocity (mj_objectVelocity)."""
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import kinlog
+from kinlog.base.errors import KinlogWarning, ModelError
+from kinlog.cli import main
+
+mujoco = pytest.importorskip("mujoco")
+dm_control = pytest.importorskip("dm_control")
+SUITE = Path(dm_control.__file__).parent / "suite"
+TOL = 1e-9
+FREE, BALL = int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL)
+
+pytestmark = pytest.mark.usefixtures("private_cache")
+
+SMALL = """<mujoco model="floating">
+  <option gravity="0.2 -0.5 -9.81"/>
+  <worldbody>
+    <body name="torso" pos="0.1 0.2 1" quat="0.9 0.1 0.2 0.3">
+      <freejoint name="root"/>
+      <geom type="box" size="0.2 0.1 0.05" pos="0.02 0.01 0"/>
+      <body name="arm" pos="0.2 0 0" euler="10 0 20">
+        <joint name="shoulder" type="hinge" axis="0 1 0.3" pos="0.01 0 0" ref="15"/>
+        <geom type="capsule" fromto="0 0 0 0.3 0 0.1" size="0.03"/>
+        <body name="fore" pos="0.3 0 0.1">
+          <joint name="slide" type="slide" axis="1 0 0" ref="0.05"/>
+          <geom type="sphere" size="0.05" pos="0.05 0.02 0"/>
+        </body>
+      </body>
+    </body>
+    <body name="ball" pos="1 0 0.3"><freejoint name="ball_root"/><geom type="sphere" size="0.1" pos="0.01 0 0"/></body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def _oracle_model(path):
+    m = mujoco.MjModel.from_xml_path(str(path))
+    m.dof_armature[:] = 0.0
+    m.dof_damping[:] = 0.0
+    m.jnt_stiffness[:] = 0.0
+    m.body_gravcomp[:] = 0.0
+    return m
+
+
+def _rot(quat_wxyz):
+    R = np.zeros(9)
+    mujoco.mju_quat2Mat(R, np.asarray(quat_wxyz, float))
+    return R.reshape(3, 3)
+
+
+class Layout:
+    """kinlog's slices of each MuJoCo joint (solver.joints order; a free flyer 7 / 6 long), and the
+    conversions of states and forces between the two layouts."""
+
+    def __init__(self, m, solver):
+        self.m = m
+        names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) or f"joint{j}" for j in range(m.njnt)]
+        assert sorted(solver.joints) == sorted(names), (solver.joints, names)
+        size = {n: (7, 6) if m.jnt_type[j] == FREE else (1, 1) for j, n in enumerate(names)}
+        start, aq, av = {}, 0, 0
+        for n in solver.joints:
+            start[n] = (aq, av)
+            aq, av = aq + size[n][0], av + size[n][1]
+        assert (aq, av) == (solver.interface["nq"], solver.interface["nv"]) == (m.nq, m.nv)
+        self.slots = [(j, start[n]) for j, n in enumerate(names)]
+
+    def to_kinlog(self, q, qd, qdd=None, f=None):
+        m = self.m
+        kq, kqd, kqdd, kf = np.zeros(m.nq), np.zeros(m.nv), np.zeros(m.nv), np.zeros(m.nv)
+        for j, (iq, iv) in self.slots:
+            a, v = m.jnt_qposadr[j], m.jnt_dofadr[j]
+            if m.jnt_type[j] != FREE:
+                kq[iq], kqd[iv] = q[a], qd[v]
+                kqdd[iv] = qdd[v] if qdd is not None else 0.0
+                kf[iv] = f[v] if f is not None else 0.0
+                continue
+            R = _rot(q[a + 3:a + 7])
+            w, vb = qd[v + 3:v + 6], R.T @ qd[v:v + 3]
+            kq[iq:iq + 7] = np.r_[q[a:a + 3], q[a + 4:a + 7], q[a + 3]]
+            kqd[iv:iv + 6] = np.r_[vb, w]
+            if qdd is not None:
+                kqdd[iv:iv + 6] = np.r_[R.T @ qdd[v:v + 3] - np.cross(w, vb), qdd[v + 3:v + 6]]
+            if f is not None:
+                kf[iv:iv + 6] = np.r_[R.T @ f[v:v + 3], f[v + 3:v + 6]]
+        return kq, kqd, kqdd, kf
+
+
+def random_state(m, r):
+    q = m.qpos0.copy()
+    for j in range(m.njnt):
+        a = m.jnt_qposadr[j]
+        if m.jnt_type[j] == FREE:
+            u = r.normal(size=4)
+            q[a:a + 3], q[a + 3:a + 7] = r.uniform(-1, 1, 3), u / np.linalg.norm(u)
+        else:
+            q[a] = r.uniform(*m.jnt_range[j]) if m.jnt_limited[j] else r.uniform(-np.pi, np.pi)
+    return q, r.uniform(-2, 2, m.nv), r.uniform(-5, 5, m.nv)
+
+
+def compare(path, states=3, seed=0):
+    """Largest relative errors of kinlog's RNEA and ABA against MuJoCo, states converted."""
+    m = _oracle_model(path)
+    d = mujoco.MjData(m)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", KinlogWarning)       # tendons/actuators not modelled
+        rnea, aba = kinlog.synthesize(path, query="rnea"), kinlog.synthesize(path, query="aba")
+    assert any(j["kind"] == "free" for j in rnea.ir["joints"])
+    lay = Layout(m, rnea)
+    assert aba.joints == rnea.joints
+    r = np.random.default_rng(seed)
+    err = {"rnea": 0.0, "aba": 0.0}
+    for _ in range(states):
+        q, qd, qdd = random_state(m, r)
+        d.qpos[:], d.qvel[:] = q, qd
+        mujoco.mj_forward(m, d)
+        d.qacc[:] = qdd
+        tau, bias = np.zeros(m.nv), np.zeros(m.nv)
+        mujoco.mj_rne(m, d, 1, tau)
+        mujoco.mj_rne(m, d, 0, bias)
+        M = np.zeros((m.nv, m.nv))
+        mujoco.mj_fullM(m, d, M)
+        acc = np.linalg.solve(M, tau - bias)
+        kq, kqd, kqdd, ktau = lay.to_kinlog(q, qd, qdd, tau)
+        out = rnea(q=kq, qd=kqd, qdd=kqdd)["tau"]
+        err["rnea"] = max(err["rnea"], float(np.max(np.abs(out - ktau) / (1 + np.abs(ktau)))))
+        _, _, kacc, _ = lay.to_kinlog(q, qd, acc)
+        got = aba(q=kq, qd=kqd, tau=ktau)["qdd"]
+        err["aba"] = max(err["aba"], float(np.max(np.abs(got - kacc) / (1 + np.abs(kacc)))))
+    return err
+
+
+def test_velocity_conversion_is_mujocos(tmp_path):
+    """The layout claim, from MuJoCo itself: qvel's linear part is the body origin's velocity in world
+    axes, its angular part the body's angular velocity in body axes (mj_objectVelocity, local)."""
+    f = tmp_path / "floating.xml"
+    f.write_text(SMALL)
+    m = _oracle_model(f)
+    d = mujoco.MjData(m)
+    r = np.random.default_rng(1)
+    for _ in range(5):
+        d.qpos[:], d.qvel[:], _qdd = random_state(m, r)
+        mujoco.mj_forward(m, d)
+        b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        local = np.zeros(6)
+        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_XBODY, b, local, 1)   # body frame: [w; v], body axes
+        R = d.xmat[b].reshape(3, 3)
+        np.testing.assert_allclose(local[:3], d.qvel[3:6], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(local[3:], R.T @ d.qvel[0:3], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(d.xpos[b], d.qpos[0:3], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(R, _rot(d.qpos[3:7]), rtol=0, atol=1e-12)
+
+
+def test_small_model_two_free_bodies(tmp_path):
+    f = tmp_path / "floating.xml"
+    f.write_text(SMALL)
+    err = compare(f, states=6)
+    assert err["rnea"] < TOL and err["aba"] < TOL, err
+    s = kinlog.synthesize(f, query="rnea")
+    free = [j for j in s.ir["joints"] if j["kind"] == "free"]
+    assert sorted(j["name"] for j in free) == ["ball_root", "root"] and all(j["nq"] == 7 for j in free)
+
+
+def _suite_free():
+    out = []
+    for p in sorted(SUITE.glob("*.xml")):
+        kinds = {int(t) for t in mujoco.MjModel.from_xml_path(str(p)).jnt_type}
+        if FREE in kinds and BALL not in kinds:
+            out.append(p.name)
+    return out
+
+
+@pytest.mark.parametrize("name", _suite_free())
+def test_dm_control_suite_free(name):
+    """dm_control's suite models with a free joint (humanoid, quadruped, fish, ...)."""
+    err = compare(SUITE / name, states=2)
+    assert err["rnea"] < TOL and err["aba"] < TOL, err
+
+
+def test_ball_joint_still_refused(tmp_path, capsys):
+    f = tmp_path / "ball.xml"
+    f.write_text('<mujoco><worldbody><body name="b"><joint name="jj" type="ball"/>'
+                 '<geom size="0.1"/></body></worldbody></mujoco>')
+    with pytest.raises(ModelError, match="ball joint: not supported yet") as e:
+        kinlog.synthesize(f, query="rnea")
+    assert e.value.file == str(f) and e.value.node_id.endswith("joint/jj")
+    out = tmp_path / "out"
+    assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 2
+    assert "'jj'" in capsys.readouterr().err and not out.exists()
