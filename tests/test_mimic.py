@@ -15,7 +15,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pose12, rng
+from conftest import assert_close, pin_screw, pose12, rng
 from kinlog.base.errors import KinlogWarning, ModelError, QueryError
 from kinlog.cli import main
 from kinlog.targets import urdf_path
@@ -88,6 +88,22 @@ def test_every_link_pose_matches_pinocchio(urdf):
         for j, n in links.items():
             key = next(k for k in out if k.endswith(f"{re.sub(r'[^A-Za-z0-9_]', '_', n)}_root"))
             assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{path.name} {n} state {i}")
+
+
+def test_twists_and_accelerations_match_pinocchio():
+    """FAK (pose, twist, acceleration of every moving link) on the mimic chain: followers' qd, qdd."""
+    model = pin.buildModelFromUrdf(str(CHAIN), mimic=True)
+    data = model.createData()
+    s = kinlog.synthesize(CHAIN, query="fak", mimic=True)
+    for i in range(10):
+        q, qd, qdd = state(model, i)
+        out = s(q=q, qd=qd, qdd=qdd)
+        pin.forwardKinematics(model, data, q, qd, qdd)
+        for j in range(1, model.njoints):
+            link = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
+            key = next(n for n in out if n.startswith("acc_") and n.endswith(f"{link}_root"))[len("acc_"):]
+            assert_close(out["twist_" + key], pin_screw(data.v[j]), atol=1e-10, what=f"twist {link} state {i}")
+            assert_close(out["acc_" + key], pin_screw(data.a[j]), atol=1e-10, what=f"acc {link} state {i}")
 
 
 def test_leader_after_its_follower(tmp_path):
