@@ -33,6 +33,7 @@ class ConstantFolder:
         self.seg = {f: r for f, r in model.get("seg")}
         self._cache = {}
         self._inertia_rows = None
+        self.followers = {(f,) for f, _l in model.get("mimic_leader")}
 
     def static_pose(self, x):
         """(R, p) of pose X: its 'of' frame w.r.t. its 'wrt' frame."""
@@ -143,7 +144,7 @@ def build_ir(model, fb, robot, query):
     if unsupported:     # rules/mimic.lp: the coupling is no tree recursion for these queries
         raise QueryError(f"{unsupported[0][0]}: not supported with mimic joints (followers "
                          f"{', '.join(f for _s, f in unsupported)}); with mimic=True kinlog runs fpk, fvk, fak, "
-                         "rnea, nle and gravity (Pinocchio runs no aba on mimic joints either)")
+                         "rnea, nle, gravity and crba (Pinocchio runs no aba on mimic joints either)")
     fold = ConstantFolder(model, fb)
     needed = sorted({c for (c,) in model.get("needed_closure")}, key=term_text)
     ops = {c: op for c, op in model.get("closure")}
@@ -184,10 +185,13 @@ def build_ir(model, fb, robot, query):
     leader = {f: l for f, l in model.get("mimic_leader")}
     for f in leader:
         dof[f] = (0, 0)
+    after_layout = leader      # followers get their leader's idx_q, idx_v (as Pinocchio's mimic joints)
     idx_q, idx_v, at_q, at_v = {}, {}, 0, 0
     for j in joints:
         idx_q[j], idx_v[j] = at_q, at_v
         at_q, at_v = at_q + dof.get(j, (1, 1))[0], at_v + dof.get(j, (1, 1))[1]
+    for f, lead in after_layout.items():
+        idx_q[f], idx_v[f] = idx_q[lead], idx_v[lead]
     # Matrices over the DoFs (derivatives.lp) index rows and columns by the rules' dof_index; the C code
     # stores them in the joint order above: matrix_order[rule index] = joint index.
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
@@ -361,6 +365,11 @@ def _fold(fold, v, k, size):
         return [float(fold.fb.numbers[k.args[0]]["parameter"])]
     if isinstance(k, Fn) and k.name in ("mimic_multiplier", "mimic_offset"):     # rules/mimic.lp
         return [fold.number(k.args[0], k.name.replace("_", "-"))]
+    if isinstance(k, Fn) and k.name == "mimic_weight":      # k_1 k_2 of a pair (1: a joint without a leader)
+        w = 1.0
+        for j in k.args:
+            w *= fold.number(j, "mimic-multiplier") if (j,) in fold.followers else 1.0
+        return [w]
     if k == "cholesky_rtol":
         return [1e-12]
     if isinstance(k, Fn) and k.name == "constraint_direction":

@@ -186,7 +186,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     mimic: URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, qd, qdd scaled by k, the
         follower's torque k S^T f added to its leader's), with no entry of their own in q, qd, qdd, tau, as
         Pinocchio's buildModelFromUrdf(..., mimic=True); a <mimic> naming no movable joint is then an error.
-        Default: independent joints (Pinocchio's mimic=False). Queries: fpk, fvk, fak, rnea, nle, gravity.
+        Default: independent joints (Pinocchio's mimic=False). Queries: fpk, fvk, fak, rnea, nle, gravity,
+        crba.
     package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
         ROS_PACKAGE_PATH); nothing is fetched.
     frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;

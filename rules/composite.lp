@@ -43,9 +43,11 @@ arg(crba_up(R, A), out, cforce(R, Ap)) :- closure(crba_up(R, A), _), seg_parent(
 
 closure(crba_entry(R, A), mass_entry) :- supports(R, A).
 arg(crba_entry(R, A), force, cforce(R, A)) :- closure(crba_entry(R, A), _).
-arg(crba_entry(R, A), out, elem(mass_matrix, at(J, JA))) :- closure(crba_entry(R, A), _),
+% (an entry of a mimic follower goes to a scalar of its own and onto its leader's entry: mimic.lp)
+arg(crba_entry(R, A), out, elem(mass_matrix, at(J, JA))) :- closure(crba_entry(R, A), _), not coupled_pair(R, A),
                                                            seg_joint(R, J, _, _), seg_joint(A, JA, _, _).
 arg(crba_entry(R, A), out_sym, elem(mass_matrix, at(JA, J))) :- closure(crba_entry(R, A), _), R != A,
+                                                               not coupled_pair(R, A),
                                                                seg_joint(R, J, _, _), seg_joint(A, JA, _, _).
 variant(crba_entry(R, A), V, X) :- closure(crba_entry(R, A), _), seg_variant(A, V, X).
 variant(crba_entry(R, R), once, 1) :- closure(crba_entry(R, R), _).

@@ -7,8 +7,11 @@
 %   qdd(F) = k qdd(L)
 %   tau(L) += k tau(F)        tau(F) = S_F^T f_F, the follower's effort mapped onto its leader
 % i.e. qd_ext = G qd and tau = G^T tau_ext, G the (extended joints x joints) coupling matrix.
-% The coupling is not a tree recursion for the articulated-body and mass-matrix steps: queries other
-% than the kinematics and the Newton-Euler ones are refused (error mimic_unsupported).
+% The mass matrix is M = G^T M_ext G: an entry of a supporting pair (R, A) with a follower (composite.lp)
+% is computed into a scalar of its own and added onto the leaders' entries,
+%   M(lead(R), lead(A)) += k_R k_A M_ext(R, A)   (and its mirror; k = 1 for a joint that leads itself)
+% The coupling is no tree recursion for the articulated-body steps: aba, hd, minv, the derivatives, and
+% (not mapped onto leaders here) the Jacobian and centre-of-mass columns are refused (mimic_unsupported).
 %
 % Input facts: mimic_joint(F, L) (F is a kl:mimic-coupled joint that kl:mimics L; k and o are in the
 % numeric tables under F's @id).
@@ -51,12 +54,45 @@ site(mimic_velocity(F), R, outward, 0) :- closure(mimic_velocity(F), _), seg_joi
 site(mimic_acceleration(F), R, outward, 0) :- closure(mimic_acceleration(F), _), seg_joint(R, F, _, _).
 site(mimic_effort(F), R, final, 9) :- closure(mimic_effort(F), _), seg_joint(R, F, _, _).
 
+% -- the mass matrix (composite.lp) ---------------------------------------------------------------------
+% coupled_pair(R, A): the supporting pair (R, A) has a follower's segment on either side.
+coupled_pair(R, A) :- supports(R, A), seg_joint(R, F, _, _), follower(F).
+coupled_pair(R, A) :- supports(R, A), seg_joint(A, F, _, _), follower(F).
+% lead(J, L): joint J's rows and columns of M_ext land on joint L's of M.
+lead(J, J) :- tree_joint(J), not follower(J).
+lead(F, L) :- mimic_leader(F, L).
+
+var(mext(R, A), joint_space_inertia, 1) :- coupled_pair(R, A).
+arg(crba_entry(R, A), out, mext(R, A)) :- closure(crba_entry(R, A), _), coupled_pair(R, A).
+variant(crba_entry(R, A), once, 1) :- closure(crba_entry(R, A), _), coupled_pair(R, A).
+% k_R k_A, the product of the followers' multipliers of the pair's two joints
+var(mimic_weight(R, A), mimic_multiplier, 1) :- coupled_pair(R, A).
+constant(mimic_weight(R, A), mimic_weight(J, JA)) :- coupled_pair(R, A), seg_joint(R, J, _, _),
+                                                     seg_joint(A, JA, _, _).
+closure(mimic_mass(R, A), scale_add_scalar) :- coupled_pair(R, A), active(composite).
+closure(mimic_mass_mirror(R, A), scale_add_scalar) :- coupled_pair(R, A), R != A, active(composite).
+arg(mimic_mass(R, A), in, mext(R, A)) :- closure(mimic_mass(R, A), _).
+arg(mimic_mass(R, A), scale, mimic_weight(R, A)) :- closure(mimic_mass(R, A), _).
+arg(mimic_mass(R, A), out, elem(mass_matrix, at(L, LA))) :- closure(mimic_mass(R, A), _),
+    seg_joint(R, J, _, _), seg_joint(A, JA, _, _), lead(J, L), lead(JA, LA).
+arg(mimic_mass_mirror(R, A), in, mext(R, A)) :- closure(mimic_mass_mirror(R, A), _).
+arg(mimic_mass_mirror(R, A), scale, mimic_weight(R, A)) :- closure(mimic_mass_mirror(R, A), _).
+arg(mimic_mass_mirror(R, A), out, elem(mass_matrix, at(LA, L))) :- closure(mimic_mass_mirror(R, A), _),
+    seg_joint(R, J, _, _), seg_joint(A, JA, _, _), lead(J, L), lead(JA, LA).
+site(mimic_mass(R, A), A, final, 9) :- closure(mimic_mass(R, A), _).
+site(mimic_mass_mirror(R, A), A, final, 9) :- closure(mimic_mass_mirror(R, A), _).
+% a free flyer's entries are six wide: no coupling of them here
+error(mimic_unsupported, F, crba_with_free_flyer) :- coupled_pair(R, A), seg_free(A), seg_joint(R, F, _, _),
+                                                    follower(F).
+error(mimic_unsupported, F, crba_with_free_flyer) :- coupled_pair(R, A), seg_free(R), seg_joint(A, F, _, _),
+                                                    follower(F).
+
 % -- errors ----------------------------------------------------------------------------------------------
 % A follower of a follower, or of a joint outside the tree, has no leader coordinate.
 error(mimic_leader, F, L) :- mimic_joint(F, L), follower(F), not mimic_leader(F, L).
-% Pinocchio runs its recursive Newton-Euler and kinematics on mimic joints, not the articulated-body
-% (aba, hd, minv, their derivatives) and derivative algorithms; kinlog's mass matrix, Jacobian and
-% centre-of-mass steps do not map their columns onto leaders either.
+% Pinocchio runs its recursive Newton-Euler, mass matrix and kinematics on mimic joints, not the
+% articulated-body (aba, hd, minv) and derivative algorithms; kinlog's Jacobian and centre-of-mass
+% columns are not mapped onto leaders (yet).
 mimic_solver(fpk). mimic_solver(fvk). mimic_solver(fak). mimic_solver(rnea). mimic_solver(nle).
-mimic_solver(gravity).
+mimic_solver(gravity). mimic_solver(crba).
 error(mimic_unsupported, F, S) :- follower(F), solver(_, S), not mimic_solver(S).

@@ -2,11 +2,11 @@
 
 mimic=True (buildModelFromUrdf(..., mimic=True)): a follower moves as k q_leader + o and has no entry of
 its own in q, qd, qdd, tau; its torque k S^T f is added to the leader's (rules/mimic.lp). kinlog's joint
-vectors are Pinocchio's, unpermuted. Pinocchio 4.1 runs rnea, nle, gravity and kinematics on mimic
-joints and refuses aba (and computeMinverse, the derivatives); kinlog refuses aba, crba and the rest with
-a QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
+vectors are Pinocchio's, unpermuted. Pinocchio 4.1 runs rnea, nle, gravity, crba and kinematics on mimic
+joints and refuses aba (and computeMinverse, the derivatives); kinlog runs fpk, fvk, fak, rnea, nle,
+gravity and crba, and refuses the rest with a QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
 A leader visited after its follower (Pinocchio cannot build that) is checked against Pinocchio's
-independent model through the coupling matrix G: qd_ext = G qd, tau = G^T tau_ext."""
+independent model through the coupling matrix G: qd_ext = G qd, tau = G^T tau_ext, M = G^T M_ext G."""
 import re
 from pathlib import Path
 
@@ -116,6 +116,8 @@ def test_leader_after_its_follower(tmp_path):
     ext = pin.buildModelFromUrdf(str(p))
     data = ext.createData()
     s = kinlog.synthesize(p, query="rnea", mimic=True)
+    crba = kinlog.synthesize(p, query="crba", mimic=True)
+    assert crba.joints == s.joints
     names = [ext.names[j] for j in range(1, ext.njoints)]
     col = {n: s.joints.index(n) for n in s.joints}
     G, o = np.zeros((ext.nv, len(s.joints))), np.zeros(ext.nv)
@@ -131,6 +133,9 @@ def test_leader_after_its_follower(tmp_path):
         q, qd, qdd = r.uniform(-1.5, 1.5, 3), r.uniform(-2, 2, 3), r.uniform(-5, 5, 3)
         ref = G.T @ pin.rnea(ext, data, G @ q + o, G @ qd, G @ qdd)
         assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], ref, what=f"state {i}")
+        Me = pin.crba(ext, data, G @ q + o)
+        Me = np.triu(Me) + np.triu(Me, 1).T
+        assert_close(crba(q=q)["mass_matrix"].reshape(3, 3), G.T @ Me @ G, what=f"M state {i}")
 
 
 def test_default_reading_is_independent():
@@ -144,7 +149,21 @@ def test_default_reading_is_independent():
         assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(model, data, q, qd, qdd), what=f"state {i}")
 
 
-@pytest.mark.parametrize("query", ["aba", "crba", "minv", "jacobian"])
+@pytest.mark.parametrize("urdf", [CHAIN, "panda"])
+def test_mass_matrix_matches_pinocchio(urdf):
+    """M = G^T M_ext G. Pinocchio 4.1's crba on mimic joints is right only on fresh Data (a reused Data
+    gives wrong entries from the second call on), so each state gets its own."""
+    path = urdf_path(urdf) if isinstance(urdf, str) else urdf
+    model = pin.buildModelFromUrdf(str(path), mimic=True)
+    s = kinlog.synthesize(path, query="crba", mimic=True)
+    for i in range(10):
+        q, _qd, _qdd = state(model, i)
+        M = pin.crba(model, model.createData(), q)
+        M = np.triu(M) + np.triu(M, 1).T
+        assert_close(s(q=q)["mass_matrix"].reshape(model.nv, model.nv), M, what=f"{path.name} state {i}")
+
+
+@pytest.mark.parametrize("query", ["aba", "hd", "minv", "jacobian", "com", "rnea_derivatives"])
 def test_unsupported_queries_are_refused(query):
     with pytest.raises(QueryError) as e:
         kinlog.synthesize(CHAIN, query=query, mimic=True)
@@ -180,8 +199,9 @@ def test_mimic_of_a_mimic_is_an_error(tmp_path):
         kinlog.synthesize(p, query="rnea", mimic=True)
 
 
-def test_proofs_verify(tmp_path):
+@pytest.mark.parametrize("query", ["rnea", "crba"])
+def test_proofs_verify(tmp_path, query):
     out = tmp_path / "out"
-    assert main(["--quiet", "synth", str(CHAIN), "--query", "rnea", "--mimic", "--proofs", "--no-compile",
+    assert main(["--quiet", "synth", str(CHAIN), "--query", query, "--mimic", "--proofs", "--no-compile",
                  "--out", str(out)]) == 0
     assert main(["--quiet", "check-proofs", str(out / "proofs"), "--rules", str(RULES)]) == 0
