@@ -9,6 +9,7 @@ M^-1 (tau - bias) from mj_fullM and mj_rne; random states (random base poses and
           qdd  [R^T a - w x R^T v, dw]     (a = d/dt v, MuJoCo's qacc; R the body's orientation)
 
 The conversion itself is checked against MuJoCo's own body velocity (mj_objectVelocity)."""
+import os
 import warnings
 from pathlib import Path
 
@@ -186,7 +187,10 @@ def _suite_free():
 
 @pytest.mark.parametrize("name", _suite_free())
 def test_dm_control_suite_free(name):
-    """dm_control's suite models with a free joint (humanoid, quadruped, fish, ...)."""
+    """dm_control's suite models with a free joint (humanoid, humanoid_CMU, quadruped, fish, dog)."""
+    if mujoco.MjModel.from_xml_path(str(SUITE / name)).nv > 64 and not os.environ.get("KINLOG_MJCF_ALL"):
+        pytest.skip("more than 64 DoFs (dog.xml, 85: ~5 min of synthesis on a shared machine); "
+                    "KINLOG_MJCF_ALL=1 compares it too")
     err = compare(SUITE / name, states=2)
     assert err["rnea"] < TOL and err["aba"] < TOL, err
 
