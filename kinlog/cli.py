@@ -92,7 +92,7 @@ def cmd_synth(args):
 def cmd_import_urdf(args):
     from kinlog.translator.urdf import import_urdf
     _progress(args, f"importing {args.urdf}")
-    files = import_urdf(args.urdf, args.out, base_iri=args.base_iri)
+    files = import_urdf(args.urdf, args.out, base_iri=args.base_iri, mimic=args.mimic)
     for f in files:
         print(f)
     return 0
@@ -266,6 +266,8 @@ def parser():
     u.add_argument("urdf", metavar="URDF", help="the .urdf file")
     u.add_argument("--out", required=True, help="output directory for the JSON-LD files")
     u.add_argument("--base-iri", help="IRI prefix for the robot's entities (default: https://w3id.org/kinlog/robots/NAME/)")
+    u.add_argument("--mimic", action="store_true",
+                   help="<mimic> joints follow their leaders (kl:mimic-coupled; Pinocchio's mimic=True)")
     u.set_defaults(func=cmd_import_urdf)
 
     e = add("explain", "print the proof tree of a derived fact")

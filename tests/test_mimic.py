@@ -205,3 +205,19 @@ def test_proofs_verify(tmp_path, query):
     assert main(["--quiet", "synth", str(CHAIN), "--query", query, "--mimic", "--proofs", "--no-compile",
                  "--out", str(out)]) == 0
     assert main(["--quiet", "check-proofs", str(out / "proofs"), "--rules", str(RULES)]) == 0
+
+
+def test_jsonld_mimic_coupled_without_leader_is_refused(tmp_path):
+    """The JSON-LD says the coupling itself (kl:mimic-coupled, kl:mimics, kl:mimic-multiplier); SHACL
+    refuses a coupled joint that names no leader, naming the file and the joint's @id."""
+    import json
+    assert main(["--quiet", "import-urdf", str(CHAIN), "--out", str(tmp_path / "m"), "--mimic"]) == 0
+    model = tmp_path / "m" / "mimic_chain.jsonld"
+    doc = json.loads(model.read_text())
+    joint = next(n for n in doc["@graph"] if n["@id"] == "rob:joint/c")
+    assert joint["mimic-coupled"] is True and joint["mimics"] == "rob:joint/b"
+    del joint["mimics"]
+    model.write_text(json.dumps(doc))
+    with pytest.raises(ModelError, match="mimic-coupled") as e:
+        kinlog.synthesize([model], query=str(tmp_path / "m" / "queries" / "mimic_chain-rnea.jsonld"))
+    assert e.value.file == str(model) and e.value.node_id.endswith("/joint/c")
