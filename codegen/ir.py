@@ -137,7 +137,8 @@ def build_ir(model, fb, robot, query):
     # The most basic problem first: a bad joint explains a split body or a disconnected frame.
     errors = sorted(model.get("error"), key=lambda e: (ERROR_ORDER.index(str(e[0])) if str(e[0]) in ERROR_ORDER
                                                        else len(ERROR_ORDER), repr(e)))
-    unsupported = sorted({(str(s), term_name(f)) for c, f, s in errors if str(c) == "mimic_unsupported"})
+    unsupported = sorted({(str(s).replace("_with_free_flyer", " with a free flyer (a floating base)"), term_name(f))
+                          for c, f, s in errors if str(c) == "mimic_unsupported"})
     errors = [e for e in errors if str(e[0]) != "mimic_unsupported"]
     if errors:
         raise _model_error(errors[0], fb, len(errors))

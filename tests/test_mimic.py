@@ -106,6 +106,23 @@ def test_twists_and_accelerations_match_pinocchio():
             assert_close(out["acc_" + key], pin_screw(data.a[j]), atol=1e-10, what=f"acc {link} state {i}")
 
 
+def test_floating_base_with_mimic_joints():
+    """floating_base=True and mimic=True: Pinocchio's free flyer (root_joint) first, then the joints with
+    coordinates; RNEA against buildModelFromUrdf(path, JointModelFreeFlyer(), mimic=True). CRBA with a
+    floating base is refused (a free flyer's six-wide entries are not coupled)."""
+    model = pin.buildModelFromUrdf(str(CHAIN), pin.JointModelFreeFlyer(), mimic=True)
+    data = model.createData()
+    s = kinlog.synthesize(CHAIN, query="rnea", mimic=True, floating_base=True)
+    assert s.joints == [model.names[j] for j in range(1, model.njoints) if model.joints[j].nv > 0]
+    r = np.random.default_rng(3)
+    for i in range(10):
+        q = pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))
+        qd, qdd = r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+        assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(model, data, q, qd, qdd), what=f"state {i}")
+    with pytest.raises(QueryError, match="crba with a free flyer"):
+        kinlog.synthesize(CHAIN, query="crba", mimic=True, floating_base=True)
+
+
 def test_leader_after_its_follower(tmp_path):
     """A follower visited before its leader (Pinocchio's reader refuses it): kinlog couples them all the
     same; checked against Pinocchio's independent model, tau = G^T rnea_ext(q_ext, G qd, G qdd)."""
