@@ -438,6 +438,7 @@ MESSAGES = {
     "conflicting_policy": "policy {d} is given two different values",
     "mimic_leader": "mimic joint follows {d}, which is not a one-DoF joint of the tree with coordinates of its own "
                     "(a follower of a follower, or no joint of the robot)",
+    "mimic_output": "query asks for the torque of a mimic joint, which has none of its own (it is part of {d}'s)",
     "split_write": "is written both at the update and at the solve of a split solver",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",

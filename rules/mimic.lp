@@ -90,6 +90,8 @@ error(mimic_unsupported, F, crba_with_free_flyer) :- coupled_pair(R, A), seg_fre
 % -- errors ----------------------------------------------------------------------------------------------
 % A follower of a follower, or of a joint outside the tree, has no leader coordinate.
 error(mimic_leader, F, L) :- mimic_joint(F, L), follower(F), not mimic_leader(F, L).
+% A follower has no torque of its own to output (it is added to its leader's).
+error(mimic_output, F, L) :- wants(_, torque, F), mimic_leader(F, L).
 % Pinocchio runs its recursive Newton-Euler, mass matrix and kinematics on mimic joints, not the
 % articulated-body (aba, hd, minv) and derivative algorithms; kinlog's Jacobian and centre-of-mass
 % columns are not mapped onto leaders (yet).

@@ -238,3 +238,16 @@ def test_jsonld_mimic_coupled_without_leader_is_refused(tmp_path):
     with pytest.raises(ModelError, match="mimic-coupled") as e:
         kinlog.synthesize([model], query=str(tmp_path / "m" / "queries" / "mimic_chain-rnea.jsonld"))
     assert e.value.file == str(model) and e.value.node_id.endswith("/joint/c")
+
+
+def test_torque_of_a_follower_is_refused():
+    probe = kinlog.synthesize(CHAIN, query="rnea", mimic=True)
+    base = probe.joint_iris[0].rsplit("joint/", 1)[0]
+    with pytest.raises(ModelError, match="torque of a mimic joint") as e:
+        kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/c")])
+    assert e.value.node_id.endswith("/joint/c") and "joint/b" in e.value.message
+    s = kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/b")])
+    assert s.outputs["tau"]["joints"] == ["b"]
+    model = pin.buildModelFromUrdf(str(CHAIN), mimic=True)      # b's torque includes its follower c's
+    q, qd, qdd = state(model, 7)
+    assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(model, model.createData(), q, qd, qdd)[1:2])
