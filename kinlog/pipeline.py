@@ -23,7 +23,7 @@ from kinlog.translator.cache import facts_for, translate
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
-                "gravity": "GeneralizedGravity"}
+                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -173,7 +173,7 @@ def _policy_file(directory, paths, context_map, policies):
     return out
 
 
-DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
@@ -328,8 +328,7 @@ def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
             write_proofs(syn, tmp / "proofs")
         fn = syn.ir["function"]
         if compile_lib:
-            build.compile_shared(tmp / f"{fn}.c", tmp / f"lib{fn}.so")
-            build.compile_program([tmp / f"{fn}.c", tmp / f"{fn}_demo.c"], tmp / f"{fn}_demo")
+            build.compile_solver(tmp / f"{fn}.c", tmp / f"lib{fn}.so", tmp / f"{fn}_demo.c", tmp / f"{fn}_demo")
         atomic.publish_dir(tmp, out_dir)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
