@@ -52,7 +52,8 @@ def cmd_synth(args):
         cmap = parse_map_entries(_context_map(args))
         recorded = []
         models, robot = pipeline.import_models(args.models, work / "model", args.robot,
-                                               package_path=parse_package_paths(args.package_path), record=recorded)
+                                               package_path=parse_package_paths(args.package_path), record=recorded,
+                                               mimic=args.mimic)
         query, named = args.query, not Path(args.query).suffix
         world = None
         if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
@@ -91,7 +92,7 @@ def cmd_synth(args):
 def cmd_import_urdf(args):
     from kinlog.translator.urdf import import_urdf
     _progress(args, f"importing {args.urdf}")
-    files = import_urdf(args.urdf, args.out, base_iri=args.base_iri)
+    files = import_urdf(args.urdf, args.out, base_iri=args.base_iri, mimic=args.mimic)
     for f in files:
         print(f)
     return 0
@@ -251,6 +252,10 @@ def parser():
     s.add_argument("--strict-inertia", action="store_true",
                    help="refuse non-physical or degenerate inertias (negative or zero principal moments, "
                         "triangle inequality violated) instead of accepting each with a warning")
+    s.add_argument("--mimic", action="store_true",
+                   help="URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, no entry of "
+                        "their own in q/qd/tau; Pinocchio's mimic=True); a dangling <mimic> is then an error. "
+                        "Default: independent joints (Pinocchio's mimic=False)")
     s.add_argument("--package-path", action="append", metavar="NAME=DIR",
                    help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
                         "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
@@ -261,6 +266,8 @@ def parser():
     u.add_argument("urdf", metavar="URDF", help="the .urdf file")
     u.add_argument("--out", required=True, help="output directory for the JSON-LD files")
     u.add_argument("--base-iri", help="IRI prefix for the robot's entities (default: https://w3id.org/kinlog/robots/NAME/)")
+    u.add_argument("--mimic", action="store_true",
+                   help="<mimic> joints follow their leaders (kl:mimic-coupled; Pinocchio's mimic=True)")
     u.set_defaults(func=cmd_import_urdf)
 
     e = add("explain", "print the proof tree of a derived fact")
