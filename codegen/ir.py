@@ -132,6 +132,28 @@ def _depth_first_key(joint_seg, model):
     return lambda j: rank[j]
 
 
+# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
+# kinematics, RNEA and ABA; nle and gravity are RNEA's. Anything else is refused here, by operator, so a
+# query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba")
+SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel"}
+
+
+def _refuse_spherical(solvers, needed, ops, variants, kind):
+    balls = sorted(term_name(j) for j, k in kind.items() if k == "spherical")
+    if not balls:
+        return
+    bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
+                  and str(ops[c]) not in SPHERICAL_OPERATORS})
+    query = ", ".join(sorted(solvers))
+    if not solvers <= set(SPHERICAL_QUERIES) or bad:
+        raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)})"
+                         + (f"; its steps {', '.join(bad)} have no spherical variant" if bad else "")
+                         + f"; with a spherical joint kinlog runs {', '.join(SPHERICAL_QUERIES)} "
+                         "(default policies)")
+
+
 def build_ir(model, fb, robot, query):
     """The IR of the needed closures; raises on model errors the rules derived."""
     # The most basic problem first: a bad joint explains a split body or a disconnected frame.
@@ -204,6 +226,7 @@ def build_ir(model, fb, robot, query):
         if isinstance(c, Fn) and c.name == "crba_up" and kind.get(seg_joint_of.get(c.args[0])) == "free":
             raise QueryError(f"crba: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
                              "joint; a free flyer is supported only as the floating base (its parent fixed)")
+    _refuse_spherical({str(x) for _q, x in model.get("solver")}, needed, ops, variants, kind)
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
@@ -413,7 +436,10 @@ MESSAGES = {
     "unknown_frame": "joint names an attachment {d} that is not a frame in the model",
     "attachment_count": "joint must be between exactly 2 frames, has {d}",
     "missing_origin_offset": "joint's origin-offset does not relate the origins of its two attachment frames",
-    "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer",
+    "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer nor spherical",
+    "spherical_axis": "spherical joint has a common axis; a spherical joint has three rotational DoF and no axis",
+    "spherical_kind": "joint is typed both as a free flyer and as a spherical joint",
+    "spherical_reversed": "spherical joint is walked from its child to its parent; its parent side must face the root",
     "free_flyer_axis": "free-flyer joint has a common axis; a free flyer has six DoF and no axis",
     "free_flyer_reversed": "free-flyer joint is walked from its child to its parent; its parent side must face the root",
     "joint_within_body": "joint connects two frames of the same body {d}",

@@ -62,6 +62,20 @@ FREE_UNITS = {
     "joint_acceleration": "; a free flyer: [linear (m/s^2); angular (rad/s^2)] in its child frame",
     "joint_force": "; a free flyer: [force (N); torque (N m)] in its child frame",
 }
+# A spherical joint's slices (Pinocchio's JointModelSpherical), appended like FREE_UNITS.
+SPHERICAL_UNITS = {
+    "joint_position": "; a spherical joint: [qx, qy, qz, qw] (unit quaternion)",
+    "joint_velocity": "; a spherical joint: angular (rad/s) in its child frame",
+    "joint_acceleration": "; a spherical joint: angular (rad/s^2) in its child frame",
+    "joint_force": "; a spherical joint: torque (N m) in its child frame",
+}
+SPHERICAL_DOC = [
+    "A spherical (ball) joint has Pinocchio's JointModelSpherical layout: its slice of q is the",
+    "orientation of its child frame in its parent frame as a quaternion [qx, qy, qz, qw] (scalar last;",
+    "the origins coincide), its slices of qd and qdd the angular velocity (acceleration) of the child",
+    "relative to the parent in child-frame axes, its slice of tau the torque on the child in child-frame",
+    "axes. A quaternion that is not of unit length is normalised; a zero quaternion gives NaN.",
+]
 MIMIC_DOC = [
     "A mimic joint (URDF <mimic>, read as Pinocchio's mimic=True) has no slice of q, qd, qdd or tau: it",
     "moves as q = k q_leader + offset (qd, qdd scaled by k), and k times its own joint torque is added to",
@@ -175,6 +189,12 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
                "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
                "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
                "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free"}
+# A spherical joint (dyn2b/spherical.h): the steps whose one-DoF form is scalar; the others print the
+# one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
+SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
+                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical"}
+# The joints with several coordinates, as the header names them.
+MULTI_KIND = {"free": "free flyer", "spherical": "spherical"}
 
 
 def _joint_doc(joints, free):
@@ -193,7 +213,7 @@ def _joint_doc(joints, free):
             out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {named(j, j['kind'])}")
         else:
             out.append(f"q[{j['idx_q']}..{j['idx_q'] + j['nq'] - 1}], qd/qdd/tau[{j['idx_v']}..{j['idx_v'] + j['nv'] - 1}]: "
-                       f"{named(j, 'free flyer')}")
+                       f"{named(j, MULTI_KIND[j['kind']])}")
     return out
 
 
@@ -205,10 +225,12 @@ def lower(ir):
     nq = sum(j.get("nq", 1) for j in ir["joints"])
     nv = sum(j.get("nv", 1) for j in ir["joints"])
     free = any(j["kind"] == "free" for j in ir["joints"])
+    spherical = any(j["kind"] == "spherical" for j in ir["joints"])
     mimic = any("mimics" in j for j in ir["joints"])
 
     def units(quantity):
-        return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "")
+        return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "") \
+            + (SPHERICAL_UNITS.get(quantity, "") if spherical else "")
 
     # The interface: input arrays in a fixed order, then one output struct.
     inputs = []
@@ -217,8 +239,8 @@ def lower(ir):
             inputs.append({"name": arr, "size": nq if arr == "q" else nv,
                            "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr)),
                            # the demo's qw of a free flyer is 1: a zero quaternion is no orientation
-                           "demo_set": [(j["idx_q"] + 6, "1.0") for j in ir["joints"]
-                                        if arr == "q" and j["kind"] == "free"]})
+                           "demo_set": [(j["idx_q"] + j["nq"] - 1, "1.0") for j in ir["joints"]
+                                        if arr == "q" and j["kind"] in MULTI_KIND]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
@@ -336,6 +358,9 @@ def lower(ir):
                 step["macro"] = FREE_MACROS[c["operator"]]
             if c["operator"] == "aba_accel":     # u = tau - pA, or with drivers ut / uc
                 step["a"]["u_free"] = a.get("u", a["u_vec"])
+        elif var.get("kind") == "spherical":   # three DoF, S = [I3; 0]: no axis, no sign
+            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "spherical", "", "", ""
+            step["macro"] = SPHERICAL_MACROS.get(c["operator"], step["macro"])
         elif "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]
@@ -388,8 +413,8 @@ def lower(ir):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
             qvar = c["args"]["q"]
-            if var["kind"] == "free":
-                step["motion"], step["motion_arg"] = "free", a["q"]
+            if var["kind"] in MULTI_KIND:
+                step["motion"], step["motion_arg"] = var["kind"], a["q"]
             elif var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
                     and "index" in variables[qvar]:
                 i = variables[qvar]["at"]
@@ -406,7 +431,7 @@ def lower(ir):
             # recompute the parent from a and C's literals instead of reading it back, so the joint
             # motion works on values the compiler still holds (it CSEs them with the earlier step);
             # reading the just-stored pose back made the every-frame FPK ~20 % slower
-            general = var["kind"] == "free" or var["axis"]["axis"] == "general"
+            general = var["kind"] in MULTI_KIND or var["axis"]["axis"] == "general"
             src = literal_pose.get(c["args"]["parent"]) if var.get("offset") == "identity" \
                 and not general else None
             if var.get("offset") == "identity" and src is None:
@@ -455,7 +480,8 @@ def lower(ir):
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
-        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": (FREE_DOC if free else []) + (MIMIC_DOC if mimic else []),
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": (FREE_DOC if free else []) + (SPHERICAL_DOC if spherical else [])
+        + (MIMIC_DOC if mimic else []),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver

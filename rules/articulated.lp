@@ -7,6 +7,9 @@
 % A free flyer (S = identity, seg_free) has U = D = IA:  dinv(R) holds the Cholesky factor of IA (36),
 % u_vec(R) the 6-vector u = tau - pA, and there is no scalar u(R); it passes X* tau to its parent
 % (IA - U U^T / D = 0) and its acceleration is a(R) = IA^-1 u, qdd = a(R) - (X^-1 a(Rp) + c).
+% A spherical joint (S = [I3; 0], seg_spherical) has U = IA S (u_vec(R), 18: IA's first three columns),
+% D = S^T IA S its 3 x 3 block (dinv(R) holds D^-1, 9) and u(R) = tau - S^T pA the 3-vector; the steps
+% are the one-DoF joint's with D^-1 a matrix.
 % acc(root) is the base acceleration (-gravity). A joint whose sign is -1 (a negative principal axis or
 % a joint walked backwards) runs in the coordinate q' = -q along +axis (see the templates).
 % With policy articulated_inertia: cached, policy_articulated_inertia.lp splits the first three closures
@@ -16,10 +19,13 @@
 var(ia(R), articulated_inertia, 36) :- seg_parent(R, _).
 var(pa(R), wrench, 6) :- seg_parent(R, _).
 var(bias_acc(R), acceleration, 6) :- seg_parent(R, _).
-var(u_vec(R), wrench, 6) :- seg_parent(R, _).
-var(dinv(R), scalar, 1) :- seg_parent(R, _), not seg_free(R).
+var(u_vec(R), wrench, 6) :- seg_parent(R, _), not seg_spherical(R).
+var(u_vec(R), wrench_columns, 18) :- seg_spherical(R).
+var(dinv(R), scalar, 1) :- seg_parent(R, _), not seg_free(R), not seg_spherical(R).
 var(dinv(R), cholesky_factor, 36) :- seg_free(R).
-var(u(R), scalar, 1) :- seg_parent(R, _), not seg_free(R).
+var(dinv(R), joint_inertia_inverse, 9) :- seg_spherical(R).
+var(u(R), scalar, 1) :- seg_parent(R, _), not seg_free(R), not seg_spherical(R).
+var(u(R), joint_force, 3) :- seg_spherical(R).
 
 closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated), not aba_split, not frame_root.
 arg(aba_init(R), inertia, inertia(R)) :- closure(aba_init(R), _).
@@ -51,6 +57,7 @@ arg(aba_to_parent(R), dinv, dinv(R)) :- closure(aba_to_parent(R), _).
 arg(aba_to_parent(R), u, u(R)) :- closure(aba_to_parent(R), _), not seg_free(R).
 arg(aba_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 arg(aba_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
+variant(aba_to_parent(R), kind, spherical) :- closure(aba_to_parent(R), _), seg_spherical(R).   % D^-1 a matrix
 
 closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated), not frame_root.
 arg(aba_accel(R), rel, V) :- closure(aba_accel(R), _), rel_of(R, V).

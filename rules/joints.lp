@@ -4,22 +4,26 @@
 % (a Position of the child-side origin w.r.t. the parent-side origin); at q = 0 the frames coincide.
 %
 % Input facts (translator):
-%   joint(J). revolute(J). prismatic(J). free_flyer(J). attachment(J, F). common_axis(J, L). line(L, V).
+%   joint(J). revolute(J). prismatic(J). free_flyer(J). spherical(J). attachment(J, F). common_axis(J, L). line(L, V).
 %   origin_offset(J, O). position(O, OfPoint, WrtPoint). frame(F). frame_origin(F, P).
 %   frame_axis(F, Axis, V). direction_coord(D, V, SeenBy). principal_direction(D, Axis, Sign).
 %   simplex(B, S). body(B).
 
 % joint_kind(J, K): J is a joint of kind K: revolute | prismatic (one DoF about or along its axis), or
-% free (a free flyer: six DoF, motion subspace the identity, no axis; a floating base).
+% free (a free flyer: six DoF, motion subspace the identity, no axis; a floating base), or spherical (a
+% ball joint: three rotational DoF, S = [I3; 0], no axis; the free flyer's rotational half).
 joint_kind(J, revolute)  :- joint(J), revolute(J).
 joint_kind(J, prismatic) :- joint(J), prismatic(J), not revolute(J).
 joint_kind(J, free)      :- joint(J), free_flyer(J), not revolute(J), not prismatic(J).
+joint_kind(J, spherical) :- joint(J), spherical(J), not revolute(J), not prismatic(J), not free_flyer(J).
 
 % joint_dof(J, NQ, NV): J has NQ configuration coordinates and NV velocity DoF (the sizes of its slices
-% of q and of qd, qdd, tau): 1, 1 for a one-DoF joint; 7, 6 for a free flyer (position, quaternion).
+% of q and of qd, qdd, tau): 1, 1 for a one-DoF joint; 7, 6 for a free flyer (position, quaternion);
+% 4, 3 for a spherical joint (quaternion; angular velocity).
 joint_dof(J, 1, 1) :- joint_kind(J, revolute).
 joint_dof(J, 1, 1) :- joint_kind(J, prismatic).
 joint_dof(J, 7, 6) :- joint_kind(J, free).
+joint_dof(J, 4, 3) :- joint_kind(J, spherical).
 
 % in_body(F, B): frame F is one of the simplices of rigid body B.
 in_body(F, B) :- simplex(B, F), frame(F), body(B).
@@ -44,8 +48,10 @@ joint_axis(J, A) :- joint(J), not has_principal_axis(J), axis_candidate(J, dir(_
 
 % -- model errors: error(Code, Id, Detail) -------------------------------------------------------------
 has_axis(J) :- joint_axis(J, _).
-error(missing_axis, J, none) :- joint(J), not has_axis(J), not free_flyer(J).
+error(missing_axis, J, none) :- joint(J), not has_axis(J), not free_flyer(J), not spherical(J).
 error(free_flyer_axis, J, none) :- free_flyer(J), has_axis(J).
+error(spherical_axis, J, none) :- spherical(J), has_axis(J).
+error(spherical_kind, J, none) :- spherical(J), free_flyer(J).
 error(conflicting_axis, J, none) :- joint(J), #count{ A : axis_candidate(J, A), A = principal(_, _) } > 1.
 error(unknown_frame, J, F) :- attachment(J, F), not frame(F).
 error(attachment_count, J, N) :- joint(J), N = #count{ F : attachment(J, F) }, N != 2.
@@ -53,6 +59,6 @@ has_of(J) :- joint_of(J, _).
 has_wrt(J) :- joint_wrt(J, _).
 error(missing_origin_offset, J, none) :- joint(J), not has_of(J).
 error(missing_origin_offset, J, none) :- joint(J), not has_wrt(J).
-error(unknown_kind, J, none) :- joint(J), not revolute(J), not prismatic(J), not free_flyer(J).
+error(unknown_kind, J, none) :- joint(J), not revolute(J), not prismatic(J), not free_flyer(J), not spherical(J).
 error(joint_within_body, J, B) :- joint_of(J, F1), joint_wrt(J, F2), in_body(F1, B), in_body(F2, B).
 error(frame_in_two_bodies, F, B2) :- in_body(F, B1), in_body(F, B2), B1 < B2.

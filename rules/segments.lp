@@ -31,6 +31,9 @@ seg_variant(R, sign, S) :- seg_joint(R, J, _, _), joint_sign(J, S).
 % seg_free(R): segment R is moved by a free flyer (six DoF, S the identity).
 seg_free(R) :- seg_joint(R, J, _, _), joint_kind(J, free).
 
+% seg_spherical(R): segment R is moved by a spherical joint (three DoF, S = [I3; 0]).
+seg_spherical(R) :- seg_joint(R, J, _, _), joint_kind(J, spherical).
+
 % seg_nv(R, N): the joint moving segment R has N velocity DoF.
 seg_nv(R, N) :- seg_joint(R, J, _, _), joint_dof(J, _, N).
 
@@ -42,6 +45,7 @@ joint_sign(J, 1)  :- seg_joint(_, J, _, fwd).
 joint_sign(J, -1) :- seg_joint(_, J, _, inv).
 % A free flyer's pose is of its child w.r.t. its parent: the tree must walk it in its own direction.
 error(free_flyer_reversed, J, none) :- seg_joint(_, J, _, inv), joint_kind(J, free).
+error(spherical_reversed, J, none) :- seg_joint(_, J, _, inv), joint_kind(J, spherical).   % likewise
 
 % seg_depth(R, D): depth of a segment in the tree of segments (the root segment has depth 0).
 seg_depth(R, D) :- segment_ref(R), depth(R, D).

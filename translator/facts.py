@@ -123,7 +123,7 @@ class _Flattener:
         for j in joints:
             fb.add(self.src(j, RDF.type), "joint", str(j))
             for cls, pred in ((KC.RevoluteJoint, "revolute"), (KC.PrismaticJoint, "prismatic"),
-                              (KL.FreeFlyerJoint, "free_flyer")):
+                              (KL.FreeFlyerJoint, "free_flyer"), (KL.SphericalJoint, "spherical")):
                 if (j, RDF.type, cls) in g:
                     fb.add(self.src(j, RDF.type), pred, str(j))
             for fr in sorted(set(g.objects(j, KC["between-attachments"])), key=str):

@@ -34,7 +34,13 @@ documents and queries), with:
                     R the body's orientation: v_kinlog = R^T v_mujoco, f_kinlog = R^T f_mujoco, and
                     qdd's linear part R^T a_mujoco - w x v_kinlog (angular parts equal).
 
-Refused for now (a ModelError naming the file and joint): ball joints. Tendons, equality constraints and actuators are reported in one KinlogWarning
+  ball joint J      a kl:SphericalJoint at the joint's anchor with the body frame's axes (Pinocchio's
+                    JointModelSpherical). MuJoCo qpos = [qw qx qy qz], kinlog q = [qx qy qz qw] (reorder);
+                    qvel, qacc and qfrc are the same (angular velocity, acceleration and torque in the
+                    body's axes). Its armature, damping and springs are not kept (the rigid-body solvers
+                    leave them out).
+
+Tendons, equality constraints and actuators are reported in one KinlogWarning
 as not modelled. MuJoCo's own compiler errors are passed through with the file.
 """
 import math
@@ -99,10 +105,6 @@ def read(path, base_iri=None):
              int(mujoco.mjtJoint.mjJNT_FREE): "free", int(mujoco.mjtJoint.mjJNT_BALL): "ball"}
     for j in range(m.njnt):
         k, b = kinds[int(m.jnt_type[j])], int(m.jnt_bodyid[j])
-        if k == "ball":
-            raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
-                             f"joint '{jnames[j]}' of body '{bodies[b]}' is a ball joint: not supported yet "
-                             "(kinlog models hinge, slide and free joints)")
         # MuJoCo allows free joints on top-level bodies only; kinlog's free flyer must be the body's first
         if k == "free" and (int(m.body_parentid[b]) != 0 or j != int(m.body_jntadr[b])):
             raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
@@ -127,6 +129,16 @@ def read(path, base_iri=None):
                 joints.append({"name": jnames[j], "type": "floating", "parent": cur, "child": child,
                                "xyz": [0.0, 0.0, 0.0], "R": [list(r) for r in I3]})
                 cur, RG, pG = child, np.eye(3), np.zeros(3)
+                continue
+            if k == "ball":            # origin G Trans(p), q the child's orientation; afterwards G = Trans(-p)
+                p = np.asarray(m.jnt_pos[j], float)
+                child = f"joint:{jnames[j]}"
+                if child in links or child in bodies:
+                    raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
+                links[child] = {"name": child, "inertial": None}
+                joints.append({"name": jnames[j], "type": "ball", "parent": cur, "child": child,
+                               "xyz": _list(pG + RG @ p), "R": [_list(r) for r in RG]})
+                cur, RG, pG = child, np.eye(3), -p
                 continue
             if k == "revolute":        # origin G Trans(p) Rot(a, -ref); afterwards G = Trans(-p)
                 p = np.asarray(m.jnt_pos[j], float)

@@ -359,8 +359,9 @@ def _build(name, base, links, joints, root_link, base_acceleration=None):
         if j["type"] == "fixed":
             pose(cf, jf, J + "/pose", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0])
             continue
-        if j["type"] == "floating":
-            node(None, J, ["Joint", "FreeFlyerJoint"], **{"between-attachments": [jf, cf], "origin-offset": J + "/offset"})
+        if j["type"] in ("floating", "ball"):     # ball: from MJCF only (translator/mjcf.py); URDF has none
+            kind = "FreeFlyerJoint" if j["type"] == "floating" else "SphericalJoint"
+            node(None, J, ["Joint", kind], **{"between-attachments": [jf, cf], "origin-offset": J + "/offset"})
             node(None, J + "/offset", "Position", **{"of": cf + "/origin", "with-respect-to": jf + "/origin"})
             joint_iris.append(J)
             continue

@@ -41,6 +41,7 @@
 #include "screw.h"
 #include "joint.h"
 #include "free.h"
+#include "spherical.h"
 #include "inertia.h"
 #include "aba.h"
 #include "dense.h"
