@@ -1,8 +1,8 @@
 """MJCF models read through MuJoCo's compiler (issue 15), against MuJoCo itself: RNEA against mj_rne
 (armature, damping, springs and gravity compensation zeroed; gravity as in the model), ABA against
-M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Models with ball joints are
-refused; free joints (the floating base) are compared in tests/test_mjcf_free.py, which converts MuJoCo's
-free-joint layout; MuJoCo's errors come through with the file."""
+M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Free joints (the floating
+base) are compared in tests/test_mjcf_free.py and ball joints in tests/test_ball_joint.py, which convert
+MuJoCo's layouts; MuJoCo's errors come through with the file."""
 import json
 import os
 import warnings
@@ -89,13 +89,9 @@ SUITE_FILES = sorted(p.name for p in SUITE.glob("*.xml"))
 def test_dm_control_suite(name):
     path = SUITE / name
     kinds, nv = _kinds(path)
-    if int(mujoco.mjtJoint.mjJNT_BALL) in kinds:
-        with pytest.raises(ModelError, match="ball joint: not supported yet") as e:
-            kinlog.synthesize(path, query="rnea")
-        assert e.value.file == str(path)
-        return
     if kinds & FLOATING:
-        pytest.skip("a free joint: compared against MuJoCo in tests/test_mjcf_free.py (layouts converted)")
+        pytest.skip("a free or ball joint: compared against MuJoCo in tests/test_mjcf_free.py and "
+                    "tests/test_ball_joint.py (layouts converted)")
     if nv == 0:
         s = kinlog.synthesize(path, query="rnea")
         assert s.joints == [] and s() == {}
@@ -156,15 +152,20 @@ def test_hinge_slide_ref_fixed_bodies_several_top_level(tmp_path):
     assert (j1["lower-limit"], j1["upper-limit"]) == (-0.3, 0.4)
 
 
-def test_ball_joints_refused(tmp_path, capsys):
-    for kind in ("ball",):
-        f = tmp_path / f"{kind}.xml"
-        f.write_text(f'<mujoco><worldbody><body name="b"><joint name="jj" type="{kind}"/>'
-                     '<geom size="0.1"/></body></worldbody></mujoco>')
-        out = tmp_path / f"{kind}-out"
-        assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 2
-        err = capsys.readouterr().err
-        assert str(f) in err and f"'jj'" in err and f"{kind} joint" in err and not out.exists()
+def test_ball_joints_supported_where_derived(tmp_path, capsys):
+    """A ball joint is a spherical joint (compared in tests/test_ball_joint.py); a query without its
+    spherical steps is refused with a clear error, exit 2 and no output."""
+    f = tmp_path / "ball.xml"
+    f.write_text('<mujoco><worldbody><body name="b"><joint name="jj" type="ball"/>'
+                 '<geom size="0.1"/></body></worldbody></mujoco>')
+    out = tmp_path / "ball-out"
+    assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 0
+    iface = json.loads((out / "interface.json").read_text())
+    assert (iface["nq"], iface["nv"]) == (4, 3)
+    out = tmp_path / "crba-out"
+    assert main(["--quiet", "synth", str(f), "--query", "crba", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "crba" in err and "spherical (ball) joints" in err and "jj" in err and not out.exists()
 
 
 def test_mujoco_error_passed_through(tmp_path, capsys):

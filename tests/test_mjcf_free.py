@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import kinlog
-from kinlog.base.errors import KinlogWarning, ModelError
+from kinlog.base.errors import KinlogWarning
 from kinlog.cli import main
 
 mujoco = pytest.importorskip("mujoco")
@@ -195,13 +195,17 @@ def test_dm_control_suite_free(name):
     assert err["rnea"] < TOL and err["aba"] < TOL, err
 
 
-def test_ball_joint_still_refused(tmp_path, capsys):
+def test_ball_joint_with_free_joint(tmp_path, capsys):
+    """A ball joint below a free joint: both are supported (the numbers: tests/test_ball_joint.py); a
+    query without spherical steps refuses the ball joint by name, exit 2 and no output."""
     f = tmp_path / "ball.xml"
-    f.write_text('<mujoco><worldbody><body name="b"><joint name="jj" type="ball"/>'
-                 '<geom size="0.1"/></body></worldbody></mujoco>')
-    with pytest.raises(ModelError, match="ball joint: not supported yet") as e:
-        kinlog.synthesize(f, query="rnea")
-    assert e.value.file == str(f) and e.value.node_id.endswith("joint/jj")
+    f.write_text('<mujoco><worldbody><body name="b"><freejoint name="root"/><geom size="0.1"/>'
+                 '<body name="c" pos="0.2 0 0"><joint name="jj" type="ball"/><geom size="0.05"/></body>'
+                 '</body></worldbody></mujoco>')
+    s = kinlog.synthesize(f, query="rnea")
+    assert {j["name"]: (j["kind"], j["nq"], j["nv"]) for j in s.ir["joints"]} == \
+        {"root": ("free", 7, 6), "jj": ("spherical", 4, 3)}
     out = tmp_path / "out"
-    assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 2
-    assert "'jj'" in capsys.readouterr().err and not out.exists()
+    assert main(["--quiet", "synth", str(f), "--query", "jacobian", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "jj" in err and "spherical (ball) joints" in err and not out.exists()
