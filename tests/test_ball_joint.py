@@ -316,3 +316,45 @@ def test_other_queries_refused(tmp_path, query):
     f, _m = _model(tmp_path, CHAIN)
     with pytest.raises(QueryError, match="spherical"):
         kinlog.synthesize(f, query=query)
+
+
+def test_kernels():
+    """dyn2b/spherical.h's ABA kernels against numpy (through libdyn2b.so): U = IA S, D^-1 = (S^T IA S)^-1,
+    the reduced inertia IA - U D^-1 U^T and qdd = D^-1 (u - U^T a), S = [I3; 0]."""
+    import ctypes
+    import subprocess
+    from conftest import ROOT
+    r = subprocess.run(["make", "-C", str(ROOT / "dyn2b"), "shared"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    lib = ctypes.CDLL(str(ROOT / "build" / "dyn2b" / "libdyn2b.so"))
+    P = ctypes.POINTER(ctypes.c_double)
+
+    def ptr(a):
+        return a.ctypes.data_as(P)
+    S = np.vstack([np.eye(3), np.zeros((3, 3))])
+    for i in range(20):
+        g = np.random.default_rng(900 + i)
+        A = g.normal(size=(6, 6))
+        IA = np.ascontiguousarray(A @ A.T + 0.5 * np.eye(6))
+        pA, tau = g.normal(size=6), g.normal(size=3)
+        U, Dinv, u = np.empty(18), np.empty(9), np.empty(3)
+        lib.dyn2b_aba_project_spherical(ptr(IA), ptr(pA), ptr(tau), ptr(U), ptr(Dinv), ptr(u))
+        Un = IA @ S
+        np.testing.assert_allclose(U.reshape(3, 6).T, Un, rtol=0, atol=0)
+        np.testing.assert_allclose(Dinv.reshape(3, 3), np.linalg.inv(S.T @ IA @ S), rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(u, tau - S.T @ pA, rtol=0, atol=1e-15)
+        # identity pose X: the parent receives IA - U D^-1 U^T and pA + Ia c + U D^-1 u unchanged
+        X = np.r_[np.eye(3).reshape(-1), 0.0, 0.0, 0.0]
+        c, ap = g.normal(size=6), g.normal(size=6)
+        IAp, pAp = np.zeros(36), np.zeros(6)
+        lib.dyn2b_aba_to_parent_spherical(ptr(X), ptr(IA), ptr(pA), ptr(c), ptr(U), ptr(Dinv), ptr(u),
+                                          ptr(IAp), ptr(pAp))
+        Ia = IA - Un @ np.linalg.inv(S.T @ IA @ S) @ Un.T
+        np.testing.assert_allclose(IAp.reshape(6, 6), Ia, rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(pAp, pA + Ia @ c + Un @ np.linalg.solve(S.T @ IA @ S, u), rtol=1e-10, atol=1e-12)
+        a, qdd = np.empty(6), np.empty(3)
+        lib.dyn2b_aba_accel_spherical(ptr(X), ptr(ap), ptr(c), ptr(U), ptr(Dinv), ptr(u), ptr(a), ptr(qdd))
+        a0 = ap + c
+        qn = np.linalg.solve(S.T @ IA @ S, u - Un.T @ a0)
+        np.testing.assert_allclose(qdd, qn, rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(a, a0 + S @ qn, rtol=1e-10, atol=1e-12)
