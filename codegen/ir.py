@@ -147,11 +147,13 @@ def _refuse_spherical(solvers, needed, ops, variants, kind):
     bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
                   and str(ops[c]) not in SPHERICAL_OPERATORS})
     query = ", ".join(sorted(solvers))
-    if not solvers <= set(SPHERICAL_QUERIES) or bad:
-        raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)})"
-                         + (f"; its steps {', '.join(bad)} have no spherical variant" if bad else "")
-                         + f"; with a spherical joint kinlog runs {', '.join(SPHERICAL_QUERIES)} "
-                         "(default policies)")
+    if not solvers <= set(SPHERICAL_QUERIES):
+        raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)}); with a "
+                         f"spherical joint kinlog runs {', '.join(SPHERICAL_QUERIES)}")
+    if bad:         # a policy's steps (e.g. frame: root, articulated_inertia: cached)
+        raise QueryError(f"{query}: its steps {', '.join(bad)} are not derived for spherical (ball) joints "
+                         f"({', '.join(balls)}); a policy chose them: spherical joints take the default "
+                         "frame and articulated_inertia policies")
 
 
 def build_ir(model, fb, robot, query):

@@ -8,7 +8,8 @@ Two independent oracles, random states with random unit quaternions, 1e-9 relati
     converts as in tests/test_mjcf_free.py.
   - Pinocchio, with the same robot built here from MuJoCo's compiled numbers by pin.Model.addJoint
     (JointModelSpherical, JointModelRevoluteUnaligned, JointModelFreeFlyer): kinlog's vectors pass to it
-    unchanged (the layout claim), FPK/FVK/FAK, RNEA, nle, gravity and ABA.
+    unchanged (the layout claim): FAK, RNEA (also with parameters: runtime and kinematics: cached), nle,
+    gravity and ABA.
 Queries without spherical kernels (crba, jacobian, com, derivatives, hd, regressor) are refused."""
 import warnings
 
@@ -280,6 +281,9 @@ def test_against_pinocchio(tmp_path, text):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)
         s = {q: kinlog.synthesize(f, query=q) for q in ("fak", "rnea", "nle", "gravity", "aba")}
+        # policies whose steps at a spherical joint are the default ones
+        params = kinlog.synthesize(f, query="rnea", policies={"parameters": "runtime"})
+        cached = kinlog.synthesize(f, query="rnea", policies={"kinematics": "cached"})
     iq, iv = _perm(model, s["rnea"])
     r = np.random.default_rng(7)
     for _ in range(6):
@@ -287,6 +291,9 @@ def test_against_pinocchio(tmp_path, text):
         pq, pv, pa = q[iq], qd[iv], qdd[iv]
         tau = pin.rnea(model, data, pq, pv, pa)
         assert _rel(s["rnea"](q=q, qd=qd, qdd=qdd)["tau"][iv], tau) < TOL
+        assert _rel(params(q=q, qd=qd, qdd=qdd, params=params.default_params())["tau"][iv], tau) < TOL
+        cached.update(q=q)
+        assert _rel(cached(q=q, qd=qd, qdd=qdd)["tau"][iv], tau) < TOL
         assert _rel(s["nle"](q=q, qd=qd)["tau"][iv], pin.nonLinearEffects(model, data, pq, pv)) < TOL
         assert _rel(s["gravity"](q=q)["tau"][iv], pin.computeGeneralizedGravity(model, data, pq)) < TOL
         ktau = r.uniform(-3, 3, len(qd))
@@ -316,6 +323,13 @@ def test_other_queries_refused(tmp_path, query):
     f, _m = _model(tmp_path, CHAIN)
     with pytest.raises(QueryError, match="spherical"):
         kinlog.synthesize(f, query=query)
+
+
+@pytest.mark.parametrize("query,policy", [("aba", {"articulated_inertia": "cached"}), ("rnea", {"frame": "root"})])
+def test_policies_without_spherical_steps_refused(tmp_path, query, policy):
+    f, _m = _model(tmp_path, CHAIN)
+    with pytest.raises(QueryError, match="not derived for spherical"):
+        kinlog.synthesize(f, query=query, policies=policy)
 
 
 def test_kernels():
