@@ -480,7 +480,7 @@ def lower(ir):
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
-        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": (FREE_DOC if free else []) + (SPHERICAL_DOC if spherical else [])
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical), "free_doc": (FREE_DOC if free else []) + (SPHERICAL_DOC if spherical else [])
         + (MIMIC_DOC if mimic else []),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);

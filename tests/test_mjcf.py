@@ -162,6 +162,8 @@ def test_ball_joints_supported_where_derived(tmp_path, capsys):
     assert main(["--quiet", "synth", str(f), "--query", "rnea", "--out", str(out)]) == 0
     iface = json.loads((out / "interface.json").read_text())
     assert (iface["nq"], iface["nv"]) == (4, 3)
+    header = next(out.glob("*.h")).read_text()
+    assert "q[0..3], qd/qdd/tau[0..2]: jj (spherical;" in header and "JointModelSpherical" in header
     out = tmp_path / "crba-out"
     assert main(["--quiet", "synth", str(f), "--query", "crba", "--out", str(out)]) == 2
     err = capsys.readouterr().err
