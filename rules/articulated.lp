@@ -25,7 +25,7 @@ var(dinv(R), scalar, 1) :- seg_parent(R, _), not seg_free(R), not seg_spherical(
 var(dinv(R), cholesky_factor, 36) :- seg_free(R).
 var(dinv(R), joint_inertia_inverse, 9) :- seg_spherical(R).
 var(u(R), scalar, 1) :- seg_parent(R, _), not seg_free(R), not seg_spherical(R).
-var(u(R), joint_force, 3) :- seg_spherical(R).
+var(u(R), joint_force_residual, 3) :- seg_spherical(R).   % u = tau - S^T pA
 
 closure(aba_init(R), aba_init) :- seg_parent(R, _), active(articulated), not aba_split, not frame_root.
 arg(aba_init(R), inertia, inertia(R)) :- closure(aba_init(R), _).
