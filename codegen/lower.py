@@ -125,30 +125,59 @@ def joint_motion_exprs(kind, axis, t):
     return [out[i][j] for i in range(3) for j in range(3)] + p
 
 
+def _literal_dot(terms, extra=None):
+    """sum coeff * expr over (coeff, expr) with literal coefficients: zero terms vanish and +-1 are
+    plain signs, which the C compiler may not do itself (x * 0.0 is not 0 for x = NaN, so IEEE forbids
+    folding it); `extra` is added as it is."""
+    parts = []
+    for coeff, expr in terms:
+        if coeff == 0.0:
+            continue
+        parts.append(("-" if coeff < 0 else "+", expr if abs(coeff) == 1.0 else f"{_fmt(abs(coeff))} * {expr}"))
+    if extra is not None:
+        parts.append(("+", extra))
+    if not parts:
+        return "0.0"
+    text = " ".join(f"{sign} {e}" for sign, e in parts)
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
 def compose_literal(a, K):
     """The 12 C expressions of out = a . K for a runtime pose `a` and a constant pose K written as
-    literals: terms with a zero coefficient vanish and +-1 coefficients are plain signs, which the C
-    compiler may not do itself (x * 0.0 is not 0 for x = NaN, so IEEE forbids folding it)."""
-    def dot(terms, extra=None):
-        parts = []
-        for coeff, expr in terms:
-            if coeff == 0.0:
-                continue
-            parts.append(("-" if coeff < 0 else "+", expr if abs(coeff) == 1.0 else f"{_fmt(abs(coeff))} * {expr}"))
-        if extra is not None:
-            parts.append(("+", extra))
-        if not parts:
-            return "0.0"
-        text = " ".join(f"{sign} {e}" for sign, e in parts)
-        return text[2:] if text.startswith("+ ") else "-" + text[2:]
+    literals (_literal_dot)."""
     R = [[K[3 * k + j] for j in range(3)] for k in range(3)]
     out = []
     for i in range(3):
         for j in range(3):
-            out.append(dot([(R[k][j], f"{a}[{3 * i + k}]") for k in range(3)]))
+            out.append(_literal_dot([(R[k][j], f"{a}[{3 * i + k}]") for k in range(3)]))
     for i in range(3):
-        out.append(dot([(K[9 + k], f"{a}[{3 * i + k}]") for k in range(3)], extra=f"{a}[{9 + i}]"))
+        out.append(_literal_dot([(K[9 + k], f"{a}[{3 * i + k}]") for k in range(3)], extra=f"{a}[{9 + i}]"))
     return out
+
+
+def wrench_move_literal(K, axis, c, s, f):
+    """(temporaries, the 6 outputs) of f_p = X^* f for X = K . R_axis(q): K a constant pose written as
+    literals, R_axis a principal-axis joint rotation with cos c and sin s, f = [n; f] a wrench (angular
+    first). Through the joint rotation first, then K: about 40 % fewer products than through the
+    composed pose, whose entries are all runtime values (CRBA's column forces, rules/composite.lp)."""
+    s = f"({s})" if s.startswith("-") else s
+    u, v = {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}[axis]
+    iu, iv, ia = "xyz".index(u), "xyz".index(v), "xyz".index(axis)
+
+    def rot(base):          # R_axis . w for w = f[base .. base + 2]
+        w = [f"{f}[{base + i}]" for i in range(3)]
+        out = [None] * 3
+        out[ia] = w[ia]
+        out[iu] = f"{c} * {w[iu]} - {s} * {w[iv]}"
+        out[iv] = f"{s} * {w[iu]} + {c} * {w[iv]}"
+        return out
+    temps = rot(0) + rot(3)                       # t0..t2 = R n, t3..t5 = R f (joint rotation)
+    R, p = [[K[3 * i + j] for j in range(3)] for i in range(3)], K[9:12]
+    temps += [_literal_dot([(R[i][k], f"t{3 + k}") for k in range(3)]) for i in range(3)]   # t6..t8: force
+    torque = [_literal_dot([(R[i][k], f"t{k}") for k in range(3)]
+                           + [(p[(i + 1) % 3], f"t{6 + (i + 2) % 3}"), (-p[(i + 2) % 3], f"t{6 + (i + 1) % 3}")])
+              for i in range(3)]                  # K_R n' + p x f_p
+    return temps, torque + [f"t{6 + i}" for i in range(3)]
 
 
 def _sincos_calls(angles):
@@ -313,6 +342,7 @@ def lower(ir):
 
     steps, trig = [], set()
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
+    joint_rel = {}          # pose variable -> (C, axis, cos, sin) of a step that wrote it as C . R_axis(q)
     for cname in ir["schedule"]:
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
@@ -401,6 +431,15 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
+            off = variables.get(c["args"].get("offset"), {})
+            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
+                    and off.get("role") == "constant":
+                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"])
+        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+            K, axis, cos, sin = joint_rel[c["args"]["rel"]]
+            step["macro"] = "wrench_move_literal"
+            step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])
+            del step["a"]["rel"]
         if c["operator"] == "pose_joint":
             # parent = a . C (an earlier a . C-literals step, e.g. a joint frame that is an output too):
             # recompute the parent from a and C's literals instead of reading it back, so the joint
