@@ -98,7 +98,7 @@ def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
     with tempfile.TemporaryDirectory(dir=Path(out_so).parent) as tmp:
         obj = Path(tmp) / (Path(c_file).stem + ".o")
         _run([CC, *CFLAGS, *extra_flags, *inc, "-c", str(c_file), "-o", str(obj)])
-        _run([CC, *CFLAGS, *extra_flags, "-shared", str(obj), *srcs, "-o", str(out_so), *libs])
+        _run([CC, *CFLAGS, *extra_flags, "-shared", *inc, str(obj), *srcs, "-o", str(out_so), *libs])
         _run([CC, *CFLAGS, *extra_flags, *inc, str(demo_c), str(obj), *srcs, "-o", str(out_exe), *libs])
     return Path(out_so), Path(out_exe)
 
