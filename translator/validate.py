@@ -69,7 +69,68 @@ def _sparql_parse_cache():
             q = cache[key]
         return orig(proc, q, initBindings, initNs, base, DEBUG)
 
-    return {(processor.SPARQLProcessor, "query"): query}
+    from rdflib.plugins.sparql import evaluate
+    from pyshacl.constraints.core.logical_constraints import OrConstraintComponent
+    return {(processor.SPARQLProcessor, "query"): query,
+            (evaluate, "evalBGP"): _bound_first(evaluate.evalBGP),
+            (OrConstraintComponent, "_evaluate_or_constraint"): _first_passing_or(OrConstraintComponent)}
+
+
+def _bound_first(orig):
+    """rdflib's evalBGP, each step matching next the pattern with the most terms bound by then.
+
+    Why: rdflib orders a group's patterns once, before any of them is matched, by the terms bound at
+    that moment, so in `$this kc:between-attachments ?f1 . ?b geom:simplices ?f1 ; a geom:RigidBody`
+    the pattern `?b a geom:RigidBody` (one unbound term then) comes before `?b geom:simplices ?f1` (two
+    then, one once ?f1 is bound) and lists every rigid body of the robot for each joint: that query
+    alone grew as N^2 (33 ms a joint at 100 joints). Choosing again after each match, preferring a
+    pattern joined to what is already bound, makes every step an index lookup. The order of a conjunction does not change its
+    answers. evalBGP matches bgp[0] and recurses on the rest through this module-level name, so
+    moving the best pattern to the front at each call is enough."""
+    from rdflib import Variable
+
+    def cost(ctx, t):
+        # fewest unbound terms first; among those, the most variables bound by earlier matches (a
+        # value reached from $this selects far fewer triples than a class or property alone does)
+        unbound = sum(ctx[n] is None for n in t)
+        return unbound, -sum(isinstance(n, Variable) and ctx[n] is not None for n in t)
+
+    def evalBGP(ctx, bgp):
+        if len(bgp) > 1:
+            best = min(range(len(bgp)), key=lambda i: cost(ctx, bgp[i]))
+            if best:
+                bgp = [bgp[best], *bgp[:best], *bgp[best + 1:]]
+        return orig(ctx, bgp)
+    return evalBGP
+
+
+def _first_passing_or(cls):
+    """pyshacl's sh:or, stopping at the first member shape a value conforms to.
+
+    Why: pyshacl checks a value against every member, and each member it fails builds a validation
+    report (with its node rendered as text) that sh:or then drops: kls:Number (sh:or of three
+    datatypes) did that twice for each of the model's numbers, 15-20% of validation. A value that
+    conforms to one member satisfies sh:or whatever the others say; a value conforming to none is
+    checked against all of them as before, so results and reports are unchanged. pyshacl raises a
+    member's failure (ValidationFailure) as it meets it; members are kept in the order written here,
+    so which member is tried first does not depend on set order."""
+    orig = cls._evaluate_or_constraint
+
+    def _evaluate_or_constraint(self, executor, or_c, target_graph, focus_value_nodes, _evaluation_path):
+        sg = self.shape.sg
+        members = [m for m in sg.graph.items(or_c) if not sg.is_filtered_out_shape(m)]
+        shapes = [self.shape.get_other_shape(m) for m in members]
+        if not shapes or not all(shapes):
+            return orig(self, executor, or_c, target_graph, focus_value_nodes, _evaluation_path)
+        reports, non_conformant = [], False
+        for f, value_nodes in focus_value_nodes.items():
+            for v in value_nodes:
+                if not any(s.validate(executor, target_graph, focus=v, _evaluation_path=_evaluation_path[:])[0]
+                           for s in shapes):
+                    non_conformant = True
+                    reports.append(self.make_v_result(target_graph, f, value_node=v))
+        return non_conformant, reports
+    return _evaluate_or_constraint
 
 
 _SPARQL_PARSE_CACHE = ScopedPatch(_sparql_parse_cache)
