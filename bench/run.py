@@ -748,7 +748,8 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=()):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer batches/repetitions, fewer tree sizes")
-    ap.add_argument("--only", choices=["solvers", "synth", "policies"])
+    ap.add_argument("--only", choices=["solvers", "synth", "policies", "validated"],
+                    help="validated: only the headline table (kinlog.synthesize with its defaults on random trees)")
     ap.add_argument("--cases", help="comma-separated case names")
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--trees", default="100,200,500,1000")
@@ -771,6 +772,8 @@ def main(argv=None):
         sizes = [int(x) for x in args.trees.split(",")]
         vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
+    if args.only == "validated":
+        vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
     text = report(rows, notes, synth, trees, vtrees, policy_rows)
     (OUT / "report.md").write_text(text)
     (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "vtrees": vtrees,
