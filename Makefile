@@ -18,7 +18,7 @@ TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
 
-.PHONY: all demo test deps venv list check-targets clean bench case-study case-study-proofs $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -65,6 +65,17 @@ case-study: .venv/.stamp $(DYN2B_LIB)
 # make case-study-proofs: the case study's control solver's proof bundle, checked with the extension rules.
 case-study-proofs: case-study
 	$(PY) -m kinlog check-proofs build/case-study/control/proofs --rules rules --rules extensions/rules
+
+# make tree-demo: a random TREE_N-joint tree (bench/gentree.py, seed 0; 2000 joints unless TREE_N says
+# otherwise) through the path users take (validated), its RNEA solver compiled and its demo run: no
+# generated line grows with the model, so any size compiles (issue 18). TREE_ARGS go to kinlog synth.
+TREE_N ?= 2000
+tree-demo: .venv/.stamp $(DYN2B_LIB)
+	@mkdir -p build/tree$(TREE_N)
+	$(PY) bench/gentree.py $(TREE_N) build/tree$(TREE_N)/tree$(TREE_N).urdf
+	.venv/bin/kinlog synth build/tree$(TREE_N)/tree$(TREE_N).urdf --query rnea --robot tree$(TREE_N) \
+	  --out build/tree$(TREE_N)-rnea $(TREE_ARGS)
+	build/tree$(TREE_N)-rnea/tree$(TREE_N)_rnea_demo | tail -n 3
 
 list: .venv/.stamp
 	@echo $(TARGETS) | tr ' ' '\n'
