@@ -133,6 +133,8 @@ def _first_passing_or(cls):
     return _evaluate_or_constraint
 
 
+# Around each validation: rdflib's SPARQL parse cache, its pattern order per match (_bound_first) and
+# pyshacl's first-passing sh:or; none of them changes a result.
 _SPARQL_PARSE_CACHE = ScopedPatch(_sparql_parse_cache)
 
 _ORDER_LOCK = __import__("threading").Lock()
