@@ -33,6 +33,7 @@ class ConstantFolder:
         self.seg = {f: r for f, r in model.get("seg")}
         self._cache = {}
         self._inertia_rows = None
+        self.followers = {(f,) for f, _l in model.get("mimic_leader")}
 
     def static_pose(self, x):
         """(R, p) of pose X: its 'of' frame w.r.t. its 'wrt' frame."""
@@ -101,6 +102,10 @@ class ConstantFolder:
         w, v = la.matvec(R, la.vec(n["w"])), la.matvec(R, la.vec(n["v"]))
         return w + la.add(v, la.cross(p, w))
 
+    def number(self, s, name):
+        """A scalar of the numeric tables under @id s (e.g. a mimic joint's kl:mimic-multiplier)."""
+        return float(self.fb.numbers[str(s).strip('"')][name])
+
     def axis(self, d):
         return [float(x) for x in self.fb.numbers[d]["u"]]
 
@@ -132,8 +137,15 @@ def build_ir(model, fb, robot, query):
     # The most basic problem first: a bad joint explains a split body or a disconnected frame.
     errors = sorted(model.get("error"), key=lambda e: (ERROR_ORDER.index(str(e[0])) if str(e[0]) in ERROR_ORDER
                                                        else len(ERROR_ORDER), repr(e)))
+    unsupported = sorted({(str(s).replace("_with_free_flyer", " with a free flyer (a floating base)"), term_name(f))
+                          for c, f, s in errors if str(c) == "mimic_unsupported"})
+    errors = [e for e in errors if str(e[0]) != "mimic_unsupported"]
     if errors:
         raise _model_error(errors[0], fb, len(errors))
+    if unsupported:     # rules/mimic.lp: the coupling is no tree recursion for these queries
+        raise QueryError(f"{unsupported[0][0]}: not supported with mimic joints (followers "
+                         f"{', '.join(f for _s, f in unsupported)}); with mimic=True kinlog runs fpk, fvk, fak, "
+                         "rnea, nle, gravity and crba (Pinocchio runs no aba on mimic joints either)")
     fold = ConstantFolder(model, fb)
     needed = sorted({c for (c,) in model.get("needed_closure")}, key=term_text)
     ops = {c: op for c, op in model.get("closure")}
@@ -170,10 +182,17 @@ def build_ir(model, fb, robot, query):
     # Each joint's slice of q (nq coordinates) and of qd, qdd, tau (nv): 1, 1 for a one-DoF joint, 7, 6
     # for a free flyer (Pinocchio's layout: joints in this order, slices back to back).
     dof = {j: (nq, nv) for j, nq, nv in model.get("joint_dof")}
+    # a mimic follower (rules/mimic.lp) has no slice of its own: Pinocchio's JointModelMimic, nq = nv = 0
+    leader = {f: l for f, l in model.get("mimic_leader")}
+    for f in leader:
+        dof[f] = (0, 0)
+    after_layout = leader      # followers get their leader's idx_q, idx_v (as Pinocchio's mimic joints)
     idx_q, idx_v, at_q, at_v = {}, {}, 0, 0
     for j in joints:
         idx_q[j], idx_v[j] = at_q, at_v
         at_q, at_v = at_q + dof.get(j, (1, 1))[0], at_v + dof.get(j, (1, 1))[1]
+    for f, lead in after_layout.items():
+        idx_q[f], idx_v[f] = idx_q[lead], idx_v[lead]
     # Matrices over the DoFs (derivatives.lp) index rows and columns by the rules' dof_index; the C code
     # stores them in the joint order above: matrix_order[rule index] = joint index.
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
@@ -264,7 +283,9 @@ def build_ir(model, fb, robot, query):
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
-                    "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j]}
+                    "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
+                    **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
+                        "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
@@ -290,6 +311,9 @@ def _element(namer, v, idx_v, nv):
         off = idx_v[idx.args[0]] * nv + idx_v[idx.args[1]]
     elif isinstance(idx, Fn) and idx.name == "col":
         off = idx_v[idx.args[0]]
+    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, K's W columns
+        w = idx.args[2]                                           # of an nv x W nv matrix (regressor.lp)
+        off = idx_v[idx.args[0]] * w * nv + w * idx_v[idx.args[1]]
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
@@ -343,6 +367,13 @@ def _fold(fold, v, k, size):
         return la.add(n, la.cross(p, f)) + f
     if isinstance(k, Fn) and k.name == "policy_parameter":      # policy_constraint_solve.lp
         return [float(fold.fb.numbers[k.args[0]]["parameter"])]
+    if isinstance(k, Fn) and k.name in ("mimic_multiplier", "mimic_offset"):     # rules/mimic.lp
+        return [fold.number(k.args[0], k.name.replace("_", "-"))]
+    if isinstance(k, Fn) and k.name == "mimic_weight":      # k_1 k_2 of a pair (1: a joint without a leader)
+        w = 1.0
+        for j in k.args:
+            w *= fold.number(j, "mimic-multiplier") if (j,) in fold.followers else 1.0
+        return [w]
     if k == "cholesky_rtol":
         return [1e-12]
     if isinstance(k, Fn) and k.name == "constraint_direction":
@@ -408,7 +439,13 @@ MESSAGES = {
     "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
     "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
     "conflicting_policy": "policy {d} is given two different values",
+    "mimic_leader": "mimic joint follows {d}, which is not a one-DoF joint of the tree with coordinates of its own "
+                    "(a follower of a follower, or no joint of the robot)",
+    "mimic_output": "query asks for the torque of a mimic joint, which has none of its own (it is part of {d}'s)",
     "split_write": "is written both at the update and at the solve of a split solver",
+    "frame_root_unsupported": "policy frame: root is not derived for {d} (fvk, fak, rnea, nle and aba of a "
+                              "fixed-base robot without drivers)",
+    "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

@@ -4,6 +4,7 @@
     out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array(...)} -- named numpy arrays
     out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, n) arrays: a batch, one C call per thread
     solver.joints                          # joint names, in the order of every joint array
+    solver.mimic_joints                    # mimic=True: {follower: {leader, multiplier, offset}}
 
 Solvers are cached by a hash of the model files, the query, and kinlog's own code and data, in the
 user's cache (KINLOG_CACHE overrides it), so a second synthesis of the same thing only loads the
@@ -40,6 +41,8 @@ class Solver:
         self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
         self.joints = list(self.interface["joints"])
         self.joint_iris = list(self.interface["joint_iris"])
+        # URDF mimic joints (mimic=True): {follower: {leader, multiplier, offset}}; not in self.joints
+        self.mimic_joints = dict(self.interface.get("mimic_joints", {}))
         # C identifiers of the joints (the header's), beside the model's own names in self.joints
         self.c_names = dict(self.interface.get("c_names", {}))
         self.warnings = list(self.interface.get("warnings", []))
@@ -157,12 +160,12 @@ def _digest(parts):
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
                cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
-               validate=True, frames=None, reference=None):
+               validate=True, frames=None, reference=None, mimic=False):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
     query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv; crba,
-        jacobian, com, nle, gravity) or a query .jsonld file. Derivative outputs are n x n row-major (rows
+        jacobian, com, nle, gravity; regressor: Y with tau = Y pi, nv x 10 nv) or a query .jsonld file. Derivative outputs are n x n row-major (rows
         outputs, columns inputs, solver.joints order): out["dtau_dq"].reshape(n, n).
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
@@ -180,6 +183,11 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     validate: SHACL validation of the models (validate=False is the CLI's --no-validate: for imported
         descriptions in bulk, where the importer's output is known to conform; the inertia policy and
         the rules' own checks still run).
+    mimic: URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, qd, qdd scaled by k, the
+        follower's torque k S^T f added to its leader's), with no entry of their own in q, qd, qdd, tau, as
+        Pinocchio's buildModelFromUrdf(..., mimic=True); a <mimic> naming no movable joint is then an error.
+        Default: independent joints (Pinocchio's mimic=False). Queries: fpk, fvk, fak, rnea, nle, gravity,
+        crba.
     package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
         ROS_PACKAGE_PATH); nothing is fetched.
     frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
@@ -198,7 +206,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
-        json.dumps(frames), str(reference)]
+        json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -218,8 +226,13 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
-    work = _inputs(cache_dir("inputs") / key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, floating_base, policies, {"package_path": package_path},
+    model_key = _digest([m.read_bytes() for m in models] + [str(m) for m in models] + [
+        str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
+                                                                                     default=str),
+        f"mimic={bool(mimic)}"]      # the URDF importer's reading of <mimic>
+        + [p.read_bytes() for p in toolchain_files()])
+    work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
+                   outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
                    frames, reference)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
@@ -245,40 +258,70 @@ def _warned(solver):
     return solver
 
 
-def _inputs(entry, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
+def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
             policies=None, options=None, frames=None, reference=None):
-    """The generated input files of one synthesis (the imported model, the named query's file), made in
-    a private directory and published as the cache entry `entry` (or the one another process made)."""
+    """The generated input files of one synthesis, each a cache entry of its own (cache/inputs), made in
+    a private directory and published whole (or the one another process made is used):
+      import-<model_key>  the imported model (URDF, xacro, MJCF);
+      ff-<model_key>      the free flyer added to it (floating_base);
+      query-<key>         the named query's file.
+    The model entries are keyed by the model alone, so every query on a robot reads the same files: their
+    RDF, validation and facts are cached by content and path (translator/cache.py), and a query built
+    after the model is published loads the model from where the synthesis will load it again."""
     if not solver and not pipeline.imported(models):
         return {"models": models, "robot": robot, "query": None, "warnings": []}   # nothing to generate
-    if not (entry / "done.json").exists():
-        tmp = atomic.private_dir(entry)
-        try:
+    inputs = cache_dir("inputs")
+    model = {"models": [str(m) for m in models], "robot": robot, "root": None, "warnings": []}
+    if pipeline.imported(models):
+        def build_import(tmp):
             recorded = []
             files, name = pipeline.import_models(models, tmp / "model", robot, record=recorded, **(options or {}))
-            if floating_base:       # the world is the root; the base's own frame is where root= pointed
-                if root is not None:
-                    raise QueryError("root= and floating_base= do not go together: with a floating base the "
-                                     "query's root is the world frame")
-                files, root = pipeline.add_floating_base(files, tmp / "model", context_map)
-                if gravity is None and solver in pipeline.DYNAMICS:   # kinematics has no gravity
-                    gravity = (0.0, 0.0, -9.81)
-            query = None
-            if solver:
-                query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
-                                             outputs=outputs, gravity=gravity, default_gravity=True,
-                                             policies=policies, frames=frames, reference=reference)
-            rel = {"models": [_relative(f, tmp) for f in files], "robot": name,
-                   "query": _relative(query, tmp) if query else None, "warnings": recorded}
+            return {"models": [str(f) for f in files], "robot": name, "root": None, "warnings": recorded}
+        model = _entry(inputs / f"import-{model_key}", build_import)
+    if floating_base:       # the world is the root; the base's own frame is where root= pointed
+        if root is not None:
+            raise QueryError("root= and floating_base= do not go together: with a floating base the "
+                             "query's root is the world frame")
+
+        def build_floating(tmp):
+            files, world = pipeline.add_floating_base(model["models"], tmp, context_map)
+            return dict(model, models=[str(f) for f in files], root=world)
+        model = _entry(inputs / f"ff-{model_key}", build_floating)
+        root = model["root"]
+        if gravity is None and solver in pipeline.DYNAMICS:   # kinematics has no gravity
+            gravity = (0.0, 0.0, -9.81)
+    files = [Path(f) for f in model["models"]]
+    work = {"models": files, "robot": model["robot"], "query": None, "warnings": model["warnings"]}
+    if solver:
+        def build_query(tmp):
+            query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
+                                         outputs=outputs, gravity=gravity, default_gravity=True,
+                                         policies=policies, frames=frames, reference=reference)
+            return {"query": str(query)}
+        work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
+    return work
+
+
+def _entry(entry, build):
+    """The record of the cache entry `entry`, building it first with build(private dir) -> record when no
+    one has. Paths in the record that lie in the private directory are stored relative to it and read
+    back under `entry`, where the directory is published."""
+    done = entry / "done.json"
+    if not done.exists():
+        tmp = atomic.private_dir(entry)
+        try:
+            record = build(tmp)
+            rel = {k: ([_relative(f, tmp) for f in v] if k == "models" else _relative(v, tmp) if k == "query"
+                       else v) for k, v in record.items()}
             (tmp / "done.json").write_text(json.dumps(rel))
             atomic.publish_entry(tmp, entry)
         except BaseException:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
-    rel = json.loads((entry / "done.json").read_text())
-    resolve = (lambda f: Path(f) if Path(f).is_absolute() else entry / f)
-    return {"models": [resolve(f) for f in rel["models"]], "robot": rel["robot"],
-            "query": resolve(rel["query"]) if rel["query"] else None, "warnings": rel.get("warnings", [])}
+    rel = json.loads(done.read_text())
+    resolve = (lambda f: str(Path(f) if Path(f).is_absolute() else entry / f))
+    return {k: ([resolve(f) for f in v] if k == "models" else resolve(v) if k == "query" else v)
+            for k, v in rel.items()}
 
 
 def _relative(f, base):

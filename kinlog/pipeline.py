@@ -23,7 +23,7 @@ from kinlog.translator.cache import facts_for, translate
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
-                "gravity": "GeneralizedGravity"}
+                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -173,7 +173,7 @@ def _policy_file(directory, paths, context_map, policies):
     return out
 
 
-DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
@@ -269,9 +269,10 @@ def imported(models):
     return any(Path(m).suffix.lower() in IMPORTERS for m in models)
 
 
-def import_models(models, out_dir, robot=None, package_path=None, record=None):
+def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False):
     """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF, xacro or MJCF file
-    imported into out_dir (package_path: xacro's package map {name: dir}). The importers'
+    imported into out_dir (package_path: xacro's package map {name: dir}; mimic: URDF <mimic> joints
+    follow their leaders, Pinocchio's mimic=True, instead of being independent). The importers'
     KinlogWarnings are issued and, with record (a list), appended to it, so that the synthesis can
     record them. Returns (files, robot name or None)."""
     import warnings
@@ -290,10 +291,10 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None):
         warnings.simplefilter("always")
         if kind == "urdf":
             from kinlog.translator.urdf import import_urdf
-            files = import_urdf(src, Path(out_dir))
+            files = import_urdf(src, Path(out_dir), mimic=mimic)
         elif kind == "xacro":
             from kinlog.translator.xacro import import_xacro
-            files = import_xacro(src, Path(out_dir), package_path=package_path)
+            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic)
         else:
             from kinlog.translator.mjcf import import_mjcf
             files = import_mjcf(src, Path(out_dir))
@@ -327,8 +328,7 @@ def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
             write_proofs(syn, tmp / "proofs")
         fn = syn.ir["function"]
         if compile_lib:
-            build.compile_shared(tmp / f"{fn}.c", tmp / f"lib{fn}.so")
-            build.compile_program([tmp / f"{fn}.c", tmp / f"{fn}_demo.c"], tmp / f"{fn}_demo")
+            build.compile_solver(tmp / f"{fn}.c", tmp / f"lib{fn}.so", tmp / f"{fn}_demo.c", tmp / f"{fn}_demo")
         atomic.publish_dir(tmp, out_dir)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
