@@ -10,7 +10,9 @@ QUERIES := fpk fvk fak rnea aba
 # solo12 and talos also with a floating base (a free flyer from the world to the root link): <robot>-ff-<query>.
 FF_ROBOTS := solo12 talos
 # Analytical derivatives of the dynamics and M^-1 (issue 17; any robot builds with python -m kinlog.targets).
-DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-derivatives $(r)-minv)
+# With a floating base: <robot>-ff-rnea-derivatives, <robot>-ff-aba-derivatives (Pinocchio's tangent convention).
+DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-derivatives $(r)-minv) \
+                      $(foreach r,$(FF_ROBOTS),$(r)-ff-rnea-derivatives $(r)-ff-aba-derivatives)
 # whole-body queries (joint-space inertia, frame Jacobians, centre of mass, nonlinear effects, gravity)
 WHOLE_BODY := crba jacobian com nle gravity
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \

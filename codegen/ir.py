@@ -185,6 +185,10 @@ def build_ir(model, fb, robot, query):
         if isinstance(c, Fn) and c.name == "crba_up" and kind.get(seg_joint_of.get(c.args[0])) == "free":
             raise QueryError(f"crba: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
                              "joint; a free flyer is supported only as the floating base (its parent fixed)")
+        # the same for the derivative sweeps (derivatives.lp): a free flyer's seeds assume no column above it
+        if isinstance(c, Fn) and c.name == "doutward" and kind.get(seg_joint_of.get(c.args[0])) == "free":
+            raise QueryError(f"derivatives: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
+                             "joint; a free flyer is supported only as the floating base (its parent fixed)")
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
@@ -393,6 +397,7 @@ MESSAGES = {
     "disconnected": "frame is not connected to the root (the model is disconnected)",
     "body_split": "body's frames are in two moving segments (also {d})",
     "unknown_output": "query asks for the {d} of an entity the robot does not have",
+    "unknown_named_output": "query asks for the output {d}, which its solver does not give (kl:output)",
     "unsupported_output": "query asks for the {d} of a frame that is not a segment reference frame",
     "unknown_base_acceleration": "base acceleration is not an acceleration twist coordinate of the model",
     "base_acceleration_frame": "base acceleration is seen by {d}, which does not move with the root",

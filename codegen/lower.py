@@ -32,7 +32,7 @@ UNITS = {
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
                     "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
     # n x n row-major matrices, entry [i * n + j] = d output_i / d input_j, i and j joint indices above
-    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (joint indices above)",
+    "torque_position_derivative": "dtau/dq, n x n row-major (n = nv), [i*n + j] = d tau_i / d q_j (joint indices above)",
     "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (joint indices above)",
     "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (joint indices above), symmetric",
     "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (joint indices above)",
@@ -61,6 +61,17 @@ FREE_DOC = [
     "that is not of unit length is normalised (R is that of q/|q|); a zero quaternion gives NaN.",
 ]
 
+# With a free flyer, the derivative matrices follow Pinocchio's tangent-space convention.
+FREE_DERIVATIVE_DOC = [
+    "Derivatives with a free flyer (Pinocchio's convention, computeRNEADerivatives/computeABADerivatives):",
+    "with respect to the tangent space, q integrated by v. The free flyer's six columns of a d/dq matrix",
+    "are d/dx at x = 0 of the configuration q (+) x, whose base pose is the pose of q times exp(x), x =",
+    "[linear; angular] in the base frame (pin.integrate); so every matrix is nv x nv (n = nv), also d/dq.",
+]
+DERIVATIVE_QUANTITIES = ("torque_position_derivative", "torque_velocity_derivative", "inverse_inertia",
+                         "acceleration_position_derivative", "acceleration_velocity_derivative")
+
+
 
 def _wrapped(names, per_line=16):
     """An output's joint names for the header comment, per_line to a line: no line of the header may grow
@@ -72,7 +83,8 @@ def _wrapped(names, per_line=16):
 DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
                         "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
                         "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
-                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add")
+                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add",
+                        "spd_inverse")
 
 
 def _fmt(x):
@@ -305,6 +317,8 @@ def lower(ir):
                 step["macro"] += "_e"
                 step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
                 del step["a"]["subspace"]
+            if "deriv" in var:      # a free flyer's six columns (derivatives.lp): seed_free, block, ...
+                step["macro"] += "_" + var["deriv"]
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
@@ -428,11 +442,13 @@ def lower(ir):
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
+    derivatives = any(v["role"] == "output" and v["quantity"] in DERIVATIVE_QUANTITIES for v in variables.values())
+    free_doc = (FREE_DOC + (FREE_DERIVATIVE_DOC if derivatives else [])) if free else []
     return _split({
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
-        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": FREE_DOC if free else [],
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free), "free_doc": free_doc,
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver

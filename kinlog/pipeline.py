@@ -72,6 +72,13 @@ def policy_nodes(query_iri, policies):
     return nodes
 
 
+# Outputs a derivative solver gives by name (API outputs=[...], the query's kl:output); "M" is the
+# mass matrix dtau/dqdd (kl:mass_matrix, out["mass_matrix"]), which rnea_derivatives gives on request.
+NAMED_OUTPUTS = {"rnea_derivatives": ("tau", "dtau_dq", "dtau_dqd", "M"),
+                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv")}
+NAMED_OUTPUT_TERMS = {"M": "mass_matrix"}
+
+
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,
                 reference=None):
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
@@ -99,7 +106,13 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
         node["kl:reference"] = {"@id": "kl:" + REFERENCES[reference]}
     kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of",
              "jacobian": "kl:jacobian-of"}
-    for kind, iri in outputs or []:
+    named = [o for o in outputs or [] if isinstance(o, str)]        # a derivative solver's outputs by name
+    for name in named:
+        if name not in NAMED_OUTPUTS.get(solver, ()):
+            raise QueryError(f"unknown output '{name}' of {solver}; known: "
+                             f"{', '.join(NAMED_OUTPUTS.get(solver, ())) or 'none (outputs are (kind, IRI) pairs)'}")
+        node.setdefault("kl:output", []).append({"@id": "kl:" + NAMED_OUTPUT_TERMS.get(name, name)})
+    for kind, iri in [o for o in outputs or [] if not isinstance(o, str)]:
         if kind not in kinds:
             raise QueryError(f"unknown output kind '{kind}'; known: {', '.join(kinds)}")
         node.setdefault(kinds[kind], []).append({"@id": iri})

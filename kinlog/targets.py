@@ -15,6 +15,9 @@ FF = "ff-"
 # Derivative queries (issue 17): target name -> named query; URDF robots get their query files from
 # pipeline.named_query (the importer writes the five above), gen3 has them in models/queries/.
 DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives", "minv": "minv"}
+# ... and with a floating base for FLOATING_ROBOTS (ff-<name>): the solvers their derivatives are of.
+FF_DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives"}
+FF_QUERIES = {**{q: q for q in QUERY_NAMES}, **FF_DERIVATIVE_QUERIES}
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -86,7 +89,7 @@ def robot_queries(robot):
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
     return (list(QUERY_NAMES) + list(DERIVATIVE_QUERIES) + (WHOLE_BODY if robot in WHOLE_BODY_ROBOTS else [])
-            + ([FF + q for q in QUERY_NAMES] if robot in FLOATING_ROBOTS else []))
+            + ([FF + q for q in FF_QUERIES] if robot in FLOATING_ROBOTS else []))
 
 
 def model_files(robot, workdir):
@@ -116,12 +119,13 @@ def build_target(robot, query, out_dir, proofs=True):
     from kinlog import pipeline
     out_dir = Path(out_dir)
     models, queries = model_files(robot, out_dir.parent)
-    if query.startswith(FF) and robot in FLOATING_ROBOTS and query[len(FF):] in QUERY_NAMES:
+    if query.startswith(FF) and robot in FLOATING_ROBOTS and query[len(FF):] in FF_QUERIES:
         work = out_dir.parent / "models" / f"{robot}-floating"
         models, world = pipeline.add_floating_base(models, work)
-        queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", query[len(FF):], models,
+        solver = FF_QUERIES[query[len(FF):]]
+        queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", solver, models,
                                                root=world, gravity=(0.0, 0.0, -9.81)
-                                               if query[len(FF):] in pipeline.DYNAMICS else None)}
+                                               if solver in pipeline.DYNAMICS else None)}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")

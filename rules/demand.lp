@@ -9,6 +9,9 @@ output(twist_frame(F)) :- wants(_, twist, F), seg(F, R), F != R.
 output(acc(F)) :- wants(_, acceleration, F), segment_ref(F).
 output(tau(J)) :- wants(_, torque, J), tree_joint(J).
 explicit_outputs :- wants(_, _, _).
+explicit_outputs :- wants_output(_, _).
+% wants_output(Q, N): the query names output N of its solver (kl:output); named_output(S, N): solver S has it.
+error(unknown_named_output, Q, N) :- wants_output(Q, N), solver(Q, S), not named_output(S, N).
 
 % An output the robot does not have is an error naming it.
 error(unknown_output, E, K) :- wants(_, K, E), K != torque, not seg(E, _).

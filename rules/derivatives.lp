@@ -13,10 +13,22 @@
 %   torque:                  dtau_R / dx = S(R)^T dF(R);  zero where R is neither above nor below K
 % v, a, F: twist, acceleration (-gravity at the root) and composite wrench of the segment: the RNEA's
 % (wrench(R) after accumulation) or, for forward dynamics, recomputed from ABA's accelerations.
-% The matrices are n x n row-major, row = output joint, column = input joint (dof_index below).
+% The matrices are nv x nv row-major, row = output DoF, column = input DoF: entry at(J_R, J_K) is the
+% block of R's joint rows and K's joint columns (idx_v, Pinocchio's joint order).
 % Sweeps after the solver's own three: d_outward, d_inward, d_final, d_product.
+%
+% A free flyer (the floating base; S = identity for qd = [lin; ang], constant) is one column term K
+% that stands for its six columns side by side (Pinocchio's tangent convention: q moves by q (+) dx, the
+% base pose times exp(dx), so d/dx_c (X m) = (X m) x e_c as for a one-DoF joint). Its seeds need the
+% parent's motion seen in K, vp = v - S qd and ap = a - S qdd - vp x S qd (S qd is not parallel to
+% each e_c, as S qd_K is to S for one DoF):
+%   free seed, column c:     dv_c = vp x e_c,  da_c = ap x e_c + dv_c x S qd   (x = q_c)
+%                            dv_c = e_c,       da_c = vp x e_c                 (x = qd_c)
+% then every column term below it is six entries wide (variant deriv: block), and its torque rows are
+% S^T dF = [lin; ang] of dF (variant deriv: seed_free, row_free, block_free; stride nv along a column).
+% A free flyer below a moving joint is refused (codegen/ir.py), as for the CRBA.
 
-% -- the columns: one per degree of freedom, every joint here has one (a floating base adds six) ------
+% -- the columns: one column term per moving segment (a free flyer's is six columns wide) -------------
 jacobian_active :- active(derivatives).
 jacobian_active :- active(minverse).
 
@@ -25,16 +37,17 @@ below(R, R) :- seg_parent(R, _), jacobian_active.
 below(R, K) :- seg_parent(R, Rp), below(Rp, K).
 strictly_below(R, K) :- below(R, K), R != K.
 
-% dof_index(K, I): the index of the DoF moving segment K, by (segment depth, joint); dofs(N): n.
+% dof_index(K, I): the index of one-DoF segment K among the segments, by (segment depth, joint) (M^-1's
+% recursion, minverse.lp); dofs(N): nv, the matrices' size.
 dof_before(K2, K) :- seg_joint(K2, J2, _, _), seg_joint(K, J, _, _), seg_depth(K2, D2), seg_depth(K, D),
                      D2 < D, jacobian_active.
 dof_before(K2, K) :- seg_joint(K2, J2, _, _), seg_joint(K, J, _, _), seg_depth(K2, D), seg_depth(K, D),
                      J2 < J, jacobian_active.
 dof_index(K, I) :- seg_joint(K, _, _, _), jacobian_active, I = #count{ K2 : dof_before(K2, K) }.
-dofs(N) :- jacobian_active, N = #count{ K : seg_joint(K, _, _, _) }.
+dofs(N) :- jacobian_active, nv(N).
 
 % subspace(R): the motion subspace column of R's joint (kind, axis, sign), a constant.
-var(subspace(R), motion_subspace, 6) :- seg_parent(R, _), jacobian_active.
+var(subspace(R), motion_subspace, 6) :- seg_parent(R, _), jacobian_active, not seg_free(R).
 constant(subspace(R), joint_subspace(K, A, S)) :- seg_parent(R, _), jacobian_active, seg_variant(R, kind, K),
                                                   seg_variant(R, axis, A), seg_variant(R, sign, S).
 
@@ -42,10 +55,12 @@ constant(subspace(R), joint_subspace(K, A, S)) :- seg_parent(R, _), jacobian_act
 wrt(q, dtau_dq, torque_position_derivative).
 wrt(qd, dtau_dqd, torque_velocity_derivative).
 var(M, Q, N * N) :- wrt(_, M, Q), active(derivatives), dofs(N).
-var(dv(R, K, W), twist_derivative, 6) :- below(R, K), wrt(W, _, _), active(derivatives).
-var(da(R, K, W), acceleration_derivative, 6) :- below(R, K), wrt(W, _, _), active(derivatives).
-var(dwrench(R, K, W), wrench_derivative, 6) :- below(R, K), wrt(W, _, _), active(derivatives).
-var(dwrench(R, K, W), wrench_derivative, 6) :- strictly_below(K, R), wrt(W, _, _), active(derivatives).
+% dv, da, dF of column term K: 6 x nv(K), its columns side by side.
+var(dv(R, K, W), twist_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), active(derivatives).
+var(da(R, K, W), acceleration_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), active(derivatives).
+var(dwrench(R, K, W), wrench_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), active(derivatives).
+var(dwrench(R, K, W), wrench_derivative, 6 * D) :- strictly_below(K, R), seg_nv(K, D), wrt(W, _, _),
+                                                   active(derivatives).
 
 % composite_wrench(R, V): the wrench the joint of R transmits, F(R).
 composite_wrench(R, wrench(R)) :- seg_parent(R, _), active(derivatives), active(force).
@@ -70,7 +85,7 @@ arg(dmomentum(R), twist, twist(R)) :- closure(dmomentum(R), _).
 arg(dmomentum(R), out, momentum(R)) :- closure(dmomentum(R), _).
 closure(dseed(K, q), dseed_position) :- below(K, K), active(derivatives).
 closure(dseed(K, qd), dseed_velocity) :- below(K, K), active(derivatives).
-arg(dseed(K, W), subspace, subspace(K)) :- closure(dseed(K, W), _).
+arg(dseed(K, W), subspace, subspace(K)) :- closure(dseed(K, W), _), not seg_free(K).
 arg(dseed(K, W), twist, twist(K)) :- closure(dseed(K, W), _).
 arg(dseed(K, q), acc, acc(K)) :- closure(dseed(K, q), _).
 arg(dseed(K, W), inertia, inertia(K)) :- closure(dseed(K, W), _).
@@ -78,6 +93,8 @@ arg(dseed(K, W), momentum, momentum(K)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), dv, dv(K, K, W)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), da, da(K, K, W)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), out, dwrench(K, K, W)) :- closure(dseed(K, W), _).
+arg(dseed(K, W), qd, qd(J)) :- closure(dseed(K, W), _), seg_free(K), seg_joint(K, J, _, _).
+arg(dseed(K, q), qdd, qdd(J)) :- closure(dseed(K, q), _), seg_free(K), seg_joint(K, J, _, _).
 
 closure(doutward(R, K, W), derivative_outward) :- strictly_below(R, K), wrt(W, _, _), active(derivatives).
 arg(doutward(R, K, W), rel, V) :- closure(doutward(R, K, W), _), rel_of(R, V).
@@ -112,15 +129,25 @@ arg(dwrench_up(R, R, q), wrench, V) :- closure(dwrench_up(R, R, q), derivative_s
 has_dwrench(R, K) :- below(R, K), active(derivatives).
 has_dwrench(R, K) :- strictly_below(K, R), active(derivatives).
 closure(dtorque(R, K, W), joint_torque_generic) :- has_dwrench(R, K), wrt(W, _, _).
-arg(dtorque(R, K, W), subspace, subspace(R)) :- closure(dtorque(R, K, W), _).
+arg(dtorque(R, K, W), subspace, subspace(R)) :- closure(dtorque(R, K, W), _), not seg_free(R).
 arg(dtorque(R, K, W), wrench, dwrench(R, K, W)) :- closure(dtorque(R, K, W), _).
-arg(dtorque(R, K, W), out, elem(M, I * N + C)) :- closure(dtorque(R, K, W), _), wrt(W, M, _), dofs(N),
-                                                  dof_index(R, I), dof_index(K, C).
-unrelated(R, K) :- dof_index(R, _), dof_index(K, _), not has_dwrench(R, K), active(derivatives).
+arg(dtorque(R, K, W), out, elem(M, at(JR, JK))) :- closure(dtorque(R, K, W), _), wrt(W, M, _),
+                                                    seg_joint(R, JR, _, _), seg_joint(K, JK, _, _).
+unrelated(R, K) :- seg_parent(R, _), seg_parent(K, _), not has_dwrench(R, K), active(derivatives).
 dzero_needed :- unrelated(_, _).
 closure(dzero(M), zero_matrix) :- wrt(_, M, _), dzero_needed.
 arg(dzero(M), out, M) :- closure(dzero(M), _).
 variant(dzero(M), m, N) :- closure(dzero(M), _), dofs(N).
+
+% A free flyer's closures: its seeds and 6 x 6 torque block, its torque row entries of the columns below
+% it (down its six rows: stride nv), and the six-wide column terms below it.
+variant(dseed(K, W), deriv, seed_free) :- closure(dseed(K, W), _), seg_free(K).
+variant(dtorque(K, K, W), deriv, block_free) :- closure(dtorque(K, K, W), _), seg_free(K).
+variant(dtorque(R, K, W), deriv, row_free) :- closure(dtorque(R, K, W), _), seg_free(R), R != K.
+variant(dtorque(R, K, W), deriv, block) :- closure(dtorque(R, K, W), _), seg_free(K), R != K.
+variant(doutward(R, K, W), deriv, block) :- closure(doutward(R, K, W), _), seg_free(K).
+variant(dwrench_up(R, K, W), deriv, block) :- closure(dwrench_up(R, K, W), _), seg_free(K).
+variant(dtorque(R, K, W), stride, N) :- closure(dtorque(R, K, W), _), seg_free(R), nv(N).
 
 site(dzero(M), R, d_outward, 0) :- closure(dzero(M), _), root(R), segment_ref(R).
 site(fd_body_wrench(R), R, d_outward, 1) :- closure(fd_body_wrench(R), _).
@@ -146,6 +173,7 @@ order(C, S, D, K) :- needed_closure(C), site(C, R, d_product, K), sweep_rank(d_p
 role(dseed_position, subspace, in).  role(dseed_position, twist, in).  role(dseed_position, acc, in).
 role(dseed_position, inertia, in).   role(dseed_position, dv, out).    role(dseed_position, da, out).
 role(dseed_position, out, out).       role(dseed_position, momentum, in).
+role(dseed_position, qd, in).        role(dseed_position, qdd, in).   role(dseed_velocity, qd, in).
 role(momentum, inertia, in).         role(momentum, twist, in).        role(momentum, out, out).
 role(dseed_velocity, momentum, in).  role(derivative_outward, momentum, in).
 role(dseed_velocity, subspace, in).  role(dseed_velocity, twist, in).  role(dseed_velocity, inertia, in).

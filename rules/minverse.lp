@@ -11,52 +11,59 @@
 %               a(R, K) = ap + S Minv(R, K)       K in R's top branch, not strictly above R
 %               Minv(R, K) = Minv(K, R) for K strictly above R (symmetry); zero across top branches.
 % (mu(R, K) = 0 for K outside R's subtree; the sweeps are derivatives.lp's.)
+%
+% A free flyer's D = S^T IA S is a 6 x 6 block, not the scalar of this recursion: with one (a floating
+% base), M^-1 is instead the inverse of the CRBA's M (composite.lp) by a dense Cholesky factorisation,
+%   M = L L^T,  M^-1 = L^-T L^-1                                  (O(nv^3), in d_final)
 
 needs_rel :- active(minverse).
+% minv_dense: M^-1 from M (a free flyer is present); minv_recursive: by the recursion below.
+minv_dense :- active(minverse), seg_free(_).
+minv_recursive :- active(minverse), not minv_dense.
 
 % top(R, T): T is the segment below the root whose subtree holds R.
-top(R, R) :- seg_parent(R, Rp), root(Rp), active(minverse).
+top(R, R) :- seg_parent(R, Rp), root(Rp), minv_recursive.
 top(R, T) :- seg_parent(R, Rp), top(Rp, T).
 % minv_col(R, K): entry (R, K) is computed by the recursion (the rest mirrored or zero).
 minv_col(R, K) :- top(R, T), top(K, T), not strictly_below(R, K).
 
 var(minv, inverse_inertia, N * N) :- active(minverse), dofs(N).
-var(mia(R), articulated_inertia, 36) :- seg_parent(R, _), active(minverse).
-var(mu_vec(R), wrench, 6) :- seg_parent(R, _), active(minverse).
-var(mdinv(R), scalar, 1) :- seg_parent(R, _), active(minverse).
-var(mforce(R, K), wrench, 6) :- strictly_below(K, R), active(minverse).
-var(mu(R, K), scalar, 1) :- below(K, R), active(minverse).
+var(mia(R), articulated_inertia, 36) :- seg_parent(R, _), minv_recursive.
+var(mu_vec(R), wrench, 6) :- seg_parent(R, _), minv_recursive.
+var(mdinv(R), scalar, 1) :- seg_parent(R, _), minv_recursive.
+var(mforce(R, K), wrench, 6) :- strictly_below(K, R), minv_recursive.
+var(mu(R, K), scalar, 1) :- below(K, R), minv_recursive.
 var(macc(R, K), acceleration, 6) :- minv_col(R, K).
 
-closure(minv_init(R), minv_init) :- seg_parent(R, _), active(minverse).
+closure(minv_init(R), minv_init) :- seg_parent(R, _), minv_recursive.
 arg(minv_init(R), inertia, inertia(R)) :- closure(minv_init(R), _).
 arg(minv_init(R), ia, mia(R)) :- closure(minv_init(R), _).
 
-closure(minv_project(R), minv_project) :- seg_parent(R, _), active(minverse).
+closure(minv_project(R), minv_project) :- seg_parent(R, _), minv_recursive.
 arg(minv_project(R), ia, mia(R)) :- closure(minv_project(R), _).
 arg(minv_project(R), subspace, subspace(R)) :- closure(minv_project(R), _).
 arg(minv_project(R), u_vec, mu_vec(R)) :- closure(minv_project(R), _).
 arg(minv_project(R), dinv, mdinv(R)) :- closure(minv_project(R), _).
 
-closure(minv_unit(R), copy_scalar) :- seg_parent(R, _), active(minverse).
+closure(minv_unit(R), copy_scalar) :- seg_parent(R, _), minv_recursive.
 arg(minv_unit(R), in, mdinv(R)) :- closure(minv_unit(R), _).
 arg(minv_unit(R), out, mu(R, R)) :- closure(minv_unit(R), _).
 
-closure(minv_u(R, K), minv_u) :- strictly_below(K, R), active(minverse).
+closure(minv_u(R, K), minv_u) :- strictly_below(K, R), minv_recursive.
 arg(minv_u(R, K), subspace, subspace(R)) :- closure(minv_u(R, K), _).
 arg(minv_u(R, K), dinv, mdinv(R)) :- closure(minv_u(R, K), _).
 arg(minv_u(R, K), force, mforce(R, K)) :- closure(minv_u(R, K), _).
 arg(minv_u(R, K), out, mu(R, K)) :- closure(minv_u(R, K), _).
 
-closure(minv_reduce(R), minv_reduce) :- seg_parent(R, Rp), seg_parent(Rp, _), active(minverse).
+closure(minv_reduce(R), minv_reduce) :- seg_parent(R, Rp), seg_parent(Rp, _), minv_recursive.
 arg(minv_reduce(R), rel, V) :- closure(minv_reduce(R), _), rel_of(R, V).
 arg(minv_reduce(R), ia, mia(R)) :- closure(minv_reduce(R), _).
 arg(minv_reduce(R), u_vec, mu_vec(R)) :- closure(minv_reduce(R), _).
 arg(minv_reduce(R), dinv, mdinv(R)) :- closure(minv_reduce(R), _).
 arg(minv_reduce(R), parent_ia, mia(Rp)) :- closure(minv_reduce(R), _), seg_parent(R, Rp).
 
-closure(minv_up(R, R), minv_up_unit) :- seg_parent(R, Rp), seg_parent(Rp, _), active(minverse).
-closure(minv_up(R, K), minv_up) :- strictly_below(K, R), seg_parent(R, Rp), seg_parent(Rp, _), active(minverse).
+closure(minv_up(R, R), minv_up_unit) :- seg_parent(R, Rp), seg_parent(Rp, _), minv_recursive.
+closure(minv_up(R, K), minv_up) :- strictly_below(K, R), seg_parent(R, Rp), seg_parent(Rp, _), minv_recursive.
 arg(minv_up(R, K), rel, V) :- closure(minv_up(R, K), _), rel_of(R, V).
 arg(minv_up(R, K), force, mforce(R, K)) :- closure(minv_up(R, K), minv_up).
 arg(minv_up(R, K), u_vec, mu_vec(R)) :- closure(minv_up(R, K), _).
@@ -78,14 +85,14 @@ arg(minv_row(R, K), acc, macc(R, K)) :- closure(minv_row(R, K), _).
 arg(minv_row(R, K), out, elem(minv, I * N + C)) :- closure(minv_row(R, K), _), dofs(N),
                                                    dof_index(R, I), dof_index(K, C).
 
-closure(minv_mirror(R, K), copy_scalar) :- strictly_below(R, K), active(minverse).
+closure(minv_mirror(R, K), copy_scalar) :- strictly_below(R, K), minv_recursive.
 arg(minv_mirror(R, K), in, elem(minv, C * N + I)) :- closure(minv_mirror(R, K), _), dofs(N),
                                                     dof_index(R, I), dof_index(K, C).
 arg(minv_mirror(R, K), out, elem(minv, I * N + C)) :- closure(minv_mirror(R, K), _), dofs(N),
                                                      dof_index(R, I), dof_index(K, C).
 
 minv_some_zero :- top(_, T1), top(_, T2), T1 != T2.
-closure(minv_zero, zero_matrix) :- active(minverse), minv_some_zero.
+closure(minv_zero, zero_matrix) :- minv_recursive, minv_some_zero.
 arg(minv_zero, out, minv) :- closure(minv_zero, _).
 variant(minv_zero, m, N) :- closure(minv_zero, _), dofs(N).
 
@@ -98,6 +105,17 @@ site(minv_reduce(R), R, d_inward, 6) :- closure(minv_reduce(R), _).
 site(minv_up(R, K), R, d_inward, 6) :- closure(minv_up(R, K), _).
 site(minv_row(R, K), R, d_final, 1) :- closure(minv_row(R, K), _).
 site(minv_mirror(R, K), R, d_final, 9) :- closure(minv_mirror(R, K), _).
+
+% -- M^-1 with a free flyer: the dense inverse of M ---------------------------------------------------
+active(composite) :- minv_dense.
+var(minv_factor, cholesky_factor, N * N) :- minv_dense, nv(N).
+closure(minv_inverse, spd_inverse) :- minv_dense.
+arg(minv_inverse, in, mass_matrix) :- closure(minv_inverse, _).
+arg(minv_inverse, work, minv_factor) :- closure(minv_inverse, _).
+arg(minv_inverse, out, minv) :- closure(minv_inverse, _).
+variant(minv_inverse, m, N) :- closure(minv_inverse, _), nv(N).
+site(minv_inverse, R, d_final, 0) :- closure(minv_inverse, _), root(R), segment_ref(R).
+role(spd_inverse, in, in).           role(spd_inverse, work, out).    role(spd_inverse, out, out).
 
 % -- forward dynamics derivatives: dqdd/dx = -M^-1 dtau/dx at qdd = ABA(q, qd, tau) (dqdd/dtau = M^-1)
 fd_wrt(q, dtau_dq, dqdd_dq, acceleration_position_derivative).

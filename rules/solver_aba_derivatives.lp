@@ -10,3 +10,9 @@ output(qdd(J)) :- solver(_, aba_derivatives), not explicit_outputs, tree_joint(J
 output(dqdd_dq) :- solver(_, aba_derivatives), not explicit_outputs.
 output(dqdd_dqd) :- solver(_, aba_derivatives), not explicit_outputs.
 output(minv) :- solver(_, aba_derivatives), not explicit_outputs.
+named_output(aba_derivatives, qdd).  named_output(aba_derivatives, dqdd_dq).
+named_output(aba_derivatives, dqdd_dqd).  named_output(aba_derivatives, minv).
+output(qdd(J)) :- solver(Q, aba_derivatives), wants_output(Q, qdd), tree_joint(J).
+output(dqdd_dq) :- solver(Q, aba_derivatives), wants_output(Q, dqdd_dq).
+output(dqdd_dqd) :- solver(Q, aba_derivatives), wants_output(Q, dqdd_dqd).
+output(minv) :- solver(Q, aba_derivatives), wants_output(Q, minv).

@@ -204,12 +204,13 @@ def test_proof_bundles_verify(query, tmp_path):
 
 
 def test_matrix_entries_follow_the_joint_order():
-    """The rules index matrix rows and columns by dof_index (depth, joint term); the C arrays use the IR's
-    joint order: lowering maps rule (i, j) to [order[i] * n + order[j]] (identity on the robots above, so
-    a reversed order is checked here on the Gen3 IR)."""
+    """M^-1's recursion (minverse.lp) indexes rows and columns by dof_index (depth, joint term); the C arrays
+    use the IR's joint order: lowering maps rule (i, j) to [order[i] * n + order[j]] (identity on the
+    robots above, so a reversed order is checked here on the Gen3 IR). The RNEA derivatives name their
+    entries by joint, at(J_row, J_column), placed by the joints' idx_v (ir._element)."""
     import copy
     from kinlog.codegen.lower import lower
-    ir = copy.deepcopy(robot("gen3").rnea_d.ir)
+    ir = copy.deepcopy(robot("gen3").aba_d.ir)
     n = len(ir["joints"])
     assert ir["matrix_order"] == list(range(n))
     ir["matrix_order"] = list(reversed(range(n)))
@@ -217,8 +218,13 @@ def test_matrix_entries_follow_the_joint_order():
     seen = 0
     for name, c in ir["closures"].items():
         out = c["args"].get("out")
-        if isinstance(out, dict) and out["var"] == "dtau_dq":
+        if isinstance(out, dict) and out["var"] == "minv" and isinstance(out["index"], int):
             i, j = divmod(out["index"], n)
-            assert steps[name]["a"]["out"] == f"out->dtau_dq[{(n - 1 - i) * n + (n - 1 - j)}]"
+            assert steps[name]["a"]["out"] == f"out->minv[{(n - 1 - i) * n + (n - 1 - j)}]"
             seen += 1
-    assert seen == n * n          # a chain: every entry is written
+    assert seen == n * n          # a chain: every entry is written (by the recursion or mirrored)
+    at = {j["iri"]: j["idx_v"] for j in ir["joints"]}
+    entries = [c["args"]["out"] for c in robot("gen3").rnea_d.ir["closures"].values()
+               if isinstance(c["args"].get("out"), dict) and c["args"]["out"]["var"] == "dtau_dq"]
+    assert len(entries) == n * n and sorted(e["offset"] for e in entries) == list(range(n * n))
+    assert all(e["index"].startswith("at(") for e in entries) and len(at) == n

@@ -191,6 +191,11 @@ class _Flattener:
                             (KL["jacobian-of"], "jacobian")):
                 for e in sorted(set(g.objects(q, p)), key=str):
                     fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
+            for o in sorted(set(g.objects(q, KL.output)), key=str):    # a solver's named outputs (kl:dtau_dq)
+                local = str(o)[len(str(KL)):] if str(o).startswith(str(KL)) else ""
+                if not _POLICY_TERM.fullmatch(local):
+                    self.fail(q, f"kl:output must be a kl: term in lower case (e.g. kl:mass_matrix), not {o}", KL.output)
+                fb.add(self.src(q, KL.output), "wants_output", str(q), Const(local))
             for p in sorted(set(g.objects(q, KL.policy)), key=str):
                 self._policy(q, p)
 

@@ -290,6 +290,184 @@ DYN2B_OUTLINE void dyn2b_body_wrench_derivative_h(const double M[13],
     dyn2b_d_cross_force_add(v, g, df);
 }
 
+/* ---- a free flyer (the floating base, dyn2b/free.h): S = identity for
+ * qd = [lin; ang], so column c of Pinocchio's order is the screw axis
+ * e_{c+3} (c < 3) or e_{c-3}; a column term is its six columns side by side
+ * (dv, da, dF: 36 = 6 columns of 6).  Tangent convention (Pinocchio's): q
+ * moves by the base pose times exp(dx), so d/dx_c (X m) = (X m) x e_c. --- */
+
+DYN2B_HOT_INLINE int dyn2b_free_axis(int c)
+{
+    return c < 3 ? c + 3 : c - 3;
+}
+
+/* s = S x: a [lin; ang] joint-space 6-vector as a screw [ang; lin] */
+DYN2B_HOT_INLINE void dyn2b_free_screw(const double x[6], double s[restrict 6])
+{
+    s[0] = x[3]; s[1] = x[4]; s[2] = x[5];
+    s[3] = x[0]; s[4] = x[1]; s[5] = x[2];
+}
+
+/* Seeds of the six columns of q: with s = S qd, vp = v - s and
+ * ap = a - S qdd - vp x s (the parent's twist and acceleration seen in the
+ * segment), dv_c = vp x e_c, da_c = ap x e_c + dv_c x s; then the body term
+ * dF_c (h = M v). */
+DYN2B_OUTLINE void dyn2b_seed_position_free(const double M[13], const double v[6],
+                                           const double a[6], const double h[6],
+                                           const double qd[6], const double qdd[6],
+                                           double dv[restrict 36], double da[restrict 36],
+                                           double dF[restrict 36])
+{
+    double s[6], sa[6], vp[6], ap[6], t[6];
+    int c, i;
+    dyn2b_free_screw(qd, s);
+    dyn2b_free_screw(qdd, sa);
+    for (i = 0; i < 6; ++i)
+        vp[i] = v[i] - s[i];
+    dyn2b_screw_cross_motion(vp, s, t);
+    for (i = 0; i < 6; ++i)
+        ap[i] = a[i] - sa[i] - t[i];
+    for (c = 0; c < 6; ++c) {
+        const int k = dyn2b_free_axis(c);
+        dyn2b_cross_motion_e(vp, k, 1.0, dv + 6 * c);
+        dyn2b_cross_motion_e(ap, k, 1.0, da + 6 * c);
+        dyn2b_screw_cross_motion(dv + 6 * c, s, t);
+        for (i = 0; i < 6; ++i)
+            da[6 * c + i] += t[i];
+        dyn2b_body_wrench_derivative_h(M, v, h, dv + 6 * c, da + 6 * c, dF + 6 * c);
+    }
+}
+
+/* Seeds of the six columns of qd: dv_c = e_c, da_c = vp x e_c. */
+DYN2B_OUTLINE void dyn2b_seed_velocity_free(const double M[13], const double v[6],
+                                           const double h[6], const double qd[6],
+                                           double dv[restrict 36], double da[restrict 36],
+                                           double dF[restrict 36])
+{
+    double s[6], vp[6];
+    int c, i;
+    dyn2b_free_screw(qd, s);
+    for (i = 0; i < 6; ++i)
+        vp[i] = v[i] - s[i];
+    for (c = 0; c < 6; ++c) {
+        const int k = dyn2b_free_axis(c);
+        dyn2b_screw_zero(dv + 6 * c);
+        dv[6 * c + k] = 1.0;
+        dyn2b_cross_motion_e(vp, k, 1.0, da + 6 * c);
+        dyn2b_body_wrench_derivative_h(M, v, h, dv + 6 * c, da + 6 * c, dF + 6 * c);
+    }
+}
+
+/* Six columns outward at a one-DoF segment below the free flyer (its
+ * derivative_outward and body term per column). */
+DYN2B_OUTLINE void dyn2b_derivative_outward_block(const double X[12], const double S[6],
+                                                 double qd, const double M[13],
+                                                 const double v[6], const double h[6],
+                                                 const double dvp[36], const double dap[36],
+                                                 double dv[restrict 36], double da[restrict 36],
+                                                 double dF[restrict 36])
+{
+    int c;
+    for (c = 0; c < 6; ++c) {
+        dyn2b_derivative_outward(X, S, qd, dvp + 6 * c, dap + 6 * c, dv + 6 * c, da + 6 * c);
+        dyn2b_body_wrench_derivative_h(M, v, h, dv + 6 * c, da + 6 * c, dF + 6 * c);
+    }
+}
+
+DYN2B_OUTLINE void dyn2b_derivative_outward_e_block(const double X[12], int k, double sgn,
+                                                   double qd, const double M[13],
+                                                   const double v[6], const double h[6],
+                                                   const double dvp[36], const double dap[36],
+                                                   double dv[restrict 36], double da[restrict 36],
+                                                   double dF[restrict 36])
+{
+    int c;
+    for (c = 0; c < 6; ++c) {
+        dyn2b_derivative_outward_e(X, k, sgn, qd, dvp + 6 * c, dap + 6 * c, dv + 6 * c, da + 6 * c);
+        dyn2b_body_wrench_derivative_h(M, v, h, dv + 6 * c, da + 6 * c, dF + 6 * c);
+    }
+}
+
+/* dFp += X* dF, six columns */
+DYN2B_OUTLINE void dyn2b_derivative_to_parent_acc_block(const double X[12],
+                                                       const double dF[36],
+                                                       double dFp[restrict 36])
+{
+    int c;
+    for (c = 0; c < 6; ++c)
+        dyn2b_derivative_to_parent_acc(X, dF + 6 * c, dFp + 6 * c);
+}
+
+/* A one-DoF row's six entries of the free flyer's columns: row[c] = S^T dF_c */
+DYN2B_INLINE void dyn2b_torque_row_block(const double S[6], const double dF[36],
+                                         double *row)
+{
+    int c;
+    for (c = 0; c < 6; ++c)
+        row[c] = dyn2b_screw_dot(S, dF + 6 * c);
+}
+
+DYN2B_INLINE void dyn2b_torque_row_e_block(int k, double sgn, const double dF[36],
+                                           double *row)
+{
+    int c;
+    for (c = 0; c < 6; ++c)
+        row[c] = sgn * dF[6 * c + k];
+}
+
+/* The free flyer's six rows of one column (S^T dF = [lin; ang] of dF), nv
+ * apart, and its 6 x 6 block of its own columns. */
+DYN2B_INLINE void dyn2b_torque_column_free(const double dF[6], double *col, int nv)
+{
+    int r;
+    for (r = 0; r < 6; ++r)
+        col[r * nv] = dF[dyn2b_free_axis(r)];
+}
+
+DYN2B_INLINE void dyn2b_torque_block_free(const double dF[36], double *out, int nv)
+{
+    int r, c;
+    for (r = 0; r < 6; ++r)
+        for (c = 0; c < 6; ++c)
+            out[r * nv + c] = dF[6 * c + dyn2b_free_axis(r)];
+}
+
+/* Ainv = A^-1 for symmetric positive definite n x n A (row-major, both
+ * triangles read as one): A = L L^T in L (lower triangle), then the columns
+ * of L^-T L^-1.  Not positive definite (a massless subtree): NaN. */
+DYN2B_OUTLINE void dyn2b_spd_inverse(int n, const double *A, double *restrict L,
+                                    double *restrict Ainv)
+{
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        double d = A[n * j + j];
+        for (k = 0; k < j; ++k)
+            d -= L[n * j + k] * L[n * j + k];
+        d = sqrt(d);
+        L[n * j + j] = d;
+        for (i = j + 1; i < n; ++i) {
+            double x = A[n * i + j];
+            for (k = 0; k < j; ++k)
+                x -= L[n * i + k] * L[n * j + k];
+            L[n * i + j] = x / d;
+        }
+    }
+    for (j = 0; j < n; ++j) {           /* column j: L y = e_j, then L^T x = y */
+        for (i = 0; i < n; ++i) {
+            double y = (i == j) ? 1.0 : 0.0;
+            for (k = j; k < i; ++k)
+                y -= L[n * i + k] * Ainv[n * k + j];
+            Ainv[n * i + j] = i < j ? 0.0 : y / L[n * i + i];
+        }
+        for (i = n - 1; i >= 0; --i) {
+            double x = Ainv[n * i + j];
+            for (k = i + 1; k < n; ++k)
+                x -= L[n * k + i] * Ainv[n * k + j];
+            Ainv[n * i + j] = x / L[n * i + i];
+        }
+    }
+}
+
 /* ---- M^-1 (ABA on unit torques, all columns at once) ------------------- */
 
 /* mu = -Dinv S^T F: the row entry of M^-1 before the outward correction,
