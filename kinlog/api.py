@@ -164,7 +164,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv; crba,
         jacobian, com, nle, gravity) or a query .jsonld file. Derivative outputs are n x n row-major (rows
         outputs, columns inputs, solver.joints order): out["dtau_dq"].reshape(n, n).
-    outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque.
+    outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque; for rnea_derivatives and
+        aba_derivatives, names of their outputs instead, e.g. ["tau", "dtau_dq", "dtau_dqd", "M"] (M =
+        dtau/dqdd, out["mass_matrix"], only on request; docs/derivatives.md).
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
     floating_base: put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a
