@@ -29,6 +29,9 @@
 % A free flyer below a moving joint is refused (codegen/ir.py), as for the CRBA.
 
 % -- the columns: one column term per moving segment (a free flyer's is six columns wide) -------------
+% This column form is used with a free flyer; trees of one-DoF joints take the cheaper root-coordinate
+% form of derivatives_world.lp (the same matrices; the seeds, zero entries and sweeps here are shared).
+column_derivatives :- active(derivatives), not world_derivatives.
 jacobian_active :- active(derivatives).
 jacobian_active :- active(minverse).
 
@@ -56,11 +59,11 @@ wrt(q, dtau_dq, torque_position_derivative).
 wrt(qd, dtau_dqd, torque_velocity_derivative).
 var(M, Q, N * N) :- wrt(_, M, Q), active(derivatives), dofs(N).
 % dv, da, dF of column term K: 6 x nv(K), its columns side by side.
-var(dv(R, K, W), twist_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), active(derivatives).
-var(da(R, K, W), acceleration_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), active(derivatives).
-var(dwrench(R, K, W), wrench_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), active(derivatives).
+var(dv(R, K, W), twist_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), column_derivatives.
+var(da(R, K, W), acceleration_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), column_derivatives.
+var(dwrench(R, K, W), wrench_derivative, 6 * D) :- below(R, K), seg_nv(K, D), wrt(W, _, _), column_derivatives.
 var(dwrench(R, K, W), wrench_derivative, 6 * D) :- strictly_below(K, R), seg_nv(K, D), wrt(W, _, _),
-                                                   active(derivatives).
+                                                   column_derivatives.
 
 % composite_wrench(R, V): the wrench the joint of R transmits, F(R).
 composite_wrench(R, wrench(R)) :- seg_parent(R, _), active(derivatives), active(force).
@@ -78,13 +81,13 @@ arg(fd_wrench_up(R), parent, fd_wrench(Rp)) :- closure(fd_wrench_up(R), _), seg_
 
 % -- outward: seeds and propagation -------------------------------------------------------------------
 % momentum(R) = I v, shared by every column's body term.
-var(momentum(R), wrench, 6) :- seg_parent(R, _), active(derivatives).
-closure(dmomentum(R), momentum) :- seg_parent(R, _), active(derivatives).
+var(momentum(R), wrench, 6) :- seg_parent(R, _), column_derivatives.
+closure(dmomentum(R), momentum) :- seg_parent(R, _), column_derivatives.
 arg(dmomentum(R), inertia, inertia(R)) :- closure(dmomentum(R), _).
 arg(dmomentum(R), twist, twist(R)) :- closure(dmomentum(R), _).
 arg(dmomentum(R), out, momentum(R)) :- closure(dmomentum(R), _).
-closure(dseed(K, q), dseed_position) :- below(K, K), active(derivatives).
-closure(dseed(K, qd), dseed_velocity) :- below(K, K), active(derivatives).
+closure(dseed(K, q), dseed_position) :- below(K, K), column_derivatives.
+closure(dseed(K, qd), dseed_velocity) :- below(K, K), column_derivatives.
 arg(dseed(K, W), subspace, subspace(K)) :- closure(dseed(K, W), _), not seg_free(K).
 arg(dseed(K, W), twist, twist(K)) :- closure(dseed(K, W), _).
 arg(dseed(K, q), acc, acc(K)) :- closure(dseed(K, q), _).
@@ -96,7 +99,7 @@ arg(dseed(K, W), out, dwrench(K, K, W)) :- closure(dseed(K, W), _).
 arg(dseed(K, W), qd, qd(J)) :- closure(dseed(K, W), _), seg_free(K), seg_joint(K, J, _, _).
 arg(dseed(K, q), qdd, qdd(J)) :- closure(dseed(K, q), _), seg_free(K), seg_joint(K, J, _, _).
 
-closure(doutward(R, K, W), derivative_outward) :- strictly_below(R, K), wrt(W, _, _), active(derivatives).
+closure(doutward(R, K, W), derivative_outward) :- strictly_below(R, K), wrt(W, _, _), column_derivatives.
 arg(doutward(R, K, W), rel, V) :- closure(doutward(R, K, W), _), rel_of(R, V).
 arg(doutward(R, K, W), subspace, subspace(R)) :- closure(doutward(R, K, W), _).
 arg(doutward(R, K, W), qd, qd(J)) :- closure(doutward(R, K, W), _), seg_joint(R, J, _, _).
@@ -111,13 +114,13 @@ arg(doutward(R, K, W), out, dwrench(R, K, W)) :- closure(doutward(R, K, W), _).
 
 % -- inward: composite wrench derivatives and the torque rows ---------------------------------------
 % dwrench_up(R, K, W): R's column entry moves into its parent (which moves).
-closure(dwrench_up(R, K, W), wrench_to_parent_add) :- strictly_below(R, K), wrt(W, _, _), active(derivatives).
+closure(dwrench_up(R, K, W), wrench_to_parent_add) :- strictly_below(R, K), wrt(W, _, _), column_derivatives.
 closure(dwrench_up(R, R, q), derivative_seed_to_parent) :- below(R, R), seg_parent(R, Rp), seg_parent(Rp, _),
-                                                          active(derivatives).
+                                                          column_derivatives.
 closure(dwrench_up(R, R, qd), wrench_to_parent_write) :- below(R, R), seg_parent(R, Rp), seg_parent(Rp, _),
-                                                        active(derivatives).
+                                                        column_derivatives.
 closure(dwrench_up(R, K, W), wrench_to_parent_write) :- strictly_below(K, R), seg_parent(R, Rp), seg_parent(Rp, _),
-                                                       wrt(W, _, _), active(derivatives).
+                                                       wrt(W, _, _), column_derivatives.
 arg(dwrench_up(R, K, W), rel, V) :- closure(dwrench_up(R, K, W), _), rel_of(R, V).
 arg(dwrench_up(R, K, W), child, dwrench(R, K, W)) :- closure(dwrench_up(R, K, W), _).
 arg(dwrench_up(R, K, W), parent, dwrench(Rp, K, W)) :- closure(dwrench_up(R, K, W), _), seg_parent(R, Rp).
@@ -128,7 +131,7 @@ arg(dwrench_up(R, R, q), wrench, V) :- closure(dwrench_up(R, R, q), derivative_s
 % dtorque(R, K, W): row R, column K of dtau/dW; zero_matrix first where some entry is structurally zero.
 has_dwrench(R, K) :- below(R, K), active(derivatives).
 has_dwrench(R, K) :- strictly_below(K, R), active(derivatives).
-closure(dtorque(R, K, W), joint_torque_generic) :- has_dwrench(R, K), wrt(W, _, _).
+closure(dtorque(R, K, W), joint_torque_generic) :- has_dwrench(R, K), wrt(W, _, _), column_derivatives.
 arg(dtorque(R, K, W), subspace, subspace(R)) :- closure(dtorque(R, K, W), _), not seg_free(R).
 arg(dtorque(R, K, W), wrench, dwrench(R, K, W)) :- closure(dtorque(R, K, W), _).
 arg(dtorque(R, K, W), out, elem(M, at(JR, JK))) :- closure(dtorque(R, K, W), _), wrt(W, M, _),

@@ -468,6 +468,131 @@ DYN2B_OUTLINE void dyn2b_spd_inverse(int n, const double *A, double *restrict L,
     }
 }
 
+/* ---- RNEA partial derivatives in root coordinates (rules/derivatives_world.lp):
+ * screws [ang; lin] in root axes, reference point the root's origin.  B is a
+ * segment's velocity variation of its body wrench, B x = [B11 x_ang;
+ * 2 x_ang x f] (B[0..8] = B11 row-major, B[9..11] = f), summed over subtrees
+ * like the composite inertia Y. ------------------------------------------- */
+
+/* ov = Ad(P) v, oa = Ad(P) a, Y = P . I; B from Y and ov: with oI ov = [n; f],
+ * Y = [[I, [c]x], [-[c]x, m]] (c = Y[9..11] = m com),
+ * B11 = -[n]x + [w]x I - I [w]x - (c u^T + u c^T - 2 (u . c) 1), ov = [w; u]. */
+DYN2B_OUTLINE void dyn2b_world_body(const double P[12], const double I[13],
+                                   const double v[6], const double a[6],
+                                   double ov[restrict 6], double oa[restrict 6],
+                                   double Y[restrict 13], double B[restrict 12])
+{
+    double h[6], C[9], uc;
+    const double *w, *u, *c;
+    int i, j;
+    dyn2b_twist_to_parent(P, v, ov);
+    dyn2b_twist_to_parent(P, a, oa);
+    dyn2b_inertia_to_parent(P, I, Y);
+    dyn2b_d_inertia_mul(Y, ov, h);
+    w = ov;
+    u = ov + 3;
+    c = Y + 9;
+    for (j = 0; j < 3; ++j) {       /* column j of C = w x (column j of I) */
+        const double col[3] = {Y[j], Y[3 + j], Y[6 + j]};
+        double t[3];
+        DYN2B_D_CROSS(w, col, t);
+        C[j] = t[0];
+        C[3 + j] = t[1];
+        C[6 + j] = t[2];
+    }
+    uc = 2.0 * (u[0] * c[0] + u[1] * c[1] + u[2] * c[2]);
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            B[3 * i + j] = C[3 * i + j] + C[3 * j + i] - c[i] * u[j] - u[i] * c[j]
+                         + (i == j ? uc : 0.0);
+    /* - [n]x */
+    B[1] += h[2];
+    B[2] -= h[1];
+    B[3] -= h[2];
+    B[5] += h[0];
+    B[6] += h[1];
+    B[7] -= h[0];
+    B[9] = h[3];
+    B[10] = h[4];
+    B[11] = h[5];
+}
+
+/* Column seeds: dv = ovp x J, da = oap x J + ovp x dv, dav = ov x J + dv. */
+DYN2B_OUTLINE void dyn2b_world_seed(const double J[6], const double ovp[6],
+                                   const double oap[6], const double ov[6],
+                                   double dv[restrict 6], double da[restrict 6],
+                                   double dav[restrict 6])
+{
+    double t[6];
+    int i;
+    dyn2b_screw_cross_motion(ovp, J, dv);
+    dyn2b_screw_cross_motion(oap, J, da);
+    dyn2b_screw_cross_motion(ovp, dv, t);
+    for (i = 0; i < 6; ++i)
+        da[i] += t[i];
+    dyn2b_screw_cross_motion(ov, J, dav);
+    for (i = 0; i < 6; ++i)
+        dav[i] += dv[i];
+}
+
+/* The same below the root (ovp = 0): dv = 0, da = oap x J, dav = ov x J. */
+DYN2B_OUTLINE void dyn2b_world_seed_rest(const double J[6], const double oap[6],
+                                        const double ov[6], double dv[restrict 6],
+                                        double da[restrict 6], double dav[restrict 6])
+{
+    dyn2b_screw_zero(dv);
+    dyn2b_screw_cross_motion(oap, J, da);
+    dyn2b_screw_cross_motion(ov, J, dav);
+}
+
+/* out += B x */
+DYN2B_HOT_INLINE void dyn2b_world_b_mul_add(const double B[12], const double x[6],
+                                            double out[restrict 6])
+{
+    double t[3];
+    out[0] += B[0] * x[0] + B[1] * x[1] + B[2] * x[2];
+    out[1] += B[3] * x[0] + B[4] * x[1] + B[5] * x[2];
+    out[2] += B[6] * x[0] + B[7] * x[1] + B[8] * x[2];
+    DYN2B_D_CROSS(x, B + 9, t);
+    out[3] += 2.0 * t[0];
+    out[4] += 2.0 * t[1];
+    out[5] += 2.0 * t[2];
+}
+
+/* Column wrenches of K's subtree, dFq = Y da + B dv + J x* F and
+ * dFv = Y dav + B J; and K's row terms fa = Y J, bj = B^T J (angular part;
+ * the linear part is zero): bj = B11^T J_ang + 2 f x J_lin. */
+DYN2B_OUTLINE void dyn2b_world_force(const double J[6], const double Y[13],
+                                    const double B[12], const double F[6],
+                                    const double dv[6], const double da[6],
+                                    const double dav[6], double dfq[restrict 6],
+                                    double dfv[restrict 6], double fa[restrict 6],
+                                    double bj[restrict 3])
+{
+    double t[3];
+    dyn2b_d_inertia_mul(Y, da, dfq);
+    dyn2b_world_b_mul_add(B, dv, dfq);
+    dyn2b_d_cross_force_add(J, F, dfq);
+    dyn2b_d_inertia_mul(Y, dav, dfv);
+    dyn2b_world_b_mul_add(B, J, dfv);
+    dyn2b_d_inertia_mul(Y, J, fa);
+    DYN2B_D_CROSS(B + 9, J + 3, t);
+    bj[0] = B[0] * J[0] + B[3] * J[1] + B[6] * J[2] + 2.0 * t[0];
+    bj[1] = B[1] * J[0] + B[4] * J[1] + B[7] * J[2] + 2.0 * t[1];
+    bj[2] = B[2] * J[0] + B[5] * J[1] + B[8] * J[2] + 2.0 * t[2];
+}
+
+/* Yp += Y, Bp += B */
+DYN2B_OUTLINE void dyn2b_world_composite_up(const double Y[13], const double B[12],
+                                           double Yp[restrict 13], double Bp[restrict 12])
+{
+    int i;
+    for (i = 0; i < 13; ++i)
+        Yp[i] += Y[i];
+    for (i = 0; i < 12; ++i)
+        Bp[i] += B[i];
+}
+
 /* ---- M^-1 (ABA on unit torques, all columns at once) ------------------- */
 
 /* mu = -Dinv S^T F: the row entry of M^-1 before the outward correction,

@@ -1,0 +1,130 @@
+% derivatives_world.lp -- the RNEA partial derivatives in root coordinates (Carpentier & Mansard,
+% RSS 2018), for trees of one-DoF joints; a free flyer takes derivatives.lp's column form.
+%
+% Root axes, reference point the root's origin; per moving segment R (Rp its parent; at the root
+% ov = 0 and oa = the base acceleration, -gravity), with RNEA's v, a and composite wrench F:
+%   J = Ad(pose) S,  ov = Ad(pose) v,  oa = Ad(pose) a,  oF = Ad*(pose) F,  oI = pose . I
+%   B: the velocity variation of the body wrench, B x = x x* (oI ov) + ov x* (oI x) - oI (ov x x);
+%      written out, B x = [B11 x_ang; 2 x_ang x f], f the linear part of oI ov (9 + 3 numbers)
+% q_K moves K's subtree rigidly along J_K (every root-frame quantity of it turns by J_K x) and adds
+% to every body in it the same twist and acceleration (dv, da); qd_K adds J_K and da_v:
+%   column seeds at K:  dv = ov(Kp) x J;  da = oa(Kp) x J + ov(Kp) x dv;  da_v = ov(K) x J + dv
+%   composites:         Yc(R) = oI(R) + sum of the children's Yc;  Bc(R) likewise
+%   at K:               dFq = Yc da + Bc dv + J x* oF;  dFv = Yc da_v + Bc J     (of K's subtree)
+%   at R:               fa = Yc J,  bj = Bc^T J  (= [B11^T J_ang + 2 f x J_lin; 0], 3 numbers)
+%   entries:            R at or above K:    dtau_R/dq_K = J_R . dFq(K),  dtau_R/dqd_K = J_R . dFv(K)
+%                       R strictly below K: dtau_R/dq_K = fa(R) . da(K) + bj(R) . dv(K)_ang,
+%                                           dtau_R/dqd_K = fa(R) . da_v(K) + bj(R) . J_K,ang
+% (tau_R = J_R . F_R does not change under the rigid motion, which leaves dot products alone.)
+% O(1) 6-vector work per segment and two dot products per entry, instead of derivatives.lp's
+% transforms and body terms per entry.
+
+world_derivatives :- active(derivatives), not free_present.
+free_present :- seg_free(_).
+active(columns) :- world_derivatives.
+
+% wmotion(R, V, A): the root-frame twist and acceleration of segment R (the root's own at the root).
+wmotion(R, twist(R), acc(R)) :- root(R), segment_ref(R), world_derivatives.
+wmotion(R, wv(R), wa(R)) :- seg_parent(R, _), world_derivatives.
+
+var(wv(R), twist, 6) :- seg_parent(R, _), world_derivatives.
+var(wa(R), acceleration, 6) :- seg_parent(R, _), world_derivatives.
+var(wf(R), wrench, 6) :- seg_parent(R, _), world_derivatives.
+var(yc(R), rigid_body_inertia, 13) :- seg_parent(R, _), world_derivatives.
+var(bc(R), velocity_variation, 12) :- seg_parent(R, _), world_derivatives.
+var(wdv(R), twist_derivative, 6) :- seg_parent(R, _), world_derivatives.
+var(wda(R), acceleration_derivative, 6) :- seg_parent(R, _), world_derivatives.
+var(wdav(R), acceleration_derivative, 6) :- seg_parent(R, _), world_derivatives.
+var(dfq(R), wrench_derivative, 6) :- seg_parent(R, _), world_derivatives.
+var(dfv(R), wrench_derivative, 6) :- seg_parent(R, _), world_derivatives.
+var(fa(R), wrench, 6) :- seg_parent(R, _), world_derivatives.
+var(bj(R), wrench_derivative, 3) :- seg_parent(R, _), world_derivatives.
+
+% -- outward: root-frame motion and body terms, then the column seeds ------------------------------
+closure(wbody(R), world_body) :- seg_parent(R, _), world_derivatives.
+arg(wbody(R), pose, pose(R)) :- closure(wbody(R), _).
+arg(wbody(R), inertia, inertia(R)) :- closure(wbody(R), _).
+arg(wbody(R), twist, twist(R)) :- closure(wbody(R), _).
+arg(wbody(R), acc, acc(R)) :- closure(wbody(R), _).
+arg(wbody(R), ov, wv(R)) :- closure(wbody(R), _).
+arg(wbody(R), oa, wa(R)) :- closure(wbody(R), _).
+arg(wbody(R), yc, yc(R)) :- closure(wbody(R), _).
+arg(wbody(R), bc, bc(R)) :- closure(wbody(R), _).
+
+closure(wseed(R), world_seed) :- seg_parent(R, _), world_derivatives.
+arg(wseed(R), col, col(R)) :- closure(wseed(R), _).
+arg(wseed(R), parent_ov, V) :- closure(wseed(R), _), seg_parent(R, Rp), not root(Rp), wmotion(Rp, V, _).
+arg(wseed(R), parent_oa, A) :- closure(wseed(R), _), seg_parent(R, Rp), wmotion(Rp, _, A).
+arg(wseed(R), ov, wv(R)) :- closure(wseed(R), _).
+arg(wseed(R), dv, wdv(R)) :- closure(wseed(R), _).
+arg(wseed(R), da, wda(R)) :- closure(wseed(R), _).
+arg(wseed(R), dav, wdav(R)) :- closure(wseed(R), _).
+variant(wseed(R), deriv, rest) :- closure(wseed(R), _), seg_parent(R, Rp), root(Rp).
+
+% -- inward: the composite wrench in root axes, the column wrenches, the entries, the composites ------
+closure(wwrench(R), world_wrench) :- seg_parent(R, _), world_derivatives.
+arg(wwrench(R), pose, pose(R)) :- closure(wwrench(R), _).
+arg(wwrench(R), wrench, V) :- closure(wwrench(R), _), composite_wrench(R, V).
+arg(wwrench(R), out, wf(R)) :- closure(wwrench(R), _).
+
+closure(wforce(R), world_force) :- seg_parent(R, _), world_derivatives.
+arg(wforce(R), col, col(R)) :- closure(wforce(R), _).
+arg(wforce(R), yc, yc(R)) :- closure(wforce(R), _).
+arg(wforce(R), bc, bc(R)) :- closure(wforce(R), _).
+arg(wforce(R), wrench, wf(R)) :- closure(wforce(R), _).
+arg(wforce(R), dv, wdv(R)) :- closure(wforce(R), _).
+arg(wforce(R), da, wda(R)) :- closure(wforce(R), _).
+arg(wforce(R), dav, wdav(R)) :- closure(wforce(R), _).
+arg(wforce(R), dfq, dfq(R)) :- closure(wforce(R), _).
+arg(wforce(R), dfv, dfv(R)) :- closure(wforce(R), _).
+arg(wforce(R), fa, fa(R)) :- closure(wforce(R), _).
+arg(wforce(R), bj, bj(R)) :- closure(wforce(R), _).
+
+% wentry(R, K): row R, column K of dtau/dq and dtau/dqd (R at or above K, or strictly below it).
+closure(wentry(R, K), world_entry_up) :- below(K, R), world_derivatives.
+closure(wentry(R, K), world_entry_down) :- strictly_below(R, K), world_derivatives.
+arg(wentry(R, K), col, col(R)) :- closure(wentry(R, K), world_entry_up).
+arg(wentry(R, K), dfq, dfq(K)) :- closure(wentry(R, K), world_entry_up).
+arg(wentry(R, K), dfv, dfv(K)) :- closure(wentry(R, K), world_entry_up).
+arg(wentry(R, K), fa, fa(R)) :- closure(wentry(R, K), world_entry_down).
+arg(wentry(R, K), bj, bj(R)) :- closure(wentry(R, K), world_entry_down).
+arg(wentry(R, K), col, col(K)) :- closure(wentry(R, K), world_entry_down).
+arg(wentry(R, K), dv, wdv(K)) :- closure(wentry(R, K), world_entry_down).
+arg(wentry(R, K), da, wda(K)) :- closure(wentry(R, K), world_entry_down).
+arg(wentry(R, K), dav, wdav(K)) :- closure(wentry(R, K), world_entry_down).
+arg(wentry(R, K), out, elem(dtau_dq, at(JR, JK))) :- closure(wentry(R, K), _),
+                                                    seg_joint(R, JR, _, _), seg_joint(K, JK, _, _).
+arg(wentry(R, K), out_v, elem(dtau_dqd, at(JR, JK))) :- closure(wentry(R, K), _),
+                                                       seg_joint(R, JR, _, _), seg_joint(K, JK, _, _).
+
+closure(wup(R), world_composite_up) :- seg_parent(R, Rp), seg_parent(Rp, _), world_derivatives.
+arg(wup(R), yc, yc(R)) :- closure(wup(R), _).
+arg(wup(R), bc, bc(R)) :- closure(wup(R), _).
+arg(wup(R), parent_yc, yc(Rp)) :- closure(wup(R), _), seg_parent(R, Rp).
+arg(wup(R), parent_bc, bc(Rp)) :- closure(wup(R), _), seg_parent(R, Rp).
+
+site(wbody(R), R, d_outward, 1) :- closure(wbody(R), _).
+site(wseed(R), R, d_outward, 2) :- closure(wseed(R), _).
+site(wwrench(R), R, d_inward, 0) :- closure(wwrench(R), _).
+site(wforce(R), R, d_inward, 1) :- closure(wforce(R), _).
+site(wentry(R, K), K, d_inward, 2) :- closure(wentry(R, K), _).
+site(wup(R), R, d_inward, 3) :- closure(wup(R), _).
+
+role(world_body, pose, in).       role(world_body, inertia, in).   role(world_body, twist, in).
+role(world_body, acc, in).        role(world_body, ov, out).       role(world_body, oa, out).
+role(world_body, yc, out).        role(world_body, bc, out).
+role(world_seed, col, in).        role(world_seed, parent_ov, in). role(world_seed, parent_oa, in).
+role(world_seed, ov, in).         role(world_seed, dv, out).       role(world_seed, da, out).
+role(world_seed, dav, out).
+role(world_wrench, pose, in).     role(world_wrench, wrench, in).  role(world_wrench, out, out).
+role(world_force, col, in).       role(world_force, yc, in).       role(world_force, bc, in).
+role(world_force, wrench, in).    role(world_force, dv, in).       role(world_force, da, in).
+role(world_force, dav, in).       role(world_force, dfq, out).     role(world_force, dfv, out).
+role(world_force, fa, out).       role(world_force, bj, out).
+role(world_entry_up, col, in).    role(world_entry_up, dfq, in).   role(world_entry_up, dfv, in).
+role(world_entry_up, out, out).   role(world_entry_up, out_v, out).
+role(world_entry_down, fa, in).   role(world_entry_down, bj, in).  role(world_entry_down, col, in).
+role(world_entry_down, dv, in).   role(world_entry_down, da, in).  role(world_entry_down, dav, in).
+role(world_entry_down, out, out). role(world_entry_down, out_v, out).
+role(world_composite_up, yc, in). role(world_composite_up, bc, in).
+role(world_composite_up, parent_yc, acc). role(world_composite_up, parent_bc, acc).
