@@ -20,6 +20,11 @@ needs_rel :- active(minverse).
 % minv_dense: M^-1 from M (a free flyer is present); minv_recursive: by the recursion below.
 minv_dense :- active(minverse), seg_free(_).
 minv_recursive :- active(minverse), not minv_dense.
+% With the ABA in the same solver (aba_derivatives) its articulated inertias are the recursion's (IA does
+% not depend on qd or tau; the ABA reduces into the parent without changing IA(R)): minv_ia(R, V).
+minv_shares_ia :- minv_recursive, active(articulated), not aba_split.
+minv_ia(R, ia(R)) :- seg_parent(R, _), minv_shares_ia.
+minv_ia(R, mia(R)) :- seg_parent(R, _), minv_recursive, not minv_shares_ia.
 
 % top(R, T): T is the segment below the root whose subtree holds R.
 top(R, R) :- seg_parent(R, Rp), root(Rp), minv_recursive.
@@ -28,19 +33,19 @@ top(R, T) :- seg_parent(R, Rp), top(Rp, T).
 minv_col(R, K) :- top(R, T), top(K, T), not strictly_below(R, K).
 
 var(minv, inverse_inertia, N * N) :- active(minverse), dofs(N).
-var(mia(R), articulated_inertia, 36) :- seg_parent(R, _), minv_recursive.
+var(mia(R), articulated_inertia, 36) :- seg_parent(R, _), minv_recursive, not minv_shares_ia.
 var(mu_vec(R), wrench, 6) :- seg_parent(R, _), minv_recursive.
 var(mdinv(R), scalar, 1) :- seg_parent(R, _), minv_recursive.
 var(mforce(R, K), wrench, 6) :- strictly_below(K, R), minv_recursive.
 var(mu(R, K), scalar, 1) :- below(K, R), minv_recursive.
 var(macc(R, K), acceleration, 6) :- minv_col(R, K).
 
-closure(minv_init(R), minv_init) :- seg_parent(R, _), minv_recursive.
+closure(minv_init(R), minv_init) :- seg_parent(R, _), minv_recursive, not minv_shares_ia.
 arg(minv_init(R), inertia, inertia(R)) :- closure(minv_init(R), _).
 arg(minv_init(R), ia, mia(R)) :- closure(minv_init(R), _).
 
 closure(minv_project(R), minv_project) :- seg_parent(R, _), minv_recursive.
-arg(minv_project(R), ia, mia(R)) :- closure(minv_project(R), _).
+arg(minv_project(R), ia, V) :- closure(minv_project(R), _), minv_ia(R, V).
 arg(minv_project(R), subspace, subspace(R)) :- closure(minv_project(R), _).
 arg(minv_project(R), u_vec, mu_vec(R)) :- closure(minv_project(R), _).
 arg(minv_project(R), dinv, mdinv(R)) :- closure(minv_project(R), _).
@@ -55,7 +60,8 @@ arg(minv_u(R, K), dinv, mdinv(R)) :- closure(minv_u(R, K), _).
 arg(minv_u(R, K), force, mforce(R, K)) :- closure(minv_u(R, K), _).
 arg(minv_u(R, K), out, mu(R, K)) :- closure(minv_u(R, K), _).
 
-closure(minv_reduce(R), minv_reduce) :- seg_parent(R, Rp), seg_parent(Rp, _), minv_recursive.
+closure(minv_reduce(R), minv_reduce) :- seg_parent(R, Rp), seg_parent(Rp, _), minv_recursive,
+                                       not minv_shares_ia.
 arg(minv_reduce(R), rel, V) :- closure(minv_reduce(R), _), rel_of(R, V).
 arg(minv_reduce(R), ia, mia(R)) :- closure(minv_reduce(R), _).
 arg(minv_reduce(R), u_vec, mu_vec(R)) :- closure(minv_reduce(R), _).
