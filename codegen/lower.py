@@ -84,7 +84,7 @@ DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward"
                         "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
                         "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
                         "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add",
-                        "spd_inverse", "world_body", "world_seed", "world_wrench", "world_force",
+                        "spd_inverse", "world_body", "world_seed", "world_force",
                         "world_entry_up", "world_entry_down", "world_composite_up")
 
 

@@ -2,14 +2,15 @@
 % RSS 2018), for trees of one-DoF joints; a free flyer takes derivatives.lp's column form.
 %
 % Root axes, reference point the root's origin; per moving segment R (Rp its parent; at the root
-% ov = 0 and oa = the base acceleration, -gravity), with RNEA's v, a and composite wrench F:
-%   J = Ad(pose) S,  ov = Ad(pose) v,  oa = Ad(pose) a,  oF = Ad*(pose) F,  oI = pose . I
+% ov = 0 and oa = the base acceleration, -gravity), with the solver's v and a (RNEA's or ABA's):
+%   J = Ad(pose) S,  ov = Ad(pose) v,  oa = Ad(pose) a,  oI = pose . I
+%   oF = oI oa + ov x* (oI ov), summed over the subtree: the composite wrench in root axes
 %   B: the velocity variation of the body wrench, B x = x x* (oI ov) + ov x* (oI x) - oI (ov x x);
 %      written out, B x = [B11 x_ang; 2 x_ang x f], f the linear part of oI ov (9 + 3 numbers)
 % q_K moves K's subtree rigidly along J_K (every root-frame quantity of it turns by J_K x) and adds
 % to every body in it the same twist and acceleration (dv, da); qd_K adds J_K and da_v:
 %   column seeds at K:  dv = ov(Kp) x J;  da = oa(Kp) x J + ov(Kp) x dv;  da_v = ov(K) x J + dv
-%   composites:         Yc(R) = oI(R) + sum of the children's Yc;  Bc(R) likewise
+%   composites:         Yc(R) = oI(R) + sum of the children's Yc;  Bc(R), oF(R) likewise
 %   at K:               dFq = Yc da + Bc dv + J x* oF;  dFv = Yc da_v + Bc J     (of K's subtree)
 %   at R:               fa = Yc J,  bj = Bc^T J  (= [B11^T J_ang + 2 f x J_lin; 0], 3 numbers)
 %   entries:            R at or above K:    dtau_R/dq_K = J_R . dFq(K),  dtau_R/dqd_K = J_R . dFv(K)
@@ -50,6 +51,7 @@ arg(wbody(R), ov, wv(R)) :- closure(wbody(R), _).
 arg(wbody(R), oa, wa(R)) :- closure(wbody(R), _).
 arg(wbody(R), yc, yc(R)) :- closure(wbody(R), _).
 arg(wbody(R), bc, bc(R)) :- closure(wbody(R), _).
+arg(wbody(R), wrench, wf(R)) :- closure(wbody(R), _).
 
 closure(wseed(R), world_seed) :- seg_parent(R, _), world_derivatives.
 arg(wseed(R), col, col(R)) :- closure(wseed(R), _).
@@ -62,11 +64,6 @@ arg(wseed(R), dav, wdav(R)) :- closure(wseed(R), _).
 variant(wseed(R), deriv, rest) :- closure(wseed(R), _), seg_parent(R, Rp), root(Rp).
 
 % -- inward: the composite wrench in root axes, the column wrenches, the entries, the composites ------
-closure(wwrench(R), world_wrench) :- seg_parent(R, _), world_derivatives.
-arg(wwrench(R), pose, pose(R)) :- closure(wwrench(R), _).
-arg(wwrench(R), wrench, V) :- closure(wwrench(R), _), composite_wrench(R, V).
-arg(wwrench(R), out, wf(R)) :- closure(wwrench(R), _).
-
 closure(wforce(R), world_force) :- seg_parent(R, _), world_derivatives.
 arg(wforce(R), col, col(R)) :- closure(wforce(R), _).
 arg(wforce(R), yc, yc(R)) :- closure(wforce(R), _).
@@ -102,21 +99,21 @@ arg(wup(R), yc, yc(R)) :- closure(wup(R), _).
 arg(wup(R), bc, bc(R)) :- closure(wup(R), _).
 arg(wup(R), parent_yc, yc(Rp)) :- closure(wup(R), _), seg_parent(R, Rp).
 arg(wup(R), parent_bc, bc(Rp)) :- closure(wup(R), _), seg_parent(R, Rp).
+arg(wup(R), wrench, wf(R)) :- closure(wup(R), _).
+arg(wup(R), parent_wrench, wf(Rp)) :- closure(wup(R), _), seg_parent(R, Rp).
 
 site(wbody(R), R, d_outward, 1) :- closure(wbody(R), _).
 site(wseed(R), R, d_outward, 2) :- closure(wseed(R), _).
-site(wwrench(R), R, d_inward, 0) :- closure(wwrench(R), _).
 site(wforce(R), R, d_inward, 1) :- closure(wforce(R), _).
 site(wentry(R, K), K, d_inward, 2) :- closure(wentry(R, K), _).
 site(wup(R), R, d_inward, 3) :- closure(wup(R), _).
 
 role(world_body, pose, in).       role(world_body, inertia, in).   role(world_body, twist, in).
 role(world_body, acc, in).        role(world_body, ov, out).       role(world_body, oa, out).
-role(world_body, yc, out).        role(world_body, bc, out).
+role(world_body, yc, out).        role(world_body, bc, out).       role(world_body, wrench, out).
 role(world_seed, col, in).        role(world_seed, parent_ov, in). role(world_seed, parent_oa, in).
 role(world_seed, ov, in).         role(world_seed, dv, out).       role(world_seed, da, out).
 role(world_seed, dav, out).
-role(world_wrench, pose, in).     role(world_wrench, wrench, in).  role(world_wrench, out, out).
 role(world_force, col, in).       role(world_force, yc, in).       role(world_force, bc, in).
 role(world_force, wrench, in).    role(world_force, dv, in).       role(world_force, da, in).
 role(world_force, dav, in).       role(world_force, dfq, out).     role(world_force, dfv, out).
@@ -128,3 +125,4 @@ role(world_entry_down, dv, in).   role(world_entry_down, da, in).  role(world_en
 role(world_entry_down, out, out). role(world_entry_down, out_v, out).
 role(world_composite_up, yc, in). role(world_composite_up, bc, in).
 role(world_composite_up, parent_yc, acc). role(world_composite_up, parent_bc, acc).
+role(world_composite_up, wrench, in). role(world_composite_up, parent_wrench, acc).

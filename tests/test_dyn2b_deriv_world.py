@@ -20,12 +20,13 @@ def _B6(Y6, ov):
 def test_world_body(lib, seed):
     r = np.random.default_rng(900 + seed)
     P, I, v, a = _pose(r), _inertia(r), r.normal(size=6), r.normal(size=6)
-    ov, oa, Y, B = np.zeros(6), np.zeros(6), np.zeros(13), np.zeros(12)
-    lib.world_body(P, I, v, a, ov, oa, Y, B)
+    ov, oa, Y, B, F = np.zeros(6), np.zeros(6), np.zeros(13), np.zeros(12), np.zeros(6)
+    lib.world_body(P, I, v, a, ov, oa, Y, B, F)
     Ad = X_to_parent(P)
     assert np.allclose(ov, Ad @ v, atol=TOL) and np.allclose(oa, Ad @ a, atol=TOL)
     Y6 = M13_to_6x6(Y)
     assert np.allclose(Y6, XF_to_parent(P) @ M13_to_6x6(I) @ np.linalg.inv(Ad), atol=1e-11)
+    assert np.allclose(F, Y6 @ oa + crf(ov) @ Y6 @ ov, atol=1e-11)
     B6 = _B6(Y6, ov)
     # the closed form: only the angular half of x acts, [B11 x_ang; 2 x_ang x f]
     assert np.allclose(B6[:, 3:], 0, atol=1e-11)
@@ -45,16 +46,17 @@ def test_world_seed_and_force(lib, seed):
     lib.world_seed_rest(J, oap, ov, dv, da, dav)
     assert np.allclose(dv, 0) and np.allclose(da, crm(oap) @ J, atol=TOL) and np.allclose(dav, crm(ov) @ J, atol=TOL)
     # a composite of two bodies: Y and B sum
-    Ys, Bs = [], []
+    Ys, Bs, Fs = [], [], []
     for _ in range(2):
         P, I, v, a = _pose(r), _inertia(r), r.normal(size=6), r.normal(size=6)
-        o1, o2, Y, B = np.zeros(6), np.zeros(6), np.zeros(13), np.zeros(12)
-        lib.world_body(P, I, v, a, o1, o2, Y, B)
+        o1, o2, Y, B, Fb = np.zeros(6), np.zeros(6), np.zeros(13), np.zeros(12), np.zeros(6)
+        lib.world_body(P, I, v, a, o1, o2, Y, B, Fb)
         Ys.append(Y)
         Bs.append(B)
-    Yp, Bp = Ys[0].copy(), Bs[0].copy()
-    lib.world_composite_up(Ys[1], Bs[1], Yp, Bp)
-    assert np.allclose(Yp, Ys[0] + Ys[1]) and np.allclose(Bp, Bs[0] + Bs[1])
+        Fs.append(Fb)
+    Yp, Bp, Fp = Ys[0].copy(), Bs[0].copy(), Fs[0].copy()
+    lib.world_composite_up(Ys[1], Bs[1], Fs[1], Yp, Bp, Fp)
+    assert np.allclose(Yp, Ys[0] + Ys[1]) and np.allclose(Bp, Bs[0] + Bs[1]) and np.allclose(Fp, Fs[0] + Fs[1])
     dv, da, dav = (r.normal(size=6) for _ in range(3))
     dfq, dfv, fa, bj = np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(3)
     lib.world_force(J, Yp, Bp, F, dv, da, dav, dfq, dfv, fa, bj)

@@ -474,13 +474,16 @@ DYN2B_OUTLINE void dyn2b_spd_inverse(int n, const double *A, double *restrict L,
  * 2 x_ang x f] (B[0..8] = B11 row-major, B[9..11] = f), summed over subtrees
  * like the composite inertia Y. ------------------------------------------- */
 
-/* ov = Ad(P) v, oa = Ad(P) a, Y = P . I; B from Y and ov: with oI ov = [n; f],
+/* ov = Ad(P) v, oa = Ad(P) a, Y = P . I, the body wrench F = Y oa + ov x* (Y ov)
+ * (root axes; summed over the subtree by dyn2b_world_composite_up, the composite
+ * wrench); B from Y and ov: with h = Y ov = [n; f],
  * Y = [[I, [c]x], [-[c]x, m]] (c = Y[9..11] = m com),
  * B11 = -[n]x + [w]x I - I [w]x - (c u^T + u c^T - 2 (u . c) 1), ov = [w; u]. */
 DYN2B_OUTLINE void dyn2b_world_body(const double P[12], const double I[13],
                                    const double v[6], const double a[6],
                                    double ov[restrict 6], double oa[restrict 6],
-                                   double Y[restrict 13], double B[restrict 12])
+                                   double Y[restrict 13], double B[restrict 12],
+                                   double F[restrict 6])
 {
     double h[6], C[9], uc;
     const double *w, *u, *c;
@@ -489,6 +492,8 @@ DYN2B_OUTLINE void dyn2b_world_body(const double P[12], const double I[13],
     dyn2b_twist_to_parent(P, a, oa);
     dyn2b_inertia_to_parent(P, I, Y);
     dyn2b_d_inertia_mul(Y, ov, h);
+    dyn2b_d_inertia_mul(Y, oa, F);
+    dyn2b_d_cross_force_add(ov, h, F);
     w = ov;
     u = ov + 3;
     c = Y + 9;
@@ -582,15 +587,18 @@ DYN2B_OUTLINE void dyn2b_world_force(const double J[6], const double Y[13],
     bj[2] = B[2] * J[0] + B[5] * J[1] + B[8] * J[2] + 2.0 * t[2];
 }
 
-/* Yp += Y, Bp += B */
+/* Yp += Y, Bp += B, Fp += F */
 DYN2B_OUTLINE void dyn2b_world_composite_up(const double Y[13], const double B[12],
-                                           double Yp[restrict 13], double Bp[restrict 12])
+                                           const double F[6], double Yp[restrict 13],
+                                           double Bp[restrict 12], double Fp[restrict 6])
 {
     int i;
     for (i = 0; i < 13; ++i)
         Yp[i] += Y[i];
     for (i = 0; i < 12; ++i)
         Bp[i] += B[i];
+    for (i = 0; i < 6; ++i)
+        Fp[i] += F[i];
 }
 
 /* ---- M^-1 (ABA on unit torques, all columns at once) ------------------- */
