@@ -185,7 +185,7 @@ def build_ir(model, fb, robot, query):
         if isinstance(c, Fn) and c.name == "crba_up" and kind.get(seg_joint_of.get(c.args[0])) == "free":
             raise QueryError(f"crba: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
                              "joint; a free flyer is supported only as the floating base (its parent fixed)")
-        # the same for the derivative sweeps (derivatives.lp): a free flyer's seeds assume no column above it
+        # the same for the derivative sweeps (derivatives.lp): a free flyer's six columns are not carried above it
         if isinstance(c, Fn) and c.name == "doutward" and kind.get(seg_joint_of.get(c.args[0])) == "free":
             raise QueryError(f"derivatives: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
                              "joint; a free flyer is supported only as the floating base (its parent fixed)")

@@ -20,6 +20,7 @@
 % O(1) 6-vector work per segment and two dot products per entry, instead of derivatives.lp's
 % transforms and body terms per entry.
 
+% world_derivatives: this form is used (no free flyer, free_present); it reads the columns J = col(R).
 world_derivatives :- active(derivatives), not free_present.
 free_present :- seg_free(_).
 active(columns) :- world_derivatives.
@@ -28,6 +29,8 @@ active(columns) :- world_derivatives.
 wmotion(R, twist(R), acc(R)) :- root(R), segment_ref(R), world_derivatives.
 wmotion(R, wv(R), wa(R)) :- seg_parent(R, _), world_derivatives.
 
+% Per moving segment R, in root axes: wv, wa = ov, oa; wf = oF (composite once summed); yc, bc = Yc, Bc
+% (composite once summed); wdv, wda, wdav = the column seeds dv, da, da_v; dfq, dfv = dFq, dFv; fa, bj.
 var(wv(R), twist, 6) :- seg_parent(R, _), world_derivatives.
 var(wa(R), acceleration, 6) :- seg_parent(R, _), world_derivatives.
 var(wf(R), wrench, 6) :- seg_parent(R, _), world_derivatives.
