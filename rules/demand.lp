@@ -7,7 +7,7 @@ output(pose(F)) :- wants(_, pose, F), seg(F, _).
 output(twist(F)) :- wants(_, twist, F), segment_ref(F).
 output(twist_frame(F)) :- wants(_, twist, F), seg(F, R), F != R.
 output(acc(F)) :- wants(_, acceleration, F), segment_ref(F).
-output(tau(J)) :- wants(_, torque, J), tree_joint(J).
+output(tau(J)) :- wants(_, torque, J), tree_joint(J), not follower(J).
 explicit_outputs :- wants(_, _, _).
 explicit_outputs :- wants_output(_, _).
 % wants_output(Q, N): the query names output N of its solver (kl:output); named_output(S, N): solver S has it.
