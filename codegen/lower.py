@@ -42,7 +42,7 @@ UNITS = {
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
                     "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
     # n x n row-major matrices, entry [i * n + j] = d output_i / d input_j, i and j joint indices above
-    "torque_position_derivative": "dtau/dq, n x n row-major, [i*n + j] = d tau_i / d q_j (joint indices above)",
+    "torque_position_derivative": "dtau/dq, n x n row-major (n = nv), [i*n + j] = d tau_i / d q_j (joint indices above)",
     "torque_velocity_derivative": "dtau/dqd, n x n row-major, [i*n + j] = d tau_i / d qd_j (joint indices above)",
     "inverse_inertia": "M^-1, n x n row-major, [i*n + j] = d qdd_i / d tau_j (joint indices above), symmetric",
     "acceleration_position_derivative": "dqdd/dq, n x n row-major, [i*n + j] = d qdd_i / d q_j (joint indices above)",
@@ -91,6 +91,17 @@ FREE_DOC = [
     "that is not of unit length is normalised (R is that of q/|q|); a zero quaternion gives NaN.",
 ]
 
+# With a free flyer, the derivative matrices follow Pinocchio's tangent-space convention.
+FREE_DERIVATIVE_DOC = [
+    "Derivatives with a free flyer (Pinocchio's convention, computeRNEADerivatives/computeABADerivatives):",
+    "with respect to the tangent space, q integrated by v. The free flyer's six columns of a d/dq matrix",
+    "are d/dx at x = 0 of the configuration q (+) x, whose base pose is the pose of q times exp(x), x =",
+    "[linear; angular] in the base frame (pin.integrate); so every matrix is nv x nv (n = nv), also d/dq.",
+]
+DERIVATIVE_QUANTITIES = ("torque_position_derivative", "torque_velocity_derivative", "inverse_inertia",
+                         "acceleration_position_derivative", "acceleration_velocity_derivative")
+
+
 
 def _wrapped(names, per_line=16):
     """An output's joint names for the header comment, per_line to a line: no line of the header may grow
@@ -102,7 +113,9 @@ def _wrapped(names, per_line=16):
 DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
                         "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
                         "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
-                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add")
+                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add",
+                        "spd_inverse", "world_body", "world_seed", "world_force",
+                        "world_entry_up", "world_entry_down", "world_composite_up")
 
 
 def _fmt(x):
@@ -139,30 +152,59 @@ def joint_motion_exprs(kind, axis, t):
     return [out[i][j] for i in range(3) for j in range(3)] + p
 
 
+def _literal_dot(terms, extra=None):
+    """sum coeff * expr over (coeff, expr) with literal coefficients: zero terms vanish and +-1 are
+    plain signs, which the C compiler may not do itself (x * 0.0 is not 0 for x = NaN, so IEEE forbids
+    folding it); `extra` is added as it is."""
+    parts = []
+    for coeff, expr in terms:
+        if coeff == 0.0:
+            continue
+        parts.append(("-" if coeff < 0 else "+", expr if abs(coeff) == 1.0 else f"{_fmt(abs(coeff))} * {expr}"))
+    if extra is not None:
+        parts.append(("+", extra))
+    if not parts:
+        return "0.0"
+    text = " ".join(f"{sign} {e}" for sign, e in parts)
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
 def compose_literal(a, K):
     """The 12 C expressions of out = a . K for a runtime pose `a` and a constant pose K written as
-    literals: terms with a zero coefficient vanish and +-1 coefficients are plain signs, which the C
-    compiler may not do itself (x * 0.0 is not 0 for x = NaN, so IEEE forbids folding it)."""
-    def dot(terms, extra=None):
-        parts = []
-        for coeff, expr in terms:
-            if coeff == 0.0:
-                continue
-            parts.append(("-" if coeff < 0 else "+", expr if abs(coeff) == 1.0 else f"{_fmt(abs(coeff))} * {expr}"))
-        if extra is not None:
-            parts.append(("+", extra))
-        if not parts:
-            return "0.0"
-        text = " ".join(f"{sign} {e}" for sign, e in parts)
-        return text[2:] if text.startswith("+ ") else "-" + text[2:]
+    literals (_literal_dot)."""
     R = [[K[3 * k + j] for j in range(3)] for k in range(3)]
     out = []
     for i in range(3):
         for j in range(3):
-            out.append(dot([(R[k][j], f"{a}[{3 * i + k}]") for k in range(3)]))
+            out.append(_literal_dot([(R[k][j], f"{a}[{3 * i + k}]") for k in range(3)]))
     for i in range(3):
-        out.append(dot([(K[9 + k], f"{a}[{3 * i + k}]") for k in range(3)], extra=f"{a}[{9 + i}]"))
+        out.append(_literal_dot([(K[9 + k], f"{a}[{3 * i + k}]") for k in range(3)], extra=f"{a}[{9 + i}]"))
     return out
+
+
+def wrench_move_literal(K, axis, c, s, f):
+    """(temporaries, the 6 outputs) of f_p = X^* f for X = K . R_axis(q): K a constant pose written as
+    literals, R_axis a principal-axis joint rotation with cos c and sin s, f = [n; f] a wrench (angular
+    first). Through the joint rotation first, then K: about 40 % fewer products than through the
+    composed pose, whose entries are all runtime values (CRBA's column forces, rules/composite.lp)."""
+    s = f"({s})" if s.startswith("-") else s
+    u, v = {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}[axis]
+    iu, iv, ia = "xyz".index(u), "xyz".index(v), "xyz".index(axis)
+
+    def rot(base):          # R_axis . w for w = f[base .. base + 2]
+        w = [f"{f}[{base + i}]" for i in range(3)]
+        out = [None] * 3
+        out[ia] = w[ia]
+        out[iu] = f"{c} * {w[iu]} - {s} * {w[iv]}"
+        out[iv] = f"{s} * {w[iu]} + {c} * {w[iv]}"
+        return out
+    temps = rot(0) + rot(3)                       # t0..t2 = R n, t3..t5 = R f (joint rotation)
+    R, p = [[K[3 * i + j] for j in range(3)] for i in range(3)], K[9:12]
+    temps += [_literal_dot([(R[i][k], f"t{3 + k}") for k in range(3)]) for i in range(3)]   # t6..t8: force
+    torque = [_literal_dot([(R[i][k], f"t{k}") for k in range(3)]
+                           + [(p[(i + 1) % 3], f"t{6 + (i + 2) % 3}"), (-p[(i + 2) % 3], f"t{6 + (i + 1) % 3}")])
+              for i in range(3)]                  # K_R n' + p x f_p
+    return temps, torque + [f"t{6 + i}" for i in range(3)]
 
 
 def _sincos_calls(angles):
@@ -335,6 +377,7 @@ def lower(ir):
 
     steps, trig = [], set()
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
+    joint_rel = {}          # pose variable -> (C, axis, cos, sin) of a step that wrote it as C . R_axis(q)
     for cname in ir["schedule"]:
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
@@ -350,6 +393,8 @@ def lower(ir):
                 step["macro"] += "_e"
                 step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
                 del step["a"]["subspace"]
+            if "deriv" in var:      # a free flyer's six columns (derivatives.lp): seed_free, block, ...
+                step["macro"] += "_" + var["deriv"]
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
@@ -426,6 +471,15 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
+            off = variables.get(c["args"].get("offset"), {})
+            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
+                    and off.get("role") == "constant":
+                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"])
+        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+            K, axis, cos, sin = joint_rel[c["args"]["rel"]]
+            step["macro"] = "wrench_move_literal"
+            step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])
+            del step["a"]["rel"]
         if c["operator"] == "pose_joint":
             # parent = a . C (an earlier a . C-literals step, e.g. a joint frame that is an output too):
             # recompute the parent from a and C's literals instead of reading it back, so the joint
@@ -476,12 +530,14 @@ def lower(ir):
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
+    derivatives = any(v["role"] == "output" and v["quantity"] in DERIVATIVE_QUANTITIES for v in variables.values())
+    free_doc = (FREE_DOC + (FREE_DERIVATIVE_DOC if derivatives else [])) if free else []
     return _split({
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
-        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical), "free_doc": (FREE_DOC if free else []) + (SPHERICAL_DOC if spherical else [])
-        + (MIMIC_DOC if mimic else []),
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical),
+        "free_doc": free_doc + (SPHERICAL_DOC if spherical else []) + (MIMIC_DOC if mimic else []),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
