@@ -21,6 +21,7 @@ from kinlog.base.errors import KinlogWarning, QueryError
 
 mujoco = pytest.importorskip("mujoco")
 pin = pytest.importorskip("pinocchio")
+from mj_oracle import dynamics, rigid_body_model  # noqa: E402 (after the importorskip)
 TOL = 1e-9
 FREE, BALL, HINGE = (int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL),
                      int(mujoco.mjtJoint.mjJNT_HINGE))
@@ -79,11 +80,7 @@ FLOAT = """<mujoco model="ballfloat">
 def _model(tmp_path, text):
     f = tmp_path / "model.xml"
     f.write_text(text)
-    m = mujoco.MjModel.from_xml_path(str(f))
-    m.dof_armature[:] = 0.0
-    m.dof_damping[:] = 0.0
-    m.jnt_stiffness[:] = 0.0
-    return f, m
+    return f, rigid_body_model(f)
 
 
 def _names(m):
@@ -155,15 +152,7 @@ def _mujoco_errors(f, m, states, seed=0):
     err = {"rnea": 0.0, "aba": 0.0}
     for _ in range(states):
         q, qd, qdd = _random_mujoco_state(m, r)
-        d.qpos[:], d.qvel[:] = q, qd
-        mujoco.mj_forward(m, d)
-        d.qacc[:] = qdd
-        tau, bias = np.zeros(m.nv), np.zeros(m.nv)
-        mujoco.mj_rne(m, d, 1, tau)
-        mujoco.mj_rne(m, d, 0, bias)
-        M = np.zeros((m.nv, m.nv))
-        mujoco.mj_fullM(m, d, M)
-        acc = np.linalg.solve(M, tau - bias)
+        tau, acc = dynamics(m, d, q, qd, qdd)
         kq, kqd, kqdd, ktau = _to_kinlog(m, rnea, q, qd, qdd, tau)
         err["rnea"] = max(err["rnea"], _rel(rnea(q=kq, qd=kqd, qdd=kqdd)["tau"], ktau))
         _, _, kacc, _ = _to_kinlog(m, rnea, q, qd, acc, tau)

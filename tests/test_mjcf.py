@@ -4,7 +4,6 @@ M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Free j
 base) are compared in tests/test_mjcf_free.py and ball joints in tests/test_ball_joint.py, which convert
 MuJoCo's layouts; MuJoCo's errors come through with the file."""
 import json
-import os
 import warnings
 from pathlib import Path
 
@@ -17,17 +16,9 @@ from kinlog.cli import main
 
 mujoco = pytest.importorskip("mujoco")
 dm_control = pytest.importorskip("dm_control")
+from mj_oracle import dynamics, rigid_body_model as _oracle_model  # noqa: E402 (after the importorskip)
 SUITE = Path(dm_control.__file__).parent / "suite"
 TOL = 1e-9
-
-
-def _oracle_model(path):
-    m = mujoco.MjModel.from_xml_path(str(path))
-    m.dof_armature[:] = 0.0
-    m.dof_damping[:] = 0.0
-    m.jnt_stiffness[:] = 0.0
-    m.body_gravcomp[:] = 0.0
-    return m
 
 
 def _names(m):
@@ -53,16 +44,7 @@ def compare(path, states=4, seed=0):
             if m.jnt_limited[j]:
                 q[j] = r.uniform(*m.jnt_range[j])
         qd, qdd = r.uniform(-2, 2, m.nv), r.uniform(-5, 5, m.nv)
-        d.qpos[:], d.qvel[:] = q, qd
-        mujoco.mj_forward(m, d)
-        d.qacc[:] = qdd
-        tau = np.zeros(m.nv)
-        mujoco.mj_rne(m, d, 1, tau)
-        bias = np.zeros(m.nv)
-        mujoco.mj_rne(m, d, 0, bias)
-        M = np.zeros((m.nv, m.nv))
-        mujoco.mj_fullM(m, d, M)         # MuJoCo 3.4+: (m, d, dst)
-        ref_acc = np.linalg.solve(M, tau - bias)       # = qdd, computed from M and the bias
+        tau, ref_acc = dynamics(m, d, q, qd, qdd)
         k = [np.empty(m.nv) for _ in range(3)]
         for dst, src in zip(k, (q, qd, qdd)):
             dst[p] = src

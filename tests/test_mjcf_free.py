@@ -22,6 +22,7 @@ from kinlog.cli import main
 
 mujoco = pytest.importorskip("mujoco")
 dm_control = pytest.importorskip("dm_control")
+from mj_oracle import dynamics, rigid_body_model as _oracle_model  # noqa: E402 (after the importorskip)
 SUITE = Path(dm_control.__file__).parent / "suite"
 TOL = 1e-9
 FREE, BALL = int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL)
@@ -47,15 +48,6 @@ SMALL = """<mujoco model="floating">
   </worldbody>
 </mujoco>
 """
-
-
-def _oracle_model(path):
-    m = mujoco.MjModel.from_xml_path(str(path))
-    m.dof_armature[:] = 0.0
-    m.dof_damping[:] = 0.0
-    m.jnt_stiffness[:] = 0.0
-    m.body_gravcomp[:] = 0.0
-    return m
 
 
 def _rot(quat_wxyz):
@@ -127,15 +119,7 @@ def compare(path, states=3, seed=0):
     err = {"rnea": 0.0, "aba": 0.0}
     for _ in range(states):
         q, qd, qdd = random_state(m, r)
-        d.qpos[:], d.qvel[:] = q, qd
-        mujoco.mj_forward(m, d)
-        d.qacc[:] = qdd
-        tau, bias = np.zeros(m.nv), np.zeros(m.nv)
-        mujoco.mj_rne(m, d, 1, tau)
-        mujoco.mj_rne(m, d, 0, bias)
-        M = np.zeros((m.nv, m.nv))
-        mujoco.mj_fullM(m, d, M)
-        acc = np.linalg.solve(M, tau - bias)
+        tau, acc = dynamics(m, d, q, qd, qdd)
         kq, kqd, kqdd, ktau = lay.to_kinlog(q, qd, qdd, tau)
         out = rnea(q=kq, qd=kqd, qdd=kqdd)["tau"]
         err["rnea"] = max(err["rnea"], float(np.max(np.abs(out - ktau) / (1 + np.abs(ktau)))))
