@@ -177,7 +177,8 @@ def test_dangling_mimic_is_a_warning(tmp_path):
     err, seen = _synth_warnings(p)
     assert err["rnea"] < TOL and err["aba"] < TOL, err
     assert any("no_such_joint" in w and "c.d__e" in w for w in seen), seen
-    s = kinlog.synthesize(p, query="aba")
+    with pytest.warns(KinlogWarning, match="no_such_joint"):     # a cached solver warns again
+        s = kinlog.synthesize(p, query="aba")
     assert any("no_such_joint" in w for w in s.warnings)
 
 
