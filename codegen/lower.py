@@ -377,7 +377,7 @@ def lower(ir):
 
     steps, trig = [], set()
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
-    joint_rel = {}          # pose variable -> (C, axis, cos, sin) of a step that wrote it as C . R_axis(q)
+    joint_rel = {}          # pose variable -> (C, axis, cos, sin, angle) of a step that wrote it as C . R_axis(q)
     for cname in ir["schedule"]:
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
@@ -474,9 +474,9 @@ def lower(ir):
             off = variables.get(c["args"].get("offset"), {})
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
-                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"])
+                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step["trig"])
         if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
-            K, axis, cos, sin = joint_rel[c["args"]["rel"]]
+            K, axis, cos, sin, step["trig"] = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             step["macro"] = "wrench_move_literal"
             step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])
             del step["a"]["rel"]
