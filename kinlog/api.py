@@ -165,8 +165,9 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
 
     models: a URDF path, or one or more JSON-LD model files.
     query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv; crba,
-        jacobian, com, nle, gravity; regressor: Y with tau = Y pi, nv x 10 nv) or a query .jsonld file. Derivative outputs are n x n row-major (rows
-        outputs, columns inputs, solver.joints order): out["dtau_dq"].reshape(n, n).
+        jacobian, com, nle, gravity; regressor: Y with tau = Y pi, nv x 10 nv) or a query .jsonld file.
+        Derivative outputs are n x n row-major (rows outputs, columns inputs, solver.joints order):
+        out["dtau_dq"].reshape(n, n).
     outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque; for rnea_derivatives and
         aba_derivatives, names of their outputs instead, e.g. ["tau", "dtau_dq", "dtau_dqd", "M"] (M =
         dtau/dqdd, out["mass_matrix"], only on request; docs/derivatives.md).
