@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <time.h>
 
+#include "driver_util.h"
+
 #include "gen3_aba.h"
 #include "gen3_aba_cached.h"
 
@@ -16,24 +18,6 @@
 static double q[NS][NJ], qd[NS][NJ], tau[NS][NJ];
 static volatile double sink;
 
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return 1e9 * (double)t.tv_sec + (double)t.tv_nsec;
-}
-
-static double uniform(unsigned long *s, double lo, double hi)      /* a 64-bit LCG: the same states every run */
-{
-    *s = *s * 6364136223846793005UL + 1442695040888963407UL;
-    return lo + (hi - lo) * (double)(*s >> 11) / 9007199254740992.0;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 #include <stdlib.h>
 
