@@ -671,7 +671,6 @@ def timed(mod, name, key):
     setattr(mod, name, f)
 timed(V, "_run", "validate")
 timed(build, "compile_solver", "compile")
-timed(build, "compile_shared", "compile")
 timed(build, "compile_program", "compile")
 s = kinlog.synthesize(sys.argv[1], query=sys.argv[2])
 kids = resource.getrusage(resource.RUSAGE_CHILDREN)

@@ -82,13 +82,6 @@ def _link_inputs(sources):
     return [str(s) for s in needed if s.resolve() not in given], (BLAS_LDLIBS if needed else []) + ["-lm"]
 
 
-def compile_shared(c_file, out_so, extra_flags=()):
-    srcs, libs = _link_inputs([c_file])
-    _run([CC, *CFLAGS, *extra_flags, "-shared", f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}",
-          str(c_file), *srcs, "-o", str(out_so), *libs])
-    return Path(out_so)
-
-
 def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
     """The solver's shared library and its demo program from one compile of the solver: the object is
     linked into both (the demo stands alone, with no run-time path to the library). Compiling the
