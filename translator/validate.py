@@ -71,9 +71,14 @@ def _sparql_parse_cache():
 
     from rdflib.plugins.sparql import evaluate
     from pyshacl.constraints.core.logical_constraints import OrConstraintComponent
+    from pyshacl.constraints.core.shape_based_constraints import NodeConstraintComponent, PropertyConstraintComponent
+    from pyshacl.helper.sparql_query_helper import SPARQLQueryHelper
     return {(processor.SPARQLProcessor, "query"): query,
             (evaluate, "evalBGP"): _bound_first(evaluate.evalBGP),
-            (OrConstraintComponent, "_evaluate_or_constraint"): _first_passing_or(OrConstraintComponent)}
+            (OrConstraintComponent, "_evaluate_or_constraint"): _first_passing_or(OrConstraintComponent),
+            (PropertyConstraintComponent, "_evaluate_property_shape"): _property_shape_once(PropertyConstraintComponent),
+            (NodeConstraintComponent, "_evaluate_node_shape"): _node_shape_once(NodeConstraintComponent),
+            (SPARQLQueryHelper, "pre_bind_variables"): _prebound_once(SPARQLQueryHelper)}
 
 
 def _bound_first(orig):
@@ -105,15 +110,19 @@ def _bound_first(orig):
 
 
 def _first_passing_or(cls):
-    """pyshacl's sh:or, stopping at the first member shape a value conforms to.
+    """pyshacl's sh:or, stopping at the first member shape a value conforms to, and trying each member
+    on all the values still open at once.
 
     Why: pyshacl checks a value against every member, and each member it fails builds a validation
     report (with its node rendered as text) that sh:or then drops: kls:Number (sh:or of three
-    datatypes) did that twice for each of the model's numbers, 15-20% of validation. A value that
-    conforms to one member satisfies sh:or whatever the others say; a value conforming to none is
-    checked against all of them as before, so results and reports are unchanged. pyshacl raises a
-    member's failure (ValidationFailure) as it meets it; members are kept in the order written here,
-    so which member is tried first does not depend on set order."""
+    datatypes) did that twice for each of the model's numbers, 15-20% of validation; and each check is a
+    whole shape validation of one value (its constraints built again), ~0.1 ms a number. A value that
+    conforms to one member satisfies sh:or whatever the others say; a member that all the open values
+    conform to (validated together: SHACL validates focus nodes one by one, so all conform exactly when
+    each does) closes them all at once, otherwise that member is tried on each open value alone. A
+    value conforming to no member is checked against all of them as before, so results and reports are
+    unchanged. pyshacl raises a member's failure (ValidationFailure) as it meets it; members are kept
+    in the order written here, so which member is tried first does not depend on set order."""
     orig = cls._evaluate_or_constraint
 
     def _evaluate_or_constraint(self, executor, or_c, target_graph, focus_value_nodes, _evaluation_path):
@@ -122,15 +131,100 @@ def _first_passing_or(cls):
         shapes = [self.shape.get_other_shape(m) for m in members]
         if not shapes or not all(shapes):
             return orig(self, executor, or_c, target_graph, focus_value_nodes, _evaluation_path)
+        open_ = list(dict.fromkeys(v for vs in focus_value_nodes.values() for v in vs))
+        for s in shapes:
+            if not open_:
+                break
+            if len(open_) > 1 and s.validate(executor, target_graph, focus=open_, _evaluation_path=_evaluation_path[:])[0]:
+                open_ = []
+                break
+            open_ = [v for v in open_
+                     if not s.validate(executor, target_graph, focus=v, _evaluation_path=_evaluation_path[:])[0]]
+        failed = set(open_)
         reports, non_conformant = [], False
         for f, value_nodes in focus_value_nodes.items():
             for v in value_nodes:
-                if not any(s.validate(executor, target_graph, focus=v, _evaluation_path=_evaluation_path[:])[0]
-                           for s in shapes):
+                if v in failed:
                     non_conformant = True
                     reports.append(self.make_v_result(target_graph, f, value_node=v))
         return non_conformant, reports
     return _evaluate_or_constraint
+
+
+def _property_shape_once(cls):
+    """pyshacl's sh:property, validating the property shape once on all the focus nodes.
+
+    Why: pyshacl validates a property shape once per focus node, and each such validation sets the
+    shape up again (its constraint components built, its parameters looked up in a list): for a
+    1000-joint robot that is thousands of set-ups per property shape, most of the time of the core
+    constraints. SHACL validates a shape's focus nodes one by one (every constraint component reports
+    per focus node), so validating them together gives the union of their reports, which is what sh:property
+    collects. Only when the focus nodes are distinct (else pyshacl would report a node twice) and the
+    shape is well-formed and not recursive; otherwise pyshacl's own loop runs, with its errors."""
+    orig = cls._evaluate_property_shape
+
+    def _evaluate_property_shape(self, executor, prop_shape, target_graph, focus_value_nodes, potentially_recursive,
+                                 _evaluation_path):
+        found = self.shape.get_other_shape(prop_shape)
+        values = [v for vs in focus_value_nodes.values() for v in vs]
+        if (not found or not found.is_property_shape or (potentially_recursive and found in potentially_recursive)
+                or len(set(values)) != len(values)):
+            return orig(self, executor, prop_shape, target_graph, focus_value_nodes, potentially_recursive,
+                        _evaluation_path)
+        ok, reports = found.validate(executor, target_graph, focus=values, _evaluation_path=_evaluation_path[:])
+        return not ok, reports
+    return _evaluate_property_shape
+
+
+def _node_shape_once(cls):
+    """pyshacl's sh:node, first validating the node shape once on all the value nodes together.
+
+    Why: as for sh:property, pyshacl validates the shape once per value (kls:Number once per number of
+    the model, ~0.1 ms each for the set-up alone). All values conform together exactly when each does
+    (SHACL validates focus nodes one by one), and then sh:node reports nothing; otherwise pyshacl's own
+    loop runs and builds its reports as before."""
+    orig = cls._evaluate_node_shape
+
+    def _evaluate_node_shape(self, executor, node_shape, target_graph, focus_value_nodes, potentially_recursive,
+                             _evaluation_path):
+        found = self.shape.get_other_shape(node_shape)
+        values = list(dict.fromkeys(v for vs in focus_value_nodes.values() for v in vs))
+        if found and not found.is_property_shape and not (potentially_recursive and found in potentially_recursive) \
+                and len(values) > 1:
+            ok, reports = found.validate(executor, target_graph, focus=values, _evaluation_path=_evaluation_path[:])
+            if ok and not reports:
+                return False, []
+        return orig(self, executor, node_shape, target_graph, focus_value_nodes, potentially_recursive,
+                    _evaluation_path)
+    return _evaluate_node_shape
+
+
+def _prebound_once(cls):
+    """pyshacl's pre-binding of a SPARQL constraint's variables, worked out once per constraint.
+
+    Why: for every focus node pyshacl checks the constraint's text against eleven regular expressions
+    (no MINUS, VALUES, SERVICE; which of $this, $value, $PATH, ... it uses), some of which backtrack
+    over the whole multi-line text: 0.1 ms a check, a quarter of validation time at 100 joints. The
+    text and the shape do not change between focus nodes, and the answer depends on the focus node only
+    through the binding of $this (and on the value node only through whether there is one, whose binding
+    is the value itself). A constraint the checks reject is not remembered, so it raises every time, as
+    before."""
+    orig = cls.pre_bind_variables
+    memo = {}
+
+    def pre_bind_variables(self, thisnode, valuenode=None, extravars=None):
+        if extravars:
+            return orig(self, thisnode, valuenode, extravars)
+        key = (id(self), bool(valuenode))
+        hit = memo.get(key)
+        if hit is None or hit[0] is not self:
+            binds, text = orig(self, thisnode, valuenode)
+            hit = memo[key] = (self, text, list(binds), binds.get("currentShape"))
+            return binds, text
+        _self, text, names, shape = hit
+        values = {"this": thisnode, "value": valuenode, "currentShape": shape}
+        return {n: values[n] for n in names}, text
+    return pre_bind_variables
 
 
 # Around each validation: rdflib's SPARQL parse cache, its pattern order per match (_bound_first) and
