@@ -255,11 +255,35 @@ def root_frame(model_files, context_map=None):
         if not Path(m).exists():
             raise KinlogError(f"{m}: no such file")
     facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
-    roots = sorted(r for (r,) in engine.run(facts.text()).get("root"))
+    roots = _roots(facts.text())
     if len(roots) != 1:
         raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
                          f"({', '.join(roots) or 'none'}); give a query file with kl:root (API: root=)")
     return roots[0]
+
+
+def _roots(facts_text):
+    """The rules' root frames of a model, remembered by the facts and the toolchain (rules, engine).
+
+    Why: every named query on a robot asks for its root first, and finding it runs all the rules on
+    the whole robot (a second of a 1000-joint tree); the answer is a function of the facts and the
+    rules. A JSON list of IRIs, recomputed when absent or damaged."""
+    import hashlib
+    from kinlog.base.atomic import write_entry
+    from kinlog.base.paths import cache_dir, toolchain_files
+    h = hashlib.sha256(b"kinlog-roots-1\0" + facts_text.encode() + b"\0")
+    for p in toolchain_files():
+        h.update(str(p).encode() + b"\0" + p.read_bytes() + b"\0")
+    entry = cache_dir("roots") / h.hexdigest()
+    try:
+        roots = json.loads(entry.read_text())
+        if isinstance(roots, list) and all(isinstance(r, str) for r in roots):
+            return roots
+    except (OSError, ValueError):
+        pass
+    roots = sorted(r for (r,) in engine.run(facts_text).get("root"))
+    write_entry(entry, json.dumps(roots))
+    return roots
 
 
 def base_acceleration(model_files, context_map=None):

@@ -21,7 +21,7 @@ from kinlog.translator.tables import Const, Fact, FactBase, Source
 
 ROOT = kpaths.PACKAGE
 # The libraries whose output the cached RDF and validation results are: a new version is a new entry.
-LIBRARIES = ("PyLD", "rdflib", "pyshacl")
+LIBRARIES = ("PyLD", "rdflib", "pyshacl", "pyoxigraph")
 LIMITS = ("KINLOG_MAX_JOINTS", "KINLOG_MAX_FILE_BYTES", "KINLOG_CONTEXT_MAP")
 
 
@@ -188,6 +188,7 @@ def subset(loaded, files):
     keep = {Path(f) for f in files}
     out = Loaded()
     out.files = [f for f in loaded.files if f in keep]
+    out.fingerprints = {f: loaded.fingerprints[f] for f in out.files if f in loaded.fingerprints}
     for t, loc in loaded.origin.items():
         if loc[0] in keep:
             out.triples.add(t)

@@ -26,6 +26,9 @@ class Loaded:
         self.triples = Triples()   # what flattening reads
         self.origin = {}      # (s, p, o) -> (file, graph name)
         self.files = []
+        # file -> digest of its RDF as loaded (terms and rows, see _expand): what a file contributes, so
+        # that the digest of a graph of whole files needs no pass over its triples (translator/validate.py)
+        self.fingerprints = {}
         self._graph = None
 
     @property
@@ -120,7 +123,7 @@ def load_models(paths, extra_context_map=None, rdf_cache=None):
         hit = rdf_cache.get(path) if rdf_cache is not None and path.is_file() else None
         quads = _quads(*hit[:2], i, memo) if hit is not None else None
         if quads is not None:
-            caught = hit[2]
+            terms, rows, caught = hit
         else:
             terms, rows, caught, deps = _expand(path, cmap)
             if rdf_cache is not None:
@@ -129,11 +132,19 @@ def load_models(paths, extra_context_map=None, rdf_cache=None):
         for message in caught:
             warnings.warn(KinlogWarning(message), stacklevel=2)
         out.files.append(path)
+        out.fingerprints[path] = _fingerprint(terms, rows)
         for s, p, o, g in quads:
             if out.triples.add((s, p, o)):
                 out.origin[(s, p, o)] = (path, g)
     check_joint_count(out)
     return out
+
+
+def _fingerprint(terms, rows):
+    """A file's RDF as a digest: its terms and rows say every triple and graph name it gives (blank
+    nodes by their label in the file, made distinct per position in the load, which the file order gives)."""
+    import hashlib
+    return hashlib.sha256(json.dumps([terms, rows], separators=(",", ":")).encode()).hexdigest()
 
 
 def _quads(terms, rows, file_index, memo):

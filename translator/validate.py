@@ -19,13 +19,29 @@ def shapes_files():
 
 
 def digest(loaded, shapes):
-    """What a validation result depends on: the shapes and the graph (as sorted N-Triples)."""
+    """What a validation result depends on: the shapes and the graph. A graph of whole files loaded
+    together (translator/load.py Loaded.fingerprints: each file's RDF) is named by their digests in
+    order, which say its triples without a pass over them (a sort of 125,000 N-Triples lines for
+    1000 joints, ~1 s); any other graph by its sorted N-Triples."""
     h = hashlib.sha256()
     for f in shapes:
         h.update(f.read_bytes())
+    fingerprints = getattr(loaded, "fingerprints", {})
+    if loaded.files and all(f in fingerprints for f in loaded.files) and _whole_files(loaded):
+        h.update(b"files\0")
+        for f in loaded.files:
+            h.update(f"{f}\0{fingerprints[f]}\0".encode())
+        return h.hexdigest()
     for line in sorted(t.n3() for t in _triples(loaded.graph)):
         h.update(line.encode())
     return h.hexdigest()
+
+
+def _whole_files(loaded):
+    """Whether the graph is exactly its files' triples (a subset of a load is; a query graph with the
+    triples it borrows from other files is not): every triple's origin is one of its files."""
+    files = set(loaded.files)
+    return len(loaded.origin) == len(loaded.triples) and all(loc[0] in files for loc in loaded.origin.values())
 
 
 def _triples(g):
@@ -73,7 +89,11 @@ def _sparql_parse_cache():
     from pyshacl.constraints.core.logical_constraints import OrConstraintComponent
     from pyshacl.constraints.core.shape_based_constraints import NodeConstraintComponent, PropertyConstraintComponent
     from pyshacl.helper.sparql_query_helper import SPARQLQueryHelper
-    return {(processor.SPARQLProcessor, "query"): query,
+    from pyshacl.constraints.sparql.sparql_based_constraints import SPARQLBasedConstraint
+    from kinlog.translator import sparql_screen
+    screen = {(SPARQLBasedConstraint, "_evaluate_sparql_constraint"): sparql_screen.screened(SPARQLBasedConstraint)} \
+        if sparql_screen.available() else {}
+    return {**screen,(processor.SPARQLProcessor, "query"): query,
             (evaluate, "evalBGP"): _bound_first(evaluate.evalBGP),
             (OrConstraintComponent, "_evaluate_or_constraint"): _first_passing_or(OrConstraintComponent),
             (PropertyConstraintComponent, "_evaluate_property_shape"): _property_shape_once(PropertyConstraintComponent),
@@ -227,8 +247,10 @@ def _prebound_once(cls):
     return pre_bind_variables
 
 
-# Around each validation: rdflib's SPARQL parse cache, its pattern order per match (_bound_first) and
-# pyshacl's first-passing sh:or; none of them changes a result.
+# Around each validation: Oxigraph's screen of the SPARQL constraints (translator/sparql_screen.py),
+# rdflib's SPARQL parse cache, its pattern order per match (_bound_first), pyshacl's first-passing sh:or,
+# its shapes validated once on all value nodes and its pre-binding worked out once; none of them changes
+# a result.
 _SPARQL_PARSE_CACHE = ScopedPatch(_sparql_parse_cache)
 
 _ORDER_LOCK = __import__("threading").Lock()

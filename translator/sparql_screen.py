@@ -1,0 +1,239 @@
+"""SPARQL-based SHACL constraints screened by Oxigraph before pyshacl (rdflib) evaluates them.
+
+pyshacl asks rdflib, for every focus node, the constraint's query with $this pre-bound to it; a
+constraint reports exactly the focus nodes whose query has solutions. rdflib's engine is interpreted
+Python: a kinematic tree's twenty constraints cost about 20 ms a joint, most of validation. Here each
+constraint's query is first asked of Oxigraph (Rust) over a copy of the data graph, and only the focus
+nodes it finds solutions for go on to pyshacl, which builds their results as before (messages, bound
+variables). A model that conforms never reaches rdflib's SPARQL.
+
+Two ways of asking, both equal to pre-binding:
+- once for all focus nodes, with $this free, keeping the focus nodes among the answers' $this. That
+  is the pre-bound answer when $this is bound by a triple pattern in every solution before anything
+  else reads it (`free_this`, checked on rdflib's algebra of the query); then a solution with $this = f
+  is exactly a solution of the query with f put for $this.
+- otherwise (e.g. $this only inside FILTER NOT EXISTS), once per focus node with Oxigraph's
+  `substitutions`, which are SHACL's pre-binding (SEP-0007).
+
+A query Oxigraph cannot parse, or a graph it cannot hold, goes to rdflib as before. Without pyoxigraph
+installed nothing changes.
+"""
+import hashlib
+import json
+import threading
+
+from kinlog.base.atomic import write_entry
+
+try:
+    import pyoxigraph as ox
+except ImportError:          # optional: rdflib evaluates every query, as before
+    ox = None
+
+_THIS = "this"
+_lock = threading.Lock()
+
+
+def available():
+    return ox is not None
+
+
+# -- when $this can stay free ------------------------------------------------------------------------------
+# rdflib algebra nodes whose evaluation is understood here; anything else (sub-selects, MINUS, GRAPH,
+# VALUES, aggregates, ...) keeps the query per focus node.
+_SPINE = ("Filter", "Extend", "LeftJoin", "Join", "Union", "BGP", "Project")
+
+
+def _mentions(node, var):
+    """Whether `var` occurs anywhere in an algebra node (its expressions and EXISTS patterns included)."""
+    from rdflib.plugins.sparql.parserutils import CompValue
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n == var and type(n) is type(var):
+            return True
+        if isinstance(n, CompValue):
+            stack.extend(n.values())
+        elif isinstance(n, (list, tuple, set)):
+            stack.extend(n)
+        elif isinstance(n, dict):
+            stack.extend(n.values())
+    return False
+
+
+def _bound(p, x):
+    """Every solution of p binds x by a triple pattern, and each part of p that reads x is evaluated
+    with x bound (expressions, EXISTS, the right side of OPTIONAL or a join), so that the solutions of
+    p with x = c are the solutions of p with c put for x."""
+    name = getattr(p, "name", None)
+    if name not in _SPINE:
+        return False
+    if name == "BGP":
+        return any(x in t for t in p.triples)
+    if name == "Project":
+        return x in p.PV and _bound(p.p, x)
+    if name == "Filter":
+        return _bound(p.p, x)                   # the expression sees x bound in every solution
+    if name == "Extend":
+        return p.var != x and _bound(p.p, x)
+    if name == "LeftJoin":                       # its expression is evaluated on the merged solution
+        return _bound(p.p1, x) and _inner(p.p2, x)
+    if name == "Join":
+        return (_bound(p.p1, x) and _inner(p.p2, x)) or (_bound(p.p2, x) and _inner(p.p1, x))
+    if name == "Union":
+        return _bound(p.p1, x) and _bound(p.p2, x)
+    return False
+
+
+def _inner(p, x):
+    """A part evaluated on its own and joined on shared variables with solutions that bind x: the
+    same as with x put in when it does not read x, or is itself bound in x."""
+    return not _mentions(p, x) or _bound(p, x)
+
+
+def free_this(text):
+    """Whether the query text's answers with $this free, restricted to $this = f, are its answers with
+    $this pre-bound to f (see _bound). Remembered per text, in the process and in a file beside this
+    module (see _Verdicts), so that a validation that finds nothing never parses SPARQL with rdflib."""
+    # pyshacl writes the PREFIX lines in no fixed order; they do not change the query's structure
+    lines = text.splitlines()
+    canonical = "\n".join(sorted(l for l in lines if l.startswith("PREFIX ")) + [l for l in lines if not l.startswith("PREFIX ")])
+    key = hashlib.sha256(canonical.encode()).hexdigest()
+    with _lock:
+        verdict = _VERDICTS.get(key)
+    if verdict is None:
+        from rdflib import Variable
+        from rdflib.plugins.sparql.algebra import translateQuery
+        from rdflib.plugins.sparql.parser import parseQuery
+        try:
+            q = translateQuery(parseQuery(text))
+            verdict = q.algebra.name == "SelectQuery" and _bound(q.algebra.p, Variable(_THIS))
+        except Exception:            # rdflib will report its own error when it evaluates the query
+            verdict = False
+        with _lock:
+            _VERDICTS.put(key, verdict)
+    return verdict
+
+
+class _Verdicts:
+    """free_this's answers by query text, kept in translator/__pycache__ (as Python keeps its .pyc files)
+    so that a fresh KINLOG_CACHE does not cost an rdflib parse of every constraint (0.6 s). The file is
+    named by rdflib's version and this module's code, the answers depend on nothing else; it is JSON
+    of booleans (not code), written whole by rename; a read-only checkout just parses each time. Not a
+    .json file: translator/ is hashed into the caches' keys (cache.py environment_digest)."""
+
+    def __init__(self):
+        self._known = None
+
+    def _file(self):
+        from importlib import metadata
+        from pathlib import Path
+        try:
+            version = metadata.version("rdflib")
+        except metadata.PackageNotFoundError:
+            version = "?"
+        here = Path(__file__)
+        key = hashlib.sha256(version.encode() + b"\0" + here.read_bytes()).hexdigest()[:24]
+        return here.parent / "__pycache__" / f"sparql-free-this.{key}.verdicts"
+
+    def _load(self):
+        if self._known is None:
+            try:
+                doc = json.loads(self._file().read_text())
+                self._known = {k: v for k, v in doc.items() if isinstance(v, bool)}
+            except (OSError, ValueError, AttributeError):
+                self._known = {}
+        return self._known
+
+    def get(self, key):
+        return self._load().get(key)
+
+    def put(self, key, verdict):
+        known = self._load()
+        known[key] = verdict
+        write_entry(self._file(), json.dumps(known, sort_keys=True))
+
+
+_VERDICTS = _Verdicts()
+
+
+# -- the data graph in Oxigraph ----------------------------------------------------------------------------
+
+def _term(t):
+    from rdflib import BNode, URIRef
+    if isinstance(t, URIRef):
+        return ox.NamedNode(str(t))
+    if isinstance(t, BNode):
+        return ox.BlankNode(str(t))
+    if t.language:
+        return ox.Literal(str(t), language=t.language)
+    return ox.Literal(str(t), datatype=ox.NamedNode(str(t.datatype)) if t.datatype is not None else None)
+
+
+def _key(t):
+    """An rdflib or Oxigraph node as comparable text (kind and lexical value)."""
+    kind = type(t).__name__
+    if kind in ("URIRef", "NamedNode"):
+        return ("iri", str(t.value) if kind == "NamedNode" else str(t))
+    if kind in ("BNode", "BlankNode"):
+        return ("bnode", str(t.value) if kind == "BlankNode" else str(t))
+    return None                 # a literal focus node: asked per node
+
+
+def store(graph):
+    """An in-memory Oxigraph store of the graph's triples, with rdflib's own lexical forms (so that a
+    literal is the term rdflib matches); each distinct term converted once."""
+    memo = {}
+
+    def term(t):
+        hit = memo.get(id(t))
+        if hit is None:
+            hit = memo[id(t)] = (t, _term(t))      # t kept alive: its id is not reused meanwhile
+        return hit[1]
+    s = ox.Store()
+    s.extend([ox.Quad(term(a), term(b), term(c)) for a, b, c in graph.triples((None, None, None))])
+    return s
+
+
+def screened(cls):
+    """A replacement of pyshacl's SPARQLBasedConstraint._evaluate_sparql_constraint that hands pyshacl
+    only the focus nodes Oxigraph finds solutions for (see the module's docstring)."""
+    orig = cls._evaluate_sparql_constraint
+    stores = {}
+    lock = threading.Lock()
+
+    def store_for(graph):
+        with lock:
+            hit = stores.get(id(graph))
+            if hit is None or hit[0] is not graph:
+                hit = stores[id(graph)] = (graph, store(graph))
+            return hit[1]
+
+    def _evaluate_sparql_constraint(self, sparql_constraint, target_graph, f_v_dict):
+        if not f_v_dict:
+            return orig(self, sparql_constraint, target_graph, f_v_dict)
+        try:
+            kept = _with_solutions(sparql_constraint, store_for(target_graph), f_v_dict)
+        except (SyntaxError, ValueError, TypeError, OSError):
+            kept = f_v_dict          # Oxigraph cannot say: rdflib answers for every focus node
+        if not kept:
+            return False, []
+        return orig(self, sparql_constraint, target_graph, kept)
+    return _evaluate_sparql_constraint
+
+
+def _with_solutions(helper, st, f_v_dict):
+    """The focus nodes (with their value nodes) whose pre-bound query has solutions in the store."""
+    first = next(iter(f_v_dict))
+    binds, text = helper.pre_bind_variables(first)     # raises pyshacl's own error for a bad query
+    text = helper.apply_prefixes(text)
+    keys = {f: _key(f) for f in f_v_dict}
+    if set(binds) == {_THIS} and None not in keys.values() and free_this(text):
+        answered = {_key(row[_THIS]) for row in st.query(text) if row[_THIS] is not None}
+        return {f: v for f, v in f_v_dict.items() if keys[f] in answered}
+    kept = {}
+    for f, value_nodes in f_v_dict.items():
+        binds, text = helper.pre_bind_variables(f)
+        rows = st.query(helper.apply_prefixes(text), substitutions={ox.Variable(k): _term(v) for k, v in binds.items()})
+        if next(iter(rows), None) is not None:
+            kept[f] = value_nodes
+    return kept
