@@ -1,6 +1,7 @@
 """The inertia policy: a translator stage of its own, on the fact base (after SHACL, before the rules).
 
-Two classes of problem, checked with numpy on each rigid-body inertia coordinate:
+Two classes of problem, checked with numpy on each rigid-body inertia coordinate (a passed check is
+remembered, see _entry):
 
   impossible   (always a ModelError naming the file, the coordinate's @id and the problem)
                a non-finite entry, a negative mass, a first moment of mass without mass.
@@ -17,10 +18,11 @@ An all-zero inertia (mass 0, no rotational inertia) contributes nothing and is n
 Tolerances are relative to the largest principal moment (TOL): rounding in a published URDF (a
 leading minor of -3e-15) counts as semi-definite, not as indefinite.
 """
+import hashlib
+import json
 import math
 import warnings
-
-import numpy as np
+from pathlib import Path
 
 from kinlog.base.errors import KinlogWarning, ModelError
 from kinlog.translator.tables import Fact
@@ -41,6 +43,7 @@ def _problems(n):
         impossible.append(f"mass {m!r} kg is negative")
     if m == 0 and any(n["h"]):
         impossible.append(f"first moment of mass {n['h']} without mass")
+    import numpy as np            # not imported by a synthesis whose check is remembered (see check)
     I = np.array([[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]])
     lam = np.linalg.eigvalsh(I)                  # ascending
     scale = float(np.max(np.abs(lam)))
@@ -70,7 +73,7 @@ def check(facts, strict=False, origins=None):
     impossible class (and, when strict, the non-physical class); issues one KinlogWarning per accepted
     non-physical inertia and returns their messages (sorted by @id), for interface.json and proofs.
     origins: {JSON-LD file: the file it was imported from} so that messages name the user's file."""
-    accepted = []
+    rows = []
     for c, i, seen in facts.table("inertia_coord"):
         n = facts.numbers.get(c)
         if n is None:
@@ -79,6 +82,35 @@ def check(facts, strict=False, origins=None):
         file = src.file if src is not None else None
         if file is not None and origins and file in origins:
             file = origins[file]        # the user's description, not the imported JSON-LD
+        rows.append((c, file, n))
+    entry = _entry(rows, strict)
+    try:
+        accepted = json.loads(entry.read_text())
+        if not (isinstance(accepted, list) and all(isinstance(a, str) for a in accepted)):
+            raise ValueError
+    except (OSError, ValueError):
+        accepted = _check(rows, strict)
+        from kinlog.base.atomic import write_entry
+        write_entry(entry, json.dumps(accepted))
+    for message in accepted:
+        warnings.warn(KinlogWarning(message), stacklevel=3)
+    return accepted
+
+
+def _entry(rows, strict):
+    """Where a passed check of these inertias is remembered: the policy is a function of their numbers,
+    files and @ids, strictness and this module, and a repeated synthesis (a second query on a robot)
+    then needs neither the eigenvalues nor numpy's import (0.1-0.2 s). Only checks that passed are
+    stored, as the JSON list of the warnings they give."""
+    from kinlog.base.paths import cache_dir
+    h = hashlib.sha256(b"kinlog-inertia-1\0" + Path(__file__).read_bytes() + f"\0strict={bool(strict)}\0".encode())
+    h.update(json.dumps([[c, str(file), n] for c, file, n in rows], sort_keys=True).encode())
+    return cache_dir("inertia") / h.hexdigest()
+
+
+def _check(rows, strict):
+    accepted = []
+    for c, file, n in rows:
         impossible, odd, lam = _problems(n)
         if impossible:
             raise ModelError(file, c, "impossible inertia: " + "; ".join(impossible))
@@ -89,6 +121,4 @@ def check(facts, strict=False, origins=None):
             raise ModelError(file, c, f"non-physical inertia refused (strict inertia): {what}")
         accepted.append(str(ModelError(file, c, f"non-physical inertia accepted: {what} "
                                                  "(strict_inertia=True / --strict-inertia refuses it)")))
-    for message in accepted:
-        warnings.warn(KinlogWarning(message), stacklevel=3)
     return accepted
