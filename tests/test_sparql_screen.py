@@ -100,15 +100,17 @@ def test_screen_finds_the_focus_nodes_rdflib_finds():
     assert found > 20          # the damaged copies do break constraints
 
 
-def test_free_this_needs_this_bound_first():
+def test_mode_frees_this_only_when_a_pattern_binds_it_first():
     pre = "PREFIX ex: <http://e/>\n"
-    assert S.free_this(pre + "SELECT $this WHERE { $this ex:p ?o . FILTER NOT EXISTS { $this ex:q ?o } }")
-    assert S.free_this(pre + "SELECT $this ?l WHERE { $this ex:p ?l . OPTIONAL { ?l ex:q ?r } FILTER (!BOUND(?r)) }")
-    assert not S.free_this(pre + "SELECT $this WHERE { FILTER NOT EXISTS { $this ex:p ?o } }")
-    assert not S.free_this(pre + "SELECT $this WHERE { { $this ex:p ?o } UNION { FILTER NOT EXISTS { $this ex:q ?o } } }")
-    assert not S.free_this(pre + "SELECT $this WHERE { ?s ex:p ?o . OPTIONAL { ?o ex:q ?r . FILTER (?r != $this) } "
-                                 "$this ex:r ?s }")
-    assert not S.free_this(pre + "SELECT ?o WHERE { $this ex:p ?o }")          # $this not answered
+    assert S.mode(pre + "SELECT $this WHERE { $this ex:p ?o . FILTER NOT EXISTS { $this ex:q ?o } }") == "free"
+    assert S.mode(pre + "SELECT $this ?l WHERE { $this ex:p ?l . OPTIONAL { ?l ex:q ?r } FILTER (!BOUND(?r)) }") == "free"
+    assert S.mode(pre + "SELECT $this WHERE { FILTER NOT EXISTS { $this ex:p ?o } }") == "each"
+    assert S.mode(pre + "SELECT $this WHERE { { $this ex:p ?o } UNION { FILTER NOT EXISTS { $this ex:q ?o } } }") == "each"
+    assert S.mode(pre + "SELECT $this WHERE { ?s ex:p ?o . OPTIONAL { ?o ex:q ?r . FILTER (?r != $this) } "
+                        "$this ex:r ?s }") == "each"
+    assert S.mode(pre + "SELECT ?o WHERE { $this ex:p ?o }") == "each"          # $this not answered
+    # an EXISTS pattern not naming $this: Oxigraph scans per solution, rdflib evaluates it
+    assert S.mode(pre + "SELECT $this WHERE { $this ex:p ?o . FILTER NOT EXISTS { ?b ex:q ?o } }") == "rdflib"
 
 
 def test_validation_results_are_pyshacls_own():

@@ -7,13 +7,14 @@ constraint's query is first asked of Oxigraph (Rust) over a copy of the data gra
 nodes it finds solutions for go on to pyshacl, which builds their results as before (messages, bound
 variables). A model that conforms never reaches rdflib's SPARQL.
 
-Two ways of asking, both equal to pre-binding:
+Two ways of asking, both equal to pre-binding (`mode`, decided on rdflib's algebra of the query):
 - once for all focus nodes, with $this free, keeping the focus nodes among the answers' $this. That
   is the pre-bound answer when $this is bound by a triple pattern in every solution before anything
-  else reads it (`free_this`, checked on rdflib's algebra of the query); then a solution with $this = f
-  is exactly a solution of the query with f put for $this.
+  else reads it (_bound); then a solution with $this = f is exactly a solution of the query with f put
+  for $this.
 - otherwise (e.g. $this only inside FILTER NOT EXISTS), once per focus node with Oxigraph's
   `substitutions`, which are SHACL's pre-binding (SEP-0007).
+A query with an EXISTS pattern that does not name $this is left to rdflib (see _anchored_exists).
 
 A query Oxigraph cannot parse, or a graph it cannot hold, goes to rdflib as before. Without pyoxigraph
 installed nothing changes.
@@ -90,10 +91,42 @@ def _inner(p, x):
     return not _mentions(p, x) or _bound(p, x)
 
 
-def free_this(text):
-    """Whether the query text's answers with $this free, restricted to $this = f, are its answers with
-    $this pre-bound to f (see _bound). Remembered per text, in the process and in a file beside this
-    module (see _Verdicts), so that a validation that finds nothing never parses SPARQL with rdflib."""
+def _anchored_exists(node, x):
+    """Whether every EXISTS / NOT EXISTS in the node reads only triple patterns that name x (plus
+    filters): Oxigraph evaluates such a pattern by an index lookup once x is known, but one that starts
+    from other variables (`?b geom:simplices ?p ; a geom:RigidBody`) by a scan per outer solution, which
+    made a 1000-joint tree's constraints quadratic. Those stay with rdflib (linear, see _bound_first)."""
+    from rdflib.plugins.sparql.parserutils import CompValue
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, CompValue):
+            if n.name in ("Builtin_EXISTS", "Builtin_NOTEXISTS"):
+                if not _anchored_group(n.graph, x):
+                    return False
+            stack.extend(n.values())
+        elif isinstance(n, (list, tuple, set)):
+            stack.extend(n)
+    return True
+
+
+def _anchored_group(p, x):
+    """An EXISTS pattern (rdflib's algebra of it) whose every triple pattern names x."""
+    name = getattr(p, "name", None)
+    if name == "BGP":
+        return all(x in t for t in p.triples)
+    if name == "Join":
+        return _anchored_group(p.p1, x) and _anchored_group(p.p2, x)
+    if name in ("Filter", "Extend"):
+        return _anchored_group(p.p, x) and _anchored_exists(p.expr, x)
+    return False
+
+
+def mode(text):
+    """How the screen asks the query text: "free" (once, $this free; see _bound), "each" (once per focus
+    node with $this substituted) or "rdflib" (not screened: pyshacl's own evaluation per focus node).
+    Remembered per text, in the process and in a file beside this module (see _Verdicts), so that a
+    validation normally parses no SPARQL with rdflib for the screened constraints."""
     # pyshacl writes the PREFIX lines in no fixed order; they do not change the query's structure
     lines = text.splitlines()
     canonical = "\n".join(sorted(l for l in lines if l.startswith("PREFIX ")) + [l for l in lines if not l.startswith("PREFIX ")])
@@ -104,21 +137,25 @@ def free_this(text):
         from rdflib import Variable
         from rdflib.plugins.sparql.algebra import translateQuery
         from rdflib.plugins.sparql.parser import parseQuery
+        x = Variable(_THIS)
         try:
             q = translateQuery(parseQuery(text))
-            verdict = q.algebra.name == "SelectQuery" and _bound(q.algebra.p, Variable(_THIS))
+            if q.algebra.name != "SelectQuery" or not _anchored_exists(q.algebra, x):
+                verdict = "rdflib"
+            else:
+                verdict = "free" if _bound(q.algebra.p, x) else "each"
         except Exception:            # rdflib will report its own error when it evaluates the query
-            verdict = False
+            verdict = "rdflib"
         with _lock:
             _VERDICTS.put(key, verdict)
     return verdict
 
 
 class _Verdicts:
-    """free_this's answers by query text, kept in translator/__pycache__ (as Python keeps its .pyc files)
+    """mode's answers by query text, kept in translator/__pycache__ (as Python keeps its .pyc files)
     so that a fresh KINLOG_CACHE does not cost an rdflib parse of every constraint (0.6 s). The file is
     named by rdflib's version and this module's code, the answers depend on nothing else; it is JSON
-    of booleans (not code), written whole by rename; a read-only checkout just parses each time. Not a
+    of words (not code), written whole by rename; a read-only checkout just parses each time. Not a
     .json file: translator/ is hashed into the caches' keys (cache.py environment_digest)."""
 
     def __init__(self):
@@ -139,7 +176,7 @@ class _Verdicts:
         if self._known is None:
             try:
                 doc = json.loads(self._file().read_text())
-                self._known = {k: v for k, v in doc.items() if isinstance(v, bool)}
+                self._known = {k: v for k, v in doc.items() if v in ("free", "each", "rdflib")}
             except (OSError, ValueError, AttributeError):
                 self._known = {}
         return self._known
@@ -209,7 +246,7 @@ def screened(cls):
             return hit[1]
 
     def _evaluate_sparql_constraint(self, sparql_constraint, target_graph, f_v_dict):
-        if not f_v_dict:
+        if not f_v_dict or _mode(sparql_constraint, f_v_dict) == "rdflib":
             return orig(self, sparql_constraint, target_graph, f_v_dict)
         try:
             kept = _with_solutions(sparql_constraint, store_for(target_graph), f_v_dict)
@@ -221,13 +258,18 @@ def screened(cls):
     return _evaluate_sparql_constraint
 
 
+def _mode(helper, f_v_dict):
+    binds, text = helper.pre_bind_variables(next(iter(f_v_dict)))    # raises pyshacl's own error for a bad query
+    return mode(helper.apply_prefixes(text))
+
+
 def _with_solutions(helper, st, f_v_dict):
     """The focus nodes (with their value nodes) whose pre-bound query has solutions in the store."""
     first = next(iter(f_v_dict))
-    binds, text = helper.pre_bind_variables(first)     # raises pyshacl's own error for a bad query
+    binds, text = helper.pre_bind_variables(first)
     text = helper.apply_prefixes(text)
     keys = {f: _key(f) for f in f_v_dict}
-    if set(binds) == {_THIS} and None not in keys.values() and free_this(text):
+    if set(binds) == {_THIS} and None not in keys.values() and mode(text) == "free":
         answered = {_key(row[_THIS]) for row in st.query(text) if row[_THIS] is not None}
         return {f: v for f, v in f_v_dict.items() if keys[f] in answered}
     kept = {}

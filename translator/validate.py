@@ -3,6 +3,7 @@
 A violation becomes a ModelError naming the file, the focus node's @id, the path and the shape's message.
 """
 import hashlib
+import json
 from pathlib import Path
 
 from rdflib import Graph, Namespace, RDF
@@ -333,11 +334,66 @@ def conforms(loaded, shapes=None, focus_nodes=None):
 def _run(loaded, shapes, focus_nodes=None):
     import pyshacl  # slow import; only on a cache miss
 
-    sg = Graph()
-    for f in shapes:
-        sg.parse(f, format="turtle")
+    sg = _shapes_graph(shapes)
     extra = {"focus_nodes": list(focus_nodes)} if focus_nodes else {}
     with _SPARQL_PARSE_CACHE:
         ok, report, _text = pyshacl.validate(loaded.graph, shacl_graph=sg, inference="none",
                                              advanced=True, allow_warnings=True, inplace=True, **extra)
     return ok, report
+
+
+_SHAPES = {}
+
+
+def _shapes_graph(shapes):
+    """A fresh rdflib Graph of the shapes files' triples.
+
+    Why: parsing the five Turtle files is 0.1-0.2 s, paid twice per synthesis (the robot, then the
+    query) and again by every process. Their triples are kept per process and, as JSON rows of terms
+    (not code), in translator/__pycache__ beside the sources (as Python keeps its .pyc files; a
+    read-only checkout parses each time), named by the files' bytes, rdflib's version and this module;
+    each validation gets its own copy. The triples are those rdflib's parser gives (blank nodes keep
+    their labels), so the shapes are the same."""
+    from rdflib import BNode, Literal, URIRef
+    from kinlog.translator.cache import _version
+    h = hashlib.sha256(_version("rdflib").encode() + b"\0" + Path(__file__).read_bytes())
+    for f in shapes:
+        h.update(str(f).encode() + b"\0" + Path(f).read_bytes() + b"\0")
+    key = h.hexdigest()[:24]
+    rows = _SHAPES.get(key)
+    if rows is None:
+        entry = Path(__file__).parent / "__pycache__" / f"shapes.{key}.rows"
+        try:
+            rows = json.loads(entry.read_text())
+        except (OSError, ValueError):
+            sg = Graph()
+            for f in shapes:
+                sg.parse(f, format="turtle")
+
+            def row(t):
+                if isinstance(t, URIRef):
+                    return ["u", str(t)]
+                if isinstance(t, BNode):
+                    return ["b", str(t)]
+                return ["l", str(t), str(t.datatype) if t.datatype is not None else None, t.language]
+            rows = [[row(t) for t in triple] for triple in sg]
+            from kinlog.base.atomic import write_entry
+            write_entry(entry, json.dumps(rows))
+        _SHAPES[key] = rows
+    memo = {}
+
+    def term(r):
+        k = tuple(r)
+        t = memo.get(k)
+        if t is None:
+            if r[0] == "u":
+                t = URIRef(r[1])
+            elif r[0] == "b":
+                t = BNode(r[1])
+            else:
+                t = Literal(r[1], datatype=URIRef(r[2]) if r[2] is not None and not r[3] else None, lang=r[3])
+            memo[k] = t
+        return t
+    g = Graph()
+    g.addN((term(a), term(b), term(c), g) for a, b, c in rows)
+    return g
