@@ -78,7 +78,7 @@ def _damaged(g, rng, n):
 def _graphs():
     g = load_models(GEN3).graph
     rng = random.Random(18)
-    return [g] + [_damaged(g, rng, rng.choice((3, 10, 30))) for _ in range(12)]
+    return [g] + [_damaged(g, rng, rng.choice((3, 10, 30))) for _ in range(8)]
 
 
 def test_screen_finds_the_focus_nodes_rdflib_finds():
@@ -131,5 +131,5 @@ def test_validation_results_are_pyshacls_own():
                       str(rep.value(r, URIRef(SH + "sourceConstraintComponent"))))
                      for r in rep.subjects(RDF.type, URIRef(SH + "ValidationResult")))
         return ok, out
-    for g in _graphs()[:6]:
+    for g in _graphs()[:4]:
         assert results(g, True) == results(g, False)

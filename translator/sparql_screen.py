@@ -242,20 +242,34 @@ def screened(cls):
         with lock:
             hit = stores.get(id(graph))
             if hit is None or hit[0] is not graph:
-                hit = stores[id(graph)] = (graph, store(graph))
-            return hit[1]
+                st = store(graph)
+                hit = stores[id(graph)] = (graph, st, len(st))
+            return hit[1], hit[2]
 
     def _evaluate_sparql_constraint(self, sparql_constraint, target_graph, f_v_dict):
-        if not f_v_dict or _mode(sparql_constraint, f_v_dict) == "rdflib":
+        if not f_v_dict:
+            return orig(self, sparql_constraint, target_graph, f_v_dict)
+        how = _mode(sparql_constraint, f_v_dict)
+        if how == "rdflib" and len(f_v_dict) >= SMALL:
+            return orig(self, sparql_constraint, target_graph, f_v_dict)
+        st, size = store_for(target_graph)
+        if how == "rdflib" and len(f_v_dict) * size > SMALL * 10_000:
             return orig(self, sparql_constraint, target_graph, f_v_dict)
         try:
-            kept = _with_solutions(sparql_constraint, store_for(target_graph), f_v_dict)
+            kept = _with_solutions(sparql_constraint, st, f_v_dict)
         except (SyntaxError, ValueError, TypeError, OSError):
             kept = f_v_dict          # Oxigraph cannot say: rdflib answers for every focus node
         if not kept:
             return False, []
         return orig(self, sparql_constraint, target_graph, kept)
     return _evaluate_sparql_constraint
+
+
+# A query left to rdflib (mode "rdflib") is still asked of Oxigraph per focus node when there are few
+# focus nodes in a small graph (under SMALL x 10,000 focus nodes times triples): Oxigraph's scan per
+# solution costs little there, and rdflib would first parse the query (~0.1 s each, most of a small
+# robot's validation).
+SMALL = 200
 
 
 def _mode(helper, f_v_dict):
