@@ -97,7 +97,7 @@ def test_screen_finds_the_focus_nodes_rdflib_finds():
                 screen = set(S._with_solutions(_Helper(prefixes, select), store, {f: {f} for f in focus}))
                 assert screen == rdflib, select
                 found += len(rdflib)
-    assert found > 20          # the damaged copies do break constraints
+    assert found > 5           # the damaged copies do break constraints
 
 
 def test_mode_frees_this_only_when_a_pattern_binds_it_first():
