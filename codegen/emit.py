@@ -7,8 +7,10 @@ import jinja2
 
 from kinlog.base.paths import TEMPLATES
 from kinlog.codegen.build import headers_for
-from kinlog.codegen.lower import interface, lower
+from kinlog.codegen.lower import interface, lower, parts
 
+# the operator templates, by the module name a lowered step gives (step["module"])
+_MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2", "deriv": "derivatives.c.j2"}
 _MACRO = re.compile(r"\{%-?\s*macro\s+(\w+)\(.*?%\}(.*?)\{%-?\s*endmacro", re.S)
 _DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 
@@ -50,7 +52,7 @@ def macro_functions():
     """{(module, macro): dyn2b names its body calls} for the operator templates (a name that the
     template completes, dyn2b_pose_compose_{{ s.motion }}, stands as its prefix dyn2b_pose_compose_)."""
     out = {}
-    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2"), ("deriv", "derivatives.c.j2")):
+    for module, name in _MODULES.items():
         for macro, body in _MACRO.findall((TEMPLATES / name).read_text()):
             out[(module, macro)] = set(_DYN2B_NAME.findall(body))
     return out
@@ -66,9 +68,18 @@ def dyn2b_headers(ctx):
     return [h for h in headers_for(used) if h != "common.h"] or ["common.h"]
 
 
+_IDENT = re.compile(r"[A-Za-z_]\w*")
+
+
+def _printed_names(step):
+    """The identifiers in the C that the step's macro prints."""
+    macro = getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])
+    return set(_IDENT.findall(str(macro(step))))
+
+
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = lower(ir)
+    ctx = parts(lower(ir), _printed_names)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve

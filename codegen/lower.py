@@ -612,6 +612,59 @@ def _split(ctx):
     return ctx
 
 
+# A schedule longer than PART_ABOVE closures is emitted as functions of at most PART_STEPS closures
+# each. Why: gcc's time on one straight-line function grows faster than its length (a 1000-joint
+# tree's RNEA, 22k lines in one function: 19 s at -O0, 77 s at -O1, minutes at -O2), while a sequence of
+# bounded functions compiles in time linear in the model. Below the limit (every arm, humanoid and
+# quadruped of the collection) the solver stays one function, byte for byte as before.
+PART_ABOVE = 1024
+PART_STEPS = 128
+
+
+def parts(ctx, uses):
+    """ctx["parts"]: for a long unsplit schedule, its functions in order, each with its closures, the
+    locals only it uses (declared inside it) and the workspace members it shares with other parts
+    (a struct on the solver's stack: still no heap, no recursion); None otherwise. uses(step): the C
+    identifiers the step's statements print (codegen/emit.py renders them: a lowered step also carries
+    arguments its macro does not print)."""
+    steps = ctx["steps"]
+    if ctx.get("split") or len(steps) <= PART_ABOVE:
+        ctx["parts"] = None
+        return ctx
+    chunks = [steps[i:i + PART_STEPS] for i in range(0, len(steps), PART_STEPS)]
+    used = [set().union(*map(uses, chunk)) for chunk in chunks]
+    local = list(ctx["locals"])
+    trig = []
+    if ctx["trig_n"]:
+        # cos/sin of the angles in the first part, read on by the others; one loop over q (the angles of
+        # other joints too: unused, harmless) instead of a call per pair: each inlined call is ~2 ms of
+        # gcc -O2, half the compile time of a large solver
+        trig = [f"dyn2b_sincos_n({ctx['trig_n']}, q, sq_, cq_)"]
+        local += [{"name": "cq_", "size": ctx["trig_n"]}, {"name": "sq_", "size": ctx["trig_n"]}]
+        used[0] |= {"q", "cq_", "sq_"}
+    names = {v["name"] for v in local}
+    count = {}
+    for u in used:
+        for n in u & names:
+            count[n] = count.get(n, 0) + 1
+    shared = [v for v in local if count.get(v["name"], 0) > 1]
+    parts, first = [], 0
+    for k, (chunk, u) in enumerate(zip(chunks, used)):
+        mine = [v for v in shared if v["name"] in u]
+        parts.append({
+            "fn": f"{ctx['fn']}_part{k}", "first": first,
+            "steps": [dict(s, index=first + i) for i, s in enumerate(chunk)],
+            "locals": [v for v in local if v["name"] in u and count[v["name"]] == 1],
+            "shared": mine, "trig_calls": trig if k == 0 else [],
+            # what the part's statements never name, cast to void (-Wunused-parameter)
+            "unused": [i["name"] for i in ctx["inputs"] if i["name"] not in u]
+                      + (["out"] if "out" not in u else []) + ([] if mine else ["ws"])})
+        first += len(chunk)
+    ctx["parts"], ctx["part_macro"] = parts, ctx["fn"].upper() + "_PART"
+    ctx["workspace"] = shared or [{"name": "none_", "size": 1}]     # C99 has no empty struct
+    return ctx
+
+
 def _identifiers(step):
     """The C identifiers a lowered step prints (its arguments, literal expressions, cos/sin)."""
     texts = []

@@ -1,0 +1,83 @@
+"""A solver whose schedule is longer than codegen/lower.py's PART_ABOVE is emitted as a sequence of
+bounded functions sharing a workspace (issue 18: "any model size compiles"; one straight-line function
+of 10^4 statements took gcc minutes). A random 200-joint tree (bench/gentree.py) passes the limit with
+RNEA and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base,
+and the C is checked to be parted as intended (no function over PART_STEPS closures, each part's
+statements numbered in schedule order)."""
+import re
+import sys
+import warnings
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import ROOT, assert_close, rng
+from kinlog.codegen.lower import PART_ABOVE, PART_STEPS
+from test_floating_base import Layout, random_state
+
+N = 200
+STATES = 3
+
+
+@pytest.fixture(scope="module")
+def tree(tmp_path_factory, private_cache):
+    sys.path.insert(0, str(ROOT / "bench"))
+    from gentree import write_tree_urdf
+    return write_tree_urdf(tmp_path_factory.mktemp("tree") / "tree.urdf", N, seed=18)
+
+
+def _solver(urdf, query, floating):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return kinlog.synthesize(urdf, query=query, floating_base=floating, validate=False)
+
+
+def _parts(solver):
+    """{part function name: the closure numbers its comments give}, in the order of the C file."""
+    text = (solver.directory / f"{solver.name}.c").read_text()
+    out, current = {}, None
+    for line in text.splitlines():
+        m = re.match(rf"\w+ void ({solver.name}_part\d+)\(", line)
+        if m:
+            current = out.setdefault(m.group(1), [])
+        m = re.match(r"    /\* (\d+): ", line)
+        if m and current is not None:
+            current.append(int(m.group(1)))
+    return out
+
+
+@pytest.mark.parametrize("query", ["rnea", "aba"])
+@pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
+def test_parted_solver_against_pinocchio(tree, query, floating):
+    s = _solver(tree, query, floating)
+    closures = len(s.ir["schedule"])
+    assert closures > PART_ABOVE, "the tree is too small to test a parted solver"
+    parts = _parts(s)
+    numbers = [k for p in parts.values() for k in p]
+    assert numbers == list(range(closures)), "every closure once, in schedule order"
+    assert len(parts) == -(-closures // PART_STEPS) and max(map(len, parts.values())) <= PART_STEPS
+
+    model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
+        else pin.buildModelFromUrdf(str(tree))
+    data = model.createData()
+    if floating:
+        L = Layout(model, s)
+        to_q, to_v, from_v = L.q_to_pin, L.v_to_pin, L.v_from_pin
+    else:
+        idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
+        to_q = to_v = (lambda x: np.asarray(x)[np.argsort(idx)])
+        from_v = (lambda x: np.asarray(x)[idx])
+    for i in range(STATES):
+        r = rng(1800 + i)
+        if floating:
+            q, qd, qdd, tau, _ = random_state(r, s.interface["nq"], model.nv)
+        else:
+            q, qd, qdd, tau = (r.uniform(-a, a, model.nv) for a in (np.pi, 2, 5, 20))
+        if query == "rnea":
+            assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], from_v(pin.rnea(model, data, to_q(q), to_v(qd), to_v(qdd))),
+                         rtol=1e-9, atol=1e-9, what=f"parted RNEA, state {i}")
+        else:
+            assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
+                         rtol=1e-9, atol=1e-8, what=f"parted ABA, state {i}")
