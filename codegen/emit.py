@@ -68,18 +68,14 @@ def dyn2b_headers(ctx):
     return [h for h in headers_for(used) if h != "common.h"] or ["common.h"]
 
 
-_IDENT = re.compile(r"[A-Za-z_]\w*")
-
-
-def _printed_names(step):
-    """The identifiers in the C that the step's macro prints."""
-    macro = getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])
-    return set(_IDENT.findall(str(macro(step))))
+def _step_code(step):
+    """The C statements of one lowered step: its operator template's macro."""
+    return str(getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])(step))
 
 
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = parts(lower(ir), _printed_names)
+    ctx = parts(lower(ir), _step_code)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve

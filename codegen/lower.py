@@ -621,18 +621,19 @@ PART_ABOVE = 1024
 PART_STEPS = 128
 
 
-def parts(ctx, uses):
+def parts(ctx, code):
     """ctx["parts"]: for a long unsplit schedule, its functions in order, each with its closures, the
     locals only it uses (declared inside it) and the workspace members it shares with other parts
-    (a struct on the solver's stack: still no heap, no recursion); None otherwise. uses(step): the C
-    identifiers the step's statements print (codegen/emit.py renders them: a lowered step also carries
-    arguments its macro does not print)."""
+    (a struct on the solver's stack: still no heap, no recursion); None otherwise. code(step): the C
+    text of the step's statements (codegen/emit.py renders them; a lowered step also carries arguments
+    its macro does not print, so what a part uses is read from its text)."""
     steps = ctx["steps"]
     if ctx.get("split") or len(steps) <= PART_ABOVE:
         ctx["parts"] = None
         return ctx
+    steps = [dict(s, index=i, code=code(s)) for i, s in enumerate(steps)]
     chunks = [steps[i:i + PART_STEPS] for i in range(0, len(steps), PART_STEPS)]
-    used = [set().union(*map(uses, chunk)) for chunk in chunks]
+    used = [set(_IDENT.findall("".join(s["code"] for s in chunk))) for chunk in chunks]
     local = list(ctx["locals"])
     trig = []
     if ctx["trig_n"]:
@@ -648,18 +649,17 @@ def parts(ctx, uses):
         for n in u & names:
             count[n] = count.get(n, 0) + 1
     shared = [v for v in local if count.get(v["name"], 0) > 1]
-    parts, first = [], 0
+    parts = []
     for k, (chunk, u) in enumerate(zip(chunks, used)):
         mine = [v for v in shared if v["name"] in u]
         parts.append({
-            "fn": f"{ctx['fn']}_part{k}", "first": first,
-            "steps": [dict(s, index=first + i) for i, s in enumerate(chunk)],
+            "fn": f"{ctx['fn']}_part{k}",
+            "steps": chunk,
             "locals": [v for v in local if v["name"] in u and count[v["name"]] == 1],
             "shared": mine, "trig_calls": trig if k == 0 else [],
             # what the part's statements never name, cast to void (-Wunused-parameter)
             "unused": [i["name"] for i in ctx["inputs"] if i["name"] not in u]
                       + (["out"] if "out" not in u else []) + ([] if mine else ["ws"])})
-        first += len(chunk)
     ctx["parts"], ctx["part_macro"] = parts, ctx["fn"].upper() + "_PART"
     ctx["workspace"] = shared or [{"name": "none_", "size": 1}]     # C99 has no empty struct
     return ctx
