@@ -614,10 +614,12 @@ def _split(ctx):
 
 # A schedule longer than PART_ABOVE closures is emitted as functions of at most PART_STEPS closures
 # each. Why: gcc's time on one straight-line function grows faster than its length (a 1000-joint
-# tree's RNEA, 22k lines in one function: 19 s at -O0, 77 s at -O1, minutes at -O2), while a sequence of
-# bounded functions compiles in time linear in the model. Below the limit (every arm, humanoid and
-# quadruped of the collection) the solver stays one function, byte for byte as before.
-PART_ABOVE = 1024
+# tree's RNEA in one function: minutes at -O2; in parts 18 s; a 100-joint ABA: 60 s -> 15 s, loaded
+# machine), while a sequence of bounded functions compiles in time linear in the model. The parted
+# code costs ~1-2 % more instructions (Talos's free-flyer RNEA and ABA forced into parts, callgrind).
+# Below the limit (every case of the bench: Talos's RNEA and ABA have ~270 closures) the solver stays
+# one function, byte for byte as before.
+PART_ABOVE = 512
 PART_STEPS = 128
 
 

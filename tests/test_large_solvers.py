@@ -1,6 +1,6 @@
 """A solver whose schedule is longer than codegen/lower.py's PART_ABOVE is emitted as a sequence of
 bounded functions sharing a workspace (issue 18: "any model size compiles"; one straight-line function
-of 10^4 statements took gcc minutes). A random 200-joint tree (bench/gentree.py) passes the limit with
+of 10^4 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with
 RNEA and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base,
 and the C is checked to be parted as intended (no function over PART_STEPS closures, each part's
 statements numbered in schedule order)."""
@@ -17,7 +17,7 @@ from conftest import ROOT, assert_close, rng
 from kinlog.codegen.lower import PART_ABOVE, PART_STEPS
 from test_floating_base import Layout, random_state
 
-N = 200
+N = 100
 STATES = 3
 
 
