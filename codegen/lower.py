@@ -621,6 +621,7 @@ def _split(ctx):
 # one function, byte for byte as before.
 PART_ABOVE = 512
 PART_STEPS = 128
+FILE_PARTS = 4          # parts per source file: the files compile in parallel (codegen/build.py)
 
 
 def parts(ctx, code):
@@ -662,8 +663,15 @@ def parts(ctx, code):
             # what the part's statements never name, cast to void (-Wunused-parameter)
             "unused": [i["name"] for i in ctx["inputs"] if i["name"] not in u]
                       + (["out"] if "out" not in u else []) + ([] if mine else ["ws"])})
-    ctx["parts"], ctx["part_macro"] = parts, ctx["fn"].upper() + "_PART"
-    ctx["workspace"] = shared or [{"name": "none_", "size": 1}]     # C99 has no empty struct
+    files = []
+    for j in range(0, len(parts), FILE_PARTS):
+        group, names = parts[j:j + FILE_PARTS], set().union(*used[j:j + FILE_PARTS])
+        files.append({"name": f"{ctx['fn']}_parts{j // FILE_PARTS}.c", "parts": group,
+                      "first": group[0]["steps"][0]["index"], "last": group[-1]["steps"][-1]["index"],
+                      "constants": [k for k in ctx["constants"] if k["name"] in names]})
+    ctx.update(parts=parts, part_files=files, part_steps=PART_STEPS, parts_guard=ctx["fn"].upper() + "_PARTS_H",
+               workspace=shared or [{"name": "none_", "size": 1}],      # C99 has no empty struct
+               constants=[])            # each part file has the constants it reads; the main file none
     return ctx
 
 

@@ -1,5 +1,5 @@
 """A solver whose schedule is longer than codegen/lower.py's PART_ABOVE is emitted as a sequence of
-bounded functions sharing a workspace (issue 18: "any model size compiles"; one straight-line function
+bounded functions sharing a workspace, in source files of their own (issue 18: "any model size compiles"; one straight-line function
 of 10^4 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with
 RNEA and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base,
 and the C is checked to be parted as intended (no function over PART_STEPS closures, each part's
@@ -36,10 +36,11 @@ def _solver(urdf, query, floating):
 
 def _parts(solver):
     """{part function name: the closure numbers its comments give}, in the order of the C file."""
-    text = (solver.directory / f"{solver.name}.c").read_text()
+    files = sorted(solver.directory.glob(f"{solver.name}_parts*.c"), key=lambda f: int(f.stem.rsplit("parts", 1)[1]))
+    text = "".join(f.read_text() for f in files)
     out, current = {}, None
     for line in text.splitlines():
-        m = re.match(rf"\w+ void ({solver.name}_part\d+)\(", line)
+        m = re.match(rf"void ({solver.name}_part\d+)\(", line)
         if m:
             current = out.setdefault(m.group(1), [])
         m = re.match(r"    /\* (\d+): ", line)
@@ -81,3 +82,26 @@ def test_parted_solver_against_pinocchio(tree, query, floating):
         else:
             assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
                          rtol=1e-9, atol=1e-8, what=f"parted ABA, state {i}")
+
+
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+def test_parted_solver_package_builds_on_its_own(tree, tmp_path, cc):
+    """The solver directory is a C package (codegen/package.py): its CMakeLists lists the part files,
+    it builds with -Werror (no part has an unused argument or variable), and the demo runs and prints
+    what the Python library gives."""
+    import shutil
+    import subprocess
+    if shutil.which(cc) is None or shutil.which("cmake") is None:
+        pytest.skip(f"{cc} or cmake not installed (make deps installs them)")
+    s = _solver(tree, "rnea", False)
+    parts = sorted(p.name for p in s.directory.glob(f"{s.name}_parts*.c"))
+    assert len(parts) > 1, "several part files"
+    assert all(p in (s.directory / "CMakeLists.txt").read_text() for p in parts)
+    b, env = tmp_path / "build", dict(__import__("os").environ, CC=cc)
+    for cmd in (["cmake", "-S", s.directory, "-B", b, "-DCMAKE_C_FLAGS=-std=c99 -pedantic -Wall -Wextra -Werror"],
+                ["cmake", "--build", b, "-j2"]):
+        r = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        assert r.returncode == 0, r.stdout + r.stderr
+    demo = subprocess.run([b / f"{s.name}_demo"], capture_output=True, text=True, check=True).stdout
+    exe = subprocess.run([s.directory / f"{s.name}_demo"], capture_output=True, text=True, check=True).stdout
+    assert demo == exe and "tau" in demo
