@@ -7,8 +7,10 @@ import jinja2
 
 from kinlog.base.paths import TEMPLATES
 from kinlog.codegen.build import headers_for
-from kinlog.codegen.lower import interface, lower
+from kinlog.codegen.lower import interface, lower, parts
 
+# the operator templates, by the module name a lowered step gives (step["module"])
+_MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2", "deriv": "derivatives.c.j2"}
 _MACRO = re.compile(r"\{%-?\s*macro\s+(\w+)\(.*?%\}(.*?)\{%-?\s*endmacro", re.S)
 _DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 
@@ -50,7 +52,7 @@ def macro_functions():
     """{(module, macro): dyn2b names its body calls} for the operator templates (a name that the
     template completes, dyn2b_pose_compose_{{ s.motion }}, stands as its prefix dyn2b_pose_compose_)."""
     out = {}
-    for module, name in (("op", "operators.c.j2"), ("ext", "extensions.c.j2"), ("deriv", "derivatives.c.j2")):
+    for module, name in _MODULES.items():
         for macro, body in _MACRO.findall((TEMPLATES / name).read_text()):
             out[(module, macro)] = set(_DYN2B_NAME.findall(body))
     return out
@@ -66,18 +68,33 @@ def dyn2b_headers(ctx):
     return [h for h in headers_for(used) if h != "common.h"] or ["common.h"]
 
 
+def _step_code(step):
+    """The C statements of one lowered step: its operator template's macro."""
+    return str(getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])(step))
+
+
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = lower(ir)
+    ctx = parts(lower(ir), _step_code)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
-    return {
+    files = {
         f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
         f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
-        f"{fn}_demo.c": _ENV.get_template(f"demo{kind}.c.j2").render(**ctx),
-        "interface.json": stable_json(interface(ctx)),
     }
+    if ctx["parts"]:                    # a long schedule: its parts in files of their own (lower.parts)
+        files[f"{fn}_parts.h"] = _ENV.get_template("solver_parts.h.j2").render(**ctx)
+        for f in ctx["part_files"]:
+            files[f["name"]] = _ENV.get_template("solver_part.c.j2").render(**ctx, file=f)
+    files[f"{fn}_demo.c"] = _ENV.get_template(f"demo{kind}.c.j2").render(**ctx)
+    files["interface.json"] = stable_json(interface(ctx))
+    return files
+
+
+def solver_sources(files, fn):
+    """The solver's C sources among rendered files: <fn>.c, then its part files (none for most)."""
+    return [f"{fn}.c"] + [k for k in files if k.startswith(f"{fn}_parts") and k.endswith(".c")]
 
 
 def render_package(ctx):

@@ -612,6 +612,69 @@ def _split(ctx):
     return ctx
 
 
+# A schedule longer than PART_ABOVE closures is emitted as functions of at most PART_STEPS closures
+# each. Why: gcc's time on one straight-line function grows faster than its length (a 1000-joint
+# tree's RNEA in one function: minutes at -O2; in parts 18 s; a 100-joint ABA: 60 s -> 15 s, loaded
+# machine), while a sequence of bounded functions compiles in time linear in the model. The parted
+# code costs ~1-2 % more instructions (Talos's free-flyer RNEA and ABA forced into parts, callgrind).
+# Below the limit (every case of the bench: Talos's RNEA and ABA have ~270 closures) the solver stays
+# one function, byte for byte as before.
+PART_ABOVE = 512
+PART_STEPS = 128
+FILE_PARTS = 4          # parts per source file: the files compile in parallel (codegen/build.py)
+
+
+def parts(ctx, code):
+    """ctx["parts"]: for a long unsplit schedule, its functions in order, each with its closures, the
+    locals only it uses (declared inside it) and the workspace members it shares with other parts
+    (a struct on the solver's stack: still no heap, no recursion); None otherwise. code(step): the C
+    text of the step's statements (codegen/emit.py renders them; a lowered step also carries arguments
+    its macro does not print, so what a part uses is read from its text)."""
+    steps = ctx["steps"]
+    if ctx.get("split") or len(steps) <= PART_ABOVE:
+        ctx["parts"] = None
+        return ctx
+    steps = [dict(s, index=i, code=code(s)) for i, s in enumerate(steps)]
+    chunks = [steps[i:i + PART_STEPS] for i in range(0, len(steps), PART_STEPS)]
+    used = [set(_IDENT.findall("".join(s["code"] for s in chunk))) for chunk in chunks]
+    local = list(ctx["locals"])
+    trig = []
+    if ctx["trig_n"]:
+        # cos/sin of the angles in the first part, read on by the others; one loop over q (the angles of
+        # other joints too: unused, harmless) instead of a call per pair: each inlined call is ~2 ms of
+        # gcc -O2, half the compile time of a large solver
+        trig = [f"dyn2b_sincos_n({ctx['trig_n']}, q, sq_, cq_)"]
+        local += [{"name": "cq_", "size": ctx["trig_n"]}, {"name": "sq_", "size": ctx["trig_n"]}]
+        used[0] |= {"q", "cq_", "sq_"}
+    names = {v["name"] for v in local}
+    count = {}
+    for u in used:
+        for n in u & names:
+            count[n] = count.get(n, 0) + 1
+    shared = [v for v in local if count.get(v["name"], 0) > 1]
+    parts = []
+    for k, (chunk, u) in enumerate(zip(chunks, used)):
+        mine = [v for v in shared if v["name"] in u]
+        parts.append({
+            "fn": f"{ctx['fn']}_part{k}",
+            "steps": chunk,
+            "locals": [v for v in local if v["name"] in u and count[v["name"]] == 1],
+            "shared": mine, "trig_calls": trig if k == 0 else [],
+            # what the part's statements never name, cast to void (-Wunused-parameter)
+            "unused": [i["name"] for i in ctx["inputs"] if i["name"] not in u]
+                      + (["out"] if "out" not in u else []) + ([] if mine else ["ws"])})
+    files = []
+    for j in range(0, len(parts), FILE_PARTS):
+        group, names = parts[j:j + FILE_PARTS], set().union(*used[j:j + FILE_PARTS])
+        files.append({"name": f"{ctx['fn']}_parts{j // FILE_PARTS}.c", "parts": group,
+                      "first": group[0]["steps"][0]["index"], "last": group[-1]["steps"][-1]["index"],
+                      "constants": [k for k in ctx["constants"] if k["name"] in names]})
+    ctx.update(parts=parts, part_files=files, part_steps=PART_STEPS, parts_guard=ctx["fn"].upper() + "_PARTS_H",
+               workspace=shared or [{"name": "none_", "size": 1}],      # C99 has no empty struct
+               constants=[])            # each part file has the constants it reads; the main file none
+    return ctx
+
+
 def _identifiers(step):
     """The C identifiers a lowered step prints (its arguments, literal expressions, cos/sin)."""
     texts = []

@@ -1,0 +1,107 @@
+"""A solver whose schedule is longer than codegen/lower.py's PART_ABOVE is emitted as a sequence of
+bounded functions sharing a workspace, in source files of their own (issue 18: "any model size compiles"; one straight-line function
+of 10^4 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with
+RNEA and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base,
+and the C is checked to be parted as intended (no function over PART_STEPS closures, each part's
+statements numbered in schedule order)."""
+import re
+import sys
+import warnings
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import ROOT, assert_close, rng
+from kinlog.codegen.lower import PART_ABOVE, PART_STEPS
+from test_floating_base import Layout, random_state
+
+N = 100
+STATES = 3
+
+
+@pytest.fixture(scope="module")
+def tree(tmp_path_factory, private_cache):
+    sys.path.insert(0, str(ROOT / "bench"))
+    from gentree import write_tree_urdf
+    return write_tree_urdf(tmp_path_factory.mktemp("tree") / "tree.urdf", N, seed=18)
+
+
+def _solver(urdf, query, floating):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return kinlog.synthesize(urdf, query=query, floating_base=floating, validate=False)
+
+
+def _parts(solver):
+    """{part function name: the closure numbers its comments give}, in the order of the C file."""
+    files = sorted(solver.directory.glob(f"{solver.name}_parts*.c"), key=lambda f: int(f.stem.rsplit("parts", 1)[1]))
+    text = "".join(f.read_text() for f in files)
+    out, current = {}, None
+    for line in text.splitlines():
+        m = re.match(rf"void ({solver.name}_part\d+)\(", line)
+        if m:
+            current = out.setdefault(m.group(1), [])
+        m = re.match(r"    /\* (\d+): ", line)
+        if m and current is not None:
+            current.append(int(m.group(1)))
+    return out
+
+
+@pytest.mark.parametrize("query", ["rnea", "aba"])
+@pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
+def test_parted_solver_against_pinocchio(tree, query, floating):
+    s = _solver(tree, query, floating)
+    closures = len(s.ir["schedule"])
+    assert closures > PART_ABOVE, "the tree is too small to test a parted solver"
+    parts = _parts(s)
+    numbers = [k for p in parts.values() for k in p]
+    assert numbers == list(range(closures)), "every closure once, in schedule order"
+    assert len(parts) == -(-closures // PART_STEPS) and max(map(len, parts.values())) <= PART_STEPS
+
+    model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
+        else pin.buildModelFromUrdf(str(tree))
+    data = model.createData()
+    if floating:
+        L = Layout(model, s)
+        to_q, to_v, from_v = L.q_to_pin, L.v_to_pin, L.v_from_pin
+    else:
+        idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
+        to_q = to_v = (lambda x: np.asarray(x)[np.argsort(idx)])
+        from_v = (lambda x: np.asarray(x)[idx])
+    for i in range(STATES):
+        r = rng(1800 + i)
+        if floating:
+            q, qd, qdd, tau, _ = random_state(r, s.interface["nq"], model.nv)
+        else:
+            q, qd, qdd, tau = (r.uniform(-a, a, model.nv) for a in (np.pi, 2, 5, 20))
+        if query == "rnea":
+            assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], from_v(pin.rnea(model, data, to_q(q), to_v(qd), to_v(qdd))),
+                         rtol=1e-9, atol=1e-9, what=f"parted RNEA, state {i}")
+        else:
+            assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
+                         rtol=1e-9, atol=1e-8, what=f"parted ABA, state {i}")
+
+
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+def test_parted_solver_package_builds_on_its_own(tree, tmp_path, cc):
+    """The solver directory is a C package (codegen/package.py): its CMakeLists lists the part files,
+    it builds with -Werror (no part has an unused argument or variable), and the demo runs and prints
+    what the Python library gives."""
+    import shutil
+    import subprocess
+    if shutil.which(cc) is None or shutil.which("cmake") is None:
+        pytest.skip(f"{cc} or cmake not installed (make deps installs them)")
+    s = _solver(tree, "rnea", False)
+    parts = sorted(p.name for p in s.directory.glob(f"{s.name}_parts*.c"))
+    assert len(parts) > 1, "several part files"
+    assert all(p in (s.directory / "CMakeLists.txt").read_text() for p in parts)
+    b, env = tmp_path / "build", dict(__import__("os").environ, CC=cc)
+    for cmd in (["cmake", "-S", s.directory, "-B", b, "-DCMAKE_C_FLAGS=-std=c99 -pedantic -Wall -Wextra -Werror"],
+                ["cmake", "--build", b, "-j2"]):
+        r = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        assert r.returncode == 0, r.stdout + r.stderr
+    demo = subprocess.run([b / f"{s.name}_demo"], capture_output=True, text=True, check=True).stdout
+    exe = subprocess.run([s.directory / f"{s.name}_demo"], capture_output=True, text=True, check=True).stdout
+    assert demo == exe and "tau" in demo
