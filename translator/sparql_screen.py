@@ -252,13 +252,12 @@ def screened(cls):
         how = _mode(sparql_constraint, f_v_dict)
         if how == "rdflib" and len(f_v_dict) >= SMALL:
             return orig(self, sparql_constraint, target_graph, f_v_dict)
-        st, size = store_for(target_graph)
-        if how == "rdflib" and len(f_v_dict) * size > SMALL * 10_000:
-            return orig(self, sparql_constraint, target_graph, f_v_dict)
         try:
-            kept = _with_solutions(sparql_constraint, st, f_v_dict)
+            st, size = store_for(target_graph)
+            small = how != "rdflib" or len(f_v_dict) * size <= SMALL * 10_000
+            kept = _with_solutions(sparql_constraint, st, f_v_dict) if small else f_v_dict
         except (SyntaxError, ValueError, TypeError, OSError):
-            kept = f_v_dict          # Oxigraph cannot say: rdflib answers for every focus node
+            kept = f_v_dict          # Oxigraph cannot say (a term it refuses, a query it cannot parse): rdflib answers
         if not kept:
             return False, []
         return orig(self, sparql_constraint, target_graph, kept)
