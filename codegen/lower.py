@@ -646,19 +646,20 @@ def parts(ctx, code):
         trig = [f"dyn2b_sincos_n({ctx['trig_n']}, q, sq_, cq_)"]
         local += [{"name": "cq_", "size": ctx["trig_n"]}, {"name": "sq_", "size": ctx["trig_n"]}]
         used[0] |= {"q", "cq_", "sq_"}
-    names = {v["name"] for v in local}
+    order = {v["name"]: i for i, v in enumerate(local)}      # declared in this (sorted) order
     count = {}
     for u in used:
-        for n in u & names:
+        for n in u & order.keys():
             count[n] = count.get(n, 0) + 1
     shared = [v for v in local if count.get(v["name"], 0) > 1]
     parts = []
     for k, (chunk, u) in enumerate(zip(chunks, used)):
-        mine = [v for v in shared if v["name"] in u]
+        variables = [local[i] for i in sorted(order[n] for n in u & order.keys())]     # the part's own
+        mine = [v for v in variables if count[v["name"]] > 1]
         parts.append({
             "fn": f"{ctx['fn']}_part{k}",
             "steps": chunk,
-            "locals": [v for v in local if v["name"] in u and count[v["name"]] == 1],
+            "locals": [v for v in variables if count[v["name"]] == 1],
             "shared": mine, "trig_calls": trig if k == 0 else [],
             # what the part's statements never name, cast to void (-Wunused-parameter)
             "unused": [i["name"] for i in ctx["inputs"] if i["name"] not in u]
