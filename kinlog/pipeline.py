@@ -254,42 +254,50 @@ def root_frame(model_files, context_map=None):
     for m in model_files:
         if not Path(m).exists():
             raise KinlogError(f"{m}: no such file")
-    facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
-    roots = _roots(facts.text())
+    roots = _model_summary(model_files, context_map, "roots",
+                           lambda facts: sorted(r for (r,) in engine.run(facts.text()).get("root")))
     if len(roots) != 1:
         raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
                          f"({', '.join(roots) or 'none'}); give a query file with kl:root (API: root=)")
     return roots[0]
 
 
-def _roots(facts_text):
-    """The rules' root frames of a model, remembered by the facts and the toolchain (rules, engine).
+def _model_summary(model_files, context_map, what, compute):
+    """compute(the model's unvalidated facts), a JSON list, remembered by what the facts depend on (the
+    facts cache's key: the files, their paths, the translator and the limits) and the toolchain (rules,
+    engine).
 
-    Why: every named query on a robot asks for its root first, and finding it runs all the rules on
-    the whole robot (a second of a 1000-joint tree); the answer is a function of the facts and the
-    rules. A JSON list of IRIs, recomputed when absent or damaged."""
+    Why: every named query on a robot first asks for its root frame (all the rules run on the whole
+    robot, a second or more at 1000 joints) and, for dynamics, its base acceleration; both are
+    functions of the model alone. A hit reads neither the facts (decoding them is another second at
+    1000 joints) nor runs the rules; an absent or damaged entry is recomputed."""
     import hashlib
     from kinlog.base.atomic import write_entry
     from kinlog.base.paths import cache_dir, toolchain_files
-    h = hashlib.sha256(b"kinlog-roots-1\0" + facts_text.encode() + b"\0")
+    from kinlog.translator.cache import _key
+    from kinlog.translator.contexts import context_map as full_map
+    paths = [Path(m) for m in model_files]
+    h = hashlib.sha256(f"kinlog-model-{what}-1\0".encode() + _key(paths, full_map(context_map), False).encode())
     for p in toolchain_files():
         h.update(str(p).encode() + b"\0" + p.read_bytes() + b"\0")
-    entry = cache_dir("roots") / h.hexdigest()
+    entry = cache_dir("models") / h.hexdigest()
     try:
-        roots = json.loads(entry.read_text())
-        if isinstance(roots, list) and all(isinstance(r, str) for r in roots):
-            return roots
+        out = json.loads(entry.read_text())
+        if isinstance(out, list) and all(isinstance(r, str) for r in out):
+            return out
     except (OSError, ValueError):
         pass
-    roots = sorted(r for (r,) in engine.run(facts_text).get("root"))
-    write_entry(entry, json.dumps(roots))
-    return roots
+    out = compute(facts_for(paths, context_map, validate_models=False))
+    if all(isinstance(r, str) for r in out):
+        write_entry(entry, json.dumps(out))
+    return out
 
 
 def base_acceleration(model_files, context_map=None):
     """The model's own base acceleration (e.g. a mounting's gravity compensation), if it has exactly one."""
-    accs = facts_for([Path(m) for m in model_files], context_map, validate_models=False).table("acceleration_coord")
-    return accs[0][0] if len(accs) == 1 else None
+    accs = _model_summary(model_files, context_map, "base-accelerations",
+                          lambda facts: [a[0] for a in facts.table("acceleration_coord")])
+    return accs[0] if len(accs) == 1 else None
 
 
 def default_robot_name(model_files):

@@ -143,14 +143,21 @@ def validated(loaded):
     model shape's pattern can match them). Otherwise the union is validated as before. Either part that
     does not conform validates the union, so the error (first violation and count) is the one the union
     gives. Only conforming results are stored."""
-    from kinlog.translator.validate import conforms, digest, shapes_files, validate
+    from kinlog.translator.validate import conforms, digest, files_digest, shapes_files, validate
     shapes = shapes_files()
     query_files, focus = _query_part(loaded)
     if not query_files:
         return _validated_union(loaded, shapes)
-    model = subset(loaded, [f for f in loaded.files if f not in query_files])
-    stamp = kpaths.cache_dir("shacl") / ("models-" + digest(model, shapes))
+    model_files = [f for f in loaded.files if f not in query_files]
+    if all(f in loaded.fingerprints for f in model_files):
+        # the model part is whole files (its subjects are not the query's): named without building it
+        model, key = None, files_digest(model_files, loaded.fingerprints, shapes)
+    else:
+        model = subset(loaded, model_files)
+        key = digest(model, shapes)
+    stamp = kpaths.cache_dir("shacl") / ("models-" + key)
     if not stamp.exists():
+        model = model if model is not None else subset(loaded, model_files)
         if not conforms(model, shapes):
             validate(loaded, shapes)            # raises the union's error
         write_entry(stamp, json.dumps({"conforms": True}))

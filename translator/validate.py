@@ -29,12 +29,20 @@ def digest(loaded, shapes):
         h.update(f.read_bytes())
     fingerprints = getattr(loaded, "fingerprints", {})
     if loaded.files and all(f in fingerprints for f in loaded.files) and _whole_files(loaded):
-        h.update(b"files\0")
-        for f in loaded.files:
-            h.update(f"{f}\0{fingerprints[f]}\0".encode())
-        return h.hexdigest()
+        return files_digest(loaded.files, fingerprints, shapes)
     for line in sorted(t.n3() for t in _triples(loaded.graph)):
         h.update(line.encode())
+    return h.hexdigest()
+
+
+def files_digest(files, fingerprints, shapes):
+    """digest() of a graph that is exactly these files' triples (translator/load.py fingerprints)."""
+    h = hashlib.sha256()
+    for f in shapes:
+        h.update(f.read_bytes())
+    h.update(b"files\0")
+    for f in files:
+        h.update(f"{f}\0{fingerprints[f]}\0".encode())
     return h.hexdigest()
 
 
