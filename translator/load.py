@@ -5,6 +5,7 @@ import math
 import warnings
 from pathlib import Path
 
+from pyld import jsonld
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.namespace import XSD
 
@@ -14,31 +15,6 @@ from kinlog.translator.limits import check_joint_count, max_file_bytes
 from kinlog.translator.patching import ScopedPatch
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import KINLOG_CONTEXTS
-
-def _import_pyld():
-    """PyLD's jsonld module, imported without its network document loaders.
-
-    Why: importing pyld.jsonld makes a requests-based default loader, which imports requests (and
-    urllib3, charset_normalizer, ...): 0.1-0.2 s of a cold synthesis, for a loader kinlog never uses
-    (every expansion is given the offline loader, translator/contexts.py; nothing reaches the network).
-    With requests and aiohttp hidden while PyLD is imported it falls back to its own dummy loader,
-    which refuses remote documents. They are hidden only for that import: others import them as usual."""
-    import sys
-    if "pyld.jsonld" in sys.modules:
-        return sys.modules["pyld.jsonld"]
-    hidden = [m for m in ("requests", "aiohttp") if m not in sys.modules]
-    for m in hidden:
-        sys.modules[m] = None          # `import m` raises ImportError
-    try:
-        from pyld import jsonld
-    finally:
-        for m in hidden:
-            if m in sys.modules and sys.modules[m] is None:
-                del sys.modules[m]
-    return jsonld
-
-
-jsonld = _import_pyld()
 
 NUMERIC = {str(XSD.double), str(XSD.decimal), str(XSD.float), str(XSD.integer), str(XSD.int), str(XSD.long)}
 
