@@ -518,8 +518,17 @@ def bench_frames(quick):
 # synthesis speed
 # --------------------------------------------------------------------------------------------------
 
+def _user_env(**extra):
+    """The environment of a timed synthesis: this one, but with Python writing its bytecode caches as
+    it does for users (a sandbox's PYTHONDONTWRITEBYTECODE=1 recompiles kinlog's sources in every
+    process, ~0.12 s of each Gen3 synthesis)."""
+    env = dict(os.environ, **extra)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
 def _synth_cli(cache, out, models, query, extra=()):
-    env = dict(os.environ, KINLOG_CACHE=str(cache))
+    env = _user_env(KINLOG_CACHE=str(cache))
     t0 = time.perf_counter()
     r = subprocess.run([PY, "-m", "kinlog", "--quiet", "synth", *models, "--query", query, "--out", out,
                         "--no-compile", *extra], cwd=ROOT, env=env, capture_output=True, text=True)
@@ -588,7 +597,7 @@ def bench_synth_trees(sizes, validate_upto):
         query = {q: str(next(f for f in files if f.name.endswith(f"-{q}.jsonld"))) for q in ("rnea", "aba")}
         row = {"n": n, "import": t_import}
         with tempfile.TemporaryDirectory() as cache:
-            env = dict(os.environ, KINLOG_CACHE=cache)
+            env = _user_env(KINLOG_CACHE=cache)
             for label, q in (("cold", "rnea"), ("other_query", "aba"), ("again", "rnea")):
                 r = subprocess.run([PY, "-c", _TREE_SNIPPET, str(n), q, query[q], *models], cwd=ROOT, env=env,
                                    capture_output=True, text=True)
@@ -638,7 +647,7 @@ def bench_validated_trees(sizes):
         d, urdf = _fresh_tree("vtrees", n)
         row = {"n": n}
         with tempfile.TemporaryDirectory() as cache:
-            env = dict(os.environ, KINLOG_CACHE=cache)
+            env = _user_env(KINLOG_CACHE=cache)
             for label, q in (("cold", "rnea"), ("second", "aba")):
                 r = subprocess.run([PY, "-c", _VALIDATED_SNIPPET, str(urdf), q], cwd=ROOT, env=env,
                                    capture_output=True, text=True)
