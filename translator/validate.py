@@ -102,7 +102,7 @@ def _sparql_parse_cache():
     from kinlog.translator import sparql_screen
     screen = {(SPARQLBasedConstraint, "_evaluate_sparql_constraint"): sparql_screen.screened(SPARQLBasedConstraint)} \
         if sparql_screen.available() else {}
-    return {**screen,(processor.SPARQLProcessor, "query"): query,
+    return {**screen, (processor.SPARQLProcessor, "query"): query,
             (evaluate, "evalBGP"): _bound_first(evaluate.evalBGP),
             (OrConstraintComponent, "_evaluate_or_constraint"): _first_passing_or(OrConstraintComponent),
             (PropertyConstraintComponent, "_evaluate_property_shape"): _property_shape_once(PropertyConstraintComponent),
