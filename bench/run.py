@@ -745,16 +745,16 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
               "alone). Wall-clock s (this machine is shared: CPU s beside it); validate = inside pyshacl; compile = "
               "the C compiler (wall s); maxrss = peak memory of the Python process.", "",
               "| N | cold wall | cold CPU | validate | compile | maxrss MB | second wall | second CPU | second validate "
-              "| second / cold |", "|---|---|---|---|---|---|---|---|---|---|"]
+              "| second compile | second / cold |", "|---|---|---|---|---|---|---|---|---|---|---|"]
         for t in vtrees:
             c, o = t.get("cold", {}), t.get("second", {})
             if "error" in c:
-                L.append(f"| {t['n']} | failed: {c['error'][-120:]} | | | | | | | | |")
+                L.append(f"| {t['n']} | failed: {c['error'][-120:]} | | | | | | | | | |")
                 continue
             ratio = o["total"] / c["total"] if "total" in o else None
             L.append(f"| {t['n']} | {c['total']:.2f} | {c['cpu']:.2f} | {c['validate']:.2f} | {c['compile']:.2f} | "
                      f"{c['maxrss_mb']:.0f} | {_f(o.get('total'), '{:.2f}')} | {_f(o.get('cpu'), '{:.2f}')} | "
-                     f"{_f(o.get('validate'), '{:.2f}')} | {_f(ratio, '{:.2f}')} |")
+                     f"{_f(o.get('validate'), '{:.2f}')} | {_f(o.get('compile'), '{:.2f}')} | {_f(ratio, '{:.2f}')} |")
         ok = {t["n"]: t for t in vtrees if "total" in t.get("cold", {})}
         if 100 in ok and 1000 in ok:
             for key in ("total", "cpu"):
