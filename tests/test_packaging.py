@@ -57,7 +57,7 @@ def test_wheel_holds_only_kinlog_and_its_data(wheel):
     text = zipfile.ZipFile(wheel).read(meta).decode()
     requires = [line.split(":", 1)[1].strip() for line in text.splitlines() if line.startswith("Requires-Dist:")]
     runtime = sorted(r.split()[0].split(">")[0].split("<")[0].split("=")[0].lower() for r in requires if "extra ==" not in r)
-    assert runtime == ["clingo", "jinja2", "numpy", "pyld", "pyshacl", "rdflib"], runtime
+    assert runtime == ["clingo", "jinja2", "numpy", "pyld", "pyoxigraph", "pyshacl", "rdflib"], runtime
     extras = " ".join(r for r in requires if "extra ==" in r)
     for test_only in ("pin", "example-robot-data", "hypothesis", "matplotlib", "pytest"):
         assert test_only in extras

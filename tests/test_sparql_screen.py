@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 from rdflib import RDF, Graph, Literal, URIRef
-from rdflib.namespace import XSD
+from rdflib import namespace   # not XSD itself: pytest probes module-level names, and rdflib's XSD warns
 
 from kinlog.translator import sparql_screen as S
 from kinlog.translator import validate as V
@@ -69,9 +69,9 @@ def _damaged(g, rng, n):
             u = rng.choice(by_pred[t[1]])
             g.remove(t)
             g.add((t[0], t[1], u[2]))
-        elif isinstance(t[2], Literal) and t[2].datatype in (XSD.double, XSD.integer, XSD.decimal):
+        elif isinstance(t[2], Literal) and t[2].datatype in (namespace.XSD.double, namespace.XSD.integer, namespace.XSD.decimal):
             g.remove(t)
-            g.add((t[0], t[1], Literal(float(t[2]) * rng.choice((-1.0, 0.5, 1.0 + 1e-6)), datatype=XSD.double)))
+            g.add((t[0], t[1], Literal(float(t[2]) * rng.choice((-1.0, 0.5, 1.0 + 1e-6)), datatype=namespace.XSD.double)))
     return g
 
 

@@ -9,13 +9,12 @@ cache directory someone else can write to must not be a way to run code.
 import hashlib
 import json
 import os
-import re
-import sys
 import warnings
 from pathlib import Path
 
 from kinlog.base import paths as kpaths
 from kinlog.base.atomic import write_entry
+from kinlog.base.versions import installed_version
 from kinlog.base.errors import KinlogWarning
 from kinlog.translator.contexts import context_map
 from kinlog.translator.tables import Const, Fact, FactBase, Source
@@ -51,33 +50,8 @@ def environment_digest(cmap):
     for name in LIMITS:
         h.update(f"{name}={os.environ.get(name, '')}\0".encode())
     for lib in LIBRARIES:
-        h.update(f"{lib}={_version(lib)}\0".encode())
+        h.update(f"{lib}={installed_version(lib)}\0".encode())
     return h.hexdigest()
-
-
-def _version(dist):
-    """An installed distribution's version, from its .dist-info directory's name (PEP 376/427: name and
-    version), else importlib.metadata's answer ('?' when not installed).
-
-    Why: importlib.metadata imports the email package and reads each METADATA file, ~40 ms of a
-    synthesis whose facts are cached; the directory names say the same version."""
-    want = re.sub(r"[-_.]+", "_", dist).lower()
-    for entry in sys.path:
-        try:
-            names = os.listdir(entry or ".")
-        except OSError:
-            continue
-        for name in names:
-            if name.endswith(".dist-info"):
-                stem = name[:-len(".dist-info")]
-                base, _, version = stem.rpartition("-")
-                if base and re.sub(r"[-_.]+", "_", base).lower() == want:
-                    return version
-    from importlib import metadata
-    try:
-        return metadata.version(dist)
-    except metadata.PackageNotFoundError:
-        return "?"
 
 
 # -- one model file's RDF ------------------------------------------------------------------------------

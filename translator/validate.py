@@ -363,8 +363,8 @@ def _shapes_graph(shapes):
     each validation gets its own copy. The triples are those rdflib's parser gives (blank nodes keep
     their labels), so the shapes are the same."""
     from rdflib import BNode, Literal, URIRef
-    from kinlog.translator.cache import _version
-    h = hashlib.sha256(_version("rdflib").encode() + b"\0" + Path(__file__).read_bytes())
+    from kinlog.base.versions import installed_version
+    h = hashlib.sha256(installed_version("rdflib").encode() + b"\0" + Path(__file__).read_bytes())
     for f in shapes:
         h.update(str(f).encode() + b"\0" + Path(f).read_bytes() + b"\0")
     key = h.hexdigest()[:24]
