@@ -1,10 +1,13 @@
 """A solver whose schedule is longer than codegen/lower.py's PART_ABOVE is emitted as a sequence of
-bounded functions sharing a workspace, in source files of their own (issue 18: "any model size compiles"; one straight-line function
-of 10^4 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with
+bounded functions sharing a workspace, in source files of their own (issue 18: "any model size
+compiles"; one straight-line function of 10^4 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with
 RNEA and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base,
 and the C is checked to be parted as intended (no function over PART_STEPS closures, each part's
 statements numbered in schedule order)."""
+import os
 import re
+import shutil
+import subprocess
 import sys
 import warnings
 
@@ -87,17 +90,15 @@ def test_parted_solver_against_pinocchio(tree, query, floating):
 @pytest.mark.parametrize("cc", ["gcc", "clang"])
 def test_parted_solver_package_builds_on_its_own(tree, tmp_path, cc):
     """The solver directory is a C package (codegen/package.py): its CMakeLists lists the part files,
-    it builds with -Werror (no part has an unused argument or variable), and the demo runs and prints
-    what the Python library gives."""
-    import shutil
-    import subprocess
+    it builds with -Werror (no part has an unused argument or variable), and its demo prints what the
+    demo kinlog built prints."""
     if shutil.which(cc) is None or shutil.which("cmake") is None:
         pytest.skip(f"{cc} or cmake not installed (make deps installs them)")
     s = _solver(tree, "rnea", False)
     parts = sorted(p.name for p in s.directory.glob(f"{s.name}_parts*.c"))
     assert len(parts) > 1, "several part files"
     assert all(p in (s.directory / "CMakeLists.txt").read_text() for p in parts)
-    b, env = tmp_path / "build", dict(__import__("os").environ, CC=cc)
+    b, env = tmp_path / "build", dict(os.environ, CC=cc)
     for cmd in (["cmake", "-S", s.directory, "-B", b, "-DCMAKE_C_FLAGS=-std=c99 -pedantic -Wall -Wextra -Werror"],
                 ["cmake", "--build", b, "-j2"]):
         r = subprocess.run(cmd, capture_output=True, text=True, env=env)
