@@ -94,7 +94,8 @@ def test_screen_finds_the_focus_nodes_rdflib_finds():
                 if not focus:
                     continue
                 rdflib = {f for f in focus if len(g.query(prefixes + select, initBindings={"this": f}))}
-                screen = set(S._with_solutions(_Helper(prefixes, select), store, {f: {f} for f in focus}))
+                helper, f_v = _Helper(prefixes, select), {f: {f} for f in focus}
+                screen = set(S._with_solutions(helper, store, f_v, S._mode(helper, f_v)))
                 assert screen == rdflib, select
                 found += len(rdflib)
     assert found > 5           # the damaged copies do break constraints

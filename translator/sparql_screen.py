@@ -162,14 +162,10 @@ class _Verdicts:
         self._known = None
 
     def _file(self):
-        from importlib import metadata
         from pathlib import Path
-        try:
-            version = metadata.version("rdflib")
-        except metadata.PackageNotFoundError:
-            version = "?"
+        from kinlog.base.versions import installed_version
         here = Path(__file__)
-        key = hashlib.sha256(version.encode() + b"\0" + here.read_bytes()).hexdigest()[:24]
+        key = hashlib.sha256(installed_version("rdflib").encode() + b"\0" + here.read_bytes()).hexdigest()[:24]
         return here.parent / "__pycache__" / f"sparql-free-this.{key}.verdicts"
 
     def _load(self):
@@ -255,7 +251,7 @@ def screened(cls):
         try:
             st, size = store_for(target_graph)
             small = how != "rdflib" or len(f_v_dict) * size <= SMALL * 10_000
-            kept = _with_solutions(sparql_constraint, st, f_v_dict) if small else f_v_dict
+            kept = _with_solutions(sparql_constraint, st, f_v_dict, how) if small else f_v_dict
         except (SyntaxError, ValueError, TypeError, OSError):
             kept = f_v_dict          # Oxigraph cannot say (a term it refuses, a query it cannot parse): rdflib answers
         if not kept:
@@ -276,13 +272,13 @@ def _mode(helper, f_v_dict):
     return mode(helper.apply_prefixes(text))
 
 
-def _with_solutions(helper, st, f_v_dict):
-    """The focus nodes (with their value nodes) whose pre-bound query has solutions in the store."""
-    first = next(iter(f_v_dict))
-    binds, text = helper.pre_bind_variables(first)
+def _with_solutions(helper, st, f_v_dict, how):
+    """The focus nodes (with their value nodes) whose pre-bound query has solutions in the store; how:
+    the query's mode (_mode)."""
+    binds, text = helper.pre_bind_variables(next(iter(f_v_dict)))
     text = helper.apply_prefixes(text)
     keys = {f: _key(f) for f in f_v_dict}
-    if set(binds) == {_THIS} and None not in keys.values() and mode(text) == "free":
+    if set(binds) == {_THIS} and None not in keys.values() and how == "free":
         answered = {_key(row[_THIS]) for row in st.query(text) if row[_THIS] is not None}
         return {f: v for f, v in f_v_dict.items() if keys[f] in answered}
     kept = {}
