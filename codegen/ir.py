@@ -222,16 +222,15 @@ def build_ir(model, fb, robot, query):
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
     dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
     matrix_order = [ji for _i, ji in dof_rows]
-    # CRBA moves a column force up the tree per DoF of its joint: six of a free flyer's only when nothing
-    # moves it, i.e. a floating base (composite.lp); a free flyer below a moving joint is not supported.
+    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivative
+    # sweeps carry a free flyer's six columns (derivatives.lp), only when nothing moves the free flyer,
+    # i.e. a floating base; a free flyer below a moving joint is not supported.
+    free_flyer_steps = {"crba_up": "crba", "doutward": "derivatives"}
     for c in needed:
-        if isinstance(c, Fn) and c.name == "crba_up" and kind.get(seg_joint_of.get(c.args[0])) == "free":
-            raise QueryError(f"crba: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
-                             "joint; a free flyer is supported only as the floating base (its parent fixed)")
-        # the same for the derivative sweeps (derivatives.lp): a free flyer's six columns are not carried above it
-        if isinstance(c, Fn) and c.name == "doutward" and kind.get(seg_joint_of.get(c.args[0])) == "free":
-            raise QueryError(f"derivatives: the free flyer {term_name(seg_joint_of[c.args[0]])} is moved by another "
-                             "joint; a free flyer is supported only as the floating base (its parent fixed)")
+        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free":
+            raise QueryError(f"{free_flyer_steps[c.name]}: the free flyer {term_name(seg_joint_of[c.args[0]])} is "
+                             "moved by another joint; a free flyer is supported only as the floating base (its "
+                             "parent fixed)")
     _refuse_spherical({str(x) for _q, x in model.get("solver")}, needed, ops, variants, kind)
     terms = set(needed) | needed_vars | set(joints)
 
