@@ -7,7 +7,7 @@ import jinja2
 
 from kinlog.base.paths import TEMPLATES
 from kinlog.codegen.build import headers_for
-from kinlog.codegen.lower import interface, lower, parts
+from kinlog.codegen.lower import interface, lower, parts, split
 
 # the operator templates, by the module name a lowered step gives (step["module"])
 _MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2", "deriv": "derivatives.c.j2"}
@@ -75,7 +75,7 @@ def _step_code(step):
 
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = parts(lower(ir), _step_code)
+    ctx = parts(split(lower(ir), _step_code), _step_code)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve

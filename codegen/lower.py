@@ -532,7 +532,7 @@ def lower(ir):
 
     derivatives = any(v["role"] == "output" and v["quantity"] in DERIVATIVE_QUANTITIES for v in variables.values())
     free_doc = (FREE_DOC + (FREE_DERIVATIVE_DOC if derivatives else [])) if free else []
-    return _split({
+    return {
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
@@ -549,7 +549,7 @@ def lower(ir):
         "demo_outputs": outputs[-3:],
         # the demo's loop counters: i also runs over each output's values
         "demo_vars": "int k, i;",
-    })
+    }
 
 
 PARAMETER_DOC = {
@@ -578,10 +578,12 @@ def _driver_doc(ir):
     return lines
 
 
-def _split(ctx):
+def split(ctx, code):
     """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
     <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
-    the first writes and the second reads. Without a split the context is returned as it is."""
+    the first writes and the second reads. Without a split ctx["split"] is None. code(step): the C text
+    of the step's statements, from which each function's locals and unused inputs are read (as parts
+    does)."""
     ir = ctx["ir"]
     stage = {n: c.get("stage") for n, c in ir["closures"].items()}
     if not any(stage.values()):
@@ -591,11 +593,8 @@ def _split(ctx):
     update = [s for s in ctx["steps"] if stage[s["name"]] == "update"]
     solve = [s for s in ctx["steps"] if stage[s["name"]] != "update"]
 
-    def names(steps):
-        return set().union(*(_identifiers(s) for s in steps)) if steps else set()
-
     def part(steps, inputs):
-        used = names(steps)
+        used = set(_IDENT.findall("".join(map(code, steps))))
         trig = {s["trig"] for s in steps if "trig" in s}
         return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
                 "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
@@ -674,19 +673,6 @@ def parts(ctx, code):
                workspace=shared or [{"name": "none_", "size": 1}],      # C99 has no empty struct
                constants=[])            # each part file has the constants it reads; the main file none
     return ctx
-
-
-def _identifiers(step):
-    """The C identifiers a lowered step prints (its arguments, literal expressions, cos/sin)."""
-    texts = []
-    for v in step.values():
-        if isinstance(v, str):
-            texts.append(v)
-        elif isinstance(v, dict):
-            texts += [x for x in v.values() if isinstance(x, str)]
-        elif isinstance(v, list):
-            texts += [x for x in v if isinstance(x, str)]
-    return set(_IDENT.findall(" ".join(texts)))
 
 
 _IDENT = re.compile(r"[A-Za-z_]\w*")
