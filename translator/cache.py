@@ -25,11 +25,11 @@ LIBRARIES = ("PyLD", "rdflib", "pyshacl", "pyoxigraph")
 LIMITS = ("KINLOG_MAX_JOINTS", "KINLOG_MAX_FILE_BYTES", "KINLOG_CONTEXT_MAP")
 
 
-def _key(paths, cmap, validate_models):
+def _key(paths, cmap, validate_models, env=None):
     h = hashlib.sha256(b"kinlog-facts-1\0" + (b"validated" if validate_models else b"unvalidated"))
     for p in paths:
         h.update(str(Path(p).resolve()).encode() + b"\0" + Path(p).read_bytes() + b"\0")
-    h.update(environment_digest(cmap).encode())
+    h.update((environment_digest(cmap) if env is None else env).encode())
     return h.hexdigest()
 
 
@@ -76,8 +76,8 @@ def _digest(path):
 class RdfCache:
     """Each model file's RDF by content, for translator/load.py load_models (get/put)."""
 
-    def __init__(self, cmap):
-        self.env = environment_digest(cmap)
+    def __init__(self, cmap, env=None):
+        self.env = environment_digest(cmap) if env is None else env
         self.dir = kpaths.cache_dir("rdf")
 
     def get(self, path):
@@ -159,31 +159,58 @@ QUERY_CLASSES = ("https://w3id.org/kinlog/vocab#Query",
 def _query_part(loaded):
     """(the query files, their typed nodes): the files with a kl:Query whose subjects no other file
     states anything about and whose typed nodes are of QUERY_CLASSES only; ((), ()) when there is no such
-    split (then the union is validated)."""
-    from rdflib import RDF, URIRef
-    subjects = {}                                   # file -> its subjects
+    split (then the union is validated). Worked out once per load (validation and flattening ask)."""
+    memo = getattr(loaded, "_query_part_memo", None)
+    if memo is not None and memo[0] == len(loaded.origin):
+        return memo[1]
+    subjects = _file_subjects(loaded)
+    out = _split_of(loaded.files, subjects, lambda s: set(loaded.triples.objects(s, _rdf_type())))
+    loaded._query_part_memo = (len(loaded.origin), out)
+    return out
+
+
+def _rdf_type():
+    from rdflib import RDF
+    return RDF.type
+
+
+def _file_subjects(loaded):
+    """file -> the subjects of the triples it states first."""
+    subjects = {}
     for (s, _p, _o), (f, _g) in loaded.origin.items():
         subjects.setdefault(f, set()).add(s)
+    return subjects
+
+
+def _split_of(files, subjects, types_of, model_subjects=None):
+    """_query_part's split of `files` (with `subjects`: file -> its subjects, and `types_of`: node ->
+    its types). `model_subjects`, when given, are the subjects of model files not in `files` (a cached
+    model's, translator/cache.py _with_model), which then are the only model files."""
+    from rdflib import URIRef
     query_type = URIRef(QUERY_CLASSES[0])
-    files = [f for f in loaded.files
-             if any(query_type in loaded.triples.objects(s, RDF.type) for s in subjects.get(f, ()))]
-    if not files or len(files) == len(loaded.files):
-        return (), ()
-    mine = set().union(*(subjects.get(f, set()) for f in files))
-    others = set().union(*(subjects.get(f, set()) for f in loaded.files if f not in files))
-    if mine & others:
+    qfiles = [f for f in files if any(query_type in types_of(s) for s in subjects.get(f, ()))]
+    if model_subjects is None:
+        if not qfiles or len(qfiles) == len(files):
+            return (), ()
+        others = set().union(*(subjects.get(f, set()) for f in files if f not in qfiles))
+    else:
+        if len(qfiles) != len(files):
+            return (), ()
+        others = model_subjects
+    mine = set().union(*(subjects.get(f, set()) for f in qfiles))
+    if any(s in others for s in mine):
         return (), ()
     focus = []
     allowed = {URIRef(c) for c in QUERY_CLASSES}
     for s in sorted(mine, key=str):
-        types = set(loaded.triples.objects(s, RDF.type))
+        types = types_of(s)
         if types - allowed:
             return (), ()
         if types:
             if not isinstance(s, URIRef):          # pyshacl's focus_nodes takes IRIs
                 return (), ()
             focus.append(s)
-    return files, focus
+    return qfiles, focus
 
 
 def subset(loaded, files):
@@ -212,51 +239,252 @@ def _query_graph(loaded, query_files):
 
 
 def facts_for(paths, extra_context_map=None, validate_models=True):
-    """The fact base of the model files, from the cache or by loading, validating and flattening them."""
+    """The fact base of the model files, from the cache or by loading, validating and flattening them.
+
+    Besides the whole fact base (keyed by every file), the model's part of it is kept by the model
+    files alone (_model_key) when the query splits off (_query_part, facts.py flatten_part): a new
+    query on a robot translated before then loads, validates and flattens only the query file
+    (_with_model) and gives the same fact base, in the same order, as translating everything. Anything
+    else, or anything unusual on the way, takes the whole translation (translate), so verdicts and
+    error messages are the union's."""
     for p in paths:
         if not Path(p).is_file():
             return translate(paths, extra_context_map, validate_models)[1]   # the loader names the problem
-    key = _key(paths, context_map(extra_context_map), validate_models)
+    cmap = context_map(extra_context_map)
+    env = environment_digest(cmap)
+    key = _key(paths, cmap, validate_models, env)
     entry = kpaths.cache_dir("facts") / key
-    if entry.exists():
-        try:
-            facts, caught = _decode(json.loads(entry.read_text()))
-        except (ValueError, KeyError, TypeError):      # a damaged entry is recomputed, not trusted
-            facts = None
-        if facts is not None:
-            for message in caught:
-                warnings.warn(KinlogWarning(message), stacklevel=2)
-            return facts
+    hit = _read_entry(entry)
+    if hit is not None:
+        facts, caught = hit
+        for message in caught:
+            warnings.warn(KinlogWarning(message), stacklevel=2)
+        return facts
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always")
-        facts = translate(paths, extra_context_map, validate_models)[1]
+        facts = _with_model(paths, extra_context_map, validate_models, cmap, env)
+    if facts is None:
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            _loaded, facts, model = _translate(paths, extra_context_map, validate_models)
+        if model is not None:
+            n = len(model["files"])
+            write_entry(kpaths.cache_dir("model-facts") / _model_keys(paths, env, validate_models)[n - 1],
+                        json.dumps(_encode(model["facts"], model["warnings"], {
+                            "marks": list(model["marks"]), "subjects": sorted(model["subjects"]),
+                            "dangling": sorted(model["dangling"])}), separators=(",", ":")))
     caught = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
     for w in seen:
         warnings.warn(w.message, w.category, stacklevel=2)
-    write_entry(entry, json.dumps(_encode(facts, caught)))
+    write_entry(entry, json.dumps(_encode(facts, caught), separators=(",", ":")))
     return facts
 
 
-def _encode(facts, caught):
+def _model_keys(paths, env, validate_models):
+    """The model-facts key of every prefix paths[:k+1] (a model is the files before its query)."""
+    h = hashlib.sha256(b"kinlog-model-facts-1\0" + (b"validated" if validate_models else b"unvalidated")
+                       + b"\0" + env.encode() + b"\0")
+    out = []
+    for p in paths:
+        h.update(str(Path(p).resolve()).encode() + b"\0" + Path(p).read_bytes() + b"\0")
+        out.append(h.copy().hexdigest())
+    return out
+
+
+def _node_key(n):
+    """A node as kept in a model-facts entry: an IRI as itself, a blank node (named per load position,
+    load.py _term) as _:label."""
+    from rdflib import BNode
+    return "_:" + str(n) if isinstance(n, BNode) else str(n)
+
+
+class _Keys:
+    """A set of _node_key strings asked about rdflib nodes."""
+
+    def __init__(self, keys):
+        self.keys = keys
+
+    def __contains__(self, n):
+        return _node_key(n) in self.keys
+
+
+def _with_model(paths, extra_context_map, validate_models, cmap, env):
+    """The fact base from the model's cached part and the query files loaded, validated and flattened
+    alone; None when no model part is cached for a prefix of `paths`, or the rest does not split off
+    exactly as _query_part would split the union, or anything fails (then the caller translates all)."""
+    paths = [Path(p).resolve() for p in paths]
+    keys = _model_keys(paths, env, validate_models)
+    for k in range(len(paths) - 1, 0, -1):
+        entry = kpaths.cache_dir("model-facts") / keys[k - 1]
+        if entry.exists():
+            model = _read_entry(entry, model=True)
+            if model is not None:
+                break
+    else:
+        return None
+    mfacts, mwarnings, extra = model
+    try:
+        return _query_over(paths, k, mfacts, mwarnings, extra, extra_context_map, validate_models, cmap, env)
+    except Exception:        # the whole translation gives the error (or its own verdict)
+        return None
+
+
+def _query_over(paths, k, mfacts, mwarnings, extra, extra_context_map, validate_models, cmap, env):
+    from kinlog.translator.facts import flatten_part, merge
+    from kinlog.translator.load import Loaded, load_models, triples_about
+    from kinlog.translator.validate import conforms, shapes_files
+    for message in mwarnings:                # the model files' own, as loading them gives them
+        warnings.warn(KinlogWarning(message), stacklevel=3)
+    rdf = RdfCache(cmap, env)
+    q = load_models(paths[k:], extra_context_map, rdf_cache=rdf, start=k)
+    model_subjects = _Keys(set(extra["subjects"]))
+    qfiles, focus = _split_of(q.files, _file_subjects(q), lambda s: set(q.triples.objects(s, _rdf_type())),
+                              model_subjects=model_subjects)
+    if not qfiles:
+        return None
+    mine = {t[0] for t in q.origin}
+    dangling = set(extra["dangling"])
+    if any(_node_key(s) in dangling for s in mine):
+        return None                          # the model's flattening reads a node the query states
+    if validate_models:                       # the model part conforms: its entry is kept only then
+        named = {o for _s, _p, o in q.triples}
+        about = triples_about(paths[:k], named, rdf)
+        if about is None:
+            return None
+        graph = Loaded()
+        graph.files = list(q.files)
+        for t, loc in q.origin.items():
+            graph.triples.add(t)
+            graph.origin[t] = loc
+        for s, p_, o, f, g in about:
+            if graph.triples.add((s, p_, o)):
+                graph.origin[(s, p_, o)] = (f, g)
+        if not conforms(graph, shapes_files(), focus_nodes=focus):
+            return None                      # the union is validated: its error, or its verdict
+    qfb, qmarks, read = flatten_part(q)
+    if any(n in model_subjects for n in read):
+        return None
+    return merge(mfacts, tuple(extra["marks"]), qfb, qmarks, [str(p) for p in paths])
+
+
+def _split(loaded):
+    """(the fact base, the model's part of it or None): the parts' facts merged when the query files
+    split off as the last files (_query_part, facts.py flatten_part and merge); otherwise, or when a
+    part's flattening fails or reads the other part's nodes, the union flattened (its facts or its error)."""
+    from kinlog.translator.facts import flatten, flatten_part, merge
+    qfiles, _focus = _query_part(loaded)
+    n = len(loaded.files) - len(qfiles)
+    if not qfiles or list(loaded.files[n:]) != list(qfiles):
+        return flatten(loaded), None
+    subjects = _file_subjects(loaded)
+    model_files = loaded.files[:n]
+    mine = set().union(*(subjects.get(f, set()) for f in model_files))
+    theirs = set().union(*(subjects.get(f, set()) for f in qfiles))
+    try:
+        mfb, mmarks, mread = flatten_part(loaded, mine)
+        qfb, qmarks, qread = flatten_part(loaded, theirs)
+    except Exception:
+        return flatten(loaded), None
+    dangling = mread - mine
+    if dangling & theirs or qread & mine:
+        return flatten(loaded), None
+    facts = merge(mfb, mmarks, qfb, qmarks, [str(f) for f in loaded.files])
+    if facts is None:
+        return flatten(loaded), None
+    mfb.files = [str(f) for f in model_files]
+    model = {"files": model_files, "facts": mfb, "marks": mmarks, "subjects": {_node_key(s) for s in mine},
+             "dangling": {_node_key(s) for s in dangling},
+             "warnings": [m for f in model_files for m in loaded.warnings.get(f, ())]}
+    return facts, model
+
+
+def _read_entry(entry, model=False):
+    """(facts, warnings) of a facts entry, (facts, warnings, extra) of a model-facts one; None when absent
+    or damaged (recomputed, not trusted)."""
+    try:
+        doc = json.loads(entry.read_text())
+        facts, caught = _decode(doc)
+        if not model:
+            return facts, caught
+        marks, subjects, dangling = doc["marks"], doc["subjects"], doc["dangling"]
+        if not (len(marks) == 2 and all(type(m) is int for m in marks)
+                and all(type(x) is str for x in subjects + dangling)):
+            return None
+        return facts, caught, {"marks": marks, "subjects": subjects, "dangling": dangling}
+    except (OSError, ValueError, KeyError, TypeError, IndexError, AttributeError):
+        return None
+
+
+# Entries name every string once (a 1000-joint robot's facts repeat their files, graphs and node IRIs
+# tens of thousands of times): a fact is [predicate, arguments, file, graph, id, property] of positions
+# in "strings"; an argument is a string's position, -1 - position for a constant, [n] for an integer.
+FORMAT = 2
+
+
+def _encode(facts, caught, extra=None):
+    strings, index = [], {}
+
+    def ix(x):
+        at = index.get(x)
+        if at is None:
+            at = index[x] = len(strings)
+            strings.append(x)
+        return at
+
     def arg(a):
-        return {"c": str(a)} if isinstance(a, Const) else a
-    return {"warnings": caught, "files": facts.files, "numbers": facts.numbers,
-            "facts": [[f.pred, [arg(a) for a in f.args], src.as_dict()] for f, src in facts.facts.items()]}
+        if isinstance(a, Const):
+            return -1 - ix(str(a))
+        if type(a) is int:
+            return [a]
+        return ix(a)
+    rows = [[ix(f.pred), [arg(a) for a in f.args], ix(src.file), ix(src.graph), ix(src.id), ix(src.property)]
+            for f, src in facts.facts.items()]
+    return {"format": FORMAT, "warnings": caught, "files": facts.files, "numbers": facts.numbers,
+            "strings": strings, "facts": rows, **(extra or {})}
 
 
 def _decode(doc):
+    if doc["format"] != FORMAT:
+        raise ValueError("another format")
+    strings = doc["strings"]
+    if not all(type(x) is str for x in strings):
+        raise TypeError("strings")
+    consts, sources = {}, {}
+
     def arg(a):
-        return Const(a["c"]) if isinstance(a, dict) else a
+        if type(a) is int:
+            if a >= 0:
+                return strings[a]
+            c = consts.get(a)
+            if c is None:
+                c = consts[a] = Const(strings[-1 - a])
+            return c
+        if type(a) is list and len(a) == 1 and type(a[0]) is int:
+            return a[0]
+        raise TypeError("argument")
     fb = FactBase(files=list(doc["files"]), numbers=doc["numbers"])
-    for pred, args, src in doc["facts"]:
-        fb.facts[Fact(pred, tuple(arg(a) for a in args))] = Source(**src)
+    facts = fb.facts
+    for pred, args, *src in doc["facts"]:
+        key = tuple(src)
+        source = sources.get(key)
+        if source is None:
+            source = sources[key] = Source(*(strings[i] for i in key))
+        facts[Fact(strings[pred], tuple(arg(a) for a in args))] = source
+    if not isinstance(fb.numbers, dict) or not all(type(f) is str for f in fb.files):
+        raise TypeError("numbers")
     return fb, list(doc["warnings"])
 
 
 def translate(paths, extra_context_map=None, validate_models=True):
     """Load (PyLD, offline contexts), validate (SHACL) and flatten: (the loaded graph, the fact base)."""
-    from kinlog.translator.facts import flatten
+    loaded, facts, _model = _translate(paths, extra_context_map, validate_models)
+    return loaded, facts
+
+
+def _translate(paths, extra_context_map=None, validate_models=True):
+    """translate, and the model's part of the facts when the query splits off (_split)."""
     loaded = load(paths, extra_context_map)
     if validate_models:
         validated(loaded)
-    return loaded, flatten(loaded)
+    facts, model = _split(loaded)
+    return loaded, facts, model

@@ -4,6 +4,7 @@ Rules see structure only (clingo has no floats): every fact argument is an IRI s
 integer. Numbers stay here, keyed by the coordinate's @id, and are folded into the generated code.
 Each fact row keeps its source (file, graph, subject @id, property): the leaves of every proof.
 """
+import heapq
 import math
 import re
 
@@ -12,6 +13,7 @@ from rdflib.collection import Collection
 
 from kinlog.base.errors import ModelError
 from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
+from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
 _POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
@@ -23,11 +25,39 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
 
 
+class _Reading:
+    """A view of the triples that notes every node whose own triples are asked for (a part's
+    flattening must read only its own nodes, see flatten_part); the lookups are the Triples' own."""
+
+    def __init__(self, triples):
+        self.g = triples
+        self.read = set()
+
+    def objects(self, s, p):
+        self.read.add(s)
+        return self.g.objects(s, p)
+
+    def subjects(self, p, o):         # of_type only: which nodes to read, not what they say
+        return self.g.subjects(p, o)
+
+    def value(self, s, p):
+        self.read.add(s)
+        return self.g.value(s, p)
+
+    items = Triples.items             # walks the list through value(), so every list node is noted
+
+    def __contains__(self, triple):
+        self.read.add(triple[0])
+        return triple in self.g
+
+
 class _Flattener:
-    def __init__(self, loaded):
+    def __init__(self, loaded, only=None):
         self.L = loaded
-        self.g = loaded.triples
+        self.only = only              # flatten_part: the subjects of the part (None: every subject)
+        self.g = loaded.triples if only is None else _Reading(loaded.triples)
         self.fb = FactBase(files=[str(f) for f in loaded.files])
+        self.marks = None             # where the AccelerationTwistCoordinate table starts and ends
 
     # -- helpers -----------------------------------------------------------------------------------
     def src(self, s, p):
@@ -41,6 +71,8 @@ class _Flattener:
         raise ModelError(file, str(s), msg)
 
     def of_type(self, cls):
+        if self.only is not None:
+            return sorted({s for s in self.g.subjects(RDF.type, cls) if s in self.only}, key=str)
         return sorted(set(self.g.subjects(RDF.type, cls)), key=str)
 
     def one(self, s, p, required=True):
@@ -160,11 +192,13 @@ class _Flattener:
             n["h"] = (self.vector(c, DYN_COORD["first-moment-of-mass"])
                       if self.one(c, DYN_COORD["first-moment-of-mass"], required=False) is not None else [0.0] * 3)
             fb.numbers[str(c)] = n
+        start = len(fb.facts)
         for c in self.of_type(GEOM_COORD.AccelerationTwistCoordinate):
             seen = self.one(c, GEOM_COORD["as-seen-by"])
             fb.add(self.src(c, GEOM_COORD["as-seen-by"]), "acceleration_coord", str(c), str(seen))
             fb.numbers[str(c)] = {"w": self.vector(c, GEOM_COORD["angular-acceleration"]),
                                   "v": self.vector(c, GEOM_COORD["linear-acceleration"])}
+        self.marks = (start, len(fb.facts))
         self._queries()
         return fb
 
@@ -249,3 +283,50 @@ class _Flattener:
 
 def flatten(loaded):
     return _Flattener(loaded).run()
+
+
+# -- a model and its query, flattened apart ----------------------------------------------------------------
+# Why: a robot's facts are most of a translation (1.3 s of flattening at 1000 joints, and the load before
+# it), the same for every query; translator/cache.py keeps them by the model files alone and flattens
+# only the query's part. That is the union's fact base exactly when:
+#  - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both);
+#    then a node's types come from its own part, so every table loop of _Flattener.run visits, in the
+#    union, its part's nodes of that class (sorted by str, as in the part) and nothing else: the
+#    query part's nodes are typed only kl:Query and AccelerationTwistCoordinate, so the model part
+#    has all of the other tables and no kl:Query, and only the AccelerationTwistCoordinate table holds
+#    nodes of both;
+#  - each part's flattening reads the triples of no node of the other part. What a loop does with a
+#    node depends only on that node's own triples and those of the nodes they lead to (its lists, a
+#    query's drivers and policies); flatten_part notes every node it reads (_Reading), and the caller
+#    checks none is the other part's. Then every read gives what it gives in the union, every table row
+#    of the union is one of a part's and no error is raised in the union that a part did not raise;
+#  - the parts' facts and numbers share no key (facts are keyed by their first argument, a node of the
+#    part, so this only refuses odd IRIs), so "first statement wins" never picks between them.
+# merge then puts the parts' rows in the union's order: the model's tables up to the acceleration one,
+# both parts' acceleration rows sorted by node (one row per node), then the query's kl:Query rows.
+
+
+def flatten_part(loaded, only=None):
+    """(fact base, marks, read): the fact base of the nodes `only` (None: every node of `loaded`), the
+    (start, end) of its acceleration rows, and every node whose triples the flattening read."""
+    f = _Flattener(loaded, only={t[0] for t in loaded.origin} if only is None else only)
+    fb = f.run()
+    return fb, f.marks, f.g.read
+
+
+def merge(model, model_marks, query, query_marks, files):
+    """The union's fact base from its parts' (see above), or None when the parts do not fit the
+    argument (rows of the query part before its acceleration rows, model rows after them, a shared key)."""
+    mf, qf = list(model.facts.items()), list(query.facts.items())
+    (a0, a1), (b0, b1) = model_marks, query_marks
+    if a1 != len(mf) or b0 != 0:
+        return None
+    if any(f in model.facts for f, _ in qf) or any(k in model.numbers for k in query.numbers):
+        return None
+    acc = heapq.merge(mf[a0:a1], qf[:b1], key=lambda row: row[0].args[0])
+    out = FactBase(files=list(files))
+    out.facts = dict(mf[:a0])
+    out.facts.update(acc)
+    out.facts.update(qf[b1:])
+    out.numbers = {**model.numbers, **query.numbers}
+    return out

@@ -29,6 +29,7 @@ class Loaded:
         # file -> digest of its RDF as loaded (terms and rows, see _expand): what a file contributes, so
         # that the digest of a graph of whole files needs no pass over its triples (translator/validate.py)
         self.fingerprints = {}
+        self.warnings = {}    # file -> the warnings its loading gave (translator/cache.py keeps a model's)
         self._graph = None
 
     @property
@@ -111,14 +112,16 @@ def _term(t, file_index, memo):
     return hit
 
 
-def load_models(paths, extra_context_map=None, rdf_cache=None):
+def load_models(paths, extra_context_map=None, rdf_cache=None, start=0):
     """Expand every file with PyLD through the offline loader and merge the RDF. With an `rdf_cache`
     (translator/cache.py RdfCache: get(path) -> (terms, rows, warnings) or None, put(path, terms, rows,
-    warnings, deps)), a file expanded before comes from it instead of PyLD."""
+    warnings, deps)), a file expanded before comes from it instead of PyLD. `start`: the position of
+    the first file in a longer list loaded apart (translator/cache.py: a query after its robot), so its
+    blank nodes are named as in a load of the whole list."""
     cmap = context_map(extra_context_map)
     out = Loaded()
     memo = {}
-    for i, path in enumerate(paths):
+    for i, path in enumerate(paths, start):
         path = Path(path).resolve()
         hit = rdf_cache.get(path) if rdf_cache is not None and path.is_file() else None
         quads = _quads(*hit[:2], i, memo) if hit is not None else None
@@ -131,12 +134,41 @@ def load_models(paths, extra_context_map=None, rdf_cache=None):
             quads = _quads(terms, rows, i, memo)
         for message in caught:
             warnings.warn(KinlogWarning(message), stacklevel=2)
+        out.warnings[path] = list(caught)
         out.files.append(path)
         out.fingerprints[path] = _fingerprint(terms, rows)
         for s, p, o, g in quads:
             if out.triples.add((s, p, o)):
                 out.origin[(s, p, o)] = (path, g)
     check_joint_count(out)
+    return out
+
+
+def triples_about(paths, nodes, rdf_cache, start=0):
+    """[(s, p, o, file, graph name)] of the triples the files state about `nodes` (rdflib terms), read
+    from their rdf_cache entries as load_models would give them, without converting the rest of the
+    files' RDF; None when an entry is absent or does not fit together (then the caller loads).
+    Why: validating a query alone needs, of the whole robot, the triples about the few nodes the query
+    names (translator/cache.py _query_graph)."""
+    iris = {str(n) for n in nodes if isinstance(n, URIRef)}
+    blanks = {str(n) for n in nodes if isinstance(n, BNode)}
+    out = []
+    memo = {}
+    for i, path in enumerate(paths, start):
+        path = Path(path).resolve()
+        hit = rdf_cache.get(path)
+        if hit is None:
+            return None
+        terms, rows, _ = hit
+        try:
+            wanted = {k for k, t in enumerate(terms)
+                      if (t in iris if type(t) is str else t is not None and t[0] == "b" and f"f{i}{t[1][2:]}" in blanks)}
+            for g, s, p, o in rows:
+                if s in wanted:
+                    out.append((_term(terms[s], i, memo), _term(terms[p], i, memo), _term(terms[o], i, memo),
+                                path, terms[g]))
+        except (IndexError, TypeError, ValueError, KeyError):
+            return None
     return out
 
 
