@@ -9,6 +9,7 @@ cache directory someone else can write to must not be a way to run code.
 import hashlib
 import json
 import os
+import re
 import warnings
 from pathlib import Path
 
@@ -241,19 +242,18 @@ def _query_graph(loaded, query_files):
 def facts_for(paths, extra_context_map=None, validate_models=True):
     """The fact base of the model files, from the cache or by loading, validating and flattening them.
 
-    Besides the whole fact base (keyed by every file), the model's part of it is kept by the model
-    files alone (_model_key) when the query splits off (_query_part, facts.py flatten_part): a new
-    query on a robot translated before then loads, validates and flattens only the query file
-    (_with_model) and gives the same fact base, in the same order, as translating everything. Anything
-    else, or anything unusual on the way, takes the whole translation (translate), so verdicts and
-    error messages are the union's."""
+    When the query splits off (_query_part, and its files come last), the model's part of the facts is
+    kept by the model files alone (_model_keys), and the whole fact base's entry holds only the query's
+    part and the model entry's name: a new query on a robot translated before loads, validates and
+    flattens only the query files (_with_model) and gives the same fact base, in the same order, as
+    translating everything (_split). Anything else, or anything unusual on the way, translates
+    everything, so verdicts and error messages are the union's."""
     for p in paths:
         if not Path(p).is_file():
             return translate(paths, extra_context_map, validate_models)[1]   # the loader names the problem
     cmap = context_map(extra_context_map)
     env = environment_digest(cmap)
-    key = _key(paths, cmap, validate_models, env)
-    entry = kpaths.cache_dir("facts") / key
+    entry = kpaths.cache_dir("facts") / _key(paths, cmap, validate_models, env)
     hit = _read_entry(entry)
     if hit is not None:
         facts, caught = hit
@@ -262,21 +262,30 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
         return facts
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always")
-        facts = _with_model(paths, extra_context_map, validate_models, cmap, env)
-    if facts is None:
+        split = _with_model(paths, extra_context_map, validate_models, cmap, env)
+    if split is None:
         with warnings.catch_warnings(record=True) as seen:
             warnings.simplefilter("always")
             _loaded, facts, model = _translate(paths, extra_context_map, validate_models)
         if model is not None:
-            n = len(model["files"])
-            write_entry(kpaths.cache_dir("model-facts") / _model_keys(paths, env, validate_models)[n - 1],
+            model_key = _model_keys(paths, env, validate_models)[len(model["files"]) - 1]
+            write_entry(kpaths.cache_dir("model-facts") / model_key,
                         json.dumps(_encode(model["facts"], model["warnings"], {
                             "marks": list(model["marks"]), "subjects": sorted(model["subjects"]),
                             "dangling": sorted(model["dangling"])}), separators=(",", ":")))
+            split = facts, model_key, model["query"], model["query_marks"]
+    else:
+        facts = split[0]
     caught = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
     for w in seen:
         warnings.warn(w.message, w.category, stacklevel=2)
-    write_entry(entry, json.dumps(_encode(facts, caught), separators=(",", ":")))
+    if split is None:
+        doc = _encode(facts, caught)
+    else:
+        _facts, model_key, qfb, qmarks = split
+        doc = {"format": FORMAT, "warnings": caught, "files": facts.files, "model": model_key,
+               "query": _encode(qfb, [], {"marks": list(qmarks)})}
+    write_entry(entry, json.dumps(doc, separators=(",", ":")))
     return facts
 
 
@@ -299,7 +308,7 @@ def _node_key(n):
 
 
 class _Keys:
-    """A set of _node_key strings asked about rdflib nodes."""
+    """A set of _node_key strings, asked about rdflib nodes."""
 
     def __init__(self, keys):
         self.keys = keys
@@ -309,32 +318,35 @@ class _Keys:
 
 
 def _with_model(paths, extra_context_map, validate_models, cmap, env):
-    """The fact base from the model's cached part and the query files loaded, validated and flattened
-    alone; None when no model part is cached for a prefix of `paths`, or the rest does not split off
-    exactly as _query_part would split the union, or anything fails (then the caller translates all)."""
+    """(facts, the model entry's key, the query part's facts and marks) from the model's cached part
+    and the query files loaded, validated and flattened alone; None when no model part is cached for a
+    prefix of `paths`, the rest does not split off as _query_part splits the union, or anything fails
+    (then the caller translates everything)."""
     paths = [Path(p).resolve() for p in paths]
     keys = _model_keys(paths, env, validate_models)
     for k in range(len(paths) - 1, 0, -1):
         entry = kpaths.cache_dir("model-facts") / keys[k - 1]
-        if entry.exists():
-            model = _read_entry(entry, model=True)
-            if model is not None:
-                break
+        model = _read_entry(entry, model=True) if entry.exists() else None
+        if model is not None:
+            break
     else:
         return None
-    mfacts, mwarnings, extra = model
     try:
-        return _query_over(paths, k, mfacts, mwarnings, extra, extra_context_map, validate_models, cmap, env)
+        out = _query_over(paths, k, keys[k - 1], model, extra_context_map, validate_models, cmap, env)
     except Exception:        # the whole translation gives the error (or its own verdict)
         return None
+    return None if out is None else (out[0], keys[k - 1], out[1], out[2])
 
 
-def _query_over(paths, k, mfacts, mwarnings, extra, extra_context_map, validate_models, cmap, env):
-    from kinlog.translator.facts import flatten_part, merge
-    from kinlog.translator.load import Loaded, load_models, triples_about
+def _query_over(paths, k, model_key, model, extra_context_map, validate_models, cmap, env):
+    """(facts, query facts, query marks) of paths[k:] over the model paths[:k] (its cached entry), or None.
+    Each check is a condition of _query_part or of facts.py's argument for flattening apart."""
+    from kinlog.translator.facts import flatten_part
+    from kinlog.translator.load import Loaded, load_models
     from kinlog.translator.validate import conforms, shapes_files
+    mfacts, mwarnings, extra = model
     for message in mwarnings:                # the model files' own, as loading them gives them
-        warnings.warn(KinlogWarning(message), stacklevel=3)
+        warnings.warn(KinlogWarning(message), stacklevel=4)
     rdf = RdfCache(cmap, env)
     q = load_models(paths[k:], extra_context_map, rdf_cache=rdf, start=k)
     model_subjects = _Keys(set(extra["subjects"]))
@@ -342,16 +354,14 @@ def _query_over(paths, k, mfacts, mwarnings, extra, extra_context_map, validate_
                               model_subjects=model_subjects)
     if not qfiles:
         return None
-    mine = {t[0] for t in q.origin}
     dangling = set(extra["dangling"])
-    if any(_node_key(s) in dangling for s in mine):
+    if any(_node_key(t[0]) in dangling for t in q.origin):
         return None                          # the model's flattening reads a node the query states
     if validate_models:                       # the model part conforms: its entry is kept only then
-        named = {o for _s, _p, o in q.triples}
-        about = triples_about(paths[:k], named, rdf)
+        about = _about(paths, k, model_key, {o for _s, _p, o in q.triples}, model_subjects, rdf)
         if about is None:
             return None
-        graph = Loaded()
+        graph = Loaded()                     # _query_graph of the union, without the union
         graph.files = list(q.files)
         for t, loc in q.origin.items():
             graph.triples.add(t)
@@ -363,15 +373,62 @@ def _query_over(paths, k, mfacts, mwarnings, extra, extra_context_map, validate_
             return None                      # the union is validated: its error, or its verdict
     qfb, qmarks, read = flatten_part(q)
     if any(n in model_subjects for n in read):
+        return None                          # the query's flattening reads a node of the model
+    facts = merge(mfacts, tuple(extra["marks"]), qfb, qmarks, [str(p) for p in paths])
+    return None if facts is None else (facts, qfb, qmarks)
+
+
+def _about(paths, k, model_key, named, model_subjects, rdf):
+    """The model files' triples about the named nodes that are model subjects, as
+    (s, p, o, file, graph): read from the files' RDF entries (load.py triples_about) and kept beside the
+    model's facts by the nodes they are about (queries on a robot mostly name the same few frames)."""
+    from rdflib import BNode, URIRef
+    from kinlog.translator.load import quads_of, triples_about
+    nodes = {n for n in named if isinstance(n, (URIRef, BNode)) and n in model_subjects}
+    if not nodes:
+        return []
+    names = sorted(_node_key(n) for n in nodes)
+    entry = kpaths.cache_dir("model-facts") / ("about-" + hashlib.sha256(
+        (model_key + "\0" + "\0".join(names)).encode()).hexdigest())
+    try:
+        rows = json.loads(entry.read_text())
+        quads = quads_of(rows)
+        if quads is not None:
+            return quads
+    except (OSError, ValueError):
+        pass
+    rows = triples_about(paths[:k], nodes, rdf)
+    if rows is None:
         return None
-    return merge(mfacts, tuple(extra["marks"]), qfb, qmarks, [str(p) for p in paths])
+    write_entry(entry, json.dumps(rows, separators=(",", ":")))
+    return quads_of(rows)
+
+
+def merge(model, model_marks, query, query_marks, files):
+    """The union's fact base from its parts' (translator/facts.py, before flatten_part, says why it is
+    the union's and in which order), or None when the parts do not fit the
+    argument (rows of the query part before its acceleration rows, model rows after them, a shared key)."""
+    mf, qf = list(model.facts.items()), list(query.facts.items())
+    (a0, a1), (b0, b1) = model_marks, query_marks
+    if a1 != len(mf) or b0 != 0:
+        return None
+    if any(f in model.facts for f, _ in qf) or any(k in model.numbers for k in query.numbers):
+        return None
+    import heapq
+    acc = heapq.merge(mf[a0:a1], qf[:b1], key=lambda row: row[0].args[0])
+    out = FactBase(files=list(files))
+    out.facts = dict(mf[:a0])
+    out.facts.update(acc)
+    out.facts.update(qf[b1:])
+    out.numbers = {**model.numbers, **query.numbers}
+    return out
 
 
 def _split(loaded):
     """(the fact base, the model's part of it or None): the parts' facts merged when the query files
     split off as the last files (_query_part, facts.py flatten_part and merge); otherwise, or when a
     part's flattening fails or reads the other part's nodes, the union flattened (its facts or its error)."""
-    from kinlog.translator.facts import flatten, flatten_part, merge
+    from kinlog.translator.facts import flatten, flatten_part
     qfiles, _focus = _query_part(loaded)
     n = len(loaded.files) - len(qfiles)
     if not qfiles or list(loaded.files[n:]) != list(qfiles):
@@ -393,7 +450,7 @@ def _split(loaded):
         return flatten(loaded), None
     mfb.files = [str(f) for f in model_files]
     model = {"files": model_files, "facts": mfb, "marks": mmarks, "subjects": {_node_key(s) for s in mine},
-             "dangling": {_node_key(s) for s in dangling},
+             "dangling": {_node_key(s) for s in dangling}, "query": qfb, "query_marks": qmarks,
              "warnings": [m for f in model_files for m in loaded.warnings.get(f, ())]}
     return facts, model
 
@@ -403,12 +460,26 @@ def _read_entry(entry, model=False):
     or damaged (recomputed, not trusted)."""
     try:
         doc = json.loads(entry.read_text())
+        if not model and "model" in doc:       # the query's part, over a model-facts entry
+            if doc["format"] != FORMAT or not re.fullmatch("[0-9a-f]{64}", doc["model"]):
+                return None
+            part = _read_entry(kpaths.cache_dir("model-facts") / doc["model"], model=True)
+            if part is None:
+                return None
+            qfb, _ = _decode(doc["query"])
+            marks = doc["query"]["marks"]
+            if not (len(marks) == 2 and all(type(m) is int for m in marks)):
+                return None
+            facts = merge(part[0], tuple(part[2]["marks"]), qfb, tuple(marks), doc["files"])
+            return None if facts is None else (facts, list(doc["warnings"]))
         facts, caught = _decode(doc)
         if not model:
             return facts, caught
-        marks, subjects, dangling = doc["marks"], doc["subjects"], doc["dangling"]
-        if not (len(marks) == 2 and all(type(m) is int for m in marks)
-                and all(type(x) is str for x in subjects + dangling)):
+        marks, strings = doc["marks"], doc["strings"]
+        if not (len(marks) == 2 and all(type(m) is int for m in marks)):
+            return None
+        subjects, dangling = ([strings[i] for i in doc[k] if type(i) is int and i >= 0] for k in NODE_LISTS)
+        if len(subjects) != len(doc["subjects"]) or len(dangling) != len(doc["dangling"]):
             return None
         return facts, caught, {"marks": marks, "subjects": subjects, "dangling": dangling}
     except (OSError, ValueError, KeyError, TypeError, IndexError, AttributeError):
@@ -419,6 +490,7 @@ def _read_entry(entry, model=False):
 # tens of thousands of times): a fact is [predicate, arguments, file, graph, id, property] of positions
 # in "strings"; an argument is a string's position, -1 - position for a constant, [n] for an integer.
 FORMAT = 2
+NODE_LISTS = ("subjects", "dangling")      # a model-facts entry's node keys, also positions in "strings"
 
 
 def _encode(facts, caught, extra=None):
@@ -439,8 +511,9 @@ def _encode(facts, caught, extra=None):
         return ix(a)
     rows = [[ix(f.pred), [arg(a) for a in f.args], ix(src.file), ix(src.graph), ix(src.id), ix(src.property)]
             for f, src in facts.facts.items()]
+    nodes = {k: [ix(n) for n in v] for k, v in (extra or {}).items() if k in NODE_LISTS}
     return {"format": FORMAT, "warnings": caught, "files": facts.files, "numbers": facts.numbers,
-            "strings": strings, "facts": rows, **(extra or {})}
+            "facts": rows, **(extra or {}), **nodes, "strings": strings}
 
 
 def _decode(doc):
@@ -449,7 +522,7 @@ def _decode(doc):
     strings = doc["strings"]
     if not all(type(x) is str for x in strings):
         raise TypeError("strings")
-    consts, sources = {}, {}
+    consts = {}
 
     def arg(a):
         if type(a) is int:
@@ -464,12 +537,21 @@ def _decode(doc):
         raise TypeError("argument")
     fb = FactBase(files=list(doc["files"]), numbers=doc["numbers"])
     facts = fb.facts
-    for pred, args, *src in doc["facts"]:
-        key = tuple(src)
-        source = sources.get(key)
-        if source is None:
-            source = sources[key] = Source(*(strings[i] for i in key))
-        facts[Fact(strings[pred], tuple(arg(a) for a in args))] = source
+    new = object.__new__
+    # Fact and Source are frozen dataclasses: filled in directly, as their own __init__ would (a third
+    # of the decoding time of a 1000-joint robot's 31,000 facts went to their __init__)
+    for pred, args, file, graph, node, prop in doc["facts"]:
+        try:
+            if min(args, default=0) < 0:
+                raise TypeError
+            values = tuple([strings[a] for a in args])
+        except TypeError:
+            values = tuple([arg(a) for a in args])
+        f = new(Fact)
+        f.__dict__.update(pred=strings[pred], args=values)
+        src = new(Source)
+        src.__dict__.update(file=strings[file], graph=strings[graph], id=strings[node], property=strings[prop])
+        facts[f] = src
     if not isinstance(fb.numbers, dict) or not all(type(f) is str for f in fb.files):
         raise TypeError("numbers")
     return fb, list(doc["warnings"])

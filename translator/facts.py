@@ -4,7 +4,6 @@ Rules see structure only (clingo has no floats): every fact argument is an IRI s
 integer. Numbers stay here, keyed by the coordinate's @id, and are folded into the generated code.
 Each fact row keeps its source (file, graph, subject @id, property): the leaves of every proof.
 """
-import heapq
 import math
 import re
 
@@ -302,7 +301,7 @@ def flatten(loaded):
 #    of the union is one of a part's and no error is raised in the union that a part did not raise;
 #  - the parts' facts and numbers share no key (facts are keyed by their first argument, a node of the
 #    part, so this only refuses odd IRIs), so "first statement wins" never picks between them.
-# merge then puts the parts' rows in the union's order: the model's tables up to the acceleration one,
+# translator/cache.py merge then puts the parts' rows in the union's order: the model's tables up to the acceleration one,
 # both parts' acceleration rows sorted by node (one row per node), then the query's kl:Query rows.
 
 
@@ -313,20 +312,3 @@ def flatten_part(loaded, only=None):
     fb = f.run()
     return fb, f.marks, f.g.read
 
-
-def merge(model, model_marks, query, query_marks, files):
-    """The union's fact base from its parts' (see above), or None when the parts do not fit the
-    argument (rows of the query part before its acceleration rows, model rows after them, a shared key)."""
-    mf, qf = list(model.facts.items()), list(query.facts.items())
-    (a0, a1), (b0, b1) = model_marks, query_marks
-    if a1 != len(mf) or b0 != 0:
-        return None
-    if any(f in model.facts for f, _ in qf) or any(k in model.numbers for k in query.numbers):
-        return None
-    acc = heapq.merge(mf[a0:a1], qf[:b1], key=lambda row: row[0].args[0])
-    out = FactBase(files=list(files))
-    out.facts = dict(mf[:a0])
-    out.facts.update(acc)
-    out.facts.update(qf[b1:])
-    out.numbers = {**model.numbers, **query.numbers}
-    return out

@@ -5,7 +5,6 @@ import math
 import warnings
 from pathlib import Path
 
-from pyld import jsonld
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.namespace import XSD
 
@@ -145,15 +144,14 @@ def load_models(paths, extra_context_map=None, rdf_cache=None, start=0):
 
 
 def triples_about(paths, nodes, rdf_cache, start=0):
-    """[(s, p, o, file, graph name)] of the triples the files state about `nodes` (rdflib terms), read
-    from their rdf_cache entries as load_models would give them, without converting the rest of the
+    """[s, p, o, file position, file, graph name] (compact terms, see _compact) of the triples the files
+    state about `nodes` (rdflib terms), from their rdf_cache entries, without converting the rest of the
     files' RDF; None when an entry is absent or does not fit together (then the caller loads).
     Why: validating a query alone needs, of the whole robot, the triples about the few nodes the query
     names (translator/cache.py _query_graph)."""
     iris = {str(n) for n in nodes if isinstance(n, URIRef)}
     blanks = {str(n) for n in nodes if isinstance(n, BNode)}
     out = []
-    memo = {}
     for i, path in enumerate(paths, start):
         path = Path(path).resolve()
         hit = rdf_cache.get(path)
@@ -163,13 +161,20 @@ def triples_about(paths, nodes, rdf_cache, start=0):
         try:
             wanted = {k for k, t in enumerate(terms)
                       if (t in iris if type(t) is str else t is not None and t[0] == "b" and f"f{i}{t[1][2:]}" in blanks)}
-            for g, s, p, o in rows:
-                if s in wanted:
-                    out.append((_term(terms[s], i, memo), _term(terms[p], i, memo), _term(terms[o], i, memo),
-                                path, terms[g]))
+            out.extend([terms[s], terms[p], terms[o], i, str(path), terms[g]] for g, s, p, o in rows if s in wanted)
         except (IndexError, TypeError, ValueError, KeyError):
             return None
     return out
+
+
+def quads_of(rows):
+    """(s, p, o, file, graph name) of triples_about's rows, as load_models gives them; None when they do
+    not fit together."""
+    memo = {}
+    try:
+        return [(_term(s, i, memo), _term(p, i, memo), _term(o, i, memo), Path(f), g) for s, p, o, i, f, g in rows]
+    except (IndexError, TypeError, ValueError, KeyError):
+        return None
 
 
 def _fingerprint(terms, rows):
@@ -193,6 +198,7 @@ def _expand(path, cmap):
     """One file's RDF: its distinct terms (compact, see _compact; None for the default graph), rows
     [graph, s, p, o] of positions in that list, the warnings about it and the documents its contexts
     were read from. Every error names the file."""
+    from pyld import jsonld       # here, not at the top: a load from the RDF cache never needs PyLD (0.3 s)
     doc = read_json(path)
     loader = OfflineLoader(cmap, referrer=path)
     dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
@@ -242,6 +248,7 @@ def _pyld_speedups():
       "absent" for certain; "present" is confirmed by PyLD's own comparison.
     - Absolute-IRI test. PyLD matches a regular expression against each of 360,000 IRIs, most of
       them repeats; it is a pure function of the string, so its answers are remembered."""
+    from pyld import jsonld
     small = 16     # below this, PyLD's scan is as fast as the bookkeeping
     orig_has, orig_abs = jsonld.JsonLdProcessor.has_value, jsonld._is_absolute_iri
     seen = {}      # id(list) -> (the list, how many of its values are indexed, their @ids)
@@ -362,6 +369,7 @@ def _first_node_with(doc, key):
 
 def _expand_id(doc, node_id, path, loader):
     """A node's @id as written (maybe a compact IRI) as a full IRI, using the document's top-level context."""
+    from pyld import jsonld
     if not node_id or not isinstance(doc, dict) or "@context" not in doc:
         return node_id
     try:
