@@ -274,6 +274,8 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
                             "marks": list(model["marks"]), "subjects": sorted(model["subjects"]),
                             "dangling": sorted(model["dangling"])}), separators=(",", ":")))
             split = facts, model_key, model["query"], model["query_marks"]
+            if validate_models:
+                _warm_about(paths, model, model_key, _loaded, cmap, env)
     else:
         facts = split[0]
     caught = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
@@ -287,6 +289,18 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
                "query": _encode(qfb, [], {"marks": list(qmarks)})}
     write_entry(entry, json.dumps(doc, separators=(",", ":")))
     return facts
+
+
+def _warm_about(paths, model, model_key, loaded, cmap, env):
+    """Keep the model's triples about the nodes this query names (_about) for the next query."""
+    n = len(model["files"])
+    qfiles = set(loaded.files[n:])
+    named = {t[2] for t, loc in loaded.origin.items() if loc[0] in qfiles}
+    try:
+        _about([Path(p).resolve() for p in paths], n, model_key, named, _Keys(model["subjects"]),
+               RdfCache(cmap, env))
+    except Exception:        # only a head start for the next query: it reads them itself if need be
+        pass
 
 
 def _model_keys(paths, env, validate_models):
@@ -379,28 +393,38 @@ def _query_over(paths, k, model_key, model, extra_context_map, validate_models, 
 
 
 def _about(paths, k, model_key, named, model_subjects, rdf):
-    """The model files' triples about the named nodes that are model subjects, as
-    (s, p, o, file, graph): read from the files' RDF entries (load.py triples_about) and kept beside the
-    model's facts by the nodes they are about (queries on a robot mostly name the same few frames)."""
+    """The model files' (paths[:k]) triples about the named nodes that are model subjects, as
+    (s, p, o, file, graph). Read from the files' RDF entries (load.py triples_about) and kept per node
+    beside the model's facts: the queries on a robot mostly name the same few frames (its root)."""
     from rdflib import BNode, URIRef
     from kinlog.translator.load import quads_of, triples_about
-    nodes = {n for n in named if isinstance(n, (URIRef, BNode)) and n in model_subjects}
+    nodes = {_node_key(n): n for n in named if isinstance(n, (URIRef, BNode)) and n in model_subjects}
     if not nodes:
         return []
-    names = sorted(_node_key(n) for n in nodes)
-    entry = kpaths.cache_dir("model-facts") / ("about-" + hashlib.sha256(
-        (model_key + "\0" + "\0".join(names)).encode()).hexdigest())
-    try:
-        rows = json.loads(entry.read_text())
-        quads = quads_of(rows)
-        if quads is not None:
-            return quads
-    except (OSError, ValueError):
-        pass
-    rows = triples_about(paths[:k], nodes, rdf)
-    if rows is None:
-        return None
-    write_entry(entry, json.dumps(rows, separators=(",", ":")))
+
+    def entry(name):
+        return kpaths.cache_dir("model-facts") / ("about-" + hashlib.sha256(
+            (model_key + "\0" + name).encode()).hexdigest())
+    rows, missing = [], []
+    for name in sorted(nodes):
+        try:
+            got = json.loads(entry(name).read_text())
+            if not isinstance(got, list):
+                raise ValueError
+            rows.extend(got)
+        except (OSError, ValueError):
+            missing.append(name)
+    if missing:
+        found = triples_about(paths[:k], [nodes[m] for m in missing], rdf)
+        if found is None:
+            return None
+        per = {m: [] for m in missing}
+        for row in found:
+            s, i = row[0], row[3]
+            per["_:" + f"f{i}{s[1][2:]}" if type(s) is list else s].append(row)
+        for m in missing:
+            write_entry(entry(m), json.dumps(per[m], separators=(",", ":")))
+            rows.extend(per[m])
     return quads_of(rows)
 
 
