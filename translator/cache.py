@@ -429,20 +429,26 @@ def _about(paths, k, model_key, named, model_subjects, rdf):
 
 
 def merge(model, model_marks, query, query_marks, files):
-    """The union's fact base from its parts' (translator/facts.py, before flatten_part, says why it is
+    """The union's fact base from its parts' (translator/facts.py flatten_part says why it is
     the union's and in which order), or None when the parts do not fit the
     argument (rows of the query part before its acceleration rows, model rows after them, a shared key)."""
-    mf, qf = list(model.facts.items()), list(query.facts.items())
+    import heapq
+    from itertools import islice
+    qf = list(query.facts.items())
     (a0, a1), (b0, b1) = model_marks, query_marks
-    if a1 != len(mf) or b0 != 0:
+    if a1 != len(model.facts) or b0 != 0:
         return None
     if any(f in model.facts for f, _ in qf) or any(k in model.numbers for k in query.numbers):
         return None
-    import heapq
-    acc = heapq.merge(mf[a0:a1], qf[:b1], key=lambda row: row[0].args[0])
     out = FactBase(files=list(files))
-    out.facts = dict(mf[:a0])
-    out.facts.update(acc)
+    out.facts = model.facts.copy()           # a copy keeps the keys' hashes: 31,000 facts at 1000 joints
+    if b1 and a1 > a0:                       # both parts have acceleration rows: the model's are its last
+        tail = list(islice(model.facts.items(), a0, a1))
+        for f, _ in tail:
+            del out.facts[f]
+        out.facts.update(heapq.merge(tail, qf[:b1], key=lambda row: row[0].args[0]))
+    else:
+        out.facts.update(qf[:b1])
     out.facts.update(qf[b1:])
     out.numbers = {**model.numbers, **query.numbers}
     return out

@@ -285,30 +285,31 @@ def flatten(loaded):
 
 
 # -- a model and its query, flattened apart ----------------------------------------------------------------
-# Why: a robot's facts are most of a translation (1.3 s of flattening at 1000 joints, and the load before
-# it), the same for every query; translator/cache.py keeps them by the model files alone and flattens
-# only the query's part. That is the union's fact base exactly when:
-#  - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both);
-#    then a node's types come from its own part, so every table loop of _Flattener.run visits, in the
-#    union, its part's nodes of that class (sorted by str, as in the part) and nothing else: the
-#    query part's nodes are typed only kl:Query and AccelerationTwistCoordinate, so the model part
-#    has all of the other tables and no kl:Query, and only the AccelerationTwistCoordinate table holds
-#    nodes of both;
-#  - each part's flattening reads the triples of no node of the other part. What a loop does with a
-#    node depends only on that node's own triples and those of the nodes they lead to (its lists, a
-#    query's drivers and policies); flatten_part notes every node it reads (_Reading), and the caller
-#    checks none is the other part's. Then every read gives what it gives in the union, every table row
-#    of the union is one of a part's and no error is raised in the union that a part did not raise;
-#  - the parts' facts and numbers share no key (facts are keyed by their first argument, a node of the
-#    part, so this only refuses odd IRIs), so "first statement wins" never picks between them.
-# translator/cache.py merge then puts the parts' rows in the union's order: the model's tables up to the acceleration one,
-# both parts' acceleration rows sorted by node (one row per node), then the query's kl:Query rows.
-
 
 def flatten_part(loaded, only=None):
     """(fact base, marks, read): the fact base of the nodes `only` (None: every node of `loaded`), the
-    (start, end) of its acceleration rows, and every node whose triples the flattening read."""
+    (start, end) of its AccelerationTwistCoordinate rows, and every node whose triples it read.
+
+    Why: a robot's facts are most of a translation (at 1000 joints, loading the union and flattening it
+    are 4.5 s of a second query's 6), and the same for every query; translator/cache.py keeps them by
+    the model files alone and flattens only the query's part. The parts' fact bases, merged
+    (translator/cache.py merge), are flatten(union) exactly, in the same order, when:
+    - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both
+      parts). A node's types then come from its own part, so every table loop of _Flattener.run visits
+      in the union its part's nodes of that class (sorted by str, as in the part) and nothing else.
+      The query part's nodes are typed only kl:Query and AccelerationTwistCoordinate, so the model part
+      has every other table and no kl:Query, and only the AccelerationTwistCoordinate table has nodes
+      of both parts (one row each);
+    - neither part's flattening reads the triples of a node of the other part. Each loop reads one
+      node's own triples and those of the nodes they lead to (its lists; a query's drivers and
+      policies); `read` is every such node (_Reading), and the caller checks it against the other
+      part's subjects. Then every read gives what it gives in the union, every row of the union is a
+      row of one part with the same source, and the union raises no error a part did not raise;
+    - the parts' facts and numbers share no key (a fact's first argument is a node of its part, so
+      only odd IRIs trip this), so "first statement wins" never chooses between the parts.
+    The union's order is then: the model's rows up to its acceleration rows, both parts' acceleration
+    rows sorted by node, the query part's kl:Query rows. A part that fails or breaks a condition is
+    not merged: the union is flattened, and gives its own facts or error."""
     f = _Flattener(loaded, only={t[0] for t in loaded.origin} if only is None else only)
     fb = f.run()
     return fb, f.marks, f.g.read
-
