@@ -47,7 +47,7 @@ def spy(monkeypatch):
 def union(paths, validate=True):
     """The fact base as translating the union gives it: load everything, validate the whole graph,
     flatten the whole graph (no cache)."""
-    loaded = L.load_models.__wrapped__(paths) if hasattr(L.load_models, "__wrapped__") else load_models(paths)
+    loaded = load_models(paths)          # the function itself, not the spy
     if validate:
         V.validate(loaded)
     return flatten(loaded)
@@ -80,8 +80,12 @@ def queries(tmp_path):
     """Gen3's own query files, and one with a gravity of its own (its AccelerationTwistCoordinate sits
     in the query part beside the model's) and a frame Jacobian."""
     own = [QUERIES / f"{q}.jsonld" for q in ("rnea", "aba", "fpk", "jacobian", "achd")]
+    gravity = gen3_query(tmp_path, "aba", root=WORLD, gravity=(0.0, 0.0, -9.81))
+    # its acceleration's IRI sorts before the model's: the union interleaves the parts' rows
+    first = tmp_path / "aba-first.jsonld"
+    first.write_text(gravity.read_text().replace("urn:kinlog:query:aba:base-acceleration", "https://a.example/acc"))
     return [q for q in own if q.exists()] + [
-        gen3_query(tmp_path, "rnea", root=WORLD, gravity=(0.0, 0.0, -9.81)),
+        gen3_query(tmp_path, "rnea", root=WORLD, gravity=(0.0, 0.0, -9.81)), first,
         gen3_query(tmp_path, "jacobian", root=WORLD, outputs=[("jacobian", WORLD)])]
 
 
@@ -255,3 +259,31 @@ def test_warnings_are_reissued_with_the_model_cached(tmp_path):
             same(cache.facts_for(model + [QUERIES / f"{q}.jsonld"]), union(model + [QUERIES / f"{q}.jsonld"]))
         got.append([str(x.message) for x in w])
     assert got[0] == got[1] and any("zz-extra" in m for m in got[0])
+
+
+RDF_NS = "http://www.w3.org/1999/02/22-rdf-syntax-ns#"
+LINEAR = "https://comp-rob2b.github.io/metamodels/geometry/coordinates#linear-acceleration"
+
+
+def test_a_query_reading_a_model_node_takes_the_union(tmp_path):
+    """The query's gravity is a list whose last node is stated by a model file: alone, the query reads
+    three numbers; in the union, four (an error). The query's flattening read a node of the model, so
+    the union is flattened, and its error is the one reported."""
+    extra = tmp_path / "zz-list.jsonld"
+    extra.write_text(json.dumps({"@id": "https://a.example/m", RDF_NS + "first": {"@value": 4.0},
+                                 RDF_NS + "rest": {"@id": RDF_NS + "nil"}}))
+    model = GEN3 + [extra]
+    q = json.loads(gen3_query(tmp_path, "aba", root=WORLD, gravity=(0.0, 0.0, -9.81)).read_text())
+    acc = q["@graph"][1]
+    acc[LINEAR] = {"@id": "https://a.example/l1"}
+    q["@graph"] += [{"@id": f"https://a.example/l{i}", RDF_NS + "first": {"@value": float(i)},
+                     RDF_NS + "rest": {"@id": f"https://a.example/l{i + 1}" if i < 3 else "https://a.example/m"}}
+                    for i in (1, 2, 3)]
+    bad = tmp_path / "list-query.jsonld"
+    bad.write_text(json.dumps(q))
+    expected = union_error(model + [bad], validate=False)
+    assert "has 4" in expected
+    cache.facts_for(model + [QUERIES / "rnea.jsonld"], validate_models=False)    # the model is cached
+    with pytest.raises(ModelError) as split:
+        cache.facts_for(model + [bad], validate_models=False)
+    assert str(split.value) == expected
