@@ -287,3 +287,31 @@ def test_a_query_reading_a_model_node_takes_the_union(tmp_path):
     with pytest.raises(ModelError) as split:
         cache.facts_for(model + [bad], validate_models=False)
     assert str(split.value) == expected
+
+
+def test_a_model_reading_a_query_node_takes_the_union(tmp_path):
+    """A model list ends in a node no model file states (three numbers, alone); a query that states
+    that node makes it four in the union (an error). The model's flattening read it, so the union is
+    flattened, and its error is the one reported."""
+    coords = "https://comp-rob2b.github.io/metamodels/geometry/coordinates#"
+    extra = tmp_path / "zz-acc.jsonld"
+    extra.write_text(json.dumps({"@graph": [
+        {"@id": "https://a.example/acc", "@type": coords + "AccelerationTwistCoordinate",
+         coords + "as-seen-by": {"@id": WORLD}, coords + "angular-acceleration": {"@list": [0.0, 0.0, 0.0]},
+         LINEAR: {"@id": "https://a.example/a1"}}] + [
+        {"@id": f"https://a.example/a{i}", RDF_NS + "first": {"@value": float(i)},
+         RDF_NS + "rest": {"@id": f"https://a.example/a{i + 1}" if i < 3 else "https://a.example/x"}}
+        for i in (1, 2, 3)]}))
+    model = GEN3 + [extra]
+    q = json.loads(gen3_query(tmp_path, "aba", root=WORLD, gravity=(0.0, 0.0, -9.81)).read_text())
+    q["@graph"].append({"@id": "https://a.example/x", RDF_NS + "first": {"@value": 4.0},
+                        RDF_NS + "rest": {"@id": RDF_NS + "nil"}})
+    bad = tmp_path / "x-query.jsonld"
+    bad.write_text(json.dumps(q))
+    expected = union_error(model + [bad], validate=False)
+    assert "has 4" in expected
+    good = cache.facts_for(model + [QUERIES / "rnea.jsonld"], validate_models=False)   # the model is cached
+    same(good, union(model + [QUERIES / "rnea.jsonld"], validate=False))
+    with pytest.raises(ModelError) as split:
+        cache.facts_for(model + [bad], validate_models=False)
+    assert str(split.value) == expected
