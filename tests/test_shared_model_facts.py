@@ -315,3 +315,20 @@ def test_a_model_reading_a_query_node_takes_the_union(tmp_path):
     with pytest.raises(ModelError) as split:
         cache.facts_for(model + [bad], validate_models=False)
     assert str(split.value) == expected
+
+
+def test_generated_files_are_the_unions(monkeypatch):
+    """Gen3's RNEA and ABA, each synthesized over the other's cached model, generate byte for byte what
+    they generate from the union's facts."""
+    from kinlog import pipeline
+    expected = {}
+    with monkeypatch.context() as m:
+        m.setattr(pipeline, "facts_for", lambda paths, cmap=None, validate_models=True: union(paths, validate_models))
+        for q in ("rnea", "aba"):
+            expected[q] = pipeline.synthesize(GEN3, QUERIES / f"{q}.jsonld").files
+    for first, second in (("aba", "rnea"), ("rnea", "aba")):
+        cache.facts_for(GEN3 + [QUERIES / f"{first}.jsonld"])
+        got = pipeline.synthesize(GEN3, QUERIES / f"{second}.jsonld").files
+        assert set(got) == set(expected[second]) and "ir.json" in got
+        for name, text in got.items():
+            assert text == expected[second][name], name
