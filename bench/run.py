@@ -359,16 +359,15 @@ def build_case(case):
     d, fn = case["dir"], case["fn"]
     inc = ROOT / "dyn2b" / "include"
     run(["make", "-s", "-C", ROOT, "-f", "dyn2b/dyn2b.mk", "dyn2b"])
-    objs = []                # the solver's sources: <fn>.c and, for a long schedule, its part files
-    for src in [d / "gen" / f"{fn}.c", *sorted((d / "gen").glob(f"{fn}_parts*.c"))]:
-        objs.append(d / f"{src.stem}.o")
-        run([CC, "-std=c99", OPT, "-Wall", "-Wextra", "-fPIC", f"-I{inc}", f"-I{d / 'gen'}", "-c", src, "-o", objs[-1]])
+    obj = d / f"{fn}.o"
+    run([CC, "-std=c99", OPT, "-Wall", "-Wextra", "-fPIC", f"-I{inc}", f"-I{d / 'gen'}", "-c", d / "gen" / f"{fn}.c",
+         "-o", obj])
     drv = d / "driver.o"
     run([CXX, "-std=c++17", OPT, f"-I{BENCH}", f"-I{d / 'gen'}", "-include", d / "case.h", "-c",
          BENCH / "driver.cpp", "-o", drv])
     for mode in ("lib", "hdr"):
         exe = d / f"bench_{mode}"
-        run([CXX, drv, *objs, pin_side_object(case["kind"], mode), "-o", exe, *cxx_libs()])
+        run([CXX, drv, obj, pin_side_object(case["kind"], mode), "-o", exe, *cxx_libs()])
         case[f"exe_{mode}"] = exe
     # does the "lib" binary really call the wheel's instantiation?  (undefined symbol -> libpinocchio_default)
     und = run(["nm", "-C", "-u", case["exe_lib"]]).stdout

@@ -9,7 +9,6 @@ import os
 import re
 import subprocess
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from kinlog.base.errors import BuildError
@@ -83,22 +82,17 @@ def _link_inputs(sources):
     return [str(s) for s in needed if s.resolve() not in given], (BLAS_LDLIBS if needed else []) + ["-lm"]
 
 
-def compile_solver(c_files, out_so, demo_c, out_exe, extra_flags=()):
-    """The solver's shared library and its demo program from one compile of the solver: its objects
-    are linked into both (the demo stands alone, with no run-time path to the library). Compiling the
-    solver twice was half the C time of a synthesis. c_files: the solver's sources (one, or for a
-    long schedule its main file and part files, codegen/lower.py parts), compiled in parallel."""
-    c_files = [Path(c_files)] if isinstance(c_files, (str, Path)) else [Path(c) for c in c_files]
-    srcs, libs = _link_inputs(c_files)
-    inc = [f"-I{DYN2B_INC}", f"-I{c_files[0].parent}"]
+def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
+    """The solver's shared library and its demo program from one compile of the solver: the object is
+    linked into both (the demo stands alone, with no run-time path to the library). Compiling the
+    solver twice was half the C time of a synthesis."""
+    srcs, libs = _link_inputs([c_file])
+    inc = [f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}"]
     with tempfile.TemporaryDirectory(dir=Path(out_so).parent) as tmp:
-        objs = [Path(tmp) / (c.stem + ".o") for c in c_files]
-        cmds = [[CC, *CFLAGS, *extra_flags, *inc, "-c", str(c), "-o", str(o)] for c, o in zip(c_files, objs)]
-        with ThreadPoolExecutor(max_workers=min(len(cmds), os.cpu_count() or 1)) as pool:
-            list(pool.map(_run, cmds))
-        objs = list(map(str, objs))
-        _run([CC, *CFLAGS, *extra_flags, "-shared", *inc, *objs, *srcs, "-o", str(out_so), *libs])
-        _run([CC, *CFLAGS, *extra_flags, *inc, str(demo_c), *objs, *srcs, "-o", str(out_exe), *libs])
+        obj = Path(tmp) / (Path(c_file).stem + ".o")
+        _run([CC, *CFLAGS, *extra_flags, *inc, "-c", str(c_file), "-o", str(obj)])
+        _run([CC, *CFLAGS, *extra_flags, "-shared", *inc, str(obj), *srcs, "-o", str(out_so), *libs])
+        _run([CC, *CFLAGS, *extra_flags, *inc, str(demo_c), str(obj), *srcs, "-o", str(out_exe), *libs])
     return Path(out_so), Path(out_exe)
 
 

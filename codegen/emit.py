@@ -7,7 +7,7 @@ import jinja2
 
 from kinlog.base.paths import TEMPLATES
 from kinlog.codegen.build import headers_for
-from kinlog.codegen.lower import interface, lower, parts, split
+from kinlog.codegen.lower import interface, lower, split, tabulate
 
 # the operator templates, by the module name a lowered step gives (step["module"])
 _MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2", "deriv": "derivatives.c.j2"}
@@ -75,7 +75,7 @@ def _step_code(step):
 
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = parts(split(lower(ir), _step_code), _step_code)
+    ctx = tabulate(split(lower(ir), _step_code), _step_code)
     ctx["dyn2b_headers"] = dyn2b_headers(ctx)
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
@@ -83,18 +83,9 @@ def render(ir):
         f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
         f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
     }
-    if ctx["parts"]:                    # a long schedule: its parts in files of their own (lower.parts)
-        files[f"{fn}_parts.h"] = _ENV.get_template("solver_parts.h.j2").render(**ctx)
-        for f in ctx["part_files"]:
-            files[f["name"]] = _ENV.get_template("solver_part.c.j2").render(**ctx, file=f)
     files[f"{fn}_demo.c"] = _ENV.get_template(f"demo{kind}.c.j2").render(**ctx)
     files["interface.json"] = stable_json(interface(ctx))
     return files
-
-
-def solver_sources(files, fn):
-    """The solver's C sources among rendered files: <fn>.c, then its part files (none for most)."""
-    return [f"{fn}.c"] + [k for k in files if k.startswith(f"{fn}_parts") and k.endswith(".c")]
 
 
 def render_package(ctx):

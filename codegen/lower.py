@@ -582,7 +582,7 @@ def split(ctx, code):
     """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
     <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
     the first writes and the second reads. Without a split ctx["split"] is None. code(step): the C text
-    of the step's statements, from which each function's locals and unused inputs are read (as parts
+    of the step's statements, from which each function's locals and unused inputs are read (as tabulate
     does)."""
     ir = ctx["ir"]
     stage = {n: c.get("stage") for n, c in ir["closures"].items()}
@@ -611,68 +611,123 @@ def split(ctx, code):
     return ctx
 
 
-# A schedule longer than PART_ABOVE closures is emitted as functions of at most PART_STEPS closures
-# each. Why: gcc's time on one straight-line function grows faster than its length (a 1000-joint
-# tree's RNEA in one function: minutes at -O2; in parts 18 s; a 100-joint ABA: 60 s -> 15 s, loaded
-# machine), while a sequence of bounded functions compiles in time linear in the model. The parted
-# code costs ~1-2 % more instructions (Talos's free-flyer RNEA and ABA forced into parts, callgrind).
-# Below the limit (every case of the bench: Talos's RNEA and ABA have ~270 closures) the solver stays
-# one function, byte for byte as before.
-PART_ABOVE = 512
-PART_STEPS = 128
-FILE_PARTS = 4          # parts per source file: the files compile in parallel (codegen/build.py)
+# A schedule longer than TABLE_ABOVE closures is emitted as a table that one loop runs: each row is a
+# closure of the IR, in schedule order, naming the case of a switch that computes it and its operands'
+# offsets. Closures of the same operator and joint variant differ only in their operands, so the
+# switch has one case per distinct statement text (55 for a 1000-joint ABA of 6000 closures) and the
+# compiler's time no longer grows with the model. Measured on a 1000-joint ABA: compile_solver 39 s
+# wall as straight-line functions of 128 closures compiled in parallel, 4.1 s as a table; 0.7 % more
+# instructions per call (callgrind), wall time within this machine's noise (the straight-line code,
+# 1.5 MB, does not fit the caches either). Below the limit (every bench case: Talos's RNEA and ABA
+# have ~270 closures) a solver stays one straight-line function, byte for byte as before.
+TABLE_ABOVE = 512
+ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enumeration
+
+# C tokens of a rendered step: comments, identifiers, numbers, `->`, anything else one character
+_TOKEN = re.compile(r"/\*.*?\*/|\s+|[A-Za-z_]\w*|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?|->|.", re.S)
+_FLOAT = re.compile(r"(?:\d+\.\d*|\.\d+|\d+[eE])")
+_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_"}      # the table loop's own variables (solver.c.j2)
 
 
-def parts(ctx, code):
-    """ctx["parts"]: for a long unsplit schedule, its functions in order, each with its closures, the
-    locals only it uses (declared inside it) and the workspace members it shares with other parts
-    (a struct on the solver's stack: still no heap, no recursion); None otherwise. code(step): the C
-    text of the step's statements (codegen/emit.py renders them; a lowered step also carries arguments
-    its macro does not print, so what a part uses is read from its text)."""
+def _operands(text, variables, constants, arrays):
+    """(the statement text with its operands as slots a_[0], a_[1], ..., the operands): a workspace
+    variable becomes (w_ + a_[i]), a constant (k_ + a_[i]), a floating literal k_[a_[i]] (its value
+    pooled in k_), the integer index of an input array, cos/sin array or output member a_[i]. Comments
+    go (the table's rows name their closures)."""
+    toks = [t for t in _TOKEN.findall(text) if not t.startswith("/*")]
+    out, slots, i = [], [], 0
+    while i < len(toks):
+        t = toks[i]
+        field = i > 0 and toks[i - 1] in ("->", ".")
+        indexed = i + 3 < len(toks) and toks[i + 1] == "[" and toks[i + 2].isdigit() and toks[i + 3] == "]"
+        if not field and t in variables:
+            out.append(f"(w_ + a_[{len(slots)}])")
+            slots.append(("w", t))
+        elif not field and t in constants:
+            out.append(f"(k_ + a_[{len(slots)}])")
+            slots.append(("k", t))
+        elif _FLOAT.match(t) and not (i > 0 and toks[i - 1] == "["):
+            out.append(f"k_[a_[{len(slots)}]]")
+            slots.append(("literal", t))
+        elif (field or t in arrays) and indexed:
+            out += [t, f"[a_[{len(slots)}]]"]
+            slots.append(("index", toks[i + 2]))
+            i += 4
+            continue
+        else:
+            out.append(t)
+        i += 1
+    return "".join(out), slots
+
+
+def tabulate(ctx, code):
+    """ctx["table"]: for a long unsplit schedule, the table its one loop runs; None otherwise.
+    code(step): the C text of the step's statements (codegen/emit.py renders them; a lowered step also
+    carries arguments its macro does not print, so what a closure reads is taken from its text).
+
+    - w_: every variable of the schedule, at fixed offsets (an enum names each offset), on the
+      solver's stack as before; k_: the constants and the literals the statements print, static.
+    - cases: one per distinct statement text with its operands as slots, in order of first use.
+    - rows: one per closure, in schedule order: its case, then its operands' offsets or indices."""
     steps = ctx["steps"]
-    if ctx.get("split") or len(steps) <= PART_ABOVE:
-        ctx["parts"] = None
+    if ctx.get("split") or len(steps) <= TABLE_ABOVE:
+        ctx["table"] = None
         return ctx
-    steps = [dict(s, index=i, code=code(s)) for i, s in enumerate(steps)]
-    chunks = [steps[i:i + PART_STEPS] for i in range(0, len(steps), PART_STEPS)]
-    used = [set(_IDENT.findall("".join(s["code"] for s in chunk))) for chunk in chunks]
-    local = list(ctx["locals"])
-    trig = []
-    if ctx["trig_n"]:
-        # cos/sin of the angles in the first part, read on by the others; one loop over q (the angles of
-        # other joints too: unused, harmless) instead of a call per pair: each inlined call is ~2 ms of
-        # gcc -O2, half the compile time of a large solver
-        trig = [f"dyn2b_sincos_n({ctx['trig_n']}, q, sq_, cq_)"]
-        local += [{"name": "cq_", "size": ctx["trig_n"]}, {"name": "sq_", "size": ctx["trig_n"]}]
-        used[0] |= {"q", "cq_", "sq_"}
-    order = {v["name"]: i for i, v in enumerate(local)}      # declared in this (sorted) order
-    count = {}
-    for u in used:
-        for n in u & order.keys():
-            count[n] = count.get(n, 0) + 1
-    shared = [v for v in local if count.get(v["name"], 0) > 1]
-    parts = []
-    for k, (chunk, u) in enumerate(zip(chunks, used)):
-        variables = [local[i] for i in sorted(order[n] for n in u & order.keys())]     # the part's own
-        mine = [v for v in variables if count[v["name"]] > 1]
-        parts.append({
-            "fn": f"{ctx['fn']}_part{k}",
-            "steps": chunk,
-            "locals": [v for v in variables if count[v["name"]] == 1],
-            "shared": mine, "trig_calls": trig if k == 0 else [],
-            # what the part's statements never name, cast to void (-Wunused-parameter)
-            "unused": [i["name"] for i in ctx["inputs"] if i["name"] not in u]
-                      + (["out"] if "out" not in u else []) + ([] if mine else ["ws"])})
-    files = []
-    for j in range(0, len(parts), FILE_PARTS):
-        group, names = parts[j:j + FILE_PARTS], set().union(*used[j:j + FILE_PARTS])
-        files.append({"name": f"{ctx['fn']}_parts{j // FILE_PARTS}.c", "parts": group,
-                      "first": group[0]["steps"][0]["index"], "last": group[-1]["steps"][-1]["index"],
-                      "constants": [k for k in ctx["constants"] if k["name"] in names]})
-    ctx.update(parts=parts, part_files=files, part_steps=PART_STEPS, parts_guard=ctx["fn"].upper() + "_PARTS_H",
-               workspace=shared or [{"name": "none_", "size": 1}],      # C99 has no empty struct
-               constants=[])            # each part file has the constants it reads; the main file none
+    variables = {v["name"]: v for v in ctx["locals"]}
+    constants = {c["name"]: c for c in ctx["constants"]}
+    arrays = {i["name"] for i in ctx["inputs"]} | ({"cq_", "sq_"} if ctx["trig_n"] else set())
+    cases, rows, used_w, used_k, literals, cells = {}, [], {}, {}, {}, 0
+    for index, step in enumerate(steps):
+        source = code(step)
+        assert not _LOOP_NAMES & set(_IDENT.findall(source)), f"{step['name']} names the table loop's own variables"
+        text, slots = _operands(source, variables, constants, arrays)
+        case = cases.setdefault(text, {"id": len(cases), "code": text, "slots": len(slots), "count": 0,
+                                       "operator": step["operator"]})
+        case["count"] += 1
+        cells += 1 + len(slots)
+        for kind, name in slots:
+            if kind == "w":
+                used_w[name] = variables[name]
+            elif kind == "k":
+                used_k[name] = constants[name]
+            elif kind == "literal":
+                literals.setdefault(name, f"K_literal{len(literals)}")
+        rows.append({"index": index, "name": step["name"],
+                     "cells": ", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
+                                                             for kind, n in slots])})
+    names = set(variables) | set(constants) | {i["name"] for i in ctx["inputs"]}
+    assert not names & set(literals.values()), "a literal's name is taken"
+    w, off = [], 0
+    for v in sorted(used_w.values(), key=lambda v: v["name"]):
+        w.append({"name": v["name"], "offset": off, "size": v["size"]})
+        off += v["size"]
+    k, koff = [], 0
+    for c in sorted(used_k.values(), key=lambda c: c["name"]):
+        k.append({"name": c["name"], "offset": koff, "size": c["size"], "init": c["init"], "doc": c["quantity"]})
+        koff += c["size"]
+    for text, name in literals.items():
+        k.append({"name": name, "offset": koff, "size": 1, "init": text, "doc": "literal"})
+        koff += 1
+    if not k:                           # C has no empty array
+        k.append({"name": "K_none_", "offset": 0, "size": 1, "init": "0.0", "doc": "no constants"})
+    used = set(_IDENT.findall("".join(cases)))
+    unused = [i["name"] for i in ctx["inputs"] if i["name"] not in used and not (i["name"] == "q" and ctx["trig_n"])]
+    ctx["table"] = {
+        "stack_kib": -(-8 * (max(off, 1) + 2 * ctx["trig_n"]) // 1024),
+        "w_size": max(off, 1), "k_size": k[-1]["offset"] + k[-1]["size"],
+        "w_enums": [w[j:j + ENUM_CHUNK] for j in range(0, len(w), ENUM_CHUNK)],
+        "k_enums": [k[j:j + ENUM_CHUNK] for j in range(0, len(k), ENUM_CHUNK)],
+        "k": k, "cases": [dict(c, code=_indent(c["code"], 8)) for c in cases.values()], "rows": rows,
+        "cells": cells,
+        "unused": unused + ([] if "out" in used else ["out"]) + ([] if "k_" in used else ["k_"]),
+        "trig_calls": [f"dyn2b_sincos_n({ctx['trig_n']}, q, sq_, cq_)"] if ctx["trig_n"] else [],
+    }
+    ctx["constants"] = []               # in k
     return ctx
+
+
+def _indent(text, n):
+    return "".join((" " * n + line if line.strip() else line) for line in text.splitlines(True))
 
 
 _IDENT = re.compile(r"[A-Za-z_]\w*")

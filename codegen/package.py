@@ -9,7 +9,7 @@ from pathlib import Path
 
 from kinlog.base.paths import DYN2B_INCLUDE
 from kinlog.codegen.build import header_closure, sources_for
-from kinlog.codegen.emit import render_package, solver_sources
+from kinlog.codegen.emit import render_package
 
 VERSION = "0.2.0"
 _DYN2B_INCLUDE = re.compile(r"^#include\s+<dyn2b/([\w.]+)>", re.M)
@@ -19,18 +19,16 @@ _QUOTED_DYN2B = re.compile(r'^#include\s+"dyn2b/([\w.]+)"', re.M)
 def package_files(ir, files):
     """{relative path: text} of the build files, and [(relative path, source file)] to copy."""
     fn = ir["function"]
-    own = solver_sources(files, fn)
-    texts = [files[f] for f in own]
-    sources = sources_for(texts)
-    included = [h for t in texts for h in _DYN2B_INCLUDE.findall(t)] \
-        + [h for s in sources for h in _QUOTED_DYN2B.findall(s.read_text())]
+    source = files[f"{fn}.c"]
+    sources = sources_for([source])
+    included = _DYN2B_INCLUDE.findall(source) + [h for s in sources for h in _QUOTED_DYN2B.findall(s.read_text())]
     headers = header_closure(included)
     copies = [(f"dyn2b/include/dyn2b/{h}", DYN2B_INCLUDE / "dyn2b" / h) for h in headers]
     copies += [(f"dyn2b/src/{s.name}", s) for s in sources]
     blas = bool(sources)
     ctx = {
         "fn": fn, "robot": ir["robot"], "query": ir["query"], "solver": ir["solver"], "version": VERSION,
-        "sources": own + [f"dyn2b/src/{s.name}" for s in sources],
+        "sources": [f"{fn}.c"] + [f"dyn2b/src/{s.name}" for s in sources],
         "find_dependencies": ["find_package(LAPACK REQUIRED)", "find_library(M_LIBRARY m)"] if blas
         else ["find_library(M_LIBRARY m)"],
         "config_dependencies": ["find_dependency(LAPACK)"] if blas else [],

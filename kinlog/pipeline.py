@@ -373,8 +373,7 @@ def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
             write_proofs(syn, tmp / "proofs")
         fn = syn.ir["function"]
         if compile_lib:
-            build.compile_solver([tmp / f for f in emit.solver_sources(syn.files, fn)], tmp / f"lib{fn}.so",
-                                 tmp / f"{fn}_demo.c", tmp / f"{fn}_demo")
+            build.compile_solver(tmp / f"{fn}.c", tmp / f"lib{fn}.so", tmp / f"{fn}_demo.c", tmp / f"{fn}_demo")
         atomic.publish_dir(tmp, out_dir)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -1,9 +1,9 @@
-"""A solver whose schedule is longer than codegen/lower.py's PART_ABOVE is emitted as a sequence of
-bounded functions sharing a workspace, in source files of their own (issue 18: "any model size
-compiles"; one straight-line function of 10^4 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with
-RNEA and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base,
-and the C is checked to be parted as intended (no function over PART_STEPS closures, each part's
-statements numbered in schedule order)."""
+"""A solver whose schedule is longer than codegen/lower.py's TABLE_ABOVE is emitted as a table of its
+closures that one loop runs (issue 18: "any model size compiles"; one straight-line function of 10^4
+statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with RNEA
+and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base, and
+the C is checked to be tabulated as intended (a row per closure, in schedule order; a switch case per
+distinct statement, a number that does not grow with the model)."""
 import os
 import re
 import shutil
@@ -17,7 +17,7 @@ import pytest
 
 import kinlog
 from conftest import ROOT, assert_close, rng
-from kinlog.codegen.lower import PART_ABOVE, PART_STEPS
+from kinlog.codegen.lower import TABLE_ABOVE
 from test_floating_base import Layout, random_state
 
 N = 100
@@ -37,31 +37,24 @@ def _solver(urdf, query, floating):
         return kinlog.synthesize(urdf, query=query, floating_base=floating, validate=False)
 
 
-def _parts(solver):
-    """{part function name: the closure numbers its comments give}, in the order of the C file."""
-    files = sorted(solver.directory.glob(f"{solver.name}_parts*.c"), key=lambda f: int(f.stem.rsplit("parts", 1)[1]))
-    text = "".join(f.read_text() for f in files)
-    out, current = {}, None
-    for line in text.splitlines():
-        m = re.match(rf"void ({solver.name}_part\d+)\(", line)
-        if m:
-            current = out.setdefault(m.group(1), [])
-        m = re.match(r"    /\* (\d+): ", line)
-        if m and current is not None:
-            current.append(int(m.group(1)))
-    return out
+def _table(solver):
+    """(the closure number and name of each row of <fn>_rows, the number of cases of the switch)."""
+    text = (solver.directory / f"{solver.name}.c").read_text()
+    rows = [(int(m.group(1)), m.group(2)) for m in re.finditer(r"^    [-\w, ]+, /\* (\d+): (\w+) \*/$", text, re.M)]
+    cases = re.findall(r"^        case \d+: /\* ", text, re.M)
+    return rows, len(cases)
 
 
 @pytest.mark.parametrize("query", ["rnea", "aba"])
 @pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
-def test_parted_solver_against_pinocchio(tree, query, floating):
+def test_tabulated_solver_against_pinocchio(tree, query, floating):
     s = _solver(tree, query, floating)
     closures = len(s.ir["schedule"])
-    assert closures > PART_ABOVE, "the tree is too small to test a parted solver"
-    parts = _parts(s)
-    numbers = [k for p in parts.values() for k in p]
-    assert numbers == list(range(closures)), "every closure once, in schedule order"
-    assert len(parts) == -(-closures // PART_STEPS) and max(map(len, parts.values())) <= PART_STEPS
+    assert closures > TABLE_ABOVE, "the tree is too small to test a tabulated solver"
+    rows, cases = _table(s)
+    assert [k for k, _ in rows] == list(range(closures)), "every closure once, in schedule order"
+    assert [n for _, n in rows] == s.ir["schedule"], "each row names its closure"
+    assert cases <= 80, f"{cases} cases: statements that differ in more than their operands"
 
     model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
         else pin.buildModelFromUrdf(str(tree))
@@ -81,23 +74,21 @@ def test_parted_solver_against_pinocchio(tree, query, floating):
             q, qd, qdd, tau = (r.uniform(-a, a, model.nv) for a in (np.pi, 2, 5, 20))
         if query == "rnea":
             assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], from_v(pin.rnea(model, data, to_q(q), to_v(qd), to_v(qdd))),
-                         rtol=1e-9, atol=1e-9, what=f"parted RNEA, state {i}")
+                         rtol=1e-9, atol=1e-9, what=f"tabulated RNEA, state {i}")
         else:
             assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
-                         rtol=1e-9, atol=1e-8, what=f"parted ABA, state {i}")
+                         rtol=1e-9, atol=1e-8, what=f"tabulated ABA, state {i}")
 
 
 @pytest.mark.parametrize("cc", ["gcc", "clang"])
-def test_parted_solver_package_builds_on_its_own(tree, tmp_path, cc):
-    """The solver directory is a C package (codegen/package.py): its CMakeLists lists the part files,
-    it builds with -Werror (no part has an unused argument or variable), and its demo prints what the
-    demo kinlog built prints."""
+def test_tabulated_solver_package_builds_on_its_own(tree, tmp_path, cc):
+    """The solver directory is a C package (codegen/package.py): it builds with -Werror under gcc and
+    clang (no unused argument or variable, the table's enums within C99's limits), and its demo prints
+    what the demo kinlog built prints."""
     if shutil.which(cc) is None or shutil.which("cmake") is None:
         pytest.skip(f"{cc} or cmake not installed (make deps installs them)")
     s = _solver(tree, "rnea", False)
-    parts = sorted(p.name for p in s.directory.glob(f"{s.name}_parts*.c"))
-    assert len(parts) > 1, "several part files"
-    assert all(p in (s.directory / "CMakeLists.txt").read_text() for p in parts)
+    assert _table(s)[1] > 0, "a tabulated solver"
     b, env = tmp_path / "build", dict(os.environ, CC=cc)
     for cmd in (["cmake", "-S", s.directory, "-B", b, "-DCMAKE_C_FLAGS=-std=c99 -pedantic -Wall -Wextra -Werror"],
                 ["cmake", "--build", b, "-j2"]):
