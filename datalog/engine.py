@@ -104,7 +104,10 @@ def rule_files(rules_dir=RULES_DIR):
 
 class Model:
     """The derived relations: pred -> set of argument tuples, converted from clingo's symbols on first
-    use (converting every atom costs ~10 us each; a synthesis reads a few relations of many)."""
+    use (converting every atom costs ~10 us each; a synthesis reads a few relations of many).
+
+    `symbols` is either {pred: [symbols]} read from the model, or a _SignatureReader that reads one
+    predicate's atoms from the grounder when it is first asked for (see run)."""
 
     def __init__(self, symbols, stats):
         self._symbols = symbols          # pred -> [clingo symbol values (_RawReader) or clingo.Symbol]
@@ -134,6 +137,50 @@ class Model:
                 yield pred, args
 
 
+class _SignatureReader:
+    """{pred: [symbol values]} read from the grounder's atom base by signature, on first use.
+
+    Valid when the atom base is the model: a stratified program grounds to facts only, so every
+    symbolic atom is true (run checks that their numbers are equal). Why: reading all atoms of the
+    model and asking each its name was ~1.5 s of a 1000-joint ABA's 410,000 atoms, and a synthesis
+    reads under half of them."""
+
+    def __init__(self, ctl):
+        self._ctl = ctl                  # keeps the grounder, and so its atoms, alive
+        self._atoms = ctl.symbolic_atoms._rep
+        self._signatures = {}
+        for name, arity, positive in ctl.symbolic_atoms.signatures:
+            if positive:
+                self._signatures.setdefault(name, []).append(arity)
+        self._read = {}
+
+    def __iter__(self):
+        return iter(self._signatures)
+
+    def get(self, pred, default=()):
+        if pred not in self._signatures:
+            return default
+        if pred not in self._read:
+            atoms, out = self._atoms, []
+            sig, it, valid, sym = (_ffi.new("clingo_signature_t*"), _ffi.new("clingo_symbolic_atom_iterator_t*"),
+                                   _ffi.new("bool*"), _ffi.new("clingo_symbol_t*"))
+            for arity in self._signatures[pred]:
+                _check(_lib.clingo_signature_create(pred.encode(), arity, True, sig))
+                _check(_lib.clingo_symbolic_atoms_begin(atoms, sig, it))
+                while _check(_lib.clingo_symbolic_atoms_is_valid(atoms, it[0], valid)) and valid[0]:
+                    _check(_lib.clingo_symbolic_atoms_symbol(atoms, it[0], sym))
+                    out.append(sym[0])
+                    _check(_lib.clingo_symbolic_atoms_next(atoms, it[0], it))
+            self._read[pred] = out
+        return self._read[pred]
+
+
+def _check(ok):
+    if not ok:
+        raise KinlogError(f"clingo: {_ffi.string(_lib.clingo_error_message()).decode()}")
+    return True
+
+
 def run(facts_text, rules_dir=RULES_DIR, files=None):
     """Ground and solve the rules with the facts; return the unique model."""
     t0 = time.perf_counter()
@@ -147,20 +194,27 @@ def run(facts_text, rules_dir=RULES_DIR, files=None):
     except RuntimeError as e:
         raise KinlogError(f"rules failed to ground: {e}") from None
     t1 = time.perf_counter()
-    symbols = {}
+    symbols = None
     models = 0
     with ctl.solve(yield_=True) as handle:
         for m in handle:
             models += 1
             if _lib is not None:
-                raw = _RawReader()
+                size = _ffi.new("size_t*")
+                _check(_lib.clingo_model_symbols_size(m._rep, _lib.clingo_show_type_atoms, size))
+                atoms = size[0]
+                if atoms == len(ctl.symbolic_atoms):        # every grounded atom is true: read by signature
+                    symbols = _SignatureReader(ctl)
+                    continue
+                raw, symbols = _RawReader(), {}
                 for sym in m.symbols(atoms=True):
                     rep = sym._rep
                     symbols.setdefault(raw.name(rep), []).append(rep)
             else:
+                symbols = {}
                 for sym in m.symbols(atoms=True):
                     symbols.setdefault(sym.name, []).append(sym)
+                atoms = sum(len(v) for v in symbols.values())
     if models != 1:
         raise KinlogError(f"rules have {models} models; a stratified program has exactly one")
-    return Model(symbols, {"ground_s": t1 - t0, "solve_s": time.perf_counter() - t1,
-                           "atoms": sum(len(v) for v in symbols.values())})
+    return Model(symbols, {"ground_s": t1 - t0, "solve_s": time.perf_counter() - t1, "atoms": atoms})
