@@ -17,6 +17,10 @@ from kinlog.base.paths import DYN2B, DYN2B_INCLUDE
 DYN2B_INC = DYN2B_INCLUDE
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
+# gcc only: its strlen pass has nothing to do in a solver (no strings: the same machine code for every
+# Gen3 solver) but folds loads from a long solver's constant table (lower.py tabulate): 40 % of a
+# 1000-joint ABA's compile and 360 MB of the compiler's memory.
+GCC_FLAGS = ["-fno-optimize-strlen"]
 BLAS_LDLIBS = ["-llapack", "-lblas"]
 
 _DEFINED = re.compile(r"^(?:DYN2B_(?:INLINE|OUTLINE)\s+|static\s+inline\s+)?(?:const\s+)?(?:void|int|double)\s*\*?\s*(dyn2b_\w+)\s*\(", re.M)
@@ -68,6 +72,15 @@ def sources_for(c_texts):
     return [DYN2B / "src" / s for s, defined in sources.items() if called & set(defined)]
 
 
+@functools.lru_cache(maxsize=None)
+def _cflags(cc):
+    try:
+        version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
+    except OSError:
+        version = ""
+    return CFLAGS + (GCC_FLAGS if "Free Software Foundation" in version and "clang" not in version else [])
+
+
 def _run(cmd, cwd=None):
     r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
     if r.returncode != 0:
@@ -90,14 +103,15 @@ def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
     inc = [f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}"]
     with tempfile.TemporaryDirectory(dir=Path(out_so).parent) as tmp:
         obj = Path(tmp) / (Path(c_file).stem + ".o")
-        _run([CC, *CFLAGS, *extra_flags, *inc, "-c", str(c_file), "-o", str(obj)])
-        _run([CC, *CFLAGS, *extra_flags, "-shared", *inc, str(obj), *srcs, "-o", str(out_so), *libs])
-        _run([CC, *CFLAGS, *extra_flags, *inc, str(demo_c), str(obj), *srcs, "-o", str(out_exe), *libs])
+        flags = [*_cflags(CC), *extra_flags]
+        _run([CC, *flags, *inc, "-c", str(c_file), "-o", str(obj)])
+        _run([CC, *flags, "-shared", *inc, str(obj), *srcs, "-o", str(out_so), *libs])
+        _run([CC, *flags, *inc, str(demo_c), str(obj), *srcs, "-o", str(out_exe), *libs])
     return Path(out_so), Path(out_exe)
 
 
 def compile_program(sources, out_exe, extra_flags=()):
     srcs, libs = _link_inputs(sources)
-    _run([CC, *CFLAGS, *extra_flags, f"-I{DYN2B_INC}", *[f"-I{Path(s).parent}" for s in sources],
+    _run([CC, *_cflags(CC), *extra_flags, f"-I{DYN2B_INC}", *[f"-I{Path(s).parent}" for s in sources],
           *map(str, sources), *srcs, "-o", str(out_exe), *libs])
     return Path(out_exe)
