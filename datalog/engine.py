@@ -120,8 +120,8 @@ class Model:
         if pred not in self._relations:
             syms = self._symbols.get(pred, ())
             if _lib is not None:
-                raw = self._raw
-                self._relations[pred] = {tuple(raw.value(a) for a in raw.arguments(sym)) for sym in syms}
+                value, arguments = self._raw.value, self._raw.arguments
+                self._relations[pred] = {tuple(map(value, arguments(sym))) for sym in syms}
             else:
                 memo = self._memo
                 self._relations[pred] = {tuple(to_py(a, memo) for a in sym.arguments) for sym in syms}
