@@ -623,8 +623,10 @@ def split(ctx, code):
 TABLE_ABOVE = 512
 ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enumeration
 
-# C tokens of a rendered step: comments, identifiers, numbers, `->`, anything else one character
-_TOKEN = re.compile(r"/\*.*?\*/|\s+|[A-Za-z_]\w*|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?|->|.", re.S)
+# In a rendered step: a comment, an identifier (with the `->` or `.` before a member, and an integer
+# index after it), or a number
+_OPERAND = re.compile(r"/\*.*?\*/|(?P<field>->|\.)?(?P<name>[A-Za-z_]\w*)(?:\[(?P<index>\d+)\])?"
+                      r"|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?", re.S)
 _FLOAT = re.compile(r"(?:\d+\.\d*|\.\d+|\d+[eE])")
 _LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_"}      # the table loop's own variables (solver.c.j2)
 
@@ -634,30 +636,32 @@ def _operands(text, variables, constants, arrays):
     variable becomes (w_ + a_[i]), a constant (k_ + a_[i]), a floating literal k_[a_[i]] (its value
     pooled in k_), the integer index of an input array, cos/sin array or output member a_[i]. Comments
     go (the table's rows name their closures)."""
-    toks = [t for t in _TOKEN.findall(text) if not t.startswith("/*")]
-    out, slots, i = [], [], 0
-    while i < len(toks):
-        t = toks[i]
-        field = i > 0 and toks[i - 1] in ("->", ".")
-        indexed = i + 3 < len(toks) and toks[i + 1] == "[" and toks[i + 2].isdigit() and toks[i + 3] == "]"
-        if not field and t in variables:
-            out.append(f"(w_ + a_[{len(slots)}])")
-            slots.append(("w", t))
-        elif not field and t in constants:
-            out.append(f"(k_ + a_[{len(slots)}])")
-            slots.append(("k", t))
-        elif _FLOAT.match(t) and not (i > 0 and toks[i - 1] == "["):
-            out.append(f"k_[a_[{len(slots)}]]")
-            slots.append(("literal", t))
-        elif (field or t in arrays) and indexed:
-            out += [t, f"[a_[{len(slots)}]]"]
-            slots.append(("index", toks[i + 2]))
-            i += 4
-            continue
-        else:
-            out.append(t)
-        i += 1
-    return "".join(out), slots
+    slots = []
+
+    def slot(m):
+        name = m.group("name")
+        if name is None:
+            t = m.group(0)
+            if t.startswith("/*"):
+                return ""
+            if _FLOAT.match(t):
+                slots.append(("literal", t))
+                return f"k_[a_[{len(slots) - 1}]]"
+            return t
+        field, index = m.group("field"), m.group("index")
+        rest = "" if index is None else f"[{index}]"
+        if field is None and name in variables:
+            slots.append(("w", name))
+            return f"(w_ + a_[{len(slots) - 1}]){rest}"
+        if field is None and name in constants:
+            slots.append(("k", name))
+            return f"(k_ + a_[{len(slots) - 1}]){rest}"
+        if index is not None and (field is not None or name in arrays):
+            slots.append(("index", index))
+            return f"{field or ''}{name}[a_[{len(slots) - 1}]]"
+        return m.group(0)
+
+    return _OPERAND.sub(slot, text), slots
 
 
 def tabulate(ctx, code):
