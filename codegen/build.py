@@ -9,7 +9,6 @@ import os
 import re
 import subprocess
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from kinlog.base.errors import BuildError
@@ -18,6 +17,10 @@ from kinlog.base.paths import DYN2B, DYN2B_INCLUDE
 DYN2B_INC = DYN2B_INCLUDE
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
+# gcc only: its strlen pass has nothing to do in a solver (no strings: the same machine code for every
+# Gen3 solver) but folds loads from a long solver's constant table (lower.py tabulate): 40 % of a
+# 1000-joint ABA's compile and 360 MB of the compiler's memory.
+GCC_FLAGS = ["-fno-optimize-strlen"]
 BLAS_LDLIBS = ["-llapack", "-lblas"]
 
 _DEFINED = re.compile(r"^(?:DYN2B_(?:INLINE|OUTLINE)\s+|static\s+inline\s+)?(?:const\s+)?(?:void|int|double)\s*\*?\s*(dyn2b_\w+)\s*\(", re.M)
@@ -69,6 +72,15 @@ def sources_for(c_texts):
     return [DYN2B / "src" / s for s, defined in sources.items() if called & set(defined)]
 
 
+@functools.lru_cache(maxsize=None)
+def _cflags(cc):
+    try:
+        version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
+    except OSError:
+        version = ""
+    return CFLAGS + (GCC_FLAGS if "Free Software Foundation" in version and "clang" not in version else [])
+
+
 def _run(cmd, cwd=None):
     r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
     if r.returncode != 0:
@@ -83,27 +95,23 @@ def _link_inputs(sources):
     return [str(s) for s in needed if s.resolve() not in given], (BLAS_LDLIBS if needed else []) + ["-lm"]
 
 
-def compile_solver(c_files, out_so, demo_c, out_exe, extra_flags=()):
-    """The solver's shared library and its demo program from one compile of the solver: its objects
-    are linked into both (the demo stands alone, with no run-time path to the library). Compiling the
-    solver twice was half the C time of a synthesis. c_files: the solver's sources (one, or for a
-    long schedule its main file and part files, codegen/lower.py parts), compiled in parallel."""
-    c_files = [Path(c_files)] if isinstance(c_files, (str, Path)) else [Path(c) for c in c_files]
-    srcs, libs = _link_inputs(c_files)
-    inc = [f"-I{DYN2B_INC}", f"-I{c_files[0].parent}"]
+def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
+    """The solver's shared library and its demo program from one compile of the solver: the object is
+    linked into both (the demo stands alone, with no run-time path to the library). Compiling the
+    solver twice was half the C time of a synthesis."""
+    srcs, libs = _link_inputs([c_file])
+    inc = [f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}"]
     with tempfile.TemporaryDirectory(dir=Path(out_so).parent) as tmp:
-        objs = [Path(tmp) / (c.stem + ".o") for c in c_files]
-        cmds = [[CC, *CFLAGS, *extra_flags, *inc, "-c", str(c), "-o", str(o)] for c, o in zip(c_files, objs)]
-        with ThreadPoolExecutor(max_workers=min(len(cmds), os.cpu_count() or 1)) as pool:
-            list(pool.map(_run, cmds))
-        objs = list(map(str, objs))
-        _run([CC, *CFLAGS, *extra_flags, "-shared", *inc, *objs, *srcs, "-o", str(out_so), *libs])
-        _run([CC, *CFLAGS, *extra_flags, *inc, str(demo_c), *objs, *srcs, "-o", str(out_exe), *libs])
+        obj = Path(tmp) / (Path(c_file).stem + ".o")
+        flags = [*_cflags(CC), *extra_flags]
+        _run([CC, *flags, *inc, "-c", str(c_file), "-o", str(obj)])
+        _run([CC, *flags, "-shared", *inc, str(obj), *srcs, "-o", str(out_so), *libs])
+        _run([CC, *flags, *inc, str(demo_c), str(obj), *srcs, "-o", str(out_exe), *libs])
     return Path(out_so), Path(out_exe)
 
 
 def compile_program(sources, out_exe, extra_flags=()):
     srcs, libs = _link_inputs(sources)
-    _run([CC, *CFLAGS, *extra_flags, f"-I{DYN2B_INC}", *[f"-I{Path(s).parent}" for s in sources],
+    _run([CC, *_cflags(CC), *extra_flags, f"-I{DYN2B_INC}", *[f"-I{Path(s).parent}" for s in sources],
           *map(str, sources), *srcs, "-o", str(out_exe), *libs])
     return Path(out_exe)
