@@ -1,6 +1,8 @@
 """The translator's caches, wrapped around its pure stages (load, validate, flatten). Fact bases cached by content: the same model files (bytes and paths), contexts, shapes, translator
 code and limits give the same facts, so a repeated synthesis skips JSON-LD expansion, SHACL validation
-and flattening, and never imports PyLD, rdflib or pyshacl.
+and flattening, and never imports PyLD, rdflib or pyshacl. A robot's own part of its facts is kept by
+its model files alone (cache/model-facts), so a new query on it translates only the query file
+(facts_for).
 
 Only a validated (or explicitly unvalidated) result is stored, under a key that says which; the
 translator's warnings are stored with it and re-issued on a hit. Entries are JSON, not pickles: a
