@@ -493,7 +493,8 @@ def _read_entry(entry, model=False):
     try:
         doc = json.loads(entry.read_text())
         if not model and "model" in doc:       # the query's part, over a model-facts entry
-            if doc["format"] != FORMAT or not re.fullmatch("[0-9a-f]{64}", doc["model"]):
+            if (doc["format"] != FORMAT or not re.fullmatch("[0-9a-f]{64}", doc["model"])
+                    or not all(type(f) is str for f in doc["files"])):
                 return None
             part = _read_entry(kpaths.cache_dir("model-facts") / doc["model"], model=True)
             if part is None:
