@@ -625,20 +625,25 @@ ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enume
 
 # In a rendered step: a comment, an identifier (with the `->` or `.` before a member, and an integer
 # index after it), or a number
-_OPERAND = re.compile(r"/\*.*?\*/|(?P<field>->|\.)?(?P<name>[A-Za-z_]\w*)(?:\[(?P<index>\d+)\])?"
+_OPERAND = re.compile(r"/\*.*?\*/|cache->(?P<member>[A-Za-z_]\w*)"
+                      r"|(?P<field>->|\.)?(?P<name>[A-Za-z_]\w*)(?:\[(?P<index>\d+)\])?"
                       r"|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?", re.S)
 _FLOAT = re.compile(r"(?:\d+\.\d*|\.\d+|\d+[eE])")
-_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_"}      # the table loop's own variables (solver.c.j2)
+_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_", "cache_"}      # the table loop's own variables (table.c.j2)
 
 
 def _operands(text, variables, constants, arrays):
     """(the statement text with its operands as slots a_[0], a_[1], ..., the operands): a workspace
-    variable becomes (w_ + a_[i]), a constant (k_ + a_[i]), a floating literal k_[a_[i]] (its value
-    pooled in k_), the integer index of an input array, cos/sin array or output member a_[i]. Comments
-    go (the table's rows name their closures)."""
+    variable becomes (w_ + a_[i]), a constant (k_ + a_[i]), a member of a split solver's cache
+    (cache_ + a_[i]), a floating literal k_[a_[i]] (its value pooled in k_), the integer index of an
+    input array, cos/sin array or output member a_[i]. Comments go (the table's rows name their
+    closures)."""
     slots = []
 
     def slot(m):
+        if m.group("member") is not None:
+            slots.append(("cache", m.group("member")))
+            return f"(cache_ + a_[{len(slots) - 1}])"
         name = m.group("name")
         if name is None:
             t = m.group(0)
@@ -665,23 +670,82 @@ def _operands(text, variables, constants, arrays):
 
 
 def tabulate(ctx, code):
-    """ctx["table"]: for a long unsplit schedule, the table its one loop runs; None otherwise.
+    """ctx["table"]: for a long schedule, the tables its functions' loops run; None otherwise (for a
+    split schedule, rules/stages.lp, both functions are tabulated when the two are long together).
     code(step): the C text of the step's statements (codegen/emit.py renders them; a lowered step also
     carries arguments its macro does not print, so what a closure reads is taken from its text).
 
-    - w_: every variable of the schedule, at fixed offsets (an enum names each offset), on the
-      solver's stack as before; k_: the constants and the literals the statements print, static.
-    - cases: one per distinct statement text with its operands as slots, in order of first use.
-    - rows: one per closure, in schedule order: its case, then its operands' offsets or indices."""
-    steps = ctx["steps"]
-    if ctx.get("split") or len(steps) <= TABLE_ABOVE:
+    - k_: the constants and the literals the statements print, static, shared by the functions.
+    - per function, w_: its variables at fixed offsets, on its stack as before (a split solver's
+      cache members are at their offsets in the cache, all doubles); cases: one per distinct statement
+      text with its operands as slots, in order of first use; rows: one per closure, in schedule
+      order, its case then its operands' offsets or indices. An enum names every offset."""
+    split = ctx.get("split")
+    if len(ctx["steps"]) <= TABLE_ABOVE:
         ctx["table"] = None
+        if split:
+            split["update_fn"]["table"] = split["solve_fn"]["table"] = None
         return ctx
-    variables = {v["name"]: v for v in ctx["locals"]}
     constants = {c["name"]: c for c in ctx["constants"]}
-    arrays = {i["name"] for i in ctx["inputs"]} | ({"cq_", "sq_"} if ctx["trig_n"] else set())
-    cases, rows, used_w, used_k, literals, cells = {}, [], {}, {}, {}, 0
-    for index, step in enumerate(steps):
+    cache = {c["name"]: c for c in split["cache"]} if split else {}
+    if split:
+        fns = [dict(split["update_fn"], fn=f"{ctx['fn']}_update", params=[i["name"] for i in split["update_inputs"]]
+                    + ["cache"], cache_decl="double *const cache_ = (double *)(void *)cache;"),
+               dict(split["solve_fn"], fn=ctx["fn"], params=["cache"] + [i["name"] for i in ctx["inputs"]] + ["out"],
+                    cache_decl="const double *const cache_ = (const double *)(const void *)cache;")]
+    else:
+        fns = [{"fn": ctx["fn"], "steps": ctx["steps"], "locals": ctx["locals"], "trig_n": ctx["trig_n"],
+                "params": [i["name"] for i in ctx["inputs"]] + ["out"], "cache_decl": None}]
+    literals, used_k = {}, {}
+    tables = [_table(f, code, constants, cache, literals, used_k) for f in fns]
+    # a variable two functions use sits at the same offset in both (its enum is one): those first
+    count, size = {}, {}
+    for t in tables:
+        for name, v in t["w_used"].items():
+            count[name], size[name] = count.get(name, 0) + 1, v["size"]
+    shared, off = [], 0
+    for name in sorted(n for n, c in count.items() if c > 1):
+        shared.append({"name": name, "offset": off, "size": size[name]})
+        off += size[name]
+    for t in tables:
+        own, end = [], off
+        for name in sorted(n for n in t["w_used"] if count[n] == 1):
+            own.append({"name": name, "offset": end, "size": size[name]})
+            end += size[name]
+        t.update(w_size=max(end, 1), w_enums=_chunks(own), stack_kib=-(-8 * (max(end, 1) + 2 * t["trig_n"]) // 1024))
+    names = set(constants) | {v["name"] for v in ctx["locals"]} | set(cache) | {i["name"] for i in ctx["inputs"]}
+    assert not names & set(literals.values()), "a literal's name is taken"
+    k, koff = [], 0
+    for c in sorted(used_k.values(), key=lambda c: c["name"]):
+        k.append({"name": c["name"], "offset": koff, "size": c["size"], "init": c["init"], "doc": c["quantity"]})
+        koff += c["size"]
+    for text, name in literals.items():
+        k.append({"name": name, "offset": koff, "size": 1, "init": text, "doc": "literal"})
+        koff += 1
+    if not k:                           # C has no empty array
+        k.append({"name": "K_none_", "offset": 0, "size": 1, "init": "0.0", "doc": "no constants"})
+        koff = 1
+    cache_enums = _chunks([{"name": c["name"], "offset": c["offset"], "size": c["size"]} for c in cache.values()
+                           if any(c["name"] in t["cache_used"] for t in tables)])
+    ctx["table"] = {"k": k, "k_size": koff, "k_enums": _chunks(k), "cache_enums": cache_enums,
+                    "shared_enums": _chunks(shared), "functions": tables,
+                    "stack_kib": max(t["stack_kib"] for t in tables)}
+    if split:
+        split["update_fn"]["table"], split["solve_fn"]["table"] = tables
+    ctx["constants"] = []               # in k_
+    return ctx
+
+
+def _chunks(items):
+    return [items[j:j + ENUM_CHUNK] for j in range(0, len(items), ENUM_CHUNK)]
+
+
+def _table(f, code, constants, cache, literals, used_k):
+    """One function's table (see tabulate); literals and used_k collect what k_ must hold."""
+    variables = {v["name"]: v for v in f["locals"]}
+    arrays = set(f["params"]) | ({"cq_", "sq_"} if f["trig_n"] else set())
+    cases, rows, used_w, used_cache, cells = {}, [], {}, set(), 0
+    for index, step in enumerate(f["steps"]):
         source = code(step)
         assert not _LOOP_NAMES & set(_IDENT.findall(source)), f"{step['name']} names the table loop's own variables"
         text, slots = _operands(source, variables, constants, arrays)
@@ -694,40 +758,23 @@ def tabulate(ctx, code):
                 used_w[name] = variables[name]
             elif kind == "k":
                 used_k[name] = constants[name]
+            elif kind == "cache":
+                assert name in cache, f"{step['name']}: cache member {name} unknown"
+                used_cache.add(name)
             elif kind == "literal":
                 literals.setdefault(name, f"K_literal{len(literals)}")
         rows.append({"index": index, "name": step["name"],
                      "cells": ", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
                                                              for kind, n in slots])})
-    names = set(variables) | set(constants) | {i["name"] for i in ctx["inputs"]}
-    assert not names & set(literals.values()), "a literal's name is taken"
-    w, off = [], 0
-    for v in sorted(used_w.values(), key=lambda v: v["name"]):
-        w.append({"name": v["name"], "offset": off, "size": v["size"]})
-        off += v["size"]
-    k, koff = [], 0
-    for c in sorted(used_k.values(), key=lambda c: c["name"]):
-        k.append({"name": c["name"], "offset": koff, "size": c["size"], "init": c["init"], "doc": c["quantity"]})
-        koff += c["size"]
-    for text, name in literals.items():
-        k.append({"name": name, "offset": koff, "size": 1, "init": text, "doc": "literal"})
-        koff += 1
-    if not k:                           # C has no empty array
-        k.append({"name": "K_none_", "offset": 0, "size": 1, "init": "0.0", "doc": "no constants"})
     used = set(_IDENT.findall("".join(cases)))
-    unused = [i["name"] for i in ctx["inputs"] if i["name"] not in used and not (i["name"] == "q" and ctx["trig_n"])]
-    ctx["table"] = {
-        "stack_kib": -(-8 * (max(off, 1) + 2 * ctx["trig_n"]) // 1024),
-        "w_size": max(off, 1), "k_size": k[-1]["offset"] + k[-1]["size"],
-        "w_enums": [w[j:j + ENUM_CHUNK] for j in range(0, len(w), ENUM_CHUNK)],
-        "k_enums": [k[j:j + ENUM_CHUNK] for j in range(0, len(k), ENUM_CHUNK)],
-        "k": k, "cases": [dict(c, code=_indent(c["code"], 8)) for c in cases.values()], "rows": rows,
-        "cells": cells,
-        "unused": unused + ([] if "out" in used else ["out"]) + ([] if "k_" in used else ["k_"]),
-        "trig_calls": [f"dyn2b_sincos_n({ctx['trig_n']}, q, sq_, cq_)"] if ctx["trig_n"] else [],
-    }
-    ctx["constants"] = []               # in k
-    return ctx
+    q_trig = f["trig_n"] and "q" in f["params"]
+    unused = [p for p in f["params"] if p not in used and not (p == "q" and q_trig)] \
+        + [v for v in ("k_", "cache_") if v not in used and (v == "k_" or f["cache_decl"])]
+    return {"fn": f["fn"], "rows_name": f"{f['fn']}_rows", "rows": rows, "cells": cells,
+            "cases": [dict(c, code=_indent(c["code"], 8)) for c in cases.values()],
+            "w_used": used_w, "cache_used": used_cache, "trig_n": f["trig_n"], "unused": unused,
+            "cache_decl": f["cache_decl"],
+            "trig_calls": [f"dyn2b_sincos_n({f['trig_n']}, q, sq_, cq_)"] if f["trig_n"] else []}
 
 
 def _indent(text, n):
