@@ -99,3 +99,7 @@ arg(hd_init_evec, out, evec) :- closure(hd_init_evec, _).
 variant(hd_init_evec, m, M) :- closure(hd_init_evec, _), constraints(M).
 site(hd_init_lmat, R, outward, 0) :- closure(hd_init_lmat, _), root_site(R).
 site(hd_init_evec, R, outward, 0) :- closure(hd_init_evec, _), root_site(R).
+
+% The split closures above are written for one-DoF joints (D a scalar): a free flyer (D 6x6) with the
+% cached policy is refused, naming the joint (a spherical joint is refused by codegen/ir.py, by operator).
+error(articulated_inertia_unsupported, J, free_flyer) :- aba_split, tree_joint(J), joint_kind(J, free).

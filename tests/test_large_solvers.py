@@ -17,6 +17,7 @@ import pytest
 
 import kinlog
 from conftest import ROOT, assert_close, rng
+from kinlog.base.errors import ModelError
 from kinlog.codegen.lower import TABLE_ABOVE
 from test_floating_base import Layout, random_state
 
@@ -78,6 +79,32 @@ def test_tabulated_solver_against_pinocchio(tree, query, floating):
         else:
             assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
                          rtol=1e-9, atol=1e-8, what=f"tabulated ABA, state {i}")
+
+
+def test_tabulated_split_solver_against_pinocchio(tree):
+    """ABA with articulated_inertia=cached (rules/stages.lp): both functions, the update and the solve,
+    run from tables; the update fills the cache, the solve reads it, as Pinocchio's ABA says."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        s = kinlog.synthesize(tree, query="aba", validate=False, policies={"articulated_inertia": "cached"})
+    text = (s.directory / f"{s.name}.c").read_text()
+    assert f"{s.name}_update_rows[" in text and f"{s.name}_rows[" in text, "both functions tabulated"
+    model = pin.buildModelFromUrdf(str(tree))
+    data = model.createData()
+    idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
+    for i in range(STATES):
+        q, qd, tau = (rng(1850 + i).uniform(-a, a, model.nv) for a in (np.pi, 2, 20))
+        s.update(q=q)
+        want = pin.aba(model, data, *(x[np.argsort(idx)] for x in (q, qd, tau)))[idx]
+        assert_close(s(q=q, qd=qd, tau=tau)["qdd"], want, rtol=1e-9, atol=1e-8, what=f"tabulated cached ABA, state {i}")
+
+
+def test_cached_policy_with_a_free_flyer_is_refused(tree):
+    """The cached policy's split closures are one-DoF forms (a scalar D): with a free flyer the rules
+    refuse it, naming the joint, before any C is written (it used to fail in the C compiler)."""
+    with pytest.raises(ModelError, match=r"root_joint.*is a free flyer.*articulated_inertia=recomputed"):
+        kinlog.synthesize(tree, query="aba", floating_base=True, validate=False,
+                          policies={"articulated_inertia": "cached"})
 
 
 @pytest.mark.parametrize("cc", ["gcc", "clang"])
