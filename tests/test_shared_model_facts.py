@@ -151,20 +151,21 @@ def test_query_before_the_model_is_not_split(tmp_path, spy):
     assert spy["translations"] == 1
 
 
-def bad_solver(tmp_path):
-    q = json.loads((QUERIES / "rnea.jsonld").read_text())
-    q["@graph"][0]["solver"] = "kl:NoSuchSolver"
-    out = tmp_path / "bad-solver.jsonld"
+def _edited(tmp_path, query, key, value):
+    """A copy of a project query with one property of its node changed."""
+    q = json.loads((QUERIES / query).read_text())
+    q["@graph"][0][key] = value
+    out = tmp_path / f"edited-{key}.jsonld"
     out.write_text(json.dumps(q))
     return out
+
+
+def bad_solver(tmp_path):
+    return _edited(tmp_path, "rnea.jsonld", "solver", "kl:NoSuchSolver")
 
 
 def missing_root(tmp_path):
-    q = json.loads((QUERIES / "fpk.jsonld").read_text())
-    q["@graph"][0]["root"] = "rob:no-such-frame"
-    out = tmp_path / "missing-root.jsonld"
-    out.write_text(json.dumps(q))
-    return out
+    return _edited(tmp_path, "fpk.jsonld", "root", "rob:no-such-frame")
 
 
 @pytest.mark.parametrize("make", [bad_solver, missing_root])
