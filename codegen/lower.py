@@ -616,9 +616,9 @@ def split(ctx, code):
 # offsets. Closures of the same operator and joint variant differ only in their operands, so the
 # switch has one case per distinct statement text (55 for a 1000-joint ABA of 6000 closures) and the
 # compiler's time no longer grows with the model. Measured on a 1000-joint ABA: compile_solver 39 s
-# wall as straight-line functions of 128 closures compiled in parallel, 4.1 s as a table; 0.7 % more
-# instructions per call (callgrind), wall time within this machine's noise (the straight-line code,
-# 1.5 MB, does not fit the caches either). Below the limit (every bench case: Talos's RNEA and ABA
+# wall as straight-line functions of 128 closures compiled in parallel, 1.8-2.0 s as a table (with
+# gcc's strlen pass off, codegen/build.py); 0.7 % more instructions per call (callgrind), wall time
+# within this machine's noise (the straight-line code, 1.5 MB, does not fit the caches either). Below the limit (every bench case: Talos's RNEA and ABA
 # have ~270 closures) a solver stays one straight-line function, byte for byte as before.
 TABLE_ABOVE = 512
 ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enumeration
