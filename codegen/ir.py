@@ -478,8 +478,9 @@ MESSAGES = {
     "frame_root_unsupported": "policy frame: root is not derived for {d} (fvk, fak, rnea, nle and aba of a "
                               "fixed-base robot without drivers)",
     "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
-    "articulated_inertia_unsupported": "is a free flyer: the policy articulated_inertia=cached splits the sweeps "
-                                       "of one-DoF joints only (a scalar D); use articulated_inertia=recomputed",
+    "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
+                                       "articulated_inertia=cached does not split a free flyer's driver terms; "
+                                       "use articulated_inertia=recomputed",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

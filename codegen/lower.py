@@ -226,6 +226,8 @@ def _sincos_calls(angles):
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
+               # articulated_inertia=cached: the projection's q-only factor and its tau part
+               "aba_factor": "aba_factor_free", "aba_project_u": "aba_project_u_free",
                "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free",
                # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
                "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
@@ -402,7 +404,7 @@ def lower(ir):
             if c["operator"] in FREE_MACROS:
                 step["macro"] = FREE_MACROS[c["operator"]]
             if c["operator"] == "aba_accel":     # u = tau - pA, or with drivers ut / uc
-                step["a"]["u_free"] = a.get("u", a["u_vec"])
+                step["a"]["u_free"] = a["u"] if "u" in a else a["u_vec"]
         elif var.get("kind") == "spherical":   # three DoF, S = [I3; 0]: no axis, no sign
             step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "spherical", "", "", ""
             step["macro"] = SPHERICAL_MACROS.get(c["operator"], step["macro"])

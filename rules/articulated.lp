@@ -63,7 +63,8 @@ closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated), not f
 arg(aba_accel(R), rel, V) :- closure(aba_accel(R), _), rel_of(R, V).
 arg(aba_accel(R), parent, acc(Rp)) :- closure(aba_accel(R), _), seg_parent(R, Rp).
 arg(aba_accel(R), bias, bias_acc(R)) :- closure(aba_accel(R), _).
-arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _).
+arg(aba_accel(R), u_vec, u_vec(R)) :- closure(aba_accel(R), _), not free_split(R).
+free_split(R) :- seg_free(R), aba_split.   % a split free flyer's acceleration reads u(R) (policy_articulated_inertia.lp)
 arg(aba_accel(R), dinv, dinv(R)) :- closure(aba_accel(R), _).
 arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _), not active(drivers), not seg_free(R).
 arg(aba_accel(R), u, ut(R)) :- closure(aba_accel(R), _), active(drivers), not constraints(_).  % drivers.lp

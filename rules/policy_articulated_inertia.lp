@@ -49,7 +49,7 @@ variant(aba_init_bias(R), V, X) :- closure(aba_init_bias(R), _), seg_variant(R, 
 % U = IA S;  1/D
 closure(aba_factor(R), aba_factor) :- seg_parent(R, _), active(articulated), aba_split.
 arg(aba_factor(R), ia, ia(R)) :- closure(aba_factor(R), _).
-arg(aba_factor(R), u_vec, u_vec(R)) :- closure(aba_factor(R), _).
+arg(aba_factor(R), u_vec, u_vec(R)) :- closure(aba_factor(R), _), not seg_free(R).
 arg(aba_factor(R), dinv, dinv(R)) :- closure(aba_factor(R), _).
 variant(aba_factor(R), V, X) :- closure(aba_factor(R), _), seg_variant(R, V, X).
 
@@ -100,6 +100,10 @@ variant(hd_init_evec, m, M) :- closure(hd_init_evec, _), constraints(M).
 site(hd_init_lmat, R, outward, 0) :- closure(hd_init_lmat, _), root_site(R).
 site(hd_init_evec, R, outward, 0) :- closure(hd_init_evec, _), root_site(R).
 
-% The split closures above are written for one-DoF joints (D a scalar): a free flyer (D 6x6) with the
-% cached policy is refused, naming the joint (a spherical joint is refused by codegen/ir.py, by operator).
-error(articulated_inertia_unsupported, J, free_flyer) :- aba_split, tree_joint(J), joint_kind(J, free).
+% A free flyer (S = identity, D = IA; articulated.lp): the factor is the Cholesky factor of IA in dinv
+% (update), u = tau - pA a 6-vector (solve), which its acceleration reads; U = IA is not stored, and
+% nothing passes to a parent (a free flyer is the floating base). With drivers the free flyer's split
+% is not written: refused, naming the joint.
+var(u(R), wrench, 6) :- seg_free(R), aba_split.
+arg(aba_accel(R), u, u(R)) :- closure(aba_accel(R), _), seg_free(R), aba_split, not active(drivers).
+error(articulated_inertia_unsupported, J, free_flyer) :- aba_split, active(drivers), tree_joint(J), joint_kind(J, free).

@@ -17,7 +17,6 @@ import pytest
 
 import kinlog
 from conftest import ROOT, assert_close, rng
-from kinlog.base.errors import ModelError
 from kinlog.codegen.lower import TABLE_ABOVE
 from test_floating_base import Layout, random_state
 
@@ -81,30 +80,36 @@ def test_tabulated_solver_against_pinocchio(tree, query, floating):
                          rtol=1e-9, atol=1e-8, what=f"tabulated ABA, state {i}")
 
 
-def test_tabulated_split_solver_against_pinocchio(tree):
+@pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
+def test_tabulated_split_solver_against_pinocchio(tree, floating):
     """ABA with articulated_inertia=cached (rules/stages.lp): both functions, the update and the solve,
-    run from tables; the update fills the cache, the solve reads it, as Pinocchio's ABA says."""
+    run from tables; the update fills the cache, the solve reads it, as Pinocchio's ABA says. With a
+    floating base the free flyer's projection is split too (its Cholesky factor at the update)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        s = kinlog.synthesize(tree, query="aba", validate=False, policies={"articulated_inertia": "cached"})
+        s = kinlog.synthesize(tree, query="aba", floating_base=floating, validate=False,
+                              policies={"articulated_inertia": "cached"})
     text = (s.directory / f"{s.name}.c").read_text()
     assert f"{s.name}_update_rows[" in text and f"{s.name}_rows[" in text, "both functions tabulated"
-    model = pin.buildModelFromUrdf(str(tree))
+    model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
+        else pin.buildModelFromUrdf(str(tree))
     data = model.createData()
-    idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
+    if floating:
+        L = Layout(model, s)
+        to_q, to_v, from_v = L.q_to_pin, L.v_to_pin, L.v_from_pin
+    else:
+        idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
+        to_q = to_v = (lambda x: np.asarray(x)[np.argsort(idx)])
+        from_v = (lambda x: np.asarray(x)[idx])
     for i in range(STATES):
-        q, qd, tau = (rng(1850 + i).uniform(-a, a, model.nv) for a in (np.pi, 2, 20))
+        r = rng(1850 + i)
+        if floating:
+            q, qd, _, tau, _ = random_state(r, s.interface["nq"], model.nv)
+        else:
+            q, qd, tau = (r.uniform(-a, a, model.nv) for a in (np.pi, 2, 20))
         s.update(q=q)
-        want = pin.aba(model, data, *(x[np.argsort(idx)] for x in (q, qd, tau)))[idx]
-        assert_close(s(q=q, qd=qd, tau=tau)["qdd"], want, rtol=1e-9, atol=1e-8, what=f"tabulated cached ABA, state {i}")
-
-
-def test_cached_policy_with_a_free_flyer_is_refused(tree):
-    """The cached policy's split closures are one-DoF forms (a scalar D): with a free flyer the rules
-    refuse it, naming the joint, before any C is written (it used to fail in the C compiler)."""
-    with pytest.raises(ModelError, match=r"root_joint.*is a free flyer.*articulated_inertia=recomputed"):
-        kinlog.synthesize(tree, query="aba", floating_base=True, validate=False,
-                          policies={"articulated_inertia": "cached"})
+        assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
+                     rtol=1e-9, atol=1e-8, what=f"tabulated cached ABA, state {i}")
 
 
 @pytest.mark.parametrize("cc", ["gcc", "clang"])

@@ -97,11 +97,9 @@ DYN2B_INLINE void dyn2b_joint_torque_free(const double f[6], double tau[6])
  * L is the Cholesky factor of IA (lower triangle, row-major 6x6; the upper
  * triangle is not written). A singular IA (a massless subtree) gives NaN. */
 
-/* L = chol(IA), u = [tau_torque; tau_force] - pA with tau in [force; torque]. */
-DYN2B_INLINE void dyn2b_aba_project_free(const double IA[36],
-                                         const double pA[6],
-                                         const double tau[6], double L[36],
-                                         double u[6])
+/* L = chol(IA): D = IA, the q-only half of the projection (articulated_inertia=cached puts it in the
+ * update). */
+DYN2B_INLINE void dyn2b_aba_factor_free(const double IA[36], double L[36])
 {
     int i, j, k;
     for (j = 0; j < 6; ++j) {
@@ -117,8 +115,23 @@ DYN2B_INLINE void dyn2b_aba_project_free(const double IA[36],
             L[6 * i + j] = s / d;
         }
     }
+}
+
+/* u = [tau_torque; tau_force] - pA with tau in [force; torque]: the half that depends on qd, tau. */
+DYN2B_INLINE void dyn2b_aba_project_u_free(const double pA[6], const double tau[6], double u[6])
+{
     u[0] = tau[3] - pA[0]; u[1] = tau[4] - pA[1]; u[2] = tau[5] - pA[2];
     u[3] = tau[0] - pA[3]; u[4] = tau[1] - pA[4]; u[5] = tau[2] - pA[5];
+}
+
+/* Both: L = chol(IA), u = [tau_torque; tau_force] - pA. */
+DYN2B_INLINE void dyn2b_aba_project_free(const double IA[36],
+                                         const double pA[6],
+                                         const double tau[6], double L[36],
+                                         double u[6])
+{
+    dyn2b_aba_factor_free(IA, L);
+    dyn2b_aba_project_u_free(pA, tau, u);
 }
 
 /* x = IA^-1 b from the factor L of dyn2b_aba_project_free. */
