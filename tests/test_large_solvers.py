@@ -37,6 +37,26 @@ def _solver(urdf, query, floating):
         return kinlog.synthesize(urdf, query=query, floating_base=floating, validate=False)
 
 
+def _pinocchio(tree, s, floating):
+    """Pinocchio's model of the tree (with its free flyer when floating), its data, and the maps of
+    q, v-sized vectors to Pinocchio's joint order and of v-sized vectors back to the solver's."""
+    model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
+        else pin.buildModelFromUrdf(str(tree))
+    if floating:
+        L = Layout(model, s)
+        return model, model.createData(), L.q_to_pin, L.v_to_pin, L.v_from_pin
+    idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
+    order = (lambda x: np.asarray(x)[np.argsort(idx)])
+    return model, model.createData(), order, order, (lambda x: np.asarray(x)[idx])
+
+
+def _state(r, s, model, floating):
+    """Random q, qd, qdd, tau in the solver's layout (a unit quaternion for a free flyer)."""
+    if floating:
+        return random_state(r, s.interface["nq"], model.nv)[:4]
+    return tuple(r.uniform(-a, a, model.nv) for a in (np.pi, 2, 5, 20))
+
+
 def _table(solver):
     """(the closure number and name of each row of <fn>_rows, the number of cases of the switch)."""
     text = (solver.directory / f"{solver.name}.c").read_text()
@@ -56,22 +76,9 @@ def test_tabulated_solver_against_pinocchio(tree, query, floating):
     assert [n for _, n in rows] == s.ir["schedule"], "each row names its closure"
     assert cases <= 80, f"{cases} cases: statements that differ in more than their operands"
 
-    model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
-        else pin.buildModelFromUrdf(str(tree))
-    data = model.createData()
-    if floating:
-        L = Layout(model, s)
-        to_q, to_v, from_v = L.q_to_pin, L.v_to_pin, L.v_from_pin
-    else:
-        idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
-        to_q = to_v = (lambda x: np.asarray(x)[np.argsort(idx)])
-        from_v = (lambda x: np.asarray(x)[idx])
+    model, data, to_q, to_v, from_v = _pinocchio(tree, s, floating)
     for i in range(STATES):
-        r = rng(1800 + i)
-        if floating:
-            q, qd, qdd, tau, _ = random_state(r, s.interface["nq"], model.nv)
-        else:
-            q, qd, qdd, tau = (r.uniform(-a, a, model.nv) for a in (np.pi, 2, 5, 20))
+        q, qd, qdd, tau = _state(rng(1800 + i), s, model, floating)
         if query == "rnea":
             assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], from_v(pin.rnea(model, data, to_q(q), to_v(qd), to_v(qdd))),
                          rtol=1e-9, atol=1e-9, what=f"tabulated RNEA, state {i}")
@@ -91,22 +98,9 @@ def test_tabulated_split_solver_against_pinocchio(tree, floating):
                               policies={"articulated_inertia": "cached"})
     text = (s.directory / f"{s.name}.c").read_text()
     assert f"{s.name}_update_rows[" in text and f"{s.name}_rows[" in text, "both functions tabulated"
-    model = pin.buildModelFromUrdf(str(tree), pin.JointModelFreeFlyer()) if floating \
-        else pin.buildModelFromUrdf(str(tree))
-    data = model.createData()
-    if floating:
-        L = Layout(model, s)
-        to_q, to_v, from_v = L.q_to_pin, L.v_to_pin, L.v_from_pin
-    else:
-        idx = np.array([model.joints[model.getJointId(j)].idx_v for j in s.joints])
-        to_q = to_v = (lambda x: np.asarray(x)[np.argsort(idx)])
-        from_v = (lambda x: np.asarray(x)[idx])
+    model, data, to_q, to_v, from_v = _pinocchio(tree, s, floating)
     for i in range(STATES):
-        r = rng(1850 + i)
-        if floating:
-            q, qd, _, tau, _ = random_state(r, s.interface["nq"], model.nv)
-        else:
-            q, qd, tau = (r.uniform(-a, a, model.nv) for a in (np.pi, 2, 20))
+        q, qd, _, tau = _state(rng(1850 + i), s, model, floating)
         s.update(q=q)
         assert_close(s(q=q, qd=qd, tau=tau)["qdd"], from_v(pin.aba(model, data, to_q(q), to_v(qd), to_v(tau))),
                      rtol=1e-9, atol=1e-8, what=f"tabulated cached ABA, state {i}")
