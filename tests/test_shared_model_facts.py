@@ -78,7 +78,7 @@ def gen3_query(tmp_path, name, **kwargs):
 
 def queries(tmp_path):
     """Gen3's own query files, and one with a gravity of its own (its AccelerationTwistCoordinate sits
-    in the query part beside the model's) and a frame Jacobian."""
+    in the query part beside the model's), a frame Jacobian and a query with policies."""
     own = [QUERIES / f"{q}.jsonld" for q in ("rnea", "aba", "fpk", "jacobian", "achd")]
     gravity = gen3_query(tmp_path, "aba", root=WORLD, gravity=(0.0, 0.0, -9.81))
     # its acceleration's IRI sorts before the model's: the union interleaves the parts' rows
@@ -86,7 +86,10 @@ def queries(tmp_path):
     first.write_text(gravity.read_text().replace("urn:kinlog:query:aba:base-acceleration", "https://a.example/acc"))
     return [q for q in own if q.exists()] + [
         gen3_query(tmp_path, "rnea", root=WORLD, gravity=(0.0, 0.0, -9.81)), first,
-        gen3_query(tmp_path, "jacobian", root=WORLD, outputs=[("jacobian", WORLD)])]
+        gen3_query(tmp_path, "jacobian", root=WORLD, outputs=[("jacobian", WORLD)]),
+        # kl:Policy nodes are the query's too (pipeline.policy_nodes)
+        gen3_query(tmp_path, "aba", root=WORLD, gravity=(0.0, 0.0, -9.81),
+                   policies={"articulated_inertia": "cached", "constraint_solve": "damped(1e-4)"})]
 
 
 @pytest.mark.parametrize("validate", [True, False])

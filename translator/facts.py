@@ -297,9 +297,9 @@ def flatten_part(loaded, only=None):
     - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both
       parts). A node's types then come from its own part, so every table loop of _Flattener.run visits
       in the union its part's nodes of that class (sorted by str, as in the part) and nothing else.
-      The query part's nodes are typed only kl:Query and AccelerationTwistCoordinate, so the model part
-      has every other table and no kl:Query, and only the AccelerationTwistCoordinate table has nodes
-      of both parts (one row each);
+      The query part's nodes are typed only kl:Query, kl:Policy (no table of its own: _queries reads it
+      from its query) and AccelerationTwistCoordinate, so the model part has every other table and no
+      kl:Query, and only the AccelerationTwistCoordinate table has nodes of both parts (one row each);
     - neither part's flattening reads the triples of a node of the other part. Each loop reads one
       node's own triples and those of the nodes they lead to (its lists; a query's drivers and
       policies); `read` is every such node (_Reading), and the caller checks it against the other
