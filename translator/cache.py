@@ -400,7 +400,7 @@ def _about(paths, k, model_key, named, model_subjects, rdf):
     (s, p, o, file, graph). Read from the files' RDF entries (load.py triples_about) and kept per node
     beside the model's facts: the queries on a robot mostly name the same few frames (its root)."""
     from rdflib import BNode, URIRef
-    from kinlog.translator.load import quads_of, triples_about
+    from kinlog.translator.load import blank_label, quads_of, triples_about
     nodes = {_node_key(n): n for n in named if isinstance(n, (URIRef, BNode)) and n in model_subjects}
     if not nodes:
         return []
@@ -424,7 +424,7 @@ def _about(paths, k, model_key, named, model_subjects, rdf):
         per = {m: [] for m in missing}
         for row in found:
             s, i = row[0], row[3]
-            per["_:" + f"f{i}{s[1][2:]}" if type(s) is list else s].append(row)
+            per["_:" + blank_label(i, s[1]) if type(s) is list else s].append(row)
         for m in missing:
             write_entry(entry(m), json.dumps(per[m], separators=(",", ":")))
             rows.extend(per[m])

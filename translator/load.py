@@ -91,6 +91,12 @@ def _compact(node):
     return ["l", node["value"], node.get("datatype"), node.get("language")]
 
 
+def blank_label(file_index, label):
+    """The label of a file's blank node in a load: blank nodes are local to their file, so the file's
+    position in the load is part of it (label as PyLD gives it, `_:b0`)."""
+    return f"f{file_index}{label[2:]}"
+
+
 def _term(t, file_index, memo):
     """The rdflib term of a compact term; `memo` shares equal terms (IRIs recur in thousands of triples
     and building each one again was most of the conversion's time)."""
@@ -103,7 +109,7 @@ def _term(t, file_index, memo):
     hit = memo.get(key)
     if hit is None:
         if t[0] == "b":
-            hit = BNode(f"f{file_index}{t[1][2:]}")   # blank nodes are local to their file
+            hit = BNode(blank_label(file_index, t[1]))
         else:
             _, value, datatype, lang = t
             hit = Literal(value, datatype=URIRef(datatype) if datatype and not lang else None, lang=lang)
@@ -160,7 +166,7 @@ def triples_about(paths, nodes, rdf_cache, start=0):
         terms, rows, _ = hit
         try:
             wanted = {k for k, t in enumerate(terms)
-                      if (t in iris if type(t) is str else t is not None and t[0] == "b" and f"f{i}{t[1][2:]}" in blanks)}
+                      if (t in iris if type(t) is str else t is not None and t[0] == "b" and blank_label(i, t[1]) in blanks)}
             out.extend([terms[s], terms[p], terms[o], i, str(path), terms[g]] for g, s, p, o in rows if s in wanted)
         except (IndexError, TypeError, ValueError, KeyError):
             return None
