@@ -359,7 +359,7 @@ def _query_over(paths, k, model_key, model, extra_context_map, validate_models, 
     """(facts, query facts, query marks) of paths[k:] over the model paths[:k] (its cached entry), or None.
     Each check is a condition of _query_part or of facts.py's argument for flattening apart."""
     from kinlog.translator.facts import flatten_part
-    from kinlog.translator.load import Loaded, load_models
+    from kinlog.translator.load import load_models
     from kinlog.translator.validate import conforms, shapes_files
     mfacts, mwarnings, extra = model
     for message in mwarnings:                # the model files' own, as loading them gives them
@@ -378,11 +378,7 @@ def _query_over(paths, k, model_key, model, extra_context_map, validate_models, 
         about = _about(paths, k, model_key, {o for _s, _p, o in q.triples}, model_subjects, rdf)
         if about is None:
             return None
-        graph = Loaded()                     # _query_graph of the union, without the union
-        graph.files = list(q.files)
-        for t, loc in q.origin.items():
-            graph.triples.add(t)
-            graph.origin[t] = loc
+        graph = subset(q, q.files)           # _query_graph of the union, without the union
         for s, p_, o, f, g in about:
             if graph.triples.add((s, p_, o)):
                 graph.origin[(s, p_, o)] = (f, g)
