@@ -64,16 +64,12 @@ class _RawReader:
                                               _lib.clingo_symbol_type_function)
         self.memo = {}
 
-    def _ok(self, ok):
-        if not ok:
-            raise KinlogError(f"clingo: {_ffi.string(_lib.clingo_error_message()).decode()}")
-
     def name(self, rep):
-        self._ok(_lib.clingo_symbol_name(rep, self._char))
+        _check(_lib.clingo_symbol_name(rep, self._char))
         return self._string(self._char[0]).decode()
 
     def arguments(self, rep):
-        self._ok(_lib.clingo_symbol_arguments(rep, self._args, self._size))
+        _check(_lib.clingo_symbol_arguments(rep, self._args, self._size))
         arr, n = self._args[0], self._size[0]
         return [arr[i] for i in range(n)]
 
@@ -83,10 +79,10 @@ class _RawReader:
             return hit
         t = _lib.clingo_symbol_type(rep)
         if t == self._number:
-            self._ok(_lib.clingo_symbol_number(rep, self._int))
+            _check(_lib.clingo_symbol_number(rep, self._int))
             out = self._int[0]
         elif t == self._str:
-            self._ok(_lib.clingo_symbol_string(rep, self._char))
+            _check(_lib.clingo_symbol_string(rep, self._char))
             out = self._string(self._char[0]).decode()
         elif t == self._fun:
             args = tuple(self.value(a) for a in self.arguments(rep))
