@@ -580,6 +580,12 @@ def _driver_doc(ir):
     return lines
 
 
+def _unused(names, used, trig):
+    """The parameters a function's statements never name, cast to void (-Wunused-parameter); q is read
+    by the up-front cos/sin when the function has angles (trig)."""
+    return [n for n in names if n not in used and not (n == "q" and trig)]
+
+
 def split(ctx, code):
     """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
     <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
@@ -600,7 +606,7 @@ def split(ctx, code):
         trig = {s["trig"] for s in steps if "trig" in s}
         return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
                 "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
-                "unused": [i["name"] for i in inputs if i["name"] not in used and not (i["name"] == "q" and trig)]}
+                "unused": _unused([i["name"] for i in inputs], used, trig)}
 
     q_in = [i for i in ctx["inputs"] if i["name"] in ("q", "params")]   # params: policy parameters=runtime
     cache = [{"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]), "term": v["term"]}
@@ -769,8 +775,7 @@ def _table(f, code, constants, cache, literals, used_k):
                      "cells": ", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
                                                              for kind, n in slots])})
     used = set(_IDENT.findall("".join(cases)))
-    q_trig = f["trig_n"] and "q" in f["params"]
-    unused = [p for p in f["params"] if p not in used and not (p == "q" and q_trig)] \
+    unused = _unused(f["params"], used, f["trig_n"]) \
         + [v for v in ("k_", "cache_") if v not in used and (v == "k_" or f["cache_decl"])]
     return {"fn": f["fn"], "rows_name": f"{f['fn']}_rows", "rows": rows, "cells": cells,
             "cases": [dict(c, code=_indent(c["code"], 8)) for c in cases.values()],
