@@ -114,22 +114,14 @@ def _quantity_index(model):
     return {v: (q, size) for v, q, size in model.get("var")}
 
 
-def _depth_first_key(joint_seg, model):
-    """A sort key of joints for a depth-first (pre-order) traversal of the segment tree, the children of
-    a segment by the model's own joint name, then IRI."""
-    parent = {r: rp for r, rp in model.get("seg_parent")}
-    joint_of_seg = {r: j for j, (r, _d) in joint_seg.items()}
-    own = own_names(list(joint_seg))
-    children = {}
-    for r, j in joint_of_seg.items():
-        children.setdefault(parent.get(r), []).append((own[j], str(j), r))
-    roots = [r for r in set(parent.values()) | {None} if r not in joint_of_seg]
-    rank, stack = {}, [x for r in roots for x in sorted(children.get(r, []), reverse=True)]
-    while stack:                            # iterative: chains may be thousands of segments deep
-        _name, _iri, r = stack.pop()
-        rank[joint_of_seg[r]] = len(rank)
-        stack += sorted(children.get(r, []), reverse=True)
-    return lambda j: rank[j]
+def _joint_order(joint_seg, model):
+    """The tree joints in the order the rules derived (rules/joint_order.lp): {joint: index}."""
+    order = {j: i for j, i in model.get("joint_order") if j in joint_seg}
+    if sorted(order.values()) != list(range(len(joint_seg))) or len(order) != len(joint_seg):
+        missing = sorted(term_name(j) for j in joint_seg if j not in order)
+        raise QueryError("the rules gave no joint order of one place per joint"
+                         + (f" (none for {', '.join(missing)})" if missing else ""))
+    return order
 
 
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
@@ -195,11 +187,12 @@ def build_ir(model, fb, robot, query):
     constants = {v: k for v, k in model.get("constant")}
     qty = _quantity_index(model)
 
-    # Joints in Pinocchio's order, so that joint vectors pass between the two unchanged: depth first from
-    # the root, the children of a segment by joint name (as Pinocchio's URDF reader visits them). The key
-    # of a joint is the path of joint names from the root to it; sorting the paths is that traversal.
+    # Joints in the order the rules derived (rules/joint_order.lp): the model's own where it records one
+    # (MJCF: MuJoCo's), else Pinocchio's, so that joint vectors pass between the tools unchanged.
     joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
-    joints = sorted(joint_seg, key=_depth_first_key(joint_seg, model))
+    joint_rank = _joint_order(joint_seg, model)
+    joints = sorted(joint_seg, key=joint_rank.get)
+    source_index = {j: i for j, i in model.get("joint_index") if j in joint_seg}
     kind = {j: str(k) for j, k in model.get("joint_kind")}
 
     joint_index = {j: i for i, j in enumerate(joints)}
@@ -312,6 +305,8 @@ def build_ir(model, fb, robot, query):
         "root": _one([r for (r,) in model.get("root")], "root frame"),
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
+                    "derived_from": atom_text("joint_order", (j, i)),
+                    **({"source_index": source_index[j]} if j in source_index else {}),
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
                         "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
                    for i, j in enumerate(joints)],
@@ -454,6 +449,9 @@ MESSAGES = {
     "unknown_root": "query root is not a frame of the model",
     "disconnected": "frame is not connected to the root (the model is disconnected)",
     "body_split": "body's frames are in two moving segments (also {d})",
+    "joint_index_repeated": "joint has the same kl:joint-index as {d}; the indices number the joints from 0, each once",
+    "joint_index_range": "joint's kl:joint-index is not below {d}, the number of joints with one; the indices number "
+                         "the joints from 0, each once",
     "unknown_output": "query asks for the {d} of an entity the robot does not have",
     "unknown_named_output": "query asks for the output {d}, which its solver does not give (kl:output)",
     "unsupported_output": "query asks for the {d} of a frame that is not a segment reference frame",

@@ -36,7 +36,7 @@ def sha256(text):
 
 
 def ir_targets(ir):
-    """Every atom an IR element names in its ``derived_from`` field."""
+    """Every atom an IR element (a closure, variable, joint or the schedule) names in its ``derived_from``."""
     out = []
 
     def add(df):
@@ -49,6 +49,9 @@ def ir_targets(ir):
         for _name, el in sorted((ir.get(section) or {}).items()):
             if isinstance(el, dict):
                 add(el.get("derived_from"))
+    for j in ir.get("joints") or ():
+        if isinstance(j, dict):
+            add(j.get("derived_from"))
     for df in ir.get("schedule_derived_from", ()) or ():
         add(df)
     seen = set()

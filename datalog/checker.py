@@ -1301,6 +1301,19 @@ class Checker:
                 if (role in ("constant", "parameter")) != isc and role != "output":
                     self.fail(f"{where}: role {role!r} but constant({term},_) is {'derived' if isc else 'not derived'}")
 
+        # joints: each at the place of the joint arrays that its proven joint_order(J, I) gives
+        if any((x["head"][0], len(x["head"][1])) == ("joint_order", 2) for x in self.rules):
+            for k, j in enumerate(ir.get("joints") or []):
+                where = f"IR joints[{k}]"
+                a = self.proved(j.get("derived_from"), where) if isinstance(j, dict) else None
+                if a is None:
+                    continue
+                if a[0] != "joint_order" or len(a[1]) != 2:
+                    self.fail(f"{where}: derived_from must name a joint_order(J, I) atom")
+                elif not (tmatch(a[1][0], j.get("iri")) and tmatch(a[1][1], j.get("index")) and j.get("index") == k):
+                    self.fail(f"{where}: {j.get('iri')} at index {j.get('index')}, but the proof says "
+                              f"{show(a[1][0])} at {show(a[1][1])}")
+
         # closures
         cterm = {}
         writers = {}

@@ -5,6 +5,7 @@
     out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, n) arrays: a batch, one C call per thread
     solver.joints                          # joint names, in the order of every joint array
     solver.mimic_joints                    # mimic=True: {follower: {leader, multiplier, offset}}
+    q, qd, qdd, tau = solver.from_mujoco(d.qpos, d.qvel, d.qacc)   # an MJCF model: MuJoCo's layout
 
 Solvers are cached by a hash of the model files, the query, and kinlog's own code and data, in the
 user's cache (KINLOG_CACHE overrides it), so a second synthesis of the same thing only loads the
@@ -100,6 +101,18 @@ class Solver:
         self._update(ptrs, self._cache.ctypes.data)
         self._updated = True
         return self
+
+    def from_mujoco(self, qpos, qvel=None, qacc=None, qfrc=None):
+        """An MJCF model's solver: kinlog's (q, qd, qdd, tau) of MuJoCo's qpos, qvel, qacc and qfrc (one
+        state or (N, n) batches; None where not given). Hinge and slide entries are the same numbers; free
+        and ball joints convert as kinlog/mujoco_layout.py says."""
+        from kinlog.mujoco_layout import Layout
+        return Layout(self.ir["joints"], self.name).from_mujoco(qpos, qvel, qacc, qfrc)
+
+    def to_mujoco(self, q, qd=None, qdd=None, tau=None):
+        """The reverse of from_mujoco: MuJoCo's (qpos, qvel, qacc, qfrc) of kinlog's q, qd, qdd, tau."""
+        from kinlog.mujoco_layout import Layout
+        return Layout(self.ir["joints"], self.name).to_mujoco(q, qd, qdd, tau)
 
     @property
     def cache(self):

@@ -17,10 +17,11 @@ def q_config(model, q):
 
 
 def perm(model, solver):
-    """Index of each Pinocchio velocity coordinate in kinlog's joint arrays, by the model's own names."""
+    """Index of each Pinocchio velocity coordinate in kinlog's joint arrays, by the model's own names:
+    the identity, since kinlog's joint order is Pinocchio's (rules/joint_order.lp)."""
     names = [model.names[j] for j in range(1, model.njoints) if model.joints[j].nv > 0]
-    if sorted(solver.joints) != sorted(names):
-        raise AssertionError(f"joints differ: kinlog {solver.joints}, Pinocchio {names}")
+    if solver.joints != names:
+        raise AssertionError(f"joints differ from Pinocchio's, in order: kinlog {solver.joints}, Pinocchio {names}")
     return np.array([solver.joints.index(n) for n in names], dtype=int)
 
 

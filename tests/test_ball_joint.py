@@ -147,9 +147,9 @@ def _mujoco_errors(f, m, states, seed=0):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)
         rnea, aba = kinlog.synthesize(f, query="rnea"), kinlog.synthesize(f, query="aba")
-    assert aba.joints == rnea.joints
+    assert aba.joints == rnea.joints == _names(m)             # MuJoCo's order
     r = np.random.default_rng(seed)
-    err = {"rnea": 0.0, "aba": 0.0}
+    err = {"rnea": 0.0, "aba": 0.0, "from_mujoco": 0.0, "to_mujoco": 0.0}
     for _ in range(states):
         q, qd, qdd = _random_mujoco_state(m, r)
         tau, acc = dynamics(m, d, q, qd, qdd)
@@ -157,6 +157,10 @@ def _mujoco_errors(f, m, states, seed=0):
         err["rnea"] = max(err["rnea"], _rel(rnea(q=kq, qd=kqd, qdd=kqdd)["tau"], ktau))
         _, _, kacc, _ = _to_kinlog(m, rnea, q, qd, acc, tau)
         err["aba"] = max(err["aba"], _rel(aba(q=kq, qd=kqd, tau=ktau)["qdd"], kacc))
+        # the solver's own conversion is this file's, and to_mujoco undoes it
+        got = rnea.from_mujoco(q, qd, qdd, tau)
+        err["from_mujoco"] = max(err["from_mujoco"], *(_rel(a, b) for a, b in zip(got, (kq, kqd, kqdd, ktau))))
+        err["to_mujoco"] = max(err["to_mujoco"], *(_rel(a, b) for a, b in zip(rnea.to_mujoco(*got), (q, qd, qdd, tau))))
     return err
 
 
@@ -165,7 +169,7 @@ def test_against_mujoco(tmp_path, text):
     f, m = _model(tmp_path, text)
     assert BALL in set(int(t) for t in m.jnt_type)
     err = _mujoco_errors(f, m, states=6)
-    assert err["rnea"] < TOL and err["aba"] < TOL, err
+    assert max(err.values()) < TOL, err
 
 
 def test_ball_velocity_is_mujocos_body_angular_velocity(tmp_path):

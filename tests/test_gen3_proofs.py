@@ -84,6 +84,18 @@ def test_swapped_schedule_is_caught(bundle, tmp_path):
     assert r.returncode == 1 and "schedule" in r.stdout.lower(), r.stdout
 
 
+def test_swapped_joint_order_is_caught(bundle, tmp_path):
+    """Each joint's place in the joint arrays is a proven joint_order(J, I) (rules/joint_order.lp)."""
+    b = _copy(bundle, tmp_path)
+    ir = json.loads((b / "ir.json").read_text())
+    assert all(j["derived_from"] == f'joint_order("{j["iri"]}",{i})' for i, j in enumerate(ir["joints"]))
+    j = ir["joints"]
+    j[0]["iri"], j[1]["iri"] = j[1]["iri"], j[0]["iri"]
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and "IR joints[0]" in r.stdout, r.stdout
+
+
 def test_explain_cli_prints_a_proof_with_sources():
     r = run("explain", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / "fpk.jsonld",
             'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",3)')

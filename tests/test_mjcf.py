@@ -1,6 +1,7 @@
 """MJCF models read through MuJoCo's compiler (issue 15), against MuJoCo itself: RNEA against mj_rne
 (armature, damping, springs and gravity compensation zeroed; gravity as in the model), ABA against
-M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. Free joints (the floating
+M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. The joints are MuJoCo's, in
+MuJoCo's order, so MuJoCo's qpos, qvel, qacc and qfrc pass to kinlog unchanged. Free joints (the floating
 base) are compared in tests/test_mjcf_free.py and ball joints in tests/test_ball_joint.py, which convert
 MuJoCo's layouts; MuJoCo's errors come through with the file."""
 import json
@@ -26,36 +27,39 @@ def _names(m):
 
 
 def compare(path, states=4, seed=0):
-    """Largest relative errors of kinlog's RNEA and ABA against MuJoCo over random states."""
+    """Largest relative errors of kinlog's RNEA and ABA against MuJoCo over random states, MuJoCo's
+    d.qpos, d.qvel (and qacc, qfrc) passed to kinlog as they are: a model of hinge and slide joints has
+    MuJoCo's joint order and layout. One call takes the states as a batch, the others one by one."""
     m = _oracle_model(path)
     d = mujoco.MjData(m)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)       # tendons/actuators not modelled
         rnea, aba = kinlog.synthesize(path, query="rnea"), kinlog.synthesize(path, query="aba")
-    names = _names(m)                  # hinge/slide only: one dof per joint, in joint order
-    assert sorted(rnea.joints) == sorted(names) and sorted(aba.joints) == sorted(names)
-    p = np.array([rnea.joints.index(n) for n in names], dtype=int)
-    pa = np.array([aba.joints.index(n) for n in names], dtype=int)
+    assert rnea.joints == aba.joints == _names(m)         # MuJoCo's order, m.joint(i)
     r = np.random.default_rng(seed)
     err = {"rnea": 0.0, "aba": 0.0}
+    batch = {k: [] for k in ("q", "qd", "qdd", "tau", "acc")}
     for _ in range(states):
-        q = r.uniform(-np.pi, np.pi, m.nv)
+        q = r.uniform(-np.pi, np.pi, m.nq)
         for j in range(m.njnt):
             if m.jnt_limited[j]:
-                q[j] = r.uniform(*m.jnt_range[j])
+                q[m.jnt_qposadr[j]] = r.uniform(*m.jnt_range[j])
         qd, qdd = r.uniform(-2, 2, m.nv), r.uniform(-5, 5, m.nv)
         tau, ref_acc = dynamics(m, d, q, qd, qdd)
-        k = [np.empty(m.nv) for _ in range(3)]
-        for dst, src in zip(k, (q, qd, qdd)):
-            dst[p] = src
-        out = rnea(q=k[0], qd=k[1], qdd=k[2])["tau"][p]
-        err["rnea"] = max(err["rnea"], float(np.max(np.abs(out - tau) / (1 + np.abs(tau)))))
-        ka = [np.empty(m.nv) for _ in range(3)]
-        for dst, src in zip(ka, (q, qd, tau)):
-            dst[pa] = src
-        acc = aba(q=ka[0], qd=ka[1], tau=ka[2])["qdd"][pa]
-        err["aba"] = max(err["aba"], float(np.max(np.abs(acc - ref_acc) / (1 + np.abs(ref_acc)))))
+        out = rnea(q=d.qpos, qd=d.qvel, qdd=d.qacc)["tau"]
+        err["rnea"] = max(err["rnea"], _rel(out, tau))
+        acc = aba(q=d.qpos, qd=d.qvel, tau=tau)["qdd"]
+        err["aba"] = max(err["aba"], _rel(acc, ref_acc))
+        for k, v in zip(batch, (q, qd, qdd, tau, ref_acc)):
+            batch[k].append(v)
+    b = {k: np.array(v) for k, v in batch.items()}
+    err["rnea"] = max(err["rnea"], _rel(rnea(q=b["q"], qd=b["qd"], qdd=b["qdd"])["tau"], b["tau"]))
+    err["aba"] = max(err["aba"], _rel(aba(q=b["q"], qd=b["qd"], tau=b["tau"])["qdd"], b["acc"]))
     return err
+
+
+def _rel(got, want):
+    return float(np.max(np.abs(got - want) / (1 + np.abs(want)), initial=0.0))
 
 
 def _kinds(path):
@@ -69,17 +73,28 @@ SUITE_FILES = sorted(p.name for p in SUITE.glob("*.xml"))
 
 @pytest.mark.parametrize("name", SUITE_FILES)
 def test_dm_control_suite(name):
+    """Every model of dm_control's suite: solver.joints is MuJoCo's joint order. Models of hinge and slide
+    joints: RNEA and ABA with MuJoCo's vectors as they are equal MuJoCo's; models with free or ball joints
+    are compared in tests/test_mjcf_free.py (solver.from_mujoco / to_mujoco)."""
     path = SUITE / name
     kinds, nv = _kinds(path)
     if kinds & FLOATING:
-        pytest.skip("a free or ball joint: compared against MuJoCo in tests/test_mjcf_free.py and "
-                    "tests/test_ball_joint.py (layouts converted)")
+        pytest.skip("a free or ball joint: its order and numbers are compared in tests/test_mjcf_free.py "
+                    "(through solver.from_mujoco / to_mujoco)")
     if nv == 0:
         s = kinlog.synthesize(path, query="rnea")
         assert s.joints == [] and s() == {}
         return
     err = compare(path)
     assert err["rnea"] < TOL and err["aba"] < TOL, err
+
+
+def test_suite_orders_differ_from_pinocchios_walk():
+    """The order is MuJoCo's, not the depth-first walk by name that a URDF gets: ball_in_cup's cup joints
+    come first in MuJoCo, the ball's first by name."""
+    s = kinlog.synthesize(SUITE / "ball_in_cup.xml", query="fpk")
+    assert s.joints == ["cup_x", "cup_z", "ball_x", "ball_z"]
+    assert [j["source_index"] for j in s.ir["joints"]] == [0, 1, 2, 3]
 
 
 MULTI = """<mujoco model="multi">

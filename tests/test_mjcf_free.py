@@ -2,14 +2,15 @@
 
 RNEA against mj_rne (armature, damping, springs, gravity compensation zeroed), ABA against
 M^-1 (tau - bias) from mj_fullM and mj_rne; random states (random base poses and velocities),
-1e-9 relative. The states are converted between the layouts (docs/imports.md):
+1e-9 relative. The joints are MuJoCo's in MuJoCo's order; the states are converted by the solvers'
+from_mujoco and to_mujoco, and that conversion against this file's own (Layout), which follows the
+layouts (docs/imports.md):
 
   MuJoCo  qpos [x y z, qw qx qy qz]   qvel [v (world axes), w (body axes)]   qfrc [f (world), n (body)]
   kinlog  q    [x y z, qx qy qz qw]   qd   [R^T v, w] (body axes)            tau  [R^T f, n] (body)
           qdd  [R^T a - w x R^T v, dw]     (a = d/dt v, MuJoCo's qacc; R the body's orientation)
 
 The conversion itself is checked against MuJoCo's own body velocity (mj_objectVelocity)."""
-import os
 import warnings
 from pathlib import Path
 
@@ -106,27 +107,45 @@ def random_state(m, r):
 
 
 def compare(path, states=3, seed=0):
-    """Largest relative errors of kinlog's RNEA and ABA against MuJoCo, states converted."""
+    """Largest relative errors of kinlog's RNEA and ABA against MuJoCo, MuJoCo's vectors converted by the
+    solvers' own from_mujoco and to_mujoco (one call a batch of the states, the others one by one). The
+    conversion is checked against this file's Layout on the way."""
     m = _oracle_model(path)
     d = mujoco.MjData(m)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)       # tendons/actuators not modelled
         rnea, aba = kinlog.synthesize(path, query="rnea"), kinlog.synthesize(path, query="aba")
-    assert any(j["kind"] == "free" for j in rnea.ir["joints"])
+    assert any(j["kind"] in ("free", "spherical") for j in rnea.ir["joints"])
+    names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) or f"joint{j}" for j in range(m.njnt)]
+    assert rnea.joints == aba.joints == names                   # MuJoCo's order
+    assert [(j["idx_q"], j["idx_v"]) for j in rnea.ir["joints"]] == \
+        [(int(m.jnt_qposadr[i]), int(m.jnt_dofadr[i])) for i in range(m.njnt)]     # MuJoCo's addresses
     lay = Layout(m, rnea)
-    assert aba.joints == rnea.joints
     r = np.random.default_rng(seed)
-    err = {"rnea": 0.0, "aba": 0.0}
+    err = {"rnea": 0.0, "aba": 0.0, "layout": 0.0}
+    rows = []
     for _ in range(states):
         q, qd, qdd = random_state(m, r)
         tau, acc = dynamics(m, d, q, qd, qdd)
-        kq, kqd, kqdd, ktau = lay.to_kinlog(q, qd, qdd, tau)
-        out = rnea(q=kq, qd=kqd, qdd=kqdd)["tau"]
-        err["rnea"] = max(err["rnea"], float(np.max(np.abs(out - ktau) / (1 + np.abs(ktau)))))
-        _, _, kacc, _ = lay.to_kinlog(q, qd, acc)
-        got = aba(q=kq, qd=kqd, tau=ktau)["qdd"]
-        err["aba"] = max(err["aba"], float(np.max(np.abs(got - kacc) / (1 + np.abs(kacc)))))
+        rows.append((q, qd, qdd, tau, acc))
+        k = rnea.from_mujoco(d.qpos, d.qvel, d.qacc, tau)
+        err["layout"] = max(err["layout"], *(_rel(a, b) for a, b in zip(k, lay.to_kinlog(q, qd, qdd, tau))))
+        err["layout"] = max(err["layout"], *(_rel(a, b) for a, b in zip(rnea.to_mujoco(*k), (q, qd, qdd, tau))))
+        out = rnea.to_mujoco(k.q, tau=rnea(q=k.q, qd=k.qd, qdd=k.qdd)["tau"]).qfrc
+        err["rnea"] = max(err["rnea"], _rel(out, tau))
+        ka = aba.from_mujoco(d.qpos, d.qvel, qfrc=tau)
+        got = aba.to_mujoco(ka.q, ka.qd, aba(q=ka.q, qd=ka.qd, tau=ka.tau)["qdd"]).qacc
+        err["aba"] = max(err["aba"], _rel(got, acc))
+    q, qd, qdd, tau, acc = (np.array(c) for c in zip(*rows))
+    k = rnea.from_mujoco(q, qd, qdd)
+    err["rnea"] = max(err["rnea"], _rel(rnea.to_mujoco(k.q, tau=rnea(q=k.q, qd=k.qd, qdd=k.qdd)["tau"]).qfrc, tau))
+    ka = aba.from_mujoco(q, qd, qfrc=tau)
+    err["aba"] = max(err["aba"], _rel(aba.to_mujoco(ka.q, ka.qd, aba(q=ka.q, qd=ka.qd, tau=ka.tau)["qdd"]).qacc, acc))
     return err
+
+
+def _rel(got, want):
+    return float(np.max(np.abs(got - want) / (1 + np.abs(want)), initial=0.0))
 
 
 def test_velocity_conversion_is_mujocos(tmp_path):
@@ -154,7 +173,7 @@ def test_small_model_two_free_bodies(tmp_path):
     f = tmp_path / "floating.xml"
     f.write_text(SMALL)
     err = compare(f, states=6)
-    assert err["rnea"] < TOL and err["aba"] < TOL, err
+    assert max(err.values()) < TOL, err
     s = kinlog.synthesize(f, query="rnea")
     free = [j for j in s.ir["joints"] if j["kind"] == "free"]
     assert sorted(j["name"] for j in free) == ["ball_root", "root"] and all(j["nq"] == 7 for j in free)
@@ -164,19 +183,17 @@ def _suite_free():
     out = []
     for p in sorted(SUITE.glob("*.xml")):
         kinds = {int(t) for t in mujoco.MjModel.from_xml_path(str(p)).jnt_type}
-        if FREE in kinds and BALL not in kinds:
+        if kinds & {FREE, BALL}:         # the others: tests/test_mjcf.py, vectors as they are
             out.append(p.name)
     return out
 
 
 @pytest.mark.parametrize("name", _suite_free())
 def test_dm_control_suite_free(name):
-    """dm_control's suite models with a free joint (humanoid, humanoid_CMU, quadruped, fish, dog)."""
-    if mujoco.MjModel.from_xml_path(str(SUITE / name)).nv > 64 and not os.environ.get("KINLOG_MJCF_ALL"):
-        pytest.skip("more than 64 DoFs (dog.xml, 85: ~5 min of synthesis on a shared machine); "
-                    "KINLOG_MJCF_ALL=1 compares it too")
+    """dm_control's suite models with a free joint (humanoid, humanoid_CMU, quadruped, fish, dog): MuJoCo's
+    joint order, and RNEA and ABA through from_mujoco / to_mujoco."""
     err = compare(SUITE / name, states=2)
-    assert err["rnea"] < TOL and err["aba"] < TOL, err
+    assert max(err.values()) < TOL, err
 
 
 def test_ball_joint_with_free_joint(tmp_path, capsys):

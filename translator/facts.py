@@ -6,6 +6,7 @@ Each fact row keeps its source (file, graph, subject @id, property): the leaves 
 """
 import math
 import re
+from urllib.parse import unquote
 
 from rdflib import RDF, Literal
 from rdflib.collection import Collection
@@ -14,6 +15,13 @@ from kinlog.base.errors import ModelError
 from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
+
+def own_name(iri):
+    """The last path or fragment segment of an IRI, percent-decoded: the model's own name of what it names
+    (a URDF joint 'a b' is rob:joint/a%20b)."""
+    parts = [p for p in re.split(r"[/#]", str(iri).rstrip("/#")) if p]
+    return unquote(parts[-1]) if parts else str(iri)
+
 
 _POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd",
@@ -99,6 +107,13 @@ class _Flattener:
             self.fail(s, f"{p}: {v} is not a finite number", p)
         return x
 
+    def _index(self, s, v):
+        """kl:joint-index: a non-negative integer."""
+        text = str(v).strip()
+        if not isinstance(v, Literal) or not re.fullmatch(r"\+?[0-9]+", text):
+            self.fail(s, f"{KL['joint-index']} must be a non-negative integer, not {v}", KL["joint-index"])
+        return int(text)
+
     def vector(self, s, p, n=3):
         head = self.one(s, p)
         try:
@@ -114,6 +129,8 @@ class _Flattener:
         fb, g = self.fb, self.g
         for f in self.of_type(GEOM.Frame):
             fb.add(self.src(f, RDF.type), "frame", str(f))
+            # the model's own name of the frame (rules/joint_order.lp sorts a frame's children by it)
+            fb.add(self.src(f, RDF.type), "frame_name", str(f), own_name(f))
             o = self.one(f, GEOM.origin, required=False)
             if o is not None:
                 fb.add(self.src(f, GEOM.origin), "frame_origin", str(f), str(o))
@@ -173,6 +190,9 @@ class _Flattener:
                     "mimic-multiplier": self.number(j, KL["mimic-multiplier"]),
                     "mimic-offset": self._float(j, KL["mimic-offset"], self.one(j, KL["mimic-offset"]))
                     if self.one(j, KL["mimic-offset"], required=False) is not None else 0.0})
+            index = self.one(j, KL["joint-index"], required=False)
+            if index is not None:       # the model's own place of the joint in its joint order
+                fb.add(self.src(j, KL["joint-index"]), "joint_index", str(j), self._index(j, index))
             for name in ("lower-limit", "upper-limit", "velocity-limit", "effort-limit"):
                 v = self.one(j, KL[name], required=False)
                 if v is not None:

@@ -19,6 +19,10 @@ documents and queries), with:
                     kl:reference-position (ref), kl:armature, kl:damping, kl:friction-loss,
                     kl:spring-stiffness, kl:spring-reference are kept as joint parameters (the
                     rigid-body solvers leave them out), kl:lower-limit/kl:upper-limit when limited.
+  joint order       every joint (hinge, slide, ball, free) records its MuJoCo index i (m.joint(i)) as
+                    kl:joint-index, so the joint arrays are in MuJoCo's joint order (rules/joint_order.lp)
+                    and each joint's slices of q and of qd, qdd, tau are at MuJoCo's jnt_qposadr and
+                    jnt_dofadr: hinge and slide entries of d.qpos, d.qvel, d.qacc and qfrc pass unchanged.
   a body without joints is welded to its parent (a fixed pose). Several top-level bodies hang off
                     the world.
   gravity           the base acceleration -opt.gravity in the world frame (zero when the model
@@ -32,7 +36,8 @@ documents and queries), with:
                     torque in body axes]; kinlog (Pinocchio's free flyer) q = [x y z, qx qy qz qw],
                     qd = [linear, angular] both in body axes, tau = [force, torque] in body axes. With
                     R the body's orientation: v_kinlog = R^T v_mujoco, f_kinlog = R^T f_mujoco, and
-                    qdd's linear part R^T a_mujoco - w x v_kinlog (angular parts equal).
+                    qdd's linear part R^T a_mujoco - w x v_kinlog (angular parts equal). A solver
+                    converts: solver.from_mujoco / solver.to_mujoco (kinlog/mujoco_layout.py).
 
   ball joint J      a kl:SphericalJoint at the joint's anchor with the body frame's axes (Pinocchio's
                     JointModelSpherical). MuJoCo qpos = [qw qx qy qz], kinlog q = [qx qy qz qw] (reorder);
@@ -127,7 +132,7 @@ def read(path, base_iri=None):
                     raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
                 links[child] = {"name": child, "inertial": None}
                 joints.append({"name": jnames[j], "type": "floating", "parent": cur, "child": child,
-                               "xyz": [0.0, 0.0, 0.0], "R": [list(r) for r in I3]})
+                               "xyz": [0.0, 0.0, 0.0], "R": [list(r) for r in I3], "params": {"joint-index": j}})
                 cur, RG, pG = child, np.eye(3), np.zeros(3)
                 continue
             if k == "ball":            # origin G Trans(p), q the child's orientation; afterwards G = Trans(-p)
@@ -137,7 +142,7 @@ def read(path, base_iri=None):
                     raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
                 links[child] = {"name": child, "inertial": None}
                 joints.append({"name": jnames[j], "type": "ball", "parent": cur, "child": child,
-                               "xyz": _list(pG + RG @ p), "R": [_list(r) for r in RG]})
+                               "xyz": _list(pG + RG @ p), "R": [_list(r) for r in RG], "params": {"joint-index": j}})
                 cur, RG, pG = child, np.eye(3), -p
                 continue
             if k == "revolute":        # origin G Trans(p) Rot(a, -ref); afterwards G = Trans(-p)
@@ -152,7 +157,7 @@ def read(path, base_iri=None):
                 raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
             links[child] = {"name": child, "inertial": None}
             dof = int(m.jnt_dofadr[j])
-            params = {"reference-position": ref, "armature": float(m.dof_armature[dof]),
+            params = {"joint-index": j, "reference-position": ref, "armature": float(m.dof_armature[dof]),
                       "damping": float(m.dof_damping[dof]), "friction-loss": float(m.dof_frictionloss[dof]),
                       "spring-stiffness": float(m.jnt_stiffness[j]),
                       "spring-reference": float(m.qpos_spring[m.jnt_qposadr[j]])}

@@ -361,7 +361,8 @@ def _build(name, base, links, joints, root_link, base_acceleration=None):
             continue
         if j["type"] in ("floating", "ball"):     # ball: from MJCF only (translator/mjcf.py); URDF has none
             kind = "FreeFlyerJoint" if j["type"] == "floating" else "SphericalJoint"
-            node(None, J, ["Joint", kind], **{"between-attachments": [jf, cf], "origin-offset": J + "/offset"})
+            node(None, J, ["Joint", kind], **{"between-attachments": [jf, cf], "origin-offset": J + "/offset"},
+                 **j.get("params", {}))
             node(None, J + "/offset", "Position", **{"of": cf + "/origin", "with-respect-to": jf + "/origin"})
             joint_iris.append(J)
             continue

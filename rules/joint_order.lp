@@ -1,0 +1,61 @@
+% joint_order.lp -- the order of the joints in the joint arrays (q, qd, qdd, tau; solver.joints).
+%
+%   joint_order(J, I): tree joint J is joint I (from 0) of the joint arrays; its slices of q and of
+%                      qd, qdd, tau follow the slices of the joints before it, back to back.
+%
+% A model that records its own joint order (kl:joint-index; an MJCF model: MuJoCo's m.joint(i), the
+% qpos/qvel order) keeps it. Otherwise the order is Pinocchio's URDF reader's: depth first from the
+% root over the tree of frames, the children of a frame by name (the last segment of the frame's IRI,
+% percent-decoded: the model's own name), equal names by IRI. For a URDF a link's children are its
+% joints' frames, fixed joints included, so this is the walk over links by joint name that Pinocchio
+% makes. Joints without a recorded index come first, in that order, and the recorded ones follow by
+% index (an MJCF model given a floating base: the free flyer, then MuJoCo's joints).
+%
+% Linear in the frames: the depth-first successor of a frame is its first child or, for a leaf, the next
+% sibling of the nearest frame on its way back to the root (itself included) that has one; walking the
+% successors from the root counts the joints. Only the sorting of a frame's children is quadratic, in
+% their number.
+%
+% Input facts: frame_name(F, Name) (translator/facts.py), joint_index(J, I) (kl:joint-index).
+
+% indexed(J): the model records tree joint J's place in its joint order; walked: some joint has none.
+indexed(J) :- joint_index(J, _), tree_joint(J).
+walked :- tree_joint(J), not indexed(J).
+
+% child_before(A, B): A and B are children of one frame, and A comes first (by name, then IRI).
+child_before(A, B) :- walked, parent(A, P), parent(B, P), frame_name(A, NA), frame_name(B, NB), NA < NB.
+child_before(A, B) :- walked, parent(A, P), parent(B, P), frame_name(A, N), frame_name(B, N), A < B.
+% child_rank(F, K): F is child K (from 0) of its parent.
+child_rank(F, K) :- walked, parent(F, _), K = #count{ A : child_before(A, F) }.
+% next_child(A, B): B is the child right after its sibling A.
+next_child(A, B) :- parent(A, P), parent(B, P), child_rank(A, K), child_rank(B, K + 1).
+has_next_child(A) :- next_child(A, _).
+
+% back_from(L, A): walking back from leaf L, the traversal passes A (L itself, then each parent of a
+% frame that is its parent's last child).
+back_from(L, L) :- walked, leaf(L).
+back_from(L, P) :- back_from(L, A), not has_next_child(A), parent(A, P).
+
+% preorder_next(F, G): G follows F in the depth-first pre-order of frames.
+preorder_next(F, G) :- parent(G, F), child_rank(G, 0).
+preorder_next(L, G) :- back_from(L, A), next_child(A, G).
+
+% walked_joint(F, J): tree joint J, without a recorded index, moves frame F (its segment's reference).
+walked_joint(F, J) :- seg_joint(F, J, _, _), not indexed(J).
+walked_frame(F) :- walked_joint(F, _).
+
+% joints_up_to(F, K): K joints without a recorded index move F or frames before F in pre-order.
+joints_up_to(R, 0) :- walked, root(R), depth(R, 0).
+joints_up_to(G, K + 1) :- joints_up_to(F, K), preorder_next(F, G), walked_frame(G).
+joints_up_to(G, K) :- joints_up_to(F, K), preorder_next(F, G), not walked_frame(G).
+
+% walked_joints(N), indexed_joints(N): the number of tree joints without and with a recorded index.
+walked_joints(N) :- N = #count{ J : tree_joint(J), not indexed(J) }.
+indexed_joints(N) :- N = #count{ J : indexed(J) }.
+
+joint_order(J, K - 1) :- walked_joint(F, J), joints_up_to(F, K).
+joint_order(J, N + I) :- indexed(J), joint_index(J, I), walked_joints(N).
+
+% The recorded indices number the indexed joints from 0, each once.
+error(joint_index_repeated, J2, J1) :- indexed(J1), indexed(J2), joint_index(J1, I), joint_index(J2, I), J1 < J2.
+error(joint_index_range, J, N) :- indexed(J), joint_index(J, I), indexed_joints(N), I >= N.
