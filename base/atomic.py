@@ -5,6 +5,8 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from kinlog.base.errors import OutputError
+
 
 def write_file(path, data):
     """Write `data` (str or bytes) to `path` through a private temporary file and a rename."""
@@ -30,11 +32,73 @@ def write_entry(path, data):
         pass
 
 
-def publish_dir(tmp, target):
-    """Move a finished directory `tmp` to `target`. Replaces an existing `target` (the caller's own
-    output); returns target."""
+# An output directory kinlog writes holds this file (what wrote it): kinlog replaces a directory that
+# holds it, and nothing else without force.
+OUTPUT_MARKER = ".kinlog-output"
+
+
+def output_refusal(target, force=False):
+    """Why kinlog must not put an output directory at `target`, or None when it may: nothing is there, an
+    empty directory, a directory kinlog wrote (it holds OUTPUT_MARKER), or, with force, anything but the
+    current directory or a directory that holds it (replacing it would pull the ground from under the
+    caller's shell)."""
+    target = Path(target)
+    if not os.path.lexists(target):
+        return None
+    real = Path(os.path.realpath(target))
+    for place, mine in ((_place(Path.cwd), "the current directory"), (_place(Path.home), "your home directory")):
+        if place is not None and place.is_relative_to(real):
+            return (f"{target}: is {mine} or holds it; kinlog writes an output directory whole and will not "
+                    "replace this one: name a new directory")
+    if force:
+        return None
+    if target.is_dir() and not target.is_symlink():
+        if (target / OUTPUT_MARKER).is_file() or _empty(target):
+            return None
+        return (f"{target}: is a directory kinlog did not write (it has no {OUTPUT_MARKER}) and is not empty; "
+                "writing there would replace what it holds: name a new directory, or --force replaces it")
+    kind = "a symbolic link" if target.is_symlink() else "a directory" if target.is_dir() else "a file"
+    return f"{target}: exists and is {kind}, not an output directory of kinlog's; --force replaces it"
+
+
+def _empty(directory):
+    with os.scandir(directory) as entries:
+        return next(entries, None) is None
+
+
+def _place(where):
+    try:
+        return where().resolve()
+    except (OSError, RuntimeError):     # the current directory is gone; no home directory
+        return None
+
+
+def check_output(target, force=False):
+    """Raise OutputError when output_refusal(target, force) gives a reason."""
+    why = output_refusal(target, force)
+    if why:
+        raise OutputError(why)
+
+
+def check_file_output(target, force=False):
+    """Raise OutputError unless a file may be written at `target`: nothing is there, or (force) a file."""
+    target = Path(target)
+    if os.path.isdir(target):
+        raise OutputError(f"{target}: is a directory; kinlog writes a file there only in place of a file")
+    if os.path.lexists(target) and not force:
+        raise OutputError(f"{target}: exists; kinlog does not replace a file it may not have written: --force "
+                          "replaces it")
+
+
+def publish_dir(tmp, target, force=False, what="kinlog"):
+    """Move a finished directory `tmp` to `target`, marked as kinlog's (OUTPUT_MARKER, saying `what` wrote
+    it). An existing `target` is replaced atomically when output_refusal allows it (OutputError otherwise,
+    and `tmp` is left to the caller). Returns target."""
     tmp, target = Path(tmp), Path(target)
-    if target.exists():
+    (tmp / OUTPUT_MARKER).write_text(f"{what}\nkinlog wrote this directory and replaces it whole when it "
+                                     "writes here again.\n")
+    check_output(target, force)
+    if os.path.lexists(target):
         old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old.", dir=target.parent))
         os.replace(target, old / "x")
         shutil.rmtree(old, ignore_errors=True)

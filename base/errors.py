@@ -20,6 +20,10 @@ class QueryError(KinlogError):
     """A query that cannot be answered for the given robot (unknown solver, output not in the model)."""
 
 
+class OutputError(KinlogError):
+    """An output path that holds something kinlog did not write (a user's directory or file)."""
+
+
 class CallError(KinlogError, TypeError):
     """A solver called with inputs it does not take, lacks, or cannot read as real numbers."""
 

@@ -244,7 +244,7 @@ def prepare_case(case):
         qfile.write_text(json.dumps(doc, indent=1))
         syn = pipeline.synthesize(models, qfile, robot=case["robot"], query="fpk_links", validate_models=False)
     gen = d / "gen"
-    pipeline.write_outputs(syn, gen, compile_lib=False)
+    pipeline.write_outputs(syn, gen, compile_lib=False, force=True)     # the bench's own folders under build/bench
     itf = json.loads((gen / "interface.json").read_text())
     if itf["out_size"] == 0:
         raise SkipCase(f"kinlog's {case['query']} solver has no outputs yet (empty {itf['function']}_out: "
@@ -468,7 +468,7 @@ def bench_policies(quick):
     srcs = []
     for name, policies in (("aba", None), ("aba_cached", {"articulated_inertia": "cached"})):
         syn = pipeline.synthesize(models, query, robot="gen3", query=name, validate_models=False, policies=policies)
-        pipeline.write_outputs(syn, d / name, compile_lib=False)
+        pipeline.write_outputs(syn, d / name, compile_lib=False, force=True)
         srcs.append(d / name / f"gen3_{name}.c")
     exe = d / "policy_bench"
     run([CC, "-std=c99", OPT, "-Wall", "-Wextra", f"-I{DYN2B_INC}", *[f"-I{s.parent}" for s in srcs],
@@ -495,7 +495,7 @@ def bench_frames(quick):
             name = f"{query}_{frame}"
             syn = pipeline.synthesize(models, ROOT / "models" / "queries" / f"{query}.jsonld", robot="gen3",
                                       query=name, validate_models=False, policies={"frame": frame})
-            pipeline.write_outputs(syn, d / name, compile_lib=False)
+            pipeline.write_outputs(syn, d / name, compile_lib=False, force=True)
             srcs.append(d / name / f"gen3_{name}.c")
             args = "q[k], qd[k]" + (", x[k]" if query != "fvk" else "")
             call[frame] = (f"gen3_{name}", args)

@@ -35,7 +35,7 @@ def prepare(out):
     ir, plant_ir, dist_ir = cs.synthesize(out)
     cached = pipeline.synthesize(cs.ext.gen3_files(), ROOT / "models" / "queries" / "aba.jsonld", robot="gen3",
                                  query="aba_cached", policies={"articulated_inertia": "cached"})
-    pipeline.write_outputs(cached, out / "plant-cached")
+    pipeline.write_outputs(cached, out / "plant-cached", force=True)     # the runner's own sub-folder
     sc = scenario(load_models([cs.CS / "scenario.jsonld"]))
     joints = [j["name"] for j in ir["joints"]]
     cols = (["step", "t"] + [f"tau_full_{j}" for j in joints] + [f"tau_multirate_{j}" for j in joints]

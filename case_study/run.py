@@ -54,11 +54,12 @@ def synthesize(out):
     gen3 = ext.gen3_files()
     control = ext.case_study(logger=True)
     # with its proof bundle: `make case-study-proofs` checks it against rules/ and extensions/rules/
-    pipeline.write_outputs(control, out / "control", proofs=True)
+    # the runner's own sub-folders of out/ (force: also those written before kinlog marked its outputs)
+    pipeline.write_outputs(control, out / "control", proofs=True, force=True)
     plant = pipeline.synthesize(gen3, ROOT / "models" / "queries" / "aba.jsonld", robot="gen3", query="aba")
-    pipeline.write_outputs(plant, out / "plant")
+    pipeline.write_outputs(plant, out / "plant", force=True)
     dist = pipeline.synthesize(gen3, CS / "disturbance.jsonld", robot="gen3", query="disturbance")
-    pipeline.write_outputs(dist, out / "disturbance")
+    pipeline.write_outputs(dist, out / "disturbance", force=True)
     (out / "algorithm.jsonld").write_text(json.dumps(algorithm_rdf.ir_to_jsonld(control.ir), indent=1) + "\n")
     return control.ir, plant.ir, dist.ir
 

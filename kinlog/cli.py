@@ -44,7 +44,9 @@ def cmd_synth(args):
     import shutil
     import tempfile
     from kinlog import pipeline
+    from kinlog.base import atomic
     from kinlog.translator.contexts import parse_map_entries
+    atomic.check_output(args.out, args.force)          # a user's directory or file: refused before any work
     out_parent = Path(args.out).resolve().parent
     out_parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.inputs.", dir=out_parent))
@@ -81,7 +83,8 @@ def cmd_synth(args):
                                   strict_inertia=args.strict_inertia, recorded=recorded,
                                   origins=pipeline.origins_of(args.models, models))
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
-        out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
+        out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs,
+                                     force=args.force)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
@@ -90,11 +93,21 @@ def cmd_synth(args):
 
 
 def cmd_import_urdf(args):
+    """Import into a private directory beside --out, then publish it whole as kinlog's (as synth does)."""
+    import shutil
+    from kinlog.base import atomic
     from kinlog.translator.urdf import import_urdf
+    atomic.check_output(args.out, args.force)
     _progress(args, f"importing {args.urdf}")
-    files = import_urdf(args.urdf, args.out, base_iri=args.base_iri, mimic=args.mimic)
+    out = Path(args.out)
+    tmp = atomic.private_dir(out.resolve())
+    try:
+        files = import_urdf(args.urdf, tmp / "models", base_iri=args.base_iri, mimic=args.mimic)
+        atomic.publish_dir(tmp / "models", out.resolve(), args.force, what=f"kinlog import-urdf: {args.urdf}")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     for f in files:
-        print(f)
+        print(out / Path(f).relative_to(tmp / "models"))
     return 0
 
 
@@ -132,8 +145,10 @@ def cmd_show(args):
     from kinlog import pipeline, show
     from kinlog.translator.contexts import parse_map_entries
     cmap = parse_map_entries(_context_map(args))
+    from kinlog.base import atomic
     parts = show.PARTS if args.part == "all" else (args.part,)
     show.output_format(args.out)                 # a bad --out fails before any synthesis
+    atomic.check_file_output(args.out, args.force)
     with tempfile.TemporaryDirectory(prefix="kinlog-show-") as tmp:
         query, name = args.query, args.name
         if not Path(query).suffix:               # a solver name, as for synth
@@ -230,7 +245,10 @@ def parser():
                    "rnea_derivatives aba_derivatives minv crba jacobian com nle gravity regressor "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
                    "0 0 -9.81 in the root frame, as the Python API does)")
-    s.add_argument("--out", required=True, help="output directory (replaced atomically)")
+    s.add_argument("--out", required=True, help="output directory, written whole and marked as kinlog's "
+                   "(.kinlog-output); one kinlog wrote is replaced atomically, anything else there is refused")
+    s.add_argument("--force", action="store_true",
+                   help="replace --out even if it is a directory kinlog did not write, or a file")
     s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
@@ -264,7 +282,10 @@ def parser():
 
     u = add("import-urdf", "convert a URDF robot description into JSON-LD models and queries")
     u.add_argument("urdf", metavar="URDF", help="the .urdf file")
-    u.add_argument("--out", required=True, help="output directory for the JSON-LD files")
+    u.add_argument("--out", required=True, help="output directory for the JSON-LD files, written whole and marked "
+                   "as kinlog's (.kinlog-output); one kinlog wrote is replaced atomically, anything else refused")
+    u.add_argument("--force", action="store_true",
+                   help="replace --out even if it is a directory kinlog did not write, or a file")
     u.add_argument("--base-iri", help="IRI prefix for the robot's entities (default: https://w3id.org/kinlog/robots/NAME/)")
     u.add_argument("--mimic", action="store_true",
                    help="<mimic> joints follow their leaders (kl:mimic-coupled; Pinocchio's mimic=True)")
@@ -291,7 +312,9 @@ def parser():
     w.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
     w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
                    "rnea_derivatives aba_derivatives minv")
-    w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot")
+    w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot "
+                   "(an existing file is replaced only with --force)")
+    w.add_argument("--force", action="store_true", help="replace an existing --out file")
     w.add_argument("--part", choices=("all", "chain", "schedule"), default="all",
                    help="what to draw (default: all -- the chain and the schedule as two clusters)")
     w.add_argument("--dpi", type=int, help="resolution of a .png (graphviz default: 96)")

@@ -359,10 +359,13 @@ def origins_of(original, files):
     return {str(f): str(original[0]) for f in files}
 
 
-def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
+def write_outputs(syn, out_dir, compile_lib=True, proofs=False, force=False):
     """Write the files (the compiled library and demo, the proof bundle, the self-contained C package's
-    build files and dyn2b subset) atomically into out_dir."""
+    build files and dyn2b subset) atomically into out_dir, marked as kinlog's (base/atomic.py
+    OUTPUT_MARKER). An existing out_dir is replaced when kinlog wrote it or it is empty; anything else
+    there (a user's directory or file) raises OutputError, unless force."""
     out_dir = Path(out_dir).resolve()
+    atomic.check_output(out_dir, force)             # before any work; publish_dir checks again
     tmp = atomic.private_dir(out_dir)
     try:
         for name, text in syn.files.items():
@@ -374,7 +377,7 @@ def write_outputs(syn, out_dir, compile_lib=True, proofs=False):
         fn = syn.ir["function"]
         if compile_lib:
             build.compile_solver(tmp / f"{fn}.c", tmp / f"lib{fn}.so", tmp / f"{fn}_demo.c", tmp / f"{fn}_demo")
-        atomic.publish_dir(tmp, out_dir)
+        atomic.publish_dir(tmp, out_dir, force, what=f"kinlog synth: {fn}")
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -130,7 +130,9 @@ def build_target(robot, query, out_dir, proofs=True):
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
     syn = pipeline.synthesize(models, queries[query], robot=robot, query=query)
-    return pipeline.write_outputs(syn, out_dir, proofs=proofs), syn
+    # make's targets are build/<target>, kinlog's own folder: replaced even when written before the marker
+    own = out_dir.resolve().is_relative_to((ROOT / "build").resolve())
+    return pipeline.write_outputs(syn, out_dir, proofs=proofs, force=own), syn
 
 
 def main(argv=None):
