@@ -206,3 +206,137 @@ def test_interface_json_is_what_the_package_describes(package):
     header = (package / "gen3_rnea.h").read_text()
     assert "void gen3_rnea_batch(size_t n," in header and "void gen3_rnea_ffi(size_t n," in header
     assert np.isfinite(interface["out_size"])
+
+
+# ---------------------------------------------------------------- C++ consumers
+CXX_MAIN = r"""// A C++ program calling two kinlog solvers through their C headers as they are.
+#include <cstdio>
+#include "gen3_rnea.h"
+#include "gen3_aba.h"
+
+int main() {
+    double q[GEN3_RNEA_NJ], qd[GEN3_RNEA_NJ], qdd[GEN3_RNEA_NJ];
+    for (int i = 0; i < GEN3_RNEA_NJ; ++i) {
+        q[i] = 0.3 * i - 0.8;
+        qd[i] = 0.5 - 0.2 * i;
+        qdd[i] = 0.1 * i * i - 1.0;
+    }
+    gen3_rnea_out inv;
+    gen3_rnea(q, qd, qdd, &inv);
+    gen3_aba_out fwd;
+    gen3_aba(q, qd, inv.tau, &fwd);
+    for (int i = 0; i < GEN3_RNEA_NJ; ++i) std::printf("%.17g %.17g\n", inv.tau[i], fwd.qdd[i]);
+    return 0;
+}
+"""
+
+
+@pytest.fixture(scope="module")
+def cxx_prefix(tmp_path_factory):
+    """Two solvers' packages (Gen3 RNEA and ABA) built with CMake and installed into one prefix, and their
+    outputs at the consumer's state computed by the libraries kinlog built (the Python API)."""
+    import kinlog
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("KINLOG_CACHE", str(tmp_path_factory.mktemp("kinlog-cache")))
+        rnea, aba = kinlog.synthesize(GEN3_URDF, query="rnea"), kinlog.synthesize(GEN3_URDF, query="aba")
+    tmp = tmp_path_factory.mktemp("cxx")
+    prefix = tmp / "prefix"
+    for s in (rnea, aba):
+        pkg = tmp / s.name
+        shutil.copytree(s.directory, pkg, ignore=shutil.ignore_patterns("*.so", "*_demo", "proofs"))
+        _run(["cmake", "-S", pkg, "-B", tmp / f"b-{s.name}"])
+        _run(["cmake", "--build", tmp / f"b-{s.name}", "-j2"])
+        _run(["cmake", "--install", tmp / f"b-{s.name}", "--prefix", prefix])
+    i = np.arange(len(rnea.joints), dtype=float)
+    q, qd, qdd = 0.3 * i - 0.8, 0.5 - 0.2 * i, 0.1 * i * i - 1.0
+    tau = rnea(q=q, qd=qd, qdd=qdd)["tau"]
+    expected = np.column_stack([tau, aba(q=q, qd=qd, tau=tau)["qdd"]])
+    assert np.allclose(expected[:, 1], qdd, rtol=0, atol=1e-9)       # ABA undoes RNEA
+    return prefix, expected
+
+
+def _numbers(out):
+    return np.array([[float(x) for x in line.split()] for line in out.strip().splitlines()])
+
+
+@pytest.mark.parametrize("cxx", ["g++", "clang++"])
+@pytest.mark.parametrize("std", ["c++11", "c++17"])
+def test_cxx_consumer_through_find_package_and_pkg_config(cxx_prefix, tmp_path, cxx, std):
+    """The generated headers have C linkage for C++ (extern "C") and compile as C++ (-pedantic-errors):
+    a C++ program calls two solvers, built through find_package and through pkg-config, and prints the
+    libraries' own numbers."""
+    if shutil.which(cxx) is None:
+        pytest.skip(f"{cxx} not installed (make deps installs it)")
+    prefix, expected = cxx_prefix
+    flags = [f"-std={std}", "-Wall", "-Wextra", "-Werror", "-pedantic-errors"]
+    consumer = tmp_path / "consumer"
+    consumer.mkdir()
+    (consumer / "main.cpp").write_text(CXX_MAIN)
+    (consumer / "CMakeLists.txt").write_text(
+        "cmake_minimum_required(VERSION 3.16)\nproject(consumer CXX)\n"
+        "find_package(gen3_rnea REQUIRED)\nfind_package(gen3_aba REQUIRED)\n"
+        "add_executable(consumer main.cpp)\n"
+        f"target_compile_options(consumer PRIVATE {' '.join(flags)})\n"
+        "target_link_libraries(consumer PRIVATE gen3_rnea::gen3_rnea gen3_aba::gen3_aba_static)\n")
+    env = dict(os.environ, CXX=cxx)
+    b = tmp_path / "build"
+    _run(["cmake", "-S", consumer, "-B", b, f"-DCMAKE_PREFIX_PATH={prefix}"], env=env)
+    _run(["cmake", "--build", b], env=env)
+    lib = next(prefix.rglob("libgen3_rnea.so")).parent
+    via_cmake = _numbers(_run([b / "consumer"], env=dict(env, LD_LIBRARY_PATH=str(lib))).stdout)
+    np.testing.assert_allclose(via_cmake, expected, rtol=1e-12, atol=1e-12)
+    pc_env = dict(env, PKG_CONFIG_PATH=str(next(prefix.rglob("pkgconfig"))))
+    pc = _run(["pkg-config", "--cflags", "--libs", "gen3_rnea", "gen3_aba"], env=pc_env).stdout.split()
+    exe = tmp_path / "consumer-pc"
+    _run([cxx, *flags, consumer / "main.cpp", "-o", exe, *pc, f"-Wl,-rpath,{lib}"])
+    np.testing.assert_allclose(_numbers(_run([exe]).stdout), expected, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("cxx", ["g++", "clang++"])
+def test_dyn2b_headers_compile_as_cxx(tmp_path, cxx):
+    """The dyn2b headers a package ships compile in C++ too (-pedantic-errors), each on its own, with C
+    linkage: C++17 (trig.h's exact constants are hexadecimal floating literals, C++17's)."""
+    if shutil.which(cxx) is None:
+        pytest.skip(f"{cxx} not installed (make deps installs it)")
+    include = ROOT / "dyn2b" / "include"
+    headers = sorted((include / "dyn2b").glob("*.h"))
+    assert len(headers) > 10
+    for h in headers:
+        assert 'extern "C"' in h.read_text() or h.name == "dyn2b.h", h
+    src = tmp_path / "all.cpp"
+    src.write_text("".join(f"#include <dyn2b/{h.name}>\n" for h in headers)
+                   + "int main() { double s, c; dyn2b_sincos(0.5, &s, &c); return s > 0 && c > 0 ? 0 : 1; }\n")
+    _run([cxx, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-pedantic-errors", f"-I{include}", src,
+          "-o", tmp_path / "a.out", "-lm"])
+    _run([tmp_path / "a.out"])
+    for h in headers:
+        one = tmp_path / f"{h.stem}.cpp"
+        one.write_text(f"#include <dyn2b/{h.name}>\n")
+        _run([cxx, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-pedantic-errors", f"-I{include}", "-fsyntax-only",
+              one])
+
+
+def test_split_solver_header_from_cxx(tmp_path, private_cache):
+    """A split solver's header (update, then solve) has C linkage for C++ as well."""
+    import kinlog
+    s = kinlog.synthesize(GEN3_URDF, query="aba", policies={"articulated_inertia": "cached"})
+    fn, n = s.name, len(s.joints)
+    assert s.inputs == ["q", "qd", "tau"] and s.update_inputs == ["q"]
+    main = tmp_path / "main.cpp"
+    main.write_text(
+        f'#include <cstdio>\n#include "{fn}.h"\n'
+        f"int main() {{ double q[{n}], qd[{n}], tau[{n}]; {fn}_cache cache; {fn}_out out;\n"
+        f"  for (int i = 0; i < {n}; ++i) {{ q[i] = 0.2 * i; qd[i] = 0.1; tau[i] = 1.0 - i; }}\n"
+        f"  {fn}_update(q, &cache); {fn}(&cache, q, qd, tau, &out);\n"
+        f'  for (int i = 0; i < {n}; ++i) std::printf("%.17g\\n", out.qdd[i]);\n  return 0; }}\n')
+    i = np.arange(n, dtype=float)
+    s.update(q=0.2 * i)
+    expected = s(q=0.2 * i, qd=np.full(n, 0.1), tau=1.0 - i)["qdd"]
+    for cxx in ("g++", "clang++"):
+        if shutil.which(cxx) is None:
+            continue
+        exe = tmp_path / f"split-{cxx}"
+        _run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic-errors", f"-I{s.directory}", main, "-o", exe,
+              f"-L{s.directory}", f"-l{fn}", f"-Wl,-rpath,{s.directory}"])
+        got = np.array([float(x) for x in _run([exe]).stdout.split()])
+        np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)

@@ -36,6 +36,10 @@
 #include "screw.h"
 #include "inertia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* IA = 6x6 spatial matrix of the rigid-body inertia M */
 DYN2B_INLINE void dyn2b_abi_from_rbi(const double M[13], double IA[36])
 {
@@ -281,5 +285,9 @@ DYN2B_INLINE double dyn2b_aba_qdd(const double U[6], double u, double Dinv,
 {
     return (u - dyn2b_screw_dot(U, a)) * Dinv;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_ABA_H */

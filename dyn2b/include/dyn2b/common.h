@@ -5,6 +5,10 @@
 
 #include <math.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Fixed-size kernels are `static inline` so generated solvers get them
  * inlined without linking anything.  src/export.c defines DYN2B_INLINE as
  * empty before including dyn2b.h, which turns every kernel into an ordinary
@@ -22,6 +26,14 @@
 #endif
 #ifndef DYN2B_HOT_INLINE
 #define DYN2B_HOT_INLINE DYN2B_INLINE
+#endif
+
+/* C99's restrict on the kernels' output arrays ("double out[DYN2B_RESTRICT 6]": out aliases no other
+ * argument). C++ has no restrict, and no qualifier inside an array declarator, so there it is empty. */
+#ifdef __cplusplus
+#define DYN2B_RESTRICT
+#else
+#define DYN2B_RESTRICT restrict
 #endif
 
 /* ---- helpers (exported too, but not part of the generator-facing API) --- */
@@ -102,5 +114,9 @@ DYN2B_INLINE void dyn2b_m3_cross_right(const double M[9], const double p[3],
     for (i = 0; i < 3; ++i)
         dyn2b_v3_cross(M + 3 * i, p, C + 3 * i);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_COMMON_H */

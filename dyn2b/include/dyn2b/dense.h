@@ -13,6 +13,10 @@
 
 #include "common.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when pivot j is not
  * above rtol times the largest diagonal entry of A (rtol = 0: the leading minor of order j + 1 is not
  * positive definite, LAPACK's info convention); b is then untouched and A partly overwritten. */
@@ -56,5 +60,9 @@ DYN2B_INLINE int dyn2b_cholesky_solve(int m, double *A, double *b)
 {
     return dyn2b_cholesky_solve_checked(m, A, b, 0.0);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_DENSE_H */

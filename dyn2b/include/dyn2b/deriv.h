@@ -13,6 +13,10 @@
 #include "screw.h"
 #include "inertia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The per-column kernels run O(n depth) times in one solver: out of line
  * (each solver's copy, specialised by gcc's constant propagation), they keep
  * big solvers quick to compile and were no slower than inlined into one huge
@@ -38,7 +42,7 @@
 
 /* tc = ^cX_p tp (dyn2b_twist_to_child) */
 DYN2B_HOT_INLINE void dyn2b_d_twist_to_child(const double X[12],
-                                             const double tp[6], double tc[restrict 6])
+                                             const double tp[6], double tc[DYN2B_RESTRICT 6])
 {
     double u[3];
     DYN2B_D_CROSS(tp, X + 9, u);
@@ -55,7 +59,7 @@ DYN2B_HOT_INLINE void dyn2b_d_twist_to_child(const double X[12],
 
 /* fp = ^pX*_c fc (dyn2b_wrench_to_parent) */
 DYN2B_HOT_INLINE void dyn2b_d_wrench_to_parent(const double X[12],
-                                               const double fc[6], double fp[restrict 6])
+                                               const double fc[6], double fp[DYN2B_RESTRICT 6])
 {
     double u[3];
     fp[3] = X[0] * fc[3] + X[1] * fc[4] + X[2] * fc[5];
@@ -69,7 +73,7 @@ DYN2B_HOT_INLINE void dyn2b_d_wrench_to_parent(const double X[12],
 
 /* f = M a (dyn2b_inertia_mul_twist) */
 DYN2B_HOT_INLINE void dyn2b_d_inertia_mul(const double M[13], const double a[6],
-                                          double f[restrict 6])
+                                          double f[DYN2B_RESTRICT 6])
 {
     double t[3], r[3];
     DYN2B_D_CROSS(M + 9, a + 3, t);
@@ -84,7 +88,7 @@ DYN2B_HOT_INLINE void dyn2b_d_inertia_mul(const double M[13], const double a[6],
 
 /* out += v xf f (dyn2b_screw_cross_force, added) */
 DYN2B_HOT_INLINE void dyn2b_d_cross_force_add(const double v[6],
-                                              const double f[6], double out[restrict 6])
+                                              const double f[6], double out[DYN2B_RESTRICT 6])
 {
     double a[3], b[3], c[3];
     DYN2B_D_CROSS(v, f, a);
@@ -100,14 +104,14 @@ DYN2B_HOT_INLINE void dyn2b_d_cross_force_add(const double v[6],
 
 /* dFp = X* dF and dFp += X* dF: a column's entry moving inward */
 DYN2B_OUTLINE void dyn2b_derivative_to_parent(const double X[12],
-                                              const double dF[6], double dFp[restrict 6])
+                                              const double dF[6], double dFp[DYN2B_RESTRICT 6])
 {
     dyn2b_d_wrench_to_parent(X, dF, dFp);
 }
 
 DYN2B_OUTLINE void dyn2b_derivative_to_parent_acc(const double X[12],
                                                   const double dF[6],
-                                                  double dFp[restrict 6])
+                                                  double dFp[DYN2B_RESTRICT 6])
 {
     double t[6];
     int i;
@@ -122,7 +126,7 @@ DYN2B_OUTLINE void dyn2b_body_wrench_derivative(const double M[13],
                                                const double v[6],
                                                const double dv[6],
                                                const double da[6],
-                                               double df[restrict 6])
+                                               double df[DYN2B_RESTRICT 6])
 {
     double h[6], t[6];
     int i;
@@ -140,8 +144,8 @@ DYN2B_OUTLINE void dyn2b_body_wrench_derivative(const double M[13],
 /* Seed of the column of q_k at the segment k moves:
  * dv = v x S, da = a x S (a the segment's acceleration, gravity included). */
 DYN2B_OUTLINE void dyn2b_seed_position(const double S[6], const double v[6],
-                                      const double a[6], double dv[restrict 6],
-                                      double da[restrict 6])
+                                      const double a[6], double dv[DYN2B_RESTRICT 6],
+                                      double da[DYN2B_RESTRICT 6])
 {
     dyn2b_screw_cross_motion(v, S, dv);
     dyn2b_screw_cross_motion(a, S, da);
@@ -149,7 +153,7 @@ DYN2B_OUTLINE void dyn2b_seed_position(const double S[6], const double v[6],
 
 /* Seed of the column of qd_k: dv = S, da = v x S. */
 DYN2B_OUTLINE void dyn2b_seed_velocity(const double S[6], const double v[6],
-                                      double dv[restrict 6], double da[restrict 6])
+                                      double dv[DYN2B_RESTRICT 6], double da[DYN2B_RESTRICT 6])
 {
     dyn2b_screw_copy(S, dv);
     dyn2b_screw_cross_motion(v, S, da);
@@ -159,8 +163,8 @@ DYN2B_OUTLINE void dyn2b_seed_velocity(const double S[6], const double v[6],
 DYN2B_OUTLINE void dyn2b_derivative_outward(const double X[12],
                                            const double S[6], double qd,
                                            const double dvp[6],
-                                           const double dap[6], double dv[restrict 6],
-                                           double da[restrict 6])
+                                           const double dap[6], double dv[DYN2B_RESTRICT 6],
+                                           double da[DYN2B_RESTRICT 6])
 {
     double t[6];
     dyn2b_twist_to_child(X, dvp, dv);
@@ -176,7 +180,7 @@ DYN2B_OUTLINE void dyn2b_derivative_seed_to_parent(const double X[12],
                                                   const double S[6],
                                                   const double F[6],
                                                   const double dF[6],
-                                                  double dFp[restrict 6])
+                                                  double dFp[DYN2B_RESTRICT 6])
 {
     double t[6];
     int i;
@@ -193,7 +197,7 @@ DYN2B_OUTLINE void dyn2b_derivative_seed_to_parent(const double X[12],
 
 /* out = sgn (w x e_a) */
 DYN2B_HOT_INLINE void dyn2b_v3_cross_e(const double w[3], int a, double sgn,
-                                   double out[restrict 3])
+                                   double out[DYN2B_RESTRICT 3])
 {
     switch (a) {
     case 0: out[0] = 0.0;       out[1] = sgn * w[2];  out[2] = -sgn * w[1]; break;
@@ -204,7 +208,7 @@ DYN2B_HOT_INLINE void dyn2b_v3_cross_e(const double w[3], int a, double sgn,
 
 /* out = m x (sgn e_k) = crm(m) S */
 DYN2B_HOT_INLINE void dyn2b_cross_motion_e(const double m[6], int k, double sgn,
-                                       double out[restrict 6])
+                                       double out[DYN2B_RESTRICT 6])
 {
     if (k < 3) {
         dyn2b_v3_cross_e(m, k, sgn, out);
@@ -217,7 +221,7 @@ DYN2B_HOT_INLINE void dyn2b_cross_motion_e(const double m[6], int k, double sgn,
 
 /* out = (sgn e_k) xf f = crf(S) f */
 DYN2B_HOT_INLINE void dyn2b_cross_force_e(int k, double sgn, const double f[6],
-                                      double out[restrict 6])
+                                      double out[DYN2B_RESTRICT 6])
 {
     if (k < 3) {            /* [e x n; e x f] = -[n x e; f x e] */
         dyn2b_v3_cross_e(f, k, -sgn, out);
@@ -229,15 +233,15 @@ DYN2B_HOT_INLINE void dyn2b_cross_force_e(int k, double sgn, const double f[6],
 }
 
 DYN2B_OUTLINE void dyn2b_seed_position_e(int k, double sgn, const double v[6],
-                                        const double a[6], double dv[restrict 6],
-                                        double da[restrict 6])
+                                        const double a[6], double dv[DYN2B_RESTRICT 6],
+                                        double da[DYN2B_RESTRICT 6])
 {
     dyn2b_cross_motion_e(v, k, sgn, dv);
     dyn2b_cross_motion_e(a, k, sgn, da);
 }
 
 DYN2B_OUTLINE void dyn2b_seed_velocity_e(int k, double sgn, const double v[6],
-                                        double dv[restrict 6], double da[restrict 6])
+                                        double dv[DYN2B_RESTRICT 6], double da[DYN2B_RESTRICT 6])
 {
     dyn2b_screw_zero(dv);
     dv[k] = sgn;
@@ -248,7 +252,7 @@ DYN2B_OUTLINE void dyn2b_derivative_outward_e(const double X[12], int k,
                                                  double sgn, double qd,
                                                  const double dvp[6],
                                                  const double dap[6],
-                                                 double dv[restrict 6], double da[restrict 6])
+                                                 double dv[DYN2B_RESTRICT 6], double da[DYN2B_RESTRICT 6])
 {
     double t[6];
     int i;
@@ -263,7 +267,7 @@ DYN2B_OUTLINE void dyn2b_derivative_seed_to_parent_e(const double X[12],
                                                         int k, double sgn,
                                                         const double F[6],
                                                         const double dF[6],
-                                                        double dFp[restrict 6])
+                                                        double dFp[DYN2B_RESTRICT 6])
 {
     double t[6];
     int i;
@@ -281,7 +285,7 @@ DYN2B_OUTLINE void dyn2b_body_wrench_derivative_h(const double M[13],
                                                   const double h[6],
                                                   const double dv[6],
                                                   const double da[6],
-                                                  double df[restrict 6])
+                                                  double df[DYN2B_RESTRICT 6])
 {
     double g[6];
     dyn2b_d_inertia_mul(M, da, df);
@@ -302,7 +306,7 @@ DYN2B_HOT_INLINE int dyn2b_free_axis(int c)
 }
 
 /* s = S x: a [lin; ang] joint-space 6-vector as a screw [ang; lin] */
-DYN2B_HOT_INLINE void dyn2b_free_screw(const double x[6], double s[restrict 6])
+DYN2B_HOT_INLINE void dyn2b_free_screw(const double x[6], double s[DYN2B_RESTRICT 6])
 {
     s[0] = x[3]; s[1] = x[4]; s[2] = x[5];
     s[3] = x[0]; s[4] = x[1]; s[5] = x[2];
@@ -315,8 +319,8 @@ DYN2B_HOT_INLINE void dyn2b_free_screw(const double x[6], double s[restrict 6])
 DYN2B_OUTLINE void dyn2b_seed_position_free(const double M[13], const double v[6],
                                            const double a[6], const double h[6],
                                            const double qd[6], const double qdd[6],
-                                           double dv[restrict 36], double da[restrict 36],
-                                           double dF[restrict 36])
+                                           double dv[DYN2B_RESTRICT 36], double da[DYN2B_RESTRICT 36],
+                                           double dF[DYN2B_RESTRICT 36])
 {
     double s[6], sa[6], vp[6], ap[6], t[6];
     int c, i;
@@ -341,8 +345,8 @@ DYN2B_OUTLINE void dyn2b_seed_position_free(const double M[13], const double v[6
 /* Seeds of the six columns of qd: dv_c = e_c, da_c = vp x e_c. */
 DYN2B_OUTLINE void dyn2b_seed_velocity_free(const double M[13], const double v[6],
                                            const double h[6], const double qd[6],
-                                           double dv[restrict 36], double da[restrict 36],
-                                           double dF[restrict 36])
+                                           double dv[DYN2B_RESTRICT 36], double da[DYN2B_RESTRICT 36],
+                                           double dF[DYN2B_RESTRICT 36])
 {
     double s[6], vp[6];
     int c, i;
@@ -364,8 +368,8 @@ DYN2B_OUTLINE void dyn2b_derivative_outward_block(const double X[12], const doub
                                                  double qd, const double M[13],
                                                  const double v[6], const double h[6],
                                                  const double dvp[36], const double dap[36],
-                                                 double dv[restrict 36], double da[restrict 36],
-                                                 double dF[restrict 36])
+                                                 double dv[DYN2B_RESTRICT 36], double da[DYN2B_RESTRICT 36],
+                                                 double dF[DYN2B_RESTRICT 36])
 {
     int c;
     for (c = 0; c < 6; ++c) {
@@ -378,8 +382,8 @@ DYN2B_OUTLINE void dyn2b_derivative_outward_e_block(const double X[12], int k, d
                                                    double qd, const double M[13],
                                                    const double v[6], const double h[6],
                                                    const double dvp[36], const double dap[36],
-                                                   double dv[restrict 36], double da[restrict 36],
-                                                   double dF[restrict 36])
+                                                   double dv[DYN2B_RESTRICT 36], double da[DYN2B_RESTRICT 36],
+                                                   double dF[DYN2B_RESTRICT 36])
 {
     int c;
     for (c = 0; c < 6; ++c) {
@@ -391,7 +395,7 @@ DYN2B_OUTLINE void dyn2b_derivative_outward_e_block(const double X[12], int k, d
 /* dFp += X* dF, six columns */
 DYN2B_OUTLINE void dyn2b_derivative_to_parent_acc_block(const double X[12],
                                                        const double dF[36],
-                                                       double dFp[restrict 36])
+                                                       double dFp[DYN2B_RESTRICT 36])
 {
     int c;
     for (c = 0; c < 6; ++c)
@@ -435,8 +439,8 @@ DYN2B_INLINE void dyn2b_torque_block_free(const double dF[36], double *out, int 
 /* Ainv = A^-1 for symmetric positive definite n x n A (row-major, both
  * triangles read as one): A = L L^T in L (lower triangle), then the columns
  * of L^-T L^-1.  Not positive definite (a massless subtree): NaN. */
-DYN2B_OUTLINE void dyn2b_spd_inverse(int n, const double *A, double *restrict L,
-                                    double *restrict Ainv)
+DYN2B_OUTLINE void dyn2b_spd_inverse(int n, const double *A, double *DYN2B_RESTRICT L,
+                                    double *DYN2B_RESTRICT Ainv)
 {
     int i, j, k;
     for (j = 0; j < n; ++j) {
@@ -481,9 +485,9 @@ DYN2B_OUTLINE void dyn2b_spd_inverse(int n, const double *A, double *restrict L,
  * B11 = -[n]x + [w]x I - I [w]x - (c u^T + u c^T - 2 (u . c) 1), ov = [w; u]. */
 DYN2B_OUTLINE void dyn2b_world_body(const double P[12], const double I[13],
                                    const double v[6], const double a[6],
-                                   double ov[restrict 6], double oa[restrict 6],
-                                   double Y[restrict 13], double B[restrict 12],
-                                   double F[restrict 6])
+                                   double ov[DYN2B_RESTRICT 6], double oa[DYN2B_RESTRICT 6],
+                                   double Y[DYN2B_RESTRICT 13], double B[DYN2B_RESTRICT 12],
+                                   double F[DYN2B_RESTRICT 6])
 {
     double h[6], C[9], uc;
     const double *w, *u, *c;
@@ -525,8 +529,8 @@ DYN2B_OUTLINE void dyn2b_world_body(const double P[12], const double I[13],
 /* Column seeds: dv = ovp x J, da = oap x J + ovp x dv, dav = ov x J + dv. */
 DYN2B_OUTLINE void dyn2b_world_seed(const double J[6], const double ovp[6],
                                    const double oap[6], const double ov[6],
-                                   double dv[restrict 6], double da[restrict 6],
-                                   double dav[restrict 6])
+                                   double dv[DYN2B_RESTRICT 6], double da[DYN2B_RESTRICT 6],
+                                   double dav[DYN2B_RESTRICT 6])
 {
     double t[6];
     int i;
@@ -542,8 +546,8 @@ DYN2B_OUTLINE void dyn2b_world_seed(const double J[6], const double ovp[6],
 
 /* The same below the root (ovp = 0): dv = 0, da = oap x J, dav = ov x J. */
 DYN2B_OUTLINE void dyn2b_world_seed_rest(const double J[6], const double oap[6],
-                                        const double ov[6], double dv[restrict 6],
-                                        double da[restrict 6], double dav[restrict 6])
+                                        const double ov[6], double dv[DYN2B_RESTRICT 6],
+                                        double da[DYN2B_RESTRICT 6], double dav[DYN2B_RESTRICT 6])
 {
     dyn2b_screw_zero(dv);
     dyn2b_screw_cross_motion(oap, J, da);
@@ -552,7 +556,7 @@ DYN2B_OUTLINE void dyn2b_world_seed_rest(const double J[6], const double oap[6],
 
 /* out += B x */
 DYN2B_HOT_INLINE void dyn2b_world_b_mul_add(const double B[12], const double x[6],
-                                            double out[restrict 6])
+                                            double out[DYN2B_RESTRICT 6])
 {
     double t[3];
     out[0] += B[0] * x[0] + B[1] * x[1] + B[2] * x[2];
@@ -570,9 +574,9 @@ DYN2B_HOT_INLINE void dyn2b_world_b_mul_add(const double B[12], const double x[6
 DYN2B_OUTLINE void dyn2b_world_force(const double J[6], const double Y[13],
                                     const double B[12], const double F[6],
                                     const double dv[6], const double da[6],
-                                    const double dav[6], double dfq[restrict 6],
-                                    double dfv[restrict 6], double fa[restrict 6],
-                                    double bj[restrict 3])
+                                    const double dav[6], double dfq[DYN2B_RESTRICT 6],
+                                    double dfv[DYN2B_RESTRICT 6], double fa[DYN2B_RESTRICT 6],
+                                    double bj[DYN2B_RESTRICT 3])
 {
     double t[3];
     dyn2b_d_inertia_mul(Y, da, dfq);
@@ -589,8 +593,8 @@ DYN2B_OUTLINE void dyn2b_world_force(const double J[6], const double Y[13],
 
 /* Yp += Y, Bp += B, Fp += F */
 DYN2B_OUTLINE void dyn2b_world_composite_up(const double Y[13], const double B[12],
-                                           const double F[6], double Yp[restrict 13],
-                                           double Bp[restrict 12], double Fp[restrict 6])
+                                           const double F[6], double Yp[DYN2B_RESTRICT 13],
+                                           double Bp[DYN2B_RESTRICT 12], double Fp[DYN2B_RESTRICT 6])
 {
     int i;
     for (i = 0; i < 13; ++i)
@@ -615,7 +619,7 @@ DYN2B_INLINE double dyn2b_minv_u(const double S[6], double Dinv,
 DYN2B_OUTLINE void dyn2b_minv_column_to_parent(const double X[12],
                                               const double F[6],
                                               const double U[6], double mu,
-                                              double Fp[restrict 6])
+                                              double Fp[DYN2B_RESTRICT 6])
 {
     double t[6];
     int i;
@@ -628,7 +632,7 @@ DYN2B_OUTLINE void dyn2b_minv_column_to_parent(const double X[12],
  * the entry of M^-1.  a_parent NULL: a top segment (its parent is fixed). */
 DYN2B_OUTLINE double dyn2b_minv_row(const double X[12], const double ap_[6],
                                    const double S[6], const double U[6],
-                                   double Dinv, double mu, double a[restrict 6])
+                                   double Dinv, double mu, double a[DYN2B_RESTRICT 6])
 {
     double m;
     int i;
@@ -646,7 +650,7 @@ DYN2B_OUTLINE double dyn2b_minv_row(const double X[12], const double ap_[6],
 
 /* The same with S = sgn e_k: U = sgn IA e_k, D = IA[k][k]. */
 DYN2B_INLINE void dyn2b_minv_project_e(const double IA[36], int k, double sgn,
-                                       double U[restrict 6], double *D)
+                                       double U[DYN2B_RESTRICT 6], double *D)
 {
     int i;
     for (i = 0; i < 6; ++i)
@@ -656,7 +660,7 @@ DYN2B_INLINE void dyn2b_minv_project_e(const double IA[36], int k, double sgn,
 
 DYN2B_OUTLINE double dyn2b_minv_row_e(const double X[12], const double ap_[6],
                                      int k, double sgn, const double U[6],
-                                     double Dinv, double mu, double a[restrict 6])
+                                     double Dinv, double mu, double a[DYN2B_RESTRICT 6])
 {
     double m;
     if (!ap_) {
@@ -696,5 +700,9 @@ DYN2B_INLINE void dyn2b_mat_zero(int n, double *A)
     for (i = 0; i < n; ++i)
         A[i] = 0.0;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_DERIV_H */

@@ -19,6 +19,10 @@
 #include "common.h"
 #include "screw.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* R of the unit quaternion q/|q|, q = (x, y, z, w); R row-major. */
 DYN2B_INLINE void dyn2b_quat_to_rot(const double q[4], double R[9])
 {
@@ -209,5 +213,9 @@ DYN2B_INLINE void dyn2b_aba_accel_free(const double X[12],
     qdd[0] = a[3] - a0[3]; qdd[1] = a[4] - a0[4]; qdd[2] = a[5] - a0[5];
     qdd[3] = a[0] - a0[0]; qdd[4] = a[1] - a0[1]; qdd[5] = a[2] - a0[2];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_FREE_H */

@@ -7,6 +7,10 @@
 #include "common.h"
 #include "screw.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Build M about the origin of target frame T.
  *   m     mass
  *   com   COM position c, in T coordinates
@@ -97,5 +101,9 @@ DYN2B_INLINE void dyn2b_inertia_add(const double A[13], const double B[13],
     for (i = 0; i < 13; ++i)
         C[i] = A[i] + B[i];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_INERTIA_H */

@@ -9,6 +9,10 @@
 #include "common.h"
 #include "trig.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- joint poses -------------------------------------------------------- */
 
 /* Revolute joints come in two forms: *_revolute*(..., q, ...) and
@@ -344,5 +348,9 @@ DYN2B_INLINE double dyn2b_joint_torque_prismatic(const double axis[3],
 DYN2B_INLINE double dyn2b_joint_torque_prismatic_x(const double f[6]) { return f[3]; }
 DYN2B_INLINE double dyn2b_joint_torque_prismatic_y(const double f[6]) { return f[4]; }
 DYN2B_INLINE double dyn2b_joint_torque_prismatic_z(const double f[6]) { return f[5]; }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_JOINT_H */

@@ -11,6 +11,10 @@
 
 #include "common.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 DYN2B_INLINE void dyn2b_loop_axis_world(const double X[12], const double axis[3], double w[3])
 {
     int i;
@@ -53,5 +57,9 @@ DYN2B_INLINE void dyn2b_loop_error_prismatic(const double Xw[12], const double X
     for (i = 0; i < 3; ++i)
         err[3 + i] = d[i] - s * aw[i];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_LOOPS_H */

@@ -5,6 +5,10 @@
 
 #include "common.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 DYN2B_INLINE void dyn2b_pose_identity(double X[12])
 {
     int i;
@@ -53,5 +57,9 @@ DYN2B_INLINE void dyn2b_pose_compose_inverse(const double A[12],
     d[2] = B[11] - A[11];
     dyn2b_m3t_mul_v(A, d, C + 9);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_POSE_H */

@@ -14,6 +14,10 @@
 #include "common.h"
 #include "screw.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 DYN2B_INLINE void dyn2b_body_regressor(const double v[6], const double a[6], double A[60])
 {
     const double *w = v, *al = a;
@@ -73,4 +77,7 @@ DYN2B_INLINE void dyn2b_regressor_to_parent(const double X[12], const double Ac[
         dyn2b_wrench_to_parent(X, Ac + 6 * j, Ap + 6 * j);
 }
 
+#ifdef __cplusplus
+}
+#endif
 #endif

@@ -15,6 +15,10 @@
 #include "inertia.h"
 #include "aba.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* v = vp + col qd */
 DYN2B_INLINE void dyn2b_root_twist(const double vp[6], const double col[6], double qd, double v[6])
 {
@@ -98,5 +102,9 @@ DYN2B_INLINE double dyn2b_root_aba_accel(const double ap[6], const double c[6], 
         a[i] += col[i] * qdd;
     return qdd;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_ROOTFRAME_H */

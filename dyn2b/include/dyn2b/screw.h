@@ -6,6 +6,10 @@
 
 #include "common.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- frame changes ------------------------------------------------------ */
 
 /* tc = twist tp (in p, ref. point o_p) re-expressed in c (ref. point o_c):
@@ -140,5 +144,9 @@ DYN2B_INLINE double dyn2b_screw_dot(const double a[6], const double b[6])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
          + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_SCREW_H */

@@ -15,6 +15,10 @@
 #include "common.h"
 #include "dense.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* work: m * m + m doubles. */
 DYN2B_INLINE int dyn2b_damped_solve(int m, const double *L, double *b, double lambda, double *work)
 {
@@ -99,5 +103,9 @@ DYN2B_INLINE int dyn2b_svd_solve(int m, double *A, double *b, double tol, double
     }
     return cut;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_SOLVE_POLICY_H */

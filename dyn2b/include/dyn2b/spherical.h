@@ -18,6 +18,10 @@
 #include "free.h"
 #include "aba.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* X = pose of the child frame w.r.t. the parent: R(quat), p = 0. */
 DYN2B_INLINE void dyn2b_spherical_pose(const double q[4], double X[12])
 {
@@ -140,5 +144,9 @@ DYN2B_INLINE void dyn2b_aba_accel_spherical(const double X[12],
         qdd[k] = Dinv[3 * k] * r[0] + Dinv[3 * k + 1] * r[1] + Dinv[3 * k + 2] * r[2];
     a[0] += qdd[0]; a[1] += qdd[1]; a[2] += qdd[2];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_SPHERICAL_H */

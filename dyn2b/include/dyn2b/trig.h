@@ -30,6 +30,10 @@
 #include <string.h>
 #include "common.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* |q| above this (or not finite) goes to libm: k P1, k P2 stop being exact */
 #define DYN2B_SINCOS_MAX 0x1p20
 
@@ -137,5 +141,9 @@ DYN2B_HOT_INLINE void dyn2b_sincos_n(int n, const double *q, double *s,
     if (i < n)
         dyn2b_sincos(q[i], s + i, c + i);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_TRIG_H */

@@ -9,6 +9,10 @@
 #include "screw.h"
 #include "inertia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* B = A (13 numbers of a rigid-body inertia) */
 DYN2B_INLINE void dyn2b_inertia_copy(const double A[13], double B[13])
 {
@@ -306,5 +310,9 @@ DYN2B_INLINE void dyn2b_com_columns_free(const double col[36], const double s[4]
     for (k = 0; k < 6; ++k)
         dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_WHOLEBODY_H */
