@@ -16,6 +16,7 @@ from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
+
 def own_name(iri):
     """The last path or fragment segment of an IRI, percent-decoded: the model's own name of what it names
     (a URDF joint 'a b' is rob:joint/a%20b)."""
@@ -110,8 +111,9 @@ class _Flattener:
     def _index(self, s, v):
         """kl:joint-index: a non-negative integer."""
         text = str(v).strip()
-        if not isinstance(v, Literal) or not re.fullmatch(r"\+?[0-9]+", text):
-            self.fail(s, f"{KL['joint-index']} must be a non-negative integer, not {v}", KL["joint-index"])
+        if not isinstance(v, Literal) or not re.fullmatch(r"\+?[0-9]{1,9}", text):     # the rules' integers
+            self.fail(s, f"{KL['joint-index']} must be a non-negative integer (below 10^9), not {v}",
+                      KL["joint-index"])
         return int(text)
 
     def vector(self, s, p, n=3):
