@@ -5,8 +5,6 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from kinlog.base.errors import OutputError
-
 
 def write_file(path, data):
     """Write `data` (str or bytes) to `path` through a private temporary file and a rename."""
@@ -73,31 +71,27 @@ def _place(where):
         return None
 
 
-def check_output(target, force=False):
-    """Raise OutputError when output_refusal(target, force) gives a reason."""
-    why = output_refusal(target, force)
-    if why:
-        raise OutputError(why)
-
-
-def check_file_output(target, force=False):
-    """Raise OutputError unless a file may be written at `target`: nothing is there, or (force) a file."""
+def file_refusal(target, force=False):
+    """Why kinlog must not write a file at `target`, or None when it may: nothing is there, or (force) a
+    file."""
     target = Path(target)
     if os.path.isdir(target):
-        raise OutputError(f"{target}: is a directory; kinlog writes a file there only in place of a file")
+        return f"{target}: is a directory; kinlog writes a file there only in place of a file"
     if os.path.lexists(target) and not force:
-        raise OutputError(f"{target}: exists; kinlog does not replace a file it may not have written: --force "
-                          "replaces it")
+        return f"{target}: exists; kinlog does not replace a file it may not have written: --force replaces it"
+    return None
 
 
 def publish_dir(tmp, target, force=False, what="kinlog"):
     """Move a finished directory `tmp` to `target`, marked as kinlog's (OUTPUT_MARKER, saying `what` wrote
-    it). An existing `target` is replaced atomically when output_refusal allows it (OutputError otherwise,
-    and `tmp` is left to the caller). Returns target."""
+    it). An existing `target` is replaced atomically when output_refusal allows it (FileExistsError saying
+    why otherwise, and `tmp` is left to the caller). Returns target."""
     tmp, target = Path(tmp), Path(target)
     (tmp / OUTPUT_MARKER).write_text(f"{what}\nkinlog wrote this directory and replaces it whole when it "
                                      "writes here again.\n")
-    check_output(target, force)
+    why = output_refusal(target, force)
+    if why:
+        raise FileExistsError(why)
     if os.path.lexists(target):
         old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old.", dir=target.parent))
         os.replace(target, old / "x")

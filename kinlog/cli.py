@@ -44,9 +44,8 @@ def cmd_synth(args):
     import shutil
     import tempfile
     from kinlog import pipeline
-    from kinlog.base import atomic
     from kinlog.translator.contexts import parse_map_entries
-    atomic.check_output(args.out, args.force)          # a user's directory or file: refused before any work
+    pipeline.check_output(args.out, args.force)        # a user's directory or file: refused before any work
     out_parent = Path(args.out).resolve().parent
     out_parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.inputs.", dir=out_parent))
@@ -95,9 +94,10 @@ def cmd_synth(args):
 def cmd_import_urdf(args):
     """Import into a private directory beside --out, then publish it whole as kinlog's (as synth does)."""
     import shutil
+    from kinlog import pipeline
     from kinlog.base import atomic
     from kinlog.translator.urdf import import_urdf
-    atomic.check_output(args.out, args.force)
+    pipeline.check_output(args.out, args.force)
     _progress(args, f"importing {args.urdf}")
     out = Path(args.out)
     tmp = atomic.private_dir(out.resolve())
@@ -145,10 +145,9 @@ def cmd_show(args):
     from kinlog import pipeline, show
     from kinlog.translator.contexts import parse_map_entries
     cmap = parse_map_entries(_context_map(args))
-    from kinlog.base import atomic
     parts = show.PARTS if args.part == "all" else (args.part,)
     show.output_format(args.out)                 # a bad --out fails before any synthesis
-    atomic.check_file_output(args.out, args.force)
+    pipeline.check_output(args.out, args.force, file=True)
     with tempfile.TemporaryDirectory(prefix="kinlog-show-") as tmp:
         query, name = args.query, args.name
         if not Path(query).suffix:               # a solver name, as for synth

@@ -16,7 +16,7 @@ from kinlog.codegen import build, emit, package
 from kinlog.codegen.ir import build_ir
 from kinlog.codegen.names import c_identifier
 from kinlog.datalog import engine
-from kinlog.base.errors import KinlogError, QueryError
+from kinlog.base.errors import KinlogError, OutputError, QueryError
 from kinlog.translator import inertia
 from kinlog.translator.cache import facts_for, translate
 
@@ -359,13 +359,21 @@ def origins_of(original, files):
     return {str(f): str(original[0]) for f in files}
 
 
+def check_output(out, force=False, file=False):
+    """Raise OutputError when kinlog may not write its output directory (file=True: a file) at `out`: what
+    is there is not kinlog's (base/atomic.py output_refusal, file_refusal say why)."""
+    why = (atomic.file_refusal if file else atomic.output_refusal)(out, force)
+    if why:
+        raise OutputError(why)
+
+
 def write_outputs(syn, out_dir, compile_lib=True, proofs=False, force=False):
     """Write the files (the compiled library and demo, the proof bundle, the self-contained C package's
     build files and dyn2b subset) atomically into out_dir, marked as kinlog's (base/atomic.py
     OUTPUT_MARKER). An existing out_dir is replaced when kinlog wrote it or it is empty; anything else
     there (a user's directory or file) raises OutputError, unless force."""
     out_dir = Path(out_dir).resolve()
-    atomic.check_output(out_dir, force)             # before any work; publish_dir checks again
+    check_output(out_dir, force)                    # before any work; publish_dir checks again
     tmp = atomic.private_dir(out_dir)
     try:
         for name, text in syn.files.items():
@@ -377,7 +385,10 @@ def write_outputs(syn, out_dir, compile_lib=True, proofs=False, force=False):
         fn = syn.ir["function"]
         if compile_lib:
             build.compile_solver(tmp / f"{fn}.c", tmp / f"lib{fn}.so", tmp / f"{fn}_demo.c", tmp / f"{fn}_demo")
-        atomic.publish_dir(tmp, out_dir, force, what=f"kinlog synth: {fn}")
+        try:
+            atomic.publish_dir(tmp, out_dir, force, what=f"kinlog synth: {fn}")
+        except FileExistsError as e:         # something appeared there meanwhile
+            raise OutputError(str(e)) from None
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
