@@ -6,6 +6,7 @@ import re
 import jinja2
 
 from kinlog.base.paths import TEMPLATES
+from kinlog.codegen import c_text
 from kinlog.codegen.build import headers_for
 from kinlog.codegen.lower import interface, lower, split, tabulate
 
@@ -41,10 +42,35 @@ class _TemplateBytecode(jinja2.FileSystemBytecodeCache):
         except OSError:
             pass
 
+    def get_cache_key(self, name, filename=None):
+        # compiled code depends on the environment's options too (c_text.finalize is compiled in), which
+        # the source checksum does not see: a change of options must not load code compiled without them
+        return super().get_cache_key(f"{name}\0{_ENV_OPTIONS}", filename)
 
-_ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), undefined=jinja2.StrictUndefined,
-                          keep_trailing_newline=True, trim_blocks=False, lstrip_blocks=False, autoescape=False,
-                          bytecode_cache=_TemplateBytecode())
+
+class _CTemplate(jinja2.Template):
+    """A template whose rendered file is checked by codegen/c_text.py's seal (C, or a build file)."""
+
+    def render(self, *args, **kwargs):
+        return c_text.seal(super().render(*args, **kwargs), "build" if self.name.startswith("package/") else "c")
+
+
+_ENV_OPTIONS = "finalize=c_text.finalize"     # change with _environment's options
+
+
+def _environment(**options):
+    """The template environment: every {{ ... }} goes through c_text.finalize, which prints only what an
+    escaper of c_text produced (a plain str raises), so no template can print a model's text raw."""
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), undefined=jinja2.StrictUndefined,
+                             keep_trailing_newline=True, trim_blocks=False, lstrip_blocks=False, autoescape=False,
+                             finalize=c_text.finalize, **options)
+    env.concat = c_text.joined           # what a template or macro renders is C, built from checked values
+    env.template_class = _CTemplate
+    env.filters["upper"] = c_text.upper
+    return env
+
+
+_ENV = _environment(bytecode_cache=_TemplateBytecode())
 
 
 @functools.lru_cache(maxsize=1)
@@ -76,7 +102,7 @@ def _step_code(step):
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
     ctx = tabulate(split(lower(ir), _step_code), _step_code)
-    ctx["dyn2b_headers"] = dyn2b_headers(ctx)
+    ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
     files = {

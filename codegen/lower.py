@@ -4,6 +4,7 @@ Everything the templates print is decided here, so the templates stay free of lo
 """
 import re
 
+from kinlog.codegen.c_text import code as c_code, code_tree, comment, comment_join, comment_lines, identifier, number, string
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
@@ -106,7 +107,8 @@ DERIVATIVE_QUANTITIES = ("torque_position_derivative", "torque_velocity_derivati
 def _wrapped(names, per_line=16):
     """An output's joint names for the header comment, per_line to a line: no line of the header may grow
     with the model (a compiler reads C99 lines and literals of up to 4095 characters)."""
-    return ",\n *        ".join(", ".join(names[i:i + per_line]) for i in range(0, len(names), per_line))
+    return comment_join([comment_join(names[i:i + per_line], ", ") for i in range(0, len(names), per_line)],
+                        ",\n *        ")
 
 
 # Operators of the derivative sweeps (templates/derivatives.c.j2).
@@ -119,12 +121,7 @@ DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward"
 
 
 def _fmt(x):
-    return repr(float(x))
-
-
-def _comment_text(text):
-    import json
-    return json.dumps(str(text))[1:-1].replace("*/", "*\\/")
+    return number(x)
 
 
 def _is_identity(v):
@@ -245,20 +242,20 @@ def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
     def named(j, kind):
-        return f"{_comment_text(j['name'])} ({kind}; C identifier {j['c_name']}) <{j['iri']}>"
+        return f"{comment(j['name'])} ({kind}; C identifier {identifier(j['c_name'])}) <{comment(j['iri'])}>"
     if not free and not any("mimics" in j for j in joints):
-        return [f"[{j['index']}] {named(j, j['kind'])}" for j in joints]
+        return comment_lines(f"[{j['index']}] {named(j, j['kind'])}" for j in joints)
     out = []
     for j in joints:
         if "mimics" in j:       # rules/mimic.lp: no slice of its own
-            out.append(f"(none; follows {_comment_text(j['mimics'])}: q = {_fmt(j['multiplier'])} q_leader + "
+            out.append(f"(none; follows {comment(j['mimics'])}: q = {_fmt(j['multiplier'])} q_leader + "
                        f"{_fmt(j['offset'])}, its torque onto the leader's): {named(j, j['kind'])}")
         elif j.get("nv", 1) == 1:
             out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {named(j, j['kind'])}")
         else:
             out.append(f"q[{j['idx_q']}..{j['idx_q'] + j['nq'] - 1}], qd/qdd/tau[{j['idx_v']}..{j['idx_v'] + j['nv'] - 1}]: "
                        f"{named(j, MULTI_KIND[j['kind']])}")
-    return out
+    return comment_lines(out)
 
 
 def lower(ir):
@@ -280,28 +277,29 @@ def lower(ir):
     inputs = []
     for arr in JOINT_ARRAYS:
         if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
-            inputs.append({"name": arr, "size": nq if arr == "q" else nv,
-                           "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr)),
+            inputs.append({"name": identifier(arr), "size": nq if arr == "q" else nv,
+                           "doc": comment(units(next(k for k, a in JOINT_QUANTITY.items() if a == arr))),
                            # the demo's qw of a free flyer is 1: a zero quaternion is no orientation
-                           "demo_set": [(j["idx_q"] + j["nq"] - 1, "1.0") for j in ir["joints"]
+                           "demo_set": [(j["idx_q"] + j["nq"] - 1, c_code("1.0")) for j in ir["joints"]
                                         if arr == "q" and j["kind"] in MULTI_KIND]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
-            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
-                           "demo_set": []})
+            inputs.append({"name": identifier(n), "size": v["size"],
+                           "doc": comment(UNITS.get(v["quantity"], v["quantity"])), "demo_set": []})
     # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
     params, psize = [], 0
     for n, v in sorted(variables.items()):
         if v["role"] == "parameter":
-            params.append({"name": n, "term": v["term"], "size": v["size"], "offset": psize,
-                           "quantity": v["quantity"], "init": ", ".join(_fmt(x) for x in v["init"]),
-                           "doc": PARAMETER_DOC.get(v["quantity"], v["quantity"])})
+            params.append({"name": identifier(n), "term": v["term"], "term_doc": comment(v["term"]),
+                           "size": v["size"], "offset": psize, "quantity": comment(v["quantity"]),
+                           "init": c_code(", ".join(_fmt(x) for x in v["init"])),
+                           "doc": comment(PARAMETER_DOC.get(v["quantity"], v["quantity"]))})
             psize += v["size"]
     param_offset = {p["name"]: p["offset"] for p in params}
     if params:
-        inputs.append({"name": "params", "size": psize,
-                       "doc": "model parameters (policy parameters=runtime; layout below, "
-                              f"defaults from {fn}_default_params)", "demo_set": []})
+        inputs.append({"name": identifier("params"), "size": psize,
+                       "doc": comment("model parameters (policy parameters=runtime; layout below, "
+                                      f"defaults from {fn}_default_params)"), "demo_set": []})
     outputs, offset = [], 0
     out_joint = {}
     for arr in JOINT_ARRAYS:
@@ -313,11 +311,11 @@ def lower(ir):
                 size = variables[n]["size"]
                 out_joint[n] = f"out->{arr}[{k}]" if size == 1 else f"(out->{arr} + {k})"
                 k += size
-            outputs.append({"name": arr, "size": k, "offset": offset,
+            outputs.append({"name": identifier(arr), "size": k, "offset": offset,
                             "joints": [variables[n]["joint"] for _i, n in names],
-                            "joints_text": _wrapped([_comment_text(variables[n]["joint"]) for _i, n in names]),
+                            "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
-                            "doc": units(variables[names[0][1]]["quantity"])})
+                            "doc": comment(units(variables[names[0][1]]["quantity"]))})
             offset += k
     refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
     for n, v in sorted(variables.items()):
@@ -325,17 +323,17 @@ def lower(ir):
             doc = UNITS.get(v["quantity"], v["quantity"])
             if v["quantity"] == "jacobian":
                 doc += f"; {REFERENCE_DOC[next(iter(refs))] if refs else 'no joint supports this frame: zero'}"
-            outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
-                            "joints": [], "doc": doc})
+            outputs.append({"name": identifier(n), "size": v["size"], "offset": offset, "quantity": v["quantity"],
+                            "joints": [], "doc": comment(doc)})
             offset += v["size"]
 
     # A robot without movable joints has nothing to compute: C99 has no empty struct, so the output
     # struct gets one placeholder double (always 0; not in interface.json) that a step writes.
     placeholder = not outputs
     if placeholder:
-        outputs.append({"name": "none", "size": 1, "offset": 0, "quantity": "none", "joints": [],
+        outputs.append({"name": identifier("none"), "size": 1, "offset": 0, "quantity": "none", "joints": [],
                         "placeholder": True,
-                        "doc": "placeholder, always 0: the robot has no movable joints, so no outputs"})
+                        "doc": comment("placeholder, always 0: the robot has no movable joints, so no outputs")})
         offset = 1
 
     def lv(name):
@@ -371,10 +369,10 @@ def lower(ir):
             return f"({v['list']} + {v['offset']})"
         return f"{name}[0]" if v["size"] == 1 else name
 
-    constants = [{"name": f"K_{n}", "size": v["size"], "init": ", ".join(_fmt(x) for x in v["init"]),
-                  "quantity": v["quantity"]}
+    constants = [{"name": identifier(f"K_{n}"), "size": v["size"], "init": c_code(", ".join(_fmt(x) for x in v["init"])),
+                  "quantity": comment(v["quantity"])}
                  for n, v in sorted(variables.items()) if v["role"] == "constant"]
-    locals_ = [{"name": n, "size": v["size"]} for n, v in sorted(variables.items())
+    locals_ = [{"name": identifier(n), "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
 
     steps, trig = [], set()
@@ -416,8 +414,8 @@ def lower(ir):
             step["neg"] = "-" if sign < 0 else ""
             if axis["axis"] == "general":
                 cname_axis = f"K_axis_{cname}"
-                constants.append({"name": cname_axis, "size": 3, "quantity": "unit axis",
-                                  "init": ", ".join(_fmt(x) for x in axis["direction"])})
+                constants.append({"name": identifier(cname_axis), "size": 3, "quantity": comment("unit axis"),
+                                  "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})
                 step["axis_arg"] = cname_axis + ", "
             else:
                 step["axis_arg"] = ""
@@ -453,8 +451,8 @@ def lower(ir):
                 [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]
             step["axis_const"] = f"K_axis_{cname}"
             if axis["axis"] != "general":       # a general axis has its constant from the joint variant
-                constants.append({"name": step["axis_const"], "size": 3, "quantity": "unit axis",
-                                  "init": ", ".join(_fmt(x) for x in vec)})
+                constants.append({"name": identifier(step["axis_const"]), "size": 3, "quantity": comment("unit axis"),
+                                  "init": c_code(", ".join(_fmt(x) for x in vec))})
             step["a"]["axis"] = step["axis_const"]
         if c["operator"] in ("joint_pose", "pose_joint"):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
@@ -524,10 +522,10 @@ def lower(ir):
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
-        steps.append(step)
+        steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
     if placeholder:
-        steps.append({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
-                      "a": {"out": "out->none[0]"}})
+        steps.append(code_tree({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
+                                "a": {"out": "out->none[0]"}}))
 
     used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
@@ -537,20 +535,22 @@ def lower(ir):
     return {
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
-        "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
+        "ir": ir, "fn": identifier(fn), "guard": identifier(fn.upper() + "_H"), "nj": nj, "inputs": inputs,
+        "outputs": outputs,
+        # what the files say they were made from (the names are identifiers; comment text all the same)
+        "about": {k: comment(ir[k]) for k in ("robot", "query", "solver")},
         "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical),
-        "free_doc": free_doc + (SPHERICAL_DOC if spherical else []) + (MIMIC_DOC if mimic else []),
+        "free_doc": comment_lines(free_doc + (SPHERICAL_DOC if spherical else []) + (MIMIC_DOC if mimic else [])),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
         "trig_n": max(trig) + 1 if trig else 0,
-        "trig_calls": _sincos_calls(trig),
-        # the model's own names go into C comments: no comment end, printable ASCII (JSON escapes)
-        "joints": [dict(j, label=_comment_text(j["name"])) for j in ir["joints"]],
-        # The demo prints the last few outputs (e.g. the end effector for FPK).
-        "demo_outputs": outputs[-3:],
+        "trig_calls": code_tree(_sincos_calls(trig)),
+        "joints": ir["joints"],
+        # The demo prints the last few outputs (e.g. the end effector for FPK), by name in a printf format.
+        "demo_outputs": [dict(o, label=string(o["name"], printf=True)) for o in outputs[-3:]],
         # the demo's loop counters: i also runs over each output's values
-        "demo_vars": "int k, i;",
+        "demo_vars": c_code("int k, i;"),
     }
 
 
@@ -570,14 +570,14 @@ def _driver_doc(ir):
         for row in d.get(arr, []):
             extra = ""
             if row.get("acts_on"):
-                extra += f" on <{row['acts_on']}>"
+                extra += f" on <{comment(row['acts_on'])}>"
             if row.get("direction"):
                 extra += " along [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([torque; force] unit wrench in that frame's axes)"
-            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{row['driver']}>{extra}")
+            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{comment(row['driver'])}>{extra}")
     for row in d.get("fext", []):
-        lines.append(f"{row['input']}: external wrench <{row['driver']}> on <{row['acts_on']}> "
-                     "([torque; force] in that frame's axes)")
-    return lines
+        lines.append(f"{identifier(row['input'])}: external wrench <{comment(row['driver'])}> on "
+                     f"<{comment(row['acts_on'])}> ([torque; force] in that frame's axes)")
+    return comment_lines(lines)
 
 
 def _unused(names, used, trig):
@@ -605,17 +605,23 @@ def split(ctx, code):
         used = set(_IDENT.findall("".join(map(code, steps))))
         trig = {s["trig"] for s in steps if "trig" in s}
         return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
-                "trig_n": max(trig) + 1 if trig else 0, "trig_calls": _sincos_calls(trig),
-                "unused": _unused([i["name"] for i in inputs], used, trig)}
+                "trig_n": max(trig) + 1 if trig else 0, "trig_calls": code_tree(_sincos_calls(trig)),
+                "unused": [identifier(u) for u in _unused([i["name"] for i in inputs], used, trig)]}
 
     q_in = [i for i in ctx["inputs"] if i["name"] in ("q", "params")]   # params: policy parameters=runtime
-    cache = [{"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]), "term": v["term"]}
+    cache = [{"name": identifier(n), "size": v["size"], "doc": comment(UNITS.get(v["quantity"], v["quantity"])),
+              "term": comment(v["term"])}
              for n, v in sorted(variables.items()) if v["role"] == "cache"]
     off = 0
     for c in cache:
         c["offset"], off = off, off + c["size"]
+    policies = ir.get("policies", {})
     ctx["split"] = {"update_fn": part(update, q_in), "update_inputs": q_in, "solve_fn": part(solve, ctx["inputs"]),
-                    "cache": cache, "cache_size": off, "policies": ir.get("policies", {})}
+                    "cache": cache, "cache_size": off, "policies": policies,
+                    "policies_doc": comment("".join(f" {k}={v}" for k, v in sorted(policies.items()))),
+                    # the joint list of the split header: index, the model's name, kind, IRI
+                    "joint_doc": comment_lines(f"[{j['index']}] {comment(j['name'])} ({j['kind']}) <{comment(j['iri'])}>"
+                                               for j in ctx["joints"])}
     return ctx
 
 
@@ -697,10 +703,11 @@ def tabulate(ctx, code):
     constants = {c["name"]: c for c in ctx["constants"]}
     cache = {c["name"]: c for c in split["cache"]} if split else {}
     if split:
-        fns = [dict(split["update_fn"], fn=f"{ctx['fn']}_update", params=[i["name"] for i in split["update_inputs"]]
-                    + ["cache"], cache_decl="double *const cache_ = (double *)(void *)cache;"),
+        fns = [dict(split["update_fn"], fn=identifier(f"{ctx['fn']}_update"),
+                    params=[i["name"] for i in split["update_inputs"]] + ["cache"],
+                    cache_decl=c_code("double *const cache_ = (double *)(void *)cache;")),
                dict(split["solve_fn"], fn=ctx["fn"], params=["cache"] + [i["name"] for i in ctx["inputs"]] + ["out"],
-                    cache_decl="const double *const cache_ = (const double *)(const void *)cache;")]
+                    cache_decl=c_code("const double *const cache_ = (const double *)(const void *)cache;"))]
     else:
         fns = [{"fn": ctx["fn"], "steps": ctx["steps"], "locals": ctx["locals"], "trig_n": ctx["trig_n"],
                 "params": [i["name"] for i in ctx["inputs"]] + ["out"], "cache_decl": None}]
@@ -713,12 +720,12 @@ def tabulate(ctx, code):
             count[name], size[name] = count.get(name, 0) + 1, v["size"]
     shared, off = [], 0
     for name in sorted(n for n, c in count.items() if c > 1):
-        shared.append({"name": name, "offset": off, "size": size[name]})
+        shared.append({"name": identifier(name), "offset": off, "size": size[name]})
         off += size[name]
     for t in tables:
         own, end = [], off
         for name in sorted(n for n in t["w_used"] if count[n] == 1):
-            own.append({"name": name, "offset": end, "size": size[name]})
+            own.append({"name": identifier(name), "offset": end, "size": size[name]})
             end += size[name]
         t.update(w_size=max(end, 1), w_enums=_chunks(own), stack_kib=-(-8 * (max(end, 1) + 2 * t["trig_n"]) // 1024))
     names = set(constants) | {v["name"] for v in ctx["locals"]} | set(cache) | {i["name"] for i in ctx["inputs"]}
@@ -728,10 +735,11 @@ def tabulate(ctx, code):
         k.append({"name": c["name"], "offset": koff, "size": c["size"], "init": c["init"], "doc": c["quantity"]})
         koff += c["size"]
     for text, name in literals.items():
-        k.append({"name": name, "offset": koff, "size": 1, "init": text, "doc": "literal"})
+        k.append({"name": identifier(name), "offset": koff, "size": 1, "init": c_code(text), "doc": comment("literal")})
         koff += 1
     if not k:                           # C has no empty array
-        k.append({"name": "K_none_", "offset": 0, "size": 1, "init": "0.0", "doc": "no constants"})
+        k.append({"name": identifier("K_none_"), "offset": 0, "size": 1, "init": c_code("0.0"),
+                  "doc": comment("no constants")})
         koff = 1
     cache_enums = _chunks([{"name": c["name"], "offset": c["offset"], "size": c["size"]} for c in cache.values()
                            if any(c["name"] in t["cache_used"] for t in tables)])
@@ -772,16 +780,16 @@ def _table(f, code, constants, cache, literals, used_k):
             elif kind == "literal":
                 literals.setdefault(name, f"K_literal{len(literals)}")
         rows.append({"index": index, "name": step["name"],
-                     "cells": ", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
-                                                             for kind, n in slots])})
+                     "cells": c_code(", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
+                                                                  for kind, n in slots]))})
     used = set(_IDENT.findall("".join(cases)))
     unused = _unused(f["params"], used, f["trig_n"]) \
         + [v for v in ("k_", "cache_") if v not in used and (v == "k_" or f["cache_decl"])]
-    return {"fn": f["fn"], "rows_name": f"{f['fn']}_rows", "rows": rows, "cells": cells,
-            "cases": [dict(c, code=_indent(c["code"], 8)) for c in cases.values()],
-            "w_used": used_w, "cache_used": used_cache, "trig_n": f["trig_n"], "unused": unused,
+    return {"fn": f["fn"], "rows_name": identifier(f"{f['fn']}_rows"), "rows": rows, "cells": cells,
+            "cases": [dict(c, code=c_code(_indent(c["code"], 8))) for c in cases.values()],
+            "w_used": used_w, "cache_used": used_cache, "trig_n": f["trig_n"], "unused": code_tree(unused),
             "cache_decl": f["cache_decl"],
-            "trig_calls": [f"dyn2b_sincos_n({f['trig_n']}, q, sq_, cq_)"] if f["trig_n"] else []}
+            "trig_calls": [c_code(f"dyn2b_sincos_n({f['trig_n']}, q, sq_, cq_)")] if f["trig_n"] else []}
 
 
 def _indent(text, n):

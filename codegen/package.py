@@ -9,6 +9,7 @@ from pathlib import Path
 
 from kinlog.base.paths import DYN2B_INCLUDE
 from kinlog.codegen.build import header_closure, sources_for
+from kinlog.codegen.c_text import build, identifier
 from kinlog.codegen.emit import render_package
 
 VERSION = "0.2.0"
@@ -28,7 +29,7 @@ def package_files(ir, files):
     blas = bool(sources)
     ctx = {
         "fn": fn, "robot": ir["robot"], "query": ir["query"], "solver": ir["solver"], "version": VERSION,
-        "sources": [f"{fn}.c"] + [f"dyn2b/src/{s.name}" for s in sources],
+        "sources": " ".join([f"{fn}.c"] + [f"dyn2b/src/{s.name}" for s in sources]),
         "find_dependencies": ["find_package(LAPACK REQUIRED)", "find_library(M_LIBRARY m)"] if blas
         else ["find_library(M_LIBRARY m)"],
         "config_dependencies": ["find_dependency(LAPACK)"] if blas else [],
@@ -36,7 +37,13 @@ def package_files(ir, files):
         else "$<$<BOOL:${M_LIBRARY}>:${M_LIBRARY}>",
         "pc_private_libs": "-llapack -lblas -lm" if blas else "-lm",
     }
-    return render_package(ctx), copies
+    # the names are C identifiers (as such safe in CMake and pkg-config files); the rest is kinlog's text
+    names = {k: identifier(ctx[k]) for k in ("fn", "robot", "query", "solver")}
+    return render_package({**{k: _build_text(v) for k, v in ctx.items()}, **names}), copies
+
+
+def _build_text(v):
+    return [build(x) for x in v] if isinstance(v, list) else build(v)
 
 
 def write_package(ir, files, directory):
