@@ -4,9 +4,11 @@ The IR is the single source of everything the templates print. Numeric constants
 segment inertias, the base acceleration) are folded here from the fact base's numbers, following the
 derivations the rules made (static_offset, segment_inertia, constant).
 """
+import math
+
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, own_names, term_name
+from kinlog.codegen.names import Namer, function_name, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
 
@@ -63,7 +65,19 @@ class ConstantFolder:
                     R = la.transpose(R)
                     t = la.scale(-1.0, la.matvec(R, t))
                 self._cache[f] = (la.matmul(Rp, R), la.add(la.matvec(Rp, t), pp))
+                self.finite(la.flat(self._cache[f][0]) + self._cache[f][1], x,
+                            f"composed into the pose of frame {f} in its segment, this pose gives")
         return self._cache[f]
+
+    def finite(self, values, ident, what):
+        """A ModelError naming the element and its file when finite model numbers folded into a number
+        that is not (a product or sum beyond the largest double): C has no literal for it."""
+        if all(math.isfinite(v) for v in values):
+            return values
+        bad = next(v for v in values if not math.isfinite(v))
+        raise ModelError(_file_of(self.fb, ident), ident,
+                         f"{what} {bad!r}: the model's numbers are finite, but a product or sum of them "
+                         "overflows a double (beyond 1.8e308), and C has no literal for the result")
 
     def pose12(self, f):
         R, p = self.frame_pose(f)
@@ -93,6 +107,7 @@ class ConstantFolder:
             I = la.madd(I, la.madd(Icom, la.parallel_axis(c, mass)))
             h = la.add(h, la.scale(mass, c))
             m += mass
+            self.finite(la.flat(I) + h + [m], ic, f"added to the inertia of segment {r}, this inertia gives")
         return la.flat(I) + h + [m]
 
     def base_acceleration(self, a):
@@ -270,7 +285,7 @@ def build_ir(model, fb, robot, query):
             entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
-            entry["init"] = _fold(fold, v, k, size)
+            entry["init"] = fold.finite(_fold(fold, v, k, size), _element_of(v, k), f"the constant {term_text(v)} folds to")
             entry["derived_from"] = atom_text("constant", (v, k))
             if v in parameters:             # a runtime parameter, its folded value the default
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
@@ -307,7 +322,7 @@ def build_ir(model, fb, robot, query):
     return {
         "kinlog_ir": IR_VERSION,
         **({"drivers": ir_drivers} if ir_drivers else {}),
-        "robot": robot, "query": query, "function": f"{robot}_{query}",
+        "robot": robot, "query": query, "function": function_name(robot, query),
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
@@ -325,6 +340,15 @@ def build_ir(model, fb, robot, query):
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
         },
     }
+
+
+def _element_of(v, k):
+    """The model element a constant's value comes from (an IRI of its term or its folding rule)."""
+    for t in (k, v):
+        for a in getattr(t, "args", ()):
+            if isinstance(a, str) and not isinstance(a, Sym):
+                return a
+    return term_text(v)
 
 
 def _element(namer, v, idx_v, nv):

@@ -81,3 +81,79 @@ def own_names(iris):
                 todo |= set(group)
         k += 1
     return out
+
+
+# -- the solver's own names ------------------------------------------------------------------------------
+# What a solver <fn> = <robot>_<query> defines with external linkage, or declares in its header (the table's
+# <fn>_k and rows are static, but share the solver's file with the headers it includes).
+SYMBOL_SUFFIXES = ("", "_batch", "_ffi", "_update", "_update_ffi", "_default_params", "_out", "_cache", "_k",
+                   "_rows", "_update_rows")
+# Name spaces taken by what a solver is compiled and linked with, or run beside: dyn2b, BLAS/LAPACK, and
+# the POSIX function families (POSIX.1-2017 2.2.2) whose members have the robot_query shape.
+RESERVED_PREFIXES = {"dyn2b_": "dyn2b's", "cblas_": "CBLAS's", "lapack_": "LAPACK's", "lapacke_": "LAPACKE's",
+                     "pthread_": "POSIX threads'", "sched_": "POSIX scheduling's", "sem_": "POSIX semaphores'",
+                     "shm_": "POSIX shared memory's", "mq_": "POSIX message queues'", "aio_": "POSIX aio's",
+                     "lio_": "POSIX aio's", "posix_": "POSIX's", "clock_": "POSIX clocks'", "timer_": "POSIX timers'"}
+
+
+def function_name(robot, query):
+    """The solver's C name <robot>_<query>, checked against the names it must not take: a KinlogError
+    that says which name collides and how to choose another (docs/security.md, Names)."""
+    from kinlog.base.errors import KinlogError
+    fn = f"{robot}_{query}"
+    for suffix in SYMBOL_SUFFIXES:
+        problem = reserved(fn + suffix)
+        if problem:
+            raise KinlogError(f"the solver's name {fn} (robot '{robot}', query '{query}') cannot be used: its "
+                              f"symbol {fn + suffix} {problem}; choose another robot or query name (CLI: "
+                              "--robot NAME or --name NAME; API: robot=\"NAME\")")
+    return fn
+
+
+def reserved(name):
+    """Why a C name with external linkage may not be `name` (None when it may)."""
+    from kinlog.codegen.c_text import KEYWORDS
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+        return "is not a C identifier"
+    if name in KEYWORDS:
+        return "is a C keyword"
+    if name.startswith("_") or "__" in name:
+        return "is reserved to the C implementation (a leading underscore or a double underscore)"
+    if name.endswith("_t"):
+        return "ends in _t, which POSIX reserves for its types"
+    for prefix, owner in RESERVED_PREFIXES.items():
+        if name.startswith(prefix):
+            return f"lies in {owner} name space ({prefix}...)"
+    if _runtime_symbol(name):
+        return "is already defined by the C library"
+    return None
+
+
+@functools.lru_cache(maxsize=1024)
+def _runtime_symbol(name):
+    """Whether the C library or the maths library defines `name` (their symbols are in every program that
+    loads a solver). Looked up in those libraries, not in this process's global scope, so the answer does
+    not depend on what else the process has loaded."""
+    for lib in _system_libraries():
+        try:
+            getattr(lib, name)
+            return True
+        except AttributeError:
+            pass
+    return False
+
+
+@functools.lru_cache(maxsize=1)
+def _system_libraries():
+    import ctypes
+    out = []
+    for short, soname in (("c", "libc.so.6"), ("m", "libm.so.6"), ("pthread", "libpthread.so.0"),
+                          ("dl", "libdl.so.2"), ("rt", "librt.so.1")):
+        try:
+            out.append(ctypes.CDLL(soname))
+        except OSError:             # not glibc: the C and maths libraries by their own names
+            import ctypes.util
+            found = ctypes.util.find_library(short) if short in ("c", "m") else None
+            if found:
+                out.append(ctypes.CDLL(found))
+    return out

@@ -4,7 +4,8 @@ Two classes of problem, checked with numpy on each rigid-body inertia coordinate
 remembered, see _entry):
 
   impossible   (always a ModelError naming the file, the coordinate's @id and the problem)
-               a non-finite entry, a negative mass, a first moment of mass without mass.
+               a non-finite entry, principal moments beyond a double, a negative mass, a first moment
+               of mass without mass.
   non-physical or degenerate
                a negative principal moment (an eigenvalue of the rotational inertia below -tol),
                principal moments violating the triangle inequality, a semi-definite rotational
@@ -45,7 +46,11 @@ def _problems(n):
         impossible.append(f"first moment of mass {n['h']} without mass")
     import numpy as np            # not imported by a synthesis whose check is remembered (see check)
     I = np.array([[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]])
-    lam = np.linalg.eigvalsh(I)                  # ascending
+    with np.errstate(all="ignore"):
+        lam = np.linalg.eigvalsh(I)              # ascending
+    if not np.all(np.isfinite(lam)):             # finite entries whose principal moments are beyond a double
+        return [f"principal moments overflow a double ({', '.join(repr(float(x)) for x in lam)}): the entries "
+                "are too large to fold into the solver's constants"], [], None
     scale = float(np.max(np.abs(lam)))
     if impossible or (m == 0 and scale == 0.0):
         return impossible, [], lam

@@ -1,5 +1,6 @@
 """Load JSON-LD model files into one RDF graph (PyLD: JSON-LD 1.1 with type-scoped contexts), then
 validate (SHACL) and flatten to facts. Every triple remembers the file and named graph it came from."""
+import functools
 import json
 import math
 import warnings
@@ -10,6 +11,7 @@ from rdflib.namespace import XSD
 
 from kinlog.base.errors import KinlogWarning, ModelError
 from kinlog.translator.contexts import OfflineLoader, context_map
+from kinlog.translator.iris import bad_character, iri_problem, shown
 from kinlog.translator.limits import check_joint_count, max_file_bytes
 from kinlog.translator.patching import ScopedPatch
 from kinlog.translator.triples import Triples
@@ -209,9 +211,13 @@ def _expand(path, cmap):
     loader = OfflineLoader(cmap, referrer=path)
     dropped = []   # terms PyLD's expansion ignored silently (not defined by any active context)
     try:
-        proc = jsonld.JsonLdProcessor(on_property_dropped=dropped.append)
+        proc = _processor()(on_property_dropped=dropped.append)
+        proc.checked_file, proc.checked_doc = path, doc
         with _PYLD_SPEEDUPS:
             dataset = proc.to_rdf(doc, {"base": path.as_uri(), "documentLoader": loader})
+        for graph_name in dataset:
+            if graph_name != "@default" and not graph_name.startswith("_:"):
+                _check_iri(graph_name, path, doc)
     except ModelError:
         raise
     except RecursionError:   # hostile nesting; PyLD recurses per level
@@ -240,6 +246,81 @@ def _expand(path, cmap):
                 _check_number(obj["value"], path, t["subject"]["value"], t["predicate"]["value"])
             rows.append((g, ref(_compact(t["subject"])), ref(_compact(t["predicate"])), ref(_compact(obj))))
     return terms, rows, caught, loader.read
+
+
+@functools.lru_cache(maxsize=1)
+def _processor():
+    """PyLD's processor, which checks every IRI of a graph (translator/iris.py) before it makes triples of
+    them: PyLD itself keeps an IRI with a NUL or a control character and drops one with a space."""
+    from pyld import jsonld
+
+    class Processor(jsonld.JsonLdProcessor):
+        checked_file = checked_doc = None
+
+        def _graph_to_rdf(self, graph, issuer, options):
+            _check_node_map(graph, self.checked_file, self.checked_doc)
+            return super()._graph_to_rdf(graph, issuer, options)
+    return Processor
+
+
+def _check_node_map(graph, path, doc):
+    """Every IRI a PyLD node map names: node ids, properties, types, references, datatypes."""
+    def value(v):
+        if isinstance(v, dict):
+            if "@id" in v:
+                iri(v["@id"])
+            if "@value" in v and isinstance(v.get("@type"), str):
+                iri(v["@type"])
+            for x in v.get("@list", ()):
+                value(x)
+
+    def iri(t):
+        if isinstance(t, str) and not t.startswith("_:") and t not in seen:
+            _check_iri(t, path, doc)
+            seen.add(t)
+    seen = set()
+    for node_id, node in graph.items():
+        iri(node_id)
+        for prop, items in node.items():
+            if prop == "@type":
+                for t in items:
+                    iri(t)
+            elif not prop.startswith("@"):
+                iri(prop)
+                for v in items if isinstance(items, list) else [items]:
+                    value(v)
+
+
+def _check_iri(iri, path, doc):
+    """A ModelError naming the file and the @id as written when `iri` is not an IRI (RFC 3987)."""
+    problem = iri_problem(iri)
+    if problem is None:
+        return
+    written = _as_written(doc, iri)
+    more = f" (the IRI <{shown(iri)}>)" if written != iri else ""
+    raise ModelError(path, shown(written), f"not a valid IRI{more}: {problem}; an IRI (RFC 3987) has no spaces, "
+                                           "control characters or any of <>\"{}|\\^` (percent-encode them, "
+                                           "e.g. %20 for a space)")
+
+
+def _as_written(doc, iri):
+    """The string of the document that became `iri`: itself, or the compact or relative form whose tail
+    it ends with (the longest such tail, in document order); the IRI when none is found."""
+    bad = bad_character(iri)
+    best, stack = None, [doc]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, dict):
+            stack.extend(reversed([x for kv in v.items() for x in kv]))
+        elif isinstance(v, list):
+            stack.extend(reversed(v))
+        elif isinstance(v, str) and (bad is None or bad in v):
+            tail = v.split(":", 1)[1] if ":" in v and not v.startswith(("http:", "https:", "file:", "urn:")) else v
+            if v == iri:
+                return v
+            if tail and iri.endswith(tail) and (best is None or len(v) > len(best)):
+                best = v
+    return best or iri
 
 
 def _pyld_speedups():

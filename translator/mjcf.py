@@ -82,6 +82,7 @@ def compile_model(path):
 def read(path, base_iri=None):
     """(name, base, links, joints, root link, base acceleration) for translator/urdf.py's _build."""
     import mujoco
+    from kinlog.translator import urdf
     from kinlog.translator.urdf import _enc
     path = Path(path)
     m = compile_model(path)
@@ -101,6 +102,7 @@ def read(path, base_iri=None):
     if len(set(bodies)) != len(bodies):
         raise ModelError(str(path), None, "two bodies have the same name")
     jnames = [name(obj.mjOBJ_JOINT, j, "joint") for j in range(m.njnt)]
+    _check_finite(path, m, base, bodies, jnames)
     kinds = {int(mujoco.mjtJoint.mjJNT_HINGE): "revolute", int(mujoco.mjtJoint.mjJNT_SLIDE): "prismatic",
              int(mujoco.mjtJoint.mjJNT_FREE): "free", int(mujoco.mjtJoint.mjJNT_BALL): "ball"}
     for j in range(m.njnt):
@@ -166,10 +168,41 @@ def read(path, base_iri=None):
         joints.append({"name": f"{B}:weld", "type": "fixed", "parent": cur, "child": B, "xyz": _list(pG),
                        "R": [_list(r) for r in RG]})
     _report_unmodelled(path, m)
+    urdf.check_names(path, robot, list(links), [j["name"] for j in joints])
     g = [float(x) for x in m.opt.gravity]
     if m.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_GRAVITY):   # <flag gravity="disable"/>
         g = [0.0, 0.0, 0.0]
     return robot, base, links, joints, bodies[0], [-x for x in g]
+
+
+# The compiled model's numbers the import reads, by element: MuJoCo accepts NaN and Inf in attributes.
+_BODY_ARRAYS = ("body_pos", "body_quat", "body_mass", "body_inertia", "body_ipos", "body_iquat")
+_JOINT_ARRAYS = ("jnt_pos", "jnt_axis", "jnt_range", "jnt_stiffness")
+
+
+def _check_finite(path, m, base, bodies, jnames):
+    """A ModelError naming the file and the body or joint whose compiled numbers are not finite."""
+    from kinlog.translator.urdf import _enc
+    for b in range(m.nbody):
+        for a in _BODY_ARRAYS:
+            if not np.all(np.isfinite(getattr(m, a)[b])):
+                raise ModelError(str(path), base + f"link/{_enc(bodies[b])}",
+                                 f"body '{bodies[b]}': {a} {_list_text(getattr(m, a)[b])} is not finite (NaN or Inf)")
+    for j in range(m.njnt):
+        q, d = int(m.jnt_qposadr[j]), int(m.jnt_dofadr[j])
+        values = {a: getattr(m, a)[j] for a in _JOINT_ARRAYS}
+        values.update(qpos0=m.qpos0[q:q + 1], qpos_spring=m.qpos_spring[q:q + 1], dof_armature=m.dof_armature[d:d + 1],
+                      dof_damping=m.dof_damping[d:d + 1], dof_frictionloss=m.dof_frictionloss[d:d + 1])
+        for a, v in values.items():
+            if not np.all(np.isfinite(v)):
+                raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
+                                 f"joint '{jnames[j]}': {a} {_list_text(v)} is not finite (NaN or Inf)")
+    if not np.all(np.isfinite(m.opt.gravity)):
+        raise ModelError(str(path), None, f"<option gravity> {_list_text(m.opt.gravity)} is not finite (NaN or Inf)")
+
+
+def _list_text(v):
+    return "[" + " ".join(repr(float(x)) for x in np.atleast_1d(v)) + "]"
 
 
 def _unit(a):

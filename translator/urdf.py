@@ -108,7 +108,8 @@ class _Reader:
         self.path, self.base = path, base
 
     def err(self, what: str, name: str | None, message: str, iri: str | None = None):
-        label = f"{what} '{name}'" if name is not None else what
+        from kinlog.translator.iris import shown
+        label = f"{what} '{shown(name)}'" if name is not None else what
         node = iri if iri is not None else (
             self.base + f"{what}/{_enc(name)}" if name is not None else None)
         return UrdfError(str(self.path), node, f"{label}: {message}")
@@ -288,7 +289,25 @@ def _parse(path: Path, base_iri: str | None, mimic: bool = False):
             steps += 1
             if steps > len(links):
                 raise rd.err("link", ln, "lies on a cycle of joints")
+    check_names(path, name, links, [j["name"] for j in joints])
     return name, base, links, joints, roots[0]
+
+
+# XML's whitespace: a name may hold them (percent-encoded in IRIs, escaped in C); other controls never
+_NAME_CONTROLS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+
+
+def check_names(path, robot, links, joints):
+    """Refuse a robot, link or joint name with a control character other than tab, newline and carriage
+    return (UrdfError naming the file and the element). Every other character is a legal name: IRIs
+    percent-encode it, generated C escapes it."""
+    from kinlog.translator.iris import describe, shown
+    for what, names in (("robot", [robot]), ("link", links), ("joint", joints)):
+        for n in names:
+            bad = _NAME_CONTROLS.search(n)
+            if bad:
+                raise UrdfError(str(path), None, f"<{what} name=\"{shown(n)}\">: the name holds {describe(bad.group())}; "
+                                                 "a name may not hold control characters")
 
 
 def _build(name, base, links, joints, root_link, base_acceleration=None):
