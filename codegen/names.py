@@ -96,11 +96,20 @@ RESERVED_PREFIXES = {"dyn2b_": "dyn2b's", "cblas_": "CBLAS's", "lapack_": "LAPAC
                      "lio_": "POSIX aio's", "posix_": "POSIX's", "clock_": "POSIX clocks'", "timer_": "POSIX timers'"}
 
 
+# The longest solver name: its files (lib<fn>.so, cmake/<fn>ConfigVersion.cmake, ...) stay well inside a
+# file name's 255 bytes, its symbols inside what any linker keeps.
+MAX_FUNCTION_NAME = 128
+
+
 def function_name(robot, query):
     """The solver's C name <robot>_<query>, checked against the names it must not take: a KinlogError
     that says which name collides and how to choose another (docs/security.md, Names)."""
     from kinlog.base.errors import KinlogError
     fn = f"{robot}_{query}"
+    if len(fn) > MAX_FUNCTION_NAME:
+        raise KinlogError(f"the solver's name {fn[:60]}... (robot '{robot[:40]}...', query '{query[:40]}') is "
+                          f"{len(fn)} characters long, over {MAX_FUNCTION_NAME}; choose a shorter robot or query "
+                          "name (CLI: --robot NAME or --name NAME; API: robot=\"NAME\")")
     for suffix in SYMBOL_SUFFIXES:
         problem = reserved(fn + suffix)
         if problem:

@@ -14,7 +14,7 @@ from pathlib import Path
 from kinlog.base import atomic
 from kinlog.codegen import build, emit, package
 from kinlog.codegen.ir import build_ir
-from kinlog.codegen.names import c_identifier
+from kinlog.codegen.names import c_identifier, function_name
 from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.translator import inertia
@@ -157,10 +157,11 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     t["facts"] = time.perf_counter()
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
-    model = engine.run(facts.text(), files=rule_files)
-    t["rules"] = time.perf_counter()
     robot = c_identifier(robot or default_robot_name(model_files))
     query = c_identifier(query or Path(query_file).name.split(".")[0])
+    function_name(robot, query)         # a name the solver may not take is refused before the rules run
+    model = engine.run(facts.text(), files=rule_files)
+    t["rules"] = time.perf_counter()
     if not check_errors and model.get("error"):
         return Synthesis(facts, model, None, {}, {})
     ir = build_ir(model, facts, robot, query)

@@ -30,7 +30,7 @@ import kinlog
 from conftest import ROOT
 from kinlog.base.errors import BuildError, KinlogError, ModelError, QueryError
 from kinlog.codegen import c_text
-from kinlog.codegen.names import own_names
+from kinlog.codegen.names import MAX_FUNCTION_NAME, c_identifier, own_names
 from kinlog.translator.iris import iri_problem, shown
 
 pytestmark = pytest.mark.usefixtures("private_cache")
@@ -127,6 +127,21 @@ def _synthesize(models, **kw):
         return kinlog.synthesize(models, **kw)
 
 
+def _named(models, query, text, **kw):
+    """Synthesize with robot=text: the solver's name is derived from it (an identifier), or, past
+    MAX_FUNCTION_NAME characters, refused before the rules run (then synthesized with its first 16)."""
+    fn = f"{c_identifier(text)}_{Path(str(query)).name.split('.')[0]}"
+    if len(fn) > MAX_FUNCTION_NAME:
+        with pytest.raises(KinlogError, match="characters long") as e:
+            _synthesize(models, query=query, robot=text, **kw)
+        assert "--robot" in str(e.value) and not isinstance(e.value, BuildError)
+        text = text[:16]
+    solver = _synthesize(models, query=query, robot=text, **kw)
+    assert solver.name == f"{c_identifier(text)}_{Path(str(query)).name.split('.')[0]}"
+    assert re.fullmatch(r"[a-z0-9_]+", solver.name) and c_text.identifier(solver.name)
+    return solver
+
+
 def _exercise(solver, marker):
     """The library is loaded (synthesize loads it): call it on a state, run its demo; the marker is absent."""
     r = np.random.default_rng(7)
@@ -208,8 +223,7 @@ def test_percent_encoded_names(tiny, tmp_path, marker, name, variant):
     text = payload(name, marker)
     enc = quote(text, safe="")
     model, query = _jsonld(tiny, tmp_path / "m", {f: enc for f in ("joint", "link", "frame", "query")})
-    solver = _synthesize([model], query=query, policies=VARIANTS[variant], robot=text)
-    assert re.fullmatch(r"[a-z0-9_]+", solver.name) and solver.name.endswith("_query")
+    solver = _named([model], query, text, policies=VARIANTS[variant])
     assert solver.joints == ["j1" + text, "j2"]
     _shows_escaped(solver, "j1" + text)
     _exercise(solver, marker)
@@ -223,7 +237,7 @@ def test_percent_encoded_default(tiny, tmp_path, marker, query):
     enc = quote(text, safe="")
     model, _ = _jsonld(tiny, tmp_path / "m", {f: enc for f in ("joint", "link", "frame")})
     frames = [f"https://w3id.org/kinlog/robots/tiny/link/l2{enc}/root"] if query == "jacobian" else None
-    solver = _synthesize([model], query=query, frames=frames, robot=text)
+    solver = _named([model], query, text, frames=frames)
     assert solver.joints == ["j1" + text, "j2"]
     _exercise(solver, marker)
 
@@ -309,7 +323,7 @@ def test_output_iris(tiny, marker, name):
 
 def test_cli_robot_name(tiny, tmp_path, marker):
     """kinlog synth --robot PAYLOAD: the solver's name is derived (an identifier), the demo runs."""
-    text = payload("constructor_tight", marker)
+    text = payload("constructor_tight", marker)[:96]       # (a longer name is refused: test_percent_encoded_names)
     py = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
     out = tmp_path / "out"
     r = subprocess.run([py, "-m", "kinlog", "--quiet", "synth", str(tiny / "tiny.jsonld"), "--query", "rnea",

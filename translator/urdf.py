@@ -428,6 +428,9 @@ def _build(name, base, links, joints, root_link, base_acceleration=None):
     ctx_robot = [CTX + "geometry.jsonld", CTX + "kinematic-chain.jsonld", CTX + "dynamics.jsonld",
                  {"rob": base}]
     fname = re.sub(r"[^A-Za-z0-9._-]", "_", name)
+    if len(fname) > 64:             # a name may be any length; a file name may not
+        import hashlib
+        fname = fname[:48] + "-" + hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:12]
     docs = {f"{fname}.jsonld": {"@context": ctx_robot, "@id": "rob:model", "@graph": graph}}
     for short, solver in SOLVERS:
         q = {"@id": f"rob:query/{short}", "@type": "Query", "solver": solver, "root": root_frame}
