@@ -100,7 +100,9 @@ def string(text, printf=False):
     """Text for the inside of a C string literal ("..."): `"`, `\\` and `?` escaped (no trigraph can
     form), newline, tab and carriage return as \\n, \\t, \\r, every other byte outside printable ASCII
     (its UTF-8 encoding) as a three-digit octal escape, which no following character can extend.
-    printf=True: for a printf format, `%` doubled."""
+    printf=True: for a printf format, `%` doubled (a NUL, which would end the format, is refused)."""
+    if printf and "\0" in str(text):
+        raise ValueError("a printf format cannot hold a NUL")
     out = []
     for b in str(text).encode("utf-8", "surrogatepass"):
         ch = chr(b)

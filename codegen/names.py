@@ -3,6 +3,7 @@ import functools
 import hashlib
 import re
 
+from kinlog.codegen.c_text import KEYWORDS
 from kinlog.datalog.engine import Fn, Sym, term_text
 
 
@@ -38,7 +39,7 @@ class Namer:
     def _assign(self, terms, segments):
         by_name = {}
         for t in terms:
-            by_name.setdefault(term_name(t, segments), set()).add(t)
+            by_name.setdefault(_not_keyword(term_name(t, segments)), set()).add(t)
         for name, ts in by_name.items():
             if len(ts) == 1:
                 self.names[next(iter(ts))] = name
@@ -50,6 +51,11 @@ class Namer:
 
     def __getitem__(self, t):
         return self.names[t]
+
+
+def _not_keyword(name):
+    """A name that is a C keyword (a joint called `for`) with an underscore after it."""
+    return name + "_" if name in KEYWORDS else name
 
 
 def c_identifier(text):
@@ -121,7 +127,6 @@ def function_name(robot, query):
 
 def reserved(name):
     """Why a C name with external linkage may not be `name` (None when it may)."""
-    from kinlog.codegen.c_text import KEYWORDS
     if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
         return "is not a C identifier"
     if name in KEYWORDS:

@@ -375,3 +375,75 @@ def test_overflowing_constants(tmp_path, edit, element):
         _synthesize(urdf, query="rnea")
     msg = str(e.value)
     assert not isinstance(e.value, BuildError) and element in msg and ("overflow" in msg), msg
+
+
+# -- the escapers and the environment themselves -------------------------------------------------------------
+TEXTS = list(PAYLOADS.values()) + ["", "plain_name", "é ü 中 😀", "\ud800", "*", "/", "*/*/", "/**/", "???", "\\",
+                                   "x\\", "%d %s %n", "\x7f\x80\x9f", "\t\v\f", "?" * 7 + "/"]
+
+
+def _compile_and_run(tmp_path, source):
+    c = tmp_path / "t.c"
+    c.write_text(source)
+    exe = tmp_path / "t"
+    cc = os.environ.get("CC", "gcc")
+    subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-Wtrigraphs", str(c), "-o", str(exe)],
+                   check=True, capture_output=True, text=True)
+    return subprocess.run([str(exe)], capture_output=True, check=True).stdout
+
+
+def test_escapers_against_the_compiler(tmp_path):
+    """The C compiler is the oracle: each text as a comment is only a comment (the code around it runs,
+    -Werror -Wtrigraphs say nothing), as a string literal it is the text's UTF-8 bytes exactly, as a printf
+    format it prints itself; comment() is idempotent and keeps printable ASCII without */, /*, ?? as is."""
+    texts = [t.replace(MARK, "/tmp/never") for t in TEXTS]
+    lines = ["#include <stdio.h>", "int main(void)", "{"]
+    for i, t in enumerate(texts):
+        lines += [f"    /* {c_text.comment(t)} */ fputs(\"[{i}]\", stdout); /* {c_text.comment(t)}",
+                  f" * {c_text.comment(t)} */",
+                  f"    fwrite(\"{c_text.string(t)}\", 1, sizeof \"{c_text.string(t)}\" - 1, stdout); putchar('|');",
+                  # a format ends at a NUL (printf=True refuses one), and an empty one is -Wformat-zero-length
+                  f"    printf(\"{c_text.string(t, printf=True)}\");" if t and "\x00" not in t else "",
+                  "    putchar('\\n');"]
+    lines += ["    return 0;", "}", ""]
+    out = _compile_and_run(tmp_path, "\n".join(lines)).split(b"\n")
+    with pytest.raises(ValueError):
+        c_text.string("a\x00", printf=True)
+    for i, t in enumerate(texts):
+        raw = t.encode("utf-8", "surrogatepass")
+        # the output holds "[i]", the bytes, "|", the bytes again (printf)
+        expected = f"[{i}]".encode() + raw + b"|" + (raw if t and "\x00" not in t else b"")
+        assert expected in b"\n".join(out), (t, expected)
+        e = c_text.comment(t)
+        assert c_text.comment(e) == e and "*/" not in e and "/*" not in e and "??" not in e
+        assert re.fullmatch(r"[\x20-\x7e]*", e) and not e.endswith("\\")
+        if re.fullmatch(r"[\x20-\x7e]*", t) and not re.search(r"\*/|/\*|\?\?|\\$", t):
+            assert e == t
+
+
+def test_identifiers_refused():
+    for bad in ["", "1a", "a-b", "int", "a b", "a\x00", "é"]:
+        with pytest.raises(ValueError):
+            c_text.identifier(bad)
+    assert c_text.identifier("gen3_fpk") == "gen3_fpk"
+    for bad in ['x"', "a /* b", "a */", "a // b", "#define", "a\\", "a??=", "'c'"]:
+        with pytest.raises(ValueError):
+            c_text.code(bad)
+
+
+def test_templates_print_only_escaped_text():
+    """The template environment: a plain str is refused whatever the template; comment text printed as
+    code, or string text in a comment, is refused when the file is sealed; CText passes."""
+    from kinlog.codegen.emit import _ENV
+    t = _ENV.from_string("/* {{ a }} */ int {{ b }};\n")
+    assert t.render(a=c_text.comment("x */ y"), b=c_text.identifier("n")) == "/* x *\\/ y */ int n;\n"
+    for a, b in [("plain", c_text.identifier("n")), (c_text.comment("c"), "n"), (c_text.comment("c"), 1.5),
+                 (c_text.comment("c"), c_text.comment("as code")), (c_text.string("s"), c_text.identifier("n"))]:
+        with pytest.raises(c_text.UnescapedText):
+            t.render(a=a, b=b)
+    # Jinja2's own string building gives plain str: refused
+    for source in ["{{ a ~ 'x' }}", "{{ [a] | join(',') }}", "{{ a | replace('x', 'y') }}", "{{ '%s' % a }}",
+                   "{{ a[1:] }}", "{{ a.upper() }}"]:
+        with pytest.raises(c_text.UnescapedText):
+            _ENV.from_string("/* " + source + " */").render(a=c_text.comment("text"))
+    assert _ENV.from_string("{{ a | upper }}_H").render(a=c_text.identifier("gen3_fpk")) == "GEN3_FPK_H"
