@@ -7,6 +7,7 @@ every rendered file is checked (`seal`): comment text inside a comment, string c
 literal, and none of what C's translation phases 1-2 would turn into something else (trigraphs, a
 backslash before a newline, control characters, non-ASCII).
 """
+import bisect
 import json
 import math
 import re
@@ -154,27 +155,49 @@ _CODE_BAD = re.compile(r"/\*|\*/|//")
 def code(text):
     """A C fragment kinlog wrote (a lowered operand, an expression of literals, a statement); ValueError
     when it holds anything else."""
-    if isinstance(text, (Code, Identifier)):
+    if type(text) is Code or type(text) is Identifier:
         return text
     s = str(text)
-    if not _CODE.fullmatch(s) or _CODE_BAD.search(s):
+    if _CODE.fullmatch(s) is None or ("/" in s and _CODE_BAD.search(s)):
         raise ValueError(f"not a C fragment kinlog writes: {s[:200]!r}")
     return Code(s)
 
 
 def code_tree(value):
     """`value` with every plain str in it (through dicts, lists and tuples) as code(); ints, floats and
-    CText as they are. For the lowered steps: all of a step is code made from IR identifiers."""
+    CText as they are. For the lowered steps: all of a step is code made from IR identifiers. The
+    strings are checked together, one match for a whole step (a 1000-joint solver has 100,000)."""
+    leaves = []
+    _leaves(value, leaves)
+    if leaves:
+        code("\n".join(leaves))            # a newline between them: no pair of strings forms a // or */
+    return _as_code(value)
+
+
+def _leaves(value, out):
+    if isinstance(value, CText):
+        return
+    if isinstance(value, str):
+        out.append(value)
+    elif isinstance(value, dict):
+        for v in value.values():
+            _leaves(v, out)
+    elif isinstance(value, (list, tuple)):
+        for v in value:
+            _leaves(v, out)
+
+
+def _as_code(value):
     if isinstance(value, CText):
         return value
     if isinstance(value, str):
-        return code(value)
+        return Code(value)
     if isinstance(value, dict):
-        return {k: code_tree(v) for k, v in value.items()}
+        return {k: _as_code(v) for k, v in value.items()}
     if isinstance(value, list):
-        return [code_tree(v) for v in value]
+        return [_as_code(v) for v in value]
     if isinstance(value, tuple):
-        return tuple(code_tree(v) for v in value)
+        return tuple(_as_code(v) for v in value)
     return value
 
 
@@ -224,11 +247,11 @@ def finalize(value):
     """Environment.finalize: the value of every {{ ... }} passes here. CText and integers are printed;
     anything else (a plain str above all) raises UnescapedText."""
     kind = type(value)
+    if kind is Code or kind is Identifier or kind is Build:
+        return value
     if kind in _OPEN:
         return _OPEN[kind] + value + _CLOSE[kind]
-    if isinstance(value, CText):
-        return value
-    if isinstance(value, int) and not isinstance(value, bool):
+    if kind is int or isinstance(value, CText) or (isinstance(value, int) and not isinstance(value, bool)):
         return value
     raise UnescapedText(f"a template printed {type(value).__name__} {str(value)[:120]!r}, which no escaper "
                         "of codegen/c_text.py produced (comment, string, identifier, code, number)")
@@ -260,22 +283,16 @@ def seal(text, language="c"):
 
 
 def _check_places(text):
-    inside = {"\ue000": ("/*", "comment"), "\ue002": ('"', "string literal")}
-    pos = 0
-    for m in _C_LEX.finditer(text):
-        _outside(text, pos, m.start())
-        token = m.group()
-        for opener, (start, what) in inside.items():
-            closer = chr(ord(opener) + 1)
-            if (opener in token or closer in token) and not token.startswith(start):
-                raise UnescapedText(f"{what} text printed outside a {what}: {token[:200]!r}")
-            if token.count(opener) != token.count(closer):
-                raise UnescapedText(f"{what} text runs across the end of a {what}: {token[:200]!r}")
-        pos = m.end()
-    _outside(text, pos, len(text))
-
-
-def _outside(text, start, end):
-    m = _MARKS.search(text, start, end)
-    if m:
-        raise UnescapedText(f"comment or string text printed as code: {text[m.start():m.start() + 200]!r}")
+    """Each marked value lies inside one token of its kind: a comment value in a /* */ comment, a string
+    value in a string literal."""
+    tokens = [(m.start(), m.end(), m.group()[:2]) for m in _C_LEX.finditer(text)]
+    starts = [t[0] for t in tokens]
+    for m in re.finditer("[\ue000\ue002]", text):
+        opener = m.group()
+        start, what = ("/*", "comment") if opener == "\ue000" else ('"', "string literal")
+        close = text.find(chr(ord(opener) + 1), m.end())
+        i = bisect.bisect_right(starts, m.start()) - 1
+        if i < 0 or not tokens[i][0] < m.start() < tokens[i][1] or not tokens[i][2].startswith(start):
+            raise UnescapedText(f"{what} text printed outside a {what}: {text[m.start():m.start() + 200]!r}")
+        if close < 0 or close >= tokens[i][1] or _MARKS.search(text, m.end(), close):
+            raise UnescapedText(f"{what} text runs across the end of a {what}: {text[m.start():m.start() + 200]!r}")

@@ -291,7 +291,7 @@ def lower(ir):
     for n, v in sorted(variables.items()):
         if v["role"] == "parameter":
             params.append({"name": identifier(n), "term": v["term"], "term_doc": comment(v["term"]),
-                           "size": v["size"], "offset": psize, "quantity": comment(v["quantity"]),
+                           "size": v["size"], "offset": psize, "quantity": c_code(v["quantity"]),
                            "init": c_code(", ".join(_fmt(x) for x in v["init"])),
                            "doc": comment(PARAMETER_DOC.get(v["quantity"], v["quantity"]))})
             psize += v["size"]
@@ -370,7 +370,7 @@ def lower(ir):
         return f"{name}[0]" if v["size"] == 1 else name
 
     constants = [{"name": identifier(f"K_{n}"), "size": v["size"], "init": c_code(", ".join(_fmt(x) for x in v["init"])),
-                  "quantity": comment(v["quantity"])}
+                  "quantity": c_code(v["quantity"])}     # kinlog's own word (the rules'), in a comment
                  for n, v in sorted(variables.items()) if v["role"] == "constant"]
     locals_ = [{"name": identifier(n), "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
@@ -414,7 +414,7 @@ def lower(ir):
             step["neg"] = "-" if sign < 0 else ""
             if axis["axis"] == "general":
                 cname_axis = f"K_axis_{cname}"
-                constants.append({"name": identifier(cname_axis), "size": 3, "quantity": comment("unit axis"),
+                constants.append({"name": identifier(cname_axis), "size": 3, "quantity": c_code("unit axis"),
                                   "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})
                 step["axis_arg"] = cname_axis + ", "
             else:
@@ -451,7 +451,7 @@ def lower(ir):
                 [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]
             step["axis_const"] = f"K_axis_{cname}"
             if axis["axis"] != "general":       # a general axis has its constant from the joint variant
-                constants.append({"name": identifier(step["axis_const"]), "size": 3, "quantity": comment("unit axis"),
+                constants.append({"name": identifier(step["axis_const"]), "size": 3, "quantity": c_code("unit axis"),
                                   "init": c_code(", ".join(_fmt(x) for x in vec))})
             step["a"]["axis"] = step["axis_const"]
         if c["operator"] in ("joint_pose", "pose_joint"):
@@ -537,8 +537,8 @@ def lower(ir):
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": identifier(fn), "guard": identifier(fn.upper() + "_H"), "nj": nj, "inputs": inputs,
         "outputs": outputs,
-        # what the files say they were made from (the names are identifiers; comment text all the same)
-        "about": {k: comment(ir[k]) for k in ("robot", "query", "solver")},
+        # what the files say they were made from: the names (identifiers), the solver (the rules' word)
+        "about": {k: identifier(ir[k]) for k in ("robot", "query", "solver")},
         "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical),
         "free_doc": comment_lines(free_doc + (SPHERICAL_DOC if spherical else []) + (MIMIC_DOC if mimic else [])),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
@@ -735,11 +735,11 @@ def tabulate(ctx, code):
         k.append({"name": c["name"], "offset": koff, "size": c["size"], "init": c["init"], "doc": c["quantity"]})
         koff += c["size"]
     for text, name in literals.items():
-        k.append({"name": identifier(name), "offset": koff, "size": 1, "init": c_code(text), "doc": comment("literal")})
+        k.append({"name": identifier(name), "offset": koff, "size": 1, "init": c_code(text), "doc": c_code("literal")})
         koff += 1
     if not k:                           # C has no empty array
         k.append({"name": identifier("K_none_"), "offset": 0, "size": 1, "init": c_code("0.0"),
-                  "doc": comment("no constants")})
+                  "doc": c_code("no constants")})
         koff = 1
     cache_enums = _chunks([{"name": c["name"], "offset": c["offset"], "size": c["size"]} for c in cache.values()
                            if any(c["name"] in t["cache_used"] for t in tables)])
