@@ -168,36 +168,26 @@ def code_tree(value):
     CText as they are. For the lowered steps: all of a step is code made from IR identifiers. The
     strings are checked together, one match for a whole step (a 1000-joint solver has 100,000)."""
     leaves = []
-    _leaves(value, leaves)
+    out = _as_code(value, leaves)
     if leaves:
         code("\n".join(leaves))            # a newline between them: no pair of strings forms a // or */
-    return _as_code(value)
+    return out
 
 
-def _leaves(value, out):
-    if isinstance(value, CText):
-        return
-    if isinstance(value, str):
-        out.append(value)
-    elif isinstance(value, dict):
-        for v in value.values():
-            _leaves(v, out)
-    elif isinstance(value, (list, tuple)):
-        for v in value:
-            _leaves(v, out)
-
-
-def _as_code(value):
-    if isinstance(value, CText):
-        return value
-    if isinstance(value, str):
+def _as_code(value, leaves):
+    kind = type(value)
+    if kind is str:
+        leaves.append(value)
         return Code(value)
-    if isinstance(value, dict):
-        return {k: _as_code(v) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_as_code(v) for v in value]
-    if isinstance(value, tuple):
-        return tuple(_as_code(v) for v in value)
+    if kind is dict:
+        return {k: _as_code(v, leaves) for k, v in value.items()}
+    if kind is list:
+        return [_as_code(v, leaves) for v in value]
+    if kind is tuple:
+        return tuple(_as_code(v, leaves) for v in value)
+    if isinstance(value, str) and not isinstance(value, CText):     # a str subclass (a clingo constant)
+        leaves.append(value)
+        return Code(value)
     return value
 
 

@@ -2,6 +2,7 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
+import math
 import re
 
 from kinlog.codegen.c_text import code as c_code, code_tree, comment, comment_join, comment_lines, identifier, number, string
@@ -121,7 +122,11 @@ DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward"
 
 
 def _fmt(x):
-    return number(x)
+    """A double as C (c_text.number's text; the steps are checked as code where they are collected)."""
+    x = float(x)
+    if not math.isfinite(x):
+        return number(x)                # raises: no C literal
+    return repr(x)
 
 
 def _is_identity(v):
