@@ -174,11 +174,21 @@ def code_tree(value):
     return out
 
 
+# Code objects of the strings code_tree met, shared: a 1000-joint ABA's steps hold 84,000 strings, 24,000
+# of them distinct, and making a str subclass copies the text (checked each time, made once)
+_SHARED = {}
+
+
 def _as_code(value, leaves):
     kind = type(value)
     if kind is str:
         leaves.append(value)
-        return Code(value)
+        out = _SHARED.get(value)
+        if out is None:
+            if len(_SHARED) > 1 << 17:
+                _SHARED.clear()
+            out = _SHARED[value] = Code(value)
+        return out
     if kind is dict:
         return {k: _as_code(v, leaves) for k, v in value.items()}
     if kind is list:
@@ -247,8 +257,9 @@ def finalize(value):
                         "of codegen/c_text.py produced (comment, string, identifier, code, number)")
 
 
-# C, after the markers are gone: printable ASCII and newlines only, no trigraph, no line splice
+# C, after the markers are gone: printable ASCII and newlines only, no trigraph (??), no line splice
 _C_BAD = re.compile(r"[^\n\x20-\x7e]|\?\?|\\\n")
+_NOT_TEXT = re.compile(r"[^\n\x20-\x7e]")
 # the lexical elements that contain comment or string text (others cannot hold a marker)
 _C_LEX = re.compile(r'/\*.*?\*/|//[^\n]*|"(?:[^"\\\n]|\\.)*"|\'(?:[^\'\\\n]|\\.)*\'', re.S)
 # build files (CMake, pkg-config): printable ASCII, newlines
@@ -260,12 +271,16 @@ def seal(text, language="c"):
     every string value inside one string literal; then nothing C would translate behind the reader's
     back. language "build": a CMake or pkg-config file, which holds identifiers and kinlog's own text
     only (no comment or string values). Raises UnescapedText (a kinlog bug) otherwise."""
-    if _MARKS.search(text):
+    if any(m in text for m in "\ue000\ue001\ue002\ue003"):
         if language != "c":
             raise UnescapedText("comment or string text in a build file")
         _check_places(text)
         text = _MARKS.sub("", text)
-    bad = (_C_BAD if language == "c" else _BUILD_BAD).search(text)
+    bad = None
+    if language != "c":
+        bad = _BUILD_BAD.search(text)
+    elif _NOT_TEXT.search(text) or "??" in text or "\\\n" in text:      # a third of one alternation's time
+        bad = _C_BAD.search(text)
     if bad:
         line = text.count("\n", 0, bad.start()) + 1
         raise UnescapedText(f"generated {language} line {line} holds {bad.group()!r}: {text.splitlines()[line - 1][:200]!r}")
