@@ -197,10 +197,13 @@ def test_jsonld_iri_as_written(tiny, tmp_path, marker, name, field):
                                                     "frame": "rob:link/l1/root", "query": "rob:query/aba"}[field]
                                                    + text)[:60] in msg, msg
         return
-    solver = _synthesize([model], query=query, policies=VARIANTS["split"])
-    _exercise(solver, marker)
-    if field == "joint":                # the model's own name: the IRI's last segment
-        assert own_names([iri])[iri] in solver.joints
+    # the joint's IRI is in both headers' joint lists: both variants; the other IRIs in the split's terms
+    for variant in ("params", "split") if field == "joint" else ("split",):
+        solver = _synthesize([model], query=query, policies=VARIANTS[variant])
+        _exercise(solver, marker)
+        if field == "joint":            # the model's own name: the IRI's last segment
+            assert own_names([iri])[iri] in solver.joints
+            assert str(c_text.comment(iri)) in _c_files(solver)[f"{solver.name}.h"]
 
 
 def test_nul_never_reaches_clingo(tiny, tmp_path, monkeypatch):
