@@ -160,7 +160,7 @@ def _digest(parts):
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
                cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
-               validate=True, frames=None, reference=None, mimic=False):
+               validate=True, frames=None, reference=None, mimic=False, xacro_env=False):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -193,6 +193,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         crba.
     package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
         ROS_PACKAGE_PATH); nothing is fetched.
+    xacro_env: let a xacro file read the environment ($(env NAME), $(optenv NAME), $(cwd)); refused by
+        default (docs/imports.md, "What a xacro file may do").
     frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
         by default the leaf frames.
     reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
@@ -204,12 +206,13 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
     # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
-    key_parts = [m.read_bytes() for m in models] + [str(m) for m in models] + [
+    contents = [_model_bytes(m, package_path, xacro_env) for m in models]
+    key_parts = contents + [str(m) for m in models] + [
         str(query), json.dumps(outputs), str(robot), str(gravity), str(root),
         json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
-        json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
+        json.dumps(frames), str(reference), f"mimic={bool(mimic)}", f"xacro_env={bool(xacro_env)}"]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -229,13 +232,15 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
-    model_key = _digest([m.read_bytes() for m in models] + [str(m) for m in models] + [
+    model_key = _digest(contents + [str(m) for m in models] + [
         str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
                                                                                      default=str),
-        f"mimic={bool(mimic)}"]      # the URDF importer's reading of <mimic>
+        f"mimic={bool(mimic)}",      # the URDF importer's reading of <mimic>
+        f"xacro_env={bool(xacro_env)}"]
         + [p.read_bytes() for p in toolchain_files()])
     work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
+                   outputs, gravity, floating_base, policies,
+                   {"package_path": package_path, "mimic": bool(mimic), "xacro_env": bool(xacro_env)},
                    frames, reference)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
@@ -251,6 +256,18 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return Solver(target)
+
+
+def _model_bytes(path, package_path, xacro_env):
+    """What a model file contributes to a cache key: its bytes; for a xacro file its expansion, which
+    holds what it includes, the YAML it loads and (xacro_env) the environment it reads."""
+    if path.suffix.lower() != ".xacro":
+        return path.read_bytes()
+    import warnings
+    from kinlog.translator.xacro import expand
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")      # the import issues them, and its entry records them
+        return expand(path, package_path, env=xacro_env).encode()
 
 
 def _warned(solver):

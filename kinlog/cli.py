@@ -53,7 +53,7 @@ def cmd_synth(args):
         recorded = []
         models, robot = pipeline.import_models(args.models, work / "model", args.robot,
                                                package_path=parse_package_paths(args.package_path), record=recorded,
-                                               mimic=args.mimic)
+                                               mimic=args.mimic, xacro_env=args.xacro_env)
         query, named = args.query, not Path(args.query).suffix
         world = None
         if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
@@ -259,6 +259,9 @@ def parser():
     s.add_argument("--package-path", action="append", metavar="NAME=DIR",
                    help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
                         "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
+    s.add_argument("--xacro-env", action="store_true",
+                   help="xacro: let the file read the environment ($(env NAME), $(optenv NAME), $(cwd)); "
+                        "refused by default (docs/imports.md, 'What a xacro file may do')")
     ctx(s)
     s.set_defaults(func=cmd_synth)
 

@@ -314,9 +314,10 @@ def imported(models):
     return any(Path(m).suffix.lower() in IMPORTERS for m in models)
 
 
-def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False):
+def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False, xacro_env=False):
     """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF, xacro or MJCF file
-    imported into out_dir (package_path: xacro's package map {name: dir}; mimic: URDF <mimic> joints
+    imported into out_dir (package_path: xacro's package map {name: dir}; xacro_env: a xacro file may
+    read the environment, $(env), $(optenv), $(cwd); mimic: URDF <mimic> joints
     follow their leaders, Pinocchio's mimic=True, instead of being independent). The importers'
     KinlogWarnings are issued and, with record (a list), appended to it, so that the synthesis can
     record them. Returns (files, robot name or None)."""
@@ -339,7 +340,7 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None, m
             files = import_urdf(src, Path(out_dir), mimic=mimic)
         elif kind == "xacro":
             from kinlog.translator.xacro import import_xacro
-            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic)
+            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic, env=xacro_env)
         else:
             from kinlog.translator.mjcf import import_mjcf
             files = import_mjcf(src, Path(out_dir))

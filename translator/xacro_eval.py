@@ -21,6 +21,7 @@ exhaust memory or time.
 """
 import ast
 import builtins
+import functools
 import math
 import operator
 import re
@@ -234,6 +235,47 @@ _REFUSED = {ast.Lambda: "a lambda", ast.NamedExpr: "an assignment expression (:=
 _CONSTANTS = (int, float, complex, str, bool, type(None))
 
 
+_NODES = (ast.Expression, ast.Constant, ast.List, ast.Tuple, ast.Set, ast.Dict, ast.Name, ast.Load, ast.Store,
+          ast.BinOp, ast.UnaryOp, ast.BoolOp, ast.Compare, ast.IfExp, ast.Subscript, ast.Slice, ast.Attribute,
+          ast.Call, ast.keyword, ast.ListComp, ast.SetComp, ast.DictComp, ast.GeneratorExp, ast.comprehension,
+          ast.JoinedStr, ast.FormattedValue, ast.And, ast.Or, *_BINARY, *_UNARY, *_COMPARE)
+
+
+def _violation(node):
+    """Why `node` alone is outside the grammar, or None."""
+    if not isinstance(node, _NODES):
+        return f"{_REFUSED.get(type(node), type(node).__name__)} is not allowed in a xacro expression"
+    if isinstance(node, ast.Attribute) and node.attr.startswith("__"):
+        return f"the attribute '{node.attr}' is not allowed (attributes starting with '__' are refused)"
+    if isinstance(node, ast.Name) and node.id.startswith("__"):
+        return f"the name '{node.id}' is not allowed (names starting with '__' are refused)"
+    if isinstance(node, ast.Constant) and not isinstance(node.value, _CONSTANTS):
+        return f"a {_kind(node.value)} literal is not allowed"
+    if isinstance(node, ast.keyword) and node.arg is None or isinstance(node, ast.Dict) and None in node.keys:
+        return "** unpacking is not allowed"
+    if isinstance(node, ast.comprehension) and node.is_async:
+        return "async comprehensions are not allowed"
+    return None
+
+
+@functools.lru_cache(maxsize=4096)       # a macro's expressions are evaluated once per call
+def _parse(text):
+    """The expression's tree, refused as a whole (even in a branch that would not be taken) when any
+    part is outside the grammar; the first such part in reading order is named."""
+    tree = ast.parse(text, mode="eval")
+    bad, todo = [], [tree]
+    while todo:                          # a refused kind of node, not its parts (a lambda, not its arguments)
+        n = todo.pop()
+        why = _violation(n)
+        if why:
+            bad.append((getattr(n, "end_lineno", 0), getattr(n, "end_col_offset", 0), why))
+        if isinstance(n, _NODES):
+            todo += ast.iter_child_nodes(n)
+    if bad:
+        raise Refused(min(bad)[2])
+    return tree.body
+
+
 class Evaluator:
     """Expressions over `functions` (name -> constant, allowed function or Namespace)."""
 
@@ -247,8 +289,7 @@ class Evaluator:
 
     def evaluate(self, text, names=None):
         """The value of the expression `text` (SyntaxError for what Python cannot parse)."""
-        tree = ast.parse(text.strip(), mode="eval")
-        return _Walk(self, names).run(tree.body)
+        return _Walk(self, names).run(_parse(text.strip()))
 
     def allowed(self, fn):
         return isinstance(fn, _Method) or self._allowed.get(id(fn)) is fn
