@@ -351,9 +351,11 @@ def test_example_robot_data_xacro(tmp_path):
     (pkg / "robots" / "hector_description" / "urdf").mkdir(parents=True)
     shutil.copy(robots / "quadrotor_base.urdf.xacro", pkg / "robots" / "hector_description" / "urdf")
     pkgs = {"example-robot-data": str(pkg)}
-    for f in (robots / "quadrotor_base.xacro", robots / "quadrotor_base.urdf.xacro"):
-        assert expand(f, pkgs) == stock(f, pkgs)
-    ours = pin.buildModelFromXML(expand(robots / "quadrotor_base.xacro", pkgs))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")          # xacro's own: the file redefines pi
+        for f in (robots / "quadrotor_base.xacro", robots / "quadrotor_base.urdf.xacro"):
+            assert expand(f, pkgs) == stock(f, pkgs)
+        ours = pin.buildModelFromXML(expand(robots / "quadrotor_base.xacro", pkgs))
     shipped = pin.buildModelFromUrdf(str(robots / "quadrotor_base.urdf"))
     assert ours.nbodies == shipped.nbodies and ours.nv == shipped.nv == 0
     for a, b in zip(ours.inertias, shipped.inertias):
@@ -392,3 +394,17 @@ def test_bounded_values_are_still_allowed(tmp_path):
     f = tmp_path / "big.urdf.xacro"
     f.write_text(robot(f"  <x v=\"${{len('a' * {MAX_SIZE - 1})}}\" w=\"${{2 ** 64}}\" u=\"${{len(list(range(1000)))}}\"/>"))
     assert expand(f) == stock(f)
+
+
+def test_macro_calls_bounded(tmp_path, monkeypatch):
+    """A macro that calls itself twice: 2^40 calls, refused at the limit (KINLOG_XACRO_MAX_MACRO_CALLS)."""
+    f = tmp_path / "bomb.urdf.xacro"
+    f.write_text(robot('  <xacro:macro name="b" params="n">\n    <xacro:if value="${n > 0}">\n'
+                       '      <xacro:b n="${n - 1}"/><xacro:b n="${n - 1}"/>\n    </xacro:if>\n  </xacro:macro>\n'
+                       '  <xacro:b n="40"/>'))
+    monkeypatch.setenv("KINLOG_XACRO_MAX_MACRO_CALLS", "50")
+    e = refused(f)
+    assert (e.file, e.line, e.construct) == (str(f), LINE + 2, "<xacro:b>") and "more than 50 macro calls" in e.reason
+    monkeypatch.setenv("KINLOG_XACRO_MAX_MACRO_CALLS", "many")
+    with pytest.raises(ModelError, match="KINLOG_XACRO_MAX_MACRO_CALLS='many' is not an integer"):
+        expand(f)

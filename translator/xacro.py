@@ -32,9 +32,13 @@ import threading
 from pathlib import Path
 
 from kinlog.base.errors import ModelError
+from kinlog.translator.limits import env_limit
 from kinlog.translator.xacro_eval import BUILTINS, MATH, Evaluator, Namespace, Refused, Scope
 
 _LOCK = threading.Lock()          # xacro keeps its state (file stack, arguments, hooks) in module globals
+# A macro that calls itself twice grows without bound, and the xacro package's expansion is quadratic in
+# the children of one element; real descriptions make 100-150 macro calls (pr2, tiago, franka multi-arm).
+MAX_MACRO_CALLS = 2000
 
 _ENV_HINT = ("a xacro file reads the environment only when asked: pass --xacro-env "
              "(API: xacro_env=True) if this file is yours to trust")
@@ -113,12 +117,18 @@ class _Expansion:
         from xacro import substitution_args as sa
         self.x, self.sa = xacro, sa
         self.given, self.main = str(path), os.path.abspath(path)
+        version = _xacro_version()
+        if not version.startswith("2."):     # the hooks replace xacro 2's functions by name
+            raise ModelError(self.given, None, f"xacro {version} is installed; kinlog expands xacro files "
+                             "with the xacro package 2.x only (pip install 'xacro>=2,<3')")
         self.packages, self.env = packages, env
         self.roots = [os.path.realpath(os.path.dirname(self.main))] + \
             [os.path.realpath(d) for d in packages.values()]
         self.sources = {}               # abspath -> (name as xacro knows it, text)
         self.texts = []                 # the texts xacro's eval_text is evaluating, innermost last
         self.includes = []              # the <xacro:include filename> attributes being processed
+        self.macro_calls, self.max_macro_calls = 0, env_limit("KINLOG_XACRO_MAX_MACRO_CALLS", MAX_MACRO_CALLS,
+                                                              "macro calls")
         self.refusal = None
         xacro_ns = {k: dict.__getitem__(xacro._global_symbols["xacro"], k)
                     for k in ("message", "warning", "error", "print_location")}
@@ -190,6 +200,15 @@ class _Expansion:
             raise self.refuse(r.reason, self.includes[-1], f'<xacro:include filename="{self.includes[-1]}">') from None
         finally:
             self.includes.pop()
+
+    def handle_macro_call(self, node, macros, symbols):
+        if node.tagName.startswith("xacro:"):
+            self.macro_calls += 1
+            if self.macro_calls > self.max_macro_calls:
+                tag = f"<{node.tagName}"
+                raise self.refuse(f"more than {self.max_macro_calls} macro calls in one expansion "
+                                  "(KINLOG_XACRO_MAX_MACRO_CALLS)", tag, tag + ">")
+        return self.orig["handle_macro_call"](node, macros, symbols)
 
     def load_yaml(self, filename):
         """xacro.load_yaml on a confined .yaml/.yml file, its unit tags (!degrees 90) evaluated here."""
@@ -268,7 +287,7 @@ class _Expansion:
     def eval_env(self, name, default=None):
         if not self.env:
             raise Refused(f"it reads the environment variable {name}; " + _ENV_HINT)
-        return os.environ[name] if default is None else os.environ.get(name, default)
+        return self.orig["sa._eval_env"](name) if default is None else self.orig["sa._eval_optenv"](name, default)
 
     def eval_optenv(self, name, default=""):
         return self.eval_env(name, default)
@@ -315,7 +334,7 @@ class _Expansion:
         """(file, line) of the construct: the file of the macro being expanded, then the file stack,
         then every file read."""
         order = []
-        if self.x.macrostack:
+        if self.x.macrostack and self.x.macrostack[-1].history[-1][-1]:
             order.append(self.x.macrostack[-1].history[-1][-1])
         order += [f for f in reversed(self.x.filestack or []) if f] + [name for name, _ in self.sources.values()]
         for f in order:
@@ -332,6 +351,7 @@ class _Expansion:
     def installed(self):
         x, sa = self.x, self.sa
         hooks = {"abs_filename_spec": self.abs_spec, "parse": self.parse, "process_include": self.process_include,
+                 "handle_macro_call": self.handle_macro_call,
                  "eval_text": self.eval_text, "safe_eval": self.safe_eval, "eval_extension": self.eval_extension,
                  "sa._eval_find": self.find, "sa._eval_env": self.eval_env, "sa._eval_optenv": self.eval_optenv,
                  "sa._eval": self.sa_eval}
@@ -344,6 +364,14 @@ class _Expansion:
         finally:
             for k in hooks:
                 setattr(sa if k.startswith("sa.") else x, k[3:] if k.startswith("sa.") else k, self.orig[k])
+
+
+def _xacro_version():
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("xacro")
+    except PackageNotFoundError:          # imported from a source tree without metadata
+        return "unknown"
 
 
 def _model_error_in(e):

@@ -63,6 +63,13 @@ class Scope:
     def __init__(self, lookup):
         self.lookup = lookup
 
+    def __contains__(self, name):
+        try:
+            self.lookup(name)
+        except KeyError:
+            return False
+        return True
+
     def __repr__(self):
         return "<xacro namespace>"
 
@@ -413,7 +420,7 @@ class _Walk:
             key = slice(*(None if p is None else self.eval(p) for p in (s.lower, s.upper, s.step)))
         else:
             key = self.eval(node.slice)
-        if isinstance(obj, Scope) and isinstance(key, str) and not key.startswith("__"):
+        if isinstance(obj, Scope) and isinstance(key, str) and key.isidentifier() and not key.startswith("__"):
             return self._scope(obj, key)
         if not isinstance(obj, (str, list, tuple, dict, range)):
             raise Refused(f"a subscript of a {_kind(obj)} value is not allowed")
