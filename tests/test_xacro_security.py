@@ -408,3 +408,19 @@ def test_macro_calls_bounded(tmp_path, monkeypatch):
     monkeypatch.setenv("KINLOG_XACRO_MAX_MACRO_CALLS", "many")
     with pytest.raises(ModelError, match="KINLOG_XACRO_MAX_MACRO_CALLS='many' is not an integer"):
         expand(f)
+
+
+def test_xml_entities_read_nothing(tmp_path):
+    """The XML parser (expat, as the xacro package uses it) loads no external entity and stops an
+    entity expansion bomb."""
+    secret = tmp_path / "secret.txt"
+    secret.write_text("s3cr3t\n")
+    f = tmp_path / "robot" / "ent.urdf.xacro"
+    f.parent.mkdir()
+    f.write_text(f'<?xml version="1.0"?>\n<!DOCTYPE robot [<!ENTITY x SYSTEM "file://{secret}">]>\n'
+                 '<robot name="r"><link name="a"><visual>&x;</visual></link></robot>\n')
+    assert "s3cr3t" not in expand(f)
+    laughs = ['<!ENTITY a0 "xxxxxxxxxx">'] + [f'<!ENTITY a{i} "{f"&a{i - 1};" * 10}">' for i in range(1, 10)]
+    f.write_text(f'<?xml version="1.0"?>\n<!DOCTYPE robot [{"".join(laughs)}]>\n<robot name="r"><link name="&a9;"/></robot>\n')
+    with pytest.raises(ModelError, match="amplification"):
+        expand(f)
