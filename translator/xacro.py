@@ -349,21 +349,24 @@ class _Expansion:
 
     @contextlib.contextmanager
     def installed(self):
-        x, sa = self.x, self.sa
+        """xacro's module functions replaced by this expansion's for the time of the block ("sa." names
+        are in xacro.substitution_args)."""
         hooks = {"abs_filename_spec": self.abs_spec, "parse": self.parse, "process_include": self.process_include,
                  "handle_macro_call": self.handle_macro_call,
                  "eval_text": self.eval_text, "safe_eval": self.safe_eval, "eval_extension": self.eval_extension,
                  "sa._eval_find": self.find, "sa._eval_env": self.eval_env, "sa._eval_optenv": self.eval_optenv,
                  "sa._eval": self.sa_eval}
-        self.orig = {k: getattr(sa if k.startswith("sa.") else x, k[3:] if k.startswith("sa.") else k)
-                     for k in list(hooks) + ["sa._eval_dirname", "sa._eval_arg"]}
+
+        def where(k):
+            return (self.sa, k[3:]) if k.startswith("sa.") else (self.x, k)
+        self.orig = {k: getattr(*where(k)) for k in list(hooks) + ["sa._eval_dirname", "sa._eval_arg"]}
         for k, f in hooks.items():
-            setattr(sa if k.startswith("sa.") else x, k[3:] if k.startswith("sa.") else k, f)
+            setattr(*where(k), f)
         try:
             yield
         finally:
             for k in hooks:
-                setattr(sa if k.startswith("sa.") else x, k[3:] if k.startswith("sa.") else k, self.orig[k])
+                setattr(*where(k), self.orig[k])
 
 
 def _xacro_version():

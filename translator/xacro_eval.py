@@ -265,7 +265,7 @@ def _violation(node):
     return None
 
 
-@functools.lru_cache(maxsize=4096)       # a macro's expressions are evaluated once per call
+@functools.lru_cache(maxsize=4096)       # the same texts recur in every call of a macro
 def _parse(text):
     """The expression's tree, refused as a whole (even in a branch that would not be taken) when any
     part is outside the grammar; the first such part in reading order is named."""
