@@ -7,7 +7,11 @@
 //
 //   bench MODEL.txt INPUTS.bin check             compare kinlog and Pinocchio on every input; exit 1 on mismatch
 //   bench MODEL.txt INPUTS.bin time B R          B batches of R sweeps over the inputs, after warm-up; JSON
-//   bench MODEL.txt INPUTS.bin count WHO N       N calls of WHO in {kinlog, pin, empty} (for callgrind)
+//   bench MODEL.txt INPUTS.bin count WHO N       N calls of WHO in {kinlog, pin, peer, empty} (for callgrind)
+//
+// With WITH_PEER (case.h), a third callee: the generated-code peer (CasADi's C of Pinocchio's algorithm
+// traced by casadi_kin_dyn, bench/peer_casadi.py), compiled like kinlog's C, on Pinocchio's inputs. It
+// is checked against Pinocchio like kinlog, and timed in the same interleaved batches.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,6 +58,13 @@ static inline void call_pin(PinSide* p, const Inputs& in, int i)
 {
     pin_call(p, &in.pq[(size_t)i * in.nq], &in.pv[(size_t)i * in.nv], &in.pa[(size_t)i * in.nv]);
 }
+
+#ifdef WITH_PEER
+__attribute__((noinline)) static void call_peer(const Inputs& in, int i)
+{
+    peer_call(&in.pq[(size_t)i * in.nq], &in.pv[(size_t)i * in.nv], &in.pa[(size_t)i * in.nv]);
+}
+#endif
 
 __attribute__((noinline)) static void call_empty(const Inputs& in, int i, kl_out* out)
 {
@@ -102,9 +113,40 @@ static int check(PinSide* p, const Inputs& in)
             }
 #endif
     }
-    const bool ok = worst <= 1e-9;
-    std::printf("{\"case\": \"%s\", \"check\": \"%s\", \"states\": %d, \"values\": %ld, \"max_rel_err\": %.3e}\n",
-                CASE_NAME, ok ? "ok" : "MISMATCH", in.n, compared, worst);
+    double peer_worst = 0.0;
+#ifdef WITH_PEER
+    // the peer's outputs are in Pinocchio's order, matrices column-major
+    for (int i = 0; i < in.n; ++i) {
+        call_pin(p, in, i);
+        call_peer(in, i);
+        auto cmp = [&](double kv, double pv) {
+            const double err = std::fabs(kv - pv) / std::max(1.0, std::fabs(pv));
+            if (!(err <= peer_worst)) peer_worst = std::isnan(err) ? INFINITY : err;
+        };
+        const int n = in.nv;
+#if CASE_KIND == KIND_RNEA
+        for (int k = 0; k < n; ++k) cmp(peer_out(0)[k], pin_tau(p)[k]);
+#elif CASE_KIND == KIND_ABA
+        for (int k = 0; k < n; ++k) cmp(peer_out(0)[k], pin_ddq(p)[k]);
+#elif CASE_KIND == KIND_CRBA
+        for (int c = 0; c < n; ++c)
+            for (int r = 0; r <= c; ++r) cmp(peer_out(0)[c * n + r], pin_matrix(p)[c * n + r]);
+#elif CASE_KIND == KIND_RNEA_D || CASE_KIND == KIND_ABA_D
+        const int w = CASE_KIND == KIND_RNEA_D ? 0 : 2;
+        const double* vec = CASE_KIND == KIND_RNEA_D ? pin_tau(p) : pin_ddq(p);
+        for (int k = 0; k < n; ++k) cmp(peer_out(0)[k], vec[k]);
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < n; ++c) {
+                cmp(peer_out(1)[c * n + r], pin_derivative(p, w, r, c));
+                cmp(peer_out(2)[c * n + r], pin_derivative(p, w + 1, r, c));
+            }
+#endif
+    }
+#endif
+    const bool ok = worst <= 1e-9 && peer_worst <= 1e-9;
+    std::printf("{\"case\": \"%s\", \"check\": \"%s\", \"states\": %d, \"values\": %ld, \"max_rel_err\": %.3e, "
+                "\"peer_max_rel_err\": %.3e}\n",
+                CASE_NAME, ok ? "ok" : "MISMATCH", in.n, compared, worst, peer_worst);
     (void)worst_scale;
     return ok ? 0 : 1;
 }
@@ -112,10 +154,11 @@ static int check(PinSide* p, const Inputs& in)
 // Interleaved batches: each batch times one sweep-set of kinlog, then of Pinocchio, then of the empty
 // callee, so slow phases of a shared machine (neighbours, frequency) hit all of them alike; medians of
 // each plus the median of the per-batch ratio kinlog/Pinocchio.
-struct Timing { double kinlog, pin, empty, ratio, pin_min, kinlog_min; };
+struct Timing { double kinlog, pin, empty, ratio, pin_min, kinlog_min, peer, peer_ratio, peer_min; };
 
-template <class K, class P, class E>
-static Timing time_interleaved(K&& kin, P&& pin, E&& empty, const Inputs& in, int batches, int reps)
+template <class K, class P, class E, class Q>
+static Timing time_interleaved(K&& kin, P&& pin, E&& empty, Q&& peer, bool with_peer, const Inputs& in, int batches,
+                               int reps)
 {
     using clk = std::chrono::steady_clock;
     auto sweep_ns = [&](auto&& f) {
@@ -124,17 +167,21 @@ static Timing time_interleaved(K&& kin, P&& pin, E&& empty, const Inputs& in, in
         auto t1 = clk::now();
         return std::chrono::duration<double, std::nano>(t1 - t0).count() / ((double)reps * in.n);
     };
-    for (int w = 0; w < std::max(3, batches / 10); ++w) { kin(); pin(); empty(); }   // warm-up
-    std::vector<double> tk(batches), tp(batches), te(batches), tr(batches);
+    for (int w = 0; w < std::max(3, batches / 10); ++w) { kin(); pin(); empty(); if (with_peer) peer(); }   // warm-up
+    std::vector<double> tk(batches), tp(batches), te(batches), tr(batches), tq(batches, 0.0), tqr(batches, 0.0);
     for (int b = 0; b < batches; ++b) {
         tk[b] = sweep_ns(kin);
         tp[b] = sweep_ns(pin);
         te[b] = sweep_ns(empty);
         tr[b] = tk[b] / tp[b];
+        if (with_peer) {
+            tq[b] = sweep_ns(peer);
+            tqr[b] = tk[b] / tq[b];
+        }
     }
     auto med = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
     return {med(tk), med(tp), med(te), med(tr), *std::min_element(tp.begin(), tp.end()),
-            *std::min_element(tk.begin(), tk.end())};
+            *std::min_element(tk.begin(), tk.end()), med(tq), med(tqr), *std::min_element(tq.begin(), tq.end())};
 }
 
 int main(int argc, char** argv)
@@ -150,11 +197,19 @@ int main(int argc, char** argv)
         const int B = argc > 4 ? std::atoi(argv[4]) : 101, R = argc > 5 ? std::atoi(argv[5]) : 5;
         Timing t = time_interleaved([&] { for (int i = 0; i < in.n; ++i) call_kinlog(in, i, &out); },
                                     [&] { for (int i = 0; i < in.n; ++i) call_pin(pin, in, i); },
-                                    [&] { for (int i = 0; i < in.n; ++i) call_empty(in, i, &out); }, in, B, R);
+                                    [&] { for (int i = 0; i < in.n; ++i) call_empty(in, i, &out); },
+#ifdef WITH_PEER
+                                    [&] { for (int i = 0; i < in.n; ++i) call_peer(in, i); }, true,
+#else
+                                    [&] {}, false,
+#endif
+                                    in, B, R);
         std::printf("{\"case\": \"%s\", \"pin_mode\": \"%s\", \"kinlog_ns\": %.2f, \"pin_ns\": %.2f, "
                     "\"empty_ns\": %.2f, \"ratio\": %.4f, \"kinlog_min_ns\": %.2f, \"pin_min_ns\": %.2f, "
+                    "\"peer_ns\": %.2f, \"peer_ratio\": %.4f, \"peer_min_ns\": %.2f, "
                     "\"states\": %d, \"batches\": %d, \"reps\": %d}\n",
-                    CASE_NAME, pin_mode(), t.kinlog, t.pin, t.empty, t.ratio, t.kinlog_min, t.pin_min, in.n, B, R);
+                    CASE_NAME, pin_mode(), t.kinlog, t.pin, t.empty, t.ratio, t.kinlog_min, t.pin_min, t.peer,
+                    t.peer_ratio, t.peer_min, in.n, B, R);
         return 0;
     }
     if (mode == "count" && argc > 5) {
@@ -163,6 +218,9 @@ int main(int argc, char** argv)
         // one loop per callee, so the loop overhead is identical and cancels against "empty"
         if (who == "kinlog") for (long k = 0; k < N; ++k) call_kinlog(in, (int)(k % in.n), &out);
         else if (who == "pin") for (long k = 0; k < N; ++k) call_pin(pin, in, (int)(k % in.n));
+#ifdef WITH_PEER
+        else if (who == "peer") for (long k = 0; k < N; ++k) call_peer(in, (int)(k % in.n));
+#endif
         else for (long k = 0; k < N; ++k) call_empty(in, (int)(k % in.n), &out);
         return 0;
     }

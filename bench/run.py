@@ -55,6 +55,18 @@ TARGETS = [
 ]
 
 
+# Instruction goals against the generated-code peer and Pinocchio (callgrind, -O3 -std=c99, no fast-math).
+INSTRUCTION_TARGETS = [
+    (f"{c}-vs-peer", f"{c}: instructions <= {lim}x the CasADi-generated C", lim, "ratio")
+    for c, lim in [(f"{r}-{q}", 0.8) for r in ("panda9", "ur5", "talos") for q in ("rnea", "crba", "aba")]
+    + [("panda9-rnea-derivatives", 1.0), ("panda9-aba-derivatives", 1.0)]
+] + [
+    (f"{c}-vs-pin-instr", f"{c}: instructions <= {lim}x Pinocchio's", lim, "ratio")
+    for c, lim in [(f"{r}-{q}", {"rnea": 0.3, "crba": 0.35, "aba": 0.4}[q]) for r in ("panda9", "ur5", "talos")
+                   for q in ("rnea", "crba", "aba")] + [("panda9-rnea-derivatives", 0.6), ("panda9-aba-derivatives", 0.6)]
+]
+
+
 def log(*a):
     print(*a, file=sys.stderr, flush=True)
 
@@ -162,7 +174,11 @@ def _kinlog_models(case, work):
         return models, pipeline.named_query(work / "floating" / f"ff-{case['query']}.jsonld", case["query"], models,
                                             root=world, gravity=(0.0, 0.0, -9.81))
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
-    return models, queries[case["query"]]
+    if case["query"] in queries:
+        return models, queries[case["query"]]
+    from kinlog import pipeline           # whole-body and derivative queries: named as the API names them
+    return models, pipeline.named_query(work / f"{case['query']}.jsonld", case["query"].replace("-", "_"), models,
+                                        default_gravity=True)
 
 
 CASES = [
@@ -194,6 +210,22 @@ CASES = [
     {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
      "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
 ]
+# The generated-code peer (bench/peer.py): fixed-base RNEA, CRBA and ABA on Panda, UR5 and Talos, and the
+# derivatives on the Panda, each against CasADi's C of the same Pinocchio algorithm as well.
+for _robot, _urdf_name, _what in (("panda", "panda", "Panda full (9 joints incl. fingers)"),
+                                  ("ur5", "ur5", "UR5 (6 joints)"), ("talos", "talos", "Talos full v2 (44 joints)")):
+    for _q, _kind in (("rnea", "RNEA"), ("crba", "CRBA"), ("aba", "ABA")):
+        _name = f"{'panda9' if _robot == 'panda' else _robot}-{_q}"
+        _case = next((c for c in CASES if c["name"] == _name), None)
+        if _case is None:
+            _case = {"name": _name, "robot": _robot, "urdf": _urdf_name, "query": _q, "kind": _kind,
+                     "what": f"{_what} {_q.upper()}"}
+            CASES.append(_case)
+        _case["peer"] = _q
+for _q, _kind in (("rnea-derivatives", "RNEA_D"), ("aba-derivatives", "ABA_D")):
+    CASES.append({"name": f"panda9-{_q}", "robot": "panda", "urdf": "panda", "query": _q, "kind": _kind,
+                  "peer": _q.replace("-", "_"), "what": f"Panda full (9 joints) {_q} vs Pinocchio's and "
+                                                        "CasADi's jacobian of its graph"})
 
 
 def dump_pin_model(model, path):
@@ -228,7 +260,9 @@ def prepare_case(case):
     d.mkdir(parents=True, exist_ok=True)
     models, qfile = _kinlog_models(case, d)
     # Validation does not change the generated code; it is timed separately (synthesis speed).
+    t0 = time.perf_counter()
     syn = pipeline.synthesize(models, qfile, robot=case["robot"], query=case["query"], validate_models=False)
+    case["synth_s"] = time.perf_counter() - t0
     model = _pin_model(case)
     if case.get("links_only"):
         # the same query with pose-of = the child link of every Pinocchio joint: the work of forwardKinematics
@@ -287,6 +321,8 @@ def prepare_case(case):
         if case["kind"] in ("RNEA_D", "ABA_D"):
             dx, dv = ("dtau_dq", "dtau_dqd") if case["kind"] == "RNEA_D" else ("dqdd_dq", "dqdd_dqd")
             glue += [f"#define DX_OFF {outs[dx]['offset']}", f"#define DV_OFF {outs[dv]['offset']}"]
+    if case.get("peer"):
+        glue += _peer_glue(case, d, model)
     (d / "case.h").write_text("\n".join(glue) + "\n")
 
     # identical random states for both sides (kinlog joint order / Pinocchio's q, v order)
@@ -329,6 +365,24 @@ class SkipCase(Exception):
     pass
 
 
+def _peer_glue(case, d, model):
+    """CasADi's C of the case's algorithm (bench/peer.py) in <case>/peer, and the driver's glue for it."""
+    sys.path.insert(0, str(BENCH))
+    import peer
+    if case["robot"] == "gen3":
+        urdf = ROOT / "tests" / "data" / "gen3.urdf"
+    elif case.get("lock"):
+        urdf = d / "panda_locked.urdf"
+    else:
+        urdf = _urdf(case["urdf"])
+    info = peer.generate(PIN_OBJ.parent, urdf, case["peer"], d / "peer")
+    pin_names = [model.names[j] for j in range(1, model.njoints)]
+    if info["joints"] != pin_names or (info["nq"], info["nv"]) != (model.nq, model.nv):
+        raise SkipCase(f"the peer's joints {info['joints']} are not Pinocchio's {pin_names}")
+    case["peer_info"] = info
+    return peer.glue(info)
+
+
 KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7}
 PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
               "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian"}
@@ -360,14 +414,23 @@ def build_case(case):
     inc = ROOT / "dyn2b" / "include"
     run(["make", "-s", "-C", ROOT, "-f", "dyn2b/dyn2b.mk", "dyn2b"])
     obj = d / f"{fn}.o"
+    t0 = time.perf_counter()
     run([CC, "-std=c99", OPT, "-Wall", "-Wextra", "-fPIC", f"-I{inc}", f"-I{d / 'gen'}", "-c", d / "gen" / f"{fn}.c",
          "-o", obj])
+    case["compile_s"] = time.perf_counter() - t0
+    objs = [obj]
+    if case.get("peer"):        # the peer's C compiled exactly as kinlog's
+        peer_obj = d / "peer" / "peer_fn.o"
+        t0 = time.perf_counter()
+        run([CC, "-std=c99", OPT, "-fPIC", "-c", d / "peer" / "peer_fn.c", "-o", peer_obj])
+        case["peer_compile_s"] = time.perf_counter() - t0
+        objs.append(peer_obj)
     drv = d / "driver.o"
-    run([CXX, "-std=c++17", OPT, f"-I{BENCH}", f"-I{d / 'gen'}", "-include", d / "case.h", "-c",
+    run([CXX, "-std=c++17", OPT, f"-I{BENCH}", f"-I{d / 'gen'}", f"-I{d / 'peer'}", "-include", d / "case.h", "-c",
          BENCH / "driver.cpp", "-o", drv])
     for mode in ("lib", "hdr"):
         exe = d / f"bench_{mode}"
-        run([CXX, drv, obj, pin_side_object(case["kind"], mode), "-o", exe, *cxx_libs()])
+        run([CXX, drv, *objs, pin_side_object(case["kind"], mode), "-o", exe, *cxx_libs()])
         case[f"exe_{mode}"] = exe
     # does the "lib" binary really call the wheel's instantiation?  (undefined symbol -> libpinocchio_default)
     und = run(["nm", "-C", "-u", case["exe_lib"]]).stdout
@@ -392,6 +455,7 @@ def check_case(case):
                         capture_output=True, text=True)
     line2 = json.loads(r2.stdout.strip().splitlines()[-1])
     line["max_rel_err"] = max(line["max_rel_err"], line2["max_rel_err"])
+    line["peer_max_rel_err"] = max(line["peer_max_rel_err"], line2["peer_max_rel_err"])
     line["check"] = "ok" if line["check"] == line2["check"] == "ok" else "MISMATCH"
     return line
 
@@ -402,8 +466,11 @@ def callgrind(case, n=2000):
     if shutil.which("valgrind") is None:
         return None
     out = {}
-    for who, exe in (("empty", case["exe_hdr"]), ("kinlog", case["exe_hdr"]), ("pin_hdr", case["exe_hdr"]),
-                     ("pin_lib", case["exe_lib"]), ("empty_lib", case["exe_lib"])):
+    whos = [("empty", case["exe_hdr"]), ("kinlog", case["exe_hdr"]), ("pin_hdr", case["exe_hdr"]),
+            ("pin_lib", case["exe_lib"]), ("empty_lib", case["exe_lib"])]
+    if case.get("peer"):
+        whos.append(("peer", case["exe_hdr"]))
+    for who, exe in whos:
         callee = {"pin_hdr": "pin", "pin_lib": "pin", "empty_lib": "empty"}.get(who, who)
         with tempfile.TemporaryDirectory() as tmp:
             cg = Path(tmp) / "cg.out"
@@ -414,8 +481,11 @@ def callgrind(case, n=2000):
             if not m:
                 return None
             out[who] = int(m.group(1))
-    return {"kinlog": (out["kinlog"] - out["empty"]) / n, "pin_hdr": (out["pin_hdr"] - out["empty"]) / n,
-            "pin_lib": (out["pin_lib"] - out["empty_lib"]) / n}
+    res = {"kinlog": (out["kinlog"] - out["empty"]) / n, "pin_hdr": (out["pin_hdr"] - out["empty"]) / n,
+           "pin_lib": (out["pin_lib"] - out["empty_lib"]) / n}
+    if "peer" in out:
+        res["peer"] = (out["peer"] - out["empty"]) / n
+    return res
 
 
 def bench_solvers(args):
@@ -433,6 +503,12 @@ def bench_solvers(args):
         chk = check_case(case)
         row = {"case": case["name"], "what": case["what"], "nj": case["nj"], "closures": case["closures"],
                "check": chk["check"], "max_rel_err": chk["max_rel_err"], "lib_calls_wheel": case["lib_calls_wheel"]}
+        row["synth_s"], row["compile_s"] = case.get("synth_s"), case.get("compile_s")
+        if case.get("peer"):
+            row["peer_max_rel_err"] = chk["peer_max_rel_err"]
+            row["peer_compile_s"] = case["peer_compile_s"]
+            row["peer_trace_s"] = case["peer_info"]["trace_s"]
+            row["peer_generate_s"] = case["peer_info"]["generate_s"]
         if chk["check"] != "ok":
             notes.append(f"{case['name']}: kinlog and Pinocchio DISAGREE (max rel. error {chk['max_rel_err']:.2e});"
                          " not timed")
@@ -448,6 +524,11 @@ def bench_solvers(args):
         row["ratio_min"] = min(t["hdr"]["kinlog_min_ns"], t["lib"]["kinlog_min_ns"]) / \
             min(t["hdr"]["pin_min_ns"], t["lib"]["pin_min_ns"])
         row["empty_ns"] = t["hdr"]["empty_ns"]
+        if case.get("peer"):        # the peer in the same interleaved batches as kinlog (both builds)
+            row["peer_ns"] = min(t["hdr"]["peer_ns"], t["lib"]["peer_ns"])
+            row["peer_ratio"] = t["hdr"]["peer_ratio"]
+            row["peer_ratio_min"] = min(t["hdr"]["kinlog_min_ns"], t["lib"]["kinlog_min_ns"]) / \
+                min(t["hdr"]["peer_min_ns"], t["lib"]["peer_min_ns"])
         row["spread"] = t
         if not args.no_callgrind:
             log(f"bench: {case['name']}: callgrind")
@@ -729,6 +810,30 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
               "ratio = fastest kinlog batch / fastest Pinocchio batch. instr = callgrind instructions per call minus "
               "an empty call with the same arguments (deterministic; the time on this shared 2-vCPU machine is not).",
               ""]
+    peer_rows = [r for r in rows if "peer_max_rel_err" in r]
+    if peer_rows:
+        L += ["## Against the generated-code peer (CasADi's C of Pinocchio's algorithm, casadi_kin_dyn)", "",
+              "Both C files compiled alike (`gcc -std=c99 " + OPT + "`, no fast-math), the same 1000 states, both "
+              "checked against Pinocchio first. instr = callgrind instructions per call (deterministic); the time "
+              "ratios (median of interleaved batches, and best batch) are beside them.", "",
+              "| case | check kinlog / peer | kinlog instr | peer instr | Pinocchio instr | kinlog / peer instr | "
+              "kinlog / Pinocchio instr | kinlog / peer time (best) | kinlog synth s + compile s | "
+              "peer trace + generate s + compile s |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for r in peer_rows:
+            ir = r.get("ir") or {}
+            ipin = min(ir["pin_hdr"], ir["pin_lib"]) if ir else None
+            kp = ir["kinlog"] / ir["peer"] if ir.get("peer") else None
+            kpin = ir["kinlog"] / ipin if ir else None
+            L.append(f"| {r['case']} | {r['max_rel_err']:.1e} / {r['peer_max_rel_err']:.1e} | "
+                     f"{_f(ir.get('kinlog'), '{:.0f}')} | {_f(ir.get('peer'), '{:.0f}')} | {_f(ipin, '{:.0f}')} | "
+                     f"{_f(kp, '{:.2f}')} | {_f(kpin, '{:.2f}')} | {_f(r.get('peer_ratio'), '{:.2f}')} "
+                     f"({_f(r.get('peer_ratio_min'), '{:.2f}')}) | {_f(r.get('synth_s'), '{:.2f}')} + "
+                     f"{_f(r.get('compile_s'), '{:.2f}')} | {r['peer_trace_s'] + r['peer_generate_s']:.2f} + "
+                     f"{r['peer_compile_s']:.2f} |")
+            if kp is not None:
+                results[f"{r['case']}-vs-peer"] = kp
+                results[f"{r['case']}-vs-pin-instr"] = kpin
+        L.append("")
     if synth:
         L += ["## Synthesis (wall-clock of the whole `python -m kinlog synth ... --no-compile` process)", "",
               "| Gen3 RNEA | process s | pipeline s (CLI's own timer) |", "|---|---|---|"]
@@ -813,8 +918,8 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
               "root frame (Pinocchio's WORLD), with the joint columns Ad(pose) S instead of the frame changes. "
               "RNEA and ABA give the same numbers (largest difference over 1000 states, relative to the value or 1); FVK and FAK output their "
               "twists and accelerations in the chosen frame.", ""]
-    L += ["## Targets (issues 8, 18 and 19)", "", "| target | measured | result |", "|---|---|---|"]
-    for key, desc, limit, unit in TARGETS:
+    L += ["## Targets", "", "| target | measured | result |", "|---|---|---|"]
+    for key, desc, limit, unit in TARGETS + INSTRUCTION_TARGETS:
         if key in results:
             v = results[key]
             L.append(f"| {desc} | {v:.2f}{'x' if unit == 'ratio' else ' s'} | {'PASS' if v <= limit else 'FAIL'} |")
