@@ -392,7 +392,8 @@ def test_builtins_beyond_xacros_match_python(tmp_path):
 
 def test_bounded_values_are_still_allowed(tmp_path):
     f = tmp_path / "big.urdf.xacro"
-    f.write_text(robot(f"  <x v=\"${{len('a' * {MAX_SIZE - 1})}}\" w=\"${{2 ** 64}}\" u=\"${{len(list(range(1000)))}}\"/>"))
+    f.write_text(robot(f"  <x v=\"${{len('a' * {MAX_SIZE - 1})}}\" w=\"${{2 ** 64}}\"\n"
+                       "     u=\"${len(list(range(1000)))}\"/>"))
     assert expand(f) == stock(f)
 
 
@@ -421,6 +422,7 @@ def test_xml_entities_read_nothing(tmp_path):
                  '<robot name="r"><link name="a"><visual>&x;</visual></link></robot>\n')
     assert "s3cr3t" not in expand(f)
     laughs = ['<!ENTITY a0 "xxxxxxxxxx">'] + [f'<!ENTITY a{i} "{f"&a{i - 1};" * 10}">' for i in range(1, 10)]
-    f.write_text(f'<?xml version="1.0"?>\n<!DOCTYPE robot [{"".join(laughs)}]>\n<robot name="r"><link name="&a9;"/></robot>\n')
+    f.write_text(f'<?xml version="1.0"?>\n<!DOCTYPE robot [{"".join(laughs)}]>\n'
+                 '<robot name="r"><link name="&a9;"/></robot>\n')
     with pytest.raises(ModelError, match="amplification"):
         expand(f)
