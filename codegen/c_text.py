@@ -283,7 +283,8 @@ def seal(text, language="c"):
         bad = _C_BAD.search(text)
     if bad:
         line = text.count("\n", 0, bad.start()) + 1
-        raise UnescapedText(f"generated {language} line {line} holds {bad.group()!r}: {text.splitlines()[line - 1][:200]!r}")
+        raise UnescapedText(f"generated {language} line {line} holds {bad.group()!r}: "
+                            f"{text.splitlines()[line - 1][:200]!r}")
     return text
 
 

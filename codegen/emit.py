@@ -52,7 +52,8 @@ class _CTemplate(jinja2.Template):
     """A template whose rendered file is checked by codegen/c_text.py's seal (C, or a build file)."""
 
     def render(self, *args, **kwargs):
-        return c_text.seal(super().render(*args, **kwargs), "build" if (self.name or "").startswith("package/") else "c")
+        language = "build" if (self.name or "").startswith("package/") else "c"
+        return c_text.seal(super().render(*args, **kwargs), language)
 
 
 _ENV_OPTIONS = "finalize=c_text.finalize"     # change with _environment's options

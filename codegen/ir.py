@@ -285,7 +285,8 @@ def build_ir(model, fb, robot, query):
             entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
-            entry["init"] = fold.finite(_fold(fold, v, k, size), _element_of(v, k), f"the constant {term_text(v)} folds to")
+            entry["init"] = fold.finite(_fold(fold, v, k, size), _element_of(v, k),
+                                        f"the constant {term_text(v)} folds to")
             entry["derived_from"] = atom_text("constant", (v, k))
             if v in parameters:             # a runtime parameter, its folded value the default
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))

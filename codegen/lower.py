@@ -5,7 +5,8 @@ Everything the templates print is decided here, so the templates stay free of lo
 import math
 import re
 
-from kinlog.codegen.c_text import code as c_code, code_tree, comment, comment_join, comment_lines, identifier, number, string
+from kinlog.codegen.c_text import (code as c_code, code_tree, comment, comment_join, comment_lines, identifier,
+                                   number, string)
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
@@ -374,7 +375,8 @@ def lower(ir):
             return f"({v['list']} + {v['offset']})"
         return f"{name}[0]" if v["size"] == 1 else name
 
-    constants = [{"name": identifier(f"K_{n}"), "size": v["size"], "init": c_code(", ".join(_fmt(x) for x in v["init"])),
+    constants = [{"name": identifier(f"K_{n}"), "size": v["size"],
+                  "init": c_code(", ".join(_fmt(x) for x in v["init"])),
                   "quantity": c_code(v["quantity"])}     # kinlog's own word (the rules'), in a comment
                  for n, v in sorted(variables.items()) if v["role"] == "constant"]
     locals_ = [{"name": identifier(n), "size": v["size"]} for n, v in sorted(variables.items())
@@ -625,8 +627,8 @@ def split(ctx, code):
                     "cache": cache, "cache_size": off, "policies": policies,
                     "policies_doc": comment("".join(f" {k}={v}" for k, v in sorted(policies.items()))),
                     # the joint list of the split header: index, the model's name, kind, IRI
-                    "joint_doc": comment_lines(f"[{j['index']}] {comment(j['name'])} ({j['kind']}) <{comment(j['iri'])}>"
-                                               for j in ctx["joints"])}
+                    "joint_doc": comment_lines(f"[{j['index']}] {comment(j['name'])} ({j['kind']}) "
+                                               f"<{comment(j['iri'])}>" for j in ctx["joints"])}
     return ctx
 
 

@@ -111,7 +111,8 @@ def _jsonld(tiny, out, fields, robot_query="aba"):
     pattern = {"joint": r'(?<="rob:joint/j1)(?=["/])', "link": r'(?<="rob:link/l2)(?=["/])',
                "frame": r'(?<="rob:link/l1/root)(?=["/])', "query": r'(?<="rob:query/' + robot_query + r')(?=["/])'}
     out.mkdir(parents=True, exist_ok=True)
-    texts = {"model": (tiny / "tiny.jsonld").read_text(), "query": (tiny / "queries" / f"tiny-{robot_query}.jsonld").read_text()}
+    texts = {"model": (tiny / "tiny.jsonld").read_text(),
+             "query": (tiny / "queries" / f"tiny-{robot_query}.jsonld").read_text()}
     for field, text in fields.items():
         escaped = json.dumps(text)[1:-1]
         for k in texts:
@@ -320,7 +321,8 @@ def test_output_iris(tiny, marker, name):
     """An output named by an IRI carrying the payload: not an IRI, or not an entity of the robot."""
     text = payload(name, marker)
     with pytest.raises(KinlogError) as e:
-        _synthesize(tiny / "tiny.jsonld", query="fpk", outputs=[("pose", "https://w3id.org/kinlog/robots/tiny/" + text)])
+        _synthesize(tiny / "tiny.jsonld", query="fpk",
+                    outputs=[("pose", "https://w3id.org/kinlog/robots/tiny/" + text)])
     assert not isinstance(e.value, BuildError) and "\n" not in str(e.value)
 
 
@@ -363,10 +365,12 @@ def test_reserved_function_names(tiny, tmp_path, robot, query, why):
      .replace("</robot>", '<joint name="f" type="fixed"><parent link="base"/><child link="m"/>'
                           '<origin xyz="1e308 0 0"/></joint></robot>'), "joint/j1/pose"),
     # a mass far from the frame: m c^2 beyond a double in the segment's inertia
-    (lambda u: u.replace('<origin xyz="0.01 0 0.1"/><mass value="1.5"/>', '<origin xyz="1e200 0 0.1"/><mass value="1e10"/>'),
+    (lambda u: u.replace('<origin xyz="0.01 0 0.1"/><mass value="1.5"/>',
+                         '<origin xyz="1e200 0 0.1"/><mass value="1e10"/>'),
      "link/l1/inertia-coord"),
     # principal moments beyond a double
-    (lambda u: u.replace('ixx="0.01" iyy="0.02" izz="0.015" ixy="0.001"', 'ixx="1.7e308" iyy="1.7e308" izz="0.01" ixy="1.7e308"'),
+    (lambda u: u.replace('ixx="0.01" iyy="0.02" izz="0.015" ixy="0.001"',
+                         'ixx="1.7e308" iyy="1.7e308" izz="0.01" ixy="1.7e308"'),
      "link/l1/inertia-coord"),
 ])
 def test_overflowing_constants(tmp_path, edit, element):

@@ -19,8 +19,9 @@ _SUB = "!$&'()*+,;="
 _PCT = "%[0-9A-Fa-f]{2}"
 _PCHAR = f"(?:[{_UNRESERVED}{_SUB}:@]|{_PCT})"
 _SEGMENT = f"{_PCHAR}*"
+_IP_LITERAL = f"\\[(?:[0-9A-Fa-f:.]+|v[0-9A-Fa-f]+\\.[A-Za-z0-9\\-._~{_SUB}:]+)\\]"
 _AUTHORITY = (f"(?:(?:[{_UNRESERVED}{_SUB}:]|{_PCT})*@)?"
-              f"(?:\\[(?:[0-9A-Fa-f:.]+|v[0-9A-Fa-f]+\\.[A-Za-z0-9\\-._~{_SUB}:]+)\\]|(?:[{_UNRESERVED}{_SUB}]|{_PCT})*)"
+              f"(?:{_IP_LITERAL}|(?:[{_UNRESERVED}{_SUB}]|{_PCT})*)"
               "(?::[0-9]*)?")
 _HIER = f"(?://{_AUTHORITY}(?:/{_SEGMENT})*|/?(?:{_PCHAR}+(?:/{_SEGMENT})*)?)"
 _IRI = re.compile(f"[A-Za-z][A-Za-z0-9+\\-.]*:{_HIER}(?:\\?(?:{_PCHAR}|[/?{_PRIVATE}])*)?(?:#(?:{_PCHAR}|[/?])*)?")

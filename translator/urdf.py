@@ -306,8 +306,8 @@ def check_names(path, robot, links, joints):
         for n in names:
             bad = _NAME_CONTROLS.search(n)
             if bad:
-                raise UrdfError(str(path), None, f"<{what} name=\"{shown(n)}\">: the name holds {describe(bad.group())}; "
-                                                 "a name may not hold control characters")
+                raise UrdfError(str(path), None, f"<{what} name=\"{shown(n)}\">: the name holds "
+                                                 f"{describe(bad.group())}; a name may not hold control characters")
 
 
 def _build(name, base, links, joints, root_link, base_acceleration=None):
