@@ -5,12 +5,14 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from .paths import TEMPORARY
+
 
 def write_file(path, data):
     """Write `data` (str or bytes) to `path` through a private temporary file and a rename."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=TEMPORARY, dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data.encode() if isinstance(data, str) else data)
@@ -35,7 +37,7 @@ def publish_dir(tmp, target):
     output); returns target."""
     tmp, target = Path(tmp), Path(target)
     if target.exists():
-        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old.", dir=target.parent))
+        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old.", suffix=TEMPORARY, dir=target.parent))
         os.replace(target, old / "x")
         shutil.rmtree(old, ignore_errors=True)
     os.replace(tmp, target)
@@ -56,10 +58,25 @@ def publish_entry(tmp, target):
 
 
 def private_dir(target):
-    """A fresh temporary directory beside `target`, for building it before publishing."""
+    """A fresh temporary directory beside `target` (mode 700), for building it before publishing."""
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
-    return Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+    return Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=TEMPORARY, dir=target.parent))
+
+
+def discard(target):
+    """Remove the file or directory `target` at once for everyone (a rename out of the way, then the
+    removal): a reader sees the whole entry or none."""
+    target = Path(target)
+    if not (target.is_dir() and not target.is_symlink()):
+        _unlink(target)
+        return
+    gone = Path(tempfile.mkdtemp(prefix=f".{target.name}.gone.", suffix=TEMPORARY, dir=target.parent))
+    try:
+        os.replace(target, gone / "x")
+    except OSError:         # already gone (another process discarded it too)
+        pass
+    shutil.rmtree(gone, ignore_errors=True)
 
 
 def _unlink(p):

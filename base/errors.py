@@ -34,3 +34,8 @@ class BuildError(KinlogError):
 
 class KinlogWarning(UserWarning):
     """A model problem kinlog tolerates (e.g. terms an upstream context leaves undefined): one line, file first."""
+
+
+class CacheWarning(KinlogWarning):
+    """A cache entry that does not match its seal (damaged, or not written by kinlog): ignored and built
+    again. About this process's cache, never about a model, so never recorded with a synthesis."""

@@ -15,27 +15,27 @@ import ctypes
 import hashlib
 import json
 import operator
-import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
 
 from kinlog import native, pipeline
-from kinlog.base import atomic
+from kinlog.base import seal
 from kinlog.base.errors import CallError, KinlogError, KinlogWarning, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
+from kinlog.translator.limits import read_input
 
 
 class Solver:
     """A compiled solver: call it with the joint arrays it reads; get its outputs by name."""
 
-    def __init__(self, directory):
+    def __init__(self, directory, files=None):
         self.directory = Path(directory)
-        self.interface = json.loads((self.directory / "interface.json").read_text())
-        self.ir = json.loads((self.directory / "ir.json").read_text())
+        # files: a sealed cache entry's (base/seal.py Entry), else the directory's files as they are
+        self.interface, self.ir, self._lib = _load(files or seal.Entry(self.directory))
         fn = self.interface["function"]
         self.name = fn
-        self._lib = ctypes.CDLL(str(self.directory / f"lib{fn}.so"))
         self._ffi = getattr(self._lib, f"{fn}_ffi")
         self._ffi.restype = None
         self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
@@ -111,43 +111,159 @@ class Solver:
     # state or (N, size) arrays for a batch of N (threads=k splits it); returns {output name: array}.
     __call__ = property(operator.attrgetter("_call"))
 
-    def _ctypes_call(self, *arrays, threads=None, **named):
-        """The same call through ctypes, where the compiled entry point could not be built."""
-        del threads                     # one C call for the whole batch
-        if len(arrays) > len(self.inputs):
-            raise CallError(f"{self.name} takes at most {len(self.inputs)} inputs in order")
-        given = dict(zip(self.inputs, arrays))
-        for k, v in named.items():
-            if k not in self.inputs:
-                raise CallError(f"{self.name} takes the inputs {tuple(self.inputs)} (and threads=); not {k!r}")
-            given[k] = v
-        rows, keep = None, []
-        for name, size in self._sizes:
-            if name not in given:
-                raise CallError(f"{self.name} needs input {name} ({size} values, or (N, {size}) for a batch)")
-            a = np.asarray(given[name])
-            if a.dtype.kind not in "fiub":
-                raise CallError(f"{self.name}: {name} must hold real numbers (float64), not dtype {a.dtype}")
-            a = np.ascontiguousarray(a, dtype=np.float64)
-            if a.shape not in ((size,),) and not (a.ndim == 2 and a.shape[1] == size):
-                raise ShapeError(f"{self.name}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
-            r = -1 if a.ndim == 1 else a.shape[0]
-            if rows is not None and r != rows:
-                raise ShapeError(f"{self.name}: {name} has {r} rows but {self.inputs[0]} has {rows} (-1: one state); "
-                                 "all inputs are one state or all a batch of the same N")
-            rows = r
-            keep.append(a)
-        rows = -1 if rows is None else rows
+    def _ctypes_call(self, *arrays, **named):
+        """The same call through ctypes, where the compiled entry point could not be built (or a split
+        solver): the arguments checked as kinlog/native/call.c checks them, with the same messages."""
+        keep, rows, _threads = _arguments(self.name, self._sizes, arrays, named)
         n = max(rows, 1)
-        out = np.empty((n, self.interface["out_size"]))
         if self._cache is not None:          # a split solver reads its cache after the inputs
             if not self._updated:
                 raise RuntimeError(f"{self.name}: call solver.update({', '.join(self.update_inputs)}=...) first")
             keep.append(self._cache)
+        if rows == 0:                        # an empty batch: nothing to compute, and C is not called
+            return {name: np.empty((0, size)) for name, _off, size in self._out}
+        out = np.empty((n, self.interface["out_size"]))
         ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
         self._ffi(n, ptrs, out.ctypes.data)
         return {name: (out[0, off:off + size] if rows < 0 else out[:, off:off + size]).copy()
                 for name, off, size in self._out}
+
+
+# -- the arguments of a call: what kinlog/native/call.c checks, in its order and with its messages -------
+
+def _arguments(fn, sizes, arrays, named):
+    """(the inputs as C-contiguous float64 arrays in `sizes` order, their rows (-1: one state), threads)
+    of a call of solver `fn` with positional `arrays` and keyword `named` (inputs and threads=)."""
+    names = [name for name, _size in sizes]
+    if len(arrays) > len(names):
+        raise CallError(f"{fn} takes at most {len(names)} inputs in order, got {len(arrays)}")
+    given = dict(zip(names, arrays))
+    threads = None
+    for k, v in named.items():
+        if k in names:
+            if k in given:
+                raise CallError(f"{fn}: {k} given twice")
+            given[k] = v
+        elif k == "threads":
+            threads = v
+        else:
+            raise CallError(f"{fn} takes the inputs {tuple(names)} (and threads=); not {k!r}")
+    threads = _threads(fn, threads)
+    rows, keep = -2, []
+    for name, size in sizes:
+        if name not in given:
+            raise CallError(f"{fn} needs input {name} ({size} values, or (N, {size}) for a batch)")
+        a, r = _as_input(fn, name, size, given[name])
+        if rows != -2 and r != rows:
+            raise ShapeError(f"{fn}: {name} has {r} rows but {names[0]} has {rows} (-1: one state); "
+                             "all inputs are one state or all a batch of the same N")
+        rows = r
+        keep.append(a)
+    return keep, (-1 if rows == -2 else rows), threads
+
+
+def _threads(fn, threads):
+    """threads= as a count: None is 1; an integer (not a bool) of at least 1."""
+    if threads is None:
+        return 1
+    if isinstance(threads, bool) or not hasattr(type(threads), "__index__"):
+        raise CallError(f"{fn}: threads must be an integer, not {type(threads).__name__} {threads!r}")
+    count = max(min(operator.index(threads), sys.maxsize), -sys.maxsize - 1)     # as C clamps it
+    if count < 1:
+        raise ShapeError(f"{fn}: threads must be at least 1, got {count}")
+    return count
+
+
+def _as_input(fn, name, size, obj):
+    """The input as a C-contiguous float64 array of shape (size,) or (N, size), and its rows (-1: one state).
+    Real dtypes of at most 64 bits are read as float64; any other (complex, object, strings, float128,
+    whose values float64 cannot hold) is refused."""
+    if isinstance(obj, np.ndarray):
+        a = obj
+    else:
+        try:
+            a = np.asarray(obj)
+        except Exception as e:              # noqa: BLE001 - numpy's conversion errors are many kinds
+            raise CallError(f"{fn}: {name} must be an array of real numbers of shape ({size},) or (N, {size}): {e}") \
+                from None
+    if a.dtype.kind not in "fiub" or a.dtype.itemsize > 8:
+        raise CallError(f"{fn}: {name} must hold real numbers (float64), not dtype {a.dtype}")
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    if a.ndim == 1 and a.shape[0] == size:
+        return a, -1
+    if a.ndim == 2 and a.shape[1] == size:
+        return a, a.shape[0]
+    raise ShapeError(f"{fn}: {name} has shape {a.shape}, expected ({size},) or (N, {size})")
+
+
+# -- loading a solver directory ---------------------------------------------------------------------------
+
+def _load(files):
+    """(interface, IR, library) of a solver directory (files: a base/seal.py Entry). The interface's
+    sizes are checked against the IR before anything is called, since the library writes and reads as
+    many doubles as the IR says; seal.Damaged when a file is missing, malformed or does not fit."""
+    where = files.directory
+    try:
+        interface = json.loads(files.read("interface.json"))
+        ir = json.loads(files.read("ir.json"))
+        problem = _interface_problem(interface, ir)
+    except (ValueError, KeyError, TypeError, AttributeError, IndexError):
+        raise seal.Damaged(f"{where}: interface.json or ir.json is malformed") from None
+    if problem:
+        raise seal.Damaged(f"{where}: interface.json does not fit ir.json ({problem})")
+    fn = interface["function"]
+    with files.opened(f"lib{fn}.so") as path:
+        try:
+            lib = ctypes.CDLL(path)
+            for symbol in [f"{fn}_ffi"] + [part["function"] for part in (interface.get("update"), interface.get("params"))
+                                           if part]:
+                getattr(lib, symbol)
+        except (OSError, AttributeError) as e:
+            raise seal.Damaged(f"{path} cannot be loaded: {e}") from None
+    return interface, ir, lib
+
+
+def _interface_problem(interface, ir):
+    """What in `interface` disagrees with the layout codegen/lower.py gives the IR's variables, or None:
+    the inputs (joint arrays q (nq), qd, qdd, tau (nv); other inputs; params), the outputs' total size
+    and places, and a split solver's update inputs and cache size."""
+    from kinlog.codegen.lower import JOINT_ARRAYS, JOINT_QUANTITY
+    variables, joints = ir["variables"], ir["joints"]
+    nq, nv = sum(j.get("nq", 1) for j in joints), sum(j.get("nv", 1) for j in joints)
+    of = {role: [(n, v) for n, v in sorted(variables.items()) if v["role"] == role]
+          for role in ("input", "output", "parameter", "cache")}
+    inputs = [(a, nq if a == "q" else nv) for a in JOINT_ARRAYS
+              if any(JOINT_QUANTITY.get(v["quantity"]) == a for _n, v in of["input"])]
+    inputs += [(n, v["size"]) for n, v in of["input"] if "index" not in v]
+    if of["parameter"]:
+        inputs.append(("params", sum(v["size"] for _n, v in of["parameter"])))
+    given = [(i["name"], i["size"]) for i in interface["inputs"]]
+    if given != inputs:
+        return f"inputs {given}, the IR's {inputs}"
+    out_size = sum(v["size"] for _n, v in of["output"]) or 1
+    if interface["out_size"] != out_size:
+        return f"out_size {interface['out_size']}, the IR's {out_size}"
+    for o in interface["outputs"]:
+        if not (type(o["offset"]) is int and type(o["size"]) is int and 0 <= o["offset"]
+                and 0 <= o["size"] <= out_size - o["offset"]):
+            return f"output {o['name']} at {o['offset']}+{o['size']} of {out_size}"
+    if interface["function"] != ir["function"]:
+        return f"function {interface['function']}, the IR's {ir['function']}"
+    split = any(c.get("stage") for c in ir["closures"].values())
+    if split != ("update" in interface):
+        return "the IR's solver is split" if split else "the IR's solver is not split"
+    if split:
+        up = interface["update"]
+        want = [i for i in inputs if i[0] in ("q", "params")]
+        if [(i["name"], i["size"]) for i in up["inputs"]] != want:
+            return f"update inputs {up['inputs']}, the IR's {want}"
+        cache = sum(v["size"] for _n, v in of["cache"])
+        if up["cache_size"] != cache:
+            return f"cache_size {up['cache_size']}, the IR's {cache}"
+    if ("params" in interface) != bool(of["parameter"]) or (
+            of["parameter"] and interface["params"]["size"] != inputs[-1][1]):
+        return "the runtime parameters differ from the IR's"
+    return None
 
 
 def _digest(parts):
@@ -204,53 +320,53 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if not m.exists():
             raise KinlogError(f"{m}: no such file")
     # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
-    key_parts = [m.read_bytes() for m in models] + [str(m) for m in models] + [
+    data = [read_input(m) for m in models]     # regular files within the size limit
+    key_parts = list(data) + [str(m) for m in models] + [
         str(query), json.dumps(outputs), str(robot), str(gravity), str(root),
         json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
         json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
-        key_parts.append(Path(query).read_bytes())
+        key_parts.append(read_input(query, "query file"))
     key_parts += [p.read_bytes() for p in toolchain_files()]
     key = _digest(key_parts)
     target = cache_dir("solvers") / key
-    if cache and (target / "interface.json").exists():
-        return _warned(Solver(target))
-    q = Path(str(query))
-    named = q.suffix not in (".jsonld", ".json")
-    if not named:
-        if not q.exists():
-            raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None or floating_base or frames or reference:
-            raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
-                             "query (fpk, rnea, ...); "
-                             f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
-    # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
-    # an error message names a file that still exists; they are written whole before anyone reads them.
-    pipeline.parse_policies(policies)               # a syntax error before any work
-    model_key = _digest([m.read_bytes() for m in models] + [str(m) for m in models] + [
-        str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
-                                                                                     default=str),
-        f"mimic={bool(mimic)}"]      # the URDF importer's reading of <mimic>
-        + [p.read_bytes() for p in toolchain_files()])
-    work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
-                   frames, reference)
-    model_files, robot = work["models"], work["robot"]
-    syn = pipeline.synthesize(model_files, work["query"] if named else q,
-                              robot=robot or pipeline.default_robot_name(models),
-                              query=Path(str(query)).name.split(".")[0], context_map=context_map,
-                              policies=None if named else policies,
-                              strict_inertia=strict_inertia, recorded=work["warnings"], validate_models=validate,
-                              origins=pipeline.origins_of(models, model_files))
-    tmp = atomic.private_dir(target)
-    try:
-        pipeline.write_outputs(syn, tmp / "entry")
-        atomic.publish_entry(tmp / "entry", target)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    return Solver(target)
+
+    def build(entry):
+        q = Path(str(query))
+        named = q.suffix not in (".jsonld", ".json")
+        if not named:
+            if not q.exists():
+                raise KinlogError(f"{q}: no such file")
+            if outputs or gravity is not None or root is not None or floating_base or frames or reference:
+                raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
+                                 "query (fpk, rnea, ...); "
+                                 f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
+        # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
+        # an error message names a file that still exists; they are written whole before anyone reads them.
+        pipeline.parse_policies(policies)               # a syntax error before any work
+        model_key = _digest(data + [str(m) for m in models] + [
+            str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
+                                                                                         default=str),
+            f"mimic={bool(mimic)}"]      # the URDF importer's reading of <mimic>
+            + [p.read_bytes() for p in toolchain_files()])
+        work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
+                       outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
+                       frames, reference)
+        model_files = work["models"]
+        syn = pipeline.synthesize(model_files, work["query"] if named else q,
+                                  robot=work["robot"] or pipeline.default_robot_name(models),
+                                  query=Path(str(query)).name.split(".")[0], context_map=context_map,
+                                  policies=None if named else policies,
+                                  strict_inertia=strict_inertia, recorded=work["warnings"], validate_models=validate,
+                                  origins=pipeline.origins_of(models, model_files))
+        pipeline.write_outputs(syn, entry)
+
+    # a cached solver is loaded only if its files verify against their seal (base/seal.py); a damaged
+    # one is built again
+    solver, built = seal.cached(target, build, lambda files: Solver(target, files), reuse=cache)
+    return solver if built else _warned(solver)
 
 
 def _warned(solver):
@@ -308,23 +424,27 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
 def _entry(entry, build):
     """The record of the cache entry `entry`, building it first with build(private dir) -> record when no
     one has. Paths in the record that lie in the private directory are stored relative to it and read
-    back under `entry`, where the directory is published."""
-    done = entry / "done.json"
-    if not done.exists():
-        tmp = atomic.private_dir(entry)
+    back under `entry`, where the directory is published. The entry's files are read later by path
+    (the translator loads the models), so every one is checked against the seal here first."""
+    def make(tmp):
+        record = build(tmp)
+        rel = {k: ([_relative(f, tmp) for f in v] if k == "models" else _relative(v, tmp) if k == "query"
+                   else v) for k, v in record.items()}
+        (tmp / "done.json").write_text(json.dumps(rel))
+
+    def use(files):
+        files.check_all()
         try:
-            record = build(tmp)
-            rel = {k: ([_relative(f, tmp) for f in v] if k == "models" else _relative(v, tmp) if k == "query"
-                       else v) for k, v in record.items()}
-            (tmp / "done.json").write_text(json.dumps(rel))
-            atomic.publish_entry(tmp, entry)
-        except BaseException:
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise
-    rel = json.loads(done.read_text())
-    resolve = (lambda f: str(Path(f) if Path(f).is_absolute() else entry / f))
-    return {k: ([resolve(f) for f in v] if k == "models" else resolve(v) if k == "query" else v)
-            for k, v in rel.items()}
+            rel = json.loads(files.read("done.json"))
+            paths = list(rel.get("models", [])) + ([rel["query"]] if "query" in rel else [])
+            if not all(isinstance(f, str) and (Path(f).is_absolute() or f in files.files) for f in paths):
+                raise ValueError
+        except (ValueError, TypeError, AttributeError):
+            raise seal.Damaged(f"{entry / 'done.json'} is malformed") from None
+        resolve = (lambda f: str(Path(f) if Path(f).is_absolute() else entry / f))
+        return {k: ([resolve(f) for f in v] if k == "models" else resolve(v) if k == "query" else v)
+                for k, v in rel.items()}
+    return seal.cached(entry, make, use)[0]
 
 
 def _relative(f, base):

@@ -1,5 +1,5 @@
 """kinlog's errors and warnings (defined on the ground floor, kinlog.base.errors, for every layer)."""
-from kinlog.base.errors import (BuildError, CallError, KinlogError, KinlogWarning, ModelError, QueryError,
+from kinlog.base.errors import (BuildError, CacheWarning, CallError, KinlogError, KinlogWarning, ModelError, QueryError,
                                 ShapeError)
 
-__all__ = ["BuildError", "CallError", "KinlogError", "KinlogWarning", "ModelError", "QueryError", "ShapeError"]
+__all__ = ["BuildError", "CacheWarning", "CallError", "KinlogError", "KinlogWarning", "ModelError", "QueryError", "ShapeError"]

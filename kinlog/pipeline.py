@@ -272,7 +272,7 @@ def _model_summary(model_files, context_map, what, compute):
     functions of the model alone. A hit reads neither the facts (decoding them is another second at
     1000 joints) nor runs the rules; an absent or damaged entry is recomputed."""
     import hashlib
-    from kinlog.base.atomic import write_entry
+    from kinlog.base import seal
     from kinlog.base.paths import cache_dir, toolchain_files
     from kinlog.translator.cache import _key
     from kinlog.translator.contexts import context_map as full_map
@@ -282,14 +282,14 @@ def _model_summary(model_files, context_map, what, compute):
         h.update(str(p).encode() + b"\0" + p.read_bytes() + b"\0")
     entry = cache_dir("models") / h.hexdigest()
     try:
-        out = json.loads(entry.read_text())
+        out = json.loads(seal.read(entry) or b"null")
         if isinstance(out, list) and all(isinstance(r, str) for r in out):
             return out
-    except (OSError, ValueError):
+    except ValueError:
         pass
     out = compute(facts_for(paths, context_map, validate_models=False))
     if all(isinstance(r, str) for r in out):
-        write_entry(entry, json.dumps(out))
+        seal.write(entry, json.dumps(out))
     return out
 
 

@@ -78,8 +78,10 @@ def test_wrong_shapes_and_dtypes_name_the_input(rnea):
         rnea(q=ok, qd=ok, qdd=np.zeros((2, 3, nj)))
     with pytest.raises(TypeError, match=r"gen3_rnea: q must hold real numbers \(float64\), not dtype"):
         rnea(q=ok.astype(complex), qd=ok, qdd=ok)
-    with pytest.raises(TypeError, match=r"gen3_rnea: q must be an array of real numbers"):
+    with pytest.raises(TypeError, match=r"gen3_rnea: q must hold real numbers \(float64\), not dtype <U1"):
         rnea(q=["a"] * nj, qd=ok, qdd=ok)
+    with pytest.raises(TypeError, match=r"gen3_rnea: q must be an array of real numbers of shape"):
+        rnea(q=[[1.0], [1.0, 2.0]], qd=ok, qdd=ok)
     with pytest.raises(TypeError, match=rf"gen3_rnea needs input qdd \({nj} values"):
         rnea(q=ok, qd=ok)
     with pytest.raises(TypeError, match=r"takes the inputs \('q', 'qd', 'qdd'\) \(and threads=\); not 'tau'"):

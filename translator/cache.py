@@ -5,8 +5,8 @@ its model files alone (cache/model-facts), so a new query on it translates only 
 (facts_for).
 
 Only a validated (or explicitly unvalidated) result is stored, under a key that says which; the
-translator's warnings are stored with it and re-issued on a hit. Entries are JSON, not pickles: a
-cache directory someone else can write to must not be a way to run code.
+translator's warnings are stored with it and re-issued on a hit. Entries are JSON, not pickles, and
+sealed (base/seal.py): an entry that kinlog did not write, or that is damaged, is computed again.
 """
 import hashlib
 import json
@@ -16,9 +16,10 @@ import warnings
 from pathlib import Path
 
 from kinlog.base import paths as kpaths
-from kinlog.base.atomic import write_entry
+from kinlog.base import seal
 from kinlog.base.versions import installed_version
-from kinlog.base.errors import KinlogWarning
+from kinlog.base.errors import CacheWarning, KinlogWarning
+from kinlog.translator.limits import read_input
 from kinlog.translator.contexts import context_map
 from kinlog.translator.tables import Const, Fact, FactBase, Source
 
@@ -71,8 +72,8 @@ def _file_key(path, env):
 
 def _digest(path):
     try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-    except OSError:
+        return hashlib.sha256(read_input(path, "context")).hexdigest()
+    except Exception:           # unreadable now, or no longer a file within the limits: not the same
         return None
 
 
@@ -87,7 +88,10 @@ class RdfCache:
         """(terms, rows, warnings) of a model file expanded before, or None (translator/load.py _expand)."""
         entry = self.dir / _file_key(path, self.env)
         try:
-            doc = json.loads(entry.read_text())
+            data = seal.read(entry)
+            if data is None:
+                return None
+            doc = json.loads(data)
             if any(_digest(d) != h for d, h in doc["deps"].items()):
                 return None
             return doc["terms"], doc["rows"], list(doc["warnings"])
@@ -95,8 +99,8 @@ class RdfCache:
             return None
 
     def put(self, path, terms, rows, caught, deps):
-        write_entry(self.dir / _file_key(path, self.env),
-                    json.dumps({"terms": terms, "rows": rows, "warnings": caught,
+        seal.write(self.dir / _file_key(path, self.env),
+                   json.dumps({"terms": terms, "rows": rows, "warnings": caught,
                                 "deps": {str(d): _digest(d) for d in deps}}, separators=(",", ":")))
 
 
@@ -133,11 +137,11 @@ def validated(loaded):
         model = subset(loaded, model_files)
         key = digest(model, shapes)
     stamp = kpaths.cache_dir("shacl") / ("models-" + key)
-    if not stamp.exists():
+    if not _conformed(stamp):
         model = model if model is not None else subset(loaded, model_files)
         if not conforms(model, shapes):
             validate(loaded, shapes)            # raises the union's error
-        write_entry(stamp, json.dumps({"conforms": True}))
+        seal.write(stamp, json.dumps({"conforms": True}))
     if not conforms(_query_graph(loaded, query_files), shapes, focus_nodes=focus):
         validate(loaded, shapes)
         # the union conforms although the query part alone did not (a shape reads more of the robot
@@ -148,10 +152,19 @@ def validated(loaded):
 def _validated_union(loaded, shapes):
     from kinlog.translator.validate import digest, validate
     stamp = kpaths.cache_dir("shacl") / digest(loaded, shapes)
-    if stamp.exists():
+    if _conformed(stamp):
         return
     validate(loaded, shapes)
-    write_entry(stamp, json.dumps({"conforms": True}))
+    seal.write(stamp, json.dumps({"conforms": True}))
+
+
+def _conformed(stamp):
+    """Whether a validation stamp says the graph it names conforms."""
+    data = seal.read(stamp)
+    try:
+        return data is not None and json.loads(data) == {"conforms": True}
+    except ValueError:
+        return False
 
 
 # Classes a query file may type its nodes as (what pipeline.write_query emits and models/queries use).
@@ -272,16 +285,17 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
             _loaded, facts, model = _translate(paths, extra_context_map, validate_models)
         if model is not None:
             model_key = _model_keys(paths, env, validate_models)[len(model["files"]) - 1]
-            write_entry(kpaths.cache_dir("model-facts") / model_key,
-                        json.dumps(_encode(model["facts"], model["warnings"], {
-                            "marks": list(model["marks"]), "subjects": sorted(model["subjects"]),
-                            "dangling": sorted(model["dangling"])}), separators=(",", ":")))
+            seal.write(kpaths.cache_dir("model-facts") / model_key,
+                       json.dumps(_encode(model["facts"], model["warnings"], {
+                           "marks": list(model["marks"]), "subjects": sorted(model["subjects"]),
+                           "dangling": sorted(model["dangling"])}), separators=(",", ":")))
             split = facts, model_key, model["query"], model["query_marks"]
             if validate_models:
                 _warm_about(paths, model, model_key, _loaded, cmap, env)
     else:
         facts = split[0]
-    caught = [str(w.message) for w in seen if issubclass(w.category, KinlogWarning)]
+    caught = [str(w.message) for w in seen
+              if issubclass(w.category, KinlogWarning) and not issubclass(w.category, CacheWarning)]
     for w in seen:
         warnings.warn(w.message, w.category, stacklevel=2)
     if split is None:
@@ -290,7 +304,7 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
         _facts, model_key, qfb, qmarks = split
         doc = {"format": FORMAT, "warnings": caught, "files": facts.files, "model": model_key,
                "query": _encode(qfb, [], {"marks": list(qmarks)})}
-    write_entry(entry, json.dumps(doc, separators=(",", ":")))
+    seal.write(entry, json.dumps(doc, separators=(",", ":")))
     return facts
 
 
@@ -343,7 +357,7 @@ def _with_model(paths, extra_context_map, validate_models, cmap, env):
     keys = _model_keys(paths, env, validate_models)
     for k in range(len(paths) - 1, 0, -1):
         entry = kpaths.cache_dir("model-facts") / keys[k - 1]
-        model = _read_entry(entry, model=True) if entry.exists() else None
+        model = _read_entry(entry, model=True)
         if model is not None:
             break
     else:
@@ -407,11 +421,11 @@ def _about(paths, k, model_key, named, model_subjects, rdf):
     rows, missing = [], []
     for name in sorted(nodes):
         try:
-            got = json.loads(entry(name).read_text())
+            got = json.loads(seal.read(entry(name)) or b"null")
             if not isinstance(got, list):
                 raise ValueError
             rows.extend(got)
-        except (OSError, ValueError):
+        except ValueError:
             missing.append(name)
     if missing:
         found = triples_about(paths[:k], [nodes[m] for m in missing], rdf)
@@ -422,7 +436,7 @@ def _about(paths, k, model_key, named, model_subjects, rdf):
             s, i = row[0], row[3]
             per["_:" + blank_label(i, s[1]) if type(s) is list else s].append(row)
         for m in missing:
-            write_entry(entry(m), json.dumps(per[m], separators=(",", ":")))
+            seal.write(entry(m), json.dumps(per[m], separators=(",", ":")))
             rows.extend(per[m])
     return quads_of(rows)
 
@@ -488,7 +502,10 @@ def _read_entry(entry, model=False):
     """(facts, warnings) of a facts entry, (facts, warnings, extra) of a model-facts one; None when absent
     or damaged (recomputed, not trusted)."""
     try:
-        doc = json.loads(entry.read_text())
+        data = seal.read(entry)
+        if data is None:
+            return None
+        doc = json.loads(data)
         if not model and "model" in doc:       # the query's part, over a model-facts entry
             if (doc["format"] != FORMAT or not re.fullmatch("[0-9a-f]{64}", doc["model"])
                     or not all(type(f) is str for f in doc["files"])):

@@ -2,7 +2,10 @@
 
 The map comes from (in order, later entries win on the same prefix): the project's own metamodels,
 the environment variable KINLOG_CONTEXT_MAP ("PREFIX=DIR;PREFIX=DIR"), and explicit entries
-(CLI option --context-map PREFIX=DIR). The longest matching prefix wins.
+(CLI option --context-map PREFIX=DIR). The longest matching prefix wins, and the rest of the URL is a
+relative path inside its directory: one that leaves it (an absolute path, a `..` step) is refused.
+Every document is read as translator/limits.py read_input reads models: regular files only, bounded
+by KINLOG_MAX_FILE_BYTES.
 """
 import json
 import os
@@ -10,6 +13,7 @@ from pathlib import Path
 
 from kinlog.base.errors import ModelError
 from kinlog.base.paths import METAMODELS
+from kinlog.translator.limits import read_input
 from kinlog.translator.vocab import KINLOG_CONTEXTS
 
 PROJECT_METAMODELS = METAMODELS
@@ -53,7 +57,14 @@ class OfflineLoader:
     def resolve(self, url):
         for prefix, directory in self.cmap.items():
             if url.startswith(prefix):
-                return directory / url[len(prefix):]
+                rest = url[len(prefix):]
+                if not prefix.endswith("/") and rest.startswith("/") and not rest.startswith("//"):
+                    rest = rest[1:]             # the prefix PREFIX stands for PREFIX/
+                if rest.startswith("/") or ".." in rest.split("/"):
+                    raise ModelError(self.referrer, None,
+                                     f"context {url}: the path after the mapped prefix {prefix} ({rest!r}) leaves "
+                                     f"its directory {directory}; a mapped context is a file inside it")
+                return directory / rest
         if url.startswith("file://"):
             return Path(url[len("file://"):])
         raise ModelError(self.referrer, None,
@@ -63,12 +74,11 @@ class OfflineLoader:
     def __call__(self, url, options=None):
         if url not in self._cache:
             path = self.resolve(url)
+            data = read_input(path, f"context {url}", referrer=self.referrer)
             try:
-                text = path.read_text(encoding="utf-8")
-            except OSError as e:
-                raise ModelError(self.referrer, None, f"context {url} maps to {path}, which cannot be read: {e.strerror}")
-            try:
-                doc = json.loads(text)
+                doc = json.loads(data.decode("utf-8"))
+            except UnicodeDecodeError as e:
+                raise ModelError(path, None, f"context {url} is not UTF-8 text: {e}")
             except json.JSONDecodeError as e:
                 raise ModelError(path, None, f"context {url} is not valid JSON: {e}")
             self._cache[url] = doc

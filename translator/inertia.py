@@ -84,14 +84,14 @@ def check(facts, strict=False, origins=None):
             file = origins[file]        # the user's description, not the imported JSON-LD
         rows.append((c, file, n))
     entry = _entry(rows, strict)
+    from kinlog.base import seal
     try:
-        accepted = json.loads(entry.read_text())
+        accepted = json.loads(seal.read(entry) or b"null")
         if not (isinstance(accepted, list) and all(isinstance(a, str) for a in accepted)):
             raise ValueError
-    except (OSError, ValueError):
+    except ValueError:
         accepted = _check(rows, strict)
-        from kinlog.base.atomic import write_entry
-        write_entry(entry, json.dumps(accepted))
+        seal.write(entry, json.dumps(accepted))
     for message in accepted:
         warnings.warn(KinlogWarning(message), stacklevel=3)
     return accepted

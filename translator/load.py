@@ -10,7 +10,7 @@ from rdflib.namespace import XSD
 
 from kinlog.base.errors import KinlogWarning, ModelError
 from kinlog.translator.contexts import OfflineLoader, context_map
-from kinlog.translator.limits import check_joint_count, max_file_bytes
+from kinlog.translator.limits import check_joint_count, read_input
 from kinlog.translator.patching import ScopedPatch
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import KINLOG_CONTEXTS
@@ -58,16 +58,9 @@ class Loaded:
 
 def read_json(path):
     path = Path(path)
+    data = read_input(path)
     try:
-        size = path.stat().st_size
-    except OSError as e:
-        raise ModelError(path, None, f"cannot read model file: {e.strerror}")
-    limit = max_file_bytes()
-    if size > limit:
-        raise ModelError(path, None, f"model file is {size} bytes, over the size limit of {limit} bytes "
-                                     f"(KINLOG_MAX_FILE_BYTES)")
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
+        doc = json.loads(data.decode("utf-8"))
     except UnicodeDecodeError as e:
         raise ModelError(path, None, f"not UTF-8 text: {e}")
     except json.JSONDecodeError as e:

@@ -73,18 +73,53 @@ I3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
 
 def compile_model(path):
     import mujoco
+    _check_files(Path(path))
     try:
         return mujoco.MjModel.from_xml_path(str(path))
     except Exception as e:  # noqa: BLE001 - MuJoCo raises ValueError with its compiler's message
         raise ModelError(str(path), None, f"MuJoCo cannot compile it: {str(e).strip()}") from None
 
 
+def _check_files(main):
+    """MuJoCo reads the model, its includes and its assets itself, so each is checked first as
+    translator/limits.py reads an input: regular files only, the model's XML (the file and what it
+    includes) within KINLOG_MAX_FILE_BYTES; assets (meshes, textures) of any size."""
+    import xml.etree.ElementTree as ET
+    from kinlog.translator.limits import check_input, read_input
+    todo, seen, texts = [main], set(), []
+    while todo:
+        f = todo.pop()
+        if f in seen:
+            continue
+        seen.add(f)
+        try:
+            root = ET.fromstring(read_input(f, "MJCF file", referrer=None if f == main else main))
+        except ET.ParseError:
+            continue                    # MuJoCo's compiler says what is wrong with it
+        texts.append((f, root))
+        for el in root.iter():
+            name = el.get("file")
+            if name and el.tag in ("include", "model"):
+                todo += [c for c in (f.parent / name, main.parent / name) if c.exists()][:1]
+    dirs = {""} | {c.get(k) for _f, root in texts for c in root.iter("compiler")
+                   for k in ("assetdir", "meshdir", "texturedir") if c.get(k)}
+    for _f, root in texts:
+        for el in root.iter():
+            name = el.get("file")
+            if name and el.tag not in ("include", "model"):
+                for c in (main.parent / d / name for d in sorted(dirs)):
+                    if c.exists():
+                        check_input(c, f"MJCF asset <{el.tag} file='{name}'>", referrer=main, bounded=False)
+
+
 def read(path, base_iri=None):
     """(name, base, links, joints, root link, base acceleration) for translator/urdf.py's _build."""
     import mujoco
+    from kinlog.translator.limits import check_imported_joints
     from kinlog.translator.urdf import _enc
     path = Path(path)
     m = compile_model(path)
+    check_imported_joints(str(path), m.njnt + m.nbody - 1)      # each body's joints, and its weld
     obj = mujoco.mjtObj
 
     def name(kind, i, prefix):

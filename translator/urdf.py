@@ -157,10 +157,15 @@ def _origin(rd, el, what, name):
 
 
 def _parse(path: Path, base_iri: str | None, mimic: bool = False):
+    from kinlog.base.errors import ModelError
+    from kinlog.translator.limits import check_imported_joints, read_input
     try:
-        root = ET.parse(path).getroot()
-    except (ET.ParseError, OSError) as e:
+        # parsed from memory in one piece: expat fed in chunks rescans a long token at each chunk
+        root = ET.fromstring(read_input(path, "URDF"))
+    except ET.ParseError as e:
         raise UrdfError(str(path), None, f"cannot read URDF: {e}") from None
+    except ModelError as e:
+        raise UrdfError(e.file, None, e.message) from None
     if root.tag != "robot":
         raise UrdfError(str(path), None, f"root element is <{root.tag}>, not <robot>")
     name = root.get("name")
@@ -195,6 +200,7 @@ def _parse(path: Path, base_iri: str | None, mimic: bool = False):
             link["inertial"] = (xyz, rpy, mass, vals)
         links[ln] = link
 
+    check_imported_joints(str(path), len(root.findall("joint")))
     seen = set()
     for el in root.findall("joint"):
         jn = el.get("name")

@@ -17,6 +17,7 @@ import threading
 from pathlib import Path
 
 from kinlog.base.errors import ModelError
+from kinlog.translator.limits import check_input
 
 _LOCK = threading.Lock()          # xacro keeps its state (file stack, arguments) in module globals
 
@@ -49,6 +50,7 @@ def expand(path, package_path=None, args=None):
     import xacro
     from xacro import substitution_args as sa
     path = Path(path)
+    check_input(path, "xacro file")
     packages = package_map(package_path)
 
     def find(pkg):

@@ -6,15 +6,14 @@ import hashlib
 import importlib.machinery
 import importlib.util
 import os
-import shutil
 import subprocess
 import sys
 import sysconfig
 import warnings
 from pathlib import Path
 
-from kinlog.base import atomic
-from kinlog.base.errors import CallError, KinlogWarning, ShapeError
+from kinlog.base import seal
+from kinlog.base.errors import CallError, KinlogError, KinlogWarning, ShapeError
 from kinlog.base.paths import cache_dir
 
 SOURCE = Path(__file__).resolve().parent / "call.c"
@@ -28,23 +27,29 @@ def _build():
     suffix = importlib.machinery.EXTENSION_SUFFIXES[0]
     key = hashlib.sha256(b"\0".join([SOURCE.read_bytes(), sys.version.encode(), numpy.__version__.encode(),
                                      cc.encode(), suffix.encode()])).hexdigest()[:24]
-    entry = cache_dir("native") / key
-    so = entry / f"kinlog_native{suffix}"
-    if not so.exists():
-        tmp = atomic.private_dir(entry)
+    name = f"kinlog_native{suffix}"
+
+    def build(tmp):
         cmd = [cc, "-std=c99", "-O2", "-shared", "-fPIC", "-Wall", "-Wextra", "-Werror", "-Wno-missing-field-initializers",
                f"-I{sysconfig.get_paths()['include']}", f"-I{numpy.get_include()}", str(SOURCE),
-               "-o", str(tmp / so.name), "-lpthread"]
+               "-o", str(tmp / name), "-lpthread"]
         r = subprocess.run(cmd, capture_output=True, text=True)
         if r.returncode != 0:
-            shutil.rmtree(tmp, ignore_errors=True)
             raise OSError(f"{' '.join(cmd)}:\n{r.stderr.strip()}")
-        atomic.publish_entry(tmp, entry)
-    spec = importlib.util.spec_from_file_location("kinlog_native", so)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    module.set_errors(CallError, ShapeError)
-    return module
+
+    def load(entry):
+        # the sealed module, hashed through the open file before it is loaded (base/seal.py)
+        with entry.opened(name) as path:
+            loader = importlib.machinery.ExtensionFileLoader("kinlog_native", path)
+            spec = importlib.util.spec_from_file_location("kinlog_native", path, loader=loader)
+            module = importlib.util.module_from_spec(spec)
+            try:
+                loader.exec_module(module)
+            except ImportError as e:
+                raise seal.Damaged(f"{path} cannot be loaded: {e}") from None
+        module.set_errors(CallError, ShapeError)
+        return module
+    return seal.cached(cache_dir("native") / key, build, load)[0]
 
 
 def module():
@@ -53,7 +58,7 @@ def module():
     if _MODULE is None and _FAILED is None:
         try:
             _MODULE = _build()
-        except (OSError, ImportError) as e:
+        except (OSError, ImportError, KinlogError) as e:
             _FAILED = str(e)
             warnings.warn(KinlogWarning(f"kinlog's compiled entry point could not be built, so solvers are called "
                                         f"through ctypes (slower per call): {e}"), stacklevel=3)

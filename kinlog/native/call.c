@@ -65,33 +65,43 @@ static void Caller_dealloc(Caller *self)
     PyObject_Free(self);
 }
 
-/* The input as a C-contiguous float64 array of shape (size,) or (N, size); sets *rows (-1: one state). */
+/* The input as a C-contiguous float64 array of shape (size,) or (N, size); sets *rows (-1: one state).
+ * Real dtypes of at most 64 bits are read as float64; any other (complex, object, strings, float128,
+ * whose values float64 cannot hold) is refused. kinlog/api.py _as_input checks the same, in the same
+ * words, for the ctypes path. */
 static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssize_t *rows)
 {
-    PyArrayObject *a;
+    PyArrayObject *a, *given;
+    PyArray_Descr *descr;
     Py_ssize_t size = self->in_size[k];
     if (PyArray_Check(obj)) {
-        char kind = PyArray_DESCR((PyArrayObject *)obj)->kind;
-        if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
-            PyErr_Format(CallErr, "%U: %U must hold real numbers (float64), not dtype %R",
-                         self->name, self->in_names[k], (PyObject *)PyArray_DESCR((PyArrayObject *)obj));
+        Py_INCREF(obj);
+        given = (PyArrayObject *)obj;
+    } else {
+        given = (PyArrayObject *)PyArray_FromAny(obj, NULL, 0, 0, 0, NULL);
+        if (given == NULL) {
+            PyObject *type, *value, *tb;
+            PyErr_Fetch(&type, &value, &tb);
+            PyErr_Format(CallErr, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
+                         self->name, self->in_names[k], size, size, value ? value : Py_None);
+            Py_XDECREF(type); Py_XDECREF(value); Py_XDECREF(tb);
             return NULL;
         }
     }
-    if (PyArray_CheckExact(obj) && PyArray_TYPE((PyArrayObject *)obj) == NPY_DOUBLE
-        && PyArray_ISCARRAY_RO((PyArrayObject *)obj) && PyArray_ISNOTSWAPPED((PyArrayObject *)obj)) {
-        Py_INCREF(obj);                 /* already what the solver reads: no conversion */
-        a = (PyArrayObject *)obj;
-    } else {
-        a = (PyArrayObject *)PyArray_FROMANY(obj, NPY_DOUBLE, 0, 0, NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
-    }
-    if (a == NULL) {
-        PyObject *type, *value, *tb;
-        PyErr_Fetch(&type, &value, &tb);
-        PyErr_Format(CallErr, "%U: %U must be an array of real numbers of shape (%zd,) or (N, %zd): %S",
-                     self->name, self->in_names[k], size, size, value ? value : Py_None);
-        Py_XDECREF(type); Py_XDECREF(value); Py_XDECREF(tb);
+    descr = PyArray_DESCR(given);
+    if ((descr->kind != 'f' && descr->kind != 'i' && descr->kind != 'u' && descr->kind != 'b') || PyArray_ITEMSIZE(given) > 8) {
+        PyErr_Format(CallErr, "%U: %U must hold real numbers (float64), not dtype %S",
+                     self->name, self->in_names[k], (PyObject *)descr);
+        Py_DECREF(given);
         return NULL;
+    }
+    if (PyArray_CheckExact((PyObject *)given) && PyArray_TYPE(given) == NPY_DOUBLE
+        && PyArray_ISCARRAY_RO(given) && PyArray_ISNOTSWAPPED(given)) {
+        a = given;                      /* already what the solver reads: no conversion */
+    } else {
+        a = (PyArrayObject *)PyArray_FROMANY((PyObject *)given, NPY_DOUBLE, 0, 0, NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
+        Py_DECREF(given);
+        if (a == NULL) return NULL;
     }
     if (PyArray_NDIM(a) == 1 && PyArray_DIM(a, 0) == size) {
         *rows = -1;
@@ -111,6 +121,29 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     return NULL;
 }
 
+/* threads= as a count (kinlog/api.py _threads): None is 1; an integer (not a bool) of at least 1. */
+static int thread_count(Caller *self, PyObject *obj, Py_ssize_t *threads)
+{
+    if (obj == NULL || obj == Py_None) {
+        *threads = 1;
+        return 0;
+    }
+    if (!PyIndex_Check(obj) || PyBool_Check(obj)) {
+        PyObject *tname = PyObject_GetAttrString((PyObject *)Py_TYPE(obj), "__name__");
+        if (tname)
+            PyErr_Format(CallErr, "%U: threads must be an integer, not %S %R", self->name, tname, obj);
+        Py_XDECREF(tname);
+        return -1;
+    }
+    *threads = PyNumber_AsSsize_t(obj, NULL);          /* a huge count is clamped, not an error */
+    if (*threads == -1 && PyErr_Occurred()) return -1;
+    if (*threads < 1) {
+        PyErr_Format(ShapeErr, "%U: threads must be at least 1, got %zd", self->name, *threads);
+        return -1;
+    }
+    return 0;
+}
+
 static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, PyObject *kwnames)
 {
     Caller *self = (Caller *)callable;
@@ -118,7 +151,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
     PyObject *given[MAX_IO] = { 0 };
     PyArrayObject *arr[MAX_IO] = { 0 };
     PyObject *result = NULL, *threads_obj = NULL;
-    Py_ssize_t k, j, rows = -2, threads = 1;
+    Py_ssize_t k, j, rows = -2, threads;
     const double *in[MAX_IO];
     double *out;
     double stack_out[512];
@@ -157,14 +190,7 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
             return NULL;
         }
     }
-    if (threads_obj != NULL && threads_obj != Py_None) {
-        threads = PyLong_AsSsize_t(threads_obj);
-        if (threads == -1 && PyErr_Occurred()) return NULL;
-        if (threads < 1) {
-            PyErr_Format(ShapeErr, "%U: threads must be at least 1, got %zd", self->name, threads);
-            return NULL;
-        }
-    }
+    if (thread_count(self, threads_obj, &threads) < 0) return NULL;
     for (k = 0; k < self->n_in; ++k) {
         Py_ssize_t r;
         if (!given[k]) {
