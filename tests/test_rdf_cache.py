@@ -6,7 +6,8 @@ import warnings
 import pytest
 from pyld import jsonld
 
-from kinlog.base.errors import KinlogWarning
+from kinlog.base import seal
+from kinlog.base.errors import CacheWarning, KinlogWarning
 from kinlog.translator import cache
 from kinlog.translator.facts import flatten
 from kinlog.translator.load import load_models as load_uncached
@@ -94,11 +95,22 @@ def test_a_changed_file_context_is_expanded_again(rdf_cache, tmp_path):
     lambda text: json.dumps(dict(json.loads(text), terms=[None, ["l"], 7])),          # malformed terms
     lambda text: json.dumps(dict(json.loads(text), rows=[[0, 1]])),                   # short row
 ])
-def test_a_damaged_entry_is_expanded_again(rdf_cache, damage):
+@pytest.mark.parametrize("resealed", [False, True], ids=["seal-broken", "resealed"])
+def test_a_damaged_entry_is_expanded_again(rdf_cache, damage, resealed):
+    """Damage breaks an entry's seal (one CacheWarning each); content that is bad under a good seal is
+    not trusted either."""
     first = _snapshot(load_models(GEN3_FILES))
     for entry in rdf_cache.iterdir():
-        entry.write_text(damage(entry.read_text()))
-    assert _snapshot(load_models(GEN3_FILES)) == first
+        text = damage(seal.read(entry).decode())
+        if resealed:
+            seal.write(entry, text)
+        else:
+            entry.write_text(text)
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        assert _snapshot(load_models(GEN3_FILES)) == first
+    assert sum(issubclass(w.category, CacheWarning) for w in seen) == (0 if resealed else len(GEN3_FILES))
+    assert all(seal.read(entry) is not None for entry in rdf_cache.iterdir())     # written again
 
 
 def test_warnings_are_issued_again_on_a_hit(rdf_cache, tmp_path):
