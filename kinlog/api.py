@@ -230,11 +230,13 @@ def _interface_problem(interface, ir):
     from kinlog.codegen.lower import JOINT_ARRAYS, JOINT_QUANTITY
     variables, joints = ir["variables"], ir["joints"]
     nq, nv = sum(j.get("nq", 1) for j in joints), sum(j.get("nv", 1) for j in joints)
-    of = {role: [(n, v) for n, v in sorted(variables.items()) if v["role"] == role]
-          for role in ("input", "output", "parameter", "cache")}
+    of = {"input": [], "output": [], "parameter": [], "cache": []}
+    for n, v in variables.items():
+        if v["role"] in of:
+            of[v["role"]].append((n, v))
     inputs = [(a, nq if a == "q" else nv) for a in JOINT_ARRAYS
               if any(JOINT_QUANTITY.get(v["quantity"]) == a for _n, v in of["input"])]
-    inputs += [(n, v["size"]) for n, v in of["input"] if "index" not in v]
+    inputs += sorted((n, v["size"]) for n, v in of["input"] if "index" not in v)
     if of["parameter"]:
         inputs.append(("params", sum(v["size"] for _n, v in of["parameter"])))
     given = [(i["name"], i["size"]) for i in interface["inputs"]]
