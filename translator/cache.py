@@ -136,7 +136,7 @@ def validated(loaded):
     else:
         model = subset(loaded, model_files)
         key = digest(model, shapes)
-    stamp = kpaths.cache_dir("shacl") / ("models-" + key)
+    stamp = kpaths.cache_dir("shacl") / (STAMP + "models-" + key)
     if not _conformed(stamp):
         model = model if model is not None else subset(loaded, model_files)
         if not conforms(model, shapes):
@@ -151,11 +151,16 @@ def validated(loaded):
 
 def _validated_union(loaded, shapes):
     from kinlog.translator.validate import digest, validate
-    stamp = kpaths.cache_dir("shacl") / digest(loaded, shapes)
+    stamp = kpaths.cache_dir("shacl") / (STAMP + digest(loaded, shapes))
     if _conformed(stamp):
         return
     validate(loaded, shapes)
     seal.write(stamp, json.dumps({"conforms": True}))
+
+
+# Stamps are named by the graph and shapes alone: a new stamp format is a new name, so that an older
+# kinlog's stamps are never mistaken for damaged ones.
+STAMP = "sealed-"
 
 
 def _conformed(stamp):
