@@ -114,14 +114,14 @@ class Solver:
     def _ctypes_call(self, *arrays, **named):
         """The same call through ctypes, where the compiled entry point could not be built (or a split
         solver): the arguments checked as kinlog/native/call.c checks them, with the same messages."""
-        keep, rows, _threads = _arguments(self.name, self._sizes, arrays, named)
-        n = max(rows, 1)
+        keep, rows, _threads = _arguments(self.name, self._sizes, arrays, named)   # one C call for any batch
         if self._cache is not None:          # a split solver reads its cache after the inputs
             if not self._updated:
                 raise RuntimeError(f"{self.name}: call solver.update({', '.join(self.update_inputs)}=...) first")
             keep.append(self._cache)
         if rows == 0:                        # an empty batch: nothing to compute, and C is not called
             return {name: np.empty((0, size)) for name, _off, size in self._out}
+        n = max(rows, 1)
         out = np.empty((n, self.interface["out_size"]))
         ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
         self._ffi(n, ptrs, out.ctypes.data)
@@ -188,7 +188,7 @@ def _as_input(fn, name, size, obj):
                 from None
     if a.dtype.kind not in "fiub" or a.dtype.itemsize > 8:
         raise CallError(f"{fn}: {name} must hold real numbers (float64), not dtype {a.dtype}")
-    a = np.ascontiguousarray(a, dtype=np.float64)
+    a = np.require(a, np.float64, ["C", "A"])         # C-contiguous and aligned; a 0-d array stays 0-d
     if a.ndim == 1 and a.shape[0] == size:
         return a, -1
     if a.ndim == 2 and a.shape[1] == size:
