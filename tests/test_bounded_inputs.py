@@ -69,8 +69,8 @@ def test_an_oversize_model_is_refused_naming_it(tmp_path, private_cache, monkeyp
     monkeypatch.setenv("KINLOG_MAX_FILE_BYTES", "200")
     with pytest.raises(ModelError) as e:
         kinlog.synthesize(model, query="fpk")
-    size = model.stat().st_size
-    assert str(e.value) == (f"{model}: model file is {size} bytes, over the size limit of 200 bytes "
+    size, what = model.stat().st_size, "xacro file" if kind == "xacro" else "model file"
+    assert str(e.value) == (f"{model}: {what} is {size} bytes, over the size limit of 200 bytes "
                             "(KINLOG_MAX_FILE_BYTES)")
     assert imported_nothing(private_cache)
 
