@@ -75,6 +75,20 @@ def test_an_oversize_model_is_refused_naming_it(tmp_path, private_cache, monkeyp
     assert imported_nothing(private_cache)
 
 
+def test_an_oversize_xacro_include_is_refused(tmp_path, private_cache, monkeypatch):
+    pytest.importorskip("xacro", reason="xacro import needs the xacro package (the xacro extra)")
+    inc = tmp_path / "big.xacro"
+    inc.write_text('<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="pad"/>' + " " * 3000 + "</robot>")
+    main = tmp_path / "robot.urdf.xacro"
+    main.write_text(XACRO.replace('<link name="base"/>', '<link name="base"/><xacro:include filename="big.xacro"/>'))
+    monkeypatch.setenv("KINLOG_MAX_FILE_BYTES", str(main.stat().st_size))
+    with pytest.raises(ModelError) as e:
+        kinlog.synthesize(main, query="fpk")
+    assert e.value.file == str(main)
+    assert f"{inc} is {inc.stat().st_size} bytes, over the size limit of {main.stat().st_size} bytes" in str(e.value)
+    assert imported_nothing(private_cache)
+
+
 def test_a_50_mb_urdf_is_refused_before_it_is_read(tmp_path, private_cache):
     """At the default limit (16 MiB); a sparse file, so the test writes nothing and would see any read."""
     big = tmp_path / "big.urdf"

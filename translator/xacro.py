@@ -32,7 +32,7 @@ import threading
 from pathlib import Path
 
 from kinlog.base.errors import ModelError
-from kinlog.translator.limits import check_input, env_limit
+from kinlog.translator.limits import check_input, env_limit, max_file_bytes
 from kinlog.translator.xacro_eval import BUILTINS, MATH, Evaluator, Namespace, Refused, Scope
 
 _LOCK = threading.Lock()          # xacro keeps its state (file stack, arguments, hooks) in module globals
@@ -80,11 +80,14 @@ def _package_name(d):
 def _read(path):
     """The text of the regular file `path`, decoded as xacro decodes it (a FIFO or device is refused
     without blocking on it)."""
-    check_input(path, "xacro file")         # a regular file within KINLOG_MAX_FILE_BYTES
     fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     try:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
             raise Refused(f"{path} is not a regular file")
+        if st.st_size > max_file_bytes():
+            raise Refused(f"{path} is {st.st_size} bytes, over the size limit of {max_file_bytes()} bytes "
+                          "(KINLOG_MAX_FILE_BYTES)")
         with io.open(fd, closefd=False) as f:
             return f.read()
     finally:
@@ -401,6 +404,7 @@ def expand(path, package_path=None, args=None, env=False):
     import xacro
     from kinlog.base.errors import KinlogWarning
     path = Path(path)
+    check_input(path, "xacro file")   # a regular file within KINLOG_MAX_FILE_BYTES, as every model file
     said = io.StringIO()              # xacro prints its warnings (and error context) on stderr
     with _LOCK:
         run = _Expansion(path, package_map(package_path), env)
