@@ -251,6 +251,10 @@ def _interface_problem(interface, ir):
             return f"output {o['name']} at {o['offset']}+{o['size']} of {out_size}"
     if interface["function"] != ir["function"]:
         return f"function {interface['function']}, the IR's {ir['function']}"
+    names, iris = interface["joints"], interface["joint_iris"]
+    if not (isinstance(names, list) and isinstance(iris, list) and len(names) == len(iris)
+            and all(isinstance(x, str) for x in names + iris)):
+        return "the joints and their IRIs are not two lists of names of the same length"
     split = any(c.get("stage") for c in ir["closures"].values())
     if split != ("update" in interface):
         return "the IR's solver is split" if split else "the IR's solver is not split"
