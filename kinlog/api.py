@@ -215,8 +215,8 @@ def _load(files):
     with files.opened(f"lib{fn}.so") as path:
         try:
             lib = ctypes.CDLL(path)
-            for symbol in [f"{fn}_ffi"] + [part["function"] for part in (interface.get("update"), interface.get("params"))
-                                           if part]:
+            parts = (interface.get("update"), interface.get("params"))
+            for symbol in [f"{fn}_ffi"] + [part["function"] for part in parts if part]:
                 getattr(lib, symbol)
         except (OSError, AttributeError) as e:
             raise seal.Damaged(f"{path} cannot be loaded: {e}") from None

@@ -21,25 +21,32 @@ PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python
 
 URDF = """<robot name="bounded">
   <link name="base"/>
-  <link name="a"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="b"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/>
+    </inertial></link>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/>
+    </inertial></link>
   <joint name="j1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
-  <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0 0 1"/><axis xyz="0 1 0"/></joint>
+  <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0 0 1"/>
+    <axis xyz="0 1 0"/></joint>
 </robot>
 """
 XACRO = """<?xml version="1.0"?>
 <robot name="bounded" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:property name="m" value="1"/>
   <link name="base"/>
-  <link name="a"><inertial><mass value="${m}"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="b"><inertial><mass value="${m}"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="a"><inertial><mass value="${m}"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/>
+    </inertial></link>
+  <link name="b"><inertial><mass value="${m}"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/>
+    </inertial></link>
   <joint name="j1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
-  <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0 0 1"/><axis xyz="0 1 0"/></joint>
+  <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0 0 1"/>
+    <axis xyz="0 1 0"/></joint>
 </robot>
 """
 MJCF = """<mujoco model="bounded"><worldbody>
   <body name="a"><joint name="j1" type="hinge" axis="0 0 1"/><geom type="sphere" size="0.1" mass="1"/>
-    <body name="b" pos="0 0 1"><joint name="j2" type="hinge" axis="0 1 0"/><geom type="sphere" size="0.1" mass="1"/></body>
+    <body name="b" pos="0 0 1"><joint name="j2" type="hinge" axis="0 1 0"/>
+      <geom type="sphere" size="0.1" mass="1"/></body>
   </body>
 </worldbody></mujoco>
 """

@@ -38,7 +38,8 @@ URDF = """<robot name="sealed">
     <inertia ixx="0.04" iyy="0.05" izz="0.02" ixy="0" ixz="0.001" iyz="0"/></inertial></link>
   <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 1 0"/>
     <limit lower="-3" upper="3" effort="10" velocity="5"/></joint>
-  <joint name="elbow" type="revolute"><parent link="upper"/><child link="lower"/><origin xyz="0 0.05 0.8" rpy="0 0.2 0"/>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="lower"/>
+    <origin xyz="0 0.05 0.8" rpy="0 0.2 0"/>
     <axis xyz="0.6 0.8 0"/><limit lower="-3" upper="3" effort="10" velocity="5"/></joint>
 </robot>
 """

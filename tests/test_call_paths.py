@@ -84,7 +84,8 @@ BAD = {   # name: (positional inputs, keyword inputs, error type, message after 
     "a scalar": ((), dict(q=1.0, qd=ok, qdd=ok), ShapeError, ": q has shape (), expected (2,) or (N, 2)"),
     "wrong size": ((), dict(q=np.zeros(3), qd=ok, qdd=ok), ShapeError, ": q has shape (3,), expected (2,) or (N, 2)"),
     "rows differ": ((), dict(q=np.zeros((3, 2)), qd=np.zeros((2, 2)), qdd=np.zeros((3, 2))), ShapeError,
-                    ": qd has 2 rows but q has 3 (-1: one state); all inputs are one state or all a batch of the same N"),
+                    ": qd has 2 rows but q has 3 (-1: one state); all inputs are one state or all a batch of "
+                    "the same N"),
 }
 
 

@@ -89,7 +89,8 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
         }
     }
     descr = PyArray_DESCR(given);
-    if ((descr->kind != 'f' && descr->kind != 'i' && descr->kind != 'u' && descr->kind != 'b') || PyArray_ITEMSIZE(given) > 8) {
+    if ((descr->kind != 'f' && descr->kind != 'i' && descr->kind != 'u' && descr->kind != 'b')
+        || PyArray_ITEMSIZE(given) > 8) {
         PyErr_Format(CallErr, "%U: %U must hold real numbers (float64), not dtype %S",
                      self->name, self->in_names[k], (PyObject *)descr);
         Py_DECREF(given);
@@ -99,7 +100,8 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
         && PyArray_ISCARRAY_RO(given) && PyArray_ISNOTSWAPPED(given)) {
         a = given;                      /* already what the solver reads: no conversion */
     } else {
-        a = (PyArrayObject *)PyArray_FROMANY((PyObject *)given, NPY_DOUBLE, 0, 0, NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
+        a = (PyArrayObject *)PyArray_FROMANY((PyObject *)given, NPY_DOUBLE, 0, 0,
+                                             NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
         Py_DECREF(given);
         if (a == NULL) return NULL;
     }
