@@ -50,7 +50,7 @@ def term_text(t):
     if isinstance(t, Sym):
         return str(t)
     if isinstance(t, str):
-        return '"' + t.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+        return '"' + t.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(t, tuple):
         return "(" + ",".join(term_text(a) for a in t) + ("," if len(t) == 1 else "") + ")"
     return str(t)

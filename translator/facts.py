@@ -19,9 +19,14 @@ from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_R
 
 def own_name(iri):
     """The last path or fragment segment of an IRI, percent-decoded: the model's own name of what it names
-    (a URDF joint 'a b' is rob:joint/a%20b)."""
+    (a URDF joint 'a b' is rob:joint/a%20b). Control characters stay encoded: a rule's string holds no NUL
+    or line break, and no URDF or MJCF name has them."""
     parts = [p for p in re.split(r"[/#]", str(iri).rstrip("/#")) if p]
-    return unquote(parts[-1]) if parts else str(iri)
+    name = unquote(parts[-1], errors="replace") if parts else str(iri)
+    return _CONTROL.sub(lambda m: f"%{ord(m.group()):02X}", name)
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f]")
 
 
 _POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
