@@ -28,7 +28,8 @@ SUITE = Path(dm_control.__file__).parent / "suite"
 TOL = 1e-9
 FREE, BALL = int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL)
 
-pytestmark = pytest.mark.usefixtures("private_cache")
+# The suite's solvers are cached by content in the session's cache (KINLOG_CACHE; make test: build/), as
+# tests/test_mjcf.py's, so a second run only loads them.
 
 SMALL = """<mujoco model="floating">
   <option gravity="0.2 -0.5 -9.81"/>
