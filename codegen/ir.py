@@ -201,6 +201,7 @@ def build_ir(model, fb, robot, query):
     joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
     joints = sorted(joint_seg, key=_depth_first_key(joint_seg, model))
     kind = {j: str(k) for j, k in model.get("joint_kind")}
+    continuous = {j for (j,) in model.get("continuous_joint")}     # q holds (cos, sin): joints.lp
 
     joint_index = {j: i for i, j in enumerate(joints)}
     # Each joint's slice of q (nq coordinates) and of qd, qdd, tau (nv): 1, 1 for a one-DoF joint, 7, 6
@@ -312,6 +313,7 @@ def build_ir(model, fb, robot, query):
         "root": _one([r for (r,) in model.get("root")], "root frame"),
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
+                    **({"coords": "cos_sin"} if j in continuous else {}),
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
                         "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
                    for i, j in enumerate(joints)],
@@ -442,6 +444,7 @@ MESSAGES = {
     "attachment_count": "joint must be between exactly 2 frames, has {d}",
     "missing_origin_offset": "joint's origin-offset does not relate the origins of its two attachment frames",
     "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer nor spherical",
+    "continuous_kind": "joint is kl:continuous (unbounded, q holds cos and sin) but not a kc:RevoluteJoint",
     "spherical_axis": "spherical joint has a common axis; a spherical joint has three rotational DoF and no axis",
     "spherical_kind": "joint is typed both as a free flyer and as a spherical joint",
     "spherical_reversed": "spherical joint is walked from its child to its parent; its parent side must face the root",

@@ -62,6 +62,16 @@ FREE_UNITS = {
     "joint_acceleration": "; a free flyer: [linear (m/s^2); angular (rad/s^2)] in its child frame",
     "joint_force": "; a free flyer: [force (N); torque (N m)] in its child frame",
 }
+# A continuous joint's slice of q (Pinocchio's JointModelRevoluteUnbounded), appended like FREE_UNITS.
+CONTINUOUS_UNITS = {"joint_position": "; a continuous joint: [cos q, sin q] of its angle q"}
+CONTINUOUS_DOC = [
+    "A continuous joint (unbounded revolute, URDF type continuous) has Pinocchio's",
+    "JointModelRevoluteUnbounded layout: its slice of q is [cos q, sin q] of its angle q (nq = 2), its",
+    "slices of qd, qdd and tau one entry each (nv = 1). The pair is used as given, as Pinocchio does: the",
+    "joint's rotation is c I + s [axis]x + (1 - c) axis axis^T, not normalised; a pair off the unit",
+    "circle gives a transform that is not a rotation. Derivatives with respect to q are with respect to",
+    "its tangent, the angle (Pinocchio's convention): one column per entry of qd.",
+]
 # A spherical joint's slices (Pinocchio's JointModelSpherical), appended like FREE_UNITS.
 SPHERICAL_UNITS = {
     "joint_position": "; a spherical joint: [qx, qy, qz, qw] (unit quaternion)",
@@ -253,6 +263,9 @@ def _joint_doc(joints, free):
         if "mimics" in j:       # rules/mimic.lp: no slice of its own
             out.append(f"(none; follows {_comment_text(j['mimics'])}: q = {_fmt(j['multiplier'])} q_leader + "
                        f"{_fmt(j['offset'])}, its torque onto the leader's): {named(j, j['kind'])}")
+        elif j.get("coords") == "cos_sin":
+            out.append(f"q[{j['idx_q']}..{j['idx_q'] + 1}] (cos, sin), qd/qdd/tau[{j['idx_v']}]: "
+                       f"{named(j, 'continuous')}")
         elif j.get("nv", 1) == 1:
             out.append(f"q[{j['idx_q']}], qd/qdd/tau[{j['idx_v']}]: {named(j, j['kind'])}")
         else:
@@ -271,10 +284,12 @@ def lower(ir):
     free = any(j["kind"] == "free" for j in ir["joints"])
     spherical = any(j["kind"] == "spherical" for j in ir["joints"])
     mimic = any("mimics" in j for j in ir["joints"])
+    continuous = any(j.get("coords") == "cos_sin" for j in ir["joints"])
 
     def units(quantity):
         return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "") \
-            + (SPHERICAL_UNITS.get(quantity, "") if spherical else "")
+            + (SPHERICAL_UNITS.get(quantity, "") if spherical else "") \
+            + (CONTINUOUS_UNITS.get(quantity, "") if continuous else "")
 
     # The interface: input arrays in a fixed order, then one output struct.
     inputs = []
@@ -282,9 +297,12 @@ def lower(ir):
         if any(v["role"] == "input" and JOINT_QUANTITY.get(v["quantity"]) == arr for v in variables.values()):
             inputs.append({"name": arr, "size": nq if arr == "q" else nv,
                            "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr)),
-                           # the demo's qw of a free flyer is 1: a zero quaternion is no orientation
+                           # the demo's qw of a free flyer is 1: a zero quaternion is no orientation;
+                           # a continuous joint's cos is 1 (the angle 0)
                            "demo_set": [(j["idx_q"] + j["nq"] - 1, "1.0") for j in ir["joints"]
-                                        if arr == "q" and j["kind"] in MULTI_KIND]})
+                                        if arr == "q" and j["kind"] in MULTI_KIND]
+                           + [(j["idx_q"], "1.0") for j in ir["joints"]
+                              if arr == "q" and j.get("coords") == "cos_sin"]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
@@ -462,6 +480,10 @@ def lower(ir):
             qvar = c["args"]["q"]
             if var["kind"] in MULTI_KIND:
                 step["motion"], step["motion_arg"] = var["kind"], a["q"]
+            elif var.get("coords") == "cos_sin":      # a continuous joint: q holds cos, sin (no trig)
+                i = variables[qvar]["at"]
+                step["c"], step["s"] = f"q[{i}]", f"{step['neg']}q[{i + 1}]"
+                step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             elif var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
                     and "index" in variables[qvar]:
                 i = variables[qvar]["at"]
@@ -476,9 +498,11 @@ def lower(ir):
             off = variables.get(c["args"].get("offset"), {})
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
-                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step["trig"])
+                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step.get("trig"))
         if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
-            K, axis, cos, sin, step["trig"] = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
+            K, axis, cos, sin, trig_at = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
+            if trig_at is not None:
+                step["trig"] = trig_at
             step["macro"] = "wrench_move_literal"
             step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])
             del step["a"]["rel"]
@@ -518,6 +542,8 @@ def lower(ir):
                 step["exprs"] = [_fmt(x) for x in b["init"]]
                 del step["a"]["b"]
             del step["a"]["a"]
+        if c["operator"] == "affine_scalar" and var.get("coords") == "cos_sin":   # a continuous leader
+            step["macro"] = "affine_angle_cs"
         if c["operator"] in ("twist_outward", "acc_outward"):
             parent = c["args"]["parent"]
             is_zero = variables[parent]["role"] == "constant" and not any(variables[parent]["init"])
@@ -538,8 +564,9 @@ def lower(ir):
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
-        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical),
-        "free_doc": free_doc + (SPHERICAL_DOC if spherical else []) + (MIMIC_DOC if mimic else []),
+        "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical or continuous),
+        "free_doc": free_doc + (SPHERICAL_DOC if spherical else []) + (CONTINUOUS_DOC if continuous else [])
+        + (MIMIC_DOC if mimic else []),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
         # cos/sin of q[0 .. n-1] into cq_/sq_ before the steps, two angles per call (SSE2 pairs);
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
@@ -813,6 +840,9 @@ def _interface(ctx):
              for j in ctx["joints"] if "mimics" in j}
     return {"function": ctx["fn"], "joints": [j["name"] for j in own], "nq": ctx["nq"], "nv": ctx["nv"],
             "joint_iris": [j["iri"] for j in own],
+            # each joint's slices of q and of qd, qdd, tau (a continuous joint: q holds cos, sin)
+            "layout": [{"joint": j["name"], "kind": "continuous" if j.get("coords") == "cos_sin" else j["kind"],
+                        "idx_q": j["idx_q"], "nq": j["nq"], "idx_v": j["idx_v"], "nv": j["nv"]} for j in own],
             **({"mimic_joints": mimic} if mimic else {}),
             # the C identifier of each joint (the header's), by the model's own name
             "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},

@@ -4,7 +4,8 @@
 % (a Position of the child-side origin w.r.t. the parent-side origin); at q = 0 the frames coincide.
 %
 % Input facts (translator):
-%   joint(J). revolute(J). prismatic(J). free_flyer(J). spherical(J). attachment(J, F). common_axis(J, L). line(L, V).
+%   joint(J). revolute(J). prismatic(J). free_flyer(J). spherical(J). continuous(J). attachment(J, F).
+%   common_axis(J, L). line(L, V). mimic_joint(F, L).
 %   origin_offset(J, O). position(O, OfPoint, WrtPoint). frame(F). frame_origin(F, P).
 %   frame_axis(F, Axis, V). direction_coord(D, V, SeenBy). principal_direction(D, Axis, Sign).
 %   simplex(B, S). body(B).
@@ -17,10 +18,17 @@ joint_kind(J, prismatic) :- joint(J), prismatic(J), not revolute(J).
 joint_kind(J, free)      :- joint(J), free_flyer(J), not revolute(J), not prismatic(J).
 joint_kind(J, spherical) :- joint(J), spherical(J), not revolute(J), not prismatic(J), not free_flyer(J).
 
+% continuous_joint(J): J is a revolute joint without bounds (URDF "continuous", kl:continuous; Pinocchio's
+% JointModelRevoluteUnbounded): q holds (cos q, sin q) of its angle q, as given (not normalised), and
+% its kernels read them instead of computing them. A mimic follower has no coordinates (mimic.lp): its
+% angle is computed from its leader's, whatever its bounds.
+continuous_joint(J) :- joint_kind(J, revolute), continuous(J), not mimic_joint(J, _).
+
 % joint_dof(J, NQ, NV): J has NQ configuration coordinates and NV velocity DoF (the sizes of its slices
-% of q and of qd, qdd, tau): 1, 1 for a one-DoF joint; 7, 6 for a free flyer (position, quaternion);
-% 4, 3 for a spherical joint (quaternion; angular velocity).
-joint_dof(J, 1, 1) :- joint_kind(J, revolute).
+% of q and of qd, qdd, tau): 1, 1 for a one-DoF joint; 2, 1 for a continuous joint (cos, sin); 7, 6
+% for a free flyer (position, quaternion); 4, 3 for a spherical joint (quaternion; angular velocity).
+joint_dof(J, 1, 1) :- joint_kind(J, revolute), not continuous_joint(J).
+joint_dof(J, 2, 1) :- continuous_joint(J).
 joint_dof(J, 1, 1) :- joint_kind(J, prismatic).
 joint_dof(J, 7, 6) :- joint_kind(J, free).
 joint_dof(J, 4, 3) :- joint_kind(J, spherical).
@@ -59,6 +67,7 @@ has_of(J) :- joint_of(J, _).
 has_wrt(J) :- joint_wrt(J, _).
 error(missing_origin_offset, J, none) :- joint(J), not has_of(J).
 error(missing_origin_offset, J, none) :- joint(J), not has_wrt(J).
+error(continuous_kind, J, none) :- continuous(J), joint(J), not revolute(J).
 error(unknown_kind, J, none) :- joint(J), not revolute(J), not prismatic(J), not free_flyer(J), not spherical(J).
 error(joint_within_body, J, B) :- joint_of(J, F1), joint_wrt(J, F2), in_body(F1, B), in_body(F2, B).
 error(frame_in_two_bodies, F, B2) :- in_body(F, B1), in_body(F, B2), B1 < B2.

@@ -33,6 +33,10 @@ arg(mimic_position(F), scale, mimic_multiplier(F)) :- mimic_leader(F, _).
 arg(mimic_position(F), offset, mimic_offset(F)) :- mimic_leader(F, _).
 arg(mimic_position(F), out, q(F)) :- mimic_leader(F, _).
 
+% A continuous leader's q(L) is (cos, sin): q(F) = k atan2(sin, cos) + o (Pinocchio's mimic of an
+% unbounded joint), the leader's angle in (-pi, pi].
+variant(mimic_position(F), coords, cos_sin) :- mimic_leader(F, L), continuous_joint(L).
+
 % qd(F) = k qd(L), qdd(F) = k qdd(L) (unless the query holds them at zero: nle, gravity).
 closure(mimic_velocity(F), scale_scalar) :- mimic_leader(F, _), not constant(qd(F), _).
 arg(mimic_velocity(F), in, qd(L)) :- mimic_leader(F, L).

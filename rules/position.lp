@@ -33,6 +33,9 @@ arg(joint_pose(R), out, V) :- joint_pose_site(R), rel_of(R, V).
 variant(joint_pose(R), V, X) :- joint_pose_site(R), seg_variant(R, V, X).
 variant(joint_pose(R), offset, identity) :- joint_pose_site(R), seg_joint(R, _, P, _), seg(P, P).
 
+% A continuous joint's q(J) is (cos, sin) of its angle: its joint motion reads them (variant coords).
+variant(joint_pose(R), coords, cos_sin) :- joint_pose_site(R), seg_joint(R, J, _, _), continuous_joint(J).
+
 % pose_compose of a segment reference frame whose parent moves.
 closure(pose_segment(R), pose_compose) :- seg_parent(R, Rp), not root(Rp), active(position), needs_rel.
 arg(pose_segment(R), a, pose(Rp)) :- closure(pose_segment(R), _), seg_parent(R, Rp).
@@ -52,6 +55,7 @@ arg(pose_joint(R), q, q(J)) :- closure(pose_joint(R), _), seg_joint(R, J, _, _).
 arg(pose_joint(R), out, pose(R)) :- closure(pose_joint(R), _).
 variant(pose_joint(R), V, X) :- closure(pose_joint(R), _), seg_variant(R, V, X).
 variant(pose_joint(R), offset, identity) :- closure(pose_joint(R), _), not joint_from_offset(R, _).
+variant(pose_joint(R), coords, cos_sin) :- closure(pose_joint(R), _), seg_joint(R, J, _, _), continuous_joint(J).
 
 % pose_compose of any other frame.
 closure(pose_frame(F), pose_compose) :- seg(F, R), F != R, active(position).

@@ -157,6 +157,9 @@ class _Flattener:
                               (KL.FreeFlyerJoint, "free_flyer"), (KL.SphericalJoint, "spherical")):
                 if (j, RDF.type, cls) in g:
                     fb.add(self.src(j, RDF.type), pred, str(j))
+            cont = self.one(j, KL["continuous"], required=False)
+            if cont is not None and str(cont).lower() == "true":   # unbounded: q holds (cos, sin)
+                fb.add(self.src(j, KL["continuous"]), "continuous", str(j))
             for fr in sorted(set(g.objects(j, KC["between-attachments"])), key=str):
                 fb.add(self.src(j, KC["between-attachments"]), "attachment", str(j), str(fr))
             for p, pred in ((KC["common-axis"], "common_axis"), (KC["origin-offset"], "origin_offset")):
