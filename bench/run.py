@@ -190,6 +190,10 @@ CASES = [
      "what": "Talos full v2, free-flyer base (44 joints + 6) RNEA"},
     {"name": "talos-ff-aba", "robot": "talos", "urdf": "talos", "query": "aba", "kind": "ABA", "floating": True,
      "what": "Talos full v2, free-flyer base (44 joints + 6) ABA"},
+    {"name": "kinova-fpk-links", "robot": "kinova", "urdf": "kinova", "query": "fpk", "kind": "FPK", "links_only": True,
+     "what": "Kinova Jaco (3 continuous joints: q holds cos, sin) FPK of the 6 link poses"},
+    {"name": "kinova-rnea", "robot": "kinova", "urdf": "kinova", "query": "rnea", "kind": "RNEA",
+     "what": "Kinova Jaco (3 continuous joints) RNEA"},
     {"name": "gen3-crba", "robot": "gen3", "query": "crba", "kind": "CRBA", "what": "Gen3 CRBA vs crba (M full)"},
     {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
      "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
@@ -299,15 +303,15 @@ def prepare_case(case):
         if perm != list(range(nk)):
             raise SkipCase("floating-base case needs kinlog's joint order to be Pinocchio's")
         pq = kq.copy()
-    else:
-        kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
-        pq = np.empty((N_STATES, model.nq))
+    else:   # Pinocchio's q (continuous joints: cos, sin of an angle), in kinlog's q joint by joint
+        x = rng.uniform(-np.pi, np.pi, (N_STATES, nk))
+        pq, kq = np.empty((N_STATES, model.nq)), np.empty((N_STATES, nkq))
+        at = {j["joint"]: j for j in itf["layout"]}
         for j in range(1, model.njoints):
-            jm, x = model.joints[j], kq[:, itf["joints"].index(model.names[j])]
-            if jm.nq == 2:
-                pq[:, jm.idx_q], pq[:, jm.idx_q + 1] = np.cos(x), np.sin(x)
-            else:
-                pq[:, jm.idx_q] = x
+            jm, k = model.joints[j], at[model.names[j]]
+            a = x[:, k["idx_v"]]
+            pq[:, jm.idx_q:jm.idx_q + jm.nq] = np.stack([np.cos(a), np.sin(a)], 1) if jm.nq == 2 else a[:, None]
+            kq[:, k["idx_q"]:k["idx_q"] + k["nq"]] = pq[:, jm.idx_q:jm.idx_q + jm.nq]
     pv, pa = kqd[:, perm], kqdd[:, perm]
     with open(d / "inputs.bin", "wb") as f:
         f.write(np.array([N_STATES, nkq, nk, model.nq, model.nv], dtype=np.int32).tobytes())

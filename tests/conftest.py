@@ -62,10 +62,31 @@ def private_cache(tmp_path_factory):
         yield cache
 
 
-def q_pin(model, q):
-    """Joint angles in Pinocchio's velocity order as Pinocchio's configuration (continuous joints: cos, sin)."""
+def pin_config(model, x):
+    """Pinocchio's configuration with every one-DoF joint at x[idx_v] (x in Pinocchio's velocity order):
+    a continuous joint's two entries are (cos, sin) of its angle (JointModelRevoluteUnbounded). kinlog's
+    q is this vector, passed unchanged."""
     out = []
     for j in range(1, model.njoints):
-        x = q[model.joints[j].idx_v]
-        out += [np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x]
+        jm = model.joints[j]
+        if jm.nq == jm.nv == 0:                 # a mimic follower (mimic=True) has no coordinates
+            continue
+        assert jm.nv == 1 and jm.nq in (1, 2), f"{model.names[j]}: not a one-DoF joint"
+        a = x[jm.idx_v]
+        out += [np.cos(a), np.sin(a)] if jm.nq == 2 else [a]
     return np.array(out)
+
+
+def q_order(model, solver):
+    """Index in kinlog's q of each entry of Pinocchio's q, joint by joint by name (the solver's layout in
+    interface.json): kinlog_q[q_order(model, s)] = pin_q. The identity when kinlog's joint order is
+    Pinocchio's (a URDF's solvers)."""
+    at = {j["joint"]: (j["idx_q"], j["nq"]) for j in solver.interface["layout"]}
+    out = []
+    for j in range(1, model.njoints):
+        if model.joints[j].nq == 0:             # a mimic follower
+            continue
+        k, n = at[model.names[j]]
+        assert n == model.joints[j].nq, f"{model.names[j]}: nq {n} in kinlog, {model.joints[j].nq} in Pinocchio"
+        out += range(k, k + n)
+    return np.array(out, dtype=int)

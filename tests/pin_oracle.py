@@ -7,13 +7,28 @@ import pinocchio as pin
 import kinlog
 
 
-def q_config(model, q):
-    """Joint positions in Pinocchio's velocity order as its configuration (continuous joints: cos, sin)."""
+def q_config(model, x):
+    """Pinocchio's configuration with its joints at positions x (in its velocity order): continuous
+    joints' entries are (cos, sin) of their angle. kinlog's q is the same vector."""
     out = []
     for j in range(1, model.njoints):
-        x = q[model.joints[j].idx_v:model.joints[j].idx_v + model.joints[j].nv]
-        out += [np.cos(x[0]), np.sin(x[0])] if model.joints[j].nq == 2 else list(x)
+        a = x[model.joints[j].idx_v:model.joints[j].idx_v + model.joints[j].nv]
+        out += [np.cos(a[0]), np.sin(a[0])] if model.joints[j].nq == 2 else list(a)
     return np.array(out)
+
+
+def q_perm(model, solver):
+    """Index in kinlog's q of each entry of Pinocchio's q, joint by joint by name (interface.json's layout)."""
+    at = {j["joint"]: (j["idx_q"], j["nq"]) for j in solver.interface["layout"]}
+    out = []
+    for j in range(1, model.njoints):
+        if model.joints[j].nq == 0:         # a mimic follower has no coordinates
+            continue
+        k, n = at[model.names[j]]
+        if n != model.joints[j].nq:
+            raise AssertionError(f"{model.names[j]}: nq {n} in kinlog, {model.joints[j].nq} in Pinocchio")
+        out += range(k, k + n)
+    return np.array(out, dtype=int)
 
 
 def perm(model, solver):
@@ -33,19 +48,21 @@ def max_rel_errors(path, states=5, seed=0, model=None, **synth):
     aba = kinlog.synthesize(path, query="aba", **synth)
     p = perm(model, rnea)
     assert list(perm(model, aba)) == list(p)
+    pq = q_perm(model, rnea) if model.nv else np.zeros(0, dtype=int)
     r = np.random.default_rng(seed)
     err = {"rnea": 0.0, "aba": 0.0}
     for _ in range(states):
-        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
+        x, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
         lo, hi = model.lowerPositionLimit, model.upperPositionLimit
         for j in range(1, model.njoints):   # prismatic joints inside their limits (finite ones)
             jm = model.joints[j]
             if jm.nq == 1 and np.isfinite(lo[jm.idx_q]) and np.isfinite(hi[jm.idx_q]) and hi[jm.idx_q] > lo[jm.idx_q]:
-                q[jm.idx_v] = r.uniform(lo[jm.idx_q], hi[jm.idx_q])
-        tau = pin.rnea(model, data, q_config(model, q), qd, qdd)
-        k = [np.empty(model.nv) for _ in range(3)]
-        for dst, src in zip(k, (q, qd, qdd)):
-            dst[p] = src
+                x[jm.idx_v] = r.uniform(lo[jm.idx_q], hi[jm.idx_q])
+        q = q_config(model, x)              # Pinocchio's q, passed to kinlog as it is (by joint name)
+        tau = pin.rnea(model, data, q, qd, qdd)
+        k = [np.empty(model.nq), np.empty(model.nv), np.empty(model.nv)]
+        for dst, src, perm_ in zip(k, (q, qd, qdd), (pq, p, p)):
+            dst[perm_] = src
         if model.nv == 0:     # nothing to compute: no inputs, no outputs
             assert rnea.inputs == [] and aba.inputs == [] and rnea() == {} and aba() == {}
             continue
@@ -54,6 +71,6 @@ def max_rel_errors(path, states=5, seed=0, model=None, **synth):
         tk = np.empty(model.nv)
         tk[p] = tau
         acc = aba(q=k[0], qd=k[1], tau=tk)["qdd"][p]
-        ref = pin.aba(model, data, q_config(model, q), qd, tau)
+        ref = pin.aba(model, data, q, qd, tau)
         err["aba"] = max(err["aba"], float(np.max(np.abs(acc - ref) / (1 + np.abs(ref)))))
     return err

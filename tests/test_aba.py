@@ -4,7 +4,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import QUERIES, assert_close, gen3_files, q_pin, rng
+from conftest import QUERIES, assert_close, gen3_files, pin_config, q_order, rng
 from kinlog.targets import urdf_path
 
 N = 100
@@ -29,12 +29,14 @@ def test_urdf_aba(name):
     s = kinlog.synthesize(urdf_path(name), query="aba", robot=name)
     names = [model.names[j] for j in range(1, model.njoints)]
     perm = np.array([s.joints.index(n) for n in names])
+    qperm = q_order(model, s)
     for i in range(N):
         r = rng(5000 + i)
-        q, qd, tau = r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
-        k = [np.empty_like(q) for _ in range(3)]
-        for dst, src in zip(k, (q, qd, tau)):
-            dst[perm] = src
+        q = pin_config(model, r.uniform(-np.pi, np.pi, model.nv))     # Pinocchio's q (continuous: cos, sin)
+        qd, tau = r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+        k = [np.empty_like(x) for x in (q, qd, tau)]
+        for dst, src, p in zip(k, (q, qd, tau), (qperm, perm, perm)):
+            dst[p] = src
         qdd = s(q=k[0], qd=k[1], tau=k[2])["qdd"][perm]
-        expected = pin.aba(model, data, q_pin(model, q), qd, tau)
+        expected = pin.aba(model, data, q, qd, tau)
         assert_close(qdd, expected, rtol=1e-9, atol=1e-8, what=f"{name} ABA")

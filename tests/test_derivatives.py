@@ -11,7 +11,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, QUERIES, gen3_files, q_pin, rng
+from conftest import DATA, QUERIES, gen3_files, pin_config, q_order, rng
 from kinlog.targets import urdf_path
 
 ROBOTS = ["gen3", "ur5", "panda", "kinova", "talos", "solo12"]
@@ -41,12 +41,13 @@ class Robot:
         self.aba_d = _solver(name, "aba_derivatives")
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         self.perm = np.array([self.rnea_d.joints.index(x) for x in names])   # pin index -> kinlog index
+        self.qperm = q_order(self.model, self.rnea_d)                        # the same for q
         assert self.aba_d.joints == self.rnea_d.joints
 
     def k(self, x):
-        """A Pinocchio-ordered joint vector in kinlog's order."""
+        """A Pinocchio-ordered joint vector in kinlog's order: q (nq entries) or qd, qdd, tau (nv)."""
         out = np.empty_like(x)
-        out[self.perm] = x
+        out[self.qperm if len(x) == self.model.nq else self.perm] = x
         return out
 
     def mat(self, flat):
@@ -54,8 +55,10 @@ class Robot:
         return flat.reshape(self.n, self.n)[np.ix_(self.perm, self.perm)]
 
     def state(self, seed):
+        """Pinocchio's q (continuous joints: cos, sin), qd, and a third vector."""
         r = rng(seed)
-        return r.uniform(-np.pi, np.pi, self.n), r.uniform(-2, 2, self.n), r.uniform(-3, 3, self.n)
+        return pin_config(self.model, r.uniform(-np.pi, np.pi, self.n)), r.uniform(-2, 2, self.n), \
+            r.uniform(-3, 3, self.n)
 
 
 _ROBOTS = {}
@@ -85,7 +88,7 @@ def test_rnea_derivatives_match_pinocchio(name):
     for i in range(N):
         q, qd, qdd = r.state(17000 + i)
         out = r.rnea_d(q=r.k(q), qd=r.k(qd), qdd=r.k(qdd))
-        dq, dv, _da = pin.computeRNEADerivatives(r.model, r.data, q_pin(r.model, q), qd, qdd)
+        dq, dv, _da = pin.computeRNEADerivatives(r.model, r.data, q, qd, qdd)
         close(out["tau"][r.perm], r.data.tau, f"{name} tau")
         close(r.mat(out["dtau_dq"]), dq, f"{name} dtau/dq")
         close(r.mat(out["dtau_dqd"]), dv, f"{name} dtau/dqd")
@@ -98,12 +101,12 @@ def test_aba_derivatives_match_pinocchio(name):
         q, qd, tau = r.state(17100 + i)
         tau = 5 * tau
         out = r.aba_d(q=r.k(q), qd=r.k(qd), tau=r.k(tau))
-        pin.computeABADerivatives(r.model, r.data, q_pin(r.model, q), qd, tau)
+        pin.computeABADerivatives(r.model, r.data, q, qd, tau)
         close(out["qdd"][r.perm], r.data.ddq, f"{name} qdd")
         close(r.mat(out["dqdd_dq"]), r.data.ddq_dq, f"{name} dqdd/dq")
         close(r.mat(out["dqdd_dqd"]), r.data.ddq_dv, f"{name} dqdd/dqd")
         close(r.mat(out["minv"]), minv_full(r.data), f"{name} Minv (computeABADerivatives)")
-        pin.computeMinverse(r.model, r.data, q_pin(r.model, q))
+        pin.computeMinverse(r.model, r.data, q)
         close(r.mat(out["minv"]), minv_full(r.data), f"{name} Minv (computeMinverse)")
 
 
@@ -114,7 +117,7 @@ def test_minv_solver_matches_pinocchio(name):
     assert s.inputs == ["q"]                  # M^-1(q) reads nothing else
     for i in range(N):
         q, _qd, _ = r.state(17200 + i)
-        pin.computeMinverse(r.model, r.data, q_pin(r.model, q))
+        pin.computeMinverse(r.model, r.data, q)
         close(r.mat(s(q=r.k(q))["minv"]), minv_full(r.data), f"{name} minv")
 
 

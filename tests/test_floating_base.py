@@ -38,18 +38,16 @@ class Layout:
         self.slices = []                         # (kinlog q index, nq, Pinocchio q index, its nq)
         for j in joints:
             pj = model.joints[model.getJointId(j["name"])]
-            assert pj.nv == j["nv"] and (pj.nq == j["nq"] or (pj.nq, j["nq"]) == (2, 1))  # 2: continuous
+            assert (pj.nq, pj.nv) == (j["nq"], j["nv"]), f"{j['name']}: the slices' sizes are Pinocchio's"
             self.slices.append((j["idx_q"], j["nq"], pj.idx_q, pj.nq))
             self.pv[j["idx_v"]:j["idx_v"] + j["nv"]] = np.arange(pj.idx_v, pj.idx_v + pj.nv)
-        self.n_continuous = sum(1 for s in self.slices if s[3] == 2 and s[1] == 1)
+        # kinlog's q index of each continuous joint's (cos, sin) pair
+        self.continuous = [j["idx_q"] for j in joints if j.get("coords") == "cos_sin"]
 
     def q_to_pin(self, qk):
         out = np.empty(self.nq)
         for ik, nk, ip, npin in self.slices:
-            if npin == 2 and nk == 1:           # Pinocchio's continuous joint: cos, sin
-                out[ip], out[ip + 1] = np.cos(qk[ik]), np.sin(qk[ik])
-            else:
-                out[ip:ip + npin] = qk[ik:ik + nk]
+            out[ip:ip + npin] = qk[ik:ik + nk]
         return out
 
     def v_to_pin(self, vk):
@@ -61,11 +59,14 @@ class Layout:
         return vp[self.pv]
 
 
-def random_state(r, nq, nv, scale_quat=1.0):
-    """Kinlog-layout q (base pose with a random unit quaternion, joint angles), qd, qdd, tau."""
+def random_state(r, nq, nv, scale_quat=1.0, continuous=()):
+    """Kinlog-layout q (base pose with a random unit quaternion, joint angles; at each index of
+    `continuous` the (cos, sin) of an angle), qd, qdd, tau."""
     quat = r.normal(size=4)
     quat /= np.linalg.norm(quat)
     q = np.concatenate([r.uniform(-1, 1, 3), scale_quat * quat, r.uniform(-np.pi, np.pi, nq - 7)])
+    for i in continuous:
+        q[i], q[i + 1] = np.cos(q[i]), np.sin(q[i])
     return q, r.uniform(-2, 2, nv), r.uniform(-5, 5, nv), r.uniform(-20, 20, nv), quat
 
 
@@ -73,7 +74,7 @@ def test_interface_sizes(robot):
     name, model, solvers = robot
     for s in solvers.values():
         sizes = {i["name"]: i["size"] for i in s.interface["inputs"]}
-        assert sizes["q"] == model.nq - Layout(model, s).n_continuous
+        assert sizes["q"] == model.nq
         for k in ("qd", "qdd", "tau"):
             if k in sizes:
                 assert sizes[k] == model.nv

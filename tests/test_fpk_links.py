@@ -1,5 +1,6 @@
 """FPK asked only for link frames: joint poses fused with their constant offsets (literals) and the
-joint motion about/along x, y, z, for revolute and prismatic joints, against Pinocchio's oMi."""
+joint motion about/along x, y, z, for revolute, continuous (kinova: cos, sin read from q) and prismatic
+joints, against Pinocchio's oMi, Pinocchio's q in kinlog's arrays by joint name."""
 import sys
 
 import numpy as np
@@ -7,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import ROOT, assert_close, pose12, q_pin, rng
+from conftest import ROOT, assert_close, pin_config, pose12, q_order, rng
 from kinlog.targets import urdf_path
 
 sys.path.insert(0, str(ROOT / "bench"))
@@ -30,7 +31,7 @@ def _link_poses(urdf, name):
     return model, solver
 
 
-@pytest.mark.parametrize("name", ["ur5", "panda", "solo12", "tree"])
+@pytest.mark.parametrize("name", ["ur5", "panda", "solo12", "kinova", "tree"])
 def test_link_poses(name, tmp_path):
     if name == "tree":
         urdf = tmp_path / "tree.urdf"
@@ -40,13 +41,14 @@ def test_link_poses(name, tmp_path):
     model, solver = _link_poses(urdf, name)
     data = model.createData()
     names = [model.names[j] for j in range(1, model.njoints)]
-    perm = np.array([solver.joints.index(n) for n in names])
+    assert sorted(solver.joints) == sorted(names)
+    perm = q_order(model, solver)
     for i in range(50):
-        q = rng(i).uniform(-1.5, 1.5, model.nv)
+        q = pin_config(model, rng(i).uniform(-1.5, 1.5, model.nv))
         k = np.empty_like(q)
         k[perm] = q
         out = solver(q=k)
-        pin.forwardKinematics(model, data, q_pin(model, q))
+        pin.forwardKinematics(model, data, q)
         for j in range(1, model.njoints):
             child = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
             key = next(n for n in out if n.endswith(f"{child}_root"))

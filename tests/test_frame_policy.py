@@ -9,12 +9,12 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, assert_close, pin_screw, q_pin, rng
+from conftest import DATA, assert_close, pin_config, pin_screw, rng
 from kinlog.base.errors import KinlogError
 from kinlog.targets import urdf_path
 
 N = 20
-ROBOTS = ["gen3", "ur5", "panda"]
+ROBOTS = ["gen3", "ur5", "panda", "kinova"]     # kinova: continuous joints (q holds cos, sin)
 OUTWARD = {"twist": ("twist_outward", "twist_root"), "acc": ("acc_outward", "acc_root")}
 
 
@@ -41,8 +41,10 @@ class Robot:
         self.nv = self.model.nv
 
     def state(self, seed):
+        """Pinocchio's q (continuous joints: cos, sin), qd, qdd; kinlog takes them unchanged."""
         r = rng(seed)
-        return r.uniform(-np.pi, np.pi, self.nv), r.uniform(-2, 2, self.nv), r.uniform(-20, 20, self.nv)
+        return pin_config(self.model, r.uniform(-np.pi, np.pi, self.nv)), r.uniform(-2, 2, self.nv), \
+            r.uniform(-20, 20, self.nv)
 
 
 @pytest.fixture(scope="module", params=ROBOTS)
@@ -51,7 +53,7 @@ def robot(request):
 
 
 def _pin_screws(robot, q, qd, qdd):
-    pin.forwardKinematics(robot.model, robot.data, q_pin(robot.model, q), qd, qdd)
+    pin.forwardKinematics(robot.model, robot.data, q, qd, qdd)
     out = {}
     for j in range(1, robot.model.njoints):
         name = robot.model.names[j]
@@ -86,18 +88,17 @@ def test_root_outputs_say_their_frame(robot):
 def test_rnea_and_aba_are_the_same_under_either_frame(robot):
     for seed in range(N):
         q, qd, qdd = robot.state(100 + seed)
-        qp = q_pin(robot.model, q)
         tau_b = robot.s["rnea", "body"](q=q, qd=qd, qdd=qdd)["tau"]
         tau_r = robot.s["rnea", "root"](q=q, qd=qd, qdd=qdd)["tau"]
         scale = max(1.0, np.abs(tau_b).max())
         assert_close(tau_r, tau_b, rtol=1e-10, atol=1e-10 * scale, what=f"rnea root vs body seed {seed}")
-        assert_close(tau_r, pin.rnea(robot.model, robot.data, qp, qd, qdd), rtol=1e-9, atol=1e-9 * scale,
+        assert_close(tau_r, pin.rnea(robot.model, robot.data, q, qd, qdd), rtol=1e-9, atol=1e-9 * scale,
                      what="rnea root vs Pinocchio")
         acc_b = robot.s["aba", "body"](q=q, qd=qd, tau=tau_b)["qdd"]
         acc_r = robot.s["aba", "root"](q=q, qd=qd, tau=tau_b)["qdd"]
         scale = max(1.0, np.abs(acc_b).max())
         assert_close(acc_r, acc_b, rtol=1e-10, atol=1e-10 * scale, what=f"aba root vs body seed {seed}")
-        assert_close(acc_r, pin.aba(robot.model, robot.data, qp, qd, tau_b), rtol=1e-9, atol=1e-9 * scale,
+        assert_close(acc_r, pin.aba(robot.model, robot.data, q, qd, tau_b), rtol=1e-9, atol=1e-9 * scale,
                      what="aba root vs Pinocchio")
         assert_close(acc_r, qdd, rtol=1e-7, atol=1e-7 * scale, what="aba(rnea(qdd)) = qdd")
 

@@ -31,7 +31,7 @@ from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
 
 import kinlog
-from conftest import GEN3, QUERIES, assert_close, q_pin
+from conftest import GEN3, QUERIES, assert_close, pin_config, q_order
 from kinlog import pipeline
 from kinlog.base.errors import BuildError, KinlogError
 
@@ -244,7 +244,7 @@ def compare_with_pinocchio(urdf, rnea, fpk, samples=5, seed=0):
     data = model.createData()
     for s in (rnea, fpk):
         if model.nv:
-            perm = _perm(model, s)
+            perm, qperm = _perm(model, s), q_order(model, s)
         else:
             assert s.joints == []
     r = np.random.default_rng(seed)
@@ -255,15 +255,17 @@ def compare_with_pinocchio(urdf, rnea, fpk, samples=5, seed=0):
         if o["quantity"] == "pose" and iri.endswith("/root"):
             poses[name] = iri.rsplit("/", 2)[-2]   # .../link/<L>/root -> L
     for _ in range(samples):
-        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
+        # Pinocchio's q (continuous joints: cos, sin), in kinlog's arrays by joint name
+        q = pin_config(model, r.uniform(-np.pi, np.pi, model.nv)) if model.nv else np.zeros(0)
+        qd, qdd = r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
         k = [np.empty_like(x) for x in (q, qd, qdd)]
         if model.nv:
-            for dst, src in zip(k, (q, qd, qdd)):
-                dst[perm] = src
-        tau = pin.rnea(model, data, q_pin(model, q), qd, qdd) if model.nv else np.zeros(0)
+            for dst, src, p in zip(k, (q, qd, qdd), (qperm, perm, perm)):
+                dst[p] = src
+        tau = pin.rnea(model, data, q, qd, qdd) if model.nv else np.zeros(0)
         out = rnea(q=k[0], qd=k[1], qdd=k[2])["tau"] if model.nv else np.zeros(0)
         assert_close(out[perm] if model.nv else out, tau, rtol=1e-9, atol=1e-9, what="RNEA vs Pinocchio")
-        pin.framesForwardKinematics(model, data, q_pin(model, q))
+        pin.framesForwardKinematics(model, data, q)
         res = fpk(q=k[0]) if fpk.inputs else fpk()
         for name, link in poses.items():
             M = data.oMf[model.getFrameId(link, pin.FrameType.BODY)]

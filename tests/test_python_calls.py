@@ -6,7 +6,7 @@ import pytest
 import kinlog
 from kinlog import native
 
-from conftest import DATA, assert_close, q_pin, rng
+from conftest import DATA, assert_close, rng
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +34,7 @@ def test_single_call_matches_pinocchio(rnea, gen3_pin):
     data = gen3_pin.createData()
     Q, QD, QDD = _states(5, len(rnea.joints))
     for q, qd, qdd in zip(Q, QD, QDD):
-        assert_close(rnea(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(gen3_pin, data, q_pin(gen3_pin, q), qd, qdd), what="tau")
+        assert_close(rnea(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(gen3_pin, data, q, qd, qdd), what="tau")
 
 
 def test_batch_rows_equal_single_calls_and_threads_agree(rnea):

@@ -9,12 +9,12 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, assert_close, gen3_files, q_pin, rng
+from conftest import DATA, assert_close, gen3_files, pin_config, rng
 from kinlog.base.errors import KinlogError
 from kinlog.targets import urdf_path
 
 N = 20
-ROBOTS = ["gen3-urdf", "gen3", "ur5", "panda"]
+ROBOTS = ["gen3-urdf", "gen3", "ur5", "panda", "kinova"]     # kinova: continuous joints (cos, sin)
 
 
 def _model(name):
@@ -37,8 +37,10 @@ class Robot:
         self.nv = self.model.nv
 
     def state(self, seed):
+        """Pinocchio's q (continuous joints: cos, sin), qd, qdd; kinlog takes them unchanged."""
         r = rng(seed)
-        return r.uniform(-np.pi, np.pi, self.nv), r.uniform(-2, 2, self.nv), r.uniform(-20, 20, self.nv)
+        return pin_config(self.model, r.uniform(-np.pi, np.pi, self.nv)), r.uniform(-2, 2, self.nv), \
+            r.uniform(-20, 20, self.nv)
 
     def Y(self, q, qd, qdd):
         out = self.reg(q=q, qd=qd, qdd=qdd)["regressor"]
@@ -72,7 +74,7 @@ def robot(request):
 def test_regressor_matches_pinocchio(robot):
     for seed in range(N):
         q, qd, qdd = robot.state(seed)
-        Yp = pin.computeJointTorqueRegressor(robot.model, robot.data, q_pin(robot.model, q), qd, qdd)
+        Yp = pin.computeJointTorqueRegressor(robot.model, robot.data, q, qd, qdd)
         assert_close(robot.Y(q, qd, qdd), Yp, rtol=1e-9, atol=1e-9 * max(1.0, np.abs(Yp).max()),
                      what=f"Y seed {seed}")
 
@@ -106,7 +108,7 @@ def test_other_parameters(robot):
     data = model.createData()
     for seed in range(5):
         q, qd, qdd = robot.state(200 + seed)
-        tau = pin.rnea(model, data, q_pin(model, q), qd, qdd)
+        tau = pin.rnea(model, data, q, qd, qdd)
         assert_close(robot.Y(q, qd, qdd) @ np.concatenate(pis), tau, rtol=1e-9,
                      atol=1e-9 * max(1.0, np.abs(tau).max()), what=f"seed {seed}")
 

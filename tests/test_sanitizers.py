@@ -21,7 +21,7 @@ import pytest
 
 import kinlog
 from kinlog.codegen import build
-from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, pose12, q_pin, rng  # noqa: F401
+from conftest import DATA, QUERIES, assert_close, gen3_files, pin_config, pin_screw, pose12, q_order, rng  # noqa: F401
 from kinlog.targets import urdf_path
 
 SAN_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g", "-O1"]
@@ -143,6 +143,12 @@ def gen3():
 
 
 @pytest.fixture(scope="module")
+def kinova():
+    model = pin.buildModelFromUrdf(str(urdf_path("kinova")))
+    return {"model": model, "rnea": kinlog.synthesize(urdf_path("kinova"), query="rnea", robot="kinova")}
+
+
+@pytest.fixture(scope="module")
 def panda():
     model = pin.buildModelFromUrdf(str(urdf_path("panda")))
     return {"model": model, "rnea": kinlog.synthesize(urdf_path("panda"), query="rnea", robot="panda")}
@@ -160,12 +166,14 @@ def _rnea_samples(model, solver, seed):
     r = rng(seed)
     samples, expected = [], []
     data = model.createData()
+    qperm = q_order(model, solver)
     for _ in range(N):
-        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
-        expected.append(pin.rnea(model, data, q_pin(model, q), qd, qdd).copy())
+        q = pin_config(model, r.uniform(-np.pi, np.pi, model.nv))      # continuous joints: cos, sin
+        qd, qdd = r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+        expected.append(pin.rnea(model, data, q, qd, qdd).copy())
         k = [np.empty_like(x) for x in (q, qd, qdd)]
-        for dst, src in zip(k, (q, qd, qdd)):
-            dst[perm] = src
+        for dst, src, p in zip(k, (q, qd, qdd), (qperm, perm, perm)):
+            dst[p] = src
         samples.append(k)
     return samples, expected, perm
 
@@ -208,6 +216,12 @@ def test_gen3_fpk_sanitized(gen3, tmp_path):
 def test_panda_rnea_sanitized(panda, tmp_path):
     exe = build_driver(panda["rnea"], tmp_path, SAN_FLAGS)
     check_rnea(panda["rnea"], panda["model"], exe, seed=12)
+
+
+def test_kinova_rnea_sanitized(kinova, tmp_path):
+    """Continuous joints: the solver reads each one's (cos, sin) pair from q."""
+    exe = build_driver(kinova["rnea"], tmp_path, SAN_FLAGS)
+    check_rnea(kinova["rnea"], kinova["model"], exe, seed=13)
 
 
 def test_sanitizers_are_live(tmp_path):

@@ -1,11 +1,12 @@
 """FVK, FAK and RNEA on real robots from example-robot-data, imported from URDF, against Pinocchio
-built from the same URDF (100 random q, qd, qdd; 1e-9 relative)."""
+built from the same URDF (100 random q, qd, qdd; 1e-9 relative). q is Pinocchio's (continuous joints:
+cos, sin), in kinlog's arrays by joint name (the identity: kinlog's joint order is Pinocchio's)."""
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, q_pin, rng
+from conftest import assert_close, pin_config, pin_screw, q_order, rng
 from kinlog.targets import urdf_path
 
 N = 100
@@ -35,18 +36,24 @@ def _perm(model, solver):
     return np.array([solver.joints.index(n) for n in names])
 
 
+def _state(model, solver, perm, r):
+    """Pinocchio's (q, qd, qdd) and the same in kinlog's arrays."""
+    q = pin_config(model, r.uniform(-np.pi, np.pi, model.nv))
+    qd, qdd = r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+    k = np.empty_like(q), np.empty_like(qd), np.empty_like(qdd)
+    for dst, src, p in zip(k, (q, qd, qdd), (q_order(model, solver), perm, perm)):
+        dst[p] = src
+    return (q, qd, qdd), k
+
+
 def test_rnea(robot):
     name, model, solvers = robot
     s = solvers["rnea"]
     perm = _perm(model, s)
     data = model.createData()
     for i in range(N):
-        r = rng(i)
-        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
-        tau = pin.rnea(model, data, q_pin(model, q), qd, qdd)
-        k = np.empty_like(q), np.empty_like(q), np.empty_like(q)
-        for dst, src in zip(k, (q, qd, qdd)):
-            dst[perm] = src
+        (q, qd, qdd), k = _state(model, s, perm, rng(i))
+        tau = pin.rnea(model, data, q, qd, qdd)
         out = s(q=k[0], qd=k[1], qdd=k[2])["tau"]
         assert_close(out[perm], tau, rtol=1e-9, atol=1e-9, what=f"{name} RNEA")
 
@@ -57,12 +64,8 @@ def test_fvk_fak(robot):
     perm = _perm(model, fak)
     data = model.createData()
     for i in range(N):
-        r = rng(500 + i)
-        q, qd, qdd = (r.uniform(-np.pi, np.pi, model.nv), r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv))
-        pin.forwardKinematics(model, data, q_pin(model, q), qd, qdd)
-        k = np.empty_like(q), np.empty_like(q), np.empty_like(q)
-        for dst, src in zip(k, (q, qd, qdd)):
-            dst[perm] = src
+        (q, qd, qdd), k = _state(model, fak, perm, rng(500 + i))
+        pin.forwardKinematics(model, data, q, qd, qdd)
         v, a = fvk(q=k[0], qd=k[1]), fak(q=k[0], qd=k[1], qdd=k[2])
         for j in range(1, model.njoints):
             link = _child_link(model, j)

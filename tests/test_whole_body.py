@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, q_pin, rng
+from conftest import DATA, QUERIES, assert_close, gen3_files, pin_config, pin_screw, q_order, rng
 from kinlog.targets import urdf_path
 
 N = 20
@@ -55,15 +55,18 @@ class Robot:
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         assert sorted(s.joints) == sorted(names), "same joints as Pinocchio"
         self.perm = np.array([s.joints.index(n) for n in names])   # Pinocchio coordinate -> kinlog index
+        self.qperm = q_order(self.model, s)                          # the same for q (continuous: cos, sin)
 
     def state(self, seed):
+        """Pinocchio's q (continuous joints: cos, sin), qd, qdd."""
         r = rng(seed)
         nv = self.model.nv
-        return r.uniform(-np.pi, np.pi, nv), r.uniform(-2, 2, nv), r.uniform(-5, 5, nv)
+        return pin_config(self.model, r.uniform(-np.pi, np.pi, nv)), r.uniform(-2, 2, nv), r.uniform(-5, 5, nv)
 
     def to_kinlog(self, x):
+        """A Pinocchio joint vector in kinlog's arrays: q (nq entries) or qd, qdd, tau (nv)."""
         k = np.empty_like(x)
-        k[self.perm] = x
+        k[self.qperm if len(x) == self.model.nq else self.perm] = x
         return k
 
     def jac_outputs(self, solver):
@@ -88,7 +91,7 @@ def test_crba(robot):
     data = m.createData()
     for i in range(N):
         q, _qd, _qdd = robot.state(i)
-        M = pin.crba(m, data, q_pin(m, q))
+        M = pin.crba(m, data, q)
         M = np.triu(M) + np.triu(M, 1).T
         out = robot.solvers["crba"](q=robot.to_kinlog(q))["mass_matrix"].reshape(m.nv, m.nv)
         assert np.array_equal(out, out.T), f"{robot.name} M symmetric"
@@ -133,7 +136,7 @@ def test_frame_jacobian(robot, ref):
         q, _qd, _qdd = robot.state(100 + i)
         out = s(q=robot.to_kinlog(q))
         for link, key in outs.items():
-            J = pin.computeFrameJacobian(m, data, q_pin(m, q), m.getFrameId(link), REFERENCES[ref])
+            J = pin.computeFrameJacobian(m, data, q, m.getFrameId(link), REFERENCES[ref])
             got = out[key].reshape(6, m.nv)[:, p]
             assert_close(got, J, rtol=1e-9, atol=1e-10, what=f"{robot.name} J({link}) {ref}")
 
@@ -158,9 +161,8 @@ def test_com(robot):
     data = m.createData()
     for i in range(N):
         q, _qd, _qdd = robot.state(200 + i)
-        qp = q_pin(m, q)
-        com = pin.centerOfMass(m, data, qp)
-        Jc = pin.jacobianCenterOfMass(m, data, qp)
+        com = pin.centerOfMass(m, data, q)
+        Jc = pin.jacobianCenterOfMass(m, data, q)
         out = s(q=robot.to_kinlog(q))
         assert_close(out["com"], com, rtol=1e-9, atol=1e-12, what=f"{robot.name} com")
         assert_close(out["mass"], [data.mass[0]], rtol=1e-12, what=f"{robot.name} mass")
@@ -172,9 +174,8 @@ def test_nle_and_gravity(robot):
     data = m.createData()
     for i in range(N):
         q, qd, _qdd = robot.state(300 + i)
-        qp = q_pin(m, q)
-        h = pin.nonLinearEffects(m, data, qp, qd)
-        g = pin.computeGeneralizedGravity(m, data, qp)
+        h = pin.nonLinearEffects(m, data, q, qd)
+        g = pin.computeGeneralizedGravity(m, data, q)
         nle = robot.solvers["nle"](q=robot.to_kinlog(q), qd=robot.to_kinlog(qd))["tau"][robot.perm]
         grav = robot.solvers["gravity"](q=robot.to_kinlog(q))["tau"][robot.perm]
         assert_close(nle, h, rtol=1e-9, atol=1e-9, what=f"{robot.name} nle")

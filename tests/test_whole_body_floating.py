@@ -35,7 +35,7 @@ def robot(request):
 def _states(model, lay, seed):
     r = rng(seed)
     for _ in range(N):
-        q, qd, _qdd, _tau, _quat = random_state(r, lay.nq - lay.n_continuous, lay.nv)
+        q, qd, _qdd, _tau, _quat = random_state(r, lay.nq, lay.nv, continuous=lay.continuous)
         yield q, qd
 
 
