@@ -68,9 +68,10 @@ CONTINUOUS_DOC = [
     "A continuous joint (unbounded revolute, URDF type continuous) has Pinocchio's",
     "JointModelRevoluteUnbounded layout: its slice of q is [cos q, sin q] of its angle q (nq = 2), its",
     "slices of qd, qdd and tau one entry each (nv = 1). The pair is used as given, as Pinocchio does: the",
-    "joint's rotation is c I + s [axis]x + (1 - c) axis axis^T, not normalised; a pair off the unit",
-    "circle gives a transform that is not a rotation. Derivatives with respect to q are with respect to",
-    "its tangent, the angle (Pinocchio's convention): one column per entry of qd.",
+    "joint's rotation is c I + s [axis]x + (1 - c) axis axis^T, not normalised. Off the unit circle that is",
+    "no rotation: the kinematics, rnea, aba, nle and gravity still equal Pinocchio's, the mass matrix, its",
+    "inverse, the derivatives and LOCAL Jacobians need a unit pair. Derivatives with respect to q are with",
+    "respect to the tangent, the angle (Pinocchio's convention): one column per entry of qd.",
 ]
 # A spherical joint's slices (Pinocchio's JointModelSpherical), appended like FREE_UNITS.
 SPHERICAL_UNITS = {
@@ -298,11 +299,11 @@ def lower(ir):
             inputs.append({"name": arr, "size": nq if arr == "q" else nv,
                            "doc": units(next(k for k, a in JOINT_QUANTITY.items() if a == arr)),
                            # the demo's qw of a free flyer is 1: a zero quaternion is no orientation;
-                           # a continuous joint's cos is 1 (the angle 0)
+                           # a continuous joint's (cos, sin) is (1, 0), the angle 0
                            "demo_set": [(j["idx_q"] + j["nq"] - 1, "1.0") for j in ir["joints"]
                                         if arr == "q" and j["kind"] in MULTI_KIND]
-                           + [(j["idx_q"], "1.0") for j in ir["joints"]
-                              if arr == "q" and j.get("coords") == "cos_sin"]})
+                           + [x for j in ir["joints"] if arr == "q" and j.get("coords") == "cos_sin"
+                              for x in ((j["idx_q"], "1.0"), (j["idx_q"] + 1, "0.0"))]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),

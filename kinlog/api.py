@@ -4,6 +4,7 @@
     out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array(...)} -- named numpy arrays
     out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, n) arrays: a batch, one C call per thread
     solver.joints                          # joint names, in the order of every joint array
+    solver.interface["layout"]             # each joint's slices of q and qd (continuous: q holds cos, sin)
     solver.mimic_joints                    # mimic=True: {follower: {leader, multiplier, offset}}
 
 Solvers are cached by a hash of the model files, the query, and kinlog's own code and data, in the
@@ -175,7 +176,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
     floating_base: put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a
         world frame and the model's root frame, and make the world the query's root. q then starts with
-        the base pose [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity
+        the base pose [x, y, z, qx, qy, qz, qw] (7 entries, 6 DoF), qd/qdd with its [linear; angular] velocity
         (acceleration) in the base frame, tau with the base wrench [force; torque] in the base frame.
         Dynamics queries get gravity (0, 0, -9.81) in the world frame by default; a mounting is ignored.
     policies: computational policies {name: value}, e.g. {"articulated_inertia": "cached"} (a split

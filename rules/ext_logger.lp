@@ -19,7 +19,7 @@ log_var(L, I, ctrl_wrench(X)) :- log_entry(L, I, wrench, X), has_log_closure(L).
 log_var(L, I, q(X)) :- log_entry(L, I, position, X), has_log_closure(L).
 log_size(L, I, 6) :- log_entry(L, I, twist, _), has_log_closure(L).
 log_size(L, I, 6) :- log_entry(L, I, wrench, _), has_log_closure(L).
-log_size(L, I, N) :- log_entry(L, I, position, X), has_log_closure(L), var(q(X), joint_position, N).   % 2: cos, sin
+log_size(L, I, N) :- log_entry(L, I, position, X), has_log_closure(L), joint_dof(X, N, _).   % q(X)'s size
 log_offset(L, I, O) :- log_size(L, I, _), O = #sum{ S, I2 : log_size(L, I2, S), I2 < I }.
 log_width(L, N) :- has_log_closure(L), N = #sum{ S, I : log_size(L, I, S) }.
 

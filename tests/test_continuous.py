@@ -459,3 +459,19 @@ def test_q_of_the_wrong_size_is_refused():
     s = r.solver("rnea")
     with pytest.raises(KinlogError, match=r"\(9,\)"):
         s(q=np.zeros(6), qd=np.zeros(6), qdd=np.zeros(6))
+
+
+def test_proof_bundle_verifies(tmp_path):
+    """The rules deriving the layout (joints.lp's continuous_joint, joint_dof) are in the independent
+    checker's subset: a Kinova bundle verifies."""
+    import subprocess
+    import sys
+    from conftest import ROOT
+    kl = [sys.executable, "-m", "kinlog", "--quiet"]
+    out = tmp_path / "kinova"
+    r = subprocess.run([*kl, "synth", str(urdf_path("kinova")), "--query", "aba", "--out", str(out), "--proofs",
+                        "--no-compile"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([*kl, "check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr
