@@ -63,15 +63,15 @@ FREE_UNITS = {
     "joint_force": "; a free flyer: [force (N); torque (N m)] in its child frame",
 }
 # A continuous joint's slice of q (Pinocchio's JointModelRevoluteUnbounded), appended like FREE_UNITS.
-CONTINUOUS_UNITS = {"joint_position": "; a continuous joint: [cos q, sin q] of its angle q"}
+CONTINUOUS_UNITS = {"joint_position": "; a continuous joint: [cos theta, sin theta] of its angle theta"}
 CONTINUOUS_DOC = [
     "A continuous joint (unbounded revolute, URDF type continuous) has Pinocchio's",
-    "JointModelRevoluteUnbounded layout: its slice of q is [cos q, sin q] of its angle q (nq = 2), its",
-    "slices of qd, qdd and tau one entry each (nv = 1). The pair is used as given, as Pinocchio does: the",
-    "joint's rotation is c I + s [axis]x + (1 - c) axis axis^T, not normalised. Off the unit circle that is",
+    "JointModelRevoluteUnbounded layout: its slice of q is [cos theta, sin theta] of its angle theta (nq = 2),",
+    "its slices of qd, qdd and tau one entry each (nv = 1). The pair (c, s) is used as given, as Pinocchio does:",
+    "the joint's rotation is c I + s [axis]x + (1 - c) axis axis^T, not normalised. Off the unit circle that is",
     "no rotation: the kinematics, rnea, aba, nle and gravity still equal Pinocchio's, the mass matrix, its",
     "inverse, the derivatives and LOCAL Jacobians need a unit pair. Derivatives with respect to q are with",
-    "respect to the tangent, the angle (Pinocchio's convention): one column per entry of qd.",
+    "respect to the tangent, theta (Pinocchio's convention): one column per entry of qd.",
 ]
 # A spherical joint's slices (Pinocchio's JointModelSpherical), appended like FREE_UNITS.
 SPHERICAL_UNITS = {
