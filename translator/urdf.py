@@ -26,7 +26,7 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                 frame rob:link/P/joint/J on body P, its pose rob:link/P/joint/J/pose w.r.t.
                 rob:link/P/root with coordinate .../pose-coord = the URDF <origin> (xyz, rpy);
                 revolute/continuous -> rob:joint/J a kc:Joint, kc:RevoluteJoint (continuous also
-                kl:continuous true); prismatic -> kc:PrismaticJoint; between-attachments
+                kl:continuous true: q holds its cos and sin, rules/joints.lp); prismatic -> kc:PrismaticJoint; between-attachments
                 {rob:link/P/joint/J, rob:link/C/root}; origin-offset rob:joint/J/offset (Position of
                 rob:link/C/root/origin w.r.t. rob:link/P/joint/J/origin: q moves C w.r.t. P);
                 common-axis rob:joint/J/common-axis (LineCollinearity) of
