@@ -209,6 +209,7 @@ def build_ir(model, fb, robot, query):
     joints = sorted(joint_seg, key=joint_rank.get)
     source_index = {j: i for j, i in model.get("joint_index") if j in joint_seg}
     kind = {j: str(k) for j, k in model.get("joint_kind")}
+    continuous = {j for (j,) in model.get("continuous_joint")}     # q holds (cos, sin): joints.lp
 
     joint_index = {j: i for i, j in enumerate(joints)}
     # Each joint's slice of q (nq coordinates) and of qd, qdd, tau (nv): 1, 1 for a one-DoF joint, 7, 6
@@ -323,6 +324,7 @@ def build_ir(model, fb, robot, query):
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
                     "derived_from": atom_text("joint_order", (j, i)),
                     **({"source_index": source_index[j]} if j in source_index else {}),
+                    **({"coords": "cos_sin"} if j in continuous else {}),
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
                         "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
                    for i, j in enumerate(joints)],
@@ -462,6 +464,7 @@ MESSAGES = {
     "attachment_count": "joint must be between exactly 2 frames, has {d}",
     "missing_origin_offset": "joint's origin-offset does not relate the origins of its two attachment frames",
     "unknown_kind": "joint is neither revolute nor prismatic nor a free flyer nor spherical",
+    "continuous_kind": "joint is kl:continuous (unbounded, q holds cos and sin) but not a kc:RevoluteJoint",
     "spherical_axis": "spherical joint has a common axis; a spherical joint has three rotational DoF and no axis",
     "spherical_kind": "joint is typed both as a free flyer and as a spherical joint",
     "spherical_reversed": "spherical joint is walked from its child to its parent; its parent side must face the root",
