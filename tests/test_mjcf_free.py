@@ -211,3 +211,36 @@ def test_ball_joint_with_free_joint(tmp_path, capsys):
     assert main(["--quiet", "synth", str(f), "--query", "jacobian", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert "jj" in err and "spherical (ball) joints" in err and not out.exists()
+
+
+HINGES = """<mujoco model="hinges"><worldbody>
+  <body name="b" pos="0 0 1"><joint name="z_first" type="hinge" axis="0 1 0"/><geom size="0.1" pos="0.1 0 0"/>
+    <body name="c" pos="0.2 0 0"><joint name="a_second" type="slide" axis="1 0 0"/><geom size="0.05"/></body>
+  </body></worldbody></mujoco>
+"""
+
+
+def test_from_mujoco_refuses_what_is_not_mujocos_layout(tmp_path):
+    """A floating base added to an MJCF model comes first (no MuJoCo index), MuJoCo's joints follow in
+    MuJoCo's order; such a solver, like a URDF's, has no MuJoCo layout and says so. Bad arrays are refused
+    with the solver's name."""
+    from kinlog.base.errors import CallError, QueryError, ShapeError
+    f = tmp_path / "hinges.xml"
+    f.write_text(HINGES)
+    s = kinlog.synthesize(f, query="rnea")
+    assert s.joints == ["z_first", "a_second"]
+    got = s.from_mujoco([0.1, 0.2], [0.3, 0.4])
+    assert np.array_equal(got.q, [0.1, 0.2]) and np.array_equal(got.qd, [0.3, 0.4]) and got.qdd is None
+    with pytest.raises(CallError, match="qacc needs qvel"):
+        s.from_mujoco([0.1, 0.2], qacc=[0.0, 0.0])
+    with pytest.raises(ShapeError, match=r"qvel has shape \(3,\)"):
+        s.from_mujoco([0.1, 0.2], [0.3, 0.4, 0.5])
+    with pytest.raises(ShapeError, match="rows"):
+        s.from_mujoco(np.zeros((3, 2)), np.zeros((2, 2)))
+    ff = kinlog.synthesize(f, query="rnea", floating_base=True)
+    assert ff.joints[1:] == ["z_first", "a_second"] and ff.ir["joints"][0]["kind"] == "free"
+    with pytest.raises(QueryError, match="no MuJoCo index"):
+        ff.from_mujoco(np.zeros(2))
+    urdf = kinlog.synthesize(Path(__file__).parent / "data" / "gen3.urdf", query="fpk")
+    with pytest.raises(QueryError, match="MJCF"):
+        urdf.to_mujoco(np.zeros(7))
