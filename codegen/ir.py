@@ -190,7 +190,7 @@ def build_ir(model, fb, robot, query):
     schedule = sorted(needed, key=lambda c: (order[c], term_text(c)))
 
     needed_vars = {v for (v,) in model.get("needed")}
-    outputs = {v for (v,) in model.get("output")}
+    outputs = {v for (v,) in model.get("shown")}       # the output struct's members (rules/interface.lp)
     inputs = {v for (v,) in model.get("input")}
     constants = {v: k for v, k in model.get("constant")}
     qty = _quantity_index(model)
@@ -241,6 +241,7 @@ def build_ir(model, fb, robot, query):
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
     own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
+    frame_of = _interface_names(model, fb, namer, outputs, inputs & needed_vars)
 
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
@@ -258,6 +259,8 @@ def build_ir(model, fb, robot, query):
                 "constant" if v in constants else "local")
         entry = {"quantity": str(q), "size": size, "role": role, "term": term_text(v),
                  "derived_from": atom_text("var", (v, Sym(q), size))}
+        if v in frame_of:                   # the frame an output (an input) is of, and how the user named it
+            entry.update(frame_of[v])
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
@@ -310,6 +313,7 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
+        **({"reference": str(next(iter(model.get("reference")))[0])} if len(model.get("reference")) == 1 else {}),
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
@@ -325,6 +329,76 @@ def build_ir(model, fb, robot, query):
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
         },
     }
+
+
+# The outputs of a frame, by the term of their variable (iface(V): the interface's copy of V), are named
+# <prefix>_<frame name>; what each is, relative to what (REFERENCE: root = w.r.t. the root frame).
+FRAME_OUTPUTS = {"pose": "pose", "twist": "twist", "twist_frame": "twist", "acc": "acc", "acc_frame": "acc",
+                 "jac": "jac"}
+NAME_KINDS = ("body", "joint", "fixed_joint", "op_frame")       # a frame's first name: Pinocchio's BODY first
+
+
+def _interface_names(model, fb, namer, outputs, inputs):
+    """Name the outputs of frames and the external-wrench inputs after their frames, stably: pose_<frame>,
+    twist_<frame>, acc_<frame>, jac_<frame>, fext_<frame>, with <frame> the name the query gave the frame
+    (kl:output-label: the API's and CLI's frames, constraints and wrenches as the user wrote them; a frame
+    given several names has the first, the others are aliases), else the frame's own name in the model
+    (Pinocchio's), else a label from its IRI alone (_iri_label); characters that are no C identifier's
+    become '_'. A name two frames would share gets a hash of the frame's IRI. Adding a frame renames no
+    other output. Returns {term: {"frame": IRI, "frame_name": name or None, "aliases": [...]}}."""
+    import hashlib
+    import re
+    given = {}
+    for _q, f, t, _node in sorted(model.get("output_label"), key=lambda r: r[3]):
+        given.setdefault(f, []).append(str(t))
+    own = {}
+    for f, name, kind in sorted(fb.table("frame_name"), key=lambda r: (NAME_KINDS.index(str(r[2])), r[1])):
+        own.setdefault(f, name)
+    driver_frame = {k: f for _q, k, _kind, f in model.get("driver")}
+    wrench_frames = [driver_frame.get(v.args[0]) for v in inputs if isinstance(v, Fn) and v.name == "fext"]
+    wanted, info = {}, {}
+    for v in sorted(outputs | inputs, key=term_text):
+        base = v.args[0] if isinstance(v, Fn) and v.name == "iface" else v
+        if not isinstance(base, Fn):
+            continue
+        if base.name in FRAME_OUTPUTS and v in outputs:
+            prefix, frame = FRAME_OUTPUTS[base.name], base.args[0]
+        elif base.name == "fext" and v in inputs and base.args[0] in driver_frame:
+            prefix, frame = "fext", driver_frame[base.args[0]]
+        else:
+            continue
+        labels = given.get(frame) or ([own[frame]] if frame in own else [])
+        info[v] = {"frame": frame, "frame_name": labels[0] if labels else None}
+        if prefix == "fext" and wrench_frames.count(frame) > 1:     # two wrenches on one frame: by their IRIs
+            continue
+        texts = labels or [_iri_label(frame, set(own.values()))]
+        wanted[v] = [f"{prefix}_{re.sub(r'[^A-Za-z0-9_]', '_', t)}" for t in texts]
+    count = {}
+    for names in wanted.values():
+        for n in dict.fromkeys(names):
+            count[n] = count.get(n, 0) + 1
+    taken = set()
+    for v, names in wanted.items():
+        out = [n if count[n] == 1 else f"{n}_{hashlib.sha1(info[v]['frame'].encode()).hexdigest()[:6]}"
+               for n in dict.fromkeys(names)]
+        namer.names[v] = out[0]
+        if len(out) > 1:
+            info[v]["aliases"] = out[1:]
+        taken |= set(out)
+    for t, n in list(namer.names.items()):            # an internal variable that had such a name yields it
+        if n in taken and t not in wanted:
+            namer.names[t] = f"{n}_{hashlib.sha1(term_text(t).encode()).hexdigest()[:6]}"
+    return info
+
+
+def _iri_label(iri, names):
+    """An unnamed frame's label, from its IRI alone: its last segment (the last two when that is "root",
+    a body's root frame: rob:link/L/root), one more while it is a frame name of the model."""
+    from kinlog.codegen.names import local_name
+    k = 2 if local_name(iri, 1) == "root" else 1
+    while local_name(iri, k) in names and k < 8:
+        k += 1
+    return local_name(iri, k)
 
 
 def _element(namer, v, idx_v, nv):
@@ -351,6 +425,10 @@ def _drivers(model, fb, variables, namer):
     """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
     them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
     frames = {k: r for _q, k, _kind, r in model.get("driver")}
+    label = {f: n for f, n, _kind in sorted(fb.table("frame_name"), key=lambda r: (NAME_KINDS.index(str(r[2])), r[1]),
+                                            reverse=True)}
+    label.update({f: str(t) for _q, f, t, _n in sorted(model.get("output_label"), key=lambda r: r[3], reverse=True)})
+    classical = {k for (k,) in model.get("classical")}
     out = {}
     for rel, arr in (("bindex", "beta"), ("cindex", "nu")):
         if arr not in variables:
@@ -360,14 +438,16 @@ def _drivers(model, fb, variables, namer):
             row = {"index": x, "driver": term_text(k).strip('"') if not isinstance(k, str) else k}
             if isinstance(k, str):
                 row["acts_on"] = frames.get(k)
+                row["frame_name"] = label.get(frames.get(k))
                 row["direction"] = fb.numbers.get(k, {}).get("direction")
+                row["acceleration"] = "classical" if k in classical else "spatial"
             rows.append(row)
         out[arr] = rows
     fext = []
     for (v,) in sorted(model.get("input"), key=term_text):
         if isinstance(v, Fn) and v.name == "fext" and v in namer.names:
             k = v.args[0]
-            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k)})
+            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k), "frame_name": label.get(frames.get(k))})
     if fext:
         out["fext"] = fext
     return out
@@ -404,8 +484,14 @@ def _fold(fold, v, k, size):
         return [w]
     if k == "cholesky_rtol":
         return [1e-12]
-    if isinstance(k, Fn) and k.name == "constraint_direction":
-        return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
+    if isinstance(k, Fn) and k.name in ("constraint_direction", "constraint_direction_local"):
+        # kl:direction is [linear; angular] (the interface's); the sweeps' unit force [torque; force]
+        d = [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
+        if k.name == "constraint_direction_local":
+            return d[3:] + d[:3]
+        R, p = fold.frame_pose(k.args[1])            # at the constraint's frame F: X_{R<-F}^* d
+        f, n = la.matvec(R, d[:3]), la.matvec(R, d[3:])
+        return la.add(n, la.cross(p, f)) + f
     raise QueryError(f"no folding rule for constant {term_text(k)}")
 
 

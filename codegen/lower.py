@@ -19,8 +19,9 @@ UNITS = {
     "joint_force": "N m (revolute) or N (prismatic)",
     "cholesky_factor": "Cholesky factor of a 6x6 articulated inertia (lower triangle, row-major)",
     "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
-    "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
-    "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
+    "acceleration_energy": "each constraint row's desired d . a, the frame's true acceleration a (gravity included) "
+                           "along the row d (m/s^2 or rad/s^2 per unit row; drivers below)",
+    "constraint_force": "magnitude of each constraint force along its row (N or N m per unit row; drivers below)",
     "joint_space_inertia": "M(q), nv x nv row-major, symmetric (kg m^2, kg m or kg by joint kinds); row and "
                            "column i are qd[i] (the joints' slices in the order of qd)",
     "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
@@ -49,6 +50,36 @@ UNITS = {
     "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (joint indices above)",
 }
 
+
+# The interface's 6-vectors are Pinocchio's (rules/interface.lp swaps dyn2b's [angular; linear] screws):
+# these quantities' inputs and outputs are documented so; UNITS above stay the internal layout (a split
+# solver's cache holds internal screws).
+IFACE_UNITS = {
+    "twist": "[linear (m/s); angular (rad/s)] in the frame's axes, reference point its origin (Pinocchio's "
+             "LOCAL velocity, getFrameVelocity)",
+    "acceleration": "[linear (m/s^2); angular (rad/s^2)], spatial acceleration in the frame's axes, reference point "
+                    "its origin (Pinocchio's LOCAL getFrameAcceleration; gravity not included)",
+    "wrench": "[force (N); torque (N m)] in the frame's axes, reference point its origin",
+    "twist_root": "[linear (m/s); angular (rad/s)] in root axes, reference point the root's origin (policy "
+                  "frame: root; Pinocchio's WORLD velocity)",
+    "acceleration_root": "[linear (m/s^2); angular (rad/s^2)], spatial acceleration in root axes, reference point "
+                         "the root's origin (policy frame: root; Pinocchio's WORLD acceleration)",
+    "wrench_root": "[force (N); torque (N m)] in root axes, reference point the root's origin (policy frame: root)",
+    "external_wrench": "[force (N); torque (N m)] exerted on the robot at the frame, in the frame's axes, reference "
+                       "point its origin (Pinocchio's pin.Force)",
+}
+# One line of every header and interface.json: the conventions of the interface.
+CONVENTIONS = {
+    "six_vectors": "Pinocchio's: motions [linear; angular], forces [force; torque]",
+    "frames": "by name, Pinocchio's frame of that name (a link: its BODY frame; a joint: its JOINT or FIXED_JOINT "
+              "frame, on the child side; an MJCF site: its OP_FRAME)",
+    "constraints": "on the frame's true acceleration (gravity included), in the frame's axes, as Pinocchio's "
+                   "RigidConstraintModel: CONTACT_6D the spatial, CONTACT_3D the classical linear acceleration",
+}
+CONVENTION_LINE = ("Conventions (Pinocchio's): 6-vectors [linear; angular] for motions, [force; torque] for forces; "
+                   "frames by name are Pinocchio's frames of that name.")
+REFERENCE_OF = {"pose": "root", "twist": "local", "acceleration": "local", "twist_root": "world",
+                "acceleration_root": "world"}
 
 REFERENCE_DOC = {
     "world": "reference WORLD: root axes, velocity of the point at the root's origin",
@@ -224,6 +255,8 @@ def _sincos_calls(angles):
 
 
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
+# The constraint-space arrays (drivers.lp): arrays of m entries, also for one constraint.
+ARRAY_QUANTITIES = ("constraint_matrix", "acceleration_energy", "constraint_force")
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                # articulated_inertia=cached: the projection's q-only factor and its tau part
@@ -276,6 +309,17 @@ def lower(ir):
         return UNITS.get(quantity, quantity) + (FREE_UNITS.get(quantity, "") if free else "") \
             + (SPHERICAL_UNITS.get(quantity, "") if spherical else "")
 
+    def iface_units(quantity):
+        return IFACE_UNITS.get(quantity) or UNITS.get(quantity, quantity)
+
+    def frame_doc(v, reference=None):
+        """; frame NAME <IRI> (and what it is relative to) for an output or input of a frame."""
+        if "frame" not in v:
+            return ""
+        name = f"{_comment_text(v['frame_name'])} " if v.get("frame_name") is not None else ""
+        rel = {"root": f", w.r.t. the root <{ir['root']}>", None: ""}.get(reference, "")
+        return f"; frame {name}<{v['frame']}>{rel}"
+
     # The interface: input arrays in a fixed order, then one output struct.
     inputs = []
     for arr in JOINT_ARRAYS:
@@ -287,8 +331,9 @@ def lower(ir):
                                         if arr == "q" and j["kind"] in MULTI_KIND]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
-            inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
-                           "demo_set": []})
+            inputs.append({"name": n, "size": v["size"], "doc": iface_units(v["quantity"]) + frame_doc(v),
+                           "demo_set": [], **({"frame": v["frame"], "frame_name": v["frame_name"]}
+                                              if "frame" in v else {})})
     # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
     params, psize = [], 0
     for n, v in sorted(variables.items()):
@@ -322,11 +367,18 @@ def lower(ir):
     refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
-            doc = UNITS.get(v["quantity"], v["quantity"])
+            doc = iface_units(v["quantity"])
+            ref = REFERENCE_OF.get(v["quantity"])
             if v["quantity"] == "jacobian":
-                doc += f"; {REFERENCE_DOC[next(iter(refs))] if refs else 'no joint supports this frame: zero'}"
+                ref = next(iter(refs)) if refs else ir.get("reference")
+                doc += f"; {REFERENCE_DOC[ref] if refs else 'no joint supports this frame: zero'}"
+            doc += frame_doc(v, ref)
+            if v.get("aliases"):            # the same frame asked for by other names too (interface.json has them)
+                doc += f"; also named {', '.join(v['aliases'])}"
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
-                            "joints": [], "doc": doc})
+                            "joints": [], "doc": doc, "aliases": v.get("aliases", []),
+                            **({"frame": v["frame"], "frame_name": v["frame_name"], "reference": ref}
+                               if "frame" in v else {})})
             offset += v["size"]
 
     # A robot without movable joints has nothing to compute: C99 has no empty struct, so the output
@@ -365,11 +417,12 @@ def lower(ir):
             return f"K_{name}"
         if v["role"] == "parameter":
             return f"(params + {param_offset[name]})"
+        array = v["quantity"] in ARRAY_QUANTITIES      # indexed by the steps even when one long
         if v["role"] == "cache":             # a split solver's cache member (stages.lp)
-            return f"cache->{name}[0]" if v["size"] == 1 else f"cache->{name}"
+            return f"cache->{name}[0]" if v["size"] == 1 and not array else f"cache->{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
             return f"({v['list']} + {v['offset']})"
-        return f"{name}[0]" if v["size"] == 1 else name
+        return f"{name}[0]" if v["size"] == 1 and not array else name
 
     constants = [{"name": f"K_{n}", "size": v["size"], "init": ", ".join(_fmt(x) for x in v["init"]),
                   "quantity": v["quantity"]}
@@ -443,6 +496,10 @@ def lower(ir):
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
+        if c["operator"] == "wrench_from_interface" and "offset" in c["args"]:   # a frame off its segment's reference
+            step["macro"] = "wrench_from_interface_offset"
+        if c["operator"] == "constraint_rhs" and var.get("classical"):         # CONTACT_3D: + the w x v term
+            step["macro"] = "constraint_rhs_classical"
         if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
@@ -538,6 +595,7 @@ def lower(ir):
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": fn, "guard": fn.upper() + "_H", "nj": nj, "inputs": inputs, "outputs": outputs,
+        "convention": CONVENTION_LINE,
         "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical),
         "free_doc": free_doc + (SPHERICAL_DOC if spherical else []) + (MIMIC_DOC if mimic else []),
         "out_size": offset, "constants": constants, "locals": locals_, "steps": steps,
@@ -565,18 +623,29 @@ def _driver_doc(ir):
     """Header lines naming the driver of every beta[k], nu[k] and fext_* entry (IRI, frame, direction)."""
     d = ir.get("drivers") or {}
     lines = []
-    what = {"beta": "acceleration energy of constraint", "nu": "force magnitude of constraint"}
+    what = {"beta": "desired acceleration of constraint", "nu": "force magnitude of constraint"}
+
+    def frame(row):
+        name = f"{_comment_text(row['frame_name'])} " if row.get("frame_name") is not None else ""
+        return f"frame {name}<{row['acts_on']}>"
     for arr in ("beta", "nu"):
         for row in d.get(arr, []):
             extra = ""
             if row.get("acts_on"):
-                extra += f" on <{row['acts_on']}>"
+                extra += f" on {frame(row)}"
             if row.get("direction"):
-                extra += " along [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([torque; force] unit wrench in that frame's axes)"
+                extra += (" row [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([linear; angular], that "
+                          f"frame's axes) of its {row['acceleration']} acceleration")
             lines.append(f"{arr}[{row['index']}]: {what[arr]} <{row['driver']}>{extra}")
     for row in d.get("fext", []):
-        lines.append(f"{row['input']}: external wrench <{row['driver']}> on <{row['acts_on']}> "
-                     "([torque; force] in that frame's axes)")
+        lines.append(f"{row['input']}: external wrench <{row['driver']}> on {frame(row)} "
+                     "([force; torque] on the robot, in that frame's axes, about its origin)")
+    if d.get("beta"):
+        lines += ["A constraint is one row d of Pinocchio's contact (RigidConstraintModel with zero Baumgarte",
+                  "gains and desired acceleration beta): d . a = beta for the frame's true acceleration a in its",
+                  "axes, gravity included (spatial: Pinocchio's CONTACT_6D; classical, the acceleration of the",
+                  "frame's origin: CONTACT_3D); nu holds the constraint forces on the robot, d^T nu stacked",
+                  "([force; torque] in the frame's axes: Pinocchio's lambda_c)."]
     return lines
 
 
@@ -596,6 +665,9 @@ def split(ctx, code):
     stage = {n: c.get("stage") for n, c in ir["closures"].items()}
     if not any(stage.values()):
         ctx["split"] = None
+        # an input the outputs do not read (q of a frame no joint moves): the signature keeps it
+        used = set(_IDENT.findall("".join(map(code, ctx["steps"]))))
+        ctx["unused"] = _unused([i["name"] for i in ctx["inputs"]], used, ctx["trig_n"])
         return ctx
     variables = ir["variables"]
     update = [s for s in ctx["steps"] if stage[s["name"]] == "update"]
@@ -816,9 +888,13 @@ def _interface(ctx):
             **({"mimic_joints": mimic} if mimic else {}),
             # the C identifier of each joint (the header's), by the model's own name
             "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
-            "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
-            "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
-                        for o in ctx["outputs"] if not o.get("placeholder")],
+            "inputs": [{k: i[k] for k in ("name", "size", "frame", "frame_name") if k in i} for i in ctx["inputs"]],
+            "outputs": [dict({k: o[k] for k in ("size", "offset", "quantity", "joints", "frame", "frame_name",
+                                                "reference") if k in o}, name=name, **({"alias_of": o["name"]}
+                                                                                        if name != o["name"] else {}))
+                        for o in ctx["outputs"] if not o.get("placeholder")
+                        for name in [o["name"]] + o.get("aliases", [])],
+            "conventions": CONVENTIONS,
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}

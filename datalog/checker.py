@@ -1044,7 +1044,7 @@ class Checker:
             for bp, k in body_preds(r):
                 if k != "pos":
                     w.add(bp)
-        for p in (("reads", 2), ("writes", 2), ("output", 1), ("input", 1), ("constant", 2),
+        for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
@@ -1289,7 +1289,8 @@ class Checker:
             ext_c = role == "constant" and any(row[0] == g for row in st.get(("ext_constant", 3)))
             if role == "parameter" and (g,) not in st.get(("parameter", 1)):     # policy_parameters.lp
                 self.fail(f"{where}: role 'parameter' but parameter({term}) is not derived")
-            for pred, r in ((("output", 1), "output"), (("input", 1), "input")):
+            # an output is what the interface shows (rules/interface.lp)
+            for pred, r in ((("shown", 1), "output"), (("input", 1), "input")):
                 if ext_c and r == "input":
                     continue
                 if pred in self.model.store.rows or any((x["head"][0], len(x["head"][1])) == pred for x in self.rules):

@@ -160,7 +160,7 @@ def _digest(parts):
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
                cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
-               validate=True, frames=None, reference=None, mimic=False):
+               validate=True, frames=None, reference=None, mimic=False, constraints=None, wrenches=None):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -193,8 +193,19 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         crba.
     package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
         ROS_PACKAGE_PATH); nothing is fetched.
-    frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
-        by default the leaf frames.
+    frames: for query="fpk", "fvk", "fak" or "jacobian", the frames whose poses, twists, accelerations or
+        Jacobians it computes (a str is one frame): Pinocchio's frame names (links = BODY frames, joints =
+        JOINT / FIXED_JOINT frames on the child side, MJCF sites), matched as written, or IRIs; each output
+        is named after the frame as given (pose_<frame>, twist_<frame>, acc_<frame>, jac_<frame>). By
+        default every named frame (jacobian: the leaf frames).
+    constraints: for query="hd", {frame: directions}: acceleration constraints as Pinocchio's contacts
+        (RigidConstraintModel, zero Baumgarte gains): "6d" the frame's spatial acceleration (CONTACT_6D),
+        "3d" the classical linear acceleration of its origin (CONTACT_3D), or rows of 6-vectors [linear;
+        angular] on the spatial acceleration, in the frame's axes. The input beta holds each row's
+        desired value (beta = 0 with 6d: the frame does not accelerate, gravity included); out["nu"] the
+        constraint forces (Pinocchio's lambda_c).
+    wrenches: for query="hd" or "rnea", [frame, ...]: an external wrench input fext_<frame> each, [force;
+        torque] exerted on the robot at the frame, in its axes about its origin.
     reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
         ReferenceFrame).
     """
@@ -209,7 +220,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
-        json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
+        json.dumps(frames), str(reference), f"mimic={bool(mimic)}",
+        json.dumps(constraints, sort_keys=True, default=str), json.dumps(wrenches, default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -222,10 +234,11 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     if not named:
         if not q.exists():
             raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None or floating_base or frames or reference:
-            raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
-                             "query (fpk, rnea, ...); "
-                             f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
+        if outputs or gravity is not None or root is not None or floating_base or frames or reference \
+                or constraints or wrenches:
+            raise QueryError("outputs=, gravity=, root=, floating_base=, frames=, reference=, constraints= and "
+                             "wrenches= apply to a named query (fpk, rnea, ...); a query file says them itself "
+                             f"({q}: kl:pose-of, kl:base-acceleration, kl:root, kl:driver)")
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
@@ -236,7 +249,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         + [p.read_bytes() for p in toolchain_files()])
     work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
                    outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
-                   frames, reference)
+                   frames, reference, constraints, wrenches)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
@@ -262,7 +275,7 @@ def _warned(solver):
 
 
 def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
-            policies=None, options=None, frames=None, reference=None):
+            policies=None, options=None, frames=None, reference=None, constraints=None, wrenches=None):
     """The generated input files of one synthesis, each a cache entry of its own (cache/inputs), made in
     a private directory and published whole (or the one another process made is used):
       import-<model_key>  the imported model (URDF, xacro, MJCF);
@@ -299,7 +312,8 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
         def build_query(tmp):
             query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
                                          outputs=outputs, gravity=gravity, default_gravity=True,
-                                         policies=policies, frames=frames, reference=reference)
+                                         policies=policies, frames=frames, reference=reference,
+                                         constraints=constraints, wrenches=wrenches)
             return {"query": str(query)}
         work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
     return work

@@ -67,12 +67,15 @@ def cmd_synth(args):
                                               root=world, gravity=(0.0, 0.0, -9.81)
                                               if world and query in pipeline.DYNAMICS else None,
                                               policies=_policies(args), frames=args.frame,
-                                              reference=args.reference)
+                                              reference=args.reference,
+                                              constraints=pipeline.parse_constraints(args.constraint),
+                                              wrenches=args.wrench)
         else:
-            if args.frame or args.reference:
+            if args.frame or args.reference or args.constraint or args.wrench:
                 from kinlog.base.errors import QueryError
-                raise QueryError("--frame and --reference apply to the named query jacobian; a query file "
-                                 "names its frames (kl:jacobian-of) and reference (kl:reference) itself")
+                raise QueryError("--frame, --reference, --constraint and --wrench apply to a named query; a query "
+                                 "file names its frames (kl:jacobian-of, kl:pose-of, ...), reference (kl:reference) "
+                                 "and drivers (kl:driver) itself")
             query_file = Path(query)
         _progress(args, "synthesizing")
         syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
@@ -235,8 +238,17 @@ def parser():
     s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
     s.add_argument("--frame", action="append", metavar="FRAME",
-                   help="--query jacobian: a frame (IRI, frame or link name) whose Jacobian to compute; repeatable "
-                        "(default: the leaf frames)")
+                   help="--query fpk, fvk, fak or jacobian: a frame (Pinocchio's frame name: a link, joint or "
+                        "MJCF site; or an IRI) whose pose, twist, acceleration or Jacobian to compute, named "
+                        "pose_FRAME, ...; repeatable (default: every named frame; jacobian: the leaf frames)")
+    s.add_argument("--constraint", action="append", metavar="FRAME[:DIRS]",
+                   help="--query hd: an acceleration constraint on FRAME, as Pinocchio's contacts: DIRS 6d (the "
+                        "default: the frame's spatial acceleration, CONTACT_6D), 3d (the classical linear "
+                        "acceleration of its origin, CONTACT_3D) or rows of [linear; angular] 'a,b,c,d,e,f;...' "
+                        "in the frame's axes; the input beta holds the desired value of every row; repeatable")
+    s.add_argument("--wrench", action="append", metavar="FRAME",
+                   help="--query hd or rnea: an external wrench input fext_FRAME, [force; torque] on the robot in "
+                        "FRAME's axes about its origin; repeatable")
     s.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
                    help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
     s.add_argument("--floating-base", action="store_true",

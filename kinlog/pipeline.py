@@ -80,8 +80,13 @@ NAMED_OUTPUT_TERMS = {"M": "mass_matrix"}
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,
-                reference=None):
-    """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
+                reference=None, labels=None, drivers=None):
+    """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API.
+    outputs: (kind, IRI) pairs or a derivative solver's output names; labels: {frame IRI: the names the
+    user gave it} (the outputs and inputs of that frame are named by the first, the others are aliases
+    of them); drivers: [(kind, frame IRI,
+    direction or None, classical)] with kind external_wrench or acceleration_constraint, a direction
+    [linear; angular] (a row of the constraint: direction . acceleration = beta)."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
     node = {"@id": "urn:kinlog:query:" + solver, "@type": "kl:Query", "kl:solver": {"@id": "kl:" + SOLVER_NAMES[solver]}}
@@ -116,6 +121,24 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
         if kind not in kinds:
             raise QueryError(f"unknown output kind '{kind}'; known: {', '.join(kinds)}")
         node.setdefault(kinds[kind], []).append({"@id": iri})
+    given = [(iri, name) for iri, names in (labels or {}).items() for name in ([names] if isinstance(names, str)
+                                                                               else names)]
+    for k, (iri, label) in enumerate(given):      # in the order given: a frame's first name is its C member's
+        lab = {"@id": f"{node['@id']}:label:{k:0{len(str(len(given)))}d}", "kl:labels": {"@id": iri},
+               "kl:label": label}
+        node.setdefault("kl:output-label", []).append({"@id": lab["@id"]})
+        graph.append(lab)
+    width = len(str(max(len(drivers or []) - 1, 0)))
+    for k, (kind, iri, direction, classical) in enumerate(drivers or []):
+        # IRIs in the order given: beta, nu and the fext inputs follow their drivers' IRIs
+        d = {"@id": f"{node['@id']}:driver:{k:0{width}d}", "kl:acts-on": {"@id": iri},
+             "@type": "kl:ExternalWrench" if kind == "external_wrench" else "kl:AccelerationConstraint"}
+        if direction is not None:
+            d["kl:direction"] = {"@list": [float(x) for x in direction]}
+        if classical:
+            d["kl:classical-acceleration"] = True
+        node.setdefault("kl:driver", []).append({"@id": d["@id"]})
+        graph.append(d)
     pnodes = policy_nodes(node["@id"], policies)
     if pnodes:
         node["kl:policy"] = [{"@id": p["@id"]} for p in pnodes]
@@ -189,11 +212,25 @@ def _policy_file(directory, paths, context_map, policies):
 DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
 
 
+# The queries that take frames (frames=): the outputs each gives of every frame.
+FRAME_OUTPUTS = {"fpk": ("pose",), "fvk": ("pose", "twist"), "fak": ("pose", "twist", "acceleration"),
+                 "jacobian": ("jacobian",)}
+# Pinocchio's contact models by shorthand: 6d constrains the frame's spatial acceleration (all six
+# directions, CONTACT_6D), 3d the classical linear acceleration of its origin (CONTACT_3D)
+CONTACTS = {"6d": ([[1.0 if i == j else 0.0 for j in range(6)] for i in range(6)], False),
+            "3d": ([[1.0 if i == j else 0.0 for j in range(6)] for i in range(3)], True)}
+
+
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
-                default_gravity=False, policies=None, frames=None, reference=None):
+                default_gravity=False, policies=None, frames=None, reference=None, constraints=None,
+                wrenches=None):
     """Write the query file of a solver named on the command line or in the API: the root frame found
     by the rules unless given; with default_gravity, a dynamics query gets the model's own base
-    acceleration when it has one, else gravity (0, 0, -9.81) in the root frame."""
+    acceleration when it has one, else gravity (0, 0, -9.81) in the root frame.
+    frames: names or IRIs (frame_iris) of the frames whose poses (fpk), twists (fvk), accelerations
+    (fak) or Jacobians (jacobian) are asked for, each output named after the frame as given;
+    constraints: {frame: directions} for hd (contact_directions); wrenches: [frame, ...], an external
+    wrench input each (hd, rnea)."""
     if solver not in SOLVER_NAMES:
         write_query(None, solver)          # raises QueryError naming the known queries
     if root is None:
@@ -202,36 +239,146 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     if default_gravity and gravity is None and solver in DYNAMICS:
         base = base_acceleration(model_files, context_map)
         gravity = None if base else (0.0, 0.0, -9.81)
-    if (frames or reference) and solver != "jacobian":
-        raise QueryError(f"frames= and reference= are for the jacobian query, not {solver}")
-    outputs = list(outputs or []) + [("jacobian", f) for f in frame_iris(model_files, frames or [], context_map)]
+    frames = [frames] if isinstance(frames, str) else list(frames or [])
+    wrenches = [wrenches] if isinstance(wrenches, str) else list(wrenches or [])
+    constraints = dict(constraints or {})
+    if frames and solver not in FRAME_OUTPUTS:
+        raise QueryError(f"frames= is for the {', '.join(FRAME_OUTPUTS)} queries, not {solver}"
+                         + ("; hybrid dynamics takes constraints= and wrenches=" if solver == "hd" else ""))
+    if reference and solver != "jacobian":
+        raise QueryError(f"reference= is for the jacobian query, not {solver}")
+    if constraints and solver != "hd":
+        raise QueryError(f"constraints= is for the hd query (hybrid dynamics), not {solver}")
+    if wrenches and solver not in ("hd", "rnea"):
+        raise QueryError(f"wrenches= is for the hd and rnea queries, not {solver}")
+    if solver == "hd" and not constraints and not wrenches:
+        raise QueryError("hd (hybrid dynamics) needs constraints= (API) / --constraint FRAME[:DIRS] (CLI), "
+                         "acceleration constraints on frames, or wrenches= / --wrench FRAME, external wrench "
+                         "inputs; without either it is aba (query='aba')")
+    for what, names in (("frames", frames), ("wrenches", wrenches), ("constraints", list(constraints))):
+        if len(set(names)) != len(names):
+            raise QueryError(f"{what}= names {sorted({n for n in names if names.count(n) > 1})[0]!r} twice")
+    asked = frames + [f for f in constraints if f not in frames] + [f for f in wrenches if f not in frames + list(constraints)]
+    iris = dict(zip(asked, frame_iris(model_files, asked, context_map, root=root)))
+    labels = {}                 # a frame asked for by several names (a link and its joint) has them all
+    for name in asked:
+        labels.setdefault(iris[name], []).append(name)
+    outputs = list(outputs or []) + [(kind, iri) for iri in dict.fromkeys(iris[f] for f in frames)
+                                     for kind in FRAME_OUTPUTS[solver]]
+    drivers = [("acceleration_constraint", iris[f], row, classical)
+               for f, dirs in constraints.items() for row, classical in contact_directions(f, dirs)]
+    drivers += [("external_wrench", iris[f], None, False) for f in wrenches]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,
-                       policies=policies, reference=reference)
+                       policies=policies, reference=reference, labels=labels, drivers=drivers)
 
 
-def frame_iris(model_files, names, context_map=None):
-    """The frame IRIs for frame or link names: a frame's IRI itself, or the one frame whose IRI ends in
-    /name/root, name-root, /name or :name (a link by its name is its root frame, as Pinocchio's BODY
-    frame). A name that fits no frame, or several, is a QueryError naming the candidates."""
+def parse_constraints(specs):
+    """{frame: directions} of the CLI's --constraint FRAME[:DIRS] (DIRS as contact_directions; 6d when
+    absent). A frame's name may itself hold ':' (an IRI, an MJCF name): only a tail that reads as
+    directions is taken for them."""
+    out = {}
+    for spec in specs or []:
+        frame, dirs = spec, "6d"
+        head, sep, tail = spec.rpartition(":")
+        if sep and head and (tail.strip().lower() in CONTACTS or re.fullmatch(r"[-+0-9.eE,; ]+", tail)):
+            frame, dirs = head, tail
+        if frame in out:
+            raise QueryError(f"--constraint names frame '{frame}' twice")
+        out[frame] = dirs
+    return out
+
+
+def contact_directions(frame, dirs):
+    """[(row, classical)] of one constraint's directions: "6d" (Pinocchio's CONTACT_6D: the frame's
+    spatial acceleration, all six directions), "3d" (CONTACT_3D: the classical linear acceleration of
+    its origin, three directions), or rows of 6-vectors [linear; angular] on the spatial acceleration
+    (row . a = beta), in the frame's axes; the text form "a,b,c,d,e,f;..." too (the CLI's)."""
+    if isinstance(dirs, str) and dirs.strip().lower() in CONTACTS:
+        rows, classical = CONTACTS[dirs.strip().lower()]
+        return [(r, classical) for r in rows]
+    if isinstance(dirs, str):
+        try:
+            dirs = [[float(x) for x in row.split(",")] for row in dirs.split(";") if row.strip()]
+        except ValueError:
+            raise QueryError(f"constraint on '{frame}': directions '{dirs}' are neither 6d, 3d nor rows of six "
+                             "numbers 'a,b,c,d,e,f;...'") from None
+    try:
+        rows = [[float(x) for x in row] for row in dirs]
+    except (TypeError, ValueError):
+        raise QueryError(f"constraint on '{frame}': directions must be '6d', '3d' or rows of six numbers "
+                         f"[linear; angular], not {dirs!r}") from None
+    if not rows:
+        raise QueryError(f"constraint on '{frame}': no directions")
+    for row in rows:
+        if len(row) != 6 or not all(math.isfinite(x) for x in row) or not any(row):
+            raise QueryError(f"constraint on '{frame}': direction {row} is not six finite numbers, not all zero "
+                             "([linear; angular])")
+    return [(r, False) for r in rows]
+
+
+def frame_iris(model_files, names, context_map=None, root=None):
+    """The frame IRIs of frame names, matched as written: a frame's IRI itself; a name Pinocchio's model
+    gives a frame (frame_names: links = BODY, joints = JOINT and FIXED_JOINT frames, on the child side;
+    MJCF sites); "universe", the root frame (root, or the model's); else the one frame whose IRI ends in
+    /name/root, name-root, /name or :name. A name that fits no frame, or two, is a QueryError naming
+    the candidates."""
+    names = [names] if isinstance(names, str) else list(names)
     if not names:
         return []
     facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
     frames = sorted(f for (f,) in facts.table("frame"))
+    known = set(frames)
+    table = frame_names(model_files, context_map)
     out = []
     for name in names:
-        if name in frames:
+        if not isinstance(name, str) or not name:
+            raise QueryError(f"frame {name!r}: a frame is named by a non-empty string (its name or IRI)")
+        if name in known:
             out.append(name)
             continue
-        for tails in ((f"{name}/root", f"{name}-root"), (name,)):       # a link's root frame first
-            hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
-            if hits:
-                break
+        hits = sorted(table.get(name, ()))
+        if not hits and name == "universe":
+            hits = [root or root_frame(model_files, context_map)]
+        if not hits:
+            for tails in ((f"{name}/root", f"{name}-root"), (name,)):       # a link's root frame first
+                hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
+                if hits:
+                    break
         if len(hits) != 1:
-            raise QueryError(f"frame '{name}': {'no frame of the model' if not hits else 'several frames'} "
-                             f"({', '.join(hits[:5]) or 'known: ' + ', '.join(frames[:8]) + ' ...'})")
+            raise QueryError(f"frame '{name}': {'no frame of the model' if not hits else 'names two frames'} "
+                             f"({', '.join(f'<{h}>' for h in hits[:5]) or 'known: ' + ', '.join(sorted(table)[:8]) + ' ...'})")
         out.append(hits[0])
     return out
+
+
+def frame_names(model_files, context_map=None):
+    """{name: [frame IRIs]}: the names of frames as Pinocchio's model has them, which the importers write
+    (kl:body-frame-name, kl:joint-frame-name, kl:fixed-joint-frame-name, kl:op-frame-name); besides, for
+    frames no importer named (hand-written JSON-LD), a body's root frame (<body>/root, <body>-root) by the
+    body's own name and the frame a joint moves (its child side) by the joint's."""
+    rows = _model_summary(model_files, context_map, "frame-names", _frame_name_rows)
+    out = {}
+    for name, iri in rows:
+        if iri not in out.setdefault(name, []):
+            out[name].append(iri)
+    return out
+
+
+def _frame_name_rows(facts):
+    from kinlog.codegen.names import own_names
+    rows = [[n, f] for f, n, _kind in facts.table("frame_name")]
+    named = {n for n, _f in rows}
+    frames = {f for (f,) in facts.table("frame")}
+    generic = []
+    bodies = sorted(b for (b,) in facts.table("body"))
+    for b, n in own_names(bodies).items():
+        generic += [[n, f] for f in (b + "/root", b + "-root") if f in frames]
+    model = engine.run(facts.text())
+    joints = {j: r for r, j, _p, _d in model.get("seg_joint")}
+    for j, n in own_names(sorted(joints)).items():
+        generic.append([n, joints[j]])
+    return rows + [r for r in generic if r[0] not in named]
 
 
 def add_floating_base(model_files, out_dir, context_map=None):
@@ -281,14 +428,17 @@ def _model_summary(model_files, context_map, what, compute):
     for p in toolchain_files():
         h.update(str(p).encode() + b"\0" + p.read_bytes() + b"\0")
     entry = cache_dir("models") / h.hexdigest()
+    def valid(rows):      # strings, or rows of strings
+        return isinstance(rows, list) and all(isinstance(r, str) or (isinstance(r, list) and all(
+            isinstance(x, str) for x in r)) for r in rows)
     try:
         out = json.loads(entry.read_text())
-        if isinstance(out, list) and all(isinstance(r, str) for r in out):
+        if valid(out):
             return out
     except (OSError, ValueError):
         pass
     out = compute(facts_for(paths, context_map, validate_models=False))
-    if all(isinstance(r, str) for r in out):
+    if valid(out):
         write_entry(entry, json.dumps(out))
     return out
 

@@ -2,6 +2,7 @@
 % expressed in its reference frame (Featherstone's a_i).
 %
 %   acc(R) = rel(R)^-1 acc(Rp) + S qdd + twist(R) x (S qd)
+%   acc(F) = C(F)^-1 acc(R)                      a frame F of segment R, on demand
 % acc(root) is the base acceleration of the query (zero when absent; RNEA puts -gravity there).
 
 var(acc(R), acceleration, 6) :- segment_ref(R), not frame_root.     % root: policy_frame.lp
@@ -20,6 +21,15 @@ arg(acc_segment(R), out, acc(R)) :- seg_parent(R, _), active(acceleration).
 variant(acc_segment(R), V, X) :- seg_variant(R, V, X), active(acceleration).
 
 site(acc_segment(R), R, outward, 4) :- closure(acc_segment(R), _).
+
+% acc(F) = C(F)^-1 acc(R): a frame F of segment R, on demand (a constant offset moves a spatial
+% acceleration as it moves a twist).
+var(acc_frame(F), acceleration, 6) :- seg(F, R), F != R, not frame_root.
+closure(acc_frame(F), twist_to_frame) :- seg(F, R), F != R, active(acceleration), not frame_root.
+arg(acc_frame(F), offset, const_pose(F)) :- closure(acc_frame(F), _).
+arg(acc_frame(F), twist, acc(R)) :- closure(acc_frame(F), _), seg(F, R).
+arg(acc_frame(F), out, acc_frame(F)) :- closure(acc_frame(F), _).
+site(acc_frame(F), R, outward, 9) :- closure(acc_frame(F), _), seg(F, R).
 
 % The base acceleration must be a known acceleration-twist coordinate seen by a frame of the root segment.
 error(unknown_base_acceleration, A, none) :- base_acceleration(_, A), not acceleration_coord(A, _).

@@ -1,8 +1,13 @@
 % drivers.lp -- hybrid dynamics after Vereshchagin: motion drivers on top of the articulated-body sweeps.
 %
-% Drivers: external wrenches (a runtime input each, in the axes of the segment they act on), Cartesian
-% acceleration constraints from the query (a unit constraint force d; the acceleration energy
-% beta = d . acc is an input) and the loop constraints of every cut joint (loops.lp). Feed-forward
+% Drivers: external wrenches (a runtime input each, brought to the segment they act on by external.lp),
+% Cartesian acceleration constraints from the query and the loop constraints of every cut joint
+% (loops.lp). A query constraint K on frame F is one row d of Pinocchio's contact (RigidConstraintModel,
+% zero Baumgarte gains): d . a(F) = beta, a(F) the frame's true acceleration in its axes (the spatial
+% acceleration; with kl:classical-acceleration the classical one, a + w x v, CONTACT_3D), gravity
+% included: the sweeps' accelerations carry the base acceleration a0 = -g (acc(root)), so the system
+% is solved for d . a_sweep = rhs = beta + d . X(F) a0 (- d . (w x v), classical). In the sweeps d is
+% the unit constraint force cdir(K) = X_{R<-F}^* [d_angular; d_linear] at F's segment R. Feed-forward
 % joint torques are ABA's tau input. Every driver instance I (an external wrench, or one side of a
 % constraint) is propagated inward on its own (lists, not sums), so every propagated force stays
 % related to its driver:
@@ -12,7 +17,7 @@
 %   e(K)    = sum over K's instances I of [ d(I, root) . acc(root)
 %                                           + sum over R of d.c - sd D^-1 U.c + sd D^-1 ut(R) ]
 %   L(K,K') = sum over R, instances I of K and I' of K' at R of sd(I, R) D^-1 sd(I', R)
-%   L nu = rhs - e      rhs = beta (query constraints) or the joint's velocity-product term (loops)
+%   L nu = rhs - e      rhs as above (query constraints) or the joint's velocity-product term (loops)
 %   final:  uc(R) = ut(R) + sum of sd(I, R) nu(K) over constraint instances I of K at R; ABA's final
 %           sweep uses uc (or ut without constraints).
 % At a free flyer (seg_free, S the identity) sd, ut and uc are 6-vectors (screw order), sd = d, and
@@ -23,21 +28,28 @@
 % The solve is Cholesky (LAPACK dposv) for query constraints, minimum-norm least squares (dgelss)
 % when there are loops: a planar loop in 3D names more constraint directions than it removes.
 
-% hd_driver(K, Kind, R): query driver K acts on segment reference frame R.
-hd_driver(K, Kind, R) :- driver(_, K, Kind, R), segment_ref(R), active(drivers).
-error(driver_frame, K, F) :- driver(_, K, _, F), not segment_ref(F).
+% hd_driver(K, Kind, F, R): query driver K acts on frame F of segment R.
+hd_driver(K, Kind, F, R) :- driver(_, K, Kind, F), seg(F, R), active(drivers).
+error(driver_frame, K, F) :- driver(_, K, _, F), not seg(F, _).
+error(driver_fixed, K, F) :- driver(_, K, acceleration_constraint, F), seg(F, R), root(R).
 error(driver_unsupported, K, S) :- driver(Q, K, acceleration_constraint, _), solver(Q, S), S != hd.
+% hybrid dynamics without a driver is ABA: the query must say what to add
+has_driver(Q) :- driver(Q, _, _, _).
+error(hd_without_drivers, Q, none) :- solver(Q, hd), not has_driver(Q), not has_loops.
 
 % constraint(K): K is solved for; rhs_kind(K, beta | loop).
-constraint(K) :- hd_driver(K, acceleration_constraint, _).
+constraint(K) :- hd_driver(K, acceleration_constraint, _, _).
 constraint(K) :- loop_constraint(K, _, _, _).
-rhs_kind(K, beta) :- hd_driver(K, acceleration_constraint, _).
+rhs_kind(K, beta) :- hd_driver(K, acceleration_constraint, _, _).
+% classical(K): query constraint K is on the classical acceleration of its frame's origin (CONTACT_3D)
+classical(K) :- classical_constraint(K), hd_driver(K, acceleration_constraint, _, _).
 rhs_kind(K, loop) :- loop_constraint(K, _, _, _).
 has_loops :- loop_constraint(_, _, _, _).
 
 % instance(I, Kind, R, V, K): driver instance I acts on segment R with force variable V, for driver K.
-instance(K, external, R, fext(K), K) :- hd_driver(K, external_wrench, R), not drivers_eager.   % policy_drivers.lp
-instance(K, constraint, R, cdir(K), K) :- hd_driver(K, acceleration_constraint, R).
+instance(K, external, R, fseg(K), K) :- hd_driver(K, external_wrench, _, R), seg_parent(R, _),
+                                        not drivers_eager.   % policy_drivers.lp
+instance(K, constraint, R, cdir(K), K) :- hd_driver(K, acceleration_constraint, _, R).
 instance(side(K, of), constraint, Ro, cdir(K), K) :- loop_constraint(K, J, _, _), cut_segments(J, Ro, _).
 instance(side(K, wrt), constraint, Rw, cdir_wrt(K), K) :- loop_constraint(K, J, _, _), cut_segments(J, _, Rw).
 external(I) :- instance(I, external, _, _, _).
@@ -66,9 +78,11 @@ constraints(M) :- M = #count{ K : constraint(K) }, M > 0.
 bindex(K, X) :- rhs_kind(K, beta), X = #count{ K2 : rhs_kind(K2, beta), K2 < K }.
 betas(M) :- M = #count{ K : rhs_kind(K, beta) }, M > 0.
 
-var(fext(K), wrench, 6) :- instance(K, external, _, _, _).
 var(cdir(K), wrench, 6) :- constraint(K).
-constant(cdir(K), constraint_direction(K)) :- hd_driver(K, acceleration_constraint, _).
+constant(cdir(K), constraint_direction(K, F)) :- hd_driver(K, acceleration_constraint, F, _).
+% a classical constraint's direction in its frame's own axes, [d_angular; d_linear]
+var(cdir_local(K), wrench, 6) :- classical(K).
+constant(cdir_local(K), constraint_direction_local(K)) :- classical(K).
 var(d(I, R), wrench, 6) :- drv_force(I, R, d(I, R)).
 var(sd(I, R), scalar, N) :- drv_at(I, R), seg_parent(R, _), seg_nv(R, N).
 var(ut(R), scalar, N) :- seg_parent(R, _), active(drivers), seg_nv(R, N).
@@ -136,9 +150,26 @@ arg(coupling(I1, I2, R), out_sym, elem(lmat, X2 * M + X1)) :- closure(coupling(I
 % they are the two sides of one loop constraint).
 variant(coupling(I, I, R), once, 1) :- closure(coupling(I, I, R), _).
 
-closure(beta_rhs(K), copy_scalar) :- rhs_kind(K, beta).
+% rhs = beta + d . X(F) a0 (- d . (w x v) when classical): the constraint on the true acceleration.
+% Without a base acceleration (no gravity) and spatial, rhs = beta.
+rhs_corrected(K) :- rhs_kind(K, beta), has_base_acceleration.
+rhs_corrected(K) :- classical(K).
+closure(beta_rhs(K), copy_scalar) :- rhs_kind(K, beta), not rhs_corrected(K).
+closure(beta_rhs(K), constraint_rhs) :- rhs_corrected(K).
 arg(beta_rhs(K), in, elem(beta, X)) :- closure(beta_rhs(K), _), bindex(K, X).
 arg(beta_rhs(K), out, elem(rhs, X)) :- closure(beta_rhs(K), _), cindex(K, X).
+arg(beta_rhs(K), dir, cdir(K)) :- rhs_corrected(K).
+arg(beta_rhs(K), pose, pose(R)) :- rhs_corrected(K), hd_driver(K, _, _, R).
+arg(beta_rhs(K), acc, acc(R)) :- rhs_corrected(K), root(R).
+arg(beta_rhs(K), local, cdir_local(K)) :- classical(K).
+arg(beta_rhs(K), twist, V) :- classical(K), hd_driver(K, _, F, _), frame_twist(F, V).
+variant(beta_rhs(K), classical, 1) :- classical(K).
+% frame_twist(F, V): the variable holding frame F's twist in its own axes
+frame_twist(F, twist(F)) :- segment_ref(F).
+frame_twist(F, twist_frame(F)) :- seg(F, R), F != R.
+role(constraint_rhs, in, in).    role(constraint_rhs, dir, in).    role(constraint_rhs, pose, in).
+role(constraint_rhs, acc, in).   role(constraint_rhs, local, in).  role(constraint_rhs, twist, in).
+role(constraint_rhs, out, out).
 
 closure(constraint_solve, constraint_solve) :- constraints(_), not explicit_solve_chosen.  % policy_constraint_solve.lp
 arg(constraint_solve, lmat, lmat) :- closure(constraint_solve, _).

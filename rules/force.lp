@@ -29,11 +29,10 @@ site(body_wrench(R), R, outward, 5) :- closure(body_wrench(R), _).
 site(torque(J), R, inward, 1) :- closure(torque(J), _), seg_joint(R, J, _, _).
 site(wrench_up(R), R, inward, 2) :- closure(wrench_up(R), _).
 
-% External wrenches (query drivers, see drivers.lp) act on their segments: the joints need that much
-% less torque. wrench(R) -= fext(K) right after the body wrench, before any accumulation.
-rnea_external(K, R) :- driver(_, K, external_wrench, R), segment_ref(R), seg_parent(R, _), active(force).
-var(fext(K), wrench, 6) :- rnea_external(K, _).
+% External wrenches (query drivers, external.lp) act on their segments: the joints need that much
+% less torque. wrench(R) -= fseg(K) right after the body wrench, before any accumulation.
+rnea_external(K, R) :- ext_wrench(K, _, R), active(force).
 closure(external_wrench(K), wrench_subtract) :- rnea_external(K, _).
-arg(external_wrench(K), in, fext(K)) :- rnea_external(K, _).
+arg(external_wrench(K), in, fseg(K)) :- rnea_external(K, _).
 arg(external_wrench(K), out, wrench(R)) :- rnea_external(K, R).
 site(external_wrench(K), R, outward, 6) :- rnea_external(K, R).

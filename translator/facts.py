@@ -22,6 +22,9 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
            "GeneralizedGravity": "gravity",
            "JointTorqueRegressor": "regressor"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
+# frame_name(F, Name, Kind): the frame Pinocchio gives that name, by its frame type (pin.FrameType)
+FRAME_NAMES = {"body": "body-frame-name", "joint": "joint-frame-name", "fixed_joint": "fixed-joint-frame-name",
+               "op_frame": "op-frame-name"}
 
 
 class _Reading:
@@ -121,6 +124,12 @@ class _Flattener:
                 v = self.one(f, GEOM[f"vector-{axis}"], required=False)
                 if v is not None:
                     fb.add(self.src(f, GEOM[f"vector-{axis}"]), "frame_axis", str(f), Const(axis), str(v))
+            for kind, prop in FRAME_NAMES.items():
+                for n in sorted(set(g.objects(f, KL[prop])), key=str):
+                    if not isinstance(n, Literal) or not str(n) or any(ord(c) < 32 for c in str(n)):
+                        self.fail(f, f"kl:{prop} must be a non-empty name without control characters, not {n!r}",
+                                  KL[prop])
+                    fb.add(self.src(f, KL[prop]), "frame_name", str(f), str(n), Const(kind))
         for b in self.of_type(GEOM.RigidBody):
             fb.add(self.src(b, RDF.type), "body", str(b))
             for s in sorted(set(g.objects(b, GEOM.simplices)), key=str):
@@ -243,6 +252,12 @@ class _Flattener:
                 fb.add(self.src(q, KL.output), "wants_output", str(q), Const(local))
             for p in sorted(set(g.objects(q, KL.policy)), key=str):
                 self._policy(q, p)
+            for lab in sorted(set(g.objects(q, KL["output-label"])), key=str):   # the name a user gave a frame
+                frame, text = self.one(lab, KL.labels), self.one(lab, KL.label)
+                if not isinstance(text, Literal) or not str(text) or any(ord(c) < 32 for c in str(text)):
+                    self.fail(lab, f"kl:label must be a non-empty name without control characters, not {text!r}",
+                              KL.label)
+                fb.add(self.src(lab, KL.label), "output_label", str(q), str(frame), str(text), str(lab))
 
 
     def _policy(self, q, p):
@@ -272,10 +287,16 @@ class _Flattener:
             fb.add(self.src(d, RDF.type), "driver", str(q), str(d), Const("external_wrench"), str(frame))
         elif (d, RDF.type, KL.AccelerationConstraint) in g:
             fb.add(self.src(d, RDF.type), "driver", str(q), str(d), Const("acceleration_constraint"), str(frame))
-            u = self.vector(d, KL.direction, 6)
+            u = self.vector(d, KL.direction, 6)      # [linear; angular]: the row of direction . acceleration
             if not any(u):
                 self.fail(d, "constraint direction is zero", KL.direction)
             fb.numbers[str(d)] = {"direction": u}
+            classical = self.one(d, KL["classical-acceleration"], required=False)
+            if classical is not None and str(classical).lower() not in ("true", "false", "1", "0"):
+                self.fail(d, f"kl:classical-acceleration must be true or false, not {classical}",
+                          KL["classical-acceleration"])
+            if classical is not None and str(classical).lower() in ("true", "1"):
+                fb.add(self.src(d, KL["classical-acceleration"]), "classical_constraint", str(d))
         else:
             self.fail(d, "driver must be a kl:ExternalWrench or a kl:AccelerationConstraint")
 
@@ -297,8 +318,9 @@ def flatten_part(loaded, only=None):
     - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both
       parts). A node's types then come from its own part, so every table loop of _Flattener.run visits
       in the union its part's nodes of that class (sorted by str, as in the part) and nothing else.
-      The query part's nodes are typed only kl:Query, kl:Policy (no table of its own: _queries reads it
-      from its query) and AccelerationTwistCoordinate, so the model part has every other table and no
+      The query part's nodes are typed only kl:Query, kl:Policy, kl:ExternalWrench and
+      kl:AccelerationConstraint (no tables of their own: _queries reads them from their query) and
+      AccelerationTwistCoordinate, so the model part has every other table and no
       kl:Query, and only the AccelerationTwistCoordinate table has nodes of both parts (one row each);
     - neither part's flattening reads the triples of a node of the other part. Each loop reads one
       node's own triples and those of the nodes they lead to (its lists; a query's drivers and

@@ -12,7 +12,8 @@ to a temporary directory and moved into place only when everything succeeded.
 Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded):
 
   link L        body rob:link/L (geom:RigidBody; simplices = every point, frame, vector of it)
-                frame rob:link/L/root (the URDF link frame), origin rob:link/L/root/origin
+                frame rob:link/L/root (the URDF link frame), origin rob:link/L/root/origin;
+                kl:body-frame-name "L" (Pinocchio's BODY frame L is this frame)
                 if L has an <inertial> with mass > 0: COM point rob:link/L/com, its position
                 rob:link/L/com/position w.r.t. the root origin with coordinate .../position-coord
                 (seen by the root frame), the inertia rob:link/L/inertia (about the COM, of-body L)
@@ -24,7 +25,10 @@ Mapping (IRIs relative to the base, `rob:` below; URDF names are percent-encoded
                 the parent through fixed joints); translator/inertia.py reports it.
   joint J (P -> C)
                 frame rob:link/P/joint/J on body P, its pose rob:link/P/joint/J/pose w.r.t.
-                rob:link/P/root with coordinate .../pose-coord = the URDF <origin> (xyz, rpy);
+                rob:link/P/root with coordinate .../pose-coord = the URDF <origin> (xyz, rpy)
+                (the joint's placement: reachable by this IRI, no name of Pinocchio's);
+                rob:link/C/root gets kl:joint-frame-name "J" (kl:fixed-joint-frame-name for a
+                fixed joint): Pinocchio's JOINT (FIXED_JOINT) frame J is on the child side;
                 revolute/continuous -> rob:joint/J a kc:Joint, kc:RevoluteJoint (continuous also
                 kl:continuous true); prismatic -> kc:PrismaticJoint; between-attachments
                 {rob:link/P/joint/J, rob:link/C/root}; origin-offset rob:joint/J/offset (Position of
@@ -88,6 +92,9 @@ CTX = "https://w3id.org/kinlog/metamodels/"
 GRAVITY = [0.0, 0.0, 9.81]
 SOLVERS = [("fpk", "FPK"), ("fvk", "FVK"), ("fak", "FAK"), ("rnea", "RNEA"), ("aba", "ABA")]
 PRINCIPAL = {(1.0, 0.0, 0.0): "x", (0.0, 1.0, 0.0): "y", (0.0, 0.0, 1.0): "z"}
+# the frame-name property of each of Pinocchio's frame types (pin.FrameType: BODY, JOINT, FIXED_JOINT, OP_FRAME)
+FRAME_NAME = {"body": "body-frame-name", "joint": "joint-frame-name", "fixed_joint": "fixed-joint-frame-name",
+              "op_frame": "op-frame-name"}
 
 
 def _warn(message):
@@ -323,6 +330,26 @@ def _build(name, base, links, joints, root_link, base_acceleration=None):
     root_frames = {}
     for ln in links:
         root_frames[ln] = frame(ln, L[ln] + "/root")
+
+    def name_frame(fr, kind, name):
+        fr.setdefault(FRAME_NAME[kind], []).append(name)
+
+    # Pinocchio's frames by name, as its URDF parser makes them: a link's BODY frame is the link frame;
+    # a joint's JOINT frame (movable joints) or FIXED_JOINT frame (fixed joints) is on its child side,
+    # the joint's origin moved by q: the child link's frame. (mjcf.py gives its own "frame_names".)
+    for ln, link in links.items():
+        for kind, n in link.get("frame_names", [("body", ln)]):
+            name_frame(root_frames[ln], kind, n)
+    for j in joints:
+        for kind, n in j.get("frame_names", [("fixed_joint" if j["type"] == "fixed" else "joint", j["name"])]):
+            name_frame(root_frames[j["child"]], kind, n)
+    # further frames of a link (MJCF sites): a pose w.r.t. the link frame
+    for ln, link in links.items():
+        for extra in link.get("frames", []):
+            fr = frame(ln, f"{L[ln]}/{extra['iri']}")
+            pose(fr["@id"], L[ln] + "/root", fr["@id"] + "/pose", extra["R"], extra["xyz"])
+            for kind, n in extra["frame_names"]:
+                name_frame(fr, kind, n)
     for ln, link in links.items():
         inert = link["inertial"]
         if inert is None or (inert[2] == 0.0 and not any(inert[3].values())):

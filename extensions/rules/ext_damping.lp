@@ -5,7 +5,8 @@
 %   v       = up . lin(vel(F))                  the measured upward velocity
 %   f_cmd   = f_max - (f_max / v_max) v         the commanded force along up
 %   cmd(C)  = [0; f_cmd up]                     the controller's wrench (root-aligned axes, at F's origin)
-%   fext(K) = -[R^T 0; 0 R^T] cmd(C)            the RNEA external-wrench driver K's input (F's axes): the
+%   fext(K) = -swap([R^T 0; 0 R^T] cmd(C))      the RNEA external-wrench driver K's input (F's axes, the
+%                                               interface's [force; torque], rules/external.lp): the
 %                                               joints then exert J^T f_cmd up on top of RNEA's torques
 %
 % Input facts (extensions/model.py, from models/case-study/controller.jsonld):

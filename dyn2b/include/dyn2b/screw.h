@@ -141,4 +141,34 @@ DYN2B_INLINE double dyn2b_screw_dot(const double a[6], const double b[6])
          + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
 
+/* ---- the interface's order (Pinocchio's) -------------------------------- */
+
+/* out = a with its halves swapped: a twist [w; v] as [v; w], a wrench [n; f] as [f; n], and back
+ * (Pinocchio's Motion and Force put the linear part first). Not in place: out must not alias a. */
+DYN2B_INLINE void dyn2b_screw_swap(const double a[6], double out[6])
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        out[i] = a[3 + i];
+        out[3 + i] = a[i];
+    }
+}
+
+/* f . (X^-1 a): wrench f (in c) against twist a (in p) brought to c, i.e. (X^-* f) . a. */
+DYN2B_INLINE double dyn2b_screw_dot_child(const double X[12], const double f[6], const double a[6])
+{
+    double t[6];
+    dyn2b_twist_to_child(X, a, t);
+    return dyn2b_screw_dot(f, t);
+}
+
+/* f . (w x v) for a wrench f = [n; f] and the twist t = [w; v] of one frame: along f's force, the
+ * classical acceleration of the frame's origin less its spatial acceleration (a_classical = a + w x v). */
+DYN2B_INLINE double dyn2b_classical_drift(const double f[6], const double t[6])
+{
+    double c[3];
+    dyn2b_v3_cross(t, t + 3, c);
+    return f[3] * c[0] + f[4] * c[1] + f[5] * c[2];
+}
+
 #endif /* DYN2B_SCREW_H */
