@@ -550,8 +550,12 @@ MESSAGES = {
     "no_producer": "no closure produces the requested output",
     "cut_within_segment": "loop-closing joint connects two frames of one rigid segment {d}",
     "cut_axis_not_principal": "loop-closing joint has a general axis {d}; dynamics on loops needs a principal axis",
-    "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
-    "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
+    "driver_unsupported": "driver is not for the {d} solver: acceleration constraints need HybridDynamics, "
+                          "external wrenches HybridDynamics or RNEA",
+    "driver_frame": "driver acts on {d}, which is not a frame of the robot",
+    "driver_fixed": "acceleration constraint acts on {d}, which no joint moves (it holds whatever the robot does)",
+    "hd_without_drivers": "hybrid-dynamics query has no driver: add acceleration constraints or external wrenches "
+                          "(kl:driver; API constraints= or wrenches=, CLI --constraint or --wrench), or ask for aba",
     "unscheduled": "closure has no place in the schedule",
     "policy_parameter_missing": "policy {d} needs a parameter (kl:policy-parameter; API/CLI: {d}(NUMBER))",
     "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",

@@ -1,4 +1,5 @@
 """Shared fixtures: paths, the upstream reference (skipped with a reason when absent), oracles."""
+import re
 from pathlib import Path
 
 import numpy as np
@@ -36,10 +37,10 @@ def rng(seed=0):
     return np.random.default_rng(seed)
 
 
-def pin_screw(m):
-    """Pinocchio's Motion/Force ([linear; angular]) as kinlog's [angular; linear]."""
-    v = np.asarray(m.vector if hasattr(m, "vector") else m)
-    return np.concatenate([v[3:], v[:3]])
+def out_name(prefix, frame):
+    """The output (or input) of a frame by its name: pose_<frame>, twist_<frame>, acc_<frame>, jac_<frame>,
+    fext_<frame> (characters that are no C identifier's become '_')."""
+    return f"{prefix}_{re.sub(r'[^A-Za-z0-9_]', '_', frame)}"
 
 
 def pose12(M):

@@ -10,7 +10,7 @@ import pytest
 import kinlog
 from conftest import QUERIES, ROOT, assert_close, gen3_files, rng
 from kinlog import pipeline
-from test_hybrid import _kkt, _query, _wrench_pin
+from test_hybrid import _kkt, _query
 
 N = 100
 
@@ -39,13 +39,13 @@ def test_eager_and_final_give_the_same_accelerations(achd):
 def test_eager_against_the_kkt_oracle(achd, gen3_pin):
     """eager on its own against the independent constrained dynamics (test_hybrid's numpy KKT solve)."""
     data = gen3_pin.createData()
-    A = np.zeros((6, 2))
-    A[3, 0] = A[5, 1] = 1.0          # achd.jsonld's ee-x, ee-z (sorted by IRI)
+    f7, f4 = gen3_pin.getFrameId("link7"), gen3_pin.getFrameId("link4")
+    rows = [(f7, np.eye(6)[0], False), (f7, np.eye(6)[2], False)]     # achd.jsonld's ee-x, ee-z (by IRI)
     fname = next(n for n in achd["eager"].inputs if n.startswith("fext_"))
     checked = 0
     for i in range(N):
         kw = _inputs(achd["eager"], rng(19500 + i))
-        qdd, nu, Jc, _ = _kkt(gen3_pin, data, kw["q"], kw["qd"], kw["tau"], A, kw["beta"], 7, {4: kw[fname]})
+        qdd, nu, Jc = _kkt(gen3_pin, data, kw["q"], kw["qd"], kw["tau"], rows, kw["beta"], {f4: kw[fname]})
         if np.linalg.cond(Jc @ Jc.T) > 1e8:
             continue
         out = achd["eager"](**kw)
@@ -65,16 +65,19 @@ def test_eager_external_wrenches_equal_pinocchio(gen3_pin, tmp_path):
         q, qd, tau = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-20, 20, 7)
         w3, w5 = r.uniform(-10, 10, 6), r.uniform(-10, 10, 6)
         f = [pin.Force.Zero() for _ in range(gen3_pin.njoints)]
-        f[3], f[5] = _wrench_pin(w3), _wrench_pin(w5)
+        f[3], f[5] = pin.Force(w3), pin.Force(w5)
         assert_close(hd(q=q, qd=qd, tau=tau, **{names[0]: w3, names[1]: w5})["qdd"],
                      pin.aba(gen3_pin, data, q, qd, tau, f), rtol=1e-9, atol=1e-9, what="eager HD vs aba f_ext")
 
 
 def _entering(ir, driver):
-    """The closures that read the driver's input (directly or as a propagated force d(driver, R)), with
-    their sweep (1 outward, 2 inward, 3 final) and the variable they write."""
+    """The closures that read the driver's wrench in its segment (fseg, which the input fext becomes:
+    rules/external.lp) or its propagated force d(driver, R), with their sweep (1 outward, 2 inward, 3
+    final) and the variable they write."""
     fext = next(n for n, v in ir["variables"].items() if v["role"] == "input" and v["term"] == f'fext("{driver}")')
-    props = {n for n, v in ir["variables"].items() if v["term"].startswith(f'd("{driver}"')} | {fext}
+    fseg = next(n for n, v in ir["variables"].items() if v["term"] == f'fseg("{driver}")')
+    assert [c["writes"] for c in ir["closures"].values() if fext in c["reads"]] == [[fseg]]
+    props = {n for n, v in ir["variables"].items() if v["term"].startswith(f'd("{driver}"')} | {fseg}
     return [(c["operator"], c["order"][0], c["writes"]) for c in ir["closures"].values()
             if set(c["reads"]) & props]
 

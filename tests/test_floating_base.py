@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, rng
+from conftest import assert_close, out_name, rng
 from kinlog.targets import urdf_path
 
 N = 25
@@ -120,7 +120,7 @@ def _link_frames(model, out, prefix):
     pairs = []
     for j in range(1, model.njoints):
         link = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-        pairs.append((j, next(k for k in out if k.startswith(prefix) and k.endswith(f"{link}_root"))))
+        pairs.append((j, out_name(prefix, link)))
     return pairs
 
 
@@ -133,24 +133,25 @@ def test_fpk_fvk_fak(robot):
         q, qd, qdd, _tau, _ = random_state(rng(300 + i), fvk.interface["nq"], model.nv)
         pin.forwardKinematics(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(qdd))
         p, v, a = fpk(q=q), fvk(q=q, qd=qd), fak(q=q, qd=qd, qdd=qdd)
-        for j, key in _link_frames(model, a, "acc_"):
-            assert_close(a[key], pin_screw(data.a[j]), rtol=1e-9, atol=1e-10, what=f"{name} acc {key}")
-        for j, key in _link_frames(model, v, "twist_"):
+        for j, key in _link_frames(model, a, "acc"):
+            assert_close(a[key], data.a[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} acc {key}")
+        for j, key in _link_frames(model, v, "twist"):
             frame = key[len("twist_"):]
             M = data.oMi[j]
             for out in (p, v):
                 assert_close(out["pose_" + frame][:9], np.asarray(M.rotation).reshape(9), rtol=1e-9, atol=1e-12,
                              what=f"{name} R {frame}")
                 assert_close(out["pose_" + frame][9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} p {frame}")
-            assert_close(v[key], pin_screw(data.v[j]), rtol=1e-9, atol=1e-10, what=f"{name} twist {frame}")
-        # every other frame FPK outputs (joint frames, fixed links) against Pinocchio's frames
+            assert_close(v[key], data.v[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} twist {frame}")
+        # every frame FPK outputs (by default Pinocchio's named frames: joint frames, fixed links) against
+        # Pinocchio's frames of the same name
         pin.updateFramePlacements(model, data)
-        names = {f.name: k for k, f in enumerate(model.frames)}
+        poses = {out_name("pose", f.name): k for k, f in enumerate(model.frames)}
+        assert set(p) <= set(poses), sorted(set(p) - set(poses))
         for key, val in p.items():
-            link = key[len("pose_"):]
-            if link.endswith("_root") and link[:-len("_root")] in names:
-                M = data.oMf[names[link[:-len("_root")]]]
-                assert_close(val[9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} frame {link}")
+            M = data.oMf[poses[key]]
+            assert_close(val, np.r_[M.rotation.reshape(9), M.translation], rtol=1e-9, atol=1e-12,
+                         what=f"{name} frame {key}")
 
 
 def test_quaternion_is_normalised(robot):
@@ -268,9 +269,10 @@ def test_kernels():
 
 
 def test_hybrid_dynamics_foot_constraint(tmp_path):
-    """Hybrid dynamics on the floating solo12: a Cartesian acceleration constraint on a lower leg (its
-    origin's linear acceleration along x, y, z) against a numpy KKT solve built from Pinocchio's
-    free-flyer crba, rnea and joint Jacobian."""
+    """Hybrid dynamics on the floating solo12, from a hand-written query: a Cartesian acceleration
+    constraint on a lower leg (the linear part of its spatial acceleration along x, y, z, directions
+    [linear; angular], gravity included: beta is the leg's true acceleration) against a numpy KKT solve
+    built from Pinocchio's free-flyer crba, rnea, joint Jacobian and data.a."""
     import json
     from kinlog.translator.floating_base import floating_base, world_frame
     from kinlog.translator.urdf import import_urdf
@@ -285,7 +287,7 @@ def test_hybrid_dynamics_foot_constraint(tmp_path):
     acc = {"@id": "urn:q:g", "@type": G + "AccelerationTwistCoordinate", G + "as-seen-by": {"@id": world},
            G + "angular-acceleration": {"@list": [0.0, 0.0, 0.0]}, G + "linear-acceleration": {"@list": [0.0, 0.0, 9.81]}}
     drivers = [{"@id": f"urn:q:c{k}", "@type": K + "AccelerationConstraint", K + "acts-on": {"@id": leg},
-                K + "direction": {"@list": [0.0] * (3 + k) + [1.0] + [0.0] * (2 - k)}} for k in range(3)]
+                K + "direction": {"@list": [0.0] * k + [1.0] + [0.0] * (5 - k)}} for k in range(3)]
     query = {"@id": "urn:q:hd", "@type": K + "Query", K + "solver": {"@id": K + "HybridDynamics"},
              K + "root": {"@id": world}, K + "base-acceleration": {"@id": "urn:q:g"},
              K + "driver": [{"@id": d["@id"]} for d in drivers]}
@@ -297,7 +299,7 @@ def test_hybrid_dynamics_foot_constraint(tmp_path):
     L = Layout(model, hd)
     j = model.getJointId("FL_KFE")
     A = np.zeros((6, 3))
-    A[3:, :] = np.eye(3)                              # unit forces along the leg frame's x, y, z
+    A[:3, :] = np.eye(3)                              # rows [linear; angular]: the leg frame's x, y, z
     for i in range(N):
         q, qd, _qdd, tau, _ = random_state(rng(900 + i), hd.interface["nq"], model.nv)
         beta = rng(950 + i).uniform(-3, 3, 3)
@@ -307,9 +309,9 @@ def test_hybrid_dynamics_foot_constraint(tmp_path):
         h = pin.rnea(model, data, qp, vp, np.zeros(model.nv))
         pin.computeJointJacobians(model, data, qp)
         J = pin.getJointJacobian(model, data, j, pin.LOCAL)
-        Jc = A.T @ np.vstack([J[3:], J[:3]])
+        Jc = A.T @ J
         pin.forwardKinematics(model, data, qp, vp, np.zeros(model.nv))
-        drift = pin_screw(data.a[j]) + np.concatenate([np.zeros(3), data.oMi[j].rotation.T @ [0, 0, 9.81]])
+        drift = data.a[j].vector
         KKT = np.block([[M, -Jc.T], [Jc, np.zeros((3, 3))]])
         sol = np.linalg.solve(KKT, np.concatenate([tp - h, beta - A.T @ drift]))
         out = hd(q=q, qd=qd, tau=tau, beta=beta)

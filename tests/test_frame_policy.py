@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, assert_close, pin_screw, q_pin, rng
+from conftest import DATA, assert_close, q_pin, rng
 from kinlog.base.errors import KinlogError
 from kinlog.targets import urdf_path
 
@@ -24,11 +24,14 @@ def _urdf(name):
 
 def _joint_outputs(solver, what):
     """{Pinocchio joint name: output name} of the segment twists (what = twist) or accelerations (acc):
-    the outward step that reads the joint's qd and writes the segment's screw."""
+    the outward step that reads the joint's qd and writes the segment's screw, which the interface shows
+    in Pinocchio's order (a screw_swap into the output, rules/interface.lp)."""
+    shown = {c["args"]["in"]: c["args"]["out"] for c in solver.ir["closures"].values()
+             if c["operator"] == "screw_swap" and solver.ir["variables"][c["args"]["out"]]["role"] == "output"}
     out = {}
     for c in solver.ir["closures"].values():
-        if c["operator"] in OUTWARD[what] and solver.ir["variables"][c["args"]["out"]]["role"] == "output":
-            out[solver.ir["variables"][c["args"]["qd"]]["joint"]] = c["args"]["out"]
+        if c["operator"] in OUTWARD[what] and c["args"]["out"] in shown:
+            out[solver.ir["variables"][c["args"]["qd"]]["joint"]] = shown[c["args"]["out"]]
     return out
 
 
@@ -56,8 +59,8 @@ def _pin_screws(robot, q, qd, qdd):
     for j in range(1, robot.model.njoints):
         name = robot.model.names[j]
         M = robot.data.oMi[j]
-        out[name] = {("twist", "body"): pin_screw(robot.data.v[j]), ("twist", "root"): pin_screw(M.act(robot.data.v[j])),
-                     ("acc", "body"): pin_screw(robot.data.a[j]), ("acc", "root"): pin_screw(M.act(robot.data.a[j]))}
+        out[name] = {("twist", "body"): robot.data.v[j].vector, ("twist", "root"): M.act(robot.data.v[j]).vector,
+                     ("acc", "body"): robot.data.a[j].vector, ("acc", "root"): M.act(robot.data.a[j]).vector}
     return out
 
 

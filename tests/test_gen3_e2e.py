@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import (DATA, QUERIES, UPSTREAM_CONTEXTS, assert_close, gen3_files, pin_screw, pose12, rng,
+from conftest import (DATA, QUERIES, UPSTREAM_CONTEXTS, assert_close, gen3_files, pose12, rng,
                       upstream_files)
 
 N = 100
@@ -66,8 +66,8 @@ def test_fvk_fak_twists_and_accelerations(variant, gen3_pin):
         v_out, a_out = fvk(q=q, qd=qd), fak(q=q, qd=qd, qdd=qdd)
         for j in range(1, gen3_pin.njoints):
             k = int(gen3_pin.names[j][len("joint"):])
-            assert_close(v_out[f"twist_link{k}_root"], pin_screw(data.v[j]), what=f"twist of link{k}")
-            assert_close(a_out[f"acc_link{k}_root"], pin_screw(data.a[j]), what=f"acceleration of link{k}")
+            assert_close(v_out[f"twist_link{k}_root"], data.v[j].vector, what=f"twist of link{k}")
+            assert_close(a_out[f"acc_link{k}_root"], data.a[j].vector, what=f"acceleration of link{k}")
             assert_close(a_out[f"pose_link{k}_root"], pose12(data.oMi[j]), what=f"pose of link{k}")
 
 

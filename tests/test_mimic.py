@@ -7,7 +7,6 @@ joints and refuses aba (and computeMinverse, the derivatives); kinlog runs fpk, 
 gravity and crba, and refuses the rest with a QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
 A leader visited after its follower (Pinocchio cannot build that) is checked against Pinocchio's
 independent model through the coupling matrix G: qd_ext = G qd, tau = G^T tau_ext, M = G^T M_ext G."""
-import re
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +14,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, pose12, rng
+from conftest import assert_close, out_name, pose12, rng
 from kinlog.base.errors import KinlogWarning, ModelError, QueryError
 from kinlog.cli import main
 from kinlog.targets import urdf_path
@@ -86,8 +85,8 @@ def test_every_link_pose_matches_pinocchio(urdf):
         out = s(q=q)
         pin.forwardKinematics(model, data, q)
         for j, n in links.items():
-            key = next(k for k in out if k.endswith(f"{re.sub(r'[^A-Za-z0-9_]', '_', n)}_root"))
-            assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{path.name} {n} state {i}")
+            assert_close(out[out_name("pose", n)], pose12(data.oMi[j]), rtol=0, atol=1e-12,
+                         what=f"{path.name} {n} state {i}")
 
 
 def test_twists_and_accelerations_match_pinocchio():
@@ -101,9 +100,8 @@ def test_twists_and_accelerations_match_pinocchio():
         pin.forwardKinematics(model, data, q, qd, qdd)
         for j in range(1, model.njoints):
             link = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-            key = next(n for n in out if n.startswith("acc_") and n.endswith(f"{link}_root"))[len("acc_"):]
-            assert_close(out["twist_" + key], pin_screw(data.v[j]), atol=1e-10, what=f"twist {link} state {i}")
-            assert_close(out["acc_" + key], pin_screw(data.a[j]), atol=1e-10, what=f"acc {link} state {i}")
+            assert_close(out[out_name("twist", link)], data.v[j].vector, atol=1e-10, what=f"twist {link} state {i}")
+            assert_close(out[out_name("acc", link)], data.a[j].vector, atol=1e-10, what=f"acc {link} state {i}")
 
 
 def test_floating_base_with_mimic_joints():

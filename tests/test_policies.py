@@ -224,20 +224,17 @@ FULL = [("AccelerationConstraint", "link7", [1.0 if i == k else 0.0 for i in ran
 
 
 def _constraint_space(model, data, q, qd, tau, A, beta, fext):
-    """numpy: L = Jc M^-1 Jc^T and b with L nu = b, the free acceleration and M^-1 Jc^T (test_hybrid's KKT)."""
-    from conftest import pin_screw
+    """numpy: L = Jc M^-1 Jc^T and b with L nu = b, the free acceleration and M^-1 Jc^T (test_hybrid's KKT):
+    rows A [linear; angular] on link7's true spatial acceleration, fext {joint: [force; torque]}."""
     pin.computeJointJacobians(model, data, q)
-    J7 = pin.getJointJacobian(model, data, 7, pin.LOCAL)
-    Jc = A.T @ np.vstack([J7[3:], J7[:3]])                 # [angular; linear] rows, like kinlog
+    Jc = A.T @ pin.getJointJacobian(model, data, 7, pin.LOCAL)
     pin.forwardKinematics(model, data, q, qd, np.zeros(model.nv))
-    R = data.oMi[7].rotation
-    drift = pin_screw(data.a[7]) + np.concatenate([np.zeros(3), R.T @ np.array([0, 0, 9.81])])
+    drift = data.a[7].vector
     M = pin.crba(model, data, q)
     M = np.triu(M) + np.triu(M, 1).T
     rhs = tau - pin.rnea(model, data, q, qd, np.zeros(model.nv))
     for j, w in fext.items():
-        J = pin.getJointJacobian(model, data, j, pin.LOCAL)
-        rhs = rhs + np.vstack([J[3:], J[:3]]).T @ w
+        rhs = rhs + pin.getJointJacobian(model, data, j, pin.LOCAL).T @ w
     free = np.linalg.solve(M, rhs)
     MiJt = np.linalg.solve(M, Jc.T)
     return Jc @ MiJt, beta - A.T @ drift - Jc @ free, free, MiJt
@@ -248,7 +245,7 @@ def test_constraint_solve_policies_equal_numpy(policy, gen3_pin):
     s = kinlog.synthesize(gen3_files(), query=QUERIES / "achd.jsonld", policies={"constraint_solve": policy})
     data = gen3_pin.createData()
     A = np.zeros((6, 2))
-    A[3, 0] = A[5, 1] = 1.0          # achd.jsonld's constraints, ordered by IRI: ee-x, ee-z
+    A[0, 0] = A[2, 1] = 1.0          # achd.jsonld's constraints, ordered by IRI: ee-x, ee-z
     fname = next(n for n in s.inputs if n.startswith("fext_"))
     method, param = pipeline.parse_policies({"p": policy})["p"]
     for i in range(20):

@@ -21,7 +21,7 @@ import pytest
 
 import kinlog
 from kinlog.codegen import build
-from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, pose12, q_pin, rng  # noqa: F401
+from conftest import DATA, QUERIES, assert_close, gen3_files, pose12, q_pin, rng  # noqa: F401
 from kinlog.targets import urdf_path
 
 SAN_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g", "-O1"]

@@ -5,7 +5,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, q_pin, rng
+from conftest import assert_close, out_name, q_pin, rng
 from kinlog.targets import urdf_path
 
 N = 100
@@ -65,9 +65,8 @@ def test_fvk_fak(robot):
             dst[perm] = src
         v, a = fvk(q=k[0], qd=k[1]), fak(q=k[0], qd=k[1], qdd=k[2])
         for j in range(1, model.njoints):
-            link = _child_link(model, j)
-            key = next(n for n in a if n.startswith("acc_") and n.endswith(f"{link}_root"))
-            frame = key[len("acc_"):]
-            assert_close(v["twist_" + frame], pin_screw(data.v[j]), rtol=1e-9, atol=1e-10, what=f"{name} twist {link}")
-            assert_close(a["acc_" + frame], pin_screw(data.a[j]), rtol=1e-9, atol=1e-10, what=f"{name} acc {link}")
-            assert_close(a["pose_" + frame][9:], data.oMi[j].translation, rtol=1e-9, atol=1e-12, what=f"{name} pose {link}")
+            link = _child_link(model, j)       # the outputs are named by Pinocchio's frame names
+            assert_close(v[out_name("twist", link)], data.v[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} twist {link}")
+            assert_close(a[out_name("acc", link)], data.a[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} acc {link}")
+            assert_close(a[out_name("pose", link)][9:], data.oMi[j].translation, rtol=1e-9, atol=1e-12,
+                         what=f"{name} pose {link}")

@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, QUERIES, assert_close, gen3_files, pin_screw, q_pin, rng
+from conftest import DATA, QUERIES, assert_close, gen3_files, out_name, q_pin, rng
 from kinlog.targets import urdf_path
 
 N = 20
@@ -46,11 +46,8 @@ class Robot:
         for ref in REFERENCES:
             self.solvers["jacobian-" + ref] = kinlog.synthesize(_model(name), query="jacobian", robot=name,
                                                                 frames=self.frames, reference=ref)
-        # FVK of just these frames' twists (every link's would exceed the Python entry point's 64 outputs)
-        iris = [v["term"][len('jac("'):-2] for v in self.solvers["jacobian-local"].ir["variables"].values()
-                if v["role"] == "output"]
-        self.solvers["fvk"] = kinlog.synthesize(_model(name), query="fvk", robot=name,
-                                                outputs=[("twist", i) for i in sorted(iris)])
+        # FVK of the same frames by name: pose_<frame> and twist_<frame>
+        self.solvers["fvk"] = kinlog.synthesize(_model(name), query="fvk", robot=name, frames=self.frames)
         s = self.solvers["crba"]
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         assert sorted(s.joints) == sorted(names), "same joints as Pinocchio"
@@ -67,14 +64,9 @@ class Robot:
         return k
 
     def jac_outputs(self, solver):
-        """{link name: output name} of a Jacobian solver (the output variable's term names the frame IRI)."""
-        out = {}
-        for n, v in solver.ir["variables"].items():
-            if v["role"] == "output" and v["quantity"] == "jacobian":
-                iri = v["term"][len('jac("'):-2]
-                link = next(f for f in self.frames if iri.endswith((f"/{f}/root", f"{f}-root")))
-                out[link] = n
-        assert sorted(out) == sorted(self.frames)
+        """{link name: output name} of a Jacobian solver: jac_<frame> as asked for."""
+        out = {f: out_name("jac", f) for f in self.frames}
+        assert sorted(solver.outputs) == sorted(out.values())
         return out
 
 
@@ -195,11 +187,8 @@ def test_identities(robot):
         twists = s["fvk"](q=q, qd=qd)
         jac = s["jacobian-local"](q=q)
         for link, key in jl.items():
-            iri = s["jacobian-local"].ir["variables"][key]["term"][len('jac("'):-2]
-            tw = next(v for n, v in twists.items()
-                      if s["fvk"].ir["variables"][n]["term"] == f'twist("{iri}")')
             Jqd = jac[key].reshape(6, m.nv) @ qd
-            assert_close(np.concatenate([Jqd[3:], Jqd[:3]]), tw, rtol=1e-9, atol=1e-10,
+            assert_close(Jqd, twists[out_name("twist", link)], rtol=1e-9, atol=1e-10,
                          what=f"{robot.name} J qd = twist({link})")
 
 

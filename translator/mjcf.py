@@ -21,6 +21,12 @@ documents and queries), with:
                     rigid-body solvers leave them out), kl:lower-limit/kl:upper-limit when limited.
   a body without joints is welded to its parent (a fixed pose). Several top-level bodies hang off
                     the world.
+  site S of B       a frame rob:link/B/site/S at site_pos, site_quat in B's frame.
+  frame names       as Pinocchio's MJCF parser names its frames (kl:*-frame-name, urdf.py): a body's
+                    frame is its BODY frame B, a joint's frame its JOINT frame J, a site's frame its
+                    OP_FRAME S, and the frame of a body without joints also its FIXED_JOINT frame
+                    B_fixed. (Pinocchio merges several joints of one body into one composite joint,
+                    Composite_<first>; kinlog keeps MuJoCo's joints, each its frame by its name.)
   gravity           the base acceleration -opt.gravity in the world frame (zero when the model
                     disables gravity, <flag gravity="disable"/>).
 
@@ -111,7 +117,8 @@ def read(path, base_iri=None):
                              f"free joint '{jnames[j]}' of body '{bodies[b]}' follows another joint of the "
                              "body; a free joint is supported as the body's first joint under the world")
     links, joints = {}, []
-    links[bodies[0]] = {"name": bodies[0], "inertial": None}
+    names = {"site": [name(obj.mjOBJ_SITE, i, "site") for i in range(m.nsite)]}
+    links[bodies[0]] = {"name": bodies[0], "inertial": None, "frames": _sites(m, 0, names)}
     for b in range(1, m.nbody):
         B, P = bodies[b], bodies[int(m.body_parentid[b])]
         # MuJoCo: B(q) = T_PB J_1 ... J_n, each joint in the body's current coordinates (hinge: a
@@ -125,7 +132,7 @@ def read(path, base_iri=None):
                 child = f"joint:{jnames[j]}"
                 if child in links or child in bodies:
                     raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
-                links[child] = {"name": child, "inertial": None}
+                links[child] = {"name": child, "inertial": None, "frame_names": []}
                 joints.append({"name": jnames[j], "type": "floating", "parent": cur, "child": child,
                                "xyz": [0.0, 0.0, 0.0], "R": [list(r) for r in I3]})
                 cur, RG, pG = child, np.eye(3), np.zeros(3)
@@ -135,7 +142,7 @@ def read(path, base_iri=None):
                 child = f"joint:{jnames[j]}"
                 if child in links or child in bodies:
                     raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
-                links[child] = {"name": child, "inertial": None}
+                links[child] = {"name": child, "inertial": None, "frame_names": []}
                 joints.append({"name": jnames[j], "type": "ball", "parent": cur, "child": child,
                                "xyz": _list(pG + RG @ p), "R": [_list(r) for r in RG]})
                 cur, RG, pG = child, np.eye(3), -p
@@ -150,7 +157,7 @@ def read(path, base_iri=None):
             child = f"joint:{jnames[j]}"
             if child in links or child in bodies:
                 raise ModelError(str(path), None, f"joint '{jnames[j]}': its frame's name '{child}' is taken")
-            links[child] = {"name": child, "inertial": None}
+            links[child] = {"name": child, "inertial": None, "frame_names": []}
             dof = int(m.jnt_dofadr[j])
             params = {"reference-position": ref, "armature": float(m.dof_armature[dof]),
                       "damping": float(m.dof_damping[dof]), "friction-loss": float(m.dof_frictionloss[dof]),
@@ -162,14 +169,25 @@ def read(path, base_iri=None):
             joints.append({"name": jnames[j], "type": k, "parent": cur, "child": child, "xyz": _list(xyz),
                            "R": [_list(r) for r in R], "axis": _list(a), "limits": limits, "params": params})
             cur = child
-        links[B] = {"name": B, "inertial": _inertial(m, b)}
+        links[B] = {"name": B, "inertial": _inertial(m, b), "frames": _sites(m, b, names)}
+        # a body without joints is welded to its parent: Pinocchio's MJCF parser names the weld <B>_fixed
+        welded = [("fixed_joint", f"{B}_fixed")] if int(m.body_jntnum[b]) == 0 else []
         joints.append({"name": f"{B}:weld", "type": "fixed", "parent": cur, "child": B, "xyz": _list(pG),
-                       "R": [_list(r) for r in RG]})
+                       "R": [_list(r) for r in RG], "frame_names": welded})
     _report_unmodelled(path, m)
     g = [float(x) for x in m.opt.gravity]
     if m.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_GRAVITY):   # <flag gravity="disable"/>
         g = [0.0, 0.0, 0.0]
     return robot, base, links, joints, bodies[0], [-x for x in g]
+
+
+def _sites(m, b, names):
+    """The sites of body b as further frames of its link: MuJoCo's site_pos, site_quat in the body frame,
+    named as Pinocchio's MJCF parser names them (OP_FRAME frames)."""
+    from kinlog.translator.urdf import _enc
+    return [{"iri": f"site/{_enc(names['site'][i])}", "xyz": _list(m.site_pos[i]),
+             "R": [_list(r) for r in _quat_matrix(m.site_quat[i])], "frame_names": [("op_frame", names["site"][i])]}
+            for i in range(m.nsite) if int(m.site_bodyid[i]) == b]
 
 
 def _unit(a):
