@@ -107,7 +107,7 @@ int main(int argc, char **argv)
             /* the push in the end effector's axes (force through its origin): f = R^T f_world */
             for (i = 0; i < 3; ++i)
                 for (j = 0; j < 3; ++j)
-                    fpush[3 + i] += ctl.CS_POSE_FIELD[3 * j + i] * CS_PUSH_FORCE[j];
+                    fpush[i] += ctl.CS_POSE_FIELD[3 * j + i] * CS_PUSH_FORCE[j];
             CS_DIST(q, zero, zero, fpush, &dist);      /* = -J^T f (RNEA without gravity, at rest) */
             for (i = 0; i < CS_NJ; ++i)
                 tau[i] -= dist.tau[i];

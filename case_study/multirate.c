@@ -58,7 +58,7 @@ static void control(run_state *s, long k, double tau_plant[CS_NJ])
     if (k >= CS_PUSH_START_STEP && k < CS_PUSH_END_STEP) {
         for (i = 0; i < 3; ++i)
             for (j = 0; j < 3; ++j)
-                fpush[3 + i] += ctl.CS_POSE_FIELD[3 * j + i] * CS_PUSH_FORCE[j];
+                fpush[i] += ctl.CS_POSE_FIELD[3 * j + i] * CS_PUSH_FORCE[j];
         CS_DIST(s->q, zero, zero, fpush, &dist);
         for (i = 0; i < CS_NJ; ++i)
             tau_plant[i] -= dist.tau[i];

@@ -26,6 +26,8 @@ from kinlog import pipeline  # noqa: E402
 from kinlog.translator.load import load_models  # noqa: E402
 
 CS = ROOT / "models" / "case-study"
+# the names of a logged variable's elements, by their index in it (dyn2b's [angular; linear]; the record
+# lists them in the interface's order, [linear; angular], rules/ext_logger.lp)
 TWIST = ("wx", "wy", "wz", "vx", "vy", "vz")
 WRENCH = ("tx", "ty", "tz", "fx", "fy", "fz")
 

@@ -9,7 +9,8 @@ operator op:damping_control about the controller entity), the data to log (the v
 controller reads, the wrench it writes, the joint-position data of the named joint), and
   - adds the record (kl:Data, role output, size = the sum of the entries' sizes),
   - adds the logger closure (operator op:log_record; one argument per record slot, x00, x01, ...,
-    an element of a wider datum or a scalar datum; its order key is the controller's),
+    an element of a wider datum, a 6-vector in the interface's order [linear; angular], or a scalar
+    datum; its order key is the controller's),
   - splices it into the algo:trigger-chain right after the controller's cell.
 The result is the IR the Datalog rule file rules/ext_logger.lp derives (tests/test_case_study.py).
 """
@@ -100,8 +101,9 @@ def update_text(logger, after, entries):
     FILTER(?e < ?s{k})
     BIND(?o{k} + ?e AS ?slot)
     BIND(CONCAT("x", IF(?slot < 10, "0", ""), STR(?slot)) AS ?role)
-    BIND(IF(?s{k} > 1, ?e, ?unbound) AS ?element)
-    BIND(IF(?s{k} > 1, CONCAT("elem(", ?t{k}, ",", STR(?e), ")"), ?t{k}) AS ?value)
+    BIND(IF(?e < 3, ?e + 3, ?e - 3) AS ?swapped)
+    BIND(IF(?s{k} > 1, ?swapped, ?unbound) AS ?element)
+    BIND(IF(?s{k} > 1, CONCAT("elem(", ?t{k}, ",", STR(?swapped), ")"), ?t{k}) AS ?value)
     BIND(IRI(CONCAT(STR(?log), "/arg/", ?role)) AS ?arg)
     BIND(IRI(CONCAT(STR(?log), "/derivation/", ?role)) AS ?der)
     BIND(?slot + 2 AS ?pos)

@@ -168,7 +168,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         jacobian, com, nle, gravity; regressor: Y with tau = Y pi, nv x 10 nv) or a query .jsonld file.
         Derivative outputs are n x n row-major (rows outputs, columns inputs, solver.joints order):
         out["dtau_dq"].reshape(n, n).
-    outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque; for rnea_derivatives and
+    outputs: optional [(kind, frame)] with kind in pose/twist/acceleration/jacobian (a frame name as frames=
+        takes it, or an IRI) or torque (a joint IRI); for rnea_derivatives and
         aba_derivatives, names of their outputs instead, e.g. ["tau", "dtau_dq", "dtau_dqd", "M"] (M =
         dtau/dqdd, out["mass_matrix"], only on request; docs/derivatives.md).
     gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own

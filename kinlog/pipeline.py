@@ -258,13 +258,16 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     for what, names in (("frames", frames), ("wrenches", wrenches), ("constraints", list(constraints))):
         if len(set(names)) != len(names):
             raise QueryError(f"{what}= names {sorted({n for n in names if names.count(n) > 1})[0]!r} twice")
-    asked = frames + [f for f in constraints if f not in frames] + [f for f in wrenches if f not in frames + list(constraints)]
+    # outputs=[(kind, frame)] take frame names too (an IRI stands for itself)
+    by_name = [f for k, f in (o for o in outputs or [] if not isinstance(o, str)) if k != "torque"]
+    asked = list(dict.fromkeys(frames + list(constraints) + wrenches + by_name))
     iris = dict(zip(asked, frame_iris(model_files, asked, context_map, root=root)))
     labels = {}                 # a frame asked for by several names (a link and its joint) has them all
     for name in asked:
-        labels.setdefault(iris[name], []).append(name)
-    outputs = list(outputs or []) + [(kind, iri) for iri in dict.fromkeys(iris[f] for f in frames)
-                                     for kind in FRAME_OUTPUTS[solver]]
+        if name != iris[name]:
+            labels.setdefault(iris[name], []).append(name)
+    outputs = [o if isinstance(o, str) or o[0] == "torque" else (o[0], iris[o[1]]) for o in outputs or []]
+    outputs += [(kind, iri) for iri in dict.fromkeys(iris[f] for f in frames) for kind in FRAME_OUTPUTS[solver]]
     drivers = [("acceleration_constraint", iris[f], row, classical)
                for f, dirs in constraints.items() for row, classical in contact_directions(f, dirs)]
     drivers += [("external_wrench", iris[f], None, False) for f in wrenches]
@@ -374,10 +377,10 @@ def _frame_name_rows(facts):
     bodies = sorted(b for (b,) in facts.table("body"))
     for b, n in own_names(bodies).items():
         generic += [[n, f] for f in (b + "/root", b + "-root") if f in frames]
-    model = engine.run(facts.text())
-    joints = {j: r for r, j, _p, _d in model.get("seg_joint")}
-    for j, n in own_names(sorted(joints)).items():
-        generic.append([n, joints[j]])
+    joints = own_names(sorted(j for (j,) in facts.table("joint")))
+    if not set(joints.values()) <= named:        # which side of a joint is its child's: the rules' tree
+        child = {j: r for r, j, _p, _d in engine.run(facts.text()).get("seg_joint")}
+        generic += [[n, child[j]] for j, n in joints.items() if j in child]
     return rows + [r for r in generic if r[0] not in named]
 
 

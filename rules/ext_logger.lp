@@ -7,7 +7,8 @@
 %                            twist ee_vel(X)), wrench (of controller X: ctrl_wrench(X)), position (of joint X)
 %   operation_of(E, C)       from the extension rules that make E's operation, closure C
 %
-%   log(L): operator log_record; record[slot] = value, one double per slot, entries in order
+%   log(L): operator log_record; record[slot] = value, one double per slot, entries in order (twists
+%           [linear; angular], wrenches [force; torque], as the interface's)
 %   log_record(L): the record (an output of the solver; the robot interface pushes it into its ring buffer)
 
 log_closure(L, C) :- log_after(L, E), operation_of(E, C).
@@ -33,8 +34,10 @@ output(log_record(L)) :- log_width(L, _).
 closure(log(L), log_record) :- has_log_closure(L).
 arg(log(L), record, log_record(L)) :- has_log_closure(L).
 arg(log(L), R, V) :- log_var(L, I, V), log_size(L, I, 1), log_offset(L, I, O), log_slot(O, R).
-arg(log(L), R, elem(V, E)) :- log_var(L, I, V), log_size(L, I, S), S > 1, log_offset(L, I, O),
-                              log_component(E), E < S, log_slot(O + E, R).
+% a 6-vector entry in the interface's order (rules/interface.lp): slot O + E holds element (E + 3) mod 6
+% of the internal [angular; linear] screw, so the record is [linear; angular] ([force; torque])
+arg(log(L), R, elem(V, (E + 3) \ 6)) :- log_var(L, I, V), log_size(L, I, 6), log_offset(L, I, O),
+                                      log_component(E), log_slot(O + E, R).
 site(log(L), R, S, K) :- log_closure(L, C), site(C, R, S, K).
 
 role(log_record, record, out) :- logging.

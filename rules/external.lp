@@ -24,5 +24,6 @@ arg(wrench_in(K), offset, const_pose(F)) :- closure(wrench_in(K), _), ext_wrench
 arg(wrench_in(K), out, fseg(K)) :- closure(wrench_in(K), _).
 role(wrench_from_interface, in, in).  role(wrench_from_interface, offset, in).
 role(wrench_from_interface, out, out).
-% first in its segment's outward step: RNEA subtracts it there (rank 6), eager drivers at rank 7
-site(wrench_in(K), R, outward, 0) :- closure(wrench_in(K), _), ext_wrench(K, _, R).
+% after an extension writes the input (a controller, ext_damping.lp: rank 5), before RNEA subtracts it
+% from the body wrench (force.lp, rank 7) or eager drivers from the bias force (policy_drivers.lp, rank 8)
+site(wrench_in(K), R, outward, 6) :- closure(wrench_in(K), _), ext_wrench(K, _, R).

@@ -35,4 +35,4 @@ rnea_external(K, R) :- ext_wrench(K, _, R), active(force).
 closure(external_wrench(K), wrench_subtract) :- rnea_external(K, _).
 arg(external_wrench(K), in, fseg(K)) :- rnea_external(K, _).
 arg(external_wrench(K), out, wrench(R)) :- rnea_external(K, R).
-site(external_wrench(K), R, outward, 6) :- rnea_external(K, R).
+site(external_wrench(K), R, outward, 7) :- rnea_external(K, R).

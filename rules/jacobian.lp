@@ -12,9 +12,10 @@
 
 active(columns) :- active(jacobian).
 
-% jac_frame(F): the query asks for F's Jacobian (kl:jacobian-of; by default every leaf frame).
-jac_frame(F) :- wants(_, jacobian, F), seg(F, _), active(jacobian).
-jac_frame(F) :- solver(_, jacobian), not explicit_outputs, leaf(F), seg(F, _).
+% jac_frame(F): the query asks for F's Jacobian (kl:jacobian-of; by default every leaf frame). A robot
+% without degrees of freedom has none (Pinocchio's are 6 x 0; C has no empty arrays).
+jac_frame(F) :- wants(_, jacobian, F), seg(F, _), active(jacobian), nv(N), N > 0.
+jac_frame(F) :- solver(_, jacobian), not explicit_outputs, leaf(F), seg(F, _), nv(N), N > 0.
 output(jac(F)) :- jac_frame(F).
 
 % reference(K): the Jacobians' reference frame, world unless the query names one.

@@ -18,9 +18,10 @@ policy_value(drivers, eager).
 
 drivers_eager :- policy(drivers, eager).
 
-% pA(s_K) -= fext(K), right after the segment's bias force (articulated.lp rank 5, its split part rank 6)
+% pA(s_K) -= fseg(K), after the segment's bias force (articulated.lp rank 5, its split part rank 6) and
+% the wrench's conversion (external.lp rank 6)
 eager_driver(K, R) :- hd_driver(K, external_wrench, _, R), seg_parent(R, _), drivers_eager.
 closure(driver_bias(K), wrench_subtract) :- eager_driver(K, _).
 arg(driver_bias(K), in, fseg(K)) :- eager_driver(K, _).
 arg(driver_bias(K), out, pa(R)) :- eager_driver(K, R).
-site(driver_bias(K), R, outward, 7) :- eager_driver(K, R).
+site(driver_bias(K), R, outward, 8) :- eager_driver(K, R).

@@ -142,11 +142,12 @@ def control(sim):
 
 
 def _ee_world(model, data, q, qd):
-    """Pinocchio: the end effector's (link7, joint 7) velocity in root-aligned axes at its origin; its pose."""
+    """Pinocchio: the end effector's (link7, joint 7) velocity [linear; angular] in root-aligned axes at its
+    origin (Pinocchio's LOCAL_WORLD_ALIGNED); its pose."""
     pin.forwardKinematics(model, data, q, qd)
     R = data.oMi[7].rotation
     v = data.v[7]
-    return np.concatenate([R @ v.angular, R @ v.linear]), data.oMi[7]
+    return np.concatenate([R @ v.linear, R @ v.angular]), data.oMi[7]
 
 
 def _record(control, q, qd, kd):
@@ -158,7 +159,7 @@ def test_at_rest_the_force_is_f_max(control, sim):
     f_max, _v, up = _params(sim["ir"])
     q = np.array(sim["sc"]["q0"])
     _out, rec = _record(control, q, np.zeros(7), 0.0)
-    assert_close(rec[6:12], np.concatenate([np.zeros(3), f_max * up]), rtol=0, atol=1e-12, what="wrench at rest")
+    assert_close(rec[6:12], np.concatenate([f_max * up, np.zeros(3)]), rtol=0, atol=1e-12, what="wrench at rest")
     names, rows = _rows(sim["csv"])
     assert rows[0, names.index("ctrl_wrench_damping_fz")] == f_max
 
@@ -173,7 +174,7 @@ def test_at_v_max_the_force_is_zero(control, sim, gen3_pin):
     Jup = up @ R @ J[:3]                                         # upward velocity per joint velocity
     qd = Jup * (v_max / (Jup @ Jup))                             # the least-norm qd moving up at v_max
     _out, rec = _record(control, q, qd, 0.0)
-    assert abs(up @ rec[3:6] - v_max) < 1e-12
+    assert abs(up @ rec[0:3] - v_max) < 1e-12
     assert np.max(np.abs(rec[6:12])) < 1e-9
 
 
@@ -187,8 +188,8 @@ def test_control_torques_are_rnea_plus_jt_f(control, sim, gen3_pin):
         out, rec = _record(control, q, qd, 3.0)
         vel, M = _ee_world(gen3_pin, data, q, qd)
         assert_close(rec[0:6], vel, rtol=1e-9, atol=1e-12, what="logged end-effector twist vs Pinocchio")
-        f = f_max - f_max / v_max * (up @ vel[3:])
-        assert_close(rec[6:12], np.concatenate([np.zeros(3), f * up]), rtol=1e-9, atol=1e-9, what="controller wrench")
+        f = f_max - f_max / v_max * (up @ vel[:3])
+        assert_close(rec[6:12], np.concatenate([f * up, np.zeros(3)]), rtol=1e-9, atol=1e-9, what="controller wrench")
         # Pinocchio's f_ext is what the environment exerts: the joints' J^T (f up) is its opposite
         fe = [pin.Force.Zero() for _ in range(gen3_pin.njoints)]
         fe[7] = pin.Force(-(M.rotation.T @ (f * up)), np.zeros(3))     # at link7's origin, in its axes
@@ -203,7 +204,7 @@ def test_logged_values_are_the_solvers_values(control, sim):
     kd = sim["sc"]["joint_damping"]
     nj = 7
     q0 = names.index("state_q_joint1")
-    first = names.index("ee_vel_link7_root_wx")
+    first = names.index("ee_vel_link7_root_vx")         # the record: [linear; angular], then [force; torque]
     assert len(rows) == round(SECONDS / sim["sc"]["period"])
     for k in (0, 1, 17, 500, len(rows) - 1):
         q, qd = rows[k, q0:q0 + nj], rows[k, q0 + nj:q0 + 2 * nj]

@@ -43,7 +43,8 @@ arg(damping(C), up, ctrl_param(C, up)) :- ctrl(C, _, _).
 arg(damping(C), wrench, ctrl_wrench(C)) :- ctrl(C, _, _).
 arg(damping(C), fext, fext(K)) :- ctrl(C, _, K).
 
-% After F's pose (rank 2) and twist (rank 3), before the external wrench is subtracted (rank 6).
+% After F's pose (rank 2) and twist (rank 3), before the wrench input is converted (external.lp, rank 6)
+% and subtracted (force.lp, rank 7).
 site(ee_velocity(F), F, outward, 4) :- ctrl(_, F, _).
 site(damping(C), F, outward, 5) :- ctrl(C, F, _).
 

@@ -1,0 +1,179 @@
+"""Every named frame of example-robot-data's URDFs (Pinocchio's BODY, JOINT and FIXED_JOINT frames, and
+`universe`) by its name: kinlog's Jacobian and pose of the frame named so equal Pinocchio's
+getFrameJacobian and data.oMf, 1e-9 relative, on a fixed base (Jacobians in LOCAL) and on a floating base
+(pin.JointModelFreeFlyer(), Jacobians in WORLD); vectors pass unchanged.
+
+One solver per robot and base computes every frame at once: a jacobian query of all frame names, with
+their poses as outputs too (outputs=[("pose", name)]); a frame with two names (a link and its joint) is
+one output answering to both. Identical models (the same kinematics under two files, e.g. a joint-limited
+twin) are compared once. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2), SHACL
+validation is skipped as in tests/test_collection.py, and solvers are cached by content; the cold sweep's
+time is logged in KINLOG_CACHE/sweep/frames-sweep.log (nothing here is timed).
+"""
+import hashlib
+import os
+import time
+import warnings
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from kinlog.targets import example_robot_data
+
+try:
+    ROBOTS = example_robot_data()
+except FileNotFoundError:
+    ROBOTS = None
+TOL = 1e-9
+STATES = 3
+BASES = ("fixed", "floating")
+
+
+def _model(path, base):
+    import pinocchio as pin
+    return pin.buildModelFromUrdf(str(path), *([pin.JointModelFreeFlyer()] if base == "floating" else []))
+
+
+def _digest(model):
+    """The kinematics Pinocchio read: frames (name, type, parent, placement) and joints (type, placement)."""
+    h = hashlib.sha256()
+    for f in model.frames:
+        h.update(f"{f.name}|{f.type}|{f.parentJoint}|{np.round(f.placement.homogeneous, 12).tobytes().hex()}".encode())
+    for j in range(1, model.njoints):
+        h.update(f"{model.joints[j].shortname()}|{np.round(model.jointPlacements[j].homogeneous, 12).tobytes().hex()}"
+                 .encode())
+    return h.hexdigest()
+
+
+def _files():
+    """The collection's URDFs that Pinocchio loads, one per distinct model (KINLOG_SWEEP_ONLY=word,...)."""
+    if ROBOTS is None:
+        return []
+    only = [w for w in os.environ.get("KINLOG_SWEEP_ONLY", "").split(",") if w]
+    seen, out = set(), []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for p in sorted(ROBOTS.rglob("*.urdf")):
+            rel = str(p.relative_to(ROBOTS))
+            if only and not any(w in rel for w in only):
+                continue
+            try:
+                d = _digest(_model(p, "fixed"))
+            except Exception:  # noqa: BLE001 - Pinocchio cannot load it: test_collection.py covers the refusal
+                continue
+            if d not in seen:
+                seen.add(d)
+                out.append(rel)
+    return out
+
+
+def _to_kinlog(model, solver, q):
+    """Pinocchio's configuration as kinlog's q: the same when the layouts agree; else a continuous joint's
+    (cos, sin) as its angle."""
+    if solver.interface["nq"] == model.nq:
+        return q
+    out = []
+    for j in range(1, model.njoints):
+        jm = model.joints[j]
+        x = q[jm.idx_q:jm.idx_q + jm.nq]
+        out += [np.arctan2(x[1], x[0])] if (jm.nq, jm.nv) == (2, 1) else list(x)
+    return np.array(out)
+
+
+def _sweep_one(rel, base):
+    """(max relative error of the Jacobians, of the poses, number of frames, seconds) for one robot."""
+    import pinocchio as pin
+    import kinlog
+    path = ROBOTS / rel
+    model = _model(path, base)
+    data = model.createData()
+    names = list(dict.fromkeys(f.name for f in model.frames))
+    ref = "local" if base == "fixed" else "world"
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")          # the published inertias' warnings: tested elsewhere
+        s = kinlog.synthesize(path, query="jacobian", frames=names, outputs=[("pose", n) for n in names],
+                              reference=ref, floating_base=base == "floating", validate=False)
+    seconds = time.perf_counter() - t0
+    assert s.joints == [model.names[j] for j in range(1, model.njoints)], "Pinocchio's joint order"
+    lo = np.maximum(model.lowerPositionLimit, -np.pi)
+    hi = np.minimum(model.upperPositionLimit, np.pi)
+    if base == "floating":
+        lo[:3], hi[:3] = -1.0, 1.0
+    r = pin.ReferenceFrame.LOCAL if ref == "local" else pin.ReferenceFrame.WORLD
+    err = {"jacobian": 0.0, "pose": 0.0}
+    np.random.seed(2601)                         # pin.randomConfiguration draws from numpy's generator
+    for _ in range(STATES):
+        q = pin.randomConfiguration(model, lo, hi)
+        out = s(q=_to_kinlog(model, s, q)) if s.inputs else s()
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        for k, f in enumerate(model.frames):
+            key = f.name
+            M = data.oMf[k]
+            pose = np.r_[np.asarray(M.rotation).reshape(9), M.translation]
+            if model.nv:         # without degrees of freedom there is no Jacobian (and Pinocchio's crashes)
+                J = pin.getFrameJacobian(model, data, k, r)
+                jac = out[_out("jac", key)].reshape(6, model.nv)
+                err["jacobian"] = max(err["jacobian"], float(np.max(np.abs(jac - J) / (1 + np.abs(J)))))
+            err["pose"] = max(err["pose"], float(np.max(np.abs(out[_out("pose", key)] - pose) / (1 + np.abs(pose)))))
+    return err["jacobian"], err["pose"], len(model.frames), seconds
+
+
+def _out(prefix, name):
+    import re
+    return f"{prefix}_{re.sub(r'[^A-Za-z0-9_]', '_', name)}"
+
+
+def _guarded(rel, base):
+    try:
+        return ("compared", _sweep_one(rel, base))
+    except Exception as e:  # noqa: BLE001 - reported by the test of this robot
+        return ("failed", f"{type(e).__name__}: {e}")
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    if ROBOTS is None:
+        pytest.skip("example-robot-data is not installed")
+    jobs = int(os.environ.get("KINLOG_SWEEP_JOBS", "2"))
+    todo = [(rel, base) for rel in _files() for base in BASES]
+    if jobs <= 1:
+        return {t: _guarded(*t) for t in todo}
+    import multiprocessing
+    from kinlog.base.paths import cache_dir
+    log = cache_dir("sweep") / "frames-sweep.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    out, t0 = {}, time.perf_counter()
+    with ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"), initializer=_init,
+                             initargs=(str(Path(__file__).parent),)) as pool, open(log, "a") as f:
+        futures = {pool.submit(_guarded, *t): t for t in todo}
+        for fut in as_completed(futures):
+            out[futures[fut]] = fut.result()
+            kind, detail = out[futures[fut]]
+            f.write(f"{time.perf_counter() - t0:8.1f} s  {futures[fut]}: {kind} {str(detail)[:200]}\n")
+            f.flush()
+        f.write(f"{time.perf_counter() - t0:8.1f} s  sweep of {len(todo)} done\n")
+    return out
+
+
+def _init(tests):
+    import sys
+    sys.path.insert(0, tests)
+
+
+@pytest.mark.parametrize("base", BASES)
+@pytest.mark.parametrize("rel", _files() or ["(example-robot-data absent)"])
+def test_every_named_frame(sweep, rel, base):
+    kind, detail = sweep[(rel, base)]
+    assert kind == "compared", f"{rel} ({base} base): {detail}"
+    jac, pose, _frames, _seconds = detail
+    assert jac < TOL and pose < TOL, f"{rel} ({base} base): Jacobian {jac}, pose {pose}"
+
+
+def test_the_sweep_covers_the_collection(sweep):
+    """Most of the collection is compared (the distinct models Pinocchio loads), every frame type."""
+    assert len({rel for rel, _b in sweep}) >= 50
+    assert sum(d[2] for k, d in sweep.values() if k == "compared") > 3000
