@@ -354,6 +354,7 @@ def _interface_names(model, fb, namer, outputs, inputs):
     own = {}
     for f, name, kind in sorted(fb.table("frame_name"), key=lambda r: (NAME_KINDS.index(str(r[2])), r[1])):
         own.setdefault(f, name)
+    all_names = {name for _f, name, _kind in fb.table("frame_name")}
     driver_frame = {k: f for _q, k, _kind, f in model.get("driver")}
     wrench_frames = [driver_frame.get(v.args[0]) for v in inputs if isinstance(v, Fn) and v.name == "fext"]
     wanted, info = {}, {}
@@ -371,7 +372,7 @@ def _interface_names(model, fb, namer, outputs, inputs):
         info[v] = {"frame": frame, "frame_name": labels[0] if labels else None}
         if prefix == "fext" and wrench_frames.count(frame) > 1:     # two wrenches on one frame: by their IRIs
             continue
-        texts = labels or [_iri_label(frame, set(own.values()))]
+        texts = labels or [_iri_label(frame, all_names)]
         wanted[v] = [f"{prefix}_{re.sub(r'[^A-Za-z0-9_]', '_', t)}" for t in texts]
     count = {}
     for names in wanted.values():
@@ -466,6 +467,9 @@ def _fold(fold, v, k, size):
         return _subspace(fold, *k.args)
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
+    if isinstance(k, Fn) and k.name == "base_acceleration_iface":      # [linear; angular] (a runtime parameter)
+        a = fold.base_acceleration(k.args[0])
+        return a[3:] + a[:3]
     if isinstance(k, Fn) and k.name in ("loop_direction", "loop_direction_local"):
         d = _unit_wrench(k.args[0])
         if k.name == "loop_direction_local":

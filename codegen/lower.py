@@ -615,7 +615,7 @@ def lower(ir):
 PARAMETER_DOC = {
     "rigid_body_inertia": "segment inertia about the segment frame's origin, in its axes: I (3x3 row-major, "
                           "kg m^2), then the first moment of mass m c (kg m), then the mass m (kg)",
-    "acceleration": "base acceleration (the negated gravity) [angular (rad/s^2); linear (m/s^2)] in root axes",
+    "acceleration": "base acceleration (the negated gravity) [linear (m/s^2); angular (rad/s^2)] in root axes",
 }
 
 
@@ -706,24 +706,32 @@ ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enume
 # In a rendered step: a comment, an identifier (with the `->` or `.` before a member, and an integer
 # index after it), or a number
 _OPERAND = re.compile(r"/\*.*?\*/|cache->(?P<member>[A-Za-z_]\w*)"
+                      r"|\bout->(?P<outm>[A-Za-z_]\w*)(?:\[(?P<outi>\d+)\])?"
                       r"|(?P<field>->|\.)?(?P<name>[A-Za-z_]\w*)(?:\[(?P<index>\d+)\])?"
                       r"|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?", re.S)
 _FLOAT = re.compile(r"(?:\d+\.\d*|\.\d+|\d+[eE])")
-_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_", "cache_"}      # the table loop's own variables (table.c.j2)
+_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_", "cache_", "o_"}      # the table loop's own variables (table.c.j2)
 
 
-def _operands(text, variables, constants, arrays):
+def _operands(text, variables, constants, arrays, outputs=None):
     """(the statement text with its operands as slots a_[0], a_[1], ..., the operands): a workspace
     variable becomes (w_ + a_[i]), a constant (k_ + a_[i]), a member of a split solver's cache
-    (cache_ + a_[i]), a floating literal k_[a_[i]] (its value pooled in k_), the integer index of an
-    input array, cos/sin array or output member a_[i]. Comments go (the table's rows name their
-    closures)."""
+    (cache_ + a_[i]), an element of the output struct o_[a_[i]] (outputs: {member: its offset}: the
+    struct is doubles only, so its members are one array; one case serves every frame's Jacobian), a
+    floating literal k_[a_[i]] (its value pooled in k_), the integer index of an input array or cos/sin
+    array a_[i]. Comments go (the table's rows name their closures)."""
     slots = []
 
     def slot(m):
         if m.group("member") is not None:
             slots.append(("cache", m.group("member")))
             return f"(cache_ + a_[{len(slots) - 1}])"
+        if m.group("outm") is not None:
+            if outputs is None or m.group("outm") not in outputs:
+                return m.group(0)
+            at = outputs[m.group("outm")] + int(m.group("outi") or 0)
+            slots.append(("index", str(at)))
+            return f"o_[a_[{len(slots) - 1}]]" if m.group("outi") is not None else f"(o_ + a_[{len(slots) - 1}])"
         name = m.group("name")
         if name is None:
             t = m.group(0)
@@ -777,7 +785,8 @@ def tabulate(ctx, code):
         fns = [{"fn": ctx["fn"], "steps": ctx["steps"], "locals": ctx["locals"], "trig_n": ctx["trig_n"],
                 "params": [i["name"] for i in ctx["inputs"]] + ["out"], "cache_decl": None}]
     literals, used_k = {}, {}
-    tables = [_table(f, code, constants, cache, literals, used_k) for f in fns]
+    outputs = {o["name"]: o["offset"] for o in ctx["outputs"]}
+    tables = [_table(f, code, constants, cache, literals, used_k, outputs) for f in fns]
     # a variable two functions use sits at the same offset in both (its enum is one): those first
     count, size = {}, {}
     for t in tables:
@@ -820,7 +829,7 @@ def _chunks(items):
     return [items[j:j + ENUM_CHUNK] for j in range(0, len(items), ENUM_CHUNK)]
 
 
-def _table(f, code, constants, cache, literals, used_k):
+def _table(f, code, constants, cache, literals, used_k, outputs):
     """One function's table (see tabulate); literals and used_k collect what k_ must hold."""
     variables = {v["name"]: v for v in f["locals"]}
     arrays = set(f["params"]) | ({"cq_", "sq_"} if f["trig_n"] else set())
@@ -828,7 +837,7 @@ def _table(f, code, constants, cache, literals, used_k):
     for index, step in enumerate(f["steps"]):
         source = code(step)
         assert not _LOOP_NAMES & set(_IDENT.findall(source)), f"{step['name']} names the table loop's own variables"
-        text, slots = _operands(source, variables, constants, arrays)
+        text, slots = _operands(source, variables, constants, arrays, outputs if "out" in f["params"] else None)
         case = cases.setdefault(text, {"id": len(cases), "code": text, "slots": len(slots), "count": 0,
                                        "operator": step["operator"]})
         case["count"] += 1
@@ -847,12 +856,13 @@ def _table(f, code, constants, cache, literals, used_k):
                      "cells": ", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
                                                              for kind, n in slots])})
     used = set(_IDENT.findall("".join(cases)))
-    unused = _unused(f["params"], used, f["trig_n"]) \
+    out_decl = "double *const o_ = (double *)(void *)out;" if "o_" in used else None
+    unused = _unused(f["params"], used | ({"out"} if out_decl else set()), f["trig_n"]) \
         + [v for v in ("k_", "cache_") if v not in used and (v == "k_" or f["cache_decl"])]
     return {"fn": f["fn"], "rows_name": f"{f['fn']}_rows", "rows": rows, "cells": cells,
             "cases": [dict(c, code=_indent(c["code"], 8)) for c in cases.values()],
             "w_used": used_w, "cache_used": used_cache, "trig_n": f["trig_n"], "unused": unused,
-            "cache_decl": f["cache_decl"],
+            "cache_decl": f["cache_decl"], "out_decl": out_decl,
             "trig_calls": [f"dyn2b_sincos_n({f['trig_n']}, q, sq_, cq_)"] if f["trig_n"] else []}
 
 

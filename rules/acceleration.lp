@@ -3,11 +3,12 @@
 %
 %   acc(R) = rel(R)^-1 acc(Rp) + S qdd + twist(R) x (S qd)
 %   acc(F) = C(F)^-1 acc(R)                      a frame F of segment R, on demand
-% acc(root) is the base acceleration of the query (zero when absent; RNEA puts -gravity there).
+% acc(root) is the base acceleration of the query (zero when absent; RNEA puts -gravity there; a runtime
+% parameter with policy parameters=runtime, policy_parameters.lp).
 
 var(acc(R), acceleration, 6) :- segment_ref(R), not frame_root.     % root: policy_frame.lp
 var(qdd(J), joint_acceleration, N) :- tree_joint(J), joint_dof(J, _, N).
-constant(acc(R), base_acceleration(A)) :- root(R), segment_ref(R), base_acceleration(_, A).
+constant(acc(R), base_acceleration(A)) :- root(R), segment_ref(R), base_acceleration(_, A), not runtime_base(R).
 has_base_acceleration :- base_acceleration(_, _).
 constant(acc(R), zero) :- root(R), segment_ref(R), not has_base_acceleration.
 

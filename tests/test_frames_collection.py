@@ -69,35 +69,64 @@ def _files():
     return out
 
 
-def _to_kinlog(model, solver, q):
-    """Pinocchio's configuration as kinlog's q: the same when the layouts agree; else a continuous joint's
-    (cos, sin) as its angle."""
-    if solver.interface["nq"] == model.nq:
-        return q
-    out = []
-    for j in range(1, model.njoints):
-        jm = model.joints[j]
-        x = q[jm.idx_q:jm.idx_q + jm.nq]
-        out += [np.arctan2(x[1], x[0])] if (jm.nq, jm.nv) == (2, 1) else list(x)
-    return np.array(out)
+def _ambiguous(model):
+    """The names Pinocchio gives two different frames (on different joints or at different placements)."""
+    seen = {}
+    for f in model.frames:
+        seen.setdefault(f.name, set()).add((f.parentJoint, np.round(f.placement.homogeneous, 12).tobytes()))
+    return {n for n, frames in seen.items() if len(frames) > 1}
+
+
+def _layout(model, solver):
+    """(Pinocchio's configuration -> kinlog's q, kinlog's velocity index of each of Pinocchio's): joint
+    by joint, by name (the orders may differ: test_collection.py compares through the same mapping); a
+    continuous joint's (cos, sin) as its angle where kinlog takes one."""
+    pin_joint = {model.names[j]: model.joints[j] for j in range(1, model.njoints)}
+    kin = solver.ir["joints"]
+    assert sorted(j["name"] for j in kin) == sorted(pin_joint), "Pinocchio's joints"
+    cols = np.empty(model.nv, dtype=int)
+    for j in kin:
+        jm = pin_joint[j["name"]]
+        cols[jm.idx_v:jm.idx_v + jm.nv] = np.arange(j["idx_v"], j["idx_v"] + j["nv"])
+
+    def q_of(q):
+        out = np.empty(solver.interface["nq"])
+        for j in kin:
+            jm = pin_joint[j["name"]]
+            x = q[jm.idx_q:jm.idx_q + jm.nq]
+            out[j["idx_q"]:j["idx_q"] + j["nq"]] = [np.arctan2(x[1], x[0])] if jm.nq == 2 and j["nq"] == 1 else x
+        return out
+    return q_of, cols
 
 
 def _sweep_one(rel, base):
-    """(max relative error of the Jacobians, of the poses, number of frames, seconds) for one robot."""
+    """(max relative error of the Jacobians, of the poses, number of frames compared, seconds) for one
+    robot. A name Pinocchio gives two different frames (a link and a joint that are not its child link)
+    is refused by kinlog, naming both: those frames are checked to be refused, the others compared."""
     import pinocchio as pin
     import kinlog
+    from kinlog.base.errors import QueryError
     path = ROBOTS / rel
     model = _model(path, base)
     data = model.createData()
-    names = list(dict.fromkeys(f.name for f in model.frames))
+    shared = _ambiguous(model)
+    names = [n for n in dict.fromkeys(f.name for f in model.frames) if n not in shared]
     ref = "local" if base == "fixed" else "world"
+    fb = base == "floating"
     t0 = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")          # the published inertias' warnings: tested elsewhere
         s = kinlog.synthesize(path, query="jacobian", frames=names, outputs=[("pose", n) for n in names],
-                              reference=ref, floating_base=base == "floating", validate=False)
+                              reference=ref, floating_base=fb, validate=False)
+        for n in sorted(shared):
+            try:
+                kinlog.synthesize(path, query="fpk", frames=[n], floating_base=fb, validate=False)
+            except QueryError as e:
+                assert "names two frames" in str(e), e
+            else:
+                raise AssertionError(f"{n!r} names two frames of Pinocchio's model, kinlog took one")
     seconds = time.perf_counter() - t0
-    assert s.joints == [model.names[j] for j in range(1, model.njoints)], "Pinocchio's joint order"
+    q_of, cols = _layout(model, s)
     lo = np.maximum(model.lowerPositionLimit, -np.pi)
     hi = np.minimum(model.upperPositionLimit, np.pi)
     if base == "floating":
@@ -107,19 +136,21 @@ def _sweep_one(rel, base):
     np.random.seed(2601)                         # pin.randomConfiguration draws from numpy's generator
     for _ in range(STATES):
         q = pin.randomConfiguration(model, lo, hi)
-        out = s(q=_to_kinlog(model, s, q)) if s.inputs else s()
+        out = s(q=q_of(q)) if s.inputs else s()
         pin.computeJointJacobians(model, data, q)
         pin.updateFramePlacements(model, data)
         for k, f in enumerate(model.frames):
             key = f.name
+            if key in shared:
+                continue
             M = data.oMf[k]
             pose = np.r_[np.asarray(M.rotation).reshape(9), M.translation]
             if model.nv:         # without degrees of freedom there is no Jacobian (and Pinocchio's crashes)
                 J = pin.getFrameJacobian(model, data, k, r)
-                jac = out[_out("jac", key)].reshape(6, model.nv)
+                jac = out[_out("jac", key)].reshape(6, model.nv)[:, cols]
                 err["jacobian"] = max(err["jacobian"], float(np.max(np.abs(jac - J) / (1 + np.abs(J)))))
             err["pose"] = max(err["pose"], float(np.max(np.abs(out[_out("pose", key)] - pose) / (1 + np.abs(pose)))))
-    return err["jacobian"], err["pose"], len(model.frames), seconds
+    return err["jacobian"], err["pose"], sum(f.name not in shared for f in model.frames), seconds
 
 
 def _out(prefix, name):

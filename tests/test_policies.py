@@ -333,7 +333,7 @@ def _params_for(solver, model, rnd):
         if m["quantity"] == "acceleration":
             g = rnd.uniform(-3, 3, 3) + np.array([0, 0, -9.81])
             model.gravity = pin.Motion(g, np.zeros(3))
-            params[off:off + 6] = np.concatenate([np.zeros(3), -g])
+            params[off:off + 6] = np.concatenate([-g, np.zeros(3)])       # [linear; angular]
             continue
         k = int(m["term"].split("/link")[-1].split("/")[0])           # inertia(".../link/linkK/root")
         assert model.names[k] == f"joint{k}"

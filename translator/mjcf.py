@@ -25,7 +25,7 @@ documents and queries), with:
   frame names       as Pinocchio's MJCF parser names its frames (kl:*-frame-name, urdf.py): a body's
                     frame is its BODY frame B, a joint's frame its JOINT frame J, a site's frame its
                     OP_FRAME S, and the frame of a body without joints also its FIXED_JOINT frame
-                    B_fixed. (Pinocchio merges several joints of one body into one composite joint,
+                    B_fixed; a joint whose anchor is the body's origin has the body's frame. (Pinocchio merges several joints of one body into one composite joint,
                     Composite_<first>; kinlog keeps MuJoCo's joints, each its frame by its name.)
   gravity           the base acceleration -opt.gravity in the world frame (zero when the model
                     disables gravity, <flag gravity="disable"/>).
@@ -172,6 +172,10 @@ def read(path, base_iri=None):
         links[B] = {"name": B, "inertial": _inertial(m, b), "frames": _sites(m, b, names)}
         # a body without joints is welded to its parent: Pinocchio's MJCF parser names the weld <B>_fixed
         welded = [("fixed_joint", f"{B}_fixed")] if int(m.body_jntnum[b]) == 0 else []
+        if cur != P and not pG.any() and np.array_equal(RG, np.eye(3)) and "frame_names" not in joints[-1]:
+            # the last joint's frame is the body's (its anchor at the body origin): one frame, both names
+            joints[-1]["frame_names"] = []
+            welded = [("joint", joints[-1]["name"])]
         joints.append({"name": f"{B}:weld", "type": "fixed", "parent": cur, "child": B, "xyz": _list(pG),
                        "R": [_list(r) for r in RG], "frame_names": welded})
     _report_unmodelled(path, m)
