@@ -222,7 +222,6 @@ def _child_link(model, j):
 def prepare_case(case):
     """Synthesize the kinlog solver (C only), dump the Pinocchio model, write inputs and case.h.
     Returns the case directory, or raises SkipCase."""
-    from kinlog.codegen.names import c_identifier
     from kinlog import pipeline
     d = OUT / case["name"]
     d.mkdir(parents=True, exist_ok=True)
@@ -234,7 +233,7 @@ def prepare_case(case):
         # the same query with pose-of = the child link of every Pinocchio joint: the work of forwardKinematics
         iris = []
         for j in range(1, model.njoints):
-            link = c_identifier(_child_link(model, j))
+            link = re.sub(r"[^A-Za-z0-9_]", "_", _child_link(model, j))      # as kinlog names outputs
             var = syn.ir["variables"][_pose_output(list(syn.ir["variables"]), link)]
             iris.append(re.match(r'pose\("(.*)"\)', var["term"]).group(1))
         doc = json.loads(Path(qfile).read_text())
@@ -274,7 +273,7 @@ def prepare_case(case):
     if case["kind"] == "FPK":
         offs = []
         for j in range(1, model.njoints):
-            link = c_identifier(_child_link(model, j))
+            link = re.sub(r"[^A-Za-z0-9_]", "_", _child_link(model, j))      # as kinlog names outputs
             offs.append(outs[_pose_output(list(outs), link)]["offset"])
         glue.append(f"static const int POSE_OFF[] = {{{', '.join(map(str, offs))}}};")
         glue.append("#define OUT_OFF 0")
@@ -319,7 +318,10 @@ def prepare_case(case):
 
 
 def _pose_output(names, link):
-    cands = [n for n in names if n == f"pose_{link}_root" or n.endswith(f"_{link}_root") and n.startswith("pose_")]
+    """The pose output of a link: pose_<link> (the frame's name), or pose_<link>_root (a JSON-LD model's
+    frame IRI)."""
+    cands = [n for n in names if n in (f"pose_{link}", f"pose_{link}_root")] or \
+        [n for n in names if n.endswith(f"_{link}_root") and n.startswith("pose_")]
     if not cands:
         raise SkipCase(f"no kinlog pose output for link {link}")
     return min(cands, key=len)

@@ -640,6 +640,8 @@ def _driver_doc(ir):
     for row in d.get("fext", []):
         lines.append(f"{row['input']}: external wrench <{row['driver']}> on {frame(row)} "
                      "([force; torque] on the robot, in that frame's axes, about its origin)")
+    if ir["solver"] == "hd" and not d.get("nu"):
+        lines.append("No constraints: the articulated-body algorithm with these external wrenches.")
     if d.get("beta"):
         lines += ["A constraint is one row d of Pinocchio's contact (RigidConstraintModel with zero Baumgarte",
                   "gains and desired acceleration beta): d . a = beta for the frame's true acceleration a in its",

@@ -256,12 +256,6 @@ def _random_kinlog_state(solver, r):
     return q, r.uniform(-2, 2, nv), r.uniform(-5, 5, nv)
 
 
-def _screw(motion):
-    """Pinocchio's [linear; angular] as kinlog's [angular; linear]."""
-    v = motion.vector
-    return np.r_[v[3:], v[:3]]
-
-
 @pytest.mark.parametrize("text", [CHAIN, FLOAT], ids=["chain", "under_free_body"])
 def test_against_pinocchio(tmp_path, text):
     f, m = _model(tmp_path, text)
@@ -269,7 +263,9 @@ def test_against_pinocchio(tmp_path, text):
     data = model.createData()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)
-        s = {q: kinlog.synthesize(f, query=q) for q in ("fak", "rnea", "nle", "gravity", "aba")}
+        s = {q: kinlog.synthesize(f, query=q) for q in ("rnea", "nle", "gravity", "aba")}
+        # the joints' frames by name (Pinocchio's JOINT frames, on the child side)
+        s["fak"] = kinlog.synthesize(f, query="fak", frames=[model.names[j] for j in range(1, model.njoints)])
         # policies whose steps at a spherical joint are the default ones
         params = kinlog.synthesize(f, query="rnea", policies={"parameters": "runtime"})
         cached = kinlog.synthesize(f, query="rnea", policies={"kinematics": "cached"})
@@ -291,19 +287,12 @@ def test_against_pinocchio(tmp_path, text):
         # FAK: poses, twists and accelerations of the joint frames (Pinocchio's LOCAL quantities)
         pin.forwardKinematics(model, data, pq, pv, pa)
         out = s["fak"](q=q, qd=qd, qdd=qdd)
-        checked = 0
         for jid in range(1, model.njoints):
             n = model.names[jid]
-            key = [k for k in out if k.startswith("pose_") and k.endswith(f"joint_3A{n}_root")]
-            if not key:
-                continue
-            frame = key[0][len("pose_"):]
             M = data.oMi[jid]
-            assert _rel(out["pose_" + frame], np.r_[M.rotation.reshape(-1), M.translation]) < TOL
-            assert _rel(out["twist_" + frame], _screw(data.v[jid])) < TOL
-            assert _rel(out["acc_" + frame], _screw(data.a[jid])) < TOL
-            checked += 1
-        assert checked == model.njoints - 1, sorted(out)
+            assert _rel(out["pose_" + n], np.r_[M.rotation.reshape(-1), M.translation]) < TOL
+            assert _rel(out["twist_" + n], data.v[jid].vector) < TOL
+            assert _rel(out["acc_" + n], data.a[jid].vector) < TOL
 
 
 @pytest.mark.parametrize("query", ["crba", "jacobian", "com", "rnea_derivatives", "aba_derivatives", "minv",

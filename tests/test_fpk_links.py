@@ -7,7 +7,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import ROOT, assert_close, pose12, q_pin, rng
+from conftest import ROOT, assert_close, out_name, pose12, q_pin, rng
 from kinlog.targets import urdf_path
 
 sys.path.insert(0, str(ROOT / "bench"))
@@ -18,15 +18,14 @@ pytestmark = pytest.mark.usefixtures("private_cache")
 
 def _link_poses(urdf, name):
     model = pin.buildModelFromUrdf(str(urdf))
-    solver0 = kinlog.synthesize(urdf, query="fpk", robot=name)
-    links = sorted(n for n in solver0.outputs if n.endswith("_root") and not n.endswith("joint_root"))
-    base = solver0.ir["joints"][0]["iri"].rsplit("joint/", 1)[0]
     outputs = []
     for j in range(1, model.njoints):
         child = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-        outputs.append(("pose", f"{base}link/{child}/root"))
+        outputs.append(("pose", child))
     solver = kinlog.synthesize(urdf, query="fpk", robot=name, outputs=outputs)
-    assert len(solver.ir["schedule"]) < len(solver0.ir["schedule"]) and links
+    # every pose computed is an output: the joints' parent-side frames are constant offsets, fused
+    poses = [n for n, v in solver.ir["variables"].items() if v["quantity"] == "pose" and v["role"] != "constant"]
+    assert sorted(poses) == sorted(solver.outputs), poses
     return model, solver
 
 
@@ -49,5 +48,4 @@ def test_link_poses(name, tmp_path):
         pin.forwardKinematics(model, data, q_pin(model, q))
         for j in range(1, model.njoints):
             child = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-            key = next(n for n in out if n.endswith(f"{child}_root"))
-            assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{name} {child}")
+            assert_close(out[out_name("pose", child)], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{name} {child}")

@@ -180,8 +180,8 @@ def test_mass_matrix_matches_pinocchio(urdf):
 
 @pytest.mark.parametrize("query", ["aba", "hd", "minv", "jacobian", "com", "rnea_derivatives"])
 def test_unsupported_queries_are_refused(query):
-    with pytest.raises(QueryError) as e:
-        kinlog.synthesize(CHAIN, query=query, mimic=True)
+    with pytest.raises(QueryError) as e:      # hybrid dynamics with a driver (without one it is refused anyway)
+        kinlog.synthesize(CHAIN, query=query, mimic=True, **({"wrenches": ["universe"]} if query == "hd" else {}))
     assert "c, d, z_side" in str(e.value) and query in str(e.value)
 
 

@@ -182,7 +182,7 @@ def test_cached_aba_batch_shares_one_cache(aba_plain, aba_cached):
 # ---------------------------------------------------------------- kinematics: cached
 
 def _twist_outputs(solver):
-    return [("twist", v["term"][len('twist("'):-2]) for v in solver.ir["variables"].values()
+    return [("twist", v["frame"]) for v in solver.ir["variables"].values()
             if v["role"] == "output" and v["quantity"] == "twist"]
 
 
@@ -312,11 +312,12 @@ def test_hd_header_names_every_beta_nu_and_fext_entry():
     # the query lists ee-z before ee-x; the constraints are ordered by IRI, and the header says so
     assert [d for d in query["@graph"][0]["driver"] if "ee-" in d] == ["q:achd-ee-z", "q:achd-ee-x"]
     for arr in ("beta", "nu"):
-        assert f" *   {arr}[0]: " in h and f"<{base}achd-ee-x> on <" in h
+        assert f" *   {arr}[0]: " in h and f"<{base}achd-ee-x> on frame <" in h
         line0 = next(line for line in h.splitlines() if line.startswith(f" *   {arr}[0]: "))
         line1 = next(line for line in h.splitlines() if line.startswith(f" *   {arr}[1]: "))
-        assert f"<{base}achd-ee-x>" in line0 and "along [0, 0, 0, 1, 0, 0]" in line0
-        assert f"<{base}achd-ee-z>" in line1 and "along [0, 0, 0, 0, 0, 1]" in line1
+        assert f"<{base}achd-ee-x>" in line0 and "row [1, 0, 0, 0, 0, 0] ([linear; angular]" in line0
+        assert f"<{base}achd-ee-z>" in line1 and "row [0, 0, 1, 0, 0, 0] ([linear; angular]" in line1
+        assert "link7-root>" in line0 and "spatial acceleration" in line0
     fext = next(line for line in h.splitlines() if line.startswith(" *   fext_") and "external wrench" in line)
     assert f"<{base}achd-push-link4>" in fext and "link4-root>" in fext
 
