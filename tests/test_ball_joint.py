@@ -299,8 +299,8 @@ def test_against_pinocchio(tmp_path, text):
                                    "regressor", "hd"])
 def test_other_queries_refused(tmp_path, query):
     f, _m = _model(tmp_path, CHAIN)
-    with pytest.raises(QueryError, match="spherical"):
-        kinlog.synthesize(f, query=query)
+    with pytest.raises(QueryError, match="spherical"):      # hybrid dynamics with a driver: refused for the joint
+        kinlog.synthesize(f, query=query, **({"wrenches": ["universe"]} if query == "hd" else {}))
 
 
 @pytest.mark.parametrize("query,policy", [("aba", {"articulated_inertia": "cached"}), ("rnea", {"frame": "root"})])
