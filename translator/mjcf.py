@@ -79,18 +79,54 @@ I3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
 
 def compile_model(path):
     import mujoco
+    _check_files(Path(path))
     try:
         return mujoco.MjModel.from_xml_path(str(path))
     except Exception as e:  # noqa: BLE001 - MuJoCo raises ValueError with its compiler's message
         raise ModelError(str(path), None, f"MuJoCo cannot compile it: {str(e).strip()}") from None
 
 
+def _check_files(main):
+    """MuJoCo reads the model, its includes and its assets itself, so each is checked first as
+    translator/limits.py reads an input: regular files only, the model's XML (the file and what it
+    includes) within KINLOG_MAX_FILE_BYTES; assets (meshes, textures) of any size."""
+    import xml.etree.ElementTree as ET
+    from kinlog.translator.limits import check_input, read_input
+    todo, seen, texts = [main], set(), []
+    while todo:
+        f = todo.pop()
+        if f in seen:
+            continue
+        seen.add(f)
+        try:
+            root = ET.fromstring(read_input(f, "MJCF file", referrer=None if f == main else main))
+        except ET.ParseError:
+            continue                    # MuJoCo's compiler says what is wrong with it
+        texts.append((f, root))
+        for el in root.iter():
+            name = el.get("file")
+            if name and el.tag in ("include", "model"):
+                todo += [c for c in (f.parent / name, main.parent / name) if c.exists()][:1]
+    dirs = {""} | {c.get(k) for _f, root in texts for c in root.iter("compiler")
+                   for k in ("assetdir", "meshdir", "texturedir") if c.get(k)}
+    for _f, root in texts:
+        for el in root.iter():
+            name = el.get("file")
+            if name and el.tag not in ("include", "model"):
+                for c in (main.parent / d / name for d in sorted(dirs)):
+                    if c.exists():
+                        check_input(c, f"MJCF asset <{el.tag} file='{name}'>", referrer=main, bounded=False)
+
+
 def read(path, base_iri=None):
     """(name, base, links, joints, root link, base acceleration) for translator/urdf.py's _build."""
     import mujoco
+    from kinlog.translator import urdf
+    from kinlog.translator.limits import check_imported_joints
     from kinlog.translator.urdf import _enc
     path = Path(path)
     m = compile_model(path)
+    check_imported_joints(str(path), m.njnt + m.nbody - 1)      # each body's joints, and its weld
     obj = mujoco.mjtObj
 
     def name(kind, i, prefix):
@@ -107,6 +143,7 @@ def read(path, base_iri=None):
     if len(set(bodies)) != len(bodies):
         raise ModelError(str(path), None, "two bodies have the same name")
     jnames = [name(obj.mjOBJ_JOINT, j, "joint") for j in range(m.njnt)]
+    _check_finite(path, m, base, bodies, jnames)
     kinds = {int(mujoco.mjtJoint.mjJNT_HINGE): "revolute", int(mujoco.mjtJoint.mjJNT_SLIDE): "prismatic",
              int(mujoco.mjtJoint.mjJNT_FREE): "free", int(mujoco.mjtJoint.mjJNT_BALL): "ball"}
     for j in range(m.njnt):
@@ -179,6 +216,7 @@ def read(path, base_iri=None):
         joints.append({"name": f"{B}:weld", "type": "fixed", "parent": cur, "child": B, "xyz": _list(pG),
                        "R": [_list(r) for r in RG], "frame_names": welded})
     _report_unmodelled(path, m)
+    urdf.check_names(path, robot, list(links), [j["name"] for j in joints])
     g = [float(x) for x in m.opt.gravity]
     if m.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_GRAVITY):   # <flag gravity="disable"/>
         g = [0.0, 0.0, 0.0]
@@ -192,6 +230,43 @@ def _sites(m, b, names):
     return [{"iri": f"site/{_enc(names['site'][i])}", "xyz": _list(m.site_pos[i]),
              "R": [_list(r) for r in _quat_matrix(m.site_quat[i])], "frame_names": [("op_frame", names["site"][i])]}
             for i in range(m.nsite) if int(m.site_bodyid[i]) == b]
+
+
+# The compiled model's numbers the import reads, by element: MuJoCo accepts NaN and Inf in attributes.
+_BODY_ARRAYS = ("body_pos", "body_quat", "body_mass", "body_inertia", "body_ipos", "body_iquat")
+_JOINT_ARRAYS = ("jnt_pos", "jnt_axis", "jnt_range", "jnt_stiffness")
+
+
+def _check_finite(path, m, base, bodies, jnames):
+    """A ModelError naming the file and the body or joint whose compiled numbers are not finite."""
+    from kinlog.translator.urdf import _enc
+    for b in range(m.nbody):
+        for a in _BODY_ARRAYS:
+            if not np.all(np.isfinite(getattr(m, a)[b])):
+                raise ModelError(str(path), base + f"link/{_enc(bodies[b])}",
+                                 f"body '{bodies[b]}': {a} {_list_text(getattr(m, a)[b])} is not finite (NaN or Inf)")
+    for j in range(m.njnt):
+        q, d = int(m.jnt_qposadr[j]), int(m.jnt_dofadr[j])
+        values = {a: getattr(m, a)[j] for a in _JOINT_ARRAYS}
+        values.update(qpos0=m.qpos0[q:q + 1], qpos_spring=m.qpos_spring[q:q + 1], dof_armature=m.dof_armature[d:d + 1],
+                      dof_damping=m.dof_damping[d:d + 1], dof_frictionloss=m.dof_frictionloss[d:d + 1])
+        for a, v in values.items():
+            if not np.all(np.isfinite(v)):
+                raise ModelError(str(path), base + f"joint/{_enc(jnames[j])}",
+                                 f"joint '{jnames[j]}': {a} {_list_text(v)} is not finite (NaN or Inf)")
+    for i in range(m.nsite):           # sites are frames (_sites)
+        for a in ("site_pos", "site_quat"):
+            if not np.all(np.isfinite(getattr(m, a)[i])):
+                import mujoco
+                name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, i) or f"site{i}"
+                raise ModelError(str(path), None, f"site '{name}': {a} {_list_text(getattr(m, a)[i])} is not finite "
+                                 "(NaN or Inf)")
+    if not np.all(np.isfinite(m.opt.gravity)):
+        raise ModelError(str(path), None, f"<option gravity> {_list_text(m.opt.gravity)} is not finite (NaN or Inf)")
+
+
+def _list_text(v):
+    return "[" + " ".join(repr(float(x)) for x in np.atleast_1d(v)) + "]"
 
 
 def _unit(a):

@@ -115,7 +115,8 @@ class _Reader:
         self.path, self.base = path, base
 
     def err(self, what: str, name: str | None, message: str, iri: str | None = None):
-        label = f"{what} '{name}'" if name is not None else what
+        from kinlog.translator.iris import shown
+        label = f"{what} '{shown(name)}'" if name is not None else what
         node = iri if iri is not None else (
             self.base + f"{what}/{_enc(name)}" if name is not None else None)
         return UrdfError(str(self.path), node, f"{label}: {message}")
@@ -164,10 +165,15 @@ def _origin(rd, el, what, name):
 
 
 def _parse(path: Path, base_iri: str | None, mimic: bool = False):
+    from kinlog.base.errors import ModelError
+    from kinlog.translator.limits import check_imported_joints, read_input
     try:
-        root = ET.parse(path).getroot()
-    except (ET.ParseError, OSError) as e:
+        # parsed from memory in one piece: expat fed in chunks rescans a long token at each chunk
+        root = ET.fromstring(read_input(path, "URDF"))
+    except ET.ParseError as e:
         raise UrdfError(str(path), None, f"cannot read URDF: {e}") from None
+    except ModelError as e:
+        raise UrdfError(e.file, None, e.message) from None
     if root.tag != "robot":
         raise UrdfError(str(path), None, f"root element is <{root.tag}>, not <robot>")
     name = root.get("name")
@@ -202,6 +208,7 @@ def _parse(path: Path, base_iri: str | None, mimic: bool = False):
             link["inertial"] = (xyz, rpy, mass, vals)
         links[ln] = link
 
+    check_imported_joints(str(path), len(root.findall("joint")))
     seen = set()
     for el in root.findall("joint"):
         jn = el.get("name")
@@ -295,7 +302,25 @@ def _parse(path: Path, base_iri: str | None, mimic: bool = False):
             steps += 1
             if steps > len(links):
                 raise rd.err("link", ln, "lies on a cycle of joints")
+    check_names(path, name, links, [j["name"] for j in joints])
     return name, base, links, joints, roots[0]
+
+
+# XML's whitespace: a name may hold them (percent-encoded in IRIs, escaped in C); other controls never
+_NAME_CONTROLS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+
+
+def check_names(path, robot, links, joints):
+    """Refuse a robot, link or joint name with a control character other than tab, newline and carriage
+    return (UrdfError naming the file and the element). Every other character is a legal name: IRIs
+    percent-encode it, generated C escapes it."""
+    from kinlog.translator.iris import describe, shown
+    for what, names in (("robot", [robot]), ("link", links), ("joint", joints)):
+        for n in names:
+            bad = _NAME_CONTROLS.search(n)
+            if bad:
+                raise UrdfError(str(path), None, f"<{what} name=\"{shown(n)}\">: the name holds "
+                                                 f"{describe(bad.group())}; a name may not hold control characters")
 
 
 def _build(name, base, links, joints, root_link, base_acceleration=None):
@@ -436,6 +461,9 @@ def _build(name, base, links, joints, root_link, base_acceleration=None):
     ctx_robot = [CTX + "geometry.jsonld", CTX + "kinematic-chain.jsonld", CTX + "dynamics.jsonld",
                  {"rob": base}]
     fname = re.sub(r"[^A-Za-z0-9._-]", "_", name)
+    if len(fname) > 64:             # a name may be any length; a file name may not
+        import hashlib
+        fname = fname[:48] + "-" + hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:12]
     docs = {f"{fname}.jsonld": {"@context": ctx_robot, "@id": "rob:model", "@graph": graph}}
     for short, solver in SOLVERS:
         q = {"@id": f"rob:query/{short}", "@type": "Query", "solver": solver, "root": root_frame}
