@@ -11,6 +11,7 @@ from kinlog.codegen import linalg3 as la
 from kinlog.codegen.names import Namer, function_name, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
+from kinlog.translator.tables import name_text
 
 IR_VERSION = 1
 
@@ -366,11 +367,11 @@ def _interface_names(model, fb, namer, outputs, inputs):
     import re
     given = {}
     for _q, f, t, _node in sorted(model.get("output_label"), key=lambda r: r[3]):
-        given.setdefault(f, []).append(str(t))
+        given.setdefault(f, []).append(name_text(str(t)))
     own = {}
     for f, name, kind in sorted(fb.table("frame_name"), key=lambda r: (NAME_KINDS.index(str(r[2])), r[1])):
-        own.setdefault(f, name)
-    all_names = {name for _f, name, _kind in fb.table("frame_name")}
+        own.setdefault(f, name_text(name))
+    all_names = {name_text(name) for _f, name, _kind in fb.table("frame_name")}
     driver_frame = {k: f for _q, k, _kind, f in model.get("driver")}
     wrench_frames = [driver_frame.get(v.args[0]) for v in inputs if isinstance(v, Fn) and v.name == "fext"]
     wanted, info = {}, {}
@@ -451,9 +452,10 @@ def _drivers(model, fb, variables, namer):
     """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
     them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
     frames = {k: r for _q, k, _kind, r in model.get("driver")}
-    label = {f: n for f, n, _kind in sorted(fb.table("frame_name"), key=lambda r: (NAME_KINDS.index(str(r[2])), r[1]),
-                                            reverse=True)}
-    label.update({f: str(t) for _q, f, t, _n in sorted(model.get("output_label"), key=lambda r: r[3], reverse=True)})
+    label = {f: name_text(n) for f, n, _kind in sorted(fb.table("frame_name"),
+                                                       key=lambda r: (NAME_KINDS.index(str(r[2])), r[1]), reverse=True)}
+    label.update({f: name_text(str(t)) for _q, f, t, _n in sorted(model.get("output_label"), key=lambda r: r[3],
+                                                                   reverse=True)})
     classical = {k for (k,) in model.get("classical")}
     out = {}
     for rel, arr in (("bindex", "beta"), ("cindex", "nu")):
@@ -473,7 +475,8 @@ def _drivers(model, fb, variables, namer):
     for (v,) in sorted(model.get("input"), key=term_text):
         if isinstance(v, Fn) and v.name == "fext" and v in namer.names:
             k = v.args[0]
-            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k), "frame_name": label.get(frames.get(k))})
+            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k),
+                         "frame_name": label.get(frames.get(k))})
     if fext:
         out["fext"] = fext
     return out

@@ -334,7 +334,8 @@ def lower(ir):
                                         if arr == "q" and j["kind"] in MULTI_KIND]})
     for n, v in sorted(variables.items()):
         if v["role"] == "input" and "index" not in v:
-            inputs.append({"name": identifier(n), "size": v["size"], "doc": comment(iface_units(v["quantity"]) + frame_doc(v)),
+            inputs.append({"name": identifier(n), "size": v["size"],
+                           "doc": comment(iface_units(v["quantity"]) + frame_doc(v)),
                            "demo_set": [], **({"frame": v["frame"], "frame_name": v["frame_name"]}
                                               if "frame" in v else {})})
     # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.

@@ -19,6 +19,7 @@ from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.translator import inertia
 from kinlog.translator.cache import facts_for, translate
+from kinlog.translator.iris import shown
 
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
@@ -258,7 +259,7 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
                          "inputs; without either it is aba (query='aba')")
     for what, names in (("frames", frames), ("wrenches", wrenches), ("constraints", list(constraints))):
         if len(set(names)) != len(names):
-            raise QueryError(f"{what}= names {sorted({n for n in names if names.count(n) > 1})[0]!r} twice")
+            raise QueryError(f"{what}= names '{shown(sorted({n for n in names if names.count(n) > 1})[0])}' twice")
     # outputs=[(kind, frame)] take frame names too (an IRI stands for itself)
     by_name = [f for k, f in (o for o in outputs or [] if not isinstance(o, str)) if k != "torque"]
     asked = list(dict.fromkeys(frames + list(constraints) + wrenches + by_name))
@@ -288,7 +289,7 @@ def parse_constraints(specs):
         if sep and head and (tail.strip().lower() in CONTACTS or re.fullmatch(r"[-+0-9.eE,; ]+", tail)):
             frame, dirs = head, tail
         if frame in out:
-            raise QueryError(f"--constraint names frame '{frame}' twice")
+            raise QueryError(f"--constraint names frame '{shown(frame)}' twice")
         out[frame] = dirs
     return out
 
@@ -305,18 +306,18 @@ def contact_directions(frame, dirs):
         try:
             dirs = [[float(x) for x in row.split(",")] for row in dirs.split(";") if row.strip()]
         except ValueError:
-            raise QueryError(f"constraint on '{frame}': directions '{dirs}' are neither 6d, 3d nor rows of six "
-                             "numbers 'a,b,c,d,e,f;...'") from None
+            raise QueryError(f"constraint on '{shown(frame)}': directions '{shown(dirs)}' are neither 6d, 3d nor rows "
+                             "of six numbers 'a,b,c,d,e,f;...'") from None
     try:
         rows = [[float(x) for x in row] for row in dirs]
     except (TypeError, ValueError):
-        raise QueryError(f"constraint on '{frame}': directions must be '6d', '3d' or rows of six numbers "
-                         f"[linear; angular], not {dirs!r}") from None
+        raise QueryError(f"constraint on '{shown(frame)}': directions must be '6d', '3d' or rows of six numbers "
+                         f"[linear; angular], not {shown(repr(dirs))}") from None
     if not rows:
-        raise QueryError(f"constraint on '{frame}': no directions")
+        raise QueryError(f"constraint on '{shown(frame)}': no directions")
     for row in rows:
         if len(row) != 6 or not all(math.isfinite(x) for x in row) or not any(row):
-            raise QueryError(f"constraint on '{frame}': direction {row} is not six finite numbers, not all zero "
+            raise QueryError(f"constraint on '{shown(frame)}': direction {row} is not six finite numbers, not all zero "
                              "([linear; angular])")
     return [(r, False) for r in rows]
 
@@ -337,7 +338,7 @@ def frame_iris(model_files, names, context_map=None, root=None):
     out = []
     for name in names:
         if not isinstance(name, str) or not name:
-            raise QueryError(f"frame {name!r}: a frame is named by a non-empty string (its name or IRI)")
+            raise QueryError(f"frame {shown(repr(name))}: a frame is named by a non-empty string (its name or IRI)")
         if name in known:
             out.append(name)
             continue
@@ -350,8 +351,9 @@ def frame_iris(model_files, names, context_map=None, root=None):
                 if hits:
                     break
         if len(hits) != 1:
-            raise QueryError(f"frame '{name}': {'no frame of the model' if not hits else 'names two frames'} "
-                             f"({', '.join(f'<{h}>' for h in hits[:5]) or 'known: ' + ', '.join(sorted(table)[:8]) + ' ...'})")
+            known = "known: " + ", ".join(shown(n, 60) for n in sorted(table)[:8]) + " ..."
+            raise QueryError(f"frame '{shown(name)}': {'no frame of the model' if not hits else 'names two frames'} "
+                             f"({', '.join(f'<{h}>' for h in hits[:5]) or known})")
         out.append(hits[0])
     return out
 
@@ -371,7 +373,8 @@ def frame_names(model_files, context_map=None):
 
 def _frame_name_rows(facts):
     from kinlog.codegen.names import own_names
-    rows = [[n, f] for f, n, _kind in facts.table("frame_name")]
+    from kinlog.translator.tables import name_text
+    rows = [[name_text(n), f] for f, n, _kind in facts.table("frame_name")]
     named = {n for n, _f in rows}
     frames = {f for (f,) in facts.table("frame")}
     generic = []

@@ -123,7 +123,8 @@ def test_default_is_body():
     assert plain.ir["closures"] == body.ir["closures"]
 
 
-@pytest.mark.parametrize("query, kw", [("hd", {"wrenches": ["tool0"]}), ("crba", {}), ("rnea", {"floating_base": True})])
+@pytest.mark.parametrize("query, kw", [("hd", {"wrenches": ["tool0"]}), ("crba", {}),
+                                       ("rnea", {"floating_base": True})])
 def test_root_frame_refuses_what_it_does_not_cover(query, kw):
     with pytest.raises(KinlogError, match="frame: root"):
         kinlog.synthesize(urdf_path("ur5"), query=query, robot="ur5_frame", policies={"frame": "root"}, **kw)

@@ -190,7 +190,8 @@ def test_a_name_of_two_frames_is_an_error_naming_both(tmp_path):
     """Link "hand" and joint "hand" (whose child is another link) are two frames: the name is refused."""
     path = tmp_path / "dup.urdf"
     path.write_text(URDF.format(joint="hand"))
-    with pytest.raises(QueryError, match=r"frame 'hand': names two frames \(<.*/link/hand/root>, <.*/link/wrist/root>\)"):
+    two = r"frame 'hand': names two frames \(<.*/link/hand/root>, <.*/link/wrist/root>\)"
+    with pytest.raises(QueryError, match=two):
         kinlog.synthesize(path, query="jacobian", frames=["hand"])
     with pytest.raises(QueryError, match="no frame of the model"):
         kinlog.synthesize(path, query="jacobian", frames=["elbow"])
@@ -243,5 +244,5 @@ def test_mjcf_frames_are_pinocchios(xml):
             assert_close(p[out_name("pose", f.name)], pose12(data.oMf[k]), rtol=TOL, atol=1e-12, what=f"{xml} {f.name}")
             if f.name != "universe":
                 Jk = J[out_name("jac", f.name)].reshape(6, -1)[:, [col[n] for n in pin_joints]]
-                assert_close(Jk, np.reshape(pin.getFrameJacobian(model, data, k, pin.LOCAL), (6, -1)), rtol=TOL, atol=1e-12,
-                             what=f"{xml} J({f.name})")
+                Jp = np.reshape(pin.getFrameJacobian(model, data, k, pin.LOCAL), (6, -1))
+                assert_close(Jk, Jp, rtol=TOL, atol=1e-12, what=f"{xml} J({f.name})")

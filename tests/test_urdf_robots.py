@@ -66,7 +66,8 @@ def test_fvk_fak(robot):
         v, a = fvk(q=k[0], qd=k[1]), fak(q=k[0], qd=k[1], qdd=k[2])
         for j in range(1, model.njoints):
             link = _child_link(model, j)       # the outputs are named by Pinocchio's frame names
-            assert_close(v[out_name("twist", link)], data.v[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} twist {link}")
+            assert_close(v[out_name("twist", link)], data.v[j].vector, rtol=1e-9, atol=1e-10,
+                         what=f"{name} twist {link}")
             assert_close(a[out_name("acc", link)], data.a[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} acc {link}")
             assert_close(a[out_name("pose", link)][9:], data.oMi[j].translation, rtol=1e-9, atol=1e-12,
                          what=f"{name} pose {link}")

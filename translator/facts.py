@@ -11,7 +11,7 @@ from rdflib import RDF, Literal
 from rdflib.collection import Collection
 
 from kinlog.base.errors import ModelError
-from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
+from kinlog.translator.tables import Const, Fact, FactBase, Source, name_fact  # noqa: F401 (re-exported)
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
 
@@ -22,7 +22,8 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
            "GeneralizedGravity": "gravity",
            "JointTorqueRegressor": "regressor"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
-# frame_name(F, Name, Kind): the frame Pinocchio gives that name, by its frame type (pin.FrameType)
+# frame_name(F, Name, Kind): the frame Pinocchio gives that name (percent-encoded: tables.name_fact), by its
+# frame type (pin.FrameType)
 FRAME_NAMES = {"body": "body-frame-name", "joint": "joint-frame-name", "fixed_joint": "fixed-joint-frame-name",
                "op_frame": "op-frame-name"}
 
@@ -126,10 +127,9 @@ class _Flattener:
                     fb.add(self.src(f, GEOM[f"vector-{axis}"]), "frame_axis", str(f), Const(axis), str(v))
             for kind, prop in FRAME_NAMES.items():
                 for n in sorted(set(g.objects(f, KL[prop])), key=str):
-                    if not isinstance(n, Literal) or not str(n) or any(ord(c) < 32 for c in str(n)):
-                        self.fail(f, f"kl:{prop} must be a non-empty name without control characters, not {n!r}",
-                                  KL[prop])
-                    fb.add(self.src(f, KL[prop]), "frame_name", str(f), str(n), Const(kind))
+                    if not isinstance(n, Literal) or not str(n):
+                        self.fail(f, f"kl:{prop} must be a non-empty name (a string)", KL[prop])
+                    fb.add(self.src(f, KL[prop]), "frame_name", str(f), name_fact(str(n)), Const(kind))
         for b in self.of_type(GEOM.RigidBody):
             fb.add(self.src(b, RDF.type), "body", str(b))
             for s in sorted(set(g.objects(b, GEOM.simplices)), key=str):
@@ -254,10 +254,9 @@ class _Flattener:
                 self._policy(q, p)
             for lab in sorted(set(g.objects(q, KL["output-label"])), key=str):   # the name a user gave a frame
                 frame, text = self.one(lab, KL.labels), self.one(lab, KL.label)
-                if not isinstance(text, Literal) or not str(text) or any(ord(c) < 32 for c in str(text)):
-                    self.fail(lab, f"kl:label must be a non-empty name without control characters, not {text!r}",
-                              KL.label)
-                fb.add(self.src(lab, KL.label), "output_label", str(q), str(frame), str(text), str(lab))
+                if not isinstance(text, Literal) or not str(text):
+                    self.fail(lab, "kl:label must be a non-empty name (a string)", KL.label)
+                fb.add(self.src(lab, KL.label), "output_label", str(q), str(frame), name_fact(str(text)), str(lab))
 
 
     def _policy(self, q, p):

@@ -25,7 +25,8 @@ documents and queries), with:
   frame names       as Pinocchio's MJCF parser names its frames (kl:*-frame-name, urdf.py): a body's
                     frame is its BODY frame B, a joint's frame its JOINT frame J, a site's frame its
                     OP_FRAME S, and the frame of a body without joints also its FIXED_JOINT frame
-                    B_fixed; a joint whose anchor is the body's origin has the body's frame. (Pinocchio merges several joints of one body into one composite joint,
+                    B_fixed; a joint whose anchor is the body's origin has the body's
+                    frame. (Pinocchio merges several joints of one body into one composite joint,
                     Composite_<first>; kinlog keeps MuJoCo's joints, each its frame by its name.)
   gravity           the base acceleration -opt.gravity in the world frame (zero when the model
                     disables gravity, <flag gravity="disable"/>).

@@ -6,6 +6,21 @@ from dataclasses import dataclass, field
 from kinlog.datalog.terms import Sym as Const, atom_text  # noqa: F401 (Const: a clingo constant in a fact)
 
 
+# A name of the model's (a frame's, as Pinocchio names it) or the user's in a fact: any text, percent-encoded
+# as an IRI's segment is (clingo's strings take no control characters); name_text gives it back.
+_NAME_SAFE = "".join(chr(c) for c in range(0x20, 0x7f) if chr(c) != "%")
+
+
+def name_fact(text):
+    from urllib.parse import quote
+    return quote(text, safe=_NAME_SAFE)
+
+
+def name_text(fact):
+    from urllib.parse import unquote
+    return unquote(fact)
+
+
 @dataclass(frozen=True)
 class Source:
     file: str
