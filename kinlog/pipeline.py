@@ -85,9 +85,9 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API.
     outputs: (kind, IRI) pairs or a derivative solver's output names; labels: {frame IRI: the names the
     user gave it} (the outputs and inputs of that frame are named by the first, the others are aliases
-    of them); drivers: [(kind, frame IRI,
-    direction or None, classical)] with kind external_wrench or acceleration_constraint, a direction
-    [linear; angular] (a row of the constraint: direction . acceleration = beta)."""
+    of them); drivers: [(kind, frame IRI, direction or None, classical)] with kind external_wrench or
+    acceleration_constraint, a direction [linear; angular] (a row of the constraint: direction .
+    acceleration = beta) and classical: on the classical acceleration of the frame's origin."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
     node = {"@id": "urn:kinlog:query:" + solver, "@type": "kl:Query", "kl:solver": {"@id": "kl:" + SOLVER_NAMES[solver]}}
@@ -351,9 +351,9 @@ def frame_iris(model_files, names, context_map=None, root=None):
                 if hits:
                     break
         if len(hits) != 1:
-            known = "known: " + ", ".join(shown(n, 60) for n in sorted(table)[:8]) + " ..."
+            listed = "known: " + ", ".join(shown(n, 60) for n in sorted(table)[:8]) + " ..."
             raise QueryError(f"frame '{shown(name)}': {'no frame of the model' if not hits else 'names two frames'} "
-                             f"({', '.join(f'<{h}>' for h in hits[:5]) or known})")
+                             f"({', '.join(f'<{h}>' for h in hits[:5]) or listed})")
         out.append(hits[0])
     return out
 
