@@ -21,7 +21,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, pin_screw, q_order, rng
+from conftest import DATA, out_name, q_order, rng
 from kinlog.base.errors import KinlogError, ModelError
 from kinlog.targets import example_robot_data, urdf_path
 
@@ -229,13 +229,12 @@ def test_kinematics_off_the_unit_circle():
     m, d = r.model, r.data
     fvk, fak, com, nle, grav = (r.solver(k) for k in ("fvk", "fak", "com", "nle", "gravity"))
     leaf = m.getFrameId(r.leaf(), pin.FrameType.BODY)
-    key = next(n for n, v in fak.ir["variables"].items() if v["role"] == "output" and v["quantity"] == "acceleration"
-               and v["term"].endswith(f'/{r.leaf()}/root")'))
     for i in range(N):
         q, qd, qdd = r.state(1000 + i, scale=(0.5, 1.5))
         pin.forwardKinematics(m, d, q, qd, qdd)
-        close(fvk(q=q, qd=qd)["twist" + key[3:]], pin_screw(pin.getFrameVelocity(m, d, leaf)), "twist")
-        close(fak(q=q, qd=qd, qdd=qdd)[key], pin_screw(pin.getFrameAcceleration(m, d, leaf)), "acceleration")
+        close(fvk(q=q, qd=qd)[out_name("twist", r.leaf())], pin.getFrameVelocity(m, d, leaf).vector, "twist")
+        close(fak(q=q, qd=qd, qdd=qdd)[out_name("acc", r.leaf())], pin.getFrameAcceleration(m, d, leaf).vector,
+              "acceleration")
         out = com(q=q)
         close(out["com"], pin.centerOfMass(m, d, q), "com")
         close(out["jcom"].reshape(3, m.nv), pin.jacobianCenterOfMass(m, d, q), "Jcom")
@@ -254,10 +253,8 @@ def test_other_queries():
         v, a = s["fvk"](q=q, qd=qd), s["fak"](q=q, qd=qd, qdd=qdd)
         for j in range(1, m.njoints):
             link = next(f.name for f in m.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-            key = next(x for x, o in s["fak"].ir["variables"].items() if o["role"] == "output"
-                       and o["quantity"] == "acceleration" and o["term"].endswith(f'/{link}/root")'))
-            close(v["twist" + key[3:]], pin_screw(d.v[j]), f"twist {link}")
-            close(a[key], pin_screw(d.a[j]), f"acceleration {link}")
+            close(v[out_name("twist", link)], d.v[j].vector, f"twist {link}")
+            close(a[out_name("acc", link)], d.a[j].vector, f"acceleration {link}")
         out = s["com"](q=q)
         close(out["com"], pin.centerOfMass(m, d, q), "com")
         close(out["jcom"].reshape(3, n), pin.jacobianCenterOfMass(m, d, q), "Jcom")
@@ -404,7 +401,7 @@ def test_hybrid_dynamics_with_an_external_wrench(tmp_path):
         q = pin.randomConfiguration(m)
         qd, tau, w = r.uniform(-2, 2, m.nv), r.uniform(-10, 10, m.nv), r.uniform(-5, 5, 6)
         f = [pin.Force.Zero() for _ in range(m.njoints)]
-        f[m.frames[fid].parentJoint] = pin.Force(w[3:], w[:3])     # kinlog's wrench: [torque; force]
+        f[m.frames[fid].parentJoint] = pin.Force(w[:3], w[3:])     # the interface's wrench: [force; torque]
         close(hd(q=q, qd=qd, tau=tau, **{fext: w})["qdd"], pin.aba(m, d, q, qd, tau, f), f"hd, state {i}")
 
 
@@ -431,9 +428,8 @@ def test_mimic(lead, follow, k):
               f"{lead}/{follow} crba")
         out = solvers["fpk"](q=q)
         pin.framesForwardKinematics(m, d, q)
-        key = next(n for n, v in solvers["fpk"].ir["variables"].items() if v["term"].endswith('/link/l3/root")'))
         M = d.oMf[m.getFrameId("l3", pin.FrameType.BODY)]
-        close(out[key], np.concatenate([M.rotation.reshape(9), M.translation]), f"{lead}/{follow} pose of l3")
+        close(out[out_name("pose", "l3")], np.concatenate([M.rotation.reshape(9), M.translation]), f"{lead}/{follow} pose of l3")
 
 
 # -- bad input ---------------------------------------------------------------------------------------------
