@@ -194,6 +194,7 @@ def build_ir(model, fb, robot, query):
     inputs = {v for (v,) in model.get("input")}
     constants = {v: k for v, k in model.get("constant")}
     qty = _quantity_index(model)
+    shapes = {v: s for v, s in model.get("shape")}          # rules/shape.lp
 
     # Joints in Pinocchio's order, so that joint vectors pass between the two unchanged: depth first from
     # the root, the children of a segment by joint name (as Pinocchio's URDF reader visits them). The key
@@ -264,6 +265,8 @@ def build_ir(model, fb, robot, query):
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
         if str(q) in MATRIX_QUANTITIES:
             entry["matrix"] = at_v   # nv: rows and columns over the velocity DoFs
+        if v in shapes and role == "output":
+            entry.update(_shape(shapes[v]))
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
         if v in cached:
@@ -313,7 +316,8 @@ def build_ir(model, fb, robot, query):
         "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
-                        "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
+                        "offset": fold.number(j, "mimic-offset")} if j in leader else {}),
+                    **_limits(fold, j)}
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
@@ -325,6 +329,29 @@ def build_ir(model, fb, robot, query):
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
         },
     }
+
+
+# a joint's limits as the model states them (kl:lower-limit, ...: URDF <limit>, MJCF range), by IR key
+LIMITS = {"lower": "lower-limit", "upper": "upper-limit", "velocity": "velocity-limit", "effort": "effort-limit"}
+
+
+def _limits(fold, j):
+    """{"limits": {lower, upper, velocity, effort}} with the limits the model gives joint j, or {}."""
+    numbers = fold.fb.numbers.get(str(j).strip('"'), {})
+    given = {k: float(numbers[name]) for k, name in LIMITS.items() if name in numbers}
+    return {"limits": given} if given else {}
+
+
+def _shape(s):
+    """An output's shape/2 term (rules/shape.lp) as the IR's "shape" (the array's dimensions) and, for a
+    pose given as its homogeneous matrix, "layout": "transform"."""
+    if isinstance(s, Fn) and s.name == "matrix":
+        return {"shape": [int(s.args[0]), int(s.args[1])]}
+    if str(s) == "transform":
+        return {"shape": [4, 4], "layout": "transform"}
+    if str(s) == "scalar":
+        return {"shape": []}
+    raise QueryError(f"unknown output shape {term_text(s)} (rules/shape.lp)")
 
 
 def _element(namer, v, idx_v, nv):

@@ -2,6 +2,7 @@
 
 Everything the templates print is decided here, so the templates stay free of logic.
 """
+import math
 import re
 
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
@@ -237,15 +238,28 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
 # one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
 SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
                     "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical"}
+# an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
+_OF = re.compile(r'\w+\("((?:[^"\\]|\\.)*)"\)')
+
 # The joints with several coordinates, as the header names them.
 MULTI_KIND = {"free": "free flyer", "spherical": "spherical"}
+
+
+def _limits_doc(j):
+    """A joint's limits as the model states them, for the header's joint list ("" when it gives none)."""
+    lim = j.get("limits", {})
+    parts = []
+    if "lower" in lim or "upper" in lim:
+        parts.append(f"q in [{_fmt(lim.get('lower', -math.inf))}, {_fmt(lim.get('upper', math.inf))}]")
+    parts += [f"|{v}| <= {_fmt(lim[k])}" for k, v in (("velocity", "qd"), ("effort", "tau")) if k in lim]
+    return f"; limits {', '.join(parts)}" if parts else ""
 
 
 def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
     def named(j, kind):
-        return f"{_comment_text(j['name'])} ({kind}; C identifier {j['c_name']}) <{j['iri']}>"
+        return f"{_comment_text(j['name'])} ({kind}; C identifier {j['c_name']}) <{j['iri']}>{_limits_doc(j)}"
     if not free and not any("mimics" in j for j in joints):
         return [f"[{j['index']}] {named(j, j['kind'])}" for j in joints]
     out = []
@@ -313,7 +327,7 @@ def lower(ir):
                 size = variables[n]["size"]
                 out_joint[n] = f"out->{arr}[{k}]" if size == 1 else f"(out->{arr} + {k})"
                 k += size
-            outputs.append({"name": arr, "size": k, "offset": offset,
+            outputs.append({"name": arr, "size": k, "offset": offset, "shape": [k],
                             "joints": [variables[n]["joint"] for _i, n in names],
                             "joints_text": _wrapped([_comment_text(variables[n]["joint"]) for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
@@ -326,6 +340,8 @@ def lower(ir):
             if v["quantity"] == "jacobian":
                 doc += f"; {REFERENCE_DOC[next(iter(refs))] if refs else 'no joint supports this frame: zero'}"
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
+                            "shape": v.get("shape", [v["size"]]), **({"layout": v["layout"]} if "layout" in v else {}),
+                            **({"of": re.sub(r"\\(.)", r"\1", m.group(1))} if (m := _OF.fullmatch(v["term"])) else {}),
                             "joints": [], "doc": doc})
             offset += v["size"]
 
@@ -816,9 +832,15 @@ def _interface(ctx):
             **({"mimic_joints": mimic} if mimic else {}),
             # the C identifier of each joint (the header's), by the model's own name
             "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
-            "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
-            "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
+            "inputs": [{"name": i["name"], "size": i["size"], "doc": i["doc"]} for i in ctx["inputs"]],
+            # shape: the array the doubles form (rules/shape.lp; [] a scalar); layout "transform": a pose's
+            # R (row-major) and p given as the 4 x 4 homogeneous matrix
+            "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints", "shape", "layout", "of", "doc")
+                         if k in o}
                         for o in ctx["outputs"] if not o.get("placeholder")],
+            # each joint's first element in q and in qd, qdd, tau, and its limits as the model gives them
+            "idx_q": {j["name"]: j["idx_q"] for j in own}, "idx_v": {j["name"]: j["idx_v"] for j in own},
+            "limits": {j["name"]: j["limits"] for j in ctx["joints"] if "limits" in j},
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}
