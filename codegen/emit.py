@@ -1,6 +1,7 @@
 """Render the lowered IR through the Jinja2 templates into <function>.h / <function>.c."""
 import functools
 import json
+import os
 import re
 
 import jinja2
@@ -16,30 +17,49 @@ _DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 
 
 class _TemplateBytecode(jinja2.FileSystemBytecodeCache):
-    """Compiled templates kept beside their sources, as Python keeps its .pyc files: compiling the five
-    templates costs about 60 ms of every synthesis. Jinja2 checks each entry against its source's
-    checksum. It lives in the source tree, never in KINLOG_CACHE (which may be writable by others: an
-    entry is code). A read-only checkout just compiles every time."""
+    """Compiled templates kept in the user's cache (cache/templates), as Python keeps .pyc files: compiling
+    the templates costs 60 ms to a second of every synthesis. Jinja2 names each entry by the template
+    and checks it against its source's checksum. An entry is code, so it is read only from a folder the
+    user owns that nobody else may write, and only when the user owns the file and nobody else may
+    write it; otherwise the templates are compiled in memory. Nothing is written beside the templates
+    (an installed package may be read-only, or shared)."""
 
     def __init__(self):
-        directory = TEMPLATES / "__pycache__"
+        from kinlog.base.paths import cache_dir
+        directory = cache_dir("templates")
         try:
-            directory.mkdir(exist_ok=True)
+            directory.mkdir(parents=True, exist_ok=True, mode=0o700)
         except OSError:
             pass
         super().__init__(str(directory), "%s.jinja")
 
-    def dump_bytecode(self, bucket):
+    def _private(self, path):
         try:
-            super().dump_bytecode(bucket)
+            st = os.stat(path)
+        except OSError:
+            return False
+        return st.st_uid == os.getuid() and not st.st_mode & 0o022
+
+    def dump_bytecode(self, bucket):
+        if not self._private(self.directory):
+            return
+        from kinlog.base.atomic import write_file
+        try:
+            import io
+            out = io.BytesIO()
+            bucket.write_bytecode(out)
+            write_file(self._get_cache_filename(bucket), out.getvalue())
         except OSError:
             pass
 
     def load_bytecode(self, bucket):
+        path = self._get_cache_filename(bucket)
+        if not (self._private(self.directory) and self._private(path)):
+            return
         try:
             super().load_bytecode(bucket)
-        except OSError:
-            pass
+        except (OSError, EOFError, ValueError):
+            bucket.reset()
 
 
 _ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), undefined=jinja2.StrictUndefined,

@@ -152,21 +152,21 @@ def mode(text):
 
 
 class _Verdicts:
-    """mode's answers by query text, kept in translator/__pycache__ (as Python keeps its .pyc files)
-    so that a fresh KINLOG_CACHE does not cost an rdflib parse of every constraint (0.6 s). The file is
-    named by rdflib's version and this module's code, the answers depend on nothing else; it is JSON
-    of words (not code), written whole by rename; a read-only checkout just parses each time. Not a
-    .json file: translator/ is hashed into the caches' keys (cache.py environment_digest)."""
+    """mode's answers by query text, kept in the cache (cache/sparql) so that a process does not pay an
+    rdflib parse of every constraint (0.6 s). The file is named by rdflib's version and this module's
+    code, the answers depend on nothing else; it is JSON of words (not code), written whole by rename;
+    a cache that cannot be written just parses each time."""
 
     def __init__(self):
         self._known = None
 
     def _file(self):
         from pathlib import Path
+        from kinlog.base.paths import cache_dir
         from kinlog.base.versions import installed_version
         here = Path(__file__)
         key = hashlib.sha256(installed_version("rdflib").encode() + b"\0" + here.read_bytes()).hexdigest()[:24]
-        return here.parent / "__pycache__" / f"sparql-free-this.{key}.verdicts"
+        return cache_dir("sparql") / f"free-this.{key}.verdicts"
 
     def _load(self):
         if self._known is None:

@@ -286,20 +286,42 @@ class _written_order:
         _ORDER_LOCK.release()
 
 
+# The shapes' messages name terms with these prefixes (metamodels/*.shacl.ttl); so do ours.
+PREFIXES = {
+    "kl": "https://w3id.org/kinlog/vocab#",
+    "geom": "https://comp-rob2b.github.io/metamodels/geometry/structural-entities#",
+    "geom-rel": "https://comp-rob2b.github.io/metamodels/geometry/spatial-relations#",
+    "geom-coord": "https://comp-rob2b.github.io/metamodels/geometry/coordinates#",
+    "kc": "https://comp-rob2b.github.io/metamodels/kinematic-chain/structural-entities#",
+    "dyn-ent": "https://comp-rob2b.github.io/metamodels/newtonian-rigid-body-dynamics/structural-entities#",
+    "dyn-coord": "https://comp-rob2b.github.io/metamodels/newtonian-rigid-body-dynamics/coordinates#",
+    "xsd": "http://www.w3.org/2001/XMLSchema#",
+}
+
+
+def compact(term):
+    """A vocabulary IRI as the shapes' messages write it (kl:policy-value); any other term as it is."""
+    text = str(term)
+    for prefix, ns in PREFIXES.items():
+        if text.startswith(ns) and len(text) > len(ns):
+            return f"{prefix}:{text[len(ns):]}"
+    return text
+
+
 def _detail(loaded, node, path, value, file):
     """What the shape's message leaves out: the offending value, and for a property given more than once
     (e.g. the same @id in two files with different numbers) every value with the file that states it."""
     from rdflib import URIRef
     if node is None or path is None:
-        return f" [value {value}]" if value is not None and str(value) != str(node) else ""
+        return f" (given: {compact(value)})" if value is not None and str(value) != str(node) else ""
     values = sorted(set(loaded.graph.objects(node, URIRef(path))), key=str)
     if len(values) > 1:
         def src(v):
             f = loaded.origin.get((node, URIRef(path), v), (None, None))[0]
             return f" in {Path(f).name}" if f is not None else ""
-        return " - conflicting values: " + ", ".join(f"{v}{src(v)}" for v in values)
+        return " - conflicting values: " + ", ".join(f"{compact(v)}{src(v)}" for v in values)
     if value is not None and str(value) != str(node):
-        return f" [value {value}]"
+        return f" (given: {compact(value)})"
     return ""
 
 
@@ -326,8 +348,9 @@ def validate(loaded, shapes=None):
             node = next((s for s in loaded.graph.subjects() if str(s) == focus), None)
             file, _ = loaded.where(node)
             more = f" (and {len(problems) - 1} more violation{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
-            raise ModelError(file, focus, f"{msg}" + (f" [path {path}]" if path else "")
-                             + _detail(loaded, node, path, value, file) + more)
+            # the property, unless the shape's message names it already
+            prop = f" (property {compact(path)})" if path and compact(path) not in msg else ""
+            raise ModelError(file, focus, f"{msg}{prop}" + _detail(loaded, node, path, value, file) + more)
 
 
 def conforms(loaded, shapes=None, focus_nodes=None):
@@ -358,9 +381,8 @@ def _shapes_graph(shapes):
 
     Why: parsing the five Turtle files is 0.1-0.2 s, paid twice per synthesis (the robot, then the
     query) and again by every process. Their triples are kept per process and, as JSON rows of terms
-    (not code), in translator/__pycache__ beside the sources (as Python keeps its .pyc files; a
-    read-only checkout parses each time), named by the files' bytes, rdflib's version and this module;
-    each validation gets its own copy. The triples are those rdflib's parser gives (blank nodes keep
+    (not code), in the cache (cache/shapes; a cache that cannot be written parses each time), named by
+    the files' bytes, rdflib's version and this module; each validation gets its own copy. The triples are those rdflib's parser gives (blank nodes keep
     their labels), so the shapes are the same."""
     from rdflib import BNode, Literal, URIRef
     from kinlog.base.versions import installed_version
@@ -370,7 +392,8 @@ def _shapes_graph(shapes):
     key = h.hexdigest()[:24]
     rows = _SHAPES.get(key)
     if rows is None:
-        entry = Path(__file__).parent / "__pycache__" / f"shapes.{key}.rows"
+        from kinlog.base.paths import cache_dir
+        entry = cache_dir("shapes") / f"{key}.rows"
         try:
             rows = json.loads(entry.read_text())
         except (OSError, ValueError):
