@@ -6,8 +6,10 @@
  * Caller takes the inputs as numpy arrays or sequences, by keyword or in order: a 1-D array of the
  * input's size is one state, an (N, size) array a batch of N. It checks shapes and dtypes, copies only
  * what is not already C-contiguous float64, calls the solver once (or once per thread, on a split of
- * the batch) and returns {output name: array}. Built once per Python and numpy version into the
- * user's cache by kinlog/native/__init__.py. */
+ * the batch) and returns {output name: array}: each output in its shape (interface.json "shape": a
+ * matrix (rows, cols) from its row-major doubles, a scalar as a float, a pose as its 4 x 4 homogeneous
+ * matrix), with a leading N for a batch. Built once per Python and numpy version into the user's cache
+ * by kinlog/native/__init__.py. */
 #define PY_SSIZE_T_CLEAN
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #include <Python.h>
@@ -18,6 +20,11 @@
 #include <string.h>
 
 #define MAX_IO 64                   /* inputs; outputs are any number */
+#define MAX_DIMS 2                  /* an output's shape: a scalar, a vector or a matrix */
+
+/* How an output's doubles become its array: copied in their row-major order, or a pose's R (3 x 3,
+ * row-major) then p spread into the 4 x 4 homogeneous [R p; 0 0 0 1]. */
+enum { LAYOUT_ROW_MAJOR = 0, LAYOUT_TRANSFORM = 1 };
 
 /* kinlog.base.errors.CallError and ShapeError (subclasses of TypeError and ValueError), set by
  * kinlog/native/__init__.py through set_errors(); the builtins until then. */
@@ -35,6 +42,8 @@ typedef struct {
     Py_ssize_t in_size[MAX_IO];
     PyObject **out_names;           /* n_out of each, from PyMem */
     Py_ssize_t *out_offset, *out_len;
+    int *out_nd, *out_layout;       /* the shape's rank (0: a scalar) and the layout */
+    npy_intp (*out_dims)[MAX_DIMS];
     PyObject *threads_name;
 } Caller;
 
@@ -62,6 +71,9 @@ static void Caller_dealloc(Caller *self)
     PyMem_Free(self->out_names);
     PyMem_Free(self->out_offset);
     PyMem_Free(self->out_len);
+    PyMem_Free(self->out_nd);
+    PyMem_Free(self->out_layout);
+    PyMem_Free(self->out_dims);
     PyObject_Free(self);
 }
 
@@ -109,6 +121,40 @@ static PyArrayObject *as_input(Caller *self, Py_ssize_t k, PyObject *obj, Py_ssi
     }
     Py_DECREF(a);
     return NULL;
+}
+
+/* Output j of n rows of the output struct, in its shape (a leading n when rows >= 0; a float for one
+ * state's scalar). New reference. */
+static PyObject *shaped_output(Caller *self, Py_ssize_t j, const double *out, Py_ssize_t rows, Py_ssize_t n)
+{
+    npy_intp dims[MAX_DIMS + 1];
+    int d, nd = 0;
+    Py_ssize_t r, len = self->out_len[j], off = self->out_offset[j];
+    PyArrayObject *o;
+    double *dst;
+    if (rows < 0 && self->out_nd[j] == 0)
+        return PyFloat_FromDouble(out[off]);
+    if (rows >= 0) dims[nd++] = n;
+    for (d = 0; d < self->out_nd[j]; ++d) dims[nd++] = self->out_dims[j][d];
+    o = (PyArrayObject *)PyArray_SimpleNew(nd, dims, NPY_DOUBLE);
+    if (!o) return NULL;
+    dst = (double *)PyArray_DATA(o);
+    for (r = 0; r < n; ++r) {
+        const double *src = out + r * self->out_size + off;
+        if (self->out_layout[j] == LAYOUT_TRANSFORM) {
+            double *t = dst + r * 16;
+            int i;
+            for (i = 0; i < 3; ++i) {
+                t[4 * i] = src[3 * i]; t[4 * i + 1] = src[3 * i + 1]; t[4 * i + 2] = src[3 * i + 2];
+                t[4 * i + 3] = src[9 + i];
+            }
+            t[12] = t[13] = t[14] = 0.0;
+            t[15] = 1.0;
+        } else {
+            memcpy(dst + r * len, src, (size_t)len * sizeof(double));
+        }
+    }
+    return (PyObject *)o;
 }
 
 static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, PyObject *kwnames)
@@ -186,11 +232,14 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
     if (rows == -2) rows = -1;                  /* a solver without inputs: one state */
     {
         Py_ssize_t n = rows < 0 ? 1 : rows;
-        npy_intp dims[2];
-        int nd = rows < 0 ? 1 : 2;
-        dims[0] = rows < 0 ? self->out_size : n;
-        dims[1] = self->out_size;
-        if (self->n_out == 1 && self->out_len[0] == self->out_size) {
+        npy_intp dims[MAX_DIMS + 1];
+        int d, nd = 0;
+        /* one output that is the whole struct, as an array: the solver writes straight into it */
+        int direct = self->n_out == 1 && self->out_len[0] == self->out_size
+            && self->out_layout[0] == LAYOUT_ROW_MAJOR && (self->out_nd[0] > 0 || rows >= 0);
+        if (rows >= 0) dims[nd++] = n;
+        for (d = 0; d < self->out_nd[0] && self->n_out > 0; ++d) dims[nd++] = self->out_dims[0][d];
+        if (direct) {
             buffer = (PyArrayObject *)PyArray_SimpleNew(nd, dims, NPY_DOUBLE);
             if (!buffer) goto done;
             out = (double *)PyArray_DATA(buffer);
@@ -235,22 +284,13 @@ static PyObject *Caller_vectorcall(PyObject *callable, PyObject *const *args, si
         }
         result = PyDict_New();
         if (!result) goto done;
-        if (self->n_out == 1 && self->out_len[0] == self->out_size) {
+        if (direct) {
             if (PyDict_SetItem(result, self->out_names[0], (PyObject *)buffer) < 0) { Py_CLEAR(result); goto done; }
         } else {
             for (j = 0; j < self->n_out; ++j) {
-                npy_intp od[2];
-                PyArrayObject *o;
-                Py_ssize_t r, len = self->out_len[j], off = self->out_offset[j];
-                double *dst;
-                od[0] = rows < 0 ? len : n;
-                od[1] = len;
-                o = (PyArrayObject *)PyArray_SimpleNew(nd, od, NPY_DOUBLE);
+                PyObject *o = shaped_output(self, j, out, rows, n);
                 if (!o) { Py_CLEAR(result); goto done; }
-                dst = (double *)PyArray_DATA(o);
-                for (r = 0; r < n; ++r)
-                    memcpy(dst + r * len, out + r * self->out_size + off, (size_t)len * sizeof(double));
-                if (PyDict_SetItem(result, self->out_names[j], (PyObject *)o) < 0) { Py_DECREF(o); Py_CLEAR(result); goto done; }
+                if (PyDict_SetItem(result, self->out_names[j], o) < 0) { Py_DECREF(o); Py_CLEAR(result); goto done; }
                 Py_DECREF(o);
             }
         }
@@ -277,7 +317,8 @@ static PyTypeObject CallerType = {
     .tp_doc = "A compiled solver's Python entry point: call(**inputs, threads=1) -> {output: array}",
 };
 
-/* caller(address, name, ((input, size), ...), ((output, offset, size), ...), out_size) */
+/* caller(address, name, ((input, size), ...), ((output, offset, size, shape, layout), ...), out_size):
+ * shape a tuple of at most MAX_DIMS ints whose product is size (a pose's transform: (4, 4) of 12). */
 static PyObject *make_caller(PyObject *mod, PyObject *args)
 {
     unsigned long long address;
@@ -301,9 +342,13 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
     c->out_names = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(PyObject *));
     c->out_offset = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(Py_ssize_t));
     c->out_len = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(Py_ssize_t));
+    c->out_nd = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(int));
+    c->out_layout = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof(int));
+    c->out_dims = PyMem_Calloc((size_t)PyTuple_GET_SIZE(outputs) + 1, sizeof *c->out_dims);
     c->out_size = out_size;
     c->threads_name = PyUnicode_InternFromString("threads");
-    if (!c->out_names || !c->out_offset || !c->out_len || !c->threads_name) {
+    if (!c->out_names || !c->out_offset || !c->out_len || !c->out_nd || !c->out_layout || !c->out_dims
+        || !c->threads_name) {
         Py_DECREF(c);
         return PyErr_NoMemory();
     }
@@ -316,11 +361,34 @@ static PyObject *make_caller(PyObject *mod, PyObject *args)
         c->n_in = k + 1;
     }
     for (k = 0; k < PyTuple_GET_SIZE(outputs); ++k) {
-        PyObject *nm;
-        if (!PyArg_ParseTuple(PyTuple_GET_ITEM(outputs, k), "Unn", &nm, &c->out_offset[k], &c->out_len[k])) { Py_DECREF(c); return NULL; }
+        PyObject *nm, *shape;
+        Py_ssize_t d, elements = 1;
+        if (!PyArg_ParseTuple(PyTuple_GET_ITEM(outputs, k), "UnnO!i", &nm, &c->out_offset[k], &c->out_len[k],
+                              &PyTuple_Type, &shape, &c->out_layout[k])) { Py_DECREF(c); return NULL; }
         Py_INCREF(nm);
         c->out_names[k] = nm;
         c->n_out = k + 1;
+        if (PyTuple_GET_SIZE(shape) > MAX_DIMS) {
+            PyErr_Format(ShapeErr, "%U: output %U has more than %d dimensions", name, nm, MAX_DIMS);
+            Py_DECREF(c);
+            return NULL;
+        }
+        c->out_nd[k] = (int)PyTuple_GET_SIZE(shape);
+        for (d = 0; d < c->out_nd[k]; ++d) {
+            c->out_dims[k][d] = PyLong_AsSsize_t(PyTuple_GET_ITEM(shape, d));
+            if (c->out_dims[k][d] < 0) {
+                if (!PyErr_Occurred()) PyErr_Format(ShapeErr, "%U: output %U has a negative dimension", name, nm);
+                Py_DECREF(c);
+                return NULL;
+            }
+            elements *= c->out_dims[k][d];
+        }
+        if (c->out_layout[k] == LAYOUT_TRANSFORM ? c->out_len[k] != 12 || elements != 16
+                                                 : c->out_layout[k] != LAYOUT_ROW_MAJOR || elements != c->out_len[k]) {
+            PyErr_Format(ShapeErr, "%U: output %U of %zd doubles cannot have shape %R", name, nm, c->out_len[k], shape);
+            Py_DECREF(c);
+            return NULL;
+        }
     }
     return (PyObject *)c;
 }
