@@ -1,10 +1,16 @@
 """Python API: synthesize a solver for a robot and call it with numpy arrays.
 
     solver = kinlog.synthesize("panda.urdf", query="rnea")
-    out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array(...)} -- named numpy arrays
-    out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, n) arrays: a batch, one C call per thread
-    solver.joints                          # joint names, in the order of every joint array
-    solver.mimic_joints                    # mimic=True: {follower: {leader, multiplier, offset}}
+    solver                                 # <Solver panda_rnea: RNEA of robot panda, nq=9 nv=9, ...>
+    help(solver)                           # its inputs (shapes, units) and outputs (shapes, frames)
+    out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array of shape (9,)}: named numpy arrays
+    out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, 9) arrays: a batch, outputs (N, ...)
+    solver.joints, solver.idx_q, solver.idx_v, solver.limits   # the model's joints, by their names
+
+Outputs come in their natural shape (interface.json "shape", from rules/shape.lp): M(q) (nv, nv), a
+frame Jacobian (6, nv), the centre of mass's Jacobian (3, nv), the regressor (nv, 10 nv), a pose as its
+4 x 4 homogeneous matrix, the mass as a float; a batch puts N in front. The C library keeps every output
+flat and row-major (its header says so); the arrays here are those doubles, reshaped.
 
 Solvers are cached by a hash of the model files, the query, and kinlog's own code and data, in the
 user's cache (KINLOG_CACHE overrides it), so a second synthesis of the same thing only loads the
@@ -13,28 +19,84 @@ another process finished first is used as it is.
 """
 import ctypes
 import hashlib
+import inspect
 import json
+import math
 import operator
+import os
 import shutil
+import warnings
 from pathlib import Path
+from typing import Any, Iterable, Mapping, NamedTuple, Optional, Sequence, Union
+
+from kinlog import catalog, messages, native, pipeline
+from kinlog.base import atomic
+from kinlog.base.errors import CallError, KinlogError, KinlogWarning, ModelError, QueryError, ShapeError
+from kinlog.base.paths import cache_dir, toolchain_files
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from kinlog import native, pipeline
-from kinlog.base import atomic
-from kinlog.base.errors import CallError, KinlogError, KinlogWarning, QueryError, ShapeError
-from kinlog.base.paths import cache_dir, toolchain_files
+PathLike = Union[str, os.PathLike]
+Output = Union[np.ndarray, float]
+
+# interface.json output layouts, as call.c numbers them
+_LAYOUTS = {"row-major": 0, "transform": 1}
+
+
+class JointLimits(NamedTuple):
+    """A joint's limits as its model states them (URDF <limit>, MJCF range), None where it states none.
+    In the joint's units: rad, rad/s and N m for a revolute joint, m, m/s and N for a prismatic one."""
+    lower: Optional[float]
+    upper: Optional[float]
+    velocity: Optional[float]
+    effort: Optional[float]
 
 
 class Solver:
-    """A compiled solver: call it with the joint arrays it reads; get its outputs by name."""
+    """A compiled solver: call it with its inputs (numpy arrays, by name), get its outputs by name.
 
-    def __init__(self, directory):
+    kinlog.synthesize returns one; Solver(directory) loads the directory `kinlog synth --out` wrote.
+    Every solver has a class of its own whose documentation is its call's: `help(solver)` lists its
+    inputs with their shapes and units and its outputs with their shapes and frames.
+
+    Attributes: name (the C function), robot, query, nq, nv; inputs (input names, in call order);
+    outputs ({name: description}); joints (the model's joint names, in the order of every joint array),
+    joint_iris; idx_q, idx_v ({joint: first index into q, into qd/qdd/tau}); limits ({joint:
+    JointLimits}); mimic_joints; warnings (the model problems kinlog accepted); directory.
+    """
+
+    directory: Path
+    interface: dict[str, Any]
+    ir: dict[str, Any]
+    name: str
+    robot: str
+    query: str
+    solver: str
+    nq: int
+    nv: int
+    joints: list[str]
+    joint_iris: list[str]
+    mimic_joints: dict[str, dict[str, Any]]
+    c_names: dict[str, str]
+    idx_q: dict[str, int]
+    idx_v: dict[str, int]
+    limits: dict[str, JointLimits]
+    warnings: list[str]
+    inputs: list[str]
+    outputs: dict[str, dict[str, Any]]
+    parameters: dict[str, Any] | None
+    update_inputs: list[str]
+
+    def __init__(self, directory: PathLike) -> None:
         self.directory = Path(directory)
         self.interface = json.loads((self.directory / "interface.json").read_text())
         self.ir = json.loads((self.directory / "ir.json").read_text())
         fn = self.interface["function"]
         self.name = fn
+        self.robot, self.query = self.ir.get("robot", ""), self.ir.get("query", "")
+        self.solver = pipeline.SOLVER_NAMES.get(self.ir.get("solver", ""), self.ir.get("solver", ""))
+        self.nq, self.nv = int(self.interface["nq"]), int(self.interface["nv"])
         self._lib = ctypes.CDLL(str(self.directory / f"lib{fn}.so"))
         self._ffi = getattr(self._lib, f"{fn}_ffi")
         self._ffi.restype = None
@@ -45,13 +107,22 @@ class Solver:
         self.mimic_joints = dict(self.interface.get("mimic_joints", {}))
         # C identifiers of the joints (the header's), beside the model's own names in self.joints
         self.c_names = dict(self.interface.get("c_names", {}))
+        self.idx_q = dict(self.interface.get("idx_q", {}))
+        self.idx_v = dict(self.interface.get("idx_v", {}))
+        given = self.interface.get("limits", {})
+        self.limits = {j: JointLimits(*(given.get(j, {}).get(k) for k in JointLimits._fields)) for j in self.joints}
         self.warnings = list(self.interface.get("warnings", []))
         self.inputs = [i["name"] for i in self.interface["inputs"]]
         self.outputs = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
-        self._out = [(o["name"], o["offset"], o["size"]) for o in self.interface["outputs"]]
+        self._out = [(o["name"], o["offset"], o["size"], tuple(o.get("shape", (o["size"],))),
+                      _LAYOUTS[o.get("layout", "row-major")]) for o in self.interface["outputs"]]
         self.parameters = self.interface.get("params")     # policy parameters=runtime
+        self.update_inputs = []
         self._cache = None
+        if type(self) is Solver:        # a class of its own, documenting this solver's call (help(solver))
+            self.__class__ = _documented(self)
+        self.__signature__ = _call_signature(self.inputs)
         if "update" in self.interface:      # a split solver (policies, rules/stages.lp): update, then solve
             up = self.interface["update"]
             self._update = getattr(self._lib, up["function"])
@@ -67,7 +138,15 @@ class Solver:
         self._call = native.caller(address, fn, self._sizes, self._out, self.interface["out_size"]) \
             or self._ctypes_call
 
-    def default_params(self):
+    def __repr__(self) -> str:
+        ins = " ".join(f"{n}({s})" for n, s in self._sizes)
+        outs = [f"{n}{_shape_text(shape, layout)}" for n, _o, _s, shape, layout in self._out]
+        if len(outs) > 6:
+            outs = outs[:5] + [f"... ({len(outs)} outputs)"]
+        return (f"<Solver {self.name}: {self.solver} of robot {self.robot}, nq={self.nq} nv={self.nv}, "
+                f"inputs {ins} -> outputs {' '.join(outs)}>")
+
+    def default_params(self) -> np.ndarray:
         """A runtime-parameter solver's params array filled with the model's values (see its header)."""
         if not self.parameters:
             raise TypeError(f"{self.name} has no runtime parameters (policy parameters=runtime)")
@@ -77,7 +156,7 @@ class Solver:
         fn(out.ctypes.data)
         return out
 
-    def update(self, *arrays, **named):
+    def update(self, *arrays: ArrayLike, **named: ArrayLike) -> "Solver":
         """A split solver's configuration-dependent part (e.g. the articulated inertias) at q: kept in
         this solver's cache, which every later call reads until the next update."""
         if self._cache is None:
@@ -102,14 +181,15 @@ class Solver:
         return self
 
     @property
-    def cache(self):
+    def cache(self) -> np.ndarray | None:
         """A copy of a split solver's cache (the C struct's doubles, in its header's order)."""
         return None if self._cache is None else self._cache.copy()
 
     # solver(*inputs, **inputs) is self._call itself, fetched by a C-level getter, so that a call costs no
     # Python frame of its own: inputs by name (or in the order of solver.inputs), 1-D arrays for one
     # state or (N, size) arrays for a batch of N (threads=k splits it); returns {output name: array}.
-    __call__ = property(operator.attrgetter("_call"))
+    # Each solver's class (_documented) gives the property its own documentation.
+    __call__ = property(operator.attrgetter("_call"), doc="solver(**inputs, threads=None) -> {output: array}")
 
     def _ctypes_call(self, *arrays, threads=None, **named):
         """The same call through ctypes, where the compiled entry point could not be built."""
@@ -146,8 +226,362 @@ class Solver:
             keep.append(self._cache)
         ptrs = (ctypes.c_void_p * max(len(keep), 1))(*[a.ctypes.data for a in keep])
         self._ffi(n, ptrs, out.ctypes.data)
-        return {name: (out[0, off:off + size] if rows < 0 else out[:, off:off + size]).copy()
-                for name, off, size in self._out}
+        return self._shaped(out, rows)
+
+    def _shaped(self, out: np.ndarray, rows: int) -> dict[str, Output]:
+        """The outputs of n rows of the output struct in their shapes, as the compiled caller gives them
+        (call.c shaped_output): a leading N for a batch (rows >= 0), a float for one state's scalar."""
+        n = out.shape[0]
+        result: dict[str, Output] = {}
+        for name, off, size, shape, layout in self._out:
+            block = out[:, off:off + size]
+            if layout == _LAYOUTS["transform"]:
+                value = np.zeros((n, 4, 4))
+                value[:, :3, :3] = block[:, :9].reshape(n, 3, 3)
+                value[:, :3, 3] = block[:, 9:12]
+                value[:, 3, 3] = 1.0
+            else:
+                value = block.reshape((n, *shape)).copy()
+            result[name] = value if rows >= 0 else float(value[0]) if not shape else value[0]
+        return result
+
+
+def _shape_text(shape, layout=0):
+    return "" if not shape else "(" + ",".join(map(str, shape)) + ")"
+
+
+def _call_signature(inputs):
+    """The call's signature, for inspect.signature(solver) and IDEs: the inputs, then threads."""
+    p = [inspect.Parameter(n, inspect.Parameter.POSITIONAL_OR_KEYWORD, annotation="ArrayLike") for n in inputs]
+    p.append(inspect.Parameter("threads", inspect.Parameter.KEYWORD_ONLY, default=None, annotation="int | None"))
+    return inspect.Signature(p, return_annotation="dict[str, numpy.ndarray | float]")
+
+
+_CLASSES: dict[str, type] = {}
+
+
+def _documented(solver: Solver) -> type:
+    """A subclass of Solver for this solver (one per directory), whose docstring is its call's
+    documentation: what help(solver) prints. Its __call__ is Solver's property, so a call still goes
+    straight to the compiled caller."""
+    key = str(solver.directory.resolve())
+    cls = _CLASSES.get(key)
+    if cls is None:
+        doc = call_doc(solver)
+        cls = _CLASSES[key] = type(solver.name, (Solver,), {
+            "__doc__": doc, "__module__": __name__, "__qualname__": f"Solver.{solver.name}",
+            "__call__": property(operator.attrgetter("_call"), doc=doc.split("\n\n", 1)[0])})
+    return cls
+
+
+def _wrap(text, indent, width=100):
+    import textwrap
+    return textwrap.fill(text, width=width, initial_indent=indent, subsequent_indent=indent + "    ",
+                         break_on_hyphens=False)
+
+
+def call_doc(solver: Solver) -> str:
+    """The documentation of one solver's call: inputs with shapes and units, outputs with shapes,
+    units and frames, the joints and where each sits in q and qd."""
+    s, it = solver, solver.interface
+    args = ", ".join(f"{n}={n.upper() if n.islower() and len(n) < 4 else n}" for n in s.inputs)
+    lines = [f"{s.name}: {s.solver} of robot {s.robot} (query {s.query}); nq = {s.nq}, nv = {s.nv}.", "",
+             f"    out = solver({args})", f"    out = solver({args}, threads=2)", "",
+             "One state: each input a 1-D array of its size; a batch of N: each an (N, size) array, and every",
+             "output gets a leading N (threads=k splits the batch over k threads). Inputs by name, or",
+             "positionally in this order. Returns {output name: numpy array}; a scalar is a float.", "",
+             "Inputs:"]
+    width = max([len(n) for n in s.inputs + list(s.outputs)] + [4])
+    for i in it["inputs"]:
+        lines.append(_wrap(f"{i['name']:<{width}}  ({i['size']},)  {i.get('doc', '')}", "    "))
+    lines += ["", "Outputs:"]
+    for o in it["outputs"]:
+        shape = tuple(o.get("shape", (o["size"],)))
+        if o.get("layout") == "transform":
+            what = ("homogeneous transform [R p; 0 0 0 1] of the frame w.r.t. the root frame (p in m; the C "
+                    "struct holds R row-major, then p)")
+        else:
+            what = o.get("doc", o.get("quantity", ""))
+        where = f"; frame <{o['of']}>" if o.get("of") else ""
+        joints = f"; joints {', '.join(o['joints'])}" if o.get("joints") and len(o["joints"]) <= 12 else ""
+        lines.append(_wrap(f"{o['name']:<{width}}  {shape if shape else 'float'}  {what}{where}{joints}", "    "))
+    lines += ["", f"Joints (the order of every joint array; root frame <{s.ir.get('root', '?')}>):"]
+    for j in s.joints:
+        lim = s.limits.get(j)
+        given = ", ".join(f"{k} {v:g}" for k, v in zip(JointLimits._fields, lim) if v is not None) if lim else ""
+        lines.append(_wrap(f"{j}: q[{s.idx_q.get(j, '?')}], qd[{s.idx_v.get(j, '?')}]"
+                           + (f"; limits {given}" if given else ""), "    "))
+    for j, m in s.mimic_joints.items():
+        lines.append(f"    {j}: follows {m['leader']} (q = {m['multiplier']:g} q_leader + {m['offset']:g})")
+    if s.warnings:
+        lines += ["", "Accepted model problems (solver.warnings):"] + [_wrap(w, "    ") for w in s.warnings]
+    if "update" in it:
+        lines += ["", f"A split solver: call solver.update({', '.join(i['name'] + '=...' for i in it['update']['inputs'])})",
+                  "first; every call reads what the last update computed."]
+    lines += ["", f"The C library: {s.directory / (s.name + '.h')} (every output flat, row-major)."]
+    return "\n".join(lines)
+
+
+# -- synthesis ---------------------------------------------------------------------------------------
+
+
+def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *,
+               outputs: Sequence[str | tuple[str, str]] | None = None, robot: str | None = None,
+               context_map: Mapping[str, PathLike] | Sequence[str] | None = None,
+               gravity: Sequence[float] | None = None, root: str | None = None, cache: bool = True,
+               floating_base: bool = False, policies: Mapping[str, str] | None = None,
+               strict_inertia: bool = False, package_path: Mapping[str, PathLike] | None = None,
+               validate: bool = True, frames: Sequence[str] | None = None, reference: str | None = None,
+               mimic: bool = False) -> Solver:
+    """Synthesize a solver for a robot (or load it from the cache) and return it, ready to call.
+
+    Parameters
+    ----------
+    models : path or list of paths
+        A robot description -- one .urdf, .xacro or MJCF .xml file -- or one or more JSON-LD model files.
+    query : str or path
+        A named query or a query .jsonld file. Named: fpk, fvk, fak (poses, twists, accelerations of
+        every frame), rnea, aba, hd (inverse, forward and hybrid dynamics), rnea_derivatives,
+        aba_derivatives, minv (derivatives of the dynamics, M^-1), crba (M(q)), jacobian (frame
+        Jacobians), com (centre of mass, its Jacobian, the mass), nle (h(q, qd)), gravity (g(q)),
+        regressor (Y with tau = Y pi). `kinlog list` lists them.
+    outputs : list, optional
+        What a named query outputs, instead of its default: (kind, frame) pairs with kind pose, twist,
+        acceleration (a frame's IRI, frame or link name) or torque (a joint's IRI or name); for
+        rnea_derivatives and aba_derivatives the outputs' names, e.g. ["tau", "dtau_dq", "M"] (M =
+        dtau/dqdd, out["mass_matrix"], only on request; docs/derivatives.md).
+    robot : str, optional
+        The robot's name in generated identifiers (default: the description's name or model folder).
+    gravity : 3 numbers, optional
+        For named dynamics queries, the gravity vector (m/s^2) in the root frame; by default the
+        model's own base acceleration when it has exactly one (e.g. a URDF's), else (0, 0, -9.81).
+    root : str, optional
+        The query's root frame (an IRI; default: the one frame no pose or joint leads to).
+    floating_base : bool
+        Put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a world frame
+        and the model's root frame, the world being the query's root. q then starts with the base pose
+        [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity (acceleration)
+        in the base frame, tau with the base wrench [force; torque] in the base frame. Dynamics queries
+        get gravity (0, 0, -9.81) in the world frame by default; a mounting is ignored.
+    policies : dict, optional
+        Computational policies {name: value}, e.g. {"articulated_inertia": "cached"} (a split solver:
+        solver.update(q=...) then solver(q=, qd=, tau=)), {"constraint_solve": "damped(1e-6)"}; `kinlog
+        list` lists the names, values and defaults (rules/policy_<name>.lp).
+    frames : list of str, optional
+        For query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes; by
+        default the leaf frames.
+    reference : str, optional
+        For query="jacobian": "world" (default), "local" or "local_world_aligned" (Pinocchio's
+        ReferenceFrame).
+    mimic : bool
+        URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, qd, qdd scaled by k, the
+        follower's torque added to its leader's), with no entry of their own in q, qd, qdd, tau, as
+        Pinocchio's buildModelFromUrdf(..., mimic=True); a <mimic> naming no movable joint is then an
+        error. Default: independent joints (Pinocchio's mimic=False). Queries: fpk, fvk, fak, rnea, nle,
+        gravity, crba.
+    strict_inertia : bool
+        Refuse non-physical or degenerate inertias (translator/inertia.py) instead of accepting each
+        with a KinlogWarning (the accepted ones are in solver.warnings).
+    validate : bool
+        SHACL validation of the models (False is the CLI's --no-validate: for imported descriptions in
+        bulk, whose importer's output is known to conform; the inertia policy and the rules' own checks
+        still run).
+    package_path : dict, optional
+        {ROS package name: directory} for xacro's $(find pkg) and package:// (besides
+        ROS_PACKAGE_PATH); nothing is fetched.
+    context_map : dict or list, optional
+        {URL prefix: local directory} for JSON-LD contexts (or "PREFIX=DIR" strings).
+    cache : bool
+        Use a solver already in the cache (default); False synthesizes again.
+
+    Returns
+    -------
+    Solver
+        Call it with its inputs: solver(q=q, qd=qd, qdd=qdd) -> {"tau": array}. Outputs have their
+        natural shape (M(q) (nv, nv), a Jacobian (6, nv), a pose (4, 4), the mass a float); a batch of
+        N states ((N, size) inputs) puts N in front. help(solver) documents its inputs and outputs.
+
+    Raises
+    ------
+    kinlog.errors.KinlogError
+        A problem with the arguments or the model (ModelError: the file and the element as the user
+        wrote it; QueryError: the query), with the message `kinlog synth` prints.
+
+    Warnings
+    --------
+    KinlogWarning for each model problem kinlog accepts (e.g. a non-physical inertia), once per model
+    in a process, at the caller's line; solver.warnings keeps them.
+    """
+    args = _arguments(models, query, outputs=outputs, gravity=gravity, root=root, floating_base=floating_base,
+                      policies=policies, frames=frames, reference=reference, robot=robot)
+    models = args["models"]
+    # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
+    key_parts = [m.read_bytes() for m in models] + [str(m) for m in models] + [
+        str(query), json.dumps(outputs), str(robot), str(gravity), str(root),
+        json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
+        f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
+        json.dumps(package_path, sort_keys=True, default=str),
+        json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
+    if not args["named"]:
+        key_parts.append(Path(query).read_bytes())
+    key_parts += [p.read_bytes() for p in toolchain_files()]
+    key = _digest(key_parts)
+    target = cache_dir("solvers") / key
+    if not (cache and (target / "interface.json").exists()):
+        with messages.kinlog_warnings():        # the model's warnings: solver.warnings, issued below
+            _build(target, args, query, robot, context_map, gravity, root, outputs, floating_base, policies,
+                   strict_inertia, package_path, validate, frames, reference, mimic)
+    solver = Solver(target)
+    _warn_once(solver, _digest(key_parts[:2 * len(models)]))
+    return solver
+
+
+def _build(target, args, query, robot, context_map, gravity, root, outputs, floating_base, policies,
+           strict_inertia, package_path, validate, frames, reference, mimic):
+    """Synthesize into the cache entry `target`, with errors in the user's terms."""
+    work = prepare(args["models"], query, robot=robot, context_map=context_map, gravity=gravity, root=root,
+                   outputs=outputs, floating_base=floating_base, policies=policies, package_path=package_path,
+                   mimic=mimic, frames=frames, reference=reference)
+    try:
+        syn = pipeline.synthesize(work.models, work.query, robot=work.robot, query=work.name,
+                                  context_map=context_map, policies=None if work.named else policies,
+                                  strict_inertia=strict_inertia, recorded=work.warnings, validate_models=validate,
+                                  origins=work.imported)
+        tmp = atomic.private_dir(target)
+        try:
+            pipeline.write_outputs(syn, tmp / "entry")
+            atomic.publish_entry(tmp / "entry", target)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+    except KinlogError as e:
+        raise messages.in_user_terms(e, work.origins) from None
+
+
+# (the model files' content and paths, message) of the warnings this process has given
+_WARNED: set[tuple[str, str]] = set()
+
+
+def _warn_once(solver: Solver, model: str) -> None:
+    """Issue the solver's model warnings, each once per model in this process, at the line that called
+    kinlog.synthesize (this function's caller's caller)."""
+    for message in solver.warnings:
+        if (model, message) not in _WARNED:
+            _WARNED.add((model, message))
+            warnings.warn(KinlogWarning(message), stacklevel=3)
+
+
+class Prepared(NamedTuple):
+    """The files one synthesis reads (generated ones in the cache) and how to speak of them."""
+    models: list[Path]          # JSON-LD model files
+    query: Path                 # the query file
+    robot: str                  # the robot's name for identifiers
+    name: str                   # the query's name for identifiers
+    named: bool                 # a named query (its file generated)
+    warnings: list[str]         # the importer's warnings
+    imported: dict[str, str]    # {imported JSON-LD file: the user's description}
+    origins: messages.Origins   # for messages: the generated files in the user's terms
+
+
+def _arguments(models, query, outputs=None, gravity=None, root=None, floating_base=False, policies=None,
+               frames=None, reference=None, robot=None):
+    """The call's arguments checked before anything is read or written: each problem a QueryError (or
+    KinlogError for a missing file) in the words of the argument, with the closest valid name."""
+    if isinstance(models, (str, os.PathLike)):
+        models = [models]
+    if not isinstance(models, Iterable):
+        raise KinlogError(f"models={models!r}: expected a path or a list of paths")
+    models = [Path(m).resolve() for m in models]
+    if not models:
+        raise KinlogError("models=[]: no model file given (a URDF, xacro or MJCF file, or JSON-LD models)")
+    for m in models:
+        if not m.exists():
+            raise KinlogError(f"{m}: no such file")
+    q = Path(str(query))
+    named = q.suffix not in (".jsonld", ".json")
+    if named and str(query) not in catalog.QUERIES:
+        raise QueryError(catalog.unknown("query", query, catalog.QUERIES, hint=", or a query .jsonld file"))
+    if not named:
+        if not q.exists():
+            raise KinlogError(f"{q}: no such file")
+        if outputs or gravity is not None or root is not None or floating_base or frames or reference:
+            raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
+                             "query (fpk, rnea, ...); "
+                             f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
+    if gravity is not None:
+        try:
+            g = [float(x) for x in gravity]
+        except (TypeError, ValueError):
+            g = []
+        if len(g) != 3 or not all(math.isfinite(x) for x in g):
+            raise QueryError(f"gravity={_shown(gravity)}: expected the gravity vector as 3 finite numbers "
+                             "[gx, gy, gz] in m/s^2 in the root frame, e.g. (0, 0, -9.81)")
+    if reference is not None and reference not in pipeline.REFERENCES:
+        raise QueryError(catalog.unknown("reference", reference, pipeline.REFERENCES))
+    if frames is not None and (isinstance(frames, str) or not all(isinstance(f, str) for f in frames)):
+        raise QueryError(f"frames={frames!r}: expected a list of frame names or IRIs, e.g. frames=['panda_hand']")
+    if named and (frames or reference) and query != "jacobian":
+        raise QueryError(f"frames= and reference= are for the jacobian query, not {query}")
+    for o in outputs or []:
+        if not isinstance(o, str) and not (isinstance(o, (tuple, list)) and len(o) == 2
+                                           and all(isinstance(x, str) for x in o)):
+            raise QueryError(f"outputs: {o!r}: expected (kind, frame) pairs, e.g. ('pose', 'panda_hand'), or "
+                             "output names of a derivative query, e.g. 'dtau_dq'")
+        if not isinstance(o, str) and o[0] not in pipeline.OUTPUT_KINDS:
+            raise QueryError(catalog.unknown("output kind", o[0], pipeline.OUTPUT_KINDS))
+        if isinstance(o, str) and o not in pipeline.NAMED_OUTPUTS.get(str(query), ()):
+            known = pipeline.NAMED_OUTPUTS.get(str(query), ())
+            raise QueryError(catalog.unknown(f"output of {query}", o, known) if known else
+                             f"outputs: '{o}': {query}'s outputs are (kind, frame) pairs, e.g. ('pose', 'panda_hand')")
+    if root is not None and floating_base:
+        raise QueryError("root= and floating_base= do not go together: with a floating base the "
+                         "query's root is the world frame")
+    pipeline.parse_policies(policies)          # names, values and syntax
+    if robot is not None and not isinstance(robot, str):
+        raise QueryError(f"robot={robot!r}: expected a name")
+    return {"models": models, "named": named}
+
+
+def _shown(x):
+    try:
+        return "[" + ", ".join(f"{v:g}" if isinstance(v, (int, float)) else repr(v) for v in x) + "]"
+    except TypeError:
+        return repr(x)
+
+
+def prepare(models: Sequence[PathLike], query: PathLike, *, robot: str | None = None,
+            context_map=None, gravity=None, root=None, outputs=None, floating_base: bool = False,
+            policies=None, package_path=None, mimic: bool = False, frames=None, reference=None) -> Prepared:
+    """The inputs of a synthesis, as `kinlog.synthesize` and every `kinlog` subcommand read them: the
+    models (a description imported into JSON-LD, the free flyer added) and the query file (a named
+    query's written), each generated file a cache entry of its own. Checks the arguments first."""
+    args = _arguments(models, query, outputs=outputs, gravity=gravity, root=root, floating_base=floating_base,
+                      policies=policies, frames=frames, reference=reference, robot=robot)
+    models = args["models"]
+    named = args["named"]
+    model_key = _digest([m.read_bytes() for m in models] + [str(m) for m in models] + [
+        str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
+                                                                                     default=str),
+        f"mimic={bool(mimic)}"]      # the URDF importer's reading of <mimic>
+        + [p.read_bytes() for p in toolchain_files()])
+    key = _digest([model_key, str(query), json.dumps(outputs), str(gravity), str(root), f"floating_base={floating_base}",
+                   json.dumps(policies, sort_keys=True, default=str), json.dumps(frames), str(reference)])
+    inputs = cache_dir("inputs")
+    described = pipeline.imported(models)
+    origins = messages.Origins(
+        imported={p: models[0] for p in messages.Origins.places(inputs / f"import-{model_key}")} if described else {},
+        extra={p: "the floating base kinlog adds (floating_base=True)"
+               for p in messages.Origins.places(inputs / f"ff-{model_key}")},
+        queries={p: str(query) for p in messages.Origins.places(inputs / f"query-{key}")} if named else {})
+    try:
+        work = _inputs(key, model_key, models, robot, named and str(query), context_map, root, outputs, gravity,
+                       floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
+                       frames, reference)
+    except KinlogError as e:
+        raise messages.in_user_terms(e, origins) from None
+    model_files = [Path(f) for f in work["models"]]
+    return Prepared(model_files, Path(work["query"]) if named else Path(query).resolve(),
+                    work["robot"] or pipeline.default_robot_name(models), Path(str(query)).name.split(".")[0],
+                    named, list(work["warnings"]), pipeline.origins_of(models, model_files), origins)
 
 
 def _digest(parts):
@@ -156,109 +590,6 @@ def _digest(parts):
         h.update(p if isinstance(p, bytes) else str(p).encode())
         h.update(b"\0")
     return h.hexdigest()[:24]
-
-
-def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
-               cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
-               validate=True, frames=None, reference=None, mimic=False):
-    """Synthesize (or load from the cache) a solver.
-
-    models: a URDF path, or one or more JSON-LD model files.
-    query: a solver name (fpk, fvk, fak, rnea, aba, hd; rnea_derivatives, aba_derivatives, minv; crba,
-        jacobian, com, nle, gravity; regressor: Y with tau = Y pi, nv x 10 nv) or a query .jsonld file.
-        Derivative outputs are n x n row-major (rows outputs, columns inputs, solver.joints order):
-        out["dtau_dq"].reshape(n, n).
-    outputs: optional [(kind, IRI)] with kind in pose/twist/acceleration/torque; for rnea_derivatives and
-        aba_derivatives, names of their outputs instead, e.g. ["tau", "dtau_dq", "dtau_dqd", "M"] (M =
-        dtau/dqdd, out["mass_matrix"], only on request; docs/derivatives.md).
-    gravity: for named dynamics queries, the gravity vector in the root frame; by default the model's own
-        base acceleration when it has exactly one (e.g. a mounting), else (0, 0, -9.81).
-    floating_base: put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a
-        world frame and the model's root frame, and make the world the query's root. q then starts with
-        the base pose [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity
-        (acceleration) in the base frame, tau with the base wrench [force; torque] in the base frame.
-        Dynamics queries get gravity (0, 0, -9.81) in the world frame by default; a mounting is ignored.
-    policies: computational policies {name: value}, e.g. {"articulated_inertia": "cached"} (a split
-        solver: solver.update(q=...) then solver(q=, qd=, tau=)), {"constraint_solve": "damped(1e-6)"};
-        the names, values and defaults are in rules/policy_<name>.lp.
-    strict_inertia: refuse non-physical or degenerate inertias (translator/inertia.py) instead of
-        accepting them with a KinlogWarning each (the accepted ones are in solver.warnings).
-    validate: SHACL validation of the models (validate=False is the CLI's --no-validate: for imported
-        descriptions in bulk, where the importer's output is known to conform; the inertia policy and
-        the rules' own checks still run).
-    mimic: URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, qd, qdd scaled by k, the
-        follower's torque k S^T f added to its leader's), with no entry of their own in q, qd, qdd, tau, as
-        Pinocchio's buildModelFromUrdf(..., mimic=True); a <mimic> naming no movable joint is then an error.
-        Default: independent joints (Pinocchio's mimic=False). Queries: fpk, fvk, fak, rnea, nle, gravity,
-        crba.
-    package_path: {package name: directory} for xacro's $(find pkg) and package:// (besides
-        ROS_PACKAGE_PATH); nothing is fetched.
-    frames: for query="jacobian", the frames (IRIs, frame or link names) whose Jacobians it computes;
-        by default the leaf frames.
-    reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
-        ReferenceFrame).
-    """
-    models = [models] if isinstance(models, (str, Path)) else list(models)
-    models = [Path(m).resolve() for m in models]
-    for m in models:
-        if not m.exists():
-            raise KinlogError(f"{m}: no such file")
-    # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
-    key_parts = [m.read_bytes() for m in models] + [str(m) for m in models] + [
-        str(query), json.dumps(outputs), str(robot), str(gravity), str(root),
-        json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
-        f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
-        json.dumps(package_path, sort_keys=True, default=str),
-        json.dumps(frames), str(reference), f"mimic={bool(mimic)}"]
-    if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
-        key_parts.append(Path(query).read_bytes())
-    key_parts += [p.read_bytes() for p in toolchain_files()]
-    key = _digest(key_parts)
-    target = cache_dir("solvers") / key
-    if cache and (target / "interface.json").exists():
-        return _warned(Solver(target))
-    q = Path(str(query))
-    named = q.suffix not in (".jsonld", ".json")
-    if not named:
-        if not q.exists():
-            raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None or floating_base or frames or reference:
-            raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
-                             "query (fpk, rnea, ...); "
-                             f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
-    # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
-    # an error message names a file that still exists; they are written whole before anyone reads them.
-    pipeline.parse_policies(policies)               # a syntax error before any work
-    model_key = _digest([m.read_bytes() for m in models] + [str(m) for m in models] + [
-        str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
-                                                                                     default=str),
-        f"mimic={bool(mimic)}"]      # the URDF importer's reading of <mimic>
-        + [p.read_bytes() for p in toolchain_files()])
-    work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
-                   outputs, gravity, floating_base, policies, {"package_path": package_path, "mimic": bool(mimic)},
-                   frames, reference)
-    model_files, robot = work["models"], work["robot"]
-    syn = pipeline.synthesize(model_files, work["query"] if named else q,
-                              robot=robot or pipeline.default_robot_name(models),
-                              query=Path(str(query)).name.split(".")[0], context_map=context_map,
-                              policies=None if named else policies,
-                              strict_inertia=strict_inertia, recorded=work["warnings"], validate_models=validate,
-                              origins=pipeline.origins_of(models, model_files))
-    tmp = atomic.private_dir(target)
-    try:
-        pipeline.write_outputs(syn, tmp / "entry")
-        atomic.publish_entry(tmp / "entry", target)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    return Solver(target)
-
-
-def _warned(solver):
-    """A cached solver re-issues the warnings its synthesis gave (e.g. accepted inertias)."""
-    import warnings
-    for message in solver.warnings:
-        warnings.warn(KinlogWarning(message), stacklevel=3)
-    return solver
 
 
 def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,

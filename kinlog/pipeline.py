@@ -9,6 +9,7 @@ import re
 import shutil
 import tempfile
 import time
+import warnings
 from pathlib import Path
 
 from kinlog.base import atomic
@@ -16,7 +17,8 @@ from kinlog.codegen import build, emit, package
 from kinlog.codegen.ir import build_ir
 from kinlog.codegen.names import c_identifier
 from kinlog.datalog import engine
-from kinlog.base.errors import KinlogError, QueryError
+from kinlog.base.errors import KinlogError, KinlogWarning, QueryError
+from kinlog.messages import kinlog_warnings
 from kinlog.translator import inertia
 from kinlog.translator.cache import facts_for, translate
 
@@ -56,8 +58,21 @@ def parse_policies(policies):
                 raise QueryError(f"policy {name}={text}: '{m.group(2)}' is not a number") from None
             if not math.isfinite(param):
                 raise QueryError(f"policy {name}={text}: the parameter must be finite")
+        _known_policy(str(name), m.group(1))
         out[str(name)] = (m.group(1), param)
     return out
+
+
+def _known_policy(name, value):
+    """A policy and value the installed rules declare (rules/policy_<name>.lp), else a QueryError naming
+    the closest ones (the rules would refuse them too, but in terms of the query's nodes)."""
+    from kinlog import catalog
+    known = catalog.policies()
+    if name not in known:
+        raise QueryError(catalog.unknown("policy", name, known))
+    if value not in known[name].values:
+        raise QueryError(catalog.unknown(f"value of policy {name}", value, known[name].values,
+                                         hint=f"; default {known[name].default}"))
 
 
 def policy_nodes(query_iri, policies):
@@ -77,6 +92,11 @@ def policy_nodes(query_iri, policies):
 NAMED_OUTPUTS = {"rnea_derivatives": ("tau", "dtau_dq", "dtau_dqd", "M"),
                  "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv")}
 NAMED_OUTPUT_TERMS = {"M": "mass_matrix"}
+
+
+# outputs=[(kind, entity)]: the query property each kind is
+OUTPUT_KINDS = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of",
+                "torque": "kl:torque-of", "jacobian": "kl:jacobian-of"}
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,
@@ -104,8 +124,7 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
         if reference not in REFERENCES:
             raise QueryError(f"unknown reference '{reference}'; known: {', '.join(REFERENCES)}")
         node["kl:reference"] = {"@id": "kl:" + REFERENCES[reference]}
-    kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of",
-             "jacobian": "kl:jacobian-of"}
+    kinds = OUTPUT_KINDS
     named = [o for o in outputs or [] if isinstance(o, str)]        # a derivative solver's outputs by name
     for name in named:
         if name not in NAMED_OUTPUTS.get(solver, ()):
@@ -145,15 +164,22 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
         with tempfile.TemporaryDirectory(prefix="kinlog-policies.") as tmp:
             return synthesize(model_files, query_file, robot, query, context_map, validate_models, check_errors,
                               tuple(extension_files) + (_policy_file(Path(tmp), paths, context_map, policies),),
-                              fact_hooks, rule_files, ir_hooks)
-    if fact_hooks:              # extensions read the RDF graph itself: no cached facts
-        loaded, facts = translate(paths, context_map, validate_models)
-        for hook in fact_hooks:
-            hook(loaded, facts)
-    else:
-        facts = facts_for(paths, context_map, validate_models)
-    accepted = inertia.check(facts, strict=strict_inertia,
-                             origins={str(Path(k)): str(v) for k, v in (origins or {}).items()})
+                              fact_hooks, rule_files, ir_hooks, strict_inertia=strict_inertia, recorded=recorded,
+                              origins=origins)
+    # Every warning the model gives is recorded (the IR's, interface.json's "warnings"), and issued once
+    # to the caller with the importer's.
+    with kinlog_warnings() as said:
+        if fact_hooks:              # extensions read the RDF graph itself: no cached facts
+            loaded, facts = translate(paths, context_map, validate_models)
+            for hook in fact_hooks:
+                hook(loaded, facts)
+        else:
+            facts = facts_for(paths, context_map, validate_models)
+        accepted = inertia.check(facts, strict=strict_inertia,
+                                 origins={str(Path(k)): str(v) for k, v in (origins or {}).items()})
+    model_warnings = list(dict.fromkeys([*recorded, *said, *accepted]))
+    for message in model_warnings:
+        warnings.warn(KinlogWarning(message), stacklevel=2)
     t["facts"] = time.perf_counter()
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
@@ -166,7 +192,7 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     ir = build_ir(model, facts, robot, query)
     for hook in ir_hooks:
         ir = hook(ir, model, facts)
-    ir["warnings"] = list(recorded) + list(accepted)
+    ir["warnings"] = model_warnings
     files = {"ir.json": emit.ir_json(ir), **emit.render(ir)}
     t["emit"] = time.perf_counter()
     timings = {k: round(t[k] - t["start"], 4) for k in t if k != "start"}
@@ -198,13 +224,19 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
         write_query(None, solver)          # raises QueryError naming the known queries
     if root is None:
         root = root_frame(model_files, context_map)
+    else:
+        root = frame_iris(model_files, [root], context_map)[0]
     base = None
     if default_gravity and gravity is None and solver in DYNAMICS:
         base = base_acceleration(model_files, context_map)
         gravity = None if base else (0.0, 0.0, -9.81)
     if (frames or reference) and solver != "jacobian":
         raise QueryError(f"frames= and reference= are for the jacobian query, not {solver}")
-    outputs = list(outputs or []) + [("jacobian", f) for f in frame_iris(model_files, frames or [], context_map)]
+    # outputs' frames and joints by name or IRI, as frames= takes them
+    outputs = [o if isinstance(o, str) else
+               (o[0], (joint_iris if o[0] == "torque" else frame_iris)(model_files, [o[1]], context_map)[0])
+               for o in outputs or []]
+    outputs += [("jacobian", f) for f in frame_iris(model_files, frames or [], context_map)]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,
                        policies=policies, reference=reference)
@@ -227,10 +259,52 @@ def frame_iris(model_files, names, context_map=None):
             hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
             if hits:
                 break
-        if len(hits) != 1:
-            raise QueryError(f"frame '{name}': {'no frame of the model' if not hits else 'several frames'} "
-                             f"({', '.join(hits[:5]) or 'known: ' + ', '.join(frames[:8]) + ' ...'})")
+        if len(hits) > 1:
+            raise QueryError(f"frame '{name}': several frames of the model have that name ({', '.join(hits)}); "
+                             "give the frame's IRI")
+        if not hits:
+            from kinlog import catalog
+            names = sorted(set(frame_names(frames).values()))
+            shown = ", ".join(names[:30]) + (f" and {len(names) - 30} more" if len(names) > 30 else "")
+            raise QueryError(f"frame '{name}': no frame or link of the model has that name"
+                             f"{catalog.suggest(name, names)} (the model's: {shown})")
         out.append(hits[0])
+    return out
+
+
+def frame_names(frames):
+    """{frame IRI: the shortest name frame_iris takes for it}: a link's name for its root frame
+    (<...>/name/root, name-root), else the IRI's last segment."""
+    out = {}
+    for f in frames:
+        m = re.search(r"[/:#]([^/:#]+)(?:/root|-root)$", f)
+        out[f] = m.group(1) if m else re.split(r"[/:#]", f.rstrip("/#"))[-1]
+    return out
+
+
+def joint_iris(model_files, names, context_map=None):
+    """The joint IRIs for joint names (the model's own, as solver.joints gives them) or IRIs; a name no
+    joint has is a QueryError naming the closest."""
+    if not names:
+        return []
+    from kinlog.codegen.names import own_names
+    joints = sorted(j for (j,) in facts_for([Path(m) for m in model_files], context_map,
+                                            validate_models=False).table("joint"))
+    own = own_names(joints)
+    by_name = {}
+    for j in joints:
+        by_name.setdefault(own[j], []).append(j)
+    out = []
+    for name in names:
+        if name in joints:
+            out.append(name)
+        elif len(by_name.get(name, ())) == 1:
+            out.append(by_name[name][0])
+        else:
+            from kinlog import catalog
+            raise QueryError(f"joint '{name}': " + ("several joints have that name; give its IRI" if name in by_name
+                             else f"no joint of the model has that name{catalog.suggest(name, by_name)} "
+                                  f"(the model's: {', '.join(sorted(by_name))})"))
     return out
 
 
@@ -314,7 +388,7 @@ def imported(models):
     return any(Path(m).suffix.lower() in IMPORTERS for m in models)
 
 
-def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False):
+def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False, base_iri=None):
     """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF, xacro or MJCF file
     imported into out_dir (package_path: xacro's package map {name: dir}; mimic: URDF <mimic> joints
     follow their leaders, Pinocchio's mimic=True, instead of being independent). The importers'
@@ -332,23 +406,45 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None, m
     src, kind = models[0], IMPORTERS[models[0].suffix.lower()]
     if not src.exists():
         raise KinlogError(f"{src}: no such file")
-    with warnings.catch_warnings(record=True) as seen:
+    with warnings.catch_warnings(record=True) as seen, _extra_for(src, kind):
         warnings.simplefilter("always")
         if kind == "urdf":
             from kinlog.translator.urdf import import_urdf
-            files = import_urdf(src, Path(out_dir), mimic=mimic)
+            files = import_urdf(src, Path(out_dir), mimic=mimic, base_iri=base_iri)
         elif kind == "xacro":
             from kinlog.translator.xacro import import_xacro
-            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic)
+            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic, base_iri=base_iri)
         else:
             from kinlog.translator.mjcf import import_mjcf
-            files = import_mjcf(src, Path(out_dir))
+            files = import_mjcf(src, Path(out_dir), base_iri=base_iri)
     for w in seen:
         warnings.warn(w.message, w.category, stacklevel=2)
         if record is not None and issubclass(w.category, KinlogWarning):
             record.append(str(w.message))
     name = src.name[:-len(".urdf.xacro")] if src.name.lower().endswith(".urdf.xacro") else src.stem
     return [Path(f) for f in files if "queries" not in Path(f).parts], robot or name
+
+
+# the optional packages an importer needs: module -> (kinlog's extra that installs it, what it reads)
+EXTRAS = {"xacro": ("xacro", "xacro"), "mujoco": ("mjcf", "MJCF")}
+
+
+class _extra_for:
+    """An importer whose optional package is not installed: one line naming the extra to install."""
+
+    def __init__(self, src, kind):
+        self.src, self.kind = src, kind
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, error, tb):
+        module = (getattr(error, "name", None) or "").split(".")[0]
+        if isinstance(error, ModuleNotFoundError) and module in EXTRAS:
+            extra, what = EXTRAS[module]
+            raise KinlogError(f"{self.src}: reading a {what} file needs the Python package {module}, which is "
+                              f"not installed: pip install 'kinlog[{extra}]'") from None
+        return False
 
 
 def origins_of(original, files):

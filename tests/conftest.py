@@ -43,7 +43,13 @@ def pin_screw(m):
 
 
 def pose12(M):
+    """A Pinocchio SE3 in the C layout of a pose: R row-major, then p."""
     return np.concatenate([np.asarray(M.rotation).reshape(9), np.asarray(M.translation)])
+
+
+def pose44(M):
+    """A Pinocchio SE3 as the Python API gives a pose: the 4 x 4 homogeneous matrix."""
+    return np.asarray(M.homogeneous)
 
 
 def assert_close(actual, expected, rtol=1e-9, atol=1e-12, what=""):

@@ -299,7 +299,7 @@ def test_against_pinocchio(tmp_path, text):
                 continue
             frame = key[0][len("pose_"):]
             M = data.oMi[jid]
-            assert _rel(out["pose_" + frame], np.r_[M.rotation.reshape(-1), M.translation]) < TOL
+            assert _rel(out["pose_" + frame], M.homogeneous) < TOL
             assert _rel(out["twist_" + frame], _screw(data.v[jid])) < TOL
             assert _rel(out["acc_" + frame], _screw(data.a[jid])) < TOL
             checked += 1

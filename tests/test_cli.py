@@ -119,7 +119,7 @@ def test_show_without_dot(tmp_path):
 
 # ---------------------------------------------------------------- help, quiet, list
 
-SUBCOMMANDS = ["synth", "import-urdf", "explain", "check-proofs", "list", "show"]
+SUBCOMMANDS = ["synth", "show", "explain", "import", "check-proofs", "list"]
 
 
 @pytest.mark.parametrize("cmd", SUBCOMMANDS)
@@ -335,8 +335,9 @@ def test_api_outputs_selects(panda_urdf):
     out = s(q=np.zeros(9))
     assert list(out) == [next(iter(s.outputs))] and len(out) == 1
     (pose,) = out.values()
-    assert pose.shape == (12,)
-    np.testing.assert_allclose(pose[:9].reshape(3, 3) @ pose[:9].reshape(3, 3).T, np.eye(3), atol=1e-12)
+    assert pose.shape == (4, 4)         # the homogeneous [R p; 0 0 0 1]
+    np.testing.assert_allclose(pose[:3, :3] @ pose[:3, :3].T, np.eye(3), atol=1e-12)
+    np.testing.assert_array_equal(pose[3], [0, 0, 0, 1])
     full = kinlog.synthesize(panda_urdf, query="fpk")
     assert len(full.outputs) > 1
 

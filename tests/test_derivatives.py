@@ -49,9 +49,10 @@ class Robot:
         out[self.perm] = x
         return out
 
-    def mat(self, flat):
-        """A kinlog n x n row-major matrix in Pinocchio's joint order."""
-        return flat.reshape(self.n, self.n)[np.ix_(self.perm, self.perm)]
+    def mat(self, m):
+        """A kinlog n x n matrix in Pinocchio's joint order."""
+        assert m.shape == (self.n, self.n), m.shape
+        return m[np.ix_(self.perm, self.perm)]
 
     def state(self, seed):
         r = rng(seed)
@@ -69,6 +70,7 @@ def robot(name):
 
 def close(actual, expected, what, rtol=RTOL):
     actual, expected = np.asarray(actual, float), np.asarray(expected, float)
+    assert actual.shape == expected.shape, f"{what}: shape {actual.shape}, expected {expected.shape}"
     scale = max(1.0, float(np.max(np.abs(expected))))
     err = float(np.max(np.abs(actual - expected))) / scale
     assert err <= rtol, f"{what}: max error {err:.3g} relative to the largest entry {scale:.3g}"
@@ -142,17 +144,17 @@ def test_finite_differences_of_kinlogs_own_dynamics(name):
         q, qd, x = r.k(q), r.k(qd), r.k(x)         # all in kinlog's order here
         n = r.n
         d = r.rnea_d(q=q, qd=qd, qdd=x)
-        close(d["dtau_dq"].reshape(n, n), _central(lambda y: rnea(q=y, qd=qd, qdd=x)["tau"], q),
+        close(d["dtau_dq"], _central(lambda y: rnea(q=y, qd=qd, qdd=x)["tau"], q),
               f"{name} dtau/dq vs central differences", FD_RTOL)
-        close(d["dtau_dqd"].reshape(n, n), _central(lambda y: rnea(q=q, qd=y, qdd=x)["tau"], qd),
+        close(d["dtau_dqd"], _central(lambda y: rnea(q=q, qd=y, qdd=x)["tau"], qd),
               f"{name} dtau/dqd vs central differences", FD_RTOL)
         tau = 5 * x
         a = r.aba_d(q=q, qd=qd, tau=tau)
-        close(a["dqdd_dq"].reshape(n, n), _central(lambda y: aba(q=y, qd=qd, tau=tau)["qdd"], q),
+        close(a["dqdd_dq"], _central(lambda y: aba(q=y, qd=qd, tau=tau)["qdd"], q),
               f"{name} dqdd/dq vs central differences", FD_RTOL)
-        close(a["dqdd_dqd"].reshape(n, n), _central(lambda y: aba(q=q, qd=y, tau=tau)["qdd"], qd),
+        close(a["dqdd_dqd"], _central(lambda y: aba(q=q, qd=y, tau=tau)["qdd"], qd),
               f"{name} dqdd/dqd vs central differences", FD_RTOL)
-        close(a["minv"].reshape(n, n), _central(lambda y: aba(q=q, qd=qd, tau=y)["qdd"], tau),
+        close(a["minv"], _central(lambda y: aba(q=q, qd=qd, tau=y)["qdd"], tau),
               f"{name} Minv vs central differences of ABA in tau", FD_RTOL)
 
 
@@ -168,9 +170,9 @@ def test_identities(name):
         a = r.aba_d(q=q, qd=qd, tau=5 * x)
         d = r.rnea_d(q=q, qd=qd, qdd=a["qdd"])
         close(d["tau"], 5 * x, f"{name} rnea(aba(tau))", 1e-9)
-        minv = a["minv"].reshape(n, n)
-        close(a["dqdd_dq"].reshape(n, n), -minv @ d["dtau_dq"].reshape(n, n), f"{name} dqdd/dq = -Minv dtau/dq")
-        close(a["dqdd_dqd"].reshape(n, n), -minv @ d["dtau_dqd"].reshape(n, n), f"{name} dqdd/dqd = -Minv dtau/dqd")
+        minv = a["minv"]
+        close(a["dqdd_dq"], -minv @ d["dtau_dq"], f"{name} dqdd/dq = -Minv dtau/dq")
+        close(a["dqdd_dqd"], -minv @ d["dtau_dqd"], f"{name} dqdd/dqd = -Minv dtau/dqd")
         zero = np.zeros(n)
         g = rnea(q=q, qd=zero, qdd=zero)["tau"]
         M = np.array([rnea(q=q, qd=zero, qdd=np.eye(n)[j])["tau"] - g for j in range(n)]).T

@@ -22,6 +22,7 @@ STATES = {"solo12": 8, "talos": 3}
 
 def close(actual, expected, what, rtol=RTOL):
     actual, expected = np.asarray(actual, float), np.asarray(expected, float)
+    assert actual.shape == expected.shape, f"{what}: shape {actual.shape}, expected {expected.shape}"
     scale = max(1.0, float(np.max(np.abs(expected))))
     err = float(np.max(np.abs(actual - expected))) / scale
     assert err <= rtol, f"{what}: max error {err:.3g} relative to the largest entry {scale:.3g}"
@@ -54,8 +55,8 @@ def test_rnea_derivatives_match_pinocchio(name):
         out = s(q=q, qd=qd, qdd=qdd)
         dq, dv, _ = pin.computeRNEADerivatives(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(qdd))
         close(out["tau"], L.v_from_pin(data.tau), f"{name} floating tau")
-        close(out["dtau_dq"].reshape(nv, nv), pin_mat(L, dq), f"{name} floating dtau/dq")
-        close(out["dtau_dqd"].reshape(nv, nv), pin_mat(L, dv), f"{name} floating dtau/dqd")
+        close(out["dtau_dq"], pin_mat(L, dq), f"{name} floating dtau/dq")
+        close(out["dtau_dqd"], pin_mat(L, dv), f"{name} floating dtau/dqd")
 
 
 @pytest.mark.parametrize("name", ["solo12", "talos"])
@@ -68,9 +69,9 @@ def test_aba_derivatives_match_pinocchio(name):
         pin.computeABADerivatives(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(tau))
         minv = np.triu(data.Minv) + np.triu(data.Minv, 1).T      # Pinocchio fills the upper triangle
         close(out["qdd"], L.v_from_pin(data.ddq), f"{name} floating qdd")
-        close(out["dqdd_dq"].reshape(nv, nv), pin_mat(L, data.ddq_dq), f"{name} floating dqdd/dq")
-        close(out["dqdd_dqd"].reshape(nv, nv), pin_mat(L, data.ddq_dv), f"{name} floating dqdd/dqd")
-        close(out["minv"].reshape(nv, nv), pin_mat(L, minv), f"{name} floating Minv")
+        close(out["dqdd_dq"], pin_mat(L, data.ddq_dq), f"{name} floating dqdd/dq")
+        close(out["dqdd_dqd"], pin_mat(L, data.ddq_dv), f"{name} floating dqdd/dqd")
+        close(out["minv"], pin_mat(L, minv), f"{name} floating Minv")
 
 
 # -- central differences along the tangent space -------------------------------------------------------
@@ -140,9 +141,9 @@ def test_finite_differences_of_kinlogs_own_floating_rnea():
             cols_q.append((rnea(q=integrate(q, e), qd=qd, qdd=qdd)["tau"]
                            - rnea(q=integrate(q, -e), qd=qd, qdd=qdd)["tau"]) / (2 * FD_H))
             cols_v.append((rnea(q=q, qd=qd + e, qdd=qdd)["tau"] - rnea(q=q, qd=qd - e, qdd=qdd)["tau"]) / (2 * FD_H))
-        close(d["dtau_dq"].reshape(nv, nv), np.array(cols_q).T, "solo12 floating dtau/dq vs central differences",
+        close(d["dtau_dq"], np.array(cols_q).T, "solo12 floating dtau/dq vs central differences",
               FD_RTOL)
-        close(d["dtau_dqd"].reshape(nv, nv), np.array(cols_v).T, "solo12 floating dtau/dqd vs central differences",
+        close(d["dtau_dqd"], np.array(cols_v).T, "solo12 floating dtau/dqd vs central differences",
               FD_RTOL)
 
 
@@ -156,10 +157,10 @@ def test_identities_floating():
         a = a_s(q=q, qd=qd, tau=tau)
         d = r_s(q=q, qd=qd, qdd=a["qdd"])
         close(d["tau"], tau, "rnea(aba(tau))")
-        minv = a["minv"].reshape(nv, nv)
-        close(a["dqdd_dq"].reshape(nv, nv), -minv @ d["dtau_dq"].reshape(nv, nv), "dqdd/dq = -Minv dtau/dq")
-        close(a["dqdd_dqd"].reshape(nv, nv), -minv @ d["dtau_dqd"].reshape(nv, nv), "dqdd/dqd = -Minv dtau/dqd")
-        close(minv @ d["mass_matrix"].reshape(nv, nv), np.eye(nv), "Minv M = I", 1e-8)
+        minv = a["minv"]
+        close(a["dqdd_dq"], -minv @ d["dtau_dq"], "dqdd/dq = -Minv dtau/dq")
+        close(a["dqdd_dqd"], -minv @ d["dtau_dqd"], "dqdd/dqd = -Minv dtau/dqd")
+        close(minv @ d["mass_matrix"], np.eye(nv), "Minv M = I", 1e-8)
 
 
 # -- M = dtau/dqdd on request -------------------------------------------------------------------------
@@ -173,9 +174,9 @@ def test_mass_matrix_on_request_floating():
         out = s(q=q, qd=qd, qdd=qdd)
         M = pin.crba(model, data, L.q_to_pin(q))
         M = np.triu(M) + np.triu(M, 1).T
-        close(out["mass_matrix"].reshape(nv, nv), pin_mat(L, M), "solo12 floating M")
+        close(out["mass_matrix"], pin_mat(L, M), "solo12 floating M")
         dq, _dv, _ = pin.computeRNEADerivatives(model, data, L.q_to_pin(q), L.v_to_pin(qd), L.v_to_pin(qdd))
-        close(out["dtau_dq"].reshape(nv, nv), pin_mat(L, dq), "solo12 floating dtau/dq beside M")
+        close(out["dtau_dq"], pin_mat(L, dq), "solo12 floating dtau/dq beside M")
 
 
 def test_mass_matrix_on_request_fixed_base():
@@ -188,7 +189,7 @@ def test_mass_matrix_on_request_fixed_base():
     for i in range(4):
         q = rng(18100 + i).uniform(-np.pi, np.pi, n)
         M = pin.crba(model, data, q)
-        close(s(q=q)["mass_matrix"].reshape(n, n), np.triu(M) + np.triu(M, 1).T, "gen3 M")
+        close(s(q=q)["mass_matrix"], np.triu(M) + np.triu(M, 1).T, "gen3 M")
 
 
 def test_mass_matrix_not_a_default_output():

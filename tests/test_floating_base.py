@@ -139,9 +139,7 @@ def test_fpk_fvk_fak(robot):
             frame = key[len("twist_"):]
             M = data.oMi[j]
             for out in (p, v):
-                assert_close(out["pose_" + frame][:9], np.asarray(M.rotation).reshape(9), rtol=1e-9, atol=1e-12,
-                             what=f"{name} R {frame}")
-                assert_close(out["pose_" + frame][9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} p {frame}")
+                assert_close(out["pose_" + frame], M.homogeneous, rtol=1e-9, atol=1e-12, what=f"{name} pose {frame}")
             assert_close(v[key], pin_screw(data.v[j]), rtol=1e-9, atol=1e-10, what=f"{name} twist {frame}")
         # every other frame FPK outputs (joint frames, fixed links) against Pinocchio's frames
         pin.updateFramePlacements(model, data)
@@ -150,7 +148,7 @@ def test_fpk_fvk_fak(robot):
             link = key[len("pose_"):]
             if link.endswith("_root") and link[:-len("_root")] in names:
                 M = data.oMf[names[link[:-len("_root")]]]
-                assert_close(val[9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} frame {link}")
+                assert_close(val[:3, 3], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} frame {link}")
 
 
 def test_quaternion_is_normalised(robot):

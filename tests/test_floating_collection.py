@@ -57,7 +57,8 @@ def test_rnea_aba_crba(robot):
         assert_close(solvers["aba"](q=q, qd=qd, tau=tau)["qdd"],
                      L.v_from_pin(pin.aba(model, data, qp, vp, L.v_to_pin(tau))),
                      rtol=1e-9, atol=1e-8, what=f"{name} floating ABA")
-        M = np.asarray(solvers["crba"](q=q)["mass_matrix"]).reshape(model.nv, model.nv)
+        M = solvers["crba"](q=q)["mass_matrix"]
+        assert M.shape == (model.nv, model.nv)
         Mp = pin.crba(model, data, qp)
         Mp = np.triu(Mp) + np.triu(Mp, 1).T
         assert_close(M, Mp[np.ix_(L.pv, L.pv)], rtol=1e-9, atol=1e-9, what=f"{name} floating CRBA")

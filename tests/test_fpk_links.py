@@ -7,7 +7,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import ROOT, assert_close, pose12, q_pin, rng
+from conftest import ROOT, assert_close, pose44, q_pin, rng
 from kinlog.targets import urdf_path
 
 sys.path.insert(0, str(ROOT / "bench"))
@@ -50,4 +50,4 @@ def test_link_poses(name, tmp_path):
         for j in range(1, model.njoints):
             child = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
             key = next(n for n in out if n.endswith(f"{child}_root"))
-            assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{name} {child}")
+            assert_close(out[key], pose44(data.oMi[j]), rtol=0, atol=1e-12, what=f"{name} {child}")

@@ -267,8 +267,7 @@ def compare_with_pinocchio(urdf, rnea, fpk, samples=5, seed=0):
         res = fpk(q=k[0]) if fpk.inputs else fpk()
         for name, link in poses.items():
             M = data.oMf[model.getFrameId(link, pin.FrameType.BODY)]
-            exp = np.concatenate([np.asarray(M.rotation).reshape(9), np.asarray(M.translation)])
-            assert_close(res[name], exp, rtol=1e-9, atol=1e-9, what=f"FPK pose of {link}")
+            assert_close(res[name], M.homogeneous, rtol=1e-9, atol=1e-9, what=f"FPK pose of {link}")
     return len(poses)
 
 

@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import (DATA, QUERIES, UPSTREAM_CONTEXTS, assert_close, gen3_files, pin_screw, pose12, rng,
+from conftest import (DATA, QUERIES, UPSTREAM_CONTEXTS, assert_close, gen3_files, pin_screw, pose44, rng,
                       upstream_files)
 
 N = 100
@@ -52,7 +52,7 @@ def test_fpk_every_frame(variant, gen3_pin):
         assert set(poses) == expected_names, "FPK must output every frame but the root"
         for f, M in exp.items():
             if f in poses:
-                assert_close(poses[f], pose12(M), rtol=0, atol=1e-12, what=f"pose of {f}")
+                assert_close(poses[f], pose44(M), rtol=0, atol=1e-12, what=f"pose of {f}")
 
 
 @pytest.mark.parametrize("variant", _variants())
@@ -68,7 +68,7 @@ def test_fvk_fak_twists_and_accelerations(variant, gen3_pin):
             k = int(gen3_pin.names[j][len("joint"):])
             assert_close(v_out[f"twist_link{k}_root"], pin_screw(data.v[j]), what=f"twist of link{k}")
             assert_close(a_out[f"acc_link{k}_root"], pin_screw(data.a[j]), what=f"acceleration of link{k}")
-            assert_close(a_out[f"pose_link{k}_root"], pose12(data.oMi[j]), what=f"pose of link{k}")
+            assert_close(a_out[f"pose_link{k}_root"], pose44(data.oMi[j]), what=f"pose of link{k}")
 
 
 @pytest.mark.parametrize("variant", _variants())
@@ -92,4 +92,4 @@ def test_single_pose_query_needs_fewer_closures(variant, gen3_pin):
     for i in range(20):
         q = rng(3000 + i).uniform(-np.pi, np.pi, 7)
         pin.forwardKinematics(gen3_pin, data, q)
-        assert_close(ee(q=q)["pose_link7_root"], pose12(data.oMi[7]), rtol=0, atol=1e-12, what="EE pose")
+        assert_close(ee(q=q)["pose_link7_root"], pose44(data.oMi[7]), rtol=0, atol=1e-12, what="EE pose")

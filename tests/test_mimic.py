@@ -15,7 +15,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, pose12, rng
+from conftest import assert_close, pin_screw, pose44, rng
 from kinlog.base.errors import KinlogWarning, ModelError, QueryError
 from kinlog.cli import main
 from kinlog.targets import urdf_path
@@ -87,7 +87,7 @@ def test_every_link_pose_matches_pinocchio(urdf):
         pin.forwardKinematics(model, data, q)
         for j, n in links.items():
             key = next(k for k in out if k.endswith(f"{re.sub(r'[^A-Za-z0-9_]', '_', n)}_root"))
-            assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{path.name} {n} state {i}")
+            assert_close(out[key], pose44(data.oMi[j]), rtol=0, atol=1e-12, what=f"{path.name} {n} state {i}")
 
 
 def test_twists_and_accelerations_match_pinocchio():
@@ -152,7 +152,7 @@ def test_leader_after_its_follower(tmp_path):
         assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], ref, what=f"state {i}")
         Me = pin.crba(ext, data, G @ q + o)
         Me = np.triu(Me) + np.triu(Me, 1).T
-        assert_close(crba(q=q)["mass_matrix"].reshape(3, 3), G.T @ Me @ G, what=f"M state {i}")
+        assert_close(crba(q=q)["mass_matrix"], G.T @ Me @ G, what=f"M state {i}")
 
 
 def test_default_reading_is_independent():
@@ -177,7 +177,7 @@ def test_mass_matrix_matches_pinocchio(urdf):
         q, _qd, _qdd = state(model, i)
         M = pin.crba(model, model.createData(), q)
         M = np.triu(M) + np.triu(M, 1).T
-        assert_close(s(q=q)["mass_matrix"].reshape(model.nv, model.nv), M, what=f"{path.name} state {i}")
+        assert_close(s(q=q)["mass_matrix"], M, what=f"{path.name} state {i}")
 
 
 @pytest.mark.parametrize("query", ["aba", "hd", "minv", "jacobian", "com", "rnea_derivatives"])

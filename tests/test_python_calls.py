@@ -98,7 +98,7 @@ def test_several_outputs_split_by_name_in_batches(fpk):
     batch = fpk(q=Q)
     assert set(batch) == set(fpk.outputs) and len(batch) > 1
     for name, o in fpk.outputs.items():
-        assert batch[name].shape == (4, o["size"])
+        assert batch[name].shape == (4, *o["shape"])
         for k in range(4):
             np.testing.assert_array_equal(batch[name][k], fpk(q=Q[k])[name])
 

@@ -42,7 +42,8 @@ class Robot:
 
     def Y(self, q, qd, qdd):
         out = self.reg(q=q, qd=qd, qdd=qdd)["regressor"]
-        return out.reshape(self.nv, 10 * self.nv)
+        assert out.shape == (self.nv, 10 * self.nv), out.shape
+        return out
 
     def pi_kinlog(self):
         """kinlog's segment inertias (params[] of the runtime-parameter RNEA) in Pinocchio's order."""

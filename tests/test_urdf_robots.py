@@ -70,4 +70,4 @@ def test_fvk_fak(robot):
             frame = key[len("acc_"):]
             assert_close(v["twist_" + frame], pin_screw(data.v[j]), rtol=1e-9, atol=1e-10, what=f"{name} twist {link}")
             assert_close(a["acc_" + frame], pin_screw(data.a[j]), rtol=1e-9, atol=1e-10, what=f"{name} acc {link}")
-            assert_close(a["pose_" + frame][9:], data.oMi[j].translation, rtol=1e-9, atol=1e-12, what=f"{name} pose {link}")
+            assert_close(a["pose_" + frame][:3, 3], data.oMi[j].translation, rtol=1e-9, atol=1e-12, what=f"{name} pose {link}")

@@ -90,7 +90,7 @@ def test_crba(robot):
         q, _qd, _qdd = robot.state(i)
         M = pin.crba(m, data, q_pin(m, q))
         M = np.triu(M) + np.triu(M, 1).T
-        out = robot.solvers["crba"](q=robot.to_kinlog(q))["mass_matrix"].reshape(m.nv, m.nv)
+        out = robot.solvers["crba"](q=robot.to_kinlog(q))["mass_matrix"]
         assert np.array_equal(out, out.T), f"{robot.name} M symmetric"
         assert_close(out[np.ix_(p, p)], M, rtol=1e-9, atol=1e-10, what=f"{robot.name} CRBA")
 
@@ -107,7 +107,7 @@ def test_crba_sparsity_is_the_support(robot):
             support += 1
             a = m.parents[a]
     assert entries == support, "one entry per supporting pair"
-    out = s(q=robot.to_kinlog(robot.state(7)[0]))["mass_matrix"].reshape(m.nv, m.nv)[np.ix_(p, p)]
+    out = s(q=robot.to_kinlog(robot.state(7)[0]))["mass_matrix"][np.ix_(p, p)]
     for i in range(1, m.njoints):
         for j in range(1, m.njoints):
             related = _supports(m, i, j) or _supports(m, j, i)
@@ -134,7 +134,7 @@ def test_frame_jacobian(robot, ref):
         out = s(q=robot.to_kinlog(q))
         for link, key in outs.items():
             J = pin.computeFrameJacobian(m, data, q_pin(m, q), m.getFrameId(link), REFERENCES[ref])
-            got = out[key].reshape(6, m.nv)[:, p]
+            got = out[key][:, p]
             assert_close(got, J, rtol=1e-9, atol=1e-10, what=f"{robot.name} J({link}) {ref}")
 
 
@@ -163,8 +163,9 @@ def test_com(robot):
         Jc = pin.jacobianCenterOfMass(m, data, qp)
         out = s(q=robot.to_kinlog(q))
         assert_close(out["com"], com, rtol=1e-9, atol=1e-12, what=f"{robot.name} com")
-        assert_close(out["mass"], [data.mass[0]], rtol=1e-12, what=f"{robot.name} mass")
-        assert_close(out["jcom"].reshape(3, m.nv)[:, p], Jc, rtol=1e-9, atol=1e-11, what=f"{robot.name} Jcom")
+        assert isinstance(out["mass"], float) and out["jcom"].shape == (3, m.nv)
+        assert_close(out["mass"], data.mass[0], rtol=1e-12, what=f"{robot.name} mass")
+        assert_close(out["jcom"][:, p], Jc, rtol=1e-9, atol=1e-11, what=f"{robot.name} Jcom")
 
 
 def test_nle_and_gravity(robot):
@@ -188,7 +189,7 @@ def test_identities(robot):
     jl = robot.jac_outputs(s["jacobian-local"])
     for i in range(N):
         q, qd, qdd = (robot.to_kinlog(x) for x in robot.state(400 + i))
-        M = s["crba"](q=q)["mass_matrix"].reshape(m.nv, m.nv)
+        M = s["crba"](q=q)["mass_matrix"]
         h = s["nle"](q=q, qd=qd)["tau"]
         tau = s["rnea"](q=q, qd=qd, qdd=qdd)["tau"]
         assert_close(tau, M @ qdd + h, rtol=1e-9, atol=1e-9, what=f"{robot.name} rnea = M qdd + h")
@@ -198,7 +199,7 @@ def test_identities(robot):
             iri = s["jacobian-local"].ir["variables"][key]["term"][len('jac("'):-2]
             tw = next(v for n, v in twists.items()
                       if s["fvk"].ir["variables"][n]["term"] == f'twist("{iri}")')
-            Jqd = jac[key].reshape(6, m.nv) @ qd
+            Jqd = jac[key] @ qd
             assert_close(np.concatenate([Jqd[3:], Jqd[:3]]), tw, rtol=1e-9, atol=1e-10,
                          what=f"{robot.name} J qd = twist({link})")
 
@@ -214,7 +215,7 @@ def test_query_files():
     q = rng(9).uniform(-np.pi, np.pi, m.nv)
     J = kinlog.synthesize(gen3, query=str(QUERIES / "jacobian.jsonld"), robot="gen3")(q=q)
     (key,) = J
-    assert_close(J[key].reshape(6, m.nv), pin.computeFrameJacobian(m, data, q, m.getFrameId("link7"),
+    assert_close(J[key], pin.computeFrameJacobian(m, data, q, m.getFrameId("link7"),
                                                                     pin.ReferenceFrame.WORLD), rtol=1e-9, atol=1e-10)
 
 

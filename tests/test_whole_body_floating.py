@@ -46,7 +46,7 @@ def test_crba(robot):
     data = model.createData()
     for q, _qd in _states(model, lay, 161):
         out = s(q=q)
-        M = np.asarray(out["mass_matrix"]).reshape(lay.nv, lay.nv)
+        M = out["mass_matrix"]
         Mp = pin.crba(model, data, lay.q_to_pin(q))
         Mp = np.triu(Mp) + np.triu(Mp, 1).T
         assert_close(M, Mp[np.ix_(lay.pv, lay.pv)])
@@ -70,7 +70,7 @@ def test_jacobian(robot, ref):
         for link, n in outs.items():
             Jp = pin.computeFrameJacobian(model, data, qp, model.getFrameId(link, pin.FrameType.BODY),
                                           REFERENCES[ref])
-            J = np.asarray(out[n]).reshape(6, lay.nv)
+            J = out[n]
             assert_close(J, Jp[:, lay.pv])
             assert np.abs(J[:, :6]).max() > 0.1          # the base moves every frame
 
@@ -85,8 +85,9 @@ def test_com(robot):
         qp = lay.q_to_pin(q)
         Jp = pin.jacobianCenterOfMass(model, data, qp)
         assert_close(np.asarray(out["com"]), pin.centerOfMass(model, data, qp))
-        assert_close(np.asarray(out["mass"]), np.array([data.mass[0]]))
-        assert_close(np.asarray(out["jcom"]).reshape(3, lay.nv), Jp[:, lay.pv])
+        assert isinstance(out["mass"], float)
+        assert_close(out["mass"], data.mass[0])
+        assert_close(out["jcom"], Jp[:, lay.pv])
 
 
 def test_nle_gravity(robot):
