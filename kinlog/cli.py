@@ -1,14 +1,15 @@
-"""kinlog command line: synth, import-urdf, explain, check-proofs, list, show.
+"""kinlog command line: synth, show, explain, import, check-proofs, list.
 
-Every error is one line naming the file and @id, and a non-zero exit; no traceback for user errors.
+Every subcommand that reads a robot takes the same inputs as kinlog.synthesize: a URDF, xacro or MJCF
+description or JSON-LD models, and a named query or a query file (one parser, one resolver:
+kinlog.api.prepare). Every error is one line in the user's terms and exit status 2; no traceback.
 """
 import argparse
 import sys
 from pathlib import Path
 
-
+from kinlog import catalog
 from kinlog.base.errors import KinlogError
-
 
 
 def parse_package_paths(entries):
@@ -23,7 +24,7 @@ def parse_package_paths(entries):
 
 
 def _context_map(args):
-    return list(args.context_map or [])
+    return list(getattr(args, "context_map", None) or [])
 
 
 def _policies(args):
@@ -38,119 +39,153 @@ def _policies(args):
     return out
 
 
-def cmd_synth(args):
-    """Import the model if it is a URDF, write a named query's file, synthesize, write the package.
-    Generated inputs live in a private temporary folder beside --out, removed afterwards."""
-    import shutil
-    import tempfile
-    from kinlog import pipeline
+def _prepare(args, models=None):
+    """The synthesis inputs the options name (kinlog.api.prepare, as kinlog.synthesize reads them)."""
+    from kinlog.api import prepare
     from kinlog.translator.contexts import parse_map_entries
-    out_parent = Path(args.out).resolve().parent
-    out_parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{Path(args.out).name}.inputs.", dir=out_parent))
+    named = not Path(args.query).suffix
+    if not named and (args.frame or args.reference or args.floating_base):
+        from kinlog.base.errors import QueryError
+        raise QueryError("--frame, --reference and --floating-base apply to a named query (fpk, rnea, jacobian, "
+                         "...); a query file names its root (kl:root), frames (kl:jacobian-of) and reference "
+                         "(kl:reference) itself")
+    _progress(args, "reading the model")
+    return prepare(models or args.models, args.query, robot=args.robot,
+                   context_map=parse_map_entries(_context_map(args)), floating_base=args.floating_base,
+                   policies=_policies(args) if named else None, package_path=parse_package_paths(args.package_path),
+                   mimic=args.mimic, frames=args.frame, reference=args.reference)
+
+
+def _synthesized(args, work, **kw):
+    """pipeline.synthesize on prepared inputs, with errors in the user's terms."""
+    from kinlog import messages, pipeline
+    from kinlog.translator.contexts import parse_map_entries
     try:
-        cmap = parse_map_entries(_context_map(args))
-        recorded = []
-        models, robot = pipeline.import_models(args.models, work / "model", args.robot,
-                                               package_path=parse_package_paths(args.package_path), record=recorded,
-                                               mimic=args.mimic)
-        query, named = args.query, not Path(args.query).suffix
-        world = None
-        if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
-            if not named:
-                from kinlog.base.errors import QueryError
-                raise QueryError("--floating-base applies to a named query (fpk, rnea, ...); a query file "
-                                 "names its own root")
-            models, world = pipeline.add_floating_base(models, work / "floating", cmap)
-        if named:             # a named query needs the model's root frame (SHACL requires kl:root)
-            query_file = pipeline.named_query(work / f"{query}.jsonld", query, models, cmap, default_gravity=True,
-                                              root=world, gravity=(0.0, 0.0, -9.81)
-                                              if world and query in pipeline.DYNAMICS else None,
-                                              policies=_policies(args), frames=args.frame,
-                                              reference=args.reference)
-        else:
-            if args.frame or args.reference:
-                from kinlog.base.errors import QueryError
-                raise QueryError("--frame and --reference apply to the named query jacobian; a query file "
-                                 "names its frames (kl:jacobian-of) and reference (kl:reference) itself")
-            query_file = Path(query)
-        _progress(args, "synthesizing")
-        syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
-                                  context_map=cmap, validate_models=not args.no_validate,
-                                  policies=None if named else _policies(args),
-                                  strict_inertia=args.strict_inertia, recorded=recorded,
-                                  origins=pipeline.origins_of(args.models, models))
-        _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
+        return pipeline.synthesize(work.models, work.query, robot=work.robot, query=args.name or work.name,
+                                   context_map=parse_map_entries(_context_map(args)),
+                                   validate_models=not args.no_validate,
+                                   policies=None if work.named else _policies(args), recorded=work.warnings,
+                                   origins=work.imported, **kw)
+    except KinlogError as e:
+        raise messages.in_user_terms(e, work.origins) from None
+
+
+def _writable(out, what="--out"):
+    """Fail before any work when the output cannot be written where it is asked for."""
+    import os
+    import tempfile
+    parent = Path(out).resolve().parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        os.rmdir(tempfile.mkdtemp(prefix=f".{Path(out).name}.probe.", dir=parent))
+    except OSError as e:
+        raise KinlogError(f"{what} {out}: cannot write there ({e.strerror or e})") from None
+
+
+def cmd_synth(args):
+    """Read the model and the query as kinlog.synthesize does, synthesize, write the C package."""
+    from kinlog import pipeline
+    _writable(args.out)
+    work = _prepare(args)
+    _progress(args, "synthesizing")
+    syn = _synthesized(args, work, strict_inertia=args.strict_inertia)
+    _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
+    try:
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+    except PermissionError as e:
+        raise KinlogError(f"--out {args.out}: cannot write there ({e.strerror})") from None
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
 
 
-def cmd_import_urdf(args):
-    from kinlog.translator.urdf import import_urdf
-    _progress(args, f"importing {args.urdf}")
-    files = import_urdf(args.urdf, args.out, base_iri=args.base_iri, mimic=args.mimic)
-    for f in files:
+def cmd_import(args):
+    """A robot description (URDF, xacro, MJCF) as JSON-LD models, and one query file per classic solver."""
+    from kinlog import messages, pipeline
+    model = Path(args.model).resolve()
+    if not pipeline.imported([model]):
+        raise KinlogError(f"{args.model}: kinlog imports .urdf, .xacro and MJCF .xml descriptions "
+                          "(JSON-LD models are read as they are)")
+    if not model.exists():
+        raise KinlogError(f"{model}: no such file")
+    _writable(args.out)
+    _progress(args, f"importing {args.model}")
+    try:
+        files, _name = pipeline.import_models([model], Path(args.out), package_path=parse_package_paths(
+            args.package_path), mimic=args.mimic, base_iri=args.base_iri)
+    except KinlogError as e:
+        raise messages.in_user_terms(e, messages.Origins(descriptions=[model])) from None
+    for f in [*files, *sorted((Path(args.out) / "queries").glob("*.jsonld"))]:
         print(f)
     return 0
 
 
 def cmd_explain(args):
-    from kinlog import pipeline
     from kinlog.proofs import explain
-    from kinlog.translator.contexts import parse_map_entries
     if len(args.models) < 2:
         raise KinlogError("explain needs model files and then the fact to explain")
     *models, fact = args.models
+    work = _prepare(args, models)
     _progress(args, "synthesizing and explaining")
-    syn = pipeline.synthesize(models, args.query, context_map=parse_map_entries(_context_map(args)),
-                              check_errors=False)
-    print(explain(syn, fact))
+    print(explain(_synthesized(args, work, check_errors=False), fact))
     return 0
 
 
 def cmd_check_proofs(args):
     from kinlog.datalog import checker
-    _progress(args, f"checking {args.bundle}")
-    rules = args.rules if isinstance(args.rules, list) else [args.rules] if args.rules else []
-    return checker.main([str(args.bundle)] + [x for r in rules for x in ("--rules", str(r))])
+    from kinlog.proofs import bundle_dir, installed_rules
+    bundle = bundle_dir(args.bundle)
+    _progress(args, f"checking {bundle}")
+    rules = args.rules or installed_rules(bundle)
+    return checker.main([str(bundle)] + [x for r in rules for x in ("--rules", str(r))])
 
 
 def cmd_list(args):
-    from kinlog.targets import robots, robot_queries
-    for robot in robots():
-        print(f"{robot.name:12s} {robot.description}")
-        print(f"{'':12s} make targets: {' '.join(f'{robot.name}-{q}' for q in robot_queries(robot.name))}")
+    print("Named queries (kinlog synth MODEL --query NAME; kinlog.synthesize(model, query=NAME)):")
+    for name, what in catalog.QUERIES.items():
+        print(f"  {name:18s} {what}")
+    print("\nPolicies (--policy NAME=VALUE; kinlog.synthesize(..., policies={NAME: VALUE})):")
+    for p in catalog.policies().values():
+        values = " | ".join(f"{v} (default)" if v == p.default else v for v in p.values)
+        print(f"  {p.name:20s} {values}")
+    from kinlog.targets import ROOT, robot_queries, robots
+    if (ROOT / "Makefile").exists():        # a checkout: the make <robot>-<query> targets
+        print(f"\nRobots of this checkout ({ROOT}), as make <robot>-<query> targets:")
+        for robot in robots():
+            print(f"{robot.name:12s} {robot.description}")
+            print(f"{'':12s} make targets: {' '.join(f'{robot.name}-{q}' for q in robot_queries(robot.name))}")
     return 0
 
 
 def cmd_show(args):
-    import tempfile
-    from kinlog import pipeline, show
-    from kinlog.translator.contexts import parse_map_entries
-    cmap = parse_map_entries(_context_map(args))
+    from kinlog import messages, show
     parts = show.PARTS if args.part == "all" else (args.part,)
     show.output_format(args.out)                 # a bad --out fails before any synthesis
-    with tempfile.TemporaryDirectory(prefix="kinlog-show-") as tmp:
-        query, name = args.query, args.name
-        if not Path(query).suffix:               # a solver name, as for synth
-            name = name or query
-            query = pipeline.named_query(Path(tmp) / f"{query}.jsonld", query, args.models, cmap,
-                                         default_gravity=True)
-        out, syn, err = show.show(args.models, query, args.out, parts=parts, robot=args.robot, query=name,
-                                  context_map=cmap, validate_models=not args.no_validate,
-                                  progress=lambda what: _progress(args, what), dpi=args.dpi)
+    if show.output_format(args.out) is not None:
+        show.dot_program()                       # so does a missing graphviz
+    _writable(args.out)
+    work = _prepare(args)
+    try:
+        out, syn, err = show.show(work.models, work.query, args.out, parts=parts, robot=work.robot,
+                                  query=args.name or work.name, context_map=_context_map_of(args),
+                                  validate_models=not args.no_validate,
+                                  progress=lambda what: _progress(args, what), dpi=args.dpi,
+                                  policies=None if work.named else _policies(args), origins=work.imported)
+    except KinlogError as e:
+        raise messages.in_user_terms(e, work.origins) from None
     if err is not None:
-        print(f"kinlog: warning: {err} (drawn: the chain only)", file=sys.stderr)
+        print(f"kinlog: warning: {messages.in_user_terms(err, work.origins)} (drawn: the chain only)", file=sys.stderr)
     what = syn.ir["function"] if syn.ir else "model"
     n = len(syn.ir["schedule"]) if syn.ir else 0
     frames, reached = len(syn.model.get("frame")), len(syn.model.get("depth"))
     unreached = f", {frames - reached} not reached from the root" if frames != reached else ""
     print(f"{out}: {what} ({frames} frames{unreached}, {n} closures)")
     return 0
+
+
+def _context_map_of(args):
+    from kinlog.translator.contexts import parse_map_entries
+    return parse_map_entries(_context_map(args))
 
 
 def _progress(args, what):
@@ -161,151 +196,166 @@ def _progress(args, what):
 EPILOG = {
     "kinlog": """examples:
   kinlog list
-  kinlog synth models/kinova-gen3/*.jsonld --query rnea --out build/gen3-rnea
-  kinlog show models/kinova-gen3/*.jsonld --query rnea --out gen3-rnea.png
+  kinlog synth panda.urdf --query rnea --out panda_rnea
+  kinlog show panda.urdf --query rnea --out panda-rnea.png
   kinlog SUBCOMMAND --help""",
     "synth": """examples:
-  kinlog synth models/kinova-gen3/*.jsonld --query rnea --out build/gen3-rnea
-  kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out build/gen3-fpk
-  kinlog synth build/models/panda/*.jsonld --query aba --robot panda --out build/panda-aba
   kinlog synth panda.urdf --query rnea --out panda_rnea && cmake -S panda_rnea -B b && cmake --build b
+  kinlog synth robot.urdf.xacro --query jacobian --frame tool0 --out robot_jacobian
+  kinlog synth solo12.urdf --query aba --floating-base --out solo12_aba
+  kinlog synth scene.xml --query crba --out arm_crba
+  kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out gen3-fpk
 
 writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json, and
 makes OUT a C package that builds on its own: the dyn2b files it uses, CMakeLists.txt (shared and
 static libraries, install rules, find_package(<robot>_<query>)) and a pkg-config file""",
-    "import-urdf": """examples:
-  kinlog import-urdf panda.urdf --out build/models/panda
-  kinlog synth build/models/panda/*.jsonld --query rnea --out build/panda-rnea
+    "import": """examples:
+  kinlog import panda.urdf --out models/panda
+  kinlog synth models/panda/panda.jsonld --query rnea --out panda-rnea
 
-writes the robot's JSON-LD models into OUT and one query per solver into OUT/queries/""",
+writes the robot's JSON-LD models into OUT and one query per classic solver into OUT/queries/""",
     "explain": """examples:
+  kinlog explain panda.urdf --query rnea 'edge_class("https://w3id.org/kinlog/robots/panda/joint/panda_joint3",tree)'
   kinlog explain models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld \\
       'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",3)'
   kinlog explain models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld \\
       'edge_class("https://w3id.org/kinlog/robots/kinova/gen3/7dof/joint3",tree)'""",
     "check-proofs": """examples:
-  kinlog synth models/kinova-gen3/*.jsonld --query rnea --proofs --out build/gen3-rnea
-  kinlog check-proofs build/gen3-rnea/proofs --rules rules
+  kinlog synth panda.urdf --query rnea --proofs --out panda-rnea
+  kinlog check-proofs panda-rnea
 
-exits 0 when the bundle verifies, 1 when it is rejected, 2 when it cannot be read""",
+checks the bundle's rules against the installed ones unless --rules says which; exits 0 when the
+bundle verifies, 1 when it is rejected, 2 when it cannot be read""",
     "list": """examples:
-  kinlog list
-  make panda-rnea        # one of the <robot>-<query> targets""",
+  kinlog list""",
     "show": """examples:
-  kinlog show models/kinova-gen3/*.jsonld --query rnea --out gen3-rnea.png
-  kinlog show models/kinova-gen3/*.jsonld --query fpk --part chain --out gen3-chain.svg
-  kinlog show build/models/panda/panda.jsonld --query build/models/panda/queries/panda-rnea.jsonld --out panda.dot
+  kinlog show panda.urdf --query rnea --out panda-rnea.png
+  kinlog show panda.urdf --query fpk --part chain --out panda-chain.svg
+  kinlog show models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --out gen3.dot
 
 chain: frames (short name, depth) in one cluster per body; edges labelled by their pose or joint,
 tree solid, back dashed red, cross dotted blue. schedule: closures in order, one cluster per sweep,
 arrows from the closure writing a variable to those reading it. .png/.svg/.pdf need graphviz `dot`.""",
 }
 
+MODELS_HELP = "a robot description (one .urdf, .xacro or MJCF .xml file) or JSON-LD model files"
+QUERY_HELP = (f"a named query -- {catalog.query_list()} -- or a query .jsonld file (kinlog list describes "
+              "them; a named dynamics query uses the model's own base acceleration if it has one, else gravity "
+              "0 0 -9.81 in the root frame, as the Python API does)")
+
+
+def _model_options(sp, validate=True):
+    """The options every subcommand that reads a model takes (kinlog.synthesize's arguments)."""
+    sp.add_argument("--robot", help="robot name for generated identifiers (default: the description's name or the "
+                                    "model's folder)")
+    sp.add_argument("--mimic", action="store_true",
+                    help="URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, no entry of "
+                         "their own in q/qd/tau; Pinocchio's mimic=True); a dangling <mimic> is then an error. "
+                         "Default: independent joints (Pinocchio's mimic=False)")
+    sp.add_argument("--package-path", action="append", metavar="NAME=DIR",
+                    help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
+                         "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
+    sp.add_argument("--context-map", action="append", metavar="PREFIX=DIR",
+                    help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
+                         "also KINLOG_CONTEXT_MAP='P=D;P=D')")
+    if validate:
+        sp.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
+
+
+def _query_options(sp):
+    sp.add_argument("--query", required=True, help=QUERY_HELP)
+    sp.add_argument("--name", help="query name for generated identifiers (default: the query's name)")
+    sp.add_argument("--frame", action="append", metavar="FRAME",
+                    help="--query jacobian: a frame (IRI, frame or link name) whose Jacobian to compute; repeatable "
+                         "(default: the leaf frames)")
+    sp.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
+                    help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
+    sp.add_argument("--floating-base", action="store_true",
+                    help="a free-flyer joint (Pinocchio's JointModelFreeFlyer, root_joint) from a world frame to "
+                         "the model's root frame; q starts with the base pose [x y z qx qy qz qw], qd/qdd/tau "
+                         "with the base's [linear; angular] (tau: [force; torque]) in the base frame; gravity "
+                         "(0, 0, -9.81) in the world frame")
+    names = ", ".join(f"{p.name}={'|'.join(p.values)}" for p in catalog.policies().values())
+    sp.add_argument("--policy", action="append", metavar="NAME=VALUE",
+                    help=f"a computational policy ({names}; e.g. constraint_solve=damped(1e-6); kinlog list gives "
+                         "the defaults); repeatable")
+
 
 def parser():
+    from kinlog import __version__
     raw = argparse.RawDescriptionHelpFormatter
     p = argparse.ArgumentParser(prog="kinlog", description="Synthesize robot kinematics and dynamics solvers in C.",
                                 epilog=EPILOG["kinlog"], formatter_class=raw)
+    p.add_argument("--version", action="version", version=f"kinlog {__version__}")
     p.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
     sub = p.add_subparsers(dest="command", required=True, metavar="SUBCOMMAND",
                            title="subcommands (kinlog SUBCOMMAND --help for each)")
 
-    def add(name, help_text):
+    def add(name, help_text, aliases=()):
         sp = sub.add_parser(name, help=help_text, description=help_text[0].upper() + help_text[1:] + ".",
-                            epilog=EPILOG[name], formatter_class=raw)
+                            epilog=EPILOG[name], formatter_class=raw, aliases=list(aliases))
         # `kinlog synth --quiet ...` as well as `kinlog --quiet synth ...`
         sp.add_argument("--quiet", action="store_true", default=argparse.SUPPRESS,
                         help="no progress messages on stderr")
         return sp
 
-    def ctx(sp):
-        sp.add_argument("--context-map", action="append", metavar="PREFIX=DIR",
-                        help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
-                             "also KINLOG_CONTEXT_MAP='P=D;P=D')")
-
     s = add("synth", "synthesize a solver in C from a robot model (URDF, xacro, MJCF or JSON-LD) and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL",
-                   help="JSON-LD model files, or one .urdf, .xacro or MJCF .xml robot description")
-    s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
-                   "rnea_derivatives aba_derivatives minv crba jacobian com nle gravity regressor "
-                   "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "
-                   "0 0 -9.81 in the root frame, as the Python API does)")
+    s.add_argument("models", nargs="+", metavar="MODEL", help=MODELS_HELP)
+    _query_options(s)
     s.add_argument("--out", required=True, help="output directory (replaced atomically)")
-    s.add_argument("--robot", help="robot name for generated identifiers (default: the model's folder)")
-    s.add_argument("--name", help="query name for generated identifiers (default: the query file's stem)")
     s.add_argument("--proofs", action="store_true", help="also write a proof bundle for every IR element")
-    s.add_argument("--frame", action="append", metavar="FRAME",
-                   help="--query jacobian: a frame (IRI, frame or link name) whose Jacobian to compute; repeatable "
-                        "(default: the leaf frames)")
-    s.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
-                   help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
-    s.add_argument("--floating-base", action="store_true",
-                   help="a free-flyer joint (Pinocchio's JointModelFreeFlyer, root_joint) from a world frame to "
-                        "the model's root frame; q starts with the base pose [x y z qx qy qz qw], qd/qdd/tau "
-                        "with the base's [linear; angular] (tau: [force; torque]) in the base frame; gravity "
-                        "(0, 0, -9.81) in the world frame")
     s.add_argument("--no-compile", action="store_true", help="only write C sources and the IR")
-    s.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
-    s.add_argument("--policy", action="append", metavar="NAME=VALUE",
-                   help="a computational policy, e.g. articulated_inertia=cached, constraint_solve=damped(1e-6) "
-                        "(rules/policy_<name>.lp lists each one's values and default); repeatable")
     s.add_argument("--strict-inertia", action="store_true",
                    help="refuse non-physical or degenerate inertias (negative or zero principal moments, "
                         "triangle inequality violated) instead of accepting each with a warning")
-    s.add_argument("--mimic", action="store_true",
-                   help="URDF/xacro <mimic> joints follow their leaders (q = k q_leader + offset, no entry of "
-                        "their own in q/qd/tau; Pinocchio's mimic=True); a dangling <mimic> is then an error. "
-                        "Default: independent joints (Pinocchio's mimic=False)")
-    s.add_argument("--package-path", action="append", metavar="NAME=DIR",
-                   help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
-                        "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
-    ctx(s)
+    _model_options(s)
     s.set_defaults(func=cmd_synth)
 
-    u = add("import-urdf", "convert a URDF robot description into JSON-LD models and queries")
-    u.add_argument("urdf", metavar="URDF", help="the .urdf file")
-    u.add_argument("--out", required=True, help="output directory for the JSON-LD files")
-    u.add_argument("--base-iri", help="IRI prefix for the robot's entities (default: https://w3id.org/kinlog/robots/NAME/)")
-    u.add_argument("--mimic", action="store_true",
-                   help="<mimic> joints follow their leaders (kl:mimic-coupled; Pinocchio's mimic=True)")
-    u.set_defaults(func=cmd_import_urdf)
-
-    e = add("explain", "print the proof tree of a derived fact")
-    e.add_argument("models", nargs="+", metavar="MODEL... FACT",
-                   help='model files, then a derived atom, e.g. \'depth("https://.../link3-root",3)\'')
-    e.add_argument("--query", required=True, help="query model (.jsonld)")
-    ctx(e)
-    e.set_defaults(func=cmd_explain)
-
-    c = add("check-proofs", "independently verify a proof bundle written by synth --proofs")
-    c.add_argument("bundle", metavar="BUNDLE", help="the bundle directory (OUT/proofs of synth --proofs)")
-    c.add_argument("--rules", action="append",
-                   help="also require the bundle's rules to equal the .lp files of this directory; repeatable "
-                        "(an extension's bundle: --rules rules --rules extensions/rules)")
-    c.set_defaults(func=cmd_check_proofs)
-
-    lst = add("list", "list the robots and queries available as make <robot>-<query> targets")
-    lst.set_defaults(func=cmd_list)
-
     w = add("show", "draw the kinematic chain and the schedule of a synthesis with graphviz")
-    w.add_argument("models", nargs="+", metavar="MODEL", help="JSON-LD model files")
-    w.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
-                   "rnea_derivatives aba_derivatives minv")
+    w.add_argument("models", nargs="+", metavar="MODEL", help=MODELS_HELP)
+    _query_options(w)
     w.add_argument("--out", required=True, metavar="FILE", help="the picture: FILE.png, FILE.svg, FILE.pdf or FILE.dot")
     w.add_argument("--part", choices=("all", "chain", "schedule"), default="all",
                    help="what to draw (default: all -- the chain and the schedule as two clusters)")
     w.add_argument("--dpi", type=int, help="resolution of a .png (graphviz default: 96)")
-    w.add_argument("--robot", help="robot name for identifiers (default: the model's folder)")
-    w.add_argument("--name", help="query name for identifiers (default: the query's name)")
-    w.add_argument("--no-validate", action="store_true", help="skip SHACL validation")
-    ctx(w)
+    _model_options(w)
     w.set_defaults(func=cmd_show)
+
+    e = add("explain", "print the proof tree of a derived fact")
+    e.add_argument("models", nargs="+", metavar="MODEL... FACT",
+                   help=MODELS_HELP + ', then a derived atom, e.g. \'depth("https://.../link3-root",3)\'')
+    _query_options(e)
+    _model_options(e)
+    e.set_defaults(func=cmd_explain)
+
+    u = add("import", "convert a robot description (URDF, xacro or MJCF) into JSON-LD models and queries",
+            aliases=("import-urdf",))
+    u.add_argument("model", metavar="MODEL", help="the .urdf, .xacro or MJCF .xml file")
+    u.add_argument("--out", required=True, help="output directory for the JSON-LD files")
+    u.add_argument("--base-iri", help="IRI prefix for the robot's entities (default: https://w3id.org/kinlog/robots/NAME/)")
+    _model_options(u, validate=False)
+    u.set_defaults(func=cmd_import)
+
+    c = add("check-proofs", "independently verify a proof bundle written by synth --proofs")
+    c.add_argument("bundle", metavar="BUNDLE", help="the output directory of synth --proofs (or its proofs/ folder)")
+    c.add_argument("--rules", action="append",
+                   help="require the bundle's rules to equal the .lp files of this directory; repeatable (default: "
+                        "the installed rules, and the installed extensions' for a bundle that uses them)")
+    c.set_defaults(func=cmd_check_proofs)
+
+    lst = add("list", "list the named queries, the policies and their values (and a checkout's make targets)")
+    lst.set_defaults(func=cmd_list)
     return p
 
 
+_SHOWN = set()
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None):
-    # one line per warning, like errors (the default format adds the source line of the warn() call)
-    print(f"kinlog: warning: {message}", file=sys.stderr if file is None else file)
+    # one line per warning, like errors (the default format adds the source line of the warn() call), once
+    if str(message) not in _SHOWN:
+        _SHOWN.add(str(message))
+        print(f"kinlog: warning: {message}", file=sys.stderr if file is None else file)
 
 
 def main(argv=None):

@@ -3,6 +3,8 @@
 The explainer (datalog.provenance) re-derives the model itself and must agree with clingo's atoms;
 the bundle is verified by datalog.checker, which shares no code with either.
 """
+from pathlib import Path
+
 from kinlog.datalog import engine
 from kinlog.datalog.bundle import explain_text, write_bundle
 from kinlog.datalog.provenance import Explainer
@@ -29,3 +31,24 @@ def explain(syn, fact):
     if not ex.has(fact):
         raise KinlogError(f"{fact} is not derived for this model and query")
     return explain_text(ex.explain(fact))
+
+
+def bundle_dir(path):
+    """The proof bundle `kinlog synth --proofs --out OUT` wrote, given OUT or OUT/proofs."""
+    path = Path(path)
+    if not (path / "manifest.json").exists() and (path / "proofs" / "manifest.json").exists():
+        return path / "proofs"
+    return path
+
+
+def installed_rules(bundle):
+    """The rule directories a bundle's rules are checked against by default: the installed rules, and the
+    installed extensions' rules when the bundle lists one of their files (an extension's synthesis)."""
+    import json
+    from kinlog.base.paths import PACKAGE, RULES
+    extensions = PACKAGE / "extensions" / "rules"
+    try:
+        listed = {e["file"] for e in json.loads((Path(bundle) / "manifest.json").read_text())["rules"]}
+    except (OSError, ValueError, KeyError, TypeError):
+        listed = set()           # the checker reports the unreadable bundle
+    return [RULES] + ([extensions] if any((extensions / f).is_file() for f in listed) else [])

@@ -257,8 +257,9 @@ def model_error(syn):
 
 
 def show(models, query_file, out, parts=PARTS, robot=None, query=None, context_map=None,
-         validate_models=True, progress=None, dpi=None):
+         validate_models=True, progress=None, dpi=None, policies=None, origins=None):
     """Synthesize in memory and draw it as `out`; returns (out path, Synthesis, model error or None).
+    policies and origins as pipeline.synthesize takes them.
 
     A model the rules find errors in is still drawn (the chain; frames the traversal did not reach in
     red), and its error returned, so the picture can show what is wrong."""
@@ -268,6 +269,7 @@ def show(models, query_file, out, parts=PARTS, robot=None, query=None, context_m
     progress = progress or (lambda what: None)
     progress("synthesizing")
     syn = pipeline.synthesize(models, query_file, robot=robot, query=query, context_map=context_map,
-                              validate_models=validate_models, check_errors=False)
+                              validate_models=validate_models, check_errors=False, policies=policies,
+                              origins=origins)
     progress(f"drawing {out}")
     return write(to_dot(syn, parts), out, dpi=dpi), syn, model_error(syn)
