@@ -11,7 +11,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from kinlog.base.errors import BuildError
+from kinlog.base.errors import BuildError, KinlogError
 from kinlog.base.paths import DYN2B, DYN2B_INCLUDE
 
 DYN2B_INC = DYN2B_INCLUDE
@@ -82,7 +82,11 @@ def _cflags(cc):
 
 
 def _run(cmd, cwd=None):
-    r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    try:
+        r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    except FileNotFoundError:
+        raise KinlogError(f"no C compiler: '{cmd[0]}' is not on PATH; set CC to a C99 compiler, or install one "
+                          "(Debian/Ubuntu: apt-get install gcc)") from None
     if r.returncode != 0:
         raise BuildError(f"{' '.join(map(str, cmd))} failed:\n{r.stdout}{r.stderr}")
     return r

@@ -66,59 +66,40 @@ class Solver:
     JointLimits}); mimic_joints; warnings (the model problems kinlog accepted); directory.
     """
 
-    directory: Path
-    interface: dict[str, Any]
-    ir: dict[str, Any]
-    name: str
-    robot: str
-    query: str
-    solver: str
-    nq: int
-    nv: int
-    joints: list[str]
-    joint_iris: list[str]
-    mimic_joints: dict[str, dict[str, Any]]
-    c_names: dict[str, str]
-    idx_q: dict[str, int]
-    idx_v: dict[str, int]
-    limits: dict[str, JointLimits]
-    warnings: list[str]
-    inputs: list[str]
-    outputs: dict[str, dict[str, Any]]
-    parameters: dict[str, Any] | None
-    update_inputs: list[str]
-
     def __init__(self, directory: PathLike) -> None:
-        self.directory = Path(directory)
-        self.interface = json.loads((self.directory / "interface.json").read_text())
-        self.ir = json.loads((self.directory / "ir.json").read_text())
+        self.directory: Path = Path(directory)
+        self.interface: dict[str, Any] = json.loads((self.directory / "interface.json").read_text())
+        self.ir: dict[str, Any] = json.loads((self.directory / "ir.json").read_text())
         fn = self.interface["function"]
-        self.name = fn
-        self.robot, self.query = self.ir.get("robot", ""), self.ir.get("query", "")
-        self.solver = pipeline.SOLVER_NAMES.get(self.ir.get("solver", ""), self.ir.get("solver", ""))
-        self.nq, self.nv = int(self.interface["nq"]), int(self.interface["nv"])
+        self.name: str = fn
+        self.robot: str = self.ir.get("robot", "")
+        self.query: str = self.ir.get("query", "")
+        self.solver: str = pipeline.SOLVER_NAMES.get(self.ir.get("solver", ""), self.ir.get("solver", ""))
+        self.nq: int = int(self.interface["nq"])
+        self.nv: int = int(self.interface["nv"])
         self._lib = ctypes.CDLL(str(self.directory / f"lib{fn}.so"))
         self._ffi = getattr(self._lib, f"{fn}_ffi")
         self._ffi.restype = None
         self._ffi.argtypes = [ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
-        self.joints = list(self.interface["joints"])
-        self.joint_iris = list(self.interface["joint_iris"])
+        self.joints: list[str] = list(self.interface["joints"])
+        self.joint_iris: list[str] = list(self.interface["joint_iris"])
         # URDF mimic joints (mimic=True): {follower: {leader, multiplier, offset}}; not in self.joints
-        self.mimic_joints = dict(self.interface.get("mimic_joints", {}))
+        self.mimic_joints: dict[str, dict[str, Any]] = dict(self.interface.get("mimic_joints", {}))
         # C identifiers of the joints (the header's), beside the model's own names in self.joints
-        self.c_names = dict(self.interface.get("c_names", {}))
-        self.idx_q = dict(self.interface.get("idx_q", {}))
-        self.idx_v = dict(self.interface.get("idx_v", {}))
+        self.c_names: dict[str, str] = dict(self.interface.get("c_names", {}))
+        self.idx_q: dict[str, int] = dict(self.interface.get("idx_q", {}))
+        self.idx_v: dict[str, int] = dict(self.interface.get("idx_v", {}))
         given = self.interface.get("limits", {})
-        self.limits = {j: JointLimits(*(given.get(j, {}).get(k) for k in JointLimits._fields)) for j in self.joints}
-        self.warnings = list(self.interface.get("warnings", []))
-        self.inputs = [i["name"] for i in self.interface["inputs"]]
-        self.outputs = {o["name"]: o for o in self.interface["outputs"]}
+        self.limits: dict[str, JointLimits] = {
+            j: JointLimits(*(given.get(j, {}).get(k) for k in JointLimits._fields)) for j in self.joints}
+        self.warnings: list[str] = list(self.interface.get("warnings", []))
+        self.inputs: list[str] = [i["name"] for i in self.interface["inputs"]]
+        self.outputs: dict[str, dict[str, Any]] = {o["name"]: o for o in self.interface["outputs"]}
         self._sizes = [(i["name"], i["size"]) for i in self.interface["inputs"]]
         self._out = [(o["name"], o["offset"], o["size"], tuple(o.get("shape", (o["size"],))),
                       _LAYOUTS[o.get("layout", "row-major")]) for o in self.interface["outputs"]]
-        self.parameters = self.interface.get("params")     # policy parameters=runtime
-        self.update_inputs = []
+        self.parameters: Optional[dict[str, Any]] = self.interface.get("params")     # policy parameters=runtime
+        self.update_inputs: list[str] = []
         self._cache = None
         if type(self) is Solver:        # a class of its own, documenting this solver's call (help(solver))
             self.__class__ = _documented(self)
@@ -156,7 +137,7 @@ class Solver:
         fn(out.ctypes.data)
         return out
 
-    def update(self, *arrays: ArrayLike, **named: ArrayLike) -> "Solver":
+    def update(self, *arrays: "ArrayLike", **named: "ArrayLike") -> "Solver":
         """A split solver's configuration-dependent part (e.g. the articulated inertias) at q: kept in
         this solver's cache, which every later call reads until the next update."""
         if self._cache is None:
@@ -270,7 +251,8 @@ def _documented(solver: Solver) -> type:
         doc = call_doc(solver)
         cls = _CLASSES[key] = type(solver.name, (Solver,), {
             "__doc__": doc, "__module__": __name__, "__qualname__": f"Solver.{solver.name}",
-            "__call__": property(operator.attrgetter("_call"), doc=doc.split("\n\n", 1)[0])})
+            "__call__": property(operator.attrgetter("_call"), doc=f"solver({', '.join(solver.inputs)}, threads=None) "
+                                 "-> {output name: array}: see the class's documentation")})
     return cls
 
 
@@ -284,9 +266,10 @@ def call_doc(solver: Solver) -> str:
     """The documentation of one solver's call: inputs with shapes and units, outputs with shapes,
     units and frames, the joints and where each sits in q and qd."""
     s, it = solver, solver.interface
-    args = ", ".join(f"{n}={n.upper() if n.islower() and len(n) < 4 else n}" for n in s.inputs)
+    one = ", ".join(f"{n}={n}" for n in s.inputs)
+    batch = ", ".join(f"{n}={n.upper()}" for n in s.inputs)
     lines = [f"{s.name}: {s.solver} of robot {s.robot} (query {s.query}); nq = {s.nq}, nv = {s.nv}.", "",
-             f"    out = solver({args})", f"    out = solver({args}, threads=2)", "",
+             f"    out = solver({one})", f"    out = solver({batch}, threads=2)     # a batch", "",
              "One state: each input a 1-D array of its size; a batch of N: each an (N, size) array, and every",
              "output gets a leading N (threads=k splits the batch over k threads). Inputs by name, or",
              "positionally in this order. Returns {output name: numpy array}; a scalar is a float.", "",
@@ -318,7 +301,7 @@ def call_doc(solver: Solver) -> str:
     if "update" in it:
         lines += ["", f"A split solver: call solver.update({', '.join(i['name'] + '=...' for i in it['update']['inputs'])})",
                   "first; every call reads what the last update computed."]
-    lines += ["", f"The C library: {s.directory / (s.name + '.h')} (every output flat, row-major)."]
+    lines += ["", f"The C library ({s.name}.h in solver.directory) keeps every output flat, row-major."]
     return "\n".join(lines)
 
 
@@ -548,9 +531,12 @@ def _shown(x):
         return repr(x)
 
 
-def prepare(models: Sequence[PathLike], query: PathLike, *, robot: str | None = None,
-            context_map=None, gravity=None, root=None, outputs=None, floating_base: bool = False,
-            policies=None, package_path=None, mimic: bool = False, frames=None, reference=None) -> Prepared:
+def prepare(models: PathLike | Sequence[PathLike], query: PathLike, *, robot: str | None = None,
+            context_map: Mapping[str, PathLike] | Sequence[str] | None = None,
+            gravity: Sequence[float] | None = None, root: str | None = None,
+            outputs: Sequence[str | tuple[str, str]] | None = None, floating_base: bool = False,
+            policies: Mapping[str, str] | None = None, package_path: Mapping[str, PathLike] | None = None,
+            mimic: bool = False, frames: Sequence[str] | None = None, reference: str | None = None) -> Prepared:
     """The inputs of a synthesis, as `kinlog.synthesize` and every `kinlog` subcommand read them: the
     models (a description imported into JSON-LD, the free flyer added) and the query file (a named
     query's written), each generated file a cache entry of its own. Checks the arguments first."""

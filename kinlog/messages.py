@@ -128,6 +128,18 @@ def in_user_terms(error: KinlogError, origins: Origins) -> KinlogError:
         return _same(error, KinlogError(text))
 
 
+def said_of(message: str, descriptions) -> str:
+    """A warning or error text "<file>: <IRI>: ..." about an imported description, with the element as
+    the description names it instead of the IRI kinlog gave it."""
+    for d in sorted({str(x) for x in descriptions}, key=len, reverse=True):
+        if message.startswith(f"{d}: <"):
+            iri, sep, rest = message[len(d) + 3:].partition(">: ")
+            name = element(iri) if sep else None
+            if name:
+                return f"{d}: {rest}" if rest.startswith(name.split()[0] + " ") else f"{d}: {name}: {rest}"
+    return message
+
+
 def _same(old, new):
     new.__cause__, new.__traceback__ = old.__cause__, None
     return new

@@ -18,7 +18,7 @@ from kinlog.codegen.ir import build_ir
 from kinlog.codegen.names import c_identifier
 from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, KinlogWarning, QueryError
-from kinlog.messages import kinlog_warnings
+from kinlog.messages import kinlog_warnings, said_of
 from kinlog.translator import inertia
 from kinlog.translator.cache import facts_for, translate
 
@@ -177,7 +177,8 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
             facts = facts_for(paths, context_map, validate_models)
         accepted = inertia.check(facts, strict=strict_inertia,
                                  origins={str(Path(k)): str(v) for k, v in (origins or {}).items()})
-    model_warnings = list(dict.fromkeys([*recorded, *said, *accepted]))
+    described = set((origins or {}).values())          # in the description's words, not the IRIs of its import
+    model_warnings = list(dict.fromkeys(said_of(m, described) for m in [*recorded, *said, *accepted]))
     for message in model_warnings:
         warnings.warn(KinlogWarning(message), stacklevel=2)
     t["facts"] = time.perf_counter()
@@ -418,6 +419,8 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None, m
             from kinlog.translator.mjcf import import_mjcf
             files = import_mjcf(src, Path(out_dir), base_iri=base_iri)
     for w in seen:
+        if issubclass(w.category, KinlogWarning):       # the element by the description's name
+            w.message = KinlogWarning(said_of(str(w.message), {str(src)}))
         warnings.warn(w.message, w.category, stacklevel=2)
         if record is not None and issubclass(w.category, KinlogWarning):
             record.append(str(w.message))

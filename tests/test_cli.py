@@ -1,8 +1,11 @@
-"""The command line and the Python API as a user meets them (issue 7).
+"""The command line and the Python API as a user meets them (issues 7 and 27).
 
-* CLI errors on bad arguments are one clear line and a non-zero exit; `--help` works on every subcommand;
-  `--quiet` silences progress wherever it is given.
-* `kinlog list` and `kinlog show` (the picture, the deterministic .dot).
+* CLI errors on bad arguments are one clear line and a non-zero exit; `--help` works on every subcommand
+  and lists every named query; `--quiet` silences progress wherever it is given; `--version`.
+* One input vocabulary: synth, show, explain and import take a URDF (or xacro, MJCF) as JSON-LD, and
+  named queries, alike; check-proofs takes the output directory and checks against the installed rules.
+* `kinlog list` (queries, policies, a checkout's make targets) and `kinlog show` (the picture, the
+  deterministic .dot).
 * docs/getting-started.md: its ```sh blocks (then its ```python blocks) run in a temporary directory,
   so the guide cannot rot.
 * kinlog.synthesize: named numpy outputs, joint names and order, the content-hash cache (a second call
@@ -20,7 +23,7 @@ import numpy as np
 import pytest
 
 import kinlog
-from conftest import GEN3, QUERIES, ROOT, gen3_files
+from conftest import DATA, GEN3, QUERIES, ROOT, gen3_files
 from kinlog import pipeline
 from kinlog.base.errors import KinlogError, QueryError
 
@@ -133,6 +136,27 @@ def test_help(cmd):
     assert description.count("\n") == 0 and description.endswith("."), description
 
 
+def test_import_urdf_is_import():
+    r = kl("import-urdf", "--help")
+    assert r.returncode == 0 and r.stdout.startswith("usage: kinlog import ")
+    assert "URDF, xacro or MJCF" in r.stdout
+
+
+@pytest.mark.parametrize("cmd", ["synth", "show", "explain"])
+def test_every_help_lists_every_query(cmd):
+    from kinlog import catalog
+    text = " ".join(kl(cmd, "--help").stdout.split())
+    listed = re.search(r"--query QUERY a named query -- (.*?) -- or a query \.jsonld file", text)
+    assert listed and listed.group(1).split() == list(catalog.QUERIES), text
+    for p in catalog.policies().values():
+        assert f"{p.name}={'|'.join(p.values)}" in text
+
+
+def test_version():
+    r = kl("--version")
+    assert r.returncode == 0 and r.stdout.strip() == f"kinlog {kinlog.__version__}"
+
+
 def test_top_level_help_lists_subcommands():
     r = kl("--help")
     assert r.returncode == 0
@@ -144,6 +168,14 @@ def test_top_level_help_lists_subcommands():
 def test_list():
     r = kl("list")
     assert r.returncode == 0, r.stderr
+    from kinlog import catalog
+    for name, what in catalog.QUERIES.items():
+        assert re.search(rf"^  {name}\s+{re.escape(what)}$", r.stdout, re.M), name
+    assert re.search(r"^  articulated_inertia\s+recomputed \(default\) \| cached$", r.stdout, re.M), r.stdout
+    assert re.search(r"^  constraint_solve\s+auto \(default\) \| cholesky \| damped \| svd$", r.stdout, re.M)
+    policies = {m.group(1) for m in re.finditer(r"^policy_default\((\w+),", "".join(
+        f.read_text() for f in (ROOT / "rules").glob("policy_*.lp")), re.M)}
+    assert policies and all(re.search(rf"^  {p}\s", r.stdout, re.M) for p in policies)
     from kinlog.targets import robot_queries, robots
     for robot in robots():
         assert re.search(rf"^{robot.name}\s+\S", r.stdout, re.M), robot.name
@@ -152,6 +184,78 @@ def test_list():
     listed = set(make.stdout.split())
     for robot in robots():          # every target `kinlog list` names is a make target
         assert {f"{robot.name}-{q}" for q in robot_queries(robot.name)} <= listed
+
+
+def test_list_outside_a_checkout_names_no_make_targets(tmp_path, monkeypatch, capsys):
+    from kinlog import cli, targets
+    monkeypatch.setattr(targets, "ROOT", tmp_path)          # an installed package: no Makefile beside it
+    assert cli.main(["list"]) == 0
+    out = capsys.readouterr().out
+    assert "rnea" in out and "articulated_inertia" in out and "make" not in out
+
+
+# ---------------------------------------------------------------- one input vocabulary
+
+URDF = DATA / "gen3.urdf"
+MJCF = """<mujoco model="pendulum"><worldbody><body name="arm" pos="0 0 1">
+  <joint name="hinge" type="hinge" axis="0 1 0"/><geom type="capsule" fromto="0 0 0 0 0 -0.5" size="0.05"/>
+</body></worldbody></mujoco>"""
+
+
+def test_show_explain_and_synth_take_a_urdf_and_named_queries(tmp_path):
+    r = kl("--quiet", "show", URDF, "--query", "rnea", "--out", tmp_path / "g.dot")
+    assert r.returncode == 0, r.stderr
+    assert re.search(r'label="[^"]*joint3", tooltip="https://w3id.org/kinlog/robots/gen3/joint/joint3", class="tree"',
+                     (tmp_path / "g.dot").read_text())
+    fact = 'edge_class("https://w3id.org/kinlog/robots/gen3/joint/joint3",tree)'
+    r = kl("--quiet", "explain", URDF, "--query", "rnea", fact)
+    assert r.returncode == 0 and r.stdout.startswith(fact), r.stderr
+    r = kl("--quiet", "explain", URDF, "--query", "rnea", fact.replace("tree", "back"))
+    one_error(r, "is not derived")
+    r = kl("--quiet", "show", URDF, "--query", "jacobian", "--frame", "link7", "--out", tmp_path / "j.dot")
+    assert r.returncode == 0 and "jacobian_column" in (tmp_path / "j.dot").read_text(), r.stderr
+    r = kl("--quiet", "show", URDF, "--query", "jacobian", "--frame", "lnk7", "--out", tmp_path / "k.dot")
+    one_error(r, "frame 'lnk7'", "did you mean 'link7'")
+    assert not (tmp_path / "k.dot").exists()
+
+
+def test_import_takes_urdf_and_mjcf(tmp_path):
+    for cmd in ("import", "import-urdf"):
+        r = kl("--quiet", cmd, URDF, "--out", tmp_path / cmd)
+        assert r.returncode == 0, r.stderr
+        files = [Path(f) for f in r.stdout.split()]
+        assert tmp_path / cmd / "gen3.jsonld" in files and tmp_path / cmd / "queries" / "gen3-rnea.jsonld" in files
+    mjcf = tmp_path / "pendulum.xml"
+    mjcf.write_text(MJCF)
+    r = kl("--quiet", "import", mjcf, "--out", tmp_path / "mj")
+    assert r.returncode == 0, r.stderr
+    model = json.loads((tmp_path / "mj" / "pendulum.jsonld").read_text())
+    assert "hinge" in json.dumps(model)
+    r = kl("--quiet", "import", gen3_files()[0], "--out", tmp_path / "no")
+    one_error(r, "kinlog imports .urdf, .xacro and MJCF .xml descriptions")
+
+
+def test_check_proofs_takes_the_output_directory_and_the_installed_rules(tmp_path):
+    out = tmp_path / "gen3-fpk"
+    r = kl("--quiet", "synth", URDF, "--query", "fpk", "--proofs", "--no-compile", "--out", out)
+    assert r.returncode == 0, r.stderr
+    for bundle in (out, out / "proofs"):
+        r = kl("--quiet", "check-proofs", bundle)
+        assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr
+    # a bundle whose rules differ from the installed ones (its manifest consistent) is rejected by default
+    edited = tmp_path / "edited"
+    shutil.copytree(out / "proofs", edited)
+    manifest = json.loads((edited / "manifest.json").read_text())
+    entry = next(e for e in manifest["rules"] if e["file"] == "position.lp")
+    text = (edited / "rules" / "position.lp").read_text() + "% edited\n"
+    (edited / "rules" / "position.lp").write_text(text)
+    import hashlib
+    entry["sha256"] = hashlib.sha256(text.encode()).hexdigest()
+    (edited / "manifest.json").write_text(json.dumps(manifest))
+    r = kl("--quiet", "check-proofs", edited)
+    assert r.returncode == 1 and "position.lp" in r.stdout and "differs from" in r.stdout, r.stdout + r.stderr
+    r = kl("--quiet", "check-proofs", edited, "--rules", edited / "rules")
+    assert r.returncode == 0, r.stdout + r.stderr
 
 
 def test_quiet_everywhere(tmp_path):

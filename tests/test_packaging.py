@@ -51,7 +51,8 @@ def test_wheel_holds_only_kinlog_and_its_data(wheel):
                    "kinlog/codegen/templates/package/CMakeLists.txt.j2", "kinlog/dyn2b/include/dyn2b/aba.h",
                    "kinlog/dyn2b/src/linalg.c", "kinlog/models/queries/rnea.jsonld",
                    "kinlog/models/kinova-gen3/robot.kin-chain.jsonld", "kinlog/native/call.c",
-                   "kinlog/translator/cache.py", "kinlog/base/errors.py", "kinlog/datalog/checker.py"):
+                   "kinlog/translator/cache.py", "kinlog/base/errors.py", "kinlog/datalog/checker.py",
+                   "kinlog/py.typed", "kinlog/rules/shape.lp"):
         assert needed in names, needed
     meta = next(n for n in names if n.endswith(".dist-info/METADATA"))
     text = zipfile.ZipFile(wheel).read(meta).decode()
@@ -80,6 +81,88 @@ def installed(wheel, tmp_path_factory):
     env["KINLOG_CACHE"] = str(tmp / "cache")
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env['PATH']}"
     return {"py": py, "bin": venv / "bin", "cwd": away, "env": env}
+
+
+# Run in the installed venv: every write (open for writing, mkdir, rename, remove, chmod, temporary files)
+# under the installed package is recorded by an audit hook, then a synthesis through the API and one
+# through the CLI (with proofs, checked) run with a fresh cache. The hook first sees a write of its own,
+# so that the check can fail.
+_NO_WRITES = r"""
+import os, sys
+import kinlog
+pkg = os.path.realpath(os.path.dirname(kinlog.__file__))
+seen = []
+WRITE = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_TRUNC | os.O_APPEND
+PATH_EVENTS = ("os.mkdir", "os.rename", "os.remove", "os.rmdir", "os.chmod", "os.symlink", "os.link",
+               "os.truncate", "os.utime", "os.chown", "tempfile.mkstemp", "tempfile.mkdtemp", "shutil.copyfile",
+               "shutil.copytree", "shutil.rmtree", "shutil.move", "shutil.copymode", "shutil.copystat")
+
+def under(p):
+    try:
+        p = os.path.realpath(os.fsdecode(p))
+    except (TypeError, ValueError):
+        return False
+    return p == pkg or p.startswith(pkg + os.sep)
+
+def hook(event, args):
+    if event == "open":
+        path, mode, flags = args
+        if not isinstance(path, int) and ((mode and any(c in mode for c in "wax+")) or (flags or 0) & WRITE):
+            if under(path):
+                seen.append((event, path))
+    elif event in PATH_EVENTS:
+        paths = [a for a in args if isinstance(a, (str, bytes, os.PathLike))]
+        if event.startswith("shutil.copy"):
+            paths = paths[1:]                   # (source, destination): a copy only writes its destination
+        if any(under(a) for a in paths):
+            seen.append((event, args))
+
+sys.addaudithook(hook)
+probe = os.path.join(pkg, "rules", ".probe")
+try:
+    open(probe, "w").close()
+    os.remove(probe)
+except OSError:
+    pass
+assert seen and seen[0][1] == probe, seen
+seen.clear()
+from kinlog.cli import main
+solver = kinlog.synthesize(sys.argv[1], query="rnea")
+assert solver(q=[0.0] * 7, qd=[0.0] * 7, qdd=[0.0] * 7)["tau"].shape == (7,)
+assert main(["--quiet", "synth", sys.argv[1], "--query", "jacobian", "--proofs", "--out", sys.argv[2]]) == 0
+assert main(["--quiet", "check-proofs", sys.argv[2]]) == 0
+print("WRITES", seen)
+"""
+
+
+def test_synthesis_writes_nothing_into_the_installed_package(installed, tmp_path):
+    """Derived files (SHACL shape rows, SPARQL screen verdicts, compiled templates) go to the cache, never
+    into the package: with the package read-only (a read-only bind mount in a private mount namespace,
+    where the machine allows one) every write attempt under it is recorded, and there must be none."""
+    env = dict(installed["env"], KINLOG_CACHE=str(tmp_path / "cache"), PYTHONDONTWRITEBYTECODE="1")
+    script = tmp_path / "no_writes.py"
+    script.write_text(_NO_WRITES)
+    pkg = _run([installed["py"], "-c", "import os, kinlog; print(os.path.dirname(kinlog.__file__))"],
+               env=env, cwd=installed["cwd"]).stdout.strip()
+    assert "site-packages" in pkg, pkg
+    cmd = [installed["py"], script, GEN3_URDF, tmp_path / "out"]
+    ro = shutil.which("unshare") and subprocess.run(["unshare", "-m", "true"], capture_output=True).returncode == 0
+    if ro:      # the package read-only for this process alone
+        cmd = ["unshare", "-m", "sh", "-c", f'mount --bind -o ro "$0" "$0" && exec "$@"', pkg, *cmd]
+    r = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=900, cwd=installed["cwd"],
+                       env=env)
+    if ro and r.returncode != 0 and "mount" in r.stderr:
+        pytest.skip(f"no read-only bind mount here: {r.stderr.strip()}")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "WRITES []" in r.stdout, r.stdout
+    cache = tmp_path / "cache"
+    for kind, pattern in (("templates", "*.jinja"), ("shapes", "*.rows"), ("sparql", "*.verdicts")):
+        assert list((cache / kind).glob(pattern)), f"no {kind} in the cache"
+    version = _run([installed["py"], "-c", "import kinlog; print(kinlog.__version__)"], env=env,
+                   cwd=installed["cwd"]).stdout.strip()
+    assert version == _run([installed["py"], "-c", "from importlib.metadata import version; print(version('kinlog'))"],
+                           env=env, cwd=installed["cwd"]).stdout.strip()
+    assert _run([installed["bin"] / "kinlog", "--version"], env=env, cwd=installed["cwd"]).stdout.strip() == f"kinlog {version}"
 
 
 def test_installed_kinlog_imports_from_anywhere(installed):
