@@ -10,6 +10,8 @@ from kinlog.datalog.engine import Fn, Sym, term_text
 def local_name(iri, segments=1):
     """The last `segments` path or fragment segments of an IRI, as a C identifier fragment."""
     parts = [p for p in re.split(r"[/#:]", str(iri).rstrip("/#")) if p] or ["x"]
+    if parts[-1] == "root":      # a link's own frame (<...>/link/L/root): "root" alone names no link
+        segments = max(segments, 2)
     tail = "_".join(parts[-segments:])
     tail = re.sub(r"[^A-Za-z0-9]+", "_", tail).strip("_") or "x"
     return ("n" + tail) if tail[0].isdigit() else tail

@@ -371,6 +371,10 @@ def main(argv=None):
     warnings.showwarning = _show_warning
     try:
         return args.func(args)
+    except BrokenPipeError:             # `kinlog list | head`: the reader has gone; stop as a Unix tool does
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except KinlogError as e:
         print(f"kinlog: error: {e}", file=sys.stderr)
         return 2

@@ -368,6 +368,12 @@ def blocks(lang):
     return re.findall(rf"^```{lang}\n(.*?)^```", GUIDE.read_text(), re.M | re.S)
 
 
+def test_contributing_holds_the_checkout_material():
+    text = (ROOT / "docs" / "contributing.md").read_text()
+    for word in ("make venv", "make test", ".venv/bin/kinlog", "make list", "make bench", "KINLOG_CACHE"):
+        assert word in text, word
+
+
 def test_getting_started_image_is_committed():
     for img in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", GUIDE.read_text()):
         p = GUIDE.parent / img
@@ -376,25 +382,40 @@ def test_getting_started_image_is_committed():
 
 
 def test_getting_started_commands(tmp_path):
-    """Run the guide's sh blocks, in order, in one shell, then its python blocks, from a temporary directory
-    that holds the repository's .venv and dyn2b (as a checkout does)."""
-    sh, py = blocks("sh"), blocks("python")
-    assert len(sh) >= 5 and py
-    work = tmp_path / "checkout"
-    (work / "build").mkdir(parents=True)
-    for name in (".venv", "dyn2b"):
-        (work / name).symlink_to(ROOT / name)
-    (work / "build" / "dyn2b").symlink_to(ROOT / "build" / "dyn2b")
-    env = dict(os.environ, KINLOG_CACHE=str(tmp_path / "cache"))
+    """Run the guide as a user who pip-installed kinlog: its sh blocks, in order, in one shell with the
+    installed `kinlog` and `python` on PATH, from an empty directory; then its pycon session as a doctest
+    (every line it shows must be what Python prints) and its python blocks."""
+    import doctest
+    sh, py, pycon = blocks("sh"), blocks("python"), blocks("pycon")
+    assert len(sh) >= 5 and py and len(pycon) == 1
+    assert ".venv" not in GUIDE.read_text() and not re.search(r"\bmake\b", GUIDE.read_text())   # no checkout
+    work = tmp_path / "user"
+    work.mkdir()
+    env = dict(os.environ, KINLOG_CACHE=str(tmp_path / "cache"), PATH=f"{Path(PY).parent}{os.pathsep}{os.environ['PATH']}")
     script = "set -euo pipefail\n" + "".join(f"echo '### block {i}' >&2\n{b}" for i, b in enumerate(sh))
     r = subprocess.run(["bash", "-c", script], cwd=work, env=env, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{r.stderr[-3000:]}\n{r.stdout[-2000:]}"
     out = r.stdout
-    assert "panda_link0" in out or "panda.jsonld" in out
+    assert "panda_link0" in out and "VERIFIED" in out and "articulated_inertia" in out
     c_tau = [float(x) for x in re.findall(r"^tau\[\d\] = ([-+0-9.e]+)$", out, re.M)]
     assert len(c_tau) == 9
-    assert (work / "build" / "panda-chain.png").read_bytes().startswith(b"\x89PNG")
-    r = subprocess.run([PY, "-c", "\n".join(py) + "\nprint('TAU', *out['tau'])"], cwd=work, env=env,
+    assert (work / "panda-chain.png").read_bytes().startswith(b"\x89PNG")
+    assert sorted(p.name for p in work.iterdir()) == sorted(
+        ["panda_rnea", "rnea-main", "panda_rnea-build", "panda_rnea-install", "panda-chain.png", "panda-rnea.dot",
+         "panda_crba"]), "the guide's commands write only what they name"
+    session = tmp_path / "session.py"
+    session.write_text(
+        "import doctest, sys\n"
+        "test = doctest.DocTestParser().get_doctest(open(sys.argv[1]).read(), {}, 'getting-started', None, 0)\n"
+        "runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)\n"
+        "runner.run(test)\n"
+        "sys.exit(1 if runner.failures else 0)\n")
+    # the session has no blank line between examples: each one is a line of help()'s output
+    (tmp_path / "session.txt").write_text(re.sub(r"^$", "<BLANKLINE>", pycon[0].rstrip("\n"), flags=re.M) + "\n")
+    r = subprocess.run([PY, session, tmp_path / "session.txt"], cwd=work, env=dict(env, PAGER="cat"),
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+    r = subprocess.run([PY, "-c", "\n".join(py[:1]) + "\nprint('TAU', *out['tau'])"], cwd=work, env=env,
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr
     py_tau = [float(x) for x in r.stdout.split("TAU", 1)[1].split()]
