@@ -31,7 +31,7 @@ from typing import Any, Iterable, Mapping, NamedTuple, Optional, Sequence, Union
 
 from kinlog import catalog, messages, native, pipeline
 from kinlog.base import atomic
-from kinlog.base.errors import CallError, KinlogError, KinlogWarning, ModelError, QueryError, ShapeError
+from kinlog.base.errors import CallError, KinlogError, KinlogWarning, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
 
 import numpy as np

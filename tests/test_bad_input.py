@@ -467,10 +467,10 @@ def test_bad_urdf(case, tmp_path, sitedir, no_network):
     msg = lines[0][len("kinlog: error: "):]
     assert not out.exists() and not [x for x in tmp_path.iterdir() if x.name.startswith(".imported")]
     joint_iri = f"https://w3id.org/kinlog/robots/{quote(_robot_name(), safe='-._~')}/joint/{quote(jname, safe='-._~')}"
-    assert msg.startswith(f"{urdf}: <{joint_iri}>: joint '{jname}'"), msg
+    assert msg.startswith(f"{urdf}: joint '{jname}'"), msg      # the URDF's name, not the IRI kinlog gives it
     for w in words:
         assert w in msg, msg
-    assert str(ei.value) == msg
+    assert str(ei.value) == msg and ei.value.node_id == joint_iri
     assert not no_network
 
 

@@ -128,15 +128,16 @@ def test_nonphysical_inertia_accepted_with_one_warning(tmp_path, moments, words)
     del lk
     err, seen = _synth_warnings(p)
     assert err["rnea"] < TOL and err["aba"] < TOL, err
-    ours = [w for w in seen if "link/bad/inertia-coord" in w]
-    assert len(ours) == 2 and ours[0] == ours[1], seen          # one per inertia, per synthesis (rnea, aba)
-    assert words in ours[0] and "principal moments" in ours[0] and ours[0].startswith(str(p))
+    ours = [w for w in seen if "link bad's <inertial>" in w]
+    assert len(ours) == 1, seen          # one per inertia, once per model in a process (rnea, then aba)
+    assert words in ours[0] and "principal moments" in ours[0] and ours[0].startswith(f"{p}: link bad's <inertial>: ")
     s = kinlog.synthesize(p, query="rnea")
     assert s.warnings and words in s.warnings[0]
     assert words in json.loads((s.directory / "interface.json").read_text())["warnings"][0]
     with pytest.raises(ModelError, match="strict inertia") as e:
         kinlog.synthesize(p, query="rnea", strict_inertia=True)
-    assert "link/bad/inertia-coord" in str(e.value) and words in str(e.value)
+    assert "link bad's <inertial>" in str(e.value) and words in str(e.value)
+    assert e.value.file == str(p) and e.value.node_id.endswith("link/bad/inertia-coord")
     out = tmp_path / "strict-out"
     assert main(["--quiet", "synth", str(p), "--query", "rnea", "--strict-inertia", "--out", str(out)]) == 2
     assert not out.exists() and not list(tmp_path.glob(".strict-out*"))
@@ -177,9 +178,10 @@ def test_dangling_mimic_is_a_warning(tmp_path):
     err, seen = _synth_warnings(p)
     assert err["rnea"] < TOL and err["aba"] < TOL, err
     assert any("no_such_joint" in w and "c.d__e" in w for w in seen), seen
-    with pytest.warns(KinlogWarning, match="no_such_joint"):     # a cached solver warns again
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", KinlogWarning)           # once per model in a process: not again
         s = kinlog.synthesize(p, query="aba")
-    assert any("no_such_joint" in w for w in s.warnings)
+    assert any("no_such_joint" in w for w in s.warnings)        # but the solver keeps it
 
 
 def test_mimic_is_independent_by_default(tmp_path):

@@ -245,7 +245,8 @@ def test_torque_of_a_follower_is_refused():
     base = probe.joint_iris[0].rsplit("joint/", 1)[0]
     with pytest.raises(ModelError, match="torque of a mimic joint") as e:
         kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/c")])
-    assert e.value.node_id.endswith("/joint/c") and "joint/b" in e.value.message
+    assert e.value.node_id.endswith("/joint/c") and "joint b's" in e.value.message
+    assert str(e.value).startswith(f"{CHAIN}: joint c: ")        # the URDF and its joint, not their IRIs
     s = kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/b")])
     assert s.outputs["tau"]["joints"] == ["b"]
     model = pin.buildModelFromUrdf(str(CHAIN), mimic=True)      # b's torque includes its follower c's

@@ -250,7 +250,7 @@ def test_constraint_solve_policies_equal_numpy(policy, gen3_pin):
     A = np.zeros((6, 2))
     A[3, 0] = A[5, 1] = 1.0          # achd.jsonld's constraints, ordered by IRI: ee-x, ee-z
     fname = next(n for n in s.inputs if n.startswith("fext_"))
-    method, param = pipeline.parse_policies({"p": policy})["p"]
+    method, param = pipeline.parse_policies({"constraint_solve": policy})["constraint_solve"]
     for i in range(20):
         r = rng(1920 + i)
         q, qd, tau = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-20, 20, 7)
@@ -264,7 +264,7 @@ def test_constraint_solve_policies_equal_numpy(policy, gen3_pin):
         else:
             nu = np.linalg.solve(L, b)
         out = s(q=q, qd=qd, tau=tau, beta=beta, **{fname: w})
-        assert out["solve_status"][0] == 0
+        assert type(out["solve_status"]) is float and out["solve_status"] == 0     # a scalar output
         assert_close(out["nu"], nu, rtol=1e-9, atol=1e-8, what=f"{policy} nu vs numpy")
         assert_close(out["qdd"], free + MiJt @ nu, rtol=1e-9, atol=1e-8, what=f"{policy} qdd vs numpy")
 
@@ -279,7 +279,7 @@ def test_cholesky_reports_a_singular_configuration(gen3_pin, tmp_path):
     data = gen3_pin.createData()
     q, qd, tau, beta = np.zeros(7), np.zeros(7), rng(1930).uniform(-5, 5, 7), rng(1931).uniform(-1, 1, 6)
     out = chol(q=q, qd=qd, tau=tau, beta=beta)
-    assert out["solve_status"][0] > 0                     # which pivot failed
+    assert out["solve_status"] > 0                     # which pivot failed
     assert np.all(np.isfinite(out["qdd"])) and np.all(out["nu"] == 0)
     assert_close(out["qdd"], aba(q=q, qd=qd, tau=tau)["qdd"], rtol=1e-12, atol=1e-12, what="unconstrained motion")
     # the truncated SVD answers at the singularity, and counts what it cut
@@ -288,14 +288,14 @@ def test_cholesky_reports_a_singular_configuration(gen3_pin, tmp_path):
     assert np.linalg.matrix_rank(L, tol=1e-8 * np.abs(L).max()) < 6
     out = svd(q=q, qd=qd, tau=tau, beta=beta)
     nu = np.linalg.pinv(L, rcond=1e-8) @ b
-    assert out["solve_status"][0] == 6 - np.linalg.matrix_rank(L, tol=1e-8 * np.linalg.norm(L, 2))
+    assert out["solve_status"] == 6 - np.linalg.matrix_rank(L, tol=1e-8 * np.linalg.norm(L, 2))
     assert_close(out["nu"], nu, rtol=1e-7, atol=1e-7, what="svd nu at the singularity vs numpy")
     assert_close(out["qdd"], free + MiJt @ nu, rtol=1e-7, atol=1e-7, what="svd qdd at the singularity")
     # away from it, cholesky solves as the default does
     q = rng(1932).uniform(-1, 1, 7)
     out = chol(q=q, qd=qd, tau=tau, beta=beta)
     L, b, free, MiJt = _constraint_space(gen3_pin, data, q, qd, tau, A, beta, {})
-    assert out["solve_status"][0] == 0
+    assert out["solve_status"] == 0
     assert_close(out["nu"], np.linalg.solve(L, b), rtol=1e-8, atol=1e-8, what="cholesky away from the singularity")
 
 
@@ -449,8 +449,8 @@ def test_fourbar_constraint_solve_policies():
         ins = {"q": to_kl(q), "qd": to_kl(v), "tau": to_kl(r.uniform(-5, 5, 3))}
         ref = default(**ins)["qdd"]
         out = svd(**ins)
-        assert out["solve_status"][0] >= 2                  # the redundant in-plane constraints are cut
+        assert out["solve_status"] >= 2                  # the redundant in-plane constraints are cut
         assert_close(out["qdd"], ref, rtol=1e-7, atol=1e-7, what="four-bar svd vs least squares")
         out = chol(**ins)
-        assert out["solve_status"][0] > 0 and np.all(np.isfinite(out["qdd"]))
+        assert out["solve_status"] > 0 and np.all(np.isfinite(out["qdd"]))
         assert_close(damped(**ins)["qdd"], ref, rtol=1e-4, atol=1e-4, what="four-bar damped")
