@@ -513,7 +513,8 @@ def _arguments(models, query, outputs=None, gravity=None, root=None, floating_ba
             raise QueryError(catalog.unknown("output kind", o[0], pipeline.OUTPUT_KINDS))
         if isinstance(o, str) and o not in pipeline.NAMED_OUTPUTS.get(str(query), ()):
             known = pipeline.NAMED_OUTPUTS.get(str(query), ())
-            raise QueryError(catalog.unknown(f"output of {query}", o, known) if known else
+            raise QueryError(f"unknown output '{o}' of {query}{catalog.suggest(o, known)} (known: {', '.join(known)})"
+                             if known else
                              f"outputs: '{o}': {query}'s outputs are (kind, frame) pairs, e.g. ('pose', 'panda_hand')")
     if root is not None and floating_base:
         raise QueryError("root= and floating_base= do not go together: with a floating base the "

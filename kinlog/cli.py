@@ -194,7 +194,10 @@ def _progress(args, what):
 
 
 EPILOG = {
-    "kinlog": """examples:
+    "kinlog": f"""named queries (kinlog list describes them, and the policies):
+  {catalog.query_list()}
+
+examples:
   kinlog list
   kinlog synth panda.urdf --query rnea --out panda_rnea
   kinlog show panda.urdf --query rnea --out panda-rnea.png
@@ -358,7 +361,8 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
         print(f"kinlog: warning: {message}", file=sys.stderr if file is None else file)
 
 
-def main(argv=None):
+def main(argv: "list[str] | None" = None) -> int:
+    """The `kinlog` command: returns its exit status (0, or 2 after a one-line error)."""
     import warnings
     p = parser()
     args, rest = p.parse_known_args(argv)

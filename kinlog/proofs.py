@@ -14,14 +14,14 @@ def _clingo_atoms(model):
     return {engine.atom_text(p, a) for p, a in model.atoms()}
 
 
-def write_proofs(syn, directory):
+def write_proofs(syn, directory: "str | Path") -> dict:
     """A proof bundle for every IR element of the synthesis, in directory."""
     rules = getattr(syn, "rule_files", None) or engine.rule_files()      # with an extension's rules
     return write_bundle(str(directory), [str(f) for f in rules], syn.facts.text(),
                         syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
 
 
-def explain(syn, fact):
+def explain(syn, fact: str) -> str:
     """The minimal-height proof tree of a fact derived in a synthesis (pipeline.synthesize with
     check_errors=False, so that error facts can be explained too), as text."""
     from kinlog.base.errors import KinlogError
@@ -33,7 +33,7 @@ def explain(syn, fact):
     return explain_text(ex.explain(fact))
 
 
-def bundle_dir(path):
+def bundle_dir(path: "str | Path") -> Path:
     """The proof bundle `kinlog synth --proofs --out OUT` wrote, given OUT or OUT/proofs."""
     path = Path(path)
     if not (path / "manifest.json").exists() and (path / "proofs" / "manifest.json").exists():
@@ -41,7 +41,7 @@ def bundle_dir(path):
     return path
 
 
-def installed_rules(bundle):
+def installed_rules(bundle: "str | Path") -> "list[Path]":
     """The rule directories a bundle's rules are checked against by default: the installed rules, and the
     installed extensions' rules when the bundle lists one of their files (an extension's synthesis)."""
     import json
