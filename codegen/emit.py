@@ -1,7 +1,7 @@
 """Render the lowered IR through the Jinja2 templates into <function>.h / <function>.c."""
 import functools
+import io
 import json
-import os
 import re
 
 import jinja2
@@ -16,50 +16,39 @@ _MACRO = re.compile(r"\{%-?\s*macro\s+(\w+)\(.*?%\}(.*?)\{%-?\s*endmacro", re.S)
 _DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 
 
-class _TemplateBytecode(jinja2.FileSystemBytecodeCache):
+class _TemplateBytecode(jinja2.BytecodeCache):
     """Compiled templates kept in the user's cache (cache/templates), as Python keeps .pyc files: compiling
     the templates costs 60 ms to a second of every synthesis. Jinja2 names each entry by the template
-    and checks it against its source's checksum. An entry is code, so it is read only from a folder the
-    user owns that nobody else may write, and only when the user owns the file and nobody else may
-    write it; otherwise the templates are compiled in memory. Nothing is written beside the templates
-    (an installed package may be read-only, or shared)."""
+    and checks it against its source's checksum. An entry is code, so it is a sealed entry of the
+    user's private cache (base/seal.py, base/paths.py cache_dir): one kinlog did not write is not
+    loaded. Nothing is written beside the templates (an installed package may be read-only, or shared);
+    a cache kinlog refuses just means compiling in memory."""
 
-    def __init__(self):
+    def _entry(self, bucket):
+        from kinlog.base.errors import KinlogError
         from kinlog.base.paths import cache_dir
-        directory = cache_dir("templates")
         try:
-            directory.mkdir(parents=True, exist_ok=True, mode=0o700)
-        except OSError:
-            pass
-        super().__init__(str(directory), "%s.jinja")
-
-    def _private(self, path):
-        try:
-            st = os.stat(path)
-        except OSError:
-            return False
-        return st.st_uid == os.getuid() and not st.st_mode & 0o022
-
-    def dump_bytecode(self, bucket):
-        if not self._private(self.directory):
-            return
-        from kinlog.base.atomic import write_file
-        try:
-            import io
-            out = io.BytesIO()
-            bucket.write_bytecode(out)
-            write_file(self._get_cache_filename(bucket), out.getvalue())
-        except OSError:
-            pass
+            return cache_dir("templates") / f"{bucket.key}.jinja"
+        except KinlogError:
+            return None
 
     def load_bytecode(self, bucket):
-        path = self._get_cache_filename(bucket)
-        if not (self._private(self.directory) and self._private(path)):
-            return
-        try:
-            super().load_bytecode(bucket)
-        except (OSError, EOFError, ValueError):
-            bucket.reset()
+        from kinlog.base import seal
+        entry = self._entry(bucket)
+        data = seal.read(entry) if entry is not None else None
+        if data:
+            try:
+                bucket.load_bytecode(io.BytesIO(data))
+            except (EOFError, ValueError, TypeError):
+                bucket.reset()
+
+    def dump_bytecode(self, bucket):
+        from kinlog.base import seal
+        entry = self._entry(bucket)
+        if entry is not None:
+            out = io.BytesIO()
+            bucket.write_bytecode(out)
+            seal.write(entry, out.getvalue())
 
 
 _ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), undefined=jinja2.StrictUndefined,

@@ -53,7 +53,7 @@ def _prepare(args, models=None):
     return prepare(models or args.models, args.query, robot=args.robot,
                    context_map=parse_map_entries(_context_map(args)), floating_base=args.floating_base,
                    policies=_policies(args) if named else None, package_path=parse_package_paths(args.package_path),
-                   mimic=args.mimic, frames=args.frame, reference=args.reference)
+                   mimic=args.mimic, xacro_env=args.xacro_env, frames=args.frame, reference=args.reference)
 
 
 def _synthesized(args, work, **kw):
@@ -112,7 +112,7 @@ def cmd_import(args):
     _progress(args, f"importing {args.model}")
     try:
         files, _name = pipeline.import_models([model], Path(args.out), package_path=parse_package_paths(
-            args.package_path), mimic=args.mimic, base_iri=args.base_iri)
+            args.package_path), mimic=args.mimic, xacro_env=args.xacro_env, base_iri=args.base_iri)
     except KinlogError as e:
         raise messages.in_user_terms(e, messages.Origins(descriptions=[model])) from None
     for f in [*files, *sorted((Path(args.out) / "queries").glob("*.jsonld"))]:
@@ -258,6 +258,9 @@ def _model_options(sp, validate=True):
     sp.add_argument("--package-path", action="append", metavar="NAME=DIR",
                     help="xacro: the directory of ROS package NAME, for $(find NAME) and package://NAME "
                          "(repeatable; also ROS_PACKAGE_PATH, directories holding packages)")
+    sp.add_argument("--xacro-env", action="store_true",
+                    help="xacro: let the file read the environment ($(env NAME), $(optenv NAME), $(cwd)); "
+                         "refused by default (docs/imports.md, 'What a xacro file may do')")
     sp.add_argument("--context-map", action="append", metavar="PREFIX=DIR",
                     help="resolve JSON-LD contexts under URL PREFIX from local DIR (repeatable; "
                          "also KINLOG_CONTEXT_MAP='P=D;P=D')")

@@ -13,7 +13,7 @@ import re
 from pathlib import Path
 from urllib.parse import unquote
 
-from kinlog.base.errors import KinlogError, KinlogWarning, ModelError
+from kinlog.base.errors import CacheWarning, KinlogError, KinlogWarning, ModelError
 
 _IRI = re.compile(r"<?(?:https?|file|urn):[^\s<>\]\[(),;'\"]+>?")
 _QUERY_NODE = re.compile(r"urn:kinlog:query:(\w+)(?::(policy):(\w+)|:(base-acceleration))?$")
@@ -146,9 +146,9 @@ def _same(old, new):
 
 
 class kinlog_warnings:
-    """Record the KinlogWarnings issued inside the block, every one (the list it gives is filled on
-    leaving); other warnings take their course (the filters in force decide, and they are shown as
-    they were, on leaving)."""
+    """Record the model's KinlogWarnings issued inside the block, every one (the list it gives is filled
+    on leaving); other warnings, a CacheWarning (about this process's cache, not the model) among them,
+    take their course (the filters in force decide, and they are shown as they were, on leaving)."""
 
     def __enter__(self):
         import warnings
@@ -162,7 +162,7 @@ class kinlog_warnings:
     def __exit__(self, *exc):
         self._catch.__exit__(*exc)
         for w in self._seen:
-            if issubclass(w.category, KinlogWarning):
+            if issubclass(w.category, KinlogWarning) and not issubclass(w.category, CacheWarning):
                 self.said.append(str(w.message))
             else:
                 self._show(w.message, w.category, w.filename, w.lineno, w.file, w.line)

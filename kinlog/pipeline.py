@@ -347,7 +347,7 @@ def _model_summary(model_files, context_map, what, compute):
     functions of the model alone. A hit reads neither the facts (decoding them is another second at
     1000 joints) nor runs the rules; an absent or damaged entry is recomputed."""
     import hashlib
-    from kinlog.base.atomic import write_entry
+    from kinlog.base import seal
     from kinlog.base.paths import cache_dir, toolchain_files
     from kinlog.translator.cache import _key
     from kinlog.translator.contexts import context_map as full_map
@@ -357,14 +357,14 @@ def _model_summary(model_files, context_map, what, compute):
         h.update(str(p).encode() + b"\0" + p.read_bytes() + b"\0")
     entry = cache_dir("models") / h.hexdigest()
     try:
-        out = json.loads(entry.read_text())
+        out = json.loads(seal.read(entry) or b"null")
         if isinstance(out, list) and all(isinstance(r, str) for r in out):
             return out
-    except (OSError, ValueError):
+    except ValueError:
         pass
     out = compute(facts_for(paths, context_map, validate_models=False))
     if all(isinstance(r, str) for r in out):
-        write_entry(entry, json.dumps(out))
+        seal.write(entry, json.dumps(out))
     return out
 
 
@@ -389,9 +389,11 @@ def imported(models):
     return any(Path(m).suffix.lower() in IMPORTERS for m in models)
 
 
-def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False, base_iri=None):
+def import_models(models, out_dir, robot=None, package_path=None, record=None, mimic=False, xacro_env=False,
+                  base_iri=None):
     """The JSON-LD model files for `models`: JSON-LD files as they are; one URDF, xacro or MJCF file
-    imported into out_dir (package_path: xacro's package map {name: dir}; mimic: URDF <mimic> joints
+    imported into out_dir (package_path: xacro's package map {name: dir}; xacro_env: a xacro file may
+    read the environment, $(env), $(optenv), $(cwd); mimic: URDF <mimic> joints
     follow their leaders, Pinocchio's mimic=True, instead of being independent). The importers'
     KinlogWarnings are issued and, with record (a list), appended to it, so that the synthesis can
     record them. Returns (files, robot name or None)."""
@@ -414,7 +416,8 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None, m
             files = import_urdf(src, Path(out_dir), mimic=mimic, base_iri=base_iri)
         elif kind == "xacro":
             from kinlog.translator.xacro import import_xacro
-            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic, base_iri=base_iri)
+            files = import_xacro(src, Path(out_dir), package_path=package_path, mimic=mimic, env=xacro_env,
+                                 base_iri=base_iri)
         else:
             from kinlog.translator.mjcf import import_mjcf
             files = import_mjcf(src, Path(out_dir), base_iri=base_iri)

@@ -23,7 +23,6 @@ import hashlib
 import json
 import threading
 
-from kinlog.base.atomic import write_entry
 
 try:
     import pyoxigraph as ox
@@ -152,7 +151,7 @@ def mode(text):
 
 
 class _Verdicts:
-    """mode's answers by query text, kept in the cache (cache/sparql) so that a process does not pay an
+    """mode's answers by query text, kept in the cache (cache/sparql, sealed) so that a process does not pay an
     rdflib parse of every constraint (0.6 s). The file is named by rdflib's version and this module's
     code, the answers depend on nothing else; it is JSON of words (not code), written whole by rename;
     a cache that cannot be written just parses each time."""
@@ -171,9 +170,10 @@ class _Verdicts:
     def _load(self):
         if self._known is None:
             try:
-                doc = json.loads(self._file().read_text())
+                from kinlog.base import seal
+                doc = json.loads(seal.read(self._file()) or b"{}")
                 self._known = {k: v for k, v in doc.items() if v in ("free", "each", "rdflib")}
-            except (OSError, ValueError, AttributeError):
+            except (ValueError, AttributeError):
                 self._known = {}
         return self._known
 
@@ -183,7 +183,8 @@ class _Verdicts:
     def put(self, key, verdict):
         known = self._load()
         known[key] = verdict
-        write_entry(self._file(), json.dumps(known, sort_keys=True))
+        from kinlog.base import seal
+        seal.write(self._file(), json.dumps(known, sort_keys=True))
 
 
 _VERDICTS = _Verdicts()

@@ -381,8 +381,8 @@ def _shapes_graph(shapes):
 
     Why: parsing the five Turtle files is 0.1-0.2 s, paid twice per synthesis (the robot, then the
     query) and again by every process. Their triples are kept per process and, as JSON rows of terms
-    (not code), in the cache (cache/shapes; a cache that cannot be written parses each time), named by
-    the files' bytes, rdflib's version and this module; each validation gets its own copy. The triples are those rdflib's parser gives (blank nodes keep
+    (not code), in the cache (cache/shapes, sealed; a cache that cannot be written parses each time),
+    named by the files' bytes, rdflib's version and this module; each validation gets its own copy. The triples are those rdflib's parser gives (blank nodes keep
     their labels), so the shapes are the same."""
     from rdflib import BNode, Literal, URIRef
     from kinlog.base.versions import installed_version
@@ -392,11 +392,12 @@ def _shapes_graph(shapes):
     key = h.hexdigest()[:24]
     rows = _SHAPES.get(key)
     if rows is None:
+        from kinlog.base import seal
         from kinlog.base.paths import cache_dir
         entry = cache_dir("shapes") / f"{key}.rows"
         try:
-            rows = json.loads(entry.read_text())
-        except (OSError, ValueError):
+            rows = json.loads(seal.read(entry) or b"")
+        except ValueError:
             sg = Graph()
             for f in shapes:
                 sg.parse(f, format="turtle")
@@ -408,8 +409,7 @@ def _shapes_graph(shapes):
                     return ["b", str(t)]
                 return ["l", str(t), str(t.datatype) if t.datatype is not None else None, t.language]
             rows = [[row(t) for t in triple] for triple in sg]
-            from kinlog.base.atomic import write_entry
-            write_entry(entry, json.dumps(rows))
+            seal.write(entry, json.dumps(rows))
         _SHAPES[key] = rows
     memo = {}
 
