@@ -724,9 +724,8 @@ def _model_bytes(path, package_path, xacro_env):
     holds what it includes, the YAML it loads and (xacro_env) the environment it reads."""
     if path.suffix.lower() != ".xacro":
         return read_input(path)
-    import warnings
-    from kinlog.translator.xacro import expand
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), pipeline.extra_for(path, "xacro"):
+        from kinlog.translator.xacro import expand
         warnings.simplefilter("ignore")      # the import issues them, and its entry records them
         return expand(path, package_path, env=xacro_env).encode()
 

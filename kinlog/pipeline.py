@@ -409,7 +409,7 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None, m
     src, kind = models[0], IMPORTERS[models[0].suffix.lower()]
     if not src.exists():
         raise KinlogError(f"{src}: no such file")
-    with warnings.catch_warnings(record=True) as seen, _extra_for(src, kind):
+    with warnings.catch_warnings(record=True) as seen, extra_for(src, kind):
         warnings.simplefilter("always")
         if kind == "urdf":
             from kinlog.translator.urdf import import_urdf
@@ -435,7 +435,7 @@ def import_models(models, out_dir, robot=None, package_path=None, record=None, m
 EXTRAS = {"xacro": ("xacro", "xacro"), "mujoco": ("mjcf", "MJCF")}
 
 
-class _extra_for:
+class extra_for:
     """An importer whose optional package is not installed: one line naming the extra to install."""
 
     def __init__(self, src, kind):
