@@ -6,6 +6,7 @@
     out = solver(q=q, qd=qd, qdd=qdd)      # {"tau": array of shape (9,)}: named numpy arrays
     out = solver(q=Q, qd=QD, qdd=QDD, threads=2)   # (N, 9) arrays: a batch, outputs (N, ...)
     solver.joints, solver.idx_q, solver.idx_v, solver.limits   # the model's joints, by their names
+    solver.interface["layout"]             # each joint's slices of q and qd (continuous: q holds cos, sin)
 
 Outputs come in their natural shape (interface.json "shape", from rules/shape.lp): M(q) (nv, nv), a
 frame Jacobian (6, nv), the centre of mass's Jacobian (3, nv), the regressor (nv, 10 nv), a pose as its
@@ -89,8 +90,9 @@ class Solver:
         self.mimic_joints: dict[str, dict[str, Any]] = dict(self.interface.get("mimic_joints", {}))
         # C identifiers of the joints (the header's), beside the model's own names in self.joints
         self.c_names: dict[str, str] = dict(self.interface.get("c_names", {}))
-        self.idx_q: dict[str, int] = dict(self.interface.get("idx_q", {}))
-        self.idx_v: dict[str, int] = dict(self.interface.get("idx_v", {}))
+        layout = self.interface.get("layout", [])       # each joint's slices of q and of qd, qdd, tau
+        self.idx_q: dict[str, int] = {x["joint"]: x["idx_q"] for x in layout}
+        self.idx_v: dict[str, int] = {x["joint"]: x["idx_v"] for x in layout}
         given = self.interface.get("limits", {})
         self.limits: dict[str, JointLimits] = {
             j: JointLimits(*(given.get(j, {}).get(k) for k in JointLimits._fields)) for j in self.joints}
@@ -244,6 +246,20 @@ def _wrap(text, indent, width=100):
                          break_on_hyphens=False)
 
 
+# what a joint's slice of q holds, by its kind, when it is more than the joint's position
+_Q_SLICE = {"continuous": " (cos, sin)", "free": " (x, y, z, qx, qy, qz, qw)", "spherical": " (qx, qy, qz, qw)"}
+
+
+def _slice(x, which):
+    """A joint's slice of q (which "q") or of qd, qdd, tau ("v"), as call_doc prints it: q[3], q[0..1]."""
+    if x is None:
+        return f"{'q' if which == 'q' else 'qd'}[?]"
+    at, n = x[f"idx_{which}"], x[f"n{which}"]
+    name = "q" if which == "q" else "qd"
+    text = f"{name}[{at}]" if n == 1 else f"{name}[{at}..{at + n - 1}]"
+    return text + (_Q_SLICE.get(x["kind"], "") if which == "q" and n > 1 else "")
+
+
 def call_doc(solver: Solver) -> str:
     """The documentation of one solver's call: inputs with shapes and units, outputs with shapes,
     units and frames, the joints and where each sits in q and qd."""
@@ -271,10 +287,11 @@ def call_doc(solver: Solver) -> str:
         joints = f"; joints {', '.join(o['joints'])}" if o.get("joints") and len(o["joints"]) <= 12 else ""
         lines.append(_wrap(f"{o['name']:<{width}}  {shape if shape else 'float'}  {what}{where}{joints}", "    "))
     lines += ["", f"Joints (the order of every joint array; root frame <{s.ir.get('root', '?')}>):"]
+    slices = {x["joint"]: x for x in it.get("layout", [])}
     for j in s.joints:
         lim = s.limits.get(j)
         given = ", ".join(f"{k} {v:g}" for k, v in zip(JointLimits._fields, lim) if v is not None) if lim else ""
-        lines.append(_wrap(f"{j}: q[{s.idx_q.get(j, '?')}], qd[{s.idx_v.get(j, '?')}]"
+        lines.append(_wrap(f"{j}: {_slice(slices.get(j), 'q')}, {_slice(slices.get(j), 'v')}"
                            + (f"; limits {given}" if given else ""), "    "))
     for j, m in s.mimic_joints.items():
         lines.append(f"    {j}: follows {m['leader']} (q = {m['multiplier']:g} q_leader + {m['offset']:g})")
@@ -473,7 +490,7 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
     floating_base : bool
         Put a free-flyer joint (Pinocchio's JointModelFreeFlyer, named root_joint) between a world frame
         and the model's root frame, the world being the query's root. q then starts with the base pose
-        [x, y, z, qx, qy, qz, qw] (nq = nv + 1), qd/qdd with its [linear; angular] velocity (acceleration)
+        [x, y, z, qx, qy, qz, qw] (7 entries, 6 DoF), qd/qdd with its [linear; angular] velocity (acceleration)
         in the base frame, tau with the base wrench [force; torque] in the base frame. Dynamics queries
         get gravity (0, 0, -9.81) in the world frame by default; a mounting is ignored.
     policies : dict, optional

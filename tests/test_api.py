@@ -241,7 +241,8 @@ def test_limits_and_offsets_per_joint(solvers, arm):
     assert s.idx_q == s.idx_v == {"shoulder": 0, "elbow": 1, "slide": 2}
     it = json.loads((s.directory / "interface.json").read_text())
     assert it["limits"]["elbow"] == {"lower": -1.2, "upper": 2.1, "velocity": 2.5, "effort": 20.0}
-    assert it["idx_q"] == s.idx_q and it["idx_v"] == s.idx_v
+    assert [(x["joint"], x["idx_q"], x["nq"], x["idx_v"], x["nv"]) for x in it["layout"]] == [
+        (j, i, 1, i, 1) for i, j in enumerate(JOINTS)]
     h = (s.directory / "arm_rnea.h").read_text()
     assert re.search(r"\[1\] elbow \(revolute; C identifier elbow\) <[^>]+>; limits q in \[-1\.2, 2\.1\], "
                      r"\|qd\| <= 2\.5, \|tau\| <= 20\.0", h), h
