@@ -74,6 +74,13 @@ def policies(rules_dir: str | None = None) -> dict[str, Policy]:
     return out
 
 
+def quoted(word: str) -> str:
+    """A name as a message quotes it: 'word', or Python's escaped form when it holds a newline or another
+    character that is not printable (a message stays one line)."""
+    word = str(word)
+    return f"'{word}'" if word.isprintable() else repr(word)
+
+
 def suggest(word: str, known: Iterable[str]) -> str:
     """ "; did you mean 'x'?" for the closest known name, or "" when none is close."""
     close = difflib.get_close_matches(str(word), list(known), n=1, cutoff=0.6)
@@ -83,4 +90,4 @@ def suggest(word: str, known: Iterable[str]) -> str:
 def unknown(what: str, word: str, known: Iterable[str], hint: str = "") -> str:
     """The message for a name that is not one of `known`: the closest one, then every one."""
     known = list(known)
-    return f"unknown {what} '{word}'{suggest(word, known)} (known: {', '.join(known)}{hint})"
+    return f"unknown {what} {quoted(word)}{suggest(word, known)} (known: {', '.join(known)}{hint})"

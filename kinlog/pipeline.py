@@ -261,14 +261,14 @@ def frame_iris(model_files, names, context_map=None):
             hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
             if hits:
                 break
+        from kinlog import catalog
         if len(hits) > 1:
-            raise QueryError(f"frame '{name}': several frames of the model have that name ({', '.join(hits)}); "
-                             "give the frame's IRI")
+            raise QueryError(f"frame {catalog.quoted(name)}: several frames of the model have that name "
+                             f"({', '.join(hits)}); give the frame's IRI")
         if not hits:
-            from kinlog import catalog
             names = sorted(set(frame_names(frames).values()))
             shown = ", ".join(names[:30]) + (f" and {len(names) - 30} more" if len(names) > 30 else "")
-            raise QueryError(f"frame '{name}': no frame or link of the model has that name"
+            raise QueryError(f"frame {catalog.quoted(name)}: no frame or link of the model has that name"
                              f"{catalog.suggest(name, names)} (the model's: {shown})")
         out.append(hits[0])
     return out
@@ -304,7 +304,8 @@ def joint_iris(model_files, names, context_map=None):
             out.append(by_name[name][0])
         else:
             from kinlog import catalog
-            raise QueryError(f"joint '{name}': " + ("several joints have that name; give its IRI" if name in by_name
+            raise QueryError(f"joint {catalog.quoted(name)}: " + ("several joints have that name; give its IRI"
+                                                                    if name in by_name
                              else f"no joint of the model has that name{catalog.suggest(name, by_name)} "
                                   f"(the model's: {', '.join(sorted(by_name))})"))
     return out

@@ -381,7 +381,9 @@ def test_overflowing_constants(tmp_path, edit, element):
     with pytest.raises(ModelError) as e:
         _synthesize(urdf, query="rnea")
     msg = str(e.value)
-    assert not isinstance(e.value, BuildError) and element in msg and ("overflow" in msg), msg
+    from kinlog.messages import element as said       # the element as the URDF names it; its IRI on node_id
+    assert not isinstance(e.value, BuildError) and element in e.value.node_id and ("overflow" in msg), msg
+    assert msg.startswith(f"{urdf}: {said(e.value.node_id)}: ") and "https://" not in msg, msg
 
 
 # -- the escapers and the environment themselves -------------------------------------------------------------
