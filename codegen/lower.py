@@ -284,15 +284,29 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
 # one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
 SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
                     "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical"}
+# an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
+_OF = re.compile(r'\w+\("((?:[^"\\]|\\.)*)"\)')
+
 # The joints with several coordinates, as the header names them.
 MULTI_KIND = {"free": "free flyer", "spherical": "spherical"}
+
+
+def _limits_doc(j):
+    """A joint's limits as the model states them, for the header's joint list ("" when it gives none)."""
+    lim = j.get("limits", {})
+    parts = []
+    if "lower" in lim or "upper" in lim:
+        parts.append(f"q in [{_fmt(lim.get('lower', -math.inf))}, {_fmt(lim.get('upper', math.inf))}]")
+    parts += [f"|{v}| <= {_fmt(lim[k])}" for k, v in (("velocity", "qd"), ("effort", "tau")) if k in lim]
+    return f"; limits {', '.join(parts)}" if parts else ""
 
 
 def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
     def named(j, kind):
-        return f"{comment(j['name'])} ({kind}; C identifier {identifier(j['c_name'])}) <{comment(j['iri'])}>"
+        return (f"{comment(j['name'])} ({kind}; C identifier {identifier(j['c_name'])}) <{comment(j['iri'])}>"
+                f"{_limits_doc(j)}")
     if not free and not any("mimics" in j for j in joints):
         return comment_lines(f"[{j['index']}] {named(j, j['kind'])}" for j in joints)
     out = []
@@ -382,7 +396,7 @@ def lower(ir):
                 size = variables[n]["size"]
                 out_joint[n] = f"out->{arr}[{k}]" if size == 1 else f"(out->{arr} + {k})"
                 k += size
-            outputs.append({"name": identifier(arr), "size": k, "offset": offset,
+            outputs.append({"name": identifier(arr), "size": k, "offset": offset, "shape": [k],
                             "joints": [variables[n]["joint"] for _i, n in names],
                             "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
@@ -400,6 +414,8 @@ def lower(ir):
             if v.get("aliases"):            # the same frame asked for by other names too (interface.json has them)
                 doc += f"; also named {', '.join(v['aliases'])}"
             outputs.append({"name": identifier(n), "size": v["size"], "offset": offset, "quantity": v["quantity"],
+                            "shape": v.get("shape", [v["size"]]), **({"layout": v["layout"]} if "layout" in v else {}),
+                            **({"of": re.sub(r"\\(.)", r"\1", m.group(1))} if (m := _OF.fullmatch(v["term"])) else {}),
                             "joints": [], "doc": comment(doc), "aliases": v.get("aliases", []),
                             **({"frame": v["frame"], "frame_name": v["frame_name"], "reference": ref}
                                if "frame" in v else {})})
@@ -943,13 +959,18 @@ def _interface(ctx):
             **({"mimic_joints": mimic} if mimic else {}),
             # the C identifier of each joint (the header's), by the model's own name
             "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
-            "inputs": [{k: i[k] for k in ("name", "size", "frame", "frame_name") if k in i} for i in ctx["inputs"]],
-            "outputs": [dict({k: o[k] for k in ("size", "offset", "quantity", "joints", "frame", "frame_name",
-                                                "reference") if k in o}, name=name, **({"alias_of": o["name"]}
-                                                                                        if name != o["name"] else {}))
+            "inputs": [{k: i[k] for k in ("name", "size", "doc", "frame", "frame_name") if k in i} for i in ctx["inputs"]],
+            # shape: the array the doubles form (rules/shape.lp; [] a scalar); layout "transform": a pose's
+            # R (row-major) and p given as the 4 x 4 homogeneous matrix; a frame's output under each of its
+            # names (alias_of: the C member's)
+            "outputs": [dict({k: o[k] for k in ("size", "offset", "quantity", "joints", "shape", "layout", "of", "doc",
+                                                "frame", "frame_name", "reference") if k in o},
+                             name=name, **({"alias_of": o["name"]} if name != o["name"] else {}))
                         for o in ctx["outputs"] if not o.get("placeholder")
                         for name in [o["name"]] + o.get("aliases", [])],
             "conventions": CONVENTIONS,
+            # each joint's limits as the model gives them
+            "limits": {j["name"]: j["limits"] for j in ctx["joints"] if "limits" in j},
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}

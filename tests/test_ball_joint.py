@@ -294,7 +294,7 @@ def test_against_pinocchio(tmp_path, text):
         for jid in range(1, model.njoints):
             n = model.names[jid]
             M = data.oMi[jid]
-            assert _rel(out["pose_" + n], np.r_[M.rotation.reshape(-1), M.translation]) < TOL
+            assert _rel(out["pose_" + n], M.homogeneous) < TOL
             assert _rel(out["twist_" + n], data.v[jid].vector) < TOL
             assert _rel(out["acc_" + n], data.a[jid].vector) < TOL
 

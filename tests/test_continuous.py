@@ -147,31 +147,31 @@ def check(r, query, q, qd, x, what):
     elif query == "aba":
         close(s(q=q, qd=qd, tau=10 * x)["qdd"], pin.aba(m, d, q, qd, 10 * x), f"{what} qdd")
     elif query == "crba":
-        M = s(q=q)["mass_matrix"].reshape(n, n)
+        M = s(q=q)["mass_matrix"]
         close(M, _sym(pin.crba(m, d, q)), f"{what} M")
     elif query == "fpk":
         out = s(q=q)
         pin.framesForwardKinematics(m, d, q)
         for fid, name in _body_poses(r, s).items():
             M = d.oMf[fid]
-            close(out[name], np.concatenate([M.rotation.reshape(9), M.translation]), f"{what} pose of {m.frames[fid].name}")
+            close(out[name], M.homogeneous, f"{what} pose of {m.frames[fid].name}")
     elif query.startswith("jacobian"):
-        J = s(q=q)[_jacobian_output(s)].reshape(6, n)
+        J = s(q=q)[_jacobian_output(s)]
         ref = REFERENCES[query.split("-", 1)[1]]
         close(J, pin.computeFrameJacobian(m, d, q, m.getFrameId(r.leaf(), pin.FrameType.BODY), ref), f"{what} J")
     elif query == "rnea_derivatives":
         out = s(q=q, qd=qd, qdd=x)
         dq, dv, _ = pin.computeRNEADerivatives(m, d, q, qd, x)
         close(out["tau"], d.tau, f"{what} tau")
-        close(out["dtau_dq"].reshape(n, n), dq, f"{what} dtau/dq")
-        close(out["dtau_dqd"].reshape(n, n), dv, f"{what} dtau/dqd")
+        close(out["dtau_dq"], dq, f"{what} dtau/dq")
+        close(out["dtau_dqd"], dv, f"{what} dtau/dqd")
     elif query == "aba_derivatives":
         out = s(q=q, qd=qd, tau=10 * x)
         pin.computeABADerivatives(m, d, q, qd, 10 * x)
         close(out["qdd"], d.ddq, f"{what} qdd")
-        close(out["dqdd_dq"].reshape(n, n), d.ddq_dq, f"{what} dqdd/dq")
-        close(out["dqdd_dqd"].reshape(n, n), d.ddq_dv, f"{what} dqdd/dqd")
-        close(out["minv"].reshape(n, n), _sym(d.Minv), f"{what} Minv")
+        close(out["dqdd_dq"], d.ddq_dq, f"{what} dqdd/dq")
+        close(out["dqdd_dqd"], d.ddq_dv, f"{what} dqdd/dqd")
+        close(out["minv"], _sym(d.Minv), f"{what} Minv")
     else:
         raise AssertionError(query)
 
@@ -237,7 +237,7 @@ def test_kinematics_off_the_unit_circle():
               "acceleration")
         out = com(q=q)
         close(out["com"], pin.centerOfMass(m, d, q), "com")
-        close(out["jcom"].reshape(3, m.nv), pin.jacobianCenterOfMass(m, d, q), "Jcom")
+        close(out["jcom"], pin.jacobianCenterOfMass(m, d, q), "Jcom")
         close(nle(q=q, qd=qd)["tau"], pin.nonLinearEffects(m, d, q, qd), "nle")
         close(grav(q=q)["tau"], pin.computeGeneralizedGravity(m, d, q), "gravity")
 
@@ -257,12 +257,12 @@ def test_other_queries():
             close(a[out_name("acc", link)], d.a[j].vector, f"acceleration {link}")
         out = s["com"](q=q)
         close(out["com"], pin.centerOfMass(m, d, q), "com")
-        close(out["jcom"].reshape(3, n), pin.jacobianCenterOfMass(m, d, q), "Jcom")
+        close(out["jcom"], pin.jacobianCenterOfMass(m, d, q), "Jcom")
         close(s["nle"](q=q, qd=qd)["tau"], pin.nonLinearEffects(m, d, q, qd), "nle")
         close(s["gravity"](q=q)["tau"], pin.computeGeneralizedGravity(m, d, q), "gravity")
         pin.computeMinverse(m, d, q)
-        close(s["minv"](q=q)["minv"].reshape(n, n), _sym(d.Minv), "minv")
-        close(s["regressor"](q=q, qd=qd, qdd=qdd)["regressor"].reshape(n, 10 * n),
+        close(s["minv"](q=q)["minv"], _sym(d.Minv), "minv")
+        close(s["regressor"](q=q, qd=qd, qdd=qdd)["regressor"],
               pin.computeJointTorqueRegressor(m, d, q, qd, qdd), "regressor")
 
 
@@ -321,8 +321,8 @@ def test_derivatives_are_along_the_tangent():
                         - rnea(q=_tangent_step(m, q, j, -h), qd=qd, qdd=x)["tau"]) / (2 * h) for j in range(n)]).T
         Da = np.array([(aba(q=_tangent_step(m, q, j, h), qd=qd, tau=x)["qdd"]
                         - aba(q=_tangent_step(m, q, j, -h), qd=qd, tau=x)["qdd"]) / (2 * h) for j in range(n)]).T
-        close(rd(q=q, qd=qd, qdd=x)["dtau_dq"].reshape(n, n), Dt, "dtau/dq vs central differences", 1e-5)
-        close(ad(q=q, qd=qd, tau=x)["dqdd_dq"].reshape(n, n), Da, "dqdd/dq vs central differences", 1e-5)
+        close(rd(q=q, qd=qd, qdd=x)["dtau_dq"], Dt, "dtau/dq vs central differences", 1e-5)
+        close(ad(q=q, qd=qd, tau=x)["dqdd_dq"], Da, "dqdd/dq vs central differences", 1e-5)
 
 
 def test_cos_sin_are_read_not_computed():
@@ -371,7 +371,7 @@ def test_a_tree_walked_backwards():
             if link == hand:                    # the root: the identity, no output
                 continue
             X = T.actInv(d.oMf[m.getFrameId(link, pin.FrameType.BODY)])
-            close(out[terms[f'pose("{base}link/{link}/root")']], np.concatenate([X.rotation.reshape(9), X.translation]),
+            close(out[terms[f'pose("{base}link/{link}/root")']], X.homogeneous,
                   f"pose of {link} w.r.t. {hand}, state {i}")
 
 
@@ -424,12 +424,12 @@ def test_mimic(lead, follow, k):
     for i in range(N):
         q, qd, qdd = pin.randomConfiguration(m), rng(1600 + i).uniform(-2, 2, m.nv), rng(1700 + i).uniform(-3, 3, m.nv)
         close(s(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(m, d, q, qd, qdd), f"{lead}/{follow} rnea")
-        close(solvers["crba"](q=q)["mass_matrix"].reshape(m.nv, m.nv), _sym(pin.crba(m, m.createData(), q)),
+        close(solvers["crba"](q=q)["mass_matrix"], _sym(pin.crba(m, m.createData(), q)),
               f"{lead}/{follow} crba")
         out = solvers["fpk"](q=q)
         pin.framesForwardKinematics(m, d, q)
         M = d.oMf[m.getFrameId("l3", pin.FrameType.BODY)]
-        close(out[out_name("pose", "l3")], np.concatenate([M.rotation.reshape(9), M.translation]), f"{lead}/{follow} pose of l3")
+        close(out[out_name("pose", "l3")], M.homogeneous, f"{lead}/{follow} pose of l3")
 
 
 # -- bad input ---------------------------------------------------------------------------------------------

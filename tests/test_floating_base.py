@@ -140,9 +140,7 @@ def test_fpk_fvk_fak(robot):
             frame = key[len("twist_"):]
             M = data.oMi[j]
             for out in (p, v):
-                assert_close(out["pose_" + frame][:9], np.asarray(M.rotation).reshape(9), rtol=1e-9, atol=1e-12,
-                             what=f"{name} R {frame}")
-                assert_close(out["pose_" + frame][9:], M.translation, rtol=1e-9, atol=1e-12, what=f"{name} p {frame}")
+                assert_close(out["pose_" + frame], M.homogeneous, rtol=1e-9, atol=1e-12, what=f"{name} pose {frame}")
             assert_close(v[key], data.v[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} twist {frame}")
         # every frame FPK outputs (by default Pinocchio's named frames: joint frames, fixed links) against
         # Pinocchio's frames of the same name
@@ -151,8 +149,7 @@ def test_fpk_fvk_fak(robot):
         assert set(p) <= set(poses), sorted(set(p) - set(poses))
         for key, val in p.items():
             M = data.oMf[poses[key]]
-            assert_close(val, np.r_[M.rotation.reshape(9), M.translation], rtol=1e-9, atol=1e-12,
-                         what=f"{name} frame {key}")
+            assert_close(val, M.homogeneous, rtol=1e-9, atol=1e-12, what=f"{name} frame {key}")
 
 
 def test_quaternion_is_normalised(robot):

@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import ROOT, assert_close, out_name, pin_config, pose12, q_order, rng
+from conftest import ROOT, assert_close, out_name, pin_config, pose44, q_order, rng
 from kinlog.targets import urdf_path
 
 sys.path.insert(0, str(ROOT / "bench"))
@@ -50,4 +50,4 @@ def test_link_poses(name, tmp_path):
         pin.forwardKinematics(model, data, q)
         for j in range(1, model.njoints):
             child = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-            assert_close(out[out_name("pose", child)], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{name} {child}")
+            assert_close(out[out_name("pose", child)], pose44(data.oMi[j]), rtol=0, atol=1e-12, what=f"{name} {child}")

@@ -12,7 +12,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, out_name, pose12, rng
+from conftest import assert_close, out_name, pose44, rng
 from kinlog.base.errors import QueryError
 from kinlog.targets import urdf_path
 
@@ -44,7 +44,7 @@ def test_joint_names_are_pinocchios_joint_frames():
         assert_close(J, pin.getFrameJacobian(model, data, fid, pin.LOCAL), rtol=TOL, atol=1e-12, what="J(joint7)")
         out = fpk(q=q)
         for j in joints:
-            assert_close(out[f"pose_{j}"], pose12(data.oMf[model.getFrameId(j, pin.FrameType.JOINT)]), rtol=TOL,
+            assert_close(out[f"pose_{j}"], pose44(data.oMf[model.getFrameId(j, pin.FrameType.JOINT)]), rtol=TOL,
                          atol=1e-12, what=f"pose of {j}")
 
 
@@ -71,7 +71,7 @@ def test_twists_and_accelerations_of_every_frame(ur5):
             acc = pin.getFrameAcceleration(model, data, k, pin.LOCAL).vector
             assert_close(v[out_name("twist", f.name)], tw, rtol=TOL, atol=1e-12, what=f"twist {f.name}")
             assert_close(a[out_name("acc", f.name)], acc, rtol=TOL, atol=1e-11, what=f"acc {f.name}")
-            assert_close(a[out_name("pose", f.name)], pose12(data.oMf[k]), rtol=TOL, atol=1e-12, what=f"pose {f.name}")
+            assert_close(a[out_name("pose", f.name)], pose44(data.oMf[k]), rtol=TOL, atol=1e-12, what=f"pose {f.name}")
 
 
 def test_a_frame_named_twice_is_one_member_answering_to_both(ur5):
@@ -126,7 +126,7 @@ def test_a_frame_no_joint_moves_takes_q():
         for k, v in one.items():
             assert batch[k].shape == (5, v.size) and np.all(batch[k] == v)
     out = kinlog.synthesize(path, query="fpk", frames="universe")(q=np.zeros(6))
-    assert np.array_equal(out["pose_universe"], pose12(pin.SE3.Identity()))
+    assert np.array_equal(out["pose_universe"], pose44(pin.SE3.Identity()))
 
 
 def test_the_joint_placement_is_reachable_by_its_iri():
@@ -144,7 +144,7 @@ def test_the_joint_placement_is_reachable_by_its_iri():
     for i in range(5):
         q = rng(2660 + i).uniform(-3, 3, 6)
         pin.forwardKinematics(model, data, q)
-        assert_close(s(q=q)[key], pose12(data.oMi[model.parents[j]] * model.jointPlacements[j]), rtol=TOL,
+        assert_close(s(q=q)[key], pose44(data.oMi[model.parents[j]] * model.jointPlacements[j]), rtol=TOL,
                      atol=1e-12, what="joint placement")
 
 
@@ -177,7 +177,7 @@ def test_names_are_matched_as_written(tmp_path):
         pin.updateFramePlacements(model, data)
         out = s(q=q)
         for n in names:
-            assert_close(out[out_name("pose", n)], pose12(data.oMf[model.getFrameId(n)]), rtol=TOL, atol=1e-12,
+            assert_close(out[out_name("pose", n)], pose44(data.oMf[model.getFrameId(n)]), rtol=TOL, atol=1e-12,
                          what=n)
     r = subprocess.run([sys.executable, "-m", "kinlog", "synth", str(path), "--query", "fpk", "--frame", "upper arm",
                         "--out", str(tmp_path / "cli")], capture_output=True, text=True)
@@ -241,7 +241,7 @@ def test_mjcf_frames_are_pinocchios(xml):
         for k, f in enumerate(model.frames):
             if f.name not in names:
                 continue
-            assert_close(p[out_name("pose", f.name)], pose12(data.oMf[k]), rtol=TOL, atol=1e-12, what=f"{xml} {f.name}")
+            assert_close(p[out_name("pose", f.name)], pose44(data.oMf[k]), rtol=TOL, atol=1e-12, what=f"{xml} {f.name}")
             if f.name != "universe":
                 Jk = J[out_name("jac", f.name)].reshape(6, -1)[:, [col[n] for n in pin_joints]]
                 Jp = np.reshape(pin.getFrameJacobian(model, data, k, pin.LOCAL), (6, -1))

@@ -14,7 +14,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, out_name, pose12, rng
+from conftest import assert_close, out_name, pose44, rng
 from kinlog.base.errors import KinlogWarning, ModelError, QueryError
 from kinlog.cli import main
 from kinlog.targets import urdf_path
@@ -85,7 +85,7 @@ def test_every_link_pose_matches_pinocchio(urdf):
         out = s(q=q)
         pin.forwardKinematics(model, data, q)
         for j, n in links.items():
-            assert_close(out[out_name("pose", n)], pose12(data.oMi[j]), rtol=0, atol=1e-12,
+            assert_close(out[out_name("pose", n)], pose44(data.oMi[j]), rtol=0, atol=1e-12,
                          what=f"{path.name} {n} state {i}")
 
 
@@ -150,7 +150,7 @@ def test_leader_after_its_follower(tmp_path):
         assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], ref, what=f"state {i}")
         Me = pin.crba(ext, data, G @ q + o)
         Me = np.triu(Me) + np.triu(Me, 1).T
-        assert_close(crba(q=q)["mass_matrix"].reshape(3, 3), G.T @ Me @ G, what=f"M state {i}")
+        assert_close(crba(q=q)["mass_matrix"], G.T @ Me @ G, what=f"M state {i}")
 
 
 def test_default_reading_is_independent():
@@ -175,7 +175,7 @@ def test_mass_matrix_matches_pinocchio(urdf):
         q, _qd, _qdd = state(model, i)
         M = pin.crba(model, model.createData(), q)
         M = np.triu(M) + np.triu(M, 1).T
-        assert_close(s(q=q)["mass_matrix"].reshape(model.nv, model.nv), M, what=f"{path.name} state {i}")
+        assert_close(s(q=q)["mass_matrix"], M, what=f"{path.name} state {i}")
 
 
 @pytest.mark.parametrize("query", ["aba", "hd", "minv", "jacobian", "com", "rnea_derivatives"])
@@ -243,7 +243,8 @@ def test_torque_of_a_follower_is_refused():
     base = probe.joint_iris[0].rsplit("joint/", 1)[0]
     with pytest.raises(ModelError, match="torque of a mimic joint") as e:
         kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/c")])
-    assert e.value.node_id.endswith("/joint/c") and "joint/b" in e.value.message
+    assert e.value.node_id.endswith("/joint/c") and "joint b's" in e.value.message
+    assert str(e.value).startswith(f"{CHAIN}: joint c: ")        # the URDF and its joint, not their IRIs
     s = kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/b")])
     assert s.outputs["tau"]["joints"] == ["b"]
     model = pin.buildModelFromUrdf(str(CHAIN), mimic=True)      # b's torque includes its follower c's

@@ -72,5 +72,5 @@ def test_fvk_fak(robot):
             assert_close(v[out_name("twist", link)], data.v[j].vector, rtol=1e-9, atol=1e-10,
                          what=f"{name} twist {link}")
             assert_close(a[out_name("acc", link)], data.a[j].vector, rtol=1e-9, atol=1e-10, what=f"{name} acc {link}")
-            assert_close(a[out_name("pose", link)][9:], data.oMi[j].translation, rtol=1e-9, atol=1e-12,
+            assert_close(a[out_name("pose", link)][:3, 3], data.oMi[j].translation, rtol=1e-9, atol=1e-12,
                          what=f"{name} pose {link}")
