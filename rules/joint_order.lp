@@ -16,15 +16,18 @@
 % successors from the root counts the joints. Only the sorting of a frame's children is quadratic, in
 % their number.
 %
-% Input facts: frame_name(F, Name) (translator/facts.py), joint_index(J, I) (kl:joint-index).
+% Input facts: frame_own_name(F, Name) (translator/facts.py: the last segment of F's IRI, decoded),
+% joint_index(J, I) (kl:joint-index).
 
 % indexed(J): the model records tree joint J's place in its joint order; walked: some joint has none.
 indexed(J) :- joint_index(J, _), tree_joint(J).
 walked :- tree_joint(J), not indexed(J).
 
 % child_before(A, B): A and B are children of one frame, and A comes first (by name, then IRI).
-child_before(A, B) :- walked, parent(A, P), parent(B, P), frame_name(A, NA), frame_name(B, NB), NA < NB.
-child_before(A, B) :- walked, parent(A, P), parent(B, P), frame_name(A, N), frame_name(B, N), A < B.
+child_before(A, B) :- walked, parent(A, P), parent(B, P), frame_own_name(A, NA), frame_own_name(B, NB),
+                      NA < NB.
+child_before(A, B) :- walked, parent(A, P), parent(B, P), frame_own_name(A, N), frame_own_name(B, N),
+                      A < B.
 % child_rank(F, K): F is child K (from 0) of its parent.
 child_rank(F, K) :- walked, parent(F, _), K = #count{ A : child_before(A, F) }.
 % next_child(A, B): B is the child right after its sibling A.

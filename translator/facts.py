@@ -141,7 +141,7 @@ class _Flattener:
         for f in self.of_type(GEOM.Frame):
             fb.add(self.src(f, RDF.type), "frame", str(f))
             # the model's own name of the frame (rules/joint_order.lp sorts a frame's children by it)
-            fb.add(self.src(f, RDF.type), "frame_name", str(f), own_name(f))
+            fb.add(self.src(f, RDF.type), "frame_own_name", str(f), own_name(f))
             o = self.one(f, GEOM.origin, required=False)
             if o is not None:
                 fb.add(self.src(f, GEOM.origin), "frame_origin", str(f), str(o))
