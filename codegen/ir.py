@@ -133,11 +133,12 @@ def _depth_first_key(joint_seg, model):
 
 
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
-# kinematics, RNEA and ABA; nle and gravity are RNEA's. Anything else is refused here, by operator, so a
+# kinematics, RNEA and ABA; nle and gravity are RNEA's; the whole-body dynamics of world.lp take its
+# three root-frame columns (wholebody.h), energy.lp its twists. Anything else is refused here, by operator, so a
 # query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba")
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "centroidal", "coriolis", "energy")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel"}
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column"}
 
 
 def _refuse_spherical(solvers, needed, ops, variants, kind):

@@ -224,6 +224,20 @@ def _sincos_calls(angles):
 
 
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
+# Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
+# their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
+POINTER_OPERATORS = ("world_twist", "world_dcols", "world_variation", "inertia_add", "variation_add",
+                     "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc", "inertia_com",
+                     "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
+                     "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy",
+                     "cholesky_lower", "contact_rows", "contact_block", "contact_velocity", "contact_back",
+                     "contact_after", "spd_solve")
+
+
+def _pointer(lvalue):
+    """The address of an lvalue the lowering prints: an element (`qd[3]`, `out->Ag[12]`, a size-1 local
+    `m[0]`) by &; an array (`(qd + 3)`, `out->hg`, a local, a constant) as it is."""
+    return f"&{lvalue}" if lvalue.endswith("]") else lvalue
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                # articulated_inertia=cached: the projection's q-only factor and its tau part
@@ -524,6 +538,12 @@ def lower(ir):
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
+        if c["operator"] in POINTER_OPERATORS:      # their kernels take every array by its address
+            step["a"] = {role: _pointer(x) for role, x in step["a"].items()}
+            parent = variables.get(c["args"].get("parent"), {})
+            if c["operator"] == "world_twist" and parent.get("role") == "constant" and not any(parent["init"]):
+                step["macro"] = "world_twist_rest"
+                del step["a"]["parent"]
         steps.append(step)
     if placeholder:
         steps.append({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",

@@ -23,7 +23,8 @@ from kinlog.translator.cache import facts_for, translate
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
-                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor"}
+                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor", "centroidal": "Centroidal",
+                "coriolis": "CoriolisMatrix", "energy": "Energy", "impulse": "ImpulseDynamics"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -74,9 +75,13 @@ def policy_nodes(query_iri, policies):
 
 # Outputs a derivative solver gives by name (API outputs=[...], the query's kl:output); "M" is the
 # mass matrix dtau/dqdd (kl:mass_matrix, out["mass_matrix"]), which rnea_derivatives gives on request.
+# centroidal's are Pinocchio's Ag, hg, dAg, dhg (kl:ag, ...; Ag and hg by default); energy's its
+# kinetic_energy, potential_energy and mechanical_energy (all three by default).
 NAMED_OUTPUTS = {"rnea_derivatives": ("tau", "dtau_dq", "dtau_dqd", "M"),
-                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv")}
-NAMED_OUTPUT_TERMS = {"M": "mass_matrix"}
+                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv"),
+                 "centroidal": ("Ag", "hg", "dAg", "dhg"),
+                 "energy": ("kinetic_energy", "potential_energy", "mechanical_energy")}
+NAMED_OUTPUT_TERMS = {"M": "mass_matrix", "Ag": "ag", "dAg": "dag"}
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,

@@ -20,7 +20,8 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
            "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv",
            "CRBA": "crba", "Jacobian": "jacobian", "CenterOfMass": "com", "NonLinearEffects": "nle",
            "GeneralizedGravity": "gravity",
-           "JointTorqueRegressor": "regressor"}
+           "JointTorqueRegressor": "regressor", "Centroidal": "centroidal", "CoriolisMatrix": "coriolis",
+           "Energy": "energy", "ImpulseDynamics": "impulse"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
 
 

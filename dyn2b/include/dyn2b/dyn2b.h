@@ -30,7 +30,8 @@
  * Headers: trig.h (dyn2b_sincos), pose.h (poses), joint.h (joint poses/screws), screw.h (frame
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
  * aba.h (ABA kernels + call sequence), dense.h (small inline solves), linalg.h
- * (BLAS/LAPACK, in libdyn2b).
+ * (BLAS/LAPACK, in libdyn2b), momentum.h (centroidal momentum, Coriolis matrix), energy.h
+ * (kinetic, potential energy), contact.h (impulse dynamics).
  */
 #ifndef DYN2B_DYN2B_H
 #define DYN2B_DYN2B_H
@@ -49,5 +50,8 @@
 #include "loops.h"
 #include "wholebody.h"
 #include "deriv.h"
+#include "momentum.h"
+#include "energy.h"
+#include "contact.h"
 
 #endif /* DYN2B_DYN2B_H */

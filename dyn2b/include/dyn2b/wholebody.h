@@ -278,6 +278,15 @@ DYN2B_INLINE void dyn2b_joint_column_free(const double X[12], double col[36])
     dyn2b_joint_column_revolute_z(X, col + 30);
 }
 
+/* Ad(X) S for a spherical joint (S = [I3; 0]): its three columns col[6k .. 6k+5], k = x, y, z, those of
+ * revolute joints about the child frame's axes */
+DYN2B_INLINE void dyn2b_joint_column_spherical(const double X[12], double col[18])
+{
+    dyn2b_joint_column_revolute_x(X, col);
+    dyn2b_joint_column_revolute_y(X, col + 6);
+    dyn2b_joint_column_revolute_z(X, col + 12);
+}
+
 /* Six Jacobian (or Jcom) columns of a free flyer, side by side from out */
 DYN2B_INLINE void dyn2b_jacobian_columns_free_world(const double col[36], double *out, int stride)
 {
