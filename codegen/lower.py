@@ -229,7 +229,7 @@ MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 POINTER_OPERATORS = ("world_twist", "world_dcols", "world_variation", "inertia_add", "variation_add",
                      "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc", "inertia_com",
                      "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
-                     "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy",
+                     "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",
                      "cholesky_lower", "contact_rows", "contact_block", "contact_velocity", "contact_back",
                      "contact_after", "spd_solve")
 

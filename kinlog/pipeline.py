@@ -191,7 +191,8 @@ def _policy_file(directory, paths, context_map, policies):
     return out
 
 
-DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor",
+            "energy")   # named queries a default gravity applies to
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,

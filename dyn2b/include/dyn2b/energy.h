@@ -26,4 +26,10 @@ DYN2B_INLINE void dyn2b_potential_energy_acc(const double X[12], const double M[
     e[0] += a0[3] * (mc[0] + M[12] * X[9]) + a0[4] * (mc[1] + M[12] * X[10]) + a0[5] * (mc[2] + M[12] * X[11]);
 }
 
+/* e = t + v: the mechanical energy of kinetic energy t and potential energy v */
+DYN2B_INLINE void dyn2b_energy_sum(const double t[1], const double v[1], double e[1])
+{
+    e[0] = t[0] + v[0];
+}
+
 #endif /* DYN2B_ENERGY_H */
