@@ -263,6 +263,8 @@ def build_ir(model, fb, robot, query):
             entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
+        if isinstance(v, Fn) and v.name == "joint_array":    # a joint array as a whole: the input itself
+            entry["array"] = str(v.args[0])
         if str(q) in MATRIX_QUANTITIES:
             entry["matrix"] = at_v   # nv: rows and columns over the velocity DoFs
         if v in in_list:
@@ -482,6 +484,12 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "no_contacts": "impulse dynamics needs contacts (kl:contact; API contacts={frame: '3d' | '6d'}, CLI --contact "
+                   "FRAME[:3d|6d])",
+    "contact_unsupported": "contacts are for the impulse-dynamics query (ImpulseDynamics), not {d}",
+    "unknown_contact_frame": "contact acts on {d}, which is not a frame of the robot",
+    "contact_on_root": "contact acts on {d}, which no joint moves: its impulse is undetermined",
+    "contact_twice": "contact acts on {d}, as another contact does: their impulses are undetermined",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

@@ -300,7 +300,7 @@ def lower(ir):
                            "demo_set": [(j["idx_q"] + j["nq"] - 1, "1.0") for j in ir["joints"]
                                         if arr == "q" and j["kind"] in MULTI_KIND]})
     for n, v in sorted(variables.items()):
-        if v["role"] == "input" and "index" not in v:
+        if v["role"] == "input" and "index" not in v and "array" not in v:
             inputs.append({"name": n, "size": v["size"], "doc": UNITS.get(v["quantity"], v["quantity"]),
                            "demo_set": []})
     # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
@@ -362,6 +362,8 @@ def lower(ir):
                 return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
             return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
+        if "array" in v:                    # a joint array as a whole (impulse.lp's qd)
+            return v["array"]
         if name in out_joint:
             return out_joint[name]
         if "index" in v and v["role"] == "input":
@@ -441,6 +443,9 @@ def lower(ir):
             step["n"] = var["n"]
         if "stride" in var:                 # a Jacobian column: its elements are `stride` apart
             step["stride"] = var["stride"]
+        for k in ("rows", "cols"):          # a block's rows and columns (impulse.lp)
+            if k in var:
+                step[k] = var[k]
         if c["operator"] in ("inertia_column", "joint_column") and step["neg"]:
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
@@ -544,6 +549,8 @@ def lower(ir):
             if c["operator"] == "world_twist" and parent.get("role") == "constant" and not any(parent["init"]):
                 step["macro"] = "world_twist_rest"
                 del step["a"]["parent"]
+            if c["operator"] == "contact_block" and "out_sym" not in step["a"]:
+                step["macro"] = "contact_block_diagonal"
         steps.append(step)
     if placeholder:
         steps.append({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",

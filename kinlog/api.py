@@ -160,7 +160,7 @@ def _digest(parts):
 
 def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, gravity=None, root=None,
                cache=True, floating_base=False, policies=None, strict_inertia=False, package_path=None,
-               validate=True, frames=None, reference=None, mimic=False, xacro_env=False):
+               validate=True, frames=None, reference=None, mimic=False, xacro_env=False, contacts=None):
     """Synthesize (or load from the cache) a solver.
 
     models: a URDF path, or one or more JSON-LD model files.
@@ -199,6 +199,10 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         by default the leaf frames.
     reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
         ReferenceFrame).
+    contacts: for query="impulse", {frame: "3d" | "6d"}: rigid contacts as Pinocchio's RigidConstraintModel
+        (LOCAL), 3d on the velocity of the frame's origin, 6d on its spatial velocity; frames as frames=
+        takes them. solver(q=, qd=, r_coeff=[r]) gives dq_after, the velocity after the impact, and
+        impulse_c, the contacts' impulses in this order (pin.impulseDynamics; docs/wholebody.md).
     """
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
@@ -212,7 +216,8 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         json.dumps(context_map, sort_keys=True, default=str), json.dumps(policies, sort_keys=True, default=str),
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
-        json.dumps(frames), str(reference), f"mimic={bool(mimic)}", f"xacro_env={bool(xacro_env)}"]
+        json.dumps(frames), str(reference), f"mimic={bool(mimic)}", f"xacro_env={bool(xacro_env)}",
+        json.dumps(list((contacts or {}).items()), default=str)]
     if Path(str(query)).suffix in (".jsonld", ".json") and Path(query).exists():
         key_parts.append(Path(query).read_bytes())
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -225,13 +230,15 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     if not named:
         if not q.exists():
             raise KinlogError(f"{q}: no such file")
-        if outputs or gravity is not None or root is not None or floating_base or frames or reference:
-            raise QueryError("outputs=, gravity=, root=, floating_base=, frames= and reference= apply to a named "
-                             "query (fpk, rnea, ...); "
-                             f"a query file says them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root)")
+        if outputs or gravity is not None or root is not None or floating_base or frames or reference or contacts:
+            raise QueryError("outputs=, gravity=, root=, floating_base=, frames=, reference= and contacts= apply to a "
+                             "named query (fpk, rnea, ...); a query file says them itself "
+                             f"({q}: kl:pose-of, kl:base-acceleration, kl:root, kl:contact)")
     # Generated inputs (an imported URDF, a named query) are kept as a cache entry of their own, so that
     # an error message names a file that still exists; they are written whole before anyone reads them.
     pipeline.parse_policies(policies)               # a syntax error before any work
+    if named:
+        pipeline.contact_list(str(query), contacts)
     model_key = _digest(contents + [str(m) for m in models] + [
         str(robot), json.dumps(context_map, sort_keys=True, default=str), json.dumps(package_path, sort_keys=True,
                                                                                      default=str),
@@ -241,7 +248,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     work = _inputs(key, model_key, models, robot, named and str(query), context_map, root,
                    outputs, gravity, floating_base, policies,
                    {"package_path": package_path, "mimic": bool(mimic), "xacro_env": bool(xacro_env)},
-                   frames, reference)
+                   frames, reference, contacts)
     model_files, robot = work["models"], work["robot"]
     syn = pipeline.synthesize(model_files, work["query"] if named else q,
                               robot=robot or pipeline.default_robot_name(models),
@@ -279,7 +286,7 @@ def _warned(solver):
 
 
 def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
-            policies=None, options=None, frames=None, reference=None):
+            policies=None, options=None, frames=None, reference=None, contacts=None):
     """The generated input files of one synthesis, each a cache entry of its own (cache/inputs), made in
     a private directory and published whole (or the one another process made is used):
       import-<model_key>  the imported model (URDF, xacro, MJCF);
@@ -316,7 +323,8 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
         def build_query(tmp):
             query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
                                          outputs=outputs, gravity=gravity, default_gravity=True,
-                                         policies=policies, frames=frames, reference=reference)
+                                         policies=policies, frames=frames, reference=reference,
+                                         contacts=contacts)
             return {"query": str(query)}
         work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
     return work

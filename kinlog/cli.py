@@ -67,12 +67,14 @@ def cmd_synth(args):
                                               root=world, gravity=(0.0, 0.0, -9.81)
                                               if world and query in pipeline.DYNAMICS else None,
                                               policies=_policies(args), frames=args.frame,
-                                              reference=args.reference)
+                                              reference=args.reference,
+                                              contacts=pipeline.parse_contacts(args.contact))
         else:
-            if args.frame or args.reference:
+            if args.frame or args.reference or args.contact:
                 from kinlog.base.errors import QueryError
-                raise QueryError("--frame and --reference apply to the named query jacobian; a query file "
-                                 "names its frames (kl:jacobian-of) and reference (kl:reference) itself")
+                raise QueryError("--frame, --reference and --contact apply to a named query (jacobian, impulse); a "
+                                 "query file names its frames (kl:jacobian-of), reference (kl:reference) and "
+                                 "contacts (kl:contact) itself")
             query_file = Path(query)
         _progress(args, "synthesizing")
         syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
@@ -239,6 +241,10 @@ def parser():
                         "(default: the leaf frames)")
     s.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
                    help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
+    s.add_argument("--contact", action="append", metavar="FRAME[:3d|6d]",
+                   help="--query impulse: a rigid contact on FRAME (a frame or link name, or an IRI), as Pinocchio's "
+                        "RigidConstraintModel: 6d (the default) its spatial velocity, 3d the velocity of its "
+                        "origin; repeatable, the impulses in this order")
     s.add_argument("--floating-base", action="store_true",
                    help="a free-flyer joint (Pinocchio's JointModelFreeFlyer, root_joint) from a world frame to "
                         "the model's root frame; q starts with the base pose [x y z qx qy qz qw], qd/qdd/tau "

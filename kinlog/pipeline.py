@@ -85,7 +85,7 @@ NAMED_OUTPUT_TERMS = {"M": "mass_matrix", "Ag": "ag", "dAg": "dag"}
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,
-                reference=None):
+                reference=None, contacts=None):
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
@@ -121,6 +121,12 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
         if kind not in kinds:
             raise QueryError(f"unknown output kind '{kind}'; known: {', '.join(kinds)}")
         node.setdefault(kinds[kind], []).append({"@id": iri})
+    width = len(str(max(len(contacts or []) - 1, 0)))
+    for k, (iri, kind) in enumerate(contacts or []):     # numbered: the impulses stack in this order
+        c = {"@id": f"{node['@id']}:contact:{k:0{width}d}", "@type": "kl:Contact", "kl:acts-on": {"@id": iri},
+             "kl:contact-type": {"@id": "kl:" + CONTACTS[kind]}}
+        node.setdefault("kl:contact", []).append({"@id": c["@id"]})
+        graph.append(c)
     pnodes = policy_nodes(node["@id"], policies)
     if pnodes:
         node["kl:policy"] = [{"@id": p["@id"]} for p in pnodes]
@@ -195,11 +201,17 @@ DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "
             "energy")   # named queries a default gravity applies to
 
 
+# Pinocchio's rigid contacts by shorthand (impulse dynamics): 3d constrains the velocity of the frame's
+# origin (CONTACT_3D), 6d the frame's spatial velocity (CONTACT_6D)
+CONTACTS = {"3d": "Contact3D", "6d": "Contact6D"}
+
+
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
-                default_gravity=False, policies=None, frames=None, reference=None):
+                default_gravity=False, policies=None, frames=None, reference=None, contacts=None):
     """Write the query file of a solver named on the command line or in the API: the root frame found
     by the rules unless given; with default_gravity, a dynamics query gets the model's own base
-    acceleration when it has one, else gravity (0, 0, -9.81) in the root frame."""
+    acceleration when it has one, else gravity (0, 0, -9.81) in the root frame. contacts: for impulse,
+    {frame: "3d" | "6d"} (frame names as frames= takes them), the impulses in this order."""
     if solver not in SOLVER_NAMES:
         write_query(None, solver)          # raises QueryError naming the known queries
     if root is None:
@@ -211,9 +223,45 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     if (frames or reference) and solver != "jacobian":
         raise QueryError(f"frames= and reference= are for the jacobian query, not {solver}")
     outputs = list(outputs or []) + [("jacobian", f) for f in frame_iris(model_files, frames or [], context_map)]
+    contacts = contact_list(solver, contacts)
+    contacts = list(zip(frame_iris(model_files, [f for f, _k in contacts], context_map), [k for _f, k in contacts]))
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,
-                       policies=policies, reference=reference)
+                       policies=policies, reference=reference, contacts=contacts)
+
+
+def contact_list(solver, contacts):
+    """[(frame, "3d" | "6d")] of the API's contacts={frame: kind}, checked: impulse needs them, no other
+    query takes them."""
+    contacts = dict(contacts or {})
+    if contacts and solver != "impulse":
+        raise QueryError(f"contacts= is for the impulse query (impulse dynamics), not {solver}")
+    if solver == "impulse" and not contacts:
+        raise QueryError("impulse (impulse dynamics) needs contacts: contacts={frame: '3d' | '6d'} (API), "
+                         "--contact FRAME[:3d|6d] (CLI)")
+    out = []
+    for frame, kind in contacts.items():
+        k = str(kind).strip().lower()
+        if k not in CONTACTS:
+            raise QueryError(f"contact on '{frame}': the kind is '3d' (the velocity of the frame's origin) or "
+                             f"'6d' (its spatial velocity), not {kind!r}")
+        out.append((frame, k))
+    return out
+
+
+def parse_contacts(specs):
+    """{frame: kind} of the CLI's --contact FRAME[:3d|6d] (6d without a kind). A frame's name may hold
+    ':' itself: only a tail that names a kind is taken for one."""
+    out = {}
+    for spec in specs or []:
+        frame, kind = spec, "6d"
+        head, sep, tail = spec.rpartition(":")
+        if sep and head and tail.strip().lower() in CONTACTS:
+            frame, kind = head, tail
+        if frame in out:
+            raise QueryError(f"--contact names frame '{frame}' twice")
+        out[frame] = kind
+    return out
 
 
 def frame_iris(model_files, names, context_map=None):

@@ -22,12 +22,15 @@ reference(K) :- jacobian_reference(_, K), active(jacobian).
 has_reference :- jacobian_reference(_, _).
 reference(world) :- active(jacobian), not has_reference.
 
-jac_support(F, R) :- jac_frame(F), seg(F, R), seg_parent(R, _).
+% jac_of(F): F's Jacobian is computed: the query's frames, and the contact frames of impulse.lp.
+jac_of(F) :- jac_frame(F).
+
+jac_support(F, R) :- jac_of(F), seg(F, R), seg_parent(R, _).
 jac_support(F, Ap) :- jac_support(F, A), seg_parent(A, Ap), seg_parent(Ap, _).
 
-var(jac(F), jacobian, 6 * N) :- jac_frame(F), nv(N).
+var(jac(F), jacobian, 6 * N) :- jac_of(F), nv(N).
 
-closure(jac_zero(F), zero_array) :- jac_frame(F).
+closure(jac_zero(F), zero_array) :- jac_of(F).
 arg(jac_zero(F), out, jac(F)) :- closure(jac_zero(F), _).
 variant(jac_zero(F), n, 6 * N) :- closure(jac_zero(F), _), nv(N).
 

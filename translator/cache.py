@@ -157,7 +157,7 @@ def _validated_union(loaded, shapes):
 # Classes a query file may type its nodes as (what pipeline.write_query emits and models/queries use).
 QUERY_CLASSES = ("https://w3id.org/kinlog/vocab#Query",
                  "https://comp-rob2b.github.io/metamodels/geometry/coordinates#AccelerationTwistCoordinate",
-                 "https://w3id.org/kinlog/vocab#Policy")
+                 "https://w3id.org/kinlog/vocab#Policy", "https://w3id.org/kinlog/vocab#Contact")
 
 
 def _query_part(loaded):

@@ -23,6 +23,7 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
            "JointTorqueRegressor": "regressor", "Centroidal": "centroidal", "CoriolisMatrix": "coriolis",
            "Energy": "energy", "ImpulseDynamics": "impulse"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
+CONTACT_TYPES = {"Contact3D": "contact_3d", "Contact6D": "contact_6d"}
 
 
 class _Reading:
@@ -244,6 +245,8 @@ class _Flattener:
                 fb.add(self.src(q, KL.output), "wants_output", str(q), Const(local))
             for p in sorted(set(g.objects(q, KL.policy)), key=str):
                 self._policy(q, p)
+            for c in sorted(set(g.objects(q, KL.contact)), key=str):
+                self._contact(q, c)
 
 
     def _policy(self, q, p):
@@ -263,6 +266,17 @@ class _Flattener:
         if x is not None:
             fb.numbers[str(p)] = {"parameter": self._float(p, KL["policy-parameter"], x)}
             fb.add(self.src(p, KL["policy-parameter"]), "policy_parameter", str(p))
+
+    def _contact(self, q, c):
+        """A rigid contact of an impulse-dynamics query on a frame (Pinocchio's RigidConstraintModel,
+        LOCAL): kl:contact-type kl:Contact3D (the velocity of the frame's origin) or kl:Contact6D (its
+        spatial velocity). The contacts stack in the order of their IRIs."""
+        fb = self.fb
+        frame = self.one(c, KL["acts-on"])
+        kind = str(self.one(c, KL["contact-type"])).rsplit("#", 1)[-1]
+        if kind not in CONTACT_TYPES:
+            self.fail(c, f"contact type must be kl:Contact3D or kl:Contact6D, not {kind}", KL["contact-type"])
+        fb.add(self.src(c, KL["acts-on"]), "contact", str(q), str(c), str(frame), Const(CONTACT_TYPES[kind]))
 
     def _driver(self, q, d):
         """A motion driver of a hybrid-dynamics query: an external wrench (a runtime input) or a
@@ -298,7 +312,7 @@ def flatten_part(loaded, only=None):
     - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both
       parts). A node's types then come from its own part, so every table loop of _Flattener.run visits
       in the union its part's nodes of that class (sorted by str, as in the part) and nothing else.
-      The query part's nodes are typed only kl:Query, kl:Policy (no table of its own: _queries reads it
+      The query part's nodes are typed only kl:Query, kl:Policy, kl:Contact (no table of their own: _queries reads them
       from its query) and AccelerationTwistCoordinate, so the model part has every other table and no
       kl:Query, and only the AccelerationTwistCoordinate table has nodes of both parts (one row each);
     - neither part's flattening reads the triples of a node of the other part. Each loop reads one
