@@ -15,10 +15,15 @@ DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-deriv
                       $(foreach r,$(FF_ROBOTS),$(r)-ff-rnea-derivatives $(r)-ff-aba-derivatives)
 # whole-body queries (joint-space inertia, frame Jacobians, centre of mass, nonlinear effects, gravity)
 WHOLE_BODY := crba jacobian com nle gravity
+# whole-body dynamics (centroidal momentum, Coriolis matrix, energies; impulses on each robot's contacts,
+# kinlog/targets.py IMPULSE_CONTACTS), also with a floating base
+DYNAMICS := centroidal coriolis energy
+DYNAMICS_TARGETS := $(foreach r,gen3 ur5 panda kinova solo12 talos,$(foreach q,$(DYNAMICS) impulse,$(r)-$(q))) \
+                    $(foreach r,$(FF_ROBOTS),$(foreach q,$(DYNAMICS) impulse,$(r)-ff-$(q)))
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
-           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS) $(DYNAMICS_TARGETS)
 
 .PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs case-study-multirate $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo

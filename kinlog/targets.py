@@ -8,6 +8,16 @@ ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-pa
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
 WHOLE_BODY = ["crba", "jacobian", "com", "nle", "gravity"]     # named whole-body queries
 WHOLE_BODY_ROBOTS = ("ur5", "panda")                           # URDF robots with make targets for them
+# Whole-body dynamics (centroidal momentum, Coriolis matrix, energies, impulses): named queries for the
+# URDF robots, query files for gen3 (models/queries/); impulse on the contacts each robot has.
+DYNAMICS_QUERIES = ["centroidal", "coriolis", "energy"]
+IMPULSE_CONTACTS = {
+    "ur5": {"tool0": "6d"},
+    "panda": {"panda_hand": "6d"},
+    "kinova": {"j2s6s200_end_effector": "6d"},
+    "solo12": {f: "3d" for f in ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")},
+    "talos": {"left_sole_link": "6d", "right_sole_link": "6d"},
+}
 # Legged robots also come with a floating base: make <robot>-ff-<query> (a free flyer from the world to
 # the root link, Pinocchio's JointModelFreeFlyer layout).
 FLOATING_ROBOTS = ["solo12", "talos"]
@@ -17,7 +27,8 @@ FF = "ff-"
 DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives", "minv": "minv"}
 # ... and with a floating base for FLOATING_ROBOTS (ff-<name>): the solvers their derivatives are of.
 FF_DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives"}
-FF_QUERIES = {**{q: q for q in QUERY_NAMES}, **FF_DERIVATIVE_QUERIES}
+FF_QUERIES = {**{q: q for q in QUERY_NAMES}, **FF_DERIVATIVE_QUERIES, **{q: q for q in DYNAMICS_QUERIES},
+              "impulse": "impulse"}
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -85,10 +96,11 @@ def robots():
 def robot_queries(robot):
     """The queries `make <robot>-<query>` offers for a robot."""
     if robot == "gen3":
-        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY
+        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY + DYNAMICS_QUERIES + ["impulse"]
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
     return (list(QUERY_NAMES) + list(DERIVATIVE_QUERIES) + (WHOLE_BODY if robot in WHOLE_BODY_ROBOTS else [])
+            + (DYNAMICS_QUERIES if robot in URDF_ROBOTS else []) + (["impulse"] if robot in IMPULSE_CONTACTS else [])
             + ([FF + q for q in FF_QUERIES] if robot in FLOATING_ROBOTS else []))
 
 
@@ -111,6 +123,12 @@ def model_files(robot, workdir):
     if robot in WHOLE_BODY_ROBOTS:        # the importer writes the classic set; these are named queries
         for q in WHOLE_BODY:
             queries[q] = pipeline.named_query(out / "queries" / f"{robot}-{q}.jsonld", q, models, default_gravity=True)
+    if robot in URDF_ROBOTS:
+        for q in DYNAMICS_QUERIES:
+            queries[q] = pipeline.named_query(out / "queries" / f"{robot}-{q}.jsonld", q, models, default_gravity=True)
+    if robot in IMPULSE_CONTACTS:
+        queries["impulse"] = pipeline.named_query(out / "queries" / f"{robot}-impulse.jsonld", "impulse", models,
+                                                  contacts=IMPULSE_CONTACTS[robot])
     return models, queries
 
 
@@ -125,7 +143,8 @@ def build_target(robot, query, out_dir, proofs=True):
         solver = FF_QUERIES[query[len(FF):]]
         queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", solver, models,
                                                root=world, gravity=(0.0, 0.0, -9.81)
-                                               if solver in pipeline.DYNAMICS else None)}
+                                               if solver in pipeline.DYNAMICS else None,
+                                               contacts=IMPULSE_CONTACTS.get(robot) if solver == "impulse" else None)}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
