@@ -1,0 +1,115 @@
+"""The impulse query against Pinocchio's impulseDynamics with RigidConstraintModels (LOCAL, no proximal
+damping; dq_after and data.impulse_c), 1e-9 relative: solo12 with a floating base and two and four feet
+in 3D contact, solo12 fixed, talos with its soles in 6D contact (fixed and floating), the arms' end
+effectors in 6D contact, MJCF models with ball joints; the restitution law J dq_after = -r J v; bad
+contacts refused in the user's terms (API and CLI)."""
+import subprocess
+import sys
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from conftest import ROOT, assert_close, rng
+from kinlog.base.errors import KinlogError, QueryError
+from kinlog.targets import IMPULSE_CONTACTS, urdf_path
+from wb_oracle import Layout, pin_model, synthesize
+
+STATES = 3
+FEET = ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")
+CASES = {
+    "solo12_ff_4": ("solo12_ff", {f: "3d" for f in FEET}),
+    "solo12_ff_2": ("solo12_ff", {"FL_FOOT": "3d", "HR_FOOT": "3d"}),
+    "solo12": ("solo12", {"HL_FOOT": "3d", "FR_FOOT": "3d"}),
+    "talos_ff": ("talos_ff", IMPULSE_CONTACTS["talos"]),
+    "talos": ("talos", {"right_sole_link": "6d", "left_sole_link": "3d"}),
+    "ur5": ("ur5", IMPULSE_CONTACTS["ur5"]),
+    "panda": ("panda", IMPULSE_CONTACTS["panda"]),
+    "kinova": ("kinova", IMPULSE_CONTACTS["kinova"]),
+}
+CONTACT = {"3d": pin.ContactType.CONTACT_3D, "6d": pin.ContactType.CONTACT_6D}
+
+
+def pinocchio_impulse(model, contacts, q, v, r):
+    """(dq_after, impulse_c) of pin.impulseDynamics on contacts {frame: kind}, in their order."""
+    data = model.createData()
+    models = []
+    for name, kind in contacts.items():
+        frame = model.frames[model.getFrameId(name)]
+        models.append(pin.RigidConstraintModel(CONTACT[kind], model, frame.parentJoint, frame.placement))
+    models = pin.StdVec_RigidConstraintModel(models)
+    datas = pin.StdVec_RigidConstraintData([m.createData() for m in models])
+    pin.initConstraintDynamics(model, data, models, datas)
+    dq = pin.impulseDynamics(model, data, q, v, models, datas, r)
+    return dq.copy(), data.impulse_c.copy()
+
+
+@pytest.fixture(scope="module", params=sorted(CASES))
+def robot(request):
+    case, contacts = CASES[request.param]
+    path, ff, model = pin_model(case)
+    s = synthesize(path, ff, "impulse", contacts=contacts)
+    return request.param, model, contacts, s, Layout(model, s)
+
+
+def test_against_pinocchio(robot):
+    case, model, contacts, s, lay = robot
+    assert s.inputs == ["q", "qd", "r_coeff"]
+    m = sum(3 if k == "3d" else 6 for k in contacts.values())
+    assert {n: o["size"] for n, o in s.outputs.items()} == {"dq_after": model.nv, "impulse_c": m}
+    r = rng(331)
+    for coeff in np.linspace(0.0, 1.0, STATES):
+        q, v, _a = lay.state(r)
+        dq, imp = pinocchio_impulse(model, contacts, lay.q_to_pin(q), lay.v_to_pin(v), coeff)
+        out = s(q=q, qd=v, r_coeff=[coeff])
+        # 1e-9 relative; entries that vanish (a leg a 6D contact stops) to 1e-11 of the velocities'
+        assert_close(out["dq_after"], lay.v_from_pin(dq), atol=1e-11 * np.abs(v).max(), what=f"{case} dq_after")
+        assert_close(out["impulse_c"], imp, atol=1e-11 * np.abs(imp).max(), what=f"{case} impulse_c")
+        assert np.abs(imp).max() > 1e-3
+
+
+def test_restitution(robot):
+    """Each contact's velocity after the impact is -r times the one before (LOCAL Jacobian rows)."""
+    case, model, contacts, s, lay = robot
+    data = model.createData()
+    q, v, _a = lay.state(rng(332))
+    qp = lay.q_to_pin(q)
+    pin.computeJointJacobians(model, data, qp)
+    pin.updateFramePlacements(model, data)
+    J = np.vstack([pin.getFrameJacobian(model, data, model.getFrameId(f), pin.LOCAL)[:3 if k == "3d" else 6]
+                   for f, k in contacts.items()])[:, lay.pv]
+    out = s(q=q, qd=v, r_coeff=[0.4])
+    assert_close(J @ out["dq_after"], -0.4 * (J @ v), atol=1e-10, what=case)
+    assert np.all(np.isnan(s(q=q, qd=v, r_coeff=[1.5])["dq_after"]))      # r outside [0, 1]
+
+
+@pytest.mark.parametrize("contacts,match", [
+    ({}, "needs contacts"),
+    ({"FL_FOOT": "4d"}, "'3d'.*'6d'"),
+    ({"no_such_link": "3d"}, "no_such_link"),
+    ({"base_link": "6d"}, "no joint moves"),
+])
+def test_bad_contacts_refused(contacts, match):
+    with pytest.raises(KinlogError, match=match):
+        synthesize(urdf_path("solo12"), False, "impulse", contacts=contacts)
+
+
+def test_contacts_only_for_impulse():
+    with pytest.raises(QueryError, match="contacts= is for the impulse query"):
+        synthesize(urdf_path("solo12"), False, "crba", contacts={"FL_FOOT": "3d"})
+
+
+def test_cli(tmp_path):
+    """--contact FRAME[:3d|6d]: the solver it writes equals the API's; a bad kind is exit 2, one line."""
+    out = tmp_path / "solo"
+    r = subprocess.run([sys.executable, "-m", "kinlog", "synth", str(urdf_path("solo12")), "--query", "impulse",
+                        "--floating-base", "--contact", "FL_FOOT:3d", "--contact", "HR_FOOT:3d", "--out", str(out)],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    header = next(out.glob("*_impulse.h")).read_text()
+    assert "impulse_c" in header and "dq_after" in header and "r_coeff" in header
+    bad = subprocess.run([sys.executable, "-m", "kinlog", "synth", str(urdf_path("solo12")), "--query", "impulse",
+                          "--contact", "FL_FOOT", "--contact", "FL_FOOT:3d", "--out", str(tmp_path / "bad")],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert bad.returncode == 2 and "twice" in bad.stderr and "Traceback" not in bad.stderr
+    assert not (tmp_path / "bad").exists()
