@@ -102,6 +102,16 @@ static int check(PinSide* p, const Inputs& in)
             for (int r = 0; r < 6; ++r) cmp(o[OUT_OFF + r * in.nk + PERM[c]], pin_matrix(p)[c * 6 + r]);
 #elif CASE_KIND == KIND_ABA
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_ddq(p)[k]);
+#elif CASE_KIND == KIND_CENTROIDAL      // Ag (6 x nv, row-major) and hg
+        for (int c = 0; c < in.nv; ++c)
+            for (int r = 0; r < 6; ++r) cmp(o[OUT_OFF + r * in.nk + PERM[c]], pin_matrix(p)[c * 6 + r]);
+        for (int r = 0; r < 6; ++r) cmp(o[HG_OFF + r], pin_vector(p, 0)[r]);
+#elif CASE_KIND == KIND_CORIOLIS        // C, every entry
+        for (int c = 0; c < in.nv; ++c)
+            for (int r = 0; r < in.nv; ++r) cmp(o[OUT_OFF + PERM[r] * in.nk + PERM[c]], pin_matrix(p)[c * in.nv + r]);
+#elif CASE_KIND == KIND_IMPULSE         // dq_after and the stacked impulses
+        for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_vector(p, 0)[k]);
+        for (int k = 0; k < IMPULSE_ROWS; ++k) cmp(o[IMPULSE_OFF + k], pin_vector(p, 1)[k]);
 #else   // derivatives: the vector, then both n x n row-major matrices (kinlog's joint order)
         const int n = in.nv, w = CASE_KIND == KIND_RNEA_D ? 0 : 2;
         const double* vec = CASE_KIND == KIND_RNEA_D ? pin_tau(p) : pin_ddq(p);

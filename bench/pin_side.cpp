@@ -1,13 +1,19 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
-//   -DPIN_KIND=1|2|3|4|5|6|7 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
+//   -DPIN_KIND=1|...|10 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
 //                         computeRNEADerivatives(q, v, a) | computeABADerivatives(q, v, tau) | crba(q) |
-//                         computeFrameJacobian(q) of a frame on the last joint, WORLD),
+//                         computeFrameJacobian(q) of a frame on the last joint, WORLD | ccrba(q, v) |
+//                         computeCoriolisMatrix(q, v) | impulseDynamics(q, v) on the contacts of
+//                         MODEL.txt.contacts with r = BENCH_R_COEFF),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
 // bench/driver.cpp talks to it through bench/pin_side.h only, so the driver needs no Pinocchio headers.
 #include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/centroidal.hpp>
+#include <pinocchio/algorithm/proximal.hpp>
+#include <pinocchio/algorithm/constrained-dynamics.hpp>
+#include <pinocchio/algorithm/impulse-dynamics.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
@@ -19,11 +25,16 @@
 #include "pin_side.h"
 #include "pinmodel.hpp"
 
+using Contacts = PINOCCHIO_STD_VECTOR_WITH_EIGEN_ALLOCATOR(pinocchio::RigidConstraintModel);
+using ContactDatas = PINOCCHIO_STD_VECTOR_WITH_EIGEN_ALLOCATOR(pinocchio::RigidConstraintData);
+
 struct PinSide {
     pinocchio::Model model;
     pinocchio::Data data;
     pinocchio::Data::Matrix6x J;
     pinocchio::FrameIndex frame = 0;
+    Contacts contacts;
+    ContactDatas contact_datas;
     explicit PinSide(const char* path) : model(bench::load_model(path)), data(model)
     {
         // the Jacobian case's frame: the last joint's own frame (the link frame of a URDF chain's tip)
@@ -31,6 +42,16 @@ struct PinSide {
                                                 pinocchio::SE3::Identity(), pinocchio::OP_FRAME));
         data = pinocchio::Data(model);
         J = pinocchio::Data::Matrix6x::Zero(6, model.nv);
+        // the impulse case's contacts, one a line: 3|6, the joint, the frame's placement in it (R, p)
+        std::ifstream in(std::string(path) + ".contacts");
+        int type, joint;
+        while (in >> type >> joint) {
+            const pinocchio::SE3 placement = bench::read_se3(in);
+            contacts.emplace_back(type == 3 ? pinocchio::CONTACT_3D : pinocchio::CONTACT_6D, model,
+                                  (pinocchio::JointIndex)joint, placement, pinocchio::LOCAL);
+            contact_datas.emplace_back(contacts.back());
+        }
+        if (!contacts.empty()) pinocchio::initConstraintDynamics(model, data, contacts, contact_datas);
     }
 };
 
@@ -66,6 +87,16 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
 #elif PIN_KIND == 6
     (void)v; (void)a;
     pinocchio::crba(m, p->data, qm);          // the upper triangle of data.M
+#elif PIN_KIND == 8
+    (void)a;
+    pinocchio::ccrba(m, p->data, qm, VecRef(VecMap(v, m.nv)));         // data.Ag, data.hg
+#elif PIN_KIND == 9
+    (void)a;
+    pinocchio::computeCoriolisMatrix(m, p->data, qm, VecRef(VecMap(v, m.nv)));   // data.C
+#elif PIN_KIND == 10
+    (void)a;
+    pinocchio::impulseDynamics(m, p->data, qm, VecRef(VecMap(v, m.nv)), p->contacts, p->contact_datas,
+                               BENCH_R_COEFF, pinocchio::ProximalSettings());   // data.dq_after, data.impulse_c
 #else
     (void)v; (void)a;
     pinocchio::computeFrameJacobian(m, p->data, qm, p->frame, pinocchio::WORLD, p->J);
@@ -74,7 +105,18 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
 
 const double* pin_tau(const PinSide* p) { return p->data.tau.data(); }
 const double* pin_ddq(const PinSide* p) { return p->data.ddq.data(); }
-const double* pin_matrix(const PinSide* p) { return PIN_KIND == 6 ? p->data.M.data() : p->J.data(); }
+const double* pin_matrix(const PinSide* p)
+{
+    return PIN_KIND == 6 ? p->data.M.data() : PIN_KIND == 8 ? p->data.Ag.data() : PIN_KIND == 9 ? p->data.C.data()
+                                                                               : p->J.data();
+}
+
+// 0: hg (ccrba), dq_after (impulseDynamics); 1: impulse_c
+const double* pin_vector(const PinSide* p, int which)
+{
+    return PIN_KIND == 8 ? p->data.hg.toVector().data() : which == 0 ? p->data.dq_after.data()
+                                                                     : p->data.impulse_c.data();
+}
 
 // which: 0 dtau_dq, 1 dtau_dv, 2 ddq_dq, 3 ddq_dv (row r, column c in Pinocchio's v order)
 double pin_derivative(const PinSide* p, int which, int r, int c)

@@ -45,6 +45,11 @@ TARGETS = [
     ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
     ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
     ("gen3-aba-derivatives", "ABA derivatives 7-DoF (Gen3) <= 0.7x computeABADerivatives", 0.7, "ratio"),
+    # issue 30: whole-body dynamics
+    ("talos-ff-centroidal", "centroidal Ag, hg, Talos free-flyer base <= 0.5x ccrba (issue 30)", 0.5, "ratio"),
+    ("gen3-coriolis", "Coriolis matrix 7-DoF (Gen3) <= 0.5x computeCoriolisMatrix (issue 30)", 0.5, "ratio"),
+    ("solo12-ff-impulse", "impulse dynamics Solo-12, free-flyer base, 4 feet <= 0.6x impulseDynamics (issue 30)",
+     0.6, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
@@ -172,7 +177,7 @@ def _kinlog_models(case, work):
         from kinlog import pipeline
         models, world = pipeline.add_floating_base(models, work / "floating")
         return models, pipeline.named_query(work / "floating" / f"ff-{case['query']}.jsonld", case["query"], models,
-                                            root=world, gravity=(0.0, 0.0, -9.81))
+                                            root=world, gravity=(0.0, 0.0, -9.81), contacts=case.get("contacts"))
     queries = {f.stem.split("-", 1)[1]: f for f in files if "queries" in f.parts}
     if case["query"] in queries:
         return models, queries[case["query"]]
@@ -209,6 +214,13 @@ CASES = [
     {"name": "gen3-crba", "robot": "gen3", "query": "crba", "kind": "CRBA", "what": "Gen3 CRBA vs crba (M full)"},
     {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
      "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
+    {"name": "talos-ff-centroidal", "robot": "talos", "urdf": "talos", "query": "centroidal", "kind": "CENTROIDAL",
+     "floating": True, "what": "Talos full v2, free-flyer base, Ag and hg vs ccrba"},
+    {"name": "gen3-coriolis", "robot": "gen3", "query": "coriolis", "kind": "CORIOLIS",
+     "what": "Gen3 Coriolis matrix vs computeCoriolisMatrix"},
+    {"name": "solo12-ff-impulse", "robot": "solo12", "urdf": "solo12", "query": "impulse", "kind": "IMPULSE",
+     "floating": True, "contacts": {f: "3d" for f in ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")},
+     "what": "Solo-12, free-flyer base, 4 feet in 3D contact, r = 0.5, vs impulseDynamics"},
 ]
 # The generated-code peer (bench/peer.py): fixed-base RNEA, CRBA and ABA on Panda, UR5 and Talos, and the
 # derivatives on the Panda, each against CasADi's C of the same Pinocchio algorithm as well.
@@ -240,6 +252,17 @@ def dump_pin_model(model, path):
         nums = ax + list(M.rotation.reshape(-1)) + list(M.translation) + [I.mass] + list(I.lever) + \
             list(I.inertia.reshape(-1))
         lines.append(f"{model.names[j]} {t} {model.parents[j]} " + " ".join(repr(float(x)) for x in nums))
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _dump_contacts(model, contacts, path):
+    """The impulse case's contacts for Pinocchio's side: per line 3|6, the frame's joint, its placement."""
+    lines = []
+    for name, kind in contacts.items():
+        f = model.frames[model.getFrameId(name)]
+        M = f.placement
+        lines.append(f"{kind[0]} {f.parentJoint} " + " ".join(repr(float(x)) for x in
+                                                           list(M.rotation.reshape(-1)) + list(M.translation)))
     path.write_text("\n".join(lines) + "\n")
 
 
@@ -297,12 +320,15 @@ def prepare_case(case):
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
             "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5", "#define KIND_CRBA 6", "#define KIND_JAC 7",
+            "#define KIND_CENTROIDAL 8", "#define KIND_CORIOLIS 9", "#define KIND_IMPULSE 10",
+            # the impulse case's restitution coefficient: Pinocchio's side uses BENCH_R_COEFF (pin_side.h)
+            "static const double KL_R_COEFF[1] = {0.5};",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
             "{", "    (void)q; (void)qd; (void)qdd;",
             # the third joint array is qdd for RNEA/FAK and tau for ABA
-            f"    {itf['function']}({', '.join({'tau': 'qdd'}.get(i['name'], i['name']) for i in itf['inputs'])}, o);",
+            f"    {itf['function']}({', '.join({'tau': 'qdd', 'r_coeff': 'KL_R_COEFF'}.get(i['name'], i['name']) for i in itf['inputs'])}, o);",
             "}",
             f"static const int PERM[] = {{{', '.join(map(str, perm))}}};"]
     if case["kind"] == "FPK":
@@ -315,6 +341,14 @@ def prepare_case(case):
     elif case["kind"] in ("CRBA", "JAC"):
         (key,) = [n for n, o in outs.items() if o["quantity"] in ("joint_space_inertia", "jacobian")]
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
+    elif case["kind"] == "CENTROIDAL":
+        glue += [f"#define OUT_OFF {outs['Ag']['offset']}", f"#define HG_OFF {outs['hg']['offset']}"]
+    elif case["kind"] == "CORIOLIS":
+        glue.append(f"#define OUT_OFF {outs['C']['offset']}")
+    elif case["kind"] == "IMPULSE":
+        glue += [f"#define OUT_OFF {outs['dq_after']['offset']}", f"#define IMPULSE_OFF {outs['impulse_c']['offset']}",
+                 f"#define IMPULSE_ROWS {outs['impulse_c']['size']}"]
+        _dump_contacts(model, case["contacts"], d / "model.txt.contacts")
     else:
         key = "tau" if case["kind"] in ("RNEA", "RNEA_D") else "qdd"
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
@@ -383,9 +417,11 @@ def _peer_glue(case, d, model):
     return peer.glue(info)
 
 
-KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7}
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7, "CENTROIDAL": 8,
+            "CORIOLIS": 9, "IMPULSE": 10}
 PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
-              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian"}
+              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian", "CENTROIDAL": "ccrba",
+              "CORIOLIS": "computeCoriolisMatrix", "IMPULSE": "impulseDynamics"}
 
 
 def pin_side_object(kind, mode):

@@ -273,7 +273,8 @@ def build_ir(model, fb, robot, query):
             entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
-            entry["init"] = _fold(fold, v, k, size)
+            entry["init"] = _dof_parents(model, joint_seg, idx_v, dof) if k == "dof_parents" \
+                else _fold(fold, v, k, size)
             entry["derived_from"] = atom_text("constant", (v, k))
             if v in parameters:             # a runtime parameter, its folded value the default
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
@@ -328,6 +329,22 @@ def build_ir(model, fb, robot, query):
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},
         },
     }
+
+
+def _dof_parents(model, joint_seg, idx_v, dof):
+    """The DoF tree (rules/impulse.lp, dyn2b/contact.h): for each velocity DoF (idx_v order) the DoF before
+    it on its way to the root, -1 below the root; a joint's DoFs in a row, its first after its parent
+    joint's last."""
+    parent = {r: rp for r, rp in model.get("seg_parent")}
+    joint_of = {r: j for j, (r, _d) in joint_seg.items()}
+    out = {}
+    for j, (r, _d) in joint_seg.items():
+        nv = dof.get(j, (1, 1))[1]
+        jp = joint_of.get(parent.get(r))
+        up = idx_v[jp] + dof.get(jp, (1, 1))[1] - 1 if jp is not None else -1
+        for k in range(nv):
+            out[idx_v[j] + k] = up if k == 0 else idx_v[j] + k - 1
+    return [float(out[i]) for i in range(len(out))]
 
 
 def _element(namer, v, idx_v, nv):

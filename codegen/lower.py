@@ -4,6 +4,7 @@ Everything the templates print is decided here, so the templates stay free of lo
 """
 import re
 
+from kinlog.codegen import tree_solve
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
@@ -226,11 +227,11 @@ def _sincos_calls(angles):
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 # Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
 # their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
-POINTER_OPERATORS = ("world_twist", "world_dcols", "world_variation", "inertia_add", "variation_add",
+POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "world_variation", "inertia_add", "variation_add",
                      "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc", "inertia_com",
                      "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
                      "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",
-                     "cholesky_lower", "contact_rows", "contact_block", "contact_velocity", "contact_back",
+                     "ltl_factor", "contact_rows", "contact_block", "contact_velocity", "contact_back",
                      "contact_after", "spd_solve")
 
 
@@ -393,6 +394,7 @@ def lower(ir):
     locals_ = [{"name": n, "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
 
+    tip_of = {j["iri"]: j["idx_v"] + j.get("nv", 1) - 1 for j in ir["joints"]}
     steps, trig = [], set()
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
     joint_rel = {}          # pose variable -> (C, axis, cos, sin, angle) of a step that wrote it as C . R_axis(q)
@@ -446,6 +448,9 @@ def lower(ir):
         for k in ("rows", "cols"):          # a block's rows and columns (impulse.lp)
             if k in var:
                 step[k] = var[k]
+        for k in ("tip", "tip_cols"):       # the last DoF of a joint (a contact's chain starts there)
+            if k in var:
+                step[k] = tip_of[var[k]]
         if c["operator"] in ("inertia_column", "joint_column") and step["neg"]:
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
@@ -543,6 +548,11 @@ def lower(ir):
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
+        if c["operator"] in tree_solve.OPERATORS:
+            stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
+                                          step["a"])
+            if stmts is not None:
+                step["macro"], step["stmts"] = "tree_statements", stmts
         if c["operator"] in POINTER_OPERATORS:      # their kernels take every array by its address
             step["a"] = {role: _pointer(x) for role, x in step["a"].items()}
             parent = variables.get(c["args"].get("parent"), {})

@@ -8,7 +8,8 @@
 %             oI(R)   = X*(pose(R)) I(R) X(pose(R))^-1          the body's inertia
 %             ob(R)   = [P; h](oI(R), ov(R))                    its velocity variation and momentum
 %                                                              (dyn2b/momentum.h: dYc/dt, Pinocchio's B)
-%             yc(R)   = oI(R);  vc(R) = ob(R)                   the composites start with the body
+%             yc(R)   = oI(R);  vc(R) = ob(R)                   the composites start with the body (without
+%                                                              ob, oI(R) is written into yc(R) itself)
 %   inward:   yc(Rp) += yc(R);  vc(Rp) += vc(R)                 subtree sums; yc(root) (from zero) is the
 %                                                              whole body's, vc is not needed above the top
 %             G(R)    = yc(R) col(R)                            the subtree's momentum per unit qd
@@ -18,6 +19,11 @@
 
 active(position) :- active(world).
 active(columns) :- active(world).
+% world_variation: some output needs the body terms ob (dAg, dhg, C); otherwise the body's inertia is
+% written into its composite yc(R) directly, with no copy.
+world_variation :- output("dAg").
+world_variation :- output("dhg").
+world_variation :- active(coriolis).
 
 var(ov(R), twist_root, 6) :- segment_ref(R), active(world).
 constant(ov(R), zero) :- root(R), segment_ref(R), active(world).
@@ -43,17 +49,18 @@ arg(world_dcol(R), col, col(R)) :- closure(world_dcol(R), _).
 arg(world_dcol(R), out, dcol(R)) :- closure(world_dcol(R), _).
 variant(world_dcol(R), n, N) :- closure(world_dcol(R), _), seg_nv(R, N).
 
-closure(world_inertia(R), inertia_to_root) :- seg_parent(R, _), active(world).
+closure(world_inertia(R), inertia_to_world) :- seg_parent(R, _), active(world).
 arg(world_inertia(R), pose, pose(R)) :- closure(world_inertia(R), _).
 arg(world_inertia(R), inertia, inertia(R)) :- closure(world_inertia(R), _).
-arg(world_inertia(R), out, oinertia(R)) :- closure(world_inertia(R), _).
+arg(world_inertia(R), out, oinertia(R)) :- closure(world_inertia(R), _), world_variation.
+arg(world_inertia(R), out, yc(R)) :- closure(world_inertia(R), _), not world_variation.
 
 closure(world_body(R), world_variation) :- seg_parent(R, _), active(world).
 arg(world_body(R), inertia, oinertia(R)) :- closure(world_body(R), _).
 arg(world_body(R), twist, ov(R)) :- closure(world_body(R), _).
 arg(world_body(R), out, obody(R)) :- closure(world_body(R), _).
 
-closure(yc_init(R), inertia_copy) :- seg_parent(R, _), active(world).
+closure(yc_init(R), inertia_copy) :- seg_parent(R, _), active(world), world_variation.
 arg(yc_init(R), in, oinertia(R)) :- closure(yc_init(R), _).
 arg(yc_init(R), out, yc(R)) :- closure(yc_init(R), _).
 
@@ -102,6 +109,7 @@ site(momentum_dcols(R), R, inward, 1) :- closure(momentum_dcols(R), _).
 site(yc_up(R), R, inward, 6) :- closure(yc_up(R), _).
 site(vc_up(R), R, inward, 6) :- closure(vc_up(R), _).
 
+role(inertia_to_world, pose, in).    role(inertia_to_world, inertia, in). role(inertia_to_world, out, out).
 role(world_twist, parent, in).       role(world_twist, col, in).      role(world_twist, qd, in).
 role(world_twist, out, out).
 role(world_dcols, twist, in).        role(world_dcols, col, in).      role(world_dcols, out, out).

@@ -158,40 +158,61 @@ def test_energies(lib, seed):
     assert out[0] == 1.25
 
 
+def _tree(parent):
+    """{i: the DoFs at or above i} of a DoF parent array"""
+    up = {}
+    for i, p in enumerate(parent):
+        up[i] = [i] + (up[p] if p >= 0 else [])
+    return up
+
+
 @pytest.mark.parametrize("seed", range(5))
 def test_impulse_solves(lib, seed):
-    """L = chol(M); Y = L^-1 J_k^T; blocks of Y^T Y = J M^-1 J^T; b = -(1 + r) J_k v; v + L^-T Y^T lambda."""
+    """M = L^T L along a DoF tree (a free flyer's chain, two legs of two and three DoFs); Y = L^-T J_k^T on
+    a contact's chain; the blocks of Y^T Y = J M^-1 J^T; b = -(1 + r) J_k v; v + L^-1 Y lambda."""
     r = _rng(seed)
-    n = 8
-    A = r.normal(size=(n, n))
-    M = A @ A.T + n * np.eye(n)
-    L = np.zeros(n * n)
-    lib.cholesky_lower(n, M.ravel().copy(), L)
-    Ln = np.tril(L.reshape(n, n))
-    _close(Ln, np.linalg.cholesky(M))
-    J1, J2 = r.normal(size=(6, n)), r.normal(size=(6, n))
+    parent = [-1, 0, 1, 2, 3, 4, 5, 6, 5, 8, 9]
+    n, up = len(parent), _tree(parent)
+    Lt = np.zeros((n, n))
+    for i in range(n):
+        for j in up[i]:
+            Lt[i, j] = r.uniform(0.5, 1.5) if i == j else r.normal()
+    M = Lt.T @ Lt
+    L = np.full(n * n, 99.0)                    # entries off the tree's pattern are not written
+    lib.ltl_factor(n, np.array(parent, float), M.ravel().copy(), L)
+    Lf = L.reshape(n, n)
+    for i in range(n):
+        for j in up[i]:
+            _close(Lf[i, j], 1.0 / abs(Lt[i, i]) if i == j else Lt[i, j] * np.sign(Lt[i, i]))
+    tips = (7, 10)                               # the ends of the two legs
+    J = [np.zeros((6, n)) for _ in tips]
+    for Jt, t in zip(J, tips):
+        for j in up[t]:
+            Jt[:, j] = r.normal(size=6)
     Y1, Y2 = np.zeros(3 * n), np.zeros(6 * n)
-    lib.contact_rows(3, n, L, J1.ravel().copy(), Y1)
-    lib.contact_rows(6, n, L, J2.ravel().copy(), Y2)
-    _close(Y1.reshape(3, n).T, np.linalg.solve(Ln, J1[:3].T))
+    P = np.array(parent, float)
+    lib.contact_rows(3, n, P, tips[0], L, J[0].ravel().copy(), Y1)
+    lib.contact_rows(6, n, P, tips[1], L, J[1].ravel().copy(), Y2)
+    Lsign = Lt * np.sign(np.diag(Lt))[:, None]
+    _close(Y1.reshape(3, n).T, np.linalg.solve(Lsign.T, J[0][:3].T))
     K = np.zeros(9 * 9)
-    lib.contact_block(3, 3, n, Y1, Y1, K, None, 9)
-    lib.contact_block(3, 6, n, Y1, Y2, K[3:], K[27:], 9)
-    lib.contact_block(6, 6, n, Y2, Y2, K[30:], None, 9)
-    Jc = np.vstack([J1[:3], J2])
-    _close(K.reshape(9, 9), Jc @ np.linalg.solve(M, Jc.T))
+    lib.contact_block(3, 3, n, P, tips[0], Y1, Y1, K, None, 9)
+    lib.contact_block(3, 6, n, P, tips[0], Y1, Y2, K[3:], K[27:], 9)
+    lib.contact_block(6, 6, n, P, tips[1], Y2, Y2, K[30:], None, 9)
+    Jc = np.vstack([J[0][:3], J[1]])
+    _close(K.reshape(9, 9), Jc @ np.linalg.solve(M, Jc.T), 1e-10)
     v, b = r.normal(size=n), np.zeros(9)
-    lib.contact_velocity(3, n, J1.ravel().copy(), v, np.array([0.3]), b)
-    lib.contact_velocity(6, n, J2.ravel().copy(), v, np.array([0.3]), b[3:])
+    lib.contact_velocity(3, n, P, tips[0], J[0].ravel().copy(), v, np.array([0.3]), b)
+    lib.contact_velocity(6, n, P, tips[1], J[1].ravel().copy(), v, np.array([0.3]), b[3:])
     _close(b, -1.3 * Jc @ v)
     bad = np.zeros(3)
-    lib.contact_velocity(3, n, J1.ravel().copy(), v, np.array([1.2]), bad)
+    lib.contact_velocity(3, n, P, tips[0], J[0].ravel().copy(), v, np.array([-0.1]), bad)
     assert np.all(np.isnan(bad))
     lam, z, after = r.normal(size=9), np.zeros(n), np.zeros(n)
-    lib.contact_back(3, n, Y1, lam, z)
-    lib.contact_back(6, n, Y2, lam[3:], z)
-    lib.contact_after(n, L, z, v, after)
-    _close(after, v + np.linalg.solve(M, Jc.T @ lam), 1e-11)
+    lib.contact_back(3, n, P, tips[0], Y1, lam, z)
+    lib.contact_back(6, n, P, tips[1], Y2, lam[3:], z)
+    lib.contact_after(n, P, L, z, v, np.array([0.5]), after)
+    _close(after, v + np.linalg.solve(M, Jc.T @ lam), 1e-10)
 
 
 def test_spherical_columns(lib):

@@ -62,9 +62,10 @@ def test_against_pinocchio(robot):
         q, v, _a = lay.state(r)
         dq, imp = pinocchio_impulse(model, contacts, lay.q_to_pin(q), lay.v_to_pin(v), coeff)
         out = s(q=q, qd=v, r_coeff=[coeff])
-        # 1e-9 relative; entries that vanish (a leg a 6D contact stops) to 1e-11 of the velocities'
-        assert_close(out["dq_after"], lay.v_from_pin(dq), atol=1e-11 * np.abs(v).max(), what=f"{case} dq_after")
-        assert_close(out["impulse_c"], imp, atol=1e-11 * np.abs(imp).max(), what=f"{case} impulse_c")
+        # 1e-9 relative; entries that vanish (a leg a 6D contact stops, at r = 0) to 1e-10 of the largest of
+        # their vector, or of the velocities: both sides' rounding there grows with M's condition (Talos: 5e5)
+        assert_close(out["dq_after"], lay.v_from_pin(dq), atol=1e-10 * np.abs(v).max(), what=f"{case} dq_after")
+        assert_close(out["impulse_c"], imp, atol=1e-10 * np.abs(imp).max(), what=f"{case} impulse_c")
         assert np.abs(imp).max() > 1e-3
 
 

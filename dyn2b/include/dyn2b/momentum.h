@@ -46,6 +46,33 @@ DYN2B_INLINE void dyn2b_world_twist_rest(int n, const double *col, const double 
             v[i] += col[6 * k + i] * qd[k];
 }
 
+/* Y = X . M: the inertia M of a body (in its frame, X the frame's pose in the root) in root axes about the
+ * root's origin. With h' = R h and Ir = R I R^T (symmetric: its upper triangle, mirrored),
+ *   Y = [Ir + m (|p|^2 1 - p p^T) + 2 (h'.p) 1 - p h'^T - h' p^T;  h' + m p;  m]
+ * (dyn2b_inertia_to_parent's parallel-axis shift). Forced inline: it is a segment's largest step. */
+DYN2B_HOT_INLINE void dyn2b_inertia_to_world(const double X[12], const double M[13], double Y[13])
+{
+    const double *p = X + 9;
+    const double m = M[12];
+    double T[9], h[3], d;
+    int i, j;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            T[3 * i + j] = X[3 * i] * M[j] + X[3 * i + 1] * M[3 + j] + X[3 * i + 2] * M[6 + j];
+    dyn2b_m3_mul_v(X, M + 9, h);
+    d = m * dyn2b_v3_dot(p, p) + 2.0 * dyn2b_v3_dot(h, p);
+    for (i = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j) {
+            const double v = T[3 * i] * X[3 * j] + T[3 * i + 1] * X[3 * j + 1] + T[3 * i + 2] * X[3 * j + 2]
+                           + (i == j ? d : 0.0) - m * p[i] * p[j] - p[i] * h[j] - h[i] * p[j];
+            Y[3 * i + j] = v;
+            Y[3 * j + i] = v;
+        }
+    for (i = 0; i < 3; ++i)
+        Y[9 + i] = h[i] + m * p[i];
+    Y[12] = m;
+}
+
 /* dcol_k = v xm col_k: the time derivative of a column fixed in the segment moving with twist v */
 DYN2B_INLINE void dyn2b_world_dcols(int n, const double v[6], const double *col, double *dcol)
 {
