@@ -138,7 +138,8 @@ def _depth_first_key(joint_seg, model):
 # query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
 SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "centroidal", "coriolis", "energy")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column"}
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_through_joint",
+                       "momentum_cols_local"}
 
 
 def _refuse_spherical(solvers, needed, ops, variants, kind):

@@ -208,6 +208,61 @@ def wrench_move_literal(K, axis, c, s, f):
     return temps, torque + [f"t{6 + i}" for i in range(3)]
 
 
+def inertia_move_literal(K, axis, c, s, m):
+    """(temporaries, [(index, expression)] to add) of M_p += X* M X^-1 for X = K . R_axis(q): M = (I, h, m)
+    a child's inertia (13 numbers), K a constant pose written as literals, R_axis a principal-axis joint
+    rotation with cos c and sin s. Through the joint rotation first (it mixes two axes: I' = R I R^T,
+    h' = R h), then K's rotation (literal products: an identity or axis-permuting K costs nothing) and
+    its parallel-axis shift I'' + m (|p|^2 1 - p p^T) + 2 (h''.p) 1 - p h''^T - h'' p^T, h'' + m p
+    (dyn2b_inertia_to_parent). About a quarter of the products of the composed pose (rules/centroidal.lp)."""
+    s = f"({s})" if s.startswith("-") else s
+    ia = "xyz".index(axis)
+    iu, iv = ["xyz".index(a) for a in {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}[axis]]
+    temps = []
+
+    def temp(expr):
+        temps.append(expr)
+        return f"t{len(temps) - 1}"
+
+    def I(i, j):
+        return f"{m}[{3 * i + j}]"
+    cc, ss, cs = temp(f"{c} * {c}"), temp(f"{s} * {s}"), temp(f"{c} * {s}")
+    rot = {(ia, ia): I(ia, ia),
+           (ia, iu): temp(f"{c} * {I(ia, iu)} - {s} * {I(ia, iv)}"),
+           (ia, iv): temp(f"{s} * {I(ia, iu)} + {c} * {I(ia, iv)}"),
+           (iu, iu): temp(f"{cc} * {I(iu, iu)} - 2.0 * {cs} * {I(iu, iv)} + {ss} * {I(iv, iv)}"),
+           (iv, iv): temp(f"{ss} * {I(iu, iu)} + 2.0 * {cs} * {I(iu, iv)} + {cc} * {I(iv, iv)}"),
+           (iu, iv): temp(f"{cs} * ({I(iu, iu)} - {I(iv, iv)}) + ({cc} - {ss}) * {I(iu, iv)}")}
+
+    def sym(i, j):
+        return rot[(i, j)] if (i, j) in rot else rot[(j, i)]
+    h1 = [None] * 3
+    h1[ia] = f"{m}[{9 + ia}]"
+    h1[iu] = temp(f"{c} * {m}[{9 + iu}] - {s} * {m}[{9 + iv}]")
+    h1[iv] = temp(f"{s} * {m}[{9 + iu}] + {c} * {m}[{9 + iv}]")
+    R, p, mass = [[K[3 * i + j] for j in range(3)] for i in range(3)], K[9:12], f"{m}[12]"
+    h2 = []
+    for i in range(3):
+        terms = [(R[i][k], h1[k]) for k in range(3) if R[i][k] != 0.0]
+        h2.append(terms[0][1] if len(terms) == 1 and terms[0][0] == 1.0 else temp(_literal_dot(terms)))
+    out = []
+    for i in range(3):
+        for j in range(i, 3):
+            terms = [(R[i][k] * R[j][k], sym(k, k)) for k in range(3)]
+            terms += [(R[i][k] * R[j][l] + R[i][l] * R[j][k], sym(k, l)) for k in range(3) for l in range(k + 1, 3)]
+            terms.append(((sum(x * x for x in p) if i == j else 0.0) - p[i] * p[j], mass))
+            terms += [((2.0 * p[k] if i == j else 0.0) - (p[i] if j == k else 0.0) - (p[j] if i == k else 0.0), h2[k])
+                      for k in range(3)]
+            if i == j:
+                out.append((3 * i + j, _literal_dot(terms)))
+            else:
+                e = temp(_literal_dot(terms))
+                out += [(3 * i + j, e), (3 * j + i, e)]
+    out += [(9 + i, _literal_dot([(1.0, h2[i]), (p[i], mass)])) for i in range(3)]
+    out.append((12, mass))
+    return temps, out
+
+
 def _sincos_calls(angles):
     """The up-front cos/sin calls for the joint angles q[i], i in `angles` (only those a revolute joint
     step reads): two neighbouring angles per dyn2b_sincos2 (an SSE2 pair), the rest one by one.
@@ -227,7 +282,7 @@ def _sincos_calls(angles):
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 # Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
 # their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
-POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "world_variation", "inertia_add", "variation_add",
+POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "com_total", "world_variation", "inertia_add", "variation_add",
                      "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc", "inertia_com",
                      "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
                      "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",
@@ -480,7 +535,7 @@ def lower(ir):
                 constants.append({"name": step["axis_const"], "size": 3, "quantity": "unit axis",
                                   "init": ", ".join(_fmt(x) for x in vec)})
             step["a"]["axis"] = step["axis_const"]
-        if c["operator"] in ("joint_pose", "pose_joint"):
+        if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
             qvar = c["args"]["q"]
@@ -495,6 +550,15 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
+        if c["operator"] == "inertia_through_joint":     # centroidal.lp: with K's literals, or the pose then
+            step["macro"] = "inertia_through_joint" + ("_origin" if var.get("offset") == "identity" else "")
+            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general":
+                K = variables[c["args"]["offset"]]["init"] if "offset" in c["args"] else \
+                    [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
+                step["macro"] = "inertia_through_joint_literal"
+                step["temps"], step["exprs"] = inertia_move_literal(K, var["axis"]["axis"], step["c"], step["s"],
+                                                                    a["child"])
+                step["a"].pop("offset", None)
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
             off = variables.get(c["args"].get("offset"), {})

@@ -10,6 +10,13 @@
 %            dAg[:, R] = [D_f; D_n + D_f x com + G_f x vcom](R)        vcom = h0_f / m
 % (n, f: a momentum's angular and linear parts.) Ag and dAg are 6 x nv, row-major, rows [linear; angular];
 % a joint of n DoF has n columns from its idx_v on (a free flyer six, in the order of its qd).
+%
+% Without dAg and dhg (world_variation, world.lp), G and the centre of mass come from the subtree inertias
+% in the segments' own frames, each moved to its parent through the joint (X = C . J(q): with C's
+% literals, codegen/lower.py inertia_move_literal) instead of every body's inertia turned to root axes:
+%   inward:  lic(R) = I(R) + sum over the children C of X_C* lic(C) X_C^-1
+%            G(R) = X*(pose(R)) lic(R) S_R
+%            s = sum over the top segments T of [R_T h_T + m_T p_T; m_T](lic(T));  com, m = s.h / s.m, s.m
 
 var("Ag", centroidal_map, 6 * N) :- active(centroidal), nv(N).
 var("dAg", centroidal_map_variation, 6 * N) :- active(centroidal), nv(N).
@@ -43,7 +50,46 @@ arg(momentum_rate_add(R), qdd, qdd(J)) :- closure(momentum_rate_add(R), _), seg_
 arg(momentum_rate_add(R), out, dh0) :- closure(momentum_rate_add(R), _).
 variant(momentum_rate_add(R), n, N) :- closure(momentum_rate_add(R), _), seg_nv(R, N).
 
-closure(centroid, inertia_com) :- active(centroidal).
+centroidal_local :- active(centroidal), not world_variation.
+var(lic(R), rigid_body_inertia, 13) :- seg_parent(R, _), centroidal_local.
+var(top_moment(R), first_moment_and_mass, 4) :- seg_parent(R, Rp), root(Rp), centroidal_local.
+var(top_moments, first_moment_and_mass, 4) :- centroidal_local.
+
+closure(lic_init(R), inertia_copy) :- seg_parent(R, _), centroidal_local.
+arg(lic_init(R), in, inertia(R)) :- closure(lic_init(R), _).
+arg(lic_init(R), out, lic(R)) :- closure(lic_init(R), _).
+
+closure(lic_up(R), inertia_through_joint) :- seg_parent(R, Rp), seg_parent(Rp, _), centroidal_local.
+arg(lic_up(R), child, lic(R)) :- closure(lic_up(R), _).
+arg(lic_up(R), parent, lic(Rp)) :- closure(lic_up(R), _), seg_parent(R, Rp).
+arg(lic_up(R), q, q(J)) :- closure(lic_up(R), _), seg_joint(R, J, _, _).
+arg(lic_up(R), offset, const_pose(P)) :- closure(lic_up(R), _), seg_joint(R, _, P, _), seg(P, Rp), P != Rp.
+variant(lic_up(R), V, X) :- closure(lic_up(R), _), seg_variant(R, V, X).
+variant(lic_up(R), offset, identity) :- closure(lic_up(R), _), seg_joint(R, _, P, _), seg(P, P).
+
+closure(momentum_local(R), momentum_cols_local) :- seg_parent(R, _), centroidal_local.
+arg(momentum_local(R), pose, pose(R)) :- closure(momentum_local(R), _).
+arg(momentum_local(R), inertia, lic(R)) :- closure(momentum_local(R), _).
+arg(momentum_local(R), out, gcol(R)) :- closure(momentum_local(R), _).
+variant(momentum_local(R), V, X) :- closure(momentum_local(R), _), seg_variant(R, V, X).
+variant(momentum_local(R), n, N) :- closure(momentum_local(R), _), seg_nv(R, N).
+
+closure(top_moment(R), com_segment) :- seg_parent(R, Rp), root(Rp), centroidal_local.
+arg(top_moment(R), pose, pose(R)) :- closure(top_moment(R), _).
+arg(top_moment(R), inertia, lic(R)) :- closure(top_moment(R), _).
+arg(top_moment(R), out, top_moment(R)) :- closure(top_moment(R), _).
+closure(top_moments_zero, zero_array) :- centroidal_local.
+arg(top_moments_zero, out, top_moments) :- closure(top_moments_zero, _).
+variant(top_moments_zero, n, 4) :- closure(top_moments_zero, _).
+closure(top_moment_add(R), com_to_parent) :- seg_parent(R, Rp), root(Rp), centroidal_local.
+arg(top_moment_add(R), child, top_moment(R)) :- closure(top_moment_add(R), _).
+arg(top_moment_add(R), parent, top_moments) :- closure(top_moment_add(R), _).
+closure(centroid_local, com_total) :- centroidal_local.
+arg(centroid_local, sum, top_moments) :- closure(centroid_local, _).
+arg(centroid_local, com, centroid) :- closure(centroid_local, _).
+arg(centroid_local, mass, total_mass) :- closure(centroid_local, _).
+
+closure(centroid, inertia_com) :- active(centroidal), world_variation.
 arg(centroid, inertia, yc(R)) :- closure(centroid, _), root(R), segment_ref(R).
 arg(centroid, com, centroid) :- closure(centroid, _).
 arg(centroid, mass, total_mass) :- closure(centroid, _).
@@ -80,6 +126,13 @@ site(dh0_zero, R, outward, 0) :- closure(dh0_zero, _), root(R), segment_ref(R).
 site(momentum_add(R), R, inward, 2) :- closure(momentum_add(R), _).
 site(momentum_rate_add(R), R, inward, 2) :- closure(momentum_rate_add(R), _).
 site(centroid, R, inward, 9) :- closure(centroid, _), root(R), segment_ref(R).
+site(lic_init(R), R, outward, 13) :- closure(lic_init(R), _).
+site(lic_up(R), R, inward, 6) :- closure(lic_up(R), _).
+site(momentum_local(R), R, inward, 1) :- closure(momentum_local(R), _).
+site(top_moment(R), R, inward, 7) :- closure(top_moment(R), _).
+site(top_moment_add(R), R, inward, 8) :- closure(top_moment_add(R), _).
+site(top_moments_zero, R, outward, 0) :- closure(top_moments_zero, _), root(R), segment_ref(R).
+site(centroid_local, R, inward, 9) :- closure(centroid_local, _), root(R), segment_ref(R).
 site(centroidal_momentum, R, final, 1) :- closure(centroidal_momentum, _), root(R), segment_ref(R).
 site(centroidal_rate, R, final, 1) :- closure(centroidal_rate, _), root(R), segment_ref(R).
 site(centroidal_cols(R), R, final, 2) :- closure(centroidal_cols(R), _).
@@ -90,6 +143,9 @@ error(no_joints, none, none) :- active(centroidal), nv(0).
 role(momentum_acc, cols, in).        role(momentum_acc, qd, in).      role(momentum_acc, out, acc).
 role(momentum_rate_acc, cols, in).   role(momentum_rate_acc, dcols, in). role(momentum_rate_acc, qd, in).
 role(momentum_rate_acc, qdd, in).    role(momentum_rate_acc, out, acc).
+role(inertia_through_joint, child, in). role(inertia_through_joint, parent, acc).
+role(inertia_through_joint, q, in).  role(inertia_through_joint, offset, in).
+role(momentum_cols_local, pose, in). role(momentum_cols_local, inertia, in). role(momentum_cols_local, out, out).
 role(inertia_com, inertia, in).      role(inertia_com, com, out).     role(inertia_com, mass, out).
 role(centroidal_momentum, momentum, in). role(centroidal_momentum, com, in). role(centroidal_momentum, out, out).
 role(centroidal_cols, cols, in).     role(centroidal_cols, com, in).  role(centroidal_cols, out, out).

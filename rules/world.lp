@@ -82,7 +82,7 @@ closure(vc_up(R), variation_add) :- seg_parent(R, Rp), seg_parent(Rp, _), active
 arg(vc_up(R), child, vc(R)) :- closure(vc_up(R), _).
 arg(vc_up(R), parent, vc(Rp)) :- closure(vc_up(R), _), seg_parent(R, Rp).
 
-closure(momentum_cols(R), inertia_cols) :- seg_parent(R, _), active(world).
+closure(momentum_cols(R), inertia_cols) :- seg_parent(R, _), active(world), world_variation.
 arg(momentum_cols(R), inertia, yc(R)) :- closure(momentum_cols(R), _).
 arg(momentum_cols(R), col, col(R)) :- closure(momentum_cols(R), _).
 arg(momentum_cols(R), out, gcol(R)) :- closure(momentum_cols(R), _).

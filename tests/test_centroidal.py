@@ -3,7 +3,8 @@ dAg (dccrba) and dhg (computeCentroidalMomentumTimeVariation), 1e-9 relative, on
 solo12 and talos_full_v2 with a fixed base, solo12 and talos with a floating base, and two MJCF models with
 ball joints (Pinocchio's JointModelSpherical). Independent identities between kinlog's own outputs:
 Ag v = hg, and d(Ag v)/dt = Ag a + dAg v = dhg by central differences of hg along q(t) = q (+) t v,
-v(t) = v + t a."""
+v(t) = v + t a. Both computations are checked: Ag and hg alone (the default, from subtree inertias in the
+segments' frames) and with dAg and dhg (from the bodies' inertias in root axes, rules/world.lp)."""
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -18,18 +19,20 @@ STATES = 3
 def robot(request, tmp_path_factory):
     path, ff, model = pin_model(request.param, tmp_path_factory)
     s = synthesize(path, ff, "centroidal", outputs=["Ag", "hg", "dAg", "dhg"])
-    return request.param, model, s, Layout(model, s)
+    local = synthesize(path, ff, "centroidal")
+    return request.param, model, s, Layout(model, s), local
 
 
 def test_interface(robot):
-    _case, model, s, _lay = robot
+    _case, model, s, _lay, local = robot
+    assert local.inputs == ["q", "qd"] and sorted(local.outputs) == ["Ag", "hg"]
     assert s.inputs == ["q", "qd", "qdd"]
     assert {n: o["size"] for n, o in s.outputs.items()} == {"Ag": 6 * model.nv, "hg": 6, "dAg": 6 * model.nv,
                                                            "dhg": 6}
 
 
 def test_against_pinocchio(robot):
-    case, model, s, lay = robot
+    case, model, s, lay, local = robot
     data = model.createData()
     r = rng(301)
     for _ in range(STATES):
@@ -41,6 +44,9 @@ def test_against_pinocchio(robot):
         assert_close(out["Ag"].reshape(6, model.nv), Ag, what=f"{case} Ag")
         assert_close(out["Ag"].reshape(6, model.nv), pin.computeCentroidalMap(model, data, qp)[:, lay.pv])
         assert_close(out["hg"], hg, what=f"{case} hg")
+        alone = local(q=q, qd=v)
+        assert_close(alone["Ag"].reshape(6, model.nv), Ag, what=f"{case} Ag alone")
+        assert_close(alone["hg"], hg, what=f"{case} hg alone")
         assert_close(out["hg"], pin.computeCentroidalMomentum(model, data, qp, vp).vector)
         assert_close(out["dAg"].reshape(6, model.nv), pin.dccrba(model, data, qp, vp)[:, lay.pv], what=f"{case} dAg")
         assert_close(out["dhg"], pin.computeCentroidalMomentumTimeVariation(model, data, qp, vp, ap).vector,
@@ -50,7 +56,7 @@ def test_against_pinocchio(robot):
 
 def test_identities(robot):
     """Ag v = hg; the rate of change of hg along a motion is Ag a + dAg v (central differences)."""
-    case, model, s, lay = robot
+    case, model, s, lay, _local = robot
     r = rng(302)
     h = 1e-6
     for _ in range(STATES):

@@ -81,6 +81,18 @@ DYN2B_INLINE void dyn2b_world_dcols(int n, const double v[6], const double *col,
         dyn2b_screw_cross_motion(v, col + 6 * k, dcol + 6 * k);
 }
 
+/* G_k = sign X* F_k: n wrenches moved from a segment's frame (X its pose in the root) to the root
+ * (sign -1 for a joint walked backwards, S = -S) */
+DYN2B_INLINE void dyn2b_wrenches_to_parent(int n, double sign, const double X[12], const double *F, double *G)
+{
+    int i, k;
+    for (k = 0; k < n; ++k) {
+        dyn2b_wrench_to_parent(X, F + 6 * k, G + 6 * k);
+        for (i = 0; i < 6; ++i)
+            G[6 * k + i] *= sign;
+    }
+}
+
 /* V = [P; h] of a body with root-frame inertia Y and twist v (see the top of this file) */
 DYN2B_INLINE void dyn2b_world_variation(const double Y[13], const double v[6], double V[15])
 {

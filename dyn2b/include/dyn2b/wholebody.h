@@ -244,6 +244,14 @@ DYN2B_INLINE void dyn2b_inertia_column_free(const double M[13], double F[36])
     dyn2b_inertia_column_revolute_z(M, F + 30);
 }
 
+/* F = Ic S for a spherical joint (S = [I3; 0]): three wrenches, those of revolute joints about x, y, z */
+DYN2B_INLINE void dyn2b_inertia_column_spherical(const double M[13], double F[18])
+{
+    dyn2b_inertia_column_revolute_x(M, F);
+    dyn2b_inertia_column_revolute_y(M, F + 6);
+    dyn2b_inertia_column_revolute_z(M, F + 12);
+}
+
 /* M's entries between a one-DoF joint (row `row`) and a free flyer that supports it: S^T f, the
  * 6-vector [force; torque] of wrench f, written along the row (row[k]) and down the column (col[k nv]) */
 DYN2B_INLINE void dyn2b_mass_entry_free(const double f[6], double *row, double *col, int nv)
