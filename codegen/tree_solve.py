@@ -83,7 +83,8 @@ def contact_velocity(n, parent, a, rows, tip):
     """b = -(1 + r) J_k v on the chain; NaN unless 0 <= r <= 1 (dyn2b_contact_velocity)."""
     J, v, r, b = a["jacobian"], a["qd"], a["r"], a["out"]
     c = chain(parent, tip)
-    out = [f"const double s_ = ({_entry(r, 0)} >= 0.0 && {_entry(r, 0)} <= 1.0) ? -(1.0 + {_entry(r, 0)}) : NAN;"]
+    base, off = _at(r)
+    out = [f"const double s_ = dyn2b_restitution_factor({base} + {off});"]
     out += [f"{_entry(b, i)} = s_ * ({_sum([f'{_entry(J, n * i + d)} * {_entry(v, d)}' for d in c])});"
             for i in range(rows)]
     return out
@@ -99,7 +100,8 @@ def contact_back(n, parent, a, rows, tip):
 def contact_after(n, parent, a):
     """out = v + L^-1 z; NaN unless 0 <= r <= 1 (dyn2b_contact_after)."""
     L, z, v, r, x = a["factor"], a["impulse"], a["qd"], a["r"], a["out"]
-    out = [f"const double nan_ = ({_entry(r, 0)} >= 0.0 && {_entry(r, 0)} <= 1.0) ? 0.0 : NAN;"]
+    base, off = _at(r)
+    out = [f"const double nan_ = dyn2b_restitution_check({base} + {off});"]
     for i in range(n):
         terms = [f"{_entry(L, n * i + j)} * {_entry(x, j)}" for j in chain(parent, i)[1:]]
         rest = f" - ({_sum(terms)})" if terms else ""

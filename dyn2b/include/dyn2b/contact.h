@@ -23,6 +23,19 @@
 
 #define DYN2B_UP(parent, i) ((int)(parent)[i])
 
+/* -(1 + r), the factor of the velocity change at a contact, for a restitution coefficient 0 <= r <= 1;
+ * NaN outside (Pinocchio refuses such an r) */
+DYN2B_INLINE double dyn2b_restitution_factor(const double r[1])
+{
+    return (r[0] >= 0.0 && r[0] <= 1.0) ? -(1.0 + r[0]) : NAN;
+}
+
+/* 0 for a restitution coefficient 0 <= r <= 1, NaN outside: added to every output it makes NaN */
+DYN2B_INLINE double dyn2b_restitution_check(const double r[1])
+{
+    return (r[0] >= 0.0 && r[0] <= 1.0) ? 0.0 : NAN;
+}
+
 /* L = the LTL factor of M (see above); L's entries off the tree's pattern are not written. A matrix that
  * is not positive definite gives NaN or infinite entries. */
 DYN2B_INLINE void dyn2b_ltl_factor(int n, const double *parent, const double *M, double *L)
@@ -83,7 +96,7 @@ DYN2B_INLINE void dyn2b_contact_block(int k1, int k2, int n, const double *paren
 DYN2B_INLINE void dyn2b_contact_velocity(int k, int n, const double *parent, int tip, const double *J,
                                          const double *v, const double r[1], double *b)
 {
-    const double s = (r[0] >= 0.0 && r[0] <= 1.0) ? -(1.0 + r[0]) : NAN;
+    const double s = dyn2b_restitution_factor(r);
     int i, c;
     for (i = 0; i < k; ++i) {
         double x = 0.0;
@@ -110,7 +123,7 @@ DYN2B_INLINE void dyn2b_contact_back(int k, int n, const double *parent, int tip
 DYN2B_INLINE void dyn2b_contact_after(int n, const double *parent, const double *L, const double *z,
                                       const double *v, const double r[1], double *restrict out)
 {
-    const double nan_ = (r[0] >= 0.0 && r[0] <= 1.0) ? 0.0 : NAN;
+    const double nan_ = dyn2b_restitution_check(r);
     int i, j;
     for (i = 0; i < n; ++i) {
         double s = z[i];
