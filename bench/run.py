@@ -255,6 +255,11 @@ def dump_pin_model(model, path):
     path.write_text("\n".join(lines) + "\n")
 
 
+# the driver's three arrays as the solver's inputs: the third is qdd for RNEA/FAK and tau for ABA; the impulse
+# case's restitution coefficient is case.h's constant
+KL_ARGS = {"tau": "qdd", "r_coeff": "KL_R_COEFF"}
+
+
 def _dump_contacts(model, contacts, path):
     """The impulse case's contacts for Pinocchio's side: per line 3|6, the frame's joint, its placement."""
     lines = []
@@ -327,8 +332,7 @@ def prepare_case(case):
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
             "{", "    (void)q; (void)qd; (void)qdd;",
-            # the third joint array is qdd for RNEA/FAK and tau for ABA
-            f"    {itf['function']}({', '.join({'tau': 'qdd', 'r_coeff': 'KL_R_COEFF'}.get(i['name'], i['name']) for i in itf['inputs'])}, o);",
+            f"    {itf['function']}({', '.join(KL_ARGS.get(i['name'], i['name']) for i in itf['inputs'])}, o);",
             "}",
             f"static const int PERM[] = {{{', '.join(map(str, perm))}}};"]
     if case["kind"] == "FPK":

@@ -236,7 +236,8 @@ def _interface_problem(interface, ir):
             of[v["role"]].append((n, v))
     inputs = [(a, nq if a == "q" else nv) for a in JOINT_ARRAYS
               if any(JOINT_QUANTITY.get(v["quantity"]) == a for _n, v in of["input"])]
-    inputs += sorted((n, v["size"]) for n, v in of["input"] if "index" not in v)
+    # the other inputs (not a joint's slice, nor a joint array seen whole: rules/impulse.lp's qd)
+    inputs += sorted((n, v["size"]) for n, v in of["input"] if "index" not in v and "array" not in v)
     if of["parameter"]:
         inputs.append(("params", sum(v["size"] for _n, v in of["parameter"])))
     given = [(i["name"], i["size"]) for i in interface["inputs"]]
