@@ -148,13 +148,20 @@ def _depth_first_key(joint_seg, model):
 
 
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
-# kinematics, RNEA and ABA; nle and gravity are RNEA's; the whole-body dynamics of world.lp take its
-# three root-frame columns (wholebody.h), energy.lp its twists. Anything else is refused here, by operator, so a
+# kinematics, RNEA and ABA; nle and gravity are RNEA's; the CRBA (and impulse.lp on it, with the contacts'
+# Jacobians) its three column forces and blocks (wholebody.h); the whole-body dynamics of world.lp its
+# three root-frame columns, energy.lp its twists. Anything else is refused here, by operator, so a
 # query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "centroidal", "coriolis", "energy")
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "crba", "centroidal", "coriolis", "energy",
+                     "impulse")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
                        "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_through_joint",
-                       "momentum_cols_local"}
+                       "momentum_cols_local", "inertia_column", "mass_entry", "jacobian_column"}
+
+
+# policy frame: root's steps (policy_frame.lp) take a joint's columns but no spherical joint's motion terms
+ROOT_FRAME_OPERATORS = {"twist_root", "acc_root", "aba_init_root", "aba_project_root", "aba_to_parent_root",
+                        "aba_accel_root", "joint_torque_root", "inertia_to_root"}
 
 
 def _refuse_spherical(solvers, needed, ops, variants, kind):
@@ -162,7 +169,8 @@ def _refuse_spherical(solvers, needed, ops, variants, kind):
     if not balls:
         return
     bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
-                  and str(ops[c]) not in SPHERICAL_OPERATORS})
+                  and str(ops[c]) not in SPHERICAL_OPERATORS} | {str(ops[c]) for c in needed
+                                                                 if str(ops[c]) in ROOT_FRAME_OPERATORS})
     query = ", ".join(sorted(solvers))
     if not solvers <= set(SPHERICAL_QUERIES):
         raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)}); with a "

@@ -42,6 +42,23 @@ UNITS = {
                         "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "
                         "(Pinocchio's computeJointTorqueRegressor and Inertia::toDynamicParameters)",
     "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
+    # whole-body dynamics (docs/wholebody.md)
+    "centroidal_map": "Ag(q), 6 x nv row-major: hg = Ag qd; rows [linear (kg m/s); angular (kg m^2/s)] about the "
+                      "centre of mass in root axes, column i per unit qd[i] (Pinocchio's ccrba, data.Ag)",
+    "centroidal_momentum": "hg, [linear (kg m/s); angular (kg m^2/s)] momentum about the centre of mass in root axes "
+                           "(Pinocchio's data.hg)",
+    "centroidal_map_variation": "dAg(q, qd), 6 x nv row-major, the time derivative of Ag (Pinocchio's dccrba, "
+                                "data.dAg)",
+    "centroidal_momentum_variation": "dhg = Ag qdd + dAg qd, [linear (N); angular (N m)] (Pinocchio's "
+                                     "computeCentroidalMomentumTimeVariation, data.dhg)",
+    "coriolis_matrix": "C(q, qd), nv x nv row-major, C qd + g = nle and dM/dt = C + C^T (Pinocchio's "
+                       "computeCoriolisMatrix, data.C); row and column i are qd[i]",
+    "energy": "J (Pinocchio's kinetic_energy, potential_energy = -sum of m g . c (zero at the root's origin), "
+              "mechanical_energy)",
+    "restitution_coefficient": "r in [0, 1] (0: plastic, 1: elastic impact); outside it every output is NaN",
+    "joint_velocity_after": "velocity just after the impact, in the layout of qd (Pinocchio's data.dq_after)",
+    "contact_impulse": "impulses on the robot at the contacts, in their order: [linear (N s); angular (N m s)] of "
+                       "a 6d contact, linear of a 3d one, in the contact frame's axes (Pinocchio's data.impulse_c)",
     "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
                     "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
@@ -524,6 +541,15 @@ def lower(ir):
                 step["macro"] = "jacobian_columns_free_" + var["reference"]
             elif c["operator"] == "com_column":
                 step["macro"] = "com_columns_free"
+        if c["operator"] == "mass_entry" and ("rows" in var or var.get("kind") == "spherical") \
+                and not (var.get("kind") == "free" and var.get("once")):       # (the free flyer's own: above)
+            # M's block of a spherical joint: A's columns (spherical, free or one-DoF) against R's rows
+            kind = var.get("kind") if var.get("kind") in MULTI_KIND else "one"
+            step["rows"] = var.get("rows", 1)
+            step["macro"] = {"spherical": "mass_rows_spherical", "free": "mass_rows_free", "one": "mass_rows"}[kind] \
+                + ("_diagonal" if var.get("once") else "")
+        if c["operator"] == "jacobian_column" and var.get("kind") == "spherical":
+            step["macro"] = "jacobian_columns_spherical_" + var["reference"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
@@ -570,7 +596,9 @@ def lower(ir):
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
                 joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step["trig"])
-        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+        if c["operator"] == "wrench_move" and "n" in var:      # a spherical joint's three column forces
+            step["macro"] = "wrench_move_cols"
+        elif c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
             K, axis, cos, sin, step["trig"] = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             step["macro"] = "wrench_move_literal"
             step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])

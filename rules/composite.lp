@@ -52,6 +52,12 @@ arg(crba_entry(R, A), out_sym, elem(mass_matrix, at(JA, J))) :- closure(crba_ent
 variant(crba_entry(R, A), V, X) :- closure(crba_entry(R, A), _), seg_variant(A, V, X).
 variant(crba_entry(R, R), once, 1) :- closure(crba_entry(R, R), _).
 variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_variant(A, kind, free), nv(N).
+% A spherical joint R (three DoF, S = [I3; 0]) has three column forces F(R, A): they move up together and
+% give three rows of entries (rows), each a row of M (stride: nv).
+variant(crba_up(R, A), n, D) :- closure(crba_up(R, A), _), seg_spherical(R), seg_nv(R, D).
+variant(crba_entry(R, A), rows, D) :- closure(crba_entry(R, A), _), seg_spherical(R), seg_nv(R, D).
+variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_spherical(R), nv(N).
+variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_variant(A, kind, spherical), nv(N).
 
 site(crba_zero, R, outward, 0) :- closure(crba_zero, _), root(R), segment_ref(R).
 site(composite_init(R), R, outward, 6) :- closure(composite_init(R), _).

@@ -43,6 +43,9 @@ def test_identities(robot):
         C = s["coriolis"](q=q, qd=v)["C"].reshape(n, n)
         nle, g = s["nle"](q=q, qd=v)["tau"], s["gravity"](q=q)["tau"]
         assert_close(C @ v + g, nle, what=f"{case} C v + g = nle")
+        Mp = pin.crba(model, model.createData(), lay.q_to_pin(q))
+        assert_close(s["crba"](q=q)["mass_matrix"].reshape(n, n), lay.m_from_pin(np.triu(Mp) + np.triu(Mp, 1).T),
+                     what=f"{case} M")                      # (the ball-joint models' first crba oracle)
         M = {k: s["crba"](q=lay.integrate(q, k * h * v))["mass_matrix"].reshape(n, n) for k in (1, -1)}
         dM = (M[1] - M[-1]) / (2 * h)
         assert np.abs(C + C.T - dM).max() < 1e-6 * (1 + np.abs(dM).max()), case

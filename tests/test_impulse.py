@@ -1,8 +1,9 @@
 """The impulse query against Pinocchio's impulseDynamics with RigidConstraintModels (LOCAL, no proximal
 damping; dq_after and data.impulse_c), 1e-9 relative: solo12 with a floating base and two and four feet
 in 3D contact, solo12 fixed, talos with its soles in 6D contact (fixed and floating), the arms' end
-effectors in 6D contact, MJCF models with ball joints; the restitution law J dq_after = -r J v; bad
-contacts refused in the user's terms (API and CLI)."""
+effectors in 6D contact, MJCF models with ball joints (contacts on their bodies: Pinocchio's joint with
+the body's placement); the restitution law J dq_after = -r J v; bad contacts refused in the user's terms
+(API and CLI)."""
 import subprocess
 import sys
 
@@ -26,18 +27,35 @@ CASES = {
     "ur5": ("ur5", IMPULSE_CONTACTS["ur5"]),
     "panda": ("panda", IMPULSE_CONTACTS["panda"]),
     "kinova": ("kinova", IMPULSE_CONTACTS["kinova"]),
+    "ball_float": ("ball_float", {"lower": "3d", "tail": "6d"}),
+    "ball_chain": ("ball_chain", {"b3": "3d"}),
 }
 CONTACT = {"3d": pin.ContactType.CONTACT_3D, "6d": pin.ContactType.CONTACT_6D}
 
 
-def pinocchio_impulse(model, contacts, q, v, r):
-    """(dq_after, impulse_c) of pin.impulseDynamics on contacts {frame: kind}, in their order."""
-    data = model.createData()
-    models = []
+def contact_frames(case, path, model, contacts):
+    """[(joint id, placement, kind)] of the contacts in Pinocchio's model: a URDF frame's parent joint and
+    placement; an MJCF body's joint and the body's origin in it (test_ball_joint._pinocchio's layout)."""
+    out = []
     for name, kind in contacts.items():
-        frame = model.frames[model.getFrameId(name)]
-        models.append(pin.RigidConstraintModel(CONTACT[kind], model, frame.parentJoint, frame.placement))
-    models = pin.StdVec_RigidConstraintModel(models)
+        if case.startswith("ball"):
+            import mujoco
+            import test_ball_joint as tb
+            m = tb.rigid_body_model(path)
+            j = int(m.body_jntadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)])
+            out.append((model.getJointId(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j)),
+                        pin.SE3(np.eye(3), -np.asarray(m.jnt_pos[j], float)), kind))
+        else:
+            frame = model.frames[model.getFrameId(name)]
+            out.append((frame.parentJoint, frame.placement, kind))
+    return out
+
+
+def pinocchio_impulse(model, frames, q, v, r):
+    """(dq_after, impulse_c) of pin.impulseDynamics on the contacts, in their order."""
+    data = model.createData()
+    models = pin.StdVec_RigidConstraintModel([pin.RigidConstraintModel(CONTACT[kind], model, joint, placement)
+                                              for joint, placement, kind in frames])
     datas = pin.StdVec_RigidConstraintData([m.createData() for m in models])
     pin.initConstraintDynamics(model, data, models, datas)
     dq = pin.impulseDynamics(model, data, q, v, models, datas, r)
@@ -45,22 +63,22 @@ def pinocchio_impulse(model, contacts, q, v, r):
 
 
 @pytest.fixture(scope="module", params=sorted(CASES))
-def robot(request):
+def robot(request, tmp_path_factory):
     case, contacts = CASES[request.param]
-    path, ff, model = pin_model(case)
+    path, ff, model = pin_model(case, tmp_path_factory)
     s = synthesize(path, ff, "impulse", contacts=contacts)
-    return request.param, model, contacts, s, Layout(model, s)
+    return request.param, model, contacts, s, Layout(model, s), contact_frames(case, path, model, contacts)
 
 
 def test_against_pinocchio(robot):
-    case, model, contacts, s, lay = robot
+    case, model, contacts, s, lay, frames = robot
     assert s.inputs == ["q", "qd", "r_coeff"]
     m = sum(3 if k == "3d" else 6 for k in contacts.values())
     assert {n: o["size"] for n, o in s.outputs.items()} == {"dq_after": model.nv, "impulse_c": m}
     r = rng(331)
     for coeff in np.linspace(0.0, 1.0, STATES):
         q, v, _a = lay.state(r)
-        dq, imp = pinocchio_impulse(model, contacts, lay.q_to_pin(q), lay.v_to_pin(v), coeff)
+        dq, imp = pinocchio_impulse(model, frames, lay.q_to_pin(q), lay.v_to_pin(v), coeff)
         out = s(q=q, qd=v, r_coeff=[coeff])
         # 1e-9 relative; entries that vanish (a leg a 6D contact stops, at r = 0) to 1e-10 of the largest of
         # their vector, or of the velocities: both sides' rounding there grows with M's condition (Talos: 5e5)
@@ -71,14 +89,13 @@ def test_against_pinocchio(robot):
 
 def test_restitution(robot):
     """Each contact's velocity after the impact is -r times the one before (LOCAL Jacobian rows)."""
-    case, model, contacts, s, lay = robot
+    case, model, _contacts, s, lay, frames = robot
     data = model.createData()
     q, v, _a = lay.state(rng(332))
-    qp = lay.q_to_pin(q)
-    pin.computeJointJacobians(model, data, qp)
-    pin.updateFramePlacements(model, data)
-    J = np.vstack([pin.getFrameJacobian(model, data, model.getFrameId(f), pin.LOCAL)[:3 if k == "3d" else 6]
-                   for f, k in contacts.items()])[:, lay.pv]
+    pin.computeJointJacobians(model, data, lay.q_to_pin(q))
+    # a contact frame's LOCAL Jacobian from its joint's: the frame's placement in the joint, inverted
+    J = np.vstack([(placement.inverse().action @ pin.getJointJacobian(model, data, joint, pin.LOCAL))
+                   [:3 if kind == "3d" else 6] for joint, placement, kind in frames])[:, lay.pv]
     out = s(q=q, qd=v, r_coeff=[0.4])
     assert_close(J @ out["dq_after"], -0.4 * (J @ v), atol=1e-10, what=case)
     assert np.all(np.isnan(s(q=q, qd=v, r_coeff=[1.5])["dq_after"]))      # r outside [0, 1]

@@ -275,6 +275,57 @@ DYN2B_INLINE void dyn2b_mass_block_free(const double F[36], double *out, int nv)
         }
 }
 
+/* ---- a spherical joint (S = [I3; 0], Pinocchio's JointModelSpherical): three columns, those of revolute
+ * joints about its frame's axes. Its blocks of M: S^T f is the torque of f, S_free^T f = [force; torque]. */
+
+/* M's block between a spherical joint (or a free flyer) A and the nr DoFs of a joint R at or below it,
+ * from R's column forces F[6r .. 6r+5]: out[r nv + k] = (S_A^T F_r)[k] (R's rows, A's columns) and, with
+ * out_sym, its mirror out_sym[k nv + r] (A's rows, R's columns) */
+DYN2B_INLINE void dyn2b_mass_rows_spherical(int nr, const double *F, double *out, double *out_sym, int nv)
+{
+    int r, k;
+    for (r = 0; r < nr; ++r)
+        for (k = 0; k < 3; ++k) {
+            out[r * nv + k] = F[6 * r + k];
+            if (out_sym)
+                out_sym[k * nv + r] = F[6 * r + k];
+        }
+}
+
+DYN2B_INLINE void dyn2b_mass_rows_free(int nr, const double *F, double *out, double *out_sym, int nv)
+{
+    int r, k;
+    for (r = 0; r < nr; ++r)
+        for (k = 0; k < 6; ++k) {
+            const double x = F[6 * r + (k < 3 ? k + 3 : k - 3)];
+            out[r * nv + k] = x;
+            if (out_sym)
+                out_sym[k * nv + r] = x;
+        }
+}
+
+/* Three Jacobian columns of a spherical joint, side by side from out */
+DYN2B_INLINE void dyn2b_jacobian_columns_spherical_world(const double col[18], double *out, int stride)
+{
+    int k;
+    for (k = 0; k < 3; ++k)
+        dyn2b_jacobian_column_world(col + 6 * k, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_spherical_local_world_aligned(const double col[18], const double X[12],
+                                                                       double *out, int stride)
+{
+    int k;
+    for (k = 0; k < 3; ++k)
+        dyn2b_jacobian_column_local_world_aligned(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_spherical_local(const double col[18], const double X[12], double *out,
+                                                         int stride)
+{
+    int k;
+    for (k = 0; k < 3; ++k)
+        dyn2b_jacobian_column_local(col + 6 * k, X, out + k, stride);
+}
+
 /* Ad(X) S: the free flyer's six columns col[6k .. 6k+5] in root axes and origin */
 DYN2B_INLINE void dyn2b_joint_column_free(const double X[12], double col[36])
 {
