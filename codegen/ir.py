@@ -534,6 +534,7 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "no_joints": "the query's matrices are over the robot's velocity DoFs, and no joint of it moves",
     "no_contacts": "impulse dynamics needs contacts (kl:contact; API contacts={frame: '3d' | '6d'}, CLI --contact "
                    "FRAME[:3d|6d])",
     "contact_unsupported": "contacts are for the impulse-dynamics query (ImpulseDynamics), not {d}",

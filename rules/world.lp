@@ -12,7 +12,8 @@
 %                                                              ob, oI(R) is written into yc(R) itself)
 %   inward:   yc(Rp) += yc(R);  vc(Rp) += vc(R)                 subtree sums; yc(root) (from zero) is the
 %                                                              whole body's, vc is not needed above the top
-%             G(R)    = yc(R) col(R)                            the subtree's momentum per unit qd
+%             G(R)    = yc(R) col(R)                            the subtree's momentum per unit qd (without
+%                                                              world_variation: centroidal.lp's own form)
 %             D(R)    = yc(R) dcol(R) + A(vc(R)) col(R)         its rate of change, d/dt G(R)
 % Rp is R's parent segment; the root is fixed. Every closure is derived when active(world); the outputs'
 % demand (demand.lp) keeps those it needs: Ag needs neither ov nor vc, nor a velocity input.
