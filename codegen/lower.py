@@ -302,7 +302,7 @@ def _sincos_calls(angles):
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 # Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
 # their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
-POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "com_total", "world_variation", "inertia_add",
+POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "com_total", "body_in_world", "inertia_add",
                      "variation_add", "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc",
                      "inertia_com", "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
                      "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",

@@ -5,11 +5,9 @@
 %   outward:  col(R)  = Ad(pose(R)) S                          the joint's columns (columns.lp)
 %             ov(R)   = ov(Rp) + col(R) qd                     ov(root) = 0
 %             dcol(R) = ov(R) xm col(R)                         the columns' rate of change
-%             oI(R)   = X*(pose(R)) I(R) X(pose(R))^-1          the body's inertia
-%             ob(R)   = [P; h](oI(R), ov(R))                    its velocity variation and momentum
+%             yc(R)   = oI(R) = X*(pose(R)) I(R) X(pose(R))^-1  the body's inertia starts its composite
+%             vc(R)   = [P; h](oI(R), ov(R))                    the body's velocity variation and momentum
 %                                                              (dyn2b/momentum.h: dYc/dt, Pinocchio's B)
-%             yc(R)   = oI(R);  vc(R) = ob(R)                   the composites start with the body (without
-%                                                              ob, oI(R) is written into yc(R) itself)
 %   inward:   yc(Rp) += yc(R);  vc(Rp) += vc(R)                 subtree sums; yc(root) (from zero) is the
 %                                                              whole body's, vc is not needed above the top
 %             G(R)    = yc(R) col(R)                            the subtree's momentum per unit qd (without
@@ -20,8 +18,8 @@
 
 active(position) :- active(world).
 active(columns) :- active(world).
-% world_variation: some output needs the body terms ob (dAg, dhg, C); otherwise the body's inertia is
-% written into its composite yc(R) directly, with no copy.
+% world_variation: some output needs the velocity variations vc (dAg, dhg, C); otherwise the body's
+% inertia is written into its composite yc(R) directly, with no copy.
 world_variation :- output("dAg").
 world_variation :- output("dhg").
 world_variation :- active(coriolis).
@@ -29,8 +27,6 @@ world_variation :- active(coriolis).
 var(ov(R), twist_root, 6) :- segment_ref(R), active(world).
 constant(ov(R), zero) :- root(R), segment_ref(R), active(world).
 var(dcol(R), twist_root, 6 * N) :- seg_nv(R, N), active(world).
-var(oinertia(R), rigid_body_inertia_root, 13) :- seg_parent(R, _), active(world).
-var(obody(R), velocity_variation, 15) :- seg_parent(R, _), active(world).
 var(yc(R), rigid_body_inertia_root, 13) :- segment_ref(R), active(world).
 var(vc(R), velocity_variation, 15) :- seg_parent(R, _), active(world).
 var(gcol(R), momentum_columns, 6 * N) :- seg_nv(R, N), active(world).
@@ -50,29 +46,18 @@ arg(world_dcol(R), col, col(R)) :- closure(world_dcol(R), _).
 arg(world_dcol(R), out, dcol(R)) :- closure(world_dcol(R), _).
 variant(world_dcol(R), n, N) :- closure(world_dcol(R), _), seg_nv(R, N).
 
-closure(world_inertia(R), inertia_to_world) :- seg_parent(R, _), active(world).
+% the body's inertia in root axes starts its composite; with the variation, one step writes both
+closure(world_inertia(R), inertia_to_world) :- seg_parent(R, _), active(world), not world_variation.
+closure(world_inertia(R), body_in_world) :- seg_parent(R, _), active(world), world_variation.
 arg(world_inertia(R), pose, pose(R)) :- closure(world_inertia(R), _).
 arg(world_inertia(R), inertia, inertia(R)) :- closure(world_inertia(R), _).
-arg(world_inertia(R), out, oinertia(R)) :- closure(world_inertia(R), _), world_variation.
-arg(world_inertia(R), out, yc(R)) :- closure(world_inertia(R), _), not world_variation.
-
-closure(world_body(R), world_variation) :- seg_parent(R, _), active(world).
-arg(world_body(R), inertia, oinertia(R)) :- closure(world_body(R), _).
-arg(world_body(R), twist, ov(R)) :- closure(world_body(R), _).
-arg(world_body(R), out, obody(R)) :- closure(world_body(R), _).
-
-closure(yc_init(R), inertia_copy) :- seg_parent(R, _), active(world), world_variation.
-arg(yc_init(R), in, oinertia(R)) :- closure(yc_init(R), _).
-arg(yc_init(R), out, yc(R)) :- closure(yc_init(R), _).
+arg(world_inertia(R), twist, ov(R)) :- closure(world_inertia(R), body_in_world).
+arg(world_inertia(R), out, yc(R)) :- closure(world_inertia(R), _).
+arg(world_inertia(R), out_variation, vc(R)) :- closure(world_inertia(R), body_in_world).
 
 closure(yc_zero, zero_array) :- active(world).
 arg(yc_zero, out, yc(R)) :- closure(yc_zero, _), root(R), segment_ref(R).
 variant(yc_zero, n, 13) :- closure(yc_zero, _).
-
-closure(vc_init(R), copy_array) :- seg_parent(R, _), active(world).
-arg(vc_init(R), in, obody(R)) :- closure(vc_init(R), _).
-arg(vc_init(R), out, vc(R)) :- closure(vc_init(R), _).
-variant(vc_init(R), n, 15) :- closure(vc_init(R), _).
 
 % -- inward -------------------------------------------------------------------------------------------
 closure(yc_up(R), inertia_add) :- seg_parent(R, _), active(world).
@@ -101,9 +86,6 @@ variant(momentum_dcols(R), n, N) :- closure(momentum_dcols(R), _), seg_nv(R, N).
 site(world_twist(R), R, outward, 8) :- closure(world_twist(R), _).
 site(world_dcol(R), R, outward, 9) :- closure(world_dcol(R), _).
 site(world_inertia(R), R, outward, 11) :- closure(world_inertia(R), _).
-site(world_body(R), R, outward, 12) :- closure(world_body(R), _).
-site(yc_init(R), R, outward, 13) :- closure(yc_init(R), _).
-site(vc_init(R), R, outward, 13) :- closure(vc_init(R), _).
 site(yc_zero, R, outward, 0) :- closure(yc_zero, _), root(R), segment_ref(R).
 site(momentum_cols(R), R, inward, 1) :- closure(momentum_cols(R), _).
 site(momentum_dcols(R), R, inward, 1) :- closure(momentum_dcols(R), _).
@@ -114,8 +96,8 @@ role(inertia_to_world, pose, in).    role(inertia_to_world, inertia, in). role(i
 role(world_twist, parent, in).       role(world_twist, col, in).      role(world_twist, qd, in).
 role(world_twist, out, out).
 role(world_dcols, twist, in).        role(world_dcols, col, in).      role(world_dcols, out, out).
-role(world_variation, inertia, in).  role(world_variation, twist, in). role(world_variation, out, out).
-role(copy_array, in, in).            role(copy_array, out, out).
+role(body_in_world, pose, in).       role(body_in_world, inertia, in). role(body_in_world, twist, in).
+role(body_in_world, out, out).       role(body_in_world, out_variation, out).
 role(inertia_add, child, in).        role(inertia_add, parent, acc).
 role(variation_add, child, in).      role(variation_add, parent, acc).
 role(inertia_cols, inertia, in).     role(inertia_cols, col, in).     role(inertia_cols, out, out).

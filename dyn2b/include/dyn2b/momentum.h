@@ -15,7 +15,8 @@
  *     dY/dt x = (v x* Y - Y v x) x = [P a + f x b; a x f]                        (A x)
  *     B x     = 1/2 (A x + x x* h) = [1/2 (P a + a x n); a x f]                  (Pinocchio's Coriolis B)
  *     B^T x   = 1/2 (A x - x x* h) = [1/2 (P a - a x n) + f x b; 0]
- * and, being linear in the body's terms, V sums over a subtree as Y does. */
+ * and, being linear in the body's terms, V sums over a subtree as Y does. A segment's largest steps are
+ * forced inline (DYN2B_HOT_INLINE): gcc left them out of line in a Coriolis solver. */
 #ifndef DYN2B_MOMENTUM_H
 #define DYN2B_MOMENTUM_H
 
@@ -94,7 +95,7 @@ DYN2B_INLINE void dyn2b_wrenches_to_parent(int n, double sign, const double X[12
 }
 
 /* V = [P; h] of a body with root-frame inertia Y and twist v (see the top of this file) */
-DYN2B_INLINE void dyn2b_world_variation(const double Y[13], const double v[6], double V[15])
+DYN2B_HOT_INLINE void dyn2b_world_variation(const double Y[13], const double v[6], double V[15])
 {
     const double *w = v, *u = v + 3, *c = Y + 9;
     const double uc = 2.0 * dyn2b_v3_dot(u, c);
@@ -115,6 +116,15 @@ DYN2B_INLINE void dyn2b_world_variation(const double Y[13], const double v[6], d
             V[3 * j + i] = p;
         }
     dyn2b_inertia_mul_twist(Y, v, V + 9);
+}
+
+/* Y = X . M and V = [P; h](Y, v): a body's inertia in root axes and its velocity variation (the first
+ * step of its composites, world.lp) */
+DYN2B_HOT_INLINE void dyn2b_body_in_world(const double X[12], const double M[13], const double v[6], double Y[13],
+                                          double V[15])
+{
+    dyn2b_inertia_to_world(X, M, Y);
+    dyn2b_world_variation(Y, v, V);
 }
 
 /* Vp += Vc */
@@ -149,7 +159,7 @@ DYN2B_INLINE void dyn2b_variation_mul(const double V[15], const double x[6], dou
 
 /* D_k = Y dcol_k + A col_k = d/dt (Y col_k): the columns of dAg about the root's origin, from the
  * subtree's composite inertia Y and variation V */
-DYN2B_INLINE void dyn2b_variation_cols(int n, const double Y[13], const double V[15], const double *col,
+DYN2B_HOT_INLINE void dyn2b_variation_cols(int n, const double Y[13], const double V[15], const double *col,
                                        const double *dcol, double *D)
 {
     int i, k;
@@ -165,7 +175,7 @@ DYN2B_INLINE void dyn2b_variation_cols(int n, const double Y[13], const double V
 /* The Coriolis terms of a segment (Pinocchio's computeCoriolisMatrix, backward step): with the subtree's
  * composite Y and V, F_k = Y dcol_k + B col_k (a wrench; its dFdv) and H_k = (B^T col_k), whose linear
  * part is zero: only its angular part is kept, H[3k .. 3k+2]. */
-DYN2B_INLINE void dyn2b_coriolis_cols(int n, const double Y[13], const double V[15], const double *col,
+DYN2B_HOT_INLINE void dyn2b_coriolis_cols(int n, const double Y[13], const double V[15], const double *col,
                                       const double *dcol, double *F, double *H)
 {
     const double *nn = V + 9, *f = V + 12;
@@ -188,7 +198,7 @@ DYN2B_INLINE void dyn2b_coriolis_cols(int n, const double Y[13], const double V[
 
 /* C's entries of row joint A (nr columns colA) and column joint R at or below it (nc wrenches F):
  * out[i stride + k] = colA_i . F_k */
-DYN2B_INLINE void dyn2b_coriolis_entries_up(int nr, int nc, const double *colA, const double *F, double *out,
+DYN2B_HOT_INLINE void dyn2b_coriolis_entries_up(int nr, int nc, const double *colA, const double *F, double *out,
                                             int stride)
 {
     int i, k;
@@ -199,7 +209,7 @@ DYN2B_INLINE void dyn2b_coriolis_entries_up(int nr, int nc, const double *colA, 
 
 /* C's entries of row joint R (nr: its G and H) and column joint A strictly above it (nc columns colA,
  * their derivatives dcolA): out[i stride + k] = G_i . dcolA_k + H_i . (colA_k)_angular */
-DYN2B_INLINE void dyn2b_coriolis_entries_down(int nr, int nc, const double *G, const double *H,
+DYN2B_HOT_INLINE void dyn2b_coriolis_entries_down(int nr, int nc, const double *G, const double *H,
                                               const double *colA, const double *dcolA, double *out, int stride)
 {
     int i, k;
