@@ -141,11 +141,20 @@ def _joint_order(joint_seg, model):
 
 
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
-# kinematics, RNEA and ABA; nle and gravity are RNEA's. Anything else is refused here, by operator, so a
+# kinematics, RNEA and ABA; nle and gravity are RNEA's; the CRBA (and impulse.lp on it, with the contacts'
+# Jacobians) its three column forces and blocks (wholebody.h); the whole-body dynamics of world.lp its
+# three root-frame columns, energy.lp its twists. Anything else is refused here, by operator, so a
 # query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba")
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "crba", "centroidal", "coriolis", "energy",
+                     "impulse")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel"}
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_through_joint",
+                       "momentum_cols_local", "inertia_column", "mass_entry", "jacobian_column"}
+
+
+# policy frame: root's steps (policy_frame.lp) take a joint's columns but no spherical joint's motion terms
+ROOT_FRAME_OPERATORS = {"twist_root", "acc_root", "aba_init_root", "aba_project_root", "aba_to_parent_root",
+                        "aba_accel_root", "joint_torque_root", "inertia_to_root"}
 
 
 def _refuse_spherical(solvers, needed, ops, variants, kind):
@@ -153,7 +162,8 @@ def _refuse_spherical(solvers, needed, ops, variants, kind):
     if not balls:
         return
     bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
-                  and str(ops[c]) not in SPHERICAL_OPERATORS})
+                  and str(ops[c]) not in SPHERICAL_OPERATORS} | {str(ops[c]) for c in needed
+                                                                 if str(ops[c]) in ROOT_FRAME_OPERATORS})
     query = ", ".join(sorted(solvers))
     if not solvers <= set(SPHERICAL_QUERIES):
         raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)}); with a "
@@ -276,6 +286,8 @@ def build_ir(model, fb, robot, query):
             entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
+        if isinstance(v, Fn) and v.name == "joint_array":    # a joint array as a whole: the input itself
+            entry["array"] = str(v.args[0])
         if str(q) in MATRIX_QUANTITIES:
             entry["matrix"] = at_v   # nv: rows and columns over the velocity DoFs
         if v in shapes and role == "output":
@@ -286,8 +298,8 @@ def build_ir(model, fb, robot, query):
             entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
-            entry["init"] = fold.finite(_fold(fold, v, k, size), _element_of(v, k),
-                                        f"the constant {term_text(v)} folds to")
+            folded = _dof_parents(model, joint_seg, idx_v, dof) if k == "dof_parents" else _fold(fold, v, k, size)
+            entry["init"] = fold.finite(folded, _element_of(v, k), f"the constant {term_text(v)} folds to")
             entry["derived_from"] = atom_text("constant", (v, k))
             if v in parameters:             # a runtime parameter, its folded value the default
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
@@ -418,6 +430,8 @@ def _iri_label(iri, names):
     while local_name(iri, k) in names and k < 8:
         k += 1
     return local_name(iri, k)
+
+
 # a joint's limits as the model states them (kl:lower-limit, ...: URDF <limit>, MJCF range), by IR key
 LIMITS = {"lower": "lower-limit", "upper": "upper-limit", "velocity": "velocity-limit", "effort": "effort-limit"}
 
@@ -439,6 +453,22 @@ def _shape(s):
     if str(s) == "scalar":
         return {"shape": []}
     raise QueryError(f"unknown output shape {term_text(s)} (rules/shape.lp)")
+
+
+def _dof_parents(model, joint_seg, idx_v, dof):
+    """The DoF tree (rules/impulse.lp, dyn2b/contact.h): for each velocity DoF (idx_v order) the DoF before
+    it on its way to the root, -1 below the root; a joint's DoFs in a row, its first after its parent
+    joint's last."""
+    parent = {r: rp for r, rp in model.get("seg_parent")}
+    joint_of = {r: j for j, (r, _d) in joint_seg.items()}
+    out = {}
+    for j, (r, _d) in joint_seg.items():
+        nv = dof.get(j, (1, 1))[1]
+        jp = joint_of.get(parent.get(r))
+        up = idx_v[jp] + dof.get(jp, (1, 1))[1] - 1 if jp is not None else -1
+        for k in range(nv):
+            out[idx_v[j] + k] = up if k == 0 else idx_v[j] + k - 1
+    return [float(out[i]) for i in range(len(out))]
 
 
 def _element_of(v, k):
@@ -629,6 +659,13 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "no_joints": "the query's matrices are over the robot's velocity DoFs, and no joint of it moves",
+    "no_contacts": "impulse dynamics needs contacts (kl:contact; API contacts={frame: '3d' | '6d'}, CLI --contact "
+                   "FRAME[:3d|6d])",
+    "contact_unsupported": "contacts are for the impulse-dynamics query (ImpulseDynamics), not {d}",
+    "unknown_contact_frame": "contact acts on {d}, which is not a frame of the robot",
+    "contact_on_root": "contact acts on {d}, which no joint moves: its impulse is undetermined",
+    "contact_twice": "contact acts on {d}, as another contact does: their impulses are undetermined",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

@@ -5,6 +5,7 @@ Everything the templates print is decided here, so the templates stay free of lo
 import math
 import re
 
+from kinlog.codegen import tree_solve
 from kinlog.codegen.c_text import (code as c_code, code_tree, comment, comment_join, comment_lines, identifier,
                                    number, string)
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
@@ -42,6 +43,23 @@ UNITS = {
                         "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "
                         "(Pinocchio's computeJointTorqueRegressor and Inertia::toDynamicParameters)",
     "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
+    # whole-body dynamics (docs/wholebody.md)
+    "centroidal_map": "Ag(q), 6 x nv row-major: hg = Ag qd; rows [linear (kg m/s); angular (kg m^2/s)] about the "
+                      "centre of mass in root axes, column i per unit qd[i] (Pinocchio's ccrba, data.Ag)",
+    "centroidal_momentum": "hg, [linear (kg m/s); angular (kg m^2/s)] momentum about the centre of mass in root axes "
+                           "(Pinocchio's data.hg)",
+    "centroidal_map_variation": "dAg(q, qd), 6 x nv row-major, the time derivative of Ag (Pinocchio's dccrba, "
+                                "data.dAg)",
+    "centroidal_momentum_variation": "dhg = Ag qdd + dAg qd, [linear (N); angular (N m)] (Pinocchio's "
+                                     "computeCentroidalMomentumTimeVariation, data.dhg)",
+    "coriolis_matrix": "C(q, qd), nv x nv row-major, C qd + g = nle and dM/dt = C + C^T (Pinocchio's "
+                       "computeCoriolisMatrix, data.C); row and column i are qd[i]",
+    "energy": "J (Pinocchio's kinetic_energy, potential_energy = -sum of m g . c (zero at the root's origin), "
+              "mechanical_energy)",
+    "restitution_coefficient": "r in [0, 1] (0: plastic, 1: elastic impact); outside it every output is NaN",
+    "joint_velocity_after": "velocity just after the impact, in the layout of qd (Pinocchio's data.dq_after)",
+    "contact_impulse": "impulses on the robot at the contacts, in their order: [linear (N s); angular (N m s)] of "
+                       "a 6d contact, linear of a 3d one, in the contact frame's axes (Pinocchio's data.impulse_c)",
     "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
                     "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
@@ -252,6 +270,61 @@ def wrench_move_literal(K, axis, c, s, f):
     return temps, torque + [f"t{6 + i}" for i in range(3)]
 
 
+def inertia_move_literal(K, axis, c, s, m):
+    """(temporaries, [(index, expression)] to add) of M_p += X* M X^-1 for X = K . R_axis(q): M = (I, h, m)
+    a child's inertia (13 numbers), K a constant pose written as literals, R_axis a principal-axis joint
+    rotation with cos c and sin s. Through the joint rotation first (it mixes two axes: I' = R I R^T,
+    h' = R h), then K's rotation (literal products: an identity or axis-permuting K costs nothing) and
+    its parallel-axis shift I'' + m (|p|^2 1 - p p^T) + 2 (h''.p) 1 - p h''^T - h'' p^T, h'' + m p
+    (dyn2b_inertia_to_parent). About a quarter of the products of the composed pose (rules/centroidal.lp)."""
+    s = f"({s})" if s.startswith("-") else s
+    ia = "xyz".index(axis)
+    iu, iv = ["xyz".index(a) for a in {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}[axis]]
+    temps = []
+
+    def temp(expr):
+        temps.append(expr)
+        return f"t{len(temps) - 1}"
+
+    def I(i, j):
+        return f"{m}[{3 * i + j}]"
+    cc, ss, cs = temp(f"{c} * {c}"), temp(f"{s} * {s}"), temp(f"{c} * {s}")
+    rot = {(ia, ia): I(ia, ia),
+           (ia, iu): temp(f"{c} * {I(ia, iu)} - {s} * {I(ia, iv)}"),
+           (ia, iv): temp(f"{s} * {I(ia, iu)} + {c} * {I(ia, iv)}"),
+           (iu, iu): temp(f"{cc} * {I(iu, iu)} - 2.0 * {cs} * {I(iu, iv)} + {ss} * {I(iv, iv)}"),
+           (iv, iv): temp(f"{ss} * {I(iu, iu)} + 2.0 * {cs} * {I(iu, iv)} + {cc} * {I(iv, iv)}"),
+           (iu, iv): temp(f"{cs} * ({I(iu, iu)} - {I(iv, iv)}) + ({cc} - {ss}) * {I(iu, iv)}")}
+
+    def sym(i, j):
+        return rot[(i, j)] if (i, j) in rot else rot[(j, i)]
+    h1 = [None] * 3
+    h1[ia] = f"{m}[{9 + ia}]"
+    h1[iu] = temp(f"{c} * {m}[{9 + iu}] - {s} * {m}[{9 + iv}]")
+    h1[iv] = temp(f"{s} * {m}[{9 + iu}] + {c} * {m}[{9 + iv}]")
+    R, p, mass = [[K[3 * i + j] for j in range(3)] for i in range(3)], K[9:12], f"{m}[12]"
+    h2 = []
+    for i in range(3):
+        terms = [(R[i][k], h1[k]) for k in range(3) if R[i][k] != 0.0]
+        h2.append(terms[0][1] if len(terms) == 1 and terms[0][0] == 1.0 else temp(_literal_dot(terms)))
+    out = []
+    for i in range(3):
+        for j in range(i, 3):
+            terms = [(R[i][k] * R[j][k], sym(k, k)) for k in range(3)]
+            terms += [(R[i][k] * R[j][l] + R[i][l] * R[j][k], sym(k, l)) for k in range(3) for l in range(k + 1, 3)]
+            terms.append(((sum(x * x for x in p) if i == j else 0.0) - p[i] * p[j], mass))
+            terms += [((2.0 * p[k] if i == j else 0.0) - (p[i] if j == k else 0.0) - (p[j] if i == k else 0.0), h2[k])
+                      for k in range(3)]
+            if i == j:
+                out.append((3 * i + j, _literal_dot(terms)))
+            else:
+                e = temp(_literal_dot(terms))
+                out += [(3 * i + j, e), (3 * j + i, e)]
+    out += [(9 + i, _literal_dot([(1.0, h2[i]), (p[i], mass)])) for i in range(3)]
+    out.append((12, mass))
+    return temps, out
+
+
 def _sincos_calls(angles):
     """The up-front cos/sin calls for the joint angles q[i], i in `angles` (only those a revolute joint
     step reads): two neighbouring angles per dyn2b_sincos2 (an SSE2 pair), the rest one by one.
@@ -271,6 +344,20 @@ def _sincos_calls(angles):
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 # The constraint-space arrays (drivers.lp): arrays of m entries, also for one constraint.
 ARRAY_QUANTITIES = ("constraint_matrix", "acceleration_energy", "constraint_force")
+# Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
+# their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
+POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "com_total", "body_in_world", "inertia_add",
+                     "variation_add", "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc",
+                     "inertia_com", "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
+                     "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",
+                     "ltl_factor", "contact_rows", "contact_block", "contact_velocity", "contact_back",
+                     "contact_after", "spd_solve")
+
+
+def _pointer(lvalue):
+    """The address of an lvalue the lowering prints: an element (`qd[3]`, `out->Ag[12]`, a size-1 local
+    `m[0]`) by &; an array (`(qd + 3)`, `out->hg`, a local, a constant) as it is."""
+    return f"&{lvalue}" if lvalue.endswith("]") else lvalue
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                # articulated_inertia=cached: the projection's q-only factor and its tau part
@@ -366,7 +453,7 @@ def lower(ir):
                            + [x for j in ir["joints"] if arr == "q" and j.get("coords") == "cos_sin"
                               for x in ((j["idx_q"], c_code("1.0")), (j["idx_q"] + 1, c_code("0.0")))]})
     for n, v in sorted(variables.items()):
-        if v["role"] == "input" and "index" not in v:
+        if v["role"] == "input" and "index" not in v and "array" not in v:
             inputs.append({"name": identifier(n), "size": v["size"],
                            "doc": comment(iface_units(v["quantity"]) + frame_doc(v)),
                            "demo_set": [], **({"frame": v["frame"], "frame_name": v["frame_name"]}
@@ -440,6 +527,8 @@ def lower(ir):
                 return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
             return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
+        if "array" in v:                    # a joint array as a whole (impulse.lp's qd)
+            return v["array"]
         if name in out_joint:
             return out_joint[name]
         if "index" in v and v["role"] == "input":
@@ -471,6 +560,7 @@ def lower(ir):
     locals_ = [{"name": identifier(n), "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
 
+    tip_of = {j["iri"]: j["idx_v"] + j.get("nv", 1) - 1 for j in ir["joints"]}
     steps, trig = [], set()
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
     joint_rel = {}          # pose variable -> (C, axis, cos, sin, angle) of a step that wrote it as C . R_axis(q)
@@ -521,6 +611,12 @@ def lower(ir):
             step["n"] = var["n"]
         if "stride" in var:                 # a Jacobian column: its elements are `stride` apart
             step["stride"] = var["stride"]
+        for k in ("rows", "cols"):          # a block's rows and columns (impulse.lp)
+            if k in var:
+                step[k] = var[k]
+        for k in ("tip", "tip_cols"):       # the last DoF of a joint (a contact's chain starts there)
+            if k in var:
+                step[k] = tip_of[var[k]]
         if c["operator"] in ("inertia_column", "joint_column") and step["neg"]:
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
@@ -534,6 +630,15 @@ def lower(ir):
                 step["macro"] = "jacobian_columns_free_" + var["reference"]
             elif c["operator"] == "com_column":
                 step["macro"] = "com_columns_free"
+        if c["operator"] == "mass_entry" and ("rows" in var or var.get("kind") == "spherical") \
+                and not (var.get("kind") == "free" and var.get("once")):       # (the free flyer's own: above)
+            # M's block of a spherical joint: A's columns (spherical, free or one-DoF) against R's rows
+            kind = var.get("kind") if var.get("kind") in MULTI_KIND else "one"
+            step["rows"] = var.get("rows", 1)
+            step["macro"] = {"spherical": "mass_rows_spherical", "free": "mass_rows_free", "one": "mass_rows"}[kind] \
+                + ("_diagonal" if var.get("once") else "")
+        if c["operator"] == "jacobian_column" and var.get("kind") == "spherical":
+            step["macro"] = "jacobian_columns_spherical_" + var["reference"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
@@ -554,7 +659,7 @@ def lower(ir):
                 constants.append({"name": identifier(step["axis_const"]), "size": 3, "quantity": c_code("unit axis"),
                                   "init": c_code(", ".join(_fmt(x) for x in vec))})
             step["a"]["axis"] = step["axis_const"]
-        if c["operator"] in ("joint_pose", "pose_joint"):
+        if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
             qvar = c["args"]["q"]
@@ -573,13 +678,24 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
+        if c["operator"] == "inertia_through_joint":     # centroidal.lp: with K's literals, or the pose then
+            step["macro"] = "inertia_through_joint" + ("_origin" if var.get("offset") == "identity" else "")
+            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general":
+                K = variables[c["args"]["offset"]]["init"] if "offset" in c["args"] else \
+                    [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
+                step["macro"] = "inertia_through_joint_literal"
+                step["temps"], step["exprs"] = inertia_move_literal(K, var["axis"]["axis"], step["c"], step["s"],
+                                                                    a["child"])
+                step["a"].pop("offset", None)
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
             off = variables.get(c["args"].get("offset"), {})
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
                 joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step.get("trig"))
-        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+        if c["operator"] == "wrench_move" and "n" in var:      # a spherical joint's three column forces
+            step["macro"] = "wrench_move_cols"
+        elif c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
             K, axis, cos, sin, trig_at = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             if trig_at is not None:
                 step["trig"] = trig_at
@@ -630,6 +746,19 @@ def lower(ir):
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
+        if c["operator"] in tree_solve.OPERATORS:
+            stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
+                                          step["a"])
+            if stmts is not None:
+                step["macro"], step["stmts"] = "tree_statements", stmts
+        if c["operator"] in POINTER_OPERATORS:      # their kernels take every array by its address
+            step["a"] = {role: _pointer(x) for role, x in step["a"].items()}
+            parent = variables.get(c["args"].get("parent"), {})
+            if c["operator"] == "world_twist" and parent.get("role") == "constant" and not any(parent["init"]):
+                step["macro"] = "world_twist_rest"
+                del step["a"]["parent"]
+            if c["operator"] == "contact_block" and "out_sym" not in step["a"]:
+                step["macro"] = "contact_block_diagonal"
         steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
     if placeholder:
         steps.append(code_tree({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",

@@ -425,7 +425,8 @@ def _interface_problem(interface, ir):
             of[v["role"]].append((n, v))
     inputs = [(a, nq if a == "q" else nv) for a in JOINT_ARRAYS
               if any(JOINT_QUANTITY.get(v["quantity"]) == a for _n, v in of["input"])]
-    inputs += sorted((n, v["size"]) for n, v in of["input"] if "index" not in v)
+    # the other inputs (not a joint's slice, nor a joint array seen whole: rules/impulse.lp's qd)
+    inputs += sorted((n, v["size"]) for n, v in of["input"] if "index" not in v and "array" not in v)
     if of["parameter"]:
         inputs.append(("params", sum(v["size"] for _n, v in of["parameter"])))
     given = [(i["name"], i["size"]) for i in interface["inputs"]]
@@ -477,7 +478,7 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
                strict_inertia: bool = False, package_path: Mapping[str, PathLike] | None = None,
                validate: bool = True, frames: Sequence[str] | None = None, reference: str | None = None,
                mimic: bool = False, xacro_env: bool = False, constraints: Mapping[str, Any] | None = None,
-               wrenches: Sequence[str] | None = None) -> Solver:
+               wrenches: Sequence[str] | None = None, contacts: Mapping[str, str] | None = None) -> Solver:
     """Synthesize a solver for a robot (or load it from the cache) and return it, ready to call.
 
     Parameters
@@ -528,6 +529,11 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
     wrenches : list of str, optional
         For query="hd" or "rnea", [frame, ...]: an external wrench input fext_<frame> each, [force;
         torque] exerted on the robot at the frame, in its axes about its origin.
+    contacts : dict, optional
+        For query="impulse", {frame: "3d" | "6d"}: rigid contacts as Pinocchio's RigidConstraintModel
+        (LOCAL), 3d on the velocity of the frame's origin, 6d on its spatial velocity; frames as frames=
+        takes them. solver(q=, qd=, r_coeff=[r]) gives dq_after, the velocity after the impact, and
+        impulse_c, the contacts' impulses in this order (pin.impulseDynamics; docs/wholebody.md).
     reference : str, optional
         For query="jacobian": "world" (default), "local" or "local_world_aligned" (Pinocchio's
         ReferenceFrame).
@@ -574,7 +580,7 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
     """
     args = _synthesis_arguments(models, query, outputs=outputs, gravity=gravity, root=root,
                                 floating_base=floating_base, policies=policies, frames=frames, reference=reference,
-                                robot=robot, constraints=constraints, wrenches=wrenches)
+                                robot=robot, constraints=constraints, wrenches=wrenches, contacts=contacts)
     models = args["models"]
     contents = [_model_bytes(m, package_path, xacro_env) for m in models]   # regular files within the size limit
     # the paths too: messages (errors, the warnings recorded in an entry) name the user's files
@@ -584,7 +590,8 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
         f"floating_base={bool(floating_base)}", f"strict_inertia={bool(strict_inertia)}", f"validate={bool(validate)}",
         json.dumps(package_path, sort_keys=True, default=str),
         json.dumps(frames), str(reference), f"mimic={bool(mimic)}", f"xacro_env={bool(xacro_env)}",
-        json.dumps(constraints, sort_keys=True, default=str), json.dumps(wrenches, default=str)]
+        json.dumps(constraints, sort_keys=True, default=str), json.dumps(wrenches, default=str),
+        json.dumps(list((contacts or {}).items()), default=str)]
     if not args["named"]:
         key_parts.append(read_input(query, "query file"))
     key_parts += [p.read_bytes() for p in toolchain_files()]
@@ -595,7 +602,7 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
         work = _prepared(args, contents, query, robot=robot, context_map=context_map, gravity=gravity, root=root,
                          outputs=outputs, floating_base=floating_base, policies=policies,
                          package_path=package_path, mimic=mimic, xacro_env=xacro_env, frames=frames,
-                         reference=reference, constraints=constraints, wrenches=wrenches)
+                         reference=reference, constraints=constraints, wrenches=wrenches, contacts=contacts)
         try:
             syn = pipeline.synthesize(work.models, work.query, robot=work.robot, query=work.name,
                                       context_map=context_map, policies=None if work.named else policies,
@@ -639,7 +646,8 @@ class Prepared(NamedTuple):
 
 
 def _synthesis_arguments(models, query, outputs=None, gravity=None, root=None, floating_base=False,
-                         policies=None, frames=None, reference=None, robot=None, constraints=None, wrenches=None):
+                         policies=None, frames=None, reference=None, robot=None, constraints=None, wrenches=None,
+                         contacts=None):
     """The call's arguments checked before anything is read or written: each problem a QueryError (or
     KinlogError for a missing file) in the words of the argument, with the closest valid name."""
     if isinstance(models, (str, os.PathLike)):
@@ -660,10 +668,10 @@ def _synthesis_arguments(models, query, outputs=None, gravity=None, root=None, f
         if not q.exists():
             raise KinlogError(f"{q}: no such file")
         if outputs or gravity is not None or root is not None or floating_base or frames or reference \
-                or constraints or wrenches:
-            raise QueryError("outputs=, gravity=, root=, floating_base=, frames=, reference=, constraints= and "
-                             "wrenches= apply to a named query (fpk, rnea, ...); a query file says them itself "
-                             f"({q}: kl:pose-of, kl:base-acceleration, kl:root, kl:driver)")
+                or constraints or wrenches or contacts:
+            raise QueryError("outputs=, gravity=, root=, floating_base=, frames=, reference=, constraints=, "
+                             "wrenches= and contacts= apply to a named query (fpk, rnea, ...); a query file says "
+                             f"them itself ({q}: kl:pose-of, kl:base-acceleration, kl:root, kl:driver, kl:contact)")
     if gravity is not None:
         try:
             g = [float(x) for x in gravity]
@@ -689,6 +697,10 @@ def _synthesis_arguments(models, query, outputs=None, gravity=None, root=None, f
     if wrenches is not None and not isinstance(wrenches, str) and \
             not (isinstance(wrenches, Iterable) and all(isinstance(w, str) for w in wrenches)):
         raise QueryError(f"wrenches={wrenches!r}: expected a list of frame names, e.g. wrenches=['panda_hand']")
+    if contacts is not None and not isinstance(contacts, Mapping):
+        raise QueryError(f"contacts={contacts!r}: expected {{frame: '3d' | '6d'}}, e.g. contacts={{'FL_FOOT': '3d'}}")
+    if named:
+        pipeline.contact_list(str(query), contacts)         # impulse needs them, no other query takes them
     for o in outputs or []:
         if not isinstance(o, str) and not (isinstance(o, (tuple, list)) and len(o) == 2
                                            and all(isinstance(x, str) for x in o)):
@@ -724,22 +736,22 @@ def prepare(models: PathLike | Sequence[PathLike], query: PathLike, *, robot: st
             policies: Mapping[str, str] | None = None, package_path: Mapping[str, PathLike] | None = None,
             mimic: bool = False, xacro_env: bool = False, frames: Sequence[str] | None = None,
             reference: str | None = None, constraints: Mapping[str, Any] | None = None,
-            wrenches: Sequence[str] | None = None) -> Prepared:
+            wrenches: Sequence[str] | None = None, contacts: Mapping[str, str] | None = None) -> Prepared:
     """The inputs of a synthesis, as `kinlog.synthesize` and every `kinlog` subcommand read them: the
     models (a description imported into JSON-LD, the free flyer added) and the query file (a named
     query's written), each generated file a cache entry of its own. Checks the arguments first."""
     args = _synthesis_arguments(models, query, outputs=outputs, gravity=gravity, root=root,
                                 floating_base=floating_base, policies=policies, frames=frames, reference=reference,
-                                robot=robot, constraints=constraints, wrenches=wrenches)
+                                robot=robot, constraints=constraints, wrenches=wrenches, contacts=contacts)
     contents = [_model_bytes(m, package_path, xacro_env) for m in args["models"]]
     return _prepared(args, contents, query, robot=robot, context_map=context_map, gravity=gravity, root=root,
                      outputs=outputs, floating_base=floating_base, policies=policies, package_path=package_path,
                      mimic=mimic, xacro_env=xacro_env, frames=frames, reference=reference,
-                     constraints=constraints, wrenches=wrenches)
+                     constraints=constraints, wrenches=wrenches, contacts=contacts)
 
 
 def _prepared(args, contents, query, robot, context_map, gravity, root, outputs, floating_base, policies,
-              package_path, mimic, xacro_env, frames, reference, constraints=None, wrenches=None):
+              package_path, mimic, xacro_env, frames, reference, constraints=None, wrenches=None, contacts=None):
     """prepare() on checked arguments and the model files' contents (_model_bytes)."""
     models, named = args["models"], args["named"]
     model_key = _digest(contents + [str(m) for m in models] + [
@@ -750,7 +762,8 @@ def _prepared(args, contents, query, robot, context_map, gravity, root, outputs,
         + [p.read_bytes() for p in toolchain_files()])
     key = _digest([model_key, str(query), json.dumps(outputs), str(gravity), str(root), f"floating_base={floating_base}",
                    json.dumps(policies, sort_keys=True, default=str), json.dumps(frames), str(reference),
-                   json.dumps(constraints, sort_keys=True, default=str), json.dumps(wrenches, default=str)])
+                   json.dumps(constraints, sort_keys=True, default=str), json.dumps(wrenches, default=str),
+                   json.dumps(list((contacts or {}).items()), default=str)])
     inputs = cache_dir("inputs")
     described = pipeline.imported(models)
     origins = messages.Origins(
@@ -762,7 +775,7 @@ def _prepared(args, contents, query, robot, context_map, gravity, root, outputs,
         work = _inputs(key, model_key, models, robot, named and str(query), context_map, root, outputs, gravity,
                        floating_base, policies,
                        {"package_path": package_path, "mimic": bool(mimic), "xacro_env": bool(xacro_env)},
-                       frames, reference, constraints, wrenches)
+                       frames, reference, constraints, wrenches, contacts)
     except KinlogError as e:
         raise messages.in_user_terms(e, origins) from None
     model_files = [Path(f) for f in work["models"]]
@@ -791,7 +804,7 @@ def _model_bytes(path, package_path, xacro_env):
 
 
 def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, gravity, floating_base=False,
-            policies=None, options=None, frames=None, reference=None, constraints=None, wrenches=None):
+            policies=None, options=None, frames=None, reference=None, constraints=None, wrenches=None, contacts=None):
     """The generated input files of one synthesis, each a cache entry of its own (cache/inputs), made in
     a private directory and published whole (or the one another process made is used):
       import-<model_key>  the imported model (URDF, xacro, MJCF);
@@ -829,7 +842,7 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
             query = pipeline.named_query(tmp / f"{solver}.jsonld", solver, files, context_map, root=root,
                                          outputs=outputs, gravity=gravity, default_gravity=True,
                                          policies=policies, frames=frames, reference=reference,
-                                         constraints=constraints, wrenches=wrenches)
+                                         constraints=constraints, wrenches=wrenches, contacts=contacts)
             return {"query": str(query)}
         work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
     return work

@@ -32,6 +32,10 @@ QUERIES = {
     "nle": "nonlinear effects h(q, qd) = C(q, qd) qd + g(q) (Pinocchio nonLinearEffects)",
     "gravity": "generalized gravity g(q) (Pinocchio computeGeneralizedGravity)",
     "regressor": "joint-torque regressor Y(q, qd, qdd), tau = Y pi (Pinocchio computeJointTorqueRegressor)",
+    "centroidal": "centroidal momentum matrix Ag, momentum hg and their rates (Pinocchio ccrba, dccrba)",
+    "coriolis": "the Coriolis matrix C(q, qd) (Pinocchio computeCoriolisMatrix)",
+    "energy": "kinetic, potential and mechanical energy (Pinocchio computeKineticEnergy, ...)",
+    "impulse": "velocity after an impact and the contact impulses (Pinocchio impulseDynamics; contacts=)",
 }
 
 

@@ -46,17 +46,20 @@ def _prepare(args, models=None):
     from kinlog.translator.contexts import parse_map_entries
     named = not Path(args.query).suffix
     constraint, wrench = getattr(args, "constraint", None), getattr(args, "wrench", None)
-    if not named and (args.frame or args.reference or args.floating_base or constraint or wrench):
+    contact = getattr(args, "contact", None)
+    if not named and (args.frame or args.reference or args.floating_base or constraint or wrench or contact):
         from kinlog.base.errors import QueryError
         raise QueryError("--frame, --reference, --constraint, --wrench and --floating-base apply to a named query "
                          "(fpk, rnea, jacobian, ...); a query file names its root (kl:root), frames (kl:jacobian-of, "
-                         "kl:pose-of, ...), reference (kl:reference) and drivers (kl:driver) itself")
+                         "kl:pose-of, ...), reference (kl:reference), drivers (kl:driver) and contacts (kl:contact) "
+                         "itself")
     _progress(args, "reading the model")
     return prepare(models or args.models, args.query, robot=args.robot,
                    context_map=parse_map_entries(_context_map(args)), floating_base=args.floating_base,
                    policies=_policies(args) if named else None, package_path=parse_package_paths(args.package_path),
                    mimic=args.mimic, xacro_env=args.xacro_env, frames=args.frame, reference=args.reference,
-                   constraints=pipeline.parse_constraints(constraint) if constraint else None, wrenches=wrench)
+                   constraints=pipeline.parse_constraints(constraint) if constraint else None, wrenches=wrench,
+                   contacts=pipeline.parse_contacts(contact) if contact else None)
 
 
 def _synthesized(args, work, **kw):
@@ -302,6 +305,10 @@ def _query_options(sp):
     sp.add_argument("--wrench", action="append", metavar="FRAME",
                     help="--query hd or rnea: an external wrench input fext_FRAME, [force; torque] on the robot in "
                          "FRAME's axes about its origin; repeatable")
+    sp.add_argument("--contact", action="append", metavar="FRAME[:3d|6d]",
+                    help="--query impulse: a rigid contact on FRAME (a frame name or an IRI), as Pinocchio's "
+                         "RigidConstraintModel: 6d (the default) its spatial velocity, 3d the velocity of its "
+                         "origin; repeatable, the impulses in this order")
     sp.add_argument("--reference", choices=("world", "local", "local_world_aligned"),
                     help="--query jacobian: the Jacobians' reference frame, as Pinocchio's (default: world)")
     sp.add_argument("--floating-base", action="store_true",

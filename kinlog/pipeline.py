@@ -26,7 +26,8 @@ from kinlog.translator.iris import shown
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
-                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor"}
+                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor", "centroidal": "Centroidal",
+                "coriolis": "CoriolisMatrix", "energy": "Energy", "impulse": "ImpulseDynamics"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -90,9 +91,13 @@ def policy_nodes(query_iri, policies):
 
 # Outputs a derivative solver gives by name (API outputs=[...], the query's kl:output); "M" is the
 # mass matrix dtau/dqdd (kl:mass_matrix, out["mass_matrix"]), which rnea_derivatives gives on request.
+# centroidal's are Pinocchio's Ag, hg, dAg, dhg (kl:ag, ...; Ag and hg by default); energy's its
+# kinetic_energy, potential_energy and mechanical_energy (all three by default).
 NAMED_OUTPUTS = {"rnea_derivatives": ("tau", "dtau_dq", "dtau_dqd", "M"),
-                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv")}
-NAMED_OUTPUT_TERMS = {"M": "mass_matrix"}
+                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv"),
+                 "centroidal": ("Ag", "hg", "dAg", "dhg"),
+                 "energy": ("kinetic_energy", "potential_energy", "mechanical_energy")}
+NAMED_OUTPUT_TERMS = {"M": "mass_matrix", "Ag": "ag", "dAg": "dag"}
 
 
 # outputs=[(kind, entity)]: the query property each kind is
@@ -101,13 +106,14 @@ OUTPUT_KINDS = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "k
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,
-                reference=None, labels=None, drivers=None):
+                reference=None, labels=None, drivers=None, contacts=None):
     """A query model (JSON-LD, kinlog vocabulary) for a solver named on the command line or in the API.
     outputs: (kind, IRI) pairs or a derivative solver's output names; labels: {frame IRI: the names the
     user gave it} (the outputs and inputs of that frame are named by the first, the others are aliases
     of them); drivers: [(kind, frame IRI, direction or None, classical)] with kind external_wrench or
     acceleration_constraint, a direction [linear; angular] (a row of the constraint: direction .
-    acceleration = beta) and classical: on the classical acceleration of the frame's origin."""
+    acceleration = beta) and classical: on the classical acceleration of the frame's origin;
+    contacts: [(frame IRI, "3d" | "6d")], an impulse query's rigid contacts."""
     if solver not in SOLVER_NAMES:
         raise QueryError(f"unknown query '{solver}'; known: {', '.join(sorted(SOLVER_NAMES))} or a query .jsonld file")
     node = {"@id": "urn:kinlog:query:" + solver, "@type": "kl:Query", "kl:solver": {"@id": "kl:" + SOLVER_NAMES[solver]}}
@@ -159,6 +165,12 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
             d["kl:classical-acceleration"] = True
         node.setdefault("kl:driver", []).append({"@id": d["@id"]})
         graph.append(d)
+    width = len(str(max(len(contacts or []) - 1, 0)))
+    for k, (iri, kind) in enumerate(contacts or []):     # numbered: the impulses stack in this order
+        c = {"@id": f"{node['@id']}:contact:{k:0{width}d}", "@type": "kl:Contact", "kl:acts-on": {"@id": iri},
+             "kl:contact-type": {"@id": "kl:" + IMPULSE_CONTACTS[kind]}}
+        node.setdefault("kl:contact", []).append({"@id": c["@id"]})
+        graph.append(c)
     pnodes = policy_nodes(node["@id"], policies)
     if pnodes:
         node["kl:policy"] = [{"@id": p["@id"]} for p in pnodes]
@@ -238,7 +250,13 @@ def _policy_file(directory, paths, context_map, policies):
     return out
 
 
-DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
+DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor",
+            "energy")   # named queries a default gravity applies to
+
+
+# Pinocchio's rigid contacts by shorthand (impulse dynamics): 3d constrains the velocity of the frame's
+# origin (CONTACT_3D), 6d the frame's spatial velocity (CONTACT_6D)
+IMPULSE_CONTACTS = {"3d": "Contact3D", "6d": "Contact6D"}
 
 
 # The queries that take frames (frames=): the outputs each gives of every frame.
@@ -252,14 +270,15 @@ CONTACTS = {"6d": ([[1.0 if i == j else 0.0 for j in range(6)] for i in range(6)
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
                 default_gravity=False, policies=None, frames=None, reference=None, constraints=None,
-                wrenches=None):
+                wrenches=None, contacts=None):
     """Write the query file of a solver named on the command line or in the API: the root frame found
     by the rules unless given; with default_gravity, a dynamics query gets the model's own base
     acceleration when it has one, else gravity (0, 0, -9.81) in the root frame.
     frames: names or IRIs (frame_iris) of the frames whose poses (fpk), twists (fvk), accelerations
     (fak) or Jacobians (jacobian) are asked for, each output named after the frame as given;
     constraints: {frame: directions} for hd (contact_directions); wrenches: [frame, ...], an external
-    wrench input each (hd, rnea)."""
+    wrench input each (hd, rnea); contacts: for impulse, {frame: "3d" | "6d"}, the impulses in this
+    order."""
     if solver not in SOLVER_NAMES:
         write_query(None, solver)          # raises QueryError naming the known queries
     if root is None:
@@ -286,12 +305,13 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
         raise QueryError("hd (hybrid dynamics) needs constraints= (API) / --constraint FRAME[:DIRS] (CLI), "
                          "acceleration constraints on frames, or wrenches= / --wrench FRAME, external wrench "
                          "inputs; without either it is aba (query='aba')")
+    contacts = contact_list(solver, contacts)
     for what, names in (("frames", frames), ("wrenches", wrenches), ("constraints", list(constraints))):
         if len(set(names)) != len(names):
             raise QueryError(f"{what}= names '{shown(sorted({n for n in names if names.count(n) > 1})[0])}' twice")
     # outputs=[(kind, frame)] take frame names too (an IRI stands for itself)
     by_name = [f for k, f in (o for o in outputs or [] if not isinstance(o, str)) if k != "torque"]
-    asked = list(dict.fromkeys(frames + list(constraints) + wrenches + by_name))
+    asked = list(dict.fromkeys(frames + list(constraints) + wrenches + by_name + [f for f, _k in contacts]))
     iris = dict(zip(asked, frame_iris(model_files, asked, context_map, root=root)))
     labels = {}                 # a frame asked for by several names (a link and its joint) has them all
     for name in asked:
@@ -303,9 +323,45 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     drivers = [("acceleration_constraint", iris[f], row, classical)
                for f, dirs in constraints.items() for row, classical in contact_directions(f, dirs)]
     drivers += [("external_wrench", iris[f], None, False) for f in wrenches]
+    contacts = [(iris[f], k) for f, k in contacts]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,
-                       policies=policies, reference=reference, labels=labels, drivers=drivers)
+                       policies=policies, reference=reference, labels=labels, drivers=drivers,
+                       contacts=contacts)
+
+
+def contact_list(solver, contacts):
+    """[(frame, "3d" | "6d")] of the API's contacts={frame: kind}, checked: impulse needs them, no other
+    query takes them."""
+    contacts = dict(contacts or {})
+    if contacts and solver != "impulse":
+        raise QueryError(f"contacts= is for the impulse query (impulse dynamics), not {solver}")
+    if solver == "impulse" and not contacts:
+        raise QueryError("impulse (impulse dynamics) needs contacts: contacts={frame: '3d' | '6d'} (API), "
+                         "--contact FRAME[:3d|6d] (CLI)")
+    out = []
+    for frame, kind in contacts.items():
+        k = str(kind).strip().lower()
+        if k not in IMPULSE_CONTACTS:
+            raise QueryError(f"contact on '{frame}': the kind is '3d' (the velocity of the frame's origin) or "
+                             f"'6d' (its spatial velocity), not {kind!r}")
+        out.append((frame, k))
+    return out
+
+
+def parse_contacts(specs):
+    """{frame: kind} of the CLI's --contact FRAME[:3d|6d] (6d without a kind). A frame's name may hold
+    ':' itself: only a tail that names a kind is taken for one."""
+    out = {}
+    for spec in specs or []:
+        frame, kind = spec, "6d"
+        head, sep, tail = spec.rpartition(":")
+        if sep and head and tail.strip().lower() in IMPULSE_CONTACTS:
+            frame, kind = head, tail
+        if frame in out:
+            raise QueryError(f"--contact names frame '{frame}' twice")
+        out[frame] = kind
+    return out
 
 
 def parse_constraints(specs):

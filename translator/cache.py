@@ -176,9 +176,10 @@ def _conformed(stamp):
 QUERY_CLASSES = ("https://w3id.org/kinlog/vocab#Query",
                  "https://comp-rob2b.github.io/metamodels/geometry/coordinates#AccelerationTwistCoordinate",
                  "https://w3id.org/kinlog/vocab#Policy",
-                 # a hybrid-dynamics query's drivers (read from their query, as its policies are)
+                 # a hybrid-dynamics query's drivers and an impulse query's contacts (read from their
+                 # query, as its policies are)
                  "https://w3id.org/kinlog/vocab#ExternalWrench",
-                 "https://w3id.org/kinlog/vocab#AccelerationConstraint")
+                 "https://w3id.org/kinlog/vocab#AccelerationConstraint", "https://w3id.org/kinlog/vocab#Contact")
 
 
 def _query_part(loaded):

@@ -34,12 +34,14 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
            "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv",
            "CRBA": "crba", "Jacobian": "jacobian", "CenterOfMass": "com", "NonLinearEffects": "nle",
            "GeneralizedGravity": "gravity",
-           "JointTorqueRegressor": "regressor"}
+           "JointTorqueRegressor": "regressor", "Centroidal": "centroidal", "CoriolisMatrix": "coriolis",
+           "Energy": "energy", "ImpulseDynamics": "impulse"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
 # frame_name(F, Name, Kind): the frame Pinocchio gives that name (percent-encoded: tables.name_fact), by its
 # frame type (pin.FrameType)
 FRAME_NAMES = {"body": "body-frame-name", "joint": "joint-frame-name", "fixed_joint": "fixed-joint-frame-name",
                "op_frame": "op-frame-name"}
+CONTACT_TYPES = {"Contact3D": "contact_3d", "Contact6D": "contact_6d"}
 
 
 class _Reading:
@@ -287,6 +289,8 @@ class _Flattener:
                 if not isinstance(text, Literal) or not str(text):
                     self.fail(lab, "kl:label must be a non-empty name (a string)", KL.label)
                 fb.add(self.src(lab, KL.label), "output_label", str(q), str(frame), name_fact(str(text)), str(lab))
+            for c in sorted(set(g.objects(q, KL.contact)), key=str):
+                self._contact(q, c)
 
 
     def _policy(self, q, p):
@@ -306,6 +310,17 @@ class _Flattener:
         if x is not None:
             fb.numbers[str(p)] = {"parameter": self._float(p, KL["policy-parameter"], x)}
             fb.add(self.src(p, KL["policy-parameter"]), "policy_parameter", str(p))
+
+    def _contact(self, q, c):
+        """A rigid contact of an impulse-dynamics query on a frame (Pinocchio's RigidConstraintModel,
+        LOCAL): kl:contact-type kl:Contact3D (the velocity of the frame's origin) or kl:Contact6D (its
+        spatial velocity). The contacts stack in the order of their IRIs."""
+        fb = self.fb
+        frame = self.one(c, KL["acts-on"])
+        kind = str(self.one(c, KL["contact-type"])).rsplit("#", 1)[-1]
+        if kind not in CONTACT_TYPES:
+            self.fail(c, f"contact type must be kl:Contact3D or kl:Contact6D, not {kind}", KL["contact-type"])
+        fb.add(self.src(c, KL["acts-on"]), "contact", str(q), str(c), str(frame), Const(CONTACT_TYPES[kind]))
 
     def _driver(self, q, d):
         """A motion driver of a hybrid-dynamics query: an external wrench (a runtime input) or a
@@ -347,9 +362,9 @@ def flatten_part(loaded, only=None):
     - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both
       parts). A node's types then come from its own part, so every table loop of _Flattener.run visits
       in the union its part's nodes of that class (sorted by str, as in the part) and nothing else.
-      The query part's nodes are typed only kl:Query, kl:Policy, kl:ExternalWrench and
-      kl:AccelerationConstraint (no tables of their own: _queries reads them from their query) and
-      AccelerationTwistCoordinate, so the model part has every other table and no
+      The query part's nodes are typed only kl:Query, kl:Policy, kl:ExternalWrench,
+      kl:AccelerationConstraint and kl:Contact (no tables of their own: _queries reads them from their
+      query) and AccelerationTwistCoordinate, so the model part has every other table and no
       kl:Query, and only the AccelerationTwistCoordinate table has nodes of both parts (one row each);
     - neither part's flattening reads the triples of a node of the other part. Each loop reads one
       node's own triples and those of the nodes they lead to (its lists; a query's drivers and
