@@ -481,6 +481,10 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "classical_solver": "query asks for the classical acceleration of a frame from the {d} solver; fak computes "
+                        "frames' accelerations (kl:classical-acceleration-of)",
+    "classical_reference": "asks for classical accelerations in reference {d}; they are in the frame's axes (local) "
+                           "or in root axes about the frame's origin (local_world_aligned)",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

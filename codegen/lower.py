@@ -25,6 +25,11 @@ UNITS = {
                            "column i are qd[i] (the joints' slices in the order of qd)",
     "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
                 "column i per unit qd[i]",
+    "jacobian_dot": "dJ/dt, 6 x nv row-major; rows [linear; angular] as Pinocchio's getFrameJacobianTimeVariation "
+                    "(m/s or rad/s per unit qd[i], per second): dJ qd + J qdd is the frame's acceleration in the "
+                    "reference (spatial in WORLD and LOCAL, classical in LOCAL_WORLD_ALIGNED)",
+    "classical_acceleration": "[linear (m/s^2); angular (rad/s^2)]: the acceleration of the frame's origin and the "
+                              "frame's angular acceleration (Pinocchio's getFrameClassicalAcceleration)",
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
     # policy frame: root (policy_frame.lp): Pinocchio's WORLD quantities
@@ -49,6 +54,13 @@ UNITS = {
     "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (joint indices above)",
 }
 
+
+# Operators and output quantities in a reference frame (kl:reference): the header says which.
+REFERENCED = ("jacobian_column", "jacobian_dot_column", "classical_acceleration", "frame_velocity_derivative",
+              "frame_acceleration_derivative")
+REFERENCED_QUANTITIES = ("jacobian", "jacobian_dot", "classical_acceleration", "velocity_position_derivative",
+                         "velocity_velocity_derivative", "acceleration_position_derivative_frame",
+                         "acceleration_velocity_derivative_frame", "acceleration_acceleration_derivative_frame")
 
 REFERENCE_DOC = {
     "world": "reference WORLD: root axes, velocity of the point at the root's origin",
@@ -241,6 +253,30 @@ SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "ab
 MULTI_KIND = {"free": "free flyer", "spherical": "spherical"}
 
 
+# Operators of the rates of frame motion (dyn2b/framerates.h) -> the prefix of their macro by reference.
+RATE_OPERATORS = {"root_twist": None, "column_rates": None, "root_acc": None,
+                  "jacobian_dot_column": "jacobian_dot_", "classical_acceleration": "classical_acceleration_",
+                  "frame_velocity_derivative": "frame_velocity_derivatives_",
+                  "frame_acceleration_derivative": "frame_acceleration_derivatives_"}
+RATE_PARENTS = ("parent", "parent_twist", "parent_acc")      # may be at rest: a null pointer
+
+
+def _rate_step(step, c, variables):
+    """A joint's velocity and acceleration by pointer (the kernels take a joint's n values), a parent the
+    root holds at rest as a null pointer; the macro by the variant's reference (and a frame's offset)."""
+    for role, name in c["args"].items():
+        v = variables.get(name) if isinstance(name, str) else None
+        if v is None:
+            continue
+        if role in RATE_PARENTS and v["role"] == "constant" and not any(v["init"]):
+            step["a"][role] = "0"
+        elif role in ("qd", "qdd") and v["size"] == 1:
+            step["a"][role] = "&" + step["a"][role]
+    prefix = RATE_OPERATORS[c["operator"]]
+    if prefix:
+        step["macro"] = prefix + c["variant"]["reference"] + ("_offset" if "offset" in c["args"] else "")
+
+
 def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
@@ -319,11 +355,11 @@ def lower(ir):
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": units(variables[names[0][1]]["quantity"])})
             offset += k
-    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
+    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] in REFERENCED}
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
             doc = UNITS.get(v["quantity"], v["quantity"])
-            if v["quantity"] == "jacobian":
+            if v["quantity"] in REFERENCED_QUANTITIES:
                 doc += f"; {REFERENCE_DOC[next(iter(refs))] if refs else 'no joint supports this frame: zero'}"
             outputs.append({"name": n, "size": v["size"], "offset": offset, "quantity": v["quantity"],
                             "joints": [], "doc": doc})
@@ -443,6 +479,8 @@ def lower(ir):
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
+        if c["operator"] in RATE_OPERATORS:
+            _rate_step(step, c, variables)
         if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":

@@ -23,7 +23,9 @@ from kinlog.translator.cache import facts_for, translate
 SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba": "ABA", "hd": "HybridDynamics",
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
-                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor"}
+                "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor",
+                "jacobian_dot": "JacobianTimeVariation", "frame_velocity_derivatives": "FrameVelocityDerivatives",
+                "frame_acceleration_derivatives": "FrameAccelerationDerivatives"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -105,7 +107,7 @@ def write_query(path, solver, root=None, outputs=None, gravity=None, base_accele
             raise QueryError(f"unknown reference '{reference}'; known: {', '.join(REFERENCES)}")
         node["kl:reference"] = {"@id": "kl:" + REFERENCES[reference]}
     kinds = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of", "torque": "kl:torque-of",
-             "jacobian": "kl:jacobian-of"}
+             "jacobian": "kl:jacobian-of", "classical_acceleration": "kl:classical-acceleration-of"}
     named = [o for o in outputs or [] if isinstance(o, str)]        # a derivative solver's outputs by name
     for name in named:
         if name not in NAMED_OUTPUTS.get(solver, ()):
@@ -189,6 +191,10 @@ def _policy_file(directory, paths, context_map, policies):
 DYNAMICS = ("rnea", "aba", "hd", "rnea_derivatives", "aba_derivatives", "nle", "gravity", "regressor")   # named queries a default gravity applies to
 
 
+# The queries of frames' Jacobian-shaped quantities (frames=, kl:jacobian-of; reference=, kl:reference).
+FRAME_QUERIES = ("jacobian", "jacobian_dot", "frame_velocity_derivatives", "frame_acceleration_derivatives")
+
+
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
                 default_gravity=False, policies=None, frames=None, reference=None):
     """Write the query file of a solver named on the command line or in the API: the root frame found
@@ -202,8 +208,11 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     if default_gravity and gravity is None and solver in DYNAMICS:
         base = base_acceleration(model_files, context_map)
         gravity = None if base else (0.0, 0.0, -9.81)
-    if (frames or reference) and solver != "jacobian":
-        raise QueryError(f"frames= and reference= are for the jacobian query, not {solver}")
+    if frames and solver not in FRAME_QUERIES:
+        raise QueryError(f"frames= is for the {', '.join(FRAME_QUERIES)} queries, not {solver}")
+    if reference and solver not in FRAME_QUERIES + ("fak",):
+        raise QueryError(f"reference= is for the {', '.join(FRAME_QUERIES)} queries (and fak's classical "
+                         f"accelerations), not {solver}")
     outputs = list(outputs or []) + [("jacobian", f) for f in frame_iris(model_files, frames or [], context_map)]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     return write_query(path, solver, root=root, outputs=outputs, gravity=gravity, base_acceleration=base,

@@ -20,7 +20,9 @@ SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba
            "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv",
            "CRBA": "crba", "Jacobian": "jacobian", "CenterOfMass": "com", "NonLinearEffects": "nle",
            "GeneralizedGravity": "gravity",
-           "JointTorqueRegressor": "regressor"}
+           "JointTorqueRegressor": "regressor", "JacobianTimeVariation": "jacobian_dot",
+           "FrameVelocityDerivatives": "frame_velocity_derivatives",
+           "FrameAccelerationDerivatives": "frame_acceleration_derivatives"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
 
 
@@ -233,7 +235,8 @@ class _Flattener:
                 self._driver(q, d)
             for p, kind in ((KL["pose-of"], "pose"), (KL["twist-of"], "twist"),
                             (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque"),
-                            (KL["jacobian-of"], "jacobian")):
+                            (KL["jacobian-of"], "jacobian"),
+                            (KL["classical-acceleration-of"], "classical_acceleration")):
                 for e in sorted(set(g.objects(q, p)), key=str):
                     fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
             for o in sorted(set(g.objects(q, KL.output)), key=str):    # a solver's named outputs (kl:dtau_dq)

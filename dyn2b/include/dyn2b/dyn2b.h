@@ -30,7 +30,8 @@
  * Headers: trig.h (dyn2b_sincos), pose.h (poses), joint.h (joint poses/screws), screw.h (frame
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
  * aba.h (ABA kernels + call sequence), dense.h (small inline solves), linalg.h
- * (BLAS/LAPACK, in libdyn2b).
+ * (BLAS/LAPACK, in libdyn2b), framerates.h (dJ/dt, classical accelerations, frame velocity and
+ * acceleration derivatives).
  */
 #ifndef DYN2B_DYN2B_H
 #define DYN2B_DYN2B_H
@@ -49,5 +50,6 @@
 #include "loops.h"
 #include "wholebody.h"
 #include "deriv.h"
+#include "framerates.h"
 
 #endif /* DYN2B_DYN2B_H */

@@ -307,4 +307,43 @@ DYN2B_INLINE void dyn2b_com_columns_free(const double col[36], const double s[4]
         dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
 }
 
+/* ---- a spherical joint (dyn2b/spherical.h): S = [I3; 0], three revolute columns about the joint
+ * frame's x, y, z axes; and the Jacobian and Jcom columns of any joint of n DoF, side by side. */
+
+/* Ad(X) S: col[6k .. 6k+5] in root axes and origin */
+DYN2B_INLINE void dyn2b_joint_column_spherical(const double X[12], double col[18])
+{
+    dyn2b_joint_column_revolute_x(X, col);
+    dyn2b_joint_column_revolute_y(X, col + 6);
+    dyn2b_joint_column_revolute_z(X, col + 12);
+}
+
+DYN2B_INLINE void dyn2b_jacobian_columns_n_world(int n, const double *col, double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_world(col + 6 * k, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_n_local_world_aligned(int n, const double *col, const double X[12],
+                                                               double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_local_world_aligned(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_n_local(int n, const double *col, const double X[12], double *out,
+                                                 int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_local(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_com_columns_n(int n, const double *col, const double s[4], const double mass[1],
+                                      double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
+}
+
 #endif /* DYN2B_WHOLEBODY_H */
