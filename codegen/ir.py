@@ -481,6 +481,8 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "frame_derivative_reference": "asks for frame velocity or acceleration derivatives in reference {d}; they are "
+                                  "derived in world and local (kl:World, kl:Local)",
     "classical_solver": "query asks for the classical acceleration of a frame from the {d} solver; fak computes "
                         "frames' accelerations (kl:classical-acceleration-of)",
     "classical_reference": "asks for classical accelerations in reference {d}; they are in the frame's axes (local) "

@@ -8,6 +8,13 @@ from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
+# The partial derivatives of a frame's velocity and acceleration (rules/frame_derivatives.lp), 6 x nv each.
+FRAME_DERIVATIVES = {
+    "frame_velocity_position_derivative": "d v / dq (Pinocchio's v_partial_dq)",
+    "frame_velocity_velocity_derivative": "d v / dqd (Pinocchio's v_partial_dv, the frame Jacobian)",
+    "frame_acceleration_position_derivative": "d a / dq (Pinocchio's a_partial_dq)",
+    "frame_acceleration_velocity_derivative": "d a / dqd (Pinocchio's a_partial_dv)",
+    "frame_acceleration_acceleration_derivative": "d a / dqdd (Pinocchio's a_partial_da, the frame Jacobian)"}
 UNITS = {
     "pose": "R (3x3 row-major, unitless) then p (m): pose of the frame w.r.t. the root",
     "twist": "[angular (rad/s); linear (m/s)] in the frame's axes, reference point its origin",
@@ -30,6 +37,9 @@ UNITS = {
                     "reference (spatial in WORLD and LOCAL, classical in LOCAL_WORLD_ALIGNED)",
     "classical_acceleration": "[linear (m/s^2); angular (rad/s^2)]: the acceleration of the frame's origin and the "
                               "frame's angular acceleration (Pinocchio's getFrameClassicalAcceleration)",
+    **{q: f"{d} of the frame's spatial velocity v and acceleration a (gravity not included), 6 x nv row-major; "
+          "rows [linear; angular], column i per unit qd[i] (a joint of several DoF in Pinocchio's tangent convention)"
+       for q, d in FRAME_DERIVATIVES.items()},
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
     # policy frame: root (policy_frame.lp): Pinocchio's WORLD quantities
@@ -58,9 +68,7 @@ UNITS = {
 # Operators and output quantities in a reference frame (kl:reference): the header says which.
 REFERENCED = ("jacobian_column", "jacobian_dot_column", "classical_acceleration", "frame_velocity_derivative",
               "frame_acceleration_derivative")
-REFERENCED_QUANTITIES = ("jacobian", "jacobian_dot", "classical_acceleration", "velocity_position_derivative",
-                         "velocity_velocity_derivative", "acceleration_position_derivative_frame",
-                         "acceleration_velocity_derivative_frame", "acceleration_acceleration_derivative_frame")
+REFERENCED_QUANTITIES = ("jacobian", "jacobian_dot", "classical_acceleration") + tuple(FRAME_DERIVATIVES)
 
 REFERENCE_DOC = {
     "world": "reference WORLD: root axes, velocity of the point at the root's origin",
