@@ -132,12 +132,14 @@ def _depth_first_key(joint_seg, model):
     return lambda j: rank[j]
 
 
-# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
-# kinematics, RNEA and ABA; nle and gravity are RNEA's. Anything else is refused here, by operator, so a
-# query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba")
+# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h, its columns in wholebody.h) for
+# these queries' operators only; nle and gravity are RNEA's. Anything else is refused here, by operator, so
+# a query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba", "regressor",
+                     "frame_velocity_derivatives", "frame_acceleration_derivatives")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel"}
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_column",
+                       "mass_entry", "regressor_row"}
 
 
 def _refuse_spherical(solvers, needed, ops, variants, kind):
@@ -279,7 +281,7 @@ def build_ir(model, fb, robot, query):
     closures = {}
     for c in needed:
         op = str(ops[c])
-        a = {r: (_element(namer, v, idx_v, at_v) if isinstance(v, Fn) and v.name == "elem" else namer[v])
+        a = {r: (_element(namer, v, idx_v, at_v, joint_index) if isinstance(v, Fn) and v.name == "elem" else namer[v])
              for r, v in sorted(args.get(c, {}).items())}
         var = {}
         for k, x in sorted(variants.get(c, {}).items()):
@@ -327,11 +329,12 @@ def build_ir(model, fb, robot, query):
     }
 
 
-def _element(namer, v, idx_v, nv):
+def _element(namer, v, idx_v, nv, joint_index):
     """An argument elem(V, I): element I of array variable V. I is a number, or the joint-space place
     the rules name: at(J1, J2) is the block at J1's rows and J2's columns of an nv x nv matrix (row-major);
     col(J) is J's first column (in the first row) of a matrix with nv columns. Rows and columns count
-    velocity DoFs (a joint's block starts at its idx_v). "offset" is the block's first element."""
+    velocity DoFs (a joint's block starts at its idx_v), but for row_block's column blocks, one per joint
+    (joint_index). "offset" is the block's first element."""
     idx = v.args[1]
     if isinstance(idx, int):
         return {"var": namer[v.args[0]], "index": idx}
@@ -339,9 +342,9 @@ def _element(namer, v, idx_v, nv):
         off = idx_v[idx.args[0]] * nv + idx_v[idx.args[1]]
     elif isinstance(idx, Fn) and idx.name == "col":
         off = idx_v[idx.args[0]]
-    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, K's W columns
-        w = idx.args[2]                                           # of an nv x W nv matrix (regressor.lp)
-        off = idx_v[idx.args[0]] * w * nv + w * idx_v[idx.args[1]]
+    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, the W columns
+        w = idx.args[2]                                           # of K's joint, nv x W nb (regressor.lp)
+        off = idx_v[idx.args[0]] * w * len(joint_index) + w * joint_index[idx.args[1]]
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
@@ -477,7 +480,6 @@ MESSAGES = {
     "split_write": "is written both at the update and at the solve of a split solver",
     "frame_root_unsupported": "policy frame: root is not derived for {d} (fvk, fak, rnea, nle and aba of a "
                               "fixed-base robot without drivers)",
-    "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",

@@ -48,7 +48,7 @@ UNITS = {
     "acceleration_root": "[angular (rad/s^2); linear (m/s^2)], spatial acceleration in root axes, reference point "
                          "the root's origin (policy frame: root; Pinocchio's WORLD acceleration)",
     "wrench_root": "[torque (N m); force (N)] in root axes, reference point the root's origin (policy frame: root)",
-    "torque_regressor": "Y(q, qd, qdd), nv x 10 nv row-major, tau = Y pi: row i is qd[i]'s joint, columns "
+    "torque_regressor": "Y(q, qd, qdd), nv x 10 nj row-major (nj joints), tau = Y pi: row i is qd[i]'s, columns "
                         "10 k .. 10 k + 9 the inertial parameters of the segment joint k moves, about its frame's "
                         "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "
                         "(Pinocchio's computeJointTorqueRegressor and Inertia::toDynamicParameters)",
@@ -252,11 +252,13 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
                # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
                "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
                "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
-               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free"}
+               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free",
+               "regressor_row": "regressor_rows_free"}
 # A spherical joint (dyn2b/spherical.h): the steps whose one-DoF form is scalar; the others print the
 # one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
 SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
-                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical"}
+                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical",
+                    "regressor_row": "regressor_rows_spherical"}
 # The joints with several coordinates, as the header names them.
 MULTI_KIND = {"free": "free flyer", "spherical": "spherical"}
 
@@ -475,10 +477,19 @@ def lower(ir):
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
             step["macro"] = "mass_entry_diagonal"
+        if c["operator"] == "mass_entry" and (var.get("kind") == "spherical" or "n" in var):
+            # a spherical joint's entries (composite.lp): R's n column forces against A's subspace
+            step["n"] = var.get("n", 1)
+            step["macro"] = {"spherical": "mass_block_spherical" if var.get("once") else "mass_entries_spherical",
+                             "free": "mass_entries_free"}.get(var.get("kind"), "mass_entry_n")
+        if c["operator"] == "wrench_move" and "n" in var:      # n column forces
+            step["macro"] = "wrench_move_n"
         if c["operator"] == "jacobian_column":
-            step["macro"] = "jacobian_column_" + var["reference"]
+            step["macro"] = ("jacobian_columns_n_" if "n" in var else "jacobian_column_") + var["reference"]
+        if c["operator"] == "com_column" and "n" in var:        # a joint's n columns side by side
+            step["macro"] = "com_columns_n"
         if var.get("kind") == "free":          # a free flyer's six columns side by side (dyn2b/wholebody.h)
-            if c["operator"] == "mass_entry":
+            if c["operator"] == "mass_entry" and "n" not in var:
                 step["macro"] = "mass_block_free" if var.get("once") else "mass_entry_free"
             elif c["operator"] == "jacobian_column":
                 step["macro"] = "jacobian_columns_free_" + var["reference"]
@@ -523,7 +534,7 @@ def lower(ir):
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
                 joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step["trig"])
-        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel and "n" not in var:
             K, axis, cos, sin, step["trig"] = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             step["macro"] = "wrench_move_literal"
             step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])

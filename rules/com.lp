@@ -42,6 +42,7 @@ arg(com_column(R), mass, mass) :- closure(com_column(R), _).
 arg(com_column(R), out, elem(jcom, col(J))) :- closure(com_column(R), _), seg_joint(R, J, _, _).
 variant(com_column(R), stride, N) :- closure(com_column(R), _), nv(N).
 variant(com_column(R), kind, free) :- closure(com_column(R), _), seg_variant(R, kind, free).     % six columns
+variant(com_column(R), n, D) :- closure(com_column(R), _), seg_spherical(R), seg_nv(R, D).        % three
 
 site(com_zero, R, outward, 0) :- closure(com_zero, _), root(R), segment_ref(R).
 site(com_segment(R), R, outward, 6) :- closure(com_segment(R), _).

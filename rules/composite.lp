@@ -9,6 +9,9 @@
 % A free flyer (six DoF, S = [0 I; I 0] for qd = [linear; angular]) has a 6 x 6 block and six column
 % forces F(R, R) = Ic(R) S; its entries with the joints it supports are six values along M's row and
 % column (variant stride: nv, the row length). Rows and columns count DoFs (nv(N), support.lp).
+% A spherical joint (S = [I3; 0]) has three column forces F(R, R) = Ic(R) S, carried inward together
+% (variant n: 3), and its entries with a supporting joint A are the 3 x nv(A) block S_A^T F(R, A)
+% (three torques of each force when A is spherical too, its 3 x 3 diagonal block when A = R).
 
 needs_rel :- active(composite).
 active(support) :- active(composite).
@@ -40,6 +43,7 @@ closure(crba_up(R, A), wrench_move) :- supports(R, A), seg_parent(A, Ap), seg_pa
 arg(crba_up(R, A), rel, V) :- closure(crba_up(R, A), _), rel_of(A, V).
 arg(crba_up(R, A), in, cforce(R, A)) :- closure(crba_up(R, A), _).
 arg(crba_up(R, A), out, cforce(R, Ap)) :- closure(crba_up(R, A), _), seg_parent(A, Ap).
+variant(crba_up(R, A), n, D) :- closure(crba_up(R, A), _), seg_spherical(R), seg_nv(R, D).
 
 closure(crba_entry(R, A), mass_entry) :- supports(R, A).
 arg(crba_entry(R, A), force, cforce(R, A)) :- closure(crba_entry(R, A), _).
@@ -52,6 +56,9 @@ arg(crba_entry(R, A), out_sym, elem(mass_matrix, at(JA, J))) :- closure(crba_ent
 variant(crba_entry(R, A), V, X) :- closure(crba_entry(R, A), _), seg_variant(A, V, X).
 variant(crba_entry(R, R), once, 1) :- closure(crba_entry(R, R), _).
 variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_variant(A, kind, free), nv(N).
+variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_spherical(A), nv(N).
+variant(crba_entry(R, A), stride, N) :- closure(crba_entry(R, A), _), seg_spherical(R), nv(N).
+variant(crba_entry(R, A), n, D) :- closure(crba_entry(R, A), _), seg_spherical(R), seg_nv(R, D).
 
 site(crba_zero, R, outward, 0) :- closure(crba_zero, _), root(R), segment_ref(R).
 site(composite_init(R), R, outward, 6) :- closure(composite_init(R), _).

@@ -6,7 +6,8 @@
 %     world:                col(A)                                      root axes, root origin
 %     local_world_aligned:  [w; v + w x p(F)] of col(A) = [w; v]         root axes, F's origin
 %     local:                Ad(pose(F))^-1 col(A)                       F's axes, F's origin
-% A free flyer A has six columns from J's column at idx_v(A) on (col(A) holds them, columns.lp).
+% A free flyer A has six columns from J's column at idx_v(A) on, a spherical joint three (col(A) holds
+% them, columns.lp).
 % Only the supporting joints' columns are written (demand-driven: one frame computes its chain);
 % the others are zero.
 
@@ -38,6 +39,7 @@ arg(jac_entry(F, A), out, elem(jac(F), col(J))) :- closure(jac_entry(F, A), _), 
 variant(jac_entry(F, A), reference, K) :- closure(jac_entry(F, A), _), reference(K).
 variant(jac_entry(F, A), stride, N) :- closure(jac_entry(F, A), _), nv(N).
 variant(jac_entry(F, A), kind, free) :- closure(jac_entry(F, A), _), seg_variant(A, kind, free).
+variant(jac_entry(F, A), n, D) :- closure(jac_entry(F, A), _), seg_spherical(A), seg_nv(A, D).
 
 site(jac_zero(F), R, outward, 0) :- closure(jac_zero(F), _), root(R), segment_ref(R).
 site(jac_entry(F, A), R, outward, 8) :- closure(jac_entry(F, A), _), seg(F, R).

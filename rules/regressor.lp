@@ -6,23 +6,27 @@
 %                                        of pi_R (dyn2b/regressor.h)
 %   A(R, Ap)  = X_A^* A(R, A)            R's ten columns carried inward, A a segment supporting R and
 %                                        Ap its parent (a segment that moves)
-%   Y(A, R)   = S_A^T A(R, A)            the row of A's joint, R's block of ten columns, supports(R, A)
-% The other blocks of Y are zero. Y is nv x 10 nv, row-major; column block k belongs to the segment the
-% k-th joint moves (Pinocchio's computeJointTorqueRegressor). Twists and accelerations are velocity.lp's
-% and acceleration.lp's with the base acceleration (-gravity) at the root, so Y pi is RNEA's tau
-% (force.lp) with pi the segments' inertias. Signs: S is the joint's own +axis times its sign.
+%   Y(A, R)   = S_A^T A(R, A)            the rows of A's joint, R's block of ten columns, supports(R, A)
+% The other blocks of Y are zero. Y is nv x 10 nb (nb the moving segments, one per joint), row-major;
+% column block k belongs to the segment the k-th joint moves (Pinocchio's computeJointTorqueRegressor,
+% nv x 10 (njoints - 1)). A joint of several DoF has that many rows: a spherical joint's the three
+% torques of A(R, A)'s wrenches, a free flyer's (a floating base) their [force; torque]. Twists and
+% accelerations are velocity.lp's and acceleration.lp's with the base acceleration (-gravity) at the
+% root, so Y pi is RNEA's tau (force.lp) with pi the segments' inertias. Signs: S is the joint's own
+% +axis times its sign.
 
 needs_rel :- active(regressor).
 active(support) :- active(regressor).
 
 % regressor: Y. yreg(R, A): R's body regressor A(R, A), ten wrenches side by side, in A's frame.
-var(regressor, torque_regressor, 10 * N * N) :- active(regressor), nv(N).
+regressor_bodies(B) :- active(regressor), B = #count{ R : seg_parent(R, _) }.
+var(regressor, torque_regressor, 10 * N * B) :- active(regressor), nv(N), regressor_bodies(B).
 var(yreg(R, A), body_regressor, 60) :- supports(R, A), active(regressor).
 
 % The blocks of no supporting pair are zero: Y is cleared once.
 closure(regressor_zero, zero_array) :- active(regressor).
 arg(regressor_zero, out, regressor) :- closure(regressor_zero, _).
-variant(regressor_zero, n, 10 * N * N) :- closure(regressor_zero, _), nv(N).
+variant(regressor_zero, n, 10 * N * B) :- closure(regressor_zero, _), nv(N), regressor_bodies(B).
 
 % A(R, R) = A(twist(R), acc(R))
 closure(regressor_body(R), body_regressor) :- seg_parent(R, _), active(regressor).
@@ -43,6 +47,8 @@ arg(regressor_row(R, A), cols, yreg(R, A)) :- closure(regressor_row(R, A), _).
 arg(regressor_row(R, A), out, elem(regressor, row_block(JA, JR, 10))) :- closure(regressor_row(R, A), _),
     seg_joint(A, JA, _, _), seg_joint(R, JR, _, _).
 variant(regressor_row(R, A), V, X) :- closure(regressor_row(R, A), _), seg_variant(A, V, X).
+variant(regressor_row(R, A), stride, 10 * B) :- closure(regressor_row(R, A), _), seg_nv(A, D), D > 1,
+                                                regressor_bodies(B).     % a row's length
 
 site(regressor_zero, R, outward, 0) :- closure(regressor_zero, _), root(R), segment_ref(R).
 site(regressor_body(R), R, outward, 5) :- closure(regressor_body(R), _).
@@ -53,5 +59,3 @@ role(body_regressor, twist, in).     role(body_regressor, acc, in).   role(body_
 role(regressor_to_parent, rel, in).  role(regressor_to_parent, child, in). role(regressor_to_parent, out, out).
 role(regressor_row, cols, in).       role(regressor_row, out, out).
 
-% A free flyer's six rows are not derived here: refused with a clear error.
-error(regressor_free_flyer, J, none) :- active(regressor), tree_joint(J), joint_kind(J, free).

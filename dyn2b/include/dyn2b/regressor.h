@@ -73,4 +73,24 @@ DYN2B_INLINE void dyn2b_regressor_to_parent(const double X[12], const double Ac[
         dyn2b_wrench_to_parent(X, Ac + 6 * j, Ap + 6 * j);
 }
 
+/* The rows of a joint of several DoF, ten entries each (S^T of each of the ten wrenches of A), `stride`
+ * apart: a spherical joint's three torques; a free flyer's six rows [force; torque]. */
+DYN2B_INLINE void dyn2b_regressor_rows_spherical(const double A[60], double *out, int stride)
+{
+    int i, c;
+    for (i = 0; i < 3; ++i)
+        for (c = 0; c < 10; ++c)
+            out[i * stride + c] = A[6 * c + i];
+}
+
+DYN2B_INLINE void dyn2b_regressor_rows_free(const double A[60], double *out, int stride)
+{
+    int i, c;
+    for (i = 0; i < 3; ++i)
+        for (c = 0; c < 10; ++c) {
+            out[i * stride + c] = A[6 * c + 3 + i];
+            out[(3 + i) * stride + c] = A[6 * c + i];
+        }
+}
+
 #endif

@@ -346,4 +346,50 @@ DYN2B_INLINE void dyn2b_com_columns_n(int n, const double *col, const double s[4
         dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
 }
 
+/* F = Ic S for S = [I3; 0]: three wrenches F[6k .. 6k+5], the revolute columns about x, y, z */
+DYN2B_INLINE void dyn2b_inertia_column_spherical(const double M[13], double F[18])
+{
+    dyn2b_inertia_column_revolute_x(M, F);
+    dyn2b_inertia_column_revolute_y(M, F + 6);
+    dyn2b_inertia_column_revolute_z(M, F + 12);
+}
+
+/* out_k = X* in_k for n wrenches side by side (a joint's column forces carried inward) */
+DYN2B_INLINE void dyn2b_wrench_to_parent_n(int n, const double X[12], const double *in, double *out)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_wrench_to_parent(X, in + 6 * k, out + 6 * k);
+}
+
+/* M's entries between the n DoF of a joint R (its column forces F_k, rows R_k) and a spherical joint A
+ * that supports it (S_A = [I3; 0]: the torque of F_k): row[k nv + i] = col[i nv + k] = F_k[i] */
+DYN2B_INLINE void dyn2b_mass_entries_spherical(int n, const double *F, double *row, double *col, int nv)
+{
+    int i, k;
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < 3; ++i)
+            row[k * nv + i] = col[i * nv + k] = F[6 * k + i];
+}
+
+/* A spherical joint's 3 x 3 diagonal block S^T Ic S from F = Ic S: out[k nv + i] = F_k[i] */
+DYN2B_INLINE void dyn2b_mass_block_spherical(const double F[18], double *out, int nv)
+{
+    int i, k;
+    for (k = 0; k < 3; ++k)
+        for (i = 0; i < 3; ++i)
+            out[k * nv + i] = F[6 * k + i];
+}
+
+/* The same with a free flyer A (S_A^T F_k = [force; torque] of F_k): row[k nv + i] = col[i nv + k] */
+DYN2B_INLINE void dyn2b_mass_entries_free(int n, const double *F, double *row, double *col, int nv)
+{
+    int i, k;
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < 3; ++i) {
+            row[k * nv + i] = col[i * nv + k] = F[6 * k + 3 + i];
+            row[k * nv + 3 + i] = col[(3 + i) * nv + k] = F[6 * k + i];
+        }
+}
+
 #endif /* DYN2B_WHOLEBODY_H */
