@@ -135,8 +135,9 @@ def _depth_first_key(joint_seg, model):
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h, its columns in wholebody.h) for
 # these queries' operators only; nle and gravity are RNEA's. Anything else is refused here, by operator, so
 # a query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba", "regressor",
-                     "frame_velocity_derivatives", "frame_acceleration_derivatives")
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba",
+                     "regressor", "rnea_derivatives", "aba_derivatives", "minv", "frame_velocity_derivatives",
+                     "frame_acceleration_derivatives")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
                        "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_column",
                        "mass_entry", "regressor_row"}
@@ -224,12 +225,13 @@ def build_ir(model, fb, robot, query):
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
     dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
     matrix_order = [ji for _i, ji in dof_rows]
-    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivative
-    # sweeps carry a free flyer's six columns (derivatives.lp), only when nothing moves the free flyer,
+    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivatives
+    # seed a free flyer's six columns (derivatives_world.lp), only when nothing moves the free flyer,
     # i.e. a floating base; a free flyer below a moving joint is not supported.
-    free_flyer_steps = {"crba_up": "crba", "doutward": "derivatives"}
+    free_flyer_steps = {"crba_up": "crba", "wseed": "derivatives"}
     for c in needed:
-        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free":
+        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free" \
+                and str(variants.get(c, {}).get("deriv")) != "rest":         # wseed(R): R's parent moves
             raise QueryError(f"{free_flyer_steps[c.name]}: the free flyer {term_name(seg_joint_of[c.args[0]])} is "
                              "moved by another joint; a free flyer is supported only as the floating base (its "
                              "parent fixed)")

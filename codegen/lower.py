@@ -130,12 +130,10 @@ def _wrapped(names, per_line=16):
 
 
 # Operators of the derivative sweeps (templates/derivatives.c.j2).
-DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
-                        "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
-                        "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
-                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add",
-                        "spd_inverse", "world_body", "world_seed", "world_force",
-                        "world_entry_up", "world_entry_down", "world_composite_up")
+DERIVATIVE_OPERATORS = ("zero_matrix", "minv_init", "minv_project", "minv_u", "minv_reduce", "minv_up",
+                        "minv_up_unit", "minv_row_top", "minv_row", "minv_row_cross", "mat_neg_mul", "spd_inverse",
+                        "world_body", "world_seed", "world_force", "world_entry_up", "world_entry_down",
+                        "world_composite_up")
 
 
 def _fmt(x):
@@ -441,8 +439,11 @@ def lower(ir):
                 step["macro"] += "_e"
                 step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
                 del step["a"]["subspace"]
-            if "deriv" in var:      # a free flyer's six columns (derivatives.lp): seed_free, block, ...
+            if "deriv" in var:      # a seed below the root (rest), a diagonal block (self)
                 step["macro"] += "_" + var["deriv"]
+            if c["operator"].startswith("world_") and ("n" in var or "rows" in var):
+                step["macro"] += "_n"       # a joint of several DoF (derivatives_world.lp): its columns, blocks
+                step["rows"], step["cols"] = var.get("rows"), var.get("cols")
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
@@ -498,6 +499,8 @@ def lower(ir):
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
+        if c["operator"] == "column_scale_add":      # a mimic follower's column (rules/mimic.lp)
+            step["rows"] = var["rows"]
         if c["operator"] in RATE_OPERATORS:
             _rate_step(step, c, variables)
         if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp

@@ -39,8 +39,9 @@ closure(com_column(R), com_column) :- seg_parent(R, _), active(com).
 arg(com_column(R), col, col(R)) :- closure(com_column(R), _).
 arg(com_column(R), sum, subtree_mass(R)) :- closure(com_column(R), _).
 arg(com_column(R), mass, mass) :- closure(com_column(R), _).
-arg(com_column(R), out, elem(jcom, col(J))) :- closure(com_column(R), _), seg_joint(R, J, _, _).
-variant(com_column(R), stride, N) :- closure(com_column(R), _), nv(N).
+arg(com_column(R), out, elem(jcom, col(J))) :- closure(com_column(R), _), seg_joint(R, J, _, _),
+                                              not folded(com_column(R)).     % a mimic follower's: mimic.lp
+variant(com_column(R), stride, N) :- closure(com_column(R), _), nv(N), not folded(com_column(R)).
 variant(com_column(R), kind, free) :- closure(com_column(R), _), seg_variant(R, kind, free).     % six columns
 variant(com_column(R), n, D) :- closure(com_column(R), _), seg_spherical(R), seg_nv(R, D).        % three
 

@@ -1,5 +1,5 @@
 % derivatives_world.lp -- the RNEA partial derivatives in root coordinates (Carpentier & Mansard,
-% RSS 2018), for trees of one-DoF joints; a free flyer takes derivatives.lp's column form.
+% RSS 2018), for every tree (derivatives.lp: the matrices, support and sweeps they share).
 %
 % Root axes, reference point the root's origin; per moving segment R (Rp its parent; at the root
 % ov = 0 and oa = the base acceleration, -gravity), with the solver's v and a (RNEA's or ABA's):
@@ -19,10 +19,13 @@
 % (tau_R = J_R . F_R does not change under the rigid motion, which leaves dot products alone.)
 % O(1) 6-vector work per segment and two dot products per entry, instead of derivatives.lp's
 % transforms and body terms per entry.
+% A joint of several DoF (a spherical joint, a free flyer; q in Pinocchio's tangent convention, the
+% joint's motion times exp(dx)) is one column J_c per DoF c, each seeded as above with ov(K), and its
+% entries are blocks (variant block: rows and columns n_R x n_K). The diagonal block of such a joint
+% turns its own columns too (J_c xm J_i, zero for one DoF): dtau_i/dq_c = J_i . dFq(K)_c + (J_c xm J_i) . oF.
 
-% world_derivatives: this form is used (no free flyer, free_present); it reads the columns J = col(R).
-world_derivatives :- active(derivatives), not free_present.
-free_present :- seg_free(_).
+% world_derivatives: the derivatives are asked for; they read the columns J = col(R).
+world_derivatives :- active(derivatives).
 active(columns) :- world_derivatives.
 
 % wmotion(R, V, A): the root-frame twist and acceleration of segment R (the root's own at the root).
@@ -36,13 +39,13 @@ var(wa(R), acceleration, 6) :- seg_parent(R, _), world_derivatives.
 var(wf(R), wrench, 6) :- seg_parent(R, _), world_derivatives.
 var(yc(R), rigid_body_inertia, 13) :- seg_parent(R, _), world_derivatives.
 var(bc(R), velocity_variation, 12) :- seg_parent(R, _), world_derivatives.
-var(wdv(R), twist_derivative, 6) :- seg_parent(R, _), world_derivatives.
-var(wda(R), acceleration_derivative, 6) :- seg_parent(R, _), world_derivatives.
-var(wdav(R), acceleration_derivative, 6) :- seg_parent(R, _), world_derivatives.
-var(dfq(R), wrench_derivative, 6) :- seg_parent(R, _), world_derivatives.
-var(dfv(R), wrench_derivative, 6) :- seg_parent(R, _), world_derivatives.
-var(fa(R), wrench, 6) :- seg_parent(R, _), world_derivatives.
-var(bj(R), wrench_derivative, 3) :- seg_parent(R, _), world_derivatives.
+var(wdv(R), twist_derivative, 6 * D) :- seg_nv(R, D), world_derivatives.
+var(wda(R), acceleration_derivative, 6 * D) :- seg_nv(R, D), world_derivatives.
+var(wdav(R), acceleration_derivative, 6 * D) :- seg_nv(R, D), world_derivatives.
+var(dfq(R), wrench_derivative, 6 * D) :- seg_nv(R, D), world_derivatives.
+var(dfv(R), wrench_derivative, 6 * D) :- seg_nv(R, D), world_derivatives.
+var(fa(R), wrench, 6 * D) :- seg_nv(R, D), world_derivatives.
+var(bj(R), wrench_derivative, 3 * D) :- seg_nv(R, D), world_derivatives.
 
 % -- outward: root-frame motion and body terms, then the column seeds ------------------------------
 closure(wbody(R), world_body) :- seg_parent(R, _), world_derivatives.
@@ -65,6 +68,7 @@ arg(wseed(R), dv, wdv(R)) :- closure(wseed(R), _).
 arg(wseed(R), da, wda(R)) :- closure(wseed(R), _).
 arg(wseed(R), dav, wdav(R)) :- closure(wseed(R), _).
 variant(wseed(R), deriv, rest) :- closure(wseed(R), _), seg_parent(R, Rp), root(Rp).
+variant(wseed(R), n, D) :- closure(wseed(R), _), seg_nv(R, D), D > 1.
 
 % -- inward: the composite wrench in root axes, the column wrenches, the entries, the composites ------
 closure(wforce(R), world_force) :- seg_parent(R, _), world_derivatives.
@@ -79,6 +83,7 @@ arg(wforce(R), dfq, dfq(R)) :- closure(wforce(R), _).
 arg(wforce(R), dfv, dfv(R)) :- closure(wforce(R), _).
 arg(wforce(R), fa, fa(R)) :- closure(wforce(R), _).
 arg(wforce(R), bj, bj(R)) :- closure(wforce(R), _).
+variant(wforce(R), n, D) :- closure(wforce(R), _), seg_nv(R, D), D > 1.
 
 % wentry(R, K): row R, column K of dtau/dq and dtau/dqd (R at or above K, or strictly below it).
 closure(wentry(R, K), world_entry_up) :- below(K, R), world_derivatives.
@@ -96,6 +101,14 @@ arg(wentry(R, K), out, elem(dtau_dq, at(JR, JK))) :- closure(wentry(R, K), _),
                                                     seg_joint(R, JR, _, _), seg_joint(K, JK, _, _).
 arg(wentry(R, K), out_v, elem(dtau_dqd, at(JR, JK))) :- closure(wentry(R, K), _),
                                                        seg_joint(R, JR, _, _), seg_joint(K, JK, _, _).
+% blocks of joints of several DoF: nv(R) x nv(K) entries, rows nv apart; the diagonal block reads oF(K)
+multi_entry(R, K) :- closure(wentry(R, K), _), seg_nv(R, D), D > 1.
+multi_entry(R, K) :- closure(wentry(R, K), _), seg_nv(K, D), D > 1.
+variant(wentry(R, K), rows, D) :- multi_entry(R, K), seg_nv(R, D).
+variant(wentry(R, K), cols, D) :- multi_entry(R, K), seg_nv(K, D).
+variant(wentry(R, K), stride, N) :- multi_entry(R, K), nv(N).
+variant(wentry(R, R), deriv, self) :- multi_entry(R, R).
+arg(wentry(R, R), wrench, wf(R)) :- multi_entry(R, R).
 
 closure(wup(R), world_composite_up) :- seg_parent(R, Rp), seg_parent(Rp, _), world_derivatives.
 arg(wup(R), yc, yc(R)) :- closure(wup(R), _).
@@ -122,7 +135,7 @@ role(world_force, wrench, in).    role(world_force, dv, in).       role(world_fo
 role(world_force, dav, in).       role(world_force, dfq, out).     role(world_force, dfv, out).
 role(world_force, fa, out).       role(world_force, bj, out).
 role(world_entry_up, col, in).    role(world_entry_up, dfq, in).   role(world_entry_up, dfv, in).
-role(world_entry_up, out, out).   role(world_entry_up, out_v, out).
+role(world_entry_up, out, out).   role(world_entry_up, out_v, out). role(world_entry_up, wrench, in).
 role(world_entry_down, fa, in).   role(world_entry_down, bj, in).  role(world_entry_down, col, in).
 role(world_entry_down, dv, in).   role(world_entry_down, da, in).  role(world_entry_down, dav, in).
 role(world_entry_down, out, out). role(world_entry_down, out_v, out).

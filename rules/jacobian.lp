@@ -9,7 +9,7 @@
 % A free flyer A has six columns from J's column at idx_v(A) on, a spherical joint three (col(A) holds
 % them, columns.lp).
 % Only the supporting joints' columns are written (demand-driven: one frame computes its chain);
-% the others are zero.
+% the others are zero. A mimic follower's column is folded onto its leader's (mimic.lp).
 
 active(columns) :- active(jacobian).
 
@@ -35,9 +35,10 @@ variant(jac_zero(F), n, 6 * N) :- closure(jac_zero(F), _), nv(N).
 closure(jac_entry(F, A), jacobian_column) :- jac_support(F, A).
 arg(jac_entry(F, A), col, col(A)) :- closure(jac_entry(F, A), _).
 arg(jac_entry(F, A), pose, pose(F)) :- closure(jac_entry(F, A), _), reference(K), K != world.
-arg(jac_entry(F, A), out, elem(jac(F), col(J))) :- closure(jac_entry(F, A), _), seg_joint(A, J, _, _).
+arg(jac_entry(F, A), out, elem(jac(F), col(J))) :- closure(jac_entry(F, A), _), seg_joint(A, J, _, _),
+                                                   not folded(jac_entry(F, A)).
 variant(jac_entry(F, A), reference, K) :- closure(jac_entry(F, A), _), reference(K).
-variant(jac_entry(F, A), stride, N) :- closure(jac_entry(F, A), _), nv(N).
+variant(jac_entry(F, A), stride, N) :- closure(jac_entry(F, A), _), nv(N), not folded(jac_entry(F, A)).
 variant(jac_entry(F, A), kind, free) :- closure(jac_entry(F, A), _), seg_variant(A, kind, free).
 variant(jac_entry(F, A), n, D) :- closure(jac_entry(F, A), _), seg_spherical(A), seg_nv(A, D).
 

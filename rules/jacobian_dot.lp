@@ -42,9 +42,10 @@ arg(jdot_entry(F, A), twist, root_twist(A)) :- closure(jdot_entry(F, A), _), ref
 arg(jdot_entry(F, A), frame_twist, root_twist(R)) :- closure(jdot_entry(F, A), _), reference(K), K != world,
                                                     seg(F, R).
 arg(jdot_entry(F, A), pose, pose(F)) :- closure(jdot_entry(F, A), _), reference(K), K != world.
-arg(jdot_entry(F, A), out, elem(jac_dot(F), col(J))) :- closure(jdot_entry(F, A), _), seg_joint(A, J, _, _).
+arg(jdot_entry(F, A), out, elem(jac_dot(F), col(J))) :- closure(jdot_entry(F, A), _), seg_joint(A, J, _, _),
+                                                        not folded(jdot_entry(F, A)).
 variant(jdot_entry(F, A), reference, K) :- closure(jdot_entry(F, A), _), reference(K).
-variant(jdot_entry(F, A), stride, N) :- closure(jdot_entry(F, A), _), nv(N).
+variant(jdot_entry(F, A), stride, N) :- closure(jdot_entry(F, A), _), nv(N), not folded(jdot_entry(F, A)).
 variant(jdot_entry(F, A), n, D) :- closure(jdot_entry(F, A), _), seg_nv(A, D).
 
 site(jdot_zero(F), R, outward, 0) :- closure(jdot_zero(F), _), root(R), segment_ref(R).

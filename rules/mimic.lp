@@ -10,8 +10,11 @@
 % The mass matrix is M = G^T M_ext G: an entry of a supporting pair (R, A) with a follower (composite.lp)
 % is computed into a scalar of its own and added onto the leaders' entries,
 %   M(lead(R), lead(A)) += k_R k_A M_ext(R, A)   (and its mirror; k = 1 for a joint that leads itself)
-% The coupling is no tree recursion for the articulated-body steps: aba, hd, minv, the derivatives, and
-% (not mapped onto leaders here) the Jacobian and centre-of-mass columns are refused (mimic_unsupported).
+% The Jacobians' columns (jacobian.lp, jacobian_dot.lp, com.lp) fold the same way, J = J_ext G: a
+% follower's column goes to a buffer of its own, then is added onto its leader's,
+%   J(:, lead(F)) += k J_ext(:, F)           after every column is written (the end of the final sweep)
+% The coupling is no tree recursion for the articulated-body steps: aba, hd, minv and the derivatives
+% are refused (mimic_unsupported).
 %
 % Input facts: mimic_joint(F, L) (F is a kl:mimic-coupled joint that kl:mimics L; k and o are in the
 % numeric tables under F's @id).
@@ -87,14 +90,36 @@ error(mimic_unsupported, F, crba_with_free_flyer) :- coupled_pair(R, A), seg_fre
 error(mimic_unsupported, F, crba_with_free_flyer) :- coupled_pair(R, A), seg_free(R), seg_joint(A, F, _, _),
                                                     follower(F).
 
+% -- the Jacobians' columns ------------------------------------------------------------------------------
+% column_fold(C, V, F, N): closure C computes follower F's column of matrix V (N rows), to fold onto its
+% leader's; folded(C): its output goes to the buffer fold_buffer(C), rows one apart.
+column_fold(jac_entry(Fr, A), jac(Fr), F, 6) :- closure(jac_entry(Fr, A), _), seg_joint(A, F, _, _), follower(F).
+column_fold(jdot_entry(Fr, A), jac_dot(Fr), F, 6) :- closure(jdot_entry(Fr, A), _), seg_joint(A, F, _, _),
+                                                    follower(F).
+column_fold(com_column(R), jcom, F, 3) :- closure(com_column(R), _), seg_joint(R, F, _, _), follower(F).
+folded(C) :- column_fold(C, _, _, _).
+var(fold_buffer(C), jacobian_column, N) :- column_fold(C, _, _, N).
+arg(C, out, elem(fold_buffer(C), 0)) :- folded(C).
+variant(C, stride, 1) :- folded(C).
+
+closure(fold(C), column_scale_add) :- folded(C).
+arg(fold(C), in, fold_buffer(C)) :- folded(C).
+arg(fold(C), scale, mimic_multiplier(F)) :- column_fold(C, _, F, _).
+arg(fold(C), out, elem(V, col(L))) :- column_fold(C, V, F, _), mimic_leader(F, L).
+variant(fold(C), rows, N) :- column_fold(C, _, _, N).
+variant(fold(C), stride, M) :- folded(C), nv(M).
+% after the last level of the final sweep, when every leader's own column is written
+site(fold(C), R, fold, 9) :- folded(C), root(R), segment_ref(R).
+order(C, S, M + 1, K) :- needed_closure(C), site(C, _, fold, K), sweep_rank(final, S), max_seg_depth(M).
+role(column_scale_add, in, in).      role(column_scale_add, scale, in). role(column_scale_add, out, acc).
+
 % -- errors ----------------------------------------------------------------------------------------------
 % A follower of a follower, or of a joint outside the tree, has no leader coordinate.
 error(mimic_leader, F, L) :- mimic_joint(F, L), follower(F), not mimic_leader(F, L).
 % A follower has no torque of its own to output (it is added to its leader's).
 error(mimic_output, F, L) :- wants(_, torque, F), mimic_leader(F, L).
 % Pinocchio runs its recursive Newton-Euler, mass matrix and kinematics on mimic joints, not the
-% articulated-body (aba, hd, minv) and derivative algorithms; kinlog's Jacobian and centre-of-mass
-% columns are not mapped onto leaders (yet).
+% articulated-body (aba, hd, minv) and derivative algorithms (nor the forward kinematics derivatives).
 mimic_solver(fpk). mimic_solver(fvk). mimic_solver(fak). mimic_solver(rnea). mimic_solver(nle).
-mimic_solver(gravity). mimic_solver(crba).
+mimic_solver(gravity). mimic_solver(crba). mimic_solver(jacobian). mimic_solver(com). mimic_solver(jacobian_dot).
 error(mimic_unsupported, F, S) :- follower(F), solver(_, S), not mimic_solver(S).

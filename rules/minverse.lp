@@ -12,13 +12,16 @@
 %               Minv(R, K) = Minv(K, R) for K strictly above R (symmetry); zero across top branches.
 % (mu(R, K) = 0 for K outside R's subtree; the sweeps are derivatives.lp's.)
 %
-% A free flyer's D = S^T IA S is a 6 x 6 block, not the scalar of this recursion: with one (a floating
-% base), M^-1 is instead the inverse of the CRBA's M (composite.lp) by a dense Cholesky factorisation,
+% A free flyer's D = S^T IA S is a 6 x 6 block, a spherical joint's a 3 x 3 one, not the scalar of this
+% recursion: with one (a floating base, a ball joint), M^-1 is instead the inverse of the CRBA's M
+% (composite.lp) by a dense Cholesky factorisation,
 %   M = L L^T,  M^-1 = L^-T L^-1                                  (O(nv^3), in d_final)
 
 needs_rel :- active(minverse).
-% minv_dense: M^-1 from M (a free flyer is present); minv_recursive: by the recursion below.
+% minv_dense: M^-1 from M (a free flyer or a spherical joint is present); minv_recursive: by the
+% recursion below.
 minv_dense :- active(minverse), seg_free(_).
+minv_dense :- active(minverse), seg_spherical(_).
 minv_recursive :- active(minverse), not minv_dense.
 % With the ABA in the same solver (aba_derivatives) its articulated inertias are the recursion's (IA does
 % not depend on qd or tau; the ABA reduces into the parent without changing IA(R)): minv_ia(R, V).

@@ -601,6 +601,75 @@ DYN2B_OUTLINE void dyn2b_world_composite_up(const double Y[13], const double B[1
         Fp[i] += F[i];
 }
 
+/* ---- the same for a joint of n DoF (a spherical joint, a free flyer): its n columns side by side,
+ * J + 6c; dv, da, dav, dfq, dfv, fa six per column, bj three. Entries between a joint R of nr DoF
+ * (rows) and K of nk (columns) are an nr x nk block, rows `stride` (nv) apart. */
+
+DYN2B_OUTLINE void dyn2b_world_seed_n(int n, const double *J, const double ovp[6], const double oap[6],
+                                     const double ov[6], double *dv, double *da, double *dav)
+{
+    int c;
+    for (c = 0; c < n; ++c)
+        dyn2b_world_seed(J + 6 * c, ovp, oap, ov, dv + 6 * c, da + 6 * c, dav + 6 * c);
+}
+
+DYN2B_OUTLINE void dyn2b_world_seed_rest_n(int n, const double *J, const double oap[6], const double ov[6],
+                                          double *dv, double *da, double *dav)
+{
+    int c;
+    for (c = 0; c < n; ++c)
+        dyn2b_world_seed_rest(J + 6 * c, oap, ov, dv + 6 * c, da + 6 * c, dav + 6 * c);
+}
+
+DYN2B_OUTLINE void dyn2b_world_force_n(int n, const double *J, const double Y[13], const double B[12],
+                                      const double F[6], const double *dv, const double *da,
+                                      const double *dav, double *dfq, double *dfv, double *fa, double *bj)
+{
+    int c;
+    for (c = 0; c < n; ++c)
+        dyn2b_world_force(J + 6 * c, Y, B, F, dv + 6 * c, da + 6 * c, dav + 6 * c, dfq + 6 * c, dfv + 6 * c,
+                          fa + 6 * c, bj + 3 * c);
+}
+
+/* R at or above K, R != K: out[i s + c] = J_i . dFq_c, out_v[i s + c] = J_i . dFv_c */
+DYN2B_OUTLINE void dyn2b_world_entry_up_n(int nr, int nk, const double *J, const double *dfq,
+                                         const double *dfv, double *out, double *out_v, int stride)
+{
+    int i, c;
+    for (i = 0; i < nr; ++i)
+        for (c = 0; c < nk; ++c) {
+            out[i * stride + c] = dyn2b_screw_dot(J + 6 * i, dfq + 6 * c);
+            out_v[i * stride + c] = dyn2b_screw_dot(J + 6 * i, dfv + 6 * c);
+        }
+}
+
+/* R = K: the joint's own columns turn with it too (J_c xm J_i), tau_i = J_i . F adds (J_c xm J_i) . F */
+DYN2B_OUTLINE void dyn2b_world_entry_self_n(int n, const double *J, const double *dfq, const double *dfv,
+                                           const double F[6], double *out, double *out_v, int stride)
+{
+    double t[6];
+    int i, c;
+    for (i = 0; i < n; ++i)
+        for (c = 0; c < n; ++c) {
+            dyn2b_screw_cross_motion(J + 6 * c, J + 6 * i, t);
+            out[i * stride + c] = dyn2b_screw_dot(J + 6 * i, dfq + 6 * c) + dyn2b_screw_dot(t, F);
+            out_v[i * stride + c] = dyn2b_screw_dot(J + 6 * i, dfv + 6 * c);
+        }
+}
+
+/* R strictly below K: out[i s + c] = fa_i . da_c + bj_i . dv_c (angular part), out_v with dav_c, J_c */
+DYN2B_OUTLINE void dyn2b_world_entry_down_n(int nr, int nk, const double *fa, const double *bj,
+                                           const double *J, const double *dv, const double *da,
+                                           const double *dav, double *out, double *out_v, int stride)
+{
+    int i, c;
+    for (i = 0; i < nr; ++i)
+        for (c = 0; c < nk; ++c) {
+            out[i * stride + c] = dyn2b_screw_dot(fa + 6 * i, da + 6 * c) + dyn2b_v3_dot(bj + 3 * i, dv + 6 * c);
+            out_v[i * stride + c] = dyn2b_screw_dot(fa + 6 * i, dav + 6 * c) + dyn2b_v3_dot(bj + 3 * i, J + 6 * c);
+        }
+}
+
 /* ---- M^-1 (ABA on unit torques, all columns at once) ------------------- */
 
 /* mu = -Dinv S^T F: the row entry of M^-1 before the outward correction,
