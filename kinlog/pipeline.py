@@ -77,8 +77,9 @@ def policy_nodes(query_iri, policies):
 # Outputs a derivative solver gives by name (API outputs=[...], the query's kl:output); "M" is the
 # mass matrix dtau/dqdd (kl:mass_matrix, out["mass_matrix"]), which rnea_derivatives gives on request.
 NAMED_OUTPUTS = {"rnea_derivatives": ("tau", "dtau_dq", "dtau_dqd", "M"),
-                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv")}
-NAMED_OUTPUT_TERMS = {"M": "mass_matrix"}
+                 "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv"),
+                 "jacobian_dot": ("J", "dJ")}        # the frames' Jacobians too, on request (dJ alone by default)
+NAMED_OUTPUT_TERMS = {"M": "mass_matrix", "J": "jacobian", "dJ": "jacobian_dot"}
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,

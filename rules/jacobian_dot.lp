@@ -13,13 +13,21 @@
 % is F's acceleration in the reference: the spatial acceleration in world and local, the classical
 % acceleration of F's origin in local_world_aligned (classical_acceleration.lp).
 % Only the supporting joints' columns are written (one frame computes its chain); the others are zero.
+% On request (kl:output kl:jacobian, the API's outputs=["J", "dJ"]) the solver gives the frames' Jacobians
+% J(F) too (jacobian.lp, in the same reference), as Pinocchio's computeJointJacobiansTimeVariation does.
 
 active(root_motion) :- active(jacobian_dot).
 
-% jdot_frame(F): the query asks for F's dJ/dt (kl:jacobian-of; by default every leaf frame). A robot
-% without degrees of freedom has none.
-jdot_frame(F) :- wants(_, jacobian, F), seg(F, _), active(jacobian_dot), nv(N), N > 0.
-jdot_frame(F) :- solver(_, jacobian_dot), not explicit_outputs, leaf(F), seg(F, _), nv(N), N > 0.
+% jdot_of(F): the query's frames (kl:jacobian-of; by default every leaf frame); a robot without degrees
+% of freedom has none. jdot_frame(F): their dJ/dt is asked for (by default, or kl:output kl:jacobian_dot).
+jdot_of(F) :- wants(_, jacobian, F), seg(F, _), active(jacobian_dot), nv(N), N > 0.
+jdot_of(F) :- solver(Q, jacobian_dot), not wants(Q, jacobian, _), leaf(F), seg(F, _), nv(N), N > 0.
+named_output(jacobian_dot, jacobian).  named_output(jacobian_dot, jacobian_dot).
+names_outputs(Q) :- wants_output(Q, _).
+jdot_frame(F) :- jdot_of(F), solver(Q, jacobian_dot), not names_outputs(Q).
+jdot_frame(F) :- jdot_of(F), solver(Q, jacobian_dot), wants_output(Q, jacobian_dot).
+active(jacobian) :- solver(Q, jacobian_dot), wants_output(Q, jacobian).
+jac_frame(F) :- jdot_of(F), solver(Q, jacobian_dot), wants_output(Q, jacobian).
 output(jac_dot(F)) :- jdot_frame(F).
 
 % the reference frame, world unless the query names one (jacobian.lp's reference/1)

@@ -57,7 +57,7 @@ def write_model(name, directory):
     else:
         import test_ball_joint as tb
         text = tb.CHAIN if name == "chain" else tb.FLOAT
-    f = directory / f"{name}.xml"
+    f = directory / f"ball_{name}.xml"
     f.write_text(text)
     return f
 

@@ -10,7 +10,8 @@ Two independent oracles, random states with random unit quaternions, 1e-9 relati
     (JointModelSpherical, JointModelRevoluteUnaligned, JointModelFreeFlyer): kinlog's vectors pass to it
     unchanged (the layout claim): FAK, RNEA (also with parameters: runtime and kinematics: cached), nle,
     gravity and ABA.
-Queries without spherical kernels (crba, jacobian, com, derivatives, hd, regressor) are refused."""
+The whole-body queries with ball joints (crba, jacobian, com, the derivatives, minv, regressor) are checked
+in tests/test_whole_body_ball.py; hybrid dynamics (hd), without spherical kernels, is refused."""
 import warnings
 
 import numpy as np
@@ -306,8 +307,7 @@ def test_against_pinocchio(tmp_path, text):
         assert checked == model.njoints - 1, sorted(out)
 
 
-@pytest.mark.parametrize("query", ["crba", "jacobian", "com", "rnea_derivatives", "aba_derivatives", "minv",
-                                   "regressor", "hd"])
+@pytest.mark.parametrize("query", ["hd"])
 def test_other_queries_refused(tmp_path, query):
     f, _m = _model(tmp_path, CHAIN)
     with pytest.raises(QueryError, match="spherical"):
