@@ -10,7 +10,6 @@ import pytest
 
 import kinlog
 from conftest import DATA, assert_close, gen3_files, q_pin, rng
-from kinlog.base.errors import KinlogError
 from kinlog.targets import urdf_path
 
 N = 20
@@ -111,9 +110,27 @@ def test_other_parameters(robot):
                      atol=1e-9 * max(1.0, np.abs(tau).max()), what=f"seed {seed}")
 
 
-def test_regressor_refuses_a_free_flyer():
-    with pytest.raises(KinlogError, match="free flyer"):
-        kinlog.synthesize(urdf_path("ur5"), query="regressor", floating_base=True, robot="ur5_ff")
+@pytest.mark.parametrize("name", ["solo12", "talos"])
+def test_regressor_with_a_floating_base(name):
+    """With a free flyer (floating_base=True): Pinocchio's computeJointTorqueRegressor of its model with
+    JointModelFreeFlyer, nv x 10 (njoints - 1), the base's six rows [force; torque] and its ten columns
+    first; and Y pi = Pinocchio's RNEA (gravity -9.81 z)."""
+    import ball_models
+    model = pin.buildModelFromUrdf(str(urdf_path(name)), pin.JointModelFreeFlyer())
+    data = model.createData()
+    reg = ball_models.synthesize(urdf_path(name), "regressor", floating_base=True)   # talos: accepted inertias
+    layout = ball_models.Layout(model, reg)
+    assert reg.joints == [model.names[j] for j in range(1, model.njoints)], "Pinocchio's joint order"
+    pi = np.concatenate([model.inertias[j].toDynamicParameters() for j in range(1, model.njoints)])
+    r = rng(300)
+    for _ in range(5):
+        q, qd, qdd = layout.state(r)
+        Y = reg(q=q, qd=qd, qdd=qdd)["regressor"].reshape(model.nv, 10 * (model.njoints - 1))
+        Yp = pin.computeJointTorqueRegressor(model, data, layout.q_to_pin(q), qd, qdd)
+        assert_close(Y, Yp, rtol=1e-9, atol=1e-9 * max(1.0, np.abs(Yp).max()), what=f"{name} floating Y")
+        tau = pin.rnea(model, data, layout.q_to_pin(q), qd, qdd)
+        assert_close(Y @ pi, tau, rtol=1e-9, atol=1e-9 * max(1.0, np.abs(tau).max()), what=f"{name} Y pi")
+
 
 
 def test_regressor_proofs_verify(tmp_path):
