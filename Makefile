@@ -15,10 +15,15 @@ DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-deriv
                       $(foreach r,$(FF_ROBOTS),$(r)-ff-rnea-derivatives $(r)-ff-aba-derivatives)
 # whole-body queries (joint-space inertia, frame Jacobians, centre of mass, nonlinear effects, gravity)
 WHOLE_BODY := crba jacobian com nle gravity
+# frames' kinematic rates: dJ/dt and the frames' velocity and acceleration derivatives, on each robot's task
+# frames (kinlog/targets.py TASK_FRAMES; gen3: link7), also with a floating base
+FRAME_RATES := jacobian-dot frame-velocity-derivatives frame-acceleration-derivatives
+FRAME_RATE_TARGETS := $(foreach r,gen3 ur5 panda kinova solo12 talos,$(foreach q,$(FRAME_RATES),$(r)-$(q))) \
+                      $(foreach r,$(FF_ROBOTS),$(foreach q,$(FRAME_RATES),$(r)-ff-$(q)))
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
-           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS) $(FRAME_RATE_TARGETS)
 
 .PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs case-study-multirate $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo

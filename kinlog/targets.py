@@ -8,6 +8,17 @@ ROOT = PACKAGE   # the package root: models/, rules/, ... (a checkout or site-pa
 QUERY_NAMES = ["fpk", "fvk", "fak", "rnea", "aba"]
 WHOLE_BODY = ["crba", "jacobian", "com", "nle", "gravity"]     # named whole-body queries
 WHOLE_BODY_ROBOTS = ("ur5", "panda")                           # URDF robots with make targets for them
+# Whole-body kinematics of frames (dJ/dt, frame velocity and acceleration derivatives): target name ->
+# named query, for the frames each robot's tasks use (tools, feet); gen3 has them in models/queries/.
+FRAME_QUERIES = {"jacobian-dot": "jacobian_dot", "frame-velocity-derivatives": "frame_velocity_derivatives",
+                 "frame-acceleration-derivatives": "frame_acceleration_derivatives"}
+TASK_FRAMES = {
+    "ur5": ["tool0"],
+    "panda": ["panda_hand_tcp"],
+    "kinova": ["j2s6s200_end_effector"],
+    "solo12": ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+    "talos": ["left_sole_link", "right_sole_link", "gripper_left_base_link", "gripper_right_base_link"],
+}
 # Legged robots also come with a floating base: make <robot>-ff-<query> (a free flyer from the world to
 # the root link, Pinocchio's JointModelFreeFlyer layout).
 FLOATING_ROBOTS = ["solo12", "talos"]
@@ -17,7 +28,7 @@ FF = "ff-"
 DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives", "minv": "minv"}
 # ... and with a floating base for FLOATING_ROBOTS (ff-<name>): the solvers their derivatives are of.
 FF_DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives"}
-FF_QUERIES = {**{q: q for q in QUERY_NAMES}, **FF_DERIVATIVE_QUERIES}
+FF_QUERIES = {**{q: q for q in QUERY_NAMES}, **FF_DERIVATIVE_QUERIES, **FRAME_QUERIES}
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -85,10 +96,11 @@ def robots():
 def robot_queries(robot):
     """The queries `make <robot>-<query>` offers for a robot."""
     if robot == "gen3":
-        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY
+        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY + list(FRAME_QUERIES)
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
     return (list(QUERY_NAMES) + list(DERIVATIVE_QUERIES) + (WHOLE_BODY if robot in WHOLE_BODY_ROBOTS else [])
+            + (list(FRAME_QUERIES) if robot in TASK_FRAMES else [])
             + ([FF + q for q in FF_QUERIES] if robot in FLOATING_ROBOTS else []))
 
 
@@ -111,6 +123,9 @@ def model_files(robot, workdir):
     if robot in WHOLE_BODY_ROBOTS:        # the importer writes the classic set; these are named queries
         for q in WHOLE_BODY:
             queries[q] = pipeline.named_query(out / "queries" / f"{robot}-{q}.jsonld", q, models, default_gravity=True)
+    for short, solver in (FRAME_QUERIES.items() if robot in TASK_FRAMES else ()):
+        queries[short] = pipeline.named_query(out / "queries" / f"{robot}-{short}.jsonld", solver, models,
+                                              frames=TASK_FRAMES[robot], reference="local")
     return models, queries
 
 
@@ -123,9 +138,10 @@ def build_target(robot, query, out_dir, proofs=True):
         work = out_dir.parent / "models" / f"{robot}-floating"
         models, world = pipeline.add_floating_base(models, work)
         solver = FF_QUERIES[query[len(FF):]]
+        frames = {"frames": TASK_FRAMES[robot], "reference": "local"} if solver in FRAME_QUERIES.values() else {}
         queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", solver, models,
                                                root=world, gravity=(0.0, 0.0, -9.81)
-                                               if solver in pipeline.DYNAMICS else None)}
+                                               if solver in pipeline.DYNAMICS else None, **frames)}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
