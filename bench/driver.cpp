@@ -97,7 +97,7 @@ static int check(PinSide* p, const Inputs& in)
 #elif CASE_KIND == KIND_CRBA
         for (int c = 0; c < in.nv; ++c)
             for (int r = 0; r <= c; ++r) cmp(o[OUT_OFF + PERM[r] * in.nk + PERM[c]], pin_matrix(p)[c * in.nv + r]);
-#elif CASE_KIND == KIND_JAC
+#elif CASE_KIND == KIND_JAC || CASE_KIND == KIND_JDOT
         for (int c = 0; c < in.nv; ++c)
             for (int r = 0; r < 6; ++r) cmp(o[OUT_OFF + r * in.nk + PERM[c]], pin_matrix(p)[c * 6 + r]);
 #elif CASE_KIND == KIND_ABA

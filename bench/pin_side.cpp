@@ -1,7 +1,9 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
 //   -DPIN_KIND=1|2|3|4|5|6|7 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
 //                         computeRNEADerivatives(q, v, a) | computeABADerivatives(q, v, tau) | crba(q) |
-//                         computeFrameJacobian(q) of a frame on the last joint, WORLD),
+//                         computeFrameJacobian(q) of a frame on the last joint, WORLD |
+//                         computeJointJacobiansTimeVariation(q, v) + getFrameJacobianTimeVariation of that
+//                         frame, LOCAL),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
@@ -66,9 +68,14 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
 #elif PIN_KIND == 6
     (void)v; (void)a;
     pinocchio::crba(m, p->data, qm);          // the upper triangle of data.M
-#else
+#elif PIN_KIND == 7
     (void)v; (void)a;
     pinocchio::computeFrameJacobian(m, p->data, qm, p->frame, pinocchio::WORLD, p->J);
+#else
+    (void)a;
+    const VecRef vm = VecMap(v, m.nv);
+    pinocchio::computeJointJacobiansTimeVariation(m, p->data, qm, vm);
+    pinocchio::getFrameJacobianTimeVariation(m, p->data, p->frame, pinocchio::LOCAL, p->J);   // into J: dJ
 #endif
 }
 

@@ -8,7 +8,7 @@ int pin_njoints(const PinSide*);
 void pin_call(PinSide*, const double* q, const double* v, const double* a);   // the algorithm, out of line
 const double* pin_tau(const PinSide*);
 const double* pin_ddq(const PinSide*);
-const double* pin_matrix(const PinSide*);   // column-major: data.M (crba, upper triangle) or the 6 x nv Jacobian
+const double* pin_matrix(const PinSide*);   // column-major: data.M (crba, upper triangle), the 6 x nv Jacobian or dJ/dt
 double pin_derivative(const PinSide*, int which, int r, int c);   // 0 dtau_dq, 1 dtau_dv, 2 ddq_dq, 3 ddq_dv
 void pin_pose(const PinSide*, int joint, double X[12]);   // data.oMi[joint] as kinlog's R row-major, p
 const char* pin_mode();

@@ -42,6 +42,8 @@ TARGETS = [
     ("talos-ff-rnea", "RNEA Talos, free-flyer base <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
     ("talos-ff-aba", "ABA Talos, free-flyer base <= 0.6x Pinocchio (issue 16)", 0.6, "ratio"),
     ("gen3-jacobian", "Jacobian of one frame, world, 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
+    ("gen3-jacobian-dot", "dJ/dt of one frame, local, 7-DoF (Gen3) <= 0.5x computeJointJacobiansTimeVariation + "
+     "getFrameJacobianTimeVariation (issue 30)", 0.5, "ratio"),
     ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
     ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
     ("gen3-aba-derivatives", "ABA derivatives 7-DoF (Gen3) <= 0.7x computeABADerivatives", 0.7, "ratio"),
@@ -209,6 +211,8 @@ CASES = [
     {"name": "gen3-crba", "robot": "gen3", "query": "crba", "kind": "CRBA", "what": "Gen3 CRBA vs crba (M full)"},
     {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
      "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
+    {"name": "gen3-jacobian-dot", "robot": "gen3", "query": "jacobian-dot", "kind": "JDOT",
+     "what": "Gen3 dJ/dt of link7, local, vs computeJointJacobiansTimeVariation + getFrameJacobianTimeVariation(LOCAL)"},
 ]
 # The generated-code peer (bench/peer.py): fixed-base RNEA, CRBA and ABA on Panda, UR5 and Talos, and the
 # derivatives on the Panda, each against CasADi's C of the same Pinocchio algorithm as well.
@@ -297,6 +301,7 @@ def prepare_case(case):
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
             "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5", "#define KIND_CRBA 6", "#define KIND_JAC 7",
+            "#define KIND_JDOT 8",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
@@ -312,8 +317,8 @@ def prepare_case(case):
             offs.append(outs[_pose_output(list(outs), link)]["offset"])
         glue.append(f"static const int POSE_OFF[] = {{{', '.join(map(str, offs))}}};")
         glue.append("#define OUT_OFF 0")
-    elif case["kind"] in ("CRBA", "JAC"):
-        (key,) = [n for n, o in outs.items() if o["quantity"] in ("joint_space_inertia", "jacobian")]
+    elif case["kind"] in ("CRBA", "JAC", "JDOT"):
+        (key,) = [n for n, o in outs.items() if o["quantity"] in ("joint_space_inertia", "jacobian", "jacobian_dot")]
         glue.append(f"#define OUT_OFF {outs[key]['offset']}")
     else:
         key = "tau" if case["kind"] in ("RNEA", "RNEA_D") else "qdd"
@@ -383,9 +388,10 @@ def _peer_glue(case, d, model):
     return peer.glue(info)
 
 
-KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7}
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7, "JDOT": 8}
 PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
-              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian"}
+              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian",
+              "JDOT": "computeJointJacobiansTimeVariation"}
 
 
 def pin_side_object(kind, mode):
