@@ -158,12 +158,18 @@ SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward
                        "mass_entry", "regressor_row"}
 
 
+# policy frame: root's steps (policy_frame.lp) take a joint's columns, but no spherical joint's motion terms
+ROOT_FRAME_OPERATORS = {"twist_root", "acc_root", "aba_init_root", "aba_project_root", "aba_to_parent_root",
+                        "aba_accel_root", "joint_torque_root", "inertia_to_root"}
+
+
 def _refuse_spherical(solvers, needed, ops, variants, kind):
     balls = sorted(term_name(j) for j, k in kind.items() if k == "spherical")
     if not balls:
         return
     bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
-                  and str(ops[c]) not in SPHERICAL_OPERATORS})
+                  and str(ops[c]) not in SPHERICAL_OPERATORS} | {str(ops[c]) for c in needed
+                                                                 if str(ops[c]) in ROOT_FRAME_OPERATORS})
     query = ", ".join(sorted(solvers))
     if not solvers <= set(SPHERICAL_QUERIES):
         raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)}); with a "

@@ -2,9 +2,10 @@
 computeJointJacobiansTimeVariation in WORLD, LOCAL and LOCAL_WORLD_ALIGNED, and the classical
 acceleration of frames (fak's kl:classical-acceleration-of) against getFrameClassicalAcceleration in
 LOCAL and LOCAL_WORLD_ALIGNED, 1e-9 relative, on ur5, panda, kinova, solo12, talos (fixed and floating
-base) and dm_control's humanoid with ball joints. Identities between kinlog's own solvers:
+base) and dm_control's humanoid with ball joints. Mimic joints (Pinocchio's mimic=True) in jacobian, com and jacobian_dot. Identities between kinlog's own
+solvers:
 dJ qd + J qdd = the classical acceleration of FAK (local_world_aligned; local: the spatial acceleration,
-the classical one less [w x v; 0]). Mimic joints: WORLD against Pinocchio, LOCAL and LOCAL_WORLD_ALIGNED
+the classical one less [w x v; 0]). Mimic joints' dJ/dt: WORLD against Pinocchio, LOCAL and LOCAL_WORLD_ALIGNED
 against central differences of Pinocchio's frame Jacobian (Pinocchio 4.1's time variation of those two
 does not fold its mimic columns as its Jacobian does: it disagrees with the differences of its own J)."""
 from pathlib import Path
@@ -149,6 +150,12 @@ def test_mimic_columns_fold_onto_leaders(urdf, frames):
                     pin.updateFramePlacements(m, minus)
                     fd = (pin.getFrameJacobian(m, plus, fid, rf) - pin.getFrameJacobian(m, minus, fid, rf)) / (2 * h)
                     assert rel_error(got, fd) < 1e-7, f"dJ/dt({f}) {ref} with mimic joints vs central differences"
+    com = kinlog.synthesize(path, query="com", mimic=True)
+    for _ in range(3):
+        q = r.uniform(-1.5, 1.5, m.nq)
+        out = com(q=q)
+        Jc = pin.jacobianCenterOfMass(m, d, q)
+        assert rel_error(out["jcom"].reshape(3, m.nv), Jc) < TOL and rel_error(out["com"], d.com[0]) < TOL
 
 
 # -- the query's interface ---------------------------------------------------------------------------------

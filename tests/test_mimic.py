@@ -4,7 +4,8 @@ mimic=True (buildModelFromUrdf(..., mimic=True)): a follower moves as k q_leader
 its own in q, qd, qdd, tau; its torque k S^T f is added to the leader's (rules/mimic.lp). kinlog's joint
 vectors are Pinocchio's, unpermuted. Pinocchio 4.1 runs rnea, nle, gravity, crba and kinematics on mimic
 joints and refuses aba (and computeMinverse, the derivatives); kinlog runs fpk, fvk, fak, rnea, nle,
-gravity and crba, and refuses the rest with a QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
+gravity, crba, jacobian, com and jacobian_dot (tests/test_jacobian_dot.py), and refuses the rest with a
+QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
 A leader visited after its follower (Pinocchio cannot build that) is checked against Pinocchio's
 independent model through the coupling matrix G: qd_ext = G qd, tau = G^T tau_ext, M = G^T M_ext G."""
 import re
@@ -180,7 +181,7 @@ def test_mass_matrix_matches_pinocchio(urdf):
         assert_close(s(q=q)["mass_matrix"].reshape(model.nv, model.nv), M, what=f"{path.name} state {i}")
 
 
-@pytest.mark.parametrize("query", ["aba", "hd", "minv", "jacobian", "com", "rnea_derivatives"])
+@pytest.mark.parametrize("query", ["aba", "hd", "minv", "rnea_derivatives", "frame_velocity_derivatives"])
 def test_unsupported_queries_are_refused(query):
     with pytest.raises(QueryError) as e:
         kinlog.synthesize(CHAIN, query=query, mimic=True)
