@@ -1,9 +1,11 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
-//   -DPIN_KIND=1|...|10 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
+//   -DPIN_KIND=1|...|11 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
 //                         computeRNEADerivatives(q, v, a) | computeABADerivatives(q, v, tau) | crba(q) |
 //                         computeFrameJacobian(q) of a frame on the last joint, WORLD | ccrba(q, v) |
 //                         computeCoriolisMatrix(q, v) | impulseDynamics(q, v) on the contacts of
-//                         MODEL.txt.contacts with r = BENCH_R_COEFF),
+//                         MODEL.txt.contacts with r = BENCH_R_COEFF |
+//                         computeJointJacobiansTimeVariation(q, v) + getFrameJacobianTimeVariation of that
+//                         frame, LOCAL),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
@@ -97,6 +99,10 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
     (void)a;
     pinocchio::impulseDynamics(m, p->data, qm, VecRef(VecMap(v, m.nv)), p->contacts, p->contact_datas,
                                BENCH_R_COEFF, pinocchio::ProximalSettings());   // data.dq_after, data.impulse_c
+#elif PIN_KIND == 11
+    (void)a;
+    pinocchio::computeJointJacobiansTimeVariation(m, p->data, qm, VecRef(VecMap(v, m.nv)));
+    pinocchio::getFrameJacobianTimeVariation(m, p->data, p->frame, pinocchio::LOCAL, p->J);   // into J: dJ
 #else
     (void)v; (void)a;
     pinocchio::computeFrameJacobian(m, p->data, qm, p->frame, pinocchio::WORLD, p->J);

@@ -9,7 +9,7 @@ int pin_njoints(const PinSide*);
 void pin_call(PinSide*, const double* q, const double* v, const double* a);   // the algorithm, out of line
 const double* pin_tau(const PinSide*);
 const double* pin_ddq(const PinSide*);
-// column-major: data.M (crba, upper triangle), the 6 x nv Jacobian, data.Ag (ccrba) or data.C (Coriolis)
+// column-major: data.M (crba, upper triangle), the 6 x nv Jacobian or dJ/dt, data.Ag (ccrba) or data.C (Coriolis)
 const double* pin_matrix(const PinSide*);
 const double* pin_vector(const PinSide*, int which);   // hg (ccrba); dq_after, impulse_c (impulseDynamics)
 double pin_derivative(const PinSide*, int which, int r, int c);   // 0 dtau_dq, 1 dtau_dv, 2 ddq_dq, 3 ddq_dv

@@ -140,16 +140,19 @@ def _joint_order(joint_seg, model):
     return order
 
 
-# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
-# kinematics, RNEA and ABA; nle and gravity are RNEA's; the CRBA (and impulse.lp on it, with the contacts'
-# Jacobians) its three column forces and blocks (wholebody.h); the whole-body dynamics of world.lp its
-# three root-frame columns, energy.lp its twists. Anything else is refused here, by operator, so a
-# query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "crba", "centroidal", "coriolis", "energy",
-                     "impulse")
+# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h, its columns in wholebody.h) for
+# these queries' operators only: the kinematics, RNEA and ABA (nle and gravity are RNEA's), the CRBA, the
+# Jacobians and what is built on them (impulse.lp with the contacts' Jacobians, the rates of frame motion,
+# the derivatives), the whole-body dynamics of world.lp (its three root-frame columns) and energy.lp (its
+# twists). Anything else is refused here, by operator, so a query or policy whose steps at a spherical
+# joint are not written gets a clear error, not wrong C.
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba",
+                     "regressor", "rnea_derivatives", "aba_derivatives", "minv", "frame_velocity_derivatives",
+                     "frame_acceleration_derivatives", "centroidal", "coriolis", "energy", "impulse")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_through_joint",
-                       "momentum_cols_local", "inertia_column", "mass_entry", "jacobian_column"}
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_column",
+                       "mass_entry", "regressor_row", "jacobian_column", "inertia_through_joint",
+                       "momentum_cols_local"}
 
 
 # policy frame: root's steps (policy_frame.lp) take a joint's columns but no spherical joint's motion terms
@@ -243,12 +246,13 @@ def build_ir(model, fb, robot, query):
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
     dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
     matrix_order = [ji for _i, ji in dof_rows]
-    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivative
-    # sweeps carry a free flyer's six columns (derivatives.lp), only when nothing moves the free flyer,
+    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivatives
+    # seed a free flyer's six columns (derivatives_world.lp), only when nothing moves the free flyer,
     # i.e. a floating base; a free flyer below a moving joint is not supported.
-    free_flyer_steps = {"crba_up": "crba", "doutward": "derivatives"}
+    free_flyer_steps = {"crba_up": "crba", "wseed": "derivatives"}
     for c in needed:
-        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free":
+        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free" \
+                and str(variants.get(c, {}).get("deriv")) != "rest":         # wseed(R): R's parent moves
             raise QueryError(f"{free_flyer_steps[c.name]}: the free flyer {term_name(seg_joint_of[c.args[0]])} is "
                              "moved by another joint; a free flyer is supported only as the floating base (its "
                              "parent fixed)")
@@ -308,7 +312,7 @@ def build_ir(model, fb, robot, query):
     closures = {}
     for c in needed:
         op = str(ops[c])
-        a = {r: (_element(namer, v, idx_v, at_v) if isinstance(v, Fn) and v.name == "elem" else namer[v])
+        a = {r: (_element(namer, v, idx_v, at_v, joint_index) if isinstance(v, Fn) and v.name == "elem" else namer[v])
              for r, v in sorted(args.get(c, {}).items())}
         var = {}
         for k, x in sorted(variants.get(c, {}).items()):
@@ -364,7 +368,8 @@ def build_ir(model, fb, robot, query):
 # The outputs of a frame, by the term of their variable (iface(V): the interface's copy of V), are named
 # <prefix>_<frame name>; what each is, relative to what (REFERENCE: root = w.r.t. the root frame).
 FRAME_OUTPUTS = {"pose": "pose", "twist": "twist", "twist_frame": "twist", "acc": "acc", "acc_frame": "acc",
-                 "jac": "jac"}
+                 "jac": "jac", "jac_dot": "jac_dot", "classical_acc": "classical_acc", "dv_dq": "dv_dq",
+                 "dv_dv": "dv_dv", "da_dq": "da_dq", "da_dv": "da_dv", "da_da": "da_da"}
 NAME_KINDS = ("body", "joint", "fixed_joint", "op_frame")       # a frame's first name: Pinocchio's BODY first
 
 
@@ -480,11 +485,12 @@ def _element_of(v, k):
     return term_text(v)
 
 
-def _element(namer, v, idx_v, nv):
+def _element(namer, v, idx_v, nv, joint_index):
     """An argument elem(V, I): element I of array variable V. I is a number, or the joint-space place
     the rules name: at(J1, J2) is the block at J1's rows and J2's columns of an nv x nv matrix (row-major);
     col(J) is J's first column (in the first row) of a matrix with nv columns. Rows and columns count
-    velocity DoFs (a joint's block starts at its idx_v). "offset" is the block's first element."""
+    velocity DoFs (a joint's block starts at its idx_v), but for row_block's column blocks, one per joint
+    (joint_index). "offset" is the block's first element."""
     idx = v.args[1]
     if isinstance(idx, int):
         return {"var": namer[v.args[0]], "index": idx}
@@ -492,9 +498,9 @@ def _element(namer, v, idx_v, nv):
         off = idx_v[idx.args[0]] * nv + idx_v[idx.args[1]]
     elif isinstance(idx, Fn) and idx.name == "col":
         off = idx_v[idx.args[0]]
-    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, K's W columns
-        w = idx.args[2]                                           # of an nv x W nv matrix (regressor.lp)
-        off = idx_v[idx.args[0]] * w * nv + w * idx_v[idx.args[1]]
+    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, the W columns
+        w = idx.args[2]                                           # of K's joint, nv x W nb (regressor.lp)
+        off = idx_v[idx.args[0]] * w * len(joint_index) + w * joint_index[idx.args[1]]
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
@@ -655,7 +661,6 @@ MESSAGES = {
     "split_write": "is written both at the update and at the solve of a split solver",
     "frame_root_unsupported": "policy frame: root is not derived for {d} (fvk, fak, rnea, nle and aba of a "
                               "fixed-base robot without drivers)",
-    "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
@@ -666,6 +671,12 @@ MESSAGES = {
     "unknown_contact_frame": "contact acts on {d}, which is not a frame of the robot",
     "contact_on_root": "contact acts on {d}, which no joint moves: its impulse is undetermined",
     "contact_twice": "contact acts on {d}, as another contact does: their impulses are undetermined",
+    "frame_derivative_reference": "asks for frame velocity or acceleration derivatives in reference {d}; they are "
+                                  "derived in world and local (kl:World, kl:Local)",
+    "classical_solver": "query asks for the classical acceleration of a frame from the {d} solver; fak computes "
+                        "frames' accelerations (kl:classical-acceleration-of)",
+    "classical_reference": "asks for classical accelerations in reference {d}; they are in the frame's axes (local) "
+                           "or in root axes about the frame's origin (local_world_aligned)",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

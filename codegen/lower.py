@@ -12,6 +12,13 @@ from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
+# The partial derivatives of a frame's velocity and acceleration (rules/frame_derivatives.lp), 6 x nv each.
+FRAME_DERIVATIVES = {
+    "frame_velocity_position_derivative": "d v / dq (Pinocchio's v_partial_dq)",
+    "frame_velocity_velocity_derivative": "d v / dqd (Pinocchio's v_partial_dv, the frame Jacobian)",
+    "frame_acceleration_position_derivative": "d a / dq (Pinocchio's a_partial_dq)",
+    "frame_acceleration_velocity_derivative": "d a / dqd (Pinocchio's a_partial_dv)",
+    "frame_acceleration_acceleration_derivative": "d a / dqdd (Pinocchio's a_partial_da, the frame Jacobian)"}
 UNITS = {
     "pose": "R (3x3 row-major, unitless) then p (m): pose of the frame w.r.t. the root",
     "twist": "[angular (rad/s); linear (m/s)] in the frame's axes, reference point its origin",
@@ -30,6 +37,14 @@ UNITS = {
                            "column i are qd[i] (the joints' slices in the order of qd)",
     "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
                 "column i per unit qd[i]",
+    "jacobian_dot": "dJ/dt, 6 x nv row-major; rows [linear; angular] as Pinocchio's getFrameJacobianTimeVariation "
+                    "(m/s or rad/s per unit qd[i], per second): dJ qd + J qdd is the frame's acceleration in the "
+                    "reference (spatial in WORLD and LOCAL, classical in LOCAL_WORLD_ALIGNED)",
+    "classical_acceleration": "[linear (m/s^2); angular (rad/s^2)]: the acceleration of the frame's origin and the "
+                              "frame's angular acceleration (Pinocchio's getFrameClassicalAcceleration)",
+    **{q: f"{d} of the frame's spatial velocity v and acceleration a (gravity not included), 6 x nv row-major; "
+          "rows [linear; angular], column i per unit qd[i] (a joint of several DoF in Pinocchio's tangent convention)"
+       for q, d in FRAME_DERIVATIVES.items()},
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
     # policy frame: root (policy_frame.lp): Pinocchio's WORLD quantities
@@ -38,7 +53,7 @@ UNITS = {
     "acceleration_root": "[angular (rad/s^2); linear (m/s^2)], spatial acceleration in root axes, reference point "
                          "the root's origin (policy frame: root; Pinocchio's WORLD acceleration)",
     "wrench_root": "[torque (N m); force (N)] in root axes, reference point the root's origin (policy frame: root)",
-    "torque_regressor": "Y(q, qd, qdd), nv x 10 nv row-major, tau = Y pi: row i is qd[i]'s joint, columns "
+    "torque_regressor": "Y(q, qd, qdd), nv x 10 nj row-major (nj joints), tau = Y pi: row i is qd[i]'s, columns "
                         "10 k .. 10 k + 9 the inertial parameters of the segment joint k moves, about its frame's "
                         "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "
                         "(Pinocchio's computeJointTorqueRegressor and Inertia::toDynamicParameters)",
@@ -101,6 +116,10 @@ CONVENTION_LINE = ("Conventions (Pinocchio's): 6-vectors [linear; angular] for m
                    "frames by name are Pinocchio's frames of that name.")
 REFERENCE_OF = {"pose": "root", "twist": "local", "acceleration": "local", "twist_root": "world",
                 "acceleration_root": "world"}
+# Operators and output quantities in a reference frame (kl:reference): the header says which.
+REFERENCED = ("jacobian_column", "jacobian_dot_column", "classical_acceleration", "frame_velocity_derivative",
+              "frame_acceleration_derivative")
+REFERENCED_QUANTITIES = ("jacobian", "jacobian_dot", "classical_acceleration") + tuple(FRAME_DERIVATIVES)
 
 REFERENCE_DOC = {
     "world": "reference WORLD: root axes, velocity of the point at the root's origin",
@@ -174,12 +193,10 @@ def _wrapped(names, per_line=16):
 
 
 # Operators of the derivative sweeps (templates/derivatives.c.j2).
-DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
-                        "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
-                        "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
-                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add",
-                        "spd_inverse", "world_body", "world_seed", "world_force",
-                        "world_entry_up", "world_entry_down", "world_composite_up")
+DERIVATIVE_OPERATORS = ("zero_matrix", "minv_init", "minv_project", "minv_u", "minv_reduce", "minv_up",
+                        "minv_up_unit", "minv_row_top", "minv_row", "minv_row_cross", "mat_neg_mul", "spd_inverse",
+                        "world_body", "world_seed", "world_force", "world_entry_up", "world_entry_down",
+                        "world_composite_up")
 
 
 def _fmt(x):
@@ -366,11 +383,13 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
                # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
                "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
                "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
-               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free"}
+               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free",
+               "regressor_row": "regressor_rows_free"}
 # A spherical joint (dyn2b/spherical.h): the steps whose one-DoF form is scalar; the others print the
 # one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
 SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
-                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical"}
+                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical",
+                    "regressor_row": "regressor_rows_spherical"}
 # an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
 _OF = re.compile(r'\w+\("((?:[^"\\]|\\.)*)"\)')
 
@@ -386,6 +405,28 @@ def _limits_doc(j):
         parts.append(f"q in [{_fmt(lim.get('lower', -math.inf))}, {_fmt(lim.get('upper', math.inf))}]")
     parts += [f"|{v}| <= {_fmt(lim[k])}" for k, v in (("velocity", "qd"), ("effort", "tau")) if k in lim]
     return f"; limits {', '.join(parts)}" if parts else ""
+# Operators of the rates of frame motion (dyn2b/framerates.h) -> the prefix of their macro by reference.
+RATE_OPERATORS = {"root_twist": None, "column_rates": None, "root_acc": None,
+                  "jacobian_dot_column": "jacobian_dot_", "classical_acceleration": "classical_acceleration_",
+                  "frame_velocity_derivative": "frame_velocity_derivatives_",
+                  "frame_acceleration_derivative": "frame_acceleration_derivatives_"}
+RATE_PARENTS = ("parent", "parent_twist", "parent_acc")      # may be at rest: a null pointer
+
+
+def _rate_step(step, c, variables):
+    """A joint's velocity and acceleration by pointer (the kernels take a joint's n values), a parent the
+    root holds at rest as a null pointer; the macro by the variant's reference (and a frame's offset)."""
+    for role, name in c["args"].items():
+        v = variables.get(name) if isinstance(name, str) else None
+        if v is None:
+            continue
+        if role in RATE_PARENTS and v["role"] == "constant" and not any(v["init"]):
+            step["a"][role] = "0"
+        elif role in ("qd", "qdd") and v["size"] == 1:
+            step["a"][role] = "&" + step["a"][role]
+    prefix = RATE_OPERATORS[c["operator"]]
+    if prefix:
+        step["macro"] = prefix + c["variant"]["reference"] + ("_offset" if "offset" in c["args"] else "")
 
 
 def _joint_doc(joints, free):
@@ -489,12 +530,12 @@ def lower(ir):
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": comment(units(variables[names[0][1]]["quantity"]))})
             offset += k
-    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
+    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] in REFERENCED}
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
             doc = iface_units(v["quantity"])
             ref = REFERENCE_OF.get(v["quantity"])
-            if v["quantity"] == "jacobian":
+            if v["quantity"] in REFERENCED_QUANTITIES:
                 ref = next(iter(refs)) if refs else ir.get("reference")
                 doc += f"; {REFERENCE_DOC[ref] if refs else 'no joint supports this frame: zero'}"
             doc += frame_doc(v, ref)
@@ -579,8 +620,11 @@ def lower(ir):
                 step["macro"] += "_e"
                 step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
                 del step["a"]["subspace"]
-            if "deriv" in var:      # a free flyer's six columns (derivatives.lp): seed_free, block, ...
+            if "deriv" in var:      # a seed below the root (rest), a diagonal block (self)
                 step["macro"] += "_" + var["deriv"]
+            if c["operator"].startswith("world_") and ("n" in var or "rows" in var):
+                step["macro"] += "_n"       # a joint of several DoF (derivatives_world.lp): its columns, blocks
+                step["rows"], step["cols"] = var.get("rows"), var.get("cols")
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
@@ -621,24 +665,24 @@ def lower(ir):
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
             step["macro"] = "mass_entry_diagonal"
+        if c["operator"] == "mass_entry" and (var.get("kind") == "spherical" or "n" in var):
+            # a spherical joint's entries (composite.lp): R's n column forces against A's subspace
+            step["n"] = var.get("n", 1)
+            step["macro"] = {"spherical": "mass_block_spherical" if var.get("once") else "mass_entries_spherical",
+                             "free": "mass_entries_free"}.get(var.get("kind"), "mass_entry_n")
+        if c["operator"] == "wrench_move" and "n" in var:      # n column forces
+            step["macro"] = "wrench_move_n"
         if c["operator"] == "jacobian_column":
-            step["macro"] = "jacobian_column_" + var["reference"]
+            step["macro"] = ("jacobian_columns_n_" if "n" in var else "jacobian_column_") + var["reference"]
+        if c["operator"] == "com_column" and "n" in var:        # a joint's n columns side by side
+            step["macro"] = "com_columns_n"
         if var.get("kind") == "free":          # a free flyer's six columns side by side (dyn2b/wholebody.h)
-            if c["operator"] == "mass_entry":
+            if c["operator"] == "mass_entry" and "n" not in var:
                 step["macro"] = "mass_block_free" if var.get("once") else "mass_entry_free"
             elif c["operator"] == "jacobian_column":
                 step["macro"] = "jacobian_columns_free_" + var["reference"]
             elif c["operator"] == "com_column":
                 step["macro"] = "com_columns_free"
-        if c["operator"] == "mass_entry" and ("rows" in var or var.get("kind") == "spherical") \
-                and not (var.get("kind") == "free" and var.get("once")):       # (the free flyer's own: above)
-            # M's block of a spherical joint: A's columns (spherical, free or one-DoF) against R's rows
-            kind = var.get("kind") if var.get("kind") in MULTI_KIND else "one"
-            step["rows"] = var.get("rows", 1)
-            step["macro"] = {"spherical": "mass_rows_spherical", "free": "mass_rows_free", "one": "mass_rows"}[kind] \
-                + ("_diagonal" if var.get("once") else "")
-        if c["operator"] == "jacobian_column" and var.get("kind") == "spherical":
-            step["macro"] = "jacobian_columns_spherical_" + var["reference"]
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
@@ -646,6 +690,10 @@ def lower(ir):
             step["macro"] = "wrench_from_interface_offset"
         if c["operator"] == "constraint_rhs" and var.get("classical"):         # CONTACT_3D: + the w x v term
             step["macro"] = "constraint_rhs_classical"
+        if c["operator"] == "column_scale_add":      # a mimic follower's column (rules/mimic.lp)
+            step["rows"] = var["rows"]
+        if c["operator"] in RATE_OPERATORS:
+            _rate_step(step, c, variables)
         if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
@@ -693,9 +741,7 @@ def lower(ir):
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
                 joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step.get("trig"))
-        if c["operator"] == "wrench_move" and "n" in var:      # a spherical joint's three column forces
-            step["macro"] = "wrench_move_cols"
-        elif c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel and "n" not in var:
             K, axis, cos, sin, trig_at = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             if trig_at is not None:
                 step["trig"] = trig_at

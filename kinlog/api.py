@@ -689,8 +689,9 @@ def _synthesis_arguments(models, query, outputs=None, gravity=None, root=None, f
     if named and frames and query not in pipeline.FRAME_OUTPUTS:
         raise QueryError(f"frames= is for the {', '.join(pipeline.FRAME_OUTPUTS)} queries, not {query}"
                          + ("; hybrid dynamics takes constraints= and wrenches=" if query == "hd" else ""))
-    if named and reference and query != "jacobian":
-        raise QueryError(f"reference= is for the jacobian query, not {query}")
+    if named and reference and query not in pipeline.FRAME_QUERIES + ("fak",):
+        raise QueryError(f"reference= is for the {', '.join(pipeline.FRAME_QUERIES)} queries (and fak's classical "
+                         f"accelerations), not {query}")
     if constraints is not None and not isinstance(constraints, Mapping):
         raise QueryError(f"constraints={constraints!r}: expected {{frame: '6d' | '3d' | rows}}, "
                          "e.g. constraints={'panda_hand': '6d'}")

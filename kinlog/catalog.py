@@ -36,6 +36,9 @@ QUERIES = {
     "coriolis": "the Coriolis matrix C(q, qd) (Pinocchio computeCoriolisMatrix)",
     "energy": "kinetic, potential and mechanical energy (Pinocchio computeKineticEnergy, ...)",
     "impulse": "velocity after an impact and the contact impulses (Pinocchio impulseDynamics; contacts=)",
+    "jacobian_dot": "frame Jacobians' time derivatives dJ/dt (Pinocchio getFrameJacobianTimeVariation)",
+    "frame_velocity_derivatives": "a frame's velocity derivatives (Pinocchio getFrameVelocityDerivatives)",
+    "frame_acceleration_derivatives": "a frame's acceleration derivatives (Pinocchio getFrameAccelerationDerivatives)",
 }
 
 

@@ -27,7 +27,9 @@ SOLVER_NAMES = {"fpk": "FPK", "fvk": "FVK", "fak": "FAK", "rnea": "RNEA", "aba":
                 "rnea_derivatives": "RNEADerivatives", "aba_derivatives": "ABADerivatives", "minv": "MInverse",
                 "crba": "CRBA", "jacobian": "Jacobian", "com": "CenterOfMass", "nle": "NonLinearEffects",
                 "gravity": "GeneralizedGravity", "regressor": "JointTorqueRegressor", "centroidal": "Centroidal",
-                "coriolis": "CoriolisMatrix", "energy": "Energy", "impulse": "ImpulseDynamics"}
+                "coriolis": "CoriolisMatrix", "energy": "Energy", "impulse": "ImpulseDynamics",
+                "jacobian_dot": "JacobianTimeVariation", "frame_velocity_derivatives": "FrameVelocityDerivatives",
+                "frame_acceleration_derivatives": "FrameAccelerationDerivatives"}
 REFERENCES = {"world": "World", "local": "Local", "local_world_aligned": "LocalWorldAligned"}
 
 
@@ -96,13 +98,15 @@ def policy_nodes(query_iri, policies):
 NAMED_OUTPUTS = {"rnea_derivatives": ("tau", "dtau_dq", "dtau_dqd", "M"),
                  "aba_derivatives": ("qdd", "dqdd_dq", "dqdd_dqd", "minv"),
                  "centroidal": ("Ag", "hg", "dAg", "dhg"),
-                 "energy": ("kinetic_energy", "potential_energy", "mechanical_energy")}
-NAMED_OUTPUT_TERMS = {"M": "mass_matrix", "Ag": "ag", "dAg": "dag"}
+                 "energy": ("kinetic_energy", "potential_energy", "mechanical_energy"),
+                 "jacobian_dot": ("J", "dJ")}        # the frames' Jacobians too, on request (dJ alone by default)
+NAMED_OUTPUT_TERMS = {"M": "mass_matrix", "Ag": "ag", "dAg": "dag", "J": "jacobian", "dJ": "jacobian_dot"}
 
 
 # outputs=[(kind, entity)]: the query property each kind is
 OUTPUT_KINDS = {"pose": "kl:pose-of", "twist": "kl:twist-of", "acceleration": "kl:acceleration-of",
-                "torque": "kl:torque-of", "jacobian": "kl:jacobian-of"}
+                "torque": "kl:torque-of", "jacobian": "kl:jacobian-of",
+                "classical_acceleration": "kl:classical-acceleration-of"}
 
 
 def write_query(path, solver, root=None, outputs=None, gravity=None, base_acceleration=None, policies=None,
@@ -261,11 +265,16 @@ IMPULSE_CONTACTS = {"3d": "Contact3D", "6d": "Contact6D"}
 
 # The queries that take frames (frames=): the outputs each gives of every frame.
 FRAME_OUTPUTS = {"fpk": ("pose",), "fvk": ("pose", "twist"), "fak": ("pose", "twist", "acceleration"),
-                 "jacobian": ("jacobian",)}
+                 "jacobian": ("jacobian",), "jacobian_dot": ("jacobian",), "frame_velocity_derivatives": ("jacobian",),
+                 "frame_acceleration_derivatives": ("jacobian",)}
 # Pinocchio's contact models by shorthand: 6d constrains the frame's spatial acceleration (all six
 # directions, CONTACT_6D), 3d the classical linear acceleration of its origin (CONTACT_3D)
 CONTACTS = {"6d": ([[1.0 if i == j else 0.0 for j in range(6)] for i in range(6)], False),
             "3d": ([[1.0 if i == j else 0.0 for j in range(6)] for i in range(3)], True)}
+
+
+# The queries of frames' Jacobian-shaped quantities (frames=, kl:jacobian-of; reference=, kl:reference).
+FRAME_QUERIES = ("jacobian", "jacobian_dot", "frame_velocity_derivatives", "frame_acceleration_derivatives")
 
 
 def named_query(path, solver, model_files, context_map=None, root=None, outputs=None, gravity=None,
@@ -295,8 +304,9 @@ def named_query(path, solver, model_files, context_map=None, root=None, outputs=
     if frames and solver not in FRAME_OUTPUTS:
         raise QueryError(f"frames= is for the {', '.join(FRAME_OUTPUTS)} queries, not {solver}"
                          + ("; hybrid dynamics takes constraints= and wrenches=" if solver == "hd" else ""))
-    if reference and solver != "jacobian":
-        raise QueryError(f"reference= is for the jacobian query, not {solver}")
+    if reference and solver not in FRAME_QUERIES + ("fak",):
+        raise QueryError(f"reference= is for the {', '.join(FRAME_QUERIES)} queries (and fak's classical "
+                         f"accelerations), not {solver}")
     if constraints and solver != "hd":
         raise QueryError(f"constraints= is for the hd query (hybrid dynamics), not {solver}")
     if wrenches and solver not in ("hd", "rnea"):

@@ -18,6 +18,17 @@ IMPULSE_CONTACTS = {
     "solo12": {f: "3d" for f in ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")},
     "talos": {"left_sole_link": "6d", "right_sole_link": "6d"},
 }
+# Whole-body kinematics of frames (dJ/dt, frame velocity and acceleration derivatives): target name ->
+# named query, for the frames each robot's tasks use (tools, feet); gen3 has them in models/queries/.
+FRAME_QUERIES = {"jacobian-dot": "jacobian_dot", "frame-velocity-derivatives": "frame_velocity_derivatives",
+                 "frame-acceleration-derivatives": "frame_acceleration_derivatives"}
+TASK_FRAMES = {
+    "ur5": ["tool0"],
+    "panda": ["panda_hand_tcp"],
+    "kinova": ["j2s6s200_end_effector"],
+    "solo12": ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+    "talos": ["left_sole_link", "right_sole_link", "gripper_left_base_link", "gripper_right_base_link"],
+}
 # Legged robots also come with a floating base: make <robot>-ff-<query> (a free flyer from the world to
 # the root link, Pinocchio's JointModelFreeFlyer layout).
 FLOATING_ROBOTS = ["solo12", "talos"]
@@ -28,7 +39,7 @@ DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives":
 # ... and with a floating base for FLOATING_ROBOTS (ff-<name>): the solvers their derivatives are of.
 FF_DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives"}
 FF_QUERIES = {**{q: q for q in QUERY_NAMES}, **FF_DERIVATIVE_QUERIES, **{q: q for q in DYNAMICS_QUERIES},
-              "impulse": "impulse"}
+              "impulse": "impulse", **FRAME_QUERIES}
 
 # URDF robots shipped by example-robot-data (path below its robots/ folder).
 URDF_ROBOTS = {
@@ -96,11 +107,13 @@ def robots():
 def robot_queries(robot):
     """The queries `make <robot>-<query>` offers for a robot."""
     if robot == "gen3":
-        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY + DYNAMICS_QUERIES + ["impulse"]
+        return QUERY_NAMES + ["achd"] + list(DERIVATIVE_QUERIES) + WHOLE_BODY + DYNAMICS_QUERIES + ["impulse"] \
+            + list(FRAME_QUERIES)
     if robot in JSONLD_ROBOTS:
         return sorted(q.stem for q in (ROOT / "models" / robot / "queries").glob("*.jsonld"))
     return (list(QUERY_NAMES) + list(DERIVATIVE_QUERIES) + (WHOLE_BODY if robot in WHOLE_BODY_ROBOTS else [])
             + (DYNAMICS_QUERIES if robot in URDF_ROBOTS else []) + (["impulse"] if robot in IMPULSE_CONTACTS else [])
+            + (list(FRAME_QUERIES) if robot in TASK_FRAMES else [])
             + ([FF + q for q in FF_QUERIES] if robot in FLOATING_ROBOTS else []))
 
 
@@ -129,6 +142,9 @@ def model_files(robot, workdir):
     if robot in IMPULSE_CONTACTS:
         queries["impulse"] = pipeline.named_query(out / "queries" / f"{robot}-impulse.jsonld", "impulse", models,
                                                   contacts=IMPULSE_CONTACTS[robot])
+    for short, solver in (FRAME_QUERIES.items() if robot in TASK_FRAMES else ()):
+        queries[short] = pipeline.named_query(out / "queries" / f"{robot}-{short}.jsonld", solver, models,
+                                              frames=TASK_FRAMES[robot], reference="local")
     return models, queries
 
 
@@ -141,10 +157,12 @@ def build_target(robot, query, out_dir, proofs=True):
         work = out_dir.parent / "models" / f"{robot}-floating"
         models, world = pipeline.add_floating_base(models, work)
         solver = FF_QUERIES[query[len(FF):]]
+        frames = {"frames": TASK_FRAMES[robot], "reference": "local"} if solver in FRAME_QUERIES.values() else {}
         queries = {query: pipeline.named_query(work / "queries" / f"{query}.jsonld", solver, models,
                                                root=world, gravity=(0.0, 0.0, -9.81)
                                                if solver in pipeline.DYNAMICS else None,
-                                               contacts=IMPULSE_CONTACTS.get(robot) if solver == "impulse" else None)}
+                                               contacts=IMPULSE_CONTACTS.get(robot) if solver == "impulse" else None,
+                                               **frames)}
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")

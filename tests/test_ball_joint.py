@@ -10,8 +10,9 @@ Two independent oracles, random states with random unit quaternions, 1e-9 relati
     (JointModelSpherical, JointModelRevoluteUnaligned, JointModelFreeFlyer): kinlog's vectors pass to it
     unchanged (the layout claim): FAK, RNEA (also with parameters: runtime and kinematics: cached), nle,
     gravity and ABA.
-Queries without spherical kernels (jacobian, com, derivatives, hd, regressor) are refused; crba and the
-whole-body dynamics are checked in tests/test_coriolis.py, test_centroidal.py, test_energy.py, test_impulse.py."""
+The whole-body queries with ball joints are checked in tests/test_whole_body_ball.py (crba, jacobian, com,
+the derivatives, minv, regressor) and tests/test_coriolis.py, test_centroidal.py, test_energy.py,
+test_impulse.py; hybrid dynamics (hd), without spherical kernels, is refused."""
 import warnings
 
 import numpy as np
@@ -300,8 +301,7 @@ def test_against_pinocchio(tmp_path, text):
             assert _rel(out["acc_" + n], data.a[jid].vector) < TOL
 
 
-@pytest.mark.parametrize("query", ["jacobian", "com", "rnea_derivatives", "aba_derivatives", "minv",
-                                   "regressor", "hd"])
+@pytest.mark.parametrize("query", ["hd"])
 def test_other_queries_refused(tmp_path, query):
     f, _m = _model(tmp_path, CHAIN)
     with pytest.raises(QueryError, match="spherical"):      # hybrid dynamics with a driver: refused for the joint

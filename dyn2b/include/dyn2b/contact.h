@@ -21,6 +21,10 @@
 
 #include "common.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define DYN2B_UP(parent, i) ((int)(parent)[i])
 
 /* -(1 + r), the factor of the velocity change at a contact, for a restitution coefficient 0 <= r <= 1;
@@ -121,7 +125,7 @@ DYN2B_INLINE void dyn2b_contact_back(int k, int n, const double *parent, int tip
 
 /* out = v + L^-1 z, L x = z solved from the root outward; NaN unless 0 <= r <= 1 */
 DYN2B_INLINE void dyn2b_contact_after(int n, const double *parent, const double *L, const double *z,
-                                      const double *v, const double r[1], double *restrict out)
+                                      const double *v, const double r[1], double *DYN2B_RESTRICT out)
 {
     const double nan_ = dyn2b_restitution_check(r);
     int i, j;
@@ -134,5 +138,9 @@ DYN2B_INLINE void dyn2b_contact_after(int n, const double *parent, const double 
     for (i = 0; i < n; ++i)
         out[i] += v[i] + nan_;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_CONTACT_H */

@@ -31,7 +31,8 @@
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
  * aba.h (ABA kernels + call sequence), dense.h (small inline solves), linalg.h
  * (BLAS/LAPACK, in libdyn2b), momentum.h (centroidal momentum, Coriolis matrix), energy.h
- * (kinetic, potential energy), contact.h (impulse dynamics).
+ * (kinetic, potential energy), contact.h (impulse dynamics), framerates.h (dJ/dt, classical
+ * accelerations, frame velocity and acceleration derivatives).
  */
 #ifndef DYN2B_DYN2B_H
 #define DYN2B_DYN2B_H
@@ -53,5 +54,6 @@
 #include "momentum.h"
 #include "energy.h"
 #include "contact.h"
+#include "framerates.h"
 
 #endif /* DYN2B_DYN2B_H */

@@ -6,6 +6,10 @@
 #include "common.h"
 #include "inertia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* e += 1/2 v . (M v): a body of inertia M moving with twist v (both in its frame) */
 DYN2B_INLINE void dyn2b_kinetic_energy_acc(const double M[13], const double v[6], double e[1])
 {
@@ -31,5 +35,9 @@ DYN2B_INLINE void dyn2b_energy_sum(const double t[1], const double v[1], double 
 {
     e[0] = t[0] + v[0];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_ENERGY_H */

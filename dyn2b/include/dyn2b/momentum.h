@@ -24,6 +24,10 @@
 #include "screw.h"
 #include "inertia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* v = vp + sum_k col_k qd[k]: the root-frame twist of a segment from its parent's */
 DYN2B_INLINE void dyn2b_world_twist(int n, const double vp[6], const double *col, const double *qd,
                                     double v[6])
@@ -291,5 +295,9 @@ DYN2B_INLINE void dyn2b_centroidal_dcols(int n, const double *D, const double *G
             out[r * stride + k] = t[r];
     }
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_MOMENTUM_H */

@@ -279,57 +279,6 @@ DYN2B_INLINE void dyn2b_mass_block_free(const double F[36], double *out, int nv)
         }
 }
 
-/* ---- a spherical joint (S = [I3; 0], Pinocchio's JointModelSpherical): three columns, those of revolute
- * joints about its frame's axes. Its blocks of M: S^T f is the torque of f, S_free^T f = [force; torque]. */
-
-/* M's block between a spherical joint (or a free flyer) A and the nr DoFs of a joint R at or below it,
- * from R's column forces F[6r .. 6r+5]: out[r nv + k] = (S_A^T F_r)[k] (R's rows, A's columns) and, with
- * out_sym, its mirror out_sym[k nv + r] (A's rows, R's columns) */
-DYN2B_INLINE void dyn2b_mass_rows_spherical(int nr, const double *F, double *out, double *out_sym, int nv)
-{
-    int r, k;
-    for (r = 0; r < nr; ++r)
-        for (k = 0; k < 3; ++k) {
-            out[r * nv + k] = F[6 * r + k];
-            if (out_sym)
-                out_sym[k * nv + r] = F[6 * r + k];
-        }
-}
-
-DYN2B_INLINE void dyn2b_mass_rows_free(int nr, const double *F, double *out, double *out_sym, int nv)
-{
-    int r, k;
-    for (r = 0; r < nr; ++r)
-        for (k = 0; k < 6; ++k) {
-            const double x = F[6 * r + (k < 3 ? k + 3 : k - 3)];
-            out[r * nv + k] = x;
-            if (out_sym)
-                out_sym[k * nv + r] = x;
-        }
-}
-
-/* Three Jacobian columns of a spherical joint, side by side from out */
-DYN2B_INLINE void dyn2b_jacobian_columns_spherical_world(const double col[18], double *out, int stride)
-{
-    int k;
-    for (k = 0; k < 3; ++k)
-        dyn2b_jacobian_column_world(col + 6 * k, out + k, stride);
-}
-DYN2B_INLINE void dyn2b_jacobian_columns_spherical_local_world_aligned(const double col[18], const double X[12],
-                                                                       double *out, int stride)
-{
-    int k;
-    for (k = 0; k < 3; ++k)
-        dyn2b_jacobian_column_local_world_aligned(col + 6 * k, X, out + k, stride);
-}
-DYN2B_INLINE void dyn2b_jacobian_columns_spherical_local(const double col[18], const double X[12], double *out,
-                                                         int stride)
-{
-    int k;
-    for (k = 0; k < 3; ++k)
-        dyn2b_jacobian_column_local(col + 6 * k, X, out + k, stride);
-}
-
 /* Ad(X) S: the free flyer's six columns col[6k .. 6k+5] in root axes and origin */
 DYN2B_INLINE void dyn2b_joint_column_free(const double X[12], double col[36])
 {
@@ -379,6 +328,83 @@ DYN2B_INLINE void dyn2b_com_columns_free(const double col[36], const double s[4]
         dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
 }
 
+/* ---- a spherical joint (dyn2b/spherical.h): S = [I3; 0], three revolute columns about the joint
+ * frame's x, y, z axes; and the Jacobian and Jcom columns of any joint of n DoF, side by side. */
+
+DYN2B_INLINE void dyn2b_jacobian_columns_n_world(int n, const double *col, double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_world(col + 6 * k, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_n_local_world_aligned(int n, const double *col, const double X[12],
+                                                               double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_local_world_aligned(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_n_local(int n, const double *col, const double X[12], double *out,
+                                                 int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_local(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_com_columns_n(int n, const double *col, const double s[4], const double mass[1],
+                                      double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
+}
+
+/* out_k = X* in_k for n wrenches side by side (a joint's column forces carried inward) */
+DYN2B_INLINE void dyn2b_wrench_to_parent_n(int n, const double X[12], const double *in, double *out)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_wrench_to_parent(X, in + 6 * k, out + 6 * k);
+}
+
+/* M's entries between the n DoF of a joint R (its column forces F_k, rows R_k) and a spherical joint A
+ * that supports it (S_A = [I3; 0]: the torque of F_k): row[k nv + i] = col[i nv + k] = F_k[i] */
+DYN2B_INLINE void dyn2b_mass_entries_spherical(int n, const double *F, double *row, double *col, int nv)
+{
+    int i, k;
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < 3; ++i)
+            row[k * nv + i] = col[i * nv + k] = F[6 * k + i];
+}
+
+/* A spherical joint's 3 x 3 diagonal block S^T Ic S from F = Ic S: out[k nv + i] = F_k[i] */
+DYN2B_INLINE void dyn2b_mass_block_spherical(const double F[18], double *out, int nv)
+{
+    int i, k;
+    for (k = 0; k < 3; ++k)
+        for (i = 0; i < 3; ++i)
+            out[k * nv + i] = F[6 * k + i];
+}
+
+/* The same with a free flyer A (S_A^T F_k = [force; torque] of F_k): row[k nv + i] = col[i nv + k] */
+DYN2B_INLINE void dyn2b_mass_entries_free(int n, const double *F, double *row, double *col, int nv)
+{
+    int i, k;
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < 3; ++i) {
+            row[k * nv + i] = col[i * nv + k] = F[6 * k + 3 + i];
+            row[k * nv + 3 + i] = col[(3 + i) * nv + k] = F[6 * k + i];
+        }
+}
+
+/* out[i stride] += k in[i], i < rows: a mimic follower's column (in, rows one apart) added, times its
+ * multiplier k, onto its leader's column of a row-major matrix */
+DYN2B_INLINE void dyn2b_column_scale_add(int rows, double k, const double *in, double *out, int stride)
+{
+    int i;
+    for (i = 0; i < rows; ++i)
+        out[i * stride] += k * in[i];
+}
 #ifdef __cplusplus
 }
 #endif
