@@ -6,7 +6,7 @@ derivations the rules made (static_offset, segment_inertia, constant).
 """
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, own_names, term_name
+from kinlog.codegen.names import Namer, c_identifier, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
 
@@ -114,12 +114,21 @@ def _quantity_index(model):
     return {v: (q, size) for v, q, size in model.get("var")}
 
 
+def instance_prefixes(model):
+    """{joint IRI: its instance's prefix} of a system's joints (translator/system.py), else {}."""
+    prefix = {i: p for i, p, _ns, _rank in model.get("instance")}
+    return {j: prefix[i] for j, i in model.get("instance_joint") if i in prefix}
+
+
 def _depth_first_key(joint_seg, model):
     """A sort key of joints for a depth-first (pre-order) traversal of the segment tree, the children of
-    a segment by the model's own joint name, then IRI."""
+    a segment by the model's own joint name, then IRI. In a system, the instances in the system's order
+    (kl:rank), each in its own depth-first order."""
     parent = {r: rp for r, rp in model.get("seg_parent")}
     joint_of_seg = {r: j for j, (r, _d) in joint_seg.items()}
-    own = own_names(list(joint_seg))
+    own = own_names(list(joint_seg), instance_prefixes(model))
+    rank_of = {i: k for i, _p, _ns, k in model.get("instance")}
+    instance = {j: rank_of.get(i, -1) for j, i in model.get("instance_joint")}
     children = {}
     for r, j in joint_of_seg.items():
         children.setdefault(parent.get(r), []).append((own[j], str(j), r))
@@ -129,7 +138,7 @@ def _depth_first_key(joint_seg, model):
         _name, _iri, r = stack.pop()
         rank[joint_of_seg[r]] = len(rank)
         stack += sorted(children.get(r, []), reverse=True)
-    return lambda j: rank[j]
+    return lambda j: (instance.get(j, -1), rank[j])
 
 
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
@@ -240,7 +249,13 @@ def build_ir(model, fb, robot, query):
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
     namer = Namer(terms)
-    own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
+    prefixes = instance_prefixes(model)
+    own = own_names(joints, prefixes)     # the model's own joint names (solver.joints, interface.json)
+    c_name = {j: namer[j] for j in joints}
+    if prefixes:        # a system's joints: PREFIX_name, from their own names, where those are distinct
+        named = {j: c_identifier(own[j]) for j in joints}
+        if len(set(named.values())) == len(named):
+            c_name = named
 
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
@@ -310,7 +325,7 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": f"{robot}_{query}",
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
+        "joints": [{"name": own[j], "c_name": c_name[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
                         "offset": fold.number(j, "mimic-offset")} if j in leader else {})}

@@ -57,10 +57,21 @@ def c_identifier(text):
     return ("k" + s) if s[0].isdigit() else s
 
 
-def own_names(iris):
+def own_names(iris, prefixes=None):
     """{IRI: the model's own name}: the IRI's last path segment, percent-decoded (a URDF joint 'j.0'
     is rob:joint/j.0, 'a b' rob:joint/a%20b). Where two IRIs share it, as many trailing segments as
-    it takes, joined by '/'. Not a C identifier: those come from Namer."""
+    it takes, joined by '/'. Not a C identifier: those come from Namer.
+    prefixes: {IRI: instance prefix} for the IRIs of a system's instances (translator/system.py): each
+    one's name is PREFIX/its own name among its instance's IRIs."""
+    if prefixes:
+        groups = {}
+        for i in iris:
+            groups.setdefault(prefixes.get(i), []).append(i)
+        out = {}
+        for prefix, group in groups.items():
+            names = own_names(group)
+            out.update({i: n if prefix is None else f"{prefix}/{n}" for i, n in names.items()})
+        return out
     from urllib.parse import unquote
 
     def tail(iri, k):

@@ -198,6 +198,16 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
     reference: for query="jacobian", "world" (default), "local" or "local_world_aligned" (Pinocchio's
         ReferenceFrame).
     """
+    from kinlog import systems
+    spec = systems.as_system(models, context_map, validate)
+    if spec is not None:        # a system of robot instances: its composed model files (kinlog/systems.py)
+        if floating_base:
+            raise QueryError("floating_base= does not apply to a system: mount an instance floating instead "
+                             "(kinlog.Instance(..., floating=True), kl:mounting kl:Floating)")
+        return synthesize(_system_inputs(spec, context_map, package_path, mimic), query, outputs=outputs,
+                          robot=robot or spec.name, context_map=context_map, gravity=gravity, root=root,
+                          cache=cache, policies=policies, strict_inertia=strict_inertia, validate=validate,
+                          frames=frames, reference=reference)
     models = [models] if isinstance(models, (str, Path)) else list(models)
     models = [Path(m).resolve() for m in models]
     for m in models:
@@ -303,6 +313,19 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
             return {"query": str(query)}
         work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
     return work
+
+
+def _system_inputs(spec, context_map, package_path, mimic):
+    """A system's composed model files, a cache entry of their own (cache/inputs/system-<digest>)."""
+    from kinlog import systems
+    key = _digest([systems.digest(spec), json.dumps(context_map, sort_keys=True, default=str),
+                   json.dumps(package_path, sort_keys=True, default=str), f"mimic={bool(mimic)}"]
+                  + [p.read_bytes() for p in toolchain_files()])
+
+    def build(tmp):
+        files, _origins = systems.compose(spec, tmp / "system", context_map, package_path, mimic)
+        return {"models": [str(f) for f in files]}
+    return [Path(f) for f in _entry(cache_dir("inputs") / f"system-{key}", build)["models"]]
 
 
 def _entry(entry, build):

@@ -177,6 +177,7 @@ class _Flattener:
                 v = self.one(j, KL[name], required=False)
                 if v is not None:
                     fb.numbers.setdefault(str(j), {})[name] = self._float(j, KL[name], v)
+        self._system()
         for ln in self.of_type(GEOM_REL.LineCollinearity):
             for v in sorted(set(g.objects(ln, GEOM_REL.lines)), key=str):
                 fb.add(self.src(ln, GEOM_REL.lines), "line", str(ln), str(v))
@@ -200,6 +201,38 @@ class _Flattener:
         self.marks = (start, len(fb.facts))
         self._queries()
         return fb
+
+    def _system(self):
+        """A composed system (translator/system.py): each instance's prefix, namespace and rank, and
+        the grasps between the frames of two instances."""
+        fb, spaces, placed = self.fb, [], set()
+        for i in self.of_type(KL.RobotInstance):
+            ns = self.one(i, KL.namespace, required=False)
+            if ns is None:            # an instance as described, not composed: nothing for the rules
+                continue
+            rank = self.one(i, KL.rank)
+            try:
+                rank = int(str(rank))
+            except ValueError:
+                self.fail(i, f"kl:rank must be an integer, not {rank}", KL.rank)
+            fb.add(self.src(i, KL.namespace), "instance", str(i), str(self.one(i, KL.prefix)), str(ns), rank)
+            spaces.append((str(ns), str(i)))
+        # instance_joint(J, I): joint J is one of instance I's (its IRI is under I's namespace)
+        for ns, i in sorted(spaces, key=lambda x: -len(x[0])):
+            for j in self.of_type(KC.Joint):
+                if str(j).startswith(ns) and str(j) not in placed:
+                    placed.add(str(j))
+                    fb.add(self.src(j, RDF.type), "instance_joint", str(j), i)
+        for g in self.of_type(KL.Grasp):
+            obj = self.one(g, KL["object-attachment"], required=False)
+            if obj is None:
+                continue
+            kind = str(self.one(g, KL["grasp-kind"]))
+            kinds = {str(KL.Weld): "weld", str(KL.PointContact): "point_contact"}
+            if kind not in kinds:
+                self.fail(g, f"unknown grasp kind {kind}; known: kl:Weld, kl:PointContact", KL["grasp-kind"])
+            fb.add(self.src(g, KL["object-attachment"]), "grasp", str(g), Const(kinds[kind]), str(obj),
+                   str(self.one(g, KL["end-effector-attachment"])))
 
     def _relation(self, x, pred, required=True):
         of = self.one(x, GEOM_REL.of, required=required)
