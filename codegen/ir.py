@@ -248,7 +248,7 @@ def build_ir(model, fb, robot, query):
     for lst in {lst for lst, _x in in_list.values()}:
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
-    namer = Namer(terms)
+    namer = Namer(terms, [(ns, p) for _i, p, ns, _rank in model.get("instance")])
     prefixes = instance_prefixes(model)
     own = own_names(joints, prefixes)     # the model's own joint names (solver.joints, interface.json)
     c_name = {j: namer[j] for j in joints}

@@ -15,30 +15,43 @@ def local_name(iri, segments=1):
     return ("n" + tail) if tail[0].isdigit() else tail
 
 
-def term_name(t, segments=1):
+@functools.lru_cache(maxsize=1 << 16)
+def _scoped_name(iri, segments, spaces):
+    """local_name, with the instance prefix first for an IRI under an instance's namespace."""
+    for ns, prefix in spaces:
+        if iri.startswith(ns):
+            return f"{prefix}_{local_name(iri[len(ns):], segments)}"
+    return local_name(iri, segments)
+
+
+def term_name(t, segments=1, spaces=()):
+    """A term as an identifier fragment; spaces: ((namespace, prefix), ...) of a system's instances,
+    longest namespace first (translator/system.py), so that a name says whose it is (left_link7_root)."""
     if isinstance(t, Fn):
-        return "_".join([t.name] + [term_name(a, segments) for a in t.args])
+        return "_".join([t.name] + [term_name(a, segments, spaces) for a in t.args])
     if isinstance(t, Sym):
         return str(t)
     if isinstance(t, int):
         return f"m{-t}" if t < 0 else str(t)
     if isinstance(t, tuple):
-        return "_".join(term_name(a, segments) for a in t)
-    return local_name(t, segments)
+        return "_".join(term_name(a, segments, spaces) for a in t)
+    return _scoped_name(str(t), segments, spaces) if spaces else local_name(t, segments)
 
 
 class Namer:
     """Assigns each term a unique identifier from its IRIs' last path segments, using as many
-    segments as it takes to tell colliding terms apart; a short hash of the term is the last resort."""
+    segments as it takes to tell colliding terms apart; a short hash of the term is the last resort.
+    spaces: a system's instance namespaces and prefixes (term_name)."""
 
-    def __init__(self, terms):
+    def __init__(self, terms, spaces=()):
         self.names = {}
+        self.spaces = tuple(sorted(spaces, key=lambda x: (-len(x[0]), x)))
         self._assign(set(terms), 1)
 
     def _assign(self, terms, segments):
         by_name = {}
         for t in terms:
-            by_name.setdefault(term_name(t, segments), set()).add(t)
+            by_name.setdefault(term_name(t, segments, self.spaces), set()).add(t)
         for name, ts in by_name.items():
             if len(ts) == 1:
                 self.names[next(iter(ts))] = name

@@ -51,9 +51,12 @@ def cmd_synth(args):
     try:
         cmap = parse_map_entries(_context_map(args))
         recorded = []
-        models, robot = pipeline.import_models(args.models, work / "model", args.robot,
-                                               package_path=parse_package_paths(args.package_path), record=recorded,
-                                               mimic=args.mimic)
+        models, robot, origins = _system_models(args, cmap, work)
+        if models is None:
+            models, robot = pipeline.import_models(args.models, work / "model", args.robot,
+                                                   package_path=parse_package_paths(args.package_path),
+                                                   record=recorded, mimic=args.mimic)
+            origins = pipeline.origins_of(args.models, models)
         query, named = args.query, not Path(args.query).suffix
         world = None
         if args.floating_base:          # a free flyer from a world frame to the base (the query's root)
@@ -78,8 +81,7 @@ def cmd_synth(args):
         syn = pipeline.synthesize(models, query_file, robot=robot, query=args.name or (query if named else None),
                                   context_map=cmap, validate_models=not args.no_validate,
                                   policies=None if named else _policies(args),
-                                  strict_inertia=args.strict_inertia, recorded=recorded,
-                                  origins=pipeline.origins_of(args.models, models))
+                                  strict_inertia=args.strict_inertia, recorded=recorded, origins=origins)
         _progress(args, "compiling" + (" and writing proofs" if args.proofs else ""))
         out = pipeline.write_outputs(syn, args.out, compile_lib=not args.no_compile, proofs=args.proofs)
     finally:
@@ -87,6 +89,41 @@ def cmd_synth(args):
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
+
+
+def _system_models(args, cmap, work):
+    """(model files, robot name, origins) of a system: --instance/--floating-instance/--grasp options, or
+    one JSON-LD file describing a kl:System; (None, None, None) for a robot."""
+    from kinlog import systems
+    from kinlog.base.errors import QueryError
+    named = [(t, False) for t in args.instance or []] + [(t, True) for t in args.floating_instance or []]
+    if named:
+        if args.models:
+            raise QueryError("a system is its --instance options; give no model files besides them "
+                             f"({', '.join(args.models)})")
+        instances = {}
+        for text, floating in named:
+            prefix, inst = systems.parse_instance(text, floating)
+            if prefix in instances:
+                raise QueryError(f"--instance {text}: two instances have the prefix '{prefix}'; every instance "
+                                 "needs its own")
+            instances[prefix] = inst
+        spec = systems.system(instances, grasps=[systems.parse_grasp(g) for g in args.grasp or []],
+                              name=args.robot or "system")
+    elif args.grasp:
+        raise QueryError("--grasp joins instances of a system: give them with --instance")
+    else:
+        if not args.models:
+            raise QueryError("no model: give model files, or a system's --instance options")
+        spec = systems.as_system(args.models, cmap, not args.no_validate)
+        if spec is None:
+            return None, None, None
+    if args.floating_base:
+        raise QueryError("--floating-base does not apply to a system: mount an instance floating "
+                         "(--floating-instance) instead")
+    _progress(args, f"composing {len(spec.instances)} instances")
+    files, origins = systems.compose(spec, work / "system", cmap, parse_package_paths(args.package_path), args.mimic)
+    return files, args.robot or spec.name, origins
 
 
 def cmd_import_urdf(args):
@@ -224,8 +261,19 @@ def parser():
                              "also KINLOG_CONTEXT_MAP='P=D;P=D')")
 
     s = add("synth", "synthesize a solver in C from a robot model (URDF, xacro, MJCF or JSON-LD) and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL",
-                   help="JSON-LD model files, or one .urdf, .xacro or MJCF .xml robot description")
+    s.add_argument("models", nargs="*", metavar="MODEL",
+                   help="JSON-LD model files, or one .urdf, .xacro or MJCF .xml robot description, or one JSON-LD "
+                        "system file (kl:System); none with --instance")
+    s.add_argument("--instance", action="append", metavar="PREFIX=MODEL[@x,y,z,r,p,y][:PARENT]",
+                   help="a robot instance of a system: its model (a file, a folder of JSON-LD files, or files "
+                        "joined by ','), its pose w.r.t. its parent (m, rad; default identity) and parent frame "
+                        "PREFIX/FRAME (default the world); its names are PREFIX/name. Repeatable, in the order "
+                        "of the system's joint space")
+    s.add_argument("--floating-instance", action="append", metavar="PREFIX=MODEL[@x,y,z,r,p,y][:PARENT]",
+                   help="an instance mounted by a free flyer at that pose (an object to carry); repeatable")
+    s.add_argument("--grasp", action="append", metavar="KIND:PREFIX/FRAME=PREFIX/FRAME[@NAME]",
+                   help="a grasp of a system: weld or point, an end-effector frame holding an object frame; it "
+                        "closes a loop (aba gives qdd and each grasp's wrench on the object); repeatable")
     s.add_argument("--query", required=True, help="query model (.jsonld) or a solver name: fpk fvk fak rnea aba hd "
                    "rnea_derivatives aba_derivatives minv crba jacobian com nle gravity regressor "
                    "(a named dynamics query uses the model's own base acceleration if it has one, else gravity "

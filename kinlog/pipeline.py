@@ -217,14 +217,16 @@ def frame_iris(model_files, names, context_map=None):
     if not names:
         return []
     facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
+    from kinlog.translator.system import scoped_name
     frames = sorted(f for (f,) in facts.table("frame"))
     out = []
     for name in names:
         if name in frames:
             out.append(name)
             continue
-        for tails in ((f"{name}/root", f"{name}-root"), (name,)):       # a link's root frame first
-            hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
+        pool, key = scoped_name(name, frames, facts.table("instance"))   # PREFIX/name in a system
+        for tails in ((f"{key}/root", f"{key}-root"), (key,)):       # a link's root frame first
+            hits = [f for f in pool if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
             if hits:
                 break
         if len(hits) != 1:

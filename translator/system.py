@@ -513,6 +513,17 @@ def system_document(spec, renamed, hooks):
     return {"@context": ctx, "@id": base + "model", "@graph": [system] + graph + grasps}
 
 
+def scoped_name(name, iris, instances):
+    """(the IRIs a name can mean, the name to look for among them): in a composed system (instances:
+    the fact table instance(I, prefix, namespace, rank)), "PREFIX/NAME" is NAME among the IRIs of
+    instance PREFIX; any other name is looked for among all of them."""
+    prefix, sep, rest = str(name).partition("/")
+    for _i, p, ns, _rank in instances:
+        if sep and rest and p == prefix:
+            return [i for i in iris if i.startswith(ns)], rest
+    return iris, name
+
+
 # -- a system file --------------------------------------------------------------------------------------
 
 def is_system_file(path):
