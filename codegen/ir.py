@@ -116,7 +116,7 @@ def _quantity_index(model):
 
 def instance_prefixes(model):
     """{joint IRI: its instance's prefix} of a system's joints (translator/system.py), else {}."""
-    prefix = {i: p for i, p, _ns, _rank in model.get("instance")}
+    prefix = {i: p for i, p, _ns, _rank in model.get("robot_instance")}
     return {j: prefix[i] for j, i in model.get("instance_joint") if i in prefix}
 
 
@@ -127,7 +127,7 @@ def _depth_first_key(joint_seg, model):
     parent = {r: rp for r, rp in model.get("seg_parent")}
     joint_of_seg = {r: j for j, (r, _d) in joint_seg.items()}
     own = own_names(list(joint_seg), instance_prefixes(model))
-    rank_of = {i: k for i, _p, _ns, k in model.get("instance")}
+    rank_of = {i: k for i, _p, _ns, k in model.get("robot_instance")}
     instance = {j: rank_of.get(i, -1) for j, i in model.get("instance_joint")}
     children = {}
     for r, j in joint_of_seg.items():
@@ -248,7 +248,7 @@ def build_ir(model, fb, robot, query):
     for lst in {lst for lst, _x in in_list.values()}:
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
-    namer = Namer(terms, [(ns, p) for _i, p, ns, _rank in model.get("instance")])
+    namer = Namer(terms, [(ns, p) for _i, p, ns, _rank in model.get("robot_instance")])
     prefixes = instance_prefixes(model)
     own = own_names(joints, prefixes)     # the model's own joint names (solver.joints, interface.json)
     c_name = {j: namer[j] for j in joints}

@@ -18,7 +18,8 @@ UNITS = {
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
     "cholesky_factor": "Cholesky factor of a 6x6 articulated inertia (lower triangle, row-major)",
-    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
+    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes "
+                  "(a weld's misalignment: the rotation between its frames; a point contact's: zero)",
     "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
     "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
     "joint_space_inertia": "M(q), nv x nv row-major, symmetric (kg m^2, kg m or kg by joint kinds); row and "
@@ -447,7 +448,11 @@ def lower(ir):
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
-        if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
+        if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
+            step["macro"] = "grasp_wrench_" + var["grasp"]
+        if c["operator"] == "loop_error" and "grasp" in var:
+            step["macro"], step["grasp"] = "loop_error_grasp", var["grasp"]
+        elif c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
             axis = var["axis"]
             vec = axis["direction"] if axis["axis"] == "general" else \
                 [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]

@@ -224,7 +224,7 @@ def frame_iris(model_files, names, context_map=None):
         if name in frames:
             out.append(name)
             continue
-        pool, key = scoped_name(name, frames, facts.table("instance"))   # PREFIX/name in a system
+        pool, key = scoped_name(name, frames, facts.table("robot_instance"))   # PREFIX/name in a system
         for tails in ((f"{key}/root", f"{key}-root"), (key,)):       # a link's root frame first
             hits = [f for f in pool if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
             if hits:

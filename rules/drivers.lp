@@ -20,8 +20,9 @@
 % its closures carry the free kind as a variant.
 % With policy drivers: eager (policy_drivers.lp) an external wrench enters its segment's bias force at
 % the outward sweep instead, and is no instance here.
-% The solve is Cholesky (LAPACK dposv) for query constraints, minimum-norm least squares (dgelss)
-% when there are loops: a planar loop in 3D names more constraint directions than it removes.
+% The solve is Cholesky (LAPACK dposv) for query constraints and grasps, minimum-norm least squares
+% (dgelss) when a joint closes a loop: a planar loop in 3D names more constraint directions than it
+% removes (loops.lp redundant_loops).
 
 % hd_driver(K, Kind, R): query driver K acts on segment reference frame R.
 hd_driver(K, Kind, R) :- driver(_, K, Kind, R), segment_ref(R), active(drivers).
@@ -33,7 +34,6 @@ constraint(K) :- hd_driver(K, acceleration_constraint, _).
 constraint(K) :- loop_constraint(K, _, _, _).
 rhs_kind(K, beta) :- hd_driver(K, acceleration_constraint, _).
 rhs_kind(K, loop) :- loop_constraint(K, _, _, _).
-has_loops :- loop_constraint(_, _, _, _).
 
 % instance(I, Kind, R, V, K): driver instance I acts on segment R with force variable V, for driver K.
 instance(K, external, R, fext(K), K) :- hd_driver(K, external_wrench, R), not drivers_eager.   % policy_drivers.lp
@@ -146,8 +146,8 @@ arg(constraint_solve, evec, evec) :- closure(constraint_solve, _).
 arg(constraint_solve, rhs, rhs) :- closure(constraint_solve, _).
 arg(constraint_solve, out, nu) :- closure(constraint_solve, _).
 variant(constraint_solve, m, M) :- constraints(M).
-variant(constraint_solve, method, lstsq) :- constraints(_), has_loops.
-variant(constraint_solve, method, spd) :- constraints(_), not has_loops.
+variant(constraint_solve, method, lstsq) :- constraints(_), redundant_loops.
+variant(constraint_solve, method, spd) :- constraints(_), not redundant_loops.
 
 % uc(R): ut(R) plus the constraint forces, once their magnitudes are known.
 closure(u_constrained(R), copy_scalar) :- seg_parent(R, _), constraints(_).

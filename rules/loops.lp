@@ -4,7 +4,7 @@
 % through the tree (each way around the cycle): loop_error(J) = [axis misalignment; gap], zero exactly
 % when the loop closes (see dyn2b/loops.h).
 
-% cut(J, Of, Wrt): loop-closing joint J between its of frame and its wrt frame.
+% cut(J, Of, Wrt): loop-closing joint (or grasp, grasps.lp) J between its of frame and its wrt frame.
 cut(J, Of, Wrt) :- loop_joint(J), joint_of(J, Of), joint_wrt(J, Wrt), depth(Of, _), depth(Wrt, _).
 
 var(loop_error(J), loop_error, 6) :- cut(J, _, _).
@@ -43,6 +43,9 @@ error(cut_axis_not_principal, J, A) :- cut(J, _, _), joint_axis(J, A), A = dir(_
 % loop_constraint(K, J, Kind, Dir): constraint K = lc(J, Dir) of cut joint J.
 loop_constraint(lc(J, Dir), J, K, Dir) :- cut(J, _, _), active(drivers), joint_kind(J, K),
                                           joint_axis(J, principal(Ax, _)), constrained(K, Ax, Dir).
+% A joint cut may name more constraint directions than it removes (a planar loop in 3D); a grasp
+% names exactly the ones it removes (grasps.lp).
+redundant_loops :- loop_constraint(_, J, K, _), joint_kind(J, K).
 
 constant(cdir(K), loop_direction(Dir, O, Ro)) :- loop_constraint(K, J, _, Dir), cut(J, O, _), cut_segments(J, Ro, _).
 var(cdir_wrt(K), wrench, 6) :- loop_constraint(K, _, _, _).

@@ -4,8 +4,8 @@
 % The constraint forces solve L nu = b (L = A D^-1 A^T in constraint space, symmetric positive
 % semi-definite; singular when the constraints are dependent, e.g. a stretched arm under a full
 % Cartesian constraint, or a four-bar at its dead point).
-%   auto (default, today's behaviour): Cholesky without loops (NaN when it fails), minimum-norm least
-%        squares (LAPACK dgelss) with loops.
+%   auto (default): Cholesky without joint loops (NaN when it fails; grasps name independent constraints),
+%        minimum-norm least squares (LAPACK dgelss) when a joint closes a loop (loops.lp redundant_loops).
 %   cholesky(rtol = 1e-12): Cholesky; a pivot not above rtol times L's largest diagonal entry stops it,
 %        nu = 0 (the constraints are not enforced) and the output solve_status says which pivot failed.
 %   damped(lambda): nu = (L^T L + lambda^2 I)^-1 L^T b, damped least squares.

@@ -215,7 +215,7 @@ class _Flattener:
                 rank = int(str(rank))
             except ValueError:
                 self.fail(i, f"kl:rank must be an integer, not {rank}", KL.rank)
-            fb.add(self.src(i, KL.namespace), "instance", str(i), str(self.one(i, KL.prefix)), str(ns), rank)
+            fb.add(self.src(i, KL.namespace), "robot_instance", str(i), str(self.one(i, KL.prefix)), str(ns), rank)
             spaces.append((str(ns), str(i)))
         # instance_joint(J, I): joint J is one of instance I's (its IRI is under I's namespace)
         for ns, i in sorted(spaces, key=lambda x: -len(x[0])):

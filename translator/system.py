@@ -433,7 +433,7 @@ def _frame(renamed, spec_where, name, hooks, what):
         iri = hooks.frame_iri(r.files, rest)
     except QueryError as e:
         file, node = spec_where
-        raise ModelError(file, node, f"{what} '{name}' is no frame of instance '{prefix}': {e}") from None
+        raise ModelError(file, node, f"{what} '{name}': instance '{prefix}' has no frame '{rest}' ({e})") from None
     return r.rename(iri)
 
 
@@ -515,7 +515,7 @@ def system_document(spec, renamed, hooks):
 
 def scoped_name(name, iris, instances):
     """(the IRIs a name can mean, the name to look for among them): in a composed system (instances:
-    the fact table instance(I, prefix, namespace, rank)), "PREFIX/NAME" is NAME among the IRIs of
+    the fact table robot_instance(I, prefix, namespace, rank)), "PREFIX/NAME" is NAME among the IRIs of
     instance PREFIX; any other name is looked for among all of them."""
     prefix, sep, rest = str(name).partition("/")
     for _i, p, ns, _rank in instances:

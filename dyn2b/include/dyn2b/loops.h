@@ -54,4 +54,33 @@ DYN2B_INLINE void dyn2b_loop_error_prismatic(const double Xw[12], const double X
         err[3 + i] = d[i] - s * aw[i];
 }
 
+/* A grasp (a weld or a point contact between an object frame Xo and an end-effector frame Xw):
+ *   weld:          misalignment = vee(Rw Ro^T - Ro Rw^T) / 2, gap = po - pw (zero: the frames coincide)
+ *   point contact: misalignment = 0 (the rotation is free), gap = po - pw */
+DYN2B_INLINE void dyn2b_loop_error_weld(const double Xw[12], const double Xo[12], double err[6])
+{
+    double M[9];
+    int i, j, k;
+    for (i = 0; i < 3; ++i)          /* M = Rw Ro^T */
+        for (j = 0; j < 3; ++j) {
+            M[3 * i + j] = 0.0;
+            for (k = 0; k < 3; ++k)
+                M[3 * i + j] += Xw[3 * i + k] * Xo[3 * j + k];
+        }
+    err[0] = 0.5 * (M[7] - M[5]);
+    err[1] = 0.5 * (M[2] - M[6]);
+    err[2] = 0.5 * (M[3] - M[1]);
+    for (i = 0; i < 3; ++i)
+        err[3 + i] = Xo[9 + i] - Xw[9 + i];
+}
+
+DYN2B_INLINE void dyn2b_loop_error_point_contact(const double Xw[12], const double Xo[12], double err[6])
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        err[i] = 0.0;
+        err[3 + i] = Xo[9 + i] - Xw[9 + i];
+    }
+}
+
 #endif /* DYN2B_LOOPS_H */
