@@ -147,12 +147,34 @@ def project(sys, cms, cds, q, iterations=100, tol=1e-12):
     return q if np.max(np.abs(e)) < tol else None
 
 
-def consistent_velocity(sys, cms, cds, q, rng, scale=1.0):
-    """A random velocity the grasps allow at q (the constraint Jacobian's null space)."""
+def grasp_constraints(sys, grasps, q, v):
+    """(Jc, gamma) of grasps [(kind, end effector frame, object frame)] at (q, v), qdd = 0: the rows of the
+    relative twist of the object frame O w.r.t. the end effector W in O's axes, Jc = J_O - X_OW J_W
+    (LOCAL frame Jacobians, rows [linear; angular]; a point contact's linear rows), and the drift
+    gamma = v_O x rel - (a_O - X_OW a_W), so that Jc qdd = gamma keeps the relative motion zero."""
     m, d = sys.model, sys.data
+    pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
     pin.computeJointJacobians(m, d, q)
-    J = pin.getConstraintsJacobian(m, d, cms, cds)
+    pin.updateFramePlacements(m, d)
+    rows, gammas = [], []
+    for kind, ee, obj in grasps:
+        fo, fw = m.getFrameId(obj), m.getFrameId(ee)
+        X = (d.oMf[fo].inverse() * d.oMf[fw]).action             # motion: W's coordinates -> O's
+        vO, vW = pin.getFrameVelocity(m, d, fo, pin.LOCAL), pin.getFrameVelocity(m, d, fw, pin.LOCAL)
+        aO, aW = pin.getFrameAcceleration(m, d, fo, pin.LOCAL), pin.getFrameAcceleration(m, d, fw, pin.LOCAL)
+        Jc = pin.getFrameJacobian(m, d, fo, pin.LOCAL) - X @ pin.getFrameJacobian(m, d, fw, pin.LOCAL)
+        rel = pin.Motion(vO.vector - X @ vW.vector)
+        gamma = vO.cross(rel).vector - (aO.vector - X @ aW.vector)
+        n = 6 if kind == "weld" else 3
+        rows.append(Jc[:n])
+        gammas.append(gamma[:n])
+    return np.vstack(rows), np.concatenate(gammas)
+
+
+def consistent_velocity(sys, grasps, q, rng, scale=1.0):
+    """A random velocity the grasps allow at q (the null space of their constraint Jacobian)."""
+    J, _gamma = grasp_constraints(sys, grasps, q, np.zeros(sys.model.nv))
     _u, s, vt = np.linalg.svd(J)
     rank = int(np.sum(s > 1e-10 * s[0]))
     null = vt[rank:].T
-    return null @ rng.uniform(-scale, scale, null.shape[1]), J
+    return null @ rng.uniform(-scale, scale, null.shape[1])

@@ -1,0 +1,177 @@
+"""Cooperative closed chains: a box (a free-flying rigid body) held by two arms of a system, by welds or
+point contacts (rules/grasps.lp). Forward dynamics (query aba) gives qdd and each grasp's wrench.
+
+Oracles, on random states of the grasps' manifold (tests/system_oracle.py project) moving as the
+grasps allow: Pinocchio's constraintDynamics with 6D / 3D RigidConstraintModels between each end
+effector and the box (zero Baumgarte gains); a numpy KKT solve over Pinocchio's M, h and frame
+Jacobians; and the box's own Newton-Euler equation, which the grasp wrenches must satisfy."""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import kinlog
+from conftest import DATA, GEN3, ROOT, assert_close, rng
+from kinlog.targets import urdf_path
+from system_oracle import PinSystem, consistent_velocity, constraint_models, grasp_constraints, project
+
+DUAL = ROOT / "models" / "dual-arm"
+BOX = [0.5, 0.0, 1.0, 0.0, 0.0, 0.1]
+N = 12
+
+
+class Carry:
+    """base + two arms + the box (floating), the box's handles held by the arms' end effectors."""
+
+    def __init__(self, kind, left, right, pin_left, pin_right, seeds):
+        self.kind = kind
+        ee = {"left": left[1], "right": right[1]}
+        self.grasps = [(kind, f"{side}/{ee[side]}", f"box/{side}_handle") for side in ("left", "right")]
+        self.spec = kinlog.system({"base": DUAL / "base.urdf", "left": (left[0], None, "base/mount_left"),
+                                   "right": (right[0], None, "base/mount_right"),
+                                   "box": kinlog.Instance(DUAL / "box.urdf", BOX, floating=True)},
+                                  grasps=self.grasps)
+        box = pin.buildModelFromUrdf(str(DUAL / "box.urdf"), pin.JointModelFreeFlyer())
+        self.pin = PinSystem([("base", pin.buildModelFromUrdf(str(DUAL / "base.urdf")), None, None, False),
+                              ("left", pin_left, "base/mount_left", None, False),
+                              ("right", pin_right, "base/mount_right", None, False),
+                              ("box", box, None, BOX, True)])
+        self.cms, self.cds = constraint_models(self.pin, self.grasps)
+        m = self.pin.model
+        q0 = pin.neutral(m)
+        for side, seed in zip(("left", "right"), seeds):
+            for k, x in enumerate(seed):
+                jm = m.joints[m.getJointId(f"{side}/{pin_joint_names(m, side)[k]}")]
+                q0[jm.idx_q] = x
+        self.q0 = project(self.pin, self.cms, self.cds, q0)
+        assert self.q0 is not None, "no grasping configuration near the seed"
+        self.fd = kinlog.synthesize(self.spec, query="aba")
+
+    def states(self, n, seed):
+        """n (q, v, tau) on the manifold, moving as the grasps allow, with random joint torques."""
+        r, m, out = rng(seed), self.pin.model, []
+        while len(out) < n:
+            q = project(self.pin, self.cms, self.cds, pin.integrate(m, self.q0, r.uniform(-0.25, 0.25, m.nv)))
+            if q is None:
+                continue
+            v = consistent_velocity(self.pin, self.grasps, q, r)
+            tau = r.uniform(-4, 4, m.nv)
+            tau[m.joints[m.getJointId("box/root_joint")].idx_v:][:6] = 0.0       # nothing drives the box
+            out.append((q, v, tau))
+        return out
+
+    def kinlog(self, q, v, tau):
+        P, s = self.pin, self.fd
+        out = s(q=P.q_kinlog(s, q), qd=P.v_kinlog(s, v), tau=P.v_kinlog(s, tau))
+        return P.v_pin(s, out["qdd"]), {side: out[f"grasp_wrench_{side}"] for side in ("left", "right")}
+
+
+def pin_joint_names(m, side):
+    return [m.names[j].split("/", 1)[1] for j in range(1, m.njoints) if m.names[j].startswith(side + "/")]
+
+
+@pytest.fixture(scope="module")
+def weld():
+    """The same model twice (the Gen3 URDF), welded to the box."""
+    gen3 = pin.buildModelFromUrdf(str(DATA / "gen3.urdf"))
+    bent = [0.0, 0.6, 0.0, 1.8, 0.0, 0.8, 0.0]
+    return Carry("weld", (DATA / "gen3.urdf", "link7"), (DATA / "gen3.urdf", "link7"), gen3, gen3, (bent, bent))
+
+
+@pytest.fixture(scope="module")
+def point():
+    """Two different models (the Gen3 from JSON-LD, the Panda from URDF), by point contacts."""
+    gen3 = pin.buildModelFromUrdf(str(DATA / "gen3.urdf"))
+    panda = pin.buildModelFromUrdf(str(urdf_path("panda")))
+    return Carry("point", (GEN3, "link7"), (urdf_path("panda"), "panda_hand"), gen3, panda,
+                 ([0.0, 0.6, 0.0, 1.8, 0.0, 0.8, 0.0], [0.0, 0.3, 0.0, -1.8, 0.0, 2.0, 0.8, 0.02, 0.02]))
+
+
+def _wrench(kinlog_wrench):
+    """kinlog's [torque; force] as Pinocchio's [force; torque]."""
+    w = np.asarray(kinlog_wrench)
+    return np.concatenate([w[3:], w[:3]])
+
+
+@pytest.mark.parametrize("case", ["weld", "point"])
+def test_forward_dynamics_equals_pinocchios_constraint_dynamics(case, request):
+    c = request.getfixturevalue(case)
+    m, d = c.pin.model, c.pin.data
+    assert c.fd.joints[-1] == "box/root_joint" and c.fd.joints[0] == "left/joint1"
+    for q, v, tau in c.states(N, 1):
+        a = pin.constraintDynamics(m, d, q, v, tau, c.cms, c.cds)
+        qdd, w = c.kinlog(q, v, tau)
+        assert_close(qdd, a, rtol=1e-9, atol=1e-8, what=f"{case} qdd")
+        for side, cd in zip(("left", "right"), c.cds):
+            lam = _wrench(w[side])
+            if case == "point":
+                assert np.all(w[side][:3] == 0.0), "a point contact passes no torque"
+                lam = lam[:3]
+            assert_close(lam, cd.contact_force.vector[:lam.size], rtol=1e-8, atol=1e-7, what=f"{case} {side} wrench")
+
+
+@pytest.mark.parametrize("case", ["weld", "point"])
+def test_forward_dynamics_equals_a_kkt_solve(case, request):
+    """[M -Jc^T; Jc 0] [qdd; lambda] = [tau - h; gamma], Jc the relative Jacobian of the box's handle
+    w.r.t. the end effector (rows [linear; angular]; a point contact's linear rows), gamma its drift."""
+    c = request.getfixturevalue(case)
+    m, d = c.pin.model, c.pin.data
+    for q, v, tau in c.states(N, 2):
+        Jc, gamma = grasp_constraints(c.pin, c.grasps, q, v)
+        M = pin.crba(m, d, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.nonLinearEffects(m, d, q, v)
+        k = Jc.shape[0]
+        sol = np.linalg.solve(np.block([[M, -Jc.T], [Jc, np.zeros((k, k))]]), np.concatenate([tau - h, gamma]))
+        qdd, w = c.kinlog(q, v, tau)
+        assert_close(qdd, sol[:m.nv], rtol=1e-9, atol=1e-8, what=f"{case} qdd vs KKT")
+        lam = np.concatenate([_wrench(w[s])[:k // 2] for s in ("left", "right")])
+        assert_close(lam, sol[m.nv:], rtol=1e-8, atol=1e-7, what=f"{case} wrenches vs KKT")
+
+
+@pytest.mark.parametrize("case", ["weld", "point"])
+def test_grasp_wrenches_are_the_boxs_newton_euler(case, request):
+    """sum of the handles' wrenches on the box (moved to the box's frame) = I (a - g) + v x* I v."""
+    c = request.getfixturevalue(case)
+    m, d = c.pin.model, c.pin.data
+    box = m.getJointId("box/root_joint")
+    jm = m.joints[box]
+    inertia = m.inertias[box]
+    for q, v, tau in c.states(N, 3):
+        qdd, w = c.kinlog(q, v, tau)
+        pin.forwardKinematics(m, d, q)
+        pin.updateFramePlacements(m, d)
+        vb, ab = pin.Motion(v[jm.idx_v:jm.idx_v + 6]), pin.Motion(qdd[jm.idx_v:jm.idx_v + 6])
+        g = pin.Motion(d.oMi[box].rotation.T @ m.gravity.linear, np.zeros(3))
+        need = inertia * (ab - g) + vb.cross(inertia * vb)
+        total = np.zeros(6)
+        for side in ("left", "right"):
+            handle = m.frames[m.getFrameId(f"box/{side}_handle")].placement     # in the box's joint frame
+            total += handle.act(pin.Force(_wrench(w[side]))).vector
+        assert_close(total, need.vector, rtol=1e-9, atol=1e-8, what=f"{case} Newton-Euler of the box")
+
+
+def test_fpk_checks_the_grasps(weld):
+    """FPK's loop errors of the welds: zero on the manifold; off it, the handle-to-end-effector gap and
+    the rotation between the frames (in the world's axes)."""
+    c = weld
+    fpk = kinlog.synthesize(c.spec, query="fpk")
+    m, d = c.pin.model, c.pin.data
+    keys = {side: next(n for n in fpk.outputs if n.startswith("loop_error") and n.endswith(side)) for side in ("left", "right")}
+    q, _v, _t = c.states(1, 4)[0]
+    out = fpk(q=c.pin.q_kinlog(fpk, q))
+    for side in ("left", "right"):
+        assert np.max(np.abs(out[keys[side]])) < 1e-10, out[keys[side]]
+    q = pin.integrate(m, q, rng(5).uniform(-0.1, 0.1, m.nv))
+    out = fpk(q=c.pin.q_kinlog(fpk, q))
+    pin.framesForwardKinematics(m, d, q)
+    for side in ("left", "right"):
+        Mo, Mw = d.oMf[m.getFrameId(f"box/{side}_handle")], d.oMf[m.getFrameId(f"{side}/link7")]
+        A = Mw.rotation @ Mo.rotation.T
+        mis = 0.5 * np.array([A[2, 1] - A[1, 2], A[0, 2] - A[2, 0], A[1, 0] - A[0, 1]])
+        assert_close(out[keys[side]], np.concatenate([mis, Mo.translation - Mw.translation]), rtol=1e-9,
+                     atol=1e-12, what=f"loop error {side}")
+
+
+def test_the_default_solve_is_cholesky(weld):
+    solve = [c for c in weld.fd.ir["closures"].values() if c["operator"] == "constraint_solve"]
+    assert len(solve) == 1 and solve[0]["variant"]["method"] == "spd" and solve[0]["variant"]["m"] == 12
