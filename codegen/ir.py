@@ -419,9 +419,38 @@ def _fold(fold, v, k, size):
         return [w]
     if k == "cholesky_rtol":
         return [1e-12]
+    if isinstance(k, Fn) and k.name == "grasp_map":             # rules/grasp_inverse.lp
+        return _grasp_map(fold, k.args[0])
     if isinstance(k, Fn) and k.name == "constraint_direction":
         return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
     raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+def _grasp_map(fold, ro):
+    """[P, Q, G] of the grasps of object segment ro (dyn2b/grasps.h): G's block k moves grasp k's wrench
+    ([torque; force] in its frame's axes, about its origin) to ro; a point contact's torque columns are
+    zero. P = G^+ over the components the grasps carry (minimum norm), Q = I - P G on them, zero off them."""
+    import numpy as np
+    kinds = {g: (str(kind), o) for g, kind, o, _w in fold.fb.table("grasp")}
+    slots = sorted((x, g) for g, r, x in fold.m.get("grasp_slot") if r == ro)
+    n = len(slots)
+    G = np.zeros((6, 6 * n))
+    carried = []
+    for x, g in slots:
+        kind, o = kinds[g]
+        R, p = fold.frame_pose(o)
+        R, p = np.array(R), np.array(p)
+        px = np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+        G[:3, 6 * x:6 * x + 3], G[:3, 6 * x + 3:6 * x + 6], G[3:, 6 * x + 3:6 * x + 6] = R, px @ R, R
+        carried += list(range(6 * x + (3 if kind == "point_contact" else 0), 6 * x + 6))
+        if kind == "point_contact":
+            G[:, 6 * x:6 * x + 3] = 0.0
+    Gs = G[:, carried]
+    Ps = np.linalg.pinv(Gs)
+    P, Q = np.zeros((6 * n, 6)), np.zeros((6 * n, 6 * n))
+    P[carried, :] = Ps
+    Q[np.ix_(carried, carried)] = np.eye(len(carried)) - Ps @ Gs
+    return [float(x) + 0.0 for x in np.concatenate([P.ravel(), Q.ravel(), G.ravel()])]
 
 
 # n x n matrices over the degrees of freedom (derivatives.lp, minverse.lp), row-major.
@@ -496,6 +525,12 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "grasp_object_fixed": "grasp holds {d}, which no free flyer moves: inverse dynamics shares the wrench of a "
+                          "free-flying object among its grasps (mount the object floating)",
+    "grasp_object_not_leaf": "grasp holds {d}, which carries other segments: inverse dynamics shares the wrench of "
+                             "a single free body among its grasps",
+    "grasp_object_deeper": "grasp's end-effector segment {d} is nearer the root than the object it holds: the "
+                           "object must hang on the world (or nearer the root) for inverse dynamics",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

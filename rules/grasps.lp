@@ -34,15 +34,16 @@ role(grasp_wrench, tx, in). role(grasp_wrench, ty, in). role(grasp_wrench, tz, i
 role(grasp_wrench, fx, in). role(grasp_wrench, fy, in). role(grasp_wrench, fz, in).
 role(grasp_wrench, out, out).
 
-var(grasp_wrench(G), wrench, 6) :- cut(G, _, _), grasp(G, _, _, _), constraints(_).
-closure(grasp_wrench(G), grasp_wrench) :- var(grasp_wrench(G), wrench, 6).
+grasp_fd(G) :- cut(G, _, _), grasp(G, _, _, _), constraints(_).
+var(grasp_wrench(G), wrench, 6) :- grasp_fd(G).
+closure(grasp_wrench(G), grasp_wrench) :- grasp_fd(G).
 arg(grasp_wrench(G), C, elem(nu, X)) :- closure(grasp_wrench(G), _), loop_constraint(K, G, _, Dir),
                                         grasp_component(Dir, C), cindex(K, X).
 arg(grasp_wrench(G), out, grasp_wrench(G)) :- closure(grasp_wrench(G), _).
 variant(grasp_wrench(G), grasp, K) :- closure(grasp_wrench(G), _), grasp(G, K, _, _).
 site(grasp_wrench(G), R, final, 2) :- closure(grasp_wrench(G), _), root_site(R).
 
-output(grasp_wrench(G)) :- var(grasp_wrench(G), _, _), solver(_, aba), not explicit_outputs.
+output(grasp_wrench(G)) :- grasp_fd(G), solver(_, aba), not explicit_outputs.
 
 % An object held only by grasps hangs on nothing: its frames are not connected to the root
 % (traversal.lp disconnected); a grasp between two frames of one rigid segment constrains nothing

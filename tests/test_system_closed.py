@@ -1,5 +1,7 @@
 """Cooperative closed chains: a box (a free-flying rigid body) held by two arms of a system, by welds or
-point contacts (rules/grasps.lp). Forward dynamics (query aba) gives qdd and each grasp's wrench.
+point contacts (rules/grasps.lp). Forward dynamics (query aba) gives qdd and each grasp's wrench;
+inverse dynamics (query rnea, rules/grasp_inverse.lp) the joint torques for a desired motion, the
+box's wrench shared by the grasps (minimum norm plus the internal wrenches asked for).
 
 Oracles, on random states of the grasps' manifold (tests/system_oracle.py project) moving as the
 grasps allow: Pinocchio's constraintDynamics with 6D / 3D RigidConstraintModels between each end
@@ -45,6 +47,7 @@ class Carry:
         self.q0 = project(self.pin, self.cms, self.cds, q0)
         assert self.q0 is not None, "no grasping configuration near the seed"
         self.fd = kinlog.synthesize(self.spec, query="aba")
+        self.id = kinlog.synthesize(self.spec, query="rnea")
 
     def states(self, n, seed):
         """n (q, v, tau) on the manifold, moving as the grasps allow, with random joint torques."""
@@ -58,6 +61,12 @@ class Carry:
             tau[m.joints[m.getJointId("box/root_joint")].idx_v:][:6] = 0.0       # nothing drives the box
             out.append((q, v, tau))
         return out
+
+    def inverse(self, q, v, qdd, internal):
+        P, s = self.pin, self.id
+        out = s(q=P.q_kinlog(s, q), qd=P.v_kinlog(s, v), qdd=P.v_kinlog(s, qdd),
+                **{f"grasp_internal_{side}": internal[side] for side in ("left", "right")})
+        return P.v_pin(s, out["tau"]), {side: out[f"grasp_wrench_{side}"] for side in ("left", "right")}
 
     def kinlog(self, q, v, tau):
         P, s = self.pin, self.fd
@@ -175,3 +184,57 @@ def test_fpk_checks_the_grasps(weld):
 def test_the_default_solve_is_cholesky(weld):
     solve = [c for c in weld.fd.ir["closures"].values() if c["operator"] == "constraint_solve"]
     assert len(solve) == 1 and solve[0]["variant"]["method"] == "spd" and solve[0]["variant"]["m"] == 12
+
+
+@pytest.mark.parametrize("case", ["weld", "point"])
+def test_inverse_dynamics_inverts_forward_dynamics(case, request):
+    """With forward dynamics' grasp wrenches as the internal ones asked for, inverse dynamics at its
+    qdd gives back the torques and the wrenches (they are the distribution plus an internal part), and
+    nothing left on the box's free flyer."""
+    c = request.getfixturevalue(case)
+    m = c.pin.model
+    box = m.joints[m.getJointId("box/root_joint")].idx_v
+    for q, v, tau in c.states(N, 6):
+        qdd, w = c.kinlog(q, v, tau)
+        tau_id, w_id = c.inverse(q, v, qdd, w)
+        assert_close(tau_id, tau, rtol=1e-9, atol=1e-9, what=f"{case} torques")
+        assert np.max(np.abs(tau_id[box:box + 6])) < 1e-9, "the grasps carry the box"
+        for side in ("left", "right"):
+            assert_close(w_id[side], w[side], rtol=1e-9, atol=1e-9, what=f"{case} {side} wrench")
+
+
+def _grasp_matrix(c):
+    """Each handle's wrench ([force; torque] in its frame) moved to the box's frame, side by side."""
+    m = c.pin.model
+    return np.hstack([m.frames[m.getFrameId(f"box/{side}_handle")].placement.toActionMatrixInverse().T
+                      for side in ("left", "right")])
+
+
+@pytest.mark.parametrize("case", ["weld", "point"])
+def test_inverse_dynamics_minimum_norm_and_squeeze(case, request):
+    """Without internal wrenches: tau = M qdd + h - Jc^T lambda (numpy), the box's Newton-Euler holds, and
+    lambda is the minimum-norm one (no part in G's null space). A squeeze along the handles' z axes
+    (into the box) is internal: it adds to lambda as it is and to tau as -Jc^T squeeze."""
+    c = request.getfixturevalue(case)
+    m, d = c.pin.model, c.pin.data
+    G = _grasp_matrix(c)
+    carried = [k for k in range(12) if c.kind == "weld" or k % 6 < 3]
+    G = G[:, carried]
+    null = np.linalg.svd(G)[2][np.linalg.matrix_rank(G):]
+    zero = {side: np.zeros(6) for side in ("left", "right")}
+    squeeze = {side: np.array([0, 0, 0, 0, 0, 15.0]) for side in ("left", "right")}
+    for q, v, tau in c.states(N, 7):
+        qdd, _w = c.kinlog(q, v, tau)
+        tau0, w0 = c.inverse(q, v, qdd, zero)
+        lam = np.concatenate([_wrench(w0[s]) for s in ("left", "right")])[carried]
+        assert np.max(np.abs(null @ lam)) < 1e-9 * (1 + np.max(np.abs(lam))), "minimum norm"
+        Jc, _gamma = grasp_constraints(c.pin, c.grasps, q, v)
+        M = pin.crba(m, d, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.nonLinearEffects(m, d, q, v)
+        assert_close(tau0, M @ qdd + h - Jc.T @ lam, rtol=1e-9, atol=1e-9, what=f"{case} tau = M qdd + h - Jc^T lambda")
+        tau1, w1 = c.inverse(q, v, qdd, squeeze)
+        for side in ("left", "right"):
+            assert_close(w1[side], w0[side] + squeeze[side], rtol=1e-9, atol=1e-9, what=f"{case} squeeze {side}")
+        sq = np.concatenate([_wrench(squeeze[s]) for s in ("left", "right")])[carried]
+        assert_close(tau1, tau0 - Jc.T @ sq, rtol=1e-9, atol=1e-9, what=f"{case} squeeze torques")

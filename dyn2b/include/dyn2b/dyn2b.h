@@ -29,7 +29,8 @@
  *
  * Headers: trig.h (dyn2b_sincos), pose.h (poses), joint.h (joint poses/screws), screw.h (frame
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
- * aba.h (ABA kernels + call sequence), dense.h (small inline solves), linalg.h
+ * aba.h (ABA kernels + call sequence), dense.h (small inline solves), loops.h and grasps.h (closed
+ * chains), linalg.h
  * (BLAS/LAPACK, in libdyn2b).
  */
 #ifndef DYN2B_DYN2B_H
@@ -47,6 +48,7 @@
 #include "dense.h"
 #include "linalg.h"
 #include "loops.h"
+#include "grasps.h"
 #include "wholebody.h"
 #include "deriv.h"
 
