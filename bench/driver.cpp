@@ -89,7 +89,7 @@ static int check(PinSide* p, const Inputs& in)
 #elif CASE_KIND == KIND_JAC
         for (int c = 0; c < in.nv; ++c)
             for (int r = 0; r < 6; ++r) cmp(o[OUT_OFF + r * in.nk + PERM[c]], pin_matrix(p)[c * 6 + r]);
-#elif CASE_KIND == KIND_ABA
+#elif CASE_KIND == KIND_ABA || CASE_KIND == KIND_CDYN
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_ddq(p)[k]);
 #else   // derivatives: the vector, then both n x n row-major matrices (kinlog's joint order)
         const int n = in.nv, w = CASE_KIND == KIND_RNEA_D ? 0 : 2;

@@ -1,13 +1,16 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
 //   -DPIN_KIND=1|2|3|4|5|6|7 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
 //                         computeRNEADerivatives(q, v, a) | computeABADerivatives(q, v, tau) | crba(q) |
-//                         computeFrameJacobian(q) of a frame on the last joint, WORLD),
+//                         computeFrameJacobian(q) of a frame on the last joint, WORLD) |
+//                         8: constraintDynamics(q, v, tau) with the model file's rigid constraints,
+//                         zero Baumgarte gains, the default (exact) proximal settings),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
 // bench/driver.cpp talks to it through bench/pin_side.h only, so the driver needs no Pinocchio headers.
 #include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/constrained-dynamics.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
@@ -24,13 +27,18 @@ struct PinSide {
     pinocchio::Data data;
     pinocchio::Data::Matrix6x J;
     pinocchio::FrameIndex frame = 0;
+    bench::Constraints cms;
+    std::vector<pinocchio::RigidConstraintData> cds;
     explicit PinSide(const char* path) : model(bench::load_model(path)), data(model)
     {
+        cms = bench::load_constraints(path, model);
         // the Jacobian case's frame: the last joint's own frame (the link frame of a URDF chain's tip)
         frame = model.addFrame(pinocchio::Frame("bench_tip", (pinocchio::JointIndex)(model.njoints - 1),
                                                 pinocchio::SE3::Identity(), pinocchio::OP_FRAME));
         data = pinocchio::Data(model);
         J = pinocchio::Data::Matrix6x::Zero(6, model.nv);
+        for (const auto& cm : cms) cds.push_back(pinocchio::RigidConstraintData(cm));
+        if (!cms.empty()) pinocchio::initConstraintDynamics(model, data, cms, cds);
     }
 };
 
@@ -66,9 +74,12 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
 #elif PIN_KIND == 6
     (void)v; (void)a;
     pinocchio::crba(m, p->data, qm);          // the upper triangle of data.M
-#else
+#elif PIN_KIND == 7
     (void)v; (void)a;
     pinocchio::computeFrameJacobian(m, p->data, qm, p->frame, pinocchio::WORLD, p->J);
+#else
+    const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
+    pinocchio::constraintDynamics(m, p->data, qm, vm, am, p->cms, p->cds);    // ddq, data.lambda_c
 #endif
 }
 

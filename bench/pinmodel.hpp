@@ -10,7 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <pinocchio/constraints.hpp>
 #include <pinocchio/multibody.hpp>
 
 namespace bench {
@@ -71,6 +73,37 @@ inline pinocchio::Model load_model(const std::string& path)
         model.appendBodyToJoint(id, pinocchio::Inertia(mass, lever, I), pinocchio::SE3::Identity());
     }
     return model;
+}
+
+// Rigid constraints (issue 31's closed chains), after the joints, one per line:
+//   constraint 6|3 joint1 R1(9, row-major) p1(3) joint2 R2(9) p2(3)
+// a CONTACT_6D or CONTACT_3D RigidConstraintModel between the placements on the two joints, LOCAL,
+// zero Baumgarte gains.
+using Constraints = std::vector<pinocchio::RigidConstraintModel, Eigen::aligned_allocator<pinocchio::RigidConstraintModel>>;
+
+inline Constraints load_constraints(const std::string& path, const pinocchio::Model& model)
+{
+    std::ifstream in(path);
+    std::string line;
+    Constraints out;
+    while (std::getline(in, line)) {
+        std::istringstream l(line);
+        std::string tag;
+        int kind;
+        long j1, j2;
+        if (!(l >> tag) || tag != "constraint") continue;
+        l >> kind >> j1;
+        pinocchio::SE3 M1 = read_se3(l);
+        l >> j2;
+        pinocchio::SE3 M2 = read_se3(l);
+        if (!l) throw std::runtime_error("pinmodel: bad constraint line in " + path);
+        pinocchio::RigidConstraintModel cm(kind == 6 ? pinocchio::CONTACT_6D : pinocchio::CONTACT_3D, model,
+                                           (pinocchio::JointIndex)j1, M1, (pinocchio::JointIndex)j2, M2,
+                                           pinocchio::LOCAL);
+        cm.setBaumgarteCorrectorParameters(pinocchio::BaumgarteCorrectorParametersTpl<double>(0.0, 0.0));
+        out.push_back(cm);
+    }
+    return out;
 }
 
 }  // namespace bench

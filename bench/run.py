@@ -45,6 +45,7 @@ TARGETS = [
     ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
     ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
     ("gen3-aba-derivatives", "ABA derivatives 7-DoF (Gen3) <= 0.7x computeABADerivatives", 0.7, "ratio"),
+    ("dual-gen3-fd", "closed-chain FD, two Gen3 welded to a box <= 0.5x constraintDynamics (issue 31)", 0.5, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
@@ -129,8 +130,44 @@ def _locked_panda_urdf(dst):
     return dst
 
 
+# A system of robots (issue 31): the dual-arm case study's (models/dual-arm): base, two Gen3 (JSON-LD;
+# Pinocchio's model from tests/data/gen3.urdf, the same parameters), the box on a free flyer, welded.
+DUAL_ARM = ROOT / "models" / "dual-arm"
+DUAL_PARTS = [("base", DUAL_ARM / "base.urdf", None, False), ("left", ROOT / "tests" / "data" / "gen3.urdf",
+              "base/mount_left", False), ("right", ROOT / "tests" / "data" / "gen3.urdf", "base/mount_right", False),
+              ("box", DUAL_ARM / "box.urdf", None, True)]
+DUAL_GRASPS = [("left/link7", "box/left_handle"), ("right/link7", "box/right_handle")]
+
+
+def _pin_system():
+    """Pinocchio's appendModel of the dual-arm system's parts (names PREFIX/name), in the system's order."""
+    import pinocchio as pin
+    m = pin.Model()
+    for prefix, urdf, parent, floating in DUAL_PARTS:
+        part = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer()) if floating else \
+            pin.buildModelFromUrdf(str(urdf))
+        for j in range(1, part.njoints):
+            part.names[j] = f"{prefix}/{part.names[j]}"
+        for f in part.frames:
+            f.name = f"{prefix}/{f.name}"
+        m = pin.appendModel(m, part, 0 if parent is None else m.getFrameId(parent), pin.SE3.Identity())
+    return m
+
+
+def _pin_constraints(model):
+    """The welds as bench/pinmodel.hpp's constraint lines: joint 1 the box's handle, joint 2 the arm's link."""
+    lines = []
+    for ee, obj in DUAL_GRASPS:
+        fo, fw = model.frames[model.getFrameId(obj)], model.frames[model.getFrameId(ee)]
+        se3 = lambda M: " ".join(repr(float(x)) for x in list(M.rotation.reshape(-1)) + list(M.translation))  # noqa: E731
+        lines.append(f"constraint 6 {fo.parentJoint} {se3(fo.placement)} {fw.parentJoint} {se3(fw.placement)}")
+    return lines
+
+
 def _pin_model(case):
     import pinocchio as pin
+    if case.get("system"):
+        return _pin_system()
     if case["robot"] == "gen3":
         return pin.buildModelFromUrdf(str(ROOT / "tests" / "data" / "gen3.urdf"))
     if case.get("floating"):
@@ -145,6 +182,14 @@ def _pin_model(case):
 def _kinlog_models(case, work):
     """(model files, query file) for kinlog."""
     from kinlog.translator.urdf import import_urdf
+    if case.get("system"):
+        from kinlog import pipeline, systems
+        mdir = work / "model"
+        if mdir.exists():
+            shutil.rmtree(mdir)
+        models, _origins = systems.compose(systems.as_system(DUAL_ARM / "dual-arm.system.jsonld"), mdir)
+        return models, pipeline.named_query(work / f"{case['query']}.jsonld", case["query"], models,
+                                            default_gravity=True)
     if case["robot"] == "gen3":
         return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
             ROOT / "models" / "queries" / f"{case['query']}.jsonld"
@@ -193,6 +238,8 @@ CASES = [
     {"name": "gen3-crba", "robot": "gen3", "query": "crba", "kind": "CRBA", "what": "Gen3 CRBA vs crba (M full)"},
     {"name": "gen3-jacobian", "robot": "gen3", "query": "jacobian", "kind": "JAC",
      "what": "Gen3 Jacobian of link7, world, vs computeFrameJacobian(WORLD)"},
+    {"name": "dual-gen3-fd", "robot": "dual_gen3", "system": True, "query": "aba", "kind": "CDYN",
+     "what": "two Gen3 welded to a box: 14 joints + the box's free flyer, 12 constraints, vs constraintDynamics"},
 ]
 
 
@@ -250,6 +297,9 @@ def prepare_case(case):
         raise SkipCase(f"kinlog's {case['query']} solver has no outputs yet (empty {itf['function']}_out: "
                        f"{len(syn.ir['schedule'])} closures) -- nothing to time")
     dump_pin_model(model, d / "model.txt")
+    if case.get("system"):
+        with open(d / "model.txt", "a") as f:
+            f.write("\n".join(_pin_constraints(model)) + "\n")
 
     # joint correspondence
     pin_names = [model.names[j] for j in range(1, model.njoints)]
@@ -263,6 +313,7 @@ def prepare_case(case):
     outs = {o["name"]: o for o in itf["outputs"]}
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
             "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5", "#define KIND_CRBA 6", "#define KIND_JAC 7",
+            "#define KIND_CDYN 8",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
             f"typedef {itf['function']}_out kl_out;",
             "static inline void kl_call(const double* q, const double* qd, const double* qdd, kl_out* o)",
@@ -293,7 +344,18 @@ def prepare_case(case):
     rng = np.random.default_rng(8)
     nk, nkq = itf.get("nv", len(itf["joints"])), itf.get("nq", len(itf["joints"]))
     kqd, kqdd = rng.uniform(-2, 2, (N_STATES, nk)), rng.uniform(-5, 5, (N_STATES, nk))
-    if case.get("floating"):     # kinlog's q is Pinocchio's free-flyer q: [x y z, qx qy qz qw, joints]
+    if case.get("system"):       # the system's order is Pinocchio's appendModel order: the same q layout
+        if perm != list(range(nk)):
+            raise SkipCase("the system's joint order must be Pinocchio's appendModel order")
+        kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
+        for j in range(1, model.njoints):
+            jm = model.joints[j]
+            if jm.nq == 7:      # a free flyer: position within a metre, a unit quaternion
+                kq[:, jm.idx_q:jm.idx_q + 3] = rng.uniform(-1, 1, (N_STATES, 3))
+                kq[:, jm.idx_q + 3:jm.idx_q + 7] /= np.linalg.norm(kq[:, jm.idx_q + 3:jm.idx_q + 7], axis=1,
+                                                                   keepdims=True)
+        pq = kq.copy()
+    elif case.get("floating"):     # kinlog's q is Pinocchio's free-flyer q: [x y z, qx qy qz qw, joints]
         kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
         kq[:, 3:7] /= np.linalg.norm(kq[:, 3:7], axis=1, keepdims=True)
         if perm != list(range(nk)):
@@ -329,9 +391,10 @@ class SkipCase(Exception):
     pass
 
 
-KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7}
+KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7, "CDYN": 8}
 PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
-              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian"}
+              "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian",
+              "CDYN": "constraintDynamics"}
 
 
 def pin_side_object(kind, mode):
