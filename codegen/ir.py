@@ -419,6 +419,18 @@ def _fold(fold, v, k, size):
         return [w]
     if k == "cholesky_rtol":
         return [1e-12]
+    if isinstance(k, Fn) and k.name in ("grasp_unit_directions", "grasp_directions"):    # rules/grasp_blocks.lp
+        rows = sorted((x, c.args[1]) for c, x in fold.m.get("cindex")
+                      if isinstance(c, Fn) and c.name == "lc" and c.args[0] == k.args[0])
+        out = []
+        for _x, direction in rows:
+            d = _unit_wrench(direction)
+            if k.name == "grasp_directions":          # X* d: moved from the grasp frame to its segment
+                R, p = fold.frame_pose(k.args[1])
+                f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
+                d = la.add(n, la.cross(p, f)) + f
+            out += d
+        return out
     if isinstance(k, Fn) and k.name == "grasp_map":             # rules/grasp_inverse.lp
         return _grasp_map(fold, k.args[0])
     if isinstance(k, Fn) and k.name == "constraint_direction":

@@ -225,6 +225,8 @@ def _sincos_calls(angles):
 
 
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
+BLOCK_OPERATORS = ("block_project", "block_energy", "block_energy_root", "block_coupling", "block_to_parent",
+                   "block_u", "grasp_cut_directions", "grasp_drift")
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                # articulated_inertia=cached: the projection's q-only factor and its tau part
@@ -448,6 +450,12 @@ def lower(ir):
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
+        if c["operator"] in BLOCK_OPERATORS:      # rules/grasp_blocks.lp: a grasp's rows together
+            step.update({k: var[k] for k in ("x", "x1", "x2", "n1", "n2") if k in var})
+            if var.get("kind") == "free" and c["operator"] in ("block_energy", "block_coupling", "block_u"):
+                step["macro"] = c["operator"] + "_free"
+            if c["operator"] == "block_coupling" and var.get("once"):
+                step["macro"] += "_diagonal"
         if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
             step["macro"] = "grasp_wrench_" + var["grasp"]
         if c["operator"] == "loop_error" and "grasp" in var:

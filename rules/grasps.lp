@@ -24,7 +24,10 @@ grasp_constrains(weld, torque(D)) :- cdir_axis(D).
 grasp_constrains(weld, force(D)) :- cdir_axis(D).
 grasp_constrains(point_contact, force(D)) :- cdir_axis(D).
 
-loop_constraint(lc(G, Dir), G, K, Dir) :- cut(G, _, _), active(drivers), grasp(G, K, _, _), grasp_constrains(K, Dir).
+% grasp_row(K, G, Dir): constraint K = lc(G, Dir) of grasp G; drivers.lp solves them one direction at
+% a time (loop_constraint), or grasp_blocks.lp a grasp's directions together.
+grasp_row(lc(G, Dir), G, Dir) :- cut(G, _, _), active(drivers), grasp(G, K, _, _), grasp_constrains(K, Dir).
+loop_constraint(K, G, Kind, Dir) :- grasp_row(K, G, Dir), grasp(G, Kind, _, _), not grasp_blocks.
 
 % grasp_wrench(G): forward dynamics gives each grasp's wrench on the object beside qdd.
 grasp_component(torque(x), tx). grasp_component(torque(y), ty). grasp_component(torque(z), tz).
@@ -37,7 +40,7 @@ role(grasp_wrench, out, out).
 grasp_fd(G) :- cut(G, _, _), grasp(G, _, _, _), constraints(_).
 var(grasp_wrench(G), wrench, 6) :- grasp_fd(G).
 closure(grasp_wrench(G), grasp_wrench) :- grasp_fd(G).
-arg(grasp_wrench(G), C, elem(nu, X)) :- closure(grasp_wrench(G), _), loop_constraint(K, G, _, Dir),
+arg(grasp_wrench(G), C, elem(nu, X)) :- closure(grasp_wrench(G), _), grasp_row(K, G, Dir),
                                         grasp_component(Dir, C), cindex(K, X).
 arg(grasp_wrench(G), out, grasp_wrench(G)) :- closure(grasp_wrench(G), _).
 variant(grasp_wrench(G), grasp, K) :- closure(grasp_wrench(G), _), grasp(G, K, _, _).

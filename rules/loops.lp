@@ -40,12 +40,14 @@ constrained(prismatic, Ax, torque(D)) :- cdir_axis(Ax), cdir_axis(D).
 constrained(prismatic, Ax, force(D)) :- cdir_axis(Ax), cdir_axis(D), D != Ax.
 error(cut_axis_not_principal, J, A) :- cut(J, _, _), joint_axis(J, A), A = dir(_), active(drivers).
 
-% loop_constraint(K, J, Kind, Dir): constraint K = lc(J, Dir) of cut joint J.
-loop_constraint(lc(J, Dir), J, K, Dir) :- cut(J, _, _), active(drivers), joint_kind(J, K),
-                                          joint_axis(J, principal(Ax, _)), constrained(K, Ax, Dir).
+% loop_constraint(K, J, Kind, Dir): constraint K = lc(J, Dir) of cut J (a joint's here, a grasp's in
+% grasps.lp), solved by drivers.lp one direction at a time.
+joint_loop_constraint(lc(J, Dir), J, K, Dir) :- cut(J, _, _), active(drivers), joint_kind(J, K),
+                                                joint_axis(J, principal(Ax, _)), constrained(K, Ax, Dir).
+loop_constraint(K, J, Kind, Dir) :- joint_loop_constraint(K, J, Kind, Dir).
 % A joint cut may name more constraint directions than it removes (a planar loop in 3D); a grasp
 % names exactly the ones it removes (grasps.lp).
-redundant_loops :- loop_constraint(_, J, K, _), joint_kind(J, K).
+redundant_loops :- joint_loop_constraint(_, _, _, _).
 
 constant(cdir(K), loop_direction(Dir, O, Ro)) :- loop_constraint(K, J, _, Dir), cut(J, O, _), cut_segments(J, Ro, _).
 var(cdir_wrt(K), wrench, 6) :- loop_constraint(K, _, _, _).
