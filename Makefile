@@ -20,7 +20,7 @@ TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
            fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
 
-.PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs case-study-multirate $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs case-study-multirate case-study-dual-arm $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -72,6 +72,17 @@ case-study: .venv/.stamp $(DYN2B_LIB)
 # multirate.csv, multirate.png, multirate-summary.json (torque difference, time saved per period).
 case-study-multirate: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.multirate --out build/case-study-multirate
+
+# make case-study-dual-arm (issue 31): two Gen3 arms, instances of one model, on a parked mobile base carry a
+# box (models/dual-arm/dual-arm.system.jsonld); the plant is the system's closed-chain forward dynamics, the
+# controller its closed-chain inverse dynamics; 10 s at 1 kHz. build/case-study-dual-arm/: log.csv, plot.png,
+# summary.json (tracking, squeeze and grasp errors, the per-period cost of each solver), and each solver's
+# proof bundle, verified by the independent checker.
+case-study-dual-arm: .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m case_study.dual_arm --out build/case-study-dual-arm
+	@for s in plant id fpk jacobian fak; do \
+	  $(PY) -m kinlog check-proofs build/case-study-dual-arm/$$s/proofs --rules rules || exit 1; \
+	done
 
 # make case-study-proofs: the case study's control solver's proof bundle, checked with the extension rules.
 case-study-proofs: case-study

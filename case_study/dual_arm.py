@@ -46,8 +46,12 @@ FRAMES = {"box": "box/box", "left_handle": "box/left_handle", "right_handle": "b
 ACC_ANGULAR, ACC_LINEAR, WRENCH_FORCE = 0, 3, 3
 
 
-def synthesize(out):
-    """The system's solvers under out/<name>/ (C, library, proofs); returns {name: IR}."""
+SOLVERS = ("plant", "id", "fpk", "jacobian", "fak")
+
+
+def synthesize(out, proofs=SOLVERS):
+    """The system's solvers under out/<name>/ (C, library; a proof bundle for those in `proofs`); returns
+    ({name: IR}, {frame key: IRI})."""
     spec = systems.as_system(SYSTEM)
     files, origins = systems.compose(spec, out / "model")
     iris = dict(zip(FRAMES, pipeline.frame_iris(files, list(FRAMES.values()))))
@@ -59,7 +63,7 @@ def synthesize(out):
     for name, (solver, extra) in queries.items():
         query = pipeline.named_query(out / "queries" / f"{name}.jsonld", solver, files, default_gravity=True, **extra)
         syn = pipeline.synthesize(files, query, robot=ROBOT, query=name, origins=origins)
-        pipeline.write_outputs(syn, out / name, proofs=True)
+        pipeline.write_outputs(syn, out / name, proofs=name in proofs)
         irs[name] = syn.ir
     return irs, iris
 
@@ -180,11 +184,11 @@ def _grasp_iris(ir):
                   if v["term"].startswith("grasp_wrench("))
 
 
-def prepare(out):
+def prepare(out, proofs=SOLVERS):
     """Synthesize, find q0, generate the header, compile; returns (simulator, IRs)."""
     out = Path(out).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    irs, iris = synthesize(out)
+    irs, iris = synthesize(out, proofs)
     q0 = grasp_configuration(out, irs, iris)
     (out / "dual_arm_scenario.h").write_text(scenario_header(irs, iris, q0))
     sources = [ROOT / "case_study" / "dual_arm.c"] + [out / k / f"{ir['function']}.c" for k, ir in irs.items()]

@@ -206,7 +206,7 @@ def synthesize(models, query="fpk", outputs=None, robot=None, context_map=None, 
         if floating_base:
             raise QueryError("floating_base= does not apply to a system: mount an instance floating instead "
                              "(kinlog.Instance(..., floating=True), kl:mounting kl:Floating)")
-        return synthesize(_system_inputs(spec, context_map, package_path, mimic), query, outputs=outputs,
+        return synthesize(_system_inputs(spec, context_map, package_path, mimic, xacro_env), query, outputs=outputs,
                           robot=robot or spec.name, context_map=context_map, gravity=gravity, root=root,
                           cache=cache, policies=policies, strict_inertia=strict_inertia, validate=validate,
                           frames=frames, reference=reference)
@@ -332,15 +332,17 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
     return work
 
 
-def _system_inputs(spec, context_map, package_path, mimic):
+def _system_inputs(spec, context_map, package_path, mimic, xacro_env=False):
     """A system's composed model files, a cache entry of their own (cache/inputs/system-<digest>)."""
     from kinlog import systems
     key = _digest([systems.digest(spec), json.dumps(context_map, sort_keys=True, default=str),
-                   json.dumps(package_path, sort_keys=True, default=str), f"mimic={bool(mimic)}"]
+                   json.dumps(package_path, sort_keys=True, default=str), f"mimic={bool(mimic)}",
+                   f"xacro_env={bool(xacro_env)}"]
+                  + [_model_bytes(Path(m), package_path, xacro_env) for i in spec.instances for m in i.models]
                   + [p.read_bytes() for p in toolchain_files()])
 
     def build(tmp):
-        files, _origins = systems.compose(spec, tmp / "system", context_map, package_path, mimic)
+        files, _origins = systems.compose(spec, tmp / "system", context_map, package_path, mimic, xacro_env)
         return {"models": [str(f) for f in files]}
     return [Path(f) for f in _entry(cache_dir("inputs") / f"system-{key}", build)["models"]]
 

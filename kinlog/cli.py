@@ -122,7 +122,8 @@ def _system_models(args, cmap, work):
         raise QueryError("--floating-base does not apply to a system: mount an instance floating "
                          "(--floating-instance) instead")
     _progress(args, f"composing {len(spec.instances)} instances")
-    files, origins = systems.compose(spec, work / "system", cmap, parse_package_paths(args.package_path), args.mimic)
+    files, origins = systems.compose(spec, work / "system", cmap, parse_package_paths(args.package_path), args.mimic,
+                                     args.xacro_env)
     return files, args.robot or spec.name, origins
 
 

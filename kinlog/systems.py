@@ -104,12 +104,13 @@ def digest(spec):
     return h.hexdigest()
 
 
-def hooks(context_map=None, package_path=None, mimic=False):
+def hooks(context_map=None, package_path=None, mimic=False, xacro_env=False):
     """translator/system.py's view of the pipeline: importers, the root frame, frames by name."""
     from kinlog import pipeline
 
     def model_files(models, out_dir):
-        files, _robot = pipeline.import_models(models, out_dir, package_path=package_path, mimic=mimic)
+        files, _robot = pipeline.import_models(models, out_dir, package_path=package_path, mimic=mimic,
+                                               xacro_env=xacro_env)
         return files
     return tsys.Hooks(model_files=model_files,
                       root_frame=lambda files: pipeline.root_frame(files, context_map),
@@ -117,9 +118,9 @@ def hooks(context_map=None, package_path=None, mimic=False):
                       context_map=context_map or {})
 
 
-def compose(spec, out_dir, context_map=None, package_path=None, mimic=False):
+def compose(spec, out_dir, context_map=None, package_path=None, mimic=False, xacro_env=False):
     """The system's model files (and their origins, for messages), written into out_dir."""
-    return tsys.compose(spec, out_dir, hooks(context_map, package_path, mimic))
+    return tsys.compose(spec, out_dir, hooks(context_map, package_path, mimic, xacro_env))
 
 
 def as_system(models, context_map=None, validate=True):
