@@ -804,6 +804,31 @@ def bench_validated_trees(sizes):
     return rows
 
 
+def bench_system_synthesis(n_arms=10):
+    """Issue 31: a system of n_arms Gen3 instances (7 n_arms joints, tests/data/gen3.urdf, a row of
+    mountings) through the path users take: kinlog.synthesize(kinlog.system(...), query="rnea") with its
+    defaults (validated, compiled) in a fresh process with a fresh KINLOG_CACHE, then query="aba" on the
+    same system in another fresh process sharing that cache. Same report as bench_validated_trees."""
+    row = {"arms": n_arms, "joints": 7 * n_arms}
+    with tempfile.TemporaryDirectory() as cache:
+        env = _user_env(KINLOG_CACHE=cache)
+        for label, q in (("cold", "rnea"), ("second", "aba")):
+            r = subprocess.run([PY, "-c", _VALIDATED_SNIPPET.replace("kinlog.synthesize(sys.argv[1], ", _SYSTEM_MODEL),
+                                str(n_arms), q], cwd=ROOT, env=env, capture_output=True, text=True)
+            if r.returncode != 0:
+                row[label] = {"error": r.stderr.strip()[-300:]}
+                log(f"bench: system of {n_arms} arms {label}: {row[label]['error']}")
+                break
+            row[label] = json.loads(r.stdout.strip().splitlines()[-1])
+    log(f"bench: system of {n_arms} arms: {row}")
+    return row
+
+
+# the system the snippet synthesizes instead of a model file: n Gen3 instances in two rows on the world
+_SYSTEM_MODEL = ("kinlog.synthesize(kinlog.system({f'arm{i}': ('tests/data/gen3.urdf', [0.8 * (i % 5), 1.0 * (i // 5), "
+                 "0, 0, 0, 0]) for i in range(int(sys.argv[1]))}), ")
+
+
 _VALIDATED_SNIPPET = """
 import json, resource, sys, time
 t0, c0 = time.perf_counter(), time.process_time()
@@ -841,7 +866,7 @@ def _f(x, fmt="{:.1f}"):
     return "-" if x is None else fmt.format(x)
 
 
-def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
+def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=(), system=None):
     L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
          f"{N_STATES} random states, median of batches)", ""]
     results = {}
@@ -931,6 +956,22 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
         if 1000 in ok and "total" in ok[1000].get("second", {}):
             results["validated-second-1000"] = ok[1000]["second"]["total"] / ok[1000]["cold"]["total"]
         L.append("")
+    if system:
+        c, o = system.get("cold", {}), system.get("second", {})
+        L += [f"## A system of robots (issue 31): {system['arms']} Gen3 instances ({system['joints']} joints), "
+              "`kinlog.synthesize(kinlog.system(...), query=...)`, SHACL on, solver compiled", "",
+              "**cold** = RNEA in a fresh process with a fresh cache (the instances composed, imported once, "
+              "renamed, validated); **second** = ABA on the same system in another fresh process sharing that "
+              "cache (the composed model, its RDF, validation and facts cached). Wall-clock s, CPU s beside it.", "",
+              "| run | wall | CPU (Python) | validate | compile (wall) | compiler CPU | maxrss MB |",
+              "|---|---|---|---|---|---|---|"]
+        for label, t in (("cold", c), ("second", o)):
+            if "total" in t:
+                L.append(f"| {label} | {t['total']:.2f} | {t['cpu']:.2f} | {t['validate']:.2f} | {t['compile']:.2f} | "
+                         f"{t['compiler_cpu']:.2f} | {t['maxrss_mb']:.0f} |")
+            else:
+                L.append(f"| {label} | failed: {t.get('error', 'not run')[-120:]} | | | | | |")
+        L.append("")
     if trees:
         L += ["## Synthetic N-joint trees (`pipeline.synthesize`, JSON-LD in -> C out, no SHACL; s)", "",
               "Each size in fresh processes sharing one fresh cache: **cold** = nothing cached (stages: facts = "
@@ -996,7 +1037,7 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer batches/repetitions, fewer tree sizes")
-    ap.add_argument("--only", choices=["solvers", "synth", "policies", "validated"],
+    ap.add_argument("--only", choices=["solvers", "synth", "policies", "validated", "systems"],
                     help="validated: only the headline table (kinlog.synthesize with its defaults on random trees)")
     ap.add_argument("--cases", help="comma-separated case names")
     ap.add_argument("--no-callgrind", action="store_true")
@@ -1007,7 +1048,7 @@ def main(argv=None):
                     help="also time cold SHACL validation for trees up to this size (it is slow)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    rows, notes, synth, trees, vtrees = [], [], None, [], []
+    rows, notes, synth, trees, vtrees, system = [], [], None, [], [], None
     if args.only in (None, "solvers"):
         rows, notes = bench_solvers(args)
     policy_rows, frame_rows = [], []
@@ -1024,11 +1065,14 @@ def main(argv=None):
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
     if args.only == "validated":
         vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
-    text = report(rows, notes, synth, trees, vtrees, policy_rows, frame_rows)
+    if args.only in (None, "synth", "systems"):
+        log("bench: synthesis of a system of 10 Gen3 instances (cold, second query)")
+        system = bench_system_synthesis(10)
+    text = report(rows, notes, synth, trees, vtrees, policy_rows, frame_rows, system)
     (OUT / "report.md").write_text(text)
     (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "vtrees": vtrees,
                                                   "notes": notes, "policies": policy_rows,
-                                                  "frames": frame_rows},
+                                                  "frames": frame_rows, "system": system},
                                                  indent=1, default=str))
     print(text)
     return 0

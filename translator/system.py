@@ -390,9 +390,12 @@ def compose(spec, out_dir, hooks):
     check(spec)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    renamed, files, origins = {}, [], {}
+    renamed, files, origins, imported = {}, [], {}, {}
     for inst in spec.instances:
-        src = hooks.model_files([Path(m) for m in inst.models], out_dir / inst.prefix / "import")
+        key = tuple(str(Path(m).resolve()) for m in inst.models)
+        if key not in imported:       # a model instanced again is imported (and its root found) once
+            imported[key] = hooks.model_files([Path(m) for m in inst.models], out_dir / "import" / f"{len(imported):02d}")
+        src = imported[key]
         r = renamed[inst.prefix] = _Renamed(inst, src, hooks.context_map)
         for w in sorted({m for _t, _r, caught in r.rdf for m in caught}):
             warnings.warn(KinlogWarning(w), stacklevel=2)
