@@ -420,10 +420,11 @@ def _fold(fold, v, k, size):
     if k == "cholesky_rtol":
         return [1e-12]
     if isinstance(k, Fn) and k.name in ("grasp_unit_directions", "grasp_directions"):    # rules/grasp_blocks.lp
-        rows = sorted((x, c.args[1]) for c, x in fold.m.get("cindex")
-                      if isinstance(c, Fn) and c.name == "lc" and c.args[0] == k.args[0])
+        # the grasp's rows in the order of its constraint rows: lc(G, Dir) by Dir (force(x) .. torque(z))
+        rows = sorted({d for _k, g, d in list(fold.m.get("grasp_row")) + list(fold.m.get("kkt_row"))
+                       if g == k.args[0]}, key=term_text)
         out = []
-        for _x, direction in rows:
+        for direction in rows:
             d = _unit_wrench(direction)
             if k.name == "grasp_directions":          # X* d: moved from the grasp frame to its segment
                 R, p = fold.frame_pose(k.args[1])
@@ -537,6 +538,8 @@ MESSAGES = {
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "kkt_joint_loop": "closes a loop with a joint: the policy closed_chain=kkt solves grasps (welds, point contacts) "
+                      "only; use closed_chain=hybrid",
     "grasp_object_fixed": "grasp holds {d}, which no free flyer moves: inverse dynamics shares the wrench of a "
                           "free-flying object among its grasps (mount the object floating)",
     "grasp_object_not_leaf": "grasp holds {d}, which carries other segments: inverse dynamics shares the wrench of "

@@ -225,6 +225,7 @@ def _sincos_calls(angles):
 
 
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
+KKT_OPERATORS = ("kkt_directions", "kkt_entry", "kkt_residual", "kkt_solve", "kkt_correct")
 BLOCK_OPERATORS = ("block_project", "block_energy", "block_energy_root", "block_coupling", "block_to_parent",
                    "block_u", "grasp_cut_directions", "grasp_drift")
 
@@ -456,6 +457,10 @@ def lower(ir):
                 step["macro"] = c["operator"] + "_free"
             if c["operator"] == "block_coupling" and var.get("once"):
                 step["macro"] += "_diagonal"
+        if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
+            step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
+            if c["operator"] == "kkt_correct" and var["n"] > 1:
+                step["macro"] = "kkt_correct_block"
         if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
             step["macro"] = "grasp_wrench_" + var["grasp"]
         if c["operator"] == "loop_error" and "grasp" in var:

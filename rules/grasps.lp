@@ -38,13 +38,17 @@ role(grasp_wrench, fx, in). role(grasp_wrench, fy, in). role(grasp_wrench, fz, i
 role(grasp_wrench, out, out).
 
 grasp_fd(G) :- cut(G, _, _), grasp(G, _, _, _), constraints(_).
+grasp_fd(G) :- cut(G, _, _), grasp(G, _, _, _), kkt_dynamics.          % policy_closed_chain.lp
+% grasp_row_force(G, Dir, V, X): the force of G's row Dir is element X of V (kkt: policy_closed_chain.lp).
+grasp_row_force(G, Dir, nu, X) :- grasp_row(K, G, Dir), cindex(K, X).
 var(grasp_wrench(G), wrench, 6) :- grasp_fd(G).
 closure(grasp_wrench(G), grasp_wrench) :- grasp_fd(G).
-arg(grasp_wrench(G), C, elem(nu, X)) :- closure(grasp_wrench(G), _), grasp_row(K, G, Dir),
-                                        grasp_component(Dir, C), cindex(K, X).
+arg(grasp_wrench(G), C, elem(V, X)) :- closure(grasp_wrench(G), _), grasp_row_force(G, Dir, V, X),
+                                       grasp_component(Dir, C).
 arg(grasp_wrench(G), out, grasp_wrench(G)) :- closure(grasp_wrench(G), _).
 variant(grasp_wrench(G), grasp, K) :- closure(grasp_wrench(G), _), grasp(G, K, _, _).
-site(grasp_wrench(G), R, final, 2) :- closure(grasp_wrench(G), _), root_site(R).
+site(grasp_wrench(G), R, final, 2) :- closure(grasp_wrench(G), _), root_site(R), not kkt_dynamics.
+site(grasp_wrench(G), R, kkt, 4) :- closure(grasp_wrench(G), _), root_site(R), kkt_dynamics.
 
 output(grasp_wrench(G)) :- grasp_fd(G), solver(_, aba), not explicit_outputs.
 

@@ -28,7 +28,7 @@ output(loop_error(J)) :- solver(_, fpk), not explicit_outputs, cut(J, _, _).
 % the joint's motion: for each unit wrench d (in O's axes) orthogonal to S,
 %   d . (a_O - X_OW a_W) = d . (v_O x (v_O - X_OW v_W))
 % The "of" side carries d (constant in O's segment), the "wrt" side -X_WO^* d (it moves with the cut).
-active(drivers) :- solver(_, aba), cut(_, _, _).
+active(drivers) :- solver(_, aba), cut(_, _, _), not kkt_dynamics.     % kkt: policy_closed_chain.lp
 cut_segments(J, Ro, Rw) :- cut(J, O, W), seg(O, Ro), seg(W, Rw).
 error(cut_within_segment, J, R) :- cut_segments(J, R, R).
 

@@ -238,3 +238,25 @@ def test_inverse_dynamics_minimum_norm_and_squeeze(case, request):
             assert_close(w1[side], w0[side] + squeeze[side], rtol=1e-9, atol=1e-9, what=f"{case} squeeze {side}")
         sq = np.concatenate([_wrench(squeeze[s]) for s in ("left", "right")])[carried]
         assert_close(tau1, tau0 - Jc.T @ sq, rtol=1e-9, atol=1e-9, what=f"{case} squeeze torques")
+
+
+@pytest.fixture(scope="module")
+def weld_kkt(weld):
+    return kinlog.synthesize(weld.spec, query="aba", policies={"closed_chain": "kkt"})
+
+
+def test_the_kkt_policy_gives_the_same_dynamics(weld, weld_kkt):
+    """closed_chain=kkt (the Schur complement of the KKT system, M^-1 from the CRBA) against the default
+    hybrid sweeps and Pinocchio's constraintDynamics."""
+    assert weld_kkt.ir["policies"] == {**weld_kkt.ir["policies"], "closed_chain": "kkt"}
+    ops = {c["operator"] for c in weld_kkt.ir["closures"].values()}
+    assert "kkt_solve" in ops and "constraint_solve" not in ops
+    m, d = weld.pin.model, weld.pin.data
+    P, s = weld.pin, weld_kkt
+    for q, v, tau in weld.states(N, 8):
+        out = s(q=P.q_kinlog(s, q), qd=P.v_kinlog(s, v), tau=P.v_kinlog(s, tau))
+        a = pin.constraintDynamics(m, d, q, v, tau, weld.cms, weld.cds)
+        assert_close(P.v_pin(s, out["qdd"]), a, rtol=1e-9, atol=1e-8, what="kkt qdd")
+        qdd, w = weld.kinlog(q, v, tau)
+        for side in ("left", "right"):
+            assert_close(out[f"grasp_wrench_{side}"], w[side], rtol=1e-8, atol=1e-7, what=f"kkt {side} wrench")

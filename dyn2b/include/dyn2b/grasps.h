@@ -186,4 +186,50 @@ DYN2B_INLINE void dyn2b_grasp_drift(int n, const double Xw[12], const double Xo[
         rhs[j] = dyn2b_screw_dot(d + 6 * j, c);
 }
 
+/* -- the grasps' KKT system (rules/policy_closed_chain.lp, closed_chain: kkt) ---------------------------
+ * dw: the rows' unit wrenches in root coordinates (root origin), n side by side; col: a joint's motion
+ * columns in root coordinates (cols of them, [angular; linear]); Jc is m x stride, row-major. */
+
+/* out_j = X*_{root<-O} d_j */
+DYN2B_INLINE void dyn2b_kkt_directions(int n, const double Xo[12], const double *d, double *out)
+{
+    int j;
+    for (j = 0; j < n; ++j)
+        dyn2b_wrench_to_parent(Xo, d + 6 * j, out + 6 * j);
+}
+
+/* Jc[(x + j) * stride + c] += sign dw_j . col_c, jc pointing at the joint's first column in row 0 */
+DYN2B_INLINE void dyn2b_kkt_entry(int n, int cols, const double *dw, const double *col, double sign,
+                                  double *jc, int x, int stride)
+{
+    int j, c;
+    for (j = 0; j < n; ++j)
+        for (c = 0; c < cols; ++c)
+            jc[(x + j) * stride + c] += sign * dyn2b_screw_dot(dw + 6 * j, col + 6 * c);
+}
+
+/* r_j = d_j . (v_O x (v_O - X_OW v_W)) - d_j . (a_O - X_OW a_W): the rows' drift less their
+ * acceleration in the unconstrained motion; a_O, a_W moved from their segments' accelerations. */
+DYN2B_INLINE void dyn2b_kkt_residual(int n, const double *d, const double Xo[12], const double Xw[12],
+                                     const double Xro[12], const double Xrw[12], const double a_ro[6],
+                                     const double a_rw[6], const double vo[6], const double vw[6], double *r)
+{
+    double X[12], ao[6], aw[6], t[6], v[6], e[6], rel[6], c[6];
+    int i, j;
+    dyn2b_pose_compose_inverse(Xro, Xo, X);      /* O w.r.t. its segment */
+    dyn2b_twist_to_child(X, a_ro, ao);
+    dyn2b_pose_compose_inverse(Xrw, Xw, X);      /* W w.r.t. its segment */
+    dyn2b_twist_to_child(X, a_rw, aw);
+    dyn2b_pose_compose_inverse(Xw, Xo, X);       /* O w.r.t. W */
+    dyn2b_twist_to_child(X, aw, t);
+    dyn2b_twist_to_child(X, vw, v);
+    for (i = 0; i < 6; ++i) {
+        e[i] = ao[i] - t[i];
+        rel[i] = vo[i] - v[i];
+    }
+    dyn2b_screw_cross_motion(vo, rel, c);
+    for (j = 0; j < n; ++j)
+        r[j] = dyn2b_screw_dot(d + 6 * j, c) - dyn2b_screw_dot(d + 6 * j, e);
+}
+
 #endif /* DYN2B_GRASPS_H */
