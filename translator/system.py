@@ -390,15 +390,16 @@ def compose(spec, out_dir, hooks):
     check(spec)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    renamed, files, origins, imported = {}, [], {}, {}
+    renamed, files, origins, imported, warned = {}, [], {}, {}, set()
     for inst in spec.instances:
         key = tuple(str(Path(m).resolve()) for m in inst.models)
         if key not in imported:       # a model instanced again is imported (and its root found) once
             imported[key] = hooks.model_files([Path(m) for m in inst.models], out_dir / "import" / f"{len(imported):02d}")
         src = imported[key]
         r = renamed[inst.prefix] = _Renamed(inst, src, hooks.context_map)
-        for w in sorted({m for _t, _r, caught in r.rdf for m in caught}):
+        for w in sorted({m for _t, _r, caught in r.rdf for m in caught} - warned):    # once per model file
             warnings.warn(KinlogWarning(w), stacklevel=2)
+            warned.add(w)
         for k, f in enumerate(r.files):
             out = out_dir / inst.prefix / f"{k:02d}-{f.stem}.jsonld"
             out.parent.mkdir(parents=True, exist_ok=True)
