@@ -207,6 +207,9 @@ EPILOG = {
   kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out build/gen3-fpk
   kinlog synth build/models/panda/*.jsonld --query aba --robot panda --out build/panda-aba
   kinlog synth panda.urdf --query rnea --out panda_rnea && cmake -S panda_rnea -B b && cmake --build b
+  kinlog synth --instance left=gen3.urdf@0,0.3,0,0,0,0 --instance right=gen3.urdf@0,-0.3,0,0,0,0 \
+      --query rnea --robot dual --out build/dual-rnea        # a system: joints left/joint1 ... right/joint7
+  kinlog synth models/dual-arm/dual-arm.system.jsonld --query aba --out build/dual-aba   # docs/systems.md
 
 writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json, and
 makes OUT a C package that builds on its own: the dyn2b files it uses, CMakeLists.txt (shared and
