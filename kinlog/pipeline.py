@@ -14,7 +14,7 @@ from pathlib import Path
 from kinlog.base import atomic
 from kinlog.codegen import build, emit, package
 from kinlog.codegen.ir import build_ir
-from kinlog.codegen.names import c_identifier
+from kinlog.codegen.names import c_identifier, function_name
 from kinlog.datalog import engine
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.translator import inertia
@@ -157,10 +157,11 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     t["facts"] = time.perf_counter()
     if not any(f.pred == "query" for f in facts.facts):
         raise QueryError(f"{query_file}: no kl:Query in the query file")
-    model = engine.run(facts.text(), files=rule_files)
-    t["rules"] = time.perf_counter()
     robot = c_identifier(robot or default_robot_name(model_files))
     query = c_identifier(query or Path(query_file).name.split(".")[0])
+    function_name(robot, query)         # a name the solver may not take is refused before the rules run
+    model = engine.run(facts.text(), files=rule_files)
+    t["rules"] = time.perf_counter()
     if not check_errors and model.get("error"):
         return Synthesis(facts, model, None, {}, {})
     ir = build_ir(model, facts, robot, query)
@@ -274,7 +275,7 @@ def _model_summary(model_files, context_map, what, compute):
     functions of the model alone. A hit reads neither the facts (decoding them is another second at
     1000 joints) nor runs the rules; an absent or damaged entry is recomputed."""
     import hashlib
-    from kinlog.base.atomic import write_entry
+    from kinlog.base import seal
     from kinlog.base.paths import cache_dir, toolchain_files
     from kinlog.translator.cache import _key
     from kinlog.translator.contexts import context_map as full_map
@@ -284,14 +285,14 @@ def _model_summary(model_files, context_map, what, compute):
         h.update(str(p).encode() + b"\0" + p.read_bytes() + b"\0")
     entry = cache_dir("models") / h.hexdigest()
     try:
-        out = json.loads(entry.read_text())
+        out = json.loads(seal.read(entry) or b"null")
         if isinstance(out, list) and all(isinstance(r, str) for r in out):
             return out
-    except (OSError, ValueError):
+    except ValueError:
         pass
     out = compute(facts_for(paths, context_map, validate_models=False))
     if all(isinstance(r, str) for r in out):
-        write_entry(entry, json.dumps(out))
+        seal.write(entry, json.dumps(out))
     return out
 
 
