@@ -79,7 +79,8 @@ inline pinocchio::Model load_model(const std::string& path)
 //   constraint 6|3 joint1 R1(9, row-major) p1(3) joint2 R2(9) p2(3)
 // a CONTACT_6D or CONTACT_3D RigidConstraintModel between the placements on the two joints, LOCAL,
 // zero Baumgarte gains.
-using Constraints = std::vector<pinocchio::RigidConstraintModel, Eigen::aligned_allocator<pinocchio::RigidConstraintModel>>;
+using Constraints = std::vector<pinocchio::RigidConstraintModel,
+                                Eigen::aligned_allocator<pinocchio::RigidConstraintModel>>;
 
 inline Constraints load_constraints(const std::string& path, const pinocchio::Model& model)
 {

@@ -171,7 +171,8 @@ def _pin_constraints(model):
     lines = []
     for ee, obj in DUAL_GRASPS:
         fo, fw = model.frames[model.getFrameId(obj)], model.frames[model.getFrameId(ee)]
-        se3 = lambda M: " ".join(repr(float(x)) for x in list(M.rotation.reshape(-1)) + list(M.translation))  # noqa: E731
+        def se3(M):
+            return " ".join(repr(float(x)) for x in list(M.rotation.reshape(-1)) + list(M.translation))
         lines.append(f"constraint 6 {fo.parentJoint} {se3(fo.placement)} {fw.parentJoint} {se3(fw.placement)}")
     return lines
 

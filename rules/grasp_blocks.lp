@@ -50,7 +50,8 @@ constant(bdir(gside(G, of), Ro), grasp_directions(G, O, Ro)) :- grasp_side(gside
 
 role(grasp_cut_directions, dir, in). role(grasp_cut_directions, pose_seg, in).
 role(grasp_cut_directions, pose_of, in). role(grasp_cut_directions, out, out).
-role(grasp_drift, dir, in). role(grasp_drift, pose_wrt, in). role(grasp_drift, pose_of, in). role(grasp_drift, twist_of, in).
+role(grasp_drift, dir, in). role(grasp_drift, pose_wrt, in). role(grasp_drift, pose_of, in).
+role(grasp_drift, twist_of, in).
 role(grasp_drift, twist_wrt, in). role(grasp_drift, rhs, out).
 role(block_project, dir, in). role(block_project, out, out).
 role(block_to_parent, rel, in). role(block_to_parent, dir, in). role(block_to_parent, sd, in).
@@ -66,7 +67,8 @@ role(block_u, sd, in). role(block_u, nu, in). role(block_u, out, acc).
 % The wrt side's directions and the drift, where the cut is placed and moving (loops.lp loop_site).
 closure(grasp_cut_directions(G), grasp_cut_directions) :- grasp_side(gside(G, wrt), G, _), grasp_blocks.
 arg(grasp_cut_directions(G), dir, bdir_local(G)) :- closure(grasp_cut_directions(G), _).
-arg(grasp_cut_directions(G), pose_seg, pose(Rw)) :- closure(grasp_cut_directions(G), _), grasp_side(gside(G, wrt), G, Rw).
+arg(grasp_cut_directions(G), pose_seg, pose(Rw)) :- closure(grasp_cut_directions(G), _),
+                                                   grasp_side(gside(G, wrt), G, Rw).
 arg(grasp_cut_directions(G), pose_of, pose(O)) :- closure(grasp_cut_directions(G), _), cut(G, O, _).
 arg(grasp_cut_directions(G), out, bdir(gside(G, wrt), Rw)) :- closure(grasp_cut_directions(G), _),
                                                              grasp_side(gside(G, wrt), G, Rw).

@@ -36,7 +36,8 @@ class PinSystem:
         for prefix, model, parent, pose, _floating in parts:
             frame = 0 if parent is None else m.getFrameId(parent)
             assert frame < len(m.frames), f"no frame {parent}"
-            m = pin.appendModel(m, prefixed(model, prefix), frame, se3(pose) if pose is not None else pin.SE3.Identity())
+            placement = se3(pose) if pose is not None else pin.SE3.Identity()
+            m = pin.appendModel(m, prefixed(model, prefix), frame, placement)
         m.gravity = pin.Motion(np.array(gravity, dtype=float), np.zeros(3))
         self.model, self.data = m, m.createData()
 

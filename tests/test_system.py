@@ -200,9 +200,11 @@ def test_bad_systems_name_the_file_and_the_instance(tmp_path, case):
     elif case == "frame":
         insts = [_instance("base", DUAL / "base.urdf"),
                  _instance("left", GEN3_URDF, **{"mounted-on": "base/mount_middle"}, **pose)]
-        where, words = "https://example.org/cell/left", "'base/mount_middle': instance 'base' has no frame 'mount_middle'"
+        where = "https://example.org/cell/left"
+        words = "'base/mount_middle': instance 'base' has no frame 'mount_middle'"
     elif case == "cycle":
-        insts = [_instance("a", GEN3_URDF, **{"mounted-on": "b/link7"}), _instance("b", GEN3_URDF, **{"mounted-on": "a/link7"})]
+        insts = [_instance("a", GEN3_URDF, **{"mounted-on": "b/link7"}),
+                 _instance("b", GEN3_URDF, **{"mounted-on": "a/link7"})]
         where, words = "https://example.org/cell/a", "the mountings form a cycle (a -> b -> a)"
     else:
         insts = [_instance("left", GEN3_URDF, **{"mounted-on": "torso/mount"})]
@@ -245,7 +247,8 @@ def test_cli_instances(tmp_path, twice):
     r = subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "synth",
                         "--instance", f"left={GEN3_URDF}@{','.join(map(str, PL))}",
                         "--instance", f"right={GEN3_URDF}@{','.join(map(str, PR))}",
-                        "--query", "rnea", "--robot", "dual", "--out", str(out)], capture_output=True, text=True, cwd=ROOT)
+                        "--query", "rnea", "--robot", "dual", "--out", str(out)],
+                       capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     header = (out / "dual_rnea.h").read_text()
     assert "left/joint1 (revolute; C identifier left_joint1)" in header

@@ -165,7 +165,8 @@ def test_fpk_checks_the_grasps(weld):
     c = weld
     fpk = kinlog.synthesize(c.spec, query="fpk")
     m, d = c.pin.model, c.pin.data
-    keys = {side: next(n for n in fpk.outputs if n.startswith("loop_error") and n.endswith(side)) for side in ("left", "right")}
+    keys = {side: next(n for n in fpk.outputs if n.startswith("loop_error") and n.endswith(side))
+            for side in ("left", "right")}
     q, _v, _t = c.states(1, 4)[0]
     out = fpk(q=c.pin.q_kinlog(fpk, q))
     for side in ("left", "right"):
