@@ -395,7 +395,7 @@ def compose(spec, out_dir, hooks):
         key = tuple(str(Path(m).resolve()) for m in inst.models)
         if key not in imported:       # a model instanced again is imported (and its root found) once
             imported[key] = hooks.model_files([Path(m) for m in inst.models],
-                                              out_dir / "import" / f"{len(imported):02d}")
+                                              out_dir / "_imports" / f"{len(imported):02d}")
         src = imported[key]
         r = renamed[inst.prefix] = _Renamed(inst, src, hooks.context_map)
         for w in sorted({m for _t, _r, caught in r.rdf for m in caught} - warned):    # once per model file
