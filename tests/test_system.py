@@ -191,7 +191,7 @@ def test_a_system_file_is_a_model(tmp_path, twice):
     assert_close(out, P.v_kinlog(s, pin.rnea(m, d, q, qd, qdd)), rtol=1e-9, atol=1e-9, what="system file rnea")
 
 
-@pytest.mark.parametrize("case", ["prefix", "frame", "cycle", "instance"])
+@pytest.mark.parametrize("case", ["prefix", "frame", "cycle", "instance", "shape"])
 def test_bad_systems_name_the_file_and_the_instance(tmp_path, case):
     pose = {"mounting-pose": [0, 0, 0, 0, 0, 0]}
     if case == "prefix":
@@ -206,9 +206,12 @@ def test_bad_systems_name_the_file_and_the_instance(tmp_path, case):
         insts = [_instance("a", GEN3_URDF, **{"mounted-on": "b/link7"}),
                  _instance("b", GEN3_URDF, **{"mounted-on": "a/link7"})]
         where, words = "https://example.org/cell/a", "the mountings form a cycle (a -> b -> a)"
-    else:
+    elif case == "instance":
         insts = [_instance("left", GEN3_URDF, **{"mounted-on": "torso/mount"})]
         where, words = "https://example.org/cell/left", "is mounted on 'torso/mount', which is no frame of an instance"
+    else:                   # metamodels/system.shacl.ttl
+        insts = [{**_instance("left", GEN3_URDF), "prefix": "left arm"}]
+        where, words = "https://example.org/cell/left", "A robot instance has exactly one prefix (kl:prefix)"
     path = _system_file(tmp_path, insts)
     with pytest.raises(ModelError) as e:
         kinlog.synthesize(path, query="fpk")
