@@ -30,11 +30,14 @@ DYN2B_INLINE int dyn2b_cholesky_solve_checked(int m, double *A, double *b, doubl
             return j + 1;
         d = sqrt(d);
         A[j + m * j] = d;
-        for (i = j + 1; i < m; ++i) {
-            double s = A[i + m * j];
-            for (k = 0; k < j; ++k)
-                s -= A[i + m * k] * A[j + m * k];
-            A[i + m * j] = s / d;
+        {
+            const double r = 1.0 / d;       /* one division per column, not per entry */
+            for (i = j + 1; i < m; ++i) {
+                double s = A[i + m * j];
+                for (k = 0; k < j; ++k)
+                    s -= A[i + m * k] * A[j + m * k];
+                A[i + m * j] = s * r;
+            }
         }
     }
     for (i = 0; i < m; ++i) {

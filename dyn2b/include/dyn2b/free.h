@@ -108,11 +108,12 @@ DYN2B_INLINE void dyn2b_aba_factor_free(const double IA[36], double L[36])
             d -= L[6 * j + k] * L[6 * j + k];
         d = (d > 0.0) ? sqrt(d) : NAN;
         L[6 * j + j] = d;
+        d = 1.0 / d;                        /* one division per column */
         for (i = j + 1; i < 6; ++i) {
             double s = IA[6 * i + j];
             for (k = 0; k < j; ++k)
                 s -= L[6 * i + k] * L[6 * j + k];
-            L[6 * i + j] = s / d;
+            L[6 * i + j] = s * d;
         }
     }
 }
@@ -138,18 +139,20 @@ DYN2B_INLINE void dyn2b_aba_project_free(const double IA[36],
 DYN2B_INLINE void dyn2b_chol6_solve(const double L[36], const double b[6],
                                     double x[6])
 {
+    double r[6];
     int i, k;
     for (i = 0; i < 6; ++i) {
         double s = b[i];
+        r[i] = 1.0 / L[6 * i + i];          /* one division per row, used by both substitutions */
         for (k = 0; k < i; ++k)
             s -= L[6 * i + k] * x[k];
-        x[i] = s / L[6 * i + i];
+        x[i] = s * r[i];
     }
     for (i = 5; i >= 0; --i) {
         double s = x[i];
         for (k = i + 1; k < 6; ++k)
             s -= L[6 * k + i] * x[k];
-        x[i] = s / L[6 * i + i];
+        x[i] = s * r[i];
     }
 }
 
