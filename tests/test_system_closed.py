@@ -261,3 +261,31 @@ def test_the_kkt_policy_gives_the_same_dynamics(weld, weld_kkt):
         qdd, w = weld.kinlog(q, v, tau)
         for side in ("left", "right"):
             assert_close(out[f"grasp_wrench_{side}"], w[side], rtol=1e-8, atol=1e-7, what=f"kkt {side} wrench")
+
+
+def test_an_arm_welded_to_a_fixed_object():
+    """The object mounted rigidly (on the world): its grasp's side sits at the root, the arm's 7 joints
+    keep one degree of freedom; against constraintDynamics."""
+    arm_pose = [0.0, 0.25, 0.6, 0.0, 0.0, 0.0]
+    spec = kinlog.system({"left": (DATA / "gen3.urdf", arm_pose), "box": (DUAL / "box.urdf", BOX)},
+                         grasps=[("weld", "left/link7", "box/left_handle")])
+    fd = kinlog.synthesize(spec, query="aba")
+    grasps = [("weld", "left/link7", "box/left_handle")]
+    S = PinSystem([("left", pin.buildModelFromUrdf(str(DATA / "gen3.urdf")), None, arm_pose, False),
+                   ("box", pin.buildModelFromUrdf(str(DUAL / "box.urdf")), None, BOX, False)])
+    cms, cds = constraint_models(S, grasps)
+    m, d = S.model, S.data
+    q0 = pin.neutral(m)
+    q0[:7] = [0.0, 0.6, 0.0, 1.8, 0.0, 0.8, 0.0]
+    q0 = project(S, cms, cds, q0)
+    r = rng(9)
+    for _ in range(N):
+        q = project(S, cms, cds, pin.integrate(m, q0, r.uniform(-0.2, 0.2, m.nv)))
+        if q is None:
+            continue
+        v, tau = consistent_velocity(S, grasps, q, r), r.uniform(-3, 3, m.nv)
+        a = pin.constraintDynamics(m, d, q, v, tau, cms, cds)
+        out = fd(q=S.q_kinlog(fd, q), qd=S.v_kinlog(fd, v), tau=S.v_kinlog(fd, tau))
+        assert_close(S.v_pin(fd, out["qdd"]), a, rtol=1e-9, atol=1e-8, what="qdd")
+        assert_close(_wrench(out["grasp_wrench_left"]), cds[0].contact_force.vector, rtol=1e-8, atol=1e-7,
+                     what="wrench")
