@@ -100,7 +100,7 @@ static int check(PinSide* p, const Inputs& in)
 #elif CASE_KIND == KIND_JAC || CASE_KIND == KIND_JDOT
         for (int c = 0; c < in.nv; ++c)
             for (int r = 0; r < 6; ++r) cmp(o[OUT_OFF + r * in.nk + PERM[c]], pin_matrix(p)[c * 6 + r]);
-#elif CASE_KIND == KIND_ABA
+#elif CASE_KIND == KIND_ABA || CASE_KIND == KIND_CDYN
         for (int k = 0; k < in.nv; ++k) cmp(o[OUT_OFF + PERM[k]], pin_ddq(p)[k]);
 #elif CASE_KIND == KIND_CENTROIDAL      // Ag (6 x nv, row-major) and hg
         for (int c = 0; c < in.nv; ++c)

@@ -1,11 +1,13 @@
 // bench/pin_side.cpp -- the Pinocchio side of every benchmark case, compiled once per (algorithm, mode):
-//   -DPIN_KIND=1|...|11 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
+//   -DPIN_KIND=1|...|12 (forwardKinematics(q) | rnea(q, v, a) | aba(q, v, tau) |
 //                         computeRNEADerivatives(q, v, a) | computeABADerivatives(q, v, tau) | crba(q) |
 //                         computeFrameJacobian(q) of a frame on the last joint, WORLD | ccrba(q, v) |
 //                         computeCoriolisMatrix(q, v) | impulseDynamics(q, v) on the contacts of
 //                         MODEL.txt.contacts with r = BENCH_R_COEFF |
 //                         computeJointJacobiansTimeVariation(q, v) + getFrameJacobianTimeVariation of that
-//                         frame, LOCAL),
+//                         frame, LOCAL |
+//                         constraintDynamics(q, v, tau) with the model file's rigid constraints,
+//                         zero Baumgarte gains, the default (exact) proximal settings),
 //   mode "lib": -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, the algorithm is the wheel's precompiled code in
 //               libpinocchio_default.so (built with the wheel's flags);
 //   mode "hdr": header-only, Pinocchio's templates compiled here with the benchmark's flags.
@@ -37,8 +39,11 @@ struct PinSide {
     pinocchio::FrameIndex frame = 0;
     Contacts contacts;
     ContactDatas contact_datas;
+    bench::Constraints cms;
+    std::vector<pinocchio::RigidConstraintData> cds;
     explicit PinSide(const char* path) : model(bench::load_model(path)), data(model)
     {
+        cms = bench::load_constraints(path, model);
         // the Jacobian case's frame: the last joint's own frame (the link frame of a URDF chain's tip)
         frame = model.addFrame(pinocchio::Frame("bench_tip", (pinocchio::JointIndex)(model.njoints - 1),
                                                 pinocchio::SE3::Identity(), pinocchio::OP_FRAME));
@@ -54,6 +59,8 @@ struct PinSide {
             contact_datas.emplace_back(contacts.back());
         }
         if (!contacts.empty()) pinocchio::initConstraintDynamics(model, data, contacts, contact_datas);
+        for (const auto& cm : cms) cds.push_back(pinocchio::RigidConstraintData(cm));
+        if (!cms.empty()) pinocchio::initConstraintDynamics(model, data, cms, cds);
     }
 };
 
@@ -103,6 +110,9 @@ __attribute__((noinline)) void pin_call(PinSide* p, const double* q, const doubl
     (void)a;
     pinocchio::computeJointJacobiansTimeVariation(m, p->data, qm, VecRef(VecMap(v, m.nv)));
     pinocchio::getFrameJacobianTimeVariation(m, p->data, p->frame, pinocchio::LOCAL, p->J);   // into J: dJ
+#elif PIN_KIND == 12
+    const VecRef vm = VecMap(v, m.nv), am = VecMap(a, m.nv);
+    pinocchio::constraintDynamics(m, p->data, qm, vm, am, p->cms, p->cds);    // ddq, data.lambda_c
 #else
     (void)v; (void)a;
     pinocchio::computeFrameJacobian(m, p->data, qm, p->frame, pinocchio::WORLD, p->J);

@@ -52,6 +52,7 @@ TARGETS = [
     ("gen3-coriolis", "Coriolis matrix 7-DoF (Gen3) <= 0.5x computeCoriolisMatrix (issue 30)", 0.5, "ratio"),
     ("solo12-ff-impulse", "impulse dynamics Solo-12, free-flyer base, 4 feet <= 0.6x impulseDynamics (issue 30)",
      0.6, "ratio"),
+    ("dual-gen3-fd", "closed-chain FD, two Gen3 welded to a box <= 0.5x constraintDynamics (issue 31)", 0.5, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
@@ -148,8 +149,45 @@ def _locked_panda_urdf(dst):
     return dst
 
 
+# A system of robots (issue 31): the dual-arm case study's (models/dual-arm): base, two Gen3 (JSON-LD;
+# Pinocchio's model from tests/data/gen3.urdf, the same parameters), the box on a free flyer, welded.
+DUAL_ARM = ROOT / "models" / "dual-arm"
+DUAL_PARTS = [("base", DUAL_ARM / "base.urdf", None, False), ("left", ROOT / "tests" / "data" / "gen3.urdf",
+              "base/mount_left", False), ("right", ROOT / "tests" / "data" / "gen3.urdf", "base/mount_right", False),
+              ("box", DUAL_ARM / "box.urdf", None, True)]
+DUAL_GRASPS = [("left/link7", "box/left_handle"), ("right/link7", "box/right_handle")]
+
+
+def _pin_system():
+    """Pinocchio's appendModel of the dual-arm system's parts (names PREFIX/name), in the system's order."""
+    import pinocchio as pin
+    m = pin.Model()
+    for prefix, urdf, parent, floating in DUAL_PARTS:
+        part = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer()) if floating else \
+            pin.buildModelFromUrdf(str(urdf))
+        for j in range(1, part.njoints):
+            part.names[j] = f"{prefix}/{part.names[j]}"
+        for f in part.frames:
+            f.name = f"{prefix}/{f.name}"
+        m = pin.appendModel(m, part, 0 if parent is None else m.getFrameId(parent), pin.SE3.Identity())
+    return m
+
+
+def _pin_constraints(model):
+    """The welds as bench/pinmodel.hpp's constraint lines: joint 1 the box's handle, joint 2 the arm's link."""
+    lines = []
+    for ee, obj in DUAL_GRASPS:
+        fo, fw = model.frames[model.getFrameId(obj)], model.frames[model.getFrameId(ee)]
+        def se3(M):
+            return " ".join(repr(float(x)) for x in list(M.rotation.reshape(-1)) + list(M.translation))
+        lines.append(f"constraint 6 {fo.parentJoint} {se3(fo.placement)} {fw.parentJoint} {se3(fw.placement)}")
+    return lines
+
+
 def _pin_model(case):
     import pinocchio as pin
+    if case.get("system"):
+        return _pin_system()
     if case["robot"] == "gen3":
         return pin.buildModelFromUrdf(str(ROOT / "tests" / "data" / "gen3.urdf"))
     if case.get("floating"):
@@ -164,6 +202,14 @@ def _pin_model(case):
 def _kinlog_models(case, work):
     """(model files, query file) for kinlog."""
     from kinlog.translator.urdf import import_urdf
+    if case.get("system"):
+        from kinlog import pipeline, systems
+        mdir = work / "model"
+        if mdir.exists():
+            shutil.rmtree(mdir)
+        models, _origins = systems.compose(systems.as_system(DUAL_ARM / "dual-arm.system.jsonld"), mdir)
+        return models, pipeline.named_query(work / f"{case['query']}.jsonld", case["query"], models,
+                                            default_gravity=True)
     if case["robot"] == "gen3":
         return sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld")), \
             ROOT / "models" / "queries" / f"{case['query']}.jsonld"
@@ -229,6 +275,8 @@ CASES = [
      "what": "Solo-12, free-flyer base, 4 feet in 3D contact, r = 0.5, vs impulseDynamics"},
     {"name": "gen3-jacobian-dot", "robot": "gen3", "query": "jacobian-dot", "kind": "JDOT",
      "what": "Gen3 dJ/dt of link7, local, vs computeJointJacobiansTimeVariation + getFrameJacobianTimeVariation(LOCAL)"},
+    {"name": "dual-gen3-fd", "robot": "dual_gen3", "system": True, "query": "aba", "kind": "CDYN",
+     "what": "two Gen3 welded to a box: 14 joints + the box's free flyer, 12 constraints, vs constraintDynamics"},
 ]
 # The generated-code peer (bench/peer.py): fixed-base RNEA, CRBA and ABA on Panda, UR5 and Talos, and the
 # derivatives on the Panda, each against CasADi's C of the same Pinocchio algorithm as well.
@@ -319,6 +367,9 @@ def prepare_case(case):
         raise SkipCase(f"kinlog's {case['query']} solver has no outputs yet (empty {itf['function']}_out: "
                        f"{len(syn.ir['schedule'])} closures) -- nothing to time")
     dump_pin_model(model, d / "model.txt")
+    if case.get("system"):
+        with open(d / "model.txt", "a") as f:
+            f.write("\n".join(_pin_constraints(model)) + "\n")
 
     # joint correspondence
     pin_names = [model.names[j] for j in range(1, model.njoints)]
@@ -333,7 +384,7 @@ def prepare_case(case):
     glue = [f'#define CASE_NAME "{case["name"]}"', "#define KIND_FPK 1", "#define KIND_RNEA 2", "#define KIND_ABA 3",
             "#define KIND_RNEA_D 4", "#define KIND_ABA_D 5", "#define KIND_CRBA 6", "#define KIND_JAC 7",
             "#define KIND_CENTROIDAL 8", "#define KIND_CORIOLIS 9", "#define KIND_IMPULSE 10",
-            "#define KIND_JDOT 11",
+            "#define KIND_JDOT 11", "#define KIND_CDYN 12",
             # the impulse case's restitution coefficient: Pinocchio's side uses BENCH_R_COEFF (pin_side.h)
             "static const double KL_R_COEFF[1] = {0.5};",
             f"#define CASE_KIND KIND_{case['kind']}", f'extern "C" {{', f'#include "{itf["function"]}.h"', "}",
@@ -375,7 +426,18 @@ def prepare_case(case):
     rng = np.random.default_rng(8)
     nk, nkq = itf.get("nv", len(itf["joints"])), itf.get("nq", len(itf["joints"]))
     kqd, kqdd = rng.uniform(-2, 2, (N_STATES, nk)), rng.uniform(-5, 5, (N_STATES, nk))
-    if case.get("floating"):     # kinlog's q is Pinocchio's free-flyer q: [x y z, qx qy qz qw, joints]
+    if case.get("system"):       # the system's order is Pinocchio's appendModel order: the same q layout
+        if perm != list(range(nk)):
+            raise SkipCase("the system's joint order must be Pinocchio's appendModel order")
+        kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
+        for j in range(1, model.njoints):
+            jm = model.joints[j]
+            if jm.nq == 7:      # a free flyer: position within a metre, a unit quaternion
+                kq[:, jm.idx_q:jm.idx_q + 3] = rng.uniform(-1, 1, (N_STATES, 3))
+                kq[:, jm.idx_q + 3:jm.idx_q + 7] /= np.linalg.norm(kq[:, jm.idx_q + 3:jm.idx_q + 7], axis=1,
+                                                                   keepdims=True)
+        pq = kq.copy()
+    elif case.get("floating"):     # kinlog's q is Pinocchio's free-flyer q: [x y z, qx qy qz qw, joints]
         kq = rng.uniform(-np.pi, np.pi, (N_STATES, nkq))
         kq[:, 3:7] /= np.linalg.norm(kq[:, 3:7], axis=1, keepdims=True)
         if perm != list(range(nk)):
@@ -433,11 +495,11 @@ def _peer_glue(case, d, model):
 
 
 KIND_NUM = {"FPK": 1, "RNEA": 2, "ABA": 3, "RNEA_D": 4, "ABA_D": 5, "CRBA": 6, "JAC": 7, "CENTROIDAL": 8,
-            "CORIOLIS": 9, "IMPULSE": 10, "JDOT": 11}
+            "CORIOLIS": 9, "IMPULSE": 10, "JDOT": 11, "CDYN": 12}
 PIN_SYMBOL = {"FPK": "forwardKinematics", "RNEA": "rnea", "ABA": "aba", "RNEA_D": "computeRNEADerivatives",
               "ABA_D": "computeABADerivatives", "CRBA": "crba", "JAC": "computeFrameJacobian", "CENTROIDAL": "ccrba",
               "CORIOLIS": "computeCoriolisMatrix", "IMPULSE": "impulseDynamics",
-              "JDOT": "computeJointJacobiansTimeVariation"}
+              "JDOT": "computeJointJacobiansTimeVariation", "CDYN": "constraintDynamics"}
 
 
 def pin_side_object(kind, mode):
@@ -793,6 +855,31 @@ def bench_validated_trees(sizes):
     return rows
 
 
+def bench_system_synthesis(n_arms=10):
+    """Issue 31: a system of n_arms Gen3 instances (7 n_arms joints, tests/data/gen3.urdf, a row of
+    mountings) through the path users take: kinlog.synthesize(kinlog.system(...), query="rnea") with its
+    defaults (validated, compiled) in a fresh process with a fresh KINLOG_CACHE, then query="aba" on the
+    same system in another fresh process sharing that cache. Same report as bench_validated_trees."""
+    row = {"arms": n_arms, "joints": 7 * n_arms}
+    with tempfile.TemporaryDirectory() as cache:
+        env = _user_env(KINLOG_CACHE=cache)
+        for label, q in (("cold", "rnea"), ("second", "aba")):
+            r = subprocess.run([PY, "-c", _VALIDATED_SNIPPET.replace("kinlog.synthesize(sys.argv[1], ", _SYSTEM_MODEL),
+                                str(n_arms), q], cwd=ROOT, env=env, capture_output=True, text=True)
+            if r.returncode != 0:
+                row[label] = {"error": r.stderr.strip()[-300:]}
+                log(f"bench: system of {n_arms} arms {label}: {row[label]['error']}")
+                break
+            row[label] = json.loads(r.stdout.strip().splitlines()[-1])
+    log(f"bench: system of {n_arms} arms: {row}")
+    return row
+
+
+# the system the snippet synthesizes instead of a model file: n Gen3 instances in two rows on the world
+_SYSTEM_MODEL = ("kinlog.synthesize(kinlog.system({f'arm{i}': ('tests/data/gen3.urdf', [0.8 * (i % 5), 1.0 * (i // 5), "
+                 "0, 0, 0, 0]) for i in range(int(sys.argv[1]))}), ")
+
+
 _VALIDATED_SNIPPET = """
 import json, resource, sys, time
 t0, c0 = time.perf_counter(), time.process_time()
@@ -830,7 +917,7 @@ def _f(x, fmt="{:.1f}"):
     return "-" if x is None else fmt.format(x)
 
 
-def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
+def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=(), system=None):
     L = [f"# kinlog vs Pinocchio ({time.strftime('%Y-%m-%d %H:%M')}, {OPT} both sides, no -march=native, "
          f"{N_STATES} random states, median of batches)", ""]
     results = {}
@@ -920,6 +1007,22 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
         if 1000 in ok and "total" in ok[1000].get("second", {}):
             results["validated-second-1000"] = ok[1000]["second"]["total"] / ok[1000]["cold"]["total"]
         L.append("")
+    if system:
+        c, o = system.get("cold", {}), system.get("second", {})
+        L += [f"## A system of robots (issue 31): {system['arms']} Gen3 instances ({system['joints']} joints), "
+              "`kinlog.synthesize(kinlog.system(...), query=...)`, SHACL on, solver compiled", "",
+              "**cold** = RNEA in a fresh process with a fresh cache (the instances composed, imported once, "
+              "renamed, validated); **second** = ABA on the same system in another fresh process sharing that "
+              "cache (the composed model, its RDF, validation and facts cached). Wall-clock s, CPU s beside it.", "",
+              "| run | wall | CPU (Python) | validate | compile (wall) | compiler CPU | maxrss MB |",
+              "|---|---|---|---|---|---|---|"]
+        for label, t in (("cold", c), ("second", o)):
+            if "total" in t:
+                L.append(f"| {label} | {t['total']:.2f} | {t['cpu']:.2f} | {t['validate']:.2f} | {t['compile']:.2f} | "
+                         f"{t['compiler_cpu']:.2f} | {t['maxrss_mb']:.0f} |")
+            else:
+                L.append(f"| {label} | failed: {t.get('error', 'not run')[-120:]} | | | | | |")
+        L.append("")
     if trees:
         L += ["## Synthetic N-joint trees (`pipeline.synthesize`, JSON-LD in -> C out, no SHACL; s)", "",
               "Each size in fresh processes sharing one fresh cache: **cold** = nothing cached (stages: facts = "
@@ -985,7 +1088,7 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=()):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer batches/repetitions, fewer tree sizes")
-    ap.add_argument("--only", choices=["solvers", "synth", "policies", "validated"],
+    ap.add_argument("--only", choices=["solvers", "synth", "policies", "validated", "systems"],
                     help="validated: only the headline table (kinlog.synthesize with its defaults on random trees)")
     ap.add_argument("--cases", help="comma-separated case names")
     ap.add_argument("--no-callgrind", action="store_true")
@@ -996,7 +1099,7 @@ def main(argv=None):
                     help="also time cold SHACL validation for trees up to this size (it is slow)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    rows, notes, synth, trees, vtrees = [], [], None, [], []
+    rows, notes, synth, trees, vtrees, system = [], [], None, [], [], None
     if args.only in (None, "solvers"):
         rows, notes = bench_solvers(args)
     policy_rows, frame_rows = [], []
@@ -1013,11 +1116,14 @@ def main(argv=None):
         trees = bench_synth_trees(sizes, args.validate_trees_upto)
     if args.only == "validated":
         vtrees = bench_validated_trees([int(x) for x in args.validated_trees.split(",") if x])
-    text = report(rows, notes, synth, trees, vtrees, policy_rows, frame_rows)
+    if args.only in (None, "synth", "systems"):
+        log("bench: synthesis of a system of 10 Gen3 instances (cold, second query)")
+        system = bench_system_synthesis(10)
+    text = report(rows, notes, synth, trees, vtrees, policy_rows, frame_rows, system)
     (OUT / "report.md").write_text(text)
     (OUT / "results.json").write_text(json.dumps({"rows": rows, "synth": synth, "trees": trees, "vtrees": vtrees,
                                                   "notes": notes, "policies": policy_rows,
-                                                  "frames": frame_rows},
+                                                  "frames": frame_rows, "system": system},
                                                  indent=1, default=str))
     print(text)
     return 0

@@ -8,7 +8,7 @@ import math
 
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, function_name, own_names, term_name
+from kinlog.codegen.names import Namer, c_identifier, function_name, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
 from kinlog.translator.tables import name_text
@@ -140,6 +140,12 @@ def _joint_order(joint_seg, model):
     return order
 
 
+def instance_prefixes(model):
+    """{joint IRI: its instance's prefix} of a system's joints (translator/system.py), else {}."""
+    prefix = {i: p for i, p, _ns, _rank in model.get("robot_instance")}
+    return {j: prefix[i] for j, i in model.get("instance_joint") if i in prefix}
+
+
 # A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h, its columns in wholebody.h) for
 # these queries' operators only: the kinematics, RNEA and ABA (nle and gravity are RNEA's), the CRBA, the
 # Jacobians and what is built on them (impulse.lp with the contacts' Jacobians, the rates of frame motion,
@@ -264,8 +270,14 @@ def build_ir(model, fb, robot, query):
     for lst in {lst for lst, _x in in_list.values()}:
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
-    namer = Namer(terms)
-    own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
+    namer = Namer(terms, [(ns, p) for _i, p, ns, _rank in model.get("robot_instance")])
+    prefixes = instance_prefixes(model)
+    own = own_names(joints, prefixes)     # the model's own joint names (solver.joints, interface.json)
+    c_name = {j: namer[j] for j in joints}
+    if prefixes:        # a system's joints: PREFIX_name, from their own names, where those are distinct
+        named = {j: c_identifier(own[j]) for j in joints}
+        if len(set(named.values())) == len(named):
+            c_name = named
     frame_of = _interface_names(model, fb, namer, outputs, inputs & needed_vars)
 
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
@@ -344,7 +356,7 @@ def build_ir(model, fb, robot, query):
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
         **({"reference": str(next(iter(model.get("reference")))[0])} if len(model.get("reference")) == 1 else {}),
-        "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
+        "joints": [{"name": own[j], "c_name": c_name[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
                     "derived_from": atom_text("joint_order", (j, i)),
                     **({"source_index": source_index[j]} if j in source_index else {}),
@@ -574,6 +586,21 @@ def _fold(fold, v, k, size):
         return [w]
     if k == "cholesky_rtol":
         return [1e-12]
+    if isinstance(k, Fn) and k.name in ("grasp_unit_directions", "grasp_directions"):    # rules/grasp_blocks.lp
+        # the grasp's rows in the order of its constraint rows: lc(G, Dir) by Dir (force(x) .. torque(z))
+        rows = sorted({d for _k, g, d in list(fold.m.get("grasp_row")) + list(fold.m.get("kkt_row"))
+                       if g == k.args[0]}, key=term_text)
+        out = []
+        for direction in rows:
+            d = _unit_wrench(direction)
+            if k.name == "grasp_directions":          # X* d: moved from the grasp frame to its segment
+                R, p = fold.frame_pose(k.args[1])
+                f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
+                d = la.add(n, la.cross(p, f)) + f
+            out += d
+        return out
+    if isinstance(k, Fn) and k.name == "grasp_map":             # rules/grasp_inverse.lp
+        return _grasp_map(fold, k.args[0])
     if isinstance(k, Fn) and k.name in ("constraint_direction", "constraint_direction_local"):
         # kl:direction is [linear; angular] (the interface's); the sweeps' unit force [torque; force]
         d = [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
@@ -583,6 +610,33 @@ def _fold(fold, v, k, size):
         f, n = la.matvec(R, d[:3]), la.matvec(R, d[3:])
         return la.add(n, la.cross(p, f)) + f
     raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+def _grasp_map(fold, ro):
+    """[P, Q, G] of the grasps of object segment ro (dyn2b/grasps.h): G's block k moves grasp k's wrench
+    ([torque; force] in its frame's axes, about its origin) to ro; a point contact's torque columns are
+    zero. P = G^+ over the components the grasps carry (minimum norm), Q = I - P G on them, zero off them."""
+    import numpy as np
+    kinds = {g: (str(kind), o) for g, kind, o, _w in fold.fb.table("grasp")}
+    slots = sorted((x, g) for g, r, x in fold.m.get("grasp_slot") if r == ro)
+    n = len(slots)
+    G = np.zeros((6, 6 * n))
+    carried = []
+    for x, g in slots:
+        kind, o = kinds[g]
+        R, p = fold.frame_pose(o)
+        R, p = np.array(R), np.array(p)
+        px = np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+        G[:3, 6 * x:6 * x + 3], G[:3, 6 * x + 3:6 * x + 6], G[3:, 6 * x + 3:6 * x + 6] = R, px @ R, R
+        carried += list(range(6 * x + (3 if kind == "point_contact" else 0), 6 * x + 6))
+        if kind == "point_contact":
+            G[:, 6 * x:6 * x + 3] = 0.0
+    Gs = G[:, carried]
+    Ps = np.linalg.pinv(Gs)
+    P, Q = np.zeros((6 * n, 6)), np.zeros((6 * n, 6 * n))
+    P[carried, :] = Ps
+    Q[np.ix_(carried, carried)] = np.eye(len(carried)) - Ps @ Gs
+    return [float(x) + 0.0 for x in np.concatenate([P.ravel(), Q.ravel(), G.ravel()])]
 
 
 # n x n matrices over the degrees of freedom (derivatives.lp, minverse.lp), row-major.
@@ -677,6 +731,14 @@ MESSAGES = {
                         "frames' accelerations (kl:classical-acceleration-of)",
     "classical_reference": "asks for classical accelerations in reference {d}; they are in the frame's axes (local) "
                            "or in root axes about the frame's origin (local_world_aligned)",
+    "kkt_joint_loop": "closes a loop with a joint: the policy closed_chain=kkt solves grasps (welds, point contacts) "
+                      "only; use closed_chain=hybrid",
+    "grasp_object_fixed": "grasp holds {d}, which no free flyer moves: inverse dynamics shares the wrench of a "
+                          "free-flying object among its grasps (mount the object floating)",
+    "grasp_object_not_leaf": "grasp holds {d}, which carries other segments: inverse dynamics shares the wrench of "
+                             "a single free body among its grasps",
+    "grasp_object_deeper": "grasp's end-effector segment {d} is nearer the root than the object it holds: the "
+                           "object must hang on the world (or nearer the root) for inverse dynamics",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

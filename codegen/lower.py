@@ -29,7 +29,8 @@ UNITS = {
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
     "cholesky_factor": "Cholesky factor of a 6x6 articulated inertia (lower triangle, row-major)",
-    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
+    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes "
+                  "(a weld's misalignment: the rotation between its frames; a point contact's: zero)",
     "acceleration_energy": "each constraint row's desired d . a, the frame's true acceleration a (gravity included) "
                            "along the row d (m/s^2 or rad/s^2 per unit row; drivers below)",
     "constraint_force": "magnitude of each constraint force along its row (N or N m per unit row; drivers below)",
@@ -375,6 +376,9 @@ def _pointer(lvalue):
     """The address of an lvalue the lowering prints: an element (`qd[3]`, `out->Ag[12]`, a size-1 local
     `m[0]`) by &; an array (`(qd + 3)`, `out->hg`, a local, a constant) as it is."""
     return f"&{lvalue}" if lvalue.endswith("]") else lvalue
+KKT_OPERATORS = ("kkt_directions", "kkt_entry", "kkt_residual", "kkt_solve", "kkt_correct")
+BLOCK_OPERATORS = ("block_project", "block_energy", "block_energy_root", "block_coupling", "block_to_parent",
+                   "block_u", "grasp_cut_directions", "grasp_drift")
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                # articulated_inertia=cached: the projection's q-only factor and its tau part
@@ -698,7 +702,21 @@ def lower(ir):
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
-        if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
+        if c["operator"] in BLOCK_OPERATORS:      # rules/grasp_blocks.lp: a grasp's rows together
+            step.update({k: var[k] for k in ("x", "x1", "x2", "n1", "n2") if k in var})
+            if var.get("kind") == "free" and c["operator"] in ("block_energy", "block_coupling", "block_u"):
+                step["macro"] = c["operator"] + "_free"
+            if c["operator"] == "block_coupling" and var.get("once"):
+                step["macro"] += "_diagonal"
+        if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
+            step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
+            if c["operator"] == "kkt_correct" and var["n"] > 1:
+                step["macro"] = "kkt_correct_block"
+        if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
+            step["macro"] = "grasp_wrench_" + var["grasp"]
+        if c["operator"] == "loop_error" and "grasp" in var:
+            step["macro"], step["grasp"] = "loop_error_grasp", var["grasp"]
+        elif c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
             axis = var["axis"]
             vec = axis["direction"] if axis["axis"] == "general" else \
                 [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]

@@ -483,8 +483,10 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
 
     Parameters
     ----------
-    models : path or list of paths
-        A robot description -- one .urdf, .xacro or MJCF .xml file -- or one or more JSON-LD model files.
+    models : path, list of paths, or a system
+        A robot description -- one .urdf, .xacro or MJCF .xml file -- or one or more JSON-LD model files;
+        or a system of robot instances (kinlog.system(...), or a JSON-LD file describing a kl:System;
+        docs/systems.md).
     query : str or path
         A named query or a query .jsonld file. Named: fpk, fvk, fak (poses, twists, accelerations of
         every frame), rnea, aba, hd (inverse, forward and hybrid dynamics), rnea_derivatives,
@@ -578,6 +580,7 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
     KinlogWarning for each model problem kinlog accepts (e.g. a non-physical inertia), once per model
     in a process, at the caller's line; solver.warnings keeps them.
     """
+    models, robot = _system_models(models, robot, context_map, package_path, mimic, xacro_env, validate, floating_base)
     args = _synthesis_arguments(models, query, outputs=outputs, gravity=gravity, root=root,
                                 floating_base=floating_base, policies=policies, frames=frames, reference=reference,
                                 robot=robot, constraints=constraints, wrenches=wrenches, contacts=contacts)
@@ -741,6 +744,7 @@ def prepare(models: PathLike | Sequence[PathLike], query: PathLike, *, robot: st
     """The inputs of a synthesis, as `kinlog.synthesize` and every `kinlog` subcommand read them: the
     models (a description imported into JSON-LD, the free flyer added) and the query file (a named
     query's written), each generated file a cache entry of its own. Checks the arguments first."""
+    models, robot = _system_models(models, robot, context_map, package_path, mimic, xacro_env, True, floating_base)
     args = _synthesis_arguments(models, query, outputs=outputs, gravity=gravity, root=root,
                                 floating_base=floating_base, policies=policies, frames=frames, reference=reference,
                                 robot=robot, constraints=constraints, wrenches=wrenches, contacts=contacts)
@@ -847,6 +851,34 @@ def _inputs(key, model_key, models, robot, solver, context_map, root, outputs, g
             return {"query": str(query)}
         work["query"] = Path(_entry(inputs / f"query-{key}", build_query)["query"])
     return work
+
+
+def _system_models(models, robot, context_map, package_path, mimic, xacro_env, validate, floating_base):
+    """(model files, robot name): a system of robot instances (a kinlog.system, or one JSON-LD file
+    describing a kl:System) as its composed model files and its name; anything else as it is."""
+    from kinlog import systems
+    spec = systems.as_system(models, context_map, validate)
+    if spec is None:
+        return models, robot
+    if floating_base:
+        raise QueryError("floating_base= does not apply to a system: mount an instance floating instead "
+                         "(kinlog.Instance(..., floating=True), kl:mounting kl:Floating)")
+    return _system_inputs(spec, context_map, package_path, mimic, xacro_env), robot or spec.name
+
+
+def _system_inputs(spec, context_map, package_path, mimic, xacro_env=False):
+    """A system's composed model files, a cache entry of their own (cache/inputs/system-<digest>)."""
+    from kinlog import systems
+    key = _digest([systems.digest(spec), json.dumps(context_map, sort_keys=True, default=str),
+                   json.dumps(package_path, sort_keys=True, default=str), f"mimic={bool(mimic)}",
+                   f"xacro_env={bool(xacro_env)}"]
+                  + [_model_bytes(Path(m), package_path, xacro_env) for i in spec.instances for m in i.models]
+                  + [p.read_bytes() for p in toolchain_files()])
+
+    def build(tmp):
+        files, _origins = systems.compose(spec, tmp / "system", context_map, package_path, mimic, xacro_env)
+        return {"models": [str(f) for f in files]}
+    return [Path(f) for f in _entry(cache_dir("inputs") / f"system-{key}", build)["models"]]
 
 
 def _entry(entry, build):

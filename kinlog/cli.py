@@ -53,8 +53,9 @@ def _prepare(args, models=None):
                          "(fpk, rnea, jacobian, ...); a query file names its root (kl:root), frames (kl:jacobian-of, "
                          "kl:pose-of, ...), reference (kl:reference), drivers (kl:driver) and contacts (kl:contact) "
                          "itself")
+    spec = None if models else _system_spec(args)
     _progress(args, "reading the model")
-    return prepare(models or args.models, args.query, robot=args.robot,
+    return prepare(models or spec or args.models, args.query, robot=args.robot,
                    context_map=parse_map_entries(_context_map(args)), floating_base=args.floating_base,
                    policies=_policies(args) if named else None, package_path=parse_package_paths(args.package_path),
                    mimic=args.mimic, xacro_env=args.xacro_env, frames=args.frame, reference=args.reference,
@@ -105,6 +106,34 @@ def cmd_synth(args):
     print(f"{out}: {syn.ir['function']} ({len(syn.ir['schedule'])} closures, "
           f"{len(syn.ir['joints'])} joints) in {syn.timings['emit']:.3f} s")
     return 0
+
+
+def _system_spec(args):
+    """The system the options name: --instance/--floating-instance/--grasp (kinlog.systems), else None
+    (model files, a JSON-LD system file among them, are read as kinlog.synthesize reads them)."""
+    from kinlog import systems
+    from kinlog.base.errors import QueryError
+    named = [(t, False) for t in getattr(args, "instance", None) or []] + \
+        [(t, True) for t in getattr(args, "floating_instance", None) or []]
+    if not named:
+        if getattr(args, "grasp", None):
+            raise QueryError("--grasp joins instances of a system: give them with --instance")
+        if not args.models:
+            raise QueryError("no model: give model files, or a system's --instance options")
+        return None
+    if args.models:
+        raise QueryError("a system is its --instance options; give no model files besides them "
+                         f"({', '.join(args.models)})")
+    instances = {}
+    for text, floating in named:
+        prefix, inst = systems.parse_instance(text, floating)
+        if prefix in instances:
+            raise QueryError(f"--instance {text}: two instances have the prefix '{prefix}'; every instance "
+                             "needs its own")
+        instances[prefix] = inst
+    _progress(args, f"composing {len(instances)} instances")
+    return systems.system(instances, grasps=[systems.parse_grasp(g) for g in args.grasp or []],
+                          name=args.robot or "system")
 
 
 def cmd_import(args):
@@ -230,6 +259,9 @@ examples:
   kinlog synth solo12.urdf --query aba --floating-base --out solo12_aba
   kinlog synth scene.xml --query crba --out arm_crba
   kinlog synth models/kinova-gen3/*.jsonld --query models/queries/fpk.jsonld --proofs --out gen3-fpk
+  kinlog synth --instance left=gen3.urdf@0,0.3,0,0,0,0 --instance right=gen3.urdf@0,-0.3,0,0,0,0 \
+      --query rnea --robot dual --out build/dual-rnea        # a system: joints left/joint1 ... right/joint7
+  kinlog synth models/dual-arm/dual-arm.system.jsonld --query aba --out build/dual-aba   # docs/systems.md
 
 writes OUT/<robot>_<query>.c/.h, lib<robot>_<query>.so, a demo program, ir.json and interface.json, and
 makes OUT a C package that builds on its own: the dyn2b files it uses, CMakeLists.txt (shared and
@@ -341,7 +373,18 @@ def parser():
         return sp
 
     s = add("synth", "synthesize a solver in C from a robot model (URDF, xacro, MJCF or JSON-LD) and a query")
-    s.add_argument("models", nargs="+", metavar="MODEL", help=MODELS_HELP)
+    s.add_argument("models", nargs="*", metavar="MODEL",
+                   help=MODELS_HELP + ", or one JSON-LD system file (kl:System); none with --instance")
+    s.add_argument("--instance", action="append", metavar="PREFIX=MODEL[@x,y,z,r,p,y][:PARENT]",
+                   help="a robot instance of a system: its model (a file, a folder of JSON-LD files, or files "
+                        "joined by ','), its pose w.r.t. its parent (m, rad; default identity) and parent frame "
+                        "PREFIX/FRAME (default the world); its names are PREFIX/name. Repeatable, in the order "
+                        "of the system's joint space")
+    s.add_argument("--floating-instance", action="append", metavar="PREFIX=MODEL[@x,y,z,r,p,y][:PARENT]",
+                   help="an instance mounted by a free flyer at that pose (an object to carry); repeatable")
+    s.add_argument("--grasp", action="append", metavar="KIND:PREFIX/FRAME=PREFIX/FRAME[@NAME]",
+                   help="a grasp of a system: weld or point, an end-effector frame holding an object frame; it "
+                        "closes a loop (aba gives qdd and each grasp's wrench on the object); repeatable")
     _query_options(s)
     s.add_argument("--out", required=True, help="output directory, written whole and marked as kinlog's "
                    "(.kinlog-output); one kinlog wrote is replaced atomically, anything else there is refused")

@@ -428,6 +428,7 @@ def frame_iris(model_files, names, context_map=None, root=None):
     if not names:
         return []
     facts = facts_for([Path(m) for m in model_files], context_map, validate_models=False)
+    from kinlog.translator.system import scoped_name
     frames = sorted(f for (f,) in facts.table("frame"))
     known = set(frames)
     table = frame_names(model_files, context_map)
@@ -438,12 +439,14 @@ def frame_iris(model_files, names, context_map=None, root=None):
         if name in known:
             out.append(name)
             continue
-        hits = sorted(table.get(name, ()))
+        pool, key = scoped_name(name, frames, facts.table("robot_instance"))   # PREFIX/name in a system
+        inside = set(pool)
+        hits = sorted(h for h in table.get(key, ()) if h in inside)
         if not hits and name == "universe":
             hits = [root or root_frame(model_files, context_map)]
         if not hits:
-            for tails in ((f"{name}/root", f"{name}-root"), (name,)):       # a link's root frame first
-                hits = [f for f in frames if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
+            for tails in ((f"{key}/root", f"{key}-root"), (key,)):       # a link's root frame first
+                hits = [f for f in pool if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
                 if hits:
                     break
         if len(hits) > 1:

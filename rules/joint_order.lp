@@ -17,7 +17,7 @@
 % their number.
 %
 % Input facts: frame_own_name(F, Name) (translator/facts.py: the last segment of F's IRI, decoded),
-% joint_index(J, I) (kl:joint-index).
+% joint_index(J, I) (kl:joint-index), instance_joint(J, I) and robot_instance(I, Prefix, NS, Rank) (systems).
 
 % indexed(J): the model records tree joint J's place in its joint order; walked: some joint has none.
 indexed(J) :- joint_index(J, _), tree_joint(J).
@@ -56,7 +56,20 @@ joints_up_to(G, K) :- joints_up_to(F, K), preorder_next(F, G), not walked_frame(
 walked_joints(N) :- N = #count{ J : tree_joint(J), not indexed(J) }.
 indexed_joints(N) :- N = #count{ J : indexed(J) }.
 
-joint_order(J, K - 1) :- walked_joint(F, J), joints_up_to(F, K).
+% walk_place(J, W): tree joint J is the W-th (from 0) joint of the walk.
+walk_place(J, K - 1) :- walked_joint(F, J), joints_up_to(F, K).
+joint_order(J, W) :- walk_place(J, W), not in_system.
+
+% A system of robot instances (translator/system.py: instance_joint(J, I), robot_instance(I, _, _, Rank))
+% takes its joints instance by instance in the system's order (kl:rank), each instance's in the walk's
+% order, as Pinocchio's appendModel appends a model's joints after those already there. Joints of no
+% instance come first.
+in_system :- instance_joint(_, _).
+joint_rank(J, K) :- instance_joint(J, I), robot_instance(I, _, _, K), tree_joint(J).
+joint_rank(J, -1) :- in_system, tree_joint(J), not instance_joint(J, _).
+joint_order(J, P) :- in_system, walk_place(J, W), joint_rank(J, R),
+                     P = #count{ J2 : walk_place(J2, _), joint_rank(J2, R2), R2 < R;
+                                 J2 : walk_place(J2, W2), joint_rank(J2, R), W2 < W }.
 joint_order(J, N + I) :- indexed(J), joint_index(J, I), walked_joints(N).
 
 % The recorded indices number the indexed joints from 0, each once.

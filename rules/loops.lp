@@ -4,7 +4,7 @@
 % through the tree (each way around the cycle): loop_error(J) = [axis misalignment; gap], zero exactly
 % when the loop closes (see dyn2b/loops.h).
 
-% cut(J, Of, Wrt): loop-closing joint J between its of frame and its wrt frame.
+% cut(J, Of, Wrt): loop-closing joint (or grasp, grasps.lp) J between its of frame and its wrt frame.
 cut(J, Of, Wrt) :- loop_joint(J), joint_of(J, Of), joint_wrt(J, Wrt), depth(Of, _), depth(Wrt, _).
 
 var(loop_error(J), loop_error, 6) :- cut(J, _, _).
@@ -28,7 +28,7 @@ output(loop_error(J)) :- solver(_, fpk), not explicit_outputs, cut(J, _, _).
 % the joint's motion: for each unit wrench d (in O's axes) orthogonal to S,
 %   d . (a_O - X_OW a_W) = d . (v_O x (v_O - X_OW v_W))
 % The "of" side carries d (constant in O's segment), the "wrt" side -X_WO^* d (it moves with the cut).
-active(drivers) :- solver(_, aba), cut(_, _, _).
+active(drivers) :- solver(_, aba), cut(_, _, _), not kkt_dynamics.     % kkt: policy_closed_chain.lp
 cut_segments(J, Ro, Rw) :- cut(J, O, W), seg(O, Ro), seg(W, Rw).
 error(cut_within_segment, J, R) :- cut_segments(J, R, R).
 
@@ -40,9 +40,14 @@ constrained(prismatic, Ax, torque(D)) :- cdir_axis(Ax), cdir_axis(D).
 constrained(prismatic, Ax, force(D)) :- cdir_axis(Ax), cdir_axis(D), D != Ax.
 error(cut_axis_not_principal, J, A) :- cut(J, _, _), joint_axis(J, A), A = dir(_), active(drivers).
 
-% loop_constraint(K, J, Kind, Dir): constraint K = lc(J, Dir) of cut joint J.
-loop_constraint(lc(J, Dir), J, K, Dir) :- cut(J, _, _), active(drivers), joint_kind(J, K),
-                                          joint_axis(J, principal(Ax, _)), constrained(K, Ax, Dir).
+% loop_constraint(K, J, Kind, Dir): constraint K = lc(J, Dir) of cut J (a joint's here, a grasp's in
+% grasps.lp), solved by drivers.lp one direction at a time.
+joint_loop_constraint(lc(J, Dir), J, K, Dir) :- cut(J, _, _), active(drivers), joint_kind(J, K),
+                                                joint_axis(J, principal(Ax, _)), constrained(K, Ax, Dir).
+loop_constraint(K, J, Kind, Dir) :- joint_loop_constraint(K, J, Kind, Dir).
+% A joint cut may name more constraint directions than it removes (a planar loop in 3D); a grasp
+% names exactly the ones it removes (grasps.lp).
+redundant_loops :- joint_loop_constraint(_, _, _, _).
 
 constant(cdir(K), loop_direction(Dir, O, Ro)) :- loop_constraint(K, J, _, Dir), cut(J, O, _), cut_segments(J, Ro, _).
 var(cdir_wrt(K), wrench, 6) :- loop_constraint(K, _, _, _).

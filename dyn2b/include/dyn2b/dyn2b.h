@@ -29,9 +29,9 @@
  *
  * Headers: trig.h (dyn2b_sincos), pose.h (poses), joint.h (joint poses/screws), screw.h (frame
  * changes, cross products), inertia.h (rigid-body inertia, RNEA step),
- * aba.h (ABA kernels + call sequence), dense.h (small inline solves), linalg.h
- * (BLAS/LAPACK, in libdyn2b), momentum.h (centroidal momentum, Coriolis matrix), energy.h
- * (kinetic, potential energy), contact.h (impulse dynamics), framerates.h (dJ/dt, classical
+ * aba.h (ABA kernels + call sequence), dense.h (small inline solves), loops.h and grasps.h (closed
+ * chains), linalg.h (BLAS/LAPACK, in libdyn2b), momentum.h (centroidal momentum, Coriolis matrix),
+ * energy.h (kinetic, potential energy), contact.h (impulse dynamics), framerates.h (dJ/dt, classical
  * accelerations, frame velocity and acceleration derivatives).
  */
 #ifndef DYN2B_DYN2B_H
@@ -49,11 +49,15 @@
 #include "dense.h"
 #include "linalg.h"
 #include "loops.h"
+#include "grasps.h"
 #include "wholebody.h"
 #include "deriv.h"
 #include "momentum.h"
 #include "energy.h"
 #include "contact.h"
 #include "framerates.h"
+#include "regressor.h"
+#include "rootframe.h"
+#include "solve_policy.h"
 
 #endif /* DYN2B_DYN2B_H */
