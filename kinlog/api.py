@@ -297,7 +297,12 @@ def call_doc(solver: Solver) -> str:
                     "struct holds R row-major, then p)")
         else:
             what = o.get("doc", o.get("quantity", ""))
-        where = f"; frame <{o['of']}>" if o.get("of") else ""
+        if o.get("frame") and o.get("layout") != "transform":     # the doc names the frame (lower.py frame_doc)
+            where = ""
+        elif o.get("frame"):
+            where = f"; frame {o['frame_name'] + ' ' if o.get('frame_name') else ''}<{o['frame']}>"
+        else:
+            where = f"; frame <{o['of']}>" if o.get("of") else ""
         joints = f"; joints {', '.join(o['joints'])}" if o.get("joints") and len(o["joints"]) <= 12 else ""
         lines.append(_wrap(f"{o['name']:<{width}}  {shape if shape else 'float'}  {what}{where}{joints}", "    "))
     lines += ["", f"Joints (the order of every joint array; root frame <{s.ir.get('root', '?')}>):"]

@@ -15,6 +15,10 @@ shape(V, matrix(6, N)) :- output(V), var(V, jacobian, _), nv(N).
 shape(V, matrix(3, N)) :- output(V), var(V, com_jacobian, _), nv(N).
 shape(V, matrix(N, 10 * N)) :- output(V), var(V, torque_regressor, _), nv(N).
 
+% The interface's copy of an output (interface.lp: a screw in Pinocchio's order, a constant copied) has
+% the output's shape.
+shape(iface(V), S) :- shape(V, S), converted(V).
+
 % scalar_quantity(Q): a quantity that is one number.
 scalar_quantity(mass).
 scalar_quantity(solve_status).

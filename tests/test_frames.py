@@ -190,7 +190,7 @@ def test_a_name_of_two_frames_is_an_error_naming_both(tmp_path):
     """Link "hand" and joint "hand" (whose child is another link) are two frames: the name is refused."""
     path = tmp_path / "dup.urdf"
     path.write_text(URDF.format(joint="hand"))
-    two = r"frame 'hand': names two frames \(<.*/link/hand/root>, <.*/link/wrist/root>\)"
+    two = r"frame 'hand': names two frames \(link hand, link wrist\)"    # the IRIs in the URDF's terms
     with pytest.raises(QueryError, match=two):
         kinlog.synthesize(path, query="jacobian", frames=["hand"])
     with pytest.raises(QueryError, match="no frame of the model"):

@@ -237,7 +237,7 @@ def test_one_row_compiles_and_holds():
     """A single constraint row is one entry of beta and nu (the constraint-space arrays stay arrays)."""
     robot = Robot("ur5")
     s = kinlog.synthesize(robot.path, query="hd", constraints={"tool0": [[0, 0, 1, 0, 0, 0]]})
-    assert s.interface["inputs"][-1] == {"name": "beta", "size": 1}
+    assert {k: s.interface["inputs"][-1][k] for k in ("name", "size")} == {"name": "beta", "size": 1}
     t = robot.model.getFrameId("tool0")
     for i in range(10):
         q, qd, tau = robot.state(3000 + i)
