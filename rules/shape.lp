@@ -11,13 +11,22 @@
 shape(V, scalar) :- output(V), var(V, Q, 1), scalar_quantity(Q).
 shape(V, transform) :- output(V), var(V, pose, 12).
 shape(V, matrix(N, N)) :- output(V), var(V, Q, _), square_quantity(Q), nv(N).
-shape(V, matrix(6, N)) :- output(V), var(V, jacobian, _), nv(N).
+shape(V, matrix(6, N)) :- output(V), var(V, Q, _), frame_matrix_quantity(Q), nv(N).
 shape(V, matrix(3, N)) :- output(V), var(V, com_jacobian, _), nv(N).
-shape(V, matrix(N, 10 * N)) :- output(V), var(V, torque_regressor, _), nv(N).
+shape(V, matrix(N, S / N)) :- output(V), var(V, torque_regressor, S), nv(N).    % nv x 10 bodies
 
 % The interface's copy of an output (interface.lp: a screw in Pinocchio's order, a constant copied) has
 % the output's shape.
 shape(iface(V), S) :- shape(V, S), converted(V).
+
+% frame_matrix_quantity(Q): a 6 x nv matrix of a frame, rows [linear; angular], a column per qd entry.
+frame_matrix_quantity(jacobian).
+frame_matrix_quantity(jacobian_dot).
+frame_matrix_quantity(frame_velocity_position_derivative).
+frame_matrix_quantity(frame_velocity_velocity_derivative).
+frame_matrix_quantity(frame_acceleration_position_derivative).
+frame_matrix_quantity(frame_acceleration_velocity_derivative).
+frame_matrix_quantity(frame_acceleration_acceleration_derivative).
 
 % scalar_quantity(Q): a quantity that is one number.
 scalar_quantity(mass).
