@@ -419,7 +419,7 @@ def _interface_names(model, fb, namer, outputs, inputs):
         info[v] = {"frame": frame, "frame_name": labels[0] if labels else None}
         if prefix == "fext" and wrench_frames.count(frame) > 1:     # two wrenches on one frame: by their IRIs
             continue
-        texts = labels or [_iri_label(frame, all_names)]
+        texts = labels or [_iri_label(frame, all_names, namer.spaces)]
         wanted[v] = [f"{prefix}_{re.sub(r'[^A-Za-z0-9_]', '_', t)}" for t in texts]
     count = {}
     for names in wanted.values():
@@ -439,14 +439,14 @@ def _interface_names(model, fb, namer, outputs, inputs):
     return info
 
 
-def _iri_label(iri, names):
+def _iri_label(iri, names, spaces=()):
     """An unnamed frame's label, from its IRI alone: its last segment (the last two when that is "root",
-    a body's root frame: rob:link/L/root), one more while it is a frame name of the model."""
-    from kinlog.codegen.names import local_name
-    k = 2 if local_name(iri, 1) == "root" else 1
-    while local_name(iri, k) in names and k < 8:
+    a body's root frame: rob:link/L/root), one more while it is a frame name of the model; in a system,
+    after its instance's prefix (spaces: Namer's)."""
+    k = 1                   # (term_name takes two segments of a body's root frame by itself)
+    while term_name(iri, k, spaces) in names and k < 8:
         k += 1
-    return local_name(iri, k)
+    return term_name(iri, k, spaces)
 
 
 # a joint's limits as the model states them (kl:lower-limit, ...: URDF <limit>, MJCF range), by IR key

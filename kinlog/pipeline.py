@@ -439,9 +439,8 @@ def frame_iris(model_files, names, context_map=None, root=None):
         if name in known:
             out.append(name)
             continue
-        pool, key = scoped_name(name, frames, facts.table("robot_instance"))   # PREFIX/name in a system
-        inside = set(pool)
-        hits = sorted(h for h in table.get(key, ()) if h in inside)
+        hits = sorted(table.get(name, ()))          # Pinocchio's name (in a system: PREFIX/name)
+        pool, key = scoped_name(name, frames, facts.table("robot_instance"))   # PREFIX/<IRI tail> in a system
         if not hits and name == "universe":
             hits = [root or root_frame(model_files, context_map)]
         if not hits:

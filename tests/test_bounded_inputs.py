@@ -157,8 +157,9 @@ DEVICES = textwrap.dedent("""
         doc = d / "m.jsonld"
         doc.write_text(json.dumps({"@context": url, "@id": "urn:ex:s", "urn:ex:p": 1}))
         return lambda: load_models([doc])
-    case("zero-context", context("file:///dev/zero"))
-    case("stdin-context", context("file:///dev/stdin"))
+    case("zero-context", context("file:///dev/zero"))          # outside the model's folder: never opened
+    os.mkfifo(d / "ctx.jsonld")
+    case("fifo-context", context((d / "ctx.jsonld").as_uri()))
     fifo = d / "robot.urdf"
     os.mkfifo(fifo)
     case("fifo-urdf", lambda: kinlog.synthesize(fifo, query="fpk"))
@@ -186,8 +187,7 @@ def devices(tmp_path_factory):
 
 
 @pytest.mark.parametrize("case, file, problem", [
-    ("zero-context", "m.jsonld", "context file:///dev/zero (/dev/zero) is a character device, not a regular file"),
-    ("stdin-context", "m.jsonld", "context file:///dev/stdin (/dev/stdin) is a FIFO (pipe), not a regular file"),
+    ("fifo-context", "m.jsonld", "context file://{d}/ctx.jsonld ({d}/ctx.jsonld) is a FIFO (pipe), not a regular file"),
     ("fifo-urdf", "robot.urdf", "model file is a FIFO (pipe), not a regular file"),
     ("zero-model", "/dev/zero", "model file is a character device, not a regular file"),
     ("zero-mjcf-include", "inc.xml", "MJCF file (/dev/zero) is a character device, not a regular file"),
@@ -195,7 +195,28 @@ def devices(tmp_path_factory):
 def test_devices_and_pipes_are_refused_naming_the_file(devices, case, file, problem):
     d, said = devices
     where = file if file.startswith("/") else str(d / file)
-    assert said[case] == f"{where}: {problem}: kinlog reads models and contexts from regular files only"
+    assert said[case] == f"{where}: {problem.format(d=d)}: kinlog reads models and contexts from regular files only"
+
+
+def test_a_context_outside_the_models_folder_is_never_read(devices, tmp_path):
+    """A model's file:// context (a relative one resolves to it) is read only from the model's folder or a
+    mapped context folder: /dev/zero is refused before it is opened, and so is valid JSON elsewhere."""
+    d, said = devices
+    assert said["zero-context"] == (f"{d / 'm.jsonld'}: context file:///dev/zero lies outside the model's folder "
+                                    "and every mapped context folder; a model's contexts are files beside it (or "
+                                    "mapped with --context-map)")
+    secret = tmp_path / "secret.jsonld"
+    secret.write_text(json.dumps({"@context": {"p": "urn:ex:secret"}}))
+    (tmp_path / "models").mkdir()
+    doc = tmp_path / "models" / "m.jsonld"
+    for url in (secret.as_uri(), "../secret.jsonld"):
+        doc.write_text(json.dumps({"@context": url, "@id": "urn:ex:s", "p": 1}))
+        with pytest.raises(ModelError, match="lies outside the model's folder"):
+            load_models([doc])
+    beside = tmp_path / "models" / "ctx.jsonld"         # beside the model: read
+    beside.write_text(json.dumps({"@context": {"p": "urn:ex:beside"}}))
+    doc.write_text(json.dumps({"@context": "ctx.jsonld", "@id": "urn:ex:s", "p": 1}))
+    assert {str(p) for _s, p, _o in load_models([doc]).triples} == {"urn:ex:beside"}
 
 
 def test_a_mapped_context_stays_in_its_directory(tmp_path):

@@ -289,3 +289,26 @@ def test_an_arm_welded_to_a_fixed_object():
         assert_close(S.v_pin(fd, out["qdd"]), a, rtol=1e-9, atol=1e-8, what="qdd")
         assert_close(_wrench(out["grasp_wrench_left"]), cds[0].contact_force.vector, rtol=1e-8, atol=1e-7,
                      what="wrench")
+
+
+def test_the_one_direction_at_a_time_path(weld, tmp_path):
+    """Grasps beside a joint loop or an acceleration constraint go through drivers.lp one row at a time
+    (grasp_blocks.lp's condition); forced here by its guard fact on the weld system, the same dynamics."""
+    from kinlog import pipeline, systems
+    from kinlog.api import Solver
+    from kinlog.translator.tables import Source
+    files, _origins = systems.compose(weld.spec, tmp_path / "model")
+    query = pipeline.named_query(tmp_path / "aba.jsonld", "aba", files, default_gravity=True)
+
+    def scalar_path(_loaded, facts):
+        facts.add(Source("test", "", "", ""), "blocks_unsupported")
+    syn = pipeline.synthesize(files, query, robot="scalar", query="aba", fact_hooks=(scalar_path,))
+    ops = {c["operator"] for c in syn.ir["closures"].values()}
+    assert "constraint_coupling" in ops and "block_coupling" not in ops
+    pipeline.write_outputs(syn, tmp_path / "solver")
+    s, P = Solver(tmp_path / "solver"), weld.pin
+    for q, v, tau in weld.states(4, 10):
+        out = s(q=P.q_kinlog(s, q), qd=P.v_kinlog(s, v), tau=P.v_kinlog(s, tau))
+        qdd, w = weld.kinlog(q, v, tau)
+        assert_close(P.v_pin(s, out["qdd"]), qdd, rtol=1e-9, atol=1e-8, what="one row at a time: qdd")
+        assert_close(out["grasp_wrench_left"], w["left"], rtol=1e-8, atol=1e-7, what="one row at a time: wrench")

@@ -66,7 +66,18 @@ class OfflineLoader:
                                      f"its directory {directory}; a mapped context is a file inside it")
                 return directory / rest
         if url.startswith("file://"):
-            return Path(url[len("file://"):])
+            # a relative context of a model file (PyLD resolves it against the file's URL): only inside the
+            # model's own folder or a mapped one, so that a model cannot read other files of the machine
+            from urllib.parse import unquote
+            path = Path(unquote(url[len("file://"):])).resolve()
+            allowed = [Path(d).resolve() for d in self.cmap.values()]
+            if self.referrer is not None:
+                allowed.append(Path(self.referrer).resolve().parent)
+            if not any(path.is_relative_to(a) for a in allowed):
+                raise ModelError(self.referrer, None,
+                                 f"context {url} lies outside the model's folder and every mapped context folder; "
+                                 "a model's contexts are files beside it (or mapped with --context-map)")
+            return path
         raise ModelError(self.referrer, None,
                          f"remote context {url} is not mapped to a local directory (never fetched); "
                          f"add --context-map PREFIX=DIR or KINLOG_CONTEXT_MAP")

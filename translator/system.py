@@ -267,6 +267,13 @@ def _rdf(path, cmap):
     return terms, rows, caught
 
 
+# The frame names an importer writes (translator/facts.py FRAME_NAMES): in a system, an instance's frame
+# "name" is "PREFIX/name", as its joints are (Pinocchio's appendModel keeps both models' names; a system's
+# two arms would otherwise share every frame name).
+FRAME_NAME_PROPERTIES = tuple(KL + p for p in (
+    "body-frame-name", "joint-frame-name", "fixed-joint-frame-name", "op-frame-name"))
+
+
 class _Renamed:
     """One instance's files, read and renamed: the rename of an IRI, its nodes, frames and origins."""
 
@@ -302,6 +309,8 @@ class _Renamed:
             if _key(S) in self.left_out:
                 continue
             P, O = terms[p], terms[o]
+            if P in FRAME_NAME_PROPERTIES and type(O) is not str and O[0] == "l":
+                O = ["l", f"{self.inst.prefix}/{O[1]}", O[2], O[3]]     # Pinocchio's frame names: PREFIX/name
             yield (self.rename(terms[g]) if terms[g] is not None else None, self.rename(S), P,
                    O if P == RDF_TYPE else self.rename(O))
 
