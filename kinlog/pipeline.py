@@ -432,6 +432,10 @@ def frame_iris(model_files, names, context_map=None, root=None):
     frames = sorted(f for (f,) in facts.table("frame"))
     known = set(frames)
     table = frame_names(model_files, context_map)
+    from kinlog.translator.tables import name_text
+    kinds = {}                  # (name, frame) -> Pinocchio's frame types of that name
+    for f, n, k in facts.table("frame_name"):
+        kinds.setdefault((name_text(n), f), set()).add(str(k))
     out = []
     for name in names:
         if not isinstance(name, str) or not name:
@@ -448,6 +452,10 @@ def frame_iris(model_files, names, context_map=None, root=None):
                 hits = [f for f in pool if any(f.endswith(t) and f[:-len(t)][-1:] in ("/", ":", "#") for t in tails)]
                 if hits:
                     break
+        if len(hits) > 1:       # an MJCF body and its site of one name: Pinocchio's getFrameId gives the body
+            bodies = [h for h in hits if "body" in kinds.get((name, h), ())]
+            if len(bodies) == 1 and all(kinds.get((name, h)) == {"op_frame"} for h in hits if h not in bodies):
+                hits = bodies
         if len(hits) > 1:
             raise QueryError(f"frame '{shown(name)}': names two frames ({', '.join(f'<{h}>' for h in hits[:5])}); "
                              "give the frame's IRI")

@@ -66,6 +66,7 @@ arg(lic_up(R), q, q(J)) :- closure(lic_up(R), _), seg_joint(R, J, _, _).
 arg(lic_up(R), offset, const_pose(P)) :- closure(lic_up(R), _), seg_joint(R, _, P, _), seg(P, Rp), P != Rp.
 variant(lic_up(R), V, X) :- closure(lic_up(R), _), seg_variant(R, V, X).
 variant(lic_up(R), offset, identity) :- closure(lic_up(R), _), seg_joint(R, _, P, _), seg(P, P).
+variant(lic_up(R), coords, cos_sin) :- closure(lic_up(R), _), seg_joint(R, J, _, _), continuous_joint(J).
 
 closure(momentum_local(R), momentum_cols_local) :- seg_parent(R, _), centroidal_local.
 arg(momentum_local(R), pose, pose(R)) :- closure(momentum_local(R), _).

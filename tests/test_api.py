@@ -138,7 +138,7 @@ def test_help_documents_the_call(solvers):
     assert re.search(r"q\s+\(3,\)\s+rad \(revolute\) or m \(prismatic\)", text), text
     for name in s.outputs:                 # each output with its shape and frame
         assert re.search(rf"{name} \(6, 3\) 6 x nv row-major; rows \[linear \(m/s\); angular \(rad/s\)\][^;]*"
-                         rf"[^<]*LOCAL_WORLD_ALIGNED[^<]*frame <{re.escape(s.outputs[name]['of'])}>", text), text
+                         rf"[^<]*LOCAL_WORLD_ALIGNED[^<]*frame [^<]*<{re.escape(s.outputs[name]['of'])}>", text), text
     assert {o["of"] for o in s.outputs.values()} == {f"https://w3id.org/kinlog/robots/arm/link/{n}/root"
                                                      for n in ("tool", "l2")}
     for j, line in zip(JOINTS, ("q[0], qd[0]; limits lower -2.5, upper 2.5, velocity 1.5, effort 40",
@@ -149,7 +149,7 @@ def test_help_documents_the_call(solvers):
     assert list(sig.parameters) == ["q", "threads"] and sig.parameters["threads"].default is None
     text = _doc(solvers["com"])
     assert re.search(r"mass float kg", text) and re.search(r"jcom \(3, 3\) 3 x nv", text)
-    assert re.search(r"pose_tool_root \(4, 4\) homogeneous transform \[R p; 0 0 0 1\]", _doc(solvers["fpk"]))
+    assert re.search(r"pose_tool \(4, 4\) homogeneous transform \[R p; 0 0 0 1\]", _doc(solvers["fpk"]))
 
 
 def test_help_of_the_call_is_the_same_fast_path(solvers):
@@ -170,7 +170,7 @@ def test_outputs_have_their_natural_shapes(solvers, model):
     expect = {"crba": {"mass_matrix": (nv, nv)}, "com": {"com": (3,), "jcom": (3, nv), "mass": ()},
               "regressor": {"regressor": (nv, 10 * nv)}, "rnea": {"tau": (nv,)},
               "rnea_derivatives": {"tau": (nv,), "dtau_dq": (nv, nv), "dtau_dqd": (nv, nv)},
-              "fpk": {"pose_tool_root": (4, 4), "pose_l2_root": (4, 4)},
+              "fpk": {"pose_tool": (4, 4), "pose_l2": (4, 4)},
               "jacobian": {n: (6, nv) for n in solvers["jacobian"].outputs}}
     for q, shapes in expect.items():
         s = solvers[q]
@@ -204,7 +204,7 @@ def test_shaped_outputs_match_pinocchio(solvers, model):
         pin.framesForwardKinematics(model, data, q)
         out = solvers["fpk"](q=q)
         for n, f in frame.items():
-            assert_close(out[f"pose_{n}_root"], pose44(data.oMf[f]), rtol=0, atol=1e-12, what=f"pose {n}")
+            assert_close(out[f"pose_{n}"], pose44(data.oMf[f]), rtol=0, atol=1e-12, what=f"pose {n}")
         jac = solvers["jacobian"](q=q)
         for name, o in solvers["jacobian"].outputs.items():
             link = o["of"].split("/link/")[1].split("/")[0]
@@ -227,7 +227,7 @@ def test_the_c_layout_stays_flat_row_major(solvers):
     h = (solvers["crba"].directory / "arm_crba.h").read_text()
     assert "double mass_matrix[9]; /* M(q), nv x nv row-major" in h
     h = (solvers["fpk"].directory / "arm_fpk.h").read_text()
-    assert re.search(r"double pose_tool_root\[12\]; /\* R \(3x3 row-major, unitless\) then p", h)
+    assert re.search(r"double pose_tool\[12\]; /\* R \(3x3 row-major, unitless\) then p", h)
 
 
 # ---------------------------------------------------------------- model facts

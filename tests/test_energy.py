@@ -34,7 +34,7 @@ def test_against_pinocchio(robot):
         assert_close(out["potential_energy"], [pin.computePotentialEnergy(model, data, qp)], what=f"{case} V")
         assert_close(out["mechanical_energy"], [pin.computeMechanicalEnergy(model, data, qp, vp)],
                      what=f"{case} E")
-        assert out["kinetic_energy"][0] > 0 and out["potential_energy"][0] != 0
+        assert out["kinetic_energy"] > 0 and out["potential_energy"] != 0
 
 
 def test_potential_only_reads_q(robot):
@@ -58,8 +58,8 @@ def test_free_fall_conserves_energy(case, tmp_path_factory):
     def acc(q, v):
         return aba(q=q, qd=v, tau=tau)["qdd"]
     dt = 2e-4
-    e0 = energy(q=q, qd=v)["mechanical_energy"][0]
-    t0, v0 = energy(q=q, qd=v)["kinetic_energy"][0], v.copy()
+    e0 = energy(q=q, qd=v)["mechanical_energy"]
+    t0, v0 = energy(q=q, qd=v)["kinetic_energy"], v.copy()
     for _ in range(1000):
         a1 = acc(q, v)
         v2 = v + dt / 2 * a1
@@ -71,6 +71,6 @@ def test_free_fall_conserves_energy(case, tmp_path_factory):
         q = lay.integrate(q, dt / 6 * (v + 2 * v2 + 2 * v3 + v4))
         v = v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
     out = energy(q=q, qd=v)
-    assert abs(out["kinetic_energy"][0] - t0) > 1e-2 * abs(t0), "the robot fell (energy moved between T and V)"
+    assert abs(out["kinetic_energy"] - t0) > 1e-2 * abs(t0), "the robot fell (energy moved between T and V)"
     assert np.abs(v - v0).max() > 1e-2
-    assert abs(out["mechanical_energy"][0] - e0) < 1e-7 * (abs(e0) + abs(t0)), (out["mechanical_energy"][0], e0)
+    assert abs(out["mechanical_energy"] - e0) < 1e-7 * (abs(e0) + abs(t0)), (out["mechanical_energy"], e0)

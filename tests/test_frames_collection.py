@@ -144,7 +144,7 @@ def _sweep_one(rel, base):
             if key in shared:
                 continue
             M = data.oMf[k]
-            pose = np.r_[np.asarray(M.rotation).reshape(9), M.translation]
+            pose = M.homogeneous                     # the Python solver gives a pose as its 4 x 4 matrix
             if model.nv:         # without degrees of freedom there is no Jacobian (and Pinocchio's crashes)
                 J = pin.getFrameJacobian(model, data, k, r)
                 jac = out[_out("jac", key)].reshape(6, model.nv)[:, cols]
