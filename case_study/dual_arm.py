@@ -41,9 +41,9 @@ SCENARIO = {"period": 1e-3, "duration": 10.0, "box0": [0.45, 0.0, 0.9], "amplitu
 SEED = [0.0, 0.6, 0.0, 1.8, 0.0, 0.8, 0.0]              # IK's start for both arms (bent forward)
 FRAMES = {"box": "box/box", "left_handle": "box/left_handle", "right_handle": "box/right_handle",
           "left_ee": "left/link7", "right_ee": "right/link7"}
-# kinlog's interface conventions the controller reads: accelerations and wrenches as [angular; linear]
-# (dyn2b screws), frame Jacobians' rows [linear; angular] (Pinocchio's).
-ACC_ANGULAR, ACC_LINEAR, WRENCH_FORCE = 0, 3, 3
+# kinlog's interface conventions the controller reads (Pinocchio's): accelerations [linear; angular],
+# wrenches [force; torque], frame Jacobians' rows [linear; angular].
+ACC_LINEAR, ACC_ANGULAR, WRENCH_FORCE = 0, 3, 0
 
 
 SOLVERS = ("plant", "id", "fpk", "jacobian", "fak")
@@ -68,8 +68,10 @@ def synthesize(out, proofs=SOLVERS):
     return irs, iris
 
 
-def _pose(p12):
-    return np.array(p12[:9]).reshape(3, 3), np.array(p12[9:])
+def _pose(T):
+    """(R, p) of a pose output: the Python solver's 4 x 4 homogeneous matrix."""
+    T = np.asarray(T)
+    return T[:3, :3], T[:3, 3]
 
 
 def grasp_configuration(out, irs, iris):
@@ -130,7 +132,7 @@ def _joint(ir, name):
 
 HEADER_COLUMNS = (["t", "squeeze_ref", "squeeze", "grasp_gap", "box_x", "box_y", "box_z", "box_qx", "box_qy", "box_qz",
                    "box_qw", "ep_x", "ep_y", "ep_z", "eo_x", "eo_y", "eo_z", "ref_x", "ref_y", "ref_z"]
-                  + [f"{s}_wrench_{c}" for s in ("left", "right") for c in ("tx", "ty", "tz", "fx", "fy", "fz")])
+                  + [f"{s}_wrench_{c}" for s in ("left", "right") for c in ("fx", "fy", "fz", "tx", "ty", "tz")])
 
 
 def scenario_header(irs, iris, q0):

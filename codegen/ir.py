@@ -433,6 +433,11 @@ def _interface_names(model, fb, namer, outputs, inputs):
         if len(out) > 1:
             info[v]["aliases"] = out[1:]
         taken |= set(out)
+    for v in sorted(outputs, key=term_text):     # any other output shown in the interface's order (a grasp's
+        if isinstance(v, Fn) and v.name == "iface" and v not in wanted:   # wrench) has the output's own name
+            namer.names[v] = namer.names[v.args[0]]
+            wanted[v] = [namer.names[v]]
+            taken.add(namer.names[v])
     for t, n in list(namer.names.items()):            # an internal variable that had such a name yields it
         if n in taken and t not in wanted:
             namer.names[t] = f"{n}_{hashlib.sha1(term_text(t).encode()).hexdigest()[:6]}"

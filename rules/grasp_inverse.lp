@@ -5,7 +5,8 @@
 % segment Ro (a leaf: the object has no child segments). The grasps share it (the minimum-norm
 % distribution, plus the internal wrenches the caller asks for),
 %   lambda = G^+ w + (I - G^+ G) lambda_int        G: each grasp's wrench (O's axes) moved to Ro
-% with lambda_int = grasp_internal(G) per grasp (an input: e.g. a squeeze; its part that would move
+% with lambda_int = grasp_internal(G) per grasp (an input, [force; torque] as every wrench of the
+% interface, turned to dyn2b's order as it is gathered: e.g. a squeeze; its part that would move
 % the object is projected out), and what they cannot carry stays: w -= G lambda (the object joint's
 % tau: zero when the grasps can carry the motion, e.g. the torque about the line through two point
 % contacts otherwise). Each grasp's wrench on the object reacts on its end effector's segment Rw:

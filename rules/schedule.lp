@@ -10,7 +10,7 @@
 sweep_rank(outward, 1).
 sweep_rank(inward, 2).
 sweep_rank(final, 3).
-sweep_rank(interface, 4).
+sweep_rank(interface, 100).     % last: after every other sweep (derivatives.lp, policy_closed_chain.lp's kkt)
 max_seg_depth(M) :- M = #max{ D : seg_depth(_, D) }.
 
 % order(C, Sweep, Level, Rank): the sort key of needed closure C.

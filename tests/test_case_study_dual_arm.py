@@ -32,7 +32,7 @@ def test_the_system_is_two_instances_of_one_gen3_and_a_box(run):
     assert joints == [f"{p}/joint{k}" for p in ("left", "right") for k in range(1, 8)] + ["box/root_joint"]
     assert [j["name"] for j in run["irs"]["id"]["joints"]] == joints
     plant_out = {v["term"] for v in run["irs"]["plant"]["variables"].values() if v["role"] == "output"}
-    assert sum(t.startswith("grasp_wrench(") for t in plant_out) == 2
+    assert sum(t.startswith("iface(grasp_wrench(") for t in plant_out) == 2      # in the interface's order
 
 
 def test_the_box_tracks_and_the_squeeze_follows(run):

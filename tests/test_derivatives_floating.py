@@ -189,7 +189,8 @@ def test_mass_matrix_on_request_fixed_base():
     for i in range(4):
         q = rng(18100 + i).uniform(-np.pi, np.pi, n)
         M = pin.crba(model, data, q)
-        close(s(q=q)["mass_matrix"], np.triu(M) + np.triu(M, 1).T, "gen3 M")
+        zero = np.zeros(n)          # the query's inputs (M does not read qd, qdd)
+        close(s(q=q, qd=zero, qdd=zero)["mass_matrix"], np.triu(M) + np.triu(M, 1).T, "gen3 M")
 
 
 def test_mass_matrix_not_a_default_output():

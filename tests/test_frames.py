@@ -124,7 +124,7 @@ def test_a_frame_no_joint_moves_takes_q():
         one = s(q=np.zeros(6))
         batch = s(q=rng(2650).uniform(-3, 3, (5, 6)))
         for k, v in one.items():
-            assert batch[k].shape == (5, v.size) and np.all(batch[k] == v)
+            assert batch[k].shape == (5, *v.shape) and np.all(batch[k] == v)
     out = kinlog.synthesize(path, query="fpk", frames="universe")(q=np.zeros(6))
     assert np.array_equal(out["pose_universe"], pose44(pin.SE3.Identity()))
 

@@ -161,10 +161,11 @@ def test_ball_joints_supported_where_derived(tmp_path, capsys):
     assert (iface["nq"], iface["nv"]) == (4, 3)
     header = next(out.glob("*.h")).read_text()
     assert "q[0..3], qd/qdd/tau[0..2]: jj (spherical;" in header and "JointModelSpherical" in header
-    out = tmp_path / "crba-out"
-    assert main(["--quiet", "synth", str(f), "--query", "crba", "--out", str(out)]) == 2
+    assert main(["--quiet", "synth", str(f), "--query", "crba", "--out", str(tmp_path / "crba-out")]) == 0
+    out = tmp_path / "hd-out"         # hybrid dynamics has no spherical steps
+    assert main(["--quiet", "synth", str(f), "--query", "hd", "--wrench", "b", "--out", str(out)]) == 2
     err = capsys.readouterr().err
-    assert "crba" in err and "spherical (ball) joints" in err and "jj" in err and not out.exists()
+    assert "hd" in err and "spherical (ball) joints" in err and "jj" in err and not out.exists()
 
 
 def test_mujoco_error_passed_through(tmp_path, capsys):

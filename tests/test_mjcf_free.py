@@ -208,7 +208,9 @@ def test_ball_joint_with_free_joint(tmp_path, capsys):
     assert {j["name"]: (j["kind"], j["nq"], j["nv"]) for j in s.ir["joints"]} == \
         {"root": ("free", 7, 6), "jj": ("spherical", 4, 3)}
     out = tmp_path / "out"
-    assert main(["--quiet", "synth", str(f), "--query", "jacobian", "--out", str(out)]) == 2
+    assert main(["--quiet", "synth", str(f), "--query", "jacobian", "--frame", "c", "--out", str(out)]) == 0
+    out = tmp_path / "hd-out"         # hybrid dynamics has no spherical steps
+    assert main(["--quiet", "synth", str(f), "--query", "hd", "--wrench", "c", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert "jj" in err and "spherical (ball) joints" in err and not out.exists()
 

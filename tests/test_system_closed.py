@@ -96,9 +96,8 @@ def point():
 
 
 def _wrench(kinlog_wrench):
-    """kinlog's [torque; force] as Pinocchio's [force; torque]."""
-    w = np.asarray(kinlog_wrench)
-    return np.concatenate([w[3:], w[:3]])
+    """A grasp wrench of the interface: [force; torque], Pinocchio's order, passed as it is."""
+    return np.asarray(kinlog_wrench)
 
 
 @pytest.mark.parametrize("case", ["weld", "point"])
@@ -113,7 +112,7 @@ def test_forward_dynamics_equals_pinocchios_constraint_dynamics(case, request):
         for side, cd in zip(("left", "right"), c.cds):
             lam = _wrench(w[side])
             if case == "point":
-                assert np.all(w[side][:3] == 0.0), "a point contact passes no torque"
+                assert np.all(w[side][3:] == 0.0), "a point contact passes no torque"
                 lam = lam[:3]
             assert_close(lam, cd.contact_force.vector[:lam.size], rtol=1e-8, atol=1e-7, what=f"{case} {side} wrench")
 
@@ -223,7 +222,7 @@ def test_inverse_dynamics_minimum_norm_and_squeeze(case, request):
     G = G[:, carried]
     null = np.linalg.svd(G)[2][np.linalg.matrix_rank(G):]
     zero = {side: np.zeros(6) for side in ("left", "right")}
-    squeeze = {side: np.array([0, 0, 0, 0, 0, 15.0]) for side in ("left", "right")}
+    squeeze = {side: np.array([0, 0, 15.0, 0, 0, 0]) for side in ("left", "right")}     # [force; torque]
     for q, v, tau in c.states(N, 7):
         qdd, _w = c.kinlog(q, v, tau)
         tau0, w0 = c.inverse(q, v, qdd, zero)
