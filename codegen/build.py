@@ -2,7 +2,7 @@
 
 dyn2b is mostly static inline kernels in headers; the few functions defined in dyn2b/src (BLAS/LAPACK
 wrappers) are compiled in only when a solver calls them, and only then are BLAS and LAPACK linked. The
-same dependency scan says which files a self-contained package (codegen/package.py) must carry.
+kernel catalogue (rules/kernels.lp) says which files a self-contained package (codegen/package.py) must carry.
 """
 import functools
 import os
@@ -12,9 +12,8 @@ import tempfile
 from pathlib import Path
 
 from kinlog.base.errors import BuildError, KinlogError
-from kinlog.base.paths import DYN2B, DYN2B_INCLUDE
+from kinlog.base.paths import DYN2B, DYN2B_INCLUDE, RULES
 
-DYN2B_INC = DYN2B_INCLUDE
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
 # gcc only: its strlen pass has nothing to do in a solver (no strings: the same machine code for every
@@ -23,23 +22,27 @@ CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"
 GCC_FLAGS = ["-fno-optimize-strlen"]
 BLAS_LDLIBS = ["-llapack", "-lblas"]
 
-_DEFINED = re.compile(r"^(?:DYN2B_(?:INLINE|OUTLINE)\s+|static\s+inline\s+)?(?:const\s+)?(?:void|int|double)\s*\*?\s*(dyn2b_\w+)\s*\(", re.M)
+CATALOGUE = RULES / "kernels.lp"          # dyn2b/tools/kernels.py writes it from the headers
+_KERNEL = re.compile(r'kernel\((dyn2b_\w+), "([\w.]+)", (\d+)\)\.')
+_SOURCE = re.compile(r'kernel_source\((dyn2b_\w+), "([\w.]+)"\)\.')
 _INCLUDE = re.compile(r'^#include\s+"([\w.]+)"', re.M)
 _CALLED = re.compile(r"\bdyn2b_\w+")
 
 
 @functools.lru_cache(maxsize=1)
 def dyn2b_index():
-    """{function: header file name} for every function dyn2b's headers define or declare, and
-    {source file: [functions it defines]} for dyn2b/src (the non-inline ones)."""
-    headers = {}
-    for h in sorted((DYN2B_INC / "dyn2b").glob("*.h")):
-        for name in _DEFINED.findall(h.read_text()):
-            headers.setdefault(name, h.name)
-    sources = {}
-    for c in sorted((DYN2B / "src").glob("*.c")):
-        if c.name != "export.c":       # export.c re-emits the inline kernels for libdyn2b.so only
-            sources[c.name] = _DEFINED.findall(c.read_text())
+    """{kernel: header file name} and {dyn2b/src file: [kernels it defines]} from the kernel catalogue
+    (rules/kernels.lp: kernel/3, kernel_source/2 facts, one a line)."""
+    headers, sources = {}, {}
+    for n, line in enumerate(CATALOGUE.read_text().splitlines(), 1):
+        if not line or line.startswith("%") or line.startswith("joint_kernel("):
+            continue
+        if m := _KERNEL.fullmatch(line):
+            headers[m.group(1)] = m.group(2)
+        elif m := _SOURCE.fullmatch(line):
+            sources.setdefault(m.group(2), []).append(m.group(1))
+        else:
+            raise KinlogError(f"{CATALOGUE}:{n}: not a kernel catalogue fact: {line!r}")
     return headers, sources
 
 
@@ -50,12 +53,12 @@ def header_closure(names):
         h = todo.pop()
         if h not in seen:
             seen.add(h)
-            todo += _INCLUDE.findall((DYN2B_INC / "dyn2b" / h).read_text())
+            todo += _INCLUDE.findall((DYN2B_INCLUDE / "dyn2b" / h).read_text())
     return sorted(seen)
 
 
 def headers_for(functions):
-    """The dyn2b headers that define `functions` (a name ending in '_' stands for every name it begins)."""
+    """The dyn2b headers that declare `functions` (a name ending in '_' stands for every name it begins)."""
     index, _ = dyn2b_index()
     out = set()
     for f in functions:
@@ -104,7 +107,7 @@ def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
     linked into both (the demo stands alone, with no run-time path to the library). Compiling the
     solver twice was half the C time of a synthesis."""
     srcs, libs = _link_inputs([c_file])
-    inc = [f"-I{DYN2B_INC}", f"-I{Path(c_file).parent}"]
+    inc = [f"-I{DYN2B_INCLUDE}", f"-I{Path(c_file).parent}"]
     with tempfile.TemporaryDirectory(dir=Path(out_so).parent) as tmp:
         obj = Path(tmp) / (Path(c_file).stem + ".o")
         flags = [*_cflags(CC), *extra_flags]
@@ -116,6 +119,6 @@ def compile_solver(c_file, out_so, demo_c, out_exe, extra_flags=()):
 
 def compile_program(sources, out_exe, extra_flags=()):
     srcs, libs = _link_inputs(sources)
-    _run([CC, *_cflags(CC), *extra_flags, f"-I{DYN2B_INC}", *[f"-I{Path(s).parent}" for s in sources],
+    _run([CC, *_cflags(CC), *extra_flags, f"-I{DYN2B_INCLUDE}", *[f"-I{Path(s).parent}" for s in sources],
           *map(str, sources), *srcs, "-o", str(out_exe), *libs])
     return Path(out_exe)

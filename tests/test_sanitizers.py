@@ -20,12 +20,13 @@ import pinocchio as pin
 import pytest
 
 import kinlog
+from kinlog.base.paths import DYN2B_INCLUDE
 from kinlog.codegen import build
 from conftest import DATA, QUERIES, assert_close, gen3_files, pin_config, pose12, q_order, rng  # noqa: F401
 from kinlog.targets import urdf_path
 
 SAN_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g", "-O1"]
-DYN2B_SRC = sorted((build.DYN2B_INC.parent / "src").glob("*.c"))
+DYN2B_SRC = sorted((DYN2B_INCLUDE.parent / "src").glob("*.c"))
 ALLOCATORS = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "memalign", "valloc",
               "pvalloc", "reallocarray", "strdup", "strndup"}
 N = 20
@@ -279,7 +280,7 @@ def test_solver_object_references_no_allocator(which, gen3, panda, tmp_path):
     solver = (gen3 if robot == "gen3" else panda)[query]
     fn = solver.interface["function"]
     obj = tmp_path / f"{fn}.o"
-    r = subprocess.run([build.CC, *build.CFLAGS, f"-I{build.DYN2B_INC}", f"-I{solver.directory}", "-c",
+    r = subprocess.run([build.CC, *build.CFLAGS, f"-I{DYN2B_INCLUDE}", f"-I{solver.directory}", "-c",
                         str(solver.directory / f"{fn}.c"), "-o", str(obj)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     nm = subprocess.run(["nm", str(obj)], capture_output=True, text=True, check=True).stdout
