@@ -98,7 +98,10 @@ def dyn2b_headers(ctx):
     """The dyn2b headers the solver's source includes: those defining what its steps call."""
     used = set()
     for step in ctx["steps"]:
-        used |= macro_functions()[(step["module"], step["macro"])]
+        if "calls" in step:             # the kernels the rules named (rules/calls.lp)
+            used |= {k["kernel"] for k in step["calls"]}
+        else:
+            used |= macro_functions()[(step["module"], step["macro"])]
     for call in ctx["trig_calls"]:
         used |= set(_DYN2B_NAME.findall(call))
     return [h for h in headers_for(used) if h != "common.h"] or ["common.h"]

@@ -321,6 +321,14 @@ def build_ir(model, fb, robot, query):
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
         variables[namer[v]] = entry
 
+    calls, rets, jsign = {}, {}, {}
+    for c, k, kernel, targs in model.get("call"):
+        calls.setdefault(c, {})[k] = (kernel, targs)
+    for c, k, o, sg in model.get("ret"):
+        rets.setdefault(c, {}).setdefault(k, []).append((o, sg))
+    for c, sg in model.get("jsign"):
+        jsign[c] = sg
+    fused = {c for (c,) in model.get("fused")}
     closures = {}
     for c in needed:
         op = str(ops[c])
@@ -347,8 +355,31 @@ def build_ir(model, fb, robot, query):
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
+        if c in calls:                      # rules/calls.lp: the kernels it calls, in order
+            place = lambda t: _call_arg(t, namer, idx_q, idx_v, at_v, joint_index)   # noqa: E731
+            steps = []
+            for k in sorted(calls[c]):
+                kernel, targs = calls[c][k]
+                roles = {_call_arg_key(v): r for r, v in args.get(c, {}).items()}
+                step = {"kernel": str(kernel), "args": [place(t) for t in targs]}
+                if k in rets.get(c, {}):    # the scalar it returns, into its outputs by role
+                    step["ret"] = [{"out": place(o), "sign": sg} for o, sg in
+                                   sorted(rets[c][k], key=lambda r: (roles.get(_call_arg_key(r[0]), ""), term_text(r[0])))]
+                steps.append(step)
+                closures[namer[c]]["derived_from"].append(atom_text("call", (c, k, kernel, targs)))
+                for o, sg in rets.get(c, {}).get(k, ()):
+                    closures[namer[c]]["derived_from"].append(atom_text("ret", (c, k, o, sg)))
+            closures[namer[c]]["calls"] = steps
+        if c in fused:                      # a column force moved through its joint's motion, as literals
+            closures[namer[c]]["fused"] = True
+            closures[namer[c]]["derived_from"].append(atom_text("fused", (c,)))
+        if c in calls:
+            if c in jsign:
+                closures[namer[c]]["sign"] = jsign[c]
+                closures[namer[c]]["derived_from"].append(atom_text("jsign", (c, jsign[c])))
 
     ir_drivers = _drivers(model, fb, variables, namer)
+    trig = sorted((j for (j,) in model.get("trig") if j in joint_index), key=joint_index.get)
     return {
         "kinlog_ir": IR_VERSION,
         **({"drivers": ir_drivers} if ir_drivers else {}),
@@ -367,6 +398,8 @@ def build_ir(model, fb, robot, query):
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
+        # the joints whose cos and sin are computed before the steps (rules/calls.lp trig/1)
+        **({"trig": [{"q_index": idx_q[j], "derived_from": atom_text("trig", (j,))} for j in trig]} if trig else {}),
         "schedule": [namer[c] for c in schedule],
         **({"policies": policies} if policies else {}),
         **({"matrix_order": matrix_order} if matrix_order else {}),
@@ -516,6 +549,38 @@ def _element(namer, v, idx_v, nv, joint_index):
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
+
+
+def _call_arg_key(t):
+    """An IR argument and a call's argument term about it, compared: v(V) and e(V, I) are V, elem(V, I)."""
+    if isinstance(t, Fn) and t.name == "v":
+        return term_text(t.args[0])
+    if isinstance(t, Fn) and t.name == "e":
+        return term_text(Fn("elem", t.args))
+    return term_text(t)
+
+
+def _call_arg(t, namer, idx_q, idx_v, nv, joint_index):
+    """A call's argument term (rules/calls.lp) as the IR writes it: {"v": variable}, {"e": element (as
+    an argument elem/2)}, {"neg": argument}, {"cq": q index}, {"sq": q index}, {"n": integer},
+    {"tmp": temporary}, {"mul": [argument, argument]}."""
+    def arg(t):
+        if isinstance(t, Fn) and t.name == "v":
+            return {"v": namer[t.args[0]]}
+        if isinstance(t, Fn) and t.name == "e":
+            return {"e": _element(namer, Fn("elem", t.args), idx_v, nv, joint_index)}
+        if isinstance(t, Fn) and t.name == "neg":
+            return {"neg": arg(t.args[0])}
+        if isinstance(t, Fn) and t.name in ("cq", "sq"):
+            return {t.name: idx_q[t.args[0]]}
+        if isinstance(t, Fn) and t.name == "n":
+            return {"n": t.args[0]}
+        if isinstance(t, Fn) and t.name == "tmp":
+            return {"tmp": str(t.args[0])}
+        if isinstance(t, Fn) and t.name == "mul":
+            return {"mul": [arg(t.args[0]), arg(t.args[1])]}
+        raise QueryError(f"no C argument for the call argument {term_text(t)}")
+    return arg(t)
 
 
 def _drivers(model, fb, variables, namer):

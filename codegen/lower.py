@@ -359,6 +359,63 @@ def _sincos_calls(angles):
     return calls
 
 
+# The temporaries of the statement blocks that print calls (operators.c.j2 *_calls), as a call's
+# argument tmp(T) names them.
+CALL_TEMPS = {"d": "&D", "ia": "Ia"}
+# Operators whose calls print inside a statement block of their own (a temporary, a division); the
+# others as one statement per call (macro calls).
+CALL_MACROS = {"aba_project": "aba_project_calls", "aba_to_parent": "aba_to_parent_calls",
+               "aba_accel": "aba_accel_calls"}
+
+
+def _call_step(step, c, lv, variables):
+    """A step whose closure names its calls (IR "calls", rules/calls.lp): each call's C text through the
+    table of argument terms (v, e, neg, cq, sq, n, tmp, mul); "names": the variables it prints."""
+    names = []
+
+    def text(a):
+        (kind, x), = a.items()
+        if kind == "v":
+            names.append(lv(x))
+            return lv(x)
+        if kind == "e":
+            v = variables[x["var"]]
+            if "at" in v and v["role"] == "input" and "offset" not in x:    # a joint's slice of an input array
+                out = f"{JOINT_QUANTITY[v['quantity']]}[{v['at'] + x['index']}]"
+            else:
+                out = lv(x)
+            names.append(out)
+            return out
+        if kind == "neg":
+            return "-" + text(x)
+        if kind in ("cq", "sq"):
+            return f"{kind}_[{x}]"
+        if kind == "n":
+            return str(x)
+        if kind == "tmp":
+            return CALL_TEMPS[x]
+        if kind == "mul":
+            return f"{text(x[0])} * {text(x[1])}"
+        raise KeyError(kind)
+
+    calls = []
+    for k in c["calls"]:
+        expr = f"{k['kernel']}({', '.join(text(a) for a in k['args'])})"
+        rets = k.get("ret", [])
+        signs = {r["sign"] for r in rets}
+        assert len(signs) <= 1, f"{step['name']}: a call's results stored with different signs"
+        sign = "-" if signs == {-1} else ""
+        outs = " = ".join(text(r["out"]) for r in rets)
+        calls.append({"kernel": k["kernel"], "expr": expr, "outs": outs, "sign": sign,
+                      "stmt": f"{outs} = {sign}{expr}" if rets else expr})
+    one_dof = c["variant"].get("kind") not in MULTI_KIND
+    step = dict(step, calls=calls, names=names, module="op",
+                macro=CALL_MACROS.get(c["operator"], "calls") if one_dof else "calls")
+    if "sign" in c:
+        step["neg"] = "-" if c["sign"] < 0 else ""
+    return step
+
+
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 # The constraint-space arrays (drivers.lp): arrays of m entries, also for one constraint.
 ARRAY_QUANTITIES = ("constraint_matrix", "acceleration_energy", "constraint_force")
@@ -606,7 +663,8 @@ def lower(ir):
                if v["role"] == "local" and "list" not in v]
 
     tip_of = {j["iri"]: j["idx_v"] + j.get("nv", 1) - 1 for j in ir["joints"]}
-    steps, trig = [], set()
+    # the angles whose cos and sin are computed before the steps (rules/calls.lp trig/1)
+    steps, trig = [], {t["q_index"] for t in ir.get("trig", ())}
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
     joint_rel = {}          # pose variable -> (C, axis, cos, sin, angle) of a step that wrote it as C . R_axis(q)
     for cname in ir["schedule"]:
@@ -736,9 +794,8 @@ def lower(ir):
                 step["c"], step["s"] = f"q[{i}]", f"{step['neg']}q[{i + 1}]"
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             elif var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
-                    and "index" in variables[qvar]:
+                    and variables[qvar].get("at") in trig:
                 i = variables[qvar]["at"]
-                trig.add(i)
                 step["trig"] = i
                 step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
@@ -759,7 +816,7 @@ def lower(ir):
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
                 joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step.get("trig"))
-        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel and "n" not in var:
+        if c["operator"] == "wrench_move" and c.get("fused"):       # rules/calls.lp fused/1
             K, axis, cos, sin, trig_at = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             if trig_at is not None:
                 step["trig"] = trig_at
@@ -823,12 +880,15 @@ def lower(ir):
                 del step["a"]["parent"]
             if c["operator"] == "contact_block" and "out_sym" not in step["a"]:
                 step["macro"] = "contact_block_diagonal"
+        if "calls" in c:                    # rules/calls.lp: the kernels, their arguments and results
+            step = _call_step(step, c, lv, variables)
         steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
     if placeholder:
         steps.append(code_tree({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
                                 "a": {"out": "out->none[0]"}}))
 
-    used = {x.split("[")[0] for s in steps for x in s["a"].values()} | {s.get("axis_arg", "")[:-2] for s in steps}
+    used = {x.split("[")[0] for s in steps for x in (s["names"] if "calls" in s else s["a"].values())} \
+        | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
     derivatives = any(v["role"] == "output" and v["quantity"] in DERIVATIVE_QUANTITIES for v in variables.values())
@@ -848,6 +908,7 @@ def lower(ir):
         # explicit calls: gcc compiles a loop over the pairs much worse inside a large solver
         "trig_n": max(trig) + 1 if trig else 0,
         "trig_calls": code_tree(_sincos_calls(trig)),
+        "trig_q": sorted(trig),
         "joints": ir["joints"],
         # The demo prints the last few outputs (e.g. the end effector for FPK), by name in a printf format.
         "demo_outputs": [dict(o, label=string(o["name"], printf=True)) for o in outputs[-3:]],

@@ -36,7 +36,8 @@ def sha256(text):
 
 
 def ir_targets(ir):
-    """Every atom an IR element (a closure, variable, joint or the schedule) names in its ``derived_from``."""
+    """Every atom an IR element (a closure, variable, joint, the schedule or an up-front cos/sin) names in
+    its ``derived_from``."""
     out = []
 
     def add(df):
@@ -54,6 +55,9 @@ def ir_targets(ir):
             add(j.get("derived_from"))
     for df in ir.get("schedule_derived_from", ()) or ():
         add(df)
+    for t in ir.get("trig") or ():
+        if isinstance(t, dict):
+            add(t.get("derived_from"))
     seen = set()
     return [a for a in out if not (a in seen or seen.add(a))]
 

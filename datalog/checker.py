@@ -1045,7 +1045,8 @@ class Checker:
                 if k != "pos":
                     w.add(bp)
         for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
-                  ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3)):
+                  ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
+                  ("trig", 1), ("fused", 1)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -1056,6 +1057,8 @@ class Checker:
         self.model = Model(self.rules, facts, self.wanted())
         self.check_proofs()
         self.check_ir()
+        if isinstance(self.ir, dict):
+            self.check_trig()
         return not self.failures
 
     # ------------------------------------------------------------ proofs
@@ -1238,6 +1241,116 @@ class Checker:
             self.fail(f"{where}: argument {rname} is at offset {offset} in the IR, but {show(var)} is at "
                       f"{want if want is not None else 'no joint-space position'}")
 
+    def check_calls(self, where, c, C, atoms, vterm):
+        """The closure's calls (rules/calls.lp): each IR call is a verified call(C, K, Kernel, Args) atom
+        whose arguments are the IR's, of a catalogued kernel of that many parameters (kernel/3), its
+        results verified ret(C, K, Out, Sign) atoms; and the closure has every call the rules derive."""
+        fused = any(row[0] == C for row in self.model.store.get(("fused", 1)))
+        if fused != bool(c.get("fused")) or (fused and not any(a == ("fused", (C,)) for _t, a in atoms)):
+            self.fail(f"{where}: fused is {bool(c.get('fused'))} in the IR, but fused({show(C)}) is "
+                      f"{'derived' if fused else 'not derived'}" + ("" if not fused else " (and must be in derived_from)"))
+        calls = c.get("calls")
+        if calls is None and not any(a[0] in ("call", "ret") for _t, a in atoms):
+            if any(row[0] == C for row in self.model.store.get(("call", 4))):
+                self.fail(f"{where}: the rules derive calls for this closure, the IR lists none")
+            return
+        calls = calls if isinstance(calls, list) else []
+        q_start = _q_start(self.ir)
+        seen_calls, seen_rets = set(), set()
+        for t, a in atoms:
+            if a[0] == "call" and len(a[1]) == 4:
+                Cc, K, kernel, targs = a[1]
+                k = K[1] if K[0] == "n" else None
+                if Cc != C or not isinstance(k, int) or not 1 <= k <= len(calls) or not isinstance(calls[k - 1], dict):
+                    self.fail(f"{where}: {t} names no call of this closure")
+                    continue
+                ic = calls[k - 1]
+                if show(kernel) != ic.get("kernel"):
+                    self.fail(f"{where}: call {k} is {ic.get('kernel')} in the IR but {show(kernel)} in {t}")
+                items = targs[2] if targs[0] == "f" and targs[1] == "" else None
+                iargs = ic.get("args") if isinstance(ic.get("args"), list) else None
+                if items is None or iargs is None or len(items) != len(iargs) or \
+                        not all(self.call_arg(x, y, vterm, q_start) for x, y in zip(iargs, items)):
+                    self.fail(f"{where}: call {k}'s arguments {iargs} differ from {t}")
+                arity = [row[2] for row in self.model.store.get(("kernel", 3)) if row[0] == kernel]
+                if items is not None and arity != [("n", len(items))]:
+                    self.fail(f"{where}: {t}: {show(kernel)} is not a catalogued kernel of {len(items)} parameters "
+                              f"(kernel/3: {[show(x) for x in arity]})")
+                seen_calls.add(k)
+            elif a[0] == "ret" and len(a[1]) == 4:
+                Cc, K, out, sign = a[1]
+                k = K[1] if K[0] == "n" else None
+                rets = calls[k - 1].get("ret") if isinstance(k, int) and 1 <= k <= len(calls) \
+                    and isinstance(calls[k - 1], dict) else None
+                match = [i for i, r in enumerate(rets or []) if isinstance(r, dict) and r.get("sign") == sign[1]
+                         and sign[0] == "n" and self.call_arg(r.get("out"), out, vterm, q_start)]
+                if Cc != C or not match:
+                    self.fail(f"{where}: {t} names no result of this closure's calls")
+                else:
+                    seen_rets.add((k, match[0]))
+        for k, ic in enumerate(calls, 1):
+            if k not in seen_calls:
+                self.fail(f"{where}: call {k} ({ic.get('kernel') if isinstance(ic, dict) else ic}) is not backed "
+                          "by a verified call atom")
+            for i, _r in enumerate((ic.get("ret") or []) if isinstance(ic, dict) else []):
+                if (k, i) not in seen_rets:
+                    self.fail(f"{where}: result {i} of call {k} is not backed by a verified ret atom")
+        derived = {row[1] for row in self.model.store.get(("call", 4)) if row[0] == C}
+        if derived != {("n", k) for k in range(1, len(calls) + 1)}:
+            self.fail(f"{where}: the IR lists {len(calls)} calls, the rules derive steps "
+                      f"{sorted(show(x) for x in derived)}")
+
+    def call_arg(self, x, g, vterm, q_start):
+        """IR call argument x ({"v": ...}, {"e": ...}, ...; lower.py prints them) is the argument term g."""
+        if not isinstance(x, dict) or len(x) != 1 or g[0] != "f":
+            return False
+        (kind, val), = x.items()
+        if g[1] != kind or (kind != "tmp" and not g[2]):
+            return False
+        sub = g[2]
+        if kind == "v":
+            return len(sub) == 1 and vterm.get(val) == show(sub[0])
+        if kind == "e":
+            if len(sub) != 2 or not isinstance(val, dict) or vterm.get(val.get("var")) != show(sub[0]):
+                return False
+            idx = val.get("index")
+            if not (sub[1] == ("n", idx) if isinstance(idx, int) else show(sub[1]) == idx):
+                return False
+            return "offset" not in val or _joint_offset(self.ir, sub[1]) == val["offset"]
+        if kind == "neg":
+            return len(sub) == 1 and self.call_arg(val, sub[0], vterm, q_start)
+        if kind in ("cq", "sq"):
+            return len(sub) == 1 and sub[0][0] == "s" and q_start.get(sub[0][1]) == val
+        if kind == "n":
+            return len(sub) == 1 and sub[0] == ("n", val)
+        if kind == "tmp":
+            return len(sub) == 1 and show(sub[0]) == val
+        if kind == "mul":
+            return len(sub) == 2 and isinstance(val, list) and len(val) == 2 and \
+                all(self.call_arg(a, b, vterm, q_start) for a, b in zip(val, sub))
+        return False
+
+    def check_trig(self):
+        """The IR's up-front cos/sin (trig): each a verified trig(J) atom at J's first entry of q, and every
+        derived trig(J) of a joint of the IR is there."""
+        listed = self.ir.get("trig") or []
+        q_start = _q_start(self.ir)
+        have = set()
+        for i, t in enumerate(listed):
+            where = f"IR trig[{i}]"
+            a = self.proved(t.get("derived_from") if isinstance(t, dict) else None, where)
+            if a is None:
+                continue
+            if a[0] != "trig" or len(a[1]) != 1 or a[1][0][0] != "s":
+                self.fail(f"{where}: derived_from must name a trig(J) atom")
+            elif q_start.get(a[1][0][1]) != t.get("q_index"):
+                self.fail(f"{where}: q index {t.get('q_index')}, but {a[1][0][1]} starts at q[{q_start.get(a[1][0][1])}]")
+            else:
+                have.add(a[1][0][1])
+        for row in self.model.store.get(("trig", 1)):
+            if row[0][0] == "s" and row[0][1] in q_start and row[0][1] not in have:
+                self.fail(f"IR trig: the rules derive trig({show(row[0])}), the IR does not list it")
+
     def check_ir(self):
         ir = self.ir
         if not isinstance(ir, dict):
@@ -1365,6 +1478,7 @@ class Checker:
                         self.fail(f"{where}: order {want} differs from {t}")
             for rname in sorted(set(args) - backed):
                 self.fail(f"{where}: argument {rname}={args[rname]} is not backed by a verified arg atom")
+            self.check_calls(where, c, C, atoms, vterm)
             if need_rw:
                 for rel, field in ((("reads", 2), "reads"), (("writes", 2), "writes")):
                     derived = sorted(show(row[1]) for row in st.get(rel) if row[0] == C)
@@ -1462,6 +1576,16 @@ class Checker:
         for v, ent in sorted(variables.items()):
             if ent.get("role") == "output" and v not in writers:
                 self.fail(f"IR variables.{v}: output is written by no closure")
+
+
+def _q_start(ir):
+    """{joint IRI: its first entry of q}: the joints' slices of q back to back in the IR's joint order."""
+    joints = sorted((j for j in ir.get("joints") or [] if isinstance(j, dict)), key=lambda j: j.get("index", 0))
+    start, nq = {}, 0
+    for j in joints:
+        start[j.get("iri")] = nq
+        nq += j.get("nq", 1)
+    return start
 
 
 def _joint_offset(ir, idx):

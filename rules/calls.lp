@@ -1,0 +1,154 @@
+% calls.lp -- the dyn2b kernels each closure calls, in order, with their arguments: what the C prints.
+%
+%   call(C, K, Kernel, Args): step K (1, 2, ...) of closure C calls dyn2b function Kernel (its C name,
+%                             a kernel of the catalogue, kernels.lp) with the argument tuple Args.
+%   ret(C, K, Out, Sign):     step K returns a scalar that is stored into Out times Sign (1 or -1).
+%   trig(J):                  cos and sin of joint J's angle are computed once, before the steps.
+%   jsign(C, S):              closure C's joint coordinate is S times the coordinate along the axis its
+%                             kernels take (the joint's sign times the principal axis's sign).
+%   at_rest(V):               variable V is a zero motion (a fixed root's twist or acceleration).
+%
+% Arguments: v(V) the variable V (an array: its address; a scalar: its value), neg(A) the argument A
+% negated, cq(J) and sq(J) cos and sin of joint J's angle (trig), e(V, I) element I of V, n(N) the
+% integer N, tmp(T) a temporary of the closure's statement block, mul(A, B) the product A B.
+% A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
+% Closures whose joint takes a general axis, and the operators not listed here, print without
+% call facts (codegen/lower.py's templates).
+
+% ---------------------------------------------------------------- joint kernels
+jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
+jsign(C, 1) :- variant(C, kind, free).
+jsign(C, 1) :- variant(C, kind, spherical).
+
+% jaxis(C, Ax): the axis in the name of closure C's joint kernels.
+jaxis(C, Ax) :- variant(C, axis, principal(Ax, _)).
+jaxis(C, none) :- variant(C, kind, free).
+jaxis(C, none) :- variant(C, kind, spherical).
+
+% jk(C, F, Kn): closure C's joint kernel of family F is Kn.
+jk(C, F, Kn) :- variant(C, kind, Kind), jaxis(C, Ax), joint_kernel(F, Kind, Ax, Kn).
+
+% jv(C, R, A): argument R of closure C, a joint coordinate (q, qd, qdd), signed along the kernel's axis.
+coordinate(q).      coordinate(qd).      coordinate(qdd).
+jv(C, R, v(V)) :- coordinate(R), arg(C, R, V), jsign(C, 1).
+jv(C, R, neg(v(V))) :- coordinate(R), arg(C, R, V), jsign(C, -1).
+
+at_rest(V) :- constant(V, zero).
+
+% ---------------------------------------------------------------- joint motion (position.lp)
+% A revolute joint whose angle is an input takes cos and sin computed up front (trig); a continuous
+% joint's q holds them (its elements 0, 1); otherwise the kernel takes the coordinate itself.
+angle_op(joint_pose).      angle_op(pose_joint).      angle_op(inertia_through_joint).
+angle_input(C, J) :- closure(C, Op), angle_op(Op), variant(C, kind, revolute), not variant(C, coords, cos_sin),
+                     arg(C, q, q(J)), input(q(J)).
+trig(J) :- angle_input(C, J), needed_closure(C).
+% motion(C, M, Cos, Sin): closure C moves by a revolute joint given cos and sin (M = revolute_cs).
+motion(C, revolute_cs, cq(J), sq(J)) :- angle_input(C, J).
+motion(C, revolute_cs, e(Q, 0), e(Q, 1)) :- closure(C, joint_pose), variant(C, coords, cos_sin), arg(C, q, Q).
+csign(C, Sn, Sn) :- motion(C, _, _, Sn), jsign(C, 1).
+csign(C, Sn, neg(Sn)) :- motion(C, _, _, Sn), jsign(C, -1).
+jmk(C, F, Kn) :- motion(C, M, _, _), jaxis(C, Ax), joint_kernel(F, M, Ax, Kn).
+
+call(C, 1, Kn, (v(X), Cs, S, v(Out))) :- closure(C, joint_pose), not variant(C, offset, identity),
+        motion(C, _, Cs, Sn), csign(C, Sn, S), jmk(C, pose_compose, Kn), arg(C, offset, X), arg(C, out, Out).
+call(C, 1, Kn, (Cs, S, v(Out))) :- closure(C, joint_pose), variant(C, offset, identity),
+        motion(C, _, Cs, Sn), csign(C, Sn, S), jmk(C, joint_pose, Kn), arg(C, out, Out).
+moved(C) :- motion(C, _, _, _).
+call(C, 1, Kn, (v(X), Q, v(Out))) :- closure(C, joint_pose), not variant(C, offset, identity), not moved(C),
+        jv(C, q, Q), jk(C, pose_compose, Kn), arg(C, offset, X), arg(C, out, Out).
+call(C, 1, Kn, (Q, v(Out))) :- closure(C, joint_pose), variant(C, offset, identity), not moved(C),
+        jv(C, q, Q), jk(C, joint_pose, Kn), arg(C, out, Out).
+
+% ---------------------------------------------------------------- velocity, acceleration
+% A segment moving from rest reads no parent motion: its motion starts from zero.
+outward(C) :- closure(C, twist_outward), jaxis(C, _).
+outward(C) :- closure(C, acc_outward), jaxis(C, _).
+call(C, 1, dyn2b_twist_to_child, (v(X), v(P), v(Out))) :- outward(C), arg(C, rel, X), arg(C, parent, P),
+        not at_rest(P), arg(C, out, Out).
+call(C, 1, dyn2b_screw_zero, (v(Out),)) :- outward(C), arg(C, parent, P), at_rest(P), arg(C, out, Out).
+call(C, 2, Kn, (Qd, v(Out))) :- closure(C, twist_outward), jv(C, qd, Qd), jk(C, twist_add, Kn), arg(C, out, Out).
+call(C, 2, Kn, (Qdd, v(Out))) :- closure(C, acc_outward), jv(C, qdd, Qdd), jk(C, twist_add, Kn),
+        arg(C, out, Out).
+call(C, 3, Kn, (v(T), Qd, v(Out))) :- closure(C, acc_outward), arg(C, twist, T), jv(C, qd, Qd),
+        jk(C, acc_add_joint_bias, Kn), arg(C, out, Out).
+call(C, 1, dyn2b_twist_to_child, (v(X), v(T), v(Out))) :- closure(C, twist_to_frame), arg(C, offset, X),
+        arg(C, twist, T), arg(C, out, Out).
+
+% ---------------------------------------------------------------- forces (force.lp)
+call(C, 1, dyn2b_rnea_body_wrench, (v(I), v(T), v(A), v(Out))) :- closure(C, body_wrench), arg(C, inertia, I),
+        arg(C, twist, T), arg(C, acc, A), arg(C, out, Out).
+call(C, 1, dyn2b_wrench_to_parent_acc, (v(X), v(Ch), v(P))) :- closure(C, wrench_to_parent), arg(C, rel, X),
+        arg(C, child, Ch), arg(C, parent, P).
+% tau = S^T f: a scalar for a joint of one DoF, written for a free flyer's and a spherical joint's slices
+call(C, 1, Kn, (v(W),)) :- closure(C, joint_torque), jaxis(C, Ax), Ax != none, jk(C, joint_torque, Kn),
+        arg(C, wrench, W).
+ret(C, 1, Out, S) :- closure(C, joint_torque), jaxis(C, Ax), Ax != none, jsign(C, S), arg(C, out, Out0),
+        place(Out0, Out).
+call(C, 1, Kn, (v(W), v(Out))) :- closure(C, joint_torque), jaxis(C, none), jk(C, joint_torque, Kn),
+        arg(C, wrench, W), arg(C, out, Out).
+
+% ---------------------------------------------------------------- articulated bodies (articulated.lp)
+call(C, 1, dyn2b_abi_from_rbi, (v(I), v(Ia))) :- closure(C, aba_init), jaxis(C, _), arg(C, inertia, I),
+        arg(C, ia, Ia).
+call(C, 2, dyn2b_aba_bias_init, (v(I), v(T), n(0), v(Pa))) :- closure(C, aba_init), jaxis(C, _),
+        arg(C, inertia, I), arg(C, twist, T), arg(C, pa, Pa).
+call(C, 3, dyn2b_screw_zero, (v(B),)) :- closure(C, aba_init), jaxis(C, _), arg(C, bias, B).
+call(C, 4, Kn, (v(T), Qd, v(B))) :- closure(C, aba_init), arg(C, twist, T), jv(C, qd, Qd),
+        jk(C, acc_add_joint_bias, Kn), arg(C, bias, B).
+% one DoF: D = S^T IA S into the block's D, then u = tau - S^T pA
+call(C, 1, Kn, (v(Ia), v(U), tmp(d))) :- closure(C, aba_project), jaxis(C, Ax), Ax != none,
+        jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, u_vec, U).
+call(C, 2, Kn, (v(Pa),)) :- closure(C, aba_project), jaxis(C, Ax), Ax != none, jk(C, joint_torque, Kn),
+        arg(C, pa, Pa).
+call(C, 1, Kn, (v(Ia), v(Pa), v(T), v(D), v(U))) :- closure(C, aba_project), variant(C, kind, free),
+        jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, pa, Pa), arg(C, tau, T), arg(C, dinv, D), arg(C, u_vec, U).
+% one DoF (no joint variant): the reduced inertia Ia, then the parent's inertia and bias force
+call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_parent),
+        not variant(C, kind, _), arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D).
+call(C, 2, dyn2b_abi_to_parent_acc, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent),
+        not variant(C, kind, _), arg(C, rel, X), arg(C, parent_ia, Pia).
+call(C, 3, dyn2b_aba_bias_to_parent, (v(X), v(Pa), tmp(ia), v(B), v(U), mul(v(Us), v(D)), v(Ppa))) :-
+        closure(C, aba_to_parent), not variant(C, kind, _), arg(C, rel, X), arg(C, pa, Pa), arg(C, bias, B),
+        arg(C, u_vec, U), arg(C, u, Us), arg(C, dinv, D), arg(C, parent_pa, Ppa).
+call(C, 1, dyn2b_aba_accel_from_parent, (v(X), v(P), v(B), v(Out))) :- closure(C, aba_accel),
+        jaxis(C, Ax), Ax != none, arg(C, rel, X), arg(C, parent, P), arg(C, bias, B), arg(C, out, Out).
+call(C, 2, dyn2b_aba_qdd, (v(U), v(Us), v(D), v(Out))) :- closure(C, aba_accel), jaxis(C, Ax), Ax != none,
+        arg(C, u_vec, U), arg(C, u, Us), arg(C, dinv, D), arg(C, out, Out).
+ret(C, 2, Qdd, S) :- closure(C, aba_accel), jaxis(C, Ax), Ax != none, jsign(C, S), arg(C, qdd, Qdd0),
+        place(Qdd0, Qdd).
+call(C, 3, Kn, (Qdd, v(Out))) :- closure(C, aba_accel), jaxis(C, Ax), Ax != none, jv(C, qdd, Qdd),
+        jk(C, twist_add, Kn), arg(C, out, Out).
+call(C, 1, Kn, (v(X), v(P), v(B), v(D), v(U), v(Out), v(Qdd))) :- closure(C, aba_accel), variant(C, kind, free),
+        jk(C, aba_accel, Kn), arg(C, rel, X), arg(C, parent, P), arg(C, bias, B), arg(C, dinv, D),
+        free_u(C, U), arg(C, out, Out), arg(C, qdd, Qdd).
+free_u(C, U) :- closure(C, aba_accel), arg(C, u, U).
+free_u(C, U) :- closure(C, aba_accel), arg(C, u_vec, U), not has_u(C).
+has_u(C) :- closure(C, aba_accel), arg(C, u, _).
+
+% ---------------------------------------------------------------- joint-space inertia (composite.lp)
+call(C, 1, dyn2b_zero_n, (n(N), v(Out))) :- closure(C, zero_array), variant(C, n, N), arg(C, out, Out).
+call(C, 1, dyn2b_inertia_copy, (v(I), v(Out))) :- closure(C, inertia_copy), arg(C, in, I), arg(C, out, Out).
+call(C, 1, dyn2b_inertia_to_parent_acc, (v(X), v(Ch), v(P))) :- closure(C, inertia_to_parent), arg(C, rel, X),
+        arg(C, child, Ch), arg(C, parent, P).
+% F = IA S, negated when the joint's coordinate runs against the axis
+call(C, 1, Kn, (v(I), v(Out))) :- closure(C, inertia_column), jaxis(C, Ax), Ax != none,
+        jk(C, inertia_column, Kn), arg(C, inertia, I), arg(C, out, Out).
+call(C, 2, dyn2b_screw_negate, (v(Out),)) :- closure(C, inertia_column), jaxis(C, Ax), Ax != none,
+        jsign(C, -1), arg(C, out, Out).
+% an entry of one DoF: S^T F, into both triangles (the diagonal once)
+call(C, 1, Kn, (v(F),)) :- closure(C, mass_entry), one_dof_entry(C), jk(C, joint_torque, Kn), arg(C, force, F).
+ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, out, Out0), place(Out0, Out).
+ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, out_sym, Out0),
+        place(Out0, Out).
+one_dof_entry(C) :- closure(C, mass_entry), jaxis(C, Ax), Ax != none, not variant(C, n, _).
+% a column force moved to the parent through the joint's rel, unless the step is fused with its joint
+% motion: K R_axis(q) of a revolute joint whose cos and sin are known and whose offset K is a literal
+call(C, 1, dyn2b_wrench_to_parent, (v(X), v(I), v(Out))) :- closure(C, wrench_move), not variant(C, n, _),
+        not fused(C), arg(C, rel, X), arg(C, in, I), arg(C, out, Out).
+fused(C) :- closure(C, wrench_move), not variant(C, n, _), arg(C, rel, X), arg(W, out, X), closure(W, joint_pose),
+            motion(W, revolute_cs, _, _), jaxis(W, _), arg(W, offset, K), constant(K, _), not parameter(K).
+
+% place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
+place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
+place(V, v(V)) :- arg(_, _, V), not elem_term(V).
+elem_term(elem(V, I)) :- arg(_, _, elem(V, I)).
