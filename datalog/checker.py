@@ -110,7 +110,10 @@ def scan(text, fname):
             if two in (":-", "!=", "<=", ">="):
                 toks.append(("p", two, line, i, i + 2))
                 i += 2
-            elif two in ("..", "**", "=="):
+            elif two == "..":
+                toks.append(("p", two, line, i, i + 2))
+                i += 2
+            elif two in ("**", "=="):
                 raise Reject(f"{fname}:{line}: unsupported operator {two}")
             elif c in "(),.;:{}=<>+-*/\\":
                 toks.append(("p", c, line, i, i + 1))
@@ -199,7 +202,19 @@ class Parser:
         end = self.cur()
         self.k += 1
         text = " ".join(self.text[tok[3]:end[4]].split())
-        self.rules.append({"head": head, "body": body, "file": self.fname, "line": tok[2], "text": text})
+        # pools (p(a; b), (a; b)) and intervals (lo..hi) stand for one rule per choice (as gringo expands
+        # them): in the head, where an interval is allowed too, and in positive body atoms
+        for l in body:
+            if l[0] != "pos" and _has_pool(l):
+                self.fail("a pool or interval may stand only in the head or in a positive body atom", tok)
+            if l[0] == "pos" and _has_pool(l, ranges_only=True):
+                self.fail("an interval may stand only in the head", tok)
+        alternatives = [[x] for x in _expand_atom(head, self, tok)]
+        for l in body:
+            opts = [("pos", a) for a in _expand_atom(l[1], self, tok)] if l[0] == "pos" else [l]
+            alternatives = [alt + [o] for alt in alternatives for o in opts]
+        for alt in alternatives:
+            self.rules.append({"head": alt[0], "body": alt[1:], "file": self.fname, "line": tok[2], "text": text})
 
     def atom(self):
         tok = self.cur()
@@ -213,15 +228,27 @@ class Parser:
         return (tok[1], args)
 
     def args(self, close):
-        out = []
+        """The argument tuple; p(a, b; c, d) is the pool of the tuples (a, b) and (c, d)."""
+        out, alts = [], []
         if self.isp(close):
             self.k += 1
             return tuple(out)
         out.append(self.term())
-        while self.isp(","):
+        while self.isp(",") or self.isp(";"):
+            if self.isp(";"):
+                alts.append(tuple(out))
+                out = []
+                self.k += 1
+                out.append(self.term())
+                continue
             self.k += 1
             out.append(self.term())
         self.eat(close)
+        if alts:
+            alts.append(tuple(out))
+            if len({len(a) for a in alts}) != 1:
+                self.fail("the tuples of a pool differ in length")
+            return (("argpool", tuple(alts)),)
         return tuple(out)
 
     def lit(self):
@@ -289,6 +316,9 @@ class Parser:
             op = self.cur()[1]
             self.k += 1
             a = ("op", op, a, self.factor())
+        if self.isp(".."):
+            self.k += 1
+            a = ("range", a, self.term())
         return a
 
     def factor(self):
@@ -343,12 +373,60 @@ class Parser:
                     trailing = True
                     break
                 items.append(self.term())
+            if self.isp(";") and len(items) == 1 and not trailing:      # (a; b; ...): a pool of terms
+                while self.isp(";"):
+                    self.k += 1
+                    items.append(self.term())
+                self.eat(")")
+                return ("pool", tuple(items))
             self.eat(")")
             if len(items) == 1 and not trailing:
                 return items[0]
             return ("f", "", tuple(items))
         self.k -= 1
         self.fail(f"unexpected token {v!r}")
+
+
+def _has_pool(x, ranges_only=False):
+    """Whether a literal or term (the parser's tuples) holds a pool or an interval (only an interval)."""
+    if isinstance(x, tuple) and x and x[0] in ("pool", "argpool", "range"):
+        return x[0] == "range" or not ranges_only or any(_has_pool(y, ranges_only) for y in x[1:])
+    return isinstance(x, tuple) and any(_has_pool(y, ranges_only) for y in x if isinstance(y, tuple))
+
+
+def _expand_term(t, parser, tok):
+    """The terms a term with pools and intervals stands for, in order (gringo's)."""
+    k = t[0]
+    if k == "pool":
+        return [y for a in t[1] for y in _expand_term(a, parser, tok)]
+    if k == "range":
+        try:
+            lo, hi = ev(t[1], {}), ev(t[2], {})
+        except (Undef, KeyError):
+            parser.fail("an interval's bounds must be ground integers", tok)
+        if lo[0] != "n" or hi[0] != "n":
+            parser.fail("an interval's bounds must be integers", tok)
+        return [("n", i) for i in range(lo[1], hi[1] + 1)]
+    if k == "f":
+        return [("f", t[1], combo) for combo in _expand_args(t[2], parser, tok)]
+    if k == "op":
+        return [("op", t[1], a, b) for a in _expand_term(t[2], parser, tok) for b in _expand_term(t[3], parser, tok)]
+    if k == "neg":
+        return [("neg", a) for a in _expand_term(t[1], parser, tok)]
+    return [t]
+
+
+def _expand_args(args, parser, tok):
+    if len(args) == 1 and args[0][0] == "argpool":
+        return [c for alt in args[0][1] for c in _expand_args(alt, parser, tok)]
+    out = [()]
+    for a in args:
+        out = [c + (x,) for c in out for x in _expand_term(a, parser, tok)]
+    return out
+
+
+def _expand_atom(atom, parser, tok):
+    return [(atom[0], args) for args in _expand_args(atom[1], parser, tok)]
 
 
 def parse_rules(files):
@@ -1131,12 +1209,22 @@ class Checker:
             return
         ref = node.get("rule") or {}
         cands = self.by_loc.get((ref.get("file"), ref.get("line")), [])
-        rule = next((r for r in cands if r["text"] == ref.get("text")), None)
-        if rule is None:
+        rules = [r for r in cands if r["text"] == ref.get("text")]
+        if not rules:
             if cands:
                 raise Reject(f"rule at {ref.get('file')}:{ref.get('line')} is {cands[0]['text']!r}, "
                              f"the proof cites {ref.get('text')!r}")
             raise Reject(f"no rule at {ref.get('file')}:{ref.get('line')}")
+        # a rule with a pool or an interval is one rule per choice: the step is an instance of one of them
+        for i, rule in enumerate(rules):
+            try:
+                return self.check_rule_step(node, atom, rule)
+            except Reject:
+                if i == len(rules) - 1:
+                    raise
+
+    def check_rule_step(self, node, atom, rule):
+        nodes = self.proofs.get("nodes", {})
         gv = global_vars(rule)
         sub = node.get("substitution") or {}
         if set(sub) != gv:

@@ -186,6 +186,32 @@ class Neg:
         return self.t.vars()
 
 
+@dataclass(frozen=True)
+class Pool:
+    """``(a; b)`` or the argument tuples of ``p(a, b; c, d)`` (``args=True``): one rule per choice."""
+
+    alts: tuple
+    args: bool = False
+
+    def vars(self):      # "#pool": never folded to a value (the parser expands it)
+        out = {"#pool"}
+        for a in self.alts:
+            for t in (a if self.args else (a,)):
+                out |= t.vars()
+        return out
+
+
+@dataclass(frozen=True)
+class Range:
+    """``lo..hi``: one rule per integer from lo to hi."""
+
+    lo: object
+    hi: object
+
+    def vars(self):
+        return {"#pool"} | self.lo.vars() | self.hi.vars()
+
+
 def has_anon(t):
     if isinstance(t, Anon):
         return True
@@ -506,7 +532,7 @@ def tokenize(text, file):
         else:
             if kind == "directive" and val not in _DIRECTIVES:
                 raise DatalogError(file, line, f"unsupported directive {val}")
-            if kind == "op" and val in ("..", "**", "|", "&", "@", "^", "?", "~", "[", "]", "!", "'"):
+            if kind == "op" and val in ("**", "|", "&", "@", "^", "?", "~", "[", "]", "!", "'"):
                 raise DatalogError(file, line, f"unsupported construct {val!r}")
             if kind == "op" and val == "==":
                 raise DatalogError(file, line, "unsupported operator '==' (use '=')")
@@ -641,7 +667,48 @@ class _Parser:
             raise self.err(f"expected '.' at end of rule, found {end.val or 'end of file'!r}")
         self.next()
         text = " ".join(self.text[start.pos:end.pos + 1].split())
-        self.prog.rules.append(Rule(head, body, self.file, start.line, text, len(self.prog.rules)))
+        # pools and intervals: one rule per choice (gringo's expansion), in the head (an interval only
+        # there) and in positive body atoms
+        for lit in body:
+            pooled = _pooled(lit.atom.args if isinstance(lit, Lit) else _lit_terms(lit))
+            if pooled and not (isinstance(lit, Lit) and not lit.neg):
+                raise self.err("a pool or interval may stand only in the head or in a positive body atom", start)
+            if pooled and _pooled(lit.atom.args, ranges=True):
+                raise self.err("an interval may stand only in the head", start)
+        alternatives = [[h] for h in self.expand_atom(head, start)]
+        for lit in body:
+            opts = [Lit(a, False) for a in self.expand_atom(lit.atom, start)] \
+                if isinstance(lit, Lit) and not lit.neg else [lit]
+            alternatives = [alt + [o] for alt in alternatives for o in opts]
+        for alt in alternatives:
+            self.prog.rules.append(Rule(alt[0], alt[1:], self.file, start.line, text, len(self.prog.rules)))
+
+    def expand_atom(self, atom, tok):
+        return [Atom(atom.name, args) for args in self.expand_args(atom.args, tok)]
+
+    def expand_args(self, args, tok):
+        if len(args) == 1 and isinstance(args[0], Pool) and args[0].args:
+            return [c for alt in args[0].alts for c in self.expand_args(alt, tok)]
+        out = [()]
+        for a in args:
+            out = [c + (x,) for c in out for x in self.expand_term(a, tok)]
+        return out
+
+    def expand_term(self, t, tok):
+        if isinstance(t, Pool):
+            return [y for a in t.alts for y in self.expand_term(a, tok)]
+        if isinstance(t, Range):
+            lo, hi = t.lo, t.hi
+            if not (isinstance(lo, Val) and isinstance(hi, Val) and type(lo.v) is int and type(hi.v) is int):
+                raise self.err("an interval's bounds must be integers", tok)
+            return [Val(i) for i in range(lo.v, hi.v + 1)]
+        if isinstance(t, Fn):
+            return [_mkfn(t.name, list(c)) for c in self.expand_args(t.args, tok)]
+        if isinstance(t, BinOp):
+            return [_fold(BinOp(t.op, a, b)) for a in self.expand_term(t.l, tok) for b in self.expand_term(t.r, tok)]
+        if isinstance(t, Neg):
+            return [_fold(Neg(a)) for a in self.expand_term(t.t, tok)]
+        return [t]
 
     def head_atom(self):
         t = self.peek()
@@ -671,12 +738,18 @@ class _Parser:
             self.next()
             return args
         args.append(self.term())
-        while self.at(","):
-            self.next()
+        alts = []
+        while self.at(",") or self.at(";"):
+            if self.next().val == ";":             # p(a, b; c, d): a pool of argument tuples
+                alts.append(tuple(args))
+                args = []
             args.append(self.term())
-        if self.at(";"):
-            raise self.err("pooling ';' in terms is not supported")
         self.expect(close)
+        if alts:
+            alts.append(tuple(args))
+            if len({len(a) for a in alts}) != 1:
+                raise self.err("the tuples of a pool differ in length")
+            return [Pool(tuple(alts), args=True)]
         return args
 
     def literal(self):
@@ -760,6 +833,9 @@ class _Parser:
         while self.peek().kind == "op" and self.peek().val in ("+", "-"):
             op = self.next().val
             t = _fold(BinOp(op, t, self.mul()))
+        if self.at(".."):
+            self.next()
+            t = Range(t, self.term())
         return t
 
     def mul(self):
@@ -808,6 +884,13 @@ class _Parser:
             if self.at(")"):
                 self.next()
                 return first
+            if self.at(";"):                       # (a; b; ...): a pool of terms
+                alts = [first]
+                while self.at(";"):
+                    self.next()
+                    alts.append(self.term())
+                self.expect(")")
+                return Pool(tuple(alts))
             args = [first]
             while self.at(","):
                 self.next()
@@ -817,6 +900,36 @@ class _Parser:
             self.expect(")")
             return _mkfn("", args)
         raise self.err(f"unexpected {t.val or 'end of file'!r}", t)
+
+
+def _pooled(terms, ranges=False):
+    """Whether the terms hold a pool or an interval (ranges: an interval)."""
+    for t in terms:
+        if isinstance(t, Range) or (isinstance(t, Pool) and not ranges):
+            return True
+        if isinstance(t, Pool) and any(_pooled(a if t.args else (a,), ranges) for a in t.alts):
+            return True
+        if isinstance(t, Fn) and _pooled(t.args, ranges):
+            return True
+        if isinstance(t, BinOp) and _pooled((t.l, t.r), ranges):
+            return True
+        if isinstance(t, Neg) and _pooled((t.t,), ranges):
+            return True
+    return False
+
+
+def _lit_terms(lit):
+    """The terms of a comparison or an aggregate (for the check that they hold no pool)."""
+    if isinstance(lit, Cmp):
+        return (lit.l, lit.r)
+    if isinstance(lit, Agg):
+        out = [g[0] for g in (lit.lguard,) if g] + [g[1] for g in (lit.rguard,) if g]
+        for e in lit.elems:
+            out += list(e.terms)
+            for c in e.cond:
+                out += list(c.atom.args if isinstance(c, Lit) else _lit_terms(c))
+        return tuple(out)
+    return ()
 
 
 def _mkfn(name, args):

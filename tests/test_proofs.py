@@ -69,7 +69,7 @@ def all_derivation_heights(ex, atom):
 
 
 # ------------------------------------------------------------ explainer
-@pytest.mark.parametrize("name", ["tc", "neg", "agg", "bfs", "sched"])
+@pytest.mark.parametrize("name", ["tc", "neg", "agg", "bfs", "sched", "pool"])
 def test_explainer_model_equals_clingo(name):
     rules, facts = program(name)
     model = clingo_model(rules, facts)
@@ -157,7 +157,11 @@ def test_not_stratified_reports_cycle(tmp_path):
 
 @pytest.mark.parametrize("text,msg", [
     ("p(X) :- q(X); r(X).\np :- 1 { q(X) }.\n", "bad.lp:2"),
-    ("p(1..3).\n", "bad.lp:1: unsupported construct"),
+    ("p(X) :- q(X), X = 1..3.\n", "bad.lp:1: a pool or interval may stand only in the head or in a positive"),
+    ("p :- not q(a; b).\n", "bad.lp:1: a pool or interval may stand only in the head or in a positive"),
+    ("p(X) :- q(X, 1..3).\n", "bad.lp:1: an interval may stand only in the head"),
+    ("p(1, 2; 3).\n", "bad.lp:1: the tuples of a pool differ in length"),
+    ("p(1..n).\n", "bad.lp:1: an interval's bounds must be integers"),
     ("{ p(1) }.\n", "bad.lp:1: choice"),
     ("p(X) :- q(X).\n:- p(1).\n", "bad.lp:2: integrity constraints"),
     ("p(X) :- not q(X).\n", "bad.lp:1: unsafe"),
@@ -181,6 +185,46 @@ def test_explain_text_is_readable():
     assert "[tc.lp:3 height 2]" in txt
     assert "with X=a, Y=c, Z=d" in txt
     assert "edge(a,c)   [input m.jsonld @https://x/e1 property kc:between]" in txt
+
+
+def test_checker_expands_pools_and_intervals_as_the_explainer():
+    """Both parsers read a pool or interval as one rule per choice, so a bundle of pool.lp's rules verifies,
+    and a fact derived by another choice than the rule has is caught."""
+    from kinlog.datalog.checker import Reject, parse_rules
+    for text, msg in [("p :- not q(a; b).\n", "a pool or interval may stand only in the head"),
+                      ("p(X) :- q(X, 1..3).\n", "an interval may stand only in the head"),
+                      ("p(1, 2; 3).\n", "the tuples of a pool differ in length")]:
+        with pytest.raises(Reject, match=msg):
+            parse_rules([("bad.lp", text)])
+    heads = [r["head"] for r in parse_rules([("p.lp", "p(0..2; a).\nq(X, Y) :- p(X), r(X, (b; c), Y).\n")])]
+    assert [h[1][0] for h in heads[:4]] == [("n", 0), ("n", 1), ("n", 2), ("f", "a", ())] and len(heads) == 6
+
+
+@pytest.fixture
+def pool_bundle(tmp_path):
+    rules, facts = program("pool")
+    rules_dir = tmp_path / "rules"
+    rules_dir.mkdir()
+    shutil.copy(rules[0], rules_dir / "pool.lp")
+    ex = Explainer([str(rules_dir / "pool.lp")], facts, model=clingo_model(rules, facts))
+    b = tmp_path / "bundle"
+    write_bundle(str(b), [str(rules_dir / "pool.lp")], facts, {}, {"variables": {}, "closures": {}, "schedule": []},
+                 ["tagged(b,3)", "good(12)", "missing(c)", "next(3,4)", "pair(2,y)", "step(4)"], explainer=ex)
+    return b, rules_dir
+
+
+def test_pool_bundle_verifies_and_tampering_is_caught(pool_bundle):
+    b, rules_dir = pool_bundle
+    code, out = run_checker(b, rules_dir)
+    assert code == 0 and "VERIFIED" in out, out
+    # good(12) is good(X + 10) of X = 2; claim good(13) instead: no choice of the rule grounds to it
+    text = (b / "proofs.json").read_text().replace('"good(12)"', '"good(13)"')
+    (b / "proofs.json").write_text(text.replace("good(12)", "good(13)"))
+    manifest = json.loads((b / "manifest.json").read_text())
+    manifest["targets"] = [t.replace("good(12)", "good(13)") for t in manifest["targets"]]
+    (b / "manifest.json").write_text(json.dumps(manifest))
+    code, out = run_checker(b, rules_dir)
+    assert code == 1 and "good(13)" in out, out
 
 
 # --------------------------------------------------------------- bundles
