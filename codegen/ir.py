@@ -362,12 +362,14 @@ def build_ir(model, fb, robot, query):
                 kernel, targs = calls[c][k]
                 roles = {_call_arg_key(v): r for r, v in args.get(c, {}).items()}
                 step = {"kernel": str(kernel), "args": [place(t) for t in targs]}
-                if k in rets.get(c, {}):    # the scalar it returns, into its outputs by role
-                    step["ret"] = [{"out": place(o), "sign": sg} for o, sg in
-                                   sorted(rets[c][k], key=lambda r: (roles.get(_call_arg_key(r[0]), ""), term_text(r[0])))]
+                # the scalar it returns, into its outputs in the order of their roles
+                ret = sorted(rets.get(c, {}).get(k, ()), key=lambda r: (roles.get(_call_arg_key(r[0]), ""),
+                                                                        term_text(r[0]), r[1]))
+                if ret:
+                    step["ret"] = [{"out": place(o), "sign": sg} for o, sg in ret]
                 steps.append(step)
                 closures[namer[c]]["derived_from"].append(atom_text("call", (c, k, kernel, targs)))
-                for o, sg in rets.get(c, {}).get(k, ()):
+                for o, sg in ret:
                     closures[namer[c]]["derived_from"].append(atom_text("ret", (c, k, o, sg)))
             closures[namer[c]]["calls"] = steps
         if c in fused:                      # a column force moved through its joint's motion, as literals

@@ -17,19 +17,17 @@
 
 % ---------------------------------------------------------------- joint kernels
 jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
-jsign(C, 1) :- variant(C, kind, free).
-jsign(C, 1) :- variant(C, kind, spherical).
+jsign(C, 1) :- variant(C, kind, (free; spherical)).
 
 % jaxis(C, Ax): the axis in the name of closure C's joint kernels.
 jaxis(C, Ax) :- variant(C, axis, principal(Ax, _)).
-jaxis(C, none) :- variant(C, kind, free).
-jaxis(C, none) :- variant(C, kind, spherical).
+jaxis(C, none) :- variant(C, kind, (free; spherical)).
 
 % jk(C, F, Kn): closure C's joint kernel of family F is Kn.
 jk(C, F, Kn) :- variant(C, kind, Kind), jaxis(C, Ax), joint_kernel(F, Kind, Ax, Kn).
 
 % jv(C, R, A): argument R of closure C, a joint coordinate (q, qd, qdd), signed along the kernel's axis.
-coordinate(q).      coordinate(qd).      coordinate(qdd).
+coordinate(q; qd; qdd).
 jv(C, R, v(V)) :- coordinate(R), arg(C, R, V), jsign(C, 1).
 jv(C, R, neg(v(V))) :- coordinate(R), arg(C, R, V), jsign(C, -1).
 
@@ -38,7 +36,7 @@ at_rest(V) :- constant(V, zero).
 % ---------------------------------------------------------------- joint motion (position.lp)
 % A revolute joint whose angle is an input takes cos and sin computed up front (trig); a continuous
 % joint's q holds them (its elements 0, 1); otherwise the kernel takes the coordinate itself.
-angle_op(joint_pose).      angle_op(pose_joint).      angle_op(inertia_through_joint).
+angle_op(joint_pose; pose_joint; inertia_through_joint).
 angle_input(C, J) :- closure(C, Op), angle_op(Op), variant(C, kind, revolute), not variant(C, coords, cos_sin),
                      arg(C, q, q(J)), input(q(J)).
 trig(J) :- angle_input(C, J), needed_closure(C).
@@ -61,8 +59,7 @@ call(C, 1, Kn, (Q, v(Out))) :- closure(C, joint_pose), variant(C, offset, identi
 
 % ---------------------------------------------------------------- velocity, acceleration
 % A segment moving from rest reads no parent motion: its motion starts from zero.
-outward(C) :- closure(C, twist_outward), jaxis(C, _).
-outward(C) :- closure(C, acc_outward), jaxis(C, _).
+outward(C) :- closure(C, (twist_outward; acc_outward)), jaxis(C, _).
 call(C, 1, dyn2b_twist_to_child, (v(X), v(P), v(Out))) :- outward(C), arg(C, rel, X), arg(C, parent, P),
         not at_rest(P), arg(C, out, Out).
 call(C, 1, dyn2b_screw_zero, (v(Out),)) :- outward(C), arg(C, parent, P), at_rest(P), arg(C, out, Out).
@@ -137,8 +134,7 @@ call(C, 2, dyn2b_screw_negate, (v(Out),)) :- closure(C, inertia_column), jaxis(C
         jsign(C, -1), arg(C, out, Out).
 % an entry of one DoF: S^T F, into both triangles (the diagonal once)
 call(C, 1, Kn, (v(F),)) :- closure(C, mass_entry), one_dof_entry(C), jk(C, joint_torque, Kn), arg(C, force, F).
-ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, out, Out0), place(Out0, Out).
-ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, out_sym, Out0),
+ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, (out; out_sym), Out0),
         place(Out0, Out).
 one_dof_entry(C) :- closure(C, mass_entry), jaxis(C, Ax), Ax != none, not variant(C, n, _).
 % a column force moved to the parent through the joint's rel, unless the step is fused with its joint
