@@ -39,25 +39,24 @@ def test_schedule_is_an_algo_trigger_chain(ir):
 
 
 def test_constant_edit_changes_generated_constant(ir):
+    before = emit.render(ir)
+    c = f"{ir['function']}.c"
     doc = _roundtrip_doc(ir)
+    # a constant the C declares as a static array (one of size >= 3 whose first entry is not already 0.125)
     node = next(n for n in doc["@graph"] if n.get("kl:role") == "constant" and n["kl:size"] >= 3
-                and n.get("kl:initial-value"))
+                and n.get("kl:initial-value") and f"static const double K_{n['kl:name']}[" in before[c]
+                and n["kl:initial-value"]["@list"][0] != {"@value": "0.125", "@type": "xsd:double"})
     name = node["kl:name"]
     node["kl:initial-value"]["@list"][0] = {"@value": "0.125", "@type": "xsd:double"}
     edited = jsonld_to_ir(doc)
     assert edited["variables"][name]["init"][0] == 0.125
-    before, after = emit.render(ir), emit.render(edited)
-    c = f"{ir['function']}.c"
+    after = emit.render(edited)
     changed = [(a, b) for a, b in zip(before[c].splitlines(), after[c].splitlines()) if a != b]
-    # the constant appears as its static array and/or folded into literal arithmetic (codegen/lower.py):
-    # every line that changes carries the new number, and the edit shows up wherever the constant is used
-    if f"K_{name}" in before[c] or changed:
-        assert changed, "the edit must change the generated code"
-        assert all("0.125" in b for _a, b in changed), changed
-        declared = [b for _a, b in changed if b.startswith(f"static const double K_{name}[")]
-        assert all("{ 0.125," in b for b in declared), declared
-    else:
-        assert not changed
+    # the static array, and any literal arithmetic the constant is folded into (codegen/lower.py): every
+    # line that changes carries the new number
+    declared = [b for _a, b in changed if b.startswith(f"static const double K_{name}[")]
+    assert len(declared) == 1 and "{ 0.125," in declared[0], changed
+    assert all("0.125" in b for _a, b in changed), changed
 
 
 def test_removing_a_closure_from_the_trigger_chain_removes_its_step(ir):

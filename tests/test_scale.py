@@ -54,7 +54,8 @@ def test_query_validated_alone_gives_the_unions_error(runs, tmp_path):
     with pytest.raises(ModelError) as union:
         V.validate(load_models(GEN3 + [bad]))
     assert str(split.value) == str(union.value)
-    assert "root frame" in str(split.value) and joint in str(split.value) or "kl:root" in str(split.value)
+    msg = str(split.value)
+    assert ("root frame" in msg or "kl:root" in msg) and joint in msg, msg
     # the robot itself was validated and remembered: a good query after the bad one validates only itself
     del runs[:]
     cache.translate(GEN3 + [QUERIES / "fpk.jsonld"])
