@@ -9,7 +9,7 @@ QUERIES := fpk fvk fak rnea aba
 # closed chains: forward position kinematics with loop-closure checks, constrained forward dynamics.
 # solo12 and talos also with a floating base (a free flyer from the world to the root link): <robot>-ff-<query>.
 FF_ROBOTS := solo12 talos
-# Analytical derivatives of the dynamics and M^-1 (issue 17; any robot builds with python -m kinlog.targets).
+# Analytical derivatives of the dynamics and M^-1 (any robot builds with python -m kinlog.targets).
 # With a floating base: <robot>-ff-rnea-derivatives, <robot>-ff-aba-derivatives (Pinocchio's tangent convention).
 DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-derivatives $(r)-minv) \
                       $(foreach r,$(FF_ROBOTS),$(r)-ff-rnea-derivatives $(r)-ff-aba-derivatives)
@@ -73,18 +73,18 @@ $(TARGETS): .venv/.stamp $(DYN2B_LIB)
 $(addsuffix -proofs,$(TARGETS)): %-proofs: %
 	$(PY) -m kinlog check-proofs build/$*/proofs --rules rules
 
-# make case-study: the seed paper's case study (issue 9): Gen3 + damping controller + logger on a simulated
+# make case-study: the seed paper's case study: Gen3 + damping controller + logger on a simulated
 # robot (ABA plant, 1 kHz), 10 s with a push down; build/case-study/log.csv and plot.png.
 case-study: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.run --out build/case-study
 
-# make case-study-multirate (issue 19): the same case study with the plant's articulated inertia at 100 Hz
+# make case-study-multirate: the same case study with the plant's articulated inertia at 100 Hz
 # in the 1 kHz loop (articulated_inertia=cached) beside the full-rate run; build/case-study-multirate/:
 # multirate.csv, multirate.png, multirate-summary.json (torque difference, time saved per period).
 case-study-multirate: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.multirate --out build/case-study-multirate
 
-# make case-study-dual-arm (issue 31): two Gen3 arms, instances of one model, on a parked mobile base carry a
+# make case-study-dual-arm: two Gen3 arms, instances of one model, on a parked mobile base carry a
 # box (models/dual-arm/dual-arm.system.jsonld); the plant is the system's closed-chain forward dynamics, the
 # controller its closed-chain inverse dynamics; 10 s at 1 kHz. build/case-study-dual-arm/: log.csv, plot.png,
 # summary.json (tracking, squeeze and grasp errors, the per-period cost of each solver), and each solver's
@@ -101,7 +101,7 @@ case-study-proofs: case-study
 
 # make tree-demo: a random TREE_N-joint tree (bench/gentree.py, seed 0; 2000 joints unless TREE_N says
 # otherwise) through the path users take (validated), its RNEA solver compiled and its demo run: no
-# generated line grows with the model, so any size compiles (issue 18). TREE_ARGS go to kinlog synth.
+# generated line grows with the model, so any size compiles. TREE_ARGS go to kinlog synth.
 TREE_N ?= 2000
 tree-demo: .venv/.stamp $(DYN2B_LIB)
 	@mkdir -p build/tree$(TREE_N)

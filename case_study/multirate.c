@@ -1,4 +1,4 @@
-/* case_study/multirate.c -- the case study at two rates (issue 19, `make case-study-multirate`).
+/* case_study/multirate.c -- the case study at two rates (`make case-study-multirate`).
  *
  * The robot interface of case_study/main.c (the generated control step: RNEA with the damping controller,
  * on a plant that is the generated forward dynamics, semi-implicit Euler at 1/CS_DT Hz, with the scripted

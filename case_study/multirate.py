@@ -1,4 +1,4 @@
-"""The case study at two rates (issue 19, `make case-study-multirate`): the Gen3 under the damping
+"""The case study at two rates (`make case-study-multirate`): the Gen3 under the damping
 controller (case_study/run.py), once with the plant's forward dynamics computed in full every period and
 once with its articulated inertias refreshed at 100 Hz (articulated_inertia=cached: <fn>_update every
 10th period of the 1 kHz loop, only the solve part in every period); case_study/multirate.c runs both

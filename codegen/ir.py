@@ -280,7 +280,7 @@ def build_ir(model, fb, robot, query):
             c_name = named
     frame_of = _interface_names(model, fb, namer, outputs, inputs & needed_vars)
 
-    # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
+    # A split schedule (stages.lp): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
     cached = {v for (v,) in model.get("cached")}
     parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
@@ -586,7 +586,7 @@ def _call_arg(t, namer, idx_q, idx_v, nv, joint_index):
 
 
 def _drivers(model, fb, variables, namer):
-    """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
+    """Which driver each entry of beta, nu and each fext_* input belongs to (the header names
     them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
     frames = {k: r for _q, k, _kind, r in model.get("driver")}
     label = {f: name_text(n) for f, n, _kind in sorted(fb.table("frame_name"),

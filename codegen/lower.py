@@ -9,6 +9,7 @@ from kinlog.codegen import tree_solve
 from kinlog.codegen.c_text import (code as c_code, code_tree, comment, comment_join, comment_lines, identifier,
                                    number, string)
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
+from kinlog.codegen.ir import MATRIX_QUANTITIES
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
@@ -181,9 +182,6 @@ FREE_DERIVATIVE_DOC = [
     "are d/dx at x = 0 of the configuration q (+) x, whose base pose is the pose of q times exp(x), x =",
     "[linear; angular] in the base frame (pin.integrate); so every matrix is nv x nv (n = nv), also d/dq.",
 ]
-DERIVATIVE_QUANTITIES = ("torque_position_derivative", "torque_velocity_derivative", "inverse_inertia",
-                         "acceleration_position_derivative", "acceleration_velocity_derivative")
-
 
 
 def _wrapped(names, per_line=16):
@@ -891,7 +889,7 @@ def lower(ir):
         | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
-    derivatives = any(v["role"] == "output" and v["quantity"] in DERIVATIVE_QUANTITIES for v in variables.values())
+    derivatives = any(v["role"] == "output" and v["quantity"] in MATRIX_QUANTITIES for v in variables.values())
     free_doc = (FREE_DOC + (FREE_DERIVATIVE_DOC if derivatives else [])) if free else []
     return {
         "params": {"size": psize, "members": params} if params else None,
@@ -963,7 +961,7 @@ def _unused(names, used, trig):
 
 
 def split(ctx, code):
-    """A split schedule (issue 19, rules/stages.lp): the closures the rules put in stage `update` become
+    """A split schedule (rules/stages.lp): the closures the rules put in stage `update` become
     <fn>_update(q, cache), the rest <fn>(cache, inputs, out); the cache is the struct of the variables
     the first writes and the second reads. Without a split ctx["split"] is None. code(step): the C text
     of the step's statements, from which each function's locals and unused inputs are read (as tabulate
@@ -1009,7 +1007,7 @@ def split(ctx, code):
 # wall as straight-line functions of 128 closures compiled in parallel, 1.8-2.0 s as a table (with
 # gcc's strlen pass off, codegen/build.py); 0.7 % more instructions per call (callgrind), wall time
 # within this machine's noise (the straight-line code, 1.5 MB, does not fit the caches either). Below the limit (every bench case: Talos's RNEA and ABA
-# have ~270 closures) a solver stays one straight-line function, byte for byte as before.
+# have ~270 closures) a solver stays one straight-line function.
 TABLE_ABOVE = 512
 ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enumeration
 
@@ -1074,7 +1072,7 @@ def tabulate(ctx, code):
     carries arguments its macro does not print, so what a closure reads is taken from its text).
 
     - k_: the constants and the literals the statements print, static, shared by the functions.
-    - per function, w_: its variables at fixed offsets, on its stack as before (a split solver's
+    - per function, w_: its variables at fixed offsets, on its stack (a split solver's
       cache members are at their offsets in the cache, all doubles); cases: one per distinct statement
       text with its operands as slots, in order of first use; rows: one per closure, in schedule
       order, its case then its operands' offsets or indices. An enum names every offset."""

@@ -190,7 +190,7 @@ def synthesize(model_files, query_file, robot=None, query=None, context_map=None
     With check_errors=False a model the rules find errors in still returns (IR None), for `explain`.
     Application extensions (extensions/) add model files, facts (fact_hooks(loaded, facts)), rule files
     and IR steps (ir_hooks(ir, model, facts) -> ir) without a pipeline of their own.
-    policies: {name: value} added to the query file's kl:Query (issue 19; see parse_policies).
+    policies: {name: value} added to the query file's kl:Query (see parse_policies).
     The inertia policy (translator/inertia.py) runs on the facts: impossible inertias are errors,
     non-physical ones warnings (recorded in the IR, interface.json and proofs) or, strict, errors.
     recorded: warnings of an earlier stage (an importer's) to record with them; origins: {imported

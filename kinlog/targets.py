@@ -33,7 +33,7 @@ TASK_FRAMES = {
 # the root link, Pinocchio's JointModelFreeFlyer layout).
 FLOATING_ROBOTS = ["solo12", "talos"]
 FF = "ff-"
-# Derivative queries (issue 17): target name -> named query; URDF robots get their query files from
+# Derivative queries: target name -> named query; URDF robots get their query files from
 # pipeline.named_query (the importer writes the five above), gen3 has them in models/queries/.
 DERIVATIVE_QUERIES = {"rnea-derivatives": "rnea_derivatives", "aba-derivatives": "aba_derivatives", "minv": "minv"}
 # ... and with a floating base for FLOATING_ROBOTS (ff-<name>): the solvers their derivatives are of.

@@ -190,7 +190,6 @@ kernel(dyn2b_mass_entries_free, "wholebody.h", 5).
 kernel(dyn2b_mass_entries_spherical, "wholebody.h", 5).
 kernel(dyn2b_mass_entry_free, "wholebody.h", 4).
 kernel(dyn2b_mat_neg_mul, "deriv.h", 4).
-kernel(dyn2b_mat_zero, "deriv.h", 2).
 kernel(dyn2b_minv_column_to_parent, "deriv.h", 5).
 kernel(dyn2b_minv_project_e, "deriv.h", 5).
 kernel(dyn2b_minv_row, "deriv.h", 7).

@@ -1,8 +1,8 @@
-% policy.lp -- computational policies chosen in the query (kl:policy, issue 19).
+% policy.lp -- computational policies chosen in the query (kl:policy).
 %
 % A policy picks one of several computations of the same result (what is cached, how a system is
 % solved). Each policy is one file, rules/policy_<name>.lp, which declares its values and its default
-% (today's behaviour); the policy's choice then selects different closures or splits the schedule.
+% (the default behaviour); the policy's choice then selects different closures or splits the schedule.
 %
 % Inputs: query_policy(Q, P, Name, Value): policy node P of query Q chooses Value for Name.
 

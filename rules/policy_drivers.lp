@@ -1,7 +1,7 @@
 % policy_drivers.lp -- drivers: final | eager (hybrid dynamics, drivers.lp): where an external wrench's
 % contribution enters the sweeps.
 %
-%   final (default, today's): every external wrench is propagated inward on its own (drivers.lp's list
+%   final (default): every external wrench is propagated inward on its own (drivers.lp's list
 %          entries d(I, R)), projected at each segment it reaches, and joins the joint accelerations only
 %          through ut(R) = u(R) + sum sd(I, R), which the final sweep reads:
 %            d(I, s_I) = fext;  d(I, Rp) = X^-* (d - U D^-1 sd);  sd = S^T d;  ut(R) += sd(I, R)

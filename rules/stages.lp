@@ -6,7 +6,7 @@
 %     stage(C, update)  -- <fn>_update(q, cache): poses, articulated inertias, their factorizations
 %     stage(C, solve)   -- <fn>(cache, inputs, out): everything that depends on qd or the other inputs
 % The split is made only when a policy asks for it (split_schedule, from policy_<name>.lp); without one
-% every closure is in the one function, as before. Variables an update closure writes and a solve
+% every closure is in the one function. Variables an update closure writes and a solve
 % closure reads live in the caller-owned cache.
 
 % (derived only for a split: nothing here costs a solver without one)

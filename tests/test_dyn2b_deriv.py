@@ -119,5 +119,5 @@ def test_mat_neg_mul_and_zero(lib):
     C = np.zeros((5, 5))
     lib.mat_neg_mul(5, np.ascontiguousarray(A), np.ascontiguousarray(B), C)
     assert np.allclose(C, -A @ B, atol=TOL)
-    lib.mat_zero(25, C)
+    lib.zero_n(25, C)
     assert not C.any()

@@ -121,7 +121,7 @@ def validated(loaded):
       reads their types).
     Together they say what validating the union says when the query file is a query only: its subjects
     are its own (no model node gets a triple from it) and typed only as query-vocabulary classes (so no
-    model shape's pattern can match them). Otherwise the union is validated as before. Either part that
+    model shape's pattern can match them). Otherwise the union is validated whole. Either part that
     does not conform validates the union, so the error (first violation and count) is the one the union
     gives. Only conforming results are stored."""
     from kinlog.translator.validate import conforms, digest, files_digest, shapes_files, validate

@@ -330,7 +330,7 @@ class _Flattener:
 
 
     def _policy(self, q, p):
-        """A computational policy of the query (issue 19): kl:policy-name and kl:policy-value are kl:
+        """A computational policy of the query: kl:policy-name and kl:policy-value are kl:
         terms (the rules know which exist, rules/policy.lp); an optional kl:policy-parameter is a number
         (a damping, a tolerance) kept in the numeric tables under the policy's @id."""
         fb = self.fb

@@ -4,7 +4,7 @@ pyshacl asks rdflib, for every focus node, the constraint's query with $this pre
 constraint reports exactly the focus nodes whose query has solutions. rdflib's engine is interpreted
 Python: a kinematic tree's twenty constraints cost about 20 ms a joint, most of validation. Here each
 constraint's query is first asked of Oxigraph (Rust) over a copy of the data graph, and only the focus
-nodes it finds solutions for go on to pyshacl, which builds their results as before (messages, bound
+nodes it finds solutions for go on to pyshacl, which builds their results (messages, bound
 variables). A model that conforms never reaches rdflib's SPARQL.
 
 Two ways of asking, both equal to pre-binding (`mode`, decided on rdflib's algebra of the query):
@@ -16,7 +16,7 @@ Two ways of asking, both equal to pre-binding (`mode`, decided on rdflib's algeb
   `substitutions`, which are SHACL's pre-binding (SEP-0007).
 A query with an EXISTS pattern that does not name $this is left to rdflib (see _anchored_exists).
 
-A query Oxigraph cannot parse, or a graph it cannot hold, goes to rdflib as before. Without pyoxigraph
+A query Oxigraph cannot parse, or a graph it cannot hold, goes to rdflib. Without pyoxigraph
 installed nothing changes.
 """
 import hashlib
@@ -26,7 +26,7 @@ import threading
 
 try:
     import pyoxigraph as ox
-except ImportError:          # optional: rdflib evaluates every query, as before
+except ImportError:          # optional: rdflib evaluates every query
     ox = None
 
 _THIS = "this"

@@ -149,7 +149,7 @@ def _first_passing_or(cls):
     conforms to one member satisfies sh:or whatever the others say; a member that all the open values
     conform to (validated together: SHACL validates focus nodes one by one, so all conform exactly when
     each does) closes them all at once, otherwise that member is tried on each open value alone. A
-    value conforming to no member is checked against all of them as before, so results and reports are
+    value conforming to no member is checked against all of them, so results and reports are
     unchanged. pyshacl raises a member's failure (ValidationFailure) as it meets it; members are kept
     in the order written here, so which member is tried first does not depend on set order."""
     orig = cls._evaluate_or_constraint
@@ -211,7 +211,7 @@ def _node_shape_once(cls):
     Why: as for sh:property, pyshacl validates the shape once per value (kls:Number once per number of
     the model, ~0.1 ms each for the set-up alone). All values conform together exactly when each does
     (SHACL validates focus nodes one by one), and then sh:node reports nothing; otherwise pyshacl's own
-    loop runs and builds its reports as before."""
+    loop runs and builds its reports."""
     orig = cls._evaluate_node_shape
 
     def _evaluate_node_shape(self, executor, node_shape, target_graph, focus_value_nodes, potentially_recursive,

@@ -17,7 +17,6 @@ NAMESPACES = {
 
 # Offline context locations: URL prefix -> directory. Ours ship with the project.
 KINLOG_CONTEXTS = "https://w3id.org/kinlog/metamodels/"
-COMP_ROB2B_CONTEXTS = CR
 
 
 def _namespace(iri):

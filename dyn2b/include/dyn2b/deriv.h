@@ -763,13 +763,6 @@ DYN2B_OUTLINE void dyn2b_mat_neg_mul(int n, const double *A, const double *B,
     }
 }
 
-DYN2B_INLINE void dyn2b_mat_zero(int n, double *A)
-{
-    int i;
-    for (i = 0; i < n; ++i)
-        A[i] = 0.0;
-}
-
 #ifdef __cplusplus
 }
 #endif

@@ -1,4 +1,4 @@
-/* dyn2b/solve_policy.h -- the constraint-space solves a query may choose (kinlog issue 19,
+/* dyn2b/solve_policy.h -- the constraint-space solves a query may choose (kinlog's
  * policy constraint_solve): L nu = b for the symmetric positive semi-definite constraint matrix L of
  * hybrid dynamics and loop constraints, m x m column-major. All inline, no BLAS/LAPACK; A, b and the
  * work arrays are overwritten.
