@@ -368,7 +368,7 @@ CALL_MACROS = {"aba_project": "aba_project_calls", "aba_to_parent": "aba_to_pare
 
 def _call_step(step, c, lv, variables):
     """A step whose closure names its calls (IR "calls", rules/calls.lp): each call's C text through the
-    table of argument terms (v, e, neg, cq, sq, n, tmp, mul); "names": the variables it prints."""
+    table of argument terms (v, e, neg, addr, cq, sq, n, tmp, mul); "names": the variables it prints."""
     names = []
 
     def text(a):
@@ -386,6 +386,8 @@ def _call_step(step, c, lv, variables):
             return out
         if kind == "neg":
             return "-" + text(x)
+        if kind == "addr":
+            return "&" + text(x)
         if kind in ("cq", "sq"):
             return f"{kind}_[{x}]"
         if kind == "n":

@@ -9,7 +9,7 @@
 %   at_rest(V):               variable V is a zero motion (a fixed root's twist or acceleration).
 %
 % Arguments: v(V) the variable V (an array: its address; a scalar: its value), neg(A) the argument A
-% negated, cq(J) and sq(J) cos and sin of joint J's angle (trig), e(V, I) element I of V, n(N) the
+% negated, addr(A) the address of A, cq(J) and sq(J) cos and sin of joint J's angle (trig), e(V, I) element I of V, n(N) the
 % integer N, tmp(T) a temporary of the closure's statement block, mul(A, B) the product A B.
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
 % Closures whose joint takes a general axis, and the operators not listed here, print without
@@ -148,3 +148,31 @@ fused(C) :- closure(C, wrench_move), not variant(C, n, _), arg(C, rel, X), arg(W
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
 place(V, v(V)) :- arg(_, _, V), not elem_term(V).
 elem_term(elem(V, I)) :- arg(_, _, elem(V, I)).
+
+% ---------------------------------------------------------------- poses and columns (position.lp, columns.lp)
+% a . b of two runtime poses (a constant b is multiplied out as literals, the root's identity a dropped)
+call(C, 1, dyn2b_pose_compose, (v(A), v(B), v(Out))) :- closure(C, pose_compose), arg(C, a, A), arg(C, b, B),
+        arg(C, out, Out), not constant(A, identity), runtime(B).
+runtime(B) :- arg(_, _, B), not constant(B, _).
+runtime(B) :- arg(_, _, B), parameter(B).
+% a joint's column S in root axes (through its pose), negated when its coordinate runs against the axis
+call(C, 1, Kn, (v(P), v(Out))) :- closure(C, joint_column), jaxis(C, Ax), Ax != none, jk(C, joint_column, Kn),
+        arg(C, pose, P), arg(C, out, Out).
+call(C, 2, dyn2b_screw_negate, (v(Out),)) :- closure(C, joint_column), jaxis(C, Ax), Ax != none, jsign(C, -1),
+        arg(C, out, Out).
+
+% ---------------------------------------------------------------- Jacobians (jacobian.lp), the interface
+% a one-DoF joint's column into the frame's Jacobian, in the reference's axes: its place, then the row stride
+column_kernel(world, dyn2b_jacobian_column_world).
+column_kernel(local, dyn2b_jacobian_column_local).
+column_kernel(local_world_aligned, dyn2b_jacobian_column_local_world_aligned).
+one_column(C, Kn) :- closure(C, jacobian_column), variant(C, reference, R), column_kernel(R, Kn),
+        not variant(C, kind, free), not variant(C, n, _).
+call(C, 1, Kn, (v(Col), addr(e(V, I)), n(S))) :- one_column(C, Kn), variant(C, reference, world), arg(C, col, Col),
+        arg(C, out, elem(V, I)), variant(C, stride, S).
+call(C, 1, Kn, (v(Col), v(P), addr(e(V, I)), n(S))) :- one_column(C, Kn), not variant(C, reference, world),
+        arg(C, col, Col), arg(C, pose, P), arg(C, out, elem(V, I)), variant(C, stride, S).
+% the interface's 6-vectors are Pinocchio's [linear; angular]: the halves swapped (interface.lp)
+call(C, 1, dyn2b_screw_swap, (v(I), v(Out))) :- closure(C, screw_swap), arg(C, in, I), arg(C, out, Out).
+% an n x n matrix cleared (derivatives.lp)
+call(C, 1, dyn2b_zero_n, (n(M * M), v(Out))) :- closure(C, zero_matrix), variant(C, m, M), arg(C, out, Out).
