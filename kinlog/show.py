@@ -134,7 +134,7 @@ def schedule_lines(syn, indent="  "):
     ir = syn.ir
     if ir is None:
         return []
-    sweep_name = {r: str(s) for s, r in _rows(syn.model, "sweep_rank")}
+    sweep_name = {r: str(s) for s, r, d in _rows(syn.model, "sweep") if str(d) != "after"}
     closures, variables = ir["closures"], ir["variables"]
     pos = {c: i for i, c in enumerate(ir["schedule"])}
     writers = {}

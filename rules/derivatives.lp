@@ -48,15 +48,6 @@ arg(dzero(M), out, M) :- closure(dzero(M), _).
 variant(dzero(M), m, N) :- closure(dzero(M), _), dofs(N).
 site(dzero(M), R, d_outward, 0) :- closure(dzero(M), _), root(R), segment_ref(R).
 
-% -- the later sweeps: outward, inward, outward, then products at the root ----------------------------
-sweep_rank(d_outward, 4).
-sweep_rank(d_inward, 5).
-sweep_rank(d_final, 6).
-sweep_rank(d_product, 7).
-order(C, S, D, K) :- needed_closure(C), site(C, R, d_outward, K), sweep_rank(d_outward, S), seg_depth(R, D).
-order(C, S, M - D, K) :- needed_closure(C), site(C, R, d_inward, K), sweep_rank(d_inward, S),
-                         seg_depth(R, D), max_seg_depth(M).
-order(C, S, D, K) :- needed_closure(C), site(C, R, d_final, K), sweep_rank(d_final, S), seg_depth(R, D).
-order(C, S, D, K) :- needed_closure(C), site(C, R, d_product, K), sweep_rank(d_product, S), seg_depth(R, D).
+% -- the later sweeps (schedule.lp sweep/3): d_outward, d_inward, d_final, then d_product at the root --
 
 role(zero_matrix, out, out).

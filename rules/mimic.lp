@@ -112,9 +112,8 @@ arg(fold(C), scale, mimic_multiplier(F)) :- column_fold(C, _, F, _).
 arg(fold(C), out, elem(V, col(L))) :- column_fold(C, V, F, _), mimic_leader(F, L).
 variant(fold(C), rows, N) :- column_fold(C, _, _, N).
 variant(fold(C), stride, M) :- folded(C), nv(M).
-% after the last level of the final sweep, when every leader's own column is written
+% after the last level of the final sweep, when every leader's own column is written (sweep fold)
 site(fold(C), R, fold, 9) :- folded(C), root(R), segment_ref(R).
-order(C, S, M + 1, K) :- needed_closure(C), site(C, _, fold, K), sweep_rank(final, S), max_seg_depth(M).
 role(column_scale_add, in, in).      role(column_scale_add, scale, in). role(column_scale_add, out, acc).
 
 % -- errors ----------------------------------------------------------------------------------------------

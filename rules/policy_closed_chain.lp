@@ -110,9 +110,7 @@ arg(kkt_correct(J), in, elem(kkt_dq, col(J))) :- closure(kkt_correct(J), _).
 arg(kkt_correct(J), out, qdd(J)) :- closure(kkt_correct(J), _).
 variant(kkt_correct(J), n, D) :- closure(kkt_correct(J), _), joint_dof(J, _, D).
 
-% After ABA (final) and M^-1 (minverse.lp's d_ sweeps): a sweep of its own.
-sweep_rank(kkt, 8).
-order(C, S, D, K) :- needed_closure(C), site(C, R, kkt, K), sweep_rank(kkt, S), seg_depth(R, D).
+% After ABA (final) and M^-1 (minverse.lp's d_ sweeps): a sweep of its own (kkt, schedule.lp sweep/3).
 site(kkt_zero, R, outward, 0) :- closure(kkt_zero, _), root_site(R).
 site(kkt_directions(G), R, outward, 12) :- closure(kkt_directions(G), _), loop_site(G, R).
 site(kkt_entry(G, A), R, outward, 12) :- closure(kkt_entry(G, A), _), loop_site(G, R).

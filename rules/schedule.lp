@@ -7,18 +7,19 @@
 % dense schedule index; the invariant (every read is an input, a constant, or written by every one of
 % its writers earlier) is verified by tests and by the proof checker.
 
-sweep_rank(outward, 1).
-sweep_rank(inward, 2).
-sweep_rank(final, 3).
-sweep_rank(interface, 4).
+% sweep(Name, Rank, Dir): the closures sited in sweep Name run Rank-th; Dir says how its segments are
+% visited: out by increasing depth, in by decreasing depth, flat all at one level, after the last level
+% (a fold once every segment of the sweep's rank is done). The derivatives' sweeps (derivatives.lp,
+% minverse.lp) follow the dynamics', the closed-chain solve (policy_closed_chain.lp) comes last.
+sweep(outward, 1, out; inward, 2, in; final, 3, out; fold, 3, after; interface, 4, flat;
+      d_outward, 4, out; d_inward, 5, in; d_final, 6, out; d_product, 7, out; kkt, 8, out).
 max_seg_depth(M) :- M = #max{ D : seg_depth(_, D) }.
 
 % order(C, Sweep, Level, Rank): the sort key of needed closure C.
-order(C, S, D, K) :- needed_closure(C), site(C, R, outward, K), sweep_rank(outward, S), seg_depth(R, D).
-order(C, S, D, K) :- needed_closure(C), site(C, R, final, K), sweep_rank(final, S), seg_depth(R, D).
-order(C, S, 0, K) :- needed_closure(C), site(C, _, interface, K), sweep_rank(interface, S).
-order(C, S, M - D, K) :- needed_closure(C), site(C, R, inward, K), sweep_rank(inward, S),
-                         seg_depth(R, D), max_seg_depth(M).
+order(C, S, D, K) :- needed_closure(C), site(C, R, W, K), sweep(W, S, out), seg_depth(R, D).
+order(C, S, M - D, K) :- needed_closure(C), site(C, R, W, K), sweep(W, S, in), seg_depth(R, D), max_seg_depth(M).
+order(C, S, 0, K) :- needed_closure(C), site(C, _, W, K), sweep(W, S, flat).
+order(C, S, M + 1, K) :- needed_closure(C), site(C, _, W, K), sweep(W, S, after), max_seg_depth(M).
 
 has_order(C) :- order(C, _, _, _).
 error(unscheduled, C, none) :- needed_closure(C), not has_order(C).
