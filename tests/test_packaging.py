@@ -51,7 +51,7 @@ def test_wheel_holds_only_kinlog_and_its_data(wheel):
                    "kinlog/codegen/templates/package/CMakeLists.txt.j2", "kinlog/dyn2b/include/dyn2b/aba.h",
                    "kinlog/dyn2b/src/linalg.c", "kinlog/models/queries/rnea.jsonld",
                    "kinlog/models/kinova-gen3/robot.kin-chain.jsonld", "kinlog/native/call.c",
-                   "kinlog/translator/cache.py", "kinlog/base/errors.py", "kinlog/datalog/checker.py",
+                   "kinlog/translator/cache.py", "kinlog/base/errors.py", "kinlog/datalog/checker/checks.py",
                    "kinlog/py.typed", "kinlog/rules/shape.lp"):
         assert needed in names, needed
     meta = next(n for n in names if n.endswith(".dist-info/METADATA"))

@@ -1,5 +1,5 @@
 """Proof trees (datalog/provenance.py), bundles (datalog/bundle.py) and the independent checker
-(datalog/checker.py): rule-level tests on tiny programs in tests/data/proofs/, agreement with
+(datalog/checker/): rule-level tests on tiny programs in tests/data/proofs/, agreement with
 clingo, tampering, and the kinlog rules on the Kinova Gen3 model."""
 
 import ast
@@ -288,14 +288,16 @@ def test_checker_accepts_untampered_bundle(sched_bundle):
 
 
 def test_checker_does_not_import_the_engine():
-    src = (ROOT / "datalog" / "checker.py").read_text()
     mods = set()
-    for node in ast.walk(ast.parse(src)):
-        if isinstance(node, ast.Import):
-            mods |= {a.name.split(".")[0] for a in node.names}
-        elif isinstance(node, ast.ImportFrom):
-            mods.add((node.module or "").split(".")[0] if node.level == 0 else "." + (node.module or ""))
-    assert mods <= {"hashlib", "json", "os", "sys"}, mods
+    files = sorted((ROOT / "datalog" / "checker").glob("*.py"))
+    assert len(files) > 2, files
+    for f in files:             # the package's modules import the standard library and each other only
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.Import):
+                mods |= {a.name.split(".")[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom):
+                mods.add((node.module or "").split(".")[0] if node.level == 0 else "." * node.level)
+    assert mods <= {"hashlib", "json", "os", "sys", "."}, mods
     code = ("import sys, runpy; sys.argv=['x', %r];\n"
             "try:\n    runpy.run_module('datalog.checker', run_name='__main__')\nexcept SystemExit: pass\n"
             "assert 'clingo' not in sys.modules and 'datalog.engine' not in sys.modules "

@@ -1,0 +1,236 @@
+"""Relations as indexed stores, and the bottom-up evaluator of one rule."""
+
+from .errors import INF, Reject, SUP, Undef
+from .terms import arith_free, ev, ground_pattern, has_anon, holds, order_key, unify, vars_of
+
+
+class Store:
+    def __init__(self):
+        self.rows = {}   # pred -> set(args)
+        self.idx = {}    # (pred, positions) -> {key: [args]}
+
+    def get(self, pred):
+        return self.rows.get(pred, ())
+
+    def add(self, pred, args):
+        rows = self.rows.setdefault(pred, set())
+        if args in rows:
+            return False
+        rows.add(args)
+        for (p, pos), ix in self.idx.items():
+            if p == pred:
+                ix.setdefault(tuple(args[i] for i in pos), []).append(args)
+        return True
+
+    def find(self, pred, pos, key):
+        if not pos:
+            return self.rows.get(pred, ())
+        ix = self.idx.get((pred, pos))
+        if ix is None:
+            ix = {}
+            for a in self.rows.get(pred, ()):
+                ix.setdefault(tuple(a[i] for i in pos), []).append(a)
+            self.idx[(pred, pos)] = ix
+        return ix.get(key, ())
+
+
+def lit_vars(l):
+    out = set()
+    if l[0] in ("pos", "not"):
+        for a in l[1][1]:
+            vars_of(a, out)
+    elif l[0] == "cmp":
+        vars_of(l[2], out)
+        vars_of(l[3], out)
+    return out
+
+
+def global_vars(rule):
+    g = set()
+    for a in rule["head"][1]:
+        vars_of(a, g)
+    for l in rule["body"]:
+        if l[0] == "agg":
+            if l[3]:
+                vars_of(l[3][0], g)
+            if l[4]:
+                vars_of(l[4][1], g)
+        else:
+            g |= lit_vars(l)
+    return g
+
+
+class Evaluator:
+    """Solve rule bodies against a Store.  Literal order is chosen dynamically per binding."""
+
+    def __init__(self, store, where):
+        self.store = store
+        self.where = where   # file:line for error messages
+        self.negstore = None
+
+    def solve(self, lits, s, gvars, delta=None):
+        """Yield every extension of binding s satisfying all lits.  delta=(i, rows) restricts lit i."""
+        if delta is not None:
+            i, rows = delta
+            name, args = lits[i][1]
+            rest = lits[:i] + lits[i + 1:]
+            for row in rows:
+                s2 = dict(s)
+                if len(row) == len(args) and all(unify(a, v, s2) for a, v in zip(args, row)):
+                    yield from self.solve(rest, s2, gvars)
+            return
+        if not lits:
+            yield s
+            return
+        best = None
+        for j, l in enumerate(lits):
+            kind = l[0]
+            if kind == "cmp":
+                _, op, a, b = l
+                ga = vars_of(a, set()) <= s.keys() and not has_anon(a)
+                gb = vars_of(b, set()) <= s.keys() and not has_anon(b)
+                if ga and gb:
+                    best = (j, "test")
+                    break
+                if op == "=" and (ga and arith_free(b) or gb and arith_free(a)):
+                    best = (j, "bind")
+                    break
+            elif kind == "not":
+                if lit_vars(l) <= s.keys():
+                    best = (j, "not")
+                    break
+            elif kind == "agg":
+                inner = set()
+                for terms, conds in l[2]:
+                    for t in terms:
+                        vars_of(t, inner)
+                    for c in conds:
+                        inner |= lit_vars(c)
+                if (inner & gvars) <= s.keys() and self._guards_ready(l, s):
+                    best = (j, "agg")
+                    break
+        if best is None:
+            score = None
+            for j, l in enumerate(lits):
+                if l[0] != "pos":
+                    continue
+                args = l[1][1]
+                ok = all(arith_free(a) or vars_of(a, set()) <= s.keys() for a in args)
+                if not ok:
+                    continue
+                nb = sum(1 for a in args if vars_of(a, set()) <= s.keys() and not has_anon(a))
+                if score is None or nb > score:
+                    best, score = (j, "pos"), nb
+        if best is None:
+            raise Reject(f"{self.where}: unsafe rule (cannot order literals {lits})")
+        j, how = best
+        l = lits[j]
+        rest = lits[:j] + lits[j + 1:]
+        if how == "test":
+            try:
+                if holds(l[1], ev(l[2], s), ev(l[3], s)):
+                    yield from self.solve(rest, s, gvars)
+            except Undef:
+                pass
+        elif how == "bind":
+            _, op, a, b = l
+            ga = vars_of(a, set()) <= s.keys() and not has_anon(a)
+            pat, val = (b, a) if ga else (a, b)
+            try:
+                g = ev(val, s)
+            except Undef:
+                return
+            s2 = dict(s)
+            if unify(pat, g, s2):
+                yield from self.solve(rest, s2, gvars)
+        elif how == "not":
+            if not self.present(l[1], s, self.negstore or self.store):
+                yield from self.solve(rest, s, gvars)
+        elif how == "agg":
+            for s2 in self.agg_bind(l, s, gvars):
+                yield from self.solve(rest, s2, gvars)
+        else:
+            name, args = l[1]
+            pos, key, pats = [], [], []
+            try:
+                for i, a in enumerate(args):
+                    if vars_of(a, set()) <= s.keys() and not has_anon(a):
+                        pos.append(i)
+                        key.append(ev(a, s))
+                    else:
+                        pats.append((i, a))
+            except Undef:
+                return
+            for row in self.store.find((name, len(args)), tuple(pos), tuple(key)):
+                s2 = dict(s)
+                if all(unify(a, row[i], s2) for i, a in pats):
+                    yield from self.solve(rest, s2, gvars)
+
+    def present(self, atom, s, store):
+        name, args = atom
+        pos, key, pats = [], [], []
+        try:
+            for i, a in enumerate(args):
+                if has_anon(a):
+                    pats.append((i, ground_pattern(a, s)))
+                else:
+                    pos.append(i)
+                    key.append(ev(a, s))
+        except Undef:
+            return True  # undefined: the literal does not hold (clingo drops the instance)
+        for row in store.find((name, len(args)), tuple(pos), tuple(key)):
+            if all(unify(p, row[i], {}) for i, p in pats):
+                return True
+        return False
+
+    @staticmethod
+    def _guards_ready(l, s):
+        for g in (l[3] and (l[3][0], l[3][1]), l[4] and (l[4][1], l[4][0])):
+            if not g:
+                continue
+            t, op = g
+            if vars_of(t, set()) <= s.keys():
+                continue
+            if op != "=" or not arith_free(t):
+                return False
+        return True
+
+    def agg_value(self, l, s, gvars):
+        _, fn, elems, lg, rg = l
+        tuples = set()
+        base = {v: s[v] for v in gvars if v in s}
+        for terms, conds in elems:
+            for s2 in self.solve(list(conds), dict(base), gvars | set().union(*[lit_vars(c) for c in conds]) if conds else gvars):
+                try:
+                    tuples.add(tuple(ev(t, s2) for t in terms))
+                except Undef:
+                    pass
+        if fn == "count":
+            v = ("n", len(tuples))
+        elif fn == "sum":
+            v = ("n", sum(t[0][1] for t in tuples if t and t[0][0] == "n"))
+        else:
+            ws = [t[0] for t in tuples if t]
+            if not ws:
+                v = SUP if fn == "min" else INF
+            else:
+                v = (min if fn == "min" else max)(ws, key=order_key)
+        return tuples, v
+
+    def agg_bind(self, l, s, gvars):
+        _, v = self.agg_value(l, s, gvars)
+        s2 = dict(s)
+        for side, g in (("l", l[3]), ("r", l[4])):
+            if not g:
+                continue
+            t, op = (g[0], g[1]) if side == "l" else (g[1], g[0])
+            if vars_of(t, set()) <= s2.keys():
+                try:
+                    tv = ev(t, s2)
+                except Undef:
+                    return
+                if not (holds(op, tv, v) if side == "l" else holds(op, v, tv)):
+                    return
+            elif not unify(t, v, s2):
+                return
+        yield s2
