@@ -139,15 +139,3 @@ site(centroidal_cols(R), R, final, 2) :- closure(centroidal_cols(R), _).
 site(centroidal_dcols(R), R, final, 2) :- closure(centroidal_dcols(R), _).
 
 error(no_joints, none, none) :- active(centroidal), nv(0).
-
-role(momentum_acc, cols, in).        role(momentum_acc, qd, in).      role(momentum_acc, out, acc).
-role(momentum_rate_acc, cols, in).   role(momentum_rate_acc, dcols, in). role(momentum_rate_acc, qd, in).
-role(momentum_rate_acc, qdd, in).    role(momentum_rate_acc, out, acc).
-role(inertia_through_joint, child, in). role(inertia_through_joint, parent, acc).
-role(inertia_through_joint, q, in).  role(inertia_through_joint, offset, in).
-role(momentum_cols_local, pose, in). role(momentum_cols_local, inertia, in). role(momentum_cols_local, out, out).
-role(inertia_com, inertia, in).      role(inertia_com, com, out).     role(inertia_com, mass, out).
-role(centroidal_momentum, momentum, in). role(centroidal_momentum, com, in). role(centroidal_momentum, out, out).
-role(centroidal_cols, cols, in).     role(centroidal_cols, com, in).  role(centroidal_cols, out, out).
-role(centroidal_dcols, dcols, in).   role(centroidal_dcols, cols, in). role(centroidal_dcols, com, in).
-role(centroidal_dcols, momentum, in). role(centroidal_dcols, mass, in). role(centroidal_dcols, out, out).

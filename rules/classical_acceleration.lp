@@ -28,10 +28,6 @@ variant(classical_acc(F), reference, K) :- closure(classical_acc(F), _), classic
 
 site(classical_acc(F), R, outward, 10) :- closure(classical_acc(F), _), seg(F, R).
 
-role(classical_acceleration, twist, in).  role(classical_acceleration, acc, in).
-role(classical_acceleration, offset, in). role(classical_acceleration, pose, in).
-role(classical_acceleration, out, out).
-
 % Only fak computes accelerations of frames; world axes about the root's origin are no frame's.
 error(classical_solver, F, S) :- wants(Q, classical_acceleration, F), solver(Q, S), S != fak.
 error(classical_reference, Q, world) :- jacobian_reference(Q, world), wants(Q, classical_acceleration, _).

@@ -13,5 +13,3 @@ arg(joint_column(R), out, col(R)) :- closure(joint_column(R), _).
 variant(joint_column(R), V, X) :- closure(joint_column(R), _), seg_variant(R, V, X).
 
 site(joint_column(R), R, outward, 7) :- closure(joint_column(R), _).
-
-role(joint_column, pose, in).        role(joint_column, out, out).

@@ -50,9 +50,3 @@ site(com_segment(R), R, outward, 6) :- closure(com_segment(R), _).
 site(com_up(R), R, inward, 1) :- closure(com_up(R), _).
 site(com_total, R, inward, 9) :- closure(com_total, _), root(R), segment_ref(R).
 site(com_column(R), R, final, 1) :- closure(com_column(R), _).
-
-role(com_segment, pose, in).         role(com_segment, inertia, in).  role(com_segment, out, out).
-role(com_to_parent, child, in).      role(com_to_parent, parent, acc).
-role(com_total, sum, in).            role(com_total, com, out).       role(com_total, mass, out).
-role(com_column, col, in).           role(com_column, sum, in).       role(com_column, mass, in).
-role(com_column, out, out).

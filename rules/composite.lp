@@ -68,10 +68,3 @@ site(crba_up(R, A), A, inward, 5) :- closure(crba_up(R, A), _).
 site(composite_up(R), R, inward, 6) :- closure(composite_up(R), _).
 
 error(no_joints, none, none) :- active(composite), nv(0).
-
-role(zero_array, out, out).
-role(inertia_copy, in, in).          role(inertia_copy, out, out).
-role(inertia_to_parent, rel, in).    role(inertia_to_parent, child, in). role(inertia_to_parent, parent, acc).
-role(inertia_column, inertia, in).   role(inertia_column, out, out).
-role(wrench_move, rel, in).          role(wrench_move, in, in).       role(wrench_move, out, out).
-role(mass_entry, force, in).         role(mass_entry, out, out).      role(mass_entry, out_sym, out).

@@ -55,9 +55,3 @@ site(coriolis_up(R, A), R, inward, 2) :- closure(coriolis_up(R, A), _).
 site(coriolis_down(R, A), R, inward, 2) :- closure(coriolis_down(R, A), _).
 
 error(no_joints, none, none) :- active(coriolis), nv(0).
-
-role(coriolis_cols, inertia, in).    role(coriolis_cols, variation, in). role(coriolis_cols, col, in).
-role(coriolis_cols, dcol, in).       role(coriolis_cols, out, out).   role(coriolis_cols, out_t, out).
-role(coriolis_entries_up, col, in).  role(coriolis_entries_up, force, in). role(coriolis_entries_up, out, out).
-role(coriolis_entries_down, cols, in). role(coriolis_entries_down, tcols, in).
-role(coriolis_entries_down, col, in). role(coriolis_entries_down, dcol, in). role(coriolis_entries_down, out, out).

@@ -49,5 +49,3 @@ variant(dzero(M), m, N) :- closure(dzero(M), _), dofs(N).
 site(dzero(M), R, d_outward, 0) :- closure(dzero(M), _), root(R), segment_ref(R).
 
 % -- the later sweeps (schedule.lp sweep/3): d_outward, d_inward, d_final, then d_product at the root --
-
-role(zero_matrix, out, out).

@@ -123,22 +123,3 @@ site(wseed(R), R, d_outward, 2) :- closure(wseed(R), _).
 site(wforce(R), R, d_inward, 1) :- closure(wforce(R), _).
 site(wentry(R, K), K, d_inward, 2) :- closure(wentry(R, K), _).
 site(wup(R), R, d_inward, 3) :- closure(wup(R), _).
-
-role(world_body, pose, in).       role(world_body, inertia, in).   role(world_body, twist, in).
-role(world_body, acc, in).        role(world_body, ov, out).       role(world_body, oa, out).
-role(world_body, yc, out).        role(world_body, bc, out).       role(world_body, wrench, out).
-role(world_seed, col, in).        role(world_seed, parent_ov, in). role(world_seed, parent_oa, in).
-role(world_seed, ov, in).         role(world_seed, dv, out).       role(world_seed, da, out).
-role(world_seed, dav, out).
-role(world_force, col, in).       role(world_force, yc, in).       role(world_force, bc, in).
-role(world_force, wrench, in).    role(world_force, dv, in).       role(world_force, da, in).
-role(world_force, dav, in).       role(world_force, dfq, out).     role(world_force, dfv, out).
-role(world_force, fa, out).       role(world_force, bj, out).
-role(world_entry_up, col, in).    role(world_entry_up, dfq, in).   role(world_entry_up, dfv, in).
-role(world_entry_up, out, out).   role(world_entry_up, out_v, out). role(world_entry_up, wrench, in).
-role(world_entry_down, fa, in).   role(world_entry_down, bj, in).  role(world_entry_down, col, in).
-role(world_entry_down, dv, in).   role(world_entry_down, da, in).  role(world_entry_down, dav, in).
-role(world_entry_down, out, out). role(world_entry_down, out_v, out).
-role(world_composite_up, yc, in). role(world_composite_up, bc, in).
-role(world_composite_up, parent_yc, acc). role(world_composite_up, parent_bc, acc).
-role(world_composite_up, wrench, in). role(world_composite_up, parent_wrench, acc).

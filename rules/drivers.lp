@@ -167,9 +167,6 @@ variant(beta_rhs(K), classical, 1) :- classical(K).
 % frame_twist(F, V): the variable holding frame F's twist in its own axes
 frame_twist(F, twist(F)) :- segment_ref(F).
 frame_twist(F, twist_frame(F)) :- seg(F, R), F != R.
-role(constraint_rhs, in, in).    role(constraint_rhs, dir, in).    role(constraint_rhs, pose, in).
-role(constraint_rhs, acc, in).   role(constraint_rhs, local, in).  role(constraint_rhs, twist, in).
-role(constraint_rhs, out, out).
 
 closure(constraint_solve, constraint_solve) :- constraints(_), not explicit_solve_chosen.  % policy_constraint_solve.lp
 arg(constraint_solve, lmat, lmat) :- closure(constraint_solve, _).

@@ -41,8 +41,3 @@ site(potential_zero, R, outward, 0) :- closure(potential_zero, _), root(R), segm
 site(kinetic(R), R, outward, 10) :- closure(kinetic(R), _).
 site(potential(R), R, outward, 10) :- closure(potential(R), _).
 site(mechanical, R, inward, 9) :- closure(mechanical, _), root(R), segment_ref(R).
-
-role(kinetic_energy, inertia, in).   role(kinetic_energy, twist, in).  role(kinetic_energy, out, acc).
-role(potential_energy, pose, in).    role(potential_energy, inertia, in). role(potential_energy, gravity, in).
-role(potential_energy, out, acc).
-role(energy_sum, kinetic, in).       role(energy_sum, potential, in). role(energy_sum, out, out).

@@ -22,8 +22,6 @@ closure(wrench_in(K), wrench_from_interface) :- ext_wrench(K, _, _).
 arg(wrench_in(K), in, fext(K)) :- closure(wrench_in(K), _).
 arg(wrench_in(K), offset, const_pose(F)) :- closure(wrench_in(K), _), ext_wrench(K, F, R), F != R.
 arg(wrench_in(K), out, fseg(K)) :- closure(wrench_in(K), _).
-role(wrench_from_interface, in, in).  role(wrench_from_interface, offset, in).
-role(wrench_from_interface, out, out).
 % after an extension writes the input (a controller, ext_damping.lp: rank 5), before RNEA subtracts it
 % from the body wrench (force.lp, rank 7) or eager drivers from the bias force (policy_drivers.lp, rank 8)
 site(wrench_in(K), R, outward, 6) :- closure(wrench_in(K), _), ext_wrench(K, _, R).

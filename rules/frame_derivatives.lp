@@ -87,13 +87,3 @@ variant(fd_entry(F, A), n, D) :- closure(fd_entry(F, A), _), seg_nv(A, D).
 
 site(fd_zero(V), R, outward, 0) :- closure(fd_zero(V), _), root(R), segment_ref(R).
 site(fd_entry(F, A), R, outward, 12) :- closure(fd_entry(F, A), _), seg(F, R).
-
-role(frame_velocity_derivative, col, in).          role(frame_velocity_derivative, parent_twist, in).
-role(frame_velocity_derivative, frame_twist, in).  role(frame_velocity_derivative, pose, in).
-role(frame_velocity_derivative, dv_dq, out).       role(frame_velocity_derivative, dv_dv, out).
-role(frame_acceleration_derivative, col, in).      role(frame_acceleration_derivative, parent_twist, in).
-role(frame_acceleration_derivative, parent_acc, in). role(frame_acceleration_derivative, twist, in).
-role(frame_acceleration_derivative, frame_twist, in). role(frame_acceleration_derivative, frame_acc, in).
-role(frame_acceleration_derivative, pose, in).     role(frame_acceleration_derivative, dv_dq, out).
-role(frame_acceleration_derivative, da_dq, out).   role(frame_acceleration_derivative, da_dv, out).
-role(frame_acceleration_derivative, da_da, out).

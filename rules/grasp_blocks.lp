@@ -48,22 +48,6 @@ var(bsd(I, R), scalar, N) :- block_moving(I, R), not seg_free(R), block_of(I, _,
 constant(bdir(gside(G, of), Ro), grasp_directions(G, O, Ro)) :- grasp_side(gside(G, of), G, Ro), cut(G, O, _),
                                                                grasp_blocks.
 
-role(grasp_cut_directions, dir, in). role(grasp_cut_directions, pose_seg, in).
-role(grasp_cut_directions, pose_of, in). role(grasp_cut_directions, out, out).
-role(grasp_drift, dir, in). role(grasp_drift, pose_wrt, in). role(grasp_drift, pose_of, in).
-role(grasp_drift, twist_of, in).
-role(grasp_drift, twist_wrt, in). role(grasp_drift, rhs, out).
-role(block_project, dir, in). role(block_project, out, out).
-role(block_to_parent, rel, in). role(block_to_parent, dir, in). role(block_to_parent, sd, in).
-role(block_to_parent, u_vec, in). role(block_to_parent, dinv, in). role(block_to_parent, out, out).
-role(block_energy, dir, in). role(block_energy, sd, in). role(block_energy, bias, in).
-role(block_energy, u_vec, in). role(block_energy, dinv, in). role(block_energy, ut, in).
-role(block_energy, evec, acc).
-role(block_energy_root, dir, in). role(block_energy_root, acc, in). role(block_energy_root, evec, acc).
-role(block_coupling, sd1, in). role(block_coupling, sd2, in). role(block_coupling, dinv, in).
-role(block_coupling, lmat, acc).
-role(block_u, sd, in). role(block_u, nu, in). role(block_u, out, acc).
-
 % The wrt side's directions and the drift, where the cut is placed and moving (loops.lp loop_site).
 closure(grasp_cut_directions(G), grasp_cut_directions) :- grasp_side(gside(G, wrt), G, _), grasp_blocks.
 arg(grasp_cut_directions(G), dir, bdir_local(G)) :- closure(grasp_cut_directions(G), _).

@@ -28,13 +28,6 @@ error(grasp_object_fixed, G, Ro) :- grasp_id(G, Ro, _), not seg_free(Ro).
 error(grasp_object_not_leaf, G, Ro) :- grasp_id(G, Ro, _), seg_free(Ro), has_child_segment(Ro).
 error(grasp_object_deeper, G, Rw) :- grasp_id(G, Ro, Rw), seg_depth(Ro, Do), seg_depth(Rw, Dw), Do > Dw.
 
-role(grasp_gather, in, in).       role(grasp_gather, out, out).
-role(grasp_distribute, map, in).  role(grasp_distribute, internal, in).
-role(grasp_distribute, wrench, acc). role(grasp_distribute, out, out).
-role(grasp_scatter, in, in).      role(grasp_scatter, out, out).
-role(grasp_reaction, pose_seg, in). role(grasp_reaction, pose_of, in).
-role(grasp_reaction, wrench, in). role(grasp_reaction, out, acc).
-
 var(grasp_internal(G), wrench, 6) :- grasp_id(G, _, _).
 var(grasp_wrench(G), wrench, 6) :- grasp_id(G, _, _).
 var(grasp_internals(Ro), wrench_list, 6 * N) :- grasp_count(Ro, N).

@@ -33,10 +33,6 @@ loop_constraint(K, G, Kind, Dir) :- grasp_row(K, G, Dir), grasp(G, Kind, _, _), 
 grasp_component(torque(x), tx). grasp_component(torque(y), ty). grasp_component(torque(z), tz).
 grasp_component(force(x), fx).  grasp_component(force(y), fy).  grasp_component(force(z), fz).
 
-role(grasp_wrench, tx, in). role(grasp_wrench, ty, in). role(grasp_wrench, tz, in).
-role(grasp_wrench, fx, in). role(grasp_wrench, fy, in). role(grasp_wrench, fz, in).
-role(grasp_wrench, out, out).
-
 grasp_fd(G) :- cut(G, _, _), grasp(G, _, _, _), constraints(_).
 grasp_fd(G) :- cut(G, _, _), grasp(G, _, _, _), kkt_dynamics.          % policy_closed_chain.lp
 % grasp_row_force(G, Dir, V, X): the force of G's row Dir is element X of V (kkt: policy_closed_chain.lp).

@@ -125,17 +125,3 @@ error(contact_unsupported, K, S) :- contact(Q, K, _, _), solver(Q, S), S != impu
 error(unknown_contact_frame, K, F) :- contact(_, K, F, _), not seg(F, _).
 error(contact_on_root, K, F) :- impulse_contact(K, F, _), seg(F, R), root(R).
 error(contact_twice, K2, F) :- impulse_contact(K1, F, _), impulse_contact(K2, F, _), K1 < K2.
-
-role(ltl_factor, tree, in).          role(ltl_factor, in, in).        role(ltl_factor, out, out).
-role(contact_rows, tree, in).        role(contact_velocity, tree, in). role(contact_block, tree, in).
-role(contact_back, tree, in).        role(contact_after, tree, in).
-role(contact_rows, factor, in).      role(contact_rows, jacobian, in). role(contact_rows, out, out).
-role(contact_velocity, jacobian, in). role(contact_velocity, qd, in). role(contact_velocity, r, in).
-role(contact_velocity, out, out).
-role(contact_block, rows_of, in).    role(contact_block, cols_of, in). role(contact_block, out, out).
-role(contact_block, out_sym, out).
-role(spd_solve, in, in).             role(spd_solve, rhs, in).        role(spd_solve, out, out).
-role(contact_back, rows_of, in).     role(contact_back, impulse, in). role(contact_back, out, acc).
-role(contact_after, factor, in).     role(contact_after, impulse, in). role(contact_after, qd, in).
-role(contact_after, r, in).
-role(contact_after, out, out).

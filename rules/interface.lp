@@ -29,7 +29,6 @@ closure(to_interface(V), copy_array) :- copied(V).
 arg(to_interface(V), in, V) :- converted(V).
 arg(to_interface(V), out, iface(V)) :- converted(V).
 variant(to_interface(V), n, N) :- copied(V), var(V, _, N).
-role(screw_swap, in, in).  role(screw_swap, out, out).  role(copy_array, in, in).  role(copy_array, out, out).
 
 % After every sweep (the interface sweep, schedule.lp), at every call (also of a split solver).
 site(to_interface(V), R, interface, 0) :- converted(V), root(R).

@@ -49,6 +49,4 @@ variant(jac_entry(F, A), n, D) :- closure(jac_entry(F, A), _), seg_spherical(A),
 site(jac_zero(F), R, outward, 0) :- closure(jac_zero(F), _), root(R), segment_ref(R).
 site(jac_entry(F, A), R, outward, 8) :- closure(jac_entry(F, A), _), seg(F, R).
 
-role(jacobian_column, col, in).      role(jacobian_column, pose, in). role(jacobian_column, out, out).
-
 error(two_references, Q, K) :- jacobian_reference(Q, K), jacobian_reference(Q, K2), K < K2.

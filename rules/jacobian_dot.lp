@@ -58,7 +58,3 @@ variant(jdot_entry(F, A), n, D) :- closure(jdot_entry(F, A), _), seg_nv(A, D).
 
 site(jdot_zero(F), R, outward, 0) :- closure(jdot_zero(F), _), root(R), segment_ref(R).
 site(jdot_entry(F, A), R, outward, 12) :- closure(jdot_entry(F, A), _), seg(F, R).
-
-role(jacobian_dot_column, col, in).  role(jacobian_dot_column, rate, in).
-role(jacobian_dot_column, twist, in). role(jacobian_dot_column, frame_twist, in).
-role(jacobian_dot_column, pose, in). role(jacobian_dot_column, out, out).

@@ -114,7 +114,6 @@ variant(fold(C), rows, N) :- column_fold(C, _, _, N).
 variant(fold(C), stride, M) :- folded(C), nv(M).
 % after the last level of the final sweep, when every leader's own column is written (sweep fold)
 site(fold(C), R, fold, 9) :- folded(C), root(R), segment_ref(R).
-role(column_scale_add, in, in).      role(column_scale_add, scale, in). role(column_scale_add, out, acc).
 
 % -- errors ----------------------------------------------------------------------------------------------
 % A follower of a follower, or of a joint outside the tree, has no leader coordinate.

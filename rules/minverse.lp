@@ -124,7 +124,6 @@ arg(minv_inverse, work, minv_factor) :- closure(minv_inverse, _).
 arg(minv_inverse, out, minv) :- closure(minv_inverse, _).
 variant(minv_inverse, m, N) :- closure(minv_inverse, _), nv(N).
 site(minv_inverse, R, d_final, 0) :- closure(minv_inverse, _), root(R), segment_ref(R).
-role(spd_inverse, in, in).           role(spd_inverse, work, out).    role(spd_inverse, out, out).
 
 % -- forward dynamics derivatives: dqdd/dx = -M^-1 dtau/dx at qdd = ABA(q, qd, tau) (dqdd/dtau = M^-1)
 fd_wrt(q, dtau_dq, dqdd_dq, acceleration_position_derivative).
@@ -136,24 +135,3 @@ arg(fd_derivative(W), b, T) :- closure(fd_derivative(W), _), fd_wrt(W, T, _, _).
 arg(fd_derivative(W), out, D) :- closure(fd_derivative(W), _), fd_wrt(W, _, D, _).
 variant(fd_derivative(W), m, N) :- closure(fd_derivative(W), _), dofs(N).
 site(fd_derivative(W), R, d_product, 1) :- closure(fd_derivative(W), _), root(R), segment_ref(R).
-
-role(minv_init, inertia, in).        role(minv_init, ia, out).
-role(minv_project, ia, in).          role(minv_project, subspace, in). role(minv_project, u_vec, out).
-role(minv_project, dinv, out).
-role(minv_u, subspace, in).          role(minv_u, dinv, in).          role(minv_u, force, in).
-role(minv_u, out, out).
-role(minv_reduce, rel, in).          role(minv_reduce, ia, in).       role(minv_reduce, u_vec, in).
-role(minv_reduce, dinv, in).         role(minv_reduce, parent_ia, acc).
-role(minv_up, rel, in).              role(minv_up, force, in).        role(minv_up, u_vec, in).
-role(minv_up, mu, in).               role(minv_up, out, out).
-role(minv_up_unit, rel, in).         role(minv_up_unit, u_vec, in).   role(minv_up_unit, mu, in).
-role(minv_up_unit, out, out).
-role(minv_row_top, subspace, in).    role(minv_row_top, mu, in).      role(minv_row_top, acc, out).
-role(minv_row_top, out, out).
-role(minv_row, rel, in).             role(minv_row, parent, in).      role(minv_row, subspace, in).
-role(minv_row, u_vec, in).           role(minv_row, dinv, in).        role(minv_row, mu, in).
-role(minv_row, acc, out).            role(minv_row, out, out).
-role(minv_row_cross, rel, in).       role(minv_row_cross, parent, in). role(minv_row_cross, subspace, in).
-role(minv_row_cross, u_vec, in).     role(minv_row_cross, dinv, in).  role(minv_row_cross, acc, out).
-role(minv_row_cross, out, out).
-role(mat_neg_mul, a, in).            role(mat_neg_mul, b, in).        role(mat_neg_mul, out, out).

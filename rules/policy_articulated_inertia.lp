@@ -15,18 +15,7 @@ policy_value(articulated_inertia, cached).
 
 aba_split :- policy(articulated_inertia, cached).
 
-% The operators of the split closures (as in operators.lp).
-role(aba_init_ia, inertia, in).      role(aba_init_ia, ia, out).
-role(aba_init_bias, inertia, in).    role(aba_init_bias, twist, in).  role(aba_init_bias, qd, in).
-role(aba_init_bias, pa, out).        role(aba_init_bias, bias, out).
-role(aba_factor, ia, in).            role(aba_factor, u_vec, out).    role(aba_factor, dinv, out).
-role(aba_project_u, pa, in).         role(aba_project_u, tau, in).    role(aba_project_u, u, out).
-role(aba_ia_to_parent, rel, in).     role(aba_ia_to_parent, ia, in).  role(aba_ia_to_parent, u_vec, in).
-role(aba_ia_to_parent, dinv, in).    role(aba_ia_to_parent, ia_red, out).
-role(aba_ia_to_parent, parent_ia, acc).
-role(aba_pa_to_parent, rel, in).     role(aba_pa_to_parent, pa, in).  role(aba_pa_to_parent, ia_red, in).
-role(aba_pa_to_parent, bias, in).    role(aba_pa_to_parent, u_vec, in). role(aba_pa_to_parent, dinv, in).
-role(aba_pa_to_parent, u, in).       role(aba_pa_to_parent, parent_pa, acc).
+% The split closures' operators are declared in operators.lp.
 split_schedule :- aba_split.
 
 % ia_red(R): the reduced articulated inertia Ia = IA - U U^T / D that R passes to its parent.
@@ -90,7 +79,6 @@ site(aba_pa_to_parent(R), R, inward, 3) :- closure(aba_pa_to_parent(R), _).
 
 % Hybrid dynamics: the constraint matrix L (q only) and the acceleration energies e (qd, tau, drivers)
 % are zeroed by one closure in drivers.lp; split, L is summed at the update and e at the solve.
-role(zero_matrix, out, out).         role(zero_vector, out, out).
 closure(hd_init_lmat, zero_matrix) :- constraints(_), aba_split.
 arg(hd_init_lmat, out, lmat) :- closure(hd_init_lmat, _).
 variant(hd_init_lmat, m, M) :- closure(hd_init_lmat, _), constraints(M).

@@ -50,16 +50,6 @@ var(kkt_rhs, acceleration_energy, M) :- kkt_rows(M).
 var(kkt_lambda, constraint_force, M) :- kkt_rows(M).
 var(kkt_dq, joint_acceleration_correction, N) :- kkt_dynamics, nv(N).
 
-role(kkt_directions, dir, in). role(kkt_directions, pose_of, in). role(kkt_directions, out, out).
-role(kkt_entry, dir, in). role(kkt_entry, col, in). role(kkt_entry, out, acc).
-role(kkt_residual, dir, in). role(kkt_residual, pose_of, in). role(kkt_residual, pose_wrt, in).
-role(kkt_residual, pose_seg_of, in). role(kkt_residual, pose_seg_wrt, in). role(kkt_residual, acc_of, in).
-role(kkt_residual, acc_wrt, in). role(kkt_residual, twist_of, in). role(kkt_residual, twist_wrt, in).
-role(kkt_residual, out, out).
-role(kkt_solve, jac, in). role(kkt_solve, minv, in). role(kkt_solve, rhs, in).
-role(kkt_solve, lambda, out). role(kkt_solve, dq, out).
-role(kkt_correct, in, in). role(kkt_correct, out, acc).
-
 % Jc: cleared, then each grasp's rows against each supporting joint's columns (columns.lp col(A)).
 closure(kkt_zero, zero_array) :- kkt_dynamics.
 arg(kkt_zero, out, kkt_jac) :- closure(kkt_zero, _).

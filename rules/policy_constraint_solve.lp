@@ -33,10 +33,6 @@ error(policy_parameter_missing, P, M) :- query_policy(_, P, constraint_solve, M)
 var(solve_status, solve_status, 1) :- explicit_solve(_), constraints(_).
 output(solve_status) :- explicit_solve(_), constraints(_).
 
-role(constraint_solve_policy, lmat, in).  role(constraint_solve_policy, evec, in).
-role(constraint_solve_policy, rhs, in).   role(constraint_solve_policy, param, in).
-role(constraint_solve_policy, out, out).  role(constraint_solve_policy, status, out).
-
 closure(constraint_solve_policy, constraint_solve_policy) :- constraints(_), explicit_solve(_).
 arg(constraint_solve_policy, lmat, lmat) :- closure(constraint_solve_policy, _).
 arg(constraint_solve_policy, evec, evec) :- closure(constraint_solve_policy, _).

@@ -133,27 +133,6 @@ site(aba_project_root(R), R, inward, 1) :- closure(aba_project_root(R), _).
 site(aba_to_parent_root(R), R, inward, 2) :- closure(aba_to_parent_root(R), _).
 site(aba_accel_root(R), R, final, 5) :- closure(aba_accel_root(R), _).
 
-role(twist_root, parent, in).        role(twist_root, col, in).       role(twist_root, qd, in).
-role(twist_root, out, out).
-role(screw_copy, in, in).            role(screw_copy, out, out).
-role(acc_root, parent, in).          role(acc_root, twist, in).       role(acc_root, col, in).
-role(acc_root, qd, in).              role(acc_root, qdd, in).         role(acc_root, out, out).
-role(inertia_to_root, pose, in).     role(inertia_to_root, inertia, in). role(inertia_to_root, out, out).
-role(wrench_add, child, in).         role(wrench_add, parent, acc).
-role(joint_torque_root, col, in).    role(joint_torque_root, wrench, in). role(joint_torque_root, out, out).
-role(aba_init_root, inertia, in).    role(aba_init_root, twist, in).  role(aba_init_root, col, in).
-role(aba_init_root, qd, in).         role(aba_init_root, ia, out).    role(aba_init_root, pa, out).
-role(aba_init_root, bias, out).
-role(aba_project_root, ia, in).      role(aba_project_root, pa, in).  role(aba_project_root, col, in).
-role(aba_project_root, tau, in).     role(aba_project_root, u_vec, out). role(aba_project_root, dinv, out).
-role(aba_project_root, u, out).
-role(aba_to_parent_root, ia, in).    role(aba_to_parent_root, pa, in). role(aba_to_parent_root, bias, in).
-role(aba_to_parent_root, u_vec, in). role(aba_to_parent_root, dinv, in). role(aba_to_parent_root, u, in).
-role(aba_to_parent_root, parent_ia, acc). role(aba_to_parent_root, parent_pa, acc).
-role(aba_accel_root, parent, in).    role(aba_accel_root, bias, in).  role(aba_accel_root, u_vec, in).
-role(aba_accel_root, dinv, in).      role(aba_accel_root, u, in).     role(aba_accel_root, col, in).
-role(aba_accel_root, out, out).      role(aba_accel_root, qdd, out).
-
 % What the root frame does not cover yet: a clear error naming the policy's query.
 frame_root_solver(fvk). frame_root_solver(fak). frame_root_solver(rnea). frame_root_solver(aba).
 frame_root_solver(nle).

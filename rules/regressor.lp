@@ -54,8 +54,3 @@ site(regressor_zero, R, outward, 0) :- closure(regressor_zero, _), root(R), segm
 site(regressor_body(R), R, outward, 5) :- closure(regressor_body(R), _).
 site(regressor_row(R, A), A, inward, 1) :- closure(regressor_row(R, A), _).
 site(regressor_up(R, A), A, inward, 2) :- closure(regressor_up(R, A), _).
-
-role(body_regressor, twist, in).     role(body_regressor, acc, in).   role(body_regressor, out, out).
-role(regressor_to_parent, rel, in).  role(regressor_to_parent, child, in). role(regressor_to_parent, out, out).
-role(regressor_row, cols, in).       role(regressor_row, out, out).
-

@@ -42,9 +42,3 @@ variant(root_acc_of(R), n, D) :- closure(root_acc_of(R), _), seg_nv(R, D).
 site(root_twist_of(R), R, outward, 8) :- closure(root_twist_of(R), _).
 site(col_rate_of(R), R, outward, 9) :- closure(col_rate_of(R), _).
 site(root_acc_of(R), R, outward, 10) :- closure(root_acc_of(R), _).
-
-role(root_twist, parent, in).        role(root_twist, col, in).       role(root_twist, qd, in).
-role(root_twist, out, out).
-role(column_rates, twist, in).       role(column_rates, col, in).     role(column_rates, out, out).
-role(root_acc, parent, in).          role(root_acc, col, in).         role(root_acc, rate, in).
-role(root_acc, qd, in).              role(root_acc, qdd, in).         role(root_acc, out, out).

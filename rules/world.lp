@@ -91,15 +91,3 @@ site(momentum_cols(R), R, inward, 1) :- closure(momentum_cols(R), _).
 site(momentum_dcols(R), R, inward, 1) :- closure(momentum_dcols(R), _).
 site(yc_up(R), R, inward, 6) :- closure(yc_up(R), _).
 site(vc_up(R), R, inward, 6) :- closure(vc_up(R), _).
-
-role(inertia_to_world, pose, in).    role(inertia_to_world, inertia, in). role(inertia_to_world, out, out).
-role(world_twist, parent, in).       role(world_twist, col, in).      role(world_twist, qd, in).
-role(world_twist, out, out).
-role(world_dcols, twist, in).        role(world_dcols, col, in).      role(world_dcols, out, out).
-role(body_in_world, pose, in).       role(body_in_world, inertia, in). role(body_in_world, twist, in).
-role(body_in_world, out, out).       role(body_in_world, out_variation, out).
-role(inertia_add, child, in).        role(inertia_add, parent, acc).
-role(variation_add, child, in).      role(variation_add, parent, acc).
-role(inertia_cols, inertia, in).     role(inertia_cols, col, in).     role(inertia_cols, out, out).
-role(variation_cols, inertia, in).   role(variation_cols, variation, in). role(variation_cols, col, in).
-role(variation_cols, dcol, in).      role(variation_cols, out, out).
