@@ -6,7 +6,7 @@ import re
 import jinja2
 
 from kinlog.base.paths import TEMPLATES
-from kinlog.codegen import c_text
+from kinlog.codegen import c_text, scalar
 from kinlog.codegen.build import headers_for
 from kinlog.codegen.lower import interface, lower, split, tabulate
 
@@ -102,14 +102,25 @@ def _step_code(step):
 
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = tabulate(split(lower(ir), _step_code), _step_code)
+    ctx = split(lower(ir), _step_code)
+    specialized = scalar.applies(ctx)
+    if specialized:                     # the dense C, straight-line, is what the specialization reads
+        ctx["table"] = None
+    else:
+        ctx = tabulate(ctx, _step_code)
     ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))
+    ctx["scalar"] = None
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
     files = {
         f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
         f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
     }
+    if specialized:
+        ctx["scalar"], _n = scalar.scalar_body(ctx, files[f"{fn}.c"], files[f"{fn}.h"])
+        ctx["dyn2b_headers"] = c_text.code_tree(["trig.h"])
+        ctx["constants"] = []           # printed as literals
+        files[f"{fn}.c"] = _ENV.get_template("solver.c.j2").render(**ctx)
     files[f"{fn}_demo.c"] = _ENV.get_template(f"demo{kind}.c.j2").render(**ctx)
     files["interface.json"] = stable_json(interface(ctx))
     return files

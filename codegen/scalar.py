@@ -1,0 +1,313 @@
+"""Scalar specialization: a solver's closures as straight-line scalar C, with what synthesis knows folded.
+
+The dense solver calls dyn2b's 6-vector and 6x6 kernels on operands whose entries are often known before
+a line of C is written: zero, one, a sign, a model constant, or equal to another entry. This module takes
+the scalar program the kernels compute (recorded by running the dense solver's own C once on symbolic
+doubles, dyn2b/tools/trace.hpp) and rewrites it entry by entry:
+
+- constants: an operation whose operands are all constants is evaluated now, in IEEE doubles, as the
+  kernel would at run time (the same operation on the same operands, so the same bits);
+- x * 0 = 0, x * 1 = x, x + 0 = x, x - x = 0, 0 / x = 0: structural zeros and ones (for finite inputs;
+  the sign of a zero result is not kept, as in any symbolic simplifier);
+- signs: -(a b) = (-a) b, a + (-b) = a - b; a negation is carried with the value and printed where used;
+- equal entries: an operation on the same operands as an earlier one is that one (symmetric 6x6
+  products, a pose entry two kernels both compute);
+- only the entries an output needs are computed.
+
+Model constants (the static arrays of the dense solver) are snapped first: an entry within SNAP of 0, 1
+or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17 in a rotation; SNAP is 4 ulp of 1
+(8.9e-16), far below any physical constant of a robot model in SI units, and applies to model
+constants only (never to a value computed from the solver's inputs).
+"""
+import math
+import os
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+from kinlog.base.paths import DYN2B_INCLUDE
+
+SNAP = 4.0 * 2.0 ** -52
+_TRACE_HPP = DYN2B_INCLUDE.parent / "tools" / "trace.hpp"
+_MARK = re.compile(r"^    /\* (\d+): (.*) \*/$", re.M)
+
+
+def snap(x):
+    for target in (0.0, 1.0, -1.0):
+        if abs(x - target) < SNAP:
+            return target
+    return x
+
+
+# -- the trace ------------------------------------------------------------------------------------------
+
+def trace(source, header, fn, inputs, out_size, work):
+    """Run the dense solver's C (`source`, its header text `header`) on symbolic doubles. Returns (nodes,
+    outputs, closure names): nodes as (op, a, b, value, closure index), outputs the node of each output
+    entry in the order of the output struct."""
+    work = Path(work)
+    names = {}
+
+    def mark(m):
+        names[int(m.group(1))] = m.group(2)
+        return f"    kl_trace::closure() = {m.group(1)};"
+    body = _MARK.sub(mark, source)
+    (work / f"{fn}.h").write_text(header)
+    (work / f"{fn}.c").write_text(body)
+    args = []
+    setup = []
+    for k, (name, size) in enumerate(inputs):
+        setup.append(f"    static kl_sym in{k}[{size}];\n"
+                     f"    for (int j = 0; j < {size}; ++j) in{k}[j] = kl_sym::of(kl_trace::add('i', {k}, j, 0.0));")
+        args.append(f"in{k}")
+    main = (f'#include <cmath>\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <cstdint>\n'
+            f'#include <cstddef>\n#include "{_TRACE_HPP}"\n#define double kl_sym\n#define restrict\n'
+            f'#include "{fn}.c"\n#undef double\n'
+            f"int main(void)\n{{\n" + "\n".join(setup) + f"\n    static {fn}_out out;\n"
+            f"    kl_trace::closure() = -2;\n    {fn}({', '.join(args + ['&out'])});\n"
+            f"    kl_trace_write(stdout, (const kl_sym *)(const void *)&out, {out_size});\n    return 0;\n}}\n")
+    (work / "trace.cpp").write_text(main)
+    exe = work / "trace"
+    r = subprocess.run([os.environ.get("CXX", "g++"), "-std=gnu++17", "-O0", "-w", f"-I{DYN2B_INCLUDE}",
+                        f"-I{work}", str(work / "trace.cpp"), "-o", str(exe)], capture_output=True, text=True)
+    if r.returncode:
+        raise RuntimeError(f"trace build failed:\n{r.stderr[-3000:]}")
+    r = subprocess.run([str(exe)], capture_output=True, text=True)
+    if r.returncode:
+        raise RuntimeError(f"trace failed ({r.returncode}): {r.stderr[-2000:]}")
+    lines = r.stdout.split("\n")
+    n, m = map(int, lines[0].split())
+    nodes = []
+    for line in lines[1:1 + n]:
+        op, a, b, v, c = line.split()
+        nodes.append((op, int(a), int(b), float.fromhex(v), int(c)))
+    outs = [int(x) for x in lines[1 + n:1 + n + m]]
+    return nodes, outs, names
+
+
+# -- the rewrite ---------------------------------------------------------------------------------------
+# A value is a float (a constant) or an int 2 * node + s (node of the specialized program, s = 1: negated).
+
+def _key(x):
+    """A memo key's operand: a constant apart from a node reference (2.0 == 2 in Python)."""
+    return ("k", x) if isinstance(x, float) else x
+
+
+class Program:
+    def __init__(self):
+        self.ops = []          # (op, a, b, closure): a, b values (b None for unary ops)
+        self.memo = {}
+
+    def node(self, op, a, b, closure):
+        key = (op, _key(a), _key(b))
+        got = self.memo.get(key)
+        if got is None:
+            self.ops.append((op, a, b, closure))
+            got = self.memo[key] = 2 * (len(self.ops) - 1)
+        return got
+
+    def neg(self, a):
+        return -a if isinstance(a, float) else a ^ 1
+
+    def mul(self, a, b, c):
+        fa, fb = isinstance(a, float), isinstance(b, float)
+        if fa and fb:
+            return a * b
+        if fb:
+            a, b, fa, fb = b, a, True, False
+        if fa:
+            if a == 0.0:
+                return 0.0
+            if a == 1.0:
+                return b
+            if a == -1.0:
+                return b ^ 1
+            s = (b & 1) ^ (a < 0)
+            return self.node("*", abs(a), b & ~1, c) | s
+        s = (a & 1) ^ (b & 1)
+        x, y = sorted((a & ~1, b & ~1))
+        return self.node("*", x, y, c) | s
+
+    def add(self, a, b, c):
+        fa, fb = isinstance(a, float), isinstance(b, float)
+        if fa and fb:
+            return a + b
+        if fb:
+            a, b, fa, fb = b, a, True, False
+        if fa:
+            if a == 0.0:
+                return b
+            if b & 1:                       # c - x, or -(|c| + x) for c < 0
+                return self.node("-", a, b & ~1, c) if a > 0 else self.node("+", -a, b & ~1, c) | 1
+            return self.node("+", a, b, c) if a > 0 else self.node("-", b, -a, c)
+        if a == b ^ 1:
+            return 0.0
+        sa, sb = a & 1, b & 1
+        x, y = a & ~1, b & ~1
+        if sa == sb:
+            x, y = sorted((x, y))
+            return self.node("+", x, y, c) | sa
+        if sa:                              # -x + y = y - x
+            x, y = y, x
+        return self.node("-", x, y, c)
+
+    def div(self, a, b, c):
+        fa, fb = isinstance(a, float), isinstance(b, float)
+        if fa and fb:
+            return a / b
+        if fb:
+            if b == 1.0:
+                return a
+            if b == -1.0:
+                return a ^ 1
+            return self.node("/", a & ~1, abs(b), c) | ((a & 1) ^ (b < 0))
+        if fa:
+            if a == 0.0:
+                return 0.0
+            return self.node("/", abs(a), b & ~1, c) | ((a < 0) ^ (b & 1))
+        return self.node("/", a & ~1, b & ~1, c) | ((a & 1) ^ (b & 1))
+
+    def unary(self, op, a, c):
+        if isinstance(a, float):
+            return {"r": math.sqrt, "s": math.sin, "c": math.cos}[op](a)
+        if op == "r" and a & 1:
+            raise ValueError("sqrt of a negated value")
+        return self.node(op, a, None, c)
+
+
+def specialize(nodes, outs):
+    """(program, output values): the traced nodes rewritten (see the module's doc)."""
+    p = Program()
+    val = [None] * len(nodes)
+    inputs = {}
+    for i, (op, a, b, v, c) in enumerate(nodes):
+        if op == "m":
+            val[i] = snap(v)
+        elif op == "k":
+            val[i] = v
+        elif op == "i":
+            val[i] = p.node("i", a, b, c)
+            inputs[val[i]] = (a, b)
+        elif op == "+":
+            val[i] = p.add(val[a], val[b], c)
+        elif op == "-":
+            val[i] = p.add(val[a], p.neg(val[b]), c)
+        elif op == "*":
+            val[i] = p.mul(val[a], val[b], c)
+        elif op == "/":
+            val[i] = p.div(val[a], val[b], c)
+        elif op == "n":
+            val[i] = p.neg(val[a])
+        elif op in "rsc":
+            val[i] = p.unary(op, val[a], c)
+        else:
+            raise ValueError(f"trace node {op}")
+    return p, [val[o] for o in outs]
+
+
+def live(p, results):
+    keep = [False] * len(p.ops)
+    stack = [r >> 1 for r in results if not isinstance(r, float)]
+    while stack:
+        n = stack.pop()
+        if keep[n]:
+            continue
+        keep[n] = True
+        op, a, b, _c = p.ops[n]
+        if op == "i":
+            continue
+        for x in (a, b):
+            if x is not None and not isinstance(x, float):
+                stack.append(x >> 1)
+    return keep
+
+
+def _lit(x):
+    if not math.isfinite(x):
+        raise ValueError("a constant that is not finite")
+    return repr(float(x))
+
+
+def emit(p, results, out_lvalues, input_names, closure_names):
+    """The C statements of the specialized program (a list of lines)."""
+    keep = live(p, results)
+    name = {}
+    trig = {}
+    lines = []
+
+    def ref(x):
+        if isinstance(x, float):
+            return _lit(x) if x >= 0 else f"({_lit(x)})"
+        t = name[x >> 1]
+        return f"(-{t})" if x & 1 else t
+
+    def plain(x):                           # a positive operand of a binary operation
+        return _lit(x) if isinstance(x, float) else name[x >> 1]
+
+    last = None
+    for n, (op, a, b, c) in enumerate(p.ops):
+        if not keep[n]:
+            continue
+        if op == "i":
+            name[n] = f"{input_names[a]}[{b}]"
+            continue
+        if op in "sc":                      # cos/sin of an angle: one pair per angle
+            q = name[a >> 1]
+            if q not in trig:
+                k = len(trig)
+                trig[q] = (f"s{k}", f"c{k}")
+                lines.append(f"    double s{k}, c{k};")
+                lines.append(f"    dyn2b_sincos({q}, &s{k}, &c{k});")
+            name[n] = trig[q][0 if op == "s" else 1]
+            continue
+        if c != last and c >= 0:
+            lines.append((c, closure_names[c]))
+            last = c
+        t = f"t{n}"
+        name[n] = t
+        if op == "r":
+            e = f"sqrt({name[a >> 1]})"
+        else:
+            e = f"{plain(a)} {op} {plain(b)}"
+        lines.append(f"    const double {t} = {e};")
+    for lv, r in zip(out_lvalues, results):
+        lines.append(f"    {lv} = {ref(r)};")
+    return lines, sum(keep)
+
+
+# -- the solver ----------------------------------------------------------------------------------------
+
+def applies(ctx):
+    """Whether the solver is specialized: one function (no split schedule), no runtime parameters."""
+    if os.environ.get("KINLOG_SCALAR", "1") == "0":
+        return False
+    return not ctx.get("split") and not ctx.get("params")
+
+
+def scalar_body(ctx, dense_c, header):
+    """The specialized function body's lines (c_text.Code) for the dense solver text `dense_c`."""
+    from kinlog.codegen.c_text import code, comment
+    fn = ctx["fn"]
+    inputs = [(i["name"], i["size"]) for i in ctx["inputs"]]
+    with tempfile.TemporaryDirectory(prefix="kinlog-trace-") as work:
+        nodes, outs, _names = trace(dense_c, header, fn, inputs, ctx["out_size"], work)
+    p, results = specialize(nodes, outs)
+    lvalues = []
+    for o in ctx["outputs"]:
+        lvalues += [f"out->{o['name']}[{i}]" for i in range(o["size"])]
+    names = dict(enumerate(ir_schedule(ctx)))
+    lines, n_live = emit(p, results, lvalues, [i[0] for i in inputs], names)
+    text = "\n".join(l for l in lines if isinstance(l, str))
+    unused = [f"    (void){n};" for n, _s in inputs if not re.search(rf"\b{n}\[", text)]
+    return [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
+
+
+def _comment_line(item):
+    from kinlog.codegen.c_text import comment, finalize, joined
+    index, name = item
+    return joined([f"    /* {index}: ", finalize(comment(name)), " */"])
+
+
+def ir_schedule(ctx):
+    return [s["name"] for s in ctx["steps"]]
