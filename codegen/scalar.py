@@ -229,6 +229,34 @@ def _lit(x):
     return repr(float(x))
 
 
+def _order(p, results, keep):
+    """The live nodes in the order they are printed: KINLOG_SCALAR_ORDER=trace keeps the kernels' order,
+    the default computes each value just before its first use, depth first from the outputs in order
+    (short live ranges: fewer values spilled to the stack)."""
+    if os.environ.get("KINLOG_SCALAR_ORDER") == "trace":
+        return [n for n in range(len(p.ops)) if keep[n]]
+    done = [False] * len(p.ops)
+    order = []
+    for r in results:
+        if isinstance(r, float):
+            continue
+        stack = [(r >> 1, False)]
+        while stack:
+            n, expanded = stack.pop()
+            if done[n]:
+                continue
+            op, a, b, _c = p.ops[n]
+            if expanded or op == "i":
+                done[n] = True
+                order.append(n)
+                continue
+            stack.append((n, True))
+            for x in (b, a):
+                if x is not None and not isinstance(x, float) and op != "i" and not done[x >> 1]:
+                    stack.append((x >> 1, False))
+    return order
+
+
 def emit(p, results, out_lvalues, input_names, closure_names):
     """The C statements of the specialized program (a list of lines)."""
     keep = live(p, results)
@@ -245,14 +273,33 @@ def emit(p, results, out_lvalues, input_names, closure_names):
     def plain(x):                           # a positive operand of a binary operation
         return _lit(x) if isinstance(x, float) else name[x >> 1]
 
-    last = None
+    # cos/sin of the joint angles that are entries of q, up front as the dense solver has them (pairs of
+    # neighbouring angles share one dyn2b_sincos2); an angle computed in the solver (a mimic joint's) at
+    # its place
+    angles = set()
     for n, (op, a, b, c) in enumerate(p.ops):
+        if keep[n] and op in "sc":
+            src = p.ops[a >> 1]
+            if src[0] == "i" and input_names[src[1]] == "q" and not a & 1:
+                angles.add(src[2])
+    if angles:
+        from kinlog.codegen.lower import _sincos_calls
+        size = max(angles) + 1
+        lines.append(f"    double cq_[{size}], sq_[{size}];")
+        lines += [f"    {call};" for call in _sincos_calls(angles)]
+    last = None
+    for n in _order(p, results, keep):
+        op, a, b, c = p.ops[n]
         if not keep[n]:
             continue
         if op == "i":
             name[n] = f"{input_names[a]}[{b}]"
             continue
         if op in "sc":                      # cos/sin of an angle: one pair per angle
+            src = p.ops[a >> 1]
+            if src[0] == "i" and input_names[src[1]] == "q" and not a & 1:
+                name[n] = f"{'sq_' if op == 's' else 'cq_'}[{src[2]}]"
+                continue
             q = name[a >> 1]
             if q not in trig:
                 k = len(trig)

@@ -51,17 +51,29 @@ DYN2B_INLINE void dyn2b_inertia_mul_twist(const double M[13], const double a[6],
     f[5] = M[12] * a[5] - t[2];
 }
 
-/* RNEA body step: f = M a + v xf (M v)  (net wrench needed by the body) */
+/* RNEA body step: f = M a + v xf (M v)  (net wrench needed by the body), in the form with the fewest
+ * products. With b = a_v + w x v_v, the origin's classical acceleration, and h = m c, the Jacobi identity
+ * turns the four cross products of h into two:
+ *   n = I w' + w x (I w) + h x b,   f = m b + w' x h + w x (w x h). */
 DYN2B_INLINE void dyn2b_rnea_body_wrench(const double M[13], const double v[6],
                                          const double a[6], double f[6])
 {
-    double mv[6], g[6];
+    double b[3], Iw[3], t[3], u[3], wh[3];
     int i;
-    dyn2b_inertia_mul_twist(M, a, f);
-    dyn2b_inertia_mul_twist(M, v, mv);
-    dyn2b_screw_cross_force(v, mv, g);
-    for (i = 0; i < 6; ++i)
-        f[i] += g[i];
+    dyn2b_v3_cross(v, v + 3, b);
+    for (i = 0; i < 3; ++i)
+        b[i] += a[3 + i];
+    dyn2b_m3_mul_v(M, a, f);
+    dyn2b_m3_mul_v(M, v, Iw);
+    dyn2b_v3_cross(v, Iw, t);
+    dyn2b_v3_cross(M + 9, b, u);
+    for (i = 0; i < 3; ++i)
+        f[i] += t[i] + u[i];
+    dyn2b_v3_cross(v, M + 9, wh);
+    dyn2b_v3_cross(v, wh, u);
+    dyn2b_v3_cross(a, M + 9, t);
+    for (i = 0; i < 3; ++i)
+        f[3 + i] = M[12] * b[i] + t[i] + u[i];
 }
 
 /* Mp = Mc expressed in parent p (X = X_p_c).  With h' = R h_c:
