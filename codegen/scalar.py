@@ -19,6 +19,8 @@ or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17 in a rotat
 (8.9e-16), far below any physical constant of a robot model in SI units, and applies to model
 constants only (never to a value computed from the solver's inputs).
 """
+import hashlib
+import json
 import math
 import os
 import re
@@ -325,11 +327,19 @@ def emit(p, results, out_lvalues, input_names, closure_names):
 
 # -- the solver ----------------------------------------------------------------------------------------
 
+# The scalar form's bound, in closures: above it the policy's default is kernels (a table for a long
+# schedule). Talos's CRBA, the largest bench case, has 691; the specialized C of a schedule this long
+# compiles in seconds, while a 1000-joint ABA (6000 closures) would be ~10^5 statements.
+SCALAR_UPTO = 1500
+
+
 def applies(ctx):
-    """Whether the solver is specialized: one function (no split schedule), no runtime parameters."""
-    if os.environ.get("KINLOG_SCALAR", "1") == "0":
+    """Whether the solver is specialized (policy specialize, rules/policy_specialize.lp): scalar unless
+    the query chose kernels, for a schedule of at most SCALAR_UPTO closures in one function (no split
+    schedule, no runtime parameters)."""
+    if (ctx["ir"].get("policies") or {}).get("specialize", "scalar") != "scalar":
         return False
-    return not ctx.get("split") and not ctx.get("params")
+    return not ctx.get("split") and not ctx.get("params") and len(ctx["steps"]) <= SCALAR_UPTO
 
 
 def scalar_body(ctx, dense_c, header):
@@ -337,17 +347,39 @@ def scalar_body(ctx, dense_c, header):
     from kinlog.codegen.c_text import code, comment
     fn = ctx["fn"]
     inputs = [(i["name"], i["size"]) for i in ctx["inputs"]]
-    with tempfile.TemporaryDirectory(prefix="kinlog-trace-") as work:
-        nodes, outs, _names = trace(dense_c, header, fn, inputs, ctx["out_size"], work)
-    p, results = specialize(nodes, outs)
     lvalues = []
     for o in ctx["outputs"]:
         lvalues += [f"out->{o['name']}[{i}]" for i in range(o["size"])]
     names = dict(enumerate(ir_schedule(ctx)))
-    lines, n_live = emit(p, results, lvalues, [i[0] for i in inputs], names)
+
+    def build():
+        with tempfile.TemporaryDirectory(prefix="kinlog-trace-") as work:
+            nodes, outs, _names = trace(dense_c, header, fn, inputs, ctx["out_size"], work)
+        p, results = specialize(nodes, outs)
+        return emit(p, results, lvalues, [i[0] for i in inputs], names)
+    lines, n_live = _cached([dense_c, header, json.dumps(lvalues), json.dumps(names)], build)
     text = "\n".join(l for l in lines if isinstance(l, str))
     unused = [f"    (void){n};" for n, _s in inputs if not re.search(rf"\b{n}\[", text)]
     return [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
+
+
+def _cached(key_parts, build):
+    """build()'s (lines, count), kept in the cache (kind scalar) under the hash of what determines it: the
+    dense C, this module's and the tracer's source. Tracing compiles the dense C once (about a second);
+    a second synthesis of the same solver reads the entry."""
+    from kinlog.base import seal
+    from kinlog.base.paths import cache_dir
+    h = hashlib.sha256()
+    for part in key_parts + [Path(__file__).read_text(), _TRACE_HPP.read_text()]:
+        h.update(hashlib.sha256(part.encode()).digest())
+    entry = cache_dir("scalar") / h.hexdigest()
+    got = seal.read(entry)
+    if got is not None:
+        lines, n = json.loads(got)
+        return [tuple(x) if isinstance(x, list) else x for x in lines], n
+    lines, n = build()
+    seal.write(entry, json.dumps([lines, n]))
+    return lines, n
 
 
 def _comment_line(item):
