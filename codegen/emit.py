@@ -103,24 +103,29 @@ def _step_code(step):
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
     ctx = split(lower(ir), _step_code)
-    specialized = scalar.applies(ctx)
-    if specialized:                     # the dense C, straight-line, is what the specialization reads
-        ctx["table"] = None
-    else:
-        ctx = tabulate(ctx, _step_code)
-    ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))
     ctx["scalar"] = None
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
-    files = {
-        f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
-        f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
-    }
-    if specialized:
-        ctx["scalar"], _n = scalar.scalar_body(ctx, files[f"{fn}.c"], files[f"{fn}.h"])
-        ctx["dyn2b_headers"] = c_text.code_tree(["trig.h"])
-        ctx["constants"] = []           # printed as literals
-        files[f"{fn}.c"] = _ENV.get_template("solver.c.j2").render(**ctx)
+    files = {}
+    if scalar.applies(ctx):             # policy specialize=scalar: the dense C, straight-line, traced
+        dense = dict(ctx, table=None, dyn2b_headers=c_text.code_tree(dyn2b_headers(ctx)))
+        header = _ENV.get_template("solver.h.j2").render(**dense)
+        try:
+            body = scalar.scalar_body(ctx, _ENV.get_template("solver.c.j2").render(**dense), header)[0]
+        except scalar.Untraceable:
+            body = None
+        if body is not None:
+            ctx = dense
+            files[f"{fn}.h"] = header
+            files[f"{fn}.c"] = _ENV.get_template("solver.c.j2").render(
+                **dict(dense, scalar=body, constants=[], dyn2b_headers=c_text.code_tree(["trig.h"])))
+    if not files:
+        ctx = tabulate(ctx, _step_code)
+        ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))
+        files = {
+            f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
+            f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
+        }
     files[f"{fn}_demo.c"] = _ENV.get_template(f"demo{kind}.c.j2").render(**ctx)
     files["interface.json"] = stable_json(interface(ctx))
     return files

@@ -42,6 +42,11 @@ def snap(x):
     return x
 
 
+class Untraceable(Exception):
+    """The dense C has no scalar program (control flow on a value, e.g. a pivot test of a constraint
+    solve) or cannot be traced here (no C++ compiler): the solver stays dense."""
+
+
 # -- the trace ------------------------------------------------------------------------------------------
 
 def trace(source, header, fn, inputs, out_size, work):
@@ -71,11 +76,16 @@ def trace(source, header, fn, inputs, out_size, work):
             f"    kl_trace_write(stdout, (const kl_sym *)(const void *)&out, {out_size});\n    return 0;\n}}\n")
     (work / "trace.cpp").write_text(main)
     exe = work / "trace"
-    r = subprocess.run([os.environ.get("CXX", "g++"), "-std=gnu++17", "-O0", "-w", f"-I{DYN2B_INCLUDE}",
-                        f"-I{work}", str(work / "trace.cpp"), "-o", str(exe)], capture_output=True, text=True)
+    try:
+        r = subprocess.run([os.environ.get("CXX", "g++"), "-std=gnu++17", "-O0", "-w", f"-I{DYN2B_INCLUDE}",
+                            f"-I{work}", str(work / "trace.cpp"), "-o", str(exe)], capture_output=True, text=True)
+    except OSError as e:
+        raise Untraceable(f"no C++ compiler: {e}") from None
     if r.returncode:
-        raise RuntimeError(f"trace build failed:\n{r.stderr[-3000:]}")
+        raise Untraceable(f"the dense C does not compile as a trace:\n{r.stderr[-3000:]}")
     r = subprocess.run([str(exe)], capture_output=True, text=True)
+    if r.returncode in (3, 4):
+        raise Untraceable(r.stderr.strip())
     if r.returncode:
         raise RuntimeError(f"trace failed ({r.returncode}): {r.stderr[-2000:]}")
     lines = r.stdout.split("\n")
@@ -359,7 +369,7 @@ def scalar_body(ctx, dense_c, header):
         return emit(p, results, lvalues, [i[0] for i in inputs], names)
     lines, n_live = _cached([dense_c, header, json.dumps(lvalues), json.dumps(names)], build)
     text = "\n".join(l for l in lines if isinstance(l, str))
-    unused = [f"    (void){n};" for n, _s in inputs if not re.search(rf"\b{n}\[", text)]
+    unused = [f"    (void){n};" for n, _s in inputs if not re.search(rf"\b{n}\b", text)]
     return [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
 
 
