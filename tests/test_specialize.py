@@ -1,0 +1,173 @@
+"""Scalar specialization (codegen/scalar.py, policy specialize): the default solvers are straight-line
+scalar C with what synthesis knows folded; they compute what the dense kernels compute.
+
+The default path is covered against Pinocchio by every oracle test; here: the specialized solver against
+the dense one (policy specialize=kernels), the tracer's programs against the C kernels they record, the
+folding rules on small programs, and what the folding must find in a real model (a leaf's articulated
+inertia is a constant, so its 1/D is)."""
+import ctypes
+import math
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import kinlog
+from kinlog.codegen import scalar
+
+from conftest import DATA, assert_close, rng
+
+ROOT = Path(__file__).resolve().parent.parent
+SO = ROOT / "build" / "dyn2b" / "libdyn2b.so"
+needs_cxx = pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler to trace with")
+
+
+def _states(n, nj, seed=3):
+    g = rng(seed)
+    return g.uniform(-3, 3, (n, nj)), g.uniform(-2, 2, (n, nj)), g.uniform(-2, 2, (n, nj))
+
+
+def _source(solver):
+    return (Path(solver.directory) / f"{solver.name}.c").read_text()
+
+
+@pytest.fixture(scope="module")
+def solvers(private_cache):
+    return {(q, p): kinlog.synthesize(DATA / "gen3.urdf", query=q, policies={"specialize": p})
+            for q in ("rnea", "aba") for p in ("scalar", "kernels")}
+
+
+@needs_cxx
+def test_default_solver_is_scalar_and_readable(solvers, private_cache):
+    default = kinlog.synthesize(DATA / "gen3.urdf", query="aba")
+    text = _source(default)
+    assert text == _source(solvers[("aba", "scalar")])
+    # no dense kernel is called: only the joint angles' cos/sin
+    assert set(re.findall(r"\bdyn2b_\w+(?=\()", text)) <= {"dyn2b_sincos", "dyn2b_sincos2"}
+    # each block names its closure (the IR's, so its proof)
+    closures = set(re.findall(r"/\* \d+: (\w+) \*/", text))
+    assert closures and closures <= set(default.ir["closures"])
+    assert "dyn2b_aba_reduce" in _source(solvers[("aba", "kernels")])
+
+
+@needs_cxx
+@pytest.mark.parametrize("query,inputs,output", [("rnea", ("q", "qd", "qdd"), "tau"),
+                                                  ("aba", ("q", "qd", "tau"), "qdd")])
+def test_scalar_equals_dense_kernels(solvers, query, inputs, output):
+    s, d = solvers[(query, "scalar")], solvers[(query, "kernels")]
+    X = dict(zip(inputs, _states(200, len(s.joints))))
+    assert_close(s(**X)[output], d(**X)[output], rtol=1e-13, atol=1e-13, what=f"{query} scalar vs kernels")
+
+
+@needs_cxx
+def test_leaf_articulated_inertia_is_constant(solvers):
+    """A leaf's articulated inertia is its rigid-body inertia, a model constant: its U, D and 1/D are
+    folded, so its projection computes u = tau - S^T pA alone (no division); a joint with children
+    divides by its D at run time."""
+    s = solvers[("aba", "scalar")]
+    blocks = {}
+    for m in re.finditer(r"/\* \d+: (\w+) \*/\n((?:    const double .*\n)*)", _source(s)):
+        blocks.setdefault(m.group(1), []).extend(m.group(2).splitlines())
+    ir = s.ir
+    parents = {c["args"]["parent_ia"] for c in ir["closures"].values() if c["operator"] == "aba_to_parent"}
+    projections = {n: c for n, c in ir["closures"].items() if c["operator"] == "aba_project"}
+    leaves = [n for n, c in projections.items() if c["args"]["ia"] not in parents]
+    inner = [n for n, c in projections.items() if c["args"]["ia"] in parents]
+    assert leaves and inner
+    for n in leaves:
+        assert not any(" / " in line for line in blocks.get(n, [])), f"{n}: 1/D of a constant inertia at run time"
+    assert all(any(" / " in line for line in blocks.get(n, [])) for n in inner)
+
+
+# -- the folding rules on small programs ----------------------------------------------------------------
+
+def _run(nodes, outs):
+    p, results = scalar.specialize([n + (0,) for n in nodes], outs)
+    return p, results
+
+
+def test_snap_only_within_the_stated_tolerance():
+    assert scalar.snap(math.cos(math.pi / 2)) == 0.0
+    assert scalar.snap(1.0 - 2.0 ** -52) == 1.0 and scalar.snap(-1.0 + 2.0 ** -52) == -1.0
+    for x in (1e-12, 1e-15, 0.5, 1.0 + 1e-14, -0.999999):
+        assert scalar.snap(x) == x
+
+
+def test_structural_zeros_ones_signs_and_equal_entries():
+    # x = input, k = literals; the trace's node layout (op, a, b, value)
+    nodes = [("i", 0, 0, 0.0), ("i", 0, 1, 0.0), ("k", 0, 0, 0.0), ("k", 0, 0, 1.0), ("k", 0, 0, -1.0),
+             ("*", 0, 2, 0.0),      # 5: x0 * 0 = 0
+             ("*", 0, 3, 0.0),      # 6: x0 * 1 = x0
+             ("*", 1, 4, 0.0),      # 7: x1 * -1 = -x1
+             ("+", 6, 7, 0.0),      # 8: x0 + (-x1) = x0 - x1
+             ("*", 0, 1, 0.0),      # 9: x0 x1
+             ("*", 1, 0, 0.0),      # 10: x1 x0 = node 9
+             ("-", 9, 10, 0.0),     # 11: 0
+             ("n", 8, 0, 0.0),      # 12: -(x0 - x1)
+             ("m", 0, 0, 6.123233995736766e-17),   # 13: a model constant cos(pi/2): 0
+             ("*", 13, 0, 0.0)]     # 14: 0
+    p, r = _run(nodes, [5, 6, 7, 8, 10, 11, 12, 14])
+    assert r[0] == 0.0 and r[5] == 0.0 and r[7] == 0.0
+    assert p.ops[r[1] >> 1][0] == "i" and not r[1] & 1
+    assert p.ops[r[2] >> 1][0] == "i" and r[2] & 1
+    assert p.ops[r[3] >> 1][0] == "-" and not r[3] & 1
+    assert r[4] >> 1 == p.memo[("*", *sorted((r[1], r[2] & ~1)))] >> 1
+    assert r[6] == r[3] ^ 1
+    assert sum(op not in "i" for op, *_ in p.ops) == 2          # x0 - x1 and x0 x1: nothing else is computed
+
+
+def test_constants_fold_as_the_kernel_computes_them():
+    nodes = [("m", 0, 0, 0.1), ("m", 0, 0, 0.2), ("+", 0, 1, 0.0), ("/", 2, 0, 0.0)]
+    _p, r = _run(nodes, [2, 3])
+    assert r == [0.1 + 0.2, (0.1 + 0.2) / 0.1]           # IEEE doubles, the same operations in order
+
+
+# -- the tracer records the C kernels' own programs ----------------------------------------------------
+
+def _evaluate(nodes, outs, inputs):
+    val = []
+    for op, a, b, v, _c in nodes:
+        val.append(v if op in "km" else inputs[a][b] if op == "i" else
+                   val[a] + val[b] if op == "+" else val[a] - val[b] if op == "-" else
+                   val[a] * val[b] if op == "*" else val[a] / val[b] if op == "/" else
+                   -val[a] if op == "n" else math.sqrt(val[a]) if op == "r" else None)
+    return [val[o] for o in outs]
+
+
+KERNELS = {     # kernel: argument sizes in order, the output last (1: a double); whether it adds to its output
+    "dyn2b_abi_to_parent_acc": ((12, 36, 36), True),
+    "dyn2b_rnea_body_wrench": ((13, 6, 6, 6), False),
+    "dyn2b_aba_bias_to_parent": ((12, 6, 36, 6, 6, 1, 6), True),
+    "dyn2b_twist_to_child": ((12, 6, 6), False),
+}
+
+
+@needs_cxx
+@pytest.mark.skipif(not SO.exists(), reason="libdyn2b.so not built (make dyn2b)")
+@pytest.mark.parametrize("kernel", sorted(KERNELS))
+def test_traced_program_is_the_c_kernel_bit_for_bit(kernel, tmp_path):
+    """The program the tracer records is the kernel's: evaluated in IEEE doubles it gives the compiled
+    kernel's (libdyn2b.so) result bit for bit. An output the kernel adds to is an input too."""
+    sizes, acc = KERNELS[kernel]
+    ins, out = list(sizes[:-1]), sizes[-1]
+    call = ", ".join(f"a{k}" if n > 1 else f"a{k}[0]" for k, n in enumerate(ins))
+    if acc:
+        ins.append(out)
+    params = ", ".join(f"const double a{k}[{n}]" for k, n in enumerate(ins))
+    init = f"    int i;\n    for (i = 0; i < {out}; ++i) out->r[i] = a{len(ins) - 1}[i];\n" if acc else ""
+    header = f"typedef struct {{ double r[{out}]; }} k_out;\nvoid k({params}, k_out *out);\n"
+    source = (f'#include "k.h"\n#include <dyn2b/dyn2b.h>\nvoid k({params}, k_out *out)\n{{\n{init}'
+              f"    {kernel}({call}, out->r);\n}}\n")
+    nodes, outs, _ = scalar.trace(source, header, "k", [(f"a{k}", n) for k, n in enumerate(ins)], out, tmp_path)
+    lib = ctypes.CDLL(str(SO))
+    g = rng(5)
+    for _ in range(20):
+        x = [g.uniform(-2, 2, n) for n in ins]
+        want = x[-1].copy() if acc else np.zeros(out)
+        argv = [x[k].ctypes.data_as(ctypes.POINTER(ctypes.c_double)) if n > 1 else ctypes.c_double(x[k][0])
+                for k, n in enumerate(sizes[:-1])]
+        getattr(lib, kernel)(*argv, want.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
+        got = np.array(_evaluate(nodes, outs, x))
+        assert np.array_equal(got, want), f"{kernel}: the traced program differs from the C kernel"
