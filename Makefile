@@ -15,12 +15,23 @@ DERIVATIVE_TARGETS := $(foreach r,$(ROBOTS),$(r)-rnea-derivatives $(r)-aba-deriv
                       $(foreach r,$(FF_ROBOTS),$(r)-ff-rnea-derivatives $(r)-ff-aba-derivatives)
 # whole-body queries (joint-space inertia, frame Jacobians, centre of mass, nonlinear effects, gravity)
 WHOLE_BODY := crba jacobian com nle gravity
+# whole-body dynamics (centroidal momentum, Coriolis matrix, energies; impulses on each robot's contacts,
+# kinlog/targets.py IMPULSE_CONTACTS), also with a floating base
+DYNAMICS := centroidal coriolis energy
+DYNAMICS_TARGETS := $(foreach r,gen3 ur5 panda kinova solo12 talos,$(foreach q,$(DYNAMICS) impulse,$(r)-$(q))) \
+                    $(foreach r,$(FF_ROBOTS),$(foreach q,$(DYNAMICS) impulse,$(r)-ff-$(q)))
+# frames' kinematic rates: dJ/dt and the frames' velocity and acceleration derivatives, on each robot's task
+# frames (kinlog/targets.py TASK_FRAMES; gen3: link7), also with a floating base
+FRAME_RATES := jacobian-dot frame-velocity-derivatives frame-acceleration-derivatives
+FRAME_RATE_TARGETS := $(foreach r,gen3 ur5 panda kinova solo12 talos,$(foreach q,$(FRAME_RATES),$(r)-$(q))) \
+                      $(foreach r,$(FF_ROBOTS),$(foreach q,$(FRAME_RATES),$(r)-ff-$(q)))
 TARGETS := $(foreach r,$(ROBOTS),$(foreach q,$(QUERIES),$(r)-$(q))) gen3-achd \
            $(foreach r,$(FF_ROBOTS),$(foreach q,$(QUERIES),$(r)-ff-$(q))) \
            $(foreach r,gen3 ur5 panda,$(foreach q,$(WHOLE_BODY),$(r)-$(q))) \
-           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS)
+           fourbar-fpk fourbar-fd fivebar-fpk fivebar-fd $(DERIVATIVE_TARGETS) $(DYNAMICS_TARGETS) \
+           $(FRAME_RATE_TARGETS)
 
-.PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs case-study-multirate $(TARGETS) $(addsuffix -proofs,$(TARGETS))
+.PHONY: all demo test deps venv list check-targets clean bench tree-demo case-study case-study-proofs case-study-multirate case-study-dual-arm $(TARGETS) $(addsuffix -proofs,$(TARGETS))
 all: demo
 
 include dyn2b/dyn2b.mk
@@ -72,6 +83,17 @@ case-study: .venv/.stamp $(DYN2B_LIB)
 # multirate.csv, multirate.png, multirate-summary.json (torque difference, time saved per period).
 case-study-multirate: .venv/.stamp $(DYN2B_LIB)
 	$(PY) -m case_study.multirate --out build/case-study-multirate
+
+# make case-study-dual-arm (issue 31): two Gen3 arms, instances of one model, on a parked mobile base carry a
+# box (models/dual-arm/dual-arm.system.jsonld); the plant is the system's closed-chain forward dynamics, the
+# controller its closed-chain inverse dynamics; 10 s at 1 kHz. build/case-study-dual-arm/: log.csv, plot.png,
+# summary.json (tracking, squeeze and grasp errors, the per-period cost of each solver), and each solver's
+# proof bundle, verified by the independent checker.
+case-study-dual-arm: .venv/.stamp $(DYN2B_LIB)
+	$(PY) -m case_study.dual_arm --out build/case-study-dual-arm
+	@for s in plant id fpk jacobian fak; do \
+	  $(PY) -m kinlog check-proofs build/case-study-dual-arm/$$s/proofs --rules rules || exit 1; \
+	done
 
 # make case-study-proofs: the case study's control solver's proof bundle, checked with the extension rules.
 case-study-proofs: case-study

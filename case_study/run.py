@@ -26,6 +26,8 @@ from kinlog import pipeline  # noqa: E402
 from kinlog.translator.load import load_models  # noqa: E402
 
 CS = ROOT / "models" / "case-study"
+# the names of a logged variable's elements, by their index in it (dyn2b's [angular; linear]; the record
+# lists them in the interface's order, [linear; angular], rules/ext_logger.lp)
 TWIST = ("wx", "wy", "wz", "vx", "vy", "vz")
 WRENCH = ("tx", "ty", "tz", "fx", "fy", "fz")
 
@@ -54,11 +56,12 @@ def synthesize(out):
     gen3 = ext.gen3_files()
     control = ext.case_study(logger=True)
     # with its proof bundle: `make case-study-proofs` checks it against rules/ and extensions/rules/
-    pipeline.write_outputs(control, out / "control", proofs=True)
+    # the runner's own sub-folders of out/ (force: also those written before kinlog marked its outputs)
+    pipeline.write_outputs(control, out / "control", proofs=True, force=True)
     plant = pipeline.synthesize(gen3, ROOT / "models" / "queries" / "aba.jsonld", robot="gen3", query="aba")
-    pipeline.write_outputs(plant, out / "plant")
+    pipeline.write_outputs(plant, out / "plant", force=True)
     dist = pipeline.synthesize(gen3, CS / "disturbance.jsonld", robot="gen3", query="disturbance")
-    pipeline.write_outputs(dist, out / "disturbance")
+    pipeline.write_outputs(dist, out / "disturbance", force=True)
     (out / "algorithm.jsonld").write_text(json.dumps(algorithm_rdf.ir_to_jsonld(control.ir), indent=1) + "\n")
     return control.ir, plant.ir, dist.ir
 

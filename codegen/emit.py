@@ -1,5 +1,6 @@
 """Render the lowered IR through the Jinja2 templates into <function>.h / <function>.c."""
 import functools
+import io
 import json
 import re
 
@@ -16,31 +17,39 @@ _MACRO = re.compile(r"\{%-?\s*macro\s+(\w+)\(.*?%\}(.*?)\{%-?\s*endmacro", re.S)
 _DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 
 
-class _TemplateBytecode(jinja2.FileSystemBytecodeCache):
-    """Compiled templates kept beside their sources, as Python keeps its .pyc files: compiling the five
-    templates costs about 60 ms of every synthesis. Jinja2 checks each entry against its source's
-    checksum. It lives in the source tree, never in KINLOG_CACHE (which may be writable by others: an
-    entry is code). A read-only checkout just compiles every time."""
+class _TemplateBytecode(jinja2.BytecodeCache):
+    """Compiled templates kept in the user's cache (cache/templates), as Python keeps .pyc files: compiling
+    the templates costs 60 ms to a second of every synthesis. Jinja2 names each entry by the template
+    and checks it against its source's checksum. An entry is code, so it is a sealed entry of the
+    user's private cache (base/seal.py, base/paths.py cache_dir): one kinlog did not write is not
+    loaded. Nothing is written beside the templates (an installed package may be read-only, or shared);
+    a cache kinlog refuses just means compiling in memory."""
 
-    def __init__(self):
-        directory = TEMPLATES / "__pycache__"
+    def _entry(self, bucket):
+        from kinlog.base.errors import KinlogError
+        from kinlog.base.paths import cache_dir
         try:
-            directory.mkdir(exist_ok=True)
-        except OSError:
-            pass
-        super().__init__(str(directory), "%s.jinja")
-
-    def dump_bytecode(self, bucket):
-        try:
-            super().dump_bytecode(bucket)
-        except OSError:
-            pass
+            return cache_dir("templates") / f"{bucket.key}.jinja"
+        except KinlogError:
+            return None
 
     def load_bytecode(self, bucket):
-        try:
-            super().load_bytecode(bucket)
-        except OSError:
-            pass
+        from kinlog.base import seal
+        entry = self._entry(bucket)
+        data = seal.read(entry) if entry is not None else None
+        if data:
+            try:
+                bucket.load_bytecode(io.BytesIO(data))
+            except (EOFError, ValueError, TypeError):
+                bucket.reset()
+
+    def dump_bytecode(self, bucket):
+        from kinlog.base import seal
+        entry = self._entry(bucket)
+        if entry is not None:
+            out = io.BytesIO()
+            bucket.write_bytecode(out)
+            seal.write(entry, out.getvalue())
 
     def get_cache_key(self, name, filename=None):
         # compiled code depends on the environment's options too (c_text.finalize is compiled in), which

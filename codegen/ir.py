@@ -8,9 +8,10 @@ import math
 
 from kinlog.codegen import linalg3 as la
 
-from kinlog.codegen.names import Namer, function_name, own_names, term_name
+from kinlog.codegen.names import Namer, c_identifier, function_name, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
 from kinlog.base.errors import ModelError, QueryError
+from kinlog.translator.tables import name_text
 
 IR_VERSION = 1
 
@@ -129,30 +130,40 @@ def _quantity_index(model):
     return {v: (q, size) for v, q, size in model.get("var")}
 
 
-def _depth_first_key(joint_seg, model):
-    """A sort key of joints for a depth-first (pre-order) traversal of the segment tree, the children of
-    a segment by the model's own joint name, then IRI."""
-    parent = {r: rp for r, rp in model.get("seg_parent")}
-    joint_of_seg = {r: j for j, (r, _d) in joint_seg.items()}
-    own = own_names(list(joint_seg))
-    children = {}
-    for r, j in joint_of_seg.items():
-        children.setdefault(parent.get(r), []).append((own[j], str(j), r))
-    roots = [r for r in set(parent.values()) | {None} if r not in joint_of_seg]
-    rank, stack = {}, [x for r in roots for x in sorted(children.get(r, []), reverse=True)]
-    while stack:                            # iterative: chains may be thousands of segments deep
-        _name, _iri, r = stack.pop()
-        rank[joint_of_seg[r]] = len(rank)
-        stack += sorted(children.get(r, []), reverse=True)
-    return lambda j: rank[j]
+def _joint_order(joint_seg, model):
+    """The tree joints in the order the rules derived (rules/joint_order.lp): {joint: index}."""
+    order = {j: i for j, i in model.get("joint_order") if j in joint_seg}
+    if sorted(order.values()) != list(range(len(joint_seg))) or len(order) != len(joint_seg):
+        missing = sorted(term_name(j) for j in joint_seg if j not in order)
+        raise QueryError("the rules gave no joint order of one place per joint"
+                         + (f" (none for {', '.join(missing)})" if missing else ""))
+    return order
 
 
-# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h) for these operators only: the
-# kinematics, RNEA and ABA; nle and gravity are RNEA's. Anything else is refused here, by operator, so a
-# query or policy whose steps at a spherical joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba")
+def instance_prefixes(model):
+    """{joint IRI: its instance's prefix} of a system's joints (translator/system.py), else {}."""
+    prefix = {i: p for i, p, _ns, _rank in model.get("robot_instance")}
+    return {j: prefix[i] for j, i in model.get("instance_joint") if i in prefix}
+
+
+# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h, its columns in wholebody.h) for
+# these queries' operators only: the kinematics, RNEA and ABA (nle and gravity are RNEA's), the CRBA, the
+# Jacobians and what is built on them (impulse.lp with the contacts' Jacobians, the rates of frame motion,
+# the derivatives), the whole-body dynamics of world.lp (its three root-frame columns) and energy.lp (its
+# twists). Anything else is refused here, by operator, so a query or policy whose steps at a spherical
+# joint are not written gets a clear error, not wrong C.
+SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba",
+                     "regressor", "rnea_derivatives", "aba_derivatives", "minv", "frame_velocity_derivatives",
+                     "frame_acceleration_derivatives", "centroidal", "coriolis", "energy", "impulse")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel"}
+                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_column",
+                       "mass_entry", "regressor_row", "jacobian_column", "inertia_through_joint",
+                       "momentum_cols_local"}
+
+
+# policy frame: root's steps (policy_frame.lp) take a joint's columns but no spherical joint's motion terms
+ROOT_FRAME_OPERATORS = {"twist_root", "acc_root", "aba_init_root", "aba_project_root", "aba_to_parent_root",
+                        "aba_accel_root", "joint_torque_root", "inertia_to_root"}
 
 
 def _refuse_spherical(solvers, needed, ops, variants, kind):
@@ -160,7 +171,8 @@ def _refuse_spherical(solvers, needed, ops, variants, kind):
     if not balls:
         return
     bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
-                  and str(ops[c]) not in SPHERICAL_OPERATORS})
+                  and str(ops[c]) not in SPHERICAL_OPERATORS} | {str(ops[c]) for c in needed
+                                                                 if str(ops[c]) in ROOT_FRAME_OPERATORS})
     query = ", ".join(sorted(solvers))
     if not solvers <= set(SPHERICAL_QUERIES):
         raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)}); with a "
@@ -205,16 +217,18 @@ def build_ir(model, fb, robot, query):
     schedule = sorted(needed, key=lambda c: (order[c], term_text(c)))
 
     needed_vars = {v for (v,) in model.get("needed")}
-    outputs = {v for (v,) in model.get("output")}
+    outputs = {v for (v,) in model.get("shown")}       # the output struct's members (rules/interface.lp)
     inputs = {v for (v,) in model.get("input")}
     constants = {v: k for v, k in model.get("constant")}
     qty = _quantity_index(model)
+    shapes = {v: s for v, s in model.get("shape")}          # rules/shape.lp
 
-    # Joints in Pinocchio's order, so that joint vectors pass between the two unchanged: depth first from
-    # the root, the children of a segment by joint name (as Pinocchio's URDF reader visits them). The key
-    # of a joint is the path of joint names from the root to it; sorting the paths is that traversal.
+    # Joints in the order the rules derived (rules/joint_order.lp): the model's own where it records one
+    # (MJCF: MuJoCo's), else Pinocchio's, so that joint vectors pass between the tools unchanged.
     joint_seg = {j: (r, d) for r, j, _p, d in model.get("seg_joint")}
-    joints = sorted(joint_seg, key=_depth_first_key(joint_seg, model))
+    joint_rank = _joint_order(joint_seg, model)
+    joints = sorted(joint_seg, key=joint_rank.get)
+    source_index = {j: i for j, i in model.get("joint_index") if j in joint_seg}
     kind = {j: str(k) for j, k in model.get("joint_kind")}
     continuous = {j for (j,) in model.get("continuous_joint")}     # q holds (cos, sin): joints.lp
 
@@ -238,12 +252,13 @@ def build_ir(model, fb, robot, query):
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
     dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
     matrix_order = [ji for _i, ji in dof_rows]
-    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivative
-    # sweeps carry a free flyer's six columns (derivatives.lp), only when nothing moves the free flyer,
+    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivatives
+    # seed a free flyer's six columns (derivatives_world.lp), only when nothing moves the free flyer,
     # i.e. a floating base; a free flyer below a moving joint is not supported.
-    free_flyer_steps = {"crba_up": "crba", "doutward": "derivatives"}
+    free_flyer_steps = {"crba_up": "crba", "wseed": "derivatives"}
     for c in needed:
-        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free":
+        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free" \
+                and str(variants.get(c, {}).get("deriv")) != "rest":         # wseed(R): R's parent moves
             raise QueryError(f"{free_flyer_steps[c.name]}: the free flyer {term_name(seg_joint_of[c.args[0]])} is "
                              "moved by another joint; a free flyer is supported only as the floating base (its "
                              "parent fixed)")
@@ -255,8 +270,15 @@ def build_ir(model, fb, robot, query):
     for lst in {lst for lst, _x in in_list.values()}:
         needed_vars.add(lst)
     terms |= {lst for lst, _x in in_list.values()}
-    namer = Namer(terms)
-    own = own_names(joints)           # the model's own joint names (solver.joints, interface.json)
+    namer = Namer(terms, [(ns, p) for _i, p, ns, _rank in model.get("robot_instance")])
+    prefixes = instance_prefixes(model)
+    own = own_names(joints, prefixes)     # the model's own joint names (solver.joints, interface.json)
+    c_name = {j: namer[j] for j in joints}
+    if prefixes:        # a system's joints: PREFIX_name, from their own names, where those are distinct
+        named = {j: c_identifier(own[j]) for j in joints}
+        if len(set(named.values())) == len(named):
+            c_name = named
+    frame_of = _interface_names(model, fb, namer, outputs, inputs & needed_vars)
 
     # A split schedule (stages.lp, issue 19): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
@@ -274,20 +296,26 @@ def build_ir(model, fb, robot, query):
                 "constant" if v in constants else "local")
         entry = {"quantity": str(q), "size": size, "role": role, "term": term_text(v),
                  "derived_from": atom_text("var", (v, Sym(q), size))}
+        if v in frame_of:                   # the frame an output (an input) is of, and how the user named it
+            entry.update(frame_of[v])
         if isinstance(v, Fn) and v.name in ("q", "qd", "qdd", "tau"):
             entry["joint"] = own[v.args[0]]
             entry["index"] = joint_index[v.args[0]]
             entry["at"] = (idx_q if v.name == "q" else idx_v)[v.args[0]]     # first element in its array
+        if isinstance(v, Fn) and v.name == "joint_array":    # a joint array as a whole: the input itself
+            entry["array"] = str(v.args[0])
         if str(q) in MATRIX_QUANTITIES:
             entry["matrix"] = at_v   # nv: rows and columns over the velocity DoFs
+        if v in shapes and role == "output":
+            entry.update(_shape(shapes[v]))
         if v in in_list:
             entry["list"], entry["offset"] = namer[in_list[v][0]], 6 * in_list[v][1]
         if v in cached:
             entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
-            entry["init"] = fold.finite(_fold(fold, v, k, size), _element_of(v, k),
-                                        f"the constant {term_text(v)} folds to")
+            folded = _dof_parents(model, joint_seg, idx_v, dof) if k == "dof_parents" else _fold(fold, v, k, size)
+            entry["init"] = fold.finite(folded, _element_of(v, k), f"the constant {term_text(v)} folds to")
             entry["derived_from"] = atom_text("constant", (v, k))
             if v in parameters:             # a runtime parameter, its folded value the default
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
@@ -296,7 +324,7 @@ def build_ir(model, fb, robot, query):
     closures = {}
     for c in needed:
         op = str(ops[c])
-        a = {r: (_element(namer, v, idx_v, at_v) if isinstance(v, Fn) and v.name == "elem" else namer[v])
+        a = {r: (_element(namer, v, idx_v, at_v, joint_index) if isinstance(v, Fn) and v.name == "elem" else namer[v])
              for r, v in sorted(args.get(c, {}).items())}
         var = {}
         for k, x in sorted(variants.get(c, {}).items()):
@@ -327,11 +355,15 @@ def build_ir(model, fb, robot, query):
         "robot": robot, "query": query, "function": function_name(robot, query),
         "solver": str(_one({s for _q, s in model.get("solver")}, "solver")),
         "root": _one([r for (r,) in model.get("root")], "root frame"),
-        "joints": [{"name": own[j], "c_name": namer[j], "iri": j, "kind": kind.get(j), "index": i,
+        **({"reference": str(next(iter(model.get("reference")))[0])} if len(model.get("reference")) == 1 else {}),
+        "joints": [{"name": own[j], "c_name": c_name[j], "iri": j, "kind": kind.get(j), "index": i,
                     "nq": dof.get(j, (1, 1))[0], "nv": dof.get(j, (1, 1))[1], "idx_q": idx_q[j], "idx_v": idx_v[j],
+                    "derived_from": atom_text("joint_order", (j, i)),
+                    **({"source_index": source_index[j]} if j in source_index else {}),
                     **({"coords": "cos_sin"} if j in continuous else {}),
                     **({"mimics": own[leader[j]], "multiplier": fold.number(j, "mimic-multiplier"),
-                        "offset": fold.number(j, "mimic-offset")} if j in leader else {})}
+                        "offset": fold.number(j, "mimic-offset")} if j in leader else {}),
+                    **_limits(fold, j)}
                    for i, j in enumerate(joints)],
         "variables": variables,
         "closures": closures,
@@ -345,6 +377,117 @@ def build_ir(model, fb, robot, query):
     }
 
 
+# The outputs of a frame, by the term of their variable (iface(V): the interface's copy of V), are named
+# <prefix>_<frame name>; what each is, relative to what (REFERENCE: root = w.r.t. the root frame).
+FRAME_OUTPUTS = {"pose": "pose", "twist": "twist", "twist_frame": "twist", "acc": "acc", "acc_frame": "acc",
+                 "jac": "jac", "jac_dot": "jac_dot", "classical_acc": "classical_acc", "dv_dq": "dv_dq",
+                 "dv_dv": "dv_dv", "da_dq": "da_dq", "da_dv": "da_dv", "da_da": "da_da"}
+NAME_KINDS = ("body", "joint", "fixed_joint", "op_frame")       # a frame's first name: Pinocchio's BODY first
+
+
+def _interface_names(model, fb, namer, outputs, inputs):
+    """Name the outputs of frames and the external-wrench inputs after their frames, stably: pose_<frame>,
+    twist_<frame>, acc_<frame>, jac_<frame>, fext_<frame>, with <frame> the name the query gave the frame
+    (kl:output-label: the API's and CLI's frames, constraints and wrenches as the user wrote them; a frame
+    given several names has the first, the others are aliases), else the frame's own name in the model
+    (Pinocchio's), else a label from its IRI alone (_iri_label); characters that are no C identifier's
+    become '_'. A name two frames would share gets a hash of the frame's IRI. Adding a frame renames no
+    other output. Returns {term: {"frame": IRI, "frame_name": name or None, "aliases": [...]}}."""
+    import hashlib
+    import re
+    given = {}
+    for _q, f, t, _node in sorted(model.get("output_label"), key=lambda r: r[3]):
+        given.setdefault(f, []).append(name_text(str(t)))
+    own = {}
+    for f, name, kind in sorted(fb.table("frame_name"), key=lambda r: (NAME_KINDS.index(str(r[2])), r[1])):
+        own.setdefault(f, name_text(name))
+    all_names = {name_text(name) for _f, name, _kind in fb.table("frame_name")}
+    driver_frame = {k: f for _q, k, _kind, f in model.get("driver")}
+    wrench_frames = [driver_frame.get(v.args[0]) for v in inputs if isinstance(v, Fn) and v.name == "fext"]
+    wanted, info = {}, {}
+    for v in sorted(outputs | inputs, key=term_text):
+        base = v.args[0] if isinstance(v, Fn) and v.name == "iface" else v
+        if not isinstance(base, Fn):
+            continue
+        if base.name in FRAME_OUTPUTS and v in outputs:
+            prefix, frame = FRAME_OUTPUTS[base.name], base.args[0]
+        elif base.name == "fext" and v in inputs and base.args[0] in driver_frame:
+            prefix, frame = "fext", driver_frame[base.args[0]]
+        else:
+            continue
+        labels = given.get(frame) or ([own[frame]] if frame in own else [])
+        info[v] = {"frame": frame, "frame_name": labels[0] if labels else None}
+        if prefix == "fext" and wrench_frames.count(frame) > 1:     # two wrenches on one frame: by their IRIs
+            continue
+        texts = labels or [_iri_label(frame, all_names)]
+        wanted[v] = [f"{prefix}_{re.sub(r'[^A-Za-z0-9_]', '_', t)}" for t in texts]
+    count = {}
+    for names in wanted.values():
+        for n in dict.fromkeys(names):
+            count[n] = count.get(n, 0) + 1
+    taken = set()
+    for v, names in wanted.items():
+        out = [n if count[n] == 1 else f"{n}_{hashlib.sha1(info[v]['frame'].encode()).hexdigest()[:6]}"
+               for n in dict.fromkeys(names)]
+        namer.names[v] = out[0]
+        if len(out) > 1:
+            info[v]["aliases"] = out[1:]
+        taken |= set(out)
+    for t, n in list(namer.names.items()):            # an internal variable that had such a name yields it
+        if n in taken and t not in wanted:
+            namer.names[t] = f"{n}_{hashlib.sha1(term_text(t).encode()).hexdigest()[:6]}"
+    return info
+
+
+def _iri_label(iri, names):
+    """An unnamed frame's label, from its IRI alone: its last segment (the last two when that is "root",
+    a body's root frame: rob:link/L/root), one more while it is a frame name of the model."""
+    from kinlog.codegen.names import local_name
+    k = 2 if local_name(iri, 1) == "root" else 1
+    while local_name(iri, k) in names and k < 8:
+        k += 1
+    return local_name(iri, k)
+
+
+# a joint's limits as the model states them (kl:lower-limit, ...: URDF <limit>, MJCF range), by IR key
+LIMITS = {"lower": "lower-limit", "upper": "upper-limit", "velocity": "velocity-limit", "effort": "effort-limit"}
+
+
+def _limits(fold, j):
+    """{"limits": {lower, upper, velocity, effort}} with the limits the model gives joint j, or {}."""
+    numbers = fold.fb.numbers.get(str(j).strip('"'), {})
+    given = {k: float(numbers[name]) for k, name in LIMITS.items() if name in numbers}
+    return {"limits": given} if given else {}
+
+
+def _shape(s):
+    """An output's shape/2 term (rules/shape.lp) as the IR's "shape" (the array's dimensions) and, for a
+    pose given as its homogeneous matrix, "layout": "transform"."""
+    if isinstance(s, Fn) and s.name == "matrix":
+        return {"shape": [int(s.args[0]), int(s.args[1])]}
+    if str(s) == "transform":
+        return {"shape": [4, 4], "layout": "transform"}
+    if str(s) == "scalar":
+        return {"shape": []}
+    raise QueryError(f"unknown output shape {term_text(s)} (rules/shape.lp)")
+
+
+def _dof_parents(model, joint_seg, idx_v, dof):
+    """The DoF tree (rules/impulse.lp, dyn2b/contact.h): for each velocity DoF (idx_v order) the DoF before
+    it on its way to the root, -1 below the root; a joint's DoFs in a row, its first after its parent
+    joint's last."""
+    parent = {r: rp for r, rp in model.get("seg_parent")}
+    joint_of = {r: j for j, (r, _d) in joint_seg.items()}
+    out = {}
+    for j, (r, _d) in joint_seg.items():
+        nv = dof.get(j, (1, 1))[1]
+        jp = joint_of.get(parent.get(r))
+        up = idx_v[jp] + dof.get(jp, (1, 1))[1] - 1 if jp is not None else -1
+        for k in range(nv):
+            out[idx_v[j] + k] = up if k == 0 else idx_v[j] + k - 1
+    return [float(out[i]) for i in range(len(out))]
+
+
 def _element_of(v, k):
     """The model element a constant's value comes from (an IRI of its term or its folding rule)."""
     for t in (k, v):
@@ -354,11 +497,12 @@ def _element_of(v, k):
     return term_text(v)
 
 
-def _element(namer, v, idx_v, nv):
+def _element(namer, v, idx_v, nv, joint_index):
     """An argument elem(V, I): element I of array variable V. I is a number, or the joint-space place
     the rules name: at(J1, J2) is the block at J1's rows and J2's columns of an nv x nv matrix (row-major);
     col(J) is J's first column (in the first row) of a matrix with nv columns. Rows and columns count
-    velocity DoFs (a joint's block starts at its idx_v). "offset" is the block's first element."""
+    velocity DoFs (a joint's block starts at its idx_v), but for row_block's column blocks, one per joint
+    (joint_index). "offset" is the block's first element."""
     idx = v.args[1]
     if isinstance(idx, int):
         return {"var": namer[v.args[0]], "index": idx}
@@ -366,9 +510,9 @@ def _element(namer, v, idx_v, nv):
         off = idx_v[idx.args[0]] * nv + idx_v[idx.args[1]]
     elif isinstance(idx, Fn) and idx.name == "col":
         off = idx_v[idx.args[0]]
-    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, K's W columns
-        w = idx.args[2]                                           # of an nv x W nv matrix (regressor.lp)
-        off = idx_v[idx.args[0]] * w * nv + w * idx_v[idx.args[1]]
+    elif isinstance(idx, Fn) and idx.name == "row_block":       # row_block(J, K, W): J's row, the W columns
+        w = idx.args[2]                                           # of K's joint, nv x W nb (regressor.lp)
+        off = idx_v[idx.args[0]] * w * len(joint_index) + w * joint_index[idx.args[1]]
     else:
         raise QueryError(f"no array position for element {term_text(idx)}")
     return {"var": namer[v.args[0]], "index": term_text(idx), "offset": off}
@@ -378,6 +522,11 @@ def _drivers(model, fb, variables, namer):
     """Which driver each entry of beta, nu and each fext_* input belongs to (issue 19: the header names
     them), from drivers.lp's bindex/cindex and the query's drivers: IRI, frame, direction."""
     frames = {k: r for _q, k, _kind, r in model.get("driver")}
+    label = {f: name_text(n) for f, n, _kind in sorted(fb.table("frame_name"),
+                                                       key=lambda r: (NAME_KINDS.index(str(r[2])), r[1]), reverse=True)}
+    label.update({f: name_text(str(t)) for _q, f, t, _n in sorted(model.get("output_label"), key=lambda r: r[3],
+                                                                   reverse=True)})
+    classical = {k for (k,) in model.get("classical")}
     out = {}
     for rel, arr in (("bindex", "beta"), ("cindex", "nu")):
         if arr not in variables:
@@ -387,14 +536,17 @@ def _drivers(model, fb, variables, namer):
             row = {"index": x, "driver": term_text(k).strip('"') if not isinstance(k, str) else k}
             if isinstance(k, str):
                 row["acts_on"] = frames.get(k)
+                row["frame_name"] = label.get(frames.get(k))
                 row["direction"] = fb.numbers.get(k, {}).get("direction")
+                row["acceleration"] = "classical" if k in classical else "spatial"
             rows.append(row)
         out[arr] = rows
     fext = []
     for (v,) in sorted(model.get("input"), key=term_text):
         if isinstance(v, Fn) and v.name == "fext" and v in namer.names:
             k = v.args[0]
-            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k)})
+            fext.append({"input": namer[v], "driver": k, "acts_on": frames.get(k),
+                         "frame_name": label.get(frames.get(k))})
     if fext:
         out["fext"] = fext
     return out
@@ -413,6 +565,9 @@ def _fold(fold, v, k, size):
         return _subspace(fold, *k.args)
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
+    if isinstance(k, Fn) and k.name == "base_acceleration_iface":      # [linear; angular] (a runtime parameter)
+        a = fold.base_acceleration(k.args[0])
+        return a[3:] + a[:3]
     if isinstance(k, Fn) and k.name in ("loop_direction", "loop_direction_local"):
         d = _unit_wrench(k.args[0])
         if k.name == "loop_direction_local":
@@ -431,9 +586,57 @@ def _fold(fold, v, k, size):
         return [w]
     if k == "cholesky_rtol":
         return [1e-12]
-    if isinstance(k, Fn) and k.name == "constraint_direction":
-        return [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
+    if isinstance(k, Fn) and k.name in ("grasp_unit_directions", "grasp_directions"):    # rules/grasp_blocks.lp
+        # the grasp's rows in the order of its constraint rows: lc(G, Dir) by Dir (force(x) .. torque(z))
+        rows = sorted({d for _k, g, d in list(fold.m.get("grasp_row")) + list(fold.m.get("kkt_row"))
+                       if g == k.args[0]}, key=term_text)
+        out = []
+        for direction in rows:
+            d = _unit_wrench(direction)
+            if k.name == "grasp_directions":          # X* d: moved from the grasp frame to its segment
+                R, p = fold.frame_pose(k.args[1])
+                f, n = la.matvec(R, d[3:]), la.matvec(R, d[:3])
+                d = la.add(n, la.cross(p, f)) + f
+            out += d
+        return out
+    if isinstance(k, Fn) and k.name == "grasp_map":             # rules/grasp_inverse.lp
+        return _grasp_map(fold, k.args[0])
+    if isinstance(k, Fn) and k.name in ("constraint_direction", "constraint_direction_local"):
+        # kl:direction is [linear; angular] (the interface's); the sweeps' unit force [torque; force]
+        d = [float(x) for x in fold.fb.numbers[k.args[0]]["direction"]]
+        if k.name == "constraint_direction_local":
+            return d[3:] + d[:3]
+        R, p = fold.frame_pose(k.args[1])            # at the constraint's frame F: X_{R<-F}^* d
+        f, n = la.matvec(R, d[:3]), la.matvec(R, d[3:])
+        return la.add(n, la.cross(p, f)) + f
     raise QueryError(f"no folding rule for constant {term_text(k)}")
+
+
+def _grasp_map(fold, ro):
+    """[P, Q, G] of the grasps of object segment ro (dyn2b/grasps.h): G's block k moves grasp k's wrench
+    ([torque; force] in its frame's axes, about its origin) to ro; a point contact's torque columns are
+    zero. P = G^+ over the components the grasps carry (minimum norm), Q = I - P G on them, zero off them."""
+    import numpy as np
+    kinds = {g: (str(kind), o) for g, kind, o, _w in fold.fb.table("grasp")}
+    slots = sorted((x, g) for g, r, x in fold.m.get("grasp_slot") if r == ro)
+    n = len(slots)
+    G = np.zeros((6, 6 * n))
+    carried = []
+    for x, g in slots:
+        kind, o = kinds[g]
+        R, p = fold.frame_pose(o)
+        R, p = np.array(R), np.array(p)
+        px = np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+        G[:3, 6 * x:6 * x + 3], G[:3, 6 * x + 3:6 * x + 6], G[3:, 6 * x + 3:6 * x + 6] = R, px @ R, R
+        carried += list(range(6 * x + (3 if kind == "point_contact" else 0), 6 * x + 6))
+        if kind == "point_contact":
+            G[:, 6 * x:6 * x + 3] = 0.0
+    Gs = G[:, carried]
+    Ps = np.linalg.pinv(Gs)
+    P, Q = np.zeros((6 * n, 6)), np.zeros((6 * n, 6 * n))
+    P[carried, :] = Ps
+    Q[np.ix_(carried, carried)] = np.eye(len(carried)) - Ps @ Gs
+    return [float(x) + 0.0 for x in np.concatenate([P.ravel(), Q.ravel(), G.ravel()])]
 
 
 # n x n matrices over the degrees of freedom (derivatives.lp, minverse.lp), row-major.
@@ -482,6 +685,9 @@ MESSAGES = {
     "unknown_root": "query root is not a frame of the model",
     "disconnected": "frame is not connected to the root (the model is disconnected)",
     "body_split": "body's frames are in two moving segments (also {d})",
+    "joint_index_repeated": "joint has the same kl:joint-index as {d}; the indices number the joints from 0, each once",
+    "joint_index_range": "joint's kl:joint-index is not below {d}, the number of joints with one; the indices number "
+                         "the joints from 0, each once",
     "unknown_output": "query asks for the {d} of an entity the robot does not have",
     "unknown_named_output": "query asks for the output {d}, which its solver does not give (kl:output)",
     "unsupported_output": "query asks for the {d} of a frame that is not a segment reference frame",
@@ -492,8 +698,12 @@ MESSAGES = {
     "no_producer": "no closure produces the requested output",
     "cut_within_segment": "loop-closing joint connects two frames of one rigid segment {d}",
     "cut_axis_not_principal": "loop-closing joint has a general axis {d}; dynamics on loops needs a principal axis",
-    "driver_unsupported": "acceleration constraints need the HybridDynamics solver, not {d}",
-    "driver_frame": "driver acts on {d}, which is not a segment reference frame (a frame a joint moves)",
+    "driver_unsupported": "driver is not for the {d} solver: acceleration constraints need HybridDynamics, "
+                          "external wrenches HybridDynamics or RNEA",
+    "driver_frame": "driver acts on {d}, which is not a frame of the robot",
+    "driver_fixed": "acceleration constraint acts on {d}, which no joint moves (it holds whatever the robot does)",
+    "hd_without_drivers": "hybrid-dynamics query has no driver: add acceleration constraints or external wrenches "
+                          "(kl:driver; API constraints= or wrenches=, CLI --constraint or --wrench), or ask for aba",
     "unscheduled": "closure has no place in the schedule",
     "policy_parameter_missing": "policy {d} needs a parameter (kl:policy-parameter; API/CLI: {d}(NUMBER))",
     "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
@@ -505,10 +715,30 @@ MESSAGES = {
     "split_write": "is written both at the update and at the solve of a split solver",
     "frame_root_unsupported": "policy frame: root is not derived for {d} (fvk, fak, rnea, nle and aba of a "
                               "fixed-base robot without drivers)",
-    "regressor_free_flyer": "is a free flyer; the regressor query is for fixed-base robots",
     "articulated_inertia_unsupported": "is a free flyer in a query with drivers: the policy "
                                        "articulated_inertia=cached does not split a free flyer's driver terms; "
                                        "use articulated_inertia=recomputed",
+    "no_joints": "the query's matrices are over the robot's velocity DoFs, and no joint of it moves",
+    "no_contacts": "impulse dynamics needs contacts (kl:contact; API contacts={frame: '3d' | '6d'}, CLI --contact "
+                   "FRAME[:3d|6d])",
+    "contact_unsupported": "contacts are for the impulse-dynamics query (ImpulseDynamics), not {d}",
+    "unknown_contact_frame": "contact acts on {d}, which is not a frame of the robot",
+    "contact_on_root": "contact acts on {d}, which no joint moves: its impulse is undetermined",
+    "contact_twice": "contact acts on {d}, as another contact does: their impulses are undetermined",
+    "frame_derivative_reference": "asks for frame velocity or acceleration derivatives in reference {d}; they are "
+                                  "derived in world and local (kl:World, kl:Local)",
+    "classical_solver": "query asks for the classical acceleration of a frame from the {d} solver; fak computes "
+                        "frames' accelerations (kl:classical-acceleration-of)",
+    "classical_reference": "asks for classical accelerations in reference {d}; they are in the frame's axes (local) "
+                           "or in root axes about the frame's origin (local_world_aligned)",
+    "kkt_joint_loop": "closes a loop with a joint: the policy closed_chain=kkt solves grasps (welds, point contacts) "
+                      "only; use closed_chain=hybrid",
+    "grasp_object_fixed": "grasp holds {d}, which no free flyer moves: inverse dynamics shares the wrench of a "
+                          "free-flying object among its grasps (mount the object floating)",
+    "grasp_object_not_leaf": "grasp holds {d}, which carries other segments: inverse dynamics shares the wrench of "
+                             "a single free body among its grasps",
+    "grasp_object_deeper": "grasp's end-effector segment {d} is nearer the root than the object it holds: the "
+                           "object must hang on the world (or nearer the root) for inverse dynamics",
     "split_output": "is an output computed at the update of a split solver (it depends on q alone); "
                     "the cached policies are for outputs that depend on qd or tau",
 }

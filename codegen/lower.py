@@ -5,12 +5,20 @@ Everything the templates print is decided here, so the templates stay free of lo
 import math
 import re
 
+from kinlog.codegen import tree_solve
 from kinlog.codegen.c_text import (code as c_code, code_tree, comment, comment_join, comment_lines, identifier,
                                    number, string)
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
+# The partial derivatives of a frame's velocity and acceleration (rules/frame_derivatives.lp), 6 x nv each.
+FRAME_DERIVATIVES = {
+    "frame_velocity_position_derivative": "d v / dq (Pinocchio's v_partial_dq)",
+    "frame_velocity_velocity_derivative": "d v / dqd (Pinocchio's v_partial_dv, the frame Jacobian)",
+    "frame_acceleration_position_derivative": "d a / dq (Pinocchio's a_partial_dq)",
+    "frame_acceleration_velocity_derivative": "d a / dqd (Pinocchio's a_partial_dv)",
+    "frame_acceleration_acceleration_derivative": "d a / dqdd (Pinocchio's a_partial_da, the frame Jacobian)"}
 UNITS = {
     "pose": "R (3x3 row-major, unitless) then p (m): pose of the frame w.r.t. the root",
     "twist": "[angular (rad/s); linear (m/s)] in the frame's axes, reference point its origin",
@@ -21,13 +29,23 @@ UNITS = {
     "joint_acceleration": "rad/s^2 or m/s^2",
     "joint_force": "N m (revolute) or N (prismatic)",
     "cholesky_factor": "Cholesky factor of a 6x6 articulated inertia (lower triangle, row-major)",
-    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes",
-    "acceleration_energy": "acceleration energy of each constraint, d . acc (unit force times m/s^2 or rad/s^2)",
-    "constraint_force": "magnitude of each constraint force (N or N m per unit direction)",
+    "loop_error": "[axis misalignment (sin of the angle, 3); gap (m, 3)] in root axes; zero when the loop closes "
+                  "(a weld's misalignment: the rotation between its frames; a point contact's: zero)",
+    "acceleration_energy": "each constraint row's desired d . a, the frame's true acceleration a (gravity included) "
+                           "along the row d (m/s^2 or rad/s^2 per unit row; drivers below)",
+    "constraint_force": "magnitude of each constraint force along its row (N or N m per unit row; drivers below)",
     "joint_space_inertia": "M(q), nv x nv row-major, symmetric (kg m^2, kg m or kg by joint kinds); row and "
                            "column i are qd[i] (the joints' slices in the order of qd)",
     "jacobian": "6 x nv row-major; rows [linear (m/s); angular (rad/s)] as Pinocchio's getFrameJacobian, "
                 "column i per unit qd[i]",
+    "jacobian_dot": "dJ/dt, 6 x nv row-major; rows [linear; angular] as Pinocchio's getFrameJacobianTimeVariation "
+                    "(m/s or rad/s per unit qd[i], per second): dJ qd + J qdd is the frame's acceleration in the "
+                    "reference (spatial in WORLD and LOCAL, classical in LOCAL_WORLD_ALIGNED)",
+    "classical_acceleration": "[linear (m/s^2); angular (rad/s^2)]: the acceleration of the frame's origin and the "
+                              "frame's angular acceleration (Pinocchio's getFrameClassicalAcceleration)",
+    **{q: f"{d} of the frame's spatial velocity v and acceleration a (gravity not included), 6 x nv row-major; "
+          "rows [linear; angular], column i per unit qd[i] (a joint of several DoF in Pinocchio's tangent convention)"
+       for q, d in FRAME_DERIVATIVES.items()},
     "com_jacobian": "3 x nv row-major, root axes (m per unit qd[i]): Jcom qd is the centre of mass's velocity",
     "position": "m, in root axes w.r.t. the root's origin",
     # policy frame: root (policy_frame.lp): Pinocchio's WORLD quantities
@@ -36,11 +54,28 @@ UNITS = {
     "acceleration_root": "[angular (rad/s^2); linear (m/s^2)], spatial acceleration in root axes, reference point "
                          "the root's origin (policy frame: root; Pinocchio's WORLD acceleration)",
     "wrench_root": "[torque (N m); force (N)] in root axes, reference point the root's origin (policy frame: root)",
-    "torque_regressor": "Y(q, qd, qdd), nv x 10 nv row-major, tau = Y pi: row i is qd[i]'s joint, columns "
+    "torque_regressor": "Y(q, qd, qdd), nv x 10 nj row-major (nj joints), tau = Y pi: row i is qd[i]'s, columns "
                         "10 k .. 10 k + 9 the inertial parameters of the segment joint k moves, about its frame's "
                         "origin, in its axes: [m (kg), m c (kg m, 3), Ixx, Ixy, Iyy, Ixz, Iyz, Izz (kg m^2)] "
                         "(Pinocchio's computeJointTorqueRegressor and Inertia::toDynamicParameters)",
     "mass": "kg, total mass of the bodies that move (Pinocchio's data.mass[0])",
+    # whole-body dynamics (docs/wholebody.md)
+    "centroidal_map": "Ag(q), 6 x nv row-major: hg = Ag qd; rows [linear (kg m/s); angular (kg m^2/s)] about the "
+                      "centre of mass in root axes, column i per unit qd[i] (Pinocchio's ccrba, data.Ag)",
+    "centroidal_momentum": "hg, [linear (kg m/s); angular (kg m^2/s)] momentum about the centre of mass in root axes "
+                           "(Pinocchio's data.hg)",
+    "centroidal_map_variation": "dAg(q, qd), 6 x nv row-major, the time derivative of Ag (Pinocchio's dccrba, "
+                                "data.dAg)",
+    "centroidal_momentum_variation": "dhg = Ag qdd + dAg qd, [linear (N); angular (N m)] (Pinocchio's "
+                                     "computeCentroidalMomentumTimeVariation, data.dhg)",
+    "coriolis_matrix": "C(q, qd), nv x nv row-major, C qd + g = nle and dM/dt = C + C^T (Pinocchio's "
+                       "computeCoriolisMatrix, data.C); row and column i are qd[i]",
+    "energy": "J (Pinocchio's kinetic_energy, potential_energy = -sum of m g . c (zero at the root's origin), "
+              "mechanical_energy)",
+    "restitution_coefficient": "r in [0, 1] (0: plastic, 1: elastic impact); outside it every output is NaN",
+    "joint_velocity_after": "velocity just after the impact, in the layout of qd (Pinocchio's data.dq_after)",
+    "contact_impulse": "impulses on the robot at the contacts, in their order: [linear (N s); angular (N m s)] of "
+                       "a 6d contact, linear of a 3d one, in the contact frame's axes (Pinocchio's data.impulse_c)",
     "solve_status": "status of the constraint solve (policy constraint_solve): 0 solved; cholesky: j + 1 when "
                     "pivot j of the constraint matrix is singular (then nu = 0: the constraints are not enforced); "
                     "svd: how many singular values were cut; damped: 0 unless lambda = 0 and the matrix is singular",
@@ -52,6 +87,40 @@ UNITS = {
     "acceleration_velocity_derivative": "dqdd/dqd, n x n row-major, [i*n + j] = d qdd_i / d qd_j (joint indices above)",
 }
 
+
+# The interface's 6-vectors are Pinocchio's (rules/interface.lp swaps dyn2b's [angular; linear] screws):
+# these quantities' inputs and outputs are documented so; UNITS above stay the internal layout (a split
+# solver's cache holds internal screws).
+IFACE_UNITS = {
+    "twist": "[linear (m/s); angular (rad/s)] in the frame's axes, reference point its origin (Pinocchio's "
+             "LOCAL velocity, getFrameVelocity)",
+    "acceleration": "[linear (m/s^2); angular (rad/s^2)], spatial acceleration in the frame's axes, reference point "
+                    "its origin (Pinocchio's LOCAL getFrameAcceleration; gravity not included)",
+    "wrench": "[force (N); torque (N m)] in the frame's axes, reference point its origin",
+    "twist_root": "[linear (m/s); angular (rad/s)] in root axes, reference point the root's origin (policy "
+                  "frame: root; Pinocchio's WORLD velocity)",
+    "acceleration_root": "[linear (m/s^2); angular (rad/s^2)], spatial acceleration in root axes, reference point "
+                         "the root's origin (policy frame: root; Pinocchio's WORLD acceleration)",
+    "wrench_root": "[force (N); torque (N m)] in root axes, reference point the root's origin (policy frame: root)",
+    "external_wrench": "[force (N); torque (N m)] exerted on the robot at the frame, in the frame's axes, reference "
+                       "point its origin (Pinocchio's pin.Force)",
+}
+# One line of every header and interface.json: the conventions of the interface.
+CONVENTIONS = {
+    "six_vectors": "Pinocchio's: motions [linear; angular], forces [force; torque]",
+    "frames": "by name, Pinocchio's frame of that name (a link: its BODY frame; a joint: its JOINT or FIXED_JOINT "
+              "frame, on the child side; an MJCF site: its OP_FRAME)",
+    "constraints": "on the frame's true acceleration (gravity included), in the frame's axes, as Pinocchio's "
+                   "RigidConstraintModel: CONTACT_6D the spatial, CONTACT_3D the classical linear acceleration",
+}
+CONVENTION_LINE = ("Conventions (Pinocchio's): 6-vectors [linear; angular] for motions, [force; torque] for forces; "
+                   "frames by name are Pinocchio's frames of that name.")
+REFERENCE_OF = {"pose": "root", "twist": "local", "acceleration": "local", "twist_root": "world",
+                "acceleration_root": "world"}
+# Operators and output quantities in a reference frame (kl:reference): the header says which.
+REFERENCED = ("jacobian_column", "jacobian_dot_column", "classical_acceleration", "frame_velocity_derivative",
+              "frame_acceleration_derivative")
+REFERENCED_QUANTITIES = ("jacobian", "jacobian_dot", "classical_acceleration") + tuple(FRAME_DERIVATIVES)
 
 REFERENCE_DOC = {
     "world": "reference WORLD: root axes, velocity of the point at the root's origin",
@@ -125,12 +194,10 @@ def _wrapped(names, per_line=16):
 
 
 # Operators of the derivative sweeps (templates/derivatives.c.j2).
-DERIVATIVE_OPERATORS = ("dseed_position", "dseed_velocity", "derivative_outward", "derivative_seed_to_parent",
-                        "wrench_to_parent_write", "joint_torque_generic", "zero_matrix", "minv_init",
-                        "minv_project", "minv_u", "minv_reduce", "minv_up", "minv_up_unit", "minv_row_top",
-                        "minv_row", "minv_row_cross", "mat_neg_mul", "momentum", "wrench_to_parent_add",
-                        "spd_inverse", "world_body", "world_seed", "world_force",
-                        "world_entry_up", "world_entry_down", "world_composite_up")
+DERIVATIVE_OPERATORS = ("zero_matrix", "minv_init", "minv_project", "minv_u", "minv_reduce", "minv_up",
+                        "minv_up_unit", "minv_row_top", "minv_row", "minv_row_cross", "mat_neg_mul", "spd_inverse",
+                        "world_body", "world_seed", "world_force", "world_entry_up", "world_entry_down",
+                        "world_composite_up")
 
 
 def _fmt(x):
@@ -221,6 +288,61 @@ def wrench_move_literal(K, axis, c, s, f):
     return temps, torque + [f"t{6 + i}" for i in range(3)]
 
 
+def inertia_move_literal(K, axis, c, s, m):
+    """(temporaries, [(index, expression)] to add) of M_p += X* M X^-1 for X = K . R_axis(q): M = (I, h, m)
+    a child's inertia (13 numbers), K a constant pose written as literals, R_axis a principal-axis joint
+    rotation with cos c and sin s. Through the joint rotation first (it mixes two axes: I' = R I R^T,
+    h' = R h), then K's rotation (literal products: an identity or axis-permuting K costs nothing) and
+    its parallel-axis shift I'' + m (|p|^2 1 - p p^T) + 2 (h''.p) 1 - p h''^T - h'' p^T, h'' + m p
+    (dyn2b_inertia_to_parent). About a quarter of the products of the composed pose (rules/centroidal.lp)."""
+    s = f"({s})" if s.startswith("-") else s
+    ia = "xyz".index(axis)
+    iu, iv = ["xyz".index(a) for a in {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}[axis]]
+    temps = []
+
+    def temp(expr):
+        temps.append(expr)
+        return f"t{len(temps) - 1}"
+
+    def I(i, j):
+        return f"{m}[{3 * i + j}]"
+    cc, ss, cs = temp(f"{c} * {c}"), temp(f"{s} * {s}"), temp(f"{c} * {s}")
+    rot = {(ia, ia): I(ia, ia),
+           (ia, iu): temp(f"{c} * {I(ia, iu)} - {s} * {I(ia, iv)}"),
+           (ia, iv): temp(f"{s} * {I(ia, iu)} + {c} * {I(ia, iv)}"),
+           (iu, iu): temp(f"{cc} * {I(iu, iu)} - 2.0 * {cs} * {I(iu, iv)} + {ss} * {I(iv, iv)}"),
+           (iv, iv): temp(f"{ss} * {I(iu, iu)} + 2.0 * {cs} * {I(iu, iv)} + {cc} * {I(iv, iv)}"),
+           (iu, iv): temp(f"{cs} * ({I(iu, iu)} - {I(iv, iv)}) + ({cc} - {ss}) * {I(iu, iv)}")}
+
+    def sym(i, j):
+        return rot[(i, j)] if (i, j) in rot else rot[(j, i)]
+    h1 = [None] * 3
+    h1[ia] = f"{m}[{9 + ia}]"
+    h1[iu] = temp(f"{c} * {m}[{9 + iu}] - {s} * {m}[{9 + iv}]")
+    h1[iv] = temp(f"{s} * {m}[{9 + iu}] + {c} * {m}[{9 + iv}]")
+    R, p, mass = [[K[3 * i + j] for j in range(3)] for i in range(3)], K[9:12], f"{m}[12]"
+    h2 = []
+    for i in range(3):
+        terms = [(R[i][k], h1[k]) for k in range(3) if R[i][k] != 0.0]
+        h2.append(terms[0][1] if len(terms) == 1 and terms[0][0] == 1.0 else temp(_literal_dot(terms)))
+    out = []
+    for i in range(3):
+        for j in range(i, 3):
+            terms = [(R[i][k] * R[j][k], sym(k, k)) for k in range(3)]
+            terms += [(R[i][k] * R[j][l] + R[i][l] * R[j][k], sym(k, l)) for k in range(3) for l in range(k + 1, 3)]
+            terms.append(((sum(x * x for x in p) if i == j else 0.0) - p[i] * p[j], mass))
+            terms += [((2.0 * p[k] if i == j else 0.0) - (p[i] if j == k else 0.0) - (p[j] if i == k else 0.0), h2[k])
+                      for k in range(3)]
+            if i == j:
+                out.append((3 * i + j, _literal_dot(terms)))
+            else:
+                e = temp(_literal_dot(terms))
+                out += [(3 * i + j, e), (3 * j + i, e)]
+    out += [(9 + i, _literal_dot([(1.0, h2[i]), (p[i], mass)])) for i in range(3)]
+    out.append((12, mass))
+    return temps, out
+
+
 def _sincos_calls(angles):
     """The up-front cos/sin calls for the joint angles q[i], i in `angles` (only those a revolute joint
     step reads): two neighbouring angles per dyn2b_sincos2 (an SSE2 pair), the rest one by one.
@@ -238,6 +360,25 @@ def _sincos_calls(angles):
 
 
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
+# The constraint-space arrays (drivers.lp): arrays of m entries, also for one constraint.
+ARRAY_QUANTITIES = ("constraint_matrix", "acceleration_energy", "constraint_force")
+# Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
+# their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
+POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "com_total", "body_in_world", "inertia_add",
+                     "variation_add", "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc",
+                     "inertia_com", "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
+                     "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",
+                     "ltl_factor", "contact_rows", "contact_block", "contact_velocity", "contact_back",
+                     "contact_after", "spd_solve")
+
+
+def _pointer(lvalue):
+    """The address of an lvalue the lowering prints: an element (`qd[3]`, `out->Ag[12]`, a size-1 local
+    `m[0]`) by &; an array (`(qd + 3)`, `out->hg`, a local, a constant) as it is."""
+    return f"&{lvalue}" if lvalue.endswith("]") else lvalue
+KKT_OPERATORS = ("kkt_directions", "kkt_entry", "kkt_residual", "kkt_solve", "kkt_correct")
+BLOCK_OPERATORS = ("block_project", "block_energy", "block_energy_root", "block_coupling", "block_to_parent",
+                   "block_u", "grasp_cut_directions", "grasp_drift")
 
 FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
                # articulated_inertia=cached: the projection's q-only factor and its tau part
@@ -246,20 +387,58 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
                # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
                "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
                "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
-               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free"}
+               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free",
+               "regressor_row": "regressor_rows_free"}
 # A spherical joint (dyn2b/spherical.h): the steps whose one-DoF form is scalar; the others print the
 # one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
 SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
-                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical"}
+                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical",
+                    "regressor_row": "regressor_rows_spherical"}
+# an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
+_OF = re.compile(r'\w+\("((?:[^"\\]|\\.)*)"\)')
+
 # The joints with several coordinates, as the header names them.
 MULTI_KIND = {"free": "free flyer", "spherical": "spherical"}
+
+
+def _limits_doc(j):
+    """A joint's limits as the model states them, for the header's joint list ("" when it gives none)."""
+    lim = j.get("limits", {})
+    parts = []
+    if "lower" in lim or "upper" in lim:
+        parts.append(f"q in [{_fmt(lim.get('lower', -math.inf))}, {_fmt(lim.get('upper', math.inf))}]")
+    parts += [f"|{v}| <= {_fmt(lim[k])}" for k, v in (("velocity", "qd"), ("effort", "tau")) if k in lim]
+    return f"; limits {', '.join(parts)}" if parts else ""
+# Operators of the rates of frame motion (dyn2b/framerates.h) -> the prefix of their macro by reference.
+RATE_OPERATORS = {"root_twist": None, "column_rates": None, "root_acc": None,
+                  "jacobian_dot_column": "jacobian_dot_", "classical_acceleration": "classical_acceleration_",
+                  "frame_velocity_derivative": "frame_velocity_derivatives_",
+                  "frame_acceleration_derivative": "frame_acceleration_derivatives_"}
+RATE_PARENTS = ("parent", "parent_twist", "parent_acc")      # may be at rest: a null pointer
+
+
+def _rate_step(step, c, variables):
+    """A joint's velocity and acceleration by pointer (the kernels take a joint's n values), a parent the
+    root holds at rest as a null pointer; the macro by the variant's reference (and a frame's offset)."""
+    for role, name in c["args"].items():
+        v = variables.get(name) if isinstance(name, str) else None
+        if v is None:
+            continue
+        if role in RATE_PARENTS and v["role"] == "constant" and not any(v["init"]):
+            step["a"][role] = "0"
+        elif role in ("qd", "qdd") and v["size"] == 1:
+            step["a"][role] = "&" + step["a"][role]
+    prefix = RATE_OPERATORS[c["operator"]]
+    if prefix:
+        step["macro"] = prefix + c["variant"]["reference"] + ("_offset" if "offset" in c["args"] else "")
 
 
 def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
     def named(j, kind):
-        return f"{comment(j['name'])} ({kind}; C identifier {identifier(j['c_name'])}) <{comment(j['iri'])}>"
+        return (f"{comment(j['name'])} ({kind}; C identifier {identifier(j['c_name'])}) <{comment(j['iri'])}>"
+                f"{_limits_doc(j)}")
     if not free and not any("mimics" in j for j in joints):
         return comment_lines(f"[{j['index']}] {named(j, j['kind'])}" for j in joints)
     out = []
@@ -295,6 +474,17 @@ def lower(ir):
             + (SPHERICAL_UNITS.get(quantity, "") if spherical else "") \
             + (CONTINUOUS_UNITS.get(quantity, "") if continuous else "")
 
+    def iface_units(quantity):
+        return IFACE_UNITS.get(quantity) or UNITS.get(quantity, quantity)
+
+    def frame_doc(v, reference=None):
+        """; frame NAME <IRI> (and what it is relative to) for an output or input of a frame."""
+        if "frame" not in v:
+            return ""
+        name = f"{v['frame_name']} " if v.get("frame_name") is not None else ""
+        rel = {"root": f", w.r.t. the root <{ir['root']}>", None: ""}.get(reference, "")
+        return f"; frame {name}<{v['frame']}>{rel}"
+
     # The interface: input arrays in a fixed order, then one output struct.
     inputs = []
     for arr in JOINT_ARRAYS:
@@ -308,9 +498,11 @@ def lower(ir):
                            + [x for j in ir["joints"] if arr == "q" and j.get("coords") == "cos_sin"
                               for x in ((j["idx_q"], c_code("1.0")), (j["idx_q"] + 1, c_code("0.0")))]})
     for n, v in sorted(variables.items()):
-        if v["role"] == "input" and "index" not in v:
+        if v["role"] == "input" and "index" not in v and "array" not in v:
             inputs.append({"name": identifier(n), "size": v["size"],
-                           "doc": comment(UNITS.get(v["quantity"], v["quantity"])), "demo_set": []})
+                           "doc": comment(iface_units(v["quantity"]) + frame_doc(v)),
+                           "demo_set": [], **({"frame": v["frame"], "frame_name": v["frame_name"]}
+                                              if "frame" in v else {})})
     # Runtime parameters (policy parameters=runtime): one input array params[], members at fixed offsets.
     params, psize = [], 0
     for n, v in sorted(variables.items()):
@@ -336,20 +528,29 @@ def lower(ir):
                 size = variables[n]["size"]
                 out_joint[n] = f"out->{arr}[{k}]" if size == 1 else f"(out->{arr} + {k})"
                 k += size
-            outputs.append({"name": identifier(arr), "size": k, "offset": offset,
+            outputs.append({"name": identifier(arr), "size": k, "offset": offset, "shape": [k],
                             "joints": [variables[n]["joint"] for _i, n in names],
                             "joints_text": _wrapped([variables[n]["joint"] for _i, n in names]),
                             "quantity": variables[names[0][1]]["quantity"],
                             "doc": comment(units(variables[names[0][1]]["quantity"]))})
             offset += k
-    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] == "jacobian_column"}
+    refs = {c["variant"]["reference"] for c in ir["closures"].values() if c["operator"] in REFERENCED}
     for n, v in sorted(variables.items()):
         if v["role"] == "output" and n not in out_joint:
-            doc = UNITS.get(v["quantity"], v["quantity"])
-            if v["quantity"] == "jacobian":
-                doc += f"; {REFERENCE_DOC[next(iter(refs))] if refs else 'no joint supports this frame: zero'}"
+            doc = iface_units(v["quantity"])
+            ref = REFERENCE_OF.get(v["quantity"])
+            if v["quantity"] in REFERENCED_QUANTITIES:
+                ref = next(iter(refs)) if refs else ir.get("reference")
+                doc += f"; {REFERENCE_DOC[ref] if refs else 'no joint supports this frame: zero'}"
+            doc += frame_doc(v, ref)
+            if v.get("aliases"):            # the same frame asked for by other names too (interface.json has them)
+                doc += f"; also named {', '.join(v['aliases'])}"
             outputs.append({"name": identifier(n), "size": v["size"], "offset": offset, "quantity": v["quantity"],
-                            "joints": [], "doc": comment(doc)})
+                            "shape": v.get("shape", [v["size"]]), **({"layout": v["layout"]} if "layout" in v else {}),
+                            **({"of": re.sub(r"\\(.)", r"\1", m.group(1))} if (m := _OF.fullmatch(v["term"])) else {}),
+                            "joints": [], "doc": comment(doc), "aliases": v.get("aliases", []),
+                            **({"frame": v["frame"], "frame_name": v["frame_name"], "reference": ref}
+                               if "frame" in v else {})})
             offset += v["size"]
 
     # A robot without movable joints has nothing to compute: C99 has no empty struct, so the output
@@ -371,6 +572,8 @@ def lower(ir):
                 return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
             return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
+        if "array" in v:                    # a joint array as a whole (impulse.lp's qd)
+            return v["array"]
         if name in out_joint:
             return out_joint[name]
         if "index" in v and v["role"] == "input":
@@ -388,11 +591,12 @@ def lower(ir):
             return f"K_{name}"
         if v["role"] == "parameter":
             return f"(params + {param_offset[name]})"
+        array = v["quantity"] in ARRAY_QUANTITIES      # indexed by the steps even when one long
         if v["role"] == "cache":             # a split solver's cache member (stages.lp)
-            return f"cache->{name}[0]" if v["size"] == 1 else f"cache->{name}"
+            return f"cache->{name}[0]" if v["size"] == 1 and not array else f"cache->{name}"
         if "list" in v:                      # a driver force: a slice of its segment's list
             return f"({v['list']} + {v['offset']})"
-        return f"{name}[0]" if v["size"] == 1 else name
+        return f"{name}[0]" if v["size"] == 1 and not array else name
 
     constants = [{"name": identifier(f"K_{n}"), "size": v["size"],
                   "init": c_code(", ".join(_fmt(x) for x in v["init"])),
@@ -401,6 +605,7 @@ def lower(ir):
     locals_ = [{"name": identifier(n), "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
 
+    tip_of = {j["iri"]: j["idx_v"] + j.get("nv", 1) - 1 for j in ir["joints"]}
     steps, trig = [], set()
     literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
     joint_rel = {}          # pose variable -> (C, axis, cos, sin, angle) of a step that wrote it as C . R_axis(q)
@@ -419,8 +624,11 @@ def lower(ir):
                 step["macro"] += "_e"
                 step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
                 del step["a"]["subspace"]
-            if "deriv" in var:      # a free flyer's six columns (derivatives.lp): seed_free, block, ...
+            if "deriv" in var:      # a seed below the root (rest), a diagonal block (self)
                 step["macro"] += "_" + var["deriv"]
+            if c["operator"].startswith("world_") and ("n" in var or "rows" in var):
+                step["macro"] += "_n"       # a joint of several DoF (derivatives_world.lp): its columns, blocks
+                step["rows"], step["cols"] = var.get("rows"), var.get("cols")
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
@@ -451,14 +659,29 @@ def lower(ir):
             step["n"] = var["n"]
         if "stride" in var:                 # a Jacobian column: its elements are `stride` apart
             step["stride"] = var["stride"]
+        for k in ("rows", "cols"):          # a block's rows and columns (impulse.lp)
+            if k in var:
+                step[k] = var[k]
+        for k in ("tip", "tip_cols"):       # the last DoF of a joint (a contact's chain starts there)
+            if k in var:
+                step[k] = tip_of[var[k]]
         if c["operator"] in ("inertia_column", "joint_column") and step["neg"]:
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
             step["macro"] = "mass_entry_diagonal"
+        if c["operator"] == "mass_entry" and (var.get("kind") == "spherical" or "n" in var):
+            # a spherical joint's entries (composite.lp): R's n column forces against A's subspace
+            step["n"] = var.get("n", 1)
+            step["macro"] = {"spherical": "mass_block_spherical" if var.get("once") else "mass_entries_spherical",
+                             "free": "mass_entries_free"}.get(var.get("kind"), "mass_entry_n")
+        if c["operator"] == "wrench_move" and "n" in var:      # n column forces
+            step["macro"] = "wrench_move_n"
         if c["operator"] == "jacobian_column":
-            step["macro"] = "jacobian_column_" + var["reference"]
+            step["macro"] = ("jacobian_columns_n_" if "n" in var else "jacobian_column_") + var["reference"]
+        if c["operator"] == "com_column" and "n" in var:        # a joint's n columns side by side
+            step["macro"] = "com_columns_n"
         if var.get("kind") == "free":          # a free flyer's six columns side by side (dyn2b/wholebody.h)
-            if c["operator"] == "mass_entry":
+            if c["operator"] == "mass_entry" and "n" not in var:
                 step["macro"] = "mass_block_free" if var.get("once") else "mass_entry_free"
             elif c["operator"] == "jacobian_column":
                 step["macro"] = "jacobian_columns_free_" + var["reference"]
@@ -467,11 +690,33 @@ def lower(ir):
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
                 else "constraint_coupling_diagonal"
+        if c["operator"] == "wrench_from_interface" and "offset" in c["args"]:   # a frame off its segment's reference
+            step["macro"] = "wrench_from_interface_offset"
+        if c["operator"] == "constraint_rhs" and var.get("classical"):         # CONTACT_3D: + the w x v term
+            step["macro"] = "constraint_rhs_classical"
+        if c["operator"] == "column_scale_add":      # a mimic follower's column (rules/mimic.lp)
+            step["rows"] = var["rows"]
+        if c["operator"] in RATE_OPERATORS:
+            _rate_step(step, c, variables)
         if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
             step["macro"] = "constraint_solve_lstsq"
-        if c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
+        if c["operator"] in BLOCK_OPERATORS:      # rules/grasp_blocks.lp: a grasp's rows together
+            step.update({k: var[k] for k in ("x", "x1", "x2", "n1", "n2") if k in var})
+            if var.get("kind") == "free" and c["operator"] in ("block_energy", "block_coupling", "block_u"):
+                step["macro"] = c["operator"] + "_free"
+            if c["operator"] == "block_coupling" and var.get("once"):
+                step["macro"] += "_diagonal"
+        if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
+            step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
+            if c["operator"] == "kkt_correct" and var["n"] > 1:
+                step["macro"] = "kkt_correct_block"
+        if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
+            step["macro"] = "grasp_wrench_" + var["grasp"]
+        if c["operator"] == "loop_error" and "grasp" in var:
+            step["macro"], step["grasp"] = "loop_error_grasp", var["grasp"]
+        elif c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
             axis = var["axis"]
             vec = axis["direction"] if axis["axis"] == "general" else \
                 [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]
@@ -480,7 +725,7 @@ def lower(ir):
                 constants.append({"name": identifier(step["axis_const"]), "size": 3, "quantity": c_code("unit axis"),
                                   "init": c_code(", ".join(_fmt(x) for x in vec))})
             step["a"]["axis"] = step["axis_const"]
-        if c["operator"] in ("joint_pose", "pose_joint"):
+        if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
             qvar = c["args"]["q"]
@@ -499,13 +744,22 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
+        if c["operator"] == "inertia_through_joint":     # centroidal.lp: with K's literals, or the pose then
+            step["macro"] = "inertia_through_joint" + ("_origin" if var.get("offset") == "identity" else "")
+            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general":
+                K = variables[c["args"]["offset"]]["init"] if "offset" in c["args"] else \
+                    [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
+                step["macro"] = "inertia_through_joint_literal"
+                step["temps"], step["exprs"] = inertia_move_literal(K, var["axis"]["axis"], step["c"], step["s"],
+                                                                    a["child"])
+                step["a"].pop("offset", None)
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
             off = variables.get(c["args"].get("offset"), {})
             if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
                     and off.get("role") == "constant":
                 joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step.get("trig"))
-        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel:
+        if c["operator"] == "wrench_move" and c["args"]["rel"] in joint_rel and "n" not in var:
             K, axis, cos, sin, trig_at = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
             if trig_at is not None:
                 step["trig"] = trig_at
@@ -556,6 +810,19 @@ def lower(ir):
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
+        if c["operator"] in tree_solve.OPERATORS:
+            stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
+                                          step["a"])
+            if stmts is not None:
+                step["macro"], step["stmts"] = "tree_statements", stmts
+        if c["operator"] in POINTER_OPERATORS:      # their kernels take every array by its address
+            step["a"] = {role: _pointer(x) for role, x in step["a"].items()}
+            parent = variables.get(c["args"].get("parent"), {})
+            if c["operator"] == "world_twist" and parent.get("role") == "constant" and not any(parent["init"]):
+                step["macro"] = "world_twist_rest"
+                del step["a"]["parent"]
+            if c["operator"] == "contact_block" and "out_sym" not in step["a"]:
+                step["macro"] = "contact_block_diagonal"
         steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
     if placeholder:
         steps.append(code_tree({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
@@ -570,7 +837,7 @@ def lower(ir):
         "params": {"size": psize, "members": params} if params else None,
         "driver_doc": _driver_doc(ir),
         "ir": ir, "fn": identifier(fn), "guard": identifier(fn.upper() + "_H"), "nj": nj, "inputs": inputs,
-        "outputs": outputs,
+        "outputs": outputs, "convention": comment(CONVENTION_LINE),
         # what the files say they were made from: the names (identifiers), the solver (the rules' word)
         "about": {k: identifier(ir[k]) for k in ("robot", "query", "solver")},
         "nq": nq, "nv": nv, "joint_doc": _joint_doc(ir["joints"], free or spherical or continuous),
@@ -592,7 +859,7 @@ def lower(ir):
 PARAMETER_DOC = {
     "rigid_body_inertia": "segment inertia about the segment frame's origin, in its axes: I (3x3 row-major, "
                           "kg m^2), then the first moment of mass m c (kg m), then the mass m (kg)",
-    "acceleration": "base acceleration (the negated gravity) [angular (rad/s^2); linear (m/s^2)] in root axes",
+    "acceleration": "base acceleration (the negated gravity) [linear (m/s^2); angular (rad/s^2)] in root axes",
 }
 
 
@@ -600,18 +867,31 @@ def _driver_doc(ir):
     """Header lines naming the driver of every beta[k], nu[k] and fext_* entry (IRI, frame, direction)."""
     d = ir.get("drivers") or {}
     lines = []
-    what = {"beta": "acceleration energy of constraint", "nu": "force magnitude of constraint"}
+    what = {"beta": "desired acceleration of constraint", "nu": "force magnitude of constraint"}
+
+    def frame(row):
+        name = f"{row['frame_name']} " if row.get("frame_name") is not None else ""
+        return f"frame {name}<{row['acts_on']}>"
     for arr in ("beta", "nu"):
         for row in d.get(arr, []):
             extra = ""
             if row.get("acts_on"):
-                extra += f" on <{comment(row['acts_on'])}>"
+                extra += f" on {frame(row)}"
             if row.get("direction"):
-                extra += " along [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([torque; force] unit wrench in that frame's axes)"
-            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{comment(row['driver'])}>{extra}")
+                extra += (" row [" + ", ".join(f"{x:g}" for x in row["direction"]) + "] ([linear; angular], that "
+                          f"frame's axes) of its {row['acceleration']} acceleration")
+            lines.append(f"{arr}[{row['index']}]: {what[arr]} <{row['driver']}>{extra}")
     for row in d.get("fext", []):
-        lines.append(f"{identifier(row['input'])}: external wrench <{comment(row['driver'])}> on "
-                     f"<{comment(row['acts_on'])}> ([torque; force] in that frame's axes)")
+        lines.append(f"{row['input']}: external wrench <{row['driver']}> on {frame(row)} "
+                     "([force; torque] on the robot, in that frame's axes, about its origin)")
+    if ir["solver"] == "hd" and not d.get("nu"):
+        lines.append("No constraints: the articulated-body algorithm with these external wrenches.")
+    if d.get("beta"):
+        lines += ["A constraint is one row d of Pinocchio's contact (RigidConstraintModel with zero Baumgarte",
+                  "gains and desired acceleration beta): d . a = beta for the frame's true acceleration a in its",
+                  "axes, gravity included (spatial: Pinocchio's CONTACT_6D; classical, the acceleration of the",
+                  "frame's origin: CONTACT_3D); nu holds the constraint forces on the robot, d^T nu stacked",
+                  "([force; torque] in the frame's axes: Pinocchio's lambda_c)."]
     return comment_lines(lines)
 
 
@@ -631,6 +911,9 @@ def split(ctx, code):
     stage = {n: c.get("stage") for n, c in ir["closures"].items()}
     if not any(stage.values()):
         ctx["split"] = None
+        # an input the outputs do not read (q of a frame no joint moves): the signature keeps it
+        used = set(_IDENT.findall("".join(map(code, ctx["steps"]))))
+        ctx["unused"] = [identifier(u) for u in _unused([i["name"] for i in ctx["inputs"]], used, ctx["trig_n"])]
         return ctx
     variables = ir["variables"]
     update = [s for s in ctx["steps"] if stage[s["name"]] == "update"]
@@ -672,24 +955,32 @@ ENUM_CHUNK = 1000       # enumerators per enum: C99 guarantees 1023 in one enume
 # In a rendered step: a comment, an identifier (with the `->` or `.` before a member, and an integer
 # index after it), or a number
 _OPERAND = re.compile(r"/\*.*?\*/|cache->(?P<member>[A-Za-z_]\w*)"
+                      r"|\bout->(?P<outm>[A-Za-z_]\w*)(?:\[(?P<outi>\d+)\])?"
                       r"|(?P<field>->|\.)?(?P<name>[A-Za-z_]\w*)(?:\[(?P<index>\d+)\])?"
                       r"|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?", re.S)
 _FLOAT = re.compile(r"(?:\d+\.\d*|\.\d+|\d+[eE])")
-_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_", "cache_"}      # the table loop's own variables (table.c.j2)
+_LOOP_NAMES = {"w_", "k_", "a_", "r_", "c_", "cache_", "o_"}      # the table loop's own variables (table.c.j2)
 
 
-def _operands(text, variables, constants, arrays):
+def _operands(text, variables, constants, arrays, outputs=None):
     """(the statement text with its operands as slots a_[0], a_[1], ..., the operands): a workspace
     variable becomes (w_ + a_[i]), a constant (k_ + a_[i]), a member of a split solver's cache
-    (cache_ + a_[i]), a floating literal k_[a_[i]] (its value pooled in k_), the integer index of an
-    input array, cos/sin array or output member a_[i]. Comments go (the table's rows name their
-    closures)."""
+    (cache_ + a_[i]), an element of the output struct o_[a_[i]] (outputs: {member: its offset}: the
+    struct is doubles only, so its members are one array; one case serves every frame's Jacobian), a
+    floating literal k_[a_[i]] (its value pooled in k_), the integer index of an input array or cos/sin
+    array a_[i]. Comments go (the table's rows name their closures)."""
     slots = []
 
     def slot(m):
         if m.group("member") is not None:
             slots.append(("cache", m.group("member")))
             return f"(cache_ + a_[{len(slots) - 1}])"
+        if m.group("outm") is not None:
+            if outputs is None or m.group("outm") not in outputs:
+                return m.group(0)
+            at = outputs[m.group("outm")] + int(m.group("outi") or 0)
+            slots.append(("index", str(at)))
+            return f"o_[a_[{len(slots) - 1}]]" if m.group("outi") is not None else f"(o_ + a_[{len(slots) - 1}])"
         name = m.group("name")
         if name is None:
             t = m.group(0)
@@ -744,7 +1035,8 @@ def tabulate(ctx, code):
         fns = [{"fn": ctx["fn"], "steps": ctx["steps"], "locals": ctx["locals"], "trig_n": ctx["trig_n"],
                 "params": [i["name"] for i in ctx["inputs"]] + ["out"], "cache_decl": None}]
     literals, used_k = {}, {}
-    tables = [_table(f, code, constants, cache, literals, used_k) for f in fns]
+    outputs = {o["name"]: o["offset"] for o in ctx["outputs"]}
+    tables = [_table(f, code, constants, cache, literals, used_k, outputs) for f in fns]
     # a variable two functions use sits at the same offset in both (its enum is one): those first
     count, size = {}, {}
     for t in tables:
@@ -788,7 +1080,7 @@ def _chunks(items):
     return [items[j:j + ENUM_CHUNK] for j in range(0, len(items), ENUM_CHUNK)]
 
 
-def _table(f, code, constants, cache, literals, used_k):
+def _table(f, code, constants, cache, literals, used_k, outputs):
     """One function's table (see tabulate); literals and used_k collect what k_ must hold."""
     variables = {v["name"]: v for v in f["locals"]}
     arrays = set(f["params"]) | ({"cq_", "sq_"} if f["trig_n"] else set())
@@ -796,7 +1088,7 @@ def _table(f, code, constants, cache, literals, used_k):
     for index, step in enumerate(f["steps"]):
         source = code(step)
         assert not _LOOP_NAMES & set(_IDENT.findall(source)), f"{step['name']} names the table loop's own variables"
-        text, slots = _operands(source, variables, constants, arrays)
+        text, slots = _operands(source, variables, constants, arrays, outputs if "out" in f["params"] else None)
         case = cases.setdefault(text, {"id": len(cases), "code": text, "slots": len(slots), "count": 0,
                                        "operator": step["operator"]})
         case["count"] += 1
@@ -815,12 +1107,13 @@ def _table(f, code, constants, cache, literals, used_k):
                      "cells": c_code(", ".join([str(case["id"])] + [literals[n] if kind == "literal" else n
                                                                   for kind, n in slots]))})
     used = set(_IDENT.findall("".join(cases)))
-    unused = _unused(f["params"], used, f["trig_n"]) \
+    out_decl = "double *const o_ = (double *)(void *)out;" if "o_" in used else None
+    unused = _unused(f["params"], used | ({"out"} if out_decl else set()), f["trig_n"]) \
         + [v for v in ("k_", "cache_") if v not in used and (v == "k_" or f["cache_decl"])]
     return {"fn": f["fn"], "rows_name": identifier(f"{f['fn']}_rows"), "rows": rows, "cells": cells,
             "cases": [dict(c, code=c_code(_indent(c["code"], 8))) for c in cases.values()],
             "w_used": used_w, "cache_used": used_cache, "trig_n": f["trig_n"], "unused": code_tree(unused),
-            "cache_decl": f["cache_decl"],
+            "cache_decl": f["cache_decl"], "out_decl": c_code(out_decl) if out_decl else None,
             "trig_calls": [c_code(f"dyn2b_sincos_n({f['trig_n']}, q, sq_, cq_)")] if f["trig_n"] else []}
 
 
@@ -859,9 +1152,18 @@ def _interface(ctx):
             **({"mimic_joints": mimic} if mimic else {}),
             # the C identifier of each joint (the header's), by the model's own name
             "c_names": {j["name"]: j.get("c_name", j["name"]) for j in ctx["joints"]},
-            "inputs": [{"name": i["name"], "size": i["size"]} for i in ctx["inputs"]],
-            "outputs": [{k: o[k] for k in ("name", "size", "offset", "quantity", "joints") if k in o}
-                        for o in ctx["outputs"] if not o.get("placeholder")],
+            "inputs": [{k: i[k] for k in ("name", "size", "doc", "frame", "frame_name") if k in i} for i in ctx["inputs"]],
+            # shape: the array the doubles form (rules/shape.lp; [] a scalar); layout "transform": a pose's
+            # R (row-major) and p given as the 4 x 4 homogeneous matrix; a frame's output under each of its
+            # names (alias_of: the C member's)
+            "outputs": [dict({k: o[k] for k in ("size", "offset", "quantity", "joints", "shape", "layout", "of", "doc",
+                                                "frame", "frame_name", "reference") if k in o},
+                             name=name, **({"alias_of": o["name"]} if name != o["name"] else {}))
+                        for o in ctx["outputs"] if not o.get("placeholder")
+                        for name in [o["name"]] + o.get("aliases", [])],
+            "conventions": CONVENTIONS,
+            # each joint's limits as the model gives them
+            "limits": {j["name"]: j["limits"] for j in ctx["joints"] if "limits" in j},
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}

@@ -10,7 +10,9 @@ Two independent oracles, random states with random unit quaternions, 1e-9 relati
     (JointModelSpherical, JointModelRevoluteUnaligned, JointModelFreeFlyer): kinlog's vectors pass to it
     unchanged (the layout claim): FAK, RNEA (also with parameters: runtime and kinematics: cached), nle,
     gravity and ABA.
-Queries without spherical kernels (crba, jacobian, com, derivatives, hd, regressor) are refused."""
+The whole-body queries with ball joints are checked in tests/test_whole_body_ball.py (crba, jacobian, com,
+the derivatives, minv, regressor) and tests/test_coriolis.py, test_centroidal.py, test_energy.py,
+test_impulse.py; hybrid dynamics (hd), without spherical kernels, is refused."""
 import warnings
 
 import numpy as np
@@ -147,9 +149,9 @@ def _mujoco_errors(f, m, states, seed=0):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)
         rnea, aba = kinlog.synthesize(f, query="rnea"), kinlog.synthesize(f, query="aba")
-    assert aba.joints == rnea.joints
+    assert aba.joints == rnea.joints == _names(m)             # MuJoCo's order
     r = np.random.default_rng(seed)
-    err = {"rnea": 0.0, "aba": 0.0}
+    err = {"rnea": 0.0, "aba": 0.0, "from_mujoco": 0.0, "to_mujoco": 0.0}
     for _ in range(states):
         q, qd, qdd = _random_mujoco_state(m, r)
         tau, acc = dynamics(m, d, q, qd, qdd)
@@ -157,6 +159,10 @@ def _mujoco_errors(f, m, states, seed=0):
         err["rnea"] = max(err["rnea"], _rel(rnea(q=kq, qd=kqd, qdd=kqdd)["tau"], ktau))
         _, _, kacc, _ = _to_kinlog(m, rnea, q, qd, acc, tau)
         err["aba"] = max(err["aba"], _rel(aba(q=kq, qd=kqd, tau=ktau)["qdd"], kacc))
+        # the solver's own conversion is this file's, and to_mujoco undoes it
+        got = rnea.from_mujoco(q, qd, qdd, tau)
+        err["from_mujoco"] = max(err["from_mujoco"], *(_rel(a, b) for a, b in zip(got, (kq, kqd, kqdd, ktau))))
+        err["to_mujoco"] = max(err["to_mujoco"], *(_rel(a, b) for a, b in zip(rnea.to_mujoco(*got), (q, qd, qdd, tau))))
     return err
 
 
@@ -165,7 +171,7 @@ def test_against_mujoco(tmp_path, text):
     f, m = _model(tmp_path, text)
     assert BALL in set(int(t) for t in m.jnt_type)
     err = _mujoco_errors(f, m, states=6)
-    assert err["rnea"] < TOL and err["aba"] < TOL, err
+    assert max(err.values()) < TOL, err
 
 
 def test_ball_velocity_is_mujocos_body_angular_velocity(tmp_path):
@@ -256,12 +262,6 @@ def _random_kinlog_state(solver, r):
     return q, r.uniform(-2, 2, nv), r.uniform(-5, 5, nv)
 
 
-def _screw(motion):
-    """Pinocchio's [linear; angular] as kinlog's [angular; linear]."""
-    v = motion.vector
-    return np.r_[v[3:], v[:3]]
-
-
 @pytest.mark.parametrize("text", [CHAIN, FLOAT], ids=["chain", "under_free_body"])
 def test_against_pinocchio(tmp_path, text):
     f, m = _model(tmp_path, text)
@@ -269,7 +269,9 @@ def test_against_pinocchio(tmp_path, text):
     data = model.createData()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", KinlogWarning)
-        s = {q: kinlog.synthesize(f, query=q) for q in ("fak", "rnea", "nle", "gravity", "aba")}
+        s = {q: kinlog.synthesize(f, query=q) for q in ("rnea", "nle", "gravity", "aba")}
+        # the joints' frames by name (Pinocchio's JOINT frames, on the child side)
+        s["fak"] = kinlog.synthesize(f, query="fak", frames=[model.names[j] for j in range(1, model.njoints)])
         # policies whose steps at a spherical joint are the default ones
         params = kinlog.synthesize(f, query="rnea", policies={"parameters": "runtime"})
         cached = kinlog.synthesize(f, query="rnea", policies={"kinematics": "cached"})
@@ -291,27 +293,19 @@ def test_against_pinocchio(tmp_path, text):
         # FAK: poses, twists and accelerations of the joint frames (Pinocchio's LOCAL quantities)
         pin.forwardKinematics(model, data, pq, pv, pa)
         out = s["fak"](q=q, qd=qd, qdd=qdd)
-        checked = 0
         for jid in range(1, model.njoints):
             n = model.names[jid]
-            key = [k for k in out if k.startswith("pose_") and k.endswith(f"joint_3A{n}_root")]
-            if not key:
-                continue
-            frame = key[0][len("pose_"):]
             M = data.oMi[jid]
-            assert _rel(out["pose_" + frame], np.r_[M.rotation.reshape(-1), M.translation]) < TOL
-            assert _rel(out["twist_" + frame], _screw(data.v[jid])) < TOL
-            assert _rel(out["acc_" + frame], _screw(data.a[jid])) < TOL
-            checked += 1
-        assert checked == model.njoints - 1, sorted(out)
+            assert _rel(out["pose_" + n], M.homogeneous) < TOL
+            assert _rel(out["twist_" + n], data.v[jid].vector) < TOL
+            assert _rel(out["acc_" + n], data.a[jid].vector) < TOL
 
 
-@pytest.mark.parametrize("query", ["crba", "jacobian", "com", "rnea_derivatives", "aba_derivatives", "minv",
-                                   "regressor", "hd"])
+@pytest.mark.parametrize("query", ["hd"])
 def test_other_queries_refused(tmp_path, query):
     f, _m = _model(tmp_path, CHAIN)
-    with pytest.raises(QueryError, match="spherical"):
-        kinlog.synthesize(f, query=query)
+    with pytest.raises(QueryError, match="spherical"):      # hybrid dynamics with a driver: refused for the joint
+        kinlog.synthesize(f, query=query, **({"wrenches": ["universe"]} if query == "hd" else {}))
 
 
 @pytest.mark.parametrize("query,policy", [("aba", {"articulated_inertia": "cached"}), ("rnea", {"frame": "root"})])

@@ -21,7 +21,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, pin_screw, q_order, rng
+from conftest import DATA, out_name, q_order, rng
 from kinlog.base.errors import KinlogError, ModelError
 from kinlog.targets import example_robot_data, urdf_path
 
@@ -147,31 +147,31 @@ def check(r, query, q, qd, x, what):
     elif query == "aba":
         close(s(q=q, qd=qd, tau=10 * x)["qdd"], pin.aba(m, d, q, qd, 10 * x), f"{what} qdd")
     elif query == "crba":
-        M = s(q=q)["mass_matrix"].reshape(n, n)
+        M = s(q=q)["mass_matrix"]
         close(M, _sym(pin.crba(m, d, q)), f"{what} M")
     elif query == "fpk":
         out = s(q=q)
         pin.framesForwardKinematics(m, d, q)
         for fid, name in _body_poses(r, s).items():
             M = d.oMf[fid]
-            close(out[name], np.concatenate([M.rotation.reshape(9), M.translation]), f"{what} pose of {m.frames[fid].name}")
+            close(out[name], M.homogeneous, f"{what} pose of {m.frames[fid].name}")
     elif query.startswith("jacobian"):
-        J = s(q=q)[_jacobian_output(s)].reshape(6, n)
+        J = s(q=q)[_jacobian_output(s)]
         ref = REFERENCES[query.split("-", 1)[1]]
         close(J, pin.computeFrameJacobian(m, d, q, m.getFrameId(r.leaf(), pin.FrameType.BODY), ref), f"{what} J")
     elif query == "rnea_derivatives":
         out = s(q=q, qd=qd, qdd=x)
         dq, dv, _ = pin.computeRNEADerivatives(m, d, q, qd, x)
         close(out["tau"], d.tau, f"{what} tau")
-        close(out["dtau_dq"].reshape(n, n), dq, f"{what} dtau/dq")
-        close(out["dtau_dqd"].reshape(n, n), dv, f"{what} dtau/dqd")
+        close(out["dtau_dq"], dq, f"{what} dtau/dq")
+        close(out["dtau_dqd"], dv, f"{what} dtau/dqd")
     elif query == "aba_derivatives":
         out = s(q=q, qd=qd, tau=10 * x)
         pin.computeABADerivatives(m, d, q, qd, 10 * x)
         close(out["qdd"], d.ddq, f"{what} qdd")
-        close(out["dqdd_dq"].reshape(n, n), d.ddq_dq, f"{what} dqdd/dq")
-        close(out["dqdd_dqd"].reshape(n, n), d.ddq_dv, f"{what} dqdd/dqd")
-        close(out["minv"].reshape(n, n), _sym(d.Minv), f"{what} Minv")
+        close(out["dqdd_dq"], d.ddq_dq, f"{what} dqdd/dq")
+        close(out["dqdd_dqd"], d.ddq_dv, f"{what} dqdd/dqd")
+        close(out["minv"], _sym(d.Minv), f"{what} Minv")
     else:
         raise AssertionError(query)
 
@@ -229,16 +229,15 @@ def test_kinematics_off_the_unit_circle():
     m, d = r.model, r.data
     fvk, fak, com, nle, grav = (r.solver(k) for k in ("fvk", "fak", "com", "nle", "gravity"))
     leaf = m.getFrameId(r.leaf(), pin.FrameType.BODY)
-    key = next(n for n, v in fak.ir["variables"].items() if v["role"] == "output" and v["quantity"] == "acceleration"
-               and v["term"].endswith(f'/{r.leaf()}/root")'))
     for i in range(N):
         q, qd, qdd = r.state(1000 + i, scale=(0.5, 1.5))
         pin.forwardKinematics(m, d, q, qd, qdd)
-        close(fvk(q=q, qd=qd)["twist" + key[3:]], pin_screw(pin.getFrameVelocity(m, d, leaf)), "twist")
-        close(fak(q=q, qd=qd, qdd=qdd)[key], pin_screw(pin.getFrameAcceleration(m, d, leaf)), "acceleration")
+        close(fvk(q=q, qd=qd)[out_name("twist", r.leaf())], pin.getFrameVelocity(m, d, leaf).vector, "twist")
+        close(fak(q=q, qd=qd, qdd=qdd)[out_name("acc", r.leaf())], pin.getFrameAcceleration(m, d, leaf).vector,
+              "acceleration")
         out = com(q=q)
         close(out["com"], pin.centerOfMass(m, d, q), "com")
-        close(out["jcom"].reshape(3, m.nv), pin.jacobianCenterOfMass(m, d, q), "Jcom")
+        close(out["jcom"], pin.jacobianCenterOfMass(m, d, q), "Jcom")
         close(nle(q=q, qd=qd)["tau"], pin.nonLinearEffects(m, d, q, qd), "nle")
         close(grav(q=q)["tau"], pin.computeGeneralizedGravity(m, d, q), "gravity")
 
@@ -254,18 +253,16 @@ def test_other_queries():
         v, a = s["fvk"](q=q, qd=qd), s["fak"](q=q, qd=qd, qdd=qdd)
         for j in range(1, m.njoints):
             link = next(f.name for f in m.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-            key = next(x for x, o in s["fak"].ir["variables"].items() if o["role"] == "output"
-                       and o["quantity"] == "acceleration" and o["term"].endswith(f'/{link}/root")'))
-            close(v["twist" + key[3:]], pin_screw(d.v[j]), f"twist {link}")
-            close(a[key], pin_screw(d.a[j]), f"acceleration {link}")
+            close(v[out_name("twist", link)], d.v[j].vector, f"twist {link}")
+            close(a[out_name("acc", link)], d.a[j].vector, f"acceleration {link}")
         out = s["com"](q=q)
         close(out["com"], pin.centerOfMass(m, d, q), "com")
-        close(out["jcom"].reshape(3, n), pin.jacobianCenterOfMass(m, d, q), "Jcom")
+        close(out["jcom"], pin.jacobianCenterOfMass(m, d, q), "Jcom")
         close(s["nle"](q=q, qd=qd)["tau"], pin.nonLinearEffects(m, d, q, qd), "nle")
         close(s["gravity"](q=q)["tau"], pin.computeGeneralizedGravity(m, d, q), "gravity")
         pin.computeMinverse(m, d, q)
-        close(s["minv"](q=q)["minv"].reshape(n, n), _sym(d.Minv), "minv")
-        close(s["regressor"](q=q, qd=qd, qdd=qdd)["regressor"].reshape(n, 10 * n),
+        close(s["minv"](q=q)["minv"], _sym(d.Minv), "minv")
+        close(s["regressor"](q=q, qd=qd, qdd=qdd)["regressor"],
               pin.computeJointTorqueRegressor(m, d, q, qd, qdd), "regressor")
 
 
@@ -324,8 +321,8 @@ def test_derivatives_are_along_the_tangent():
                         - rnea(q=_tangent_step(m, q, j, -h), qd=qd, qdd=x)["tau"]) / (2 * h) for j in range(n)]).T
         Da = np.array([(aba(q=_tangent_step(m, q, j, h), qd=qd, tau=x)["qdd"]
                         - aba(q=_tangent_step(m, q, j, -h), qd=qd, tau=x)["qdd"]) / (2 * h) for j in range(n)]).T
-        close(rd(q=q, qd=qd, qdd=x)["dtau_dq"].reshape(n, n), Dt, "dtau/dq vs central differences", 1e-5)
-        close(ad(q=q, qd=qd, tau=x)["dqdd_dq"].reshape(n, n), Da, "dqdd/dq vs central differences", 1e-5)
+        close(rd(q=q, qd=qd, qdd=x)["dtau_dq"], Dt, "dtau/dq vs central differences", 1e-5)
+        close(ad(q=q, qd=qd, tau=x)["dqdd_dq"], Da, "dqdd/dq vs central differences", 1e-5)
 
 
 def test_cos_sin_are_read_not_computed():
@@ -374,7 +371,7 @@ def test_a_tree_walked_backwards():
             if link == hand:                    # the root: the identity, no output
                 continue
             X = T.actInv(d.oMf[m.getFrameId(link, pin.FrameType.BODY)])
-            close(out[terms[f'pose("{base}link/{link}/root")']], np.concatenate([X.rotation.reshape(9), X.translation]),
+            close(out[terms[f'pose("{base}link/{link}/root")']], X.homogeneous,
                   f"pose of {link} w.r.t. {hand}, state {i}")
 
 
@@ -404,7 +401,7 @@ def test_hybrid_dynamics_with_an_external_wrench(tmp_path):
         q = pin.randomConfiguration(m)
         qd, tau, w = r.uniform(-2, 2, m.nv), r.uniform(-10, 10, m.nv), r.uniform(-5, 5, 6)
         f = [pin.Force.Zero() for _ in range(m.njoints)]
-        f[m.frames[fid].parentJoint] = pin.Force(w[3:], w[:3])     # kinlog's wrench: [torque; force]
+        f[m.frames[fid].parentJoint] = pin.Force(w[:3], w[3:])     # the interface's wrench: [force; torque]
         close(hd(q=q, qd=qd, tau=tau, **{fext: w})["qdd"], pin.aba(m, d, q, qd, tau, f), f"hd, state {i}")
 
 
@@ -427,13 +424,12 @@ def test_mimic(lead, follow, k):
     for i in range(N):
         q, qd, qdd = pin.randomConfiguration(m), rng(1600 + i).uniform(-2, 2, m.nv), rng(1700 + i).uniform(-3, 3, m.nv)
         close(s(q=q, qd=qd, qdd=qdd)["tau"], pin.rnea(m, d, q, qd, qdd), f"{lead}/{follow} rnea")
-        close(solvers["crba"](q=q)["mass_matrix"].reshape(m.nv, m.nv), _sym(pin.crba(m, m.createData(), q)),
+        close(solvers["crba"](q=q)["mass_matrix"], _sym(pin.crba(m, m.createData(), q)),
               f"{lead}/{follow} crba")
         out = solvers["fpk"](q=q)
         pin.framesForwardKinematics(m, d, q)
-        key = next(n for n, v in solvers["fpk"].ir["variables"].items() if v["term"].endswith('/link/l3/root")'))
         M = d.oMf[m.getFrameId("l3", pin.FrameType.BODY)]
-        close(out[key], np.concatenate([M.rotation.reshape(9), M.translation]), f"{lead}/{follow} pose of l3")
+        close(out[out_name("pose", "l3")], M.homogeneous, f"{lead}/{follow} pose of l3")
 
 
 # -- bad input ---------------------------------------------------------------------------------------------

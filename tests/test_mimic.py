@@ -4,10 +4,10 @@ mimic=True (buildModelFromUrdf(..., mimic=True)): a follower moves as k q_leader
 its own in q, qd, qdd, tau; its torque k S^T f is added to the leader's (rules/mimic.lp). kinlog's joint
 vectors are Pinocchio's, unpermuted. Pinocchio 4.1 runs rnea, nle, gravity, crba and kinematics on mimic
 joints and refuses aba (and computeMinverse, the derivatives); kinlog runs fpk, fvk, fak, rnea, nle,
-gravity and crba, and refuses the rest with a QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
+gravity, crba, jacobian, com and jacobian_dot (tests/test_jacobian_dot.py), and refuses the rest with a
+QueryError naming the followers. mimic=False: independent joints (test_import_fidelity.py has more).
 A leader visited after its follower (Pinocchio cannot build that) is checked against Pinocchio's
 independent model through the coupling matrix G: qd_ext = G qd, tau = G^T tau_ext, M = G^T M_ext G."""
-import re
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +15,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import assert_close, pin_screw, pose12, rng
+from conftest import assert_close, out_name, pose44, rng
 from kinlog.base.errors import KinlogWarning, ModelError, QueryError
 from kinlog.cli import main
 from kinlog.targets import urdf_path
@@ -86,8 +86,8 @@ def test_every_link_pose_matches_pinocchio(urdf):
         out = s(q=q)
         pin.forwardKinematics(model, data, q)
         for j, n in links.items():
-            key = next(k for k in out if k.endswith(f"{re.sub(r'[^A-Za-z0-9_]', '_', n)}_root"))
-            assert_close(out[key], pose12(data.oMi[j]), rtol=0, atol=1e-12, what=f"{path.name} {n} state {i}")
+            assert_close(out[out_name("pose", n)], pose44(data.oMi[j]), rtol=0, atol=1e-12,
+                         what=f"{path.name} {n} state {i}")
 
 
 def test_twists_and_accelerations_match_pinocchio():
@@ -101,9 +101,8 @@ def test_twists_and_accelerations_match_pinocchio():
         pin.forwardKinematics(model, data, q, qd, qdd)
         for j in range(1, model.njoints):
             link = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
-            key = next(n for n in out if n.startswith("acc_") and n.endswith(f"{link}_root"))[len("acc_"):]
-            assert_close(out["twist_" + key], pin_screw(data.v[j]), atol=1e-10, what=f"twist {link} state {i}")
-            assert_close(out["acc_" + key], pin_screw(data.a[j]), atol=1e-10, what=f"acc {link} state {i}")
+            assert_close(out[out_name("twist", link)], data.v[j].vector, atol=1e-10, what=f"twist {link} state {i}")
+            assert_close(out[out_name("acc", link)], data.a[j].vector, atol=1e-10, what=f"acc {link} state {i}")
 
 
 def test_floating_base_with_mimic_joints():
@@ -152,7 +151,7 @@ def test_leader_after_its_follower(tmp_path):
         assert_close(s(q=q, qd=qd, qdd=qdd)["tau"], ref, what=f"state {i}")
         Me = pin.crba(ext, data, G @ q + o)
         Me = np.triu(Me) + np.triu(Me, 1).T
-        assert_close(crba(q=q)["mass_matrix"].reshape(3, 3), G.T @ Me @ G, what=f"M state {i}")
+        assert_close(crba(q=q)["mass_matrix"], G.T @ Me @ G, what=f"M state {i}")
 
 
 def test_default_reading_is_independent():
@@ -177,13 +176,13 @@ def test_mass_matrix_matches_pinocchio(urdf):
         q, _qd, _qdd = state(model, i)
         M = pin.crba(model, model.createData(), q)
         M = np.triu(M) + np.triu(M, 1).T
-        assert_close(s(q=q)["mass_matrix"].reshape(model.nv, model.nv), M, what=f"{path.name} state {i}")
+        assert_close(s(q=q)["mass_matrix"], M, what=f"{path.name} state {i}")
 
 
-@pytest.mark.parametrize("query", ["aba", "hd", "minv", "jacobian", "com", "rnea_derivatives"])
+@pytest.mark.parametrize("query", ["aba", "hd", "minv", "rnea_derivatives", "frame_velocity_derivatives"])
 def test_unsupported_queries_are_refused(query):
-    with pytest.raises(QueryError) as e:
-        kinlog.synthesize(CHAIN, query=query, mimic=True)
+    with pytest.raises(QueryError) as e:      # hybrid dynamics with a driver (without one it is refused anyway)
+        kinlog.synthesize(CHAIN, query=query, mimic=True, **({"wrenches": ["universe"]} if query == "hd" else {}))
     assert "c, d, z_side" in str(e.value) and query in str(e.value)
 
 
@@ -245,7 +244,8 @@ def test_torque_of_a_follower_is_refused():
     base = probe.joint_iris[0].rsplit("joint/", 1)[0]
     with pytest.raises(ModelError, match="torque of a mimic joint") as e:
         kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/c")])
-    assert e.value.node_id.endswith("/joint/c") and "joint/b" in e.value.message
+    assert e.value.node_id.endswith("/joint/c") and "joint b's" in e.value.message
+    assert str(e.value).startswith(f"{CHAIN}: joint c: ")        # the URDF and its joint, not their IRIs
     s = kinlog.synthesize(CHAIN, query="rnea", mimic=True, outputs=[("torque", f"{base}joint/b")])
     assert s.outputs["tau"]["joints"] == ["b"]
     model = pin.buildModelFromUrdf(str(CHAIN), mimic=True)      # b's torque includes its follower c's

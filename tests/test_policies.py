@@ -182,7 +182,7 @@ def test_cached_aba_batch_shares_one_cache(aba_plain, aba_cached):
 # ---------------------------------------------------------------- kinematics: cached
 
 def _twist_outputs(solver):
-    return [("twist", v["term"][len('twist("'):-2]) for v in solver.ir["variables"].values()
+    return [("twist", v["frame"]) for v in solver.ir["variables"].values()
             if v["role"] == "output" and v["quantity"] == "twist"]
 
 
@@ -224,20 +224,17 @@ FULL = [("AccelerationConstraint", "link7", [1.0 if i == k else 0.0 for i in ran
 
 
 def _constraint_space(model, data, q, qd, tau, A, beta, fext):
-    """numpy: L = Jc M^-1 Jc^T and b with L nu = b, the free acceleration and M^-1 Jc^T (test_hybrid's KKT)."""
-    from conftest import pin_screw
+    """numpy: L = Jc M^-1 Jc^T and b with L nu = b, the free acceleration and M^-1 Jc^T (test_hybrid's KKT):
+    rows A [linear; angular] on link7's true spatial acceleration, fext {joint: [force; torque]}."""
     pin.computeJointJacobians(model, data, q)
-    J7 = pin.getJointJacobian(model, data, 7, pin.LOCAL)
-    Jc = A.T @ np.vstack([J7[3:], J7[:3]])                 # [angular; linear] rows, like kinlog
+    Jc = A.T @ pin.getJointJacobian(model, data, 7, pin.LOCAL)
     pin.forwardKinematics(model, data, q, qd, np.zeros(model.nv))
-    R = data.oMi[7].rotation
-    drift = pin_screw(data.a[7]) + np.concatenate([np.zeros(3), R.T @ np.array([0, 0, 9.81])])
+    drift = data.a[7].vector
     M = pin.crba(model, data, q)
     M = np.triu(M) + np.triu(M, 1).T
     rhs = tau - pin.rnea(model, data, q, qd, np.zeros(model.nv))
     for j, w in fext.items():
-        J = pin.getJointJacobian(model, data, j, pin.LOCAL)
-        rhs = rhs + np.vstack([J[3:], J[:3]]).T @ w
+        rhs = rhs + pin.getJointJacobian(model, data, j, pin.LOCAL).T @ w
     free = np.linalg.solve(M, rhs)
     MiJt = np.linalg.solve(M, Jc.T)
     return Jc @ MiJt, beta - A.T @ drift - Jc @ free, free, MiJt
@@ -248,9 +245,9 @@ def test_constraint_solve_policies_equal_numpy(policy, gen3_pin):
     s = kinlog.synthesize(gen3_files(), query=QUERIES / "achd.jsonld", policies={"constraint_solve": policy})
     data = gen3_pin.createData()
     A = np.zeros((6, 2))
-    A[3, 0] = A[5, 1] = 1.0          # achd.jsonld's constraints, ordered by IRI: ee-x, ee-z
+    A[0, 0] = A[2, 1] = 1.0          # achd.jsonld's constraints, ordered by IRI: ee-x, ee-z
     fname = next(n for n in s.inputs if n.startswith("fext_"))
-    method, param = pipeline.parse_policies({"p": policy})["p"]
+    method, param = pipeline.parse_policies({"constraint_solve": policy})["constraint_solve"]
     for i in range(20):
         r = rng(1920 + i)
         q, qd, tau = r.uniform(-np.pi, np.pi, 7), r.uniform(-2, 2, 7), r.uniform(-20, 20, 7)
@@ -264,7 +261,7 @@ def test_constraint_solve_policies_equal_numpy(policy, gen3_pin):
         else:
             nu = np.linalg.solve(L, b)
         out = s(q=q, qd=qd, tau=tau, beta=beta, **{fname: w})
-        assert out["solve_status"][0] == 0
+        assert type(out["solve_status"]) is float and out["solve_status"] == 0     # a scalar output
         assert_close(out["nu"], nu, rtol=1e-9, atol=1e-8, what=f"{policy} nu vs numpy")
         assert_close(out["qdd"], free + MiJt @ nu, rtol=1e-9, atol=1e-8, what=f"{policy} qdd vs numpy")
 
@@ -279,7 +276,7 @@ def test_cholesky_reports_a_singular_configuration(gen3_pin, tmp_path):
     data = gen3_pin.createData()
     q, qd, tau, beta = np.zeros(7), np.zeros(7), rng(1930).uniform(-5, 5, 7), rng(1931).uniform(-1, 1, 6)
     out = chol(q=q, qd=qd, tau=tau, beta=beta)
-    assert out["solve_status"][0] > 0                     # which pivot failed
+    assert out["solve_status"] > 0                     # which pivot failed
     assert np.all(np.isfinite(out["qdd"])) and np.all(out["nu"] == 0)
     assert_close(out["qdd"], aba(q=q, qd=qd, tau=tau)["qdd"], rtol=1e-12, atol=1e-12, what="unconstrained motion")
     # the truncated SVD answers at the singularity, and counts what it cut
@@ -288,14 +285,14 @@ def test_cholesky_reports_a_singular_configuration(gen3_pin, tmp_path):
     assert np.linalg.matrix_rank(L, tol=1e-8 * np.abs(L).max()) < 6
     out = svd(q=q, qd=qd, tau=tau, beta=beta)
     nu = np.linalg.pinv(L, rcond=1e-8) @ b
-    assert out["solve_status"][0] == 6 - np.linalg.matrix_rank(L, tol=1e-8 * np.linalg.norm(L, 2))
+    assert out["solve_status"] == 6 - np.linalg.matrix_rank(L, tol=1e-8 * np.linalg.norm(L, 2))
     assert_close(out["nu"], nu, rtol=1e-7, atol=1e-7, what="svd nu at the singularity vs numpy")
     assert_close(out["qdd"], free + MiJt @ nu, rtol=1e-7, atol=1e-7, what="svd qdd at the singularity")
     # away from it, cholesky solves as the default does
     q = rng(1932).uniform(-1, 1, 7)
     out = chol(q=q, qd=qd, tau=tau, beta=beta)
     L, b, free, MiJt = _constraint_space(gen3_pin, data, q, qd, tau, A, beta, {})
-    assert out["solve_status"][0] == 0
+    assert out["solve_status"] == 0
     assert_close(out["nu"], np.linalg.solve(L, b), rtol=1e-8, atol=1e-8, what="cholesky away from the singularity")
 
 
@@ -315,11 +312,12 @@ def test_hd_header_names_every_beta_nu_and_fext_entry():
     # the query lists ee-z before ee-x; the constraints are ordered by IRI, and the header says so
     assert [d for d in query["@graph"][0]["driver"] if "ee-" in d] == ["q:achd-ee-z", "q:achd-ee-x"]
     for arr in ("beta", "nu"):
-        assert f" *   {arr}[0]: " in h and f"<{base}achd-ee-x> on <" in h
+        assert f" *   {arr}[0]: " in h and f"<{base}achd-ee-x> on frame <" in h
         line0 = next(line for line in h.splitlines() if line.startswith(f" *   {arr}[0]: "))
         line1 = next(line for line in h.splitlines() if line.startswith(f" *   {arr}[1]: "))
-        assert f"<{base}achd-ee-x>" in line0 and "along [0, 0, 0, 1, 0, 0]" in line0
-        assert f"<{base}achd-ee-z>" in line1 and "along [0, 0, 0, 0, 0, 1]" in line1
+        assert f"<{base}achd-ee-x>" in line0 and "row [1, 0, 0, 0, 0, 0] ([linear; angular]" in line0
+        assert f"<{base}achd-ee-z>" in line1 and "row [0, 0, 1, 0, 0, 0] ([linear; angular]" in line1
+        assert "link7-root>" in line0 and "spatial acceleration" in line0
     fext = next(line for line in h.splitlines() if line.startswith(" *   fext_") and "external wrench" in line)
     assert f"<{base}achd-push-link4>" in fext and "link4-root>" in fext
 
@@ -336,7 +334,7 @@ def _params_for(solver, model, rnd):
         if m["quantity"] == "acceleration":
             g = rnd.uniform(-3, 3, 3) + np.array([0, 0, -9.81])
             model.gravity = pin.Motion(g, np.zeros(3))
-            params[off:off + 6] = np.concatenate([np.zeros(3), -g])
+            params[off:off + 6] = np.concatenate([-g, np.zeros(3)])       # [linear; angular]
             continue
         k = int(m["term"].split("/link")[-1].split("/")[0])           # inertia(".../link/linkK/root")
         assert model.names[k] == f"joint{k}"
@@ -449,8 +447,8 @@ def test_fourbar_constraint_solve_policies():
         ins = {"q": to_kl(q), "qd": to_kl(v), "tau": to_kl(r.uniform(-5, 5, 3))}
         ref = default(**ins)["qdd"]
         out = svd(**ins)
-        assert out["solve_status"][0] >= 2                  # the redundant in-plane constraints are cut
+        assert out["solve_status"] >= 2                  # the redundant in-plane constraints are cut
         assert_close(out["qdd"], ref, rtol=1e-7, atol=1e-7, what="four-bar svd vs least squares")
         out = chol(**ins)
-        assert out["solve_status"][0] > 0 and np.all(np.isfinite(out["qdd"]))
+        assert out["solve_status"] > 0 and np.all(np.isfinite(out["qdd"]))
         assert_close(damped(**ins)["qdd"], ref, rtol=1e-4, atol=1e-4, what="four-bar damped")

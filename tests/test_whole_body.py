@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, QUERIES, assert_close, gen3_files, pin_config, pin_screw, q_order, rng
+from conftest import DATA, QUERIES, assert_close, gen3_files, out_name, pin_config, q_order, rng
 from kinlog.targets import urdf_path
 
 N = 20
@@ -46,11 +46,8 @@ class Robot:
         for ref in REFERENCES:
             self.solvers["jacobian-" + ref] = kinlog.synthesize(_model(name), query="jacobian", robot=name,
                                                                 frames=self.frames, reference=ref)
-        # FVK of just these frames' twists (every link's would exceed the Python entry point's 64 outputs)
-        iris = [v["term"][len('jac("'):-2] for v in self.solvers["jacobian-local"].ir["variables"].values()
-                if v["role"] == "output"]
-        self.solvers["fvk"] = kinlog.synthesize(_model(name), query="fvk", robot=name,
-                                                outputs=[("twist", i) for i in sorted(iris)])
+        # FVK of the same frames by name: pose_<frame> and twist_<frame>
+        self.solvers["fvk"] = kinlog.synthesize(_model(name), query="fvk", robot=name, frames=self.frames)
         s = self.solvers["crba"]
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         assert sorted(s.joints) == sorted(names), "same joints as Pinocchio"
@@ -70,14 +67,9 @@ class Robot:
         return k
 
     def jac_outputs(self, solver):
-        """{link name: output name} of a Jacobian solver (the output variable's term names the frame IRI)."""
-        out = {}
-        for n, v in solver.ir["variables"].items():
-            if v["role"] == "output" and v["quantity"] == "jacobian":
-                iri = v["term"][len('jac("'):-2]
-                link = next(f for f in self.frames if iri.endswith((f"/{f}/root", f"{f}-root")))
-                out[link] = n
-        assert sorted(out) == sorted(self.frames)
+        """{link name: output name} of a Jacobian solver: jac_<frame> as asked for."""
+        out = {f: out_name("jac", f) for f in self.frames}
+        assert sorted(solver.outputs) == sorted(out.values())
         return out
 
 
@@ -93,7 +85,7 @@ def test_crba(robot):
         q, _qd, _qdd = robot.state(i)
         M = pin.crba(m, data, q)
         M = np.triu(M) + np.triu(M, 1).T
-        out = robot.solvers["crba"](q=robot.to_kinlog(q))["mass_matrix"].reshape(m.nv, m.nv)
+        out = robot.solvers["crba"](q=robot.to_kinlog(q))["mass_matrix"]
         assert np.array_equal(out, out.T), f"{robot.name} M symmetric"
         assert_close(out[np.ix_(p, p)], M, rtol=1e-9, atol=1e-10, what=f"{robot.name} CRBA")
 
@@ -110,7 +102,7 @@ def test_crba_sparsity_is_the_support(robot):
             support += 1
             a = m.parents[a]
     assert entries == support, "one entry per supporting pair"
-    out = s(q=robot.to_kinlog(robot.state(7)[0]))["mass_matrix"].reshape(m.nv, m.nv)[np.ix_(p, p)]
+    out = s(q=robot.to_kinlog(robot.state(7)[0]))["mass_matrix"][np.ix_(p, p)]
     for i in range(1, m.njoints):
         for j in range(1, m.njoints):
             related = _supports(m, i, j) or _supports(m, j, i)
@@ -137,7 +129,7 @@ def test_frame_jacobian(robot, ref):
         out = s(q=robot.to_kinlog(q))
         for link, key in outs.items():
             J = pin.computeFrameJacobian(m, data, q, m.getFrameId(link), REFERENCES[ref])
-            got = out[key].reshape(6, m.nv)[:, p]
+            got = out[key][:, p]
             assert_close(got, J, rtol=1e-9, atol=1e-10, what=f"{robot.name} J({link}) {ref}")
 
 
@@ -165,8 +157,9 @@ def test_com(robot):
         Jc = pin.jacobianCenterOfMass(m, data, q)
         out = s(q=robot.to_kinlog(q))
         assert_close(out["com"], com, rtol=1e-9, atol=1e-12, what=f"{robot.name} com")
-        assert_close(out["mass"], [data.mass[0]], rtol=1e-12, what=f"{robot.name} mass")
-        assert_close(out["jcom"].reshape(3, m.nv)[:, p], Jc, rtol=1e-9, atol=1e-11, what=f"{robot.name} Jcom")
+        assert isinstance(out["mass"], float) and out["jcom"].shape == (3, m.nv)
+        assert_close(out["mass"], data.mass[0], rtol=1e-12, what=f"{robot.name} mass")
+        assert_close(out["jcom"][:, p], Jc, rtol=1e-9, atol=1e-11, what=f"{robot.name} Jcom")
 
 
 def test_nle_and_gravity(robot):
@@ -189,18 +182,15 @@ def test_identities(robot):
     jl = robot.jac_outputs(s["jacobian-local"])
     for i in range(N):
         q, qd, qdd = (robot.to_kinlog(x) for x in robot.state(400 + i))
-        M = s["crba"](q=q)["mass_matrix"].reshape(m.nv, m.nv)
+        M = s["crba"](q=q)["mass_matrix"]
         h = s["nle"](q=q, qd=qd)["tau"]
         tau = s["rnea"](q=q, qd=qd, qdd=qdd)["tau"]
         assert_close(tau, M @ qdd + h, rtol=1e-9, atol=1e-9, what=f"{robot.name} rnea = M qdd + h")
         twists = s["fvk"](q=q, qd=qd)
         jac = s["jacobian-local"](q=q)
         for link, key in jl.items():
-            iri = s["jacobian-local"].ir["variables"][key]["term"][len('jac("'):-2]
-            tw = next(v for n, v in twists.items()
-                      if s["fvk"].ir["variables"][n]["term"] == f'twist("{iri}")')
-            Jqd = jac[key].reshape(6, m.nv) @ qd
-            assert_close(np.concatenate([Jqd[3:], Jqd[:3]]), tw, rtol=1e-9, atol=1e-10,
+            Jqd = jac[key] @ qd
+            assert_close(Jqd, twists[out_name("twist", link)], rtol=1e-9, atol=1e-10,
                          what=f"{robot.name} J qd = twist({link})")
 
 
@@ -215,7 +205,7 @@ def test_query_files():
     q = rng(9).uniform(-np.pi, np.pi, m.nv)
     J = kinlog.synthesize(gen3, query=str(QUERIES / "jacobian.jsonld"), robot="gen3")(q=q)
     (key,) = J
-    assert_close(J[key].reshape(6, m.nv), pin.computeFrameJacobian(m, data, q, m.getFrameId("link7"),
+    assert_close(J[key], pin.computeFrameJacobian(m, data, q, m.getFrameId("link7"),
                                                                     pin.ReferenceFrame.WORLD), rtol=1e-9, atol=1e-10)
 
 

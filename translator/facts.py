@@ -6,22 +6,44 @@ Each fact row keeps its source (file, graph, subject @id, property): the leaves 
 """
 import math
 import re
+from urllib.parse import unquote
 
 from rdflib import RDF, Literal
 from rdflib.collection import Collection
 
 from kinlog.base.errors import ModelError
-from kinlog.translator.tables import Const, Fact, FactBase, Source  # noqa: F401 (re-exported)
+from kinlog.translator.tables import Const, Fact, FactBase, Source, name_fact  # noqa: F401 (re-exported)
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
+
+
+def own_name(iri):
+    """The last path or fragment segment of an IRI, percent-decoded: the model's own name of what it names
+    (a URDF joint 'a b' is rob:joint/a%20b). Control characters stay encoded: a rule's string holds no NUL
+    or line break, and no URDF or MJCF name has them."""
+    parts = [p for p in re.split(r"[/#]", str(iri).rstrip("/#")) if p]
+    name = unquote(parts[-1], errors="replace") if parts else str(iri)
+    return _CONTROL.sub(lambda m: f"%{ord(m.group()):02X}", name)
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f]")
+
 
 _POLICY_TERM = re.compile(r"[a-z][a-z0-9_]*")
 SOLVERS = {"FPK": "fpk", "FVK": "fvk", "FAK": "fak", "RNEA": "rnea", "ABA": "aba", "HybridDynamics": "hd",
            "RNEADerivatives": "rnea_derivatives", "ABADerivatives": "aba_derivatives", "MInverse": "minv",
            "CRBA": "crba", "Jacobian": "jacobian", "CenterOfMass": "com", "NonLinearEffects": "nle",
            "GeneralizedGravity": "gravity",
-           "JointTorqueRegressor": "regressor"}
+           "JointTorqueRegressor": "regressor", "Centroidal": "centroidal", "CoriolisMatrix": "coriolis",
+           "Energy": "energy", "ImpulseDynamics": "impulse", "JacobianTimeVariation": "jacobian_dot",
+           "FrameVelocityDerivatives": "frame_velocity_derivatives",
+           "FrameAccelerationDerivatives": "frame_acceleration_derivatives"}
 REFERENCES = {"World": "world", "Local": "local", "LocalWorldAligned": "local_world_aligned"}
+# frame_name(F, Name, Kind): the frame Pinocchio gives that name (percent-encoded: tables.name_fact), by its
+# frame type (pin.FrameType)
+FRAME_NAMES = {"body": "body-frame-name", "joint": "joint-frame-name", "fixed_joint": "fixed-joint-frame-name",
+               "op_frame": "op-frame-name"}
+CONTACT_TYPES = {"Contact3D": "contact_3d", "Contact6D": "contact_6d"}
 
 
 class _Reading:
@@ -99,6 +121,14 @@ class _Flattener:
             self.fail(s, f"{p}: {v} is not a finite number", p)
         return x
 
+    def _index(self, s, v):
+        """kl:joint-index: a non-negative integer."""
+        text = str(v).strip()
+        if not isinstance(v, Literal) or not re.fullmatch(r"\+?[0-9]{1,9}", text):     # the rules' integers
+            self.fail(s, f"{KL['joint-index']} must be a non-negative integer (below 10^9), not {v}",
+                      KL["joint-index"])
+        return int(text)
+
     def vector(self, s, p, n=3):
         head = self.one(s, p)
         try:
@@ -114,6 +144,8 @@ class _Flattener:
         fb, g = self.fb, self.g
         for f in self.of_type(GEOM.Frame):
             fb.add(self.src(f, RDF.type), "frame", str(f))
+            # the model's own name of the frame (rules/joint_order.lp sorts a frame's children by it)
+            fb.add(self.src(f, RDF.type), "frame_own_name", str(f), own_name(f))
             o = self.one(f, GEOM.origin, required=False)
             if o is not None:
                 fb.add(self.src(f, GEOM.origin), "frame_origin", str(f), str(o))
@@ -121,6 +153,11 @@ class _Flattener:
                 v = self.one(f, GEOM[f"vector-{axis}"], required=False)
                 if v is not None:
                     fb.add(self.src(f, GEOM[f"vector-{axis}"]), "frame_axis", str(f), Const(axis), str(v))
+            for kind, prop in FRAME_NAMES.items():
+                for n in sorted(set(g.objects(f, KL[prop])), key=str):
+                    if not isinstance(n, Literal) or not str(n):
+                        self.fail(f, f"kl:{prop} must be a non-empty name (a string)", KL[prop])
+                    fb.add(self.src(f, KL[prop]), "frame_name", str(f), name_fact(str(n)), Const(kind))
         for b in self.of_type(GEOM.RigidBody):
             fb.add(self.src(b, RDF.type), "body", str(b))
             for s in sorted(set(g.objects(b, GEOM.simplices)), key=str):
@@ -176,10 +213,14 @@ class _Flattener:
                     "mimic-multiplier": self.number(j, KL["mimic-multiplier"]),
                     "mimic-offset": self._float(j, KL["mimic-offset"], self.one(j, KL["mimic-offset"]))
                     if self.one(j, KL["mimic-offset"], required=False) is not None else 0.0})
+            index = self.one(j, KL["joint-index"], required=False)
+            if index is not None:       # the model's own place of the joint in its joint order
+                fb.add(self.src(j, KL["joint-index"]), "joint_index", str(j), self._index(j, index))
             for name in ("lower-limit", "upper-limit", "velocity-limit", "effort-limit"):
                 v = self.one(j, KL[name], required=False)
                 if v is not None:
                     fb.numbers.setdefault(str(j), {})[name] = self._float(j, KL[name], v)
+        self._system()
         for ln in self.of_type(GEOM_REL.LineCollinearity):
             for v in sorted(set(g.objects(ln, GEOM_REL.lines)), key=str):
                 fb.add(self.src(ln, GEOM_REL.lines), "line", str(ln), str(v))
@@ -203,6 +244,38 @@ class _Flattener:
         self.marks = (start, len(fb.facts))
         self._queries()
         return fb
+
+    def _system(self):
+        """A composed system (translator/system.py): each instance's prefix, namespace and rank, and
+        the grasps between the frames of two instances."""
+        fb, spaces, placed = self.fb, [], set()
+        for i in self.of_type(KL.RobotInstance):
+            ns = self.one(i, KL.namespace, required=False)
+            if ns is None:            # an instance as described, not composed: nothing for the rules
+                continue
+            rank = self.one(i, KL.rank)
+            try:
+                rank = int(str(rank))
+            except ValueError:
+                self.fail(i, f"kl:rank must be an integer, not {rank}", KL.rank)
+            fb.add(self.src(i, KL.namespace), "robot_instance", str(i), str(self.one(i, KL.prefix)), str(ns), rank)
+            spaces.append((str(ns), str(i)))
+        # instance_joint(J, I): joint J is one of instance I's (its IRI is under I's namespace)
+        for ns, i in sorted(spaces, key=lambda x: -len(x[0])):
+            for j in self.of_type(KC.Joint):
+                if str(j).startswith(ns) and str(j) not in placed:
+                    placed.add(str(j))
+                    fb.add(self.src(j, RDF.type), "instance_joint", str(j), i)
+        for g in self.of_type(KL.Grasp):
+            obj = self.one(g, KL["object-attachment"], required=False)
+            if obj is None:
+                continue
+            kind = str(self.one(g, KL["grasp-kind"]))
+            kinds = {str(KL.Weld): "weld", str(KL.PointContact): "point_contact"}
+            if kind not in kinds:
+                self.fail(g, f"unknown grasp kind {kind}; known: kl:Weld, kl:PointContact", KL["grasp-kind"])
+            fb.add(self.src(g, KL["object-attachment"]), "grasp", str(g), Const(kinds[kind]), str(obj),
+                   str(self.one(g, KL["end-effector-attachment"])))
 
     def _relation(self, x, pred, required=True):
         of = self.one(x, GEOM_REL.of, required=required)
@@ -236,7 +309,8 @@ class _Flattener:
                 self._driver(q, d)
             for p, kind in ((KL["pose-of"], "pose"), (KL["twist-of"], "twist"),
                             (KL["acceleration-of"], "acceleration"), (KL["torque-of"], "torque"),
-                            (KL["jacobian-of"], "jacobian")):
+                            (KL["jacobian-of"], "jacobian"),
+                            (KL["classical-acceleration-of"], "classical_acceleration")):
                 for e in sorted(set(g.objects(q, p)), key=str):
                     fb.add(self.src(q, p), "wants", str(q), Const(kind), str(e))
             for o in sorted(set(g.objects(q, KL.output)), key=str):    # a solver's named outputs (kl:dtau_dq)
@@ -246,6 +320,13 @@ class _Flattener:
                 fb.add(self.src(q, KL.output), "wants_output", str(q), Const(local))
             for p in sorted(set(g.objects(q, KL.policy)), key=str):
                 self._policy(q, p)
+            for lab in sorted(set(g.objects(q, KL["output-label"])), key=str):   # the name a user gave a frame
+                frame, text = self.one(lab, KL.labels), self.one(lab, KL.label)
+                if not isinstance(text, Literal) or not str(text):
+                    self.fail(lab, "kl:label must be a non-empty name (a string)", KL.label)
+                fb.add(self.src(lab, KL.label), "output_label", str(q), str(frame), name_fact(str(text)), str(lab))
+            for c in sorted(set(g.objects(q, KL.contact)), key=str):
+                self._contact(q, c)
 
 
     def _policy(self, q, p):
@@ -266,6 +347,17 @@ class _Flattener:
             fb.numbers[str(p)] = {"parameter": self._float(p, KL["policy-parameter"], x)}
             fb.add(self.src(p, KL["policy-parameter"]), "policy_parameter", str(p))
 
+    def _contact(self, q, c):
+        """A rigid contact of an impulse-dynamics query on a frame (Pinocchio's RigidConstraintModel,
+        LOCAL): kl:contact-type kl:Contact3D (the velocity of the frame's origin) or kl:Contact6D (its
+        spatial velocity). The contacts stack in the order of their IRIs."""
+        fb = self.fb
+        frame = self.one(c, KL["acts-on"])
+        kind = str(self.one(c, KL["contact-type"])).rsplit("#", 1)[-1]
+        if kind not in CONTACT_TYPES:
+            self.fail(c, f"contact type must be kl:Contact3D or kl:Contact6D, not {kind}", KL["contact-type"])
+        fb.add(self.src(c, KL["acts-on"]), "contact", str(q), str(c), str(frame), Const(CONTACT_TYPES[kind]))
+
     def _driver(self, q, d):
         """A motion driver of a hybrid-dynamics query: an external wrench (a runtime input) or a
         Cartesian acceleration constraint (a unit constraint force; its acceleration energy is an input)."""
@@ -275,10 +367,16 @@ class _Flattener:
             fb.add(self.src(d, RDF.type), "driver", str(q), str(d), Const("external_wrench"), str(frame))
         elif (d, RDF.type, KL.AccelerationConstraint) in g:
             fb.add(self.src(d, RDF.type), "driver", str(q), str(d), Const("acceleration_constraint"), str(frame))
-            u = self.vector(d, KL.direction, 6)
+            u = self.vector(d, KL.direction, 6)      # [linear; angular]: the row of direction . acceleration
             if not any(u):
                 self.fail(d, "constraint direction is zero", KL.direction)
             fb.numbers[str(d)] = {"direction": u}
+            classical = self.one(d, KL["classical-acceleration"], required=False)
+            if classical is not None and str(classical).lower() not in ("true", "false", "1", "0"):
+                self.fail(d, f"kl:classical-acceleration must be true or false, not {classical}",
+                          KL["classical-acceleration"])
+            if classical is not None and str(classical).lower() in ("true", "1"):
+                fb.add(self.src(d, KL["classical-acceleration"]), "classical_constraint", str(d))
         else:
             self.fail(d, "driver must be a kl:ExternalWrench or a kl:AccelerationConstraint")
 
@@ -300,8 +398,9 @@ def flatten_part(loaded, only=None):
     - each part's subjects are its own (translator/cache.py _query_part: no node has triples from both
       parts). A node's types then come from its own part, so every table loop of _Flattener.run visits
       in the union its part's nodes of that class (sorted by str, as in the part) and nothing else.
-      The query part's nodes are typed only kl:Query, kl:Policy (no table of its own: _queries reads it
-      from its query) and AccelerationTwistCoordinate, so the model part has every other table and no
+      The query part's nodes are typed only kl:Query, kl:Policy, kl:ExternalWrench,
+      kl:AccelerationConstraint and kl:Contact (no tables of their own: _queries reads them from their
+      query) and AccelerationTwistCoordinate, so the model part has every other table and no
       kl:Query, and only the AccelerationTwistCoordinate table has nodes of both parts (one row each);
     - neither part's flattening reads the triples of a node of the other part. Each loop reads one
       node's own triples and those of the nodes they lead to (its lists; a query's drivers and

@@ -19,6 +19,10 @@
 #include "common.h"
 #include "screw.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* R of the unit quaternion q/|q|, q = (x, y, z, w); R row-major. */
 DYN2B_INLINE void dyn2b_quat_to_rot(const double q[4], double R[9])
 {
@@ -108,11 +112,12 @@ DYN2B_INLINE void dyn2b_aba_factor_free(const double IA[36], double L[36])
             d -= L[6 * j + k] * L[6 * j + k];
         d = (d > 0.0) ? sqrt(d) : NAN;
         L[6 * j + j] = d;
+        d = 1.0 / d;                        /* one division per column */
         for (i = j + 1; i < 6; ++i) {
             double s = IA[6 * i + j];
             for (k = 0; k < j; ++k)
                 s -= L[6 * i + k] * L[6 * j + k];
-            L[6 * i + j] = s / d;
+            L[6 * i + j] = s * d;
         }
     }
 }
@@ -138,18 +143,20 @@ DYN2B_INLINE void dyn2b_aba_project_free(const double IA[36],
 DYN2B_INLINE void dyn2b_chol6_solve(const double L[36], const double b[6],
                                     double x[6])
 {
+    double r[6];
     int i, k;
     for (i = 0; i < 6; ++i) {
         double s = b[i];
+        r[i] = 1.0 / L[6 * i + i];          /* one division per row, used by both substitutions */
         for (k = 0; k < i; ++k)
             s -= L[6 * i + k] * x[k];
-        x[i] = s / L[6 * i + i];
+        x[i] = s * r[i];
     }
     for (i = 5; i >= 0; --i) {
         double s = x[i];
         for (k = i + 1; k < 6; ++k)
             s -= L[6 * k + i] * x[k];
-        x[i] = s / L[6 * i + i];
+        x[i] = s * r[i];
     }
 }
 
@@ -209,5 +216,9 @@ DYN2B_INLINE void dyn2b_aba_accel_free(const double X[12],
     qdd[0] = a[3] - a0[3]; qdd[1] = a[4] - a0[4]; qdd[2] = a[5] - a0[5];
     qdd[3] = a[0] - a0[0]; qdd[4] = a[1] - a0[1]; qdd[5] = a[2] - a0[2];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_FREE_H */

@@ -9,6 +9,10 @@
 #include "screw.h"
 #include "inertia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* B = A (13 numbers of a rigid-body inertia) */
 DYN2B_INLINE void dyn2b_inertia_copy(const double A[13], double B[13])
 {
@@ -244,6 +248,14 @@ DYN2B_INLINE void dyn2b_inertia_column_free(const double M[13], double F[36])
     dyn2b_inertia_column_revolute_z(M, F + 30);
 }
 
+/* F = Ic S for a spherical joint (S = [I3; 0]): three wrenches, those of revolute joints about x, y, z */
+DYN2B_INLINE void dyn2b_inertia_column_spherical(const double M[13], double F[18])
+{
+    dyn2b_inertia_column_revolute_x(M, F);
+    dyn2b_inertia_column_revolute_y(M, F + 6);
+    dyn2b_inertia_column_revolute_z(M, F + 12);
+}
+
 /* M's entries between a one-DoF joint (row `row`) and a free flyer that supports it: S^T f, the
  * 6-vector [force; torque] of wrench f, written along the row (row[k]) and down the column (col[k nv]) */
 DYN2B_INLINE void dyn2b_mass_entry_free(const double f[6], double *row, double *col, int nv)
@@ -278,6 +290,15 @@ DYN2B_INLINE void dyn2b_joint_column_free(const double X[12], double col[36])
     dyn2b_joint_column_revolute_z(X, col + 30);
 }
 
+/* Ad(X) S for a spherical joint (S = [I3; 0]): its three columns col[6k .. 6k+5], k = x, y, z, those of
+ * revolute joints about the child frame's axes */
+DYN2B_INLINE void dyn2b_joint_column_spherical(const double X[12], double col[18])
+{
+    dyn2b_joint_column_revolute_x(X, col);
+    dyn2b_joint_column_revolute_y(X, col + 6);
+    dyn2b_joint_column_revolute_z(X, col + 12);
+}
+
 /* Six Jacobian (or Jcom) columns of a free flyer, side by side from out */
 DYN2B_INLINE void dyn2b_jacobian_columns_free_world(const double col[36], double *out, int stride)
 {
@@ -306,5 +327,86 @@ DYN2B_INLINE void dyn2b_com_columns_free(const double col[36], const double s[4]
     for (k = 0; k < 6; ++k)
         dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
 }
+
+/* ---- a spherical joint (dyn2b/spherical.h): S = [I3; 0], three revolute columns about the joint
+ * frame's x, y, z axes; and the Jacobian and Jcom columns of any joint of n DoF, side by side. */
+
+DYN2B_INLINE void dyn2b_jacobian_columns_n_world(int n, const double *col, double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_world(col + 6 * k, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_n_local_world_aligned(int n, const double *col, const double X[12],
+                                                               double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_local_world_aligned(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_jacobian_columns_n_local(int n, const double *col, const double X[12], double *out,
+                                                 int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_jacobian_column_local(col + 6 * k, X, out + k, stride);
+}
+DYN2B_INLINE void dyn2b_com_columns_n(int n, const double *col, const double s[4], const double mass[1],
+                                      double *out, int stride)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_com_column(col + 6 * k, s, mass, out + k, stride);
+}
+
+/* out_k = X* in_k for n wrenches side by side (a joint's column forces carried inward) */
+DYN2B_INLINE void dyn2b_wrench_to_parent_n(int n, const double X[12], const double *in, double *out)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        dyn2b_wrench_to_parent(X, in + 6 * k, out + 6 * k);
+}
+
+/* M's entries between the n DoF of a joint R (its column forces F_k, rows R_k) and a spherical joint A
+ * that supports it (S_A = [I3; 0]: the torque of F_k): row[k nv + i] = col[i nv + k] = F_k[i] */
+DYN2B_INLINE void dyn2b_mass_entries_spherical(int n, const double *F, double *row, double *col, int nv)
+{
+    int i, k;
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < 3; ++i)
+            row[k * nv + i] = col[i * nv + k] = F[6 * k + i];
+}
+
+/* A spherical joint's 3 x 3 diagonal block S^T Ic S from F = Ic S: out[k nv + i] = F_k[i] */
+DYN2B_INLINE void dyn2b_mass_block_spherical(const double F[18], double *out, int nv)
+{
+    int i, k;
+    for (k = 0; k < 3; ++k)
+        for (i = 0; i < 3; ++i)
+            out[k * nv + i] = F[6 * k + i];
+}
+
+/* The same with a free flyer A (S_A^T F_k = [force; torque] of F_k): row[k nv + i] = col[i nv + k] */
+DYN2B_INLINE void dyn2b_mass_entries_free(int n, const double *F, double *row, double *col, int nv)
+{
+    int i, k;
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < 3; ++i) {
+            row[k * nv + i] = col[i * nv + k] = F[6 * k + 3 + i];
+            row[k * nv + 3 + i] = col[(3 + i) * nv + k] = F[6 * k + i];
+        }
+}
+
+/* out[i stride] += k in[i], i < rows: a mimic follower's column (in, rows one apart) added, times its
+ * multiplier k, onto its leader's column of a row-major matrix */
+DYN2B_INLINE void dyn2b_column_scale_add(int rows, double k, const double *in, double *out, int stride)
+{
+    int i;
+    for (i = 0; i < rows; ++i)
+        out[i * stride] += k * in[i];
+}
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* DYN2B_WHOLEBODY_H */
