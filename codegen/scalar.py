@@ -98,8 +98,17 @@ def trace(source, header, fn, inputs, out_size, work):
     return nodes, outs, names
 
 
-# -- the rewrite ---------------------------------------------------------------------------------------
-# A value is a float (a constant) or an int 2 * node + s (node of the specialized program, s = 1: negated).
+# -- the rewrite: classes derived by rules/specialize.lp -----------------------------------------------
+# The printed program: a value is a float (a constant) or an int 2 * node + s (node of the program,
+# s = 1: negated).
+
+RULES = Path(__file__).resolve().parent.parent / "rules" / "specialize.lp"
+_OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
+_UNARY = {"n": "neg", "r": "sqrt", "s": "sin", "c": "cos"}
+_EVAL = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b, "/": lambda a, b: a / b,
+         "n": lambda a: -a, "r": math.sqrt, "s": math.sin, "c": math.cos}
+_PRINTED = {"add": "+", "sub": "-", "mul": "*", "div": "/", "sqrt": "r", "sin": "s", "cos": "c"}
+
 
 def _key(x):
     """A memo key's operand: a constant apart from a node reference (2.0 == 2 in Python)."""
@@ -107,11 +116,16 @@ def _key(x):
 
 
 class Program:
+    """The printed program: ops (op, a, b, closure) over values; an operation on the same operands as
+    an earlier one is that one (the printer's common subexpressions, e.g. U_i U_j and U_j U_i)."""
+
     def __init__(self):
-        self.ops = []          # (op, a, b, closure): a, b values (b None for unary ops)
+        self.ops = []
         self.memo = {}
 
     def node(self, op, a, b, closure):
+        if op in "+*" and b is not None:
+            a, b = sorted((a, b), key=lambda x: (isinstance(x, float), x))
         key = (op, _key(a), _key(b))
         got = self.memo.get(key)
         if got is None:
@@ -119,103 +133,109 @@ class Program:
             got = self.memo[key] = 2 * (len(self.ops) - 1)
         return got
 
-    def neg(self, a):
-        return -a if isinstance(a, float) else a ^ 1
 
-    def mul(self, a, b, c):
-        fa, fb = isinstance(a, float), isinstance(b, float)
-        if fa and fb:
-            return a * b
-        if fb:
-            a, b, fa, fb = b, a, True, False
-        if fa:
-            if a == 0.0:
-                return 0.0
-            if a == 1.0:
-                return b
-            if a == -1.0:
-                return b ^ 1
-            s = (b & 1) ^ (a < 0)
-            return self.node("*", abs(a), b & ~1, c) | s
-        s = (a & 1) ^ (b & 1)
-        x, y = sorted((a & ~1, b & ~1))
-        return self.node("*", x, y, c) | s
+def _class(x):
+    return "zero" if x == 0.0 else "one" if x == 1.0 else "minus_one" if x == -1.0 else "other"
 
-    def add(self, a, b, c):
-        fa, fb = isinstance(a, float), isinstance(b, float)
-        if fa and fb:
-            return a + b
-        if fb:
-            a, b, fa, fb = b, a, True, False
-        if fa:
-            if a == 0.0:
-                return b
-            if b & 1:                       # c - x, or -(|c| + x) for c < 0
-                return self.node("-", a, b & ~1, c) if a > 0 else self.node("+", -a, b & ~1, c) | 1
-            return self.node("+", a, b, c) if a > 0 else self.node("-", b, -a, c)
-        if a == b ^ 1:
-            return 0.0
-        sa, sb = a & 1, b & 1
-        x, y = a & ~1, b & ~1
-        if sa == sb:
-            x, y = sorted((x, y))
-            return self.node("+", x, y, c) | sa
-        if sa:                              # -x + y = y - x
-            x, y = y, x
-        return self.node("-", x, y, c)
 
-    def div(self, a, b, c):
-        fa, fb = isinstance(a, float), isinstance(b, float)
-        if fa and fb:
-            return a / b
-        if fb:
-            if b == 1.0:
-                return a
-            if b == -1.0:
-                return a ^ 1
-            return self.node("/", a & ~1, abs(b), c) | ((a & 1) ^ (b < 0))
-        if fa:
-            if a == 0.0:
-                return 0.0
-            return self.node("/", abs(a), b & ~1, c) | ((a < 0) ^ (b & 1))
-        return self.node("/", a & ~1, b & ~1, c) | ((a & 1) ^ (b & 1))
+def facts(nodes, outs):
+    """(the t_* facts of rules/specialize.lp for a trace, the values of its constant nodes). A constant
+    is evaluated as the kernels compute it, in IEEE doubles, operation by operation; a model constant is
+    snapped first (snap). An operation on the same operands as an earlier one (commuted for + and *:
+    U_i U_j and U_j U_i of a symmetric product) is recorded as that one (t_same), not again."""
+    values, lines, seen, canon = {}, [], {}, {}
+    for i, (op, a, b, v, _c) in enumerate(nodes):
+        if op == "i":
+            lines.append(f"t_in({i}).")
+            continue
+        if op in "km":
+            lines.append(f"t_lit({i}).")
+            values[i] = snap(v) if op == "m" else v
+        else:
+            if op not in _OPS and op not in _UNARY:
+                raise ValueError(f"trace node {op}")
+            a = canon.get(a, a)
+            b = canon.get(b, b) if op in _OPS else None
+            key = (op,) + (tuple(sorted((a, b))) if op in "+*" else (a, b))
+            first = seen.setdefault(key, i)
+            if first != i:
+                canon[i] = first
+                lines.append(f"t_same({i},{first}).")
+                if first in values:
+                    values[i] = values[first]
+                continue
+            if op in _OPS:
+                lines.append(f"t_op({i},{_OPS[op]},{a},{b}).")
+                if a in values and b in values:
+                    values[i] = _EVAL[op](values[a], values[b])
+            else:
+                lines.append(f"t_un({i},{_UNARY[op]},{a}).")
+                if a in values:
+                    values[i] = _EVAL[op](values[a])
+        if i in values:
+            if not math.isfinite(values[i]):
+                raise Untraceable(f"a constant of the solver is not finite (node {i})")
+            lines.append(f"t_kv({i},{_class(values[i])}).")
+    lines += [f"t_out({k},{n})." for k, n in enumerate(outs)]
+    return "\n".join(lines) + "\n", values
 
-    def unary(self, op, a, c):
-        if isinstance(a, float):
-            return {"r": math.sqrt, "s": math.sin, "c": math.cos}[op](a)
-        if op == "r" and a & 1:
-            raise ValueError("sqrt of a negated value")
-        return self.node(op, a, None, c)
+
+def derive(facts_text):
+    """The model of rules/specialize.lp on a trace's facts (kinlog.datalog.engine)."""
+    from kinlog.datalog import engine
+    return engine.run(facts_text, files=[RULES])
 
 
 def specialize(nodes, outs):
-    """(program, output values): the traced nodes rewritten (see the module's doc)."""
+    """(program, output values): the live cores of the trace in the classes the rules derive, with
+    constants as literals and equal operations merged."""
+    text, values = facts(nodes, outs)
+    model = derive(text)
+    rep, core = {}, {}
+    for n, r, sign in model.get("s_rep"):
+        if rep.setdefault(n, (r, sign)) != (r, sign):
+            raise Untraceable(f"node {n} of the trace has two classes")
+    for n, op, x, y in model.get("s_core"):
+        if core.setdefault(n, (str(op), x, y)) != (str(op), x, y):
+            raise Untraceable(f"node {n} of the trace has two cores")
+    val = {n: (c, sign) for n, c, sign in model.get("s_val")}
+    zero = {n for (n,) in model.get("s_zero")}
+    live = {n for (n,) in model.get("s_live")}
     p = Program()
-    val = [None] * len(nodes)
-    inputs = {}
-    for i, (op, a, b, v, c) in enumerate(nodes):
-        if op == "m":
-            val[i] = snap(v)
-        elif op == "k":
-            val[i] = v
-        elif op == "i":
-            val[i] = p.node("i", a, b, c)
-            inputs[val[i]] = (a, b)
-        elif op == "+":
-            val[i] = p.add(val[a], val[b], c)
-        elif op == "-":
-            val[i] = p.add(val[a], p.neg(val[b]), c)
-        elif op == "*":
-            val[i] = p.mul(val[a], val[b], c)
-        elif op == "/":
-            val[i] = p.div(val[a], val[b], c)
-        elif op == "n":
-            val[i] = p.neg(val[a])
-        elif op in "rsc":
-            val[i] = p.unary(op, val[a], c)
-        else:
-            raise ValueError(f"trace node {op}")
-    return p, [val[o] for o in outs]
+    ref = {}
+
+    def operand(t):
+        if str(getattr(t, "name", t)) == "none":
+            return None
+        if t.name == "k":
+            c, sign = t.args
+            return float(values[c]) * sign
+        r, sign = t.args
+        return ref[r] ^ (sign < 0)
+
+    for n in sorted(live):
+        op, a, b, v, c = nodes[n]
+        if op == "i":
+            ref[n] = p.node("i", a, b, c)
+            continue
+        if n not in core:
+            raise Untraceable(f"node {n} ({op}) of the trace has no class")
+        kind, x, y = core[n]
+        ref[n] = p.node(_PRINTED[kind], operand(x), operand(y), c)
+
+    def result(n):
+        if n in zero:
+            return 0.0
+        if n in values:
+            return float(values[n])
+        if n in val:
+            c, sign = val[n]
+            return float(values[c]) * sign
+        if n not in rep:
+            raise Untraceable(f"output node {n} has no class")
+        r, sign = rep[n]
+        return ref[r] ^ (sign < 0)
+    return p, [result(n) for n in outs]
 
 
 def live(p, results):
@@ -282,8 +302,8 @@ def emit(p, results, out_lvalues, input_names, closure_names):
         t = name[x >> 1]
         return f"(-{t})" if x & 1 else t
 
-    def plain(x):                           # a positive operand of a binary operation
-        return _lit(x) if isinstance(x, float) else name[x >> 1]
+    def plain(x):                           # an operand of a binary operation (a node's is positive)
+        return (_lit(x) if x >= 0 else f"({_lit(x)})") if isinstance(x, float) else name[x >> 1]
 
     # cos/sin of the joint angles that are entries of q, up front as the dense solver has them (pairs of
     # neighbouring angles share one dyn2b_sincos2); an angle computed in the solver (a mimic joint's) at
@@ -312,7 +332,7 @@ def emit(p, results, out_lvalues, input_names, closure_names):
             if src[0] == "i" and input_names[src[1]] == "q" and not a & 1:
                 name[n] = f"{'sq_' if op == 's' else 'cq_'}[{src[2]}]"
                 continue
-            q = name[a >> 1]
+            q = ref(a)
             if q not in trig:
                 k = len(trig)
                 trig[q] = (f"s{k}", f"c{k}")
@@ -326,7 +346,7 @@ def emit(p, results, out_lvalues, input_names, closure_names):
         t = f"t{n}"
         name[n] = t
         if op == "r":
-            e = f"sqrt({name[a >> 1]})"
+            e = f"sqrt({ref(a)})"
         else:
             e = f"{plain(a)} {op} {plain(b)}"
         lines.append(f"    const double {t} = {e};")

@@ -48,6 +48,8 @@ struct kl_sym {
         if (n.op != 'k' && n.op != 'm') { std::fprintf(stderr, "trace: control flow on a value\n"); std::exit(4); }
         return n.v;
     }
+    /* an index stored as a double (a parent array of a model): only a constant has one */
+    explicit operator int() const { return (int)constant(); }
     kl_sym &operator+=(const kl_sym &o);
     kl_sym &operator-=(const kl_sym &o);
     kl_sym &operator*=(const kl_sym &o);
