@@ -361,6 +361,11 @@ def emit(p, results, out_lvalues, input_names, closure_names):
 # schedule). Talos's CRBA, the largest bench case, has 691; the specialized C of a schedule this long
 # compiles in seconds, while a 1000-joint ABA (6000 closures) would be ~10^5 statements.
 SCALAR_UPTO = 1500
+# The scalar form's bound, in printed statements: gcc's time on one straight-line function grows faster
+# than its length (register allocation over every value live at once), so a specialized body longer than
+# this stays dense (kernels; a table for a long schedule). Measured at -O3 on this machine: see
+# bench/README.md, "Specialization".
+SCALAR_STATEMENTS_UPTO = 20000
 
 
 def applies(ctx):
@@ -388,6 +393,8 @@ def scalar_body(ctx, dense_c, header):
         p, results = specialize(nodes, outs)
         return emit(p, results, lvalues, [i[0] for i in inputs], names)
     lines, n_live = _cached([dense_c, header, json.dumps(lvalues), json.dumps(names)], build)
+    if n_live > SCALAR_STATEMENTS_UPTO:
+        raise Untraceable(f"{n_live} scalar statements: more than the scalar form's bound")
     text = "\n".join(l for l in lines if isinstance(l, str))
     unused = [f"    (void){n};" for n, _s in inputs if not re.search(rf"\b{n}\b", text)]
     return [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live

@@ -34,7 +34,10 @@ def tree(tmp_path_factory, private_cache):
 def _solver(urdf, query, floating):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return kinlog.synthesize(urdf, query=query, floating_base=floating, validate=False)
+        # the table is the kernels' form (policy specialize=kernels); a schedule of this length would
+        # otherwise be specialized to scalar C (tests/test_specialize.py)
+        return kinlog.synthesize(urdf, query=query, floating_base=floating, validate=False,
+                                 policies={"specialize": "kernels"})
 
 
 def _pinocchio(tree, s, floating):

@@ -171,3 +171,53 @@ def test_traced_program_is_the_c_kernel_bit_for_bit(kernel, tmp_path):
         getattr(lib, kernel)(*argv, want.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
         got = np.array(_evaluate(nodes, outs, x))
         assert np.array_equal(got, want), f"{kernel}: the traced program differs from the C kernel"
+
+
+# -- the scalar path against Pinocchio ------------------------------------------------------------------
+
+def _is_scalar(solver):
+    text = _source(solver)
+    return "const double t" in text and not set(re.findall(r"\bdyn2b_\w+(?=\()", text)) - {
+        "dyn2b_sincos", "dyn2b_sincos2", "dyn2b_sincos_n"}
+
+
+@needs_cxx
+@pytest.mark.parametrize("robot", ["ur5", "panda"])
+def test_scalar_solvers_match_pinocchio(robot, private_cache):
+    """The default (scalar) RNEA, CRBA and ABA of the bench's robots against Pinocchio, 1e-9."""
+    import pinocchio as pin
+    from kinlog.targets import urdf_path
+    from pin_oracle import perm, q_config, q_perm
+    path = urdf_path(robot)
+    model = pin.buildModelFromUrdf(str(path))
+    data = model.createData()
+    s = {q: kinlog.synthesize(path, query=q, robot=robot, validate=False) for q in ("rnea", "crba", "aba")}
+    assert all(_is_scalar(x) for x in s.values())
+    p, pq = perm(model, s["rnea"]), q_perm(model, s["rnea"])
+    g = rng(29)
+    for _ in range(5):
+        x, qd, qdd = g.uniform(-np.pi, np.pi, model.nv), g.uniform(-2, 2, model.nv), g.uniform(-5, 5, model.nv)
+        q = q_config(model, x)
+        kq, kqd, kqdd = np.empty(model.nq), np.empty(model.nv), np.empty(model.nv)
+        kq[pq], kqd[p], kqdd[p] = q, qd, qdd
+        tau = pin.rnea(model, data, q, qd, qdd)
+        assert_close(s["rnea"](q=kq, qd=kqd, qdd=kqdd)["tau"][p], tau, what=f"{robot} tau")
+        M = pin.crba(model, data, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        got = np.asarray(s["crba"](q=kq)["mass_matrix"]).reshape(model.nv, model.nv)
+        assert_close(got[np.ix_(p, p)], M, what=f"{robot} M")
+        ktau = np.empty(model.nv)
+        ktau[p] = tau
+        assert_close(s["aba"](q=kq, qd=kqd, tau=ktau)["qdd"][p], pin.aba(model, data, q, qd, tau),
+                     what=f"{robot} qdd")
+
+
+@needs_cxx
+def test_scalar_derivatives_match_pinocchio(private_cache):
+    """Panda's default rnea_derivatives and aba_derivatives are scalar and agree with Pinocchio."""
+    import test_derivatives as td
+    td._ROBOTS.pop("panda", None)
+    r = td.robot("panda")
+    assert _is_scalar(r.rnea_d) and _is_scalar(r.aba_d)
+    td.test_rnea_derivatives_match_pinocchio("panda")
+    td.test_aba_derivatives_match_pinocchio("panda")
