@@ -109,6 +109,26 @@ def _step_code(step):
     return str(getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])(step))
 
 
+def _dense(ctx):
+    """(context, header, source) of the dense straight-line C that the scalar form is traced from."""
+    dense = dict(ctx, table=None, dyn2b_headers=c_text.code_tree(dyn2b_headers(ctx)))
+    return dense, _ENV.get_template("solver.h.j2").render(**dense), _ENV.get_template("solver.c.j2").render(**dense)
+
+
+def scalar_facts(ir):
+    """The facts rules/scalar/specialize.lp derived a scalar solver's C from (its proof bundle's), or None."""
+    ctx = split(lower(ir), _step_code)
+    ctx["scalar"] = None
+    if not scalar.applies(ctx):
+        return None
+    _ctx, header, dense_c = _dense(ctx)
+    try:
+        lines, n, text = scalar._specialized(ctx, dense_c, header)
+    except scalar.Untraceable:
+        return None
+    return text if n <= scalar.SCALAR_STATEMENTS_UPTO else None
+
+
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
     ctx = split(lower(ir), _step_code)
@@ -117,10 +137,9 @@ def render(ir):
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
     files = {}
     if scalar.applies(ctx):             # policy specialize=scalar: the dense C, straight-line, traced
-        dense = dict(ctx, table=None, dyn2b_headers=c_text.code_tree(dyn2b_headers(ctx)))
-        header = _ENV.get_template("solver.h.j2").render(**dense)
+        dense, header, dense_c = _dense(ctx)
         try:
-            body = scalar.scalar_body(ctx, _ENV.get_template("solver.c.j2").render(**dense), header)[0]
+            body = scalar.scalar_body(ctx, dense_c, header)[0]
         except scalar.Untraceable:
             body = None
         if body is not None:

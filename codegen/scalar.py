@@ -98,11 +98,12 @@ def trace(source, header, fn, inputs, out_size, work):
     return nodes, outs, names
 
 
-# -- the rewrite: classes derived by rules/specialize.lp -----------------------------------------------
+# -- the rewrite: classes derived by rules/scalar/specialize.lp -----------------------------------------------
 # The printed program: a value is a float (a constant) or an int 2 * node + s (node of the program,
 # s = 1: negated).
 
-RULES = Path(__file__).resolve().parent.parent / "rules" / "specialize.lp"
+# not in the main program (rules/*.lp): run per solver, on its trace
+RULES = Path(__file__).resolve().parent.parent / "rules" / "scalar" / "specialize.lp"
 _OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
 _UNARY = {"n": "neg", "r": "sqrt", "s": "sin", "c": "cos"}
 _EVAL = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b, "/": lambda a, b: a / b,
@@ -121,15 +122,17 @@ class Program:
 
     def __init__(self):
         self.ops = []
+        self.origin = []        # the trace node each op prints (its C name tN, its classes' atoms)
         self.memo = {}
 
-    def node(self, op, a, b, closure):
+    def node(self, op, a, b, closure, origin=-1):
         if op in "+*" and b is not None:
             a, b = sorted((a, b), key=lambda x: (isinstance(x, float), x))
         key = (op, _key(a), _key(b))
         got = self.memo.get(key)
         if got is None:
             self.ops.append((op, a, b, closure))
+            self.origin.append(origin)
             got = self.memo[key] = 2 * (len(self.ops) - 1)
         return got
 
@@ -139,7 +142,7 @@ def _class(x):
 
 
 def facts(nodes, outs):
-    """(the t_* facts of rules/specialize.lp for a trace, the values of its constant nodes). A constant
+    """(the t_* facts of rules/scalar/specialize.lp for a trace, the values of its constant nodes). A constant
     is evaluated as the kernels compute it, in IEEE doubles, operation by operation; a model constant is
     snapped first (snap). An operation on the same operands as an earlier one (commuted for + and *:
     U_i U_j and U_j U_i of a symmetric product) is recorded as that one (t_same), not again."""
@@ -181,15 +184,15 @@ def facts(nodes, outs):
 
 
 def derive(facts_text):
-    """The model of rules/specialize.lp on a trace's facts (kinlog.datalog.engine)."""
+    """The model of rules/scalar/specialize.lp on a trace's facts (kinlog.datalog.engine)."""
     from kinlog.datalog import engine
     return engine.run(facts_text, files=[RULES])
 
 
-def specialize(nodes, outs):
+def specialize(nodes, outs, facts_values=None):
     """(program, output values): the live cores of the trace in the classes the rules derive, with
     constants as literals and equal operations merged."""
-    text, values = facts(nodes, outs)
+    text, values = facts_values or facts(nodes, outs)
     model = derive(text)
     rep, core = {}, {}
     for n, r, sign in model.get("s_rep"):
@@ -221,7 +224,7 @@ def specialize(nodes, outs):
         if n not in core:
             raise Untraceable(f"node {n} ({op}) of the trace has no class")
         kind, x, y = core[n]
-        ref[n] = p.node(_PRINTED[kind], operand(x), operand(y), c)
+        ref[n] = p.node(_PRINTED[kind], operand(x), operand(y), c, n)
 
     def result(n):
         if n in zero:
@@ -343,7 +346,7 @@ def emit(p, results, out_lvalues, input_names, closure_names):
         if c != last and c >= 0:
             lines.append((c, closure_names[c]))
             last = c
-        t = f"t{n}"
+        t = f"t{p.origin[n]}"
         name[n] = t
         if op == "r":
             e = f"sqrt({ref(a)})"
@@ -366,6 +369,8 @@ SCALAR_UPTO = 1500
 # this stays dense (kernels; a table for a long schedule). Measured at -O3 on this machine: see
 # bench/README.md, "Specialization".
 SCALAR_STATEMENTS_UPTO = 20000
+# and in traced operations, checked before the rules run on them
+TRACE_NODES_UPTO = 400000
 
 
 def applies(ctx):
@@ -377,9 +382,8 @@ def applies(ctx):
     return not ctx.get("split") and not ctx.get("params") and len(ctx["steps"]) <= SCALAR_UPTO
 
 
-def scalar_body(ctx, dense_c, header):
-    """The specialized function body's lines (c_text.Code) for the dense solver text `dense_c`."""
-    from kinlog.codegen.c_text import code, comment
+def _specialized(ctx, dense_c, header):
+    """(lines, number of live nodes, the trace's facts) for the dense solver text `dense_c`, cached."""
     fn = ctx["fn"]
     inputs = [(i["name"], i["size"]) for i in ctx["inputs"]]
     lvalues = []
@@ -390,33 +394,78 @@ def scalar_body(ctx, dense_c, header):
     def build():
         with tempfile.TemporaryDirectory(prefix="kinlog-trace-") as work:
             nodes, outs, _names = trace(dense_c, header, fn, inputs, ctx["out_size"], work)
-        p, results = specialize(nodes, outs)
-        return emit(p, results, lvalues, [i[0] for i in inputs], names)
-    lines, n_live = _cached([dense_c, header, json.dumps(lvalues), json.dumps(names)], build)
+        if len(nodes) > TRACE_NODES_UPTO:
+            raise Untraceable(f"{len(nodes)} scalar operations: more than the scalar form's bound")
+        text, values = facts(nodes, outs)
+        p, results = specialize(nodes, outs, (text, values))
+        lines, n = emit(p, results, lvalues, [i[0] for i in inputs], names)
+        return lines, n, text
+    return _cached([dense_c, header, json.dumps(lvalues), json.dumps(names)], build)
+
+
+def scalar_body(ctx, dense_c, header):
+    """The specialized function body's lines (c_text.Code) for the dense solver text `dense_c`."""
+    from kinlog.codegen.c_text import code
+    lines, n_live, _facts = _specialized(ctx, dense_c, header)
     if n_live > SCALAR_STATEMENTS_UPTO:
         raise Untraceable(f"{n_live} scalar statements: more than the scalar form's bound")
     text = "\n".join(l for l in lines if isinstance(l, str))
-    unused = [f"    (void){n};" for n, _s in inputs if not re.search(rf"\b{n}\b", text)]
+    unused = [f"    (void){i['name']};" for i in ctx["inputs"] if not re.search(rf"\b{i['name']}\b", text)]
     return [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
 
 
+def trace_facts(ctx, dense_c, header):
+    """The facts rules/scalar/specialize.lp derived the solver's classes from (for its proof bundle)."""
+    return _specialized(ctx, dense_c, header)[2]
+
+
+def write_proofs(facts_text, directory):
+    """A proof bundle (datalog/bundle.py) of the specialized solver's classes: rules/scalar/specialize.lp on its
+    trace's facts, proving for every printed statement tN its core (the operation printed) and that an
+    output needs it (s_live), and for every output entry its class. Checked like any bundle
+    (`kinlog check-proofs DIRECTORY`)."""
+    from kinlog.datalog.bundle import write_bundle
+    from kinlog.datalog.provenance import Explainer
+    ex = Explainer([str(RULES)], facts_text, {})
+    atoms = ex.atoms()
+    arg0 = re.compile(r"^(\w+)\((\d+)")
+    live, outs = set(), set()
+    for a in atoms:
+        m = arg0.match(a)
+        if m and m.group(1) == "s_live":
+            live.add(m.group(2))
+        elif a.startswith("t_out("):
+            outs.add(a[:-1].split(",")[1])
+    targets = []
+    for a in sorted(atoms):
+        m = arg0.match(a)
+        if not m:
+            continue
+        pred, n = m.groups()
+        if pred == "s_live" or (pred == "s_core" and n in live) or \
+                (pred in ("s_rep", "s_zero", "s_val", "s_const") and n in outs):
+            targets.append(a)
+    return write_bundle(str(directory), [str(RULES)], facts_text, {}, {}, targets=targets, explainer=ex)
+
+
 def _cached(key_parts, build):
-    """build()'s (lines, count), kept in the cache (kind scalar) under the hash of what determines it: the
-    dense C, this module's and the tracer's source. Tracing compiles the dense C once (about a second);
-    a second synthesis of the same solver reads the entry."""
+    """build()'s (lines, count, facts), kept in the cache (kind scalar) under the hash of what determines
+    it: the dense C, this module's, the tracer's and the rules' source. Tracing compiles the dense C once
+    (about a second); a second synthesis of the same solver reads the entry."""
     from kinlog.base import seal
     from kinlog.base.paths import cache_dir
     h = hashlib.sha256()
-    for part in key_parts + [Path(__file__).read_text(), _TRACE_HPP.read_text()]:
+    for part in key_parts + [Path(__file__).read_text(), _TRACE_HPP.read_text(), RULES.read_text(),
+                             os.environ.get("KINLOG_SCALAR_ORDER", "")]:
         h.update(hashlib.sha256(part.encode()).digest())
     entry = cache_dir("scalar") / h.hexdigest()
     got = seal.read(entry)
     if got is not None:
-        lines, n = json.loads(got)
-        return [tuple(x) if isinstance(x, list) else x for x in lines], n
-    lines, n = build()
-    seal.write(entry, json.dumps([lines, n]))
-    return lines, n
+        lines, n, text = json.loads(got)
+        return [tuple(x) if isinstance(x, list) else x for x in lines], n, text
+    lines, n, text = build()
+    seal.write(entry, json.dumps([lines, n, text]))
+    return lines, n, text
 
 
 def _comment_line(item):

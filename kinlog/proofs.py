@@ -17,8 +17,13 @@ def _clingo_atoms(model):
 def write_proofs(syn, directory: "str | Path") -> dict:
     """A proof bundle for every IR element of the synthesis, in directory."""
     rules = getattr(syn, "rule_files", None) or engine.rule_files()      # with an extension's rules
-    return write_bundle(str(directory), [str(f) for f in rules], syn.facts.text(),
-                        syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
+    summary = write_bundle(str(directory), [str(f) for f in rules], syn.facts.text(),
+                           syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
+    from kinlog.codegen import emit, scalar
+    facts = emit.scalar_facts(syn.ir)
+    if facts is not None:       # a scalar solver: the classes of its statements (rules/scalar/specialize.lp)
+        summary["scalar"] = scalar.write_proofs(facts, Path(directory) / "scalar")
+    return summary
 
 
 def explain(syn, fact: str) -> str:

@@ -221,3 +221,24 @@ def test_scalar_derivatives_match_pinocchio(private_cache):
     assert _is_scalar(r.rnea_d) and _is_scalar(r.aba_d)
     td.test_rnea_derivatives_match_pinocchio("panda")
     td.test_aba_derivatives_match_pinocchio("panda")
+
+
+@needs_cxx
+def test_scalar_proofs_verify(tmp_path, private_cache):
+    """`synth --proofs` of a scalar solver writes a second bundle, proofs/scalar: rules/scalar/specialize.lp on the
+    trace's facts. The independent checker verifies it, and it proves the core and liveness of every
+    statement the C prints (tN is node N of the trace)."""
+    import json
+    from kinlog import pipeline
+    from kinlog.datalog.checker import check_bundle
+    from conftest import QUERIES, gen3_files
+    syn = pipeline.synthesize(gen3_files(), QUERIES / "rnea.jsonld", robot="gen3", validate_models=False)
+    pipeline.write_outputs(syn, tmp_path / "out", compile_lib=False, proofs=True)
+    bundle = tmp_path / "out" / "proofs" / "scalar"
+    ok, failures, _ = check_bundle(str(bundle), [str(ROOT / "rules" / "scalar")])
+    assert ok, failures[:5]
+    targets = set(json.loads((bundle / "manifest.json").read_text())["targets"])
+    printed = re.findall(r"const double t(\d+) = ", (tmp_path / "out" / f"{syn.ir['function']}.c").read_text())
+    assert printed
+    for n in printed:
+        assert f"s_live({n})" in targets and any(t.startswith(f"s_core({n},") for t in targets), n

@@ -1,4 +1,4 @@
-% specialize.lp -- what synthesis knows of each scalar a solver computes (policy specialize=scalar).
+% scalar/specialize.lp -- what synthesis knows of each scalar a solver computes (policy specialize=scalar).
 %
 % The solver's dense C, run once on symbolic doubles (dyn2b/tools/trace.hpp), is the program its dyn2b
 % kernels compute, one node per operation in the kernels' order (codegen/scalar.py prints it as the
