@@ -411,7 +411,17 @@ def scalar_body(ctx, dense_c, header):
         raise Untraceable(f"{n_live} scalar statements: more than the scalar form's bound")
     text = "\n".join(l for l in lines if isinstance(l, str))
     unused = [f"    (void){i['name']};" for i in ctx["inputs"] if not re.search(rf"\b{i['name']}\b", text)]
-    return [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
+    return _head() + [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
+
+
+def _head():
+    """The body's first lines: how to read it."""
+    from kinlog.codegen.c_text import comment, finalize, joined
+    text = ["Scalar form (policy specialize), each block headed by its closure: tN is node N of the",
+            "dense kernels' trace, computed just before its first use; its class (rules/scalar/specialize.lp)",
+            "is proved in proofs/scalar of `kinlog synth --proofs`."]
+    return [joined([("    /* " if k == 0 else "     * "), finalize(comment(t)), (" */" if k == len(text) - 1 else "")])
+            for k, t in enumerate(text)]
 
 
 def trace_facts(ctx, dense_c, header):
