@@ -339,7 +339,10 @@ def test_cos_sin_are_read_not_computed():
             i = lay["idx_q"]
             if lay["kind"] == "continuous":
                 assert not {i, i + 1} & trig, (query, lay)
-                assert re.search(rf"q\[{i}\], (s = )?-?q\[{i + 1}\]", c), (query, lay)
+                if "const double t" in c:       # the scalar form (policy specialize): both read in place
+                    assert re.search(rf"= .*\bq\[{i}\]", c) and re.search(rf"= .*\bq\[{i + 1}\]", c), (query, lay)
+                else:
+                    assert re.search(rf"q\[{i}\], (s = )?-?q\[{i + 1}\]", c), (query, lay)
             else:
                 assert i in trig, (query, lay)
 
