@@ -1,10 +1,12 @@
-"""Scalar specialization (codegen/scalar.py, policy specialize): the default solvers are straight-line
-scalar C with what synthesis knows folded; they compute what the dense kernels compute.
+"""Scalar specialization (codegen/scalar.py, rules/scalar/specialize.lp, policy specialize): the default
+solvers are straight-line scalar C with what synthesis knows folded; they compute what the dense kernels
+compute.
 
-The default path is covered against Pinocchio by every oracle test; here: the specialized solver against
-the dense one (policy specialize=kernels), the tracer's programs against the C kernels they record, the
-folding rules on small programs, and what the folding must find in a real model (a leaf's articulated
-inertia is a constant, so its 1/D is)."""
+The default path is covered against Pinocchio by every oracle test, and here explicitly (UR5 and Panda
+RNEA, CRBA, ABA, Panda's derivatives, each checked to be scalar); also: the specialized solver against the
+dense one (policy specialize=kernels), the tracer's programs against the C kernels they record, the
+folding rules on small programs, what the folding must find in a real model (a leaf's articulated
+inertia is a constant, so its 1/D is), and the proof bundle of the classes."""
 import ctypes
 import math
 import re
