@@ -2,6 +2,7 @@
 wrench, a logger spliced after it (by SPARQL on the algorithm's RDF model and by rules/ext_logger.lp:
 the same IR), and the robot interface on a simulated Gen3 (ABA plant, 1 kHz, semi-implicit Euler)."""
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -132,7 +133,10 @@ def test_controller_parameters_flow_from_the_model(ruled, tmp_path):
     edited = ext.synthesize(gen3_files(), CS / "query.jsonld", [tmp_path / "controller.jsonld"], robot="gen3",
                             query="case_study")
     c = edited.files["gen3_case_study.c"]
-    assert "K_ctrl_param_damping_f_max[1] = { 42.5 }" in c
+    if "const double t" in c:      # the scalar form (policy specialize): a literal of the statement using it
+        assert re.search(r"= 42\.5 [-+*/] t\d+;|[-+*/] 42\.5;", c)
+    else:
+        assert "K_ctrl_param_damping_f_max[1] = { 42.5 }" in c
     assert "42.5" not in ruled.files["gen3_case_study.c"]
 
 
