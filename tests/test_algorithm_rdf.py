@@ -14,7 +14,16 @@ from kinlog import pipeline
 
 @pytest.fixture(scope="module", params=["rnea", "aba", "achd", "fpk"])
 def ir(request):
-    return pipeline.synthesize(gen3_files(), QUERIES / f"{request.param}.jsonld", robot="gen3").ir
+    # the kernels' form (policy specialize=kernels), whose C has one step per closure in schedule order: the
+    # edits below are checked step by step (the scalar form computes each value before its first use)
+    return pipeline.synthesize(gen3_files(), QUERIES / f"{request.param}.jsonld", robot="gen3",
+                               policies={"specialize": "kernels"}).ir
+
+
+def test_roundtrip_of_the_default_scalar_solver_is_lossless():
+    ir = pipeline.synthesize(gen3_files(), QUERIES / "rnea.jsonld", robot="gen3").ir
+    assert "const double t" in emit.render(ir)[f"{ir['function']}.c"]
+    assert emit.render(jsonld_to_ir(_roundtrip_doc(ir))) == emit.render(ir)
 
 
 def _roundtrip_doc(ir):

@@ -300,7 +300,7 @@ def test_environment_flag_through_the_api_and_the_cli(tmp_path, monkeypatch, cap
     assert main(["--quiet", "synth", str(f), "--query", "fpk", "--no-compile", "--out", str(out)]) == 2
     assert "--xacro-env" in capsys.readouterr().err and not out.exists()
     assert main(["--quiet", "synth", str(f), "--query", "fpk", "--no-compile", "--xacro-env", "--out", str(out)]) == 0
-    assert "j_beta" in (out / "arm_env_fpk.c").read_text()
+    assert "j_beta" in (out / "arm_env_fpk.h").read_text()      # the header names the solver's joints
 
 
 def test_included_files_are_part_of_the_cache_key(tmp_path):
