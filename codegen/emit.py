@@ -7,7 +7,7 @@ import re
 import jinja2
 
 from kinlog.base.paths import TEMPLATES
-from kinlog.codegen import c_text
+from kinlog.codegen import c_text, scalar
 from kinlog.codegen.build import headers_for
 from kinlog.codegen.lower import interface, lower, split, tabulate
 
@@ -112,16 +112,51 @@ def _step_code(step):
     return str(getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])(step))
 
 
+def _dense(ctx):
+    """(context, header, source) of the dense straight-line C that the scalar form is traced from."""
+    dense = dict(ctx, table=None, dyn2b_headers=c_text.code_tree(dyn2b_headers(ctx)))
+    return dense, _ENV.get_template("solver.h.j2").render(**dense), _ENV.get_template("solver.c.j2").render(**dense)
+
+
+def scalar_facts(ir):
+    """The facts rules/scalar/specialize.lp derived a scalar solver's C from (its proof bundle's), or None."""
+    ctx = split(lower(ir), _step_code)
+    ctx["scalar"] = None
+    if not scalar.applies(ctx):
+        return None
+    _ctx, header, dense_c = _dense(ctx)
+    try:
+        lines, n, text = scalar._specialized(ctx, dense_c, header)
+    except scalar.Untraceable:
+        return None
+    return text if n <= scalar.SCALAR_STATEMENTS_UPTO else None
+
+
 def render(ir):
     """{filename: text} for the solver's header, source and interface description."""
-    ctx = tabulate(split(lower(ir), _step_code), _step_code)
-    ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))
+    ctx = split(lower(ir), _step_code)
+    ctx["scalar"] = None
     fn = ctx["fn"]
     kind = "_split" if ctx.get("split") else ""        # a split schedule (rules/stages.lp): update + solve
-    files = {
-        f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
-        f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
-    }
+    files = {}
+    if scalar.applies(ctx):             # policy specialize=scalar: the dense C, straight-line, traced
+        dense, header, dense_c = _dense(ctx)
+        try:
+            body = scalar.scalar_body(ctx, dense_c, header)[0]
+        except scalar.Untraceable:
+            body = None
+        if body is not None:
+            ctx = dense
+            files[f"{fn}.h"] = header
+            files[f"{fn}.c"] = _ENV.get_template("solver.c.j2").render(
+                **dict(dense, scalar=body, constants=[], dyn2b_headers=c_text.code_tree(["trig.h"])))
+    if not files:
+        ctx = tabulate(ctx, _step_code)
+        ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))
+        files = {
+            f"{fn}.h": _ENV.get_template(f"solver{kind}.h.j2").render(**ctx),
+            f"{fn}.c": _ENV.get_template(f"solver{kind}.c.j2").render(**ctx),
+        }
     files[f"{fn}_demo.c"] = _ENV.get_template(f"demo{kind}.c.j2").render(**ctx)
     files["interface.json"] = stable_json(interface(ctx))
     return files

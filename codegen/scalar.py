@@ -1,0 +1,488 @@
+"""Scalar specialization: a solver's closures as straight-line scalar C, with what synthesis knows folded.
+
+The dense solver calls dyn2b's 6-vector and 6x6 kernels on operands whose entries are often known before
+a line of C is written: zero, one, a sign, a model constant, or equal to another entry. This module takes
+the scalar program the kernels compute (recorded by running the dense solver's own C once on symbolic
+doubles, dyn2b/tools/trace.hpp) and rewrites it entry by entry:
+
+- constants: an operation whose operands are all constants is evaluated now, in IEEE doubles, as the
+  kernel would at run time (the same operation on the same operands, so the same bits);
+- x * 0 = 0, x * 1 = x, x + 0 = x, x - x = 0, 0 / x = 0: structural zeros and ones (for finite inputs;
+  the sign of a zero result is not kept, as in any symbolic simplifier);
+- signs: -(a b) = (-a) b, a + (-b) = a - b; a negation is carried with the value and printed where used;
+- equal entries: an operation on the same operands as an earlier one is that one (symmetric 6x6
+  products, a pose entry two kernels both compute);
+- only the entries an output needs are computed.
+
+Model constants (the static arrays of the dense solver) are snapped first: an entry within SNAP of 0, 1
+or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17 in a rotation; SNAP is 4 ulp of 1
+(8.9e-16), far below any physical constant of a robot model in SI units, and applies to model
+constants only (never to a value computed from the solver's inputs).
+"""
+import hashlib
+import json
+import math
+import os
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+from kinlog.base.paths import DYN2B_INCLUDE
+
+SNAP = 4.0 * 2.0 ** -52
+_TRACE_HPP = DYN2B_INCLUDE.parent / "tools" / "trace.hpp"
+_MARK = re.compile(r"^    /\* (\d+): (.*) \*/$", re.M)
+
+
+def snap(x):
+    for target in (0.0, 1.0, -1.0):
+        if abs(x - target) < SNAP:
+            return target
+    return x
+
+
+class Untraceable(Exception):
+    """The dense C has no scalar program (control flow on a value, e.g. a pivot test of a constraint
+    solve) or cannot be traced here (no C++ compiler): the solver stays dense."""
+
+
+# -- the trace ------------------------------------------------------------------------------------------
+
+def trace(source, header, fn, inputs, out_size, work):
+    """Run the dense solver's C (`source`, its header text `header`) on symbolic doubles. Returns (nodes,
+    outputs, closure names): nodes as (op, a, b, value, closure index), outputs the node of each output
+    entry in the order of the output struct."""
+    work = Path(work)
+    names = {}
+
+    def mark(m):
+        names[int(m.group(1))] = m.group(2)
+        return f"    kl_trace::closure() = {m.group(1)};"
+    body = _MARK.sub(mark, source)
+    (work / f"{fn}.h").write_text(header)
+    (work / f"{fn}.c").write_text(body)
+    args = []
+    setup = []
+    for k, (name, size) in enumerate(inputs):
+        setup.append(f"    static kl_sym in{k}[{size}];\n"
+                     f"    for (int j = 0; j < {size}; ++j) in{k}[j] = kl_sym::of(kl_trace::add('i', {k}, j, 0.0));")
+        args.append(f"in{k}")
+    main = (f'#include <cmath>\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <cstdint>\n'
+            f'#include <cstddef>\n#include "{_TRACE_HPP}"\n#define double kl_sym\n#define restrict\n'
+            f'#include "{fn}.c"\n#undef double\n'
+            f"int main(void)\n{{\n" + "\n".join(setup) + f"\n    static {fn}_out out;\n"
+            f"    kl_trace::closure() = -2;\n    {fn}({', '.join(args + ['&out'])});\n"
+            f"    kl_trace_write(stdout, (const kl_sym *)(const void *)&out, {out_size});\n    return 0;\n}}\n")
+    (work / "trace.cpp").write_text(main)
+    exe = work / "trace"
+    try:
+        r = subprocess.run([os.environ.get("CXX", "g++"), "-std=gnu++17", "-O0", "-w", f"-I{DYN2B_INCLUDE}",
+                            f"-I{work}", str(work / "trace.cpp"), "-o", str(exe)], capture_output=True, text=True)
+    except OSError as e:
+        raise Untraceable(f"no C++ compiler: {e}") from None
+    if r.returncode:
+        raise Untraceable(f"the dense C does not compile as a trace:\n{r.stderr[-3000:]}")
+    r = subprocess.run([str(exe)], capture_output=True, text=True)
+    if r.returncode in (3, 4):
+        raise Untraceable(r.stderr.strip())
+    if r.returncode:
+        raise RuntimeError(f"trace failed ({r.returncode}): {r.stderr[-2000:]}")
+    lines = r.stdout.split("\n")
+    n, m = map(int, lines[0].split())
+    nodes = []
+    for line in lines[1:1 + n]:
+        op, a, b, v, c = line.split()
+        nodes.append((op, int(a), int(b), float.fromhex(v), int(c)))
+    outs = [int(x) for x in lines[1 + n:1 + n + m]]
+    return nodes, outs, names
+
+
+# -- the rewrite: classes derived by rules/scalar/specialize.lp -----------------------------------------------
+# The printed program: a value is a float (a constant) or an int 2 * node + s (node of the program,
+# s = 1: negated).
+
+# not in the main program (rules/*.lp): run per solver, on its trace
+RULES = Path(__file__).resolve().parent.parent / "rules" / "scalar" / "specialize.lp"
+_OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
+_UNARY = {"n": "neg", "r": "sqrt", "s": "sin", "c": "cos"}
+_EVAL = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b, "/": lambda a, b: a / b,
+         "n": lambda a: -a, "r": math.sqrt, "s": math.sin, "c": math.cos}
+_PRINTED = {"add": "+", "sub": "-", "mul": "*", "div": "/", "sqrt": "r", "sin": "s", "cos": "c"}
+
+
+def _key(x):
+    """A memo key's operand: a constant apart from a node reference (2.0 == 2 in Python)."""
+    return ("k", x) if isinstance(x, float) else x
+
+
+class Program:
+    """The printed program: ops (op, a, b, closure) over values; an operation on the same operands as
+    an earlier one is that one (the printer's common subexpressions, e.g. U_i U_j and U_j U_i)."""
+
+    def __init__(self):
+        self.ops = []
+        self.origin = []        # the trace node each op prints (its C name tN, its classes' atoms)
+        self.memo = {}
+
+    def node(self, op, a, b, closure, origin=-1):
+        if op in "+*" and b is not None:
+            a, b = sorted((a, b), key=lambda x: (isinstance(x, float), x))
+        key = (op, _key(a), _key(b))
+        got = self.memo.get(key)
+        if got is None:
+            self.ops.append((op, a, b, closure))
+            self.origin.append(origin)
+            got = self.memo[key] = 2 * (len(self.ops) - 1)
+        return got
+
+
+def _class(x):
+    return "zero" if x == 0.0 else "one" if x == 1.0 else "minus_one" if x == -1.0 else "other"
+
+
+def facts(nodes, outs):
+    """(the t_* facts of rules/scalar/specialize.lp for a trace, the values of its constant nodes). A constant
+    is evaluated as the kernels compute it, in IEEE doubles, operation by operation; a model constant is
+    snapped first (snap). An operation on the same operands as an earlier one (commuted for + and *:
+    U_i U_j and U_j U_i of a symmetric product) is recorded as that one (t_same), not again."""
+    values, lines, seen, canon = {}, [], {}, {}
+    for i, (op, a, b, v, _c) in enumerate(nodes):
+        if op == "i":
+            lines.append(f"t_in({i}).")
+            continue
+        if op in "km":
+            lines.append(f"t_lit({i}).")
+            values[i] = snap(v) if op == "m" else v
+        else:
+            if op not in _OPS and op not in _UNARY:
+                raise ValueError(f"trace node {op}")
+            a = canon.get(a, a)
+            b = canon.get(b, b) if op in _OPS else None
+            key = (op,) + (tuple(sorted((a, b))) if op in "+*" else (a, b))
+            first = seen.setdefault(key, i)
+            if first != i:
+                canon[i] = first
+                lines.append(f"t_same({i},{first}).")
+                if first in values:
+                    values[i] = values[first]
+                continue
+            if op in _OPS:
+                lines.append(f"t_op({i},{_OPS[op]},{a},{b}).")
+                if a in values and b in values:
+                    values[i] = _EVAL[op](values[a], values[b])
+            else:
+                lines.append(f"t_un({i},{_UNARY[op]},{a}).")
+                if a in values:
+                    values[i] = _EVAL[op](values[a])
+        if i in values:
+            if not math.isfinite(values[i]):
+                raise Untraceable(f"a constant of the solver is not finite (node {i})")
+            lines.append(f"t_kv({i},{_class(values[i])}).")
+    lines += [f"t_out({k},{n})." for k, n in enumerate(outs)]
+    return "\n".join(lines) + "\n", values
+
+
+def derive(facts_text):
+    """The model of rules/scalar/specialize.lp on a trace's facts (kinlog.datalog.engine)."""
+    from kinlog.datalog import engine
+    return engine.run(facts_text, files=[RULES])
+
+
+def specialize(nodes, outs, facts_values=None):
+    """(program, output values): the live cores of the trace in the classes the rules derive, with
+    constants as literals and equal operations merged."""
+    text, values = facts_values or facts(nodes, outs)
+    model = derive(text)
+    rep, core = {}, {}
+    for n, r, sign in model.get("s_rep"):
+        if rep.setdefault(n, (r, sign)) != (r, sign):
+            raise Untraceable(f"node {n} of the trace has two classes")
+    for n, op, x, y in model.get("s_core"):
+        if core.setdefault(n, (str(op), x, y)) != (str(op), x, y):
+            raise Untraceable(f"node {n} of the trace has two cores")
+    val = {n: (c, sign) for n, c, sign in model.get("s_val")}
+    zero = {n for (n,) in model.get("s_zero")}
+    live = {n for (n,) in model.get("s_live")}
+    p = Program()
+    ref = {}
+
+    def operand(t):
+        if str(getattr(t, "name", t)) == "none":
+            return None
+        if t.name == "k":
+            c, sign = t.args
+            return float(values[c]) * sign
+        r, sign = t.args
+        return ref[r] ^ (sign < 0)
+
+    for n in sorted(live):
+        op, a, b, v, c = nodes[n]
+        if op == "i":
+            ref[n] = p.node("i", a, b, c)
+            continue
+        if n not in core:
+            raise Untraceable(f"node {n} ({op}) of the trace has no class")
+        kind, x, y = core[n]
+        ref[n] = p.node(_PRINTED[kind], operand(x), operand(y), c, n)
+
+    def result(n):
+        if n in zero:
+            return 0.0
+        if n in values:
+            return float(values[n])
+        if n in val:
+            c, sign = val[n]
+            return float(values[c]) * sign
+        if n not in rep:
+            raise Untraceable(f"output node {n} has no class")
+        r, sign = rep[n]
+        return ref[r] ^ (sign < 0)
+    return p, [result(n) for n in outs]
+
+
+def live(p, results):
+    keep = [False] * len(p.ops)
+    stack = [r >> 1 for r in results if not isinstance(r, float)]
+    while stack:
+        n = stack.pop()
+        if keep[n]:
+            continue
+        keep[n] = True
+        op, a, b, _c = p.ops[n]
+        if op == "i":
+            continue
+        for x in (a, b):
+            if x is not None and not isinstance(x, float):
+                stack.append(x >> 1)
+    return keep
+
+
+def _lit(x):
+    if not math.isfinite(x):
+        raise ValueError("a constant that is not finite")
+    return repr(float(x))
+
+
+def _order(p, results, keep):
+    """The live nodes in the order they are printed: KINLOG_SCALAR_ORDER=trace keeps the kernels' order,
+    the default computes each value just before its first use, depth first from the outputs in order
+    (short live ranges: fewer values spilled to the stack)."""
+    if os.environ.get("KINLOG_SCALAR_ORDER") == "trace":
+        return [n for n in range(len(p.ops)) if keep[n]]
+    done = [False] * len(p.ops)
+    order = []
+    for r in results:
+        if isinstance(r, float):
+            continue
+        stack = [(r >> 1, False)]
+        while stack:
+            n, expanded = stack.pop()
+            if done[n]:
+                continue
+            op, a, b, _c = p.ops[n]
+            if expanded or op == "i":
+                done[n] = True
+                order.append(n)
+                continue
+            stack.append((n, True))
+            for x in (b, a):
+                if x is not None and not isinstance(x, float) and op != "i" and not done[x >> 1]:
+                    stack.append((x >> 1, False))
+    return order
+
+
+def emit(p, results, out_lvalues, input_names, closure_names):
+    """The C statements of the specialized program (a list of lines)."""
+    keep = live(p, results)
+    name = {}
+    trig = {}
+    lines = []
+
+    def ref(x):
+        if isinstance(x, float):
+            return _lit(x) if x >= 0 else f"({_lit(x)})"
+        t = name[x >> 1]
+        return f"(-{t})" if x & 1 else t
+
+    def plain(x):                           # an operand of a binary operation (a node's is positive)
+        return (_lit(x) if x >= 0 else f"({_lit(x)})") if isinstance(x, float) else name[x >> 1]
+
+    # cos/sin of the joint angles that are entries of q, up front as the dense solver has them (pairs of
+    # neighbouring angles share one dyn2b_sincos2); an angle computed in the solver (a mimic joint's) at
+    # its place
+    angles = set()
+    for n, (op, a, b, c) in enumerate(p.ops):
+        if keep[n] and op in "sc":
+            src = p.ops[a >> 1]
+            if src[0] == "i" and input_names[src[1]] == "q" and not a & 1:
+                angles.add(src[2])
+    if angles:
+        from kinlog.codegen.lower import _sincos_calls
+        size = max(angles) + 1
+        lines.append(f"    double cq_[{size}], sq_[{size}];")
+        lines += [f"    {call};" for call in _sincos_calls(angles)]
+    last = None
+    for n in _order(p, results, keep):
+        op, a, b, c = p.ops[n]
+        if not keep[n]:
+            continue
+        if op == "i":
+            name[n] = f"{input_names[a]}[{b}]"
+            continue
+        if op in "sc":                      # cos/sin of an angle: one pair per angle
+            src = p.ops[a >> 1]
+            if src[0] == "i" and input_names[src[1]] == "q" and not a & 1:
+                name[n] = f"{'sq_' if op == 's' else 'cq_'}[{src[2]}]"
+                continue
+            q = ref(a)
+            if q not in trig:
+                k = len(trig)
+                trig[q] = (f"s{k}", f"c{k}")
+                lines.append(f"    double s{k}, c{k};")
+                lines.append(f"    dyn2b_sincos({q}, &s{k}, &c{k});")
+            name[n] = trig[q][0 if op == "s" else 1]
+            continue
+        if c != last and c >= 0:
+            lines.append((c, closure_names[c]))
+            last = c
+        t = f"t{p.origin[n]}"
+        name[n] = t
+        if op == "r":
+            e = f"sqrt({ref(a)})"
+        else:
+            e = f"{plain(a)} {op} {plain(b)}"
+        lines.append(f"    const double {t} = {e};")
+    for lv, r in zip(out_lvalues, results):
+        lines.append(f"    {lv} = {ref(r)};")
+    return lines, sum(keep)
+
+
+# -- the solver ----------------------------------------------------------------------------------------
+
+# The scalar form's bound, in closures: above it the policy's default is kernels (a table for a long
+# schedule). Talos's CRBA, the largest bench case, has 691; the specialized C of a schedule this long
+# compiles in seconds, while a 1000-joint ABA (6000 closures) would be ~10^5 statements.
+SCALAR_UPTO = 1500
+# The scalar form's bound, in printed statements: gcc's time on one straight-line function grows faster
+# than its length (register allocation over every value live at once), so a specialized body longer than
+# this stays dense (kernels; a table for a long schedule). Measured at -O3 on this machine: see
+# bench/README.md, "Specialization".
+SCALAR_STATEMENTS_UPTO = 20000
+# and in traced operations, checked before the rules run on them
+TRACE_NODES_UPTO = 400000
+
+
+def applies(ctx):
+    """Whether the solver is specialized (policy specialize, rules/policy_specialize.lp): scalar unless
+    the query chose kernels, for a schedule of at most SCALAR_UPTO closures in one function (no split
+    schedule, no runtime parameters)."""
+    if (ctx["ir"].get("policies") or {}).get("specialize", "scalar") != "scalar":
+        return False
+    return not ctx.get("split") and not ctx.get("params") and len(ctx["steps"]) <= SCALAR_UPTO
+
+
+def _specialized(ctx, dense_c, header):
+    """(lines, number of live nodes, the trace's facts) for the dense solver text `dense_c`, cached."""
+    fn = ctx["fn"]
+    inputs = [(i["name"], i["size"]) for i in ctx["inputs"]]
+    lvalues = []
+    for o in ctx["outputs"]:
+        lvalues += [f"out->{o['name']}[{i}]" for i in range(o["size"])]
+    names = dict(enumerate(ir_schedule(ctx)))
+
+    def build():
+        with tempfile.TemporaryDirectory(prefix="kinlog-trace-") as work:
+            nodes, outs, _names = trace(dense_c, header, fn, inputs, ctx["out_size"], work)
+        if len(nodes) > TRACE_NODES_UPTO:
+            raise Untraceable(f"{len(nodes)} scalar operations: more than the scalar form's bound")
+        text, values = facts(nodes, outs)
+        p, results = specialize(nodes, outs, (text, values))
+        lines, n = emit(p, results, lvalues, [i[0] for i in inputs], names)
+        return lines, n, text
+    return _cached([dense_c, header, json.dumps(lvalues), json.dumps(names)], build)
+
+
+def scalar_body(ctx, dense_c, header):
+    """The specialized function body's lines (c_text.Code) for the dense solver text `dense_c`."""
+    from kinlog.codegen.c_text import code
+    lines, n_live, _facts = _specialized(ctx, dense_c, header)
+    if n_live > SCALAR_STATEMENTS_UPTO:
+        raise Untraceable(f"{n_live} scalar statements: more than the scalar form's bound")
+    text = "\n".join(l for l in lines if isinstance(l, str))
+    unused = [f"    (void){i['name']};" for i in ctx["inputs"] if not re.search(rf"\b{i['name']}\b", text)]
+    return _head() + [_comment_line(l) if isinstance(l, tuple) else code(l) for l in unused + lines], n_live
+
+
+def _head():
+    """The body's first lines: how to read it."""
+    from kinlog.codegen.c_text import comment, finalize, joined
+    text = ["Scalar form (policy specialize), each block headed by its closure: tN is node N of the",
+            "dense kernels' trace, computed just before its first use; its class (rules/scalar/specialize.lp)",
+            "is proved in proofs/scalar of `kinlog synth --proofs`."]
+    return [joined([("    /* " if k == 0 else "     * "), finalize(comment(t)), (" */" if k == len(text) - 1 else "")])
+            for k, t in enumerate(text)]
+
+
+def trace_facts(ctx, dense_c, header):
+    """The facts rules/scalar/specialize.lp derived the solver's classes from (for its proof bundle)."""
+    return _specialized(ctx, dense_c, header)[2]
+
+
+def write_proofs(facts_text, directory):
+    """A proof bundle (datalog/bundle.py) of the specialized solver's classes: rules/scalar/specialize.lp on its
+    trace's facts, proving for every printed statement tN its core (the operation printed) and that an
+    output needs it (s_live), and for every output entry its class. Checked like any bundle
+    (`kinlog check-proofs DIRECTORY`)."""
+    from kinlog.datalog.bundle import write_bundle
+    from kinlog.datalog.provenance import Explainer
+    ex = Explainer([str(RULES)], facts_text, {})
+    atoms = ex.atoms()
+    arg0 = re.compile(r"^(\w+)\((\d+)")
+    live, outs = set(), set()
+    for a in atoms:
+        m = arg0.match(a)
+        if m and m.group(1) == "s_live":
+            live.add(m.group(2))
+        elif a.startswith("t_out("):
+            outs.add(a[:-1].split(",")[1])
+    targets = []
+    for a in sorted(atoms):
+        m = arg0.match(a)
+        if not m:
+            continue
+        pred, n = m.groups()
+        if pred == "s_live" or (pred == "s_core" and n in live) or \
+                (pred in ("s_rep", "s_zero", "s_val", "s_const") and n in outs):
+            targets.append(a)
+    return write_bundle(str(directory), [str(RULES)], facts_text, {}, {}, targets=targets, explainer=ex)
+
+
+def _cached(key_parts, build):
+    """build()'s (lines, count, facts), kept in the cache (kind scalar) under the hash of what determines
+    it: the dense C, this module's, the tracer's and the rules' source. Tracing compiles the dense C once
+    (about a second); a second synthesis of the same solver reads the entry."""
+    from kinlog.base import seal
+    from kinlog.base.paths import cache_dir
+    h = hashlib.sha256()
+    for part in key_parts + [Path(__file__).read_text(), _TRACE_HPP.read_text(), RULES.read_text(),
+                             os.environ.get("KINLOG_SCALAR_ORDER", "")]:
+        h.update(hashlib.sha256(part.encode()).digest())
+    entry = cache_dir("scalar") / h.hexdigest()
+    got = seal.read(entry)
+    if got is not None:
+        lines, n, text = json.loads(got)
+        return [tuple(x) if isinstance(x, list) else x for x in lines], n, text
+    lines, n, text = build()
+    seal.write(entry, json.dumps([lines, n, text]))
+    return lines, n, text
+
+
+def _comment_line(item):
+    from kinlog.codegen.c_text import comment, finalize, joined
+    index, name = item
+    return joined([f"    /* {index}: ", finalize(comment(name)), " */"])
+
+
+def ir_schedule(ctx):
+    return [s["name"] for s in ctx["steps"]]
