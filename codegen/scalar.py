@@ -170,11 +170,17 @@ def facts(nodes, outs):
             if op in _OPS:
                 lines.append(f"t_op({i},{_OPS[op]},{a},{b}).")
                 if a in values and b in values:
-                    values[i] = _EVAL[op](values[a], values[b])
+                    try:
+                        values[i] = _EVAL[op](values[a], values[b])
+                    except (ZeroDivisionError, OverflowError):   # e.g. a massless leaf's 1/D: the dense form's IEEE
+                        raise Untraceable(f"a constant of the solver is not finite (node {i})") from None
             else:
                 lines.append(f"t_un({i},{_UNARY[op]},{a}).")
                 if a in values:
-                    values[i] = _EVAL[op](values[a])
+                    try:
+                        values[i] = _EVAL[op](values[a])
+                    except (ZeroDivisionError, OverflowError, ValueError):   # sqrt of a negative constant too
+                        raise Untraceable(f"a constant of the solver is not finite (node {i})") from None
         if i in values:
             if not math.isfinite(values[i]):
                 raise Untraceable(f"a constant of the solver is not finite (node {i})")
