@@ -148,8 +148,9 @@ def model_files(robot, workdir):
     return models, queries
 
 
-def build_target(robot, query, out_dir, proofs=True):
-    """Everything `make <robot>-<query>` promises: sources, header, library, demo, IR (and proofs)."""
+def build_target(robot, query, out_dir, proofs=True, policies=None):
+    """Everything `make <robot>-<query>` promises: sources, header, library, demo, IR (and proofs);
+    policies: {name: value} besides the query file's (e.g. {"specialize": "kernels"})."""
     from kinlog import pipeline
     out_dir = Path(out_dir)
     models, queries = model_files(robot, out_dir.parent)
@@ -166,7 +167,7 @@ def build_target(robot, query, out_dir, proofs=True):
     if query not in queries:
         from kinlog.base.errors import QueryError
         raise QueryError(f"robot {robot} has no query '{query}'; it has {', '.join(sorted(queries))}")
-    syn = pipeline.synthesize(models, queries[query], robot=robot, query=query)
+    syn = pipeline.synthesize(models, queries[query], robot=robot, query=query, policies=policies)
     # make's targets are build/<target>, kinlog's own folder: replaced even when written before the marker
     own = out_dir.resolve().is_relative_to((ROOT / "build").resolve())
     return pipeline.write_outputs(syn, out_dir, proofs=proofs, force=own), syn

@@ -1,6 +1,8 @@
 """Every dyn2b kernel a generated solver calls is named by a proven fact (rules/calls.lp call/4, trig/1)
 that the independent checker verifies: the Gen3 RNEA (JSON-LD), the Panda CRBA and ABA (URDF) and the
-solo12 floating-base RNEA. A bundle whose kernel choice or calls were edited is rejected."""
+solo12 floating-base RNEA, in the kernels form (policy specialize=kernels; the default scalar form's
+statements are proven by proofs/scalar, tests/test_specialize.py). A bundle whose kernel choice or calls
+were edited is rejected."""
 import json
 import re
 import shutil
@@ -23,7 +25,8 @@ def target(request, tmp_path_factory):
     from kinlog.targets import build_target
     robot, query = request.param
     out = tmp_path_factory.mktemp("calls") / f"{robot}-{query}"
-    build_target(robot, query, out, proofs=True)
+    # the kernels form (the scalar default prints the traced scalars instead, proven by proofs/scalar)
+    build_target(robot, query, out, proofs=True, policies={"specialize": "kernels"})
     ir = json.loads((out / "ir.json").read_text())
     c = (out / f"{ir['function']}.c").read_text()
     return out, ir, c

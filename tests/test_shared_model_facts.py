@@ -252,7 +252,8 @@ def test_warnings_are_reissued_with_the_model_cached(tmp_path):
     d.mkdir()
     for f in GEN3:
         (d / f.name).write_text(f.read_text())
-    ctx = tmp_path / "ctx.jsonld"      # a context not the project's: an unknown term is a warning
+    ctx = d / "contexts" / "ctx.jsonld"     # a context not the project's (beside the model, where a
+    ctx.parent.mkdir()                      # model's contexts are read from): an unknown term is a warning
     ctx.write_text(json.dumps({"@context": {"ex": "urn:ex:", "p": "ex:p"}}))
     (d / "zz-extra.jsonld").write_text(json.dumps({"@context": ctx.as_uri(), "@id": "ex:s", "p": 1, "typo": 2}))
     model = sorted(d.glob("*.jsonld"))
