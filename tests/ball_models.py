@@ -187,8 +187,6 @@ class Layout:
         for ik, nk, ip, npin in self.slices:
             if (nk, npin) == (1, 2):           # an angle as Pinocchio's continuous joint's (cos, sin)
                 out[ip], out[ip + 1] = np.cos(qk[ik]), np.sin(qk[ik])
-            elif (nk, npin) == (2, 2):         # (cos, sin) both sides
-                out[ip:ip + 2] = qk[ik:ik + 2]
             else:
                 out[ip:ip + npin] = qk[ik:ik + nk]
         return out
@@ -198,9 +196,30 @@ class Layout:
         out[self.pv] = vk
         return out
 
+    def q_from_pin(self, qp):
+        out = np.empty(self.kq)
+        for ik, nk, ip, npin in self.slices:
+            if (nk, npin) == (1, 2):
+                out[ik] = np.arctan2(qp[ip + 1], qp[ip])
+            else:
+                out[ik:ik + nk] = qp[ip:ip + npin]
+        return out
+
+    def v_from_pin(self, vp):
+        return vp[self.pv]
+
     def cols_from_pin(self, A):
         """A Pinocchio matrix with nv columns in kinlog's column order."""
         return np.asarray(A)[..., self.pv]
+
+    def m_from_pin(self, Mp):
+        """A Pinocchio nv x nv matrix in kinlog's rows and columns."""
+        return Mp[np.ix_(self.pv, self.pv)]
+
+    def integrate(self, qk, vk):
+        """q (+) v, Pinocchio's integrate (the free flyer's and ball joints' exponential map)."""
+        import pinocchio as pin
+        return self.q_from_pin(pin.integrate(self.model, self.q_to_pin(qk), self.v_to_pin(vk)))
 
     def state(self, r):
         """A random kinlog q (unit quaternions for free flyers and ball joints), v and a."""
