@@ -149,7 +149,7 @@ def render(ir):
             ctx = dense
             files[f"{fn}.h"] = header
             files[f"{fn}.c"] = _ENV.get_template("solver.c.j2").render(
-                **dict(dense, scalar=body, constants=[], dyn2b_headers=c_text.code_tree(["trig.h"])))
+                **dict(dense, scalar=body, constants=[], dyn2b_headers=c_text.code_tree(scalar.headers(body))))
     if not files:
         ctx = tabulate(ctx, _step_code)
         ctx["dyn2b_headers"] = c_text.code_tree(dyn2b_headers(ctx))

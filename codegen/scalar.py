@@ -359,9 +359,38 @@ def emit(p, results, out_lvalues, input_names, closure_names):
         else:
             e = f"{plain(a)} {op} {plain(b)}"
         lines.append(f"    const double {t} = {e};")
-    for lv, r in zip(out_lvalues, results):
-        lines.append(f"    {lv} = {ref(r)};")
+    k = 0
+    while k < len(results):                 # the outputs: a run of structural zeros as one dyn2b_zero
+        (o, i), r = out_lvalues[k], results[k]
+        run = 1
+        while (k + run < len(results) and out_lvalues[k + run] == (o, i + run)
+               and _is_zero(results[k]) and _is_zero(results[k + run])):
+            run += 1
+        if run >= ZERO_RUN:
+            lines.append(f"    dyn2b_zero({run}, out->{o} + {i});")
+        else:
+            lines += [f"    out->{o}[{i + j}] = {ref(results[k + j])};" for j in range(run)]
+        k += run
     return lines, sum(keep)
+
+
+# A run of at least this many consecutive output entries that are structurally zero (rules/scalar/
+# specialize.lp, s_zero) is printed as one dyn2b_zero call, which gcc expands to a few vector stores:
+# one store per zero made gcc's time on an output struct grow with its entries (Talos's Jacobian of
+# its four leaves, 5,000 lines of which 2,800 zero stores: 9.2 s at -O2, 2.5 s with runs, 30 % less
+# machine code).
+ZERO_RUN = 4
+
+
+def _is_zero(x):
+    """A constant +0.0 (a -0.0 keeps its own store: the bytes dyn2b_zero writes are +0.0's)."""
+    return isinstance(x, float) and x == 0.0 and math.copysign(1.0, x) > 0
+
+
+def headers(body):
+    """The dyn2b headers a scalar body calls into: trig.h (sincos), dense.h (dyn2b_zero) when it has a run."""
+    text = "\n".join(l for l in body if isinstance(l, str))
+    return ["trig.h"] + (["dense.h"] if "dyn2b_zero(" in text else [])
 
 
 # -- the solver ----------------------------------------------------------------------------------------
@@ -394,7 +423,7 @@ def _specialized(ctx, dense_c, header):
     inputs = [(i["name"], i["size"]) for i in ctx["inputs"]]
     lvalues = []
     for o in ctx["outputs"]:
-        lvalues += [f"out->{o['name']}[{i}]" for i in range(o["size"])]
+        lvalues += [(o["name"], i) for i in range(o["size"])]
     names = dict(enumerate(ir_schedule(ctx)))
 
     def build():

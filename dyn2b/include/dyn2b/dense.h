@@ -1,4 +1,4 @@
-/* dyn2b/dense.h -- small dense solves, inline (no BLAS/LAPACK call).
+/* dyn2b/dense.h -- small dense solves and fills, inline (no BLAS/LAPACK call).
  *
  * Why not LAPACK here: the constraint-space systems of hybrid dynamics are tiny (one 6-D end-effector
  * constraint is m = 6). bench/linalg.c measured, with Debian's reference BLAS/LAPACK: dposv 454 ns
@@ -11,11 +11,19 @@
 #ifndef DYN2B_DENSE_H
 #define DYN2B_DENSE_H
 
+#include <string.h>
 #include "common.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* x[0 .. n) = +0.0. The scalar form writes a run of an output's structural zeros with one call, which
+ * the compiler expands to vector stores, rather than one statement per entry. */
+DYN2B_INLINE void dyn2b_zero(int n, double *DYN2B_RESTRICT x)
+{
+    memset(x, 0, (size_t)n * sizeof *x);
+}
 
 /* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when pivot j is not
  * above rtol times the largest diagonal entry of A (rtol = 0: the leading minor of order j + 1 is not
