@@ -9,6 +9,14 @@ one output answering to both. Identical models (the same kinematics under two fi
 twin) are compared once. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2), SHACL
 validation is skipped as in tests/test_collection.py, and solvers are cached by content; the cold sweep's
 time is logged in KINLOG_CACHE/sweep/frames-sweep.log (nothing here is timed).
+
+The form of the C: a robot with at most SCALAR_FRAMES named frames is compared in the default scalar form
+(policy specialize), a larger one in the kernels form (specialize: kernels) of the same IR. What is tested
+here, which frame a name selects and its Jacobian and pose, is decided before the form; the scalar form of
+an all-frames Jacobian of a large robot (g1: 78 frames, 13,600 output entries in one function; Romeo
+164 frames) made the sweep 4,900 process-seconds, 34 minutes on two cores, most of it gcc on those
+functions (79 % of g1's synthesis). The scalar form is compared on the whole collection by
+tests/test_collection.py (RNEA, ABA) and on frames by tests/test_frames.py.
 """
 import hashlib
 import os
@@ -29,6 +37,7 @@ except FileNotFoundError:
 TOL = 1e-9
 STATES = 3
 BASES = ("fixed", "floating")
+SCALAR_FRAMES = 40
 
 
 def _model(path, base):
@@ -100,9 +109,10 @@ def _layout(model, solver):
 
 
 def _sweep_one(rel, base):
-    """(max relative error of the Jacobians, of the poses, number of frames compared, seconds) for one
-    robot. A name Pinocchio gives two different frames (a link and a joint that are not its child link)
-    is refused by kinlog, naming both: those frames are checked to be refused, the others compared."""
+    """(max relative error of the Jacobians, of the poses, number of frames compared, seconds, the form
+    of the C printed) for one robot. A name Pinocchio gives two different frames (a link and a joint that
+    are not its child link) is refused by kinlog, naming both: those frames are checked to be refused,
+    the others compared."""
     import pinocchio as pin
     import kinlog
     from kinlog.base.errors import QueryError
@@ -113,11 +123,12 @@ def _sweep_one(rel, base):
     names = [n for n in dict.fromkeys(f.name for f in model.frames) if n not in shared]
     ref = "local" if base == "fixed" else "world"
     fb = base == "floating"
+    form = "scalar" if len(names) <= SCALAR_FRAMES else "kernels"
     t0 = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")          # the published inertias' warnings: tested elsewhere
         s = kinlog.synthesize(path, query="jacobian", frames=names, outputs=[("pose", n) for n in names],
-                              reference=ref, floating_base=fb, validate=False)
+                              reference=ref, floating_base=fb, validate=False, policies={"specialize": form})
         for n in sorted(shared):
             try:
                 kinlog.synthesize(path, query="fpk", frames=[n], floating_base=fb, validate=False)
@@ -126,6 +137,7 @@ def _sweep_one(rel, base):
             else:
                 raise AssertionError(f"{n!r} names two frames of Pinocchio's model, kinlog took one")
     seconds = time.perf_counter() - t0
+    printed = "scalar" if "Scalar form (policy specialize)" in (s.directory / f"{s.name}.c").read_text() else "kernels"
     q_of, cols = _layout(model, s)
     lo = np.maximum(model.lowerPositionLimit, -np.pi)
     hi = np.minimum(model.upperPositionLimit, np.pi)
@@ -150,7 +162,7 @@ def _sweep_one(rel, base):
                 jac = out[_out("jac", key)].reshape(6, model.nv)[:, cols]
                 err["jacobian"] = max(err["jacobian"], float(np.max(np.abs(jac - J) / (1 + np.abs(J)))))
             err["pose"] = max(err["pose"], float(np.max(np.abs(out[_out("pose", key)] - pose) / (1 + np.abs(pose)))))
-    return err["jacobian"], err["pose"], sum(f.name not in shared for f in model.frames), seconds
+    return err["jacobian"], err["pose"], sum(f.name not in shared for f in model.frames), seconds, printed
 
 
 def _out(prefix, name):
@@ -200,7 +212,7 @@ def _init(tests):
 def test_every_named_frame(sweep, rel, base):
     kind, detail = sweep[(rel, base)]
     assert kind == "compared", f"{rel} ({base} base): {detail}"
-    jac, pose, _frames, _seconds = detail
+    jac, pose, _frames, _seconds, _form = detail
     assert jac < TOL and pose < TOL, f"{rel} ({base} base): Jacobian {jac}, pose {pose}"
 
 
@@ -208,3 +220,6 @@ def test_the_sweep_covers_the_collection(sweep):
     """Most of the collection is compared (the distinct models Pinocchio loads), every frame type."""
     assert len({rel for rel, _b in sweep}) >= 50
     assert sum(d[2] for k, d in sweep.values() if k == "compared") > 3000
+    # both forms of the C: the default (scalar) on the robots of at most SCALAR_FRAMES frames
+    forms = [d[4] for k, d in sweep.values() if k == "compared"]
+    assert forms.count("scalar") >= 45 and forms.count("kernels") >= 45, forms
