@@ -9,8 +9,14 @@ SHACL validation is skipped (validate=False, the CLI's --no-validate): it is mos
 (seconds to minutes per robot and query), the importer's output conforming is tested by
 tests/test_urdf_import.py, and what is compared here is the numbers; the inertia policy and the rules'
 checks still run. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2); solvers are cached by content
-(kinlog.synthesize), so a second run only loads libraries. The cold run took about TIME (see the
-report of issue 15); nothing here is timed.
+(kinlog.synthesize), so a second run only loads libraries; the cold sweep's time is logged in
+KINLOG_CACHE/sweep/collection-sweep.log (nothing here is timed).
+
+The form of the C: a robot of at most SCALAR_DOF degrees of freedom (47 of the 68 files Pinocchio loads)
+is compared in the default scalar form (policy specialize), a larger one in the kernels form of the same
+IR; the scalar ABA of a 30-to-100-DoF robot is 15-50 s of gcc each, half of the cold sweep's 610 s on two
+cores. The scalar form of the large robots is compared by tests/test_urdf_robots.py and tests/test_aba.py
+(Talos), and measured by make bench.
 """
 import os
 import warnings
@@ -34,6 +40,7 @@ PLANAR = "type 'planar' is not supported"
 # (none today: the collection's two files that mention a floating joint, g1_29dof*, have it only in
 # an XML comment; Pinocchio and kinlog load them and match)
 EXPECTED_REFUSALS = {}
+SCALAR_DOF = 24
 
 
 def _files():
@@ -61,7 +68,9 @@ def _sweep_one(rel):
                 import kinlog
                 kinlog.synthesize(path, query="rnea", validate=False)
                 return ("pinocchio", pin_error, None)
-            return ("compared", max_rel_errors(path, states=STATES, model=model, validate=False), None)
+            form = "scalar" if model.nv <= SCALAR_DOF else "kernels"
+            return ("compared", max_rel_errors(path, states=STATES, model=model, validate=False,
+                                               policies={"specialize": form}), None)
         except (KinlogError, OSError, ValueError) as e:
             return ("refused", str(e), None if model is not None else pin_error)
 
