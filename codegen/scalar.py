@@ -105,10 +105,11 @@ def trace(source, header, fn, inputs, out_size, work):
 # not in the main program (rules/*.lp): run per solver, on its trace
 RULES = Path(__file__).resolve().parent.parent / "rules" / "scalar" / "specialize.lp"
 _OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
-_UNARY = {"n": "neg", "r": "sqrt", "s": "sin", "c": "cos"}
+_UNARY = {"n": "neg", "r": "sqrt", "s": "sin", "c": "cos", "p": "pivot"}
 _EVAL = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b, "/": lambda a, b: a / b,
-         "n": lambda a: -a, "r": math.sqrt, "s": math.sin, "c": math.cos}
-_PRINTED = {"add": "+", "sub": "-", "mul": "*", "div": "/", "sqrt": "r", "sin": "s", "cos": "c"}
+         "n": lambda a: -a, "r": math.sqrt, "s": math.sin, "c": math.cos,
+         "p": lambda a: a if a > 0 else math.nan}
+_PRINTED = {"add": "+", "sub": "-", "mul": "*", "div": "/", "sqrt": "r", "sin": "s", "cos": "c", "pivot": "p"}
 
 
 def _key(x):
@@ -356,6 +357,8 @@ def emit(p, results, out_lvalues, input_names, closure_names):
         name[n] = t
         if op == "r":
             e = f"sqrt({ref(a)})"
+        elif op == "p":
+            e = f"dyn2b_pivot({ref(a)})"
         else:
             e = f"{plain(a)} {op} {plain(b)}"
         lines.append(f"    const double {t} = {e};")
@@ -388,9 +391,9 @@ def _is_zero(x):
 
 
 def headers(body):
-    """The dyn2b headers a scalar body calls into: trig.h (sincos), dense.h (dyn2b_zero) when it has a run."""
+    """The dyn2b headers a scalar body calls into: trig.h (sincos), dense.h (dyn2b_zero, dyn2b_pivot)."""
     text = "\n".join(l for l in body if isinstance(l, str))
-    return ["trig.h"] + (["dense.h"] if "dyn2b_zero(" in text else [])
+    return ["trig.h"] + (["dense.h"] if "dyn2b_zero(" in text or "dyn2b_pivot(" in text else [])
 
 
 # -- the solver ----------------------------------------------------------------------------------------

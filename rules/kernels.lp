@@ -67,6 +67,7 @@ kernel(dyn2b_chol6_form, "free.h", 3).
 kernel(dyn2b_chol6_solve, "free.h", 3).
 kernel(dyn2b_cholesky_solve, "dense.h", 3).
 kernel(dyn2b_cholesky_solve_checked, "dense.h", 4).
+kernel(dyn2b_cholesky_solve_nan, "dense.h", 3).
 kernel(dyn2b_classical_acceleration_local, "framerates.h", 3).
 kernel(dyn2b_classical_acceleration_local_offset, "framerates.h", 4).
 kernel(dyn2b_classical_acceleration_local_world_aligned, "framerates.h", 4).
@@ -197,6 +198,7 @@ kernel(dyn2b_minv_row_e, "deriv.h", 8).
 kernel(dyn2b_minv_u, "deriv.h", 3).
 kernel(dyn2b_momentum_acc, "momentum.h", 4).
 kernel(dyn2b_momentum_rate_acc, "momentum.h", 6).
+kernel(dyn2b_pivot, "dense.h", 1).
 kernel(dyn2b_pose_compose, "pose.h", 3).
 kernel(dyn2b_pose_compose_free, "free.h", 3).
 kernel(dyn2b_pose_compose_inverse, "pose.h", 3).

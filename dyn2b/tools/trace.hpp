@@ -9,8 +9,10 @@
  *
  * Nodes (one line each, `op a b value closure`): k a literal of the code, m a model constant (a static
  * const array, initialised before main), i an input entry (a = input, b = index), + - * / (a, b),
- * n negation, r sqrt, s sin, c cos (of a), u an undefined value (an uninitialised double). Control
- * flow on values has no program: comparing a node that is not constant aborts the trace.
+ * n negation, r sqrt, s sin, c cos (of a), p a Cholesky pivot test (a when a > 0, else NaN: dyn2b_pivot
+ * of dyn2b/dense.h, whose factorisation tests its pivots so when DYN2B_TRACING is defined), u an
+ * undefined value (an uninitialised double). Other control flow on values has no program: comparing a
+ * node that is not constant aborts the trace.
  */
 #ifndef DYN2B_TRACE_HPP
 #define DYN2B_TRACE_HPP
@@ -80,6 +82,9 @@ inline bool operator>=(const kl_sym &a, const kl_sym &b) { return a.constant() >
 inline bool operator==(const kl_sym &a, const kl_sym &b) { return a.constant() == b.constant(); }
 inline bool operator!=(const kl_sym &a, const kl_sym &b) { return a.constant() != b.constant(); }
 inline kl_sym fabs(const kl_sym &a) { double x = a.constant(); return kl_sym(x < 0 ? -x : x); }
+
+#define DYN2B_TRACING 1
+inline kl_sym dyn2b_pivot(const kl_sym &d) { return kl_sym::of(kl_trace::add('p', d.use(), 0, 0.0)); }
 
 /* The joint angles' cos and sin are nodes of their own (the solver's inline sincos is not traced). */
 #define DYN2B_TRIG_H

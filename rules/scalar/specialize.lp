@@ -16,7 +16,8 @@
 %   t_in(N): node N is an entry of an input array.
 %   t_lit(N): node N is a literal of the code or a model constant.
 %   t_op(N, Op, A, B): N = A Op B, Op one of add, sub, mul, div.
-%   t_un(N, Op, A): N = Op(A), Op one of neg, sqrt, sin, cos.
+%   t_un(N, Op, A): N = Op(A), Op one of neg, sqrt, sin, cos, pivot (A when A > 0, else NaN: the pivot
+%                   test of a Cholesky factorisation, dyn2b_pivot).
 %   t_same(N, M): N is the same operation on the same operands as the earlier node M (+ and * commuted).
 %   t_kv(N, Class): node N, a constant (s_const), has the value class zero, one, minus_one or other
 %                   (its value computed in IEEE doubles as the kernels compute it; a model constant
@@ -134,7 +135,7 @@ s_core(N, sub, k(C, S), v(R, 1)) :- s_const_term(N, 1, C, S), s_term(N, 2, R, -1
 s_rep(N, N, 1) :- s_const_term(N, 1, _, _), s_term(N, 2, _, _).
 
 % -- functions of one operand -------------------------------------------------------------------------
-s_zero(N) :- t_un(N, Op, A), s_zero(A), s_dyn(A), Op != cos.
+s_zero(N) :- t_un(N, Op, A), s_zero(A), s_dyn(A), Op != cos, Op != pivot.
 s_rep(N, R, -S) :- t_un(N, neg, A), s_rep(A, R, S).
 s_val(N, C, -S) :- t_un(N, neg, A), s_dyn(N), s_val(A, C, S).
 s_core(N, Op, v(R, S), none) :- t_un(N, Op, A), Op != neg, s_rep(A, R, S).

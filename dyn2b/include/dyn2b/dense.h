@@ -25,19 +25,37 @@ DYN2B_INLINE void dyn2b_zero(int n, double *DYN2B_RESTRICT x)
     memset(x, 0, (size_t)n * sizeof *x);
 }
 
+/* d when d > 0, else NaN (also for a NaN d): the Cholesky pivot test of the scalar form, which has no
+ * branches (codegen/scalar.py prints the traced test as this call). */
+#ifndef DYN2B_TRACING
+DYN2B_INLINE double dyn2b_pivot(double d)
+{
+    return d > 0.0 ? d : NAN;
+}
+#endif
+
 /* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when pivot j is not
  * above rtol times the largest diagonal entry of A (rtol = 0: the leading minor of order j + 1 is not
- * positive definite, LAPACK's info convention); b is then untouched and A partly overwritten. */
+ * positive definite, LAPACK's info convention); b is then untouched and A partly overwritten. A negative
+ * rtol tests as 0 does (and, traced, as a value: dyn2b_cholesky_solve_nan). */
 DYN2B_INLINE int dyn2b_cholesky_solve_checked(int m, double *A, double *b, double rtol)
 {
     int i, j, k;
     double top = 0.0;
-    for (j = 0; j < m; ++j)
-        if (fabs(A[j + m * j]) > top) top = fabs(A[j + m * j]);
+    if (rtol > 0.0)
+        for (j = 0; j < m; ++j)
+            if (fabs(A[j + m * j]) > top) top = fabs(A[j + m * j]);
     for (j = 0; j < m; ++j) {
         double d = A[j + m * j];
         for (k = 0; k < j; ++k)
             d -= A[j + m * k] * A[j + m * k];
+#ifdef DYN2B_TRACING
+        /* on symbolic doubles (dyn2b/tools/trace.hpp), for dyn2b_cholesky_solve_nan (rtol < 0): the
+           test as a value, NaN for a pivot not above 0 (any other rtol compares a value: no trace) */
+        if (rtol < 0.0)
+            d = dyn2b_pivot(d);
+        else
+#endif
         if (!(d > (rtol > 0.0 ? rtol * top : 0.0)))   /* also NaN */
             return j + 1;
         d = sqrt(d);
@@ -70,6 +88,18 @@ DYN2B_INLINE int dyn2b_cholesky_solve_checked(int m, double *A, double *b, doubl
 DYN2B_INLINE int dyn2b_cholesky_solve(int m, double *A, double *b)
 {
     return dyn2b_cholesky_solve_checked(m, A, b, 0.0);
+}
+
+/* The same solve for a caller with no status to report (hybrid dynamics, closed loops: policy
+ * constraint_solve's default): a pivot not above 0 makes x NaN. Traced for the scalar form (policy
+ * specialize), the pivot test is a value (dyn2b_pivot): NaN then reaches every entry of x that depends
+ * on that pivot (all of x for a coupled system). */
+DYN2B_INLINE void dyn2b_cholesky_solve_nan(int m, double *A, double *b)
+{
+    int i;
+    if (dyn2b_cholesky_solve_checked(m, A, b, -1.0) != 0)
+        for (i = 0; i < m; ++i)
+            b[i] = NAN;
 }
 
 #ifdef __cplusplus
