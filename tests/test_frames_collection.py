@@ -15,8 +15,8 @@ The form of the C: a robot with at most SCALAR_FRAMES named frames is compared i
 here, which frame a name selects and its Jacobian and pose, is decided before the form; the scalar form of
 an all-frames Jacobian of a large robot (g1: 78 frames, 13,600 output entries in one function; Romeo
 164 frames) made the sweep 4,900 process-seconds, 34 minutes on two cores, most of it gcc on those
-functions (79 % of g1's synthesis). The scalar form is compared on the whole collection by
-tests/test_collection.py (RNEA, ABA) and on frames by tests/test_frames.py.
+functions (79 % of g1's synthesis). The scalar form is compared on the collection's robots of at most
+24 DoF by tests/test_collection.py (RNEA, ABA) and on frames by tests/test_frames.py.
 """
 import hashlib
 import os
