@@ -171,23 +171,26 @@ def facts(nodes, outs):
             if op in _OPS:
                 lines.append(f"t_op({i},{_OPS[op]},{a},{b}).")
                 if a in values and b in values:
-                    try:
-                        values[i] = _EVAL[op](values[a], values[b])
-                    except (ZeroDivisionError, OverflowError):   # e.g. a massless leaf's 1/D: the dense form's IEEE
-                        raise Untraceable(f"a constant of the solver is not finite (node {i})") from None
+                    values[i] = _constant(op, values[a], values[b])
             else:
                 lines.append(f"t_un({i},{_UNARY[op]},{a}).")
                 if a in values:
-                    try:
-                        values[i] = _EVAL[op](values[a])
-                    except (ZeroDivisionError, OverflowError, ValueError):   # sqrt of a negative constant too
-                        raise Untraceable(f"a constant of the solver is not finite (node {i})") from None
+                    values[i] = _constant(op, values[a])
         if i in values:
             if not math.isfinite(values[i]):
                 raise Untraceable(f"a constant of the solver is not finite (node {i})")
             lines.append(f"t_kv({i},{_class(values[i])}).")
     lines += [f"t_out({k},{n})." for k, n in enumerate(outs)]
     return "\n".join(lines) + "\n", values
+
+
+def _constant(op, *operands):
+    """The value of an operation on constants, NaN where Python raises for what IEEE makes infinite or NaN
+    (a massless leaf's 1/D, the sqrt of a negative constant): facts() refuses any constant not finite."""
+    try:
+        return _EVAL[op](*operands)
+    except (ZeroDivisionError, OverflowError, ValueError):
+        return math.nan
 
 
 def derive(facts_text):
@@ -364,11 +367,12 @@ def emit(p, results, out_lvalues, input_names, closure_names):
         lines.append(f"    const double {t} = {e};")
     k = 0
     while k < len(results):                 # the outputs: a run of structural zeros as one dyn2b_zero
-        (o, i), r = out_lvalues[k], results[k]
+        o, i = out_lvalues[k]
         run = 1
-        while (k + run < len(results) and out_lvalues[k + run] == (o, i + run)
-               and _is_zero(results[k]) and _is_zero(results[k + run])):
-            run += 1
+        if _is_zero(results[k]):
+            while (k + run < len(results) and out_lvalues[k + run] == (o, i + run)
+                   and _is_zero(results[k + run])):
+                run += 1
         if run >= ZERO_RUN:
             lines.append(f"    dyn2b_zero({run}, out->{o} + {i});")
         else:
