@@ -61,9 +61,12 @@ demo: .venv/.stamp $(DYN2B_LIB)
 # Tests keep their caches in build/ (KINLOG_CACHE), not in the user's cache. They run in one worker
 # process per CPU (pytest-xdist), a test file per worker (--dist loadfile: a file's module fixtures are
 # built once); the cache is safe to share (every entry is published whole). TEST_JOBS=0: no workers.
+# Solvers are compiled at -O0 (KINLOG_OPT): the same numbers as -O2, bit for bit, in a sixth of gcc's
+# time on a large scalar solver; tests/test_opt_levels.py compiles at -O2 and compares.
 TEST_JOBS ?= auto
+TEST_OPT ?= -O0
 test: .venv/.stamp $(DYN2B_LIB) $(DYN2B_SO)
-	KINLOG_CACHE=$(CURDIR)/build/test-cache $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile tests
+	KINLOG_CACHE=$(CURDIR)/build/test-cache KINLOG_OPT=$(TEST_OPT) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile tests
 
 # make <robot>-<query>: build/<robot>-<query>/ with C sources, header, shared library, demo, IR, proofs.
 $(TARGETS): .venv/.stamp $(DYN2B_LIB)

@@ -16,6 +16,11 @@ from kinlog.base.paths import DYN2B, DYN2B_INCLUDE, RULES
 
 CC = os.environ.get("CC", "gcc")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
+# KINLOG_OPT replaces -O2: a solver's numbers do not depend on it (IEEE doubles, no -ffast-math, no fma
+# contraction on x86-64 without -march; tests/test_opt_levels.py compares them bit for bit), only its
+# speed and its compile time do: a 44-DoF scalar CRBA compiles in 5.7 s at -O2, 1.0 s at -O0, and runs
+# 15 % more instructions at -O1. `make test` compiles at -O0; benchmarks and packages at -O2.
+OPT_LEVELS = ("-O0", "-O1", "-O2", "-O3", "-Os", "-Og")
 # gcc only: its strlen pass has nothing to do in a solver (no strings: the same machine code for every
 # Gen3 solver) but folds loads from a long solver's constant table (lower.py tabulate): 40 % of a
 # 1000-joint ABA's compile and 360 MB of the compiler's memory.
@@ -75,13 +80,33 @@ def sources_for(c_texts):
     return [DYN2B / "src" / s for s, defined in sources.items() if called & set(defined)]
 
 
+def opt_level():
+    """The optimization level solvers are compiled at: $KINLOG_OPT, else -O2."""
+    level = os.environ.get("KINLOG_OPT", "").strip() or "-O2"
+    if level not in OPT_LEVELS:
+        raise KinlogError(f"KINLOG_OPT={level!r} is not an optimization level kinlog compiles at "
+                          f"(one of {', '.join(OPT_LEVELS)}; unset, -O2)")
+    return level
+
+
 @functools.lru_cache(maxsize=None)
-def _cflags(cc):
+def _version(cc):
     try:
-        version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
+        return subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
     except OSError:
-        version = ""
-    return CFLAGS + (GCC_FLAGS if "Free Software Foundation" in version and "clang" not in version else [])
+        return ""
+
+
+def _cflags(cc):
+    version = _version(cc)
+    gcc = "Free Software Foundation" in version and "clang" not in version
+    return [opt_level() if f == "-O2" else f for f in CFLAGS] + (GCC_FLAGS if gcc else [])
+
+
+def toolchain_id():
+    """What a compiled solver depends on besides its sources, for cache keys: the compiler (its name
+    and version) and the flags."""
+    return "\0".join([CC, _version(CC).split("\n", 1)[0], *_cflags(CC)])
 
 
 def _run(cmd, cwd=None):

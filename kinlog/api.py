@@ -37,6 +37,7 @@ from kinlog.base import seal
 from kinlog.base.errors import CallError, KinlogError, KinlogWarning, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
 from kinlog.translator.limits import read_input
+from kinlog.codegen.build import toolchain_id
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -603,6 +604,7 @@ def synthesize(models: PathLike | Sequence[PathLike], query: PathLike = "fpk", *
     if not args["named"]:
         key_parts.append(read_input(query, "query file"))
     key_parts += [p.read_bytes() for p in toolchain_files()]
+    key_parts.append(toolchain_id())     # the compiler, its version and flags (KINLOG_OPT)
     key = _digest(key_parts)
     target = cache_dir("solvers") / key
 
