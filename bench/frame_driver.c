@@ -1,4 +1,4 @@
-/* bench/frame_driver.c -- issue 19: one solver under the policies frame: body and frame: root, on the
+/* bench/frame_driver.c -- one solver under the policies frame: body and frame: root, on the
  * same states, in one process. bench/run.py (bench_frames) generates frame_bench.h: the two headers and
  *   CALL_BODY(k, out) / CALL_ROOT(k, out)   the calls on state k (q[k], qd[k], x[k]: qdd or tau)
  *   OUT_BODY / OUT_ROOT                     their output structs

@@ -1,4 +1,4 @@
-/* bench/linalg.c -- where BLAS/LAPACK wins in dyn2b and where it does not (issue 8).
+/* bench/linalg.c -- where BLAS/LAPACK wins in dyn2b and where it does not.
  *
  * Two questions, each timed both ways on the same data (min over batches, ns per call):
  *  1. n wrenches to the parent frame: one dgemm (dyn2b_screws_to_parent, libdyn2b) against n calls

@@ -75,7 +75,7 @@ inline pinocchio::Model load_model(const std::string& path)
     return model;
 }
 
-// Rigid constraints (issue 31's closed chains), after the joints, one per line:
+// Rigid constraints (closed chains), after the joints, one per line:
 //   constraint 6|3 joint1 R1(9, row-major) p1(3) joint2 R2(9) p2(3)
 // a CONTACT_6D or CONTACT_3D RigidConstraintModel between the placements on the two joints, LOCAL,
 // zero Baumgarte gains.

@@ -1,4 +1,4 @@
-/* bench/policy_driver.c -- issue 19: the cached-ABA solve part against the full ABA on the same states.
+/* bench/policy_driver.c -- the cached-ABA solve part against the full ABA on the same states.
  * Built by bench/run.py (bench_policies) with the generated gen3_aba.h (default policies) and
  * gen3_aba_cached.h (articulated_inertia=cached). The multi-rate use: one update, then many solves at new
  * (qd, tau); the full ABA recomputes everything at each. Prints one JSON line. */

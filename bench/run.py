@@ -1,5 +1,5 @@
 """`make bench`: kinlog-generated solvers against Pinocchio (time and instructions per call), and how fast
-kinlog synthesizes. Prints a table with PASS/FAIL per target of issue 8 and writes it to build/bench/report.md.
+kinlog synthesizes. Prints a table with PASS/FAIL per target and writes it to build/bench/report.md.
 It is a measurement, not a test: it exits 0 whenever it ran, also when a target is missed.
 
     .venv/bin/python bench/run.py [--quick] [--only solvers|synth] [--cases gen3-rnea,...]
@@ -32,32 +32,32 @@ OPT = os.environ.get("BENCH_OPT", "-O3")          # the same on both sides; neve
 CC, CXX = os.environ.get("CC", "gcc"), os.environ.get("CXX", "g++")
 N_STATES = 1000
 
-# Targets of issue 8: (key, description, limit, unit).  Solver limits are kinlog/Pinocchio time ratios.
+# Targets: (key, description, limit, unit).  Solver limits are kinlog/Pinocchio time ratios.
 TARGETS = [
     ("gen3-rnea", "RNEA 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
     ("gen3-fpk", "FPK 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
     ("gen3-aba", "ABA 7-DoF (Gen3) <= 0.7x Pinocchio", 0.7, "ratio"),
     ("talos-rnea", "RNEA Talos (44 joints) <= 0.7x Pinocchio", 0.7, "ratio"),
-    ("gen3-crba", "CRBA 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
-    ("talos-ff-rnea", "RNEA Talos, free-flyer base <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
-    ("talos-ff-aba", "ABA Talos, free-flyer base <= 0.6x Pinocchio (issue 16)", 0.6, "ratio"),
-    ("gen3-jacobian", "Jacobian of one frame, world, 7-DoF (Gen3) <= 0.5x Pinocchio (issue 16)", 0.5, "ratio"),
+    ("gen3-crba", "CRBA 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
+    ("talos-ff-rnea", "RNEA Talos, free-flyer base <= 0.5x Pinocchio", 0.5, "ratio"),
+    ("talos-ff-aba", "ABA Talos, free-flyer base <= 0.6x Pinocchio", 0.6, "ratio"),
+    ("gen3-jacobian", "Jacobian of one frame, world, 7-DoF (Gen3) <= 0.5x Pinocchio", 0.5, "ratio"),
     ("gen3-jacobian-dot", "dJ/dt of one frame, local, 7-DoF (Gen3) <= 0.5x computeJointJacobiansTimeVariation + "
-     "getFrameJacobianTimeVariation (issue 30)", 0.5, "ratio"),
-    ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA (issue 19)", 0.5, "ratio"),
+     "getFrameJacobianTimeVariation", 0.5, "ratio"),
+    ("gen3-aba-cached-solve", "cached-ABA solve part (Gen3) <= 0.5x the full ABA", 0.5, "ratio"),
     ("gen3-rnea-derivatives", "RNEA derivatives 7-DoF (Gen3) <= 0.7x computeRNEADerivatives", 0.7, "ratio"),
     ("gen3-aba-derivatives", "ABA derivatives 7-DoF (Gen3) <= 0.7x computeABADerivatives", 0.7, "ratio"),
-    # issue 30: whole-body dynamics
-    ("talos-ff-centroidal", "centroidal Ag, hg, Talos free-flyer base <= 0.5x ccrba (issue 30)", 0.5, "ratio"),
-    ("gen3-coriolis", "Coriolis matrix 7-DoF (Gen3) <= 0.5x computeCoriolisMatrix (issue 30)", 0.5, "ratio"),
-    ("solo12-ff-impulse", "impulse dynamics Solo-12, free-flyer base, 4 feet <= 0.6x impulseDynamics (issue 30)",
+    # whole-body dynamics
+    ("talos-ff-centroidal", "centroidal Ag, hg, Talos free-flyer base <= 0.5x ccrba", 0.5, "ratio"),
+    ("gen3-coriolis", "Coriolis matrix 7-DoF (Gen3) <= 0.5x computeCoriolisMatrix", 0.5, "ratio"),
+    ("solo12-ff-impulse", "impulse dynamics Solo-12, free-flyer base, 4 feet <= 0.6x impulseDynamics",
      0.6, "ratio"),
-    ("dual-gen3-fd", "closed-chain FD, two Gen3 welded to a box <= 0.5x constraintDynamics (issue 31)", 0.5, "ratio"),
+    ("dual-gen3-fd", "closed-chain FD, two Gen3 welded to a box <= 0.5x constraintDynamics", 0.5, "ratio"),
     ("synth-warm", "synthesis Gen3 RNEA warm <= 0.25 s", 0.25, "s"),
     ("synth-cold", "synthesis Gen3 RNEA cold <= 0.6 s", 0.6, "s"),
     ("synth-1000", "synthesis 1000-joint tree <= 5 s (cold)", 5.0, "s"),
     ("synth-1000-other", "synthesis 1000-joint tree <= 5 s (another query, RDF cached)", 5.0, "s"),
-    # issue 18: the validated path users take (kinlog.synthesize defaults), ratios within this run
+    # the validated path users take (kinlog.synthesize defaults), ratios within this run
     ("validated-exponent", "validated cold synthesis growth exponent 100 -> 1000 joints <= 1.1", 1.1, "ratio"),
     ("validated-second-1000", "second query on the same 1000-joint model <= 0.3x the first", 0.3, "ratio"),
 ]
@@ -149,7 +149,7 @@ def _locked_panda_urdf(dst):
     return dst
 
 
-# A system of robots (issue 31): the dual-arm case study's (models/dual-arm): base, two Gen3 (JSON-LD;
+# A system of robots: the dual-arm case study's (models/dual-arm): base, two Gen3 (JSON-LD;
 # Pinocchio's model from tests/data/gen3.urdf, the same parameters), the box on a free flyer, welded.
 DUAL_ARM = ROOT / "models" / "dual-arm"
 DUAL_PARTS = [("base", DUAL_ARM / "base.urdf", None, False), ("left", ROOT / "tests" / "data" / "gen3.urdf",
@@ -652,7 +652,7 @@ def bench_solvers(args):
 
 
 def bench_policies(quick):
-    """Issue 19: Gen3 ABA with articulated_inertia=cached, its solve part alone (one update, then new qd
+    """Gen3 ABA with articulated_inertia=cached, its solve part alone (one update, then new qd
     and tau) against the full default ABA, both generated C at OPT, in one process (bench/policy_driver.c)."""
     from kinlog import pipeline
     from kinlog.base.paths import DYN2B_INCLUDE as DYN2B_INC
@@ -676,7 +676,7 @@ FRAME_QUERIES = {"fvk": ("qd", 0), "fak": ("qdd", 0), "rnea": ("qdd", 1), "aba":
 
 
 def bench_frames(quick):
-    """Issue 19: Gen3 FVK, FAK, RNEA and ABA under the policies frame: body (the default) and frame: root,
+    """Gen3 FVK, FAK, RNEA and ABA under the policies frame: body (the default) and frame: root,
     generated C at OPT, both in one process per query (bench/frame_driver.c)."""
     from kinlog import pipeline
     from kinlog.base.paths import DYN2B_INCLUDE as DYN2B_INC
@@ -856,7 +856,7 @@ def bench_validated_trees(sizes):
 
 
 def bench_system_synthesis(n_arms=10):
-    """Issue 31: a system of n_arms Gen3 instances (7 n_arms joints, tests/data/gen3.urdf, a row of
+    """A system of n_arms Gen3 instances (7 n_arms joints, tests/data/gen3.urdf, a row of
     mountings) through the path users take: kinlog.synthesize(kinlog.system(...), query="rnea") with its
     defaults (validated, compiled) in a fresh process with a fresh KINLOG_CACHE, then query="aba" on the
     same system in another fresh process sharing that cache. Same report as bench_validated_trees."""
@@ -1009,7 +1009,7 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=(), 
         L.append("")
     if system:
         c, o = system.get("cold", {}), system.get("second", {})
-        L += [f"## A system of robots (issue 31): {system['arms']} Gen3 instances ({system['joints']} joints), "
+        L += [f"## A system of robots: {system['arms']} Gen3 instances ({system['joints']} joints), "
               "`kinlog.synthesize(kinlog.system(...), query=...)`, SHACL on, solver compiled", "",
               "**cold** = RNEA in a fresh process with a fresh cache (the instances composed, imported once, "
               "renamed, validated); **second** = ABA on the same system in another fresh process sharing that "
@@ -1048,7 +1048,7 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=(), 
                   "(1 = linear; imports make small N look cheap)"]
         L.append("")
     if policy_rows:
-        L += ["## Policies (issue 19; generated C only, one process, median ns per call)", "",
+        L += ["## Policies (generated C only, one process, median ns per call)", "",
               "| case | full ABA ns | solve part ns | update ns | solve / full | best-batch: full / solve / update ns "
               "| best-batch ratio | max abs diff (update at q) |",
               "|---|---|---|---|---|---|---|---|"]
@@ -1062,7 +1062,7 @@ def report(rows, notes, synth, trees, vtrees=(), policy_rows=(), frame_rows=(), 
               "full = the default gen3_aba. The target uses the best-batch ratio (the fastest batch of 1000 calls "
               "of each), which preemption on a shared machine inflates least.", ""]
     if frame_rows:
-        L += ["## Policy frame: body | root (issue 19; Gen3, generated C only, ns per call)", "",
+        L += ["## Policy frame: body | root (Gen3, generated C only, ns per call)", "",
               "| query | frame: body ns | frame: root ns | best-batch body / root ns | root / body (best) "
               "| max relative diff |", "|---|---|---|---|---|---|"]
         for r in frame_rows:

@@ -1,4 +1,4 @@
-"""The Python API as a robotics user meets it in the first hour (issue 27): a real signature, docstring
+"""The Python API as a robotics user meets it in the first hour: a real signature, docstring
 and type hints at kinlog.synthesize, a repr and help() per solver, outputs in their natural shapes
 (checked against Pinocchio), the model's joint limits and offsets, errors in the user's words (the
 CLI's, exit 2) with the closest valid name, warnings once per model at the caller's line, and a

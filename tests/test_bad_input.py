@@ -1,4 +1,4 @@
-"""A catalogue of bad inputs, each with the error it must produce (issue 10).
+"""A catalogue of bad inputs, each with the error it must produce.
 
 Every case mutates a copy of the project's Gen3 model (models/kinova-gen3/*.jsonld + a query from
 models/queries/) in tmp_path, then runs it

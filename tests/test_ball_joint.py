@@ -1,4 +1,4 @@
-"""MJCF ball joints as kinlog's spherical joint (Pinocchio's JointModelSpherical), issue 15.
+"""MJCF ball joints as kinlog's spherical joint (Pinocchio's JointModelSpherical).
 
 Two independent oracles, random states with random unit quaternions, 1e-9 relative:
   - MuJoCo on the MJCF itself: RNEA against mj_rne (armature, damping, springs zeroed), ABA against

@@ -1,4 +1,4 @@
-"""The seed paper's case study end to end (issue 9): a damping controller composed on RNEA as an external
+"""The seed paper's case study end to end: a damping controller composed on RNEA as an external
 wrench, a logger spliced after it (by SPARQL on the algorithm's RDF model and by rules/ext_logger.lp:
 the same IR), and the robot interface on a simulated Gen3 (ABA plant, 1 kHz, semi-implicit Euler)."""
 import json

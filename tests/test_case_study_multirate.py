@@ -1,4 +1,4 @@
-"""Smoke test of `make case-study-multirate` (issue 19, case_study/multirate.py): a few periods of both
+"""Smoke test of `make case-study-multirate` (case_study/multirate.py): a few periods of both
 loops. At the first period the two runs are in the same state and the cache was just updated there, so
 the commanded torques agree; between updates the multi-rate plant uses the old articulated inertias, so
 the runs drift apart (slightly)."""

@@ -1,4 +1,4 @@
-"""The command line and the Python API as a user meets them (issues 7 and 27).
+"""The command line and the Python API as a user meets them.
 
 * CLI errors on bad arguments are one clear line and a non-zero exit; `--help` works on every subcommand
   and lists every named query; `--quiet` silences progress wherever it is given; `--version`.

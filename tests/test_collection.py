@@ -1,5 +1,5 @@
 """Every URDF of example-robot-data through kinlog's RNEA and ABA against Pinocchio's
-buildModelFromUrdf (fixed base), random states, 1e-9 relative (issue 15).
+buildModelFromUrdf (fixed base), random states, 1e-9 relative.
 
 Each file either matches, or is refused with the reason this test names and asserts:
   - Pinocchio cannot load it either (kinlog must refuse it too, with a ModelError), or

@@ -1,4 +1,4 @@
-"""Analytical derivatives of inverse and forward dynamics (issue 17): rnea_derivatives, aba_derivatives
+"""Analytical derivatives of inverse and forward dynamics: rnea_derivatives, aba_derivatives
 and minv against Pinocchio's computeRNEADerivatives, computeABADerivatives and computeMinverse, against
 central finite differences of kinlog's own RNEA and ABA, and against the identities
 dqdd/dx = -M^-1 dtau/dx and M^-1 M = I.

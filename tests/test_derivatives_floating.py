@@ -1,4 +1,4 @@
-"""Analytical derivatives with a floating base (issue 17): rnea_derivatives and aba_derivatives with
+"""Analytical derivatives with a floating base: rnea_derivatives and aba_derivatives with
 floating_base=True against Pinocchio's computeRNEADerivatives / computeABADerivatives on
 buildModelFromUrdf(urdf, JointModelFreeFlyer()) (solo12, talos_full_v2), random states with random unit
 quaternions, 1e-9 relative to the matrix's largest entry; against central finite differences of

@@ -1,4 +1,4 @@
-"""Policy drivers: final | eager (issue 19, rules/policy_drivers.lp): where a motion driver's contribution
+"""Policy drivers: final | eager (rules/policy_drivers.lp): where a motion driver's contribution
 enters the hybrid-dynamics sweeps. final (the default) propagates each external wrench on its own and
 joins it to the joint accelerations in the final sweep; eager takes it off its segment's bias force in
 the outward sweep. Both give the same accelerations (1e-10) and Pinocchio's aba with f_ext; the IR shows

@@ -1,4 +1,4 @@
-"""dyn2b/deriv.h kernels (issue 17) against 6x6 Pluecker formulas in numpy, and the joint-motion
+"""dyn2b/deriv.h kernels against 6x6 Pluecker formulas in numpy, and the joint-motion
 derivative they rest on against central differences of the joint transform itself."""
 import numpy as np
 import pytest

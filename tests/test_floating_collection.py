@@ -1,4 +1,4 @@
-"""The quadrupeds of example-robot-data with a floating base (issue 16: "and on the
+"""The quadrupeds of example-robot-data with a floating base ("and on the
 quadrupeds of the collection once the import issue lets them load"): RNEA, ABA and CRBA of
 kinlog.synthesize(urdf, floating_base=True) against Pinocchio's buildModelFromUrdf(urdf,
 pin.JointModelFreeFlyer()), random states with random unit quaternions, 1e-9 relative.

@@ -1,4 +1,4 @@
-"""Policy frame: body | root (issue 19, rules/policy_frame.lp): twists, accelerations and forces accumulated
+"""Policy frame: body | root (rules/policy_frame.lp): twists, accelerations and forces accumulated
 in the segments' own frames or in the stationary root frame.
 
 FVK twists and FAK accelerations against Pinocchio's LOCAL (body) and WORLD (root) quantities; RNEA and

@@ -1,4 +1,4 @@
-"""Bounded fuzzing (issue 10): mutated models never crash kinlog, random trees match Pinocchio.
+"""Bounded fuzzing: mutated models never crash kinlog, random trees match Pinocchio.
 
 (a) Mutations of the Gen3 model (drop a node, drop a property, duplicate a node with a changed value,
     retype a value: number->string, IRI->literal, list->scalar, scalar->list): kinlog either synthesizes a

@@ -1,4 +1,4 @@
-"""URDF import fidelity (issue 15) against Pinocchio's buildModelFromUrdf, random states, 1e-9 relative:
+"""URDF import fidelity against Pinocchio's buildModelFromUrdf, random states, 1e-9 relative:
 massless links keep their rotational inertia, the inertia policy (impossible: error; non-physical:
 one warning each, or refused under strict mode), dangling <mimic>, 0-DoF robots, joint names with
 dots and double underscores. Bad inputs exit 2 on the CLI and leave no output directory."""

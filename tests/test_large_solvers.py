@@ -1,5 +1,5 @@
 """A solver whose schedule is longer than codegen/lower.py's TABLE_ABOVE is emitted as a table of its
-closures that one loop runs (issue 18: "any model size compiles"; one straight-line function of 10^4
+closures that one loop runs ("any model size compiles"; one straight-line function of 10^4
 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with RNEA
 and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base, and
 the C is checked to be tabulated as intended (a row per closure, in schedule order; a switch case per

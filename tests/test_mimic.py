@@ -1,4 +1,4 @@
-"""URDF <mimic> joints, Pinocchio's two readings (issue 15), against Pinocchio, random states, 1e-9 relative.
+"""URDF <mimic> joints, Pinocchio's two readings, against Pinocchio, random states, 1e-9 relative.
 
 mimic=True (buildModelFromUrdf(..., mimic=True)): a follower moves as k q_leader + o and has no entry of
 its own in q, qd, qdd, tau; its torque k S^T f is added to the leader's (rules/mimic.lp). kinlog's joint

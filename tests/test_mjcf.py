@@ -1,4 +1,4 @@
-"""MJCF models read through MuJoCo's compiler (issue 15), against MuJoCo itself: RNEA against mj_rne
+"""MJCF models read through MuJoCo's compiler, against MuJoCo itself: RNEA against mj_rne
 (armature, damping, springs and gravity compensation zeroed; gravity as in the model), ABA against
 M^-1 (tau - bias) from mj_fullM and mj_rne; random states, 1e-9 relative. The joints are MuJoCo's, in
 MuJoCo's order, so MuJoCo's qpos, qvel, qacc and qfrc pass to kinlog unchanged. Free joints (the floating

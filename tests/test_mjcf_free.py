@@ -1,4 +1,4 @@
-"""MJCF free joints as kinlog's floating base (Pinocchio's free flyer), against MuJoCo (issue 15).
+"""MJCF free joints as kinlog's floating base (Pinocchio's free flyer), against MuJoCo.
 
 RNEA against mj_rne (armature, damping, springs, gravity compensation zeroed), ABA against
 M^-1 (tau - bias) from mj_fullM and mj_rne; random states (random base poses and velocities),

@@ -312,7 +312,7 @@ def _no_violation_on(graph, focus):
     assert not [r for r in results if r["focus"] == focus and r["severity"].endswith("Violation")], text
 
 
-# Since issue 15 SHACL checks an inertia's structure only; its arithmetic (negative mass: an error;
+# SHACL checks an inertia's structure only; its arithmetic (negative mass: an error;
 # indefinite or triangle-violating rotational inertia: a warning, an error under strict inertia) is
 # translator/inertia.py's, tested in tests/test_import_fidelity.py and tests/test_bad_input.py.
 def test_inertia_arithmetic_is_not_shacl():

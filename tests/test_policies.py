@@ -1,4 +1,4 @@
-"""Computational policies chosen in the query (issue 19), each checked against the default solver or
+"""Computational policies chosen in the query, each checked against the default solver or
 against Pinocchio / numpy.
 
 * the plumbing: policies={...} in the API, --policy NAME=VALUE on the CLI, kl:Policy nodes in a query

@@ -1,4 +1,4 @@
-"""The joint-torque regressor query (issue 19, rules/regressor.lp): tau = Y(q, qd, qdd) pi.
+"""The joint-torque regressor query (rules/regressor.lp): tau = Y(q, qd, qdd) pi.
 
 Y against Pinocchio's computeJointTorqueRegressor (its parameter order: Inertia::toDynamicParameters,
 ten per body about the body frame's origin), 1e-9 relative on random states; Y pi against kinlog's own

@@ -1,4 +1,4 @@
-"""Generated solvers under AddressSanitizer + UndefinedBehaviorSanitizer, and without any allocator (issue 10).
+"""Generated solvers under AddressSanitizer + UndefinedBehaviorSanitizer, and without any allocator.
 
 For the Gen3 RNEA and FPK (models/) and the Panda RNEA (URDF from example-robot-data):
   * dyn2b's sources and the generated solver are compiled with -fsanitize=address,undefined

@@ -1,4 +1,4 @@
-"""Synthesis at scale (issue 18): validation once per model and shared across queries, the query validated
+"""Synthesis at scale: validation once per model and shared across queries, the query validated
 alone, the same errors as validating the union, and generated C with no line or string that grows past
 C99's 4095 characters."""
 import json

@@ -1,4 +1,4 @@
-"""A robot's facts shared by its queries (issue 18, translator/cache.py facts_for): the model's part of the
+"""A robot's facts shared by its queries (translator/cache.py facts_for): the model's part of the
 fact base is cached by the model files alone, so a new query loads, validates and flattens only the query
 file. The fact base must be the one flattening the union gives (facts, sources, order, numbers, files),
 cold or with the model cached, and every error the union's."""

@@ -1,4 +1,4 @@
-"""`make <robot>-<query>` targets (issue 7): a representative subset is built with make, in a subprocess.
+"""`make <robot>-<query>` targets: a representative subset is built with make, in a subprocess.
 
 Each target must leave build/<target>/ with <fn>.c, <fn>.h, lib<fn>.so, the demo program (which runs and
 exits 0), ir.json and a proof bundle that `kinlog check-proofs --rules rules` verifies. All targets are

@@ -1,4 +1,4 @@
-"""xacro robot descriptions (issue 15): expanded by the `xacro` package, $(find pkg) and package://
+"""xacro robot descriptions: expanded by the `xacro` package, $(find pkg) and package://
 through a package map (--package-path / package_path=, ROS_PACKAGE_PATH), nothing fetched; the
 result matches Pinocchio on the same expansion; bad xacro is a clear error, exit 2, no output."""
 import warnings
