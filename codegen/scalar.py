@@ -366,7 +366,7 @@ def emit(p, results, out_lvalues, input_names, closure_names):
             e = f"{plain(a)} {op} {plain(b)}"
         lines.append(f"    const double {t} = {e};")
     k = 0
-    while k < len(results):                 # the outputs: a run of structural zeros as one dyn2b_zero
+    while k < len(results):                 # the outputs: a run of structural zeros as one dyn2b_zero_n
         o, i = out_lvalues[k]
         run = 1
         if _is_zero(results[k]):
@@ -374,7 +374,7 @@ def emit(p, results, out_lvalues, input_names, closure_names):
                    and _is_zero(results[k + run])):
                 run += 1
         if run >= ZERO_RUN:
-            lines.append(f"    dyn2b_zero({run}, out->{o} + {i});")
+            lines.append(f"    dyn2b_zero_n({run}, out->{o} + {i});")
         else:
             lines += [f"    out->{o}[{i + j}] = {ref(results[k + j])};" for j in range(run)]
         k += run
@@ -382,7 +382,7 @@ def emit(p, results, out_lvalues, input_names, closure_names):
 
 
 # A run of at least this many consecutive output entries that are structurally zero (rules/scalar/
-# specialize.lp, s_zero) is printed as one dyn2b_zero call, which gcc expands to a few vector stores:
+# specialize.lp, s_zero) is printed as one dyn2b_zero_n call, which gcc expands to a few vector stores:
 # one store per zero made gcc's time on an output struct grow with its entries (Talos's Jacobian of
 # its four leaves, 5,000 lines of which 2,800 zero stores: 9.2 s at -O2, 2.5 s with runs, 30 % less
 # machine code).
@@ -390,14 +390,15 @@ ZERO_RUN = 4
 
 
 def _is_zero(x):
-    """A constant +0.0 (a -0.0 keeps its own store: the bytes dyn2b_zero writes are +0.0's)."""
+    """A constant +0.0 (a -0.0 keeps its own store: the bytes dyn2b_zero_n writes are +0.0's)."""
     return isinstance(x, float) and x == 0.0 and math.copysign(1.0, x) > 0
 
 
 def headers(body):
-    """The dyn2b headers a scalar body calls into: trig.h (sincos), dense.h (dyn2b_zero, dyn2b_pivot)."""
+    """The dyn2b headers a scalar body calls into: trig.h (sincos; dense.h's dyn2b_pivot when the body
+    tests a pivot). dyn2b_zero_n is common.h's, which trig.h includes."""
     text = "\n".join(l for l in body if isinstance(l, str))
-    return ["trig.h"] + (["dense.h"] if "dyn2b_zero(" in text or "dyn2b_pivot(" in text else [])
+    return ["trig.h"] + (["dense.h"] if "dyn2b_pivot(" in text else [])
 
 
 # -- the solver ----------------------------------------------------------------------------------------

@@ -320,8 +320,7 @@ kernel(dyn2b_wrench_to_parent_acc, "screw.h", 3).
 kernel(dyn2b_wrench_to_parent_n, "wholebody.h", 4).
 kernel(dyn2b_wrenches_to_child, "linalg.h", 4).
 kernel(dyn2b_wrenches_to_parent, "momentum.h", 5).
-kernel(dyn2b_zero, "dense.h", 2).
-kernel(dyn2b_zero_n, "wholebody.h", 2).
+kernel(dyn2b_zero_n, "common.h", 2).
 
 kernel_source(dyn2b_screws_to_parent, "linalg.c").
 kernel_source(dyn2b_solve_general, "linalg.c").

@@ -88,7 +88,9 @@ def test_headers_are_those_of_the_called_kernels(target):
     headers, _ = dyn2b_index()
     included = set(re.findall(r"#include <dyn2b/([\w.]+)>", c_text))
     called = set(_CALL.findall(c_text.split(f"void {ir['function']}_batch")[0]))
-    assert included == {headers[k] for k in called}
+    declared = {headers[k] for k in called}
+    # every dyn2b header includes common.h, which is named only when nothing else is
+    assert included == (declared - {"common.h"} or {"common.h"})
 
 
 def _copy(out, tmp_path):

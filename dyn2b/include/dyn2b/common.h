@@ -36,6 +36,17 @@ extern "C" {
 #define DYN2B_RESTRICT restrict
 #endif
 
+/* out[0 .. n) = +0.0: a zeroed array of the kernels form, and a run of an output's structural zeros in
+ * the scalar form (one call, which the compiler expands to vector stores, rather than one statement
+ * per entry). A loop, not memset: the kernels form is traced on symbolic doubles (dyn2b/tools/trace.hpp),
+ * where each store must be a 0.0 the trace records. */
+DYN2B_INLINE void dyn2b_zero_n(int n, double *out)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        out[i] = 0.0;
+}
+
 /* ---- helpers (exported too, but not part of the generator-facing API) --- */
 
 /* out = a x b */

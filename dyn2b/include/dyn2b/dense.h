@@ -18,13 +18,6 @@
 extern "C" {
 #endif
 
-/* x[0 .. n) = +0.0. The scalar form writes a run of an output's structural zeros with one call, which
- * the compiler expands to vector stores, rather than one statement per entry. */
-DYN2B_INLINE void dyn2b_zero(int n, double *DYN2B_RESTRICT x)
-{
-    memset(x, 0, (size_t)n * sizeof *x);
-}
-
 /* d when d > 0, else NaN (also for a NaN d): the Cholesky pivot test of the scalar form, which has no
  * branches (codegen/scalar.py prints the traced test as this call). */
 #ifndef DYN2B_TRACING

@@ -142,14 +142,6 @@ DYN2B_JOINT_COLUMN_AXIS(y, 1)
 DYN2B_JOINT_COLUMN_AXIS(z, 2)
 #undef DYN2B_JOINT_COLUMN_AXIS
 
-/* out[0 .. n-1] = 0 */
-DYN2B_INLINE void dyn2b_zero_n(int n, double *out)
-{
-    int i;
-    for (i = 0; i < n; ++i)
-        out[i] = 0.0;
-}
-
 /* Store twist t = [w; v] as a Jacobian column [v; w]: out[k * stride], k = 0..5 */
 DYN2B_INLINE void dyn2b_jacobian_store(const double t[6], double *out, int stride)
 {
