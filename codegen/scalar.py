@@ -395,9 +395,10 @@ def _is_zero(x):
 
 
 def headers(body):
-    """The dyn2b headers a scalar body calls into: trig.h (sincos), dense.h (dyn2b_zero, dyn2b_pivot)."""
+    """The dyn2b headers a scalar body calls into: trig.h (sincos, and through it common.h's dyn2b_pivot),
+    dense.h (dyn2b_zero)."""
     text = "\n".join(l for l in body if isinstance(l, str))
-    return ["trig.h"] + (["dense.h"] if "dyn2b_zero(" in text or "dyn2b_pivot(" in text else [])
+    return ["trig.h"] + (["dense.h"] if "dyn2b_zero(" in text else [])
 
 
 # -- the solver ----------------------------------------------------------------------------------------

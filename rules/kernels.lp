@@ -198,7 +198,7 @@ kernel(dyn2b_minv_row_e, "deriv.h", 8).
 kernel(dyn2b_minv_u, "deriv.h", 3).
 kernel(dyn2b_momentum_acc, "momentum.h", 4).
 kernel(dyn2b_momentum_rate_acc, "momentum.h", 6).
-kernel(dyn2b_pivot, "dense.h", 1).
+kernel(dyn2b_pivot, "common.h", 1).
 kernel(dyn2b_pose_compose, "pose.h", 3).
 kernel(dyn2b_pose_compose_free, "free.h", 3).
 kernel(dyn2b_pose_compose_inverse, "pose.h", 3).

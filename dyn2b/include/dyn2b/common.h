@@ -36,6 +36,17 @@ extern "C" {
 #define DYN2B_RESTRICT restrict
 #endif
 
+/* d when d > 0, else NaN (also for a NaN d): a Cholesky pivot test without a branch on the value, so
+ * that a trace of the code (dyn2b/tools/trace.hpp, which defines its own) records it as one operation;
+ * the free-flyer ABA's 6x6 factor and dense.h's constraint solves test their pivots with it, and
+ * codegen/scalar.py prints the traced test as this call. */
+#ifndef DYN2B_TRACING
+DYN2B_INLINE double dyn2b_pivot(double d)
+{
+    return d > 0.0 ? d : NAN;
+}
+#endif
+
 /* ---- helpers (exported too, but not part of the generator-facing API) --- */
 
 /* out = a x b */

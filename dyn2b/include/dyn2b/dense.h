@@ -25,15 +25,6 @@ DYN2B_INLINE void dyn2b_zero(int n, double *DYN2B_RESTRICT x)
     memset(x, 0, (size_t)n * sizeof *x);
 }
 
-/* d when d > 0, else NaN (also for a NaN d): the Cholesky pivot test of the scalar form, which has no
- * branches (codegen/scalar.py prints the traced test as this call). */
-#ifndef DYN2B_TRACING
-DYN2B_INLINE double dyn2b_pivot(double d)
-{
-    return d > 0.0 ? d : NAN;
-}
-#endif
-
 /* Solve A x = b for symmetric positive definite A (A = L L^T). Returns 0, or j + 1 when pivot j is not
  * above rtol times the largest diagonal entry of A (rtol = 0: the leading minor of order j + 1 is not
  * positive definite, LAPACK's info convention); b is then untouched and A partly overwritten. A negative

@@ -110,7 +110,7 @@ DYN2B_INLINE void dyn2b_aba_factor_free(const double IA[36], double L[36])
         double d = IA[6 * j + j];
         for (k = 0; k < j; ++k)
             d -= L[6 * j + k] * L[6 * j + k];
-        d = (d > 0.0) ? sqrt(d) : NAN;
+        d = sqrt(dyn2b_pivot(d));          /* NaN for a pivot not above 0 */
         L[6 * j + j] = d;
         d = 1.0 / d;                        /* one division per column */
         for (i = j + 1; i < 6; ++i) {
