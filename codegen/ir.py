@@ -154,11 +154,12 @@ def instance_prefixes(model):
 # joint are not written gets a clear error, not wrong C.
 SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba",
                      "regressor", "rnea_derivatives", "aba_derivatives", "minv", "frame_velocity_derivatives",
-                     "frame_acceleration_derivatives", "centroidal", "coriolis", "energy", "impulse")
+                     "frame_acceleration_derivatives", "centroidal", "coriolis", "energy", "impulse", "hd")
 SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
                        "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_column",
                        "mass_entry", "regressor_row", "jacobian_column", "inertia_through_joint",
-                       "momentum_cols_local"}
+                       "momentum_cols_local", "copy_scalar", "add_scalar", "scale_add_scalar", "joint_project",
+                       "driver_to_parent", "constraint_energy", "constraint_coupling"}
 
 
 # policy frame: root's steps (policy_frame.lp) take a joint's columns but no spherical joint's motion terms

@@ -450,7 +450,13 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
 # one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
 SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
                     "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical",
-                    "regressor_row": "regressor_rows_spherical"}
+                    "regressor_row": "regressor_rows_spherical",
+                    # hybrid dynamics (drivers.lp): the one-DoF steps on 3-vectors and D^-1 a 3 x 3
+                    "copy_scalar": "copy_spherical", "add_scalar": "add_spherical",
+                    "scale_add_scalar": "scale_add_spherical", "joint_project": "joint_project_spherical",
+                    "driver_to_parent": "driver_to_parent_spherical",
+                    "constraint_energy": "constraint_energy_spherical",
+                    "constraint_coupling": "constraint_coupling_spherical"}
 # an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
 _OF = re.compile(r'\w+\("((?:[^"\\]|\\.)*)"\)')
 
@@ -746,8 +752,9 @@ def lower(ir):
             elif c["operator"] == "com_column":
                 step["macro"] = "com_columns_free"
         if c["operator"] == "constraint_coupling" and var.get("once"):
-            step["macro"] = "constraint_coupling_free_diagonal" if var.get("kind") == "free" \
-                else "constraint_coupling_diagonal"
+            step["macro"] = {"free": "constraint_coupling_free_diagonal",
+                             "spherical": "constraint_coupling_spherical_diagonal"}.get(var.get("kind"),
+                                                                                     "constraint_coupling_diagonal")
         if c["operator"] == "wrench_from_interface" and "offset" in c["args"]:   # a frame off its segment's reference
             step["macro"] = "wrench_from_interface_offset"
         if c["operator"] == "constraint_rhs" and var.get("classical"):         # CONTACT_3D: + the w x v term

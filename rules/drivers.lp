@@ -211,3 +211,13 @@ variant(energy(I, R), kind, free) :- closure(energy(I, R), _), seg_free(R).
 variant(coupling(I1, I2, R), kind, free) :- closure(coupling(I1, I2, R), _), seg_free(R).
 variant(u_constrained(R), kind, free) :- closure(u_constrained(R), _), seg_free(R).
 variant(constraint_u(I, R), kind, free) :- closure(constraint_u(I, R), _), seg_free(R).
+% At a spherical joint (S = [I3; 0], seg_spherical) sd, ut and uc are 3-vectors, dinv the 3 x 3 D^-1 and
+% u_vec U's three columns: d(I, Rp) = X* (d - U D^-1 sd), e += d.c + sd^T D^-1 (ut - U^T c),
+% L += sd1^T D^-1 sd2 (articulated.lp's spherical U and D^-1).
+variant(u_total(R), kind, spherical) :- closure(u_total(R), _), seg_spherical(R).
+variant(driver_u(I, R), kind, spherical) :- closure(driver_u(I, R), _), seg_spherical(R).
+variant(driver_to_parent(I, R), kind, spherical) :- closure(driver_to_parent(I, R), _), seg_spherical(R).
+variant(energy(I, R), kind, spherical) :- closure(energy(I, R), _), seg_spherical(R).
+variant(coupling(I1, I2, R), kind, spherical) :- closure(coupling(I1, I2, R), _), seg_spherical(R).
+variant(u_constrained(R), kind, spherical) :- closure(u_constrained(R), _), seg_spherical(R).
+variant(constraint_u(I, R), kind, spherical) :- closure(constraint_u(I, R), _), seg_spherical(R).

@@ -81,6 +81,7 @@ kernel(dyn2b_com_columns_free, "wholebody.h", 5).
 kernel(dyn2b_com_columns_n, "wholebody.h", 6).
 kernel(dyn2b_com_segment, "wholebody.h", 3).
 kernel(dyn2b_com_total, "wholebody.h", 3).
+kernel(dyn2b_constraint_energy_spherical, "spherical.h", 6).
 kernel(dyn2b_contact_after, "contact.h", 7).
 kernel(dyn2b_contact_back, "contact.h", 7).
 kernel(dyn2b_contact_block, "contact.h", 10).
@@ -105,6 +106,8 @@ kernel(dyn2b_derivative_seed_to_parent_e, "deriv.h", 6).
 kernel(dyn2b_derivative_to_parent, "deriv.h", 3).
 kernel(dyn2b_derivative_to_parent_acc, "deriv.h", 3).
 kernel(dyn2b_derivative_to_parent_acc_block, "deriv.h", 3).
+kernel(dyn2b_dinv3_form, "spherical.h", 3).
+kernel(dyn2b_driver_to_parent_spherical, "spherical.h", 6).
 kernel(dyn2b_energy_sum, "energy.h", 3).
 kernel(dyn2b_frame_acc_terms, "framerates.h", 10).
 kernel(dyn2b_frame_acceleration_derivatives_local, "framerates.h", 13).
@@ -292,9 +295,11 @@ kernel(dyn2b_twist_to_child, "screw.h", 3).
 kernel(dyn2b_twist_to_parent, "screw.h", 3).
 kernel(dyn2b_twists_to_child, "linalg.h", 4).
 kernel(dyn2b_twists_to_parent, "linalg.h", 4).
+kernel(dyn2b_v3_copy, "spherical.h", 2).
 kernel(dyn2b_v3_cross, "common.h", 3).
 kernel(dyn2b_v3_cross_e, "deriv.h", 4).
 kernel(dyn2b_v3_dot, "common.h", 2).
+kernel(dyn2b_v3_scale_add, "spherical.h", 3).
 kernel(dyn2b_variation_add, "momentum.h", 2).
 kernel(dyn2b_variation_cols, "momentum.h", 6).
 kernel(dyn2b_variation_mul, "momentum.h", 3).
@@ -362,6 +367,8 @@ joint_kernel(block_coupling_diagonal, free, none, dyn2b_block_coupling_free_diag
 joint_kernel(block_energy, free, none, dyn2b_block_energy_free).
 joint_kernel(block_u, free, none, dyn2b_block_u_free).
 joint_kernel(com_columns, free, none, dyn2b_com_columns_free).
+joint_kernel(constraint_energy, spherical, none, dyn2b_constraint_energy_spherical).
+joint_kernel(driver_to_parent, spherical, none, dyn2b_driver_to_parent_spherical).
 joint_kernel(joint_axis, free, none, dyn2b_free_axis).
 joint_kernel(joint_pose, free, none, dyn2b_free_pose).
 joint_kernel(joint_screw, free, none, dyn2b_free_screw).

@@ -1,6 +1,7 @@
 """kinlog's RNEA and ABA on a URDF against Pinocchio's buildModelFromUrdf (fixed base), random states.
 
-Shared by tests/test_import_fidelity.py and tests/test_collection.py."""
+Shared by tests/test_import_fidelity.py and tests/test_collection.py; constraint_dynamics by the hybrid
+dynamics tests (tests/test_hybrid.py, tests/test_whole_body_ball.py)."""
 import numpy as np
 import pinocchio as pin
 
@@ -75,3 +76,21 @@ def max_rel_errors(path, states=5, seed=0, model=None, **synth):
         ref = pin.aba(model, data, q, qd, tau)
         err["aba"] = max(err["aba"], float(np.max(np.abs(acc - ref) / (1 + np.abs(ref)))))
     return err
+
+
+def constraint_dynamics(model, data, q, qd, tau, contacts):
+    """(qdd, lambda_c) of pinocchio.constraintDynamics with one RigidConstraintModel per (frame name,
+    "6d" | "3d"): LOCAL, zero Baumgarte gains and desired acceleration (the defaults); exact solve (no
+    proximal iterations)."""
+    models, datas = pin.StdVec_RigidConstraintModel(), pin.StdVec_RigidConstraintData()
+    for name, kind in contacts:
+        fr = model.frames[model.getFrameId(name)]
+        kind = pin.ContactType.CONTACT_6D if kind == "6d" else pin.ContactType.CONTACT_3D
+        cm = pin.RigidConstraintModel(kind, model, fr.parentJoint, fr.placement, pin.ReferenceFrame.LOCAL)
+        assert cm.m_baumgarte_parameters.Kp == 0.0 and cm.m_baumgarte_parameters.Kd == 0.0
+        assert not np.any(cm.desired_contact_acceleration.vector)
+        models.append(cm)
+        datas.append(cm.createData())
+    pin.initConstraintDynamics(model, data, models, datas)
+    qdd = pin.constraintDynamics(model, data, q, qd, tau, models, datas, pin.ProximalSettings(1e-14, 0.0, 1))
+    return qdd, data.lambda_c.copy()

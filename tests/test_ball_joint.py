@@ -12,7 +12,7 @@ Two independent oracles, random states with random unit quaternions, 1e-9 relati
     gravity and ABA.
 The whole-body queries with ball joints are checked in tests/test_whole_body_ball.py (crba, jacobian, com,
 the derivatives, minv, regressor) and tests/test_coriolis.py, test_centroidal.py, test_energy.py,
-test_impulse.py; hybrid dynamics (hd), without spherical kernels, is refused."""
+test_impulse.py, hybrid dynamics (hd) in tests/test_whole_body_ball.py."""
 import warnings
 
 import numpy as np
@@ -299,13 +299,6 @@ def test_against_pinocchio(tmp_path, text):
             assert _rel(out["pose_" + n], M.homogeneous) < TOL
             assert _rel(out["twist_" + n], data.v[jid].vector) < TOL
             assert _rel(out["acc_" + n], data.a[jid].vector) < TOL
-
-
-@pytest.mark.parametrize("query", ["hd"])
-def test_other_queries_refused(tmp_path, query):
-    f, _m = _model(tmp_path, CHAIN)
-    with pytest.raises(QueryError, match="spherical"):      # hybrid dynamics with a driver: refused for the joint
-        kinlog.synthesize(f, query=query, **({"wrenches": ["universe"]} if query == "hd" else {}))
 
 
 @pytest.mark.parametrize("query,policy", [("aba", {"articulated_inertia": "cached"}), ("rnea", {"frame": "root"})])

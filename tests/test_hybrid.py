@@ -16,6 +16,7 @@ import pytest
 import kinlog
 import kinlog.api
 from conftest import QUERIES, assert_close, gen3_files, rng
+from pin_oracle import constraint_dynamics
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.targets import urdf_path
 
@@ -67,23 +68,6 @@ def _kkt(model, data, q, qd, tau, rows, beta, fext=None):
     return sol[:model.nv], sol[model.nv:], Jc
 
 
-def _pin_contacts(model, data, q, qd, tau, contacts):
-    """pinocchio.constraintDynamics with one RigidConstraintModel per (frame name, "6d" | "3d"): LOCAL,
-    zero Baumgarte gains and desired acceleration (the defaults); exact solve (no proximal iterations)."""
-    models, datas = pin.StdVec_RigidConstraintModel(), pin.StdVec_RigidConstraintData()
-    for name, kind in contacts:
-        fr = model.frames[model.getFrameId(name)]
-        kind = pin.ContactType.CONTACT_6D if kind == "6d" else pin.ContactType.CONTACT_3D
-        cm = pin.RigidConstraintModel(kind, model, fr.parentJoint, fr.placement, pin.ReferenceFrame.LOCAL)
-        assert cm.m_baumgarte_parameters.Kp == 0.0 and cm.m_baumgarte_parameters.Kd == 0.0
-        assert not np.any(cm.desired_contact_acceleration.vector)
-        models.append(cm)
-        datas.append(cm.createData())
-    pin.initConstraintDynamics(model, data, models, datas)
-    qdd = pin.constraintDynamics(model, data, q, qd, tau, models, datas, pin.ProximalSettings(1e-14, 0.0, 1))
-    return qdd, data.lambda_c.copy()
-
-
 class Robot:
     """A fixed-base robot of the collection with its Pinocchio model and kinlog's joint order."""
 
@@ -125,7 +109,7 @@ def test_contacts_equal_pinocchio_constraint_dynamics(robots, name, contacts):
     robot.perm(s)
     for i in range(20):
         q, qd, tau = robot.state(2600 + i)
-        qdd, lam = _pin_contacts(robot.model, robot.data, q, qd, tau, contacts)
+        qdd, lam = constraint_dynamics(robot.model, robot.data, q, qd, tau, contacts)
         out = s(q=q, qd=qd, tau=tau, beta=np.zeros(m))
         scale = max(1.0, np.abs(qdd).max())
         assert_close(out["qdd"], qdd, rtol=TOL, atol=TOL * scale, what=f"{name} qdd vs constraintDynamics")
@@ -185,7 +169,7 @@ def test_quadruped_feet_in_contact():
         q = pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))
         qd, tau = r.uniform(-1.5, 1.5, model.nv), r.uniform(-3, 3, model.nv)
         tau[:6] = 0.0                                  # the base is not actuated
-        qdd, lam = _pin_contacts(model, data, q, qd, tau, [(f, "3d") for f in feet])
+        qdd, lam = constraint_dynamics(model, data, q, qd, tau, [(f, "3d") for f in feet])
         out = s(q=q, qd=qd, tau=tau, beta=np.zeros(12))
         assert_close(out["qdd"], qdd, rtol=TOL, atol=TOL * max(1.0, np.abs(qdd).max()), what="solo12 qdd")
         assert_close(out["nu"], lam, rtol=TOL, atol=TOL * max(1.0, np.abs(lam).max()), what="solo12 contact forces")

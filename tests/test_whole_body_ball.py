@@ -1,7 +1,8 @@
 """Ball (spherical) joints in the whole-body queries: crba, jacobian (WORLD, LOCAL, LOCAL_WORLD_ALIGNED),
-com, rnea_derivatives, aba_derivatives, minv and the regressor against Pinocchio's crba,
-getFrameJacobian, centerOfMass / jacobianCenterOfMass, computeRNEADerivatives, computeABADerivatives,
-computeMinverse and computeJointTorqueRegressor, 1e-9 relative (matrices: to their largest entry), on
+com, rnea_derivatives, aba_derivatives, minv, the regressor and hybrid dynamics (hd, with contacts and
+with external wrenches) against Pinocchio's crba, getFrameJacobian, centerOfMass / jacobianCenterOfMass,
+computeRNEADerivatives, computeABADerivatives, computeMinverse, computeJointTorqueRegressor,
+constraintDynamics and aba with fext, 1e-9 relative (matrices: to their largest entry), on
 dm_control's humanoid with ball abdomen, hips and shoulders on its free joint and on test_ball_joint.py's
 models (ball joints between hinges; under a free body). The Pinocchio models are built from MuJoCo's
 compiled numbers with JointModelSpherical (tests/ball_models.py), checked against MuJoCo's mj_rne first.
@@ -12,7 +13,9 @@ import pinocchio as pin
 import pytest
 
 import ball_models as balls
+from conftest import out_name
 from kin_cases import output_of, rel_error
+from pin_oracle import constraint_dynamics
 
 TOL = 1e-9
 FRAMES = {"humanoid": ["left_hand", "right_foot", "head"], "chain": ["b3", "pendulum"], "float": ["lower", "tail"]}
@@ -155,3 +158,43 @@ def test_regressor(model):
         assert rel_error(Y, Yp[model.layout.pv][:, cols]) < TOL, f"{model.name} Y"
         tau = pin.rnea(m, d, pq, pv, pa)
         assert rel_error(Y @ pi[cols], model.layout.cols_from_pin(tau)) < TOL, f"{model.name} Y pi = tau"
+
+
+# hybrid dynamics: contacts on frames below ball joints (full row rank on each model: not the pendulum, whose
+# origin a 3D contact would hold at a fixed distance from its pivot), and external wrenches
+HD_CONTACTS = {"humanoid": [("right_foot", "6d"), ("left_foot", "3d"), ("left_hand", "3d")],
+               "chain": [("b3", "3d")], "float": [("tail", "3d"), ("lower", "3d")]}
+
+
+def test_hybrid_dynamics_with_contacts(model):
+    """hd with contacts against pinocchio.constraintDynamics (tests/pin_oracle.py): qdd and the contact
+    forces nu (Pinocchio's lambda_c, in the order the contacts are given)."""
+    m, d = model.model, model.data
+    contacts = HD_CONTACTS[model.name]
+    s = balls.synthesize(model.path, "hd", constraints=dict(contacts))
+    n = sum(6 if k == "6d" else 3 for _f, k in contacts)
+    assert s.joints == model.s["crba"].joints and s.inputs == ["q", "qd", "tau", "beta"]
+    for q, v, tau in model.states(5700, n=6):
+        qdd, lam = constraint_dynamics(m, d, *_pin(model, q, v, tau), contacts)
+        out = s(q=q, qd=v, tau=tau, beta=np.zeros(n))
+        assert rel_error(out["qdd"], model.layout.cols_from_pin(qdd)) < TOL, f"{model.name} qdd"
+        assert rel_error(out["nu"], lam) < TOL, f"{model.name} contact forces"
+
+
+def test_hybrid_dynamics_with_external_wrenches(model):
+    """hd with wrenches on frames ([force; torque] in the frame's axes, about its origin) against pin.aba
+    with fext, each wrench placed on its frame's joint."""
+    m, d = model.model, model.data
+    frames = model.frames
+    s = balls.synthesize(model.path, "hd", wrenches=frames)
+    r = np.random.default_rng(5800)
+    for q, v, tau in model.states(5800, n=6):
+        w = {f: r.uniform(-10, 10, 6) for f in frames}
+        fext = [pin.Force.Zero() for _ in range(m.njoints)]
+        for f in frames:
+            fr = m.frames[m.getFrameId(f)]
+            fext[fr.parentJoint] += fr.placement.act(pin.Force(w[f]))
+        pq, pv, ptau = _pin(model, q, v, tau)
+        expected = pin.aba(m, d, pq, pv, ptau, fext)
+        got = s(q=q, qd=v, tau=tau, **{out_name("fext", f): w[f] for f in frames})["qdd"]
+        assert rel_error(got, model.layout.cols_from_pin(expected)) < TOL, f"{model.name} qdd with fext"

@@ -145,6 +145,56 @@ DYN2B_INLINE void dyn2b_aba_accel_spherical(const double X[12],
     a[0] += qdd[0]; a[1] += qdd[1]; a[2] += qdd[2];
 }
 
+/* ---- hybrid dynamics (rules/drivers.lp) at a spherical joint -------------
+ * A driver's sd = S^T d, ut and uc are 3-vectors; U = IA S its three columns
+ * and Dinv = (S^T IA S)^-1 as above. */
+
+/* out = a (3) */
+DYN2B_INLINE void dyn2b_v3_copy(const double a[3], double out[3])
+{
+    out[0] = a[0]; out[1] = a[1]; out[2] = a[2];
+}
+
+/* out += s a (3) */
+DYN2B_INLINE void dyn2b_v3_scale_add(double s, const double a[3], double out[3])
+{
+    out[0] += s * a[0]; out[1] += s * a[1]; out[2] += s * a[2];
+}
+
+/* x^T Dinv y */
+DYN2B_INLINE double dyn2b_dinv3_form(const double Dinv[9], const double x[3], const double y[3])
+{
+    double t[3];
+    dyn2b_m3_mul_v(Dinv, y, t);
+    return dyn2b_v3_dot(x, t);
+}
+
+/* A driver's force at the parent: X* (d - U Dinv sd) */
+DYN2B_INLINE void dyn2b_driver_to_parent_spherical(const double X[12], const double d[6],
+                                                   const double sd[3], const double U[18],
+                                                   const double Dinv[9], double out[6])
+{
+    double m[3], t[6];
+    int i;
+    dyn2b_m3_mul_v(Dinv, sd, m);
+    for (i = 0; i < 6; ++i)
+        t[i] = d[i] - (U[i] * m[0] + U[6 + i] * m[1] + U[12 + i] * m[2]);
+    dyn2b_wrench_to_parent(X, t, out);
+}
+
+/* The acceleration energy of a driver's force d at the segment:
+ * d . c + sd^T Dinv (ut - U^T c) */
+DYN2B_INLINE double dyn2b_constraint_energy_spherical(const double d[6], const double sd[3],
+                                                      const double c[6], const double U[18],
+                                                      const double Dinv[9], const double ut[3])
+{
+    double r[3];
+    int k;
+    for (k = 0; k < 3; ++k)
+        r[k] = ut[k] - dyn2b_screw_dot(U + 6 * k, c);
+    return dyn2b_screw_dot(d, c) + dyn2b_dinv3_form(Dinv, sd, r);
+}
+
 #ifdef __cplusplus
 }
 #endif
