@@ -151,7 +151,7 @@ def test_hinge_slide_ref_fixed_bodies_several_top_level(tmp_path):
 
 def test_ball_joints_supported_where_derived(tmp_path, capsys):
     """A ball joint is a spherical joint (compared in tests/test_ball_joint.py); a query without its
-    spherical steps is refused with a clear error, exit 2 and no output."""
+    spherical steps (a policy's) is refused with a clear error, exit 2 and no output."""
     f = tmp_path / "ball.xml"
     f.write_text('<mujoco><worldbody><body name="b"><joint name="jj" type="ball"/>'
                  '<geom size="0.1"/></body></worldbody></mujoco>')
@@ -162,10 +162,12 @@ def test_ball_joints_supported_where_derived(tmp_path, capsys):
     header = next(out.glob("*.h")).read_text()
     assert "q[0..3], qd/qdd/tau[0..2]: jj (spherical;" in header and "JointModelSpherical" in header
     assert main(["--quiet", "synth", str(f), "--query", "crba", "--out", str(tmp_path / "crba-out")]) == 0
-    out = tmp_path / "hd-out"         # hybrid dynamics has no spherical steps
-    assert main(["--quiet", "synth", str(f), "--query", "hd", "--wrench", "b", "--out", str(out)]) == 2
+    assert main(["--quiet", "synth", str(f), "--query", "hd", "--wrench", "b", "--out", str(tmp_path / "hd")]) == 0
+    out = tmp_path / "cached-out"     # ABA's cached articulated inertia has no spherical steps
+    assert main(["--quiet", "synth", str(f), "--query", "aba", "--policy", "articulated_inertia=cached",
+                 "--out", str(out)]) == 2
     err = capsys.readouterr().err
-    assert "hd" in err and "spherical (ball) joints" in err and "jj" in err and not out.exists()
+    assert "aba" in err and "spherical (ball) joints" in err and "jj" in err and not out.exists()
 
 
 def test_mujoco_error_passed_through(tmp_path, capsys):

@@ -199,7 +199,7 @@ def test_dm_control_suite_free(name):
 
 def test_ball_joint_with_free_joint(tmp_path, capsys):
     """A ball joint below a free joint: both are supported (the numbers: tests/test_ball_joint.py); a
-    query without spherical steps refuses the ball joint by name, exit 2 and no output."""
+    policy without spherical steps refuses the ball joint by name, exit 2 and no output."""
     f = tmp_path / "ball.xml"
     f.write_text('<mujoco><worldbody><body name="b"><freejoint name="root"/><geom size="0.1"/>'
                  '<body name="c" pos="0.2 0 0"><joint name="jj" type="ball"/><geom size="0.05"/></body>'
@@ -209,8 +209,10 @@ def test_ball_joint_with_free_joint(tmp_path, capsys):
         {"root": ("free", 7, 6), "jj": ("spherical", 4, 3)}
     out = tmp_path / "out"
     assert main(["--quiet", "synth", str(f), "--query", "jacobian", "--frame", "c", "--out", str(out)]) == 0
-    out = tmp_path / "hd-out"         # hybrid dynamics has no spherical steps
-    assert main(["--quiet", "synth", str(f), "--query", "hd", "--wrench", "c", "--out", str(out)]) == 2
+    assert main(["--quiet", "synth", str(f), "--query", "hd", "--wrench", "c", "--out", str(tmp_path / "hd")]) == 0
+    out = tmp_path / "cached-out"     # ABA's cached articulated inertia has no spherical steps
+    assert main(["--quiet", "synth", str(f), "--query", "aba", "--policy", "articulated_inertia=cached",
+                 "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert "jj" in err and "spherical (ball) joints" in err and not out.exists()
 
