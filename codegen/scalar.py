@@ -394,11 +394,9 @@ def _is_zero(x):
     return isinstance(x, float) and x == 0.0 and math.copysign(1.0, x) > 0
 
 
-def headers(body):
-    """The dyn2b headers a scalar body calls into: trig.h (sincos; dense.h's dyn2b_pivot when the body
-    tests a pivot). dyn2b_zero_n is common.h's, which trig.h includes."""
-    text = "\n".join(l for l in body if isinstance(l, str))
-    return ["trig.h"] + (["dense.h"] if "dyn2b_pivot(" in text else [])
+# The dyn2b header a scalar body includes: trig.h (sincos), and through it common.h (dyn2b_zero_n,
+# dyn2b_pivot).
+HEADERS = ["trig.h"]
 
 
 # -- the solver ----------------------------------------------------------------------------------------
