@@ -195,9 +195,10 @@ def build_ir(model, fb, robot, query):
     if errors:
         raise _model_error(errors[0], fb, len(errors))
     if unsupported:     # rules/mimic.lp: the coupling is no tree recursion for these queries
+        runs = ", ".join(sorted(str(q) for (q,) in model.get("mimic_solver")))
         raise QueryError(f"{unsupported[0][0]}: not supported with mimic joints (followers "
-                         f"{', '.join(f for _s, f in unsupported)}); with mimic=True kinlog runs fpk, fvk, fak, "
-                         "rnea, nle, gravity and crba (Pinocchio runs no aba on mimic joints either)")
+                         f"{', '.join(f for _s, f in unsupported)}); with mimic=True kinlog runs {runs} "
+                         "(Pinocchio runs no aba on mimic joints either)")
     fold = ConstantFolder(model, fb)
     needed = sorted({c for (c,) in model.get("needed_closure")}, key=term_text)
     ops = {c: op for c, op in model.get("closure")}

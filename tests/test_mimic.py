@@ -184,6 +184,8 @@ def test_unsupported_queries_are_refused(query):
     with pytest.raises(QueryError) as e:      # hybrid dynamics with a driver (without one it is refused anyway)
         kinlog.synthesize(CHAIN, query=query, mimic=True, **({"wrenches": ["universe"]} if query == "hd" else {}))
     assert "c, d, z_side" in str(e.value) and query in str(e.value)
+    # the queries it does run, as rules/mimic.lp's mimic_solver names them
+    assert "kinlog runs com, crba, fak, fpk, fvk, gravity, jacobian, jacobian_dot, nle, rnea (" in str(e.value)
 
 
 def test_pinocchio_refuses_aba_on_mimic_joints():
