@@ -29,6 +29,12 @@ kernel(dyn2b_aba_project_spherical, "spherical.h", 6).
 kernel(dyn2b_aba_project_u_free, "free.h", 3).
 kernel(dyn2b_aba_qdd, "aba.h", 4).
 kernel(dyn2b_aba_reduce, "aba.h", 4).
+kernel(dyn2b_aba_reduce_prismatic_x, "aba.h", 4).
+kernel(dyn2b_aba_reduce_prismatic_y, "aba.h", 4).
+kernel(dyn2b_aba_reduce_prismatic_z, "aba.h", 4).
+kernel(dyn2b_aba_reduce_revolute_x, "aba.h", 4).
+kernel(dyn2b_aba_reduce_revolute_y, "aba.h", 4).
+kernel(dyn2b_aba_reduce_revolute_z, "aba.h", 4).
 kernel(dyn2b_aba_to_parent_spherical, "spherical.h", 9).
 kernel(dyn2b_aba_u, "aba.h", 3).
 kernel(dyn2b_abi_from_rbi, "aba.h", 2).
@@ -350,6 +356,12 @@ joint_kernel(aba_project, revolute, y, dyn2b_aba_project_revolute_y).
 joint_kernel(aba_project, revolute, z, dyn2b_aba_project_revolute_z).
 joint_kernel(aba_project, spherical, none, dyn2b_aba_project_spherical).
 joint_kernel(aba_project_u, free, none, dyn2b_aba_project_u_free).
+joint_kernel(aba_reduce, prismatic, x, dyn2b_aba_reduce_prismatic_x).
+joint_kernel(aba_reduce, prismatic, y, dyn2b_aba_reduce_prismatic_y).
+joint_kernel(aba_reduce, prismatic, z, dyn2b_aba_reduce_prismatic_z).
+joint_kernel(aba_reduce, revolute, x, dyn2b_aba_reduce_revolute_x).
+joint_kernel(aba_reduce, revolute, y, dyn2b_aba_reduce_revolute_y).
+joint_kernel(aba_reduce, revolute, z, dyn2b_aba_reduce_revolute_z).
 joint_kernel(aba_to_parent, spherical, none, dyn2b_aba_to_parent_spherical).
 joint_kernel(acc_add_joint_bias, free, none, dyn2b_acc_add_joint_bias_free).
 joint_kernel(acc_add_joint_bias, prismatic, general, dyn2b_acc_add_joint_bias_prismatic).

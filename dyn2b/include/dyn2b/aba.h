@@ -229,6 +229,27 @@ DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
             Ia[6 * i + j] = IA[6 * i + j] - U[i] * U[j] * Dinv;
 }
 
+/* The same for a joint about or along principal axis k (U = column k of IA, D = U[k]): row and column k
+ * of Ia are IA[k][j] - U[k] U[j] / D = U[j] - U[j] = 0, written as exact zeros, so that what follows
+ * (the congruence to the parent, Ia c) has a zero row and column, which the scalar form drops. */
+#define DYN2B_ABA_REDUCE_AXIS(name, k)                                                     \
+    DYN2B_INLINE void name(const double IA[36], const double U[6], double Dinv,            \
+                           double Ia[36])                                                  \
+    {                                                                                      \
+        int i, j;                                                                          \
+        for (i = 0; i < 6; ++i)                                                            \
+            for (j = 0; j < 6; ++j)                                                        \
+                Ia[6 * i + j] = (i == (k) || j == (k)) ? 0.0                               \
+                                : IA[6 * i + j] - U[i] * U[j] * Dinv;                      \
+    }
+DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_revolute_x, 0)
+DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_revolute_y, 1)
+DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_revolute_z, 2)
+DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_prismatic_x, 3)
+DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_prismatic_y, 4)
+DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_prismatic_z, 5)
+#undef DYN2B_ABA_REDUCE_AXIS
+
 /* pA = v xf (M v) - fext; fext (in body coordinates) may be NULL */
 DYN2B_INLINE void dyn2b_aba_bias_init(const double M[13], const double v[6],
                                       const double fext[6], double pA[6])
