@@ -82,9 +82,12 @@ class Robot:
         return np.arange(self.model.nv)
 
     def state(self, seed):
+        """q within the joint limits, qd, tau: all from the seed (pin.randomConfiguration draws from a
+        generator this process shares, so a failing state would not come back)."""
         r = rng(seed)
-        nv = self.model.nv
-        return (pin.randomConfiguration(self.model), r.uniform(-1.5, 1.5, nv), r.uniform(-10, 10, nv))
+        nv, m = self.model.nv, self.model
+        q = r.uniform(np.maximum(m.lowerPositionLimit, -np.pi), np.minimum(m.upperPositionLimit, np.pi))
+        return q, r.uniform(-1.5, 1.5, nv), r.uniform(-10, 10, nv)
 
 
 # Pinocchio's contacts on Panda and UR5: one 6D, one 3D, two 3D (well-conditioned pairs; on the UR5 any two
@@ -122,8 +125,15 @@ def test_beta_zero_holds_the_frame_still(robots):
     robot = robots["ur5"]
     s = kinlog.synthesize(robot.path, query="hd", constraints={"tool0": "6d"})
     fak = kinlog.synthesize(robot.path, query="fak", frames="tool0")
-    for i in range(10):
+    tool = robot.model.getFrameId("tool0")
+    checked = 0
+    for i in range(12):
         q, _qd, tau = robot.state(2650 + i)
+        # six rows on six joints: qdd = J^-1 (beta - ...), so the residual grows with cond(J); a state
+        # near a wrist singularity says nothing at 1e-9
+        if np.linalg.cond(pin.computeFrameJacobian(robot.model, robot.data, q, tool, pin.LOCAL)) > 1e4:
+            continue
+        checked += 1
         qd = np.zeros(robot.model.nv)
         qdd = s(q=q, qd=qd, tau=tau, beta=np.zeros(6))["qdd"]
         a = fak(q=q, qd=qd, qdd=qdd)["acc_tool0"]
@@ -131,6 +141,7 @@ def test_beta_zero_holds_the_frame_still(robots):
         beta = rng(2670 + i).uniform(-1, 1, 6)        # and beta is the frame's acceleration
         a = fak(q=q, qd=qd, qdd=s(q=q, qd=qd, tau=tau, beta=beta)["qdd"])["acc_tool0"]
         assert_close(a, beta, rtol=1e-9, atol=1e-9, what="acceleration = beta")
+    assert checked >= 8
 
 
 def test_rows_on_two_frames_equal_kkt(robots):
