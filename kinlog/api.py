@@ -36,8 +36,8 @@ from kinlog import catalog, messages, native, pipeline
 from kinlog.base import seal
 from kinlog.base.errors import CallError, KinlogError, KinlogWarning, QueryError, ShapeError
 from kinlog.base.paths import cache_dir, toolchain_files
-from kinlog.translator.limits import read_input
 from kinlog.codegen.build import toolchain_id
+from kinlog.translator.limits import read_input
 
 import numpy as np
 from numpy.typing import ArrayLike

@@ -99,9 +99,10 @@ call(C, 2, Kn, (v(Pa),)) :- closure(C, aba_project), jaxis(C, Ax), Ax != none, j
         arg(C, pa, Pa).
 call(C, 1, Kn, (v(Ia), v(Pa), v(T), v(D), v(U))) :- closure(C, aba_project), variant(C, kind, free),
         jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, pa, Pa), arg(C, tau, T), arg(C, dinv, D), arg(C, u_vec, U).
-% one DoF (no joint variant): the reduced inertia Ia, then the parent's inertia and bias force. About or
-% along a principal axis, Ia's axis row and column are zero (U = IA e_k, D = U_k): its own kernel writes them
-% so (reduce_kernel); a general axis, or a continuous joint, takes the general one.
+% one DoF (no joint variant): the reduced inertia Ia, then the parent's inertia and bias force.
+% reduce_kernel(C, Kn): aba_to_parent closure C's joint is about or along a principal axis, so Ia's axis row
+% and column are zero (U = IA e_k, D = U_k) and kernel Kn writes them so; a general axis, or a continuous
+% joint, takes the general dyn2b_aba_reduce.
 reduce_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _), not variant(aba_to_parent(R), kind, _),
         seg_variant(R, kind, K), seg_variant(R, axis, principal(Ax, _)), joint_kernel(aba_reduce, K, Ax, Kn).
 call(C, 1, Kn, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_parent), reduce_kernel(C, Kn),
