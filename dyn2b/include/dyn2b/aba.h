@@ -236,11 +236,10 @@ DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
     DYN2B_INLINE void name(const double IA[36], const double U[6], double Dinv,            \
                            double Ia[36])                                                  \
     {                                                                                      \
-        int i, j;                                                                          \
+        int i;                                                                             \
+        dyn2b_aba_reduce(IA, U, Dinv, Ia);                                                 \
         for (i = 0; i < 6; ++i)                                                            \
-            for (j = 0; j < 6; ++j)                                                        \
-                Ia[6 * i + j] = (i == (k) || j == (k)) ? 0.0                               \
-                                : IA[6 * i + j] - U[i] * U[j] * Dinv;                      \
+            Ia[6 * i + (k)] = Ia[6 * (k) + i] = 0.0;                                       \
     }
 DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_revolute_x, 0)
 DYN2B_ABA_REDUCE_AXIS(dyn2b_aba_reduce_revolute_y, 1)
