@@ -15,8 +15,9 @@ from kinlog.base.errors import BuildError, KinlogError
 from kinlog.base.paths import DYN2B, DYN2B_INCLUDE, RULES
 
 CC = os.environ.get("CC", "gcc")
-CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
-# KINLOG_OPT replaces -O2: a solver's numbers do not depend on it (IEEE doubles, no -ffast-math, no fma
+OPT = "-O2"
+CFLAGS = ["-std=c99", OPT, "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
+# KINLOG_OPT replaces OPT: a solver's numbers do not depend on it (IEEE doubles, no -ffast-math, no fma
 # contraction on x86-64 without -march; tests/test_opt_levels.py compares them bit for bit), only its
 # speed and its compile time do: a 44-DoF scalar CRBA compiles in 5.7 s at -O2, 1.0 s at -O0, and runs
 # 15 % more instructions at -O1. `make test` compiles at -O0; benchmarks and packages at -O2.
@@ -81,11 +82,11 @@ def sources_for(c_texts):
 
 
 def opt_level():
-    """The optimization level solvers are compiled at: $KINLOG_OPT, else -O2."""
-    level = os.environ.get("KINLOG_OPT", "").strip() or "-O2"
+    """The optimization level solvers are compiled at: $KINLOG_OPT, else OPT."""
+    level = os.environ.get("KINLOG_OPT", "").strip() or OPT
     if level not in OPT_LEVELS:
         raise KinlogError(f"KINLOG_OPT={level!r} is not an optimization level kinlog compiles at "
-                          f"(one of {', '.join(OPT_LEVELS)}; unset, -O2)")
+                          f"(one of {', '.join(OPT_LEVELS)}; unset, {OPT})")
     return level
 
 
@@ -100,7 +101,7 @@ def _version(cc):
 def _cflags(cc):
     version = _version(cc)
     gcc = "Free Software Foundation" in version and "clang" not in version
-    return [opt_level() if f == "-O2" else f for f in CFLAGS] + (GCC_FLAGS if gcc else [])
+    return [opt_level() if f == OPT else f for f in CFLAGS] + (GCC_FLAGS if gcc else [])
 
 
 def toolchain_id():
