@@ -501,13 +501,15 @@ def write_proofs(facts_text, directory):
 
 def _cached(key_parts, build):
     """build()'s (lines, count, facts), kept in the cache (kind scalar) under the hash of what determines
-    it: the dense C, this module's, the tracer's and the rules' source. Tracing compiles the dense C once
-    (about a second); a second synthesis of the same solver reads the entry."""
+    it: the dense C, the dyn2b headers it includes (a kernel's body is the trace), this module's, the
+    tracer's and the rules' source. Tracing compiles the dense C once (about a second); a second
+    synthesis of the same solver reads the entry."""
     from kinlog.base import seal
     from kinlog.base.paths import cache_dir
     h = hashlib.sha256()
-    for part in key_parts + [Path(__file__).read_text(), _TRACE_HPP.read_text(), RULES.read_text(),
-                             os.environ.get("KINLOG_SCALAR_ORDER", "")]:
+    headers = [f.read_text() for f in sorted((DYN2B_INCLUDE / "dyn2b").glob("*.h"))]
+    for part in key_parts + headers + [Path(__file__).read_text(), _TRACE_HPP.read_text(), RULES.read_text(),
+                                       os.environ.get("KINLOG_SCALAR_ORDER", "")]:
         h.update(hashlib.sha256(part.encode()).digest())
     entry = cache_dir("scalar") / h.hexdigest()
     got = seal.read(entry)

@@ -109,8 +109,17 @@ call(C, 1, Kn, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_parent), reduc
         arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D).
 call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_parent),
         not variant(C, kind, _), not reduce_kernel(C, _), arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D).
+% congruence_kernel(C, Kn): aba_to_parent closure C's rel rotates about its revolute joint's principal
+% axis alone (the joint's offset fixes that axis), so Ia is carried to the parent by kernel Kn, which
+% turns each 2x2 block by the double angle (it takes cos^2 + sin^2 = 1, which a continuous joint's given
+% cos and sin need not satisfy); any other joint takes the general dyn2b_abi_to_parent_acc.
+congruence_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _), not variant(aba_to_parent(R), kind, _),
+        seg_variant(R, kind, revolute), seg_variant(R, axis, principal(Ax, _)), seg_joint(R, J, P, _),
+        not continuous_joint(J), fixes_axis(P, Ax), joint_kernel(abi_to_parent_acc, revolute, Ax, Kn).
+call(C, 2, Kn, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent), congruence_kernel(C, Kn),
+        arg(C, rel, X), arg(C, parent_ia, Pia).
 call(C, 2, dyn2b_abi_to_parent_acc, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent),
-        not variant(C, kind, _), arg(C, rel, X), arg(C, parent_ia, Pia).
+        not variant(C, kind, _), not congruence_kernel(C, _), arg(C, rel, X), arg(C, parent_ia, Pia).
 call(C, 3, dyn2b_aba_bias_to_parent, (v(X), v(Pa), tmp(ia), v(B), v(U), mul(v(Us), v(D)), v(Ppa))) :-
         closure(C, aba_to_parent), not variant(C, kind, _), arg(C, rel, X), arg(C, pa, Pa), arg(C, bias, B),
         arg(C, u_vec, U), arg(C, u, Us), arg(C, dinv, D), arg(C, parent_pa, Ppa).

@@ -37,11 +37,17 @@ kernel(dyn2b_aba_reduce_revolute_y, "aba.h", 4).
 kernel(dyn2b_aba_reduce_revolute_z, "aba.h", 4).
 kernel(dyn2b_aba_to_parent_spherical, "spherical.h", 9).
 kernel(dyn2b_aba_u, "aba.h", 3).
+kernel(dyn2b_abi_acc_blocks, "aba.h", 4).
 kernel(dyn2b_abi_from_rbi, "aba.h", 2).
+kernel(dyn2b_abi_rotate_axis_blocks, "aba.h", 7).
 kernel(dyn2b_abi_rotate_sym, "aba.h", 3).
 kernel(dyn2b_abi_to_parent, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_acc, "aba.h", 3).
+kernel(dyn2b_abi_to_parent_acc_revolute_x, "aba.h", 3).
+kernel(dyn2b_abi_to_parent_acc_revolute_y, "aba.h", 3).
+kernel(dyn2b_abi_to_parent_acc_revolute_z, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_blocks, "aba.h", 5).
+kernel(dyn2b_abi_translate_blocks, "aba.h", 5).
 kernel(dyn2b_acc_add_joint_bias_free, "free.h", 3).
 kernel(dyn2b_acc_add_joint_bias_prismatic, "joint.h", 4).
 kernel(dyn2b_acc_add_joint_bias_prismatic_x, "joint.h", 3).
@@ -363,6 +369,9 @@ joint_kernel(aba_reduce, revolute, x, dyn2b_aba_reduce_revolute_x).
 joint_kernel(aba_reduce, revolute, y, dyn2b_aba_reduce_revolute_y).
 joint_kernel(aba_reduce, revolute, z, dyn2b_aba_reduce_revolute_z).
 joint_kernel(aba_to_parent, spherical, none, dyn2b_aba_to_parent_spherical).
+joint_kernel(abi_to_parent_acc, revolute, x, dyn2b_abi_to_parent_acc_revolute_x).
+joint_kernel(abi_to_parent_acc, revolute, y, dyn2b_abi_to_parent_acc_revolute_y).
+joint_kernel(abi_to_parent_acc, revolute, z, dyn2b_abi_to_parent_acc_revolute_z).
 joint_kernel(acc_add_joint_bias, free, none, dyn2b_acc_add_joint_bias_free).
 joint_kernel(acc_add_joint_bias, prismatic, general, dyn2b_acc_add_joint_bias_prismatic).
 joint_kernel(acc_add_joint_bias, prismatic, x, dyn2b_acc_add_joint_bias_prismatic_x).

@@ -19,6 +19,13 @@ seg(F, R) :- segment_ref(R), cluster(R, C), cluster(F, C), depth(F, _).
 % pose X (Dir = fwd) or its inverse (Dir = inv). The code generator folds these numbers.
 static_offset(F, P, X, Dir) :- tree_edge(X, P, F, Dir), static(X).
 
+% fixes_axis(F, Ax): F's constant rotation in its segment maps principal axis Ax (x, y, z) to itself
+% exactly, as every pose X on its path does (rotation_fixes, translator: R e_Ax = e_Ax to the last bit);
+% so a joint about Ax from F rotates its segment about Ax alone (calls.lp's congruence_kernel).
+fixes_axis(R, Ax) :- segment_ref(R), principal_axis(Ax).
+fixes_axis(F, Ax) :- static_offset(F, P, X, _), fixes_axis(P, Ax), pose_coord(C, X, _), rotation_fixes(C, Ax).
+principal_axis(x). principal_axis(y). principal_axis(z).
+
 % seg_joint(R, J, P, Dir): segment R is moved by joint J from frame P of the parent segment.
 seg_joint(R, J, P, Dir) :- entry(_, R, J, P, Dir).
 

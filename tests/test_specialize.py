@@ -97,6 +97,27 @@ def test_snap_only_within_the_stated_tolerance():
         assert scalar.snap(x) == x
 
 
+def test_trace_cache_follows_the_kernels_bodies(tmp_path, monkeypatch):
+    """A trace is the dyn2b kernels' arithmetic: changing a kernel's body (not its name, so not the dense
+    C that calls it) must not reuse the trace recorded with the old body."""
+    include = tmp_path / "include"
+    shutil.copytree(scalar.DYN2B_INCLUDE, include)
+    monkeypatch.setattr(scalar, "DYN2B_INCLUDE", include)
+    monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
+    built = []
+
+    def build():
+        built.append(1)
+        return [("x",)], 1, "facts"
+    assert scalar._cached(["dense C"], build) == ([("x",)], 1, "facts") and len(built) == 1
+    scalar._cached(["dense C"], build)
+    assert len(built) == 1                                   # a hit
+    header = include / "dyn2b" / "aba.h"
+    header.write_text(header.read_text() + "\n/* another body */\n")
+    scalar._cached(["dense C"], build)
+    assert len(built) == 2                                   # the changed header is a miss
+
+
 def test_structural_zeros_ones_signs_and_equal_entries():
     # x = input, k = literals; the trace's node layout (op, a, b, value)
     nodes = [("i", 0, 0, 0.0), ("i", 0, 1, 0.0), ("k", 0, 0, 0.0), ("k", 0, 0, 1.0), ("k", 0, 0, -1.0),

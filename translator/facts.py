@@ -171,8 +171,11 @@ class _Flattener:
             seen = self.one(c, GEOM_COORD["as-seen-by"])
             fb.add(self.src(c, GEOM_COORD["of-pose"]), "pose_coord", str(c), str(x), str(seen))
             cols = [self.vector(c, GEOM_COORD[f"direction-cosine-{a}"]) for a in "xyz"]
-            fb.numbers[str(c)] = {"R": [[cols[j][i] for j in range(3)] for i in range(3)],
-                                  "p": [self.number(c, GEOM_COORD[a]) for a in "xyz"]}
+            R = [[cols[j][i] for j in range(3)] for i in range(3)]
+            fb.numbers[str(c)] = {"R": R, "p": [self.number(c, GEOM_COORD[a]) for a in "xyz"]}
+            for k, a in enumerate("xyz"):   # R e_k = e_k exactly: a joint about k keeps its own axis
+                if all(R[k][m] == R[m][k] == float(m == k) for m in range(3)):
+                    fb.add(self.src(c, GEOM_COORD[f"direction-cosine-{a}"]), "rotation_fixes", str(c), Const(a))
         for c in self.of_type(GEOM_COORD.PositionCoordinate):
             y = self.one(c, GEOM_COORD["of-position"])
             seen = self.one(c, GEOM_COORD["as-seen-by"])

@@ -508,6 +508,48 @@ static void test_aba_kernels(void)
                 NEAR(D2, D3, "aba_project axis fast path D");
             }
         }
+        /* the congruence about a principal axis (double angle) = the general one, for a full
+         * symmetric IA and an X rotating about that axis (any offset) */
+        {
+            typedef void (*accf)(const double *, const double *, double *);
+            typedef void (*posef)(double, double *);
+            const accf about[3] = {dyn2b_abi_to_parent_acc_revolute_x, dyn2b_abi_to_parent_acc_revolute_y,
+                                   dyn2b_abi_to_parent_acc_revolute_z};
+            const posef pose[3] = {dyn2b_revolute_pose_x, dyn2b_revolute_pose_y, dyn2b_revolute_pose_z};
+            double X[12], P1[36], P2[36];
+            int k;
+            for (k = 0; k < 3; ++k) {
+                pose[k](4.0 * urand(), X);
+                rvec(X + 9, 3);
+                rvec(P1, 36);
+                for (i = 0; i < 36; ++i) P2[i] = P1[i];
+                dyn2b_abi_to_parent_acc(X, IA, P1);
+                about[k](X, IA, P2);
+                CLOSE(P1, P2, 36, "abi_to_parent_acc_revolute_k = abi_to_parent_acc");
+            }
+        }
+        /* the reduction at a principal axis = the general one, with an exactly zero row and column k */
+        {
+            typedef void (*redf)(const double *, const double *, double, double *);
+            const redf red[6] = {dyn2b_aba_reduce_revolute_x, dyn2b_aba_reduce_revolute_y,
+                                 dyn2b_aba_reduce_revolute_z, dyn2b_aba_reduce_prismatic_x,
+                                 dyn2b_aba_reduce_prismatic_y, dyn2b_aba_reduce_prismatic_z};
+            double Uk[6], Dk, R1[36], R2[36];
+            int k;
+            for (k = 0; k < 6; ++k) {
+                for (i = 0; i < 6; ++i)
+                    Uk[i] = IA[6 * i + k];
+                Dk = Uk[k];
+                dyn2b_aba_reduce(IA, Uk, 1.0 / Dk, R1);
+                red[k](IA, Uk, 1.0 / Dk, R2);
+                CLOSE(R1, R2, 36, "aba_reduce axis k = aba_reduce");
+                for (i = 0; i < 6; ++i)
+                    check(R2[6 * i + k] == 0.0 && R2[6 * k + i] == 0.0, "aba_reduce axis k: zero row, column",
+                          __LINE__);
+                for (i = 0; i < 36; ++i)
+                    check(R2[i] == R2[6 * (i % 6) + i / 6], "aba_reduce axis k symmetric", __LINE__);
+            }
+        }
         /* reduced inertia has S in its null space: Ia S = 0 */
         dyn2b_aba_reduce(IA, U, 1.0 / D, Ia);
         mat6_vec(Ia, S, U2);

@@ -79,31 +79,13 @@ DYN2B_INLINE void dyn2b_abi_rotate_sym(const double R[9], const double *S,
                      + T[3 * i + 2] * R[3 * j + 2];
 }
 
-/* Blocks of XF IAc XF^T, XF = [[R, [p]x R], [0, R]] (wrench_to_parent), for
- * a SYMMETRIC IAc = [[A, B], [B^T, D]] (only its upper triangle is read):
- * with A' = R A R^T, B' = R B R^T, D' = R D R^T and P = [p]x the result is
- *   [[A' - F P + P B'^T, F], [F^T, D']],  F = B' + P D',
- * symmetric, so a and d are upper triangles (00 01 02 11 12 22) and F the
- * full top-right block: 21 numbers instead of the 36 of a general 6x6
- * congruence (~186 multiplies instead of ~290). */
-DYN2B_INLINE void dyn2b_abi_to_parent_blocks(const double X[12],
-                                             const double IAc[36],
-                                             double a[6], double F[9],
-                                             double d[6])
+/* The translation half of dyn2b_abi_to_parent_blocks: given the rotated blocks A' (upper triangle, in
+ * a), B' (full) and D' (upper triangle, d) and the offset p, F = B' + P D' and a += -(F P) + P B'^T. */
+DYN2B_INLINE void dyn2b_abi_translate_blocks(const double p[3], const double B[9], double a[6],
+                                             double F[9], const double d[6])
 {
-    const double *p = X + 9;
-    double T[9], B[9], Dp[9];
+    double Dp[9];
     int i, j, k, n;
-    dyn2b_abi_rotate_sym(X, IAc, a);
-    dyn2b_abi_rotate_sym(X, IAc + 21, d);
-    for (i = 0; i < 3; ++i)                      /* T = R Bc */
-        for (j = 0; j < 3; ++j)
-            T[3 * i + j] = X[3 * i] * IAc[3 + j] + X[3 * i + 1] * IAc[9 + j]
-                         + X[3 * i + 2] * IAc[15 + j];
-    for (i = 0; i < 3; ++i)                      /* B' = T R^T */
-        for (j = 0; j < 3; ++j)
-            B[3 * i + j] = T[3 * i] * X[3 * j] + T[3 * i + 1] * X[3 * j + 1]
-                         + T[3 * i + 2] * X[3 * j + 2];
     for (i = 0, n = 0; i < 3; ++i)               /* D' in full */
         for (j = i; j < 3; ++j, ++n)
             Dp[3 * i + j] = Dp[3 * j + i] = d[n];
@@ -119,6 +101,33 @@ DYN2B_INLINE void dyn2b_abi_to_parent_blocks(const double X[12],
             a[n] += -(F[3 * i + j1] * p[j2] - F[3 * i + j2] * p[j1])
                   + (p[i1] * B[3 * j + i2] - p[i2] * B[3 * j + i1]);
         }
+}
+
+/* Blocks of XF IAc XF^T, XF = [[R, [p]x R], [0, R]] (wrench_to_parent), for
+ * a SYMMETRIC IAc = [[A, B], [B^T, D]] (only its upper triangle is read):
+ * with A' = R A R^T, B' = R B R^T, D' = R D R^T and P = [p]x the result is
+ *   [[A' - F P + P B'^T, F], [F^T, D']],  F = B' + P D',
+ * symmetric, so a and d are upper triangles (00 01 02 11 12 22) and F the
+ * full top-right block: 21 numbers instead of the 36 of a general 6x6
+ * congruence (~186 multiplies instead of ~290). */
+DYN2B_INLINE void dyn2b_abi_to_parent_blocks(const double X[12],
+                                             const double IAc[36],
+                                             double a[6], double F[9],
+                                             double d[6])
+{
+    double T[9], B[9];
+    int i, j;
+    dyn2b_abi_rotate_sym(X, IAc, a);
+    dyn2b_abi_rotate_sym(X, IAc + 21, d);
+    for (i = 0; i < 3; ++i)                      /* T = R Bc */
+        for (j = 0; j < 3; ++j)
+            T[3 * i + j] = X[3 * i] * IAc[3 + j] + X[3 * i + 1] * IAc[9 + j]
+                         + X[3 * i + 2] * IAc[15 + j];
+    for (i = 0; i < 3; ++i)                      /* B' = T R^T */
+        for (j = 0; j < 3; ++j)
+            B[3 * i + j] = T[3 * i] * X[3 * j] + T[3 * i + 1] * X[3 * j + 1]
+                         + T[3 * i + 2] * X[3 * j + 2];
+    dyn2b_abi_translate_blocks(X + 9, B, a, F, d);
 }
 
 /* IAp = XF IAc XF^T for a symmetric IAc (reads its upper triangle only);
@@ -139,14 +148,11 @@ DYN2B_INLINE void dyn2b_abi_to_parent(const double X[12], const double IAc[36],
             IAp[6 * i + j + 3] = IAp[6 * (j + 3) + i] = F[3 * i + j];
 }
 
-/* IAp += XF IAc XF^T (sum of children's contributions at a branch);
- * IAc symmetric as for dyn2b_abi_to_parent. */
-DYN2B_INLINE void dyn2b_abi_to_parent_acc(const double X[12],
-                                          const double IAc[36], double IAp[36])
+/* IAp += [[a, F], [F^T, d]], a and d upper triangles (00 01 02 11 12 22), written symmetric */
+DYN2B_INLINE void dyn2b_abi_acc_blocks(const double a[6], const double F[9], const double d[6],
+                                       double IAp[36])
 {
-    double a[6], F[9], d[6];
     int i, j, n;
-    dyn2b_abi_to_parent_blocks(X, IAc, a, F, d);
     for (i = 0, n = 0; i < 3; ++i)
         for (j = i; j < 3; ++j, ++n) {
             IAp[6 * i + j] += a[n];
@@ -162,6 +168,87 @@ DYN2B_INLINE void dyn2b_abi_to_parent_acc(const double X[12],
             IAp[6 * (j + 3) + i] += F[3 * i + j];
         }
 }
+
+/* IAp += XF IAc XF^T (sum of children's contributions at a branch);
+ * IAc symmetric as for dyn2b_abi_to_parent. */
+DYN2B_INLINE void dyn2b_abi_to_parent_acc(const double X[12],
+                                          const double IAc[36], double IAp[36])
+{
+    double a[6], F[9], d[6];
+    dyn2b_abi_to_parent_blocks(X, IAc, a, F, d);
+    dyn2b_abi_acc_blocks(a, F, d, IAp);
+}
+
+/* Rotated blocks of R IAc R^T (as dyn2b_abi_to_parent_blocks before its translation) for R = rotation
+ * about principal axis k by an angle q of cosine c and sine s, c^2 + s^2 = 1.  In the plane
+ * (i, j) = (k+1, k+2) mod 3 a 2x2 block [[bii, bij], [bji, bjj]] turns as
+ *   bii' = bii - t,  bjj' = bjj + t,   t = s^2 (bii - bjj) + c s (bij + bji),
+ *   bij' = bij + u,  bji' = bji + u,   u = c s (bii - bjj) - s^2 (bij + bji),
+ * (for a symmetric block bij' = c s (bii - bjj) + cos 2q bij); row and column k turn by q and entry kk
+ * stays.  That is 9 operations per symmetric 2x2 block of A and D instead of 21, and 12 for B's
+ * instead of 24: the saving rules/calls.lp asks for at a joint whose rel rotates about its own axis. */
+DYN2B_INLINE void dyn2b_abi_rotate_axis_blocks(int k, double c, double s, const double IAc[36],
+                                               double a[6], double B[9], double d[6])
+{
+    /* UT[r][t]: position of entry (r, t) in an upper triangle 00 01 02 11 12 22 */
+    static const int UT[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const double ss = s * s, cs = c * s, s2 = cs + cs;  /* sin^2 q, sin 2q / 2, sin 2q */
+    const double c2 = 1.0 - (ss + ss);                   /* cos 2q */
+    double *out[2];
+    const double *blk[2];
+    int b;
+    out[0] = a; out[1] = d;
+    blk[0] = IAc; blk[1] = IAc + 21;
+    for (b = 0; b < 2; ++b) {                            /* A and D: symmetric */
+        const double *S = blk[b];
+#define DYN2B_SYM_(r, t) ((r) <= (t) ? S[6 * (r) + (t)] : S[6 * (t) + (r)])
+        const double sii = DYN2B_SYM_(i, i), sjj = DYN2B_SYM_(j, j), sij = DYN2B_SYM_(i, j);
+        const double sik = DYN2B_SYM_(i, k), sjk = DYN2B_SYM_(j, k);
+#undef DYN2B_SYM_
+        const double dd = sii - sjj, t = ss * dd + s2 * sij;
+        out[b][UT[i][i]] = sii - t;
+        out[b][UT[j][j]] = sjj + t;
+        out[b][UT[i][j]] = cs * dd + c2 * sij;
+        out[b][UT[i][k]] = c * sik - s * sjk;
+        out[b][UT[j][k]] = s * sik + c * sjk;
+        out[b][UT[k][k]] = S[7 * k];
+    }
+    {                                                    /* B: full, at rows 0-2, columns 3-5 */
+        const double *Bc = IAc + 3;
+        const double bii = Bc[6 * i + i], bij = Bc[6 * i + j], bji = Bc[6 * j + i], bjj = Bc[6 * j + j];
+        const double dd = bii - bjj, sm = bij + bji;
+        const double t = ss * dd + cs * sm, u = cs * dd - ss * sm;
+        B[3 * i + i] = bii - t;
+        B[3 * j + j] = bjj + t;
+        B[3 * i + j] = bij + u;
+        B[3 * j + i] = bji + u;
+        B[3 * i + k] = c * Bc[6 * i + k] - s * Bc[6 * j + k];
+        B[3 * j + k] = s * Bc[6 * i + k] + c * Bc[6 * j + k];
+        B[3 * k + i] = c * Bc[6 * k + i] - s * Bc[6 * k + j];
+        B[3 * k + j] = s * Bc[6 * k + i] + c * Bc[6 * k + j];
+        B[3 * k + k] = Bc[6 * k + k];
+    }
+}
+
+/* dyn2b_abi_to_parent_acc for an X whose rotation is about principal axis k (x, y, z = 0, 1, 2): its
+ * cosine and sine are read from R (c = R_ii, s = R_ji), the rest of R is taken to be the identity's.
+ * The rules choose it where that holds exactly: a revolute joint about axis k whose constant offset
+ * fixes axis k, its cosine and sine from dyn2b_sincos (rules/calls.lp; a continuous joint's (cos, sin)
+ * are the user's and need not have c^2 + s^2 = 1). */
+#define DYN2B_ABI_TO_PARENT_ACC_AXIS(name, k)                                            \
+    DYN2B_INLINE void name(const double X[12], const double IAc[36], double IAp[36])      \
+    {                                                                                     \
+        double a[6], B[9], F[9], d[6];                                                    \
+        const int i_ = ((k) + 1) % 3, j_ = ((k) + 2) % 3;                                 \
+        dyn2b_abi_rotate_axis_blocks((k), X[4 * i_], X[3 * j_ + i_], IAc, a, B, d);       \
+        dyn2b_abi_translate_blocks(X + 9, B, a, F, d);                                    \
+        dyn2b_abi_acc_blocks(a, F, d, IAp);                                               \
+    }
+DYN2B_ABI_TO_PARENT_ACC_AXIS(dyn2b_abi_to_parent_acc_revolute_x, 0)
+DYN2B_ABI_TO_PARENT_ACC_AXIS(dyn2b_abi_to_parent_acc_revolute_y, 1)
+DYN2B_ABI_TO_PARENT_ACC_AXIS(dyn2b_abi_to_parent_acc_revolute_z, 2)
+#undef DYN2B_ABI_TO_PARENT_ACC_AXIS
 
 /* U = IA S,  D = S^T U */
 DYN2B_INLINE void dyn2b_aba_project(const double IA[36], const double S[6],
@@ -231,13 +318,20 @@ DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
 
 /* The same for a joint about or along principal axis k (U = column k of IA, D = U[k]): row and column k
  * of Ia are IA[k][j] - U[k] U[j] / D = U[j] - U[j] = 0, written as exact zeros, so that what follows
- * (the congruence to the parent, Ia c) has a zero row and column, which the scalar form drops. */
+ * (the congruence to the parent, Ia c) has a zero row and column, which the scalar form drops.  The
+ * other entries are IA - U w^T with w = U / D, on the upper triangle and mirrored (IA is symmetric):
+ * two operations per entry and one product per pair, which the scalar form keeps as written. */
 #define DYN2B_ABA_REDUCE_AXIS(name, k)                                                     \
     DYN2B_INLINE void name(const double IA[36], const double U[6], double Dinv,            \
                            double Ia[36])                                                  \
     {                                                                                      \
-        int i;                                                                             \
-        dyn2b_aba_reduce(IA, U, Dinv, Ia);                                                 \
+        double w[6];                                                                       \
+        int i, j;                                                                          \
+        for (i = 0; i < 6; ++i)                                                            \
+            w[i] = U[i] * Dinv;                                                            \
+        for (i = 0; i < 6; ++i)                                                            \
+            for (j = i; j < 6; ++j)                                                        \
+                Ia[6 * i + j] = Ia[6 * j + i] = IA[6 * i + j] - U[i] * w[j];               \
         for (i = 0; i < 6; ++i)                                                            \
             Ia[6 * i + (k)] = Ia[6 * (k) + i] = 0.0;                                       \
     }
