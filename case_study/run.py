@@ -27,7 +27,7 @@ from kinlog.translator.load import load_models  # noqa: E402
 
 CS = ROOT / "models" / "case-study"
 # the names of a logged variable's elements, by their index in it (dyn2b's [angular; linear]; the record
-# lists them in the interface's order, [linear; angular], rules/ext_logger.lp)
+# lists them in the interface's order, [linear; angular], extensions/rules/ext_logger.lp)
 TWIST = ("wx", "wy", "wz", "vx", "vy", "vz")
 WRENCH = ("tx", "ty", "tz", "fx", "fy", "fz")
 
@@ -80,7 +80,7 @@ def sparql_splice(out, ruled_ir):
     (out / "algorithm-spliced.jsonld").write_text(json.dumps(algorithm_rdf.graph_to_jsonld(g), indent=1) + "\n")
     spliced = algorithm_rdf.graph_to_ir(g)
     if spliced != ruled_ir:
-        raise SystemExit("the SPARQL splice and rules/ext_logger.lp disagree on the logger")
+        raise SystemExit("the SPARQL splice and extensions/rules/ext_logger.lp disagree on the logger")
     return g
 
 
@@ -180,7 +180,7 @@ def main(argv=None):
     csv = simulate(sim, out / "log.csv", args.duration)
     print(f"wrote {csv}")
     g = sparql_splice(out, ir)
-    print("logger: the SPARQL splice gives the IR rules/ext_logger.lp derives")
+    print("logger: the SPARQL splice gives the IR extensions/rules/ext_logger.lp derives")
     stats = algorithm_rdf.statistics(g)
     (out / "algorithm-stats.json").write_text(json.dumps(stats, indent=1) + "\n")
     print(f"algorithm: {sum(stats['closures_per_operator'].values())} closures, {stats['data_bytes']} bytes of data; "

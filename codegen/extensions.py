@@ -5,7 +5,7 @@ interfaces). Each maps to a macro in codegen/templates/extensions.c.j2; lowering
                         root's axes, reference point still the frame's origin (pose: R row-major, p)
     damping_control     (extensions/rules/ext_damping.lp) f = f_max - (f_max / v_max) up . v;
                         wrench = [0; f up] (root axes); fext = -[R^T 0; 0 R^T] wrench (the frame's axes)
-    log_record          (rules/ext_logger.lp) record[k] = argument x<k> (one double per slot)
+    log_record          (extensions/rules/ext_logger.lp) record[k] = argument x<k> (one double per slot)
 """
 
 # operator name -> macro name in extensions.c.j2

@@ -12,7 +12,7 @@ controller reads, the wrench it writes, the joint-position data of the named joi
     an element of a wider datum, a 6-vector in the interface's order [linear; angular], or a scalar
     datum; its order key is the controller's),
   - splices it into the algo:trigger-chain right after the controller's cell.
-The result is the IR the Datalog rule file rules/ext_logger.lp derives (tests/test_case_study.py).
+The result is the IR the Datalog rule file extensions/rules/ext_logger.lp derives (tests/test_case_study.py).
 """
 from rdflib import Literal
 

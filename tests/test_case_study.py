@@ -1,5 +1,5 @@
 """The seed paper's case study end to end: a damping controller composed on RNEA as an external
-wrench, a logger spliced after it (by SPARQL on the algorithm's RDF model and by rules/ext_logger.lp:
+wrench, a logger spliced after it (by SPARQL on the algorithm's RDF model and by extensions/rules/ext_logger.lp:
 the same IR), and the robot interface on a simulated Gen3 (ABA plant, 1 kHz, semi-implicit Euler)."""
 import json
 import re
@@ -87,8 +87,10 @@ def test_sparql_splice_refuses_a_missing_controller(unlogged):
 
 
 def test_ext_logger_derives_nothing_without_log_after():
+    # the extension rules loaded (extensions/pipeline.py), but no logger model: no log_after facts
     facts = flatten(load_models(gen3_files() + [QUERIES / "rnea.jsonld"]))
-    model = engine.run(facts.text())
+    model = engine.run(facts.text(), files=ext.rule_files())
+    assert model.get("role") and any(str(r[0]) == "damping_control" for r in model.get("role"))
     preds = {"logging", "log_closure", "has_log_closure", "log_var", "log_size", "log_offset", "log_width",
              "log_slot", "log_component", "declared"}
     assert not any(model.get(p) for p in preds - {"declared"})

@@ -1,5 +1,6 @@
 % ext_logger.lp -- a logger operation spliced right after another operation (application extension).
-% Derives nothing unless an extension model states log_after facts (every synthesis loads this file).
+% Derives nothing unless an extension model states log_after facts (extensions/pipeline.py loads it with the
+% other extension rules).
 %
 % Input facts (extensions/model.py, from a kl:Logger model such as models/case-study/logger.jsonld):
 %   log_after(L, E)          logger L runs right after the operation of model entity E
