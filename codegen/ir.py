@@ -239,21 +239,15 @@ def build_ir(model, fb, robot, query):
     # for a free flyer (Pinocchio's layout: joints in this order, slices back to back).
     dof = {j: (nq, nv) for j, nq, nv in model.get("joint_dof")}
     # a mimic follower (rules/mimic.lp) has no slice of its own: Pinocchio's JointModelMimic, nq = nv = 0
-    leader = {f: l for f, l in model.get("mimic_leader")}
+    leader = {f: lead for f, lead in model.get("mimic_leader")}
     for f in leader:
         dof[f] = (0, 0)
-    after_layout = leader      # followers get their leader's idx_q, idx_v (as Pinocchio's mimic joints)
-    idx_q, idx_v, at_q, at_v = {}, {}, 0, 0
-    for j in joints:
-        idx_q[j], idx_v[j] = at_q, at_v
-        at_q, at_v = at_q + dof.get(j, (1, 1))[0], at_v + dof.get(j, (1, 1))[1]
-    for f, lead in after_layout.items():
-        idx_q[f], idx_v[f] = idx_q[lead], idx_v[lead]
-    # Matrices over the DoFs (derivatives.lp) index rows and columns by the rules' dof_index; the C code
-    # stores them in the joint order above: matrix_order[rule index] = joint index.
+    # the slices' starts (rules/joint_order.lp idx_q, idx_v; a follower at its leader's) and the arrays'
+    # sizes: the slices' ends after the last joint
+    idx_q = {j: s for j, s in model.get("idx_q")}
+    idx_v = {j: s for j, s in model.get("idx_v")}
+    at_q, at_v = next(((q, v) for k, q, v in model.get("slice_start") if k == len(joints)), (0, 0))
     seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
-    dof_rows = sorted((i, joint_index[seg_joint_of[k]]) for k, i in model.get("dof_index"))
-    matrix_order = [ji for _i, ji in dof_rows]
     # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivatives
     # seed a free flyer's six columns (derivatives_world.lp), only when nothing moves the free flyer,
     # i.e. a floating base; a free flyer below a moving joint is not supported.
@@ -406,7 +400,6 @@ def build_ir(model, fb, robot, query):
         **({"trig": [{"q_index": idx_q[j], "derived_from": atom_text("trig", (j,))} for j in trig]} if trig else {}),
         "schedule": [namer[c] for c in schedule],
         **({"policies": policies} if policies else {}),
-        **({"matrix_order": matrix_order} if matrix_order else {}),
         "traversal": {
             "depth": {term_name(f): d for f, d in sorted(model.get("depth"))},
             "edge_class": {term_name(e): str(k) for e, k in sorted(model.get("edge_class"), key=repr)},

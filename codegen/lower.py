@@ -629,10 +629,6 @@ def lower(ir):
         if isinstance(name, dict):          # element of an array variable
             if "offset" in name:            # a joint-space place of the whole-body rules (ir._element)
                 return f"{lv(name['var'])}[{name['offset']}]"
-            m = variables[name["var"]].get("matrix")
-            if m:                           # rules' (row, column) -> the joint order of the C arrays
-                i, j = divmod(name["index"], m)
-                return f"{lv(name['var'])}[{ir['matrix_order'][i] * m + ir['matrix_order'][j]}]"
             return f"{lv(name['var'])}[{name['index']}]"
         v = variables[name]
         if "array" in v:                    # a joint array as a whole (impulse.lp's qd)

@@ -11,32 +11,24 @@
 % by q (+) dx, the joint's motion times exp(dx), so that every matrix is nv x nv, d/dq included.
 % Sweeps after the solver's own three: d_outward, d_inward, d_final, d_product.
 
-jacobian_active :- active(derivatives).
-jacobian_active :- active(minverse).
+% joint_space_matrices: the solver builds nv x nv matrices (the derivatives, M^-1) over this support structure.
+joint_space_matrices :- active(derivatives).
+joint_space_matrices :- active(minverse).
 
 % below(R, K): moving segment R is K or in K's subtree; strictly_below(R, K): R != K.
-below(R, R) :- seg_parent(R, _), jacobian_active.
+below(R, R) :- seg_parent(R, _), joint_space_matrices.
 below(R, K) :- seg_parent(R, Rp), below(Rp, K).
 strictly_below(R, K) :- below(R, K), R != K.
 
-% dof_index(K, I): the index of one-DoF segment K among the segments, by (segment depth, joint) (M^-1's
-% recursion, minverse.lp); dofs(N): nv, the matrices' size.
-dof_before(K2, K) :- seg_joint(K2, J2, _, _), seg_joint(K, J, _, _), seg_depth(K2, D2), seg_depth(K, D),
-                     D2 < D, jacobian_active.
-dof_before(K2, K) :- seg_joint(K2, J2, _, _), seg_joint(K, J, _, _), seg_depth(K2, D), seg_depth(K, D),
-                     J2 < J, jacobian_active.
-dof_index(K, I) :- seg_joint(K, _, _, _), jacobian_active, I = #count{ K2 : dof_before(K2, K) }.
-dofs(N) :- jacobian_active, nv(N).
-
 % subspace(R): the motion subspace column of a one-DoF joint (kind, axis, sign), a constant.
-var(subspace(R), motion_subspace, 6) :- seg_parent(R, _), jacobian_active, not seg_free(R), not seg_spherical(R).
-constant(subspace(R), joint_subspace(K, A, S)) :- seg_parent(R, _), jacobian_active, seg_variant(R, kind, K),
+var(subspace(R), motion_subspace, 6) :- seg_parent(R, _), joint_space_matrices, not seg_free(R), not seg_spherical(R).
+constant(subspace(R), joint_subspace(K, A, S)) :- seg_parent(R, _), joint_space_matrices, seg_variant(R, kind, K),
                                                   seg_variant(R, axis, A), seg_variant(R, sign, S).
 
 % wrt(W, M, Q): derivatives w.r.t. W (q or qd) fill matrix M of quantity Q.
 wrt(q, dtau_dq, torque_position_derivative).
 wrt(qd, dtau_dqd, torque_velocity_derivative).
-var(M, Q, N * N) :- wrt(_, M, Q), active(derivatives), dofs(N).
+var(M, Q, N * N) :- wrt(_, M, Q), active(derivatives), nv(N).
 
 % The entries of no related pair are zero: each matrix is cleared first when there are any.
 has_dwrench(R, K) :- below(R, K), active(derivatives).
@@ -45,7 +37,7 @@ unrelated(R, K) :- seg_parent(R, _), seg_parent(K, _), not has_dwrench(R, K), ac
 dzero_needed :- unrelated(_, _).
 closure(dzero(M), zero_matrix) :- wrt(_, M, _), dzero_needed.
 arg(dzero(M), out, M) :- closure(dzero(M), _).
-variant(dzero(M), m, N) :- closure(dzero(M), _), dofs(N).
+variant(dzero(M), m, N) :- closure(dzero(M), _), nv(N).
 site(dzero(M), R, d_outward, 0) :- closure(dzero(M), _), root(R), segment_ref(R).
 
 % -- the later sweeps (schedule.lp sweep/3): d_outward, d_inward, d_final, then d_product at the root --

@@ -2,6 +2,7 @@
 %
 %   joint_order(J, I): tree joint J is joint I (from 0) of the joint arrays; its slices of q and of
 %                      qd, qdd, tau follow the slices of the joints before it, back to back.
+%   idx_q(J, S), idx_v(J, S): J's slice of q starts at S, of qd, qdd, tau at S (the end of this file).
 %
 % A model that records its own joint order (kl:joint-index; an MJCF model: MuJoCo's m.joint(i), the
 % qpos/qvel order) keeps it. Otherwise the order is Pinocchio's URDF reader's: depth first from the
@@ -75,3 +76,17 @@ joint_order(J, N + I) :- indexed(J), joint_index(J, I), walked_joints(N).
 % The recorded indices number the indexed joints from 0, each once.
 error(joint_index_repeated, J2, J1) :- indexed(J1), indexed(J2), joint_index(J1, I), joint_index(J2, I), J1 < J2.
 error(joint_index_range, J, N) :- indexed(J), joint_index(J, I), indexed_joints(N), I >= N.
+
+% -- the joint arrays' layout ----------------------------------------------------------------------------
+% idx_q(J, S), idx_v(J, S): tree joint J's slice of q starts at S, its slices of qd, qdd and tau at S
+% (Pinocchio's idx_q, idx_v): the joints in joint_order, each slice joint_dof's size, back to back. A mimic
+% follower has no slice of its own and is at its leader's (Pinocchio's JointModelMimic).
+% slice_start(K, Q, V): the joints before joint K (in joint_order) take Q entries of q and V of qd.
+slice_size(J, NQ, NV) :- tree_joint(J), joint_dof(J, NQ, NV), not follower(J).
+slice_size(J, 0, 0) :- follower(J).
+slice_start(0, 0, 0).
+slice_start(K + 1, Q + NQ, V + NV) :- slice_start(K, Q, V), joint_order(J, K), slice_size(J, NQ, NV).
+idx_q(J, Q) :- joint_order(J, K), slice_start(K, Q, _), not follower(J).
+idx_v(J, V) :- joint_order(J, K), slice_start(K, _, V), not follower(J).
+idx_q(F, Q) :- mimic_leader(F, L), idx_q(L, Q).
+idx_v(F, V) :- mimic_leader(F, L), idx_v(L, V).

@@ -35,7 +35,7 @@ top(R, T) :- seg_parent(R, Rp), top(Rp, T).
 % minv_col(R, K): entry (R, K) is computed by the recursion (the rest mirrored or zero).
 minv_col(R, K) :- top(R, T), top(K, T), not strictly_below(R, K).
 
-var(minv, inverse_inertia, N * N) :- active(minverse), dofs(N).
+var(minv, inverse_inertia, N * N) :- active(minverse), nv(N).
 var(mia(R), articulated_inertia, 36) :- seg_parent(R, _), minv_recursive, not minv_shares_ia.
 var(mu_vec(R), wrench, 6) :- seg_parent(R, _), minv_recursive.
 var(mdinv(R), scalar, 1) :- seg_parent(R, _), minv_recursive.
@@ -91,19 +91,19 @@ arg(minv_row(R, K), u_vec, mu_vec(R)) :- closure(minv_row(R, K), Op), Op != minv
 arg(minv_row(R, K), dinv, mdinv(R)) :- closure(minv_row(R, K), Op), Op != minv_row_top.
 arg(minv_row(R, K), mu, mu(R, K)) :- closure(minv_row(R, K), Op), Op != minv_row_cross.
 arg(minv_row(R, K), acc, macc(R, K)) :- closure(minv_row(R, K), _).
-arg(minv_row(R, K), out, elem(minv, I * N + C)) :- closure(minv_row(R, K), _), dofs(N),
-                                                   dof_index(R, I), dof_index(K, C).
+arg(minv_row(R, K), out, elem(minv, at(JR, JK))) :- closure(minv_row(R, K), _), seg_joint(R, JR, _, _),
+                                                    seg_joint(K, JK, _, _).
 
 closure(minv_mirror(R, K), copy_scalar) :- strictly_below(R, K), minv_recursive.
-arg(minv_mirror(R, K), in, elem(minv, C * N + I)) :- closure(minv_mirror(R, K), _), dofs(N),
-                                                    dof_index(R, I), dof_index(K, C).
-arg(minv_mirror(R, K), out, elem(minv, I * N + C)) :- closure(minv_mirror(R, K), _), dofs(N),
-                                                     dof_index(R, I), dof_index(K, C).
+arg(minv_mirror(R, K), in, elem(minv, at(JK, JR))) :- closure(minv_mirror(R, K), _), seg_joint(R, JR, _, _),
+                                                     seg_joint(K, JK, _, _).
+arg(minv_mirror(R, K), out, elem(minv, at(JR, JK))) :- closure(minv_mirror(R, K), _), seg_joint(R, JR, _, _),
+                                                      seg_joint(K, JK, _, _).
 
 minv_some_zero :- top(_, T1), top(_, T2), T1 != T2.
 closure(minv_zero, zero_matrix) :- minv_recursive, minv_some_zero.
 arg(minv_zero, out, minv) :- closure(minv_zero, _).
-variant(minv_zero, m, N) :- closure(minv_zero, _), dofs(N).
+variant(minv_zero, m, N) :- closure(minv_zero, _), nv(N).
 
 site(minv_zero, R, d_outward, 0) :- closure(minv_zero, _), root(R), segment_ref(R).
 site(minv_init(R), R, d_outward, 3) :- closure(minv_init(R), _).
@@ -128,10 +128,10 @@ site(minv_inverse, R, d_final, 0) :- closure(minv_inverse, _), root(R), segment_
 % -- forward dynamics derivatives: dqdd/dx = -M^-1 dtau/dx at qdd = ABA(q, qd, tau) (dqdd/dtau = M^-1)
 fd_wrt(q, dtau_dq, dqdd_dq, acceleration_position_derivative).
 fd_wrt(qd, dtau_dqd, dqdd_dqd, acceleration_velocity_derivative).
-var(D, Q, N * N) :- fd_wrt(_, _, D, Q), active(derivatives), active(minverse), dofs(N).
+var(D, Q, N * N) :- fd_wrt(_, _, D, Q), active(derivatives), active(minverse), nv(N).
 closure(fd_derivative(W), mat_neg_mul) :- fd_wrt(W, _, _, _), active(derivatives), active(minverse).
 arg(fd_derivative(W), a, minv) :- closure(fd_derivative(W), _).
 arg(fd_derivative(W), b, T) :- closure(fd_derivative(W), _), fd_wrt(W, T, _, _).
 arg(fd_derivative(W), out, D) :- closure(fd_derivative(W), _), fd_wrt(W, _, D, _).
-variant(fd_derivative(W), m, N) :- closure(fd_derivative(W), _), dofs(N).
+variant(fd_derivative(W), m, N) :- closure(fd_derivative(W), _), nv(N).
 site(fd_derivative(W), R, d_product, 1) :- closure(fd_derivative(W), _), root(R), segment_ref(R).

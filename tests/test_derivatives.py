@@ -209,25 +209,20 @@ def test_proof_bundles_verify(query, tmp_path):
 
 
 def test_matrix_entries_follow_the_joint_order():
-    """M^-1's recursion (minverse.lp) indexes rows and columns by dof_index (depth, joint term); the C arrays
-    use the IR's joint order: lowering maps rule (i, j) to [order[i] * n + order[j]] (identity on the
-    robots above, so a reversed order is checked here on the Gen3 IR). The RNEA derivatives name their
-    entries by joint, at(J_row, J_column), placed by the joints' idx_v (ir._element)."""
-    import copy
+    """M^-1's recursion (minverse.lp) and the RNEA derivatives name their entries by joint,
+    at(J_row, J_column), placed by the joints' idx_v (rules/joint_order.lp, ir._element): the C prints the
+    IR's offset, the joint order's, whatever order the recursion visits the entries in."""
     from kinlog.codegen.lower import lower
-    ir = copy.deepcopy(robot("gen3").aba_d.ir)
+    ir = robot("gen3").aba_d.ir
     n = len(ir["joints"])
-    assert ir["matrix_order"] == list(range(n))
-    ir["matrix_order"] = list(reversed(range(n)))
     steps = {s["name"]: s for s in lower(ir)["steps"]}
-    seen = 0
+    seen = set()
     for name, c in ir["closures"].items():
         out = c["args"].get("out")
-        if isinstance(out, dict) and out["var"] == "minv" and isinstance(out["index"], int):
-            i, j = divmod(out["index"], n)
-            assert steps[name]["a"]["out"] == f"out->minv[{(n - 1 - i) * n + (n - 1 - j)}]"
-            seen += 1
-    assert seen == n * n          # a chain: every entry is written (by the recursion or mirrored)
+        if isinstance(out, dict) and out["var"] == "minv":
+            assert out["index"].startswith("at(") and steps[name]["a"]["out"] == f"out->minv[{out['offset']}]"
+            seen.add(out["offset"])
+    assert seen == set(range(n * n))      # a chain: every entry is written (by the recursion or mirrored)
     at = {j["iri"]: j["idx_v"] for j in ir["joints"]}
     entries = [c["args"]["out"] for c in robot("gen3").rnea_d.ir["closures"].values()
                if isinstance(c["args"].get("out"), dict) and c["args"]["out"]["var"] == "dtau_dq"]

@@ -63,7 +63,7 @@ def test_depth_first_by_name_through_fixed_joints(tmp_path, private_cache):
     rng = np.random.default_rng(2)
     q, v, a = (rng.uniform(-1, 1, model.nv) for _ in range(3))
     assert_close(s(q=q, qd=v, qdd=a)["tau"], pin.rnea(model, data, q, v, a), what="tau, vectors as they are")
-    # the derivative matrices are in the same order (derivatives.lp's dof_index, mapped by matrix_order)
+    # the derivative matrices are in the same order (entries at(J_row, J_column), placed by idx_v)
     d = kinlog.synthesize(f, query="rnea_derivatives")
     assert d.joints == s.joints
     pin.computeRNEADerivatives(model, data, q, v, a)

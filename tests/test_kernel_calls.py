@@ -135,3 +135,18 @@ def test_call_dropped_from_the_ir_is_rejected(target, tmp_path):
     (b / "ir.json").write_text(json.dumps(ir))
     r = check(b)
     assert r.returncode == 1 and name in r.stdout, r.stdout
+
+
+def test_joint_layout_edited_in_the_ir_is_rejected(target, tmp_path):
+    """The slices q, qd, qdd and tau are indexed by (rules/joint_order.lp idx_q, idx_v): the checker derives
+    them itself, so two joints' slices swapped in the IR are rejected."""
+    out, _ir, _c = target
+    b = _copy(out, tmp_path)
+    ir = json.loads((b / "ir.json").read_text())
+    a, z = ir["joints"][0], ir["joints"][-1]
+    assert a["idx_v"] != z["idx_v"]
+    for key in ("idx_q", "idx_v"):
+        a[key], z[key] = z[key], a[key]
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and "idx_v" in r.stdout and a["iri"] in r.stdout, r.stdout

@@ -198,8 +198,8 @@ def test_dm_control_third_party_kinova():
 
 @pytest.mark.parametrize("name", ["ball_in_cup.xml", "cheetah.xml"])
 def test_matrices_in_mujocos_order(name):
-    """The joint-space matrices are in MuJoCo's order too (derivatives.lp indexes them by its own
-    dof_index, the IR maps it to the joint order): crba's M equals mj_fullM and minv's M^-1 its inverse,
+    """The joint-space matrices are in MuJoCo's order too (their entries at(J_row, J_column), placed by
+    the joints' idx_v, rules/joint_order.lp): crba's M equals mj_fullM and minv's M^-1 its inverse,
     d.qpos passed unchanged. Both models order their joints unlike the depth-first walk by name."""
     path = SUITE / name
     m = _oracle_model(path)
@@ -208,7 +208,6 @@ def test_matrices_in_mujocos_order(name):
         warnings.simplefilter("ignore", KinlogWarning)
         crba, minv = kinlog.synthesize(path, query="crba"), kinlog.synthesize(path, query="minv")
     assert crba.joints == minv.joints == _names(m)
-    assert minv.ir["matrix_order"] != list(range(m.nv))      # the rules' rows are not the joint order
     r = np.random.default_rng(3)
     for _ in range(3):
         d.qpos[:] = r.uniform(-1, 1, m.nq)

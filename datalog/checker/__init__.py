@@ -22,5 +22,5 @@ from .parse import Parser, parse_ground_atom, parse_rules  # noqa: F401
 from .terms import arith_free, ev, ground_pattern, has_anon, holds, order_key, show, show_atom, show_pattern, unify, vars_of  # noqa: F401
 from .relations import Evaluator, Store, global_vars, lit_vars  # noqa: F401
 from .strata import Model, body_preds, sccs  # noqa: F401
-from .checks import Checker, _joint_offset, _q_start, check_bundle, parse_term  # noqa: F401
+from .checks import Checker, _joint_offset, check_bundle, parse_term  # noqa: F401
 from .cli import main  # noqa: F401

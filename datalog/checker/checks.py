@@ -92,7 +92,7 @@ class Checker:
                     w.add(bp)
         for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
-                  ("trig", 1), ("fused", 1)):
+                  ("trig", 1), ("fused", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -101,11 +101,21 @@ class Checker:
         self.load()
         facts = [((n, len(a)), a) for n, a in self.facts]
         self.model = Model(self.rules, facts, self.wanted())
+        self.layout()
         self.check_proofs()
         self.check_ir()
         if isinstance(self.ir, dict):
             self.check_trig()
         return not self.failures
+
+    def layout(self):
+        """The joint arrays' layout as this checker's own evaluation of the rules derives it (joint_order.lp:
+        idx_q, idx_v per joint, nv): element offsets and q indices in the IR are checked against it."""
+        def starts(pred):
+            return {r[0][1]: r[1][1] for r in self.model.store.get((pred, 2)) if r[0][0] == "s" and r[1][0] == "n"}
+        self.q_start, self.v_start = starts("idx_q"), starts("idx_v")
+        nv = [r[0][1] for r in self.model.store.get(("nv", 1)) if r[0][0] == "n"]
+        self.nv = nv[0] if nv else sum(1 for _ in self.v_start)
 
     # ------------------------------------------------------------ proofs
     def check_proofs(self):
@@ -292,7 +302,7 @@ class Checker:
     def check_offset(self, where, rname, var, offset):
         """An element's array position follows from its index and the IR's joint order."""
         idx = var[2][1] if var[0] == "f" and len(var[2]) == 2 else None
-        want = _joint_offset(self.ir, idx) if idx is not None else None
+        want = _joint_offset(self.v_start, self.nv, idx) if idx is not None else None
         if want is None or want != offset:
             self.fail(f"{where}: argument {rname} is at offset {offset} in the IR, but {show(var)} is at "
                       f"{want if want is not None else 'no joint-space position'}")
@@ -311,7 +321,7 @@ class Checker:
                 self.fail(f"{where}: the rules derive calls for this closure, the IR lists none")
             return
         calls = calls if isinstance(calls, list) else []
-        q_start = _q_start(self.ir)
+        q_start = self.q_start
         seen_calls, seen_rets = set(), set()
         for t, a in atoms:
             if a[0] == "call" and len(a[1]) == 4:
@@ -372,7 +382,7 @@ class Checker:
             idx = val.get("index")
             if not (sub[1] == ("n", idx) if isinstance(idx, int) else show(sub[1]) == idx):
                 return False
-            return "offset" not in val or _joint_offset(self.ir, sub[1]) == val["offset"]
+            return "offset" not in val or _joint_offset(self.v_start, self.nv, sub[1]) == val["offset"]
         if kind in ("neg", "addr"):
             return len(sub) == 1 and self.call_arg(val, sub[0], vterm, q_start)
         if kind in ("cq", "sq"):
@@ -390,7 +400,7 @@ class Checker:
         """The IR's up-front cos/sin (trig): each a verified trig(J) atom at J's first entry of q, and every
         derived trig(J) of a joint of the IR is there."""
         listed = self.ir.get("trig") or []
-        q_start = _q_start(self.ir)
+        q_start = self.q_start
         have = set()
         for i, t in enumerate(listed):
             where = f"IR trig[{i}]"
@@ -417,6 +427,13 @@ class Checker:
         schedule = ir.get("schedule") or []
         vterm = {n: v.get("term") for n, v in variables.items() if isinstance(v, dict)}
         st = self.model.store
+        for i, j in enumerate(ir.get("joints") or []):      # the slices the C indexes q, qd, qdd, tau by
+            if not isinstance(j, dict):
+                continue
+            for key, start in (("idx_q", self.q_start), ("idx_v", self.v_start)):
+                if key in j and start.get(j.get("iri")) != j[key]:
+                    self.fail(f"IR joints[{i}] ({j.get('iri')}): {key} {j[key]}, but the rules derive "
+                              f"{start.get(j.get('iri'), 'none')}")
 
         def tmatch(g, value):
             if isinstance(value, bool):
@@ -634,25 +651,11 @@ class Checker:
                 self.fail(f"IR variables.{v}: output is written by no closure")
 
 
-def _q_start(ir):
-    """{joint IRI: its first entry of q}: the joints' slices of q back to back in the IR's joint order."""
-    joints = sorted((j for j in ir.get("joints") or [] if isinstance(j, dict)), key=lambda j: j.get("index", 0))
-    start, nq = {}, 0
-    for j in joints:
-        start[j.get("iri")] = nq
-        nq += j.get("nq", 1)
-    return start
-
-
-def _joint_offset(ir, idx):
+def _joint_offset(start, nv, idx):
     """The array position of a joint-space element index: at(J1, J2) is the block at J1's rows and J2's
-    columns of an nv x nv matrix, col(J) J's first column in the first row, row_block(J, K, W) as ir._element. Rows and columns count
-    velocity DoFs: a joint's block starts at the sum of the nv of the joints before it in the IR's list."""
-    joints = [j for j in ir.get("joints") or [] if isinstance(j, dict)]
-    start, nv = {}, 0
-    for j in sorted(joints, key=lambda j: j.get("index", 0)):
-        start[j.get("iri")] = nv
-        nv += j.get("nv", 1)
+    columns of an nv x nv matrix, col(J) J's first column in the first row, row_block(J, K, W) as
+    ir._element. Rows and columns count velocity DoFs: a joint's block starts at its idx_v (`start`, as the
+    checker derives it)."""
     if idx[0] == "f" and idx[1] == "row_block" and len(idx[2]) == 3 and idx[2][2][0] == "n":
         # row_block(J, K, W): J's row, the W columns of K's block, of an nv x W nv matrix (regressor.lp)
         (a, j), (b, k), (_, w) = idx[2]
