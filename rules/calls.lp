@@ -116,10 +116,22 @@ call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_
 congruence_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _), not variant(aba_to_parent(R), kind, _),
         seg_variant(R, kind, revolute), seg_variant(R, axis, principal(Ax, _)), seg_joint(R, J, P, _),
         not continuous_joint(J), fixes_axis(P, Ax), joint_kernel(abi_to_parent_acc, revolute, Ax, Kn).
+% offset_congruence_kernel(C, Kn): otherwise, where the offset's rotation is a signed permutation, Kn turns
+% Ia about the joint's axis by the double angle of its cos and sin, then carries it through the constant
+% offset, whose products by 0 and +-1 the scalar form drops.
+offset_congruence_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _),
+        not variant(aba_to_parent(R), kind, _), seg_variant(R, kind, revolute),
+        seg_variant(R, axis, principal(Ax, _)), seg_joint(R, J, P, _), not continuous_joint(J),
+        not fixes_axis(P, Ax), permuted(P), motion(joint_pose(R), revolute_cs, _, _),
+        joint_kernel(abi_to_parent_acc, revolute_cs, Ax, Kn).
 call(C, 2, Kn, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent), congruence_kernel(C, Kn),
         arg(C, rel, X), arg(C, parent_ia, Pia).
+call(aba_to_parent(R), 2, Kn, (v(Xo), Cs, S, tmp(ia), v(Pia))) :- offset_congruence_kernel(aba_to_parent(R), Kn),
+        arg(joint_pose(R), offset, Xo), motion(joint_pose(R), _, Cs, Sn), csign(joint_pose(R), Sn, S),
+        arg(aba_to_parent(R), parent_ia, Pia).
 call(C, 2, dyn2b_abi_to_parent_acc, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent),
-        not variant(C, kind, _), not congruence_kernel(C, _), arg(C, rel, X), arg(C, parent_ia, Pia).
+        not variant(C, kind, _), not congruence_kernel(C, _), not offset_congruence_kernel(C, _),
+        arg(C, rel, X), arg(C, parent_ia, Pia).
 call(C, 3, dyn2b_aba_bias_to_parent, (v(X), v(Pa), tmp(ia), v(B), v(U), mul(v(Us), v(D)), v(Ppa))) :-
         closure(C, aba_to_parent), not variant(C, kind, _), arg(C, rel, X), arg(C, pa, Pa), arg(C, bias, B),
         arg(C, u_vec, U), arg(C, u, Us), arg(C, dinv, D), arg(C, parent_pa, Ppa).

@@ -43,6 +43,9 @@ kernel(dyn2b_abi_rotate_axis_blocks, "aba.h", 7).
 kernel(dyn2b_abi_rotate_sym, "aba.h", 3).
 kernel(dyn2b_abi_to_parent, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_acc, "aba.h", 3).
+kernel(dyn2b_abi_to_parent_acc_revolute_cs_x, "aba.h", 5).
+kernel(dyn2b_abi_to_parent_acc_revolute_cs_y, "aba.h", 5).
+kernel(dyn2b_abi_to_parent_acc_revolute_cs_z, "aba.h", 5).
 kernel(dyn2b_abi_to_parent_acc_revolute_x, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_acc_revolute_y, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_acc_revolute_z, "aba.h", 3).
@@ -369,6 +372,9 @@ joint_kernel(aba_reduce, revolute, x, dyn2b_aba_reduce_revolute_x).
 joint_kernel(aba_reduce, revolute, y, dyn2b_aba_reduce_revolute_y).
 joint_kernel(aba_reduce, revolute, z, dyn2b_aba_reduce_revolute_z).
 joint_kernel(aba_to_parent, spherical, none, dyn2b_aba_to_parent_spherical).
+joint_kernel(abi_to_parent_acc, revolute_cs, x, dyn2b_abi_to_parent_acc_revolute_cs_x).
+joint_kernel(abi_to_parent_acc, revolute_cs, y, dyn2b_abi_to_parent_acc_revolute_cs_y).
+joint_kernel(abi_to_parent_acc, revolute_cs, z, dyn2b_abi_to_parent_acc_revolute_cs_z).
 joint_kernel(abi_to_parent_acc, revolute, x, dyn2b_abi_to_parent_acc_revolute_x).
 joint_kernel(abi_to_parent_acc, revolute, y, dyn2b_abi_to_parent_acc_revolute_y).
 joint_kernel(abi_to_parent_acc, revolute, z, dyn2b_abi_to_parent_acc_revolute_z).

@@ -26,6 +26,12 @@ fixes_axis(R, Ax) :- segment_ref(R), principal_axis(Ax).
 fixes_axis(F, Ax) :- static_offset(F, P, X, _), fixes_axis(P, Ax), pose_coord(C, X, _), rotation_fixes(C, Ax).
 principal_axis(x). principal_axis(y). principal_axis(z).
 
+% permuted(F): F's constant rotation in its segment is a signed permutation (within the scalar form's 4-ulp
+% snap), as every pose on its path is (rotation_signed_permutation, translator): the scalar form finds its
+% products by 0 and +-1 and drops them (calls.lp's congruence_kernel).
+permuted(R) :- segment_ref(R).
+permuted(F) :- static_offset(F, P, X, _), permuted(P), pose_coord(C, X, _), rotation_signed_permutation(C).
+
 % seg_joint(R, J, P, Dir): segment R is moved by joint J from frame P of the parent segment.
 seg_joint(R, J, P, Dir) :- entry(_, R, J, P, Dir).
 

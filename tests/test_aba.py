@@ -40,3 +40,22 @@ def test_urdf_aba(name):
         qdd = s(q=k[0], qd=k[1], tau=k[2])["qdd"][perm]
         expected = pin.aba(model, data, q, qd, tau)
         assert_close(qdd, expected, rtol=1e-9, atol=1e-8, what=f"{name} ABA")
+
+
+def _congruences(s):
+    return sorted(k["kernel"] for c in s.ir["closures"].values() for k in c.get("calls", [])
+                  if k["kernel"].startswith("dyn2b_abi_to_parent_acc"))
+
+
+def test_congruence_kernel_follows_the_offsets():
+    """rules/calls.lp: the UR5's and solo12's joints rotate their segments about their own axis (every
+    offset fixes it), so Ia turns by the double angle read off rel; the Panda's offsets (rpy +-pi/2 about x,
+    joints about z) are signed permutations, so Ia turns first, then goes through the offset; the Panda's
+    other two joints and the Kinova's (continuous: q holds a cos and sin that need not be of unit norm)
+    take the general congruence. The numbers are test_urdf_aba's."""
+    ur5 = _congruences(kinlog.synthesize(urdf_path("ur5"), query="aba"))
+    assert len(ur5) == 5 and all(k[:-1] == "dyn2b_abi_to_parent_acc_revolute_" for k in ur5), ur5
+    panda = _congruences(kinlog.synthesize(urdf_path("panda"), query="aba"))
+    assert panda.count("dyn2b_abi_to_parent_acc_revolute_cs_z") == 6 and \
+        panda.count("dyn2b_abi_to_parent_acc") == 2, panda
+    assert set(_congruences(kinlog.synthesize(urdf_path("kinova"), query="aba"))) == {"dyn2b_abi_to_parent_acc"}

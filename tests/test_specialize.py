@@ -91,6 +91,8 @@ def _run(nodes, outs):
 
 
 def test_snap_only_within_the_stated_tolerance():
+    from kinlog.translator.facts import ROTATION_SNAP      # the rules' signed permutations (calls.lp)
+    assert ROTATION_SNAP == scalar.SNAP
     assert scalar.snap(math.cos(math.pi / 2)) == 0.0
     assert scalar.snap(1.0 - 2.0 ** -52) == 1.0 and scalar.snap(-1.0 + 2.0 ** -52) == -1.0
     for x in (1e-12, 1e-15, 0.5, 1.0 + 1e-14, -0.999999):

@@ -72,6 +72,19 @@ class _Reading:
         return triple in self.g
 
 
+# A rotation entry within this of 0 or +-1 is that number in the scalar form (codegen/scalar.py SNAP: 4 ulp of
+# 1; rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17).
+ROTATION_SNAP = 4.0 * 2.0 ** -52
+
+
+def _signed_permutation(R):
+    """R's entries are 0 but for one +-1 per row and column, to ROTATION_SNAP."""
+    one = [[abs(abs(x) - 1.0) < ROTATION_SNAP for x in row] for row in R]
+    zero = [[abs(x) < ROTATION_SNAP for x in row] for row in R]
+    return all(sum(one[i]) == 1 and sum(zero[i]) == 2 for i in range(3)) and \
+        all(sum(one[i][j] for i in range(3)) == 1 for j in range(3))
+
+
 class _Flattener:
     def __init__(self, loaded, only=None):
         self.L = loaded
@@ -176,6 +189,8 @@ class _Flattener:
             for k, a in enumerate("xyz"):   # R e_k = e_k exactly: a joint about k keeps its own axis
                 if all(R[k][m] == R[m][k] == float(m == k) for m in range(3)):
                     fb.add(self.src(c, GEOM_COORD[f"direction-cosine-{a}"]), "rotation_fixes", str(c), Const(a))
+            if _signed_permutation(R):      # the scalar form drops its products by 0 and +-1 (calls.lp)
+                fb.add(self.src(c, GEOM_COORD["of-pose"]), "rotation_signed_permutation", str(c))
         for c in self.of_type(GEOM_COORD.PositionCoordinate):
             y = self.one(c, GEOM_COORD["of-position"])
             seen = self.one(c, GEOM_COORD["as-seen-by"])

@@ -528,6 +528,27 @@ static void test_aba_kernels(void)
                 CLOSE(P1, P2, 36, "abi_to_parent_acc_revolute_k = abi_to_parent_acc");
             }
         }
+        /* the same after any constant offset: X = Xoff R_k(q), given Xoff, cos q and sin q */
+        {
+            typedef void (*csf)(const double *, double, double, const double *, double *);
+            typedef void (*posef)(double, double *);
+            const csf about[3] = {dyn2b_abi_to_parent_acc_revolute_cs_x, dyn2b_abi_to_parent_acc_revolute_cs_y,
+                                  dyn2b_abi_to_parent_acc_revolute_cs_z};
+            const posef pose[3] = {dyn2b_revolute_pose_x, dyn2b_revolute_pose_y, dyn2b_revolute_pose_z};
+            double Xo[12], Xq[12], X[12], P1[36], P2[36], q;
+            int k;
+            for (k = 0; k < 3; ++k) {
+                rpose(Xo);
+                q = 4.0 * urand();
+                pose[k](q, Xq);
+                dyn2b_pose_compose(Xo, Xq, X);
+                rvec(P1, 36);
+                for (i = 0; i < 36; ++i) P2[i] = P1[i];
+                dyn2b_abi_to_parent_acc(X, IA, P1);
+                about[k](Xo, cos(q), sin(q), IA, P2);
+                CLOSE(P1, P2, 36, "abi_to_parent_acc_revolute_cs_k = abi_to_parent_acc");
+            }
+        }
         /* the reduction at a principal axis = the general one, with an exactly zero row and column k */
         {
             typedef void (*redf)(const double *, const double *, double, double *);

@@ -250,6 +250,33 @@ DYN2B_ABI_TO_PARENT_ACC_AXIS(dyn2b_abi_to_parent_acc_revolute_y, 1)
 DYN2B_ABI_TO_PARENT_ACC_AXIS(dyn2b_abi_to_parent_acc_revolute_z, 2)
 #undef DYN2B_ABI_TO_PARENT_ACC_AXIS
 
+/* dyn2b_abi_to_parent_acc for X = Xoff R_k(q), given Xoff and the joint's cosine c and sine s (c^2 + s^2 = 1):
+ * Ia is turned about axis k by the double angle (dyn2b_abi_rotate_axis_blocks), then carried through the
+ * constant Xoff by the general congruence.  Where Xoff's rotation is a signed permutation the scalar form
+ * finds its products by 0 and +-1 and drops them, so the second step costs only the translation; the
+ * rules choose it there (rules/calls.lp). */
+#define DYN2B_ABI_TO_PARENT_ACC_CS_AXIS(name, k)                                                   \
+    DYN2B_INLINE void name(const double Xoff[12], double c, double s, const double IAc[36],      \
+                           double IAp[36])                                                        \
+    {                                                                                             \
+        double a[6], B[9], d[6], Ir[36];                                                          \
+        int i, j, n;                                                                              \
+        dyn2b_abi_rotate_axis_blocks((k), c, s, IAc, a, B, d);                                    \
+        for (i = 0, n = 0; i < 3; ++i)                                                            \
+            for (j = i; j < 3; ++j, ++n) {                                                        \
+                Ir[6 * i + j] = Ir[6 * j + i] = a[n];                                             \
+                Ir[6 * (i + 3) + j + 3] = Ir[6 * (j + 3) + i + 3] = d[n];                         \
+            }                                                                                     \
+        for (i = 0; i < 3; ++i)                                                                   \
+            for (j = 0; j < 3; ++j)                                                               \
+                Ir[6 * i + j + 3] = Ir[6 * (j + 3) + i] = B[3 * i + j];                           \
+        dyn2b_abi_to_parent_acc(Xoff, Ir, IAp);                                                   \
+    }
+DYN2B_ABI_TO_PARENT_ACC_CS_AXIS(dyn2b_abi_to_parent_acc_revolute_cs_x, 0)
+DYN2B_ABI_TO_PARENT_ACC_CS_AXIS(dyn2b_abi_to_parent_acc_revolute_cs_y, 1)
+DYN2B_ABI_TO_PARENT_ACC_CS_AXIS(dyn2b_abi_to_parent_acc_revolute_cs_z, 2)
+#undef DYN2B_ABI_TO_PARENT_ACC_CS_AXIS
+
 /* U = IA S,  D = S^T U */
 DYN2B_INLINE void dyn2b_aba_project(const double IA[36], const double S[6],
                                     double U[6], double *D)
