@@ -146,44 +146,6 @@ def instance_prefixes(model):
     return {j: prefix[i] for j, i in model.get("instance_joint") if i in prefix}
 
 
-# A spherical joint (rules/joints.lp) has dyn2b kernels (dyn2b/spherical.h, its columns in wholebody.h) for
-# these queries' operators only: the kinematics, RNEA and ABA (nle and gravity are RNEA's), the CRBA, the
-# Jacobians and what is built on them (impulse.lp with the contacts' Jacobians, the rates of frame motion,
-# the derivatives), the whole-body dynamics of world.lp (its three root-frame columns) and energy.lp (its
-# twists). Anything else is refused here, by operator, so a query or policy whose steps at a spherical
-# joint are not written gets a clear error, not wrong C.
-SPHERICAL_QUERIES = ("fpk", "fvk", "fak", "rnea", "nle", "gravity", "aba", "jacobian", "com", "jacobian_dot", "crba",
-                     "regressor", "rnea_derivatives", "aba_derivatives", "minv", "frame_velocity_derivatives",
-                     "frame_acceleration_derivatives", "centroidal", "coriolis", "energy", "impulse", "hd")
-SPHERICAL_OPERATORS = {"joint_pose", "pose_joint", "twist_outward", "acc_outward", "joint_torque",
-                       "aba_init", "aba_project", "aba_to_parent", "aba_accel", "joint_column", "inertia_column",
-                       "mass_entry", "regressor_row", "jacobian_column", "inertia_through_joint",
-                       "momentum_cols_local", "copy_scalar", "add_scalar", "scale_add_scalar", "joint_project",
-                       "driver_to_parent", "constraint_energy", "constraint_coupling"}
-
-
-# policy frame: root's steps (policy_frame.lp) take a joint's columns but no spherical joint's motion terms
-ROOT_FRAME_OPERATORS = {"twist_root", "acc_root", "aba_init_root", "aba_project_root", "aba_to_parent_root",
-                        "aba_accel_root", "joint_torque_root", "inertia_to_root"}
-
-
-def _refuse_spherical(solvers, needed, ops, variants, kind):
-    balls = sorted(term_name(j) for j, k in kind.items() if k == "spherical")
-    if not balls:
-        return
-    bad = sorted({str(ops[c]) for c in needed if str(variants.get(c, {}).get("kind", "")) == "spherical"
-                  and str(ops[c]) not in SPHERICAL_OPERATORS} | {str(ops[c]) for c in needed
-                                                                 if str(ops[c]) in ROOT_FRAME_OPERATORS})
-    query = ", ".join(sorted(solvers))
-    if not solvers <= set(SPHERICAL_QUERIES):
-        raise QueryError(f"{query}: not supported with spherical (ball) joints ({', '.join(balls)}); with a "
-                         f"spherical joint kinlog runs {', '.join(SPHERICAL_QUERIES)}")
-    if bad:         # a policy's steps (e.g. frame: root, articulated_inertia: cached)
-        raise QueryError(f"{query}: its steps {', '.join(bad)} are not derived for spherical (ball) joints "
-                         f"({', '.join(balls)}); a policy chose them: spherical joints take the default "
-                         "frame and articulated_inertia policies")
-
-
 def build_ir(model, fb, robot, query):
     """The IR of the needed closures; raises on model errors the rules derived."""
     # The most basic problem first: a bad joint explains a split body or a disconnected frame.
@@ -247,18 +209,6 @@ def build_ir(model, fb, robot, query):
     idx_q = {j: s for j, s in model.get("idx_q")}
     idx_v = {j: s for j, s in model.get("idx_v")}
     at_q, at_v = next(((q, v) for k, q, v in model.get("slice_start") if k == len(joints)), (0, 0))
-    seg_joint_of = {r: j for r, j, _p, _d in model.get("seg_joint")}
-    # CRBA moves a column force up the tree per DoF of its joint (composite.lp), and the derivatives
-    # seed a free flyer's six columns (derivatives_world.lp), only when nothing moves the free flyer,
-    # i.e. a floating base; a free flyer below a moving joint is not supported.
-    free_flyer_steps = {"crba_up": "crba", "wseed": "derivatives"}
-    for c in needed:
-        if isinstance(c, Fn) and c.name in free_flyer_steps and kind.get(seg_joint_of.get(c.args[0])) == "free" \
-                and str(variants.get(c, {}).get("deriv")) != "rest":         # wseed(R): R's parent moves
-            raise QueryError(f"{free_flyer_steps[c.name]}: the free flyer {term_name(seg_joint_of[c.args[0]])} is "
-                             "moved by another joint; a free flyer is supported only as the floating base (its "
-                             "parent fixed)")
-    _refuse_spherical({str(x) for _q, x in model.get("solver")}, needed, ops, variants, kind)
     terms = set(needed) | needed_vars | set(joints)
 
     # Driver forces live in per-segment lists (drivers.lp): each is a slice of its list's array.
@@ -776,6 +726,13 @@ MESSAGES = {
     "unknown_policy": "names the policy {d}, which kinlog does not know (see rules/policy_<name>.lp)",
     "unknown_policy_value": "policy has no value {d} (its values are in rules/policy_<name>.lp)",
     "conflicting_policy": "policy {d} is given two different values",
+    "spherical_solver": "is a spherical (ball) joint, and {d} is not derived for spherical (ball) joints "
+                        "(rules/spherical.lp lists the queries that are)",
+    "spherical_step": "is a spherical (ball) joint, and the step {d} is not derived for spherical (ball) joints: "
+                      "a policy chose it (spherical joints take the default frame and articulated_inertia "
+                      "policies)",
+    "free_flyer_not_base": "is a free flyer moved by another joint: kinlog derives {d} with a free flyer only "
+                           "at the floating base (its parent fixed)",
     "mimic_leader": "mimic joint follows {d}, which is not a one-DoF joint of the tree with coordinates of its own "
                     "(a follower of a follower, or no joint of the robot)",
     "mimic_output": "query asks for the torque of a mimic joint, which has none of its own (it is part of {d}'s)",

@@ -58,6 +58,8 @@ arg(aba_to_parent(R), u, u(R)) :- closure(aba_to_parent(R), _), not seg_free(R).
 arg(aba_to_parent(R), parent_ia, ia(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 arg(aba_to_parent(R), parent_pa, pa(Rp)) :- closure(aba_to_parent(R), _), seg_parent(R, Rp).
 variant(aba_to_parent(R), kind, spherical) :- closure(aba_to_parent(R), _), seg_spherical(R).   % D^-1 a matrix
+% a free flyer below a moving joint passes no inertia (Ia = IA - IA IA^-1 IA = 0), only X* (pA + u)
+variant(aba_to_parent(R), kind, free) :- closure(aba_to_parent(R), _), seg_free(R).
 
 closure(aba_accel(R), aba_accel) :- seg_parent(R, _), active(articulated), not frame_root.
 arg(aba_accel(R), rel, V) :- closure(aba_accel(R), _), rel_of(R, V).

@@ -44,6 +44,10 @@ arg(crba_up(R, A), rel, V) :- closure(crba_up(R, A), _), rel_of(A, V).
 arg(crba_up(R, A), in, cforce(R, A)) :- closure(crba_up(R, A), _).
 arg(crba_up(R, A), out, cforce(R, Ap)) :- closure(crba_up(R, A), _), seg_parent(A, Ap).
 variant(crba_up(R, A), n, D) :- closure(crba_up(R, A), _), seg_spherical(R), seg_nv(R, D).
+% A free flyer's six columns are moved up only from a floating base (its parent the root): below a moving
+% joint its column forces are not derived.
+error(free_flyer_not_base, J, Q) :- needed_closure(crba_up(R, _)), seg_joint(R, J, _, _), joint_kind(J, free),
+        solver(_, Q).
 
 closure(crba_entry(R, A), mass_entry) :- supports(R, A).
 arg(crba_entry(R, A), force, cforce(R, A)) :- closure(crba_entry(R, A), _).

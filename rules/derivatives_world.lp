@@ -69,6 +69,9 @@ arg(wseed(R), da, wda(R)) :- closure(wseed(R), _).
 arg(wseed(R), dav, wdav(R)) :- closure(wseed(R), _).
 variant(wseed(R), deriv, rest) :- closure(wseed(R), _), seg_parent(R, Rp), root(Rp).
 variant(wseed(R), n, D) :- closure(wseed(R), _), seg_nv(R, D), D > 1.
+% The seeds of a free flyer's six columns are derived at a floating base only (its parent the root).
+error(free_flyer_not_base, J, Q) :- needed_closure(wseed(R)), seg_joint(R, J, _, _), joint_kind(J, free),
+        not variant(wseed(R), deriv, rest), solver(_, Q).
 
 % -- inward: the composite wrench in root axes, the column wrenches, the entries, the composites ------
 closure(wforce(R), world_force) :- seg_parent(R, _), world_derivatives.

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import kinlog
-from kinlog.base.errors import KinlogWarning, QueryError
+from kinlog.base.errors import KinlogWarning, ModelError
 
 mujoco = pytest.importorskip("mujoco")
 pin = pytest.importorskip("pinocchio")
@@ -304,8 +304,9 @@ def test_against_pinocchio(tmp_path, text):
 @pytest.mark.parametrize("query,policy", [("aba", {"articulated_inertia": "cached"}), ("rnea", {"frame": "root"})])
 def test_policies_without_spherical_steps_refused(tmp_path, query, policy):
     f, _m = _model(tmp_path, CHAIN)
-    with pytest.raises(QueryError, match="not derived for spherical"):
+    with pytest.raises(ModelError, match="not derived for spherical") as e:
         kinlog.synthesize(f, query=query, policies=policy)
+    assert "is a spherical (ball) joint" in str(e.value) and "a policy chose it" in str(e.value)
 
 
 def test_kernels():

@@ -334,3 +334,41 @@ def test_free_flyer_with_an_axis_is_an_error(tmp_path):
         kinlog.synthesize([f for f in files if "queries" not in f.parts] + [bad],
                           query=next(f for f in files if f.name.endswith("-fpk.jsonld")), robot="bad")
     assert joint["@id"] in str(e.value) and "axis" in str(e.value)
+
+
+URDF_FLOATING_BELOW = """<robot name="below">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="1"/><origin xyz="0.1 0 0"/>
+    <inertia ixx="0.01" iyy="0.02" izz="0.03" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l2"><inertial><mass value="2"/><origin xyz="0 0.1 0.05"/>
+    <inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.001" ixz="0" iyz="0"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="float" type="floating"><parent link="l1"/><child link="l2"/><origin xyz="0.3 0 0"/></joint>
+</robot>
+"""
+
+
+@pytest.mark.parametrize("query, what", [("crba", "crba"), ("minv", "minv"), ("rnea_derivatives", "rnea_derivatives")])
+def test_free_flyer_below_a_joint_is_refused_in_the_users_terms(tmp_path, query, what):
+    """A free flyer moved by another joint: ABA takes it (against Pinocchio), CRBA and the derivatives seed
+    a free flyer's columns at the floating base only, which the rules say as a model error (composite.lp,
+    derivatives_world.lp free_flyer_not_base) naming the file, the joint and the query."""
+    from kinlog.base.errors import ModelError
+    urdf = tmp_path / "below.urdf"
+    urdf.write_text(URDF_FLOATING_BELOW)
+    with pytest.raises(ModelError) as e:
+        kinlog.synthesize(urdf, query=query)
+    msg = str(e.value)
+    assert str(urdf) in msg and "joint float" in msg and f"derives {what} with a free flyer only" in msg, msg
+    model = pin.buildModelFromUrdf(str(urdf))
+    data = model.createData()
+    aba = kinlog.synthesize(urdf, query="aba")
+    assert aba.joints == list(model.names)[1:] == ["j1", "float"]     # Pinocchio's layout: q passes as it is
+    for i in range(5):
+        r = rng(700 + i)
+        quat = r.normal(size=4)
+        q = np.concatenate([r.uniform(-3, 3, 1), r.uniform(-1, 1, 3), quat / np.linalg.norm(quat)])
+        qd, tau = r.uniform(-2, 2, model.nv), r.uniform(-5, 5, model.nv)
+        assert_close(aba(q=q, qd=qd, tau=tau)["qdd"], pin.aba(model, data, q, qd, tau), rtol=1e-9, atol=1e-9,
+                     what="ABA with a free flyer below a joint")

@@ -10,7 +10,7 @@ import pytest
 
 import kinlog
 from conftest import assert_close, rng
-from kinlog.errors import QueryError
+from kinlog.errors import ModelError
 from kinlog.targets import urdf_path
 from test_floating_base import Layout, random_state
 from test_whole_body import REFERENCES, _leaf_links
@@ -103,7 +103,8 @@ def test_nle_gravity(robot):
 
 
 def test_free_flyer_below_a_joint_refused(tmp_path):
-    """CRBA of a free flyer that another joint moves is refused (a QueryError), never computed wrong."""
+    """CRBA of a free flyer that another joint moves is refused (a model error naming the file and the
+    joint: rules/composite.lp free_flyer_not_base), never computed wrong."""
     base = urdf_path("ur5").read_text()
     urdf = tmp_path / "nested.urdf"
     urdf.write_text(base.replace("</robot>", """
@@ -111,5 +112,6 @@ def test_free_flyer_below_a_joint_refused(tmp_path):
     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
   <joint name="drone_joint" type="floating"><parent link="wrist_3_link"/><child link="drone"/></joint>
 </robot>"""))
-    with pytest.raises(QueryError, match="free flyer"):
+    with pytest.raises(ModelError, match="free flyer") as e:
         kinlog.synthesize(urdf, query="crba", robot="nested")
+    assert str(urdf) in str(e.value) and "joint drone_joint" in str(e.value)
