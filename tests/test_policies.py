@@ -2,7 +2,7 @@
 against Pinocchio / numpy.
 
 * the plumbing: policies={...} in the API, --policy NAME=VALUE on the CLI, kl:Policy nodes in a query
-  file; a default equal to today's solver; clear errors for unknown names and values;
+  file; a default equal to the solver without policies; clear errors for unknown names and values;
 * articulated_inertia: cached splits ABA into <fn>_update(q, cache) and <fn>(cache, q, qd, tau, out);
 * kinematics: cached splits RNEA / FVK / FAK the same way (the poses at the update).
 """
