@@ -1,11 +1,14 @@
 """Shared fixtures: paths, the upstream reference (skipped with a reason when absent), oracles."""
 import re
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+# the interpreter of the installation users get (make test: .venv), for the tests' subprocesses
+PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 
 REFERENCE = (ROOT / ".." / "shared" / "reference" / "comp-rob2b").resolve()
 UPSTREAM_GEN3 = REFERENCE / "robot-models" / "kinova" / "gen3" / "7dof"

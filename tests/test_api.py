@@ -9,7 +9,6 @@ import os
 import pydoc
 import re
 import subprocess
-import sys
 import typing
 import warnings
 from pathlib import Path
@@ -19,11 +18,10 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, ROOT, assert_close, pose44, rng
+from conftest import PY, ROOT, assert_close, pose44, rng
 from kinlog import api
 from kinlog.base.errors import KinlogError, KinlogWarning, ModelError, QueryError
 
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 
 pytestmark = pytest.mark.usefixtures("private_cache")
 

@@ -14,7 +14,6 @@ import os
 import shutil
 import socket
 import subprocess
-import sys
 import textwrap
 import warnings
 from dataclasses import dataclass, field
@@ -23,11 +22,10 @@ from pathlib import Path
 import pytest
 
 import kinlog
-from conftest import DATA, GEN3, QUERIES, ROOT, UPSTREAM_CONTEXTS, upstream_files
+from conftest import DATA, GEN3, PY, QUERIES, ROOT, UPSTREAM_CONTEXTS, upstream_files
 from kinlog import pipeline
 from kinlog.base.errors import KinlogError, KinlogWarning, ModelError, QueryError
 
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 ROB = "https://w3id.org/kinlog/robots/kinova/gen3/7dof/"
 QRY = "https://w3id.org/kinlog/queries/kinova-gen3/"
 KC, DYN, GEO, MNT = "robot.kin-chain.jsonld", "robot.dyn.jsonld", "robot.geom.jsonld", "mounting-upright.geom.jsonld"

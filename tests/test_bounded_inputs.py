@@ -4,7 +4,6 @@ the joint limit is checked by the importers on the user's file, before anything 
 import json
 import os
 import subprocess
-import sys
 import textwrap
 from pathlib import Path
 
@@ -15,9 +14,8 @@ from kinlog.base.errors import ModelError
 from kinlog.translator.contexts import OfflineLoader, context_map
 from kinlog.translator.load import load_models
 
-from conftest import ROOT
+from conftest import PY
 
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 
 URDF = """<robot name="bounded">
   <link name="base"/>

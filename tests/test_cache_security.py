@@ -12,7 +12,6 @@ import os
 import shutil
 import stat
 import subprocess
-import sys
 import textwrap
 import time
 import warnings
@@ -26,9 +25,8 @@ from kinlog.api import Solver
 from kinlog.base import atomic, paths, seal
 from kinlog.base.errors import CacheWarning, KinlogError
 
-from conftest import ROOT, assert_close
+from conftest import PY, ROOT, assert_close
 
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 
 URDF = """<robot name="sealed">
   <link name="base"/>

@@ -16,18 +16,16 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import kinlog
-from conftest import DATA, GEN3, QUERIES, ROOT, gen3_files
+from conftest import DATA, PY, QUERIES, ROOT, gen3_files
 from kinlog import pipeline
 from kinlog.base.errors import KinlogError, QueryError
 
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 GUIDE = ROOT / "docs" / "getting-started.md"
 GEN3_JOINTS = [f"joint{i}" for i in range(1, 8)]
 

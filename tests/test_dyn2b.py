@@ -9,14 +9,13 @@ against pinocchio on random kinematic trees.
 """
 
 import ctypes
-import pathlib
 import subprocess
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+from conftest import ROOT
 SO = ROOT / "build" / "dyn2b" / "libdyn2b.so"
 TOL = 1e-12
 

@@ -2,14 +2,13 @@
 are, and names every kernel the headers define, the macro-made ones too."""
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
 from kinlog.base.errors import KinlogError
 from kinlog.codegen import build
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT
 
 
 def test_catalogue_is_the_tools_output():

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT
 sys.path.insert(0, str(ROOT))
 REF = ROOT / "../shared/reference"
 UP = REF / "comp-rob2b/robot-models/kinova/gen3/7dof"

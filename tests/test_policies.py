@@ -9,18 +9,16 @@ against Pinocchio / numpy.
 import json
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import DATA, QUERIES, ROOT, assert_close, gen3_files, rng
+from conftest import DATA, PY, QUERIES, ROOT, assert_close, gen3_files, rng
 from kinlog import pipeline
 from kinlog.base.errors import KinlogError, QueryError
 
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 N = 30
 
 

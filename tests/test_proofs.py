@@ -4,16 +4,15 @@ clingo, tampering, and the kinlog rules on the Kinova Gen3 model."""
 
 import ast
 import json
-import os
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import clingo
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+from conftest import PY, ROOT
+
 sys.path.insert(0, str(ROOT))
 
 from kinlog.datalog.bundle import explain_text, write_bundle  # noqa: E402
@@ -22,7 +21,6 @@ from kinlog.datalog.provenance import Explainer, ModelMismatch  # noqa: E402
 from kinlog.datalog.syntax import DatalogError  # noqa: E402
 
 DATA = ROOT / "tests" / "data" / "proofs"
-PY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 
 
 def clingo_model(rule_paths, facts):

@@ -4,7 +4,6 @@ C99's 4095 characters."""
 import json
 import shutil
 import sys
-from pathlib import Path
 
 import pytest
 
@@ -12,7 +11,7 @@ from kinlog.base.errors import ModelError
 from kinlog.translator import cache, validate as V
 from kinlog.translator.load import load_models
 
-ROOT = Path(__file__).resolve().parent.parent
+from conftest import ROOT
 GEN3 = sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))
 QUERIES = ROOT / "models" / "queries"
 
