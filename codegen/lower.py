@@ -676,13 +676,9 @@ def lower(ir):
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
         if c["operator"] in DERIVATIVE_OPERATORS:
             step["module"] = "deriv"
-            sub = c["args"].get("subspace")
-            init = variables[sub]["init"] if sub else []
-            nz = [i for i, x in enumerate(init) if x != 0.0]
-            if len(nz) == 1 and abs(init[nz[0]]) == 1.0:
-                # a principal-axis joint, S = sgn e_k: the _e kernels with k and sgn as literals
+            if "e_index" in var:    # S = sgn e_k, a principal axis (rules/derivatives.lp subspace_entry)
                 step["macro"] += "_e"
-                step["k"], step["sgn"] = nz[0], _fmt(init[nz[0]])
+                step["k"], step["sgn"] = var["e_index"], _fmt(float(var["e_sign"]))
                 del step["a"]["subspace"]
             if "deriv" in var:      # a seed below the root (rest), a diagonal block (self)
                 step["macro"] += "_" + var["deriv"]

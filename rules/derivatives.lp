@@ -24,6 +24,15 @@ strictly_below(R, K) :- below(R, K), R != K.
 var(subspace(R), motion_subspace, 6) :- seg_parent(R, _), joint_space_matrices, not seg_free(R), not seg_spherical(R).
 constant(subspace(R), joint_subspace(K, A, S)) :- seg_parent(R, _), joint_space_matrices, seg_variant(R, kind, K),
                                                   seg_variant(R, axis, A), seg_variant(R, sign, S).
+% subspace_entry(R, I, S): R's subspace is S e_I, a principal axis (entries [angular; linear]: a revolute
+% joint about x, y, z has I = 0, 1, 2, a prismatic one along them 3, 4, 5); a step reading it takes I and S
+% as literals (variants e_index, e_sign: the derivative sweeps' _e kernels).
+subspace_entry(R, I + O, S0 * S) :- constant(subspace(R), joint_subspace(K, principal(Ax, S0), S)),
+                                    kind_offset(K, O), axis_offset(Ax, I).
+kind_offset(revolute, 0). kind_offset(prismatic, 3).
+axis_offset(x, 0). axis_offset(y, 1). axis_offset(z, 2).
+variant(C, e_index, I) :- closure(C, _), arg(C, subspace, subspace(R)), subspace_entry(R, I, _).
+variant(C, e_sign, S) :- closure(C, _), arg(C, subspace, subspace(R)), subspace_entry(R, _, S).
 
 % wrt(W, M, Q): derivatives w.r.t. W (q or qd) fill matrix M of quantity Q.
 wrt(q, dtau_dq, torque_position_derivative).
