@@ -206,10 +206,6 @@ def _fmt(x):
     return repr(x)
 
 
-def _is_identity(v):
-    return v["role"] == "constant" and v["init"] == [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
-
-
 def joint_motion_exprs(kind, axis, t):
     """The 12 C expressions of T . J(q) for T held in temporaries t[0..11] (pose layout), J a joint
     about (revolute) or along (prismatic) a principal axis, with c = cos(q), s = sin(q) for revolute and
@@ -845,13 +841,13 @@ def lower(ir):
                     step["temps"] = step.pop("exprs")
                     step["exprs"] = joint_motion_exprs(var["kind"], var["axis"]["axis"],
                                                        [f"t{i}" for i in range(12)])
-        if c["operator"] == "pose_compose" and not _is_identity(variables[c["args"]["a"]]) \
+        if c["operator"] == "pose_compose" and var.get("a") != "identity" \
                 and variables[c["args"]["b"]]["role"] == "constant":
             literal_pose[c["args"]["out"]] = (c["args"]["a"], c["args"]["b"])
             step["macro"] = "pose_literal"            # a . C with C's literals
             step["exprs"] = compose_literal(step["a"]["a"], variables[c["args"]["b"]]["init"])
             del step["a"]["a"], step["a"]["b"]
-        elif c["operator"] == "pose_compose" and _is_identity(variables[c["args"]["a"]]):
+        elif c["operator"] == "pose_compose" and var.get("a") == "identity":     # rules/calls.lp
             b = variables[c["args"]["b"]]     # identity . b: a copy (of a constant: its literals)
             step["macro"] = "pose_literal" if b["role"] == "constant" else "pose_copy"
             if b["role"] == "constant":
@@ -861,8 +857,7 @@ def lower(ir):
         if c["operator"] == "affine_scalar" and var.get("coords") == "cos_sin":   # a continuous leader
             step["macro"] = "affine_angle_cs"
         if c["operator"] in ("twist_outward", "acc_outward"):
-            parent = c["args"]["parent"]
-            is_zero = variables[parent]["role"] == "constant" and not any(variables[parent]["init"])
+            is_zero = var.get("parent") == "rest"      # rules/calls.lp: a parent motion that is zero
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
@@ -873,8 +868,7 @@ def lower(ir):
                 step["macro"], step["stmts"] = "tree_statements", stmts
         if c["operator"] in POINTER_OPERATORS:      # their kernels take every array by its address
             step["a"] = {role: _pointer(x) for role, x in step["a"].items()}
-            parent = variables.get(c["args"].get("parent"), {})
-            if c["operator"] == "world_twist" and parent.get("role") == "constant" and not any(parent["init"]):
+            if c["operator"] == "world_twist" and var.get("parent") == "rest":
                 step["macro"] = "world_twist_rest"
                 del step["a"]["parent"]
             if c["operator"] == "contact_block" and "out_sym" not in step["a"]:

@@ -32,6 +32,10 @@ jv(C, R, v(V)) :- coordinate(R), arg(C, R, V), jsign(C, 1).
 jv(C, R, neg(v(V))) :- coordinate(R), arg(C, R, V), jsign(C, -1).
 
 at_rest(V) :- constant(V, zero).
+% A step without call facts reads the same off its variants: its parent motion a zero constant (parent rest:
+% lowering's _from_rest and _rest forms), its left pose the identity (a identity: a copy of the right one).
+variant(C, parent, rest) :- closure(C, (twist_outward; acc_outward; world_twist)), arg(C, parent, P), at_rest(P).
+variant(C, a, identity) :- closure(C, pose_compose), arg(C, a, A), constant(A, identity).
 
 % ---------------------------------------------------------------- joint motion (position.lp)
 % A revolute joint whose angle is an input takes cos and sin computed up front (trig); a continuous
