@@ -359,7 +359,7 @@ CALL_TEMPS = {"d": "&D", "ia": "Ia"}
 # Operators whose calls print inside a statement block of their own (a temporary, a division); the
 # others as one statement per call (macro calls).
 CALL_MACROS = {"aba_project": "aba_project_calls", "aba_to_parent": "aba_to_parent_calls",
-               "aba_accel": "aba_accel_calls"}
+               "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls"}
 
 
 def _call_step(step, c, lv, variables):

@@ -103,39 +103,39 @@ call(C, 2, Kn, (v(Pa),)) :- closure(C, aba_project), jaxis(C, Ax), Ax != none, j
         arg(C, pa, Pa).
 call(C, 1, Kn, (v(Ia), v(Pa), v(T), v(D), v(U))) :- closure(C, aba_project), variant(C, kind, free),
         jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, pa, Pa), arg(C, tau, T), arg(C, dinv, D), arg(C, u_vec, U).
-% one DoF (no joint variant): the reduced inertia Ia, then the parent's inertia and bias force.
-% reduce_kernel(C, Kn): aba_to_parent closure C's joint is about or along a principal axis, so Ia's axis row
-% and column are zero (U = IA e_k, D = U_k) and kernel Kn writes them so; a general axis, or a continuous
-% joint, takes the general dyn2b_aba_reduce.
-reduce_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _), not variant(aba_to_parent(R), kind, _),
-        seg_variant(R, kind, K), seg_variant(R, axis, principal(Ax, _)), joint_kernel(aba_reduce, K, Ax, Kn).
-call(C, 1, Kn, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_parent), reduce_kernel(C, Kn),
+% one DoF (no joint variant): the reduced inertia Ia, then the parent's inertia (and, in ABA, bias force).
+% reduction(C, R): step C carries one-DoF segment R's reduced articulated inertia Ia = IA - U U^T / D to its
+% parent: ABA's aba_to_parent and M^-1's minv_reduce (minverse.lp), the same two calls.
+reduction(aba_to_parent(R), R) :- closure(aba_to_parent(R), _), not variant(aba_to_parent(R), kind, _).
+reduction(minv_reduce(R), R) :- closure(minv_reduce(R), _), not seg_free(R), not seg_spherical(R).
+% reduce_kernel(C, Kn): reduction C's joint is about or along a principal axis, so Ia's axis row and column
+% are zero (U = IA e_k, D = U_k) and kernel Kn writes them so; a general axis takes dyn2b_aba_reduce.
+reduce_kernel(C, Kn) :- reduction(C, R), seg_variant(R, kind, K), seg_variant(R, axis, principal(Ax, _)),
+        joint_kernel(aba_reduce, K, Ax, Kn).
+call(C, 1, Kn, (v(Ia), v(U), v(D), tmp(ia))) :- reduction(C, _), reduce_kernel(C, Kn),
         arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D).
-call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), tmp(ia))) :- closure(C, aba_to_parent),
-        not variant(C, kind, _), not reduce_kernel(C, _), arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D).
-% congruence_kernel(C, Kn): aba_to_parent closure C's rel rotates about its revolute joint's principal
-% axis alone (the joint's offset fixes that axis), so Ia is carried to the parent by kernel Kn, which
-% turns each 2x2 block by the double angle (it takes cos^2 + sin^2 = 1, which a continuous joint's given
-% cos and sin need not satisfy); any other joint takes the general dyn2b_abi_to_parent_acc.
-congruence_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _), not variant(aba_to_parent(R), kind, _),
-        seg_variant(R, kind, revolute), seg_variant(R, axis, principal(Ax, _)), seg_joint(R, J, P, _),
-        not continuous_joint(J), fixes_axis(P, Ax), joint_kernel(abi_to_parent_acc, revolute, Ax, Kn).
+call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), tmp(ia))) :- reduction(C, _), not reduce_kernel(C, _),
+        arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D).
+% congruence_kernel(C, Kn): reduction C's rel rotates about its revolute joint's principal axis alone (the
+% joint's offset fixes that axis), so Ia is carried to the parent by kernel Kn, which turns each 2x2 block
+% by the double angle (it takes cos^2 + sin^2 = 1, which a continuous joint's given cos and sin need not
+% satisfy); any other joint takes the general dyn2b_abi_to_parent_acc.
+congruence_kernel(C, Kn) :- reduction(C, R), seg_variant(R, kind, revolute), seg_variant(R, axis, principal(Ax, _)),
+        seg_joint(R, J, P, _), not continuous_joint(J), fixes_axis(P, Ax),
+        joint_kernel(abi_to_parent_acc, revolute, Ax, Kn).
 % offset_congruence_kernel(C, Kn): otherwise, where the offset's rotation is a signed permutation, Kn turns
 % Ia about the joint's axis by the double angle of its cos and sin, then carries it through the constant
 % offset, whose products by 0 and +-1 the scalar form drops.
-offset_congruence_kernel(aba_to_parent(R), Kn) :- closure(aba_to_parent(R), _),
-        not variant(aba_to_parent(R), kind, _), seg_variant(R, kind, revolute),
+offset_congruence_kernel(C, Kn) :- reduction(C, R), seg_variant(R, kind, revolute),
         seg_variant(R, axis, principal(Ax, _)), seg_joint(R, J, P, _), not continuous_joint(J),
         not fixes_axis(P, Ax), permuted(P), motion(joint_pose(R), revolute_cs, _, _),
         joint_kernel(abi_to_parent_acc, revolute_cs, Ax, Kn).
-call(C, 2, Kn, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent), congruence_kernel(C, Kn),
-        arg(C, rel, X), arg(C, parent_ia, Pia).
-call(aba_to_parent(R), 2, Kn, (v(Xo), Cs, S, tmp(ia), v(Pia))) :- offset_congruence_kernel(aba_to_parent(R), Kn),
+call(C, 2, Kn, (v(X), tmp(ia), v(Pia))) :- congruence_kernel(C, Kn), arg(C, rel, X), arg(C, parent_ia, Pia).
+call(C, 2, Kn, (v(Xo), Cs, S, tmp(ia), v(Pia))) :- offset_congruence_kernel(C, Kn), reduction(C, R),
         arg(joint_pose(R), offset, Xo), motion(joint_pose(R), _, Cs, Sn), csign(joint_pose(R), Sn, S),
-        arg(aba_to_parent(R), parent_ia, Pia).
-call(C, 2, dyn2b_abi_to_parent_acc, (v(X), tmp(ia), v(Pia))) :- closure(C, aba_to_parent),
-        not variant(C, kind, _), not congruence_kernel(C, _), not offset_congruence_kernel(C, _),
-        arg(C, rel, X), arg(C, parent_ia, Pia).
+        arg(C, parent_ia, Pia).
+call(C, 2, dyn2b_abi_to_parent_acc, (v(X), tmp(ia), v(Pia))) :- reduction(C, _), not congruence_kernel(C, _),
+        not offset_congruence_kernel(C, _), arg(C, rel, X), arg(C, parent_ia, Pia).
 call(C, 3, dyn2b_aba_bias_to_parent, (v(X), v(Pa), tmp(ia), v(B), v(U), mul(v(Us), v(D)), v(Ppa))) :-
         closure(C, aba_to_parent), not variant(C, kind, _), arg(C, rel, X), arg(C, pa, Pa), arg(C, bias, B),
         arg(C, u_vec, U), arg(C, u, Us), arg(C, dinv, D), arg(C, parent_pa, Ppa).
