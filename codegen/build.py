@@ -23,7 +23,7 @@ CFLAGS = ["-std=c99", OPT, "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC"]
 # 15 % more instructions at -O1. `make test` compiles at -O0; benchmarks and packages at -O2.
 OPT_LEVELS = ("-O0", "-O1", "-O2", "-O3", "-Os", "-Og")
 # gcc only: its strlen pass has nothing to do in a solver (no strings: the same machine code for every
-# Gen3 solver) but folds loads from a long solver's constant table (lower.py tabulate): 40 % of a
+# Gen3 solver) but folds loads from a long solver's constant table (table_form.py tabulate): 40 % of a
 # 1000-joint ABA's compile and 360 MB of the compiler's memory.
 GCC_FLAGS = ["-fno-optimize-strlen"]
 BLAS_LDLIBS = ["-llapack", "-lblas"]

@@ -9,7 +9,8 @@ import jinja2
 from kinlog.base.paths import TEMPLATES
 from kinlog.codegen import c_text, scalar
 from kinlog.codegen.build import headers_for
-from kinlog.codegen.lower import interface, lower, split, tabulate
+from kinlog.codegen.lower import interface, lower, split
+from kinlog.codegen.table_form import tabulate
 
 # the operator templates, by the module name a lowered step gives (step["module"])
 _MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2", "deriv": "derivatives.c.j2"}

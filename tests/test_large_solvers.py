@@ -1,4 +1,4 @@
-"""A solver whose schedule is longer than codegen/lower.py's TABLE_ABOVE is emitted as a table of its
+"""A solver whose schedule is longer than codegen/table_form.py's TABLE_ABOVE is emitted as a table of its
 closures that one loop runs ("any model size compiles"; one straight-line function of 10^4
 statements took gcc minutes). A random 100-joint tree (bench/gentree.py) passes the limit with RNEA
 and ABA; both are checked against Pinocchio on random states, with a fixed and a floating base, and
@@ -17,7 +17,7 @@ import pytest
 
 import kinlog
 from conftest import ROOT, assert_close, rng
-from kinlog.codegen.lower import TABLE_ABOVE
+from kinlog.codegen.table_form import TABLE_ABOVE
 from test_floating_base import Layout, random_state
 
 N = 100
