@@ -346,8 +346,9 @@ DYN2B_INLINE void dyn2b_aba_reduce(const double IA[36], const double U[6],
 /* The same for a joint about or along principal axis k (U = column k of IA, D = U[k]): row and column k
  * of Ia are IA[k][j] - U[k] U[j] / D = U[j] - U[j] = 0, written as exact zeros, so that what follows
  * (the congruence to the parent, Ia c) has a zero row and column, which the scalar form drops.  The
- * other entries are IA - U w^T with w = U / D, on the upper triangle and mirrored (IA is symmetric):
- * two operations per entry and one product per pair, which the scalar form keeps as written. */
+ * other entries are IA - U w^T with w = U / D: two operations per entry instead of three, computed on
+ * the upper triangle and mirrored (U_i w_j and U_j w_i are the same number only in exact arithmetic, so
+ * the scalar form would otherwise compute both).  Ia may alias IA: only the upper triangle is read. */
 #define DYN2B_ABA_REDUCE_AXIS(name, k)                                                     \
     DYN2B_INLINE void name(const double IA[36], const double U[6], double Dinv,            \
                            double Ia[36])                                                  \
