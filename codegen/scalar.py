@@ -14,8 +14,8 @@ doubles, dyn2b/tools/trace.hpp) and rewrites it entry by entry:
   products, a pose entry two kernels both compute);
 - only the entries an output needs are computed.
 
-Model constants (the static arrays of the dense solver) are snapped first: an entry within SNAP of 0, 1
-or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17 in a rotation; SNAP is 4 ulp of 1
+Model constants (the static arrays of the dense solver) are snapped first (base/snap.py): an entry within
+SNAP of 0, 1 or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17 in a rotation; SNAP is 4 ulp of 1
 (8.9e-16), far below any physical constant of a robot model in SI units, and applies to model
 constants only (never to a value computed from the solver's inputs).
 """
@@ -29,17 +29,10 @@ import tempfile
 from pathlib import Path
 
 from kinlog.base.paths import DYN2B_INCLUDE
+from kinlog.base.snap import snap
 
-SNAP = 4.0 * 2.0 ** -52
 _TRACE_HPP = DYN2B_INCLUDE.parent / "tools" / "trace.hpp"
 _MARK = re.compile(r"^    /\* (\d+): (.*) \*/$", re.M)
-
-
-def snap(x):
-    for target in (0.0, 1.0, -1.0):
-        if abs(x - target) < SNAP:
-            return target
-    return x
 
 
 class Untraceable(Exception):

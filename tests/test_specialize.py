@@ -91,8 +91,11 @@ def _run(nodes, outs):
 
 
 def test_snap_only_within_the_stated_tolerance():
-    from kinlog.translator.facts import ROTATION_SNAP      # the rules' signed permutations (calls.lp)
-    assert ROTATION_SNAP == scalar.SNAP
+    # the translator classifies rotations (signed permutations, rules/calls.lp) with the scalar form's snap
+    from kinlog.translator.facts import _signed_permutation
+    c = math.cos(math.pi / 2)
+    assert _signed_permutation([[1.0, 0.0, 0.0], [0.0, c, -1.0], [0.0, 1.0, c]])
+    assert not _signed_permutation([[1.0, 0.0, 0.0], [0.0, 1e-12, -1.0], [0.0, 1.0, 1e-12]])
     assert scalar.snap(math.cos(math.pi / 2)) == 0.0
     assert scalar.snap(1.0 - 2.0 ** -52) == 1.0 and scalar.snap(-1.0 + 2.0 ** -52) == -1.0
     for x in (1e-12, 1e-15, 0.5, 1.0 + 1e-14, -0.999999):

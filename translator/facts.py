@@ -12,6 +12,7 @@ from rdflib import RDF, Literal
 from rdflib.collection import Collection
 
 from kinlog.base.errors import ModelError
+from kinlog.base.snap import snap
 from kinlog.translator.tables import Const, Fact, FactBase, Source, name_fact  # noqa: F401 (re-exported)
 from kinlog.translator.triples import Triples
 from kinlog.translator.vocab import DYN_COORD, DYN_ENT, GEOM, GEOM_COORD, GEOM_REL, KC, KL
@@ -72,17 +73,11 @@ class _Reading:
         return triple in self.g
 
 
-# A rotation entry within this of 0 or +-1 is that number in the scalar form (codegen/scalar.py SNAP: 4 ulp of
-# 1; rpy multiples of pi/2 leave cos(pi/2) = 6.1e-17).
-ROTATION_SNAP = 4.0 * 2.0 ** -52
-
-
 def _signed_permutation(R):
-    """R's entries are 0 but for one +-1 per row and column, to ROTATION_SNAP."""
-    one = [[abs(abs(x) - 1.0) < ROTATION_SNAP for x in row] for row in R]
-    zero = [[abs(x) < ROTATION_SNAP for x in row] for row in R]
-    return all(sum(one[i]) == 1 and sum(zero[i]) == 2 for i in range(3)) and \
-        all(sum(one[i][j] for i in range(3)) == 1 for j in range(3))
+    """R's entries are 0 but for one +-1 per row and column, once snapped as the scalar form snaps them."""
+    S = [[snap(x) for x in row] for row in R]
+    return all(x in (0.0, 1.0, -1.0) for row in S for x in row) and \
+        all(sum(abs(x) for x in row) == 1.0 for row in S) and all(sum(abs(row[j]) for row in S) == 1.0 for j in range(3))
 
 
 class _Flattener:

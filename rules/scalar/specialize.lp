@@ -21,7 +21,7 @@
 %   t_same(N, M): N is the same operation on the same operands as the earlier node M (+ and * commuted).
 %   t_kv(N, Class): node N, a constant (s_const), has the value class zero, one, minus_one or other
 %                   (its value computed in IEEE doubles as the kernels compute it; a model constant
-%                   within the stated tolerance of 0 or +-1 is that number: codegen/scalar.py snap).
+%                   within the stated tolerance of 0 or +-1 is that number: base/snap.py).
 %   t_out(K, N): output entry K (in the order of the output struct) is node N.
 
 % s_const(N): N's operands are all constants, so it is one (evaluated at synthesis).
