@@ -130,22 +130,29 @@ DYN2B_INLINE void dyn2b_abi_to_parent_blocks(const double X[12],
     dyn2b_abi_translate_blocks(X + 9, B, a, F, d);
 }
 
+/* IA = [[a, F], [F^T, d]], a and d upper triangles (00 01 02 11 12 22), written symmetric */
+DYN2B_INLINE void dyn2b_abi_set_blocks(const double a[6], const double F[9], const double d[6],
+                                       double IA[36])
+{
+    int i, j, n;
+    for (i = 0, n = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j, ++n) {
+            IA[6 * i + j] = IA[6 * j + i] = a[n];
+            IA[6 * (i + 3) + j + 3] = IA[6 * (j + 3) + i + 3] = d[n];
+        }
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            IA[6 * i + j + 3] = IA[6 * (j + 3) + i] = F[3 * i + j];
+}
+
 /* IAp = XF IAc XF^T for a symmetric IAc (reads its upper triangle only);
  * IAp is written symmetric. */
 DYN2B_INLINE void dyn2b_abi_to_parent(const double X[12], const double IAc[36],
                                       double IAp[36])
 {
     double a[6], F[9], d[6];
-    int i, j, n;
     dyn2b_abi_to_parent_blocks(X, IAc, a, F, d);
-    for (i = 0, n = 0; i < 3; ++i)
-        for (j = i; j < 3; ++j, ++n) {
-            IAp[6 * i + j] = IAp[6 * j + i] = a[n];
-            IAp[6 * (i + 3) + j + 3] = IAp[6 * (j + 3) + i + 3] = d[n];
-        }
-    for (i = 0; i < 3; ++i)
-        for (j = 0; j < 3; ++j)
-            IAp[6 * i + j + 3] = IAp[6 * (j + 3) + i] = F[3 * i + j];
+    dyn2b_abi_set_blocks(a, F, d, IAp);
 }
 
 /* IAp += [[a, F], [F^T, d]], a and d upper triangles (00 01 02 11 12 22), written symmetric */
@@ -260,16 +267,8 @@ DYN2B_ABI_TO_PARENT_ACC_AXIS(dyn2b_abi_to_parent_acc_revolute_z, 2)
                            double IAp[36])                                                        \
     {                                                                                             \
         double a[6], B[9], d[6], Ir[36];                                                          \
-        int i, j, n;                                                                              \
         dyn2b_abi_rotate_axis_blocks((k), c, s, IAc, a, B, d);                                    \
-        for (i = 0, n = 0; i < 3; ++i)                                                            \
-            for (j = i; j < 3; ++j, ++n) {                                                        \
-                Ir[6 * i + j] = Ir[6 * j + i] = a[n];                                             \
-                Ir[6 * (i + 3) + j + 3] = Ir[6 * (j + 3) + i + 3] = d[n];                         \
-            }                                                                                     \
-        for (i = 0; i < 3; ++i)                                                                   \
-            for (j = 0; j < 3; ++j)                                                               \
-                Ir[6 * i + j + 3] = Ir[6 * (j + 3) + i] = B[3 * i + j];                           \
+        dyn2b_abi_set_blocks(a, B, d, Ir);                                                        \
         dyn2b_abi_to_parent_acc(Xoff, Ir, IAp);                                                   \
     }
 DYN2B_ABI_TO_PARENT_ACC_CS_AXIS(dyn2b_abi_to_parent_acc_revolute_cs_x, 0)
