@@ -41,6 +41,7 @@ kernel(dyn2b_abi_acc_blocks, "aba.h", 4).
 kernel(dyn2b_abi_from_rbi, "aba.h", 2).
 kernel(dyn2b_abi_rotate_axis_blocks, "aba.h", 7).
 kernel(dyn2b_abi_rotate_sym, "aba.h", 3).
+kernel(dyn2b_abi_set_blocks, "aba.h", 4).
 kernel(dyn2b_abi_to_parent, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_acc, "aba.h", 3).
 kernel(dyn2b_abi_to_parent_acc_revolute_cs_x, "aba.h", 5).
@@ -310,11 +311,11 @@ kernel(dyn2b_twist_to_child, "screw.h", 3).
 kernel(dyn2b_twist_to_parent, "screw.h", 3).
 kernel(dyn2b_twists_to_child, "linalg.h", 4).
 kernel(dyn2b_twists_to_parent, "linalg.h", 4).
+kernel(dyn2b_u_minus_ut_spherical, "spherical.h", 4).
 kernel(dyn2b_v3_copy, "spherical.h", 2).
 kernel(dyn2b_v3_cross, "common.h", 3).
 kernel(dyn2b_v3_cross_e, "deriv.h", 4).
 kernel(dyn2b_v3_dot, "common.h", 2).
-kernel(dyn2b_v3_scale_add, "spherical.h", 3).
 kernel(dyn2b_variation_add, "momentum.h", 2).
 kernel(dyn2b_variation_cols, "momentum.h", 6).
 kernel(dyn2b_variation_mul, "momentum.h", 3).
@@ -481,3 +482,4 @@ joint_kernel(twist_add, revolute, x, dyn2b_twist_add_revolute_x).
 joint_kernel(twist_add, revolute, y, dyn2b_twist_add_revolute_y).
 joint_kernel(twist_add, revolute, z, dyn2b_twist_add_revolute_z).
 joint_kernel(twist_add, spherical, none, dyn2b_twist_add_spherical).
+joint_kernel(u_minus_ut, spherical, none, dyn2b_u_minus_ut_spherical).

@@ -126,6 +126,15 @@ DYN2B_INLINE void dyn2b_aba_to_parent_spherical(const double X[12],
     dyn2b_aba_bias_to_parent(X, pA, Ia, c, Us, 1.0, pA_parent);
 }
 
+/* r = u - U^T x: a 3-vector of joint forces less what the three columns of U take along x */
+DYN2B_INLINE void dyn2b_u_minus_ut_spherical(const double u[3], const double U[18], const double x[6],
+                                             double r[3])
+{
+    int k;
+    for (k = 0; k < 3; ++k)
+        r[k] = u[k] - dyn2b_screw_dot(U + 6 * k, x);
+}
+
 /* a = X^-1 a_parent + c; qdd = Dinv (u - U^T a); a += S qdd. */
 DYN2B_INLINE void dyn2b_aba_accel_spherical(const double X[12],
                                             const double a_parent[6],
@@ -138,8 +147,7 @@ DYN2B_INLINE void dyn2b_aba_accel_spherical(const double X[12],
     double r[3];
     int k;
     dyn2b_aba_accel_from_parent(X, a_parent, c, a);
-    for (k = 0; k < 3; ++k)
-        r[k] = u[k] - dyn2b_screw_dot(U + 6 * k, a);
+    dyn2b_u_minus_ut_spherical(u, U, a, r);
     for (k = 0; k < 3; ++k)
         qdd[k] = Dinv[3 * k] * r[0] + Dinv[3 * k + 1] * r[1] + Dinv[3 * k + 2] * r[2];
     a[0] += qdd[0]; a[1] += qdd[1]; a[2] += qdd[2];
@@ -153,12 +161,6 @@ DYN2B_INLINE void dyn2b_aba_accel_spherical(const double X[12],
 DYN2B_INLINE void dyn2b_v3_copy(const double a[3], double out[3])
 {
     out[0] = a[0]; out[1] = a[1]; out[2] = a[2];
-}
-
-/* out += s a (3) */
-DYN2B_INLINE void dyn2b_v3_scale_add(double s, const double a[3], double out[3])
-{
-    out[0] += s * a[0]; out[1] += s * a[1]; out[2] += s * a[2];
 }
 
 /* x^T Dinv y */
@@ -189,9 +191,7 @@ DYN2B_INLINE double dyn2b_constraint_energy_spherical(const double d[6], const d
                                                       const double Dinv[9], const double ut[3])
 {
     double r[3];
-    int k;
-    for (k = 0; k < 3; ++k)
-        r[k] = ut[k] - dyn2b_screw_dot(U + 6 * k, c);
+    dyn2b_u_minus_ut_spherical(ut, U, c, r);
     return dyn2b_screw_dot(d, c) + dyn2b_dinv3_form(Dinv, sd, r);
 }
 

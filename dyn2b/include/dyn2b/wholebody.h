@@ -390,7 +390,8 @@ DYN2B_INLINE void dyn2b_mass_entries_free(int n, const double *F, double *row, d
 }
 
 /* out[i stride] += k in[i], i < rows: a mimic follower's column (in, rows one apart) added, times its
- * multiplier k, onto its leader's column of a row-major matrix */
+ * multiplier k, onto its leader's column of a row-major matrix; with stride 1, a spherical joint's
+ * 3-vector driver terms (sd, ut, uc) added onto one another */
 DYN2B_INLINE void dyn2b_column_scale_add(int rows, double k, const double *in, double *out, int stride)
 {
     int i;
