@@ -114,8 +114,7 @@ class Checker:
         def starts(pred):
             return {r[0][1]: r[1][1] for r in self.model.store.get((pred, 2)) if r[0][0] == "s" and r[1][0] == "n"}
         self.q_start, self.v_start = starts("idx_q"), starts("idx_v")
-        nv = [r[0][1] for r in self.model.store.get(("nv", 1)) if r[0][0] == "n"]
-        self.nv = nv[0] if nv else sum(1 for _ in self.v_start)
+        self.nv = next((r[0][1] for r in self.model.store.get(("nv", 1)) if r[0][0] == "n"), 0)   # support.lp
 
     # ------------------------------------------------------------ proofs
     def check_proofs(self):
