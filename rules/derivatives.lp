@@ -28,9 +28,8 @@ constant(subspace(R), joint_subspace(K, A, S)) :- seg_parent(R, _), joint_space_
 % joint about x, y, z has I = 0, 1, 2, a prismatic one along them 3, 4, 5); a step reading it takes I and S
 % as literals (variants e_index, e_sign: the derivative sweeps' _e kernels).
 subspace_entry(R, I + O, S0 * S) :- constant(subspace(R), joint_subspace(K, principal(Ax, S0), S)),
-                                    kind_offset(K, O), axis_offset(Ax, I).
+                                    kind_offset(K, O), axis_index(Ax, I).
 kind_offset(revolute, 0). kind_offset(prismatic, 3).
-axis_offset(x, 0). axis_offset(y, 1). axis_offset(z, 2).
 variant(C, e_index, I) :- closure(C, _), arg(C, subspace, subspace(R)), subspace_entry(R, I, _).
 variant(C, e_sign, S) :- closure(C, _), arg(C, subspace, subspace(R)), subspace_entry(R, _, S).
 

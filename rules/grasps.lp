@@ -20,9 +20,9 @@ cut(G, O, W) :- grasp(G, _, O, W), depth(O, _), depth(W, _).
 variant(loop_check(G), grasp, K) :- closure(loop_check(G), _), grasp(G, K, _, _).
 
 % grasp_constrains(Kind, Dir): the unit wrenches (in O's axes) a grasp of that kind constrains.
-grasp_constrains(weld, torque(D)) :- cdir_axis(D).
-grasp_constrains(weld, force(D)) :- cdir_axis(D).
-grasp_constrains(point_contact, force(D)) :- cdir_axis(D).
+grasp_constrains(weld, torque(D)) :- axis_index(D, _).
+grasp_constrains(weld, force(D)) :- axis_index(D, _).
+grasp_constrains(point_contact, force(D)) :- axis_index(D, _).
 
 % grasp_row(K, G, Dir): constraint K = lc(G, Dir) of grasp G; drivers.lp solves them one direction at
 % a time (loop_constraint), or grasp_blocks.lp a grasp's directions together.

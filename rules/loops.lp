@@ -33,11 +33,10 @@ cut_segments(J, Ro, Rw) :- cut(J, O, W), seg(O, Ro), seg(W, Rw).
 error(cut_within_segment, J, R) :- cut_segments(J, R, R).
 
 % constraint_directions(Kind, Axis, Dir): the unit wrenches [torque; force] a cut joint constrains.
-cdir_axis(x). cdir_axis(y). cdir_axis(z).
-constrained(revolute, Ax, torque(D)) :- cdir_axis(Ax), cdir_axis(D), D != Ax.
-constrained(revolute, Ax, force(D)) :- cdir_axis(Ax), cdir_axis(D).
-constrained(prismatic, Ax, torque(D)) :- cdir_axis(Ax), cdir_axis(D).
-constrained(prismatic, Ax, force(D)) :- cdir_axis(Ax), cdir_axis(D), D != Ax.
+constrained(revolute, Ax, torque(D)) :- axis_index(Ax, _), axis_index(D, _), D != Ax.
+constrained(revolute, Ax, force(D)) :- axis_index(Ax, _), axis_index(D, _).
+constrained(prismatic, Ax, torque(D)) :- axis_index(Ax, _), axis_index(D, _).
+constrained(prismatic, Ax, force(D)) :- axis_index(Ax, _), axis_index(D, _), D != Ax.
 error(cut_axis_not_principal, J, A) :- cut(J, _, _), joint_axis(J, A), A = dir(_), active(drivers).
 
 % loop_constraint(K, J, Kind, Dir): constraint K = lc(J, Dir) of cut J (a joint's here, a grasp's in

@@ -22,9 +22,10 @@ static_offset(F, P, X, Dir) :- tree_edge(X, P, F, Dir), static(X).
 % fixes_axis(F, Ax): F's constant rotation in its segment maps principal axis Ax (x, y, z) to itself
 % exactly, as every pose X on its path does (rotation_fixes, translator: R e_Ax = e_Ax to the last bit);
 % so a joint about Ax from F rotates its segment about Ax alone (calls.lp's congruence_kernel).
-fixes_axis(R, Ax) :- segment_ref(R), principal_axis(Ax).
+fixes_axis(R, Ax) :- segment_ref(R), axis_index(Ax, _).
 fixes_axis(F, Ax) :- static_offset(F, P, X, _), fixes_axis(P, Ax), pose_coord(C, X, _), rotation_fixes(C, Ax).
-principal_axis(x). principal_axis(y). principal_axis(z).
+% axis_index(Ax, I): principal axis Ax is coordinate I of a 3-vector.
+axis_index(x, 0). axis_index(y, 1). axis_index(z, 2).
 
 % permuted(F): F's constant rotation in its segment is a signed permutation (within the scalar form's 4-ulp
 % snap), as every pose on its path is (rotation_signed_permutation, translator): the scalar form finds its
