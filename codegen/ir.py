@@ -274,7 +274,6 @@ def build_ir(model, fb, robot, query):
         rets.setdefault(c, {}).setdefault(k, []).append((o, sg))
     for c, sg in model.get("jsign"):
         jsign[c] = sg
-    fused = {c for (c,) in model.get("fused")}
     closures = {}
     for c in needed:
         op = str(ops[c])
@@ -318,9 +317,6 @@ def build_ir(model, fb, robot, query):
                 for o, sg in ret:
                     closures[namer[c]]["derived_from"].append(atom_text("ret", (c, k, o, sg)))
             closures[namer[c]]["calls"] = steps
-        if c in fused:                      # a column force moved through its joint's motion, as literals
-            closures[namer[c]]["fused"] = True
-            closures[namer[c]]["derived_from"].append(atom_text("fused", (c,)))
         if c in calls:
             if c in jsign:
                 closures[namer[c]]["sign"] = jsign[c]

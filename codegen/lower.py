@@ -7,15 +7,13 @@ import re
 
 from kinlog.codegen import tree_solve
 from kinlog.codegen.c_text import (code as c_code, code_tree, comment, comment_join, comment_lines, identifier,
-                                   string)
+                                   number as _fmt, string)
 from kinlog.codegen.extensions import OPERATORS as EXTENSION_OPERATORS
 from kinlog.codegen.header_doc import (UNITS, IFACE_UNITS, CONVENTIONS, CONVENTION_LINE,
                                         REFERENCE_OF, REFERENCED, REFERENCED_QUANTITIES, REFERENCE_DOC,
                                         FREE_UNITS, CONTINUOUS_UNITS, CONTINUOUS_DOC, SPHERICAL_UNITS,
                                         SPHERICAL_DOC, MIMIC_DOC, FREE_DOC, FREE_DERIVATIVE_DOC)
 from kinlog.codegen.ir import MATRIX_QUANTITIES
-from kinlog.codegen.literals import (compose_literal, fmt as _fmt, inertia_move_literal, joint_motion_exprs,
-                                      wrench_move_literal)
 
 JOINT_ARRAYS = ("q", "qd", "qdd", "tau")
 JOINT_QUANTITY = {"joint_position": "q", "joint_velocity": "qd", "joint_acceleration": "qdd", "joint_force": "tau"}
@@ -51,11 +49,13 @@ def _sincos_calls(angles):
 
 # The temporaries of the statement blocks that print calls (operators.c.j2 *_calls), as a call's
 # argument tmp(T) names them.
-CALL_TEMPS = {"d": "&D", "ia": "Ia"}
+CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_"}
 # Operators whose calls print inside a statement block of their own (a temporary, a division); the
 # others as one statement per call (macro calls).
 CALL_MACROS = {"aba_project": "aba_project_calls", "aba_to_parent": "aba_to_parent_calls",
                "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls"}
+# whatever the joint: a block with the temporary pose X_ (tmp(x))
+POSE_TEMP_MACROS = {"inertia_through_joint": "pose_temp_calls"}
 
 
 def _call_step(step, c, lv, variables):
@@ -102,7 +102,8 @@ def _call_step(step, c, lv, variables):
                       "stmt": f"{outs} = {sign}{expr}" if rets else expr})
     one_dof = c["variant"].get("kind") not in MULTI_KIND
     step = dict(step, calls=calls, names=names, module="op",
-                macro=CALL_MACROS.get(c["operator"], "calls") if one_dof else "calls")
+                macro=POSE_TEMP_MACROS.get(c["operator"]) or (CALL_MACROS.get(c["operator"], "calls") if one_dof
+                                                              else "calls"))
     if "sign" in c:
         step["neg"] = "-" if c["sign"] < 0 else ""
     return step
@@ -359,8 +360,6 @@ def lower(ir):
     tip_of = {j["iri"]: j["idx_v"] + j.get("nv", 1) - 1 for j in ir["joints"]}
     # the angles whose cos and sin are computed before the steps (rules/calls.lp trig/1)
     steps, trig = [], {t["q_index"] for t in ir.get("trig", ())}
-    literal_pose = {}       # pose variable -> (a, C) of the step that wrote it as a . C-literals
-    joint_rel = {}          # pose variable -> (C, axis, cos, sin, angle) of a step that wrote it as C . R_axis(q)
     for cname in ir["schedule"]:
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
@@ -492,64 +491,13 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
-        if c["operator"] == "inertia_through_joint":     # centroidal.lp: with K's literals, or the pose then
+        # a general axis (no call facts, rules/calls.lp): the joint's kernels take its axis constant
+        if c["operator"] == "inertia_through_joint":     # centroidal.lp: the joint's pose, then the inertia
             step["macro"] = "inertia_through_joint" + ("_origin" if var.get("offset") == "identity" else "")
-            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general":
-                K = variables[c["args"]["offset"]]["init"] if "offset" in c["args"] else \
-                    [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0]
-                step["macro"] = "inertia_through_joint_literal"
-                step["temps"], step["exprs"] = inertia_move_literal(K, var["axis"]["axis"], step["c"], step["s"],
-                                                                    a["child"])
-                step["a"].pop("offset", None)
         if c["operator"] == "joint_pose":
             step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
-            off = variables.get(c["args"].get("offset"), {})
-            if step.get("motion") == "revolute_cs" and var["axis"]["axis"] != "general" \
-                    and off.get("role") == "constant":
-                joint_rel[c["args"]["out"]] = (off["init"], var["axis"]["axis"], step["c"], step["s"], step.get("trig"))
-        if c["operator"] == "wrench_move" and c.get("fused"):       # rules/calls.lp fused/1
-            K, axis, cos, sin, trig_at = joint_rel[c["args"]["rel"]]   # its cos/sin (in any stage)
-            if trig_at is not None:
-                step["trig"] = trig_at
-            step["macro"] = "wrench_move_literal"
-            step["temps"], step["exprs"] = wrench_move_literal(K, axis, cos, sin, a["in"])
-            del step["a"]["rel"]
         if c["operator"] == "pose_joint":
-            # parent = a . C (an earlier a . C-literals step, e.g. a joint frame that is an output too):
-            # recompute the parent from a and C's literals instead of reading it back, so the joint
-            # motion works on values the compiler still holds (it CSEs them with the earlier step);
-            # reading the just-stored pose back made the every-frame FPK ~20 % slower
-            general = var["kind"] in MULTI_KIND or var["axis"]["axis"] == "general"
-            src = literal_pose.get(c["args"]["parent"]) if var.get("offset") == "identity" \
-                and not general else None
-            if var.get("offset") == "identity" and src is None:
-                step["macro"] = "pose_joint_origin"
-            else:           # out = (parent . C) . J(q), C as literals, then J(q) in place
-                step["macro"] = "pose_joint_literal"
-                if src is None:
-                    step["exprs"] = compose_literal(step["a"]["parent"], variables[c["args"]["offset"]]["init"])
-                    del step["a"]["offset"]
-                else:
-                    step["exprs"] = compose_literal(lv(src[0]), variables[src[1]]["init"])
-                if not general:    # fused: the temporaries, then the motion
-                    step["macro"] = "pose_joint_fused" if "c" in step or var["kind"] != "revolute" \
-                        else "pose_joint_fused_q"
-                    step["temps"] = step.pop("exprs")
-                    step["exprs"] = joint_motion_exprs(var["kind"], var["axis"]["axis"],
-                                                       [f"t{i}" for i in range(12)])
-        if c["operator"] == "pose_compose" and var.get("a") != "identity" \
-                and variables[c["args"]["b"]]["role"] == "constant":
-            literal_pose[c["args"]["out"]] = (c["args"]["a"], c["args"]["b"])
-            step["macro"] = "pose_literal"            # a . C with C's literals
-            step["exprs"] = compose_literal(step["a"]["a"], variables[c["args"]["b"]]["init"])
-            del step["a"]["a"], step["a"]["b"]
-        elif c["operator"] == "pose_compose" and var.get("a") == "identity":     # rules/calls.lp
-            b = variables[c["args"]["b"]]     # identity . b: a copy (of a constant: its literals)
-            step["macro"] = "pose_literal" if b["role"] == "constant" else "pose_copy"
-            if b["role"] == "constant":
-                step["exprs"] = [_fmt(x) for x in b["init"]]
-                del step["a"]["b"]
-            del step["a"]["a"]
+            step["macro"] = "pose_joint_origin" if var.get("offset") == "identity" else "pose_joint_offset"
         if c["operator"] == "affine_scalar" and var.get("coords") == "cos_sin":   # a continuous leader
             step["macro"] = "affine_angle_cs"
         if c["operator"] in ("twist_outward", "acc_outward"):

@@ -33,9 +33,8 @@ jv(C, R, neg(v(V))) :- coordinate(R), arg(C, R, V), jsign(C, -1).
 
 at_rest(V) :- constant(V, zero).
 % A step without call facts reads the same off its variants: its parent motion a zero constant (parent rest:
-% lowering's _from_rest and _rest forms), its left pose the identity (a identity: a copy of the right one).
+% lowering's _from_rest and _rest forms).
 variant(C, parent, rest) :- closure(C, (twist_outward; acc_outward; world_twist)), arg(C, parent, P), at_rest(P).
-variant(C, a, identity) :- closure(C, pose_compose), arg(C, a, A), constant(A, identity).
 
 % ---------------------------------------------------------------- joint motion (position.lp)
 % A revolute joint whose angle is an input takes cos and sin computed up front (trig); a continuous
@@ -46,20 +45,39 @@ angle_input(C, J) :- closure(C, Op), angle_op(Op), variant(C, kind, revolute), n
 trig(J) :- angle_input(C, J), needed_closure(C).
 % motion(C, M, Cos, Sin): closure C moves by a revolute joint given cos and sin (M = revolute_cs).
 motion(C, revolute_cs, cq(J), sq(J)) :- angle_input(C, J).
-motion(C, revolute_cs, e(Q, 0), e(Q, 1)) :- closure(C, joint_pose), variant(C, coords, cos_sin), arg(C, q, Q).
+motion(C, revolute_cs, e(Q, 0), e(Q, 1)) :- closure(C, Op), angle_op(Op), variant(C, coords, cos_sin), arg(C, q, Q).
 csign(C, Sn, Sn) :- motion(C, _, _, Sn), jsign(C, 1).
 csign(C, Sn, neg(Sn)) :- motion(C, _, _, Sn), jsign(C, -1).
 jmk(C, F, Kn) :- motion(C, M, _, _), jaxis(C, Ax), joint_kernel(F, M, Ax, Kn).
 
-call(C, 1, Kn, (v(X), Cs, S, v(Out))) :- closure(C, joint_pose), not variant(C, offset, identity),
-        motion(C, _, Cs, Sn), csign(C, Sn, S), jmk(C, pose_compose, Kn), arg(C, offset, X), arg(C, out, Out).
-call(C, 1, Kn, (Cs, S, v(Out))) :- closure(C, joint_pose), variant(C, offset, identity),
-        motion(C, _, Cs, Sn), csign(C, Sn, S), jmk(C, joint_pose, Kn), arg(C, out, Out).
+% motion_pose(C, T): closure C writes its joint's pose X = offset . J(q) to the argument term T: a joint
+% pose to its output, an inertia moved through the joint (centroidal.lp) to a temporary pose of its block.
+motion_pose(C, v(Out)) :- closure(C, joint_pose), arg(C, out, Out).
+motion_pose(C, tmp(x)) :- closure(C, inertia_through_joint).
+call(C, 1, Kn, (v(X), Cs, S, T)) :- motion_pose(C, T), not variant(C, offset, identity),
+        motion(C, _, Cs, Sn), csign(C, Sn, S), jmk(C, pose_compose, Kn), arg(C, offset, X).
+call(C, 1, Kn, (Cs, S, T)) :- motion_pose(C, T), variant(C, offset, identity),
+        motion(C, _, Cs, Sn), csign(C, Sn, S), jmk(C, joint_pose, Kn).
 moved(C) :- motion(C, _, _, _).
-call(C, 1, Kn, (v(X), Q, v(Out))) :- closure(C, joint_pose), not variant(C, offset, identity), not moved(C),
-        jv(C, q, Q), jk(C, pose_compose, Kn), arg(C, offset, X), arg(C, out, Out).
-call(C, 1, Kn, (Q, v(Out))) :- closure(C, joint_pose), variant(C, offset, identity), not moved(C),
-        jv(C, q, Q), jk(C, joint_pose, Kn), arg(C, out, Out).
+call(C, 1, Kn, (v(X), Q, T)) :- motion_pose(C, T), not variant(C, offset, identity), not moved(C),
+        jv(C, q, Q), jk(C, pose_compose, Kn), arg(C, offset, X).
+call(C, 1, Kn, (Q, T)) :- motion_pose(C, T), variant(C, offset, identity), not moved(C),
+        jv(C, q, Q), jk(C, joint_pose, Kn).
+% then the child's inertia moved to the parent's through X: parent += X* child X^-1
+call(C, 2, dyn2b_inertia_to_parent_acc, (tmp(x), v(Ch), v(P))) :- closure(C, inertia_through_joint), jaxis(C, _),
+        arg(C, child, Ch), arg(C, parent, P).
+
+% pose_joint: out = parent . offset . J(q) along a chain (position.lp): the constant offset composed first,
+% then the joint's motion in place (the pose_compose_<joint> kernels allow out = in); without an offset the
+% motion applies to the parent pose itself.
+motion_from(C, 1, P) :- closure(C, pose_joint), variant(C, offset, identity), arg(C, parent, P).
+motion_from(C, 2, Out) :- closure(C, pose_joint), not variant(C, offset, identity), arg(C, out, Out).
+call(C, 1, dyn2b_pose_compose, (v(P), v(X), v(Out))) :- closure(C, pose_joint), not variant(C, offset, identity),
+        jaxis(C, _), arg(C, parent, P), arg(C, offset, X), arg(C, out, Out).
+call(C, K, Kn, (v(A), Cs, S, v(Out))) :- motion_from(C, K, A), motion(C, _, Cs, Sn), csign(C, Sn, S),
+        jmk(C, pose_compose, Kn), arg(C, out, Out).
+call(C, K, Kn, (v(A), Q, v(Out))) :- motion_from(C, K, A), not moved(C), jv(C, q, Q), jk(C, pose_compose, Kn),
+        arg(C, out, Out).
 
 % ---------------------------------------------------------------- velocity, acceleration
 % A segment moving from rest reads no parent motion: its motion starts from zero.
@@ -169,12 +187,9 @@ call(C, 1, Kn, (v(F),)) :- closure(C, mass_entry), one_dof_entry(C), jk(C, joint
 ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, (out; out_sym), Out0),
         place(Out0, Out).
 one_dof_entry(C) :- closure(C, mass_entry), jaxis(C, Ax), Ax != none, not variant(C, n, _).
-% a column force moved to the parent through the joint's rel, unless the step is fused with its joint
-% motion: K R_axis(q) of a revolute joint whose cos and sin are known and whose offset K is a literal
+% a column force moved to the parent through the joint's rel
 call(C, 1, dyn2b_wrench_to_parent, (v(X), v(I), v(Out))) :- closure(C, wrench_move), not variant(C, n, _),
-        not fused(C), arg(C, rel, X), arg(C, in, I), arg(C, out, Out).
-fused(C) :- closure(C, wrench_move), not variant(C, n, _), arg(C, rel, X), arg(W, out, X), closure(W, joint_pose),
-            motion(W, revolute_cs, _, _), jaxis(W, _), arg(W, offset, K), constant(K, _), not parameter(K).
+        arg(C, rel, X), arg(C, in, I), arg(C, out, Out).
 
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
@@ -182,11 +197,11 @@ place(V, v(V)) :- arg(_, _, V), not elem_term(V).
 elem_term(elem(V, I)) :- arg(_, _, elem(V, I)).
 
 % ---------------------------------------------------------------- poses and columns (position.lp, columns.lp)
-% a . b of two runtime poses (a constant b is multiplied out as literals, the root's identity a dropped)
+% a . b; the root's identity a composed with b is a copy of b
 call(C, 1, dyn2b_pose_compose, (v(A), v(B), v(Out))) :- closure(C, pose_compose), arg(C, a, A), arg(C, b, B),
-        arg(C, out, Out), not constant(A, identity), runtime(B).
-runtime(B) :- arg(_, _, B), not constant(B, _).
-runtime(B) :- arg(_, _, B), parameter(B).
+        arg(C, out, Out), not constant(A, identity).
+call(C, 1, dyn2b_copy_n, (n(12), v(B), v(Out))) :- closure(C, pose_compose), arg(C, a, A), constant(A, identity),
+        arg(C, b, B), arg(C, out, Out).
 % a joint's column S in root axes (through its pose), negated when its coordinate runs against the axis
 call(C, 1, Kn, (v(P), v(Out))) :- closure(C, joint_column), jaxis(C, Ax), Ax != none, jk(C, joint_column, Kn),
         arg(C, pose, P), arg(C, out, Out).

@@ -103,6 +103,7 @@ kernel(dyn2b_contact_back, "contact.h", 7).
 kernel(dyn2b_contact_block, "contact.h", 10).
 kernel(dyn2b_contact_rows, "contact.h", 7).
 kernel(dyn2b_contact_velocity, "contact.h", 8).
+kernel(dyn2b_copy_n, "common.h", 3).
 kernel(dyn2b_coriolis_cols, "momentum.h", 7).
 kernel(dyn2b_coriolis_entries_down, "momentum.h", 8).
 kernel(dyn2b_coriolis_entries_up, "momentum.h", 6).
@@ -454,19 +455,19 @@ joint_kernel(pose_compose, revolute, y, dyn2b_pose_compose_revolute_y).
 joint_kernel(pose_compose, revolute, z, dyn2b_pose_compose_revolute_z).
 joint_kernel(pose_compose, spherical, none, dyn2b_pose_compose_spherical).
 joint_kernel(joint_pose, prismatic, general, dyn2b_prismatic_pose).
-joint_kernel(joint_pose_x, prismatic, general, dyn2b_prismatic_pose_x).
-joint_kernel(joint_pose_y, prismatic, general, dyn2b_prismatic_pose_y).
-joint_kernel(joint_pose_z, prismatic, general, dyn2b_prismatic_pose_z).
+joint_kernel(joint_pose, prismatic, x, dyn2b_prismatic_pose_x).
+joint_kernel(joint_pose, prismatic, y, dyn2b_prismatic_pose_y).
+joint_kernel(joint_pose, prismatic, z, dyn2b_prismatic_pose_z).
 joint_kernel(regressor_rows, free, none, dyn2b_regressor_rows_free).
 joint_kernel(regressor_rows, spherical, none, dyn2b_regressor_rows_spherical).
 joint_kernel(joint_pose, revolute_cs, general, dyn2b_revolute_cs_pose).
-joint_kernel(joint_pose_x, revolute_cs, general, dyn2b_revolute_cs_pose_x).
-joint_kernel(joint_pose_y, revolute_cs, general, dyn2b_revolute_cs_pose_y).
-joint_kernel(joint_pose_z, revolute_cs, general, dyn2b_revolute_cs_pose_z).
+joint_kernel(joint_pose, revolute_cs, x, dyn2b_revolute_cs_pose_x).
+joint_kernel(joint_pose, revolute_cs, y, dyn2b_revolute_cs_pose_y).
+joint_kernel(joint_pose, revolute_cs, z, dyn2b_revolute_cs_pose_z).
 joint_kernel(joint_pose, revolute, general, dyn2b_revolute_pose).
-joint_kernel(joint_pose_x, revolute, general, dyn2b_revolute_pose_x).
-joint_kernel(joint_pose_y, revolute, general, dyn2b_revolute_pose_y).
-joint_kernel(joint_pose_z, revolute, general, dyn2b_revolute_pose_z).
+joint_kernel(joint_pose, revolute, x, dyn2b_revolute_pose_x).
+joint_kernel(joint_pose, revolute, y, dyn2b_revolute_pose_y).
+joint_kernel(joint_pose, revolute, z, dyn2b_revolute_pose_z).
 joint_kernel(seed_position, free, none, dyn2b_seed_position_free).
 joint_kernel(seed_velocity, free, none, dyn2b_seed_velocity_free).
 joint_kernel(joint_pose, spherical, none, dyn2b_spherical_pose).

@@ -1,6 +1,6 @@
-"""FPK asked only for link frames: joint poses fused with their constant offsets (literals) and the
-joint motion about/along x, y, z, for revolute, continuous (kinova: cos, sin read from q) and prismatic
-joints, against Pinocchio's oMi, Pinocchio's q in kinlog's arrays by joint name."""
+"""FPK asked only for link frames: each joint pose is the parent's composed with its constant offset, then
+with the joint motion in place (no pose between them), about/along x, y, z, for revolute, continuous
+(kinova: cos, sin read from q) and prismatic joints, against Pinocchio's oMi, Pinocchio's q in kinlog's arrays by joint name."""
 import sys
 
 import numpy as np
@@ -24,7 +24,7 @@ def _link_poses(urdf, name):
         child = next(f.name for f in model.frames if f.parentJoint == j and f.type == pin.FrameType.BODY)
         outputs.append(("pose", child))
     solver = kinlog.synthesize(urdf, query="fpk", robot=name, outputs=outputs)
-    # every pose computed is an output: the joints' parent-side frames are constant offsets, fused
+    # every pose computed is an output: the joints' parent-side frames are constant offsets, composed in place
     poses = [n for n, v in solver.ir["variables"].items() if v["quantity"] == "pose" and v["role"] != "constant"]
     assert sorted(poses) == sorted(solver.outputs), poses
     return model, solver

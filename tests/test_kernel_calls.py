@@ -57,11 +57,7 @@ def test_every_kernel_call_is_a_proven_fact(target):
     for name, text in per_closure.items():
         closure = ir["closures"][name]
         called = _CALL.findall(text)
-        if not called:              # fused with its joint's motion: literal products (rules/calls.lp fused/1)
-            assert closure.get("fused") and not closure.get("calls"), f"{name} calls no kernel"
-            assert f"fused({closure['term']})" in closure["derived_from"]
-            assert f"fused({closure['term']})" in proven
-            continue
+        assert called, f"{name} calls no kernel"
         assert "calls" in closure, f"{name}: the C calls {called}, the IR names no calls"
         assert called == [k["kernel"] for k in closure["calls"]], name
         atoms = [a for a in closure["derived_from"] if a.startswith("call(")]

@@ -92,7 +92,7 @@ class Checker:
                     w.add(bp)
         for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
-                  ("trig", 1), ("fused", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1)):
+                  ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -310,10 +310,6 @@ class Checker:
         """The closure's calls (rules/calls.lp): each IR call is a verified call(C, K, Kernel, Args) atom
         whose arguments are the IR's, of a catalogued kernel of that many parameters (kernel/3), its
         results verified ret(C, K, Out, Sign) atoms; and the closure has every call the rules derive."""
-        fused = any(row[0] == C for row in self.model.store.get(("fused", 1)))
-        if fused != bool(c.get("fused")) or (fused and not any(a == ("fused", (C,)) for _t, a in atoms)):
-            self.fail(f"{where}: fused is {bool(c.get('fused'))} in the IR, but fused({show(C)}) is "
-                      f"{'derived' if fused else 'not derived'}" + ("" if not fused else " (and must be in derived_from)"))
         calls = c.get("calls")
         if calls is None and not any(a[0] in ("call", "ret") for _t, a in atoms):
             if any(row[0] == C for row in self.model.store.get(("call", 4))):

@@ -79,8 +79,10 @@ def joint_kernels(kernels):
         m = _JOINT.match(name)
         if not m:
             continue
-        kind, axis = m.group("kind"), m.group("axis")
-        family = "_".join(p for p in (m.group("family"), m.group("tail")) if p)
+        kind, axis, tail = m.group("kind"), m.group("axis"), m.group("tail")
+        if not m.group("family") and tail and re.fullmatch(r"\w+_[xyz]", tail):
+            tail, axis = tail[:-2], tail[-1]        # the kind first, the axis last: dyn2b_revolute_cs_pose_z
+        family = "_".join(p for p in (m.group("family"), tail) if p)
         if not family:
             continue
         out.append((family if m.group("family") else "joint_" + family, kind,

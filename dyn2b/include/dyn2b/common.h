@@ -47,6 +47,14 @@ DYN2B_INLINE void dyn2b_zero_n(int n, double *out)
         out[i] = 0.0;
 }
 
+/* out[i] = in[i] for i < n (a pose copied whole: the identity composed with it) */
+DYN2B_INLINE void dyn2b_copy_n(int n, const double *in, double *out)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        out[i] = in[i];
+}
+
 /* d when d > 0, else NaN (also for a NaN d): a Cholesky pivot test without a branch on the value, so
  * that a trace of the code (dyn2b/tools/trace.hpp, which defines its own) records it as one operation;
  * the free-flyer ABA's 6x6 factor and dense.h's constraint solves test their pivots with it, and
