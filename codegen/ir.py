@@ -510,14 +510,15 @@ def _call_arg_key(t):
 
 def _call_arg(t, namer, idx_q, idx_v, nv, joint_index):
     """A call's argument term (rules/calls.lp) as the IR writes it: {"v": variable}, {"e": element (as
-    an argument elem/2)}, {"neg": argument}, {"addr": argument (its address)}, {"cq": q index}, {"sq": q index}, {"n": integer},
+    an argument elem/2)}, {"neg": argument}, {"addr": argument (its address)}, {"ptr": argument (an array as it is,
+    an element by its address)}, {"cq": q index}, {"sq": q index}, {"n": integer},
     {"tmp": temporary}, {"mul": [argument, argument]}."""
     def arg(t):
         if isinstance(t, Fn) and t.name == "v":
             return {"v": namer[t.args[0]]}
         if isinstance(t, Fn) and t.name == "e":
             return {"e": _element(namer, Fn("elem", t.args), idx_v, nv, joint_index)}
-        if isinstance(t, Fn) and t.name in ("neg", "addr"):
+        if isinstance(t, Fn) and t.name in ("neg", "addr", "ptr"):
             return {t.name: arg(t.args[0])}
         if isinstance(t, Fn) and t.name in ("cq", "sq"):
             return {t.name: idx_q[t.args[0]]}

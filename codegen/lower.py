@@ -49,13 +49,13 @@ def _sincos_calls(angles):
 
 # The temporaries of the statement blocks that print calls (operators.c.j2 *_calls), as a call's
 # argument tmp(T) names them.
-CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_"}
+CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_", "f": "f_"}
 # Operators whose calls print inside a statement block of their own (a temporary, a division); the
 # others as one statement per call (macro calls).
 CALL_MACROS = {"aba_project": "aba_project_calls", "aba_to_parent": "aba_to_parent_calls",
                "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls"}
-# whatever the joint: a block with the temporary pose X_ (tmp(x))
-POSE_TEMP_MACROS = {"inertia_through_joint": "pose_temp_calls"}
+# whatever the joint: a block with the temporary pose X_ (tmp(x)) or the n column forces f_ (tmp(f))
+TEMP_MACROS = {"inertia_through_joint": "pose_temp_calls", "momentum_cols_local": "force_temp_calls"}
 
 
 def _call_step(step, c, lv, variables):
@@ -80,6 +80,8 @@ def _call_step(step, c, lv, variables):
             return "-" + text(x)
         if kind == "addr":
             return "&" + text(x)
+        if kind == "ptr":
+            return _pointer(text(x))
         if kind in ("cq", "sq"):
             return f"{kind}_[{x}]"
         if kind == "n":
@@ -102,7 +104,7 @@ def _call_step(step, c, lv, variables):
                       "stmt": f"{outs} = {sign}{expr}" if rets else expr})
     one_dof = c["variant"].get("kind") not in MULTI_KIND
     step = dict(step, calls=calls, names=names, module="op",
-                macro=POSE_TEMP_MACROS.get(c["operator"]) or (CALL_MACROS.get(c["operator"], "calls") if one_dof
+                macro=TEMP_MACROS.get(c["operator"]) or (CALL_MACROS.get(c["operator"], "calls") if one_dof
                                                               else "calls"))
     if "sign" in c:
         step["neg"] = "-" if c["sign"] < 0 else ""

@@ -9,7 +9,8 @@
 %   at_rest(V):               variable V is a zero motion (a fixed root's twist or acceleration).
 %
 % Arguments: v(V) the variable V (an array: its address; a scalar: its value), neg(A) the argument A
-% negated, addr(A) the address of A, cq(J) and sq(J) cos and sin of joint J's angle (trig), e(V, I) element I of V, n(N) the
+% negated, addr(A) the address of A, ptr(A) A as an address (an array as it is, an element or a scalar by
+% its address: the whole-body kernels take every argument so), cq(J) and sq(J) cos and sin of joint J's angle (trig), e(V, I) element I of V, n(N) the
 % integer N, tmp(T) a temporary of the closure's statement block, mul(A, B) the product A B.
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
 % Closures whose joint takes a general axis, and the operators not listed here, print without
@@ -190,6 +191,38 @@ one_dof_entry(C) :- closure(C, mass_entry), jaxis(C, Ax), Ax != none, not varian
 % a column force moved to the parent through the joint's rel
 call(C, 1, dyn2b_wrench_to_parent, (v(X), v(I), v(Out))) :- closure(C, wrench_move), not variant(C, n, _),
         arg(C, rel, X), arg(C, in, I), arg(C, out, Out).
+
+% ---------------------------------------------------------------- centre of mass, momentum (com.lp, centroidal.lp)
+% a segment's mass and first moment (m, m c) in root axes, summed up the tree; then c = (sum m c) / m
+call(C, 1, dyn2b_com_segment, (v(P), v(I), v(Out))) :- closure(C, com_segment), arg(C, pose, P),
+        arg(C, inertia, I), arg(C, out, Out).
+call(C, 1, dyn2b_com_add, (v(Ch), v(P))) :- closure(C, com_to_parent), arg(C, child, Ch), arg(C, parent, P).
+call(C, 1, dyn2b_com_total, (ptr(v(S)), ptr(v(Com)), ptr(v(M)))) :- closure(C, com_total), arg(C, sum, S),
+        arg(C, com, Com), arg(C, mass, M).
+% a joint's columns of the CoM Jacobian from its place in the row, rows the stride apart: one column, a
+% joint's n side by side, a free flyer's six
+com_cols(C, Col, S, M, addr(e(V, I)), n(St)) :- closure(C, com_column), arg(C, col, Col), arg(C, sum, S),
+        arg(C, mass, M), arg(C, out, elem(V, I)), variant(C, stride, St).
+call(C, 1, dyn2b_com_column, (v(Col), v(S), v(M), O, St)) :- com_cols(C, Col, S, M, O, St),
+        not variant(C, kind, free), not variant(C, n, _).
+call(C, 1, dyn2b_com_columns_n, (n(N), v(Col), v(S), v(M), O, St)) :- com_cols(C, Col, S, M, O, St),
+        variant(C, n, N).
+call(C, 1, Kn, (v(Col), v(S), v(M), O, St)) :- com_cols(C, Col, S, M, O, St), variant(C, kind, free),
+        jk(C, com_columns, Kn).
+% h = sum of A_i qd_i over the joints (A_i: a joint's n momentum columns in root axes), h_G about the CoM
+call(C, 1, dyn2b_momentum_acc, (n(N), ptr(v(G)), ptr(v(Qd)), ptr(v(Out)))) :- closure(C, momentum_acc),
+        variant(C, n, N), arg(C, cols, G), arg(C, qd, Qd), arg(C, out, Out).
+call(C, 1, dyn2b_centroidal_momentum, (ptr(v(H)), ptr(v(Com)), ptr(v(Out)))) :- closure(C, centroidal_momentum),
+        arg(C, momentum, H), arg(C, com, Com), arg(C, out, Out).
+% the centroidal momentum matrix's columns of a joint: A_i moved to the CoM, from its place in the row
+call(C, 1, dyn2b_centroidal_cols, (n(N), ptr(v(G)), ptr(v(Com)), ptr(e(V, I)), n(St))) :-
+        closure(C, centroidal_cols), variant(C, n, N), arg(C, cols, G), arg(C, com, Com), arg(C, out, elem(V, I)),
+        variant(C, stride, St).
+% a joint's momentum columns: I S in its segment's axes (into the block's f_), moved to the root's axes
+call(C, 1, Kn, (v(I), tmp(f))) :- closure(C, momentum_cols_local), jaxis(C, _), jk(C, inertia_column, Kn),
+        arg(C, inertia, I).
+call(C, 2, dyn2b_wrenches_to_parent, (n(N), n(S), v(P), tmp(f), v(Out))) :- closure(C, momentum_cols_local),
+        jaxis(C, _), variant(C, n, N), jsign(C, S), arg(C, pose, P), arg(C, out, Out).
 
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).

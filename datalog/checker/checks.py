@@ -378,7 +378,7 @@ class Checker:
             if not (sub[1] == ("n", idx) if isinstance(idx, int) else show(sub[1]) == idx):
                 return False
             return "offset" not in val or _joint_offset(self.v_start, self.nv, sub[1]) == val["offset"]
-        if kind in ("neg", "addr"):
+        if kind in ("neg", "addr", "ptr"):
             return len(sub) == 1 and self.call_arg(val, sub[0], vterm, q_start)
         if kind in ("cq", "sq"):
             return len(sub) == 1 and sub[0][0] == "s" and q_start.get(sub[0][1]) == val
