@@ -224,6 +224,57 @@ call(C, 1, Kn, (v(I), tmp(f))) :- closure(C, momentum_cols_local), jaxis(C, _), 
 call(C, 2, dyn2b_wrenches_to_parent, (n(N), n(S), v(P), tmp(f), v(Out))) :- closure(C, momentum_cols_local),
         jaxis(C, _), variant(C, n, N), jsign(C, S), arg(C, pose, P), arg(C, out, Out).
 
+% ---------------------------------------------------------------- whole-body sweeps in root axes (world.lp, coriolis.lp,
+% centroidal.lp, energy.lp): kernels over a joint's n columns that take every argument by its address
+% pa(C, R, T): argument R of closure C as an address
+pa(C, R, ptr(T)) :- arg(C, R, A), place(A, T), closure(C, Op), pointer_op(Op).
+pointer_op(world_twist; world_dcols; inertia_to_world; body_in_world; inertia_add; variation_add; inertia_cols;
+           variation_cols; coriolis_cols; coriolis_entries_up; coriolis_entries_down; momentum_rate_acc;
+           inertia_com; centroidal_dcols; kinetic_energy; potential_energy; energy_sum).
+% a joint's twist in root axes: its parent's plus its columns times qd (from rest: the columns alone);
+% the columns' rates v x S; a body's inertia in root axes and its rate v x* I - I v x
+call(C, 1, dyn2b_world_twist, (n(N), P, S, Qd, O)) :- closure(C, world_twist), not variant(C, parent, rest),
+        variant(C, n, N), pa(C, parent, P), pa(C, col, S), pa(C, qd, Qd), pa(C, out, O).
+call(C, 1, dyn2b_world_twist_rest, (n(N), S, Qd, O)) :- closure(C, world_twist), variant(C, parent, rest),
+        variant(C, n, N), pa(C, col, S), pa(C, qd, Qd), pa(C, out, O).
+call(C, 1, dyn2b_world_dcols, (n(N), T, S, O)) :- closure(C, world_dcols), variant(C, n, N), pa(C, twist, T),
+        pa(C, col, S), pa(C, out, O).
+call(C, 1, dyn2b_inertia_to_world, (P, I, O)) :- closure(C, inertia_to_world), pa(C, pose, P), pa(C, inertia, I),
+        pa(C, out, O).
+call(C, 1, dyn2b_body_in_world, (P, I, T, O, Ov)) :- closure(C, body_in_world), pa(C, pose, P), pa(C, inertia, I),
+        pa(C, twist, T), pa(C, out, O), pa(C, out_variation, Ov).
+% composite inertias and their rates summed up the tree (the parent accumulates)
+call(C, 1, dyn2b_inertia_add, (Ch, P, P)) :- closure(C, inertia_add), pa(C, child, Ch), pa(C, parent, P).
+call(C, 1, dyn2b_variation_add, (Ch, P)) :- closure(C, variation_add), pa(C, child, Ch), pa(C, parent, P).
+% F = I S, and its rate; Coriolis: the columns of B and B^T, then the matrix's entries up and down the tree
+call(C, 1, dyn2b_inertia_cols, (n(N), I, S, O)) :- closure(C, inertia_cols), variant(C, n, N), pa(C, inertia, I),
+        pa(C, col, S), pa(C, out, O).
+call(C, 1, dyn2b_variation_cols, (n(N), I, B, S, Sd, O)) :- closure(C, variation_cols), variant(C, n, N),
+        pa(C, inertia, I), pa(C, variation, B), pa(C, col, S), pa(C, dcol, Sd), pa(C, out, O).
+call(C, 1, dyn2b_coriolis_cols, (n(N), I, B, S, Sd, O, Ot)) :- closure(C, coriolis_cols), variant(C, n, N),
+        pa(C, inertia, I), pa(C, variation, B), pa(C, col, S), pa(C, dcol, Sd), pa(C, out, O), pa(C, out_t, Ot).
+call(C, 1, dyn2b_coriolis_entries_up, (n(N), n(M), S, F, O, n(St))) :- closure(C, coriolis_entries_up),
+        variant(C, n, N), variant(C, m, M), pa(C, col, S), pa(C, force, F), pa(C, out, O), variant(C, stride, St).
+call(C, 1, dyn2b_coriolis_entries_down, (n(N), n(M), F, Ft, S, Sd, O, n(St))) :- closure(C, coriolis_entries_down),
+        variant(C, n, N), variant(C, m, M), pa(C, cols, F), pa(C, tcols, Ft), pa(C, col, S), pa(C, dcol, Sd),
+        pa(C, out, O), variant(C, stride, St).
+% the centroidal momentum's rate: dh = sum A qdd + dA qd; the CoM and mass of the composite inertia; the
+% rate of the centroidal momentum matrix's columns
+call(C, 1, dyn2b_momentum_rate_acc, (n(N), A, Ad, Qd, Qdd, O)) :- closure(C, momentum_rate_acc), variant(C, n, N),
+        pa(C, cols, A), pa(C, dcols, Ad), pa(C, qd, Qd), pa(C, qdd, Qdd), pa(C, out, O).
+call(C, 1, dyn2b_inertia_com, (I, Com, M)) :- closure(C, inertia_com), pa(C, inertia, I), pa(C, com, Com),
+        pa(C, mass, M).
+call(C, 1, dyn2b_centroidal_dcols, (n(N), Ad, A, Com, H, M, O, n(St))) :- closure(C, centroidal_dcols),
+        variant(C, n, N), pa(C, dcols, Ad), pa(C, cols, A), pa(C, com, Com), pa(C, momentum, H), pa(C, mass, M),
+        pa(C, out, O), variant(C, stride, St).
+% energies: 1/2 v^T I v and -m g^T c summed over the bodies, then their sum
+call(C, 1, dyn2b_kinetic_energy_acc, (I, T, O)) :- closure(C, kinetic_energy), pa(C, inertia, I), pa(C, twist, T),
+        pa(C, out, O).
+call(C, 1, dyn2b_potential_energy_acc, (P, I, G, O)) :- closure(C, potential_energy), pa(C, pose, P),
+        pa(C, inertia, I), pa(C, gravity, G), pa(C, out, O).
+call(C, 1, dyn2b_energy_sum, (K, P, O)) :- closure(C, energy_sum), pa(C, kinetic, K), pa(C, potential, P),
+        pa(C, out, O).
+
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
 place(V, v(V)) :- arg(_, _, V), not elem_term(V).
