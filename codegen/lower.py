@@ -52,7 +52,8 @@ def _sincos_calls(angles):
 CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_", "f": "f_"}
 # Operators whose calls print inside a statement block of their own (a temporary, a division); the
 # others as one statement per call (macro calls).
-CALL_MACROS = {"aba_project": "aba_project_calls", "aba_to_parent": "aba_to_parent_calls",
+CALL_MACROS = {"aba_project": "aba_project_calls", "minv_project": "minv_project_calls",
+               "aba_to_parent": "aba_to_parent_calls",
                "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls"}
 # whatever the joint: a block with the temporary pose X_ (tmp(x)) or the n column forces f_ (tmp(f))
 TEMP_MACROS = {"inertia_through_joint": "pose_temp_calls", "momentum_cols_local": "force_temp_calls"}

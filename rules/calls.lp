@@ -275,6 +275,93 @@ call(C, 1, dyn2b_potential_energy_acc, (P, I, G, O)) :- closure(C, potential_ene
 call(C, 1, dyn2b_energy_sum, (K, P, O)) :- closure(C, energy_sum), pa(C, kinetic, K), pa(C, potential, P),
         pa(C, out, O).
 
+% ---------------------------------------------------------------- derivatives in root axes (derivatives_world.lp)
+% the body terms in root axes; a joint's column seeds (from the root: no parent twist), the column wrenches,
+% the entries of dtau/dq and dtau/dqd, the composites up the tree; a joint of n > 1 DoF takes the _n
+% kernels over its n columns (blocks of rows x cols entries, rows the stride apart)
+call(C, 1, dyn2b_world_body, (v(P), v(I), v(T), v(A), v(Ov), v(Oa), v(Y), v(B), v(W))) :- closure(C, world_body),
+        arg(C, pose, P), arg(C, inertia, I), arg(C, twist, T), arg(C, acc, A), arg(C, ov, Ov), arg(C, oa, Oa),
+        arg(C, yc, Y), arg(C, bc, B), arg(C, wrench, W).
+single_column(C) :- closure(C, (world_seed; world_force)), not variant(C, n, _).
+call(C, 1, dyn2b_world_seed, (v(S), v(Pv), v(Pa), v(Ov), v(Dv), v(Da), v(Dav))) :- closure(C, world_seed),
+        single_column(C), not variant(C, deriv, rest), arg(C, col, S), arg(C, parent_ov, Pv), arg(C, parent_oa, Pa),
+        arg(C, ov, Ov), arg(C, dv, Dv), arg(C, da, Da), arg(C, dav, Dav).
+call(C, 1, dyn2b_world_seed_n, (n(N), v(S), v(Pv), v(Pa), v(Ov), v(Dv), v(Da), v(Dav))) :- closure(C, world_seed),
+        variant(C, n, N), not variant(C, deriv, rest), arg(C, col, S), arg(C, parent_ov, Pv),
+        arg(C, parent_oa, Pa), arg(C, ov, Ov), arg(C, dv, Dv), arg(C, da, Da), arg(C, dav, Dav).
+call(C, 1, dyn2b_world_seed_rest, (v(S), v(Pa), v(Ov), v(Dv), v(Da), v(Dav))) :- closure(C, world_seed),
+        single_column(C), variant(C, deriv, rest), arg(C, col, S), arg(C, parent_oa, Pa), arg(C, ov, Ov),
+        arg(C, dv, Dv), arg(C, da, Da), arg(C, dav, Dav).
+call(C, 1, dyn2b_world_seed_rest_n, (n(N), v(S), v(Pa), v(Ov), v(Dv), v(Da), v(Dav))) :- closure(C, world_seed),
+        variant(C, n, N), variant(C, deriv, rest), arg(C, col, S), arg(C, parent_oa, Pa), arg(C, ov, Ov),
+        arg(C, dv, Dv), arg(C, da, Da), arg(C, dav, Dav).
+force_args(C, v(S), v(Y), v(B), v(W), v(Dv), v(Da), v(Dav), v(Fq), v(Fv), v(Fa), v(Bj)) :- closure(C, world_force),
+        arg(C, col, S), arg(C, yc, Y), arg(C, bc, B), arg(C, wrench, W), arg(C, dv, Dv), arg(C, da, Da),
+        arg(C, dav, Dav), arg(C, dfq, Fq), arg(C, dfv, Fv), arg(C, fa, Fa), arg(C, bj, Bj).
+call(C, 1, dyn2b_world_force, (S, Y, B, W, Dv, Da, Dav, Fq, Fv, Fa, Bj)) :- single_column(C),
+        force_args(C, S, Y, B, W, Dv, Da, Dav, Fq, Fv, Fa, Bj).
+call(C, 1, dyn2b_world_force_n, (n(N), S, Y, B, W, Dv, Da, Dav, Fq, Fv, Fa, Bj)) :- variant(C, n, N),
+        force_args(C, S, Y, B, W, Dv, Da, Dav, Fq, Fv, Fa, Bj).
+one_entry(C) :- closure(C, (world_entry_up; world_entry_down)), not variant(C, rows, _).
+entry_out(C, addr(O), addr(Ov)) :- closure(C, (world_entry_up; world_entry_down)), arg(C, out, O0), place(O0, O),
+        arg(C, out_v, Ov0), place(Ov0, Ov).
+call(C, 1, dyn2b_world_entry_up, (v(S), v(Fq), v(Fv), O, Ov)) :- closure(C, world_entry_up), one_entry(C),
+        arg(C, col, S), arg(C, dfq, Fq), arg(C, dfv, Fv), entry_out(C, O, Ov).
+call(C, 1, dyn2b_world_entry_up_n, (n(R), n(K), v(S), v(Fq), v(Fv), O, Ov, n(St))) :- closure(C, world_entry_up),
+        variant(C, rows, R), variant(C, cols, K), not variant(C, deriv, self), arg(C, col, S), arg(C, dfq, Fq),
+        arg(C, dfv, Fv), entry_out(C, O, Ov), variant(C, stride, St).
+call(C, 1, dyn2b_world_entry_self_n, (n(R), v(S), v(Fq), v(Fv), v(W), O, Ov, n(St))) :- closure(C, world_entry_up),
+        variant(C, rows, R), variant(C, deriv, self), arg(C, col, S), arg(C, dfq, Fq), arg(C, dfv, Fv),
+        arg(C, wrench, W), entry_out(C, O, Ov), variant(C, stride, St).
+call(C, 1, dyn2b_world_entry_down, (v(Fa), v(Bj), v(S), v(Dv), v(Da), v(Dav), O, Ov)) :-
+        closure(C, world_entry_down), one_entry(C), arg(C, fa, Fa), arg(C, bj, Bj), arg(C, col, S), arg(C, dv, Dv),
+        arg(C, da, Da), arg(C, dav, Dav), entry_out(C, O, Ov).
+call(C, 1, dyn2b_world_entry_down_n, (n(R), n(K), v(Fa), v(Bj), v(S), v(Dv), v(Da), v(Dav), O, Ov, n(St))) :-
+        closure(C, world_entry_down), variant(C, rows, R), variant(C, cols, K), arg(C, fa, Fa), arg(C, bj, Bj),
+        arg(C, col, S), arg(C, dv, Dv), arg(C, da, Da), arg(C, dav, Dav), entry_out(C, O, Ov), variant(C, stride, St).
+call(C, 1, dyn2b_world_composite_up, (v(Y), v(B), v(W), v(Py), v(Pb), v(Pw))) :- closure(C, world_composite_up),
+        arg(C, yc, Y), arg(C, bc, B), arg(C, wrench, W), arg(C, parent_yc, Py), arg(C, parent_bc, Pb),
+        arg(C, parent_wrench, Pw).
+
+% ---------------------------------------------------------------- M^-1 on unit torques (minverse.lp)
+% S along a principal axis, sgn e_k, is passed as k and sgn to the _e kernels (variants e_index, e_sign);
+% 0 is a null array (the root's parent, no column force) or a zero scalar
+s_axis(C, K, Sg) :- variant(C, e_index, K), variant(C, e_sign, Sg).
+s_dense(C) :- closure(C, (minv_project; minv_u; minv_row_top; minv_row; minv_row_cross)), not variant(C, e_index, _).
+call(C, 1, dyn2b_abi_from_rbi, (v(I), v(Ia))) :- closure(C, minv_init), arg(C, inertia, I), arg(C, ia, Ia).
+% D = S^T IA S into the block's D (its inverse the block's last statement), U = IA S
+call(C, 1, dyn2b_aba_project, (v(Ia), v(S), v(U), tmp(d))) :- closure(C, minv_project), s_dense(C),
+        arg(C, ia, Ia), arg(C, subspace, S), arg(C, u_vec, U).
+call(C, 1, dyn2b_minv_project_e, (v(Ia), n(K), n(Sg), v(U), tmp(d))) :- closure(C, minv_project), s_axis(C, K, Sg),
+        arg(C, ia, Ia), arg(C, u_vec, U).
+% mu = -Dinv S^T F for a column strictly below
+call(C, 1, dyn2b_minv_u, (v(S), v(D), v(F))) :- closure(C, minv_u), s_dense(C), arg(C, subspace, S),
+        arg(C, dinv, D), arg(C, force, F).
+call(C, 1, dyn2b_minv_u_e, (n(K), n(Sg), v(D), v(F))) :- closure(C, minv_u), s_axis(C, K, Sg), arg(C, dinv, D),
+        arg(C, force, F).
+ret(C, 1, Out, 1) :- closure(C, minv_u), arg(C, out, Out0), place(Out0, Out).
+% Fp += X* (F + U mu), the segment's own column without F
+call(C, 1, dyn2b_minv_column_to_parent, (v(X), v(F), v(U), v(Mu), v(Out))) :- closure(C, minv_up),
+        arg(C, rel, X), arg(C, force, F), arg(C, u_vec, U), arg(C, mu, Mu), arg(C, out, Out).
+call(C, 1, dyn2b_minv_column_to_parent, (v(X), n(0), v(U), v(Mu), v(Out))) :- closure(C, minv_up_unit),
+        arg(C, rel, X), arg(C, u_vec, U), arg(C, mu, Mu), arg(C, out, Out).
+% the row entry outward: a = X a_parent (the top segment: none), mu -= Dinv U^T a, then a += S mu
+row_args(C, v(X), v(P), v(U), v(D), v(Mu)) :- closure(C, minv_row), arg(C, rel, X), arg(C, parent, P),
+        arg(C, u_vec, U), arg(C, dinv, D), arg(C, mu, Mu).
+row_args(C, v(X), v(P), v(U), v(D), n(0)) :- closure(C, minv_row_cross), arg(C, rel, X), arg(C, parent, P),
+        arg(C, u_vec, U), arg(C, dinv, D).
+row_args(C, n(0), n(0), n(0), n(0), v(Mu)) :- closure(C, minv_row_top), arg(C, mu, Mu).
+call(C, 1, dyn2b_minv_row, (X, P, v(S), U, D, Mu, v(A))) :- row_args(C, X, P, U, D, Mu), s_dense(C),
+        arg(C, subspace, S), arg(C, acc, A).
+call(C, 1, dyn2b_minv_row_e, (X, P, n(K), n(Sg), U, D, Mu, v(A))) :- row_args(C, X, P, U, D, Mu), s_axis(C, K, Sg),
+        arg(C, acc, A).
+ret(C, 1, Out, 1) :- row_args(C, _, _, _, _, _), arg(C, out, Out0), place(Out0, Out).
+% products and inverses of n x n matrices (the derivatives of ABA: -M^-1 dtau)
+call(C, 1, dyn2b_mat_neg_mul, (n(M), v(A), v(B), v(Out))) :- closure(C, mat_neg_mul), variant(C, m, M),
+        arg(C, a, A), arg(C, b, B), arg(C, out, Out).
+call(C, 1, dyn2b_spd_inverse, (n(M), v(In), v(W), v(Out))) :- closure(C, spd_inverse), variant(C, m, M),
+        arg(C, in, In), arg(C, work, W), arg(C, out, Out).
+
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
 place(V, v(V)) :- arg(_, _, V), not elem_term(V).

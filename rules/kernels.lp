@@ -216,6 +216,7 @@ kernel(dyn2b_minv_project_e, "deriv.h", 5).
 kernel(dyn2b_minv_row, "deriv.h", 7).
 kernel(dyn2b_minv_row_e, "deriv.h", 8).
 kernel(dyn2b_minv_u, "deriv.h", 3).
+kernel(dyn2b_minv_u_e, "deriv.h", 4).
 kernel(dyn2b_momentum_acc, "momentum.h", 4).
 kernel(dyn2b_momentum_rate_acc, "momentum.h", 6).
 kernel(dyn2b_pivot, "common.h", 1).
@@ -324,8 +325,10 @@ kernel(dyn2b_world_b_mul_add, "deriv.h", 3).
 kernel(dyn2b_world_body, "deriv.h", 9).
 kernel(dyn2b_world_composite_up, "deriv.h", 6).
 kernel(dyn2b_world_dcols, "momentum.h", 4).
+kernel(dyn2b_world_entry_down, "deriv.h", 8).
 kernel(dyn2b_world_entry_down_n, "deriv.h", 11).
 kernel(dyn2b_world_entry_self_n, "deriv.h", 8).
+kernel(dyn2b_world_entry_up, "deriv.h", 5).
 kernel(dyn2b_world_entry_up_n, "deriv.h", 8).
 kernel(dyn2b_world_force, "deriv.h", 11).
 kernel(dyn2b_world_force_n, "deriv.h", 12).

@@ -865,6 +865,34 @@ static void test_sincos(void)
     }
 }
 
+/* the one-entry and principal-axis forms the rules choose (rules/calls.lp) = the general kernels */
+static void test_derivative_entries(void)
+{
+    double J[6], a[6], b[6], c[6], d[6], e[6], bj[3], o1, o2, n1, n2, S[6], X[12], Y[12];
+    int t, k;
+    for (t = 0; t < 20; ++t) {
+        rvec(J, 6); rvec(a, 6); rvec(b, 6); rvec(c, 6); rvec(d, 6); rvec(e, 6); rvec(bj, 3);
+        dyn2b_world_entry_up(J, a, b, &o1, &o2);
+        dyn2b_world_entry_up_n(1, 1, J, a, b, &n1, &n2, 1);
+        NEAR(o1, n1, "world_entry_up = _n(1, 1)");
+        NEAR(o2, n2, "world_entry_up out_v = _n(1, 1)");
+        dyn2b_world_entry_down(a, bj, J, b, c, d, &o1, &o2);
+        dyn2b_world_entry_down_n(1, 1, a, bj, J, b, c, d, &n1, &n2, 1);
+        NEAR(o1, n1, "world_entry_down = _n(1, 1)");
+        NEAR(o2, n2, "world_entry_down out_v = _n(1, 1)");
+        for (k = 0; k < 6; ++k) {
+            int i;
+            const double sgn = (t % 2) ? -1.0 : 1.0;
+            for (i = 0; i < 6; ++i)
+                S[i] = (i == k) ? sgn : 0.0;
+            NEAR(dyn2b_minv_u_e(k, sgn, e[0], a), dyn2b_minv_u(S, e[0], a), "minv_u_e = minv_u");
+        }
+        rpose(X);
+        dyn2b_copy_n(12, X, Y);
+        CLOSE(X, Y, 12, "copy_n");
+    }
+}
+
 int main(void)
 {
     test_pose();
@@ -877,6 +905,7 @@ int main(void)
     test_aba_two_link();
     test_linalg();
     test_sincos();
+    test_derivative_entries();
     printf("%d passed, %d failed\n", n_pass, n_fail);
     return n_fail ? 1 : 0;
 }

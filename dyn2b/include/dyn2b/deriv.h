@@ -636,6 +636,23 @@ DYN2B_OUTLINE void dyn2b_world_force_n(int n, const double *J, const double Y[13
 }
 
 /* R at or above K, R != K: out[i s + c] = J_i . dFq_c, out_v[i s + c] = J_i . dFv_c */
+/* One DoF each (row R at or above column K): *out = J_R . dfq_K, *out_v = J_R . dfv_K */
+DYN2B_INLINE void dyn2b_world_entry_up(const double J[6], const double dfq[6], const double dfv[6],
+                                       double *out, double *out_v)
+{
+    *out = dyn2b_screw_dot(J, dfq);
+    *out_v = dyn2b_screw_dot(J, dfv);
+}
+
+/* One DoF each (row R strictly below column K): *out = fa . da + bj . dv (angular part), *out_v with dav, J */
+DYN2B_INLINE void dyn2b_world_entry_down(const double fa[6], const double bj[3], const double J[6],
+                                         const double dv[6], const double da[6], const double dav[6],
+                                         double *out, double *out_v)
+{
+    *out = dyn2b_screw_dot(fa, da) + dyn2b_v3_dot(bj, dv);
+    *out_v = dyn2b_screw_dot(fa, dav) + dyn2b_v3_dot(bj, J);
+}
+
 DYN2B_OUTLINE void dyn2b_world_entry_up_n(int nr, int nk, const double *J, const double *dfq,
                                          const double *dfv, double *out, double *out_v, int stride)
 {
@@ -682,6 +699,12 @@ DYN2B_INLINE double dyn2b_minv_u(const double S[6], double Dinv,
                                  const double F[6])
 {
     return -Dinv * dyn2b_screw_dot(S, F);
+}
+
+/* dyn2b_minv_u for S = sgn e_k: -Dinv (sgn F[k]) */
+DYN2B_INLINE double dyn2b_minv_u_e(int k, double sgn, double Dinv, const double F[6])
+{
+    return -Dinv * (sgn * F[k]);
 }
 
 /* Fp = X* (F + U mu); F NULL for the segment's own column (F = 0 there). */
