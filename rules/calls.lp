@@ -362,6 +362,53 @@ call(C, 1, dyn2b_mat_neg_mul, (n(M), v(A), v(B), v(Out))) :- closure(C, mat_neg_
 call(C, 1, dyn2b_spd_inverse, (n(M), v(In), v(W), v(Out))) :- closure(C, spd_inverse), variant(C, m, M),
         arg(C, in, In), arg(C, work, W), arg(C, out, Out).
 
+% ---------------------------------------------------------------- rates of frame motion (jacobian_dot.lp,
+% frame_derivatives.lp): kernels over a joint's n columns
+% ra(C, R, T): argument R of rate closure C as the kernels take it: a parent the root holds at rest is a
+% null array (0), a joint's rates qd, qdd an address, an element (a block's first entry) its address
+rate_op(root_twist; root_acc; column_rates; jacobian_dot_column; frame_velocity_derivative;
+        frame_acceleration_derivative).
+rate_parent(parent; parent_twist; parent_acc).
+rate_joint(qd; qdd).
+rest_parent(C, R) :- closure(C, Op), rate_op(Op), arg(C, R, P), rate_parent(R), at_rest(P).
+ra(C, R, n(0)) :- rest_parent(C, R).
+ra(C, R, ptr(v(V))) :- closure(C, Op), rate_op(Op), arg(C, R, V), rate_joint(R).
+ra(C, R, addr(e(V, I))) :- closure(C, Op), rate_op(Op), arg(C, R, elem(V, I)).
+ra(C, R, v(V)) :- closure(C, Op), rate_op(Op), arg(C, R, V), not elem_term(V), not rate_joint(R),
+        not rest_parent(C, R).
+% a joint's twist and acceleration in root axes: the parent's plus S qd (and S qdd + dS qd); dS = v x S
+call(C, 1, dyn2b_root_twist_n, (n(N), P, S, Qd, O)) :- closure(C, root_twist), variant(C, n, N), ra(C, parent, P),
+        ra(C, col, S), ra(C, qd, Qd), ra(C, out, O).
+call(C, 1, dyn2b_root_acc_n, (n(N), P, S, Sd, Qd, Qdd, O)) :- closure(C, root_acc), variant(C, n, N),
+        ra(C, parent, P), ra(C, col, S), ra(C, rate, Sd), ra(C, qd, Qd), ra(C, qdd, Qdd), ra(C, out, O).
+call(C, 1, dyn2b_column_rates_n, (n(N), T, S, O)) :- closure(C, column_rates), variant(C, n, N), ra(C, twist, T),
+        ra(C, col, S), ra(C, out, O).
+% a frame's Jacobian rate by the reference its columns are in, from a joint's place in the row
+call(C, 1, dyn2b_jacobian_dot_world, (n(N), Sd, O, n(St))) :- closure(C, jacobian_dot_column),
+        variant(C, reference, world), variant(C, n, N), ra(C, rate, Sd), ra(C, out, O), variant(C, stride, St).
+call(C, 1, dyn2b_jacobian_dot_local_world_aligned, (n(N), S, Sd, P, Vf, O, n(St))) :-
+        closure(C, jacobian_dot_column), variant(C, reference, local_world_aligned), variant(C, n, N),
+        ra(C, col, S), ra(C, rate, Sd), ra(C, pose, P), ra(C, frame_twist, Vf), ra(C, out, O), variant(C, stride, St).
+call(C, 1, dyn2b_jacobian_dot_local, (n(N), S, T, Vf, P, O, n(St))) :- closure(C, jacobian_dot_column),
+        variant(C, reference, local), variant(C, n, N), ra(C, col, S), ra(C, twist, T), ra(C, frame_twist, Vf),
+        ra(C, pose, P), ra(C, out, O), variant(C, stride, St).
+% a frame's velocity and acceleration derivatives (dv/dq, dv/dqd; da/dq, da/dqd, da/dqdd) of a joint's columns
+call(C, 1, dyn2b_frame_velocity_derivatives_world, (n(N), S, Vp, Vf, Dq, Dv, n(St))) :-
+        closure(C, frame_velocity_derivative), variant(C, reference, world), variant(C, n, N), ra(C, col, S),
+        ra(C, parent_twist, Vp), ra(C, frame_twist, Vf), ra(C, dv_dq, Dq), ra(C, dv_dv, Dv), variant(C, stride, St).
+call(C, 1, dyn2b_frame_velocity_derivatives_local, (n(N), S, Vp, P, Dq, Dv, n(St))) :-
+        closure(C, frame_velocity_derivative), variant(C, reference, local), variant(C, n, N), ra(C, col, S),
+        ra(C, parent_twist, Vp), ra(C, pose, P), ra(C, dv_dq, Dq), ra(C, dv_dv, Dv), variant(C, stride, St).
+acc_args(C, (S, Vp, Ap, T, Vf, Af), (Vq, Aq, Av, Aa)) :- closure(C, frame_acceleration_derivative), ra(C, col, S),
+        ra(C, parent_twist, Vp), ra(C, parent_acc, Ap), ra(C, twist, T), ra(C, frame_twist, Vf),
+        ra(C, frame_acc, Af), ra(C, dv_dq, Vq), ra(C, da_dq, Aq), ra(C, da_dv, Av), ra(C, da_da, Aa).
+call(C, 1, dyn2b_frame_acceleration_derivatives_world, (n(N), S, Vp, Ap, T, Vf, Af, Vq, Aq, Av, Aa, n(St))) :-
+        acc_args(C, (S, Vp, Ap, T, Vf, Af), (Vq, Aq, Av, Aa)), variant(C, reference, world), variant(C, n, N),
+        variant(C, stride, St).
+call(C, 1, dyn2b_frame_acceleration_derivatives_local, (n(N), S, Vp, Ap, T, Vf, Af, P, Vq, Aq, Av, Aa, n(St))) :-
+        acc_args(C, (S, Vp, Ap, T, Vf, Af), (Vq, Aq, Av, Aa)), variant(C, reference, local), variant(C, n, N),
+        ra(C, pose, P), variant(C, stride, St).
+
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
 place(V, v(V)) :- arg(_, _, V), not elem_term(V).
