@@ -179,8 +179,8 @@ call(C, 1, dyn2b_inertia_copy, (v(I), v(Out))) :- closure(C, inertia_copy), arg(
 call(C, 1, dyn2b_inertia_to_parent_acc, (v(X), v(Ch), v(P))) :- closure(C, inertia_to_parent), arg(C, rel, X),
         arg(C, child, Ch), arg(C, parent, P).
 % F = IA S, negated when the joint's coordinate runs against the axis
-call(C, 1, Kn, (v(I), v(Out))) :- closure(C, inertia_column), jaxis(C, Ax), Ax != none,
-        jk(C, inertia_column, Kn), arg(C, inertia, I), arg(C, out, Out).
+call(C, 1, Kn, (v(I), v(Out))) :- closure(C, inertia_column), jk(C, inertia_column, Kn), arg(C, inertia, I),
+        arg(C, out, Out).
 call(C, 2, dyn2b_screw_negate, (v(Out),)) :- closure(C, inertia_column), jaxis(C, Ax), Ax != none,
         jsign(C, -1), arg(C, out, Out).
 % an entry of one DoF: S^T F, into both triangles (the diagonal once)
@@ -188,6 +188,22 @@ call(C, 1, Kn, (v(F),)) :- closure(C, mass_entry), one_dof_entry(C), jk(C, joint
 ret(C, 1, Out, S) :- closure(C, mass_entry), one_dof_entry(C), jsign(C, S), arg(C, (out; out_sym), Out0),
         place(Out0, Out).
 one_dof_entry(C) :- closure(C, mass_entry), jaxis(C, Ax), Ax != none, not variant(C, n, _).
+% a free flyer's or a spherical joint's entries: R's n column forces against its subspace, a block of
+% entries into both triangles from its place (rows the stride apart), a diagonal block once
+block_entry(C, v(F), addr(e(V, I)), n(S)) :- closure(C, mass_entry), variant(C, kind, (free; spherical)),
+        arg(C, force, F), arg(C, out, elem(V, I)), variant(C, stride, S).
+block_sym(C, addr(e(V, I))) :- closure(C, mass_entry), arg(C, out_sym, elem(V, I)).
+call(C, 1, dyn2b_mass_block_free, (F, O, S)) :- block_entry(C, F, O, S), variant(C, kind, free), variant(C, once, _).
+call(C, 1, dyn2b_mass_entry_free, (F, O, Os, S)) :- block_entry(C, F, O, S), variant(C, kind, free),
+        not variant(C, once, _), not variant(C, n, _), block_sym(C, Os).
+call(C, 1, dyn2b_mass_entries_free, (n(N), F, O, Os, S)) :- block_entry(C, F, O, S), variant(C, kind, free),
+        not variant(C, once, _), variant(C, n, N), block_sym(C, Os).
+call(C, 1, dyn2b_mass_block_spherical, (F, O, S)) :- block_entry(C, F, O, S), variant(C, kind, spherical),
+        variant(C, once, _).
+call(C, 1, dyn2b_mass_entries_spherical, (n(N), F, O, Os, S)) :- block_entry(C, F, O, S),
+        variant(C, kind, spherical), not variant(C, once, _), variant(C, n, N), block_sym(C, Os).
+call(C, 1, dyn2b_mass_entries_spherical, (n(1), F, O, Os, S)) :- block_entry(C, F, O, S),
+        variant(C, kind, spherical), not variant(C, once, _), not variant(C, n, _), block_sym(C, Os).
 % a column force moved to the parent through the joint's rel
 call(C, 1, dyn2b_wrench_to_parent, (v(X), v(I), v(Out))) :- closure(C, wrench_move), not variant(C, n, _),
         arg(C, rel, X), arg(C, in, I), arg(C, out, Out).
@@ -409,6 +425,34 @@ call(C, 1, dyn2b_frame_acceleration_derivatives_local, (n(N), S, Vp, Ap, T, Vf, 
         acc_args(C, (S, Vp, Ap, T, Vf, Af), (Vq, Aq, Av, Aa)), variant(C, reference, local), variant(C, n, N),
         ra(C, pose, P), variant(C, stride, St).
 
+% ---------------------------------------------------------------- impulses at contacts (impulse.lp)
+% The kernels walk the joint-space tree (dof_tree: each DoF's parent DoF) from a contact's tip, the last
+% DoF of its joint, to the root: L^T L = M factored along it, the contact's rows Y = L^-T J^T, the blocks
+% of the contact matrix Y1^T Y2 (a diagonal block once), the rows' velocity, the impulse back to qd.
+tip_dof(C, n(S + D - 1)) :- closure(C, Op), impulse_op(Op), variant(C, tip, J), idx_v(J, S), joint_dof(J, _, D).
+impulse_op(contact_rows; contact_velocity; contact_block; contact_back).
+call(C, 1, dyn2b_ltl_factor, (n(N), ptr(v(T)), ptr(v(M)), ptr(v(L)))) :- closure(C, ltl_factor), variant(C, n, N),
+        arg(C, tree, T), arg(C, in, M), arg(C, out, L).
+call(C, 1, dyn2b_contact_rows, (n(R), n(N), ptr(v(T)), Tip, ptr(v(L)), ptr(v(J)), ptr(v(Y)))) :-
+        closure(C, contact_rows), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        arg(C, factor, L), arg(C, jacobian, J), arg(C, out, Y).
+call(C, 1, dyn2b_contact_velocity, (n(R), n(N), ptr(v(T)), Tip, ptr(v(J)), ptr(v(Qd)), ptr(v(E)), ptr(O))) :-
+        closure(C, contact_velocity), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        arg(C, jacobian, J), arg(C, qd, Qd), arg(C, r, E), arg(C, out, O0), place(O0, O).
+block_args(C, (n(R), n(K), n(N), ptr(v(T)), Tip, ptr(v(Y1)), ptr(v(Y2)), ptr(O))) :- closure(C, contact_block),
+        variant(C, rows, R), variant(C, cols, K), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        arg(C, rows_of, Y1), arg(C, cols_of, Y2), arg(C, out, O0), place(O0, O).
+call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, ptr(Os), n(S))) :-
+        block_args(C, (R, K, N, T, Tip, Y1, Y2, O)), arg(C, out_sym, Os0), place(Os0, Os), variant(C, stride, S).
+call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, n(0), n(S))) :-
+        block_args(C, (R, K, N, T, Tip, Y1, Y2, O)), not arg(C, out_sym, _), variant(C, stride, S).
+call(C, 1, dyn2b_contact_back, (n(R), n(N), ptr(v(T)), Tip, ptr(v(Y)), ptr(P), ptr(v(O)))) :-
+        closure(C, contact_back), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        arg(C, rows_of, Y), arg(C, impulse, P0), place(P0, P), arg(C, out, O).
+call(C, 1, dyn2b_contact_after, (n(N), ptr(v(T)), ptr(v(L)), ptr(v(P)), ptr(v(Qd)), ptr(v(E)), ptr(v(O)))) :-
+        closure(C, contact_after), variant(C, n, N), arg(C, tree, T), arg(C, factor, L), arg(C, impulse, P),
+        arg(C, qd, Qd), arg(C, r, E), arg(C, out, O).
+
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
 place(V, v(V)) :- arg(_, _, V), not elem_term(V).
@@ -421,22 +465,34 @@ call(C, 1, dyn2b_pose_compose, (v(A), v(B), v(Out))) :- closure(C, pose_compose)
 call(C, 1, dyn2b_copy_n, (n(12), v(B), v(Out))) :- closure(C, pose_compose), arg(C, a, A), constant(A, identity),
         arg(C, b, B), arg(C, out, Out).
 % a joint's column S in root axes (through its pose), negated when its coordinate runs against the axis
-call(C, 1, Kn, (v(P), v(Out))) :- closure(C, joint_column), jaxis(C, Ax), Ax != none, jk(C, joint_column, Kn),
-        arg(C, pose, P), arg(C, out, Out).
+call(C, 1, Kn, (v(P), v(Out))) :- closure(C, joint_column), jk(C, joint_column, Kn), arg(C, pose, P),
+        arg(C, out, Out).
 call(C, 2, dyn2b_screw_negate, (v(Out),)) :- closure(C, joint_column), jaxis(C, Ax), Ax != none, jsign(C, -1),
         arg(C, out, Out).
 
 % ---------------------------------------------------------------- Jacobians (jacobian.lp), the interface
-% a one-DoF joint's column into the frame's Jacobian, in the reference's axes: its place, then the row stride
-column_kernel(world, dyn2b_jacobian_column_world).
-column_kernel(local, dyn2b_jacobian_column_local).
-column_kernel(local_world_aligned, dyn2b_jacobian_column_local_world_aligned).
-one_column(C, Kn) :- closure(C, jacobian_column), variant(C, reference, R), column_kernel(R, Kn),
-        not variant(C, kind, free), not variant(C, n, _).
-call(C, 1, Kn, (v(Col), addr(e(V, I)), n(S))) :- one_column(C, Kn), variant(C, reference, world), arg(C, col, Col),
-        arg(C, out, elem(V, I)), variant(C, stride, S).
-call(C, 1, Kn, (v(Col), v(P), addr(e(V, I)), n(S))) :- one_column(C, Kn), not variant(C, reference, world),
-        arg(C, col, Col), arg(C, pose, P), arg(C, out, elem(V, I)), variant(C, stride, S).
+% a joint's columns into the frame's Jacobian, in the reference's axes: one column, a joint's n side by
+% side, a free flyer's six; from the joint's place in the row, rows the stride apart
+column_kernel(one, world, dyn2b_jacobian_column_world).
+column_kernel(one, local, dyn2b_jacobian_column_local).
+column_kernel(one, local_world_aligned, dyn2b_jacobian_column_local_world_aligned).
+column_kernel(free, world, dyn2b_jacobian_columns_free_world).
+column_kernel(free, local, dyn2b_jacobian_columns_free_local).
+column_kernel(free, local_world_aligned, dyn2b_jacobian_columns_free_local_world_aligned).
+column_kernel(n, world, dyn2b_jacobian_columns_n_world).
+column_kernel(n, local, dyn2b_jacobian_columns_n_local).
+column_kernel(n, local_world_aligned, dyn2b_jacobian_columns_n_local_world_aligned).
+columns(C, free) :- closure(C, jacobian_column), variant(C, kind, free).
+columns(C, n) :- closure(C, jacobian_column), variant(C, n, _), not variant(C, kind, free).
+columns(C, one) :- closure(C, jacobian_column), not variant(C, kind, free), not variant(C, n, _).
+jac_cols(C, F, Kn, v(Col), addr(e(V, I)), n(S)) :- columns(C, F), variant(C, reference, R), column_kernel(F, R, Kn),
+        arg(C, col, Col), arg(C, out, elem(V, I)), variant(C, stride, S).
+call(C, 1, Kn, (Col, O, S)) :- jac_cols(C, F, Kn, Col, O, S), F != n, variant(C, reference, world).
+call(C, 1, Kn, (Col, v(P), O, S)) :- jac_cols(C, F, Kn, Col, O, S), F != n, not variant(C, reference, world),
+        arg(C, pose, P).
+call(C, 1, Kn, (n(N), Col, O, S)) :- jac_cols(C, n, Kn, Col, O, S), variant(C, n, N), variant(C, reference, world).
+call(C, 1, Kn, (n(N), Col, v(P), O, S)) :- jac_cols(C, n, Kn, Col, O, S), variant(C, n, N),
+        not variant(C, reference, world), arg(C, pose, P).
 % the interface's 6-vectors are Pinocchio's [linear; angular]: the halves swapped (interface.lp)
 call(C, 1, dyn2b_screw_swap, (v(I), v(Out))) :- closure(C, screw_swap), arg(C, in, I), arg(C, out, Out).
 % an n x n matrix cleared (derivatives.lp)
