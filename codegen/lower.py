@@ -49,20 +49,21 @@ def _sincos_calls(angles):
 
 # The temporaries of the statement blocks that print calls (operators.c.j2 *_calls), as a call's
 # argument tmp(T) names them.
-CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_", "f": "f_"}
+CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_", "f": "f_", "t": "t"}
 # Operators whose calls print inside a statement block of their own (a temporary, a division); the
 # others as one statement per call (macro calls).
 CALL_MACROS = {"aba_project": "aba_project_calls", "minv_project": "minv_project_calls",
                "aba_to_parent": "aba_to_parent_calls",
                "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls"}
-# whatever the joint: a block with the temporary pose X_ (tmp(x)) or the n column forces f_ (tmp(f))
-TEMP_MACROS = {"inertia_through_joint": "pose_temp_calls", "momentum_cols_local": "force_temp_calls"}
+# Otherwise, calls that pass a temporary print in a block that declares it: the pose X_ (tmp(x)), a
+# joint's n column forces f_ (tmp(f)), a 6-vector t (tmp(t)).
+TEMP_MACROS = {"x": "pose_temp_calls", "f": "force_temp_calls", "t": "screw_temp_calls"}
 
 
 def _call_step(step, c, lv, variables):
     """A step whose closure names its calls (IR "calls", rules/calls.lp): each call's C text through the
     table of argument terms (v, e, neg, addr, cq, sq, n, tmp, mul); "names": the variables it prints."""
-    names = []
+    names, temps = [], set()
 
     def text(a):
         (kind, x), = a.items()
@@ -88,6 +89,7 @@ def _call_step(step, c, lv, variables):
         if kind == "n":
             return str(x)
         if kind == "tmp":
+            temps.add(x)
             return CALL_TEMPS[x]
         if kind == "mul":
             return f"{text(x[0])} * {text(x[1])}"
@@ -104,9 +106,11 @@ def _call_step(step, c, lv, variables):
         calls.append({"kernel": k["kernel"], "expr": expr, "outs": outs, "sign": sign,
                       "stmt": f"{outs} = {sign}{expr}" if rets else expr})
     one_dof = c["variant"].get("kind") not in MULTI_KIND
+    block = [TEMP_MACROS[t] for t in sorted(temps) if t in TEMP_MACROS]
+    assert len(block) <= 1, f"{step['name']}: calls through two temporaries"
     step = dict(step, calls=calls, names=names, module="op",
-                macro=TEMP_MACROS.get(c["operator"]) or (CALL_MACROS.get(c["operator"], "calls") if one_dof
-                                                              else "calls"))
+                macro=CALL_MACROS[c["operator"]] if one_dof and c["operator"] in CALL_MACROS
+                else (block or ["calls"])[0])
     if "sign" in c:
         step["neg"] = "-" if c["sign"] < 0 else ""
     return step

@@ -453,6 +453,33 @@ call(C, 1, dyn2b_contact_after, (n(N), ptr(v(T)), ptr(v(L)), ptr(v(P)), ptr(v(Qd
         closure(C, contact_after), variant(C, n, N), arg(C, tree, T), arg(C, factor, L), arg(C, impulse, P),
         arg(C, qd, Qd), arg(C, r, E), arg(C, out, O).
 
+% ---------------------------------------------------------------- motion drivers (drivers.lp, external.lp)
+% sd = S^T f of a driver's force at a joint (a free flyer's: f itself; a spherical joint's: its three)
+call(C, 1, Kn, (v(W),)) :- closure(C, joint_project), jaxis(C, Ax), Ax != none, jk(C, joint_torque, Kn),
+        arg(C, wrench, W).
+ret(C, 1, Out, 1) :- closure(C, joint_project), jaxis(C, Ax), Ax != none, arg(C, out, Out0), place(Out0, Out).
+call(C, 1, dyn2b_screw_copy, (v(W), v(Out))) :- closure(C, joint_project), variant(C, kind, free),
+        arg(C, wrench, W), arg(C, out, Out).
+call(C, 1, dyn2b_joint_torque_spherical, (v(W), v(Out))) :- closure(C, joint_project), variant(C, kind, spherical),
+        arg(C, wrench, W), arg(C, out, Out).
+% the driver's force carried to the parent: X* (f - U D^-1 sd), through the block's t; nothing passes a
+% free flyer (its six DoF take the whole force)
+one_dof_driver(C) :- closure(C, driver_to_parent), not variant(C, kind, free), not variant(C, kind, spherical).
+call(C, 1, dyn2b_screw_copy, (v(W), tmp(t))) :- one_dof_driver(C), arg(C, wrench, W).
+call(C, 2, dyn2b_screw_scale_add, (neg(mul(v(Sd), v(D))), v(U), tmp(t))) :- one_dof_driver(C), arg(C, sd, Sd),
+        arg(C, dinv, D), arg(C, u_vec, U).
+call(C, 3, dyn2b_wrench_to_parent, (v(X), tmp(t), v(Out))) :- one_dof_driver(C), arg(C, rel, X), arg(C, out, Out).
+call(C, 1, dyn2b_screw_zero, (v(Out),)) :- closure(C, driver_to_parent), variant(C, kind, free), arg(C, out, Out).
+call(C, 1, dyn2b_driver_to_parent_spherical, (v(X), v(W), v(Sd), v(U), v(D), v(Out))) :-
+        closure(C, driver_to_parent), variant(C, kind, spherical), arg(C, rel, X), arg(C, wrench, W),
+        arg(C, sd, Sd), arg(C, u_vec, U), arg(C, dinv, D), arg(C, out, Out).
+% an external wrench given [linear; angular] at a frame: its halves swapped, moved to the segment's frame
+call(C, 1, dyn2b_screw_swap, (v(I), v(Out))) :- closure(C, wrench_from_interface), not arg(C, offset, _),
+        arg(C, in, I), arg(C, out, Out).
+call(C, 1, dyn2b_screw_swap, (v(I), tmp(t))) :- closure(C, wrench_from_interface), arg(C, offset, _), arg(C, in, I).
+call(C, 2, dyn2b_wrench_to_parent, (v(X), tmp(t), v(Out))) :- closure(C, wrench_from_interface),
+        arg(C, offset, X), arg(C, out, Out).
+
 % place(A, T): the argument term of an IR argument (an element of an array: e(V, I)).
 place(elem(V, I), e(V, I)) :- arg(_, _, elem(V, I)).
 place(V, v(V)) :- arg(_, _, V), not elem_term(V).
