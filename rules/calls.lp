@@ -10,11 +10,15 @@
 %
 % Arguments: v(V) the variable V (an array: its address; a scalar: its value), neg(A) the argument A
 % negated, addr(A) the address of A, ptr(A) A as an address (an array as it is, an element or a scalar by
-% its address: the whole-body kernels take every argument so), cq(J) and sq(J) cos and sin of joint J's angle (trig), e(V, I) element I of V, n(N) the
-% integer N, tmp(T) a temporary of the closure's statement block, mul(A, B) the product A B.
+% its address: the whole-body kernels take every argument so), cq(J) and sq(J) cos and sin of joint J's
+% angle (trig), e(V, I) element I of V, n(N) the integer N (0 also a null array), tmp(T) a temporary of
+% the closure's statement block (d: D, ia: a 6 x 6 Ia, x: a pose, t: a 6-vector, f: a joint's n column
+% forces), mul(A, B) the product A B.
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
-% Closures whose joint takes a general axis, and the operators not listed here, print without
-% call facts (codegen/lower.py's templates).
+% Without call facts, printed by codegen/lower.py's templates: a joint about or along a general axis
+% (its kernels take the axis as a constant the lowering makes), the scalar assignments of the motion
+% drivers and mimic joints (copy, add, scale-add, affine), and the constraint-space sums and solves of
+% hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp).
 
 % ---------------------------------------------------------------- joint kernels
 jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
