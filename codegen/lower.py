@@ -512,7 +512,7 @@ def lower(ir):
             step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
             if is_zero:
                 del step["a"]["parent"]     # a segment moving from rest reads no parent twist
-        if c["operator"] in tree_solve.OPERATORS:
+        if c["operator"] in tree_solve.OPERATORS and "calls" not in c:    # rules/calls.lp unrolled_tree
             stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
                                           step["a"])
             if stmts is not None:

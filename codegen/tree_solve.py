@@ -5,10 +5,9 @@ index, and no entry off the tree's pattern touched.
 Why: the tree is known when the solver is generated. dyn2b/contact.h walks it at run time through its
 parent array, one dependent load per step, and at Solo-12's sizes that walk cost more than the dense
 products it avoids (bench/run.py solo12-ff-impulse: 46,000 instructions and 0.82x impulseDynamics's time).
-Above LITERAL_NV DoFs the kernels are called instead, for every step (their rows of Y are zero off the
-chain, which these statements do not write): their code does not grow with the tree."""
-
-LITERAL_NV = 128
+Above 128 DoF the rules call the kernels instead (rules/calls.lp unrolled_tree), for every step (their rows
+of Y are zero off the chain, which these statements do not write): their code does not grow with the tree.
+The lowering asks for these statements only for the steps without call facts."""
 
 
 def chain(parent, tip):
@@ -114,11 +113,8 @@ OPERATORS = ("ltl_factor", "contact_rows", "contact_block", "contact_velocity", 
 
 
 def statements(op, step, parent, lvalues):
-    """The C statements of a lowered impulse step from its arguments' lvalues, or None when the tree is too
-    large for straight-line code."""
+    """The C statements of a lowered impulse step from its arguments' lvalues."""
     n, a = step["n"], lvalues
-    if n > LITERAL_NV:
-        return None
     if op == "ltl_factor":
         out = ltl_factor(n, parent, a)
     elif op == "contact_rows":

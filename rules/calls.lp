@@ -433,17 +433,26 @@ call(C, 1, dyn2b_frame_acceleration_derivatives_local, (n(N), S, Vp, Ap, T, Vf, 
 % The kernels walk the joint-space tree (dof_tree: each DoF's parent DoF) from a contact's tip, the last
 % DoF of its joint, to the root: L^T L = M factored along it, the contact's rows Y = L^-T J^T, the blocks
 % of the contact matrix Y1^T Y2 (a diagonal block once), the rows' velocity, the impulse back to qd.
+% unrolled_tree: a tree of at most 128 DoF is walked at synthesis instead, each step's loops unrolled
+% over the tree's known pattern (codegen/tree_solve.py, no call facts): the run-time walk, one dependent
+% load per step, cost more than the products it saves at Solo-12's sizes (bench/run.py solo12-ff-impulse);
+% above that the kernels are called, their code not growing with the tree.
+unrolled_tree :- nv(N), N <= 128.
 tip_dof(C, n(S + D - 1)) :- closure(C, Op), impulse_op(Op), variant(C, tip, J), idx_v(J, S), joint_dof(J, _, D).
 impulse_op(contact_rows; contact_velocity; contact_block; contact_back).
-call(C, 1, dyn2b_ltl_factor, (n(N), ptr(v(T)), ptr(v(M)), ptr(v(L)))) :- closure(C, ltl_factor), variant(C, n, N),
+impulse_call(C) :- closure(C, (ltl_factor; contact_rows; contact_velocity; contact_block; contact_back;
+        contact_after)), not unrolled_tree.
+call(C, 1, dyn2b_ltl_factor, (n(N), ptr(v(T)), ptr(v(M)), ptr(v(L)))) :- closure(C, ltl_factor), impulse_call(C),
+        variant(C, n, N),
         arg(C, tree, T), arg(C, in, M), arg(C, out, L).
 call(C, 1, dyn2b_contact_rows, (n(R), n(N), ptr(v(T)), Tip, ptr(v(L)), ptr(v(J)), ptr(v(Y)))) :-
-        closure(C, contact_rows), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        closure(C, contact_rows), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
         arg(C, factor, L), arg(C, jacobian, J), arg(C, out, Y).
 call(C, 1, dyn2b_contact_velocity, (n(R), n(N), ptr(v(T)), Tip, ptr(v(J)), ptr(v(Qd)), ptr(v(E)), ptr(O))) :-
-        closure(C, contact_velocity), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        closure(C, contact_velocity), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
         arg(C, jacobian, J), arg(C, qd, Qd), arg(C, r, E), arg(C, out, O0), place(O0, O).
 block_args(C, (n(R), n(K), n(N), ptr(v(T)), Tip, ptr(v(Y1)), ptr(v(Y2)), ptr(O))) :- closure(C, contact_block),
+        impulse_call(C),
         variant(C, rows, R), variant(C, cols, K), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
         arg(C, rows_of, Y1), arg(C, cols_of, Y2), arg(C, out, O0), place(O0, O).
 call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, ptr(Os), n(S))) :-
@@ -451,10 +460,10 @@ call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, ptr(Os), n(S))) :-
 call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, n(0), n(S))) :-
         block_args(C, (R, K, N, T, Tip, Y1, Y2, O)), not arg(C, out_sym, _), variant(C, stride, S).
 call(C, 1, dyn2b_contact_back, (n(R), n(N), ptr(v(T)), Tip, ptr(v(Y)), ptr(P), ptr(v(O)))) :-
-        closure(C, contact_back), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
+        closure(C, contact_back), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
         arg(C, rows_of, Y), arg(C, impulse, P0), place(P0, P), arg(C, out, O).
 call(C, 1, dyn2b_contact_after, (n(N), ptr(v(T)), ptr(v(L)), ptr(v(P)), ptr(v(Qd)), ptr(v(E)), ptr(v(O)))) :-
-        closure(C, contact_after), variant(C, n, N), arg(C, tree, T), arg(C, factor, L), arg(C, impulse, P),
+        closure(C, contact_after), impulse_call(C), variant(C, n, N), arg(C, tree, T), arg(C, factor, L), arg(C, impulse, P),
         arg(C, qd, Qd), arg(C, r, E), arg(C, out, O).
 
 % ---------------------------------------------------------------- motion drivers (drivers.lp, external.lp)

@@ -1,7 +1,7 @@
 """The kernels form prints what the rules derived: across the Gen3's queries (JSON-LD, principal axes), every
 closure names its dyn2b calls (rules/calls.lp call/4) except the families calls.lp says the templates print
-(scalar assignments, the constraint-space sums and solves), and each closure's block of C calls exactly
-the kernels its calls name, in order. tests/test_kernel_calls.py checks the proofs of the calls."""
+(scalar assignments, the constraint-space sums and solves, the impulse steps unrolled over a small tree),
+and each closure's block of C calls exactly the kernels its calls name, in order. tests/test_kernel_calls.py checks the proofs of the calls."""
 import re
 import warnings
 
@@ -15,7 +15,9 @@ QUERIES = ["fpk", "fak", "rnea", "aba", "crba", "jacobian", "com", "centroidal",
 # rules/calls.lp: "Without call facts, printed by codegen/lower.py's templates"
 TEMPLATED = {"copy_scalar", "add_scalar", "scale_add_scalar", "scale_scalar", "affine_scalar", "affine_angle_cs",
              "constraint_coupling", "constraint_energy", "constraint_energy_root", "constraint_rhs",
-             "constraint_solve", "constraint_solve_policy", "zero_system", "spd_solve"}
+             "constraint_solve", "constraint_solve_policy", "zero_system", "spd_solve",
+             # a tree of at most 128 DoF: the impulse steps unrolled over it (calls.lp unrolled_tree)
+             "ltl_factor", "contact_rows", "contact_velocity", "contact_block", "contact_back", "contact_after"}
 _MARKER = re.compile(r"^    /\* (\d+): (\w+) \*/$", re.M)
 _CALL = re.compile(r"\b(dyn2b_\w+)\s*\(")
 
