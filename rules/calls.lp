@@ -244,56 +244,65 @@ call(C, 1, Kn, (v(I), tmp(f))) :- closure(C, momentum_cols_local), jaxis(C, _), 
 call(C, 2, dyn2b_wrenches_to_parent, (n(N), n(S), v(P), tmp(f), v(Out))) :- closure(C, momentum_cols_local),
         jaxis(C, _), variant(C, n, N), jsign(C, S), arg(C, pose, P), arg(C, out, Out).
 
-% ---------------------------------------------------------------- whole-body sweeps in root axes (world.lp, coriolis.lp,
-% centroidal.lp, energy.lp): kernels over a joint's n columns that take every argument by its address
-% pa(C, R, T): argument R of closure C as an address
-pa(C, R, ptr(T)) :- arg(C, R, A), place(A, T), closure(C, Op), pointer_op(Op).
+% ---------------------------------------------------------------- whole-body sweeps in root axes
+% (world.lp, coriolis.lp, centroidal.lp, energy.lp): kernels over a joint's n columns that take every
+% argument by its address
+% pointer_arg(C, R, T): argument R of closure C as an address
+pointer_arg(C, R, ptr(T)) :- arg(C, R, A), place(A, T), closure(C, Op), pointer_op(Op).
 pointer_op(world_twist; world_dcols; inertia_to_world; body_in_world; inertia_add; variation_add; inertia_cols;
            variation_cols; coriolis_cols; coriolis_entries_up; coriolis_entries_down; momentum_rate_acc;
            inertia_com; centroidal_dcols; kinetic_energy; potential_energy; energy_sum).
 % a joint's twist in root axes: its parent's plus its columns times qd (from rest: the columns alone);
 % the columns' rates v x S; a body's inertia in root axes and its rate v x* I - I v x
 call(C, 1, dyn2b_world_twist, (n(N), P, S, Qd, O)) :- closure(C, world_twist), not variant(C, parent, rest),
-        variant(C, n, N), pa(C, parent, P), pa(C, col, S), pa(C, qd, Qd), pa(C, out, O).
+        variant(C, n, N), pointer_arg(C, parent, P), pointer_arg(C, col, S), pointer_arg(C, qd, Qd),
+        pointer_arg(C, out, O).
 call(C, 1, dyn2b_world_twist_rest, (n(N), S, Qd, O)) :- closure(C, world_twist), variant(C, parent, rest),
-        variant(C, n, N), pa(C, col, S), pa(C, qd, Qd), pa(C, out, O).
-call(C, 1, dyn2b_world_dcols, (n(N), T, S, O)) :- closure(C, world_dcols), variant(C, n, N), pa(C, twist, T),
-        pa(C, col, S), pa(C, out, O).
-call(C, 1, dyn2b_inertia_to_world, (P, I, O)) :- closure(C, inertia_to_world), pa(C, pose, P), pa(C, inertia, I),
-        pa(C, out, O).
-call(C, 1, dyn2b_body_in_world, (P, I, T, O, Ov)) :- closure(C, body_in_world), pa(C, pose, P), pa(C, inertia, I),
-        pa(C, twist, T), pa(C, out, O), pa(C, out_variation, Ov).
+        variant(C, n, N), pointer_arg(C, col, S), pointer_arg(C, qd, Qd), pointer_arg(C, out, O).
+call(C, 1, dyn2b_world_dcols, (n(N), T, S, O)) :- closure(C, world_dcols), variant(C, n, N), pointer_arg(C, twist, T),
+        pointer_arg(C, col, S), pointer_arg(C, out, O).
+call(C, 1, dyn2b_inertia_to_world, (P, I, O)) :- closure(C, inertia_to_world), pointer_arg(C, pose, P),
+        pointer_arg(C, inertia, I), pointer_arg(C, out, O).
+call(C, 1, dyn2b_body_in_world, (P, I, T, O, Ov)) :- closure(C, body_in_world), pointer_arg(C, pose, P),
+        pointer_arg(C, inertia, I), pointer_arg(C, twist, T), pointer_arg(C, out, O),
+        pointer_arg(C, out_variation, Ov).
 % composite inertias and their rates summed up the tree (the parent accumulates)
-call(C, 1, dyn2b_inertia_add, (Ch, P, P)) :- closure(C, inertia_add), pa(C, child, Ch), pa(C, parent, P).
-call(C, 1, dyn2b_variation_add, (Ch, P)) :- closure(C, variation_add), pa(C, child, Ch), pa(C, parent, P).
+call(C, 1, dyn2b_inertia_add, (Ch, P, P)) :- closure(C, inertia_add), pointer_arg(C, child, Ch),
+        pointer_arg(C, parent, P).
+call(C, 1, dyn2b_variation_add, (Ch, P)) :- closure(C, variation_add), pointer_arg(C, child, Ch),
+        pointer_arg(C, parent, P).
 % F = I S, and its rate; Coriolis: the columns of B and B^T, then the matrix's entries up and down the tree
-call(C, 1, dyn2b_inertia_cols, (n(N), I, S, O)) :- closure(C, inertia_cols), variant(C, n, N), pa(C, inertia, I),
-        pa(C, col, S), pa(C, out, O).
+call(C, 1, dyn2b_inertia_cols, (n(N), I, S, O)) :- closure(C, inertia_cols), variant(C, n, N),
+        pointer_arg(C, inertia, I), pointer_arg(C, col, S), pointer_arg(C, out, O).
 call(C, 1, dyn2b_variation_cols, (n(N), I, B, S, Sd, O)) :- closure(C, variation_cols), variant(C, n, N),
-        pa(C, inertia, I), pa(C, variation, B), pa(C, col, S), pa(C, dcol, Sd), pa(C, out, O).
+        pointer_arg(C, inertia, I), pointer_arg(C, variation, B), pointer_arg(C, col, S), pointer_arg(C, dcol, Sd),
+        pointer_arg(C, out, O).
 call(C, 1, dyn2b_coriolis_cols, (n(N), I, B, S, Sd, O, Ot)) :- closure(C, coriolis_cols), variant(C, n, N),
-        pa(C, inertia, I), pa(C, variation, B), pa(C, col, S), pa(C, dcol, Sd), pa(C, out, O), pa(C, out_t, Ot).
+        pointer_arg(C, inertia, I), pointer_arg(C, variation, B), pointer_arg(C, col, S), pointer_arg(C, dcol, Sd),
+        pointer_arg(C, out, O), pointer_arg(C, out_t, Ot).
 call(C, 1, dyn2b_coriolis_entries_up, (n(N), n(M), S, F, O, n(St))) :- closure(C, coriolis_entries_up),
-        variant(C, n, N), variant(C, m, M), pa(C, col, S), pa(C, force, F), pa(C, out, O), variant(C, stride, St).
+        variant(C, n, N), variant(C, m, M), pointer_arg(C, col, S), pointer_arg(C, force, F), pointer_arg(C, out, O),
+        variant(C, stride, St).
 call(C, 1, dyn2b_coriolis_entries_down, (n(N), n(M), F, Ft, S, Sd, O, n(St))) :- closure(C, coriolis_entries_down),
-        variant(C, n, N), variant(C, m, M), pa(C, cols, F), pa(C, tcols, Ft), pa(C, col, S), pa(C, dcol, Sd),
-        pa(C, out, O), variant(C, stride, St).
+        variant(C, n, N), variant(C, m, M), pointer_arg(C, cols, F), pointer_arg(C, tcols, Ft),
+        pointer_arg(C, col, S), pointer_arg(C, dcol, Sd), pointer_arg(C, out, O), variant(C, stride, St).
 % the centroidal momentum's rate: dh = sum A qdd + dA qd; the CoM and mass of the composite inertia; the
 % rate of the centroidal momentum matrix's columns
 call(C, 1, dyn2b_momentum_rate_acc, (n(N), A, Ad, Qd, Qdd, O)) :- closure(C, momentum_rate_acc), variant(C, n, N),
-        pa(C, cols, A), pa(C, dcols, Ad), pa(C, qd, Qd), pa(C, qdd, Qdd), pa(C, out, O).
-call(C, 1, dyn2b_inertia_com, (I, Com, M)) :- closure(C, inertia_com), pa(C, inertia, I), pa(C, com, Com),
-        pa(C, mass, M).
+        pointer_arg(C, cols, A), pointer_arg(C, dcols, Ad), pointer_arg(C, qd, Qd), pointer_arg(C, qdd, Qdd),
+        pointer_arg(C, out, O).
+call(C, 1, dyn2b_inertia_com, (I, Com, M)) :- closure(C, inertia_com), pointer_arg(C, inertia, I),
+        pointer_arg(C, com, Com), pointer_arg(C, mass, M).
 call(C, 1, dyn2b_centroidal_dcols, (n(N), Ad, A, Com, H, M, O, n(St))) :- closure(C, centroidal_dcols),
-        variant(C, n, N), pa(C, dcols, Ad), pa(C, cols, A), pa(C, com, Com), pa(C, momentum, H), pa(C, mass, M),
-        pa(C, out, O), variant(C, stride, St).
+        variant(C, n, N), pointer_arg(C, dcols, Ad), pointer_arg(C, cols, A), pointer_arg(C, com, Com),
+        pointer_arg(C, momentum, H), pointer_arg(C, mass, M), pointer_arg(C, out, O), variant(C, stride, St).
 % energies: 1/2 v^T I v and -m g^T c summed over the bodies, then their sum
-call(C, 1, dyn2b_kinetic_energy_acc, (I, T, O)) :- closure(C, kinetic_energy), pa(C, inertia, I), pa(C, twist, T),
-        pa(C, out, O).
-call(C, 1, dyn2b_potential_energy_acc, (P, I, G, O)) :- closure(C, potential_energy), pa(C, pose, P),
-        pa(C, inertia, I), pa(C, gravity, G), pa(C, out, O).
-call(C, 1, dyn2b_energy_sum, (K, P, O)) :- closure(C, energy_sum), pa(C, kinetic, K), pa(C, potential, P),
-        pa(C, out, O).
+call(C, 1, dyn2b_kinetic_energy_acc, (I, T, O)) :- closure(C, kinetic_energy), pointer_arg(C, inertia, I),
+        pointer_arg(C, twist, T), pointer_arg(C, out, O).
+call(C, 1, dyn2b_potential_energy_acc, (P, I, G, O)) :- closure(C, potential_energy), pointer_arg(C, pose, P),
+        pointer_arg(C, inertia, I), pointer_arg(C, gravity, G), pointer_arg(C, out, O).
+call(C, 1, dyn2b_energy_sum, (K, P, O)) :- closure(C, energy_sum), pointer_arg(C, kinetic, K),
+        pointer_arg(C, potential, P), pointer_arg(C, out, O).
 
 % ---------------------------------------------------------------- derivatives in root axes (derivatives_world.lp)
 % the body terms in root axes; a joint's column seeds (from the root: no parent twist), the column wrenches,
@@ -412,6 +421,24 @@ call(C, 1, dyn2b_jacobian_dot_local_world_aligned, (n(N), S, Sd, P, Vf, O, n(St)
 call(C, 1, dyn2b_jacobian_dot_local, (n(N), S, T, Vf, P, O, n(St))) :- closure(C, jacobian_dot_column),
         variant(C, reference, local), variant(C, n, N), ra(C, col, S), ra(C, twist, T), ra(C, frame_twist, Vf),
         ra(C, pose, P), ra(C, out, O), variant(C, stride, St).
+% a frame's classical acceleration (the spatial one plus w x v), in its own axes or the root's, through the
+% frame's offset from its segment where it has one
+classical_kernel(local, none, dyn2b_classical_acceleration_local).
+classical_kernel(local, offset, dyn2b_classical_acceleration_local_offset).
+classical_kernel(local_world_aligned, none, dyn2b_classical_acceleration_local_world_aligned).
+classical_kernel(local_world_aligned, offset, dyn2b_classical_acceleration_local_world_aligned_offset).
+classical_call(C, Kn) :- closure(C, classical_acceleration), variant(C, reference, R), arg(C, offset, _),
+        classical_kernel(R, offset, Kn).
+classical_call(C, Kn) :- closure(C, classical_acceleration), variant(C, reference, R), not arg(C, offset, _),
+        classical_kernel(R, none, Kn).
+call(C, 1, Kn, (v(T), v(A), v(O))) :- classical_call(C, Kn), variant(C, reference, local), not arg(C, offset, _),
+        arg(C, twist, T), arg(C, acc, A), arg(C, out, O).
+call(C, 1, Kn, (v(X), v(T), v(A), v(O))) :- classical_call(C, Kn), variant(C, reference, local), arg(C, offset, X),
+        arg(C, twist, T), arg(C, acc, A), arg(C, out, O).
+call(C, 1, Kn, (v(P), v(T), v(A), v(O))) :- classical_call(C, Kn), variant(C, reference, local_world_aligned),
+        not arg(C, offset, _), arg(C, pose, P), arg(C, twist, T), arg(C, acc, A), arg(C, out, O).
+call(C, 1, Kn, (v(P), v(X), v(T), v(A), v(O))) :- classical_call(C, Kn), variant(C, reference, local_world_aligned),
+        arg(C, offset, X), arg(C, pose, P), arg(C, twist, T), arg(C, acc, A), arg(C, out, O).
 % a frame's velocity and acceleration derivatives (dv/dq, dv/dqd; da/dq, da/dqd, da/dqdd) of a joint's columns
 call(C, 1, dyn2b_frame_velocity_derivatives_world, (n(N), S, Vp, Vf, Dq, Dv, n(St))) :-
         closure(C, frame_velocity_derivative), variant(C, reference, world), variant(C, n, N), ra(C, col, S),
@@ -446,11 +473,11 @@ call(C, 1, dyn2b_ltl_factor, (n(N), ptr(v(T)), ptr(v(M)), ptr(v(L)))) :- closure
         variant(C, n, N),
         arg(C, tree, T), arg(C, in, M), arg(C, out, L).
 call(C, 1, dyn2b_contact_rows, (n(R), n(N), ptr(v(T)), Tip, ptr(v(L)), ptr(v(J)), ptr(v(Y)))) :-
-        closure(C, contact_rows), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
-        arg(C, factor, L), arg(C, jacobian, J), arg(C, out, Y).
+        closure(C, contact_rows), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T),
+        tip_dof(C, Tip), arg(C, factor, L), arg(C, jacobian, J), arg(C, out, Y).
 call(C, 1, dyn2b_contact_velocity, (n(R), n(N), ptr(v(T)), Tip, ptr(v(J)), ptr(v(Qd)), ptr(v(E)), ptr(O))) :-
-        closure(C, contact_velocity), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
-        arg(C, jacobian, J), arg(C, qd, Qd), arg(C, r, E), arg(C, out, O0), place(O0, O).
+        closure(C, contact_velocity), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T),
+        tip_dof(C, Tip), arg(C, jacobian, J), arg(C, qd, Qd), arg(C, r, E), arg(C, out, O0), place(O0, O).
 block_args(C, (n(R), n(K), n(N), ptr(v(T)), Tip, ptr(v(Y1)), ptr(v(Y2)), ptr(O))) :- closure(C, contact_block),
         impulse_call(C),
         variant(C, rows, R), variant(C, cols, K), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
@@ -460,11 +487,11 @@ call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, ptr(Os), n(S))) :-
 call(C, 1, dyn2b_contact_block, (R, K, N, T, Tip, Y1, Y2, O, n(0), n(S))) :-
         block_args(C, (R, K, N, T, Tip, Y1, Y2, O)), not arg(C, out_sym, _), variant(C, stride, S).
 call(C, 1, dyn2b_contact_back, (n(R), n(N), ptr(v(T)), Tip, ptr(v(Y)), ptr(P), ptr(v(O)))) :-
-        closure(C, contact_back), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T), tip_dof(C, Tip),
-        arg(C, rows_of, Y), arg(C, impulse, P0), place(P0, P), arg(C, out, O).
+        closure(C, contact_back), impulse_call(C), variant(C, rows, R), variant(C, n, N), arg(C, tree, T),
+        tip_dof(C, Tip), arg(C, rows_of, Y), arg(C, impulse, P0), place(P0, P), arg(C, out, O).
 call(C, 1, dyn2b_contact_after, (n(N), ptr(v(T)), ptr(v(L)), ptr(v(P)), ptr(v(Qd)), ptr(v(E)), ptr(v(O)))) :-
-        closure(C, contact_after), impulse_call(C), variant(C, n, N), arg(C, tree, T), arg(C, factor, L), arg(C, impulse, P),
-        arg(C, qd, Qd), arg(C, r, E), arg(C, out, O).
+        closure(C, contact_after), impulse_call(C), variant(C, n, N), arg(C, tree, T), arg(C, factor, L),
+        arg(C, impulse, P), arg(C, qd, Qd), arg(C, r, E), arg(C, out, O).
 
 % ---------------------------------------------------------------- motion drivers (drivers.lp, external.lp)
 % sd = S^T f of a driver's force at a joint (a free flyer's: f itself; a spherical joint's: its three)
