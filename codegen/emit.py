@@ -13,7 +13,7 @@ from kinlog.codegen.lower import interface, lower, split
 from kinlog.codegen.table_form import tabulate
 
 # the operator templates, by the module name a lowered step gives (step["module"])
-_MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2", "deriv": "derivatives.c.j2"}
+_MODULES = {"op": "operators.c.j2", "ext": "extensions.c.j2"}
 _MACRO = re.compile(r"\{%-?\s*macro\s+(\w+)\(.*?%\}(.*?)\{%-?\s*endmacro", re.S)
 _DYN2B_NAME = re.compile(r"\bdyn2b_\w*")
 

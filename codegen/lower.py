@@ -24,12 +24,6 @@ def _wrapped(names, per_line=16):
                         ",\n *        ")
 
 
-# Operators of the derivative sweeps (templates/derivatives.c.j2).
-DERIVATIVE_OPERATORS = ("zero_matrix", "minv_init", "minv_project", "minv_u", "minv_reduce", "minv_up",
-                        "minv_up_unit", "minv_row_top", "minv_row", "minv_row_cross", "mat_neg_mul", "spd_inverse",
-                        "world_body", "world_seed", "world_force", "world_entry_up", "world_entry_down",
-                        "world_composite_up")
-
 
 def _sincos_calls(angles):
     """The up-front cos/sin calls for the joint angles q[i], i in `angles` (only those a revolute joint
@@ -119,20 +113,14 @@ def _call_step(step, c, lv, variables):
 MIMIC_CONSTANTS = ("mimic_multiplier", "mimic_offset")
 # The constraint-space arrays (drivers.lp): arrays of m entries, also for one constraint.
 ARRAY_QUANTITIES = ("constraint_matrix", "acceleration_energy", "constraint_force")
-# Operators of the whole-body dynamics (rules/world.lp, centroidal.lp, coriolis.lp, energy.lp, impulse.lp):
-# their kernels take arrays of n columns, one joint's scalars too, so each argument is passed as an address.
-POINTER_OPERATORS = ("world_twist", "world_dcols", "inertia_to_world", "com_total", "body_in_world", "inertia_add",
-                     "variation_add", "inertia_cols", "variation_cols", "momentum_acc", "momentum_rate_acc",
-                     "inertia_com", "centroidal_momentum", "centroidal_cols", "centroidal_dcols", "coriolis_cols",
-                     "coriolis_entries_up", "coriolis_entries_down", "kinetic_energy", "potential_energy", "energy_sum",
-                     "ltl_factor", "contact_rows", "contact_block", "contact_velocity", "contact_back",
-                     "contact_after", "spd_solve")
 
 
 def _pointer(lvalue):
-    """The address of an lvalue the lowering prints: an element (`qd[3]`, `out->Ag[12]`, a size-1 local
-    `m[0]`) by &; an array (`(qd + 3)`, `out->hg`, a local, a constant) as it is."""
+    """The address of an lvalue the lowering prints (a call's ptr(A)): an element (`qd[3]`, `out->Ag[12]`,
+    a size-1 local `m[0]`) by &; an array (`(qd + 3)`, `out->hg`, a local, a constant) as it is."""
     return f"&{lvalue}" if lvalue.endswith("]") else lvalue
+
+
 KKT_OPERATORS = ("kkt_directions", "kkt_entry", "kkt_residual", "kkt_solve", "kkt_correct")
 BLOCK_OPERATORS = ("block_project", "block_energy", "block_energy_root", "block_coupling", "block_to_parent",
                    "block_u", "grasp_cut_directions", "grasp_drift")
@@ -143,7 +131,6 @@ FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_
                "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free",
                # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
                "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
-               "joint_project": "joint_project_free", "driver_to_parent": "driver_to_parent_free",
                "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free",
                "regressor_row": "regressor_rows_free"}
 # A spherical joint (dyn2b/spherical.h): the steps whose one-DoF form is scalar; the others print the
@@ -153,8 +140,7 @@ SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "ab
                     "regressor_row": "regressor_rows_spherical",
                     # hybrid dynamics (drivers.lp): the one-DoF steps on 3-vectors and D^-1 a 3 x 3
                     "copy_scalar": "copy_spherical", "add_scalar": "add_spherical",
-                    "scale_add_scalar": "scale_add_spherical", "joint_project": "joint_project_spherical",
-                    "driver_to_parent": "driver_to_parent_spherical",
+                    "scale_add_scalar": "scale_add_spherical",
                     "constraint_energy": "constraint_energy_spherical",
                     "constraint_coupling": "constraint_coupling_spherical"}
 # an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
@@ -172,30 +158,6 @@ def _limits_doc(j):
         parts.append(f"q in [{_fmt(lim.get('lower', -math.inf))}, {_fmt(lim.get('upper', math.inf))}]")
     parts += [f"|{v}| <= {_fmt(lim[k])}" for k, v in (("velocity", "qd"), ("effort", "tau")) if k in lim]
     return f"; limits {', '.join(parts)}" if parts else ""
-# Operators of the rates of frame motion (dyn2b/framerates.h) -> the prefix of their macro by reference.
-RATE_OPERATORS = {"root_twist": None, "column_rates": None, "root_acc": None,
-                  "jacobian_dot_column": "jacobian_dot_", "classical_acceleration": "classical_acceleration_",
-                  "frame_velocity_derivative": "frame_velocity_derivatives_",
-                  "frame_acceleration_derivative": "frame_acceleration_derivatives_"}
-RATE_PARENTS = ("parent", "parent_twist", "parent_acc")      # may be at rest: a null pointer
-
-
-def _rate_step(step, c, variables):
-    """A joint's velocity and acceleration by pointer (the kernels take a joint's n values), a parent the
-    root holds at rest as a null pointer; the macro by the variant's reference (and a frame's offset)."""
-    for role, name in c["args"].items():
-        v = variables.get(name) if isinstance(name, str) else None
-        if v is None:
-            continue
-        if role in RATE_PARENTS and v["role"] == "constant" and not any(v["init"]):
-            step["a"][role] = "0"
-        elif role in ("qd", "qdd") and v["size"] == 1:
-            step["a"][role] = "&" + step["a"][role]
-    prefix = RATE_OPERATORS[c["operator"]]
-    if prefix:
-        step["macro"] = prefix + c["variant"]["reference"] + ("_offset" if "offset" in c["args"] else "")
-
-
 def _joint_doc(joints, free):
     """The header's joint list: the index into every joint array; with a free flyer, each joint's
     slices of q and of qd/qdd/tau."""
@@ -372,17 +334,6 @@ def lower(ir):
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
-        if c["operator"] in DERIVATIVE_OPERATORS:
-            step["module"] = "deriv"
-            if "e_index" in var:    # S = sgn e_k, a principal axis (rules/derivatives.lp subspace_entry)
-                step["macro"] += "_e"
-                step["k"], step["sgn"] = var["e_index"], _fmt(float(var["e_sign"]))
-                del step["a"]["subspace"]
-            if "deriv" in var:      # a seed below the root (rest), a diagonal block (self)
-                step["macro"] += "_" + var["deriv"]
-            if c["operator"].startswith("world_") and ("n" in var or "rows" in var):
-                step["macro"] += "_n"       # a joint of several DoF (derivatives_world.lp): its columns, blocks
-                step["rows"], step["cols"] = var.get("rows"), var.get("cols")
         if c["operator"] in EXTENSION_OPERATORS:
             step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
         if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
@@ -423,36 +374,18 @@ def lower(ir):
             step["macro"] = c["operator"] + "_negated"
         if c["operator"] == "mass_entry" and var.get("once"):
             step["macro"] = "mass_entry_diagonal"
-        if c["operator"] == "mass_entry" and (var.get("kind") == "spherical" or "n" in var):
-            # a spherical joint's entries (composite.lp): R's n column forces against A's subspace
-            step["n"] = var.get("n", 1)
-            step["macro"] = {"spherical": "mass_block_spherical" if var.get("once") else "mass_entries_spherical",
-                             "free": "mass_entries_free"}.get(var.get("kind"), "mass_entry_n")
+        if c["operator"] == "mass_entry" and "n" in var:       # R's n column forces against a one-DoF A
+            step["macro"] = "mass_entry_n"
         if c["operator"] == "wrench_move" and "n" in var:      # n column forces
             step["macro"] = "wrench_move_n"
-        if c["operator"] == "jacobian_column":
-            step["macro"] = ("jacobian_columns_n_" if "n" in var else "jacobian_column_") + var["reference"]
-        if c["operator"] == "com_column" and "n" in var:        # a joint's n columns side by side
-            step["macro"] = "com_columns_n"
-        if var.get("kind") == "free":          # a free flyer's six columns side by side (dyn2b/wholebody.h)
-            if c["operator"] == "mass_entry" and "n" not in var:
-                step["macro"] = "mass_block_free" if var.get("once") else "mass_entry_free"
-            elif c["operator"] == "jacobian_column":
-                step["macro"] = "jacobian_columns_free_" + var["reference"]
-            elif c["operator"] == "com_column":
-                step["macro"] = "com_columns_free"
         if c["operator"] == "constraint_coupling" and var.get("once"):
             step["macro"] = {"free": "constraint_coupling_free_diagonal",
                              "spherical": "constraint_coupling_spherical_diagonal"}.get(var.get("kind"),
                                                                                      "constraint_coupling_diagonal")
-        if c["operator"] == "wrench_from_interface" and "offset" in c["args"]:   # a frame off its segment's reference
-            step["macro"] = "wrench_from_interface_offset"
         if c["operator"] == "constraint_rhs" and var.get("classical"):         # CONTACT_3D: + the w x v term
             step["macro"] = "constraint_rhs_classical"
         if c["operator"] == "column_scale_add":      # a mimic follower's column (rules/mimic.lp)
             step["rows"] = var["rows"]
-        if c["operator"] in RATE_OPERATORS:
-            _rate_step(step, c, variables)
         if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
             step["macro"] = "constraint_solve_" + var["method"]
         if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
@@ -517,13 +450,6 @@ def lower(ir):
                                           step["a"])
             if stmts is not None:
                 step["macro"], step["stmts"] = "tree_statements", stmts
-        if c["operator"] in POINTER_OPERATORS:      # their kernels take every array by its address
-            step["a"] = {role: _pointer(x) for role, x in step["a"].items()}
-            if c["operator"] == "world_twist" and var.get("parent") == "rest":
-                step["macro"] = "world_twist_rest"
-                del step["a"]["parent"]
-            if c["operator"] == "contact_block" and "out_sym" not in step["a"]:
-                step["macro"] = "contact_block_diagonal"
         if "calls" in c:                    # rules/calls.lp: the kernels, their arguments and results
             step = _call_step(step, c, lv, variables)
         steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
