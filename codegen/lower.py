@@ -448,8 +448,9 @@ def lower(ir):
         if c["operator"] in tree_solve.OPERATORS and "calls" not in c:    # rules/calls.lp unrolled_tree
             stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
                                           step["a"])
-            if stmts is not None:
+            if stmts is not None:       # what they read: the tree is in their indices, not in an array
                 step["macro"], step["stmts"] = "tree_statements", stmts
+                step["uses"] = sorted({x for st in stmts for x in IDENTIFIER.findall(st)})
         if "calls" in c:                    # rules/calls.lp: the kernels, their arguments and results
             step = _call_step(step, c, lv, variables)
         steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
@@ -457,7 +458,8 @@ def lower(ir):
         steps.append(code_tree({"name": "no_outputs", "operator": "no_outputs", "macro": "no_outputs", "module": "op",
                                 "a": {"out": "out->none[0]"}}))
 
-    used = {x.split("[")[0] for s in steps for x in (s["names"] if "calls" in s else s["a"].values())} \
+    used = {x.split("[")[0] for s in steps
+            for x in (s["names"] if "calls" in s else s["uses"] if "uses" in s else s["a"].values())} \
         | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
