@@ -10,6 +10,10 @@ twin) are compared once. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, de
 validation is skipped as in tests/test_collection.py, and solvers are cached by content; the cold sweep's
 time is logged in KINLOG_CACHE/sweep/frames-sweep.log (nothing here is timed).
 
+The floating base is compared on the robots of at most SCALAR_FRAMES named frames (the free flyer's
+columns and poses are the same for every frame; the larger robots' frames are compared on the fixed base):
+the floating half of the larger robots was a quarter of the sweep's time, in a test run near CI's limit.
+
 The form of the C: a robot with at most SCALAR_FRAMES named frames is compared in the default scalar form
 (policy specialize), a larger one in the kernels form (specialize: kernels) of the same IR. What is tested
 here, which frame a name selects and its Jacobian and pose, is decided before the form; the scalar form of
@@ -69,13 +73,23 @@ def _files():
             if only and not any(w in rel for w in only):
                 continue
             try:
-                d = _digest(_model(p, "fixed"))
+                model = _model(p, "fixed")
             except Exception:  # noqa: BLE001 - Pinocchio cannot load it: test_collection.py covers the refusal
                 continue
+            d = _digest(model)
             if d not in seen:
                 seen.add(d)
                 out.append(rel)
+                _NAMES[rel] = len(set(f.name for f in model.frames))
     return out
+
+
+_NAMES = {}      # file -> its number of distinct frame names (_files)
+
+
+def _cases():
+    """(file, base): every distinct model on the fixed base, those of at most SCALAR_FRAMES names floating."""
+    return [(rel, base) for rel in _files() for base in BASES if base == "fixed" or _NAMES[rel] <= SCALAR_FRAMES]
 
 
 def _ambiguous(model):
@@ -182,7 +196,7 @@ def sweep():
     if ROBOTS is None:
         pytest.skip("example-robot-data is not installed")
     jobs = int(os.environ.get("KINLOG_SWEEP_JOBS", "2"))
-    todo = [(rel, base) for rel in _files() for base in BASES]
+    todo = _cases()
     if jobs <= 1:
         return {t: _guarded(*t) for t in todo}
     import multiprocessing
@@ -207,8 +221,7 @@ def _init(tests):
     sys.path.insert(0, tests)
 
 
-@pytest.mark.parametrize("base", BASES)
-@pytest.mark.parametrize("rel", _files() or ["(example-robot-data absent)"])
+@pytest.mark.parametrize("rel, base", _cases() or [("(example-robot-data absent)", "fixed")])
 def test_every_named_frame(sweep, rel, base):
     kind, detail = sweep[(rel, base)]
     assert kind == "compared", f"{rel} ({base} base): {detail}"
@@ -222,4 +235,4 @@ def test_the_sweep_covers_the_collection(sweep):
     assert sum(d[2] for k, d in sweep.values() if k == "compared") > 3000
     # both forms of the C: the default (scalar) on the robots of at most SCALAR_FRAMES frames
     forms = [d[4] for k, d in sweep.values() if k == "compared"]
-    assert forms.count("scalar") >= 45 and forms.count("kernels") >= 45, forms
+    assert forms.count("scalar") >= 45 and forms.count("kernels") >= 30, forms
