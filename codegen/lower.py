@@ -448,9 +448,9 @@ def lower(ir):
         if c["operator"] in tree_solve.OPERATORS and "calls" not in c:    # rules/calls.lp unrolled_tree
             stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
                                           step["a"])
-            if stmts is not None:       # what they read: the tree is in their indices, not in an array
-                step["macro"], step["stmts"] = "tree_statements", stmts
-                step["uses"] = sorted({x for st in stmts for x in IDENTIFIER.findall(st)})
+            # what they read: the tree is in their indices, not in an array
+            step["macro"], step["stmts"] = "tree_statements", stmts
+            step["uses"] = sorted({x for st in stmts for x in IDENTIFIER.findall(st)})
         if "calls" in c:                    # rules/calls.lp: the kernels, their arguments and results
             step = _call_step(step, c, lv, variables)
         steps.append(code_tree(step))       # every part of a step is C made from IR identifiers and numbers
