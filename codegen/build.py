@@ -41,7 +41,7 @@ def dyn2b_index():
     (rules/kernels.lp: kernel/3, kernel_source/2 facts, one a line)."""
     headers, sources = {}, {}
     for n, line in enumerate(CATALOGUE.read_text().splitlines(), 1):
-        if not line or line.startswith("%") or line.startswith("joint_kernel("):
+        if not line or line.startswith("%") or line.startswith(("joint_kernel(", "axis_param(")):
             continue
         if m := _KERNEL.fullmatch(line):
             headers[m.group(1)] = m.group(2)

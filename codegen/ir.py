@@ -267,9 +267,11 @@ def build_ir(model, fb, robot, query):
                 entry["role"], entry["derived_from"] = "parameter", atom_text("parameter", (v,))
         variables[namer[v]] = entry
 
-    calls, rets, jsign = {}, {}, {}
+    calls, rets, jsign, axis_of = {}, {}, {}, {}
     for c, k, kernel, targs in model.get("call"):
         calls.setdefault(c, {})[k] = (kernel, targs)
+    for c, k, i, v in model.get("call_axis"):
+        axis_of[c, k] = (i, v)
     for c, k, o, sg in model.get("ret"):
         rets.setdefault(c, {}).setdefault(k, []).append((o, sg))
     for c, sg in model.get("jsign"):
@@ -307,6 +309,9 @@ def build_ir(model, fb, robot, query):
                 kernel, targs = calls[c][k]
                 roles = {_call_arg_key(v): r for r, v in args.get(c, {}).items()}
                 step = {"kernel": str(kernel), "args": [place(t) for t in targs]}
+                if (c, k) in axis_of:       # the unit axis, as the kernel's parameter i
+                    i, v = axis_of[c, k]
+                    step["args"].insert(i, {"v": namer[v]})
                 # the scalar it returns, into its outputs in the order of their roles
                 ret = sorted(rets.get(c, {}).get(k, ()), key=lambda r: (roles.get(_call_arg_key(r[0]), ""),
                                                                         term_text(r[0]), r[1]))
@@ -314,6 +319,8 @@ def build_ir(model, fb, robot, query):
                     step["ret"] = [{"out": place(o), "sign": sg} for o, sg in ret]
                 steps.append(step)
                 closures[namer[c]]["derived_from"].append(atom_text("call", (c, k, kernel, targs)))
+                if (c, k) in axis_of:
+                    closures[namer[c]]["derived_from"].append(atom_text("call_axis", (c, k, *axis_of[c, k])))
                 for o, sg in ret:
                     closures[namer[c]]["derived_from"].append(atom_text("ret", (c, k, o, sg)))
             closures[namer[c]]["calls"] = steps
@@ -577,6 +584,11 @@ def _fold(fold, v, k, size):
         return fold.segment_inertia(v.args[0])
     if isinstance(k, Fn) and k.name == "joint_subspace":
         return _subspace(fold, *k.args)
+    if isinstance(k, Fn) and k.name == "unit_axis":          # a joint's axis as a vector (rules/calls.lp)
+        a = k.args[0]
+        if a.name == "dir":
+            return fold.axis(a.args[0])
+        return [float(a.args[1]) if x == str(a.args[0]) else 0.0 for x in "xyz"]
     if isinstance(k, Fn) and k.name == "base_acceleration":
         return fold.base_acceleration(k.args[0])
     if isinstance(k, Fn) and k.name == "base_acceleration_iface":      # [linear; angular] (a runtime parameter)

@@ -345,19 +345,10 @@ def lower(ir):
         elif var.get("kind") == "spherical":   # three DoF, S = [I3; 0]: no axis, no sign
             step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "spherical", "", "", ""
             step["macro"] = SPHERICAL_MACROS.get(c["operator"], step["macro"])
-        elif "kind" in var:
+        elif "kind" in var:                   # one DoF about or along a principal axis (a general one: calls)
             axis = var["axis"]
-            sign = var.get("sign", 1) * axis["sign"]
-            step["kind"] = var["kind"]
-            step["sfx"] = "" if axis["axis"] == "general" else "_" + axis["axis"]
-            step["neg"] = "-" if sign < 0 else ""
-            if axis["axis"] == "general":
-                cname_axis = f"K_axis_{cname}"
-                constants.append({"name": identifier(cname_axis), "size": 3, "quantity": c_code("unit axis"),
-                                  "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})
-                step["axis_arg"] = cname_axis + ", "
-            else:
-                step["axis_arg"] = ""
+            step["kind"], step["sfx"], step["axis_arg"] = var["kind"], "_" + axis["axis"], ""
+            step["neg"] = "-" if var.get("sign", 1) * axis["sign"] < 0 else ""
         if "m" in var:
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
         if "n" in var:
@@ -402,17 +393,6 @@ def lower(ir):
                 step["macro"] = "kkt_correct_block"
         if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
             step["macro"] = "grasp_wrench_" + var["grasp"]
-        if c["operator"] == "loop_error" and "grasp" in var:
-            step["macro"], step["grasp"] = "loop_error_grasp", var["grasp"]
-        elif c["operator"] == "loop_error":      # the check takes the axis as a vector, principal or not
-            axis = var["axis"]
-            vec = axis["direction"] if axis["axis"] == "general" else \
-                [float(axis["sign"]) if a == axis["axis"] else 0.0 for a in "xyz"]
-            step["axis_const"] = f"K_axis_{cname}"
-            if axis["axis"] != "general":       # a general axis has its constant from the joint variant
-                constants.append({"name": identifier(step["axis_const"]), "size": 3, "quantity": c_code("unit axis"),
-                                  "init": c_code(", ".join(_fmt(x) for x in vec))})
-            step["a"]["axis"] = step["axis_const"]
         if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
@@ -431,7 +411,6 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
-        # a general axis (no call facts, rules/calls.lp): the joint's kernels take its axis constant
         if c["operator"] == "inertia_through_joint":     # centroidal.lp: the joint's pose, then the inertia
             step["macro"] = "inertia_through_joint" + ("_origin" if var.get("offset") == "identity" else "")
         if c["operator"] == "joint_pose":
@@ -459,8 +438,7 @@ def lower(ir):
                                 "a": {"out": "out->none[0]"}}))
 
     used = {x.split("[")[0] for s in steps
-            for x in (s["names"] if "calls" in s else s["uses"] if "uses" in s else s["a"].values())} \
-        | {s.get("axis_arg", "")[:-2] for s in steps}
+            for x in (s["names"] if "calls" in s else s["uses"] if "uses" in s else s["a"].values())}
     constants = [k for k in constants if k["name"] in used]
 
     derivatives = any(v["role"] == "output" and v["quantity"] in MATRIX_QUANTITIES for v in variables.values())

@@ -41,18 +41,26 @@ class ModelMismatch(Exception):
 
 # ------------------------------------------------------------------ relations
 class Relation:
-    __slots__ = ("facts", "buckets", "indexes")
+    __slots__ = ("facts", "buckets", "indexes", "hindexes")
 
     def __init__(self):
         self.facts = {}  # args -> height
         self.buckets = defaultdict(list)  # height -> [args]
         self.indexes = {}  # positions -> {key: [args]}
+        self.hindexes = {}  # positions -> {(key, height): [args]}: the semi-naive delta by key
 
     def add(self, args, h):
         self.facts[args] = h
         self.buckets[h].append(args)
         for pos, idx in self.indexes.items():
             key = tuple(args[p] for p in pos)
+            lst = idx.get(key)
+            if lst is None:
+                idx[key] = [args]
+            else:
+                lst.append(args)
+        for pos, idx in self.hindexes.items():
+            key = (tuple(args[p] for p in pos), h)
             lst = idx.get(key)
             if lst is None:
                 idx[key] = [args]
@@ -74,6 +82,21 @@ class Relation:
                     lst.append(args)
             self.indexes[pos] = idx
         return idx.get(key, ())
+
+    def lookup_at(self, pos, key, h):
+        """The facts of height h whose positions pos hold key."""
+        idx = self.hindexes.get(pos)
+        if idx is None:
+            idx = {}
+            for args, ah in self.facts.items():
+                k = (tuple(args[p] for p in pos), ah)
+                lst = idx.get(k)
+                if lst is None:
+                    idx[k] = [args]
+                else:
+                    lst.append(args)
+            self.hindexes[pos] = idx
+        return idx.get((key, h), ())
 
     def max_height(self):
         return max(self.buckets) if self.buckets else -1
@@ -459,8 +482,7 @@ class Explainer:
                 return
             mode = p.mode
             if mode == "eq":
-                cands = rel.buckets.get(h - 1, ()) if not p.pos else \
-                    [a for a in rel.lookup(p.pos, key) if rel.facts[a] == h - 1]
+                cands = rel.buckets.get(h - 1, ()) if not p.pos else rel.lookup_at(p.pos, key, h - 1)
             else:
                 cands = rel.lookup(p.pos, key)
             facts = rel.facts

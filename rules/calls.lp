@@ -7,6 +7,8 @@
 %   jsign(C, S):              closure C's joint coordinate is S times the coordinate along the axis its
 %                             kernels take (the joint's sign times the principal axis's sign).
 %   at_rest(V):               variable V is a zero motion (a fixed root's twist or acceleration).
+%   call_axis(C, K, I, V):    step K of closure C passes the constant unit axis V as its kernel's
+%                             parameter I (0: the first), the others being Args in order.
 %
 % Arguments: v(V) the variable V (an array: its address; a scalar: its value), neg(A) the argument A
 % negated, addr(A) the address of A, ptr(A) A as an address (an array as it is, an element or a scalar by
@@ -15,18 +17,28 @@
 % the closure's statement block (d: D, ia: a 6 x 6 Ia, x: a pose, t: a 6-vector, f: a joint's n column
 % forces), mul(A, B) the product A B.
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
-% Without call facts, printed by codegen/lower.py's templates: a joint about or along a general axis
-% (its kernels take the axis as a constant the lowering makes), the scalar assignments of the motion
+% Without call facts, printed by codegen/lower.py's templates: the scalar assignments of the motion
 % drivers and mimic joints (copy, add, scale-add, affine), and the constraint-space sums and solves of
 % hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp).
 
 % ---------------------------------------------------------------- joint kernels
 jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
 jsign(C, 1) :- variant(C, kind, (free; spherical)).
+jsign(C, S) :- variant(C, sign, S), variant(C, axis, dir(_)).
 
-% jaxis(C, Ax): the axis in the name of closure C's joint kernels.
+% jaxis(C, Ax): the axis in the name of closure C's joint kernels (general: a direction they take).
 jaxis(C, Ax) :- variant(C, axis, principal(Ax, _)).
+jaxis(C, general) :- variant(C, axis, dir(_)).
 jaxis(C, none) :- variant(C, kind, (free; spherical)).
+
+% axis(A): the unit vector of joint axis A as a constant (3 entries, no unit): a general axis dir(D) is
+% the model's direction D, a principal one principal(Ax, S) the signed unit vector along Ax. A kernel
+% with an axis parameter (axis_param, kernels.lp) takes it there: a general axis's joint kernels, and
+% the loop checks (any axis).
+call_axis(C, K, I, axis(A)) :- call(C, K, Kn, _), axis_param(Kn, I), variant(C, axis, A).
+var(axis(A), unit_axis, 3) :- call_axis(_, _, _, axis(A)).
+constant(axis(A), unit_axis(A)) :- call_axis(_, _, _, axis(A)).
+needed(V) :- call_axis(C, _, _, V), needed_closure(C).
 
 % jk(C, F, Kn): closure C's joint kernel of family F is Kn.
 jk(C, F, Kn) :- variant(C, kind, Kind), jaxis(C, Ax), joint_kernel(F, Kind, Ax, Kn).
@@ -564,3 +576,13 @@ call(C, 1, Kn, (n(N), Col, v(P), O, S)) :- jac_cols(C, n, Kn, Col, O, S), varian
 call(C, 1, dyn2b_screw_swap, (v(I), v(Out))) :- closure(C, screw_swap), arg(C, in, I), arg(C, out, Out).
 % an n x n matrix cleared (derivatives.lp)
 call(C, 1, dyn2b_zero_n, (n(M * M), v(Out))) :- closure(C, zero_matrix), variant(C, m, M), arg(C, out, Out).
+
+% ---------------------------------------------------------------- loop checks (loops.lp, grasps.lp)
+% A cut joint's misalignment about its axis and gap (the kernel takes the axis, principal or not, as a
+% vector: call_axis); a grasp's by its kind (weld, point contact).
+grasp_check_kernel(weld, dyn2b_loop_error_weld).
+grasp_check_kernel(point_contact, dyn2b_loop_error_point_contact).
+call(C, 1, Kn, (v(W), v(O), v(Out))) :- closure(C, loop_error), not variant(C, grasp, _),
+        variant(C, kind, K), joint_kernel(loop_error, K, general, Kn), arg(C, wrt, W), arg(C, of, O), arg(C, out, Out).
+call(C, 1, Kn, (v(W), v(O), v(Out))) :- closure(C, loop_error), variant(C, grasp, G), grasp_check_kernel(G, Kn),
+        arg(C, wrt, W), arg(C, of, O), arg(C, out, Out).

@@ -5,8 +5,9 @@
 %   kernel_source(K, File): K is defined in dyn2b/src/File (compiled and linked when called).
 %   joint_kernel(Family, Kind, Axis, K): K is kernel Family for a joint of kind Kind (revolute_cs:
 %                             a revolute joint given cos and sin of its angle) about or along
-%                             principal axis Axis (x, y, z), a general axis it takes as its
-%                             first parameter (general), or none (a joint of several DoF).
+%                             principal axis Axis (x, y, z), a general axis it takes as a
+%                             parameter (general), or none (a joint of several DoF).
+%   axis_param(K, I):          K's parameter I (0: the first) is the unit axis of a general joint.
 
 kernel(dyn2b_aba_accel_free, "free.h", 7).
 kernel(dyn2b_aba_accel_from_parent, "aba.h", 4).
@@ -487,3 +488,25 @@ joint_kernel(twist_add, revolute, y, dyn2b_twist_add_revolute_y).
 joint_kernel(twist_add, revolute, z, dyn2b_twist_add_revolute_z).
 joint_kernel(twist_add, spherical, none, dyn2b_twist_add_spherical).
 joint_kernel(u_minus_ut, spherical, none, dyn2b_u_minus_ut_spherical).
+
+axis_param(dyn2b_aba_project_prismatic, 1).
+axis_param(dyn2b_aba_project_revolute, 1).
+axis_param(dyn2b_acc_add_joint_bias_prismatic, 1).
+axis_param(dyn2b_acc_add_joint_bias_revolute, 1).
+axis_param(dyn2b_inertia_column_prismatic, 0).
+axis_param(dyn2b_inertia_column_revolute, 0).
+axis_param(dyn2b_joint_column_prismatic, 0).
+axis_param(dyn2b_joint_column_revolute, 0).
+axis_param(dyn2b_joint_torque_prismatic, 0).
+axis_param(dyn2b_joint_torque_revolute, 0).
+axis_param(dyn2b_loop_axis_world, 1).
+axis_param(dyn2b_loop_error_prismatic, 2).
+axis_param(dyn2b_loop_error_revolute, 2).
+axis_param(dyn2b_pose_compose_prismatic, 1).
+axis_param(dyn2b_pose_compose_revolute, 1).
+axis_param(dyn2b_pose_compose_revolute_cs, 1).
+axis_param(dyn2b_prismatic_pose, 0).
+axis_param(dyn2b_revolute_cs_pose, 0).
+axis_param(dyn2b_revolute_pose, 0).
+axis_param(dyn2b_twist_add_prismatic, 0).
+axis_param(dyn2b_twist_add_revolute, 0).

@@ -48,3 +48,27 @@ def test_every_closure_prints_its_derived_calls(gen3, query):
             assert c["operator"] in TEMPLATED, f"{query}: {name} ({c['operator']}) has no call facts"
             continue
         assert _CALL.findall(blocks[name]) == [k["kernel"] for k in c["calls"]], (query, name)
+
+
+@pytest.mark.parametrize("query", ["rnea", "aba", "crba", "jacobian", "rnea_derivatives"])
+def test_a_general_axis_is_a_derived_constant_of_its_calls(tmp_path, query):
+    """tests/data/continuous_arm.urdf's joints turn about general axes: their kernels are the general ones,
+    each taking the unit axis the rules declare (call_axis, a constant axis(dir(D)) of the model's direction),
+    in the kernel's own parameter place (axis_param, kernels.lp); the lowering makes no constant of its own."""
+    from conftest import ROOT
+    import kinlog
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        s = kinlog.synthesize(ROOT / "tests" / "data" / "continuous_arm.urdf", query=query, validate=False,
+                              policies={"specialize": "kernels"})
+    ir, c_text = s.ir, (s.directory / f"{s.name}.c").read_text()
+    axes = {n: v for n, v in ir["variables"].items() if v["quantity"] == "unit_axis"}
+    assert axes and all(v["role"] == "constant" and v["term"].startswith("axis(dir(") for v in axes.values())
+    for v in axes.values():
+        assert abs(sum(x * x for x in v["init"]) - 1) < 1e-12
+    general = [k for c in ir["closures"].values() for k in c.get("calls", ())
+               if any(a.get("v") in axes for a in k["args"])]
+    assert general and all(not re.search(r"_[xyz]$", k["kernel"]) for k in general)
+    for c in ir["closures"].values():
+        assert "calls" in c or c["operator"] in TEMPLATED, c["operator"]
+    assert "K_axis_" not in c_text.replace("K_axis_dir_", "")

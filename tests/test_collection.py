@@ -12,12 +12,15 @@ checks still run. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, default 2
 (kinlog.synthesize), so a second run only loads libraries; the cold sweep's time is logged in
 KINLOG_CACHE/sweep/collection-sweep.log (nothing here is timed).
 
-The form of the C: a robot of at most SCALAR_DOF degrees of freedom (47 of the 68 files Pinocchio loads)
+Files that Pinocchio reads as the same model (names, joints, placements, inertias: 8 of the 68 it loads,
+e.g. ur5_joint_limited_robot.urdf, panda_collision.urdf) are compared once, as tests/test_frames_collection.py
+does. The form of the C: a robot of at most SCALAR_DOF degrees of freedom (47 of the 68 files Pinocchio loads)
 is compared in the default scalar form (policy specialize), a larger one in the kernels form of the same
 IR; the scalar ABA of a 30-to-100-DoF robot is 15-50 s of gcc each, half of the cold sweep's 610 s on two
 cores. The scalar form of the large robots is compared by tests/test_urdf_robots.py and tests/test_aba.py
 (Talos), and measured by make bench.
 """
+import hashlib
 import os
 import warnings
 import time
@@ -43,11 +46,39 @@ EXPECTED_REFUSALS = {}
 SCALAR_DOF = 24
 
 
+def _digest(model):
+    """What Pinocchio read: each joint's name, type, parent, placement and body inertia."""
+    import numpy as np
+    h = hashlib.sha256()
+    for j in range(1, model.njoints):
+        h.update(f"{model.names[j]}|{model.joints[j].shortname()}|{model.parents[j]}|"
+                 f"{np.round(model.jointPlacements[j].homogeneous, 12).tobytes().hex()}|"
+                 f"{np.round(model.inertias[j].toDynamicParameters(), 12).tobytes().hex()}".encode())
+    return h.hexdigest()
+
+
 def _files():
-    """Every URDF of the collection (KINLOG_SWEEP_ONLY=word,word: only paths containing one of them)."""
+    """Every URDF of the collection, one per model Pinocchio reads the same (a joint-limited or
+    collision-mesh twin is compared once; a file Pinocchio cannot load is kept: its refusal is tested);
+    KINLOG_SWEEP_ONLY=word,word: only paths containing one of them."""
     files = sorted(str(p.relative_to(ROBOTS)) for p in ROBOTS.rglob("*.urdf")) if ROBOTS else []
     only = [w for w in os.environ.get("KINLOG_SWEEP_ONLY", "").split(",") if w]
-    return [f for f in files if any(w in f for w in only)] if only else files
+    files = [f for f in files if any(w in f for w in only)] if only else files
+    if not files:
+        return []
+    import pinocchio as pin
+    seen, out = set(), []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for f in files:
+            try:
+                d = _digest(pin.buildModelFromUrdf(str(ROBOTS / f)))
+            except Exception:  # noqa: BLE001 - Pinocchio cannot load it: compared as a refusal
+                d = f
+            if d not in seen:
+                seen.add(d)
+                out.append(f)
+    return out
 
 
 def _sweep_one(rel):
@@ -80,7 +111,7 @@ def sweep():
     if ROBOTS is None:
         pytest.skip("example-robot-data is not installed")
     jobs = int(os.environ.get("KINLOG_SWEEP_JOBS", "2"))
-    files = _files()
+    files = FILES
     if jobs <= 1:
         return dict(zip(files, map(_sweep_one, files)))
     import multiprocessing
@@ -107,7 +138,10 @@ def _init(tests):
     sys.path.insert(0, tests)
 
 
-@pytest.mark.parametrize("rel", _files() or ["(example-robot-data absent)"])
+FILES = _files()
+
+
+@pytest.mark.parametrize("rel", FILES or ["(example-robot-data absent)"])
 def test_collection_file(sweep, rel):
     kind, detail, pin_error = sweep[rel]
     if rel in EXPECTED_REFUSALS:

@@ -469,7 +469,9 @@ def test_proof_bundle_verifies(tmp_path):
     kl = [sys.executable, "-m", "kinlog", "--quiet"]
     out = tmp_path / "kinova"
     r = subprocess.run([*kl, "synth", str(urdf_path("kinova")), "--query", "aba", "--out", str(out), "--proofs",
-                        "--no-compile"], capture_output=True, text=True, cwd=ROOT)
+                        # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+                        "--no-compile", "--policy", "specialize=kernels"],
+                       capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     r = subprocess.run([*kl, "check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")],
                        capture_output=True, text=True, cwd=ROOT)

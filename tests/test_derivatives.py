@@ -200,7 +200,9 @@ def test_proof_bundles_verify(query, tmp_path):
     kl = [sys.executable, "-m", "kinlog", "--quiet"]
     out = tmp_path / query
     r = subprocess.run([*kl, "synth", *map(str, sorted(GEN3.glob("*.jsonld"))), "--query",
-                        str(QUERIES / f"{query}.jsonld"), "--out", str(out), "--proofs", "--no-compile"],
+                        str(QUERIES / f"{query}.jsonld"), "--out", str(out), "--proofs", "--no-compile",
+                        # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+                        "--policy", "specialize=kernels"],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     r = subprocess.run([*kl, "check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")],

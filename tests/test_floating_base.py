@@ -220,7 +220,9 @@ def test_cli_proofs(tmp_path):
     from conftest import ROOT
     out = tmp_path / "solo12-ff-aba"
     cmd = [sys.executable, "-m", "kinlog", "--quiet", "synth", str(urdf_path("solo12")), "--query", "aba",
-           "--floating-base", "--robot", "solo12", "--name", "ff_aba", "--proofs", "--out", str(out)]
+           "--floating-base", "--robot", "solo12", "--name", "ff_aba", "--proofs", "--out", str(out),
+           # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+           "--policy", "specialize=kernels"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     header = (out / "solo12_ff_aba.h").read_text()

@@ -155,7 +155,8 @@ def test_root_frame_proofs_verify(tmp_path, query):
     from kinlog import pipeline
     from kinlog.datalog.checker import check_bundle
     syn = pipeline.synthesize(gen3_files(), QUERIES / f"{query}.jsonld", robot="gen3", validate_models=False,
-                              policies={"frame": "root"})
+                              # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+                              policies={"frame": "root", "specialize": "kernels"})
     pipeline.write_outputs(syn, tmp_path / query, compile_lib=False, proofs=True)
     ok, failures, _ = check_bundle(str(tmp_path / query / "proofs"), [str(ROOT / "rules")])
     assert ok, failures[:5]

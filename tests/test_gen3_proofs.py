@@ -20,7 +20,8 @@ def run(*args):
 def bundle(request, tmp_path_factory):
     out = tmp_path_factory.mktemp("b") / request.param
     r = run("synth", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / f"{request.param}.jsonld",
-            "--out", out, "--proofs", "--no-compile")
+            # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+            "--out", out, "--proofs", "--no-compile", "--policy", "specialize=kernels")
     assert r.returncode == 0, r.stderr
     return out / "proofs"
 

@@ -143,7 +143,8 @@ def test_regressor_proofs_verify(tmp_path):
     files = gen3_files()
     qpath = tmp_path / "regressor.jsonld"
     pipeline.named_query(qpath, "regressor", files, default_gravity=True)
-    syn = pipeline.synthesize(files, qpath, robot="gen3", query="regressor")
+    # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+    syn = pipeline.synthesize(files, qpath, robot="gen3", query="regressor", policies={"specialize": "kernels"})
     pipeline.write_outputs(syn, tmp_path / "reg", compile_lib=False, proofs=True)
     ok, failures, _ = check_bundle(str(tmp_path / "reg" / "proofs"), [str(ROOT / "rules")])
     assert ok, failures[:5]

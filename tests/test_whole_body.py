@@ -226,7 +226,9 @@ def test_proofs_verify_and_tampering_is_rejected(tmp_path, query):
     kl = [sys.executable, "-m", "kinlog"]
     out = tmp_path / query
     r = subprocess.run(kl + ["synth", *map(str, gen3_files()), "--query", str(QUERIES / f"{query}.jsonld"),
-                             "--robot", "gen3", "--proofs", "--no-compile", "--out", str(out)],
+                             "--robot", "gen3", "--proofs", "--no-compile", "--out", str(out),
+                             # the kernels form: the scalar form's bundle (proofs/scalar) is test_specialize.py's
+                             "--policy", "specialize=kernels"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     check = kl + ["check-proofs", str(out / "proofs"), "--rules", str(ROOT / "rules")]

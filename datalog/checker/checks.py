@@ -308,7 +308,8 @@ class Checker:
 
     def check_calls(self, where, c, C, atoms, vterm):
         """The closure's calls (rules/calls.lp): each IR call is a verified call(C, K, Kernel, Args) atom
-        whose arguments are the IR's, of a catalogued kernel of that many parameters (kernel/3), its
+        whose arguments are the IR's (with the unit axis of a verified call_axis atom at its place), of a
+        catalogued kernel of that many parameters (kernel/3), its
         results verified ret(C, K, Out, Sign) atoms; and the closure has every call the rules derive."""
         calls = c.get("calls")
         if calls is None and not any(a[0] in ("call", "ret") for _t, a in atoms):
@@ -318,6 +319,9 @@ class Checker:
         calls = calls if isinstance(calls, list) else []
         q_start = self.q_start
         seen_calls, seen_rets = set(), set()
+        # call_axis(C, K, I, V): call K takes the unit axis V as its parameter I, besides the call's Args
+        axes = {a[1][1][1]: (a[1][2][1], a[1][3]) for _t, a in atoms if a[0] == "call_axis" and len(a[1]) == 4
+                and a[1][0] == C and a[1][1][0] == "n" and a[1][2][0] == "n"}
         for t, a in atoms:
             if a[0] == "call" and len(a[1]) == 4:
                 Cc, K, kernel, targs = a[1]
@@ -329,6 +333,9 @@ class Checker:
                 if show(kernel) != ic.get("kernel"):
                     self.fail(f"{where}: call {k} is {ic.get('kernel')} in the IR but {show(kernel)} in {t}")
                 items = targs[2] if targs[0] == "f" and targs[1] == "" else None
+                if items is not None and k in axes:
+                    i, v = axes[k]
+                    items = (*items[:i], ("f", "v", (v,)), *items[i:])
                 iargs = ic.get("args") if isinstance(ic.get("args"), list) else None
                 if items is None or iargs is None or len(items) != len(iargs) or \
                         not all(self.call_arg(x, y, vterm, q_start) for x, y in zip(iargs, items)):

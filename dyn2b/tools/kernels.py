@@ -51,8 +51,14 @@ def _arity(params):
     return 0 if params in ("", "void") else params.count(",") + 1
 
 
+def _axis_param(params):
+    """The index of the parameter named axis (a general joint kernel's unit axis), else None."""
+    names = [re.sub(r"\[.*", "", p).split()[-1].lstrip("*") for p in params.split(",") if p.strip()]
+    return names.index("axis") if "axis" in names else None
+
+
 def catalogue(cc=None):
-    """{kernel: (header, arity)}, {source file: [kernels]}."""
+    """{kernel: (header, arity, index of its axis parameter or None)}, {source file: [kernels]}."""
     cc = cc or os.environ.get("CC", "gcc")
     headers = sorted(p.name for p in (INCLUDE / "dyn2b").glob("*.h"))
     kernels = {}
@@ -61,7 +67,7 @@ def catalogue(cc=None):
             if f != h:
                 continue
             for name, params in _FUNCTION.findall(text):
-                kernels.setdefault(name, (h, _arity(params)))
+                kernels.setdefault(name, (h, _arity(params), _axis_param(params)))
     sources = {}
     for c in sorted(SRC.glob("*.c")):
         if c.name == "export.c":          # re-emits the inline kernels for libdyn2b.so only
@@ -99,14 +105,17 @@ def text(cc=None):
              "%   kernel_source(K, File): K is defined in dyn2b/src/File (compiled and linked when called).",
              "%   joint_kernel(Family, Kind, Axis, K): K is kernel Family for a joint of kind Kind (revolute_cs:",
              "%                             a revolute joint given cos and sin of its angle) about or along",
-             "%                             principal axis Axis (x, y, z), a general axis it takes as its",
-             "%                             first parameter (general), or none (a joint of several DoF).",
+             "%                             principal axis Axis (x, y, z), a general axis it takes as a",
+             "%                             parameter (general), or none (a joint of several DoF).",
+             "%   axis_param(K, I):          K's parameter I (0: the first) is the unit axis of a general joint.",
              ""]
-    lines += [f'kernel({k}, "{h}", {a}).' for k, (h, a) in sorted(kernels.items())]
+    lines += [f'kernel({k}, "{h}", {a}).' for k, (h, a, _x) in sorted(kernels.items())]
     lines.append("")
     lines += [f'kernel_source({k}, "{f}").' for f, ks in sorted(sources.items()) for k in ks]
     lines.append("")
     lines += [f"joint_kernel({f}, {kind}, {axis}, {k})." for f, kind, axis, k in joint_kernels(kernels)]
+    lines.append("")
+    lines += [f"axis_param({k}, {x})." for k, (_h, _a, x) in sorted(kernels.items()) if x is not None]
     return "\n".join(lines) + "\n"
 
 
