@@ -61,12 +61,14 @@ def global_vars(rule):
 
 
 class Evaluator:
-    """Solve rule bodies against a Store.  Literal order is chosen dynamically per binding."""
+    """Solve rule bodies against a Store.  Literal order is chosen per bound-variable set (_plan)."""
 
-    def __init__(self, store, where):
+    def __init__(self, store, where, plans=None):
         self.store = store
         self.where = where   # file:line for error messages
         self.negstore = None
+        # (literals, bound variables) -> the next literal's plan (_plan): one rule's, kept by its caller
+        self._plans = {} if plans is None else plans
 
     def solve(self, lits, s, gvars, delta=None):
         """Yield every extension of binding s satisfying all lits.  delta=(i, rows) restricts lit i."""
@@ -82,48 +84,7 @@ class Evaluator:
         if not lits:
             yield s
             return
-        best = None
-        for j, l in enumerate(lits):
-            kind = l[0]
-            if kind == "cmp":
-                _, op, a, b = l
-                ga = vars_of(a, set()) <= s.keys() and not has_anon(a)
-                gb = vars_of(b, set()) <= s.keys() and not has_anon(b)
-                if ga and gb:
-                    best = (j, "test")
-                    break
-                if op == "=" and (ga and arith_free(b) or gb and arith_free(a)):
-                    best = (j, "bind")
-                    break
-            elif kind == "not":
-                if lit_vars(l) <= s.keys():
-                    best = (j, "not")
-                    break
-            elif kind == "agg":
-                inner = set()
-                for terms, conds in l[2]:
-                    for t in terms:
-                        vars_of(t, inner)
-                    for c in conds:
-                        inner |= lit_vars(c)
-                if (inner & gvars) <= s.keys() and self._guards_ready(l, s):
-                    best = (j, "agg")
-                    break
-        if best is None:
-            score = None
-            for j, l in enumerate(lits):
-                if l[0] != "pos":
-                    continue
-                args = l[1][1]
-                ok = all(arith_free(a) or vars_of(a, set()) <= s.keys() for a in args)
-                if not ok:
-                    continue
-                nb = sum(1 for a in args if vars_of(a, set()) <= s.keys() and not has_anon(a))
-                if score is None or nb > score:
-                    best, score = (j, "pos"), nb
-        if best is None:
-            raise Reject(f"{self.where}: unsafe rule (cannot order literals {lits})")
-        j, how = best
+        j, how, extra = self._plan(lits, s, gvars)
         l = lits[j]
         rest = lits[:j] + lits[j + 1:]
         if how == "test":
@@ -133,9 +94,7 @@ class Evaluator:
             except Undef:
                 pass
         elif how == "bind":
-            _, op, a, b = l
-            ga = vars_of(a, set()) <= s.keys() and not has_anon(a)
-            pat, val = (b, a) if ga else (a, b)
+            pat, val = extra
             try:
                 g = ev(val, s)
             except Undef:
@@ -150,21 +109,75 @@ class Evaluator:
             for s2 in self.agg_bind(l, s, gvars):
                 yield from self.solve(rest, s2, gvars)
         else:
-            name, args = l[1]
-            pos, key, pats = [], [], []
+            pred, pos, keyterms, pats = extra
             try:
-                for i, a in enumerate(args):
-                    if vars_of(a, set()) <= s.keys() and not has_anon(a):
-                        pos.append(i)
-                        key.append(ev(a, s))
-                    else:
-                        pats.append((i, a))
+                key = tuple(ev(a, s) for a in keyterms)
             except Undef:
                 return
-            for row in self.store.find((name, len(args)), tuple(pos), tuple(key)):
+            for row in self.store.find(pred, pos, key):
                 s2 = dict(s)
                 if all(unify(a, row[i], s2) for i, a in pats):
                     yield from self.solve(rest, s2, gvars)
+
+    def _plan(self, lits, s, gvars):
+        """(literal index, how, what it needs) for the next literal: the choice depends only on which
+        variables are bound, so it is made once per literal list and bound set (an aggregate's readiness
+        also on gvars: not kept). The literals are the parsed rules' own objects, alive for the run."""
+        agg = any(l[0] == "agg" for l in lits)
+        key = None if agg else (tuple(map(id, lits)), frozenset(s))
+        plan = self._plans.get(key) if key is not None else None
+        if plan is None:
+            plan = self._choose(lits, s.keys(), gvars)
+            if key is not None:
+                self._plans[key] = plan
+        return plan
+
+    def _choose(self, lits, bound, gvars):
+        best = None
+        for j, l in enumerate(lits):
+            kind = l[0]
+            if kind == "cmp":
+                _, op, a, b = l
+                ga = vars_of(a, set()) <= bound and not has_anon(a)
+                gb = vars_of(b, set()) <= bound and not has_anon(b)
+                if ga and gb:
+                    return j, "test", None
+                if op == "=" and (ga and arith_free(b) or gb and arith_free(a)):
+                    return j, "bind", ((b, a) if ga else (a, b))
+            elif kind == "not":
+                if lit_vars(l) <= bound:
+                    return j, "not", None
+            elif kind == "agg":
+                inner = set()
+                for terms, conds in l[2]:
+                    for t in terms:
+                        vars_of(t, inner)
+                    for c in conds:
+                        inner |= lit_vars(c)
+                if (inner & gvars) <= bound and self._guards_ready(l, bound):
+                    return j, "agg", None
+        score = None
+        for j, l in enumerate(lits):
+            if l[0] != "pos":
+                continue
+            args = l[1][1]
+            ok = all(arith_free(a) or vars_of(a, set()) <= bound for a in args)
+            if not ok:
+                continue
+            nb = sum(1 for a in args if vars_of(a, set()) <= bound and not has_anon(a))
+            if score is None or nb > score:
+                best, score = j, nb
+        if best is None:
+            raise Reject(f"{self.where}: unsafe rule (cannot order literals {lits})")
+        name, args = lits[best][1]
+        pos, keyterms, pats = [], [], []
+        for i, a in enumerate(args):
+            if vars_of(a, set()) <= bound and not has_anon(a):
+                pos.append(i)
+                keyterms.append(a)
+            else:
+                pats.append((i, a))
+        return best, "pos", ((name, len(args)), tuple(pos), tuple(keyterms), tuple(pats))
 
     def present(self, atom, s, store):
         name, args = atom
@@ -184,12 +197,12 @@ class Evaluator:
         return False
 
     @staticmethod
-    def _guards_ready(l, s):
+    def _guards_ready(l, bound):
         for g in (l[3] and (l[3][0], l[3][1]), l[4] and (l[4][1], l[4][0])):
             if not g:
                 continue
             t, op = g
-            if vars_of(t, set()) <= s.keys():
+            if vars_of(t, set()) <= bound:
                 continue
             if op != "=" or not arith_free(t):
                 return False

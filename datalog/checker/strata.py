@@ -63,6 +63,7 @@ class Model:
 
     def __init__(self, rules, facts, wanted):
         self.rules = rules
+        self._plans = {}     # id(rule) -> its literal plans (relations.Evaluator): self.rules keeps them alive
         by_head = {}
         succ = {}
         nodes = set(p for p, _ in facts)
@@ -111,7 +112,7 @@ class Model:
         while True:
             new = {}
             for r in rules:
-                ev_ = Evaluator(store, f"{r['file']}:{r['line']}")
+                ev_ = Evaluator(store, f"{r['file']}:{r['line']}", self._plans.setdefault(id(r), {}))
                 ev_.negstore = negstore
                 gv = global_vars(r)
                 body = r["body"]
