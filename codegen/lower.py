@@ -345,10 +345,20 @@ def lower(ir):
         elif var.get("kind") == "spherical":   # three DoF, S = [I3; 0]: no axis, no sign
             step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "spherical", "", "", ""
             step["macro"] = SPHERICAL_MACROS.get(c["operator"], step["macro"])
-        elif "kind" in var:                   # one DoF about or along a principal axis (a general one: calls)
+        elif "kind" in var:
             axis = var["axis"]
-            step["kind"], step["sfx"], step["axis_arg"] = var["kind"], "_" + axis["axis"], ""
-            step["neg"] = "-" if var.get("sign", 1) * axis["sign"] < 0 else ""
+            sign = var.get("sign", 1) * axis["sign"]
+            step["kind"] = var["kind"]
+            step["sfx"] = "" if axis["axis"] == "general" else "_" + axis["axis"]
+            step["neg"] = "-" if sign < 0 else ""
+            step["axis_arg"] = ""
+            if axis["axis"] == "general" and "calls" not in c:
+                # a template's general-axis kernel (a closure the rules name no calls for: the regressor's
+                # rows, a tabulated split solver's) takes the axis as a constant; with calls, call_axis
+                cname_axis = f"K_axis_{cname}"
+                constants.append({"name": identifier(cname_axis), "size": 3, "quantity": c_code("unit axis"),
+                                  "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})
+                step["axis_arg"] = cname_axis + ", "
         if "m" in var:
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
         if "n" in var:
@@ -438,7 +448,8 @@ def lower(ir):
                                 "a": {"out": "out->none[0]"}}))
 
     used = {x.split("[")[0] for s in steps
-            for x in (s["names"] if "calls" in s else s["uses"] if "uses" in s else s["a"].values())}
+            for x in (s["names"] if "calls" in s else s["uses"] if "uses" in s else s["a"].values())} \
+        | {s.get("axis_arg", "")[:-2] for s in steps}
     constants = [k for k in constants if k["name"] in used]
 
     derivatives = any(v["role"] == "output" and v["quantity"] in MATRIX_QUANTITIES for v in variables.values())

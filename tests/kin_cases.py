@@ -17,7 +17,8 @@ URDF_CASES = [("ur5", "ur5", False, ["tool0", "wrist_2_link"]),
               ("solo12_ff", "solo12", True, ["FL_FOOT", "HR_FOOT", "base_link"]),
               ("talos_ff", "talos", True, ["left_sole_link", "gripper_right_base_link"])]
 BALL_CASES = [("humanoid", "humanoid", False, ["left_hand", "right_foot", "head"])]
-CASES = [c[0] for c in URDF_CASES + BALL_CASES]
+# Talos on its floating base only (talos_ff: the same tree; the fixed-base twin doubled its cost)
+CASES = [c[0] for c in URDF_CASES + BALL_CASES if c[0] != "talos"]
 
 
 class Case:

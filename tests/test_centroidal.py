@@ -1,6 +1,6 @@
 """The centroidal query against Pinocchio: Ag (ccrba, computeCentroidalMap), hg (computeCentroidalMomentum),
 dAg (dccrba) and dhg (computeCentroidalMomentumTimeVariation), 1e-9 relative, on ur5, panda, kinova,
-solo12 and talos_full_v2 with a fixed base, solo12 and talos with a floating base, and two MJCF models with
+solo12 with a fixed base, solo12 and talos_full_v2 with a floating base, and two MJCF models with
 ball joints (Pinocchio's JointModelSpherical). Independent identities between kinlog's own outputs:
 Ag v = hg, and d(Ag v)/dt = Ag a + dAg v = dhg by central differences of hg along q(t) = q (+) t v,
 v(t) = v + t a. Both computations are checked: Ag and hg alone (the default, from subtree inertias in the
@@ -10,12 +10,12 @@ import pinocchio as pin
 import pytest
 
 from conftest import assert_close, rng
-from wb_oracle import BALL_CASES, URDF_CASES, Layout, pin_model, synthesize
+from wb_oracle import CASES, Layout, pin_model, synthesize
 
 STATES = 3
 
 
-@pytest.fixture(scope="module", params=[c[0] for c in URDF_CASES] + BALL_CASES)
+@pytest.fixture(scope="module", params=CASES)
 def robot(request, tmp_path_factory):
     path, ff, model = pin_model(request.param, tmp_path_factory)
     s = synthesize(path, ff, "centroidal", outputs=["Ag", "hg", "dAg", "dhg"])

@@ -1,5 +1,5 @@
 """The coriolis query against Pinocchio's computeCoriolisMatrix (its factorization), 1e-9 relative, on
-ur5, panda, kinova, solo12 and talos_full_v2 with a fixed base, solo12 and talos with a floating base,
+ur5, panda, kinova, solo12 with a fixed base, solo12 and talos_full_v2 with a floating base,
 and two MJCF models with ball joints. Independent identities with kinlog's own solvers: C v + g = nle
 (the nle and gravity queries), and dM/dt = C + C^T with dM/dt by central differences of the crba query
 along q(t) = q (+) t v."""
@@ -8,12 +8,12 @@ import pinocchio as pin
 import pytest
 
 from conftest import assert_close, rng
-from wb_oracle import BALL_CASES, URDF_CASES, Layout, pin_model, synthesize
+from wb_oracle import CASES, Layout, pin_model, synthesize
 
 STATES = 3
 
 
-@pytest.fixture(scope="module", params=[c[0] for c in URDF_CASES] + BALL_CASES)
+@pytest.fixture(scope="module", params=CASES)
 def robot(request, tmp_path_factory):
     path, ff, model = pin_model(request.param, tmp_path_factory)
     solvers = {q: synthesize(path, ff, q) for q in ("coriolis", "nle", "gravity", "crba")}

@@ -1,6 +1,6 @@
 """The energy query against Pinocchio's computeKineticEnergy, computePotentialEnergy and
 computeMechanicalEnergy (its sign and zero: -sum of m g . c, zero at the root's origin), 1e-9 relative,
-on ur5, panda, kinova, solo12 and talos_full_v2 with a fixed base, solo12 and talos with a floating
+on ur5, panda, kinova and solo12 with a fixed base, solo12 and talos_full_v2 with a floating
 base, and two MJCF models with ball joints. Independently: the mechanical energy of an unactuated robot
 falling under gravity, integrated by RK4 over kinlog's ABA, stays constant."""
 import numpy as np
@@ -8,12 +8,12 @@ import pinocchio as pin
 import pytest
 
 from conftest import assert_close, rng
-from wb_oracle import BALL_CASES, URDF_CASES, Layout, pin_model, synthesize
+from wb_oracle import CASES, Layout, pin_model, synthesize
 
 STATES = 3
 
 
-@pytest.fixture(scope="module", params=[c[0] for c in URDF_CASES] + BALL_CASES)
+@pytest.fixture(scope="module", params=CASES)
 def robot(request, tmp_path_factory):
     path, ff, model = pin_model(request.param, tmp_path_factory)
     s = synthesize(path, ff, "energy")

@@ -1,7 +1,7 @@
 """The partial derivatives of frames' velocities and accelerations (queries frame_velocity_derivatives,
 frame_acceleration_derivatives) against Pinocchio's getFrameVelocityDerivatives and
 getFrameAccelerationDerivatives after computeForwardKinematicsDerivatives, in LOCAL and WORLD, 1e-9
-relative, on ur5, panda, kinova, solo12, talos (fixed and floating base: the free flyer's columns in
+relative, on ur5, panda, kinova, solo12 (fixed and floating), talos (floating base: the free flyer's columns in
 Pinocchio's tangent convention) and dm_control's humanoid with ball joints; and, independently of
 Pinocchio, against central differences of kinlog's own frame velocities (jacobian: v = J qd) along
 q (+) h e_k (pin.integrate, the tangent convention).

@@ -1,7 +1,7 @@
 """dJ/dt of frames (query jacobian_dot) against Pinocchio's getFrameJacobianTimeVariation after
 computeJointJacobiansTimeVariation in WORLD, LOCAL and LOCAL_WORLD_ALIGNED, and the classical
 acceleration of frames (fak's kl:classical-acceleration-of) against getFrameClassicalAcceleration in
-LOCAL and LOCAL_WORLD_ALIGNED, 1e-9 relative, on ur5, panda, kinova, solo12, talos (fixed and floating
+LOCAL and LOCAL_WORLD_ALIGNED, 1e-9 relative, on ur5, panda, kinova, solo12 (fixed and floating), talos (floating
 base) and dm_control's humanoid with ball joints. Mimic joints (Pinocchio's mimic=True) in jacobian, com and jacobian_dot. Identities between kinlog's own
 solvers:
 dJ qd + J qdd = the classical acceleration of FAK (local_world_aligned; local: the spatial acceleration,

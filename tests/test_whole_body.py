@@ -12,7 +12,8 @@ from conftest import DATA, QUERIES, assert_close, gen3_files, out_name, pin_conf
 from kinlog.targets import urdf_path
 
 N = 20
-ROBOTS = ["gen3", "ur5", "panda", "kinova", "solo12", "talos"]
+# Talos: tests/test_whole_body_floating.py (crba, jacobian, com on its floating base)
+ROBOTS = ["gen3", "ur5", "panda", "kinova", "solo12"]
 REFERENCES = {"world": pin.ReferenceFrame.WORLD, "local": pin.ReferenceFrame.LOCAL,
               "local_world_aligned": pin.ReferenceFrame.LOCAL_WORLD_ALIGNED}
 

@@ -19,6 +19,9 @@ URDF_CASES = [("ur5", "ur5", False), ("panda", "panda", False), ("kinova", "kino
               ("solo12", "solo12", False), ("talos", "talos", False), ("solo12_ff", "solo12", True),
               ("talos_ff", "talos", True)]
 BALL_CASES = ["ball_chain", "ball_float"]
+# the cases the whole-body tests run: Talos on its floating base only (talos_ff: the same 44-joint tree, its
+# fixed-base twin was a tenth of the suite's time over the twelve files that ran both); pin_model keeps both
+CASES = [c[0] for c in URDF_CASES if c[0] != "talos"] + BALL_CASES
 
 
 def pin_model(case, tmp_path_factory=None):
