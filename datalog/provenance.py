@@ -40,6 +40,14 @@ class ModelMismatch(Exception):
 
 
 # ------------------------------------------------------------------ relations
+def _put(idx, key, args):
+    lst = idx.get(key)
+    if lst is None:
+        idx[key] = [args]
+    else:
+        lst.append(args)
+
+
 class Relation:
     __slots__ = ("facts", "buckets", "indexes", "hindexes")
 
@@ -53,49 +61,27 @@ class Relation:
         self.facts[args] = h
         self.buckets[h].append(args)
         for pos, idx in self.indexes.items():
-            key = tuple(args[p] for p in pos)
-            lst = idx.get(key)
-            if lst is None:
-                idx[key] = [args]
-            else:
-                lst.append(args)
+            _put(idx, tuple(args[p] for p in pos), args)
         for pos, idx in self.hindexes.items():
-            key = (tuple(args[p] for p in pos), h)
-            lst = idx.get(key)
-            if lst is None:
-                idx[key] = [args]
-            else:
-                lst.append(args)
+            _put(idx, (tuple(args[p] for p in pos), h), args)
 
     def lookup(self, pos, key):
         if not pos:
             return self.facts.keys()
         idx = self.indexes.get(pos)
         if idx is None:
-            idx = {}
+            idx = self.indexes[pos] = {}
             for args in self.facts:
-                k = tuple(args[p] for p in pos)
-                lst = idx.get(k)
-                if lst is None:
-                    idx[k] = [args]
-                else:
-                    lst.append(args)
-            self.indexes[pos] = idx
+                _put(idx, tuple(args[p] for p in pos), args)
         return idx.get(key, ())
 
     def lookup_at(self, pos, key, h):
         """The facts of height h whose positions pos hold key."""
         idx = self.hindexes.get(pos)
         if idx is None:
-            idx = {}
+            idx = self.hindexes[pos] = {}
             for args, ah in self.facts.items():
-                k = (tuple(args[p] for p in pos), ah)
-                lst = idx.get(k)
-                if lst is None:
-                    idx[k] = [args]
-                else:
-                    lst.append(args)
-            self.hindexes[pos] = idx
+                _put(idx, (tuple(args[p] for p in pos), ah), args)
         return idx.get((key, h), ())
 
     def max_height(self):
