@@ -48,7 +48,8 @@ CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_", "f": "f_", "t": "t"}
 # others as one statement per call (macro calls).
 CALL_MACROS = {"aba_project": "aba_project_calls", "minv_project": "minv_project_calls",
                "aba_to_parent": "aba_to_parent_calls",
-               "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls"}
+               "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls",
+               "aba_factor": "minv_project_calls", "aba_project_u": "aba_project_u_calls"}
 # Otherwise, calls that pass a temporary print in a block that declares it: the pose X_ (tmp(x)), a
 # joint's n column forces f_ (tmp(f)), a 6-vector t (tmp(t)).
 TEMP_MACROS = {"x": "pose_temp_calls", "f": "force_temp_calls", "t": "screw_temp_calls"}
@@ -353,8 +354,8 @@ def lower(ir):
             step["neg"] = "-" if sign < 0 else ""
             step["axis_arg"] = ""
             if axis["axis"] == "general" and "calls" not in c:
-                # a template's general-axis kernel (a closure the rules name no calls for: the regressor's
-                # rows, a tabulated split solver's) takes the axis as a constant; with calls, call_axis
+                # a template's general-axis kernel (a closure the rules name no calls for: the cached
+                # articulated inertia's split steps) takes the axis as a constant; with calls, call_axis
                 cname_axis = f"K_axis_{cname}"
                 constants.append({"name": identifier(cname_axis), "size": 3, "quantity": c_code("unit axis"),
                                   "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})

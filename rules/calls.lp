@@ -19,9 +19,9 @@
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
 % Without call facts, printed by codegen/lower.py's templates: the scalar assignments of the motion
 % drivers and mimic joints (copy, add, scale-add, affine), the constraint-space sums and solves of
-% hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp), the
-% regressor's (regressor.lp) and the split steps of articulated_inertia=cached
-% (policy_articulated_inertia.lp); a general axis's there takes a constant the lowering makes.
+% hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp), and
+% the split steps of articulated_inertia=cached (policy_articulated_inertia.lp); a general axis's there
+% takes a constant the lowering makes.
 
 % ---------------------------------------------------------------- joint kernels
 jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
@@ -588,3 +588,42 @@ call(C, 1, Kn, (v(W), v(O), v(Out))) :- closure(C, loop_error), not variant(C, g
         variant(C, kind, K), joint_kernel(loop_error, K, general, Kn), arg(C, wrt, W), arg(C, of, O), arg(C, out, Out).
 call(C, 1, Kn, (v(W), v(O), v(Out))) :- closure(C, loop_error), variant(C, grasp, G), grasp_check_kernel(G, Kn),
         arg(C, wrt, W), arg(C, of, O), arg(C, out, Out).
+
+% ---------------------------------------------------------------- the regressor (regressor.lp)
+% Y's body block A(v, a), carried to the supporting joints' segments, and each joint's rows S^T A (a one-DoF
+% joint's ten entries signed along its kernel's axis; a joint of several DoF's rows, stride apart).
+call(C, 1, dyn2b_body_regressor, (v(T), v(A), v(Out))) :- closure(C, body_regressor),
+        arg(C, twist, T), arg(C, acc, A), arg(C, out, Out).
+call(C, 1, dyn2b_regressor_to_parent, (v(X), v(Ch), v(Out))) :- closure(C, regressor_to_parent),
+        arg(C, rel, X), arg(C, child, Ch), arg(C, out, Out).
+call(C, 1, Kn, (v(A), n(S), ptr(e(Y, I)))) :- closure(C, regressor_row), jaxis(C, Ax), Ax != none, jsign(C, S),
+        jk(C, regressor_row, Kn), arg(C, cols, A), arg(C, out, elem(Y, I)).
+call(C, 1, Kn, (v(A), ptr(e(Y, I)), n(St))) :- closure(C, regressor_row), jaxis(C, none), variant(C, stride, St),
+        jk(C, regressor_rows, Kn), arg(C, cols, A), arg(C, out, elem(Y, I)).
+
+% ---------------------------------------------------------------- articulated_inertia=cached
+% (policy_articulated_inertia.lp) ABA's steps split along the line between what q alone determines and
+% the rest: the same kernels as the unsplit steps above.
+call(C, 1, dyn2b_abi_from_rbi, (v(I), v(Ia))) :- closure(C, aba_init_ia), arg(C, inertia, I), arg(C, ia, Ia).
+call(C, 1, dyn2b_aba_bias_init, (v(I), v(T), n(0), v(Pa))) :- closure(C, aba_init_bias),
+        arg(C, inertia, I), arg(C, twist, T), arg(C, pa, Pa).
+call(C, 2, dyn2b_screw_zero, (v(B),)) :- closure(C, aba_init_bias), arg(C, bias, B).
+call(C, 3, Kn, (v(T), Qd, v(B))) :- closure(C, aba_init_bias), arg(C, twist, T), jv(C, qd, Qd),
+        jk(C, acc_add_joint_bias, Kn), arg(C, bias, B).
+% D = S^T IA S into the block's D, dinv = 1 / D (a free joint: the Cholesky factor of its 6 x 6 D)
+call(C, 1, Kn, (v(Ia), v(U), tmp(d))) :- closure(C, aba_factor), jaxis(C, Ax), Ax != none,
+        jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, u_vec, U).
+call(C, 1, dyn2b_aba_factor_free, (v(Ia), v(D))) :- closure(C, aba_factor), variant(C, kind, free),
+        arg(C, ia, Ia), arg(C, dinv, D).
+% u = tau - S^T pA
+call(C, 1, Kn, (v(Pa),)) :- closure(C, aba_project_u), jaxis(C, Ax), Ax != none, jk(C, joint_torque, Kn),
+        arg(C, pa, Pa).
+call(C, 1, dyn2b_aba_project_u_free, (v(Pa), v(T), v(U))) :- closure(C, aba_project_u), variant(C, kind, free),
+        arg(C, pa, Pa), arg(C, tau, T), arg(C, u, U).
+call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), v(R))) :- closure(C, aba_ia_to_parent),
+        arg(C, ia, Ia), arg(C, u_vec, U), arg(C, dinv, D), arg(C, ia_red, R).
+call(C, 2, dyn2b_abi_to_parent_acc, (v(X), v(R), v(P))) :- closure(C, aba_ia_to_parent),
+        arg(C, rel, X), arg(C, ia_red, R), arg(C, parent_ia, P).
+call(C, 1, dyn2b_aba_bias_to_parent, (v(X), v(Pa), v(R), v(B), v(U), mul(v(Us), v(D)), v(Ppa))) :-
+        closure(C, aba_pa_to_parent), arg(C, rel, X), arg(C, pa, Pa), arg(C, ia_red, R), arg(C, bias, B),
+        arg(C, u_vec, U), arg(C, u, Us), arg(C, dinv, D), arg(C, parent_pa, Ppa).

@@ -246,6 +246,15 @@ kernel(dyn2b_prismatic_pose_y, "joint.h", 2).
 kernel(dyn2b_prismatic_pose_z, "joint.h", 2).
 kernel(dyn2b_quat_to_rot, "free.h", 2).
 kernel(dyn2b_rate_store, "framerates.h", 3).
+kernel(dyn2b_regressor_row_entry, "regressor.h", 4).
+kernel(dyn2b_regressor_row_prismatic, "regressor.h", 4).
+kernel(dyn2b_regressor_row_prismatic_x, "regressor.h", 3).
+kernel(dyn2b_regressor_row_prismatic_y, "regressor.h", 3).
+kernel(dyn2b_regressor_row_prismatic_z, "regressor.h", 3).
+kernel(dyn2b_regressor_row_revolute, "regressor.h", 4).
+kernel(dyn2b_regressor_row_revolute_x, "regressor.h", 3).
+kernel(dyn2b_regressor_row_revolute_y, "regressor.h", 3).
+kernel(dyn2b_regressor_row_revolute_z, "regressor.h", 3).
 kernel(dyn2b_regressor_rows_free, "regressor.h", 3).
 kernel(dyn2b_regressor_rows_spherical, "regressor.h", 3).
 kernel(dyn2b_regressor_to_parent, "regressor.h", 3).
@@ -462,6 +471,14 @@ joint_kernel(joint_pose, prismatic, general, dyn2b_prismatic_pose).
 joint_kernel(joint_pose, prismatic, x, dyn2b_prismatic_pose_x).
 joint_kernel(joint_pose, prismatic, y, dyn2b_prismatic_pose_y).
 joint_kernel(joint_pose, prismatic, z, dyn2b_prismatic_pose_z).
+joint_kernel(regressor_row, prismatic, general, dyn2b_regressor_row_prismatic).
+joint_kernel(regressor_row, prismatic, x, dyn2b_regressor_row_prismatic_x).
+joint_kernel(regressor_row, prismatic, y, dyn2b_regressor_row_prismatic_y).
+joint_kernel(regressor_row, prismatic, z, dyn2b_regressor_row_prismatic_z).
+joint_kernel(regressor_row, revolute, general, dyn2b_regressor_row_revolute).
+joint_kernel(regressor_row, revolute, x, dyn2b_regressor_row_revolute_x).
+joint_kernel(regressor_row, revolute, y, dyn2b_regressor_row_revolute_y).
+joint_kernel(regressor_row, revolute, z, dyn2b_regressor_row_revolute_z).
 joint_kernel(regressor_rows, free, none, dyn2b_regressor_rows_free).
 joint_kernel(regressor_rows, spherical, none, dyn2b_regressor_rows_spherical).
 joint_kernel(joint_pose, revolute_cs, general, dyn2b_revolute_cs_pose).
@@ -506,6 +523,8 @@ axis_param(dyn2b_pose_compose_prismatic, 1).
 axis_param(dyn2b_pose_compose_revolute, 1).
 axis_param(dyn2b_pose_compose_revolute_cs, 1).
 axis_param(dyn2b_prismatic_pose, 0).
+axis_param(dyn2b_regressor_row_prismatic, 0).
+axis_param(dyn2b_regressor_row_revolute, 0).
 axis_param(dyn2b_revolute_cs_pose, 0).
 axis_param(dyn2b_revolute_pose, 0).
 axis_param(dyn2b_twist_add_prismatic, 0).

@@ -893,6 +893,39 @@ static void test_derivative_entries(void)
     }
 }
 
+/* a one-DoF joint's regressor row: the principal kernels against the general one about the unit axis,
+ * signed, and both against S^T of each column */
+static void test_regressor_rows(void)
+{
+    typedef void (*principal)(const double *, double, double *);
+    static const principal rev[3] = {dyn2b_regressor_row_revolute_x, dyn2b_regressor_row_revolute_y,
+                                     dyn2b_regressor_row_revolute_z};
+    static const principal pri[3] = {dyn2b_regressor_row_prismatic_x, dyn2b_regressor_row_prismatic_y,
+                                     dyn2b_regressor_row_prismatic_z};
+    double A[60], u[3], r1[10], r2[10], want[10], s;
+    int t, k, c;
+    for (t = 0; t < 6; ++t) {
+        rvec(A, 60);
+        s = (t % 2) ? -1.0 : 1.0;
+        for (k = 0; k < 3; ++k) {
+            u[0] = u[1] = u[2] = 0.0;
+            u[k] = 1.0;
+            rev[k](A, s, r1);
+            dyn2b_regressor_row_revolute(u, A, s, r2);
+            for (c = 0; c < 10; ++c)
+                want[c] = s * A[6 * c + k];
+            CLOSE(r1, r2, 10, "regressor_row_revolute_<axis> = the general one");
+            CLOSE(r1, want, 10, "regressor_row_revolute_<axis> = s S^T A");
+            pri[k](A, s, r1);
+            dyn2b_regressor_row_prismatic(u, A, s, r2);
+            for (c = 0; c < 10; ++c)
+                want[c] = s * A[6 * c + 3 + k];
+            CLOSE(r1, r2, 10, "regressor_row_prismatic_<axis> = the general one");
+            CLOSE(r1, want, 10, "regressor_row_prismatic_<axis> = s S^T A");
+        }
+    }
+}
+
 int main(void)
 {
     test_pose();
@@ -906,6 +939,7 @@ int main(void)
     test_linalg();
     test_sincos();
     test_derivative_entries();
+    test_regressor_rows();
     printf("%d passed, %d failed\n", n_pass, n_fail);
     return n_fail ? 1 : 0;
 }

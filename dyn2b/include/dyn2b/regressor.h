@@ -12,6 +12,7 @@
 #define DYN2B_REGRESSOR_H
 
 #include "common.h"
+#include "joint.h"
 #include "screw.h"
 
 #ifdef __cplusplus
@@ -76,6 +77,43 @@ DYN2B_INLINE void dyn2b_regressor_to_parent(const double X[12], const double Ac[
     for (j = 0; j < 10; ++j)
         dyn2b_wrench_to_parent(X, Ac + 6 * j, Ap + 6 * j);
 }
+
+/* A one-DoF joint's row of ten entries, row[c] = s S^T (column c of A) (s = 1 or -1: the joint's sign
+ * along the kernel's axis), about or along principal axis x, y, z or a general unit axis. */
+DYN2B_INLINE void dyn2b_regressor_row_revolute(const double axis[3], const double A[60], double s, double row[10])
+{
+    int c;
+    for (c = 0; c < 10; ++c)
+        row[c] = s * dyn2b_joint_torque_revolute(axis, A + 6 * c);
+}
+
+DYN2B_INLINE void dyn2b_regressor_row_prismatic(const double axis[3], const double A[60], double s, double row[10])
+{
+    int c;
+    for (c = 0; c < 10; ++c)
+        row[c] = s * dyn2b_joint_torque_prismatic(axis, A + 6 * c);
+}
+
+/* the principal axes: S^T picks entry k of each wrench (revolute: the torque's, prismatic: the force's) */
+DYN2B_INLINE void dyn2b_regressor_row_entry(const double A[60], int k, double s, double row[10])
+{
+    int c;
+    for (c = 0; c < 10; ++c)
+        row[c] = s * A[6 * c + k];
+}
+
+DYN2B_INLINE void dyn2b_regressor_row_revolute_x(const double A[60], double s, double row[10])
+{ dyn2b_regressor_row_entry(A, 0, s, row); }
+DYN2B_INLINE void dyn2b_regressor_row_revolute_y(const double A[60], double s, double row[10])
+{ dyn2b_regressor_row_entry(A, 1, s, row); }
+DYN2B_INLINE void dyn2b_regressor_row_revolute_z(const double A[60], double s, double row[10])
+{ dyn2b_regressor_row_entry(A, 2, s, row); }
+DYN2B_INLINE void dyn2b_regressor_row_prismatic_x(const double A[60], double s, double row[10])
+{ dyn2b_regressor_row_entry(A, 3, s, row); }
+DYN2B_INLINE void dyn2b_regressor_row_prismatic_y(const double A[60], double s, double row[10])
+{ dyn2b_regressor_row_entry(A, 4, s, row); }
+DYN2B_INLINE void dyn2b_regressor_row_prismatic_z(const double A[60], double s, double row[10])
+{ dyn2b_regressor_row_entry(A, 5, s, row); }
 
 /* The rows of a joint of several DoF, ten entries each (S^T of each of the ten wrenches of A), `stride`
  * apart: a spherical joint's three torques; a free flyer's six rows [force; torque]. */
