@@ -354,8 +354,8 @@ def lower(ir):
             step["neg"] = "-" if sign < 0 else ""
             step["axis_arg"] = ""
             if axis["axis"] == "general" and "calls" not in c:
-                # a template's general-axis kernel (a closure the rules name no calls for: the cached
-                # articulated inertia's split steps) takes the axis as a constant; with calls, call_axis
+                # a template's general-axis kernel (a closure the rules name no calls for: the constraint
+                # space's steps, rules/calls.lp's header) takes the axis as a constant; with calls, call_axis
                 cname_axis = f"K_axis_{cname}"
                 constants.append({"name": identifier(cname_axis), "size": 3, "quantity": c_code("unit axis"),
                                   "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})

@@ -19,9 +19,8 @@
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
 % Without call facts, printed by codegen/lower.py's templates: the scalar assignments of the motion
 % drivers and mimic joints (copy, add, scale-add, affine), the constraint-space sums and solves of
-% hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp), and
-% the split steps of articulated_inertia=cached (policy_articulated_inertia.lp); a general axis's there
-% takes a constant the lowering makes.
+% hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp); a
+% general axis's there takes a constant the lowering makes.
 
 % ---------------------------------------------------------------- joint kernels
 jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
