@@ -127,16 +127,23 @@ call(C, 1, Kn, (v(W), v(Out))) :- closure(C, joint_torque), jaxis(C, none), jk(C
 % ---------------------------------------------------------------- articulated bodies (articulated.lp)
 call(C, 1, dyn2b_abi_from_rbi, (v(I), v(Ia))) :- closure(C, aba_init), jaxis(C, _), arg(C, inertia, I),
         arg(C, ia, Ia).
-call(C, 2, dyn2b_aba_bias_init, (v(I), v(T), n(0), v(Pa))) :- closure(C, aba_init), jaxis(C, _),
-        arg(C, inertia, I), arg(C, twist, T), arg(C, pa, Pa).
-call(C, 3, dyn2b_screw_zero, (v(B),)) :- closure(C, aba_init), jaxis(C, _), arg(C, bias, B).
-call(C, 4, Kn, (v(T), Qd, v(B))) :- closure(C, aba_init), arg(C, twist, T), jv(C, qd, Qd),
-        jk(C, acc_add_joint_bias, Kn), arg(C, bias, B).
-% one DoF: D = S^T IA S into the block's D, then u = tau - S^T pA
-call(C, 1, Kn, (v(Ia), v(U), tmp(d))) :- closure(C, aba_project), jaxis(C, Ax), Ax != none,
+% part_step(Op, P, K): closure kind Op computes part P from its step K: ABA's steps (articulated.lp) and
+% the halves articulated_inertia=cached splits them into (policy_articulated_inertia.lp) call the same
+% kernels. bias: pA of the rigid body and the bias acceleration c (three steps); d: D = S^T IA S into the
+% block's D (one DoF); u: S^T pA, for u = tau - S^T pA (one DoF).
+part_step(aba_init, bias, 2). part_step(aba_init_bias, bias, 1).
+part_step(aba_project, d, 1). part_step(aba_factor, d, 1).
+part_step(aba_project, u, 2). part_step(aba_project_u, u, 1).
+call(C, K, dyn2b_aba_bias_init, (v(I), v(T), n(0), v(Pa))) :- closure(C, Op), part_step(Op, bias, K),
+        jaxis(C, _), arg(C, inertia, I), arg(C, twist, T), arg(C, pa, Pa).
+call(C, K + 1, dyn2b_screw_zero, (v(B),)) :- closure(C, Op), part_step(Op, bias, K), jaxis(C, _),
+        arg(C, bias, B).
+call(C, K + 2, Kn, (v(T), Qd, v(B))) :- closure(C, Op), part_step(Op, bias, K), arg(C, twist, T),
+        jv(C, qd, Qd), jk(C, acc_add_joint_bias, Kn), arg(C, bias, B).
+call(C, K, Kn, (v(Ia), v(U), tmp(d))) :- closure(C, Op), part_step(Op, d, K), jaxis(C, Ax), Ax != none,
         jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, u_vec, U).
-call(C, 2, Kn, (v(Pa),)) :- closure(C, aba_project), jaxis(C, Ax), Ax != none, jk(C, joint_torque, Kn),
-        arg(C, pa, Pa).
+call(C, K, Kn, (v(Pa),)) :- closure(C, Op), part_step(Op, u, K), jaxis(C, Ax), Ax != none,
+        jk(C, joint_torque, Kn), arg(C, pa, Pa).
 call(C, 1, Kn, (v(Ia), v(Pa), v(T), v(D), v(U))) :- closure(C, aba_project), variant(C, kind, free),
         jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, pa, Pa), arg(C, tau, T), arg(C, dinv, D), arg(C, u_vec, U).
 % one DoF (no joint variant): the reduced inertia Ia, then the parent's inertia (and, in ABA, bias force).
@@ -602,21 +609,11 @@ call(C, 1, Kn, (v(A), ptr(e(Y, I)), n(St))) :- closure(C, regressor_row), jaxis(
 
 % ---------------------------------------------------------------- articulated_inertia=cached
 % (policy_articulated_inertia.lp) ABA's steps split along the line between what q alone determines and
-% the rest: the same kernels as the unsplit steps above.
+% the rest: the same kernels as the unsplit steps (the bias, d and u parts: part_step above).
 call(C, 1, dyn2b_abi_from_rbi, (v(I), v(Ia))) :- closure(C, aba_init_ia), arg(C, inertia, I), arg(C, ia, Ia).
-call(C, 1, dyn2b_aba_bias_init, (v(I), v(T), n(0), v(Pa))) :- closure(C, aba_init_bias),
-        arg(C, inertia, I), arg(C, twist, T), arg(C, pa, Pa).
-call(C, 2, dyn2b_screw_zero, (v(B),)) :- closure(C, aba_init_bias), arg(C, bias, B).
-call(C, 3, Kn, (v(T), Qd, v(B))) :- closure(C, aba_init_bias), arg(C, twist, T), jv(C, qd, Qd),
-        jk(C, acc_add_joint_bias, Kn), arg(C, bias, B).
-% D = S^T IA S into the block's D, dinv = 1 / D (a free joint: the Cholesky factor of its 6 x 6 D)
-call(C, 1, Kn, (v(Ia), v(U), tmp(d))) :- closure(C, aba_factor), jaxis(C, Ax), Ax != none,
-        jk(C, aba_project, Kn), arg(C, ia, Ia), arg(C, u_vec, U).
+% a free joint: the Cholesky factor of its 6 x 6 D, then u = tau - S^T pA
 call(C, 1, dyn2b_aba_factor_free, (v(Ia), v(D))) :- closure(C, aba_factor), variant(C, kind, free),
         arg(C, ia, Ia), arg(C, dinv, D).
-% u = tau - S^T pA
-call(C, 1, Kn, (v(Pa),)) :- closure(C, aba_project_u), jaxis(C, Ax), Ax != none, jk(C, joint_torque, Kn),
-        arg(C, pa, Pa).
 call(C, 1, dyn2b_aba_project_u_free, (v(Pa), v(T), v(U))) :- closure(C, aba_project_u), variant(C, kind, free),
         arg(C, pa, Pa), arg(C, tau, T), arg(C, u, U).
 call(C, 1, dyn2b_aba_reduce, (v(Ia), v(U), v(D), v(R))) :- closure(C, aba_ia_to_parent),

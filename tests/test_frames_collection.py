@@ -196,7 +196,7 @@ def sweep():
     if ROBOTS is None:
         pytest.skip("example-robot-data is not installed")
     jobs = int(os.environ.get("KINLOG_SWEEP_JOBS", "2"))
-    todo = _cases()
+    todo = CASES
     if jobs <= 1:
         return {t: _guarded(*t) for t in todo}
     import multiprocessing
@@ -221,7 +221,10 @@ def _init(tests):
     sys.path.insert(0, tests)
 
 
-@pytest.mark.parametrize("rel, base", _cases() or [("(example-robot-data absent)", "fixed")])
+CASES = _cases()      # Pinocchio loads the collection once, for the parameters and the sweep
+
+
+@pytest.mark.parametrize("rel, base", CASES or [("(example-robot-data absent)", "fixed")])
 def test_every_named_frame(sweep, rel, base):
     kind, detail = sweep[(rel, base)]
     assert kind == "compared", f"{rel} ({base} base): {detail}"
