@@ -19,11 +19,13 @@ SNAP of 0, 1 or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-
 (8.9e-16), far below any physical constant of a robot model in SI units, and applies to model
 constants only (never to a value computed from the solver's inputs).
 """
+import functools
 import hashlib
 import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import tempfile
 from pathlib import Path
@@ -61,19 +63,13 @@ def trace(source, header, fn, inputs, out_size, work):
         setup.append(f"    static kl_sym in{k}[{size}];\n"
                      f"    for (int j = 0; j < {size}; ++j) in{k}[j] = kl_sym::of(kl_trace::add('i', {k}, j, 0.0));")
         args.append(f"in{k}")
-    main = (f'#include <cmath>\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <cstdint>\n'
-            f'#include <cstddef>\n#include "{_TRACE_HPP}"\n#define double kl_sym\n#define restrict\n'
-            f'#include "{fn}.c"\n#undef double\n'
+    main = (f'{_prelude()}#include "{fn}.c"\n#undef double\n'
             f"int main(void)\n{{\n" + "\n".join(setup) + f"\n    static {fn}_out out;\n"
             f"    kl_trace::closure() = -2;\n    {fn}({', '.join(args + ['&out'])});\n"
             f"    kl_trace_write(stdout, (const kl_sym *)(const void *)&out, {out_size});\n    return 0;\n}}\n")
     (work / "trace.cpp").write_text(main)
     exe = work / "trace"
-    try:
-        r = subprocess.run([os.environ.get("CXX", "g++"), "-std=gnu++17", "-O0", "-w", f"-I{DYN2B_INCLUDE}",
-                            f"-I{work}", str(work / "trace.cpp"), "-o", str(exe)], capture_output=True, text=True)
-    except OSError as e:
-        raise Untraceable(f"no C++ compiler: {e}") from None
+    r = _compile(work / "trace.cpp", exe)
     if r.returncode:
         raise Untraceable(f"the dense C does not compile as a trace:\n{r.stderr[-3000:]}")
     r = subprocess.run([str(exe)], capture_output=True, text=True)
@@ -89,6 +85,91 @@ def trace(source, header, fn, inputs, out_size, work):
         nodes.append((op, int(a), int(b), float.fromhex(v), int(c)))
     outs = [int(x) for x in lines[1 + n:1 + n + m]]
     return nodes, outs, names
+
+
+# What every trace includes first: its doubles are kl_sym, and every dyn2b header is read as C++ on them
+# (a solver's own #includes of them are then skipped by their guards).
+def _prelude():
+    return ("".join(f"#include <{h}>\n" for h in ("cmath", "cstdio", "cstdlib", "cstring", "cstdint", "cstddef"))
+            + f'#include "{_TRACE_HPP}"\n#define double kl_sym\n#define restrict\n'
+            + "".join(f'#include "dyn2b/{h.name}"\n' for h in _headers()))
+
+
+def _headers():
+    return sorted((DYN2B_INCLUDE / "dyn2b").glob("*.h"))
+
+
+def _cxxflags():
+    return ["-std=gnu++17", "-O0", "-w", f"-I{DYN2B_INCLUDE}"]
+
+
+def cxx():
+    """The C++ compiler traces are compiled with: $CXX, else clang++, else g++. Parsing the dyn2b headers
+    on kl_sym is most of a trace's compile (0.6 of 0.9 s for a Panda ABA); clang reads them once into a
+    precompiled header that it loads lazily (a trace then compiles in 0.3 s), where g++'s 25 MB one
+    costs as much to load as the headers to parse."""
+    return os.environ.get("CXX") or shutil.which("clang++") or "g++"
+
+
+@functools.lru_cache(maxsize=None)
+def compiler_id(cc):
+    """The compiler's name and version line: the order in which it evaluates an operation's operands
+    (unspecified in C) is the order of the trace's nodes, so a trace is the compiler's own."""
+    try:
+        out = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
+    except OSError:
+        return cc
+    return f"{cc} {out.splitlines()[0] if out else ''}"
+
+
+def _compile(source, exe):
+    """Compile the trace program `source` to `exe`: through the precompiled prelude when the compiler is
+    clang, else (or when that fails) in full. The completed process, or Untraceable without a compiler."""
+    cc = cxx()
+    tail = [f"-I{Path(source).parent}", str(source), "-o", str(exe)]
+    if "clang" in compiler_id(cc):
+        try:
+            r = _with_pch(cc, lambda pch: subprocess.run([cc, *_cxxflags(), "-include-pch", pch, *tail],
+                                                         capture_output=True, text=True))
+            if r is not None and r.returncode == 0:
+                return r
+        except OSError:
+            pass
+    try:
+        return subprocess.run([cc, *_cxxflags(), *tail], capture_output=True, text=True)
+    except OSError as e:
+        raise Untraceable(f"no C++ compiler: {e}") from None
+
+
+def _with_pch(cc, use):
+    """use(path of the precompiled prelude), the prelude compiled once per compiler, flags and header
+    text into the cache (kind trace-pch, a sealed entry: the compiler loads only a file whose hash is the
+    one sealed). Built from standard input, the precompiled header names no file of its own, and
+    (-fno-pch-timestamp) no header's time: the entry's key is their text. None when it cannot be built."""
+    from kinlog.base import seal
+    from kinlog.base.paths import cache_dir
+    h = hashlib.sha256()
+    prelude, flags = _prelude(), _cxxflags()
+    for part in [compiler_id(cc), *flags, prelude, _TRACE_HPP.read_text(), *(f.read_text() for f in _headers())]:
+        h.update(hashlib.sha256(part.encode()).digest())
+
+    def build(d):
+        r = subprocess.run([cc, *flags, "-x", "c++-header", "-", "-Xclang", "-fno-pch-timestamp",
+                            "-o", str(Path(d) / "prelude.pch")], input=prelude, capture_output=True, text=True)
+        if r.returncode:
+            raise _NoPch(r.stderr[-2000:])
+
+    def opened(entry):
+        with entry.opened("prelude.pch") as path:
+            return use(path)
+    try:
+        return seal.cached(cache_dir("trace-pch") / h.hexdigest(), build, opened)[0]
+    except _NoPch:
+        return None
+
+
+class _NoPch(Exception):
+    """The compiler could not precompile the prelude (the trace then compiles in full)."""
 
 
 # -- the rewrite: classes derived by rules/scalar/specialize.lp -----------------------------------------------
@@ -495,13 +576,14 @@ def write_proofs(facts_text, directory):
 def _cached(key_parts, build):
     """build()'s (lines, count, facts), kept in the cache (kind scalar) under the hash of what determines
     it: the dense C, the dyn2b headers it includes (a kernel's body is the trace), this module's, the
-    tracer's and the rules' source. Tracing compiles the dense C once (about a second); a second
-    synthesis of the same solver reads the entry."""
+    tracer's and the rules' source, and the trace's compiler. Tracing compiles the dense C once (a third
+    of a second through clang's precompiled headers); a second synthesis of the same solver reads the entry."""
     from kinlog.base import seal
     from kinlog.base.paths import cache_dir
     h = hashlib.sha256()
-    headers = [f.read_text() for f in sorted((DYN2B_INCLUDE / "dyn2b").glob("*.h"))]
+    headers = [f.read_text() for f in _headers()]
     for part in key_parts + headers + [Path(__file__).read_text(), _TRACE_HPP.read_text(), RULES.read_text(),
+                                       compiler_id(cxx()),
                                        os.environ.get("KINLOG_SCALAR_ORDER", "")]:
         h.update(hashlib.sha256(part.encode()).digest())
     entry = cache_dir("scalar") / h.hexdigest()

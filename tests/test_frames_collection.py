@@ -10,17 +10,18 @@ twin) are compared once. Synthesis runs in a process pool (KINLOG_SWEEP_JOBS, de
 validation is skipped as in tests/test_collection.py, and solvers are cached by content; the cold sweep's
 time is logged in KINLOG_CACHE/sweep/frames-sweep.log (nothing here is timed).
 
-The floating base is compared on the robots of at most SCALAR_FRAMES named frames (the free flyer's
+The floating base is compared on the robots of at most FLOATING_FRAMES named frames (the free flyer's
 columns and poses are the same for every frame; the larger robots' frames are compared on the fixed base):
 the floating half of the larger robots was a quarter of the sweep's time, in a test run near CI's limit.
 
-The form of the C: a robot with at most SCALAR_FRAMES named frames is compared in the default scalar form
-(policy specialize), a larger one in the kernels form (specialize: kernels) of the same IR. What is tested
-here, which frame a name selects and its Jacobian and pose, is decided before the form; the scalar form of
-an all-frames Jacobian of a large robot (g1: 78 frames, 13,600 output entries in one function; Romeo
-164 frames) made the sweep 4,900 process-seconds, 34 minutes on two cores, most of it gcc on those
-functions (79 % of g1's synthesis). The scalar form is compared on the collection's robots of at most
-24 DoF by tests/test_collection.py (RNEA, ABA) and on frames by tests/test_frames.py.
+The form of the C: the kernels form (policy specialize: kernels). What is tested here, which frame a name
+selects and its Jacobian and pose, is decided in the IR, before the form; the scalar form is the kernels'
+own arithmetic recorded and folded (tests/test_specialize.py), compared on frames by tests/test_frames.py
+and on the collection's RNEA and ABA by tests/test_collection.py. The scalar form costs twice the time
+here (the all-frames solver of z1, solo12, so101: 1.3-1.7 s against 0.6-0.85 s in the kernels form; its
+trace's compile and rules), and a large robot's (g1: 78 frames, 13,600 output entries in one function)
+had made the sweep 4,900 process-seconds, most of it gcc on those functions. In the kernels form the cold
+sweep is 156 process-seconds (80 s on two cores, alone).
 """
 import hashlib
 import os
@@ -41,7 +42,7 @@ except FileNotFoundError:
 TOL = 1e-9
 STATES = 3
 BASES = ("fixed", "floating")
-SCALAR_FRAMES = 40
+FLOATING_FRAMES = 40
 
 
 def _model(path, base):
@@ -88,8 +89,8 @@ _NAMES = {}      # file -> its number of distinct frame names (_files)
 
 
 def _cases():
-    """(file, base): every distinct model on the fixed base, those of at most SCALAR_FRAMES names floating."""
-    return [(rel, base) for rel in _files() for base in BASES if base == "fixed" or _NAMES[rel] <= SCALAR_FRAMES]
+    """(file, base): every distinct model on the fixed base, those of at most FLOATING_FRAMES names floating."""
+    return [(rel, base) for rel in _files() for base in BASES if base == "fixed" or _NAMES[rel] <= FLOATING_FRAMES]
 
 
 def _ambiguous(model):
@@ -137,12 +138,11 @@ def _sweep_one(rel, base):
     names = [n for n in dict.fromkeys(f.name for f in model.frames) if n not in shared]
     ref = "local" if base == "fixed" else "world"
     fb = base == "floating"
-    form = "scalar" if len(names) <= SCALAR_FRAMES else "kernels"
     t0 = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")          # the published inertias' warnings: tested elsewhere
         s = kinlog.synthesize(path, query="jacobian", frames=names, outputs=[("pose", n) for n in names],
-                              reference=ref, floating_base=fb, validate=False, policies={"specialize": form})
+                              reference=ref, floating_base=fb, validate=False, policies={"specialize": "kernels"})
         for n in sorted(shared):
             try:
                 kinlog.synthesize(path, query="fpk", frames=[n], floating_base=fb, validate=False)
@@ -236,6 +236,5 @@ def test_the_sweep_covers_the_collection(sweep):
     """Most of the collection is compared (the distinct models Pinocchio loads), every frame type."""
     assert len({rel for rel, _b in sweep}) >= 50
     assert sum(d[2] for k, d in sweep.values() if k == "compared") > 3000
-    # both forms of the C: the default (scalar) on the robots of at most SCALAR_FRAMES frames
-    forms = [d[4] for k, d in sweep.values() if k == "compared"]
-    assert forms.count("scalar") >= 45 and forms.count("kernels") >= 30, forms
+    forms = {d[4] for k, d in sweep.values() if k == "compared"}
+    assert forms == {"kernels"}, forms

@@ -23,7 +23,9 @@ from conftest import DATA, assert_close, rng
 
 ROOT = Path(__file__).resolve().parent.parent
 SO = ROOT / "build" / "dyn2b" / "libdyn2b.so"
-needs_cxx = pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler to trace with")
+needs_cxx = pytest.mark.skipif(shutil.which(scalar.cxx()) is None, reason="no C++ compiler to trace with")
+needs_clang = pytest.mark.skipif("clang" not in scalar.compiler_id(scalar.cxx()),
+                                 reason="traces are not compiled with clang (no precompiled prelude)")
 
 
 def _states(n, nj, seed=3):
@@ -199,6 +201,53 @@ def test_traced_program_is_the_c_kernel_bit_for_bit(kernel, tmp_path):
         getattr(lib, kernel)(*argv, want.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
         got = np.array(_evaluate(nodes, outs, x))
         assert np.array_equal(got, want), f"{kernel}: the traced program differs from the C kernel"
+
+
+def _kernel_trace(kernel, tmp_path):
+    """A one-kernel program (the kernel, one that does not add to its output, on inputs of its sizes) and its
+    trace."""
+    sizes, _acc = KERNELS[kernel]
+    ins, out = list(sizes[:-1]), sizes[-1]
+    call = ", ".join(f"a{k}" if n > 1 else f"a{k}[0]" for k, n in enumerate(ins))
+    params = ", ".join(f"const double a{k}[{n}]" for k, n in enumerate(ins))
+    header = f"typedef struct {{ double r[{out}]; }} k_out;\nvoid k({params}, k_out *out);\n"
+    source = (f'#include "k.h"\n#include <dyn2b/dyn2b.h>\nvoid k({params}, k_out *out)\n{{\n'
+              f"    {kernel}({call}, out->r);\n}}\n")
+    tmp_path.mkdir()
+    return scalar.trace(source, header, "k", [(f"a{k}", n) for k, n in enumerate(ins)], out, tmp_path)
+
+
+@needs_clang
+def test_the_precompiled_prelude_traces_what_a_full_compile_does(tmp_path, monkeypatch):
+    """clang compiles a trace through the dyn2b headers precompiled once into the cache: the same program
+    as the full compile; a precompiled header changed in the cache is not loaded (its seal) but built
+    again."""
+    from kinlog.base.errors import CacheWarning
+    monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
+    runs = []
+    real = scalar.subprocess.run
+
+    def run(cmd, *a, **k):
+        r = real(cmd, *a, **k)
+        runs.append(("-include-pch" in cmd, "c++-header" in cmd, r.returncode))
+        return r
+    monkeypatch.setattr(scalar.subprocess, "run", run)
+    kernel = "dyn2b_twist_to_child"
+    with_pch = _kernel_trace(kernel, tmp_path / "a")
+    assert (False, True, 0) in runs and (True, False, 0) in runs, runs     # built, then compiled through
+    [pch] = (tmp_path / "cache" / "trace-pch").glob("*/prelude.pch")
+    monkeypatch.setattr(scalar, "_with_pch", lambda cc, use: None)
+    full = _kernel_trace(kernel, tmp_path / "b")
+    assert full == with_pch
+    monkeypatch.undo()
+    monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
+    pch.chmod(0o600)
+    data = bytearray(pch.read_bytes())
+    data[len(data) // 2] ^= 1
+    pch.write_bytes(bytes(data))
+    with pytest.warns(CacheWarning):
+        again = _kernel_trace(kernel, tmp_path / "c")
+    assert again == with_pch
 
 
 # -- the scalar path against Pinocchio ------------------------------------------------------------------
