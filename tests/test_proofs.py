@@ -295,7 +295,7 @@ def test_checker_does_not_import_the_engine():
                 mods |= {a.name.split(".")[0] for a in node.names}
             elif isinstance(node, ast.ImportFrom):
                 mods.add((node.module or "").split(".")[0] if node.level == 0 else "." * node.level)
-    assert mods <= {"hashlib", "json", "os", "sys", "."}, mods
+    assert mods <= {"hashlib", "json", "os", "re", "sys", "."}, mods
     code = ("import sys, runpy; sys.argv=['x', %r];\n"
             "try:\n    runpy.run_module('datalog.checker', run_name='__main__')\nexcept SystemExit: pass\n"
             "assert 'clingo' not in sys.modules and 'datalog.engine' not in sys.modules "
@@ -524,3 +524,40 @@ def test_random_graphs_match_clingo_and_verify(tmp_path_factory, edges, prog):
     write_bundle(str(b), [str(rules[0])], facts, {}, {}, derived, explainer=ex)
     ok, failures, _ = check_bundle(str(b))
     assert ok, failures
+
+
+# -- the checker's tokenizer: its fast path reads what the character-by-character scanner reads ---------
+
+_SCAN_PIECES = list("aZ_#'\"\\%*\n \t.:-!=<>()9,;{}+/xé") + ["%*", "*%", "\\n", '\\"', "#show", "#count", "**",
+                                                            "==", "..", "_X", "__", "'"]
+
+
+def _scanned(scanner, text):
+    from kinlog.datalog.checker.errors import Reject
+    try:
+        return scanner(text, "f.lp")
+    except Reject as e:
+        return ("rejected", str(e))
+
+
+def test_the_fast_scanner_reads_every_rule_file_as_the_reference_does():
+    from kinlog.datalog.checker.scan import scan, scan_chars
+    files = sorted((ROOT / "rules").rglob("*.lp")) + sorted(DATA.rglob("*.lp"))
+    assert len(files) > 40
+    for f in files:
+        text = f.read_text()
+        assert _scanned(scan, text) == _scanned(scan_chars, text), f
+
+
+def test_the_fast_scanner_agrees_on_any_text():
+    """Tokens, their lines and places, and every rejection (an unterminated string or comment, a bad
+    escape, identifier, directive or operator, an unexpected character) with its message."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+    from kinlog.datalog.checker.scan import scan, scan_chars
+
+    @settings(max_examples=3000, deadline=None)
+    @given(st.lists(st.sampled_from(_SCAN_PIECES), max_size=16).map("".join))
+    def agree(text):
+        assert _scanned(scan, text) == _scanned(scan_chars, text)
+    agree()

@@ -34,6 +34,27 @@ class Store:
         return ix.get(key, ())
 
 
+class Delta:
+    """The rows a semi-naive round added to one relation, looked up like a Store's (find)."""
+
+    def __init__(self, rows):
+        self.rows = rows
+        self._idx = {}
+
+    def __len__(self):
+        return len(self.rows)
+
+    def find(self, _pred, pos, key):
+        if not pos:
+            return self.rows
+        ix = self._idx.get(pos)
+        if ix is None:
+            ix = self._idx[pos] = {}
+            for a in self.rows:
+                ix.setdefault(tuple(a[i] for i in pos), []).append(a)
+        return ix.get(key, ())
+
+
 def lit_vars(l):
     out = set()
     if l[0] in ("pos", "not"):
@@ -61,36 +82,72 @@ def global_vars(rule):
 
 
 class Evaluator:
-    """Solve rule bodies against a Store.  Literal order is chosen per bound-variable set (_plan)."""
+    """Solve rule bodies against a Store.  Literal order is chosen per bound-variable set (_compile)."""
 
     def __init__(self, store, where, plans=None):
         self.store = store
         self.where = where   # file:line for error messages
         self.negstore = None
-        # (literals, bound variables) -> the next literal's plan (_plan): one rule's, kept by its caller
+        # (literals, bound variables, ...) -> the order they are solved in (_compile): one rule's, kept by its caller
         self._plans = {} if plans is None else plans
 
     def solve(self, lits, s, gvars, delta=None):
-        """Yield every extension of binding s satisfying all lits.  delta=(i, rows) restricts lit i."""
-        if delta is not None:
-            i, rows = delta
-            name, args = lits[i][1]
-            rest = lits[:i] + lits[i + 1:]
-            for row in rows:
-                s2 = dict(s)
-                if len(row) == len(args) and all(unify(a, v, s2) for a, v in zip(args, row)):
-                    yield from self.solve(rest, s2, gvars)
+        """Yield every extension of binding s satisfying all lits.  delta=(i, rows) restricts lit i to
+        the rows (a Delta, or any collection of argument tuples)."""
+        di = None if delta is None else delta[0]
+        key = (tuple(map(id, lits)), frozenset(s), frozenset(gvars), di)
+        plan = self._plans.get(key)
+        if plan is None:
+            first = None if di is None else self._pos_step(lits[di], s.keys())
+            plan = self._plans[key] = (first, self._compile(lits, s.keys(), gvars, di))
+        first, steps = plan
+        if delta is None:
+            yield from self._run(steps, 0, s)
             return
-        if not lits:
+        rows = delta[1] if isinstance(delta[1], Delta) else Delta(delta[1])
+        yield from self._match(first, rows.find, steps, s)
+
+    def _compile(self, lits, bound, gvars, first=None):
+        """The literals in the order they are solved from the bound variables `bound` (after literal
+        `first`, matched by the caller): each step (how, literal, what it needs) as _choose picks it. The
+        choice depends only on which variables are bound, and which are after each step does not depend
+        on the values (a positive literal binds its variables, a binding its pattern's, an aggregate its
+        guard's), so the order is fixed once per literal list and bound set. The literals are the parsed
+        rules' own objects, alive for the run."""
+        lits = list(lits)
+        bound = set(bound)
+        if first is not None:
+            bound |= lit_vars(lits[first])
+            del lits[first]
+        steps = []
+        while lits:
+            j, how, extra = self._choose(lits, bound, gvars)
+            l = lits.pop(j)
+            if how == "pos":
+                extra = self._pos_step(l, bound)
+                bound |= lit_vars(l)
+            elif how == "bind":
+                bound |= vars_of(extra[0], set())
+            elif how == "agg":
+                extra = gvars                   # the rule's variables the aggregate's elements share
+                for g in (l[3] and l[3][0], l[4] and l[4][1]):
+                    if g:
+                        vars_of(g, bound)
+            steps.append((how, l, extra))
+        return tuple(steps)
+
+    def _run(self, steps, k, s):
+        if k == len(steps):
             yield s
             return
-        j, how, extra = self._plan(lits, s, gvars)
-        l = lits[j]
-        rest = lits[:j] + lits[j + 1:]
-        if how == "test":
+        how, l, extra = steps[k]
+        k += 1
+        if how == "pos":
+            yield from self._match(extra, self.store.find, steps, s, k)
+        elif how == "test":
             try:
                 if holds(l[1], ev(l[2], s), ev(l[3], s)):
-                    yield from self.solve(rest, s, gvars)
+                    yield from self._run(steps, k, s)
             except Undef:
                 pass
         elif how == "bind":
@@ -101,36 +158,53 @@ class Evaluator:
                 return
             s2 = dict(s)
             if unify(pat, g, s2):
-                yield from self.solve(rest, s2, gvars)
+                yield from self._run(steps, k, s2)
         elif how == "not":
             if not self.present(l[1], s, self.negstore or self.store):
-                yield from self.solve(rest, s, gvars)
-        elif how == "agg":
-            for s2 in self.agg_bind(l, s, gvars):
-                yield from self.solve(rest, s2, gvars)
+                yield from self._run(steps, k, s)
         else:
-            pred, pos, keyterms, pats = extra
-            try:
-                key = tuple(ev(a, s) for a in keyterms)
-            except Undef:
-                return
-            for row in self.store.find(pred, pos, key):
-                s2 = dict(s)
-                if all(unify(a, row[i], s2) for i, a in pats):
-                    yield from self.solve(rest, s2, gvars)
+            for s2 in self.agg_bind(l, s, extra):
+                yield from self._run(steps, k, s2)
 
-    def _plan(self, lits, s, gvars):
-        """(literal index, how, what it needs) for the next literal: the choice depends only on which
-        variables are bound, so it is made once per literal list and bound set (an aggregate's readiness
-        also on gvars: not kept). The literals are the parsed rules' own objects, alive for the run."""
-        agg = any(l[0] == "agg" for l in lits)
-        key = None if agg else (tuple(map(id, lits)), frozenset(s))
-        plan = self._plans.get(key) if key is not None else None
-        if plan is None:
-            plan = self._choose(lits, s.keys(), gvars)
-            if key is not None:
-                self._plans[key] = plan
-        return plan
+    @staticmethod
+    def _pos_step(l, bound):
+        """How a positive literal is matched with the variables `bound` bound: (pred, the argument
+        positions it is looked up by and their terms, the names of those terms when all are variables,
+        the positions assigned a fresh variable, the positions unified)."""
+        name, args = l[1]
+        pos, keyterms, pats = [], [], []
+        for i, a in enumerate(args):
+            if vars_of(a, set()) <= bound and not has_anon(a):
+                pos.append(i)
+                keyterms.append(a)
+            else:
+                pats.append((i, a))
+        # a pattern that is a variable occurring nowhere else in the literal is assigned, not unified
+        counts = {}
+        for _i, a in pats:
+            for v in vars_of(a, set()):
+                counts[v] = counts.get(v, 0) + 1
+        fast = tuple((i, a[1]) for i, a in pats if a[0] == "v" and counts[a[1]] == 1)
+        fast_at = {i for i, _n in fast}
+        slow = tuple((i, a) for i, a in pats if i not in fast_at)
+        names = tuple(a[1] for a in keyterms) if all(a[0] == "v" for a in keyterms) else None
+        return (name, len(args)), tuple(pos), tuple(keyterms), names, fast, slow
+
+    def _match(self, step, find, steps, s, k=0):
+        """The rows `find(pred, positions, key)` gives for a positive literal (a _pos_step), each
+        extending s, then the steps from k."""
+        pred, pos, keyterms, names, fast, slow = step
+        try:
+            key = tuple(s[n] for n in names) if names is not None else tuple(ev(a, s) for a in keyterms)
+        except Undef:
+            return
+        for row in find(pred, pos, key):
+            s2 = dict(s)
+            for i, n in fast:
+                s2[n] = row[i]
+            if slow and not all(unify(a, row[i], s2) for i, a in slow):
+                continue
+            yield from self._run(steps, k, s2)
 
     def _choose(self, lits, bound, gvars):
         best = None
@@ -169,15 +243,7 @@ class Evaluator:
                 best, score = j, nb
         if best is None:
             raise Reject(f"{self.where}: unsafe rule (cannot order literals {lits})")
-        name, args = lits[best][1]
-        pos, keyterms, pats = [], [], []
-        for i, a in enumerate(args):
-            if vars_of(a, set()) <= bound and not has_anon(a):
-                pos.append(i)
-                keyterms.append(a)
-            else:
-                pats.append((i, a))
-        return best, "pos", ((name, len(args)), tuple(pos), tuple(keyterms), tuple(pats))
+        return best, "pos", None
 
     def present(self, atom, s, store):
         name, args = atom

@@ -4,7 +4,7 @@ import sys
 
 from .errors import Reject, Undef
 from .terms import ev
-from .relations import Evaluator, Store, global_vars
+from .relations import Delta, Evaluator, Store, global_vars
 
 
 def sccs(nodes, succ):
@@ -64,6 +64,7 @@ class Model:
     def __init__(self, rules, facts, wanted):
         self.rules = rules
         self._plans = {}     # id(rule) -> its literal plans (relations.Evaluator): self.rules keeps them alive
+        self._shapes = {}    # id(rule) -> (its variables, its literals in its own component): _shape
         by_head = {}
         succ = {}
         nodes = set(p for p, _ in facts)
@@ -112,19 +113,20 @@ class Model:
         while True:
             new = {}
             for r in rules:
-                ev_ = Evaluator(store, f"{r['file']}:{r['line']}", self._plans.setdefault(id(r), {}))
-                ev_.negstore = negstore
-                gv = global_vars(r)
+                gv, recursive = self._shape(r, comp)
                 body = r["body"]
                 runs = []
                 if first:
                     runs.append(None)
                 else:
-                    for i, l in enumerate(body):
-                        if l[0] == "pos" and (l[1][0], len(l[1][1])) in comp:
-                            rows = delta.get((l[1][0], len(l[1][1])))
-                            if rows:
-                                runs.append((i, rows))
+                    for i, p in recursive:
+                        rows = delta.get(p)
+                        if rows:
+                            runs.append((i, rows))
+                if not runs:
+                    continue
+                ev_ = Evaluator(store, f"{r['file']}:{r['line']}", self._plans.setdefault(id(r), {}))
+                ev_.negstore = negstore
                 for d in runs:
                     for s in ev_.solve(list(body), {}, gv, d):
                         try:
@@ -139,9 +141,19 @@ class Model:
             for p, rows in new.items():
                 for a in rows:
                     store.add(p, a)
-            delta = new
+            delta = {p: Delta(rows) for p, rows in new.items()}     # indexed once per round, for every rule
             first = False
         return {p: set(store.rows.get(p, ())) for p in comp}
+
+    def _shape(self, r, comp):
+        """(the rule's variables, [(i, pred)] its positive body literals of the component `comp`): the
+        literals a semi-naive round restricts to the last round's rows."""
+        got = self._shapes.get(id(r))
+        if got is None:
+            got = self._shapes[id(r)] = (global_vars(r), [
+                (i, (l[1][0], len(l[1][1]))) for i, l in enumerate(r["body"])
+                if l[0] == "pos" and (l[1][0], len(l[1][1])) in comp])
+        return got
 
     def _component(self, i):
         comp = self.comps[i]
