@@ -108,7 +108,7 @@ def _ground(t, bound):
 class Scan:
     """Positive atom: index lookup on bound args, match the rest."""
 
-    __slots__ = ("lit", "pred", "pos", "keyterms", "rest", "mode", "bind_all")
+    __slots__ = ("lit", "pred", "pos", "keyterms", "keynames", "rest", "fresh", "unify", "mode", "bind_all")
 
     def __init__(self, lit, bound, mode):
         self.lit = lit
@@ -123,6 +123,15 @@ class Scan:
                 rest.append((i, t))
         self.pos, self.keyterms, self.rest = tuple(pos), tuple(keyterms), tuple(rest)
         self.mode = mode  # None (complete), "lt", "le", "eq"
+        # the key's variables' names when the key is variables only; of the rest, the positions that bind
+        # a variable occurring once in the atom (assigned, not matched) and the others (matched)
+        self.keynames = tuple(t.name for t in keyterms) if all(isinstance(t, Var) for t in keyterms) else None
+        count = {}
+        for _i, t in rest:
+            for v in t.vars():
+                count[v] = count.get(v, 0) + 1
+        self.fresh = tuple((i, t.name) for i, t in rest if isinstance(t, Var) and count[t.name] == 1)
+        self.unify = tuple((i, t) for i, t in rest if not (isinstance(t, Var) and count[t.name] == 1))
 
 
 class Plan:
@@ -462,17 +471,21 @@ class Explainer:
         kind, i, p = steps[k]
         if kind == "scan":
             rel = self._lookup_rel(p.pred) if body is not None else self.rel.get(p.pred, _EMPTY)
-            try:
-                key = tuple(evaluate(t, b) for t in p.keyterms)
-            except Undefined:
-                return
+            names = p.keynames
+            if names is not None:
+                key = tuple([b[n] for n in names])
+            else:
+                try:
+                    key = tuple(evaluate(t, b) for t in p.keyterms)
+                except Undefined:
+                    return
             mode = p.mode
             if mode == "eq":
                 cands = rel.buckets.get(h - 1, ()) if not p.pos else rel.lookup_at(p.pos, key, h - 1)
             else:
                 cands = rel.lookup(p.pos, key)
             facts = rel.facts
-            rest = p.rest
+            fresh, unify = p.fresh, p.unify
             nk = k + 1
             for args in cands:
                 if mode == "le":
@@ -481,10 +494,12 @@ class Explainer:
                 elif mode == "lt":
                     if facts[args] >= h - 1:
                         continue
-                if rest:
+                if fresh or unify:
                     nb = dict(b)
+                    for pi, n in fresh:
+                        nb[n] = args[pi]
                     ok = True
-                    for (pi, t) in rest:
+                    for (pi, t) in unify:
                         if not match(t, args[pi], nb):
                             ok = False
                             break
