@@ -486,8 +486,15 @@ SCALAR_UPTO = 1500
 # this stays dense (kernels; a table for a long schedule). Measured at -O3 on this machine: see
 # bench/README.md, "Specialization".
 SCALAR_STATEMENTS_UPTO = 20000
-# and in traced operations, checked before the rules run on them
-TRACE_NODES_UPTO = 400000
+# and in traced operations, checked before the rules run on them: a longer trace stays dense without
+# deriving its classes, which for a trace this long cost seconds and gave a body over the bound in every
+# case measured. Measured (trace operations -> printed statements, the rules' time): the bench's largest,
+# Talos ABA 28,431 -> 12,619 and Panda aba_derivatives 25,995 -> 13,320, stay scalar; dm_control's
+# humanoid rnea_derivatives 41,202 -> 28,714 (3.7 s), minv 44,714 -> 38,347 (4.6 s), aba_derivatives
+# 183,500 -> 120,109 (16.8 s) and Talos rnea_derivatives 75,038 -> 52,479 (7.0 s) were over
+# SCALAR_STATEMENTS_UPTO after the rules. A statement per 2-4 operations (Talos CRBA: 21,082 -> 5,499)
+# leaves a trace at this bound 10,000-20,000 statements.
+TRACE_NODES_UPTO = 40000
 
 
 def applies(ctx):
