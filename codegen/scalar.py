@@ -108,8 +108,8 @@ def _cxxflags():
 def cxx():
     """The C++ compiler traces are compiled with: $CXX, else clang++, else g++. Parsing the dyn2b headers
     on kl_sym is most of a trace's compile (0.6 of 0.9 s for a Panda ABA); clang reads them once into a
-    precompiled header that it loads lazily (a trace then compiles in 0.3 s), where g++'s 25 MB one
-    costs as much to load as the headers to parse."""
+    precompiled header that it loads lazily (the trace then compiles and links in 0.35 s), where g++'s
+    25 MB one costs as much to load as the headers to parse."""
     return os.environ.get("CXX") or shutil.which("clang++") or "g++"
 
 
