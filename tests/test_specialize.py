@@ -250,6 +250,19 @@ def test_the_precompiled_prelude_traces_what_a_full_compile_does(tmp_path, monke
     assert again == with_pch
 
 
+@needs_cxx
+def test_a_trace_over_its_bound_stays_dense_before_the_rules(tmp_path, monkeypatch):
+    """A trace longer than TRACE_NODES_UPTO operations is not specialized: the solver is the kernels form,
+    and the rules never run on it (on the traces measured, they took seconds to find a body over the
+    statement bound)."""
+    monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(scalar, "TRACE_NODES_UPTO", 100)
+    ran = []
+    monkeypatch.setattr(scalar, "derive", lambda *a: ran.append(a))
+    s = kinlog.synthesize(DATA / "gen3.urdf", query="rnea")
+    assert not _is_scalar(s) and not ran
+
+
 # -- the scalar path against Pinocchio ------------------------------------------------------------------
 
 def _is_scalar(solver):
