@@ -123,9 +123,11 @@ class Scan:
                 rest.append((i, t))
         self.pos, self.keyterms, self.rest = tuple(pos), tuple(keyterms), tuple(rest)
         self.mode = mode  # None (complete), "lt", "le", "eq"
-        # the key's variables' names when the key is variables only; of the rest, the positions that bind
+        # the key's parts when it is variables and values only ((True, a variable's name) or (False, the
+        # value)); of the rest, the positions that bind
         # a variable occurring once in the atom (assigned, not matched) and the others (matched)
-        self.keynames = tuple(t.name for t in keyterms) if all(isinstance(t, Var) for t in keyterms) else None
+        self.keynames = tuple((True, t.name) if isinstance(t, Var) else (False, t.v) for t in keyterms) \
+            if all(isinstance(t, (Var, Val)) for t in keyterms) else None
         count = {}
         for _i, t in rest:
             for v in t.vars():
@@ -473,7 +475,7 @@ class Explainer:
             rel = self._lookup_rel(p.pred) if body is not None else self.rel.get(p.pred, _EMPTY)
             names = p.keynames
             if names is not None:
-                key = tuple([b[n] for n in names])
+                key = tuple([b[x] if var else x for var, x in names])
             else:
                 try:
                     key = tuple(evaluate(t, b) for t in p.keyterms)

@@ -14,11 +14,13 @@ KINLOG_CACHE/sweep/collection-sweep.log (nothing here is timed).
 
 Files that Pinocchio reads as the same model (names, joints, placements, inertias: 8 of the 68 it loads,
 e.g. ur5_joint_limited_robot.urdf, panda_collision.urdf) are compared once, as tests/test_frames_collection.py
-does. The form of the C: a robot of at most SCALAR_DOF degrees of freedom (47 of the 68 files Pinocchio loads)
-is compared in the default scalar form (policy specialize), a larger one in the kernels form of the same
-IR; the scalar ABA of a 30-to-100-DoF robot is 15-50 s of gcc each, half of the cold sweep's 610 s on two
-cores. The scalar form of the large robots is compared by tests/test_urdf_robots.py and tests/test_aba.py
-(Talos), and measured by make bench.
+does. The form of the C: a robot of at most SCALAR_DOF degrees of freedom (34 of the 61 models compared:
+arms, hands, legs, quadrupeds) is compared in the default scalar form (policy specialize), a larger one
+in the kernels form of the same IR; the scalar ABA of a 30-to-100-DoF robot is 15-50 s of gcc each, half
+of the cold sweep's 610 s on two cores, and the scalar form costs about twice the kernels' at any size
+(dm_control's humanoid, 27 DoF, CRBA: 2.3 s against 1.1 s). The scalar form
+of the large robots is compared by tests/test_urdf_robots.py and tests/test_aba.py (Talos), and
+measured by make bench.
 """
 import hashlib
 import os
@@ -43,7 +45,7 @@ PLANAR = "type 'planar' is not supported"
 # (none today: the collection's two files that mention a floating joint, g1_29dof*, have it only in
 # an XML comment; Pinocchio and kinlog load them and match)
 EXPECTED_REFUSALS = {}
-SCALAR_DOF = 24
+SCALAR_DOF = 12
 
 
 def _digest(model):

@@ -142,7 +142,10 @@ def test_nonphysical_inertia_accepted_with_one_warning(tmp_path, moments, words)
     assert main(["--quiet", "synth", str(p), "--query", "rnea", "--strict-inertia", "--out", str(out)]) == 2
     assert not out.exists() and not list(tmp_path.glob(".strict-out*"))
     ok = tmp_path / "ok-out"
-    assert main(["--quiet", "synth", str(p), "--query", "rnea", "--proofs", "--no-compile", "--out", str(ok)]) == 0
+    # the kernels form: what is asked is the main bundle's (its manifest's warnings); proofs/scalar is
+    # test_specialize.py's
+    assert main(["--quiet", "synth", str(p), "--query", "rnea", "--proofs", "--no-compile", "--out", str(ok),
+                 "--policy", "specialize=kernels"]) == 0
     manifest = json.loads((ok / "proofs" / "manifest.json").read_text())
     assert any(words in w for w in manifest["warnings"])
     assert main(["--quiet", "check-proofs", str(ok / "proofs"), "--rules", str(RULES)]) == 0   # still verifies
