@@ -91,7 +91,7 @@ def opt_level():
 
 
 @functools.lru_cache(maxsize=None)
-def _version(cc):
+def compiler_version(cc):
     try:
         return subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
     except OSError:
@@ -99,7 +99,7 @@ def _version(cc):
 
 
 def _cflags(cc):
-    version = _version(cc)
+    version = compiler_version(cc)
     gcc = "Free Software Foundation" in version and "clang" not in version
     return [opt_level() if f == OPT else f for f in CFLAGS] + (GCC_FLAGS if gcc else [])
 
@@ -107,7 +107,7 @@ def _cflags(cc):
 def toolchain_id():
     """What a compiled solver depends on besides its sources, for cache keys: the compiler (its name
     and version) and the flags."""
-    return "\0".join([CC, _version(CC).split("\n", 1)[0], *_cflags(CC)])
+    return "\0".join([CC, compiler_version(CC).split("\n", 1)[0], *_cflags(CC)])
 
 
 def _run(cmd, cwd=None):

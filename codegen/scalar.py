@@ -19,7 +19,6 @@ SNAP of 0, 1 or -1 is that number. rpy multiples of pi/2 leave cos(pi/2) = 6.1e-
 (8.9e-16), far below any physical constant of a robot model in SI units, and applies to model
 constants only (never to a value computed from the solver's inputs).
 """
-import functools
 import hashlib
 import json
 import math
@@ -113,15 +112,12 @@ def cxx():
     return os.environ.get("CXX") or shutil.which("clang++") or "g++"
 
 
-@functools.lru_cache(maxsize=None)
 def compiler_id(cc):
     """The compiler's name and version line: the order in which it evaluates an operation's operands
     (unspecified in C) is the order of the trace's nodes, so a trace is the compiler's own."""
-    try:
-        out = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
-    except OSError:
-        return cc
-    return f"{cc} {out.splitlines()[0] if out else ''}"
+    from kinlog.codegen.build import compiler_version
+    first_line = compiler_version(cc).split("\n", 1)[0]
+    return f"{cc} {first_line}"
 
 
 def _compile(source, exe):

@@ -108,7 +108,7 @@ def _ground(t, bound):
 class Scan:
     """Positive atom: index lookup on bound args, match the rest."""
 
-    __slots__ = ("lit", "pred", "pos", "keyterms", "keynames", "rest", "fresh", "unify", "mode", "bind_all")
+    __slots__ = ("lit", "pred", "pos", "keyterms", "keyparts", "rest", "fresh", "unify", "mode", "bind_all")
 
     def __init__(self, lit, bound, mode):
         self.lit = lit
@@ -123,10 +123,10 @@ class Scan:
                 rest.append((i, t))
         self.pos, self.keyterms, self.rest = tuple(pos), tuple(keyterms), tuple(rest)
         self.mode = mode  # None (complete), "lt", "le", "eq"
-        # the key's parts when it is variables and values only ((True, a variable's name) or (False, the
-        # value)); of the rest, the positions that bind
-        # a variable occurring once in the atom (assigned, not matched) and the others (matched)
-        self.keynames = tuple((True, t.name) if isinstance(t, Var) else (False, t.v) for t in keyterms) \
+        # the key's parts when it is variables and values only: (True, a variable's name) or (False, the
+        # value); of the rest, the positions that bind a variable occurring once in the atom (assigned, not
+        # matched) and the others (matched)
+        self.keyparts = tuple((True, t.name) if isinstance(t, Var) else (False, t.v) for t in keyterms) \
             if all(isinstance(t, (Var, Val)) for t in keyterms) else None
         count = {}
         for _i, t in rest:
@@ -473,9 +473,9 @@ class Explainer:
         kind, i, p = steps[k]
         if kind == "scan":
             rel = self._lookup_rel(p.pred) if body is not None else self.rel.get(p.pred, _EMPTY)
-            names = p.keynames
-            if names is not None:
-                key = tuple([b[x] if var else x for var, x in names])
+            parts = p.keyparts
+            if parts is not None:
+                key = tuple([b[x] if var else x for var, x in parts])
             else:
                 try:
                     key = tuple(evaluate(t, b) for t in p.keyterms)
