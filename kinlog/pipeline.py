@@ -541,14 +541,21 @@ def add_floating_base(model_files, out_dir, context_map=None):
     return list(model_files) + [path], world_frame(root)
 
 
+# The rule files of root/1 and of every relation it depends on (tests/test_traversal.py derives the
+# closure from the rules): a root frame is found from them alone, not the 76 files of a synthesis
+# (clingo loads and grounds those in a quarter of a second on a 6-DoF arm, the rules of root in 0.02 s).
+ROOT_RULES = ("joints.lp", "traversal.lp")
+
+
 def root_frame(model_files, context_map=None):
     """The model's root frame (a query names one; SHACL requires it), found by the rules: the one frame
     no pose or joint leads to. A clear error when there are none or several."""
     for m in model_files:
         if not Path(m).exists():
             raise KinlogError(f"{m}: no such file")
+    rules = [engine.RULES_DIR / f for f in ROOT_RULES]
     roots = _model_summary(model_files, context_map, "roots",
-                           lambda facts: sorted(r for (r,) in engine.run(facts.text()).get("root")))
+                           lambda facts: sorted(r for (r,) in engine.run(facts.text(), files=rules).get("root")))
     if len(roots) != 1:
         raise QueryError(f"cannot pick a root frame for the query: the model has {len(roots)} "
                          f"({', '.join(roots) or 'none'}); give a query file with kl:root (API: root=)")

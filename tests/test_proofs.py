@@ -561,3 +561,25 @@ def test_the_fast_scanner_agrees_on_any_text():
     def agree(text):
         assert _scanned(scan, text) == _scanned(scan_chars, text)
     agree()
+
+
+def test_the_root_frame_rules_are_every_rule_root_depends_on():
+    """kinlog/pipeline.py root_frame runs ROOT_RULES alone: they hold every rule of root/1 and of every
+    relation it reads, transitively, so its root/1 is the one all the rules derive (a stratified
+    program's unique model restricted to a set of relations closed under dependency)."""
+    from kinlog.datalog.checker import parse_rules
+    from kinlog.datalog.checker.strata import body_preds
+    from kinlog.pipeline import ROOT_RULES
+    from kinlog.datalog import engine
+    rules = parse_rules([(f.name, f.read_text()) for f in engine.rule_files()])
+    assert all(r["head"] is not None for r in rules)     # no constraint prunes the model elsewhere
+    by_head = {}
+    for r in rules:
+        by_head.setdefault((r["head"][0], len(r["head"][1])), []).append(r)
+    need, todo = set(), [("root", 1)]
+    while todo:
+        p = todo.pop()
+        if p not in need:
+            need.add(p)
+            todo.extend(q for r in by_head.get(p, ()) for q, _kind in body_preds(r))
+    assert {r["file"] for p in need for r in by_head.get(p, ())} == set(ROOT_RULES)

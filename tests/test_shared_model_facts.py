@@ -136,14 +136,43 @@ def test_imported_urdf(tmp_path, spy):
     write_tree_urdf(tmp_path / "tree.urdf", 12, seed=3)
     for urdf in (ROOT / "tests" / "data" / "gen3.urdf", tmp_path / "tree.urdf"):
         files = import_urdf(urdf, tmp_path / urdf.stem)
-        root = root_frame(files)
+        spy["translations"] = 0
+        root = root_frame(files)                 # the model alone, unvalidated: kept as a model part
+        assert spy["translations"] == 1
         qs = [write_query(tmp_path / f"{urdf.stem}-{s}.jsonld", s, root=root,
                           gravity=(0.0, 0.0, -9.81) if s in ("rnea", "aba") else None)
               for s in ("rnea", "aba", "fpk", "crba")]
-        for i, q in enumerate(qs):
-            spy["translations"] = 0
-            same(cache.facts_for(files + [q]), union(files + [q]))
-            assert spy["translations"] == (1 if i == 0 else 0)
+        for validate in (False, True):
+            for i, q in enumerate(qs):
+                spy["translations"] = 0
+                same(cache.facts_for(files + [q], validate_models=validate), union(files + [q], validate))
+                assert spy["translations"] == (1 if validate and i == 0 else 0)
+
+
+@pytest.mark.parametrize("validate", [True, False])
+def test_a_model_alone_is_its_queries_model_part(tmp_path, spy, validate):
+    """The facts of the model files alone (a named query's root frame asks for them first) are kept
+    as the model part: the query's translation then loads only the query, and gives the union's facts."""
+    model = cache.facts_for(GEN3, validate_models=validate)
+    same(model, union(GEN3, validate))
+    assert spy["translations"] == 1 and len(model_entries()) == 1
+    for q in queries(tmp_path)[:2]:
+        del spy["loads"][:]
+        spy["translations"] = 0
+        same(cache.facts_for(GEN3 + [q], validate_models=validate), union(GEN3 + [q], validate))
+        assert spy["loads"] == [[q.name]] and spy["translations"] == 0
+
+
+def test_a_model_with_a_query_of_its_own_is_not_a_model_part(tmp_path, spy):
+    """Files with a kl:Query that does not split off (its file states a model node too): their facts
+    are the union's and are not kept as a model part (a model part has no query)."""
+    q = json.loads((QUERIES / "fpk.jsonld").read_text())
+    mixed = tmp_path / "with-query.jsonld"
+    mixed.write_text(json.dumps({"@context": q["@context"], "@graph": q["@graph"] + [
+        {"@id": "rob:world-frame", "http://www.w3.org/2000/01/rdf-schema#comment": "a model node"}]}))
+    files = GEN3 + [mixed]
+    same(cache.facts_for(files, validate_models=False), union(files, False))
+    assert model_entries() == []
 
 
 def test_query_before_the_model_is_not_split(tmp_path, spy):

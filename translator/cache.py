@@ -299,7 +299,7 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
                            "marks": list(model["marks"]), "subjects": sorted(model["subjects"]),
                            "dangling": sorted(model["dangling"])}), separators=(",", ":")))
             split = facts, model_key, model["query"], model["query_marks"]
-            if validate_models:
+            if validate_models and model["query"] is not None:
                 _warm_about(paths, model, model_key, _loaded, cmap, env)
     else:
         facts = split[0]
@@ -307,7 +307,7 @@ def facts_for(paths, extra_context_map=None, validate_models=True):
               if issubclass(w.category, KinlogWarning) and not issubclass(w.category, CacheWarning)]
     for w in seen:
         warnings.warn(w.message, w.category, stacklevel=2)
-    if split is None:
+    if split is None or split[2] is None:      # no query part: the facts are whole (or the model's)
         doc = _encode(facts, caught)
     else:
         _facts, model_key, qfb, qmarks = split
@@ -483,9 +483,11 @@ def _split(loaded):
     from kinlog.translator.facts import flatten, flatten_part
     qfiles, _focus = _query_part(loaded)
     n = len(loaded.files) - len(qfiles)
+    subjects = _file_subjects(loaded)
+    if not qfiles and not _queries(loaded):
+        return _model_alone(loaded, subjects)
     if not qfiles or list(loaded.files[n:]) != list(qfiles):
         return flatten(loaded), None
-    subjects = _file_subjects(loaded)
     model_files = loaded.files[:n]
     mine = set().union(*(subjects.get(f, set()) for f in model_files))
     theirs = set().union(*(subjects.get(f, set()) for f in qfiles))
@@ -505,6 +507,32 @@ def _split(loaded):
              "dangling": {_node_key(s) for s in dangling}, "query": qfb, "query_marks": qmarks,
              "warnings": [m for f in model_files for m in loaded.warnings.get(f, ())]}
     return facts, model
+
+
+def _queries(loaded):
+    """Whether any node of `loaded` is a kl:Query."""
+    from rdflib import URIRef
+    return any(True for _ in loaded.triples.subjects(_rdf_type(), URIRef(QUERY_CLASSES[0])))
+
+
+def _model_alone(loaded, subjects):
+    """_split of files without a query: all of them are the model part, and their facts that part's.
+
+    Why: a named query first asks for its robot's root frame (kinlog/pipeline.py root_frame), from the
+    model files alone; kept as a model part, the query's own translation then loads and flattens only
+    the query files over it (_with_model) instead of the robot a second time (half a second of a
+    6-DoF arm's cold synthesis of 2.8 s). flatten_part of every node is flatten's fact base (the same
+    loops over the same nodes); the model part's conditions (no kl:Query, its acceleration rows last)
+    hold or merge refuses the union later, which is then translated whole."""
+    from kinlog.translator.facts import flatten_part
+    fb, marks, read = flatten_part(loaded)
+    mine = set().union(*subjects.values()) if subjects else set()
+    files = list(loaded.files)
+    fb.files = [str(f) for f in files]
+    model = {"files": files, "facts": fb, "marks": marks, "subjects": {_node_key(s) for s in mine},
+             "dangling": {_node_key(s) for s in read - mine}, "query": None, "query_marks": None,
+             "warnings": [m for f in files for m in loaded.warnings.get(f, ())]}
+    return fb, model
 
 
 def _read_entry(entry, model=False):
