@@ -10,7 +10,7 @@ from kinlog.codegen import linalg3 as la
 
 from kinlog.codegen.names import Namer, c_identifier, function_name, own_names, term_name
 from kinlog.datalog.engine import Fn, Sym, atom_text, term_text
-from kinlog.base.errors import ModelError, QueryError
+from kinlog.base.errors import KinlogError, ModelError, QueryError
 from kinlog.translator.tables import name_text
 
 IR_VERSION = 1
@@ -228,6 +228,10 @@ def build_ir(model, fb, robot, query):
 
     # A split schedule (stages.lp): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
+    templates = {}                  # rules/templates.lp: the macro of a closure without calls
+    for c, m in model.get("template"):
+        if templates.setdefault(c, str(m)) != str(m):
+            raise KinlogError(f"the rules derive two templates for {term_text(c)}: {templates[c]} and {m}")
     cached = {v for (v,) in model.get("cached")}
     parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
     # the policies in force, when any differs from its default (a default IR stays as it was)
@@ -299,6 +303,9 @@ def build_ir(model, fb, robot, query):
             + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
             + [atom_text("order", (c, s, lvl, rank))],
         }
+        if c in templates:
+            closures[namer[c]]["template"] = templates[c]
+            closures[namer[c]]["derived_from"].append(atom_text("template", (c, Sym(templates[c]))))
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))

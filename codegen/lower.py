@@ -126,24 +126,6 @@ KKT_OPERATORS = ("kkt_directions", "kkt_entry", "kkt_residual", "kkt_solve", "kk
 BLOCK_OPERATORS = ("block_project", "block_energy", "block_energy_root", "block_coupling", "block_to_parent",
                    "block_u", "grasp_cut_directions", "grasp_drift")
 
-FREE_MACROS = {"joint_torque": "joint_torque_free", "aba_project": "aba_project_free",
-               # articulated_inertia=cached: the projection's q-only factor and its tau part
-               "aba_factor": "aba_factor_free", "aba_project_u": "aba_project_u_free",
-               "aba_to_parent": "aba_to_parent_free", "aba_accel": "aba_accel_free",
-               # hybrid dynamics: the scalar steps of a one-DoF joint on 6-vectors
-               "copy_scalar": "copy_free", "add_scalar": "add_free", "scale_add_scalar": "scale_add_free",
-               "constraint_energy": "constraint_energy_free", "constraint_coupling": "constraint_coupling_free",
-               "regressor_row": "regressor_rows_free"}
-# A spherical joint (dyn2b/spherical.h): the steps whose one-DoF form is scalar; the others print the
-# one-DoF macros with kind spherical (dyn2b_twist_add_spherical, ...).
-SPHERICAL_MACROS = {"joint_torque": "joint_torque_spherical", "aba_project": "aba_project_spherical",
-                    "aba_to_parent": "aba_to_parent_spherical", "aba_accel": "aba_accel_spherical",
-                    "regressor_row": "regressor_rows_spherical",
-                    # hybrid dynamics (drivers.lp): the one-DoF steps on 3-vectors and D^-1 a 3 x 3
-                    "copy_scalar": "copy_spherical", "add_scalar": "add_spherical",
-                    "scale_add_scalar": "scale_add_spherical",
-                    "constraint_energy": "constraint_energy_spherical",
-                    "constraint_coupling": "constraint_coupling_spherical"}
 # an output about one entity (pose("<frame IRI>"), jac(...)): the entity, for the interface's "of"
 _OF = re.compile(r'\w+\("((?:[^"\\]|\\.)*)"\)')
 
@@ -334,18 +316,13 @@ def lower(ir):
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
-        step = {"name": cname, "operator": c["operator"], "a": a, "macro": c["operator"], "module": "op"}
-        if c["operator"] in EXTENSION_OPERATORS:
-            step["module"], step["macro"] = "ext", EXTENSION_OPERATORS[c["operator"]]
-        if var.get("kind") == "free":          # six DoF, S the identity: no axis, no sign
-            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "free", "", "", ""
-            if c["operator"] in FREE_MACROS:
-                step["macro"] = FREE_MACROS[c["operator"]]
-            if c["operator"] == "aba_accel":     # u = tau - pA, or with drivers ut / uc
+        # the macro that prints it: its proven template (rules/templates.lp), else its calls' (_call_step)
+        step = {"name": cname, "operator": c["operator"], "a": a, "macro": c.get("template"),
+                "module": "ext" if c["operator"] in EXTENSION_OPERATORS else "op"}
+        if var.get("kind") in MULTI_KIND:      # six or three DoF, S the identity or [I3; 0]: no axis, no sign
+            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = var["kind"], "", "", ""
+            if c["operator"] == "aba_accel" and var["kind"] == "free":    # u = tau - pA, or with drivers ut / uc
                 step["a"]["u_free"] = a["u"] if "u" in a else a["u_vec"]
-        elif var.get("kind") == "spherical":   # three DoF, S = [I3; 0]: no axis, no sign
-            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = "spherical", "", "", ""
-            step["macro"] = SPHERICAL_MACROS.get(c["operator"], step["macro"])
         elif "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]
@@ -372,38 +349,12 @@ def lower(ir):
         for k in ("tip", "tip_cols"):       # the last DoF of a joint (a contact's chain starts there)
             if k in var:
                 step[k] = tip_of[var[k]]
-        if c["operator"] in ("inertia_column", "joint_column") and step["neg"]:
-            step["macro"] = c["operator"] + "_negated"
-        if c["operator"] == "mass_entry" and var.get("once"):
-            step["macro"] = "mass_entry_diagonal"
-        if c["operator"] == "mass_entry" and "n" in var:       # R's n column forces against a one-DoF A
-            step["macro"] = "mass_entry_n"
-        if c["operator"] == "wrench_move" and "n" in var:      # n column forces
-            step["macro"] = "wrench_move_n"
-        if c["operator"] == "constraint_coupling" and var.get("once"):
-            step["macro"] = {"free": "constraint_coupling_free_diagonal",
-                             "spherical": "constraint_coupling_spherical_diagonal"}.get(var.get("kind"),
-                                                                                     "constraint_coupling_diagonal")
-        if c["operator"] == "constraint_rhs" and var.get("classical"):         # CONTACT_3D: + the w x v term
-            step["macro"] = "constraint_rhs_classical"
         if c["operator"] == "column_scale_add":      # a mimic follower's column (rules/mimic.lp)
             step["rows"] = var["rows"]
-        if c["operator"] == "constraint_solve_policy":       # policy_constraint_solve.lp
-            step["macro"] = "constraint_solve_" + var["method"]
-        if c["operator"] == "constraint_solve" and var.get("method") == "lstsq":
-            step["macro"] = "constraint_solve_lstsq"
         if c["operator"] in BLOCK_OPERATORS:      # rules/grasp_blocks.lp: a grasp's rows together
             step.update({k: var[k] for k in ("x", "x1", "x2", "n1", "n2") if k in var})
-            if var.get("kind") == "free" and c["operator"] in ("block_energy", "block_coupling", "block_u"):
-                step["macro"] = c["operator"] + "_free"
-            if c["operator"] == "block_coupling" and var.get("once"):
-                step["macro"] += "_diagonal"
         if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
             step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
-            if c["operator"] == "kkt_correct" and var["n"] > 1:
-                step["macro"] = "kkt_correct_block"
-        if c["operator"] == "grasp_wrench":      # rules/grasps.lp: weld or point contact
-            step["macro"] = "grasp_wrench_" + var["grasp"]
         if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
             # how the joint motion is passed: a revolute joint whose angle is an input element takes
             # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
@@ -422,20 +373,9 @@ def lower(ir):
                 step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
             else:
                 step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
-        if c["operator"] == "inertia_through_joint":     # centroidal.lp: the joint's pose, then the inertia
-            step["macro"] = "inertia_through_joint" + ("_origin" if var.get("offset") == "identity" else "")
-        if c["operator"] == "joint_pose":
-            step["macro"] = "joint_pose_origin" if var.get("offset") == "identity" else "joint_pose_offset"
-        if c["operator"] == "pose_joint":
-            step["macro"] = "pose_joint_origin" if var.get("offset") == "identity" else "pose_joint_offset"
-        if c["operator"] == "affine_scalar" and var.get("coords") == "cos_sin":   # a continuous leader
-            step["macro"] = "affine_angle_cs"
-        if c["operator"] in ("twist_outward", "acc_outward"):
-            is_zero = var.get("parent") == "rest"      # rules/calls.lp: a parent motion that is zero
-            step["macro"] = c["operator"] + ("_from_rest" if is_zero else "")
-            if is_zero:
-                del step["a"]["parent"]     # a segment moving from rest reads no parent twist
-        if c["operator"] in tree_solve.OPERATORS and "calls" not in c:    # rules/calls.lp unrolled_tree
+        if var.get("parent") == "rest" and "calls" not in c:     # rules/calls.lp: moving from rest, a
+            del step["a"]["parent"]                                 # segment reads no parent motion
+        if step["macro"] == "tree_statements":     # rules/templates.lp: impulse.lp's steps unrolled
             stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
                                           step["a"])
             # what they read: the tree is in their indices, not in an array
@@ -609,3 +549,4 @@ def _interface(ctx):
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}
+

@@ -17,10 +17,10 @@
 % the closure's statement block (d: D, ia: a 6 x 6 Ia, x: a pose, t: a 6-vector, f: a joint's n column
 % forces), mul(A, B) the product A B.
 % A joint kernel is chosen by its family, the joint's kind and axis (joint_kernel/4 of kernels.lp).
-% Without call facts, printed by codegen/lower.py's templates: the scalar assignments of the motion
-% drivers and mimic joints (copy, add, scale-add, affine), the constraint-space sums and solves of
-% hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp, policy_closed_chain.lp); a
-% general axis's there takes a constant the lowering makes.
+% Without call facts, printed by the macro templates.lp derives for them (template/2): the scalar
+% assignments of the motion drivers and mimic joints (copy, add, scale-add, affine), the constraint-space
+% sums and solves of hybrid dynamics, loops and grasps (drivers.lp, loops.lp, grasp_blocks.lp,
+% policy_closed_chain.lp); a general axis's there takes a constant the lowering makes.
 
 % ---------------------------------------------------------------- joint kernels
 jsign(C, S * A) :- variant(C, sign, S), variant(C, axis, principal(_, A)).
@@ -37,8 +37,11 @@ jaxis(C, none) :- variant(C, kind, (free; spherical)).
 % with an axis parameter (axis_param, kernels.lp) takes it there: a general axis's joint kernels, and
 % the loop checks (any axis).
 call_axis(C, K, I, axis(A)) :- call(C, K, Kn, _), axis_param(Kn, I), variant(C, axis, A).
-var(axis(A), unit_axis, 3) :- call_axis(_, _, _, axis(A)).
-constant(axis(A), unit_axis(A)) :- call_axis(_, _, _, axis(A)).
+% Every joint axis of the model is such a constant (needed only where a call takes it): so the constants
+% do not depend on the calls, whose choice reads the variants (calls, constants, at_rest and variants are
+% strata, not one recursive component).
+var(axis(A), unit_axis, 3) :- joint_axis(_, A).
+constant(axis(A), unit_axis(A)) :- joint_axis(_, A).
 needed(V) :- call_axis(C, _, _, V), needed_closure(C).
 
 % jk(C, F, Kn): closure C's joint kernel of family F is Kn.

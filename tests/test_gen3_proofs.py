@@ -105,3 +105,42 @@ def test_explain_cli_prints_a_proof_with_sources():
     bad = run("explain", *sorted(GEN3.glob("*.jsonld")), "--query", QUERIES / "fpk.jsonld",
               'depth("https://w3id.org/kinlog/robots/kinova/gen3/7dof/link3-root",99)')
     assert bad.returncode == 2 and "not derived" in bad.stderr
+
+
+def _templated(bundle):
+    """The bundle's IR and a closure printed by a template (rules/templates.lp): hybrid dynamics'
+    constraint-space steps have no kernel calls."""
+    ir = json.loads((bundle / "ir.json").read_text())
+    names = [n for n in ir["schedule"] if "template" in ir["closures"][n]]
+    if not names:
+        pytest.skip("every closure of this bundle names its kernel calls")
+    return ir, next(n for n in names if ir["closures"][n]["template"] == "constraint_coupling_diagonal")
+
+
+def test_every_closure_without_calls_names_its_proven_template(bundle):
+    ir = json.loads((bundle / "ir.json").read_text())
+    for name in ir["schedule"]:
+        c = ir["closures"][name]
+        assert ("calls" in c) != ("template" in c), name
+        if "template" in c:
+            assert f"template({c['term']},{c['template']})" in c["derived_from"], name
+
+
+def test_edited_template_is_caught(bundle, tmp_path):
+    """A template swapped in the IR (the C would print another macro) is rejected by the IR check; swapped
+    in the proofs too, by the rule step that no longer derives it."""
+    ir, name = _templated(bundle)
+    b = _copy(bundle, tmp_path)
+    ir["closures"][name]["template"] = "constraint_coupling"
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and f"closures.{name}: template 'constraint_coupling'" in r.stdout, r.stdout
+    term = ir["closures"][name]["term"]
+    for f in ("ir.json", "proofs.json"):           # the atom as JSON writes it (its term's quotes escaped)
+        text = (b / f).read_text()
+        was, now = (json.dumps(f"template({term},{m})")[1:-1] for m in ("constraint_coupling_diagonal",
+                                                                        "constraint_coupling"))
+        assert was in text, f
+        (b / f).write_text(text.replace(was, now))
+    r = check(b)
+    assert r.returncode == 1 and f"template({term},constraint_coupling)" in r.stdout, r.stdout

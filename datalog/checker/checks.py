@@ -17,6 +17,20 @@ class Checker:
         self.rules_dir = rules_dir
         self.failures = []
         self.notes = []
+        self._atoms, self._terms = {}, {}     # text -> parsed: a proof names most atoms many times
+
+    def atom_of(self, text):
+        """parse_ground_atom(text), parsed once per text (a pure function of it; a Reject is not kept)."""
+        hit = self._atoms.get(text)
+        if hit is None:
+            hit = self._atoms[text] = parse_ground_atom(text)
+        return hit
+
+    def term_of(self, text):
+        hit = self._terms.get(text)
+        if hit is None:
+            hit = self._terms[text] = parse_term(text)
+        return hit
 
     def fail(self, msg):
         self.failures.append(msg)
@@ -126,7 +140,7 @@ class Checker:
             try:
                 if node.get("fact") != key:
                     raise Reject(f"node key {key!r} names fact {node.get('fact')!r}")
-                parsed[key] = parse_ground_atom(key)
+                parsed[key] = self.atom_of(key)
                 self.check_step(node, parsed[key])
                 local_ok[key] = True
             except Reject as e:
@@ -208,7 +222,7 @@ class Checker:
             raise Reject(f"substitution binds {sorted(sub)}, the rule's variables are {sorted(gv)}")
         s = {}
         for v, txt in sub.items():
-            s[v] = parse_term(txt)
+            s[v] = self.term_of(txt)
         try:
             head = (rule["head"][0], tuple(ev(a, s) for a in rule["head"][1]))
         except Undef:
@@ -224,7 +238,7 @@ class Checker:
         for l, p in zip(pos, prem):
             name, args = l[1]
             try:
-                pa = parse_ground_atom(p)
+                pa = self.atom_of(p)
             except Reject as e:
                 raise Reject(f"premise {p!r}: {e}")
             pat = tuple(ground_pattern(a, s) for a in args) if True else None
@@ -288,7 +302,7 @@ class Checker:
             self.fail(f"{where}: derived_from entry {text!r} is not an atom text")
             return None
         try:
-            a = parse_ground_atom(text)
+            a = self.atom_of(text)
         except Reject as e:
             self.fail(f"{where}: {e}")
             return None
@@ -397,6 +411,18 @@ class Checker:
             return len(sub) == 2 and isinstance(val, list) and len(val) == 2 and \
                 all(self.call_arg(a, b, vterm, q_start) for a, b in zip(val, sub))
         return False
+
+    def check_template(self, where, c, C, atoms, has_templates):
+        """The macro that prints a closure without calls is its one verified template(C, M) atom
+        (rules/templates.lp), as the IR says."""
+        tm = [a for _t, a in atoms if a[0] == "template" and len(a[1]) == 2]
+        if any(a[1][0] != C for a in tm):
+            self.fail(f"{where}: a template atom is about another closure than {show(C)}")
+        elif "template" in c or (has_templates and not c.get("calls")):
+            if len(tm) != 1:
+                self.fail(f"{where}: derived_from must name exactly one verified template(C, Macro) atom")
+            elif not tmatch_symbol(tm[0][1][1], c.get("template")):
+                self.fail(f"{where}: template {c.get('template')!r} but the proof says {show(tm[0][1][1])}")
 
     def check_trig(self):
         """The IR's up-front cos/sin (trig): each a verified trig(J) atom at J's first entry of q, and every
@@ -507,6 +533,7 @@ class Checker:
         cterm = {}
         writers = {}
         need_rw = any((x["head"][0], len(x["head"][1])) == ("reads", 2) for x in self.rules)
+        has_templates = any((x["head"][0], len(x["head"][1])) == ("template", 2) for x in self.rules)
         for name, c in sorted(closures.items()):
             where = f"IR closures.{name}"
             df = c.get("derived_from")
@@ -554,6 +581,7 @@ class Checker:
             for rname in sorted(set(args) - backed):
                 self.fail(f"{where}: argument {rname}={args[rname]} is not backed by a verified arg atom")
             self.check_calls(where, c, C, atoms, vterm)
+            self.check_template(where, c, C, atoms, has_templates)
             if need_rw:
                 for rel, field in ((("reads", 2), "reads"), (("writes", 2), "writes")):
                     derived = sorted(show(row[1]) for row in st.get(rel) if row[0] == C)
@@ -589,7 +617,7 @@ class Checker:
             key = None
             for t in alls:
                 try:
-                    a = parse_ground_atom(t)
+                    a = self.atom_of(t)
                 except Reject:
                     continue
                 if a[0] == "schedule" and len(a[1]) == 2:
@@ -687,3 +715,8 @@ def check_bundle(bundle, rules_dir=None):
         c.failures.append(str(e))
         ok = False
     return ok, c.failures, c.notes
+
+
+def tmatch_symbol(g, value):
+    """A ground term that is the constant `value` (a macro name)."""
+    return isinstance(value, str) and show(g) == value

@@ -8,6 +8,7 @@ class Store:
     def __init__(self):
         self.rows = {}   # pred -> set(args)
         self.idx = {}    # (pred, positions) -> {key: [args]}
+        self._of = {}    # pred -> [(positions, its index)]: the indexes a new row of pred goes into
 
     def get(self, pred):
         return self.rows.get(pred, ())
@@ -17,10 +18,15 @@ class Store:
         if args in rows:
             return False
         rows.add(args)
-        for (p, pos), ix in self.idx.items():
-            if p == pred:
-                ix.setdefault(tuple(args[i] for i in pos), []).append(args)
+        for pos, ix in self._of.get(pred, ()):
+            ix.setdefault(tuple(args[i] for i in pos), []).append(args)
         return True
+
+    def reset(self, pred, rows):
+        """pred's rows replaced by `rows`, its indexes dropped (built again when asked)."""
+        self.rows[pred] = rows
+        for pos, _ix in self._of.pop(pred, ()):
+            del self.idx[(pred, pos)]
 
     def find(self, pred, pos, key):
         if not pos:
@@ -31,6 +37,7 @@ class Store:
             for a in self.rows.get(pred, ()):
                 ix.setdefault(tuple(a[i] for i in pos), []).append(a)
             self.idx[(pred, pos)] = ix
+            self._of.setdefault(pred, []).append((pos, ix))
         return ix.get(key, ())
 
 

@@ -105,9 +105,7 @@ class Model:
     def _fixpoint(self, comp, rules, base_rows, negstore):
         store = self.store
         for p in comp:
-            store.rows[p] = set(base_rows.get(p, ()))
-            for key in [k for k in store.idx if k[0] == p]:
-                del store.idx[key]
+            store.reset(p, set(base_rows.get(p, ())))
         delta = {}
         first = True
         while True:
