@@ -21,6 +21,7 @@ they run -- and kinlog's own `kl:` terms (https://w3id.org/kinlog/vocab#) for wh
                    kl:reads kl:writes (-> kl:Data) kl:order-sweep kl:order-level kl:order-rank
                    kl:about (derived, never read back)
                    kl:derivation (-> kl:position, kl:text: the derived_from atoms in order)
+                   kl:template (the macro that prints a closure without kernel calls, rules/templates.lp)
 
 IRIs are derived from the IR's stable names: <https://w3id.org/kinlog/algorithms/FUNCTION/data/NAME>,
 .../closure/NAME, .../closure/NAME/arg/ROLE, .../schedule. Numbers keep their exact value (doubles are
@@ -58,7 +59,7 @@ CONTEXT = {
 TOP_KEYS = ("kinlog_ir", "robot", "query", "function", "solver", "root", "joints", "variables", "closures",
             "schedule", "traversal")
 VAR_KEYS = ("quantity", "size", "role", "term", "derived_from", "joint", "index", "init")
-CLOSURE_KEYS = ("operator", "args", "variant", "term", "reads", "writes", "order", "derived_from")
+CLOSURE_KEYS = ("operator", "args", "variant", "term", "reads", "writes", "order", "derived_from", "template")
 _IRI_IN_TERM = re.compile(r'"((?:[^"\\]|\\.)*)"')
 
 
@@ -169,6 +170,8 @@ def ir_to_jsonld(ir):
                 "kl:writes": [_ref(data_iri(w)) for w in c["writes"]],
                 "kl:order-sweep": c["order"][0], "kl:order-level": c["order"][1], "kl:order-rank": c["order"][2],
                 "kl:derivation": [{"kl:position": i, "kl:text": t} for i, t in enumerate(c["derived_from"])]}
+        if "template" in c:
+            node["kl:template"] = c["template"]
         about = sorted(a for a in set(_IRI_IN_TERM.findall(c["term"])) if ":" in a)
         if about:
             node["kl:about"] = [_ref(a) for a in about]
@@ -307,6 +310,9 @@ def graph_to_ir(g):
                  "writes": sorted(_name(g, w) for w in g.objects(c, KL["writes"])),
                  "order": [_val(g, c, KL["order-sweep"]), _val(g, c, KL["order-level"]), _val(g, c, KL["order-rank"])],
                  "derived_from": [t for _i, t in derivation]}
+        template = _one(g, c, KL["template"], False)
+        if template is not None:
+            entry["template"] = str(template)
         _apply_extras(g, c, entry)
         closures[n] = entry
     ir["closures"] = {n: closures[n] for n in sorted(closures, key=lambda n: closures[n]["term"])}

@@ -6,6 +6,7 @@ import re
 
 import jinja2
 
+from kinlog.base.errors import KinlogError
 from kinlog.base.paths import TEMPLATES
 from kinlog.codegen import c_text, scalar
 from kinlog.codegen.build import headers_for
@@ -102,14 +103,27 @@ def dyn2b_headers(ctx):
         if "calls" in step:             # the kernels the rules named (rules/calls.lp)
             used |= {k["kernel"] for k in step["calls"]}
         else:
-            used |= macro_functions()[(step["module"], step["macro"])]
+            used |= macro_functions()[_macro(step)]
     for call in ctx["trig_calls"]:
         used |= set(_DYN2B_NAME.findall(call))
     return [h for h in headers_for(used) if h != "common.h"] or ["common.h"]
 
 
+def _macro(step):
+    """(module, macro) of a step printed by a template; a template the templates do not define (an
+    operator whose closures the rules give kernel calls, without them here) is refused, naming it."""
+    key = (step["module"], step["macro"])
+    if key not in macro_functions():
+        raise KinlogError(f"closure {step['name']} ({step['operator']}): the rules name no kernel calls for it "
+                          f"(rules/calls.lp) and its template {step['macro']} (rules/templates.lp) is no macro "
+                          f"of codegen/templates/{_MODULES[step['module']]}")
+    return key
+
+
 def _step_code(step):
     """The C statements of one lowered step: its operator template's macro."""
+    if "calls" not in step:
+        _macro(step)
     return str(getattr(_ENV.get_template(_MODULES[step["module"]]).module, step["macro"])(step))
 
 

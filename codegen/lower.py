@@ -321,8 +321,6 @@ def lower(ir):
                 "module": "ext" if c["operator"] in EXTENSION_OPERATORS else "op"}
         if var.get("kind") in MULTI_KIND:      # six or three DoF, S the identity or [I3; 0]: no axis, no sign
             step["kind"], step["sfx"], step["neg"], step["axis_arg"] = var["kind"], "", "", ""
-            if c["operator"] == "aba_accel" and var["kind"] == "free":    # u = tau - pA, or with drivers ut / uc
-                step["a"]["u_free"] = a["u"] if "u" in a else a["u_vec"]
         elif "kind" in var:
             axis = var["axis"]
             sign = var.get("sign", 1) * axis["sign"]
@@ -356,23 +354,12 @@ def lower(ir):
         if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
             step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
         if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
-            # how the joint motion is passed: a revolute joint whose angle is an input element takes
-            # cos/sin from the up-front dyn2b_sincos_n (cq_, sq_; pairs of angles share SSE2 registers)
+            # a revolute joint whose angle is an input element: its calls read cos/sin computed up front
+            # (dyn2b_sincos_n, trig), in a split solver by the part that has the step
             qvar = c["args"]["q"]
-            if var["kind"] in MULTI_KIND:
-                step["motion"], step["motion_arg"] = var["kind"], a["q"]
-            elif var.get("coords") == "cos_sin":      # a continuous joint: q holds cos, sin (no trig)
-                i = variables[qvar]["at"]
-                step["c"], step["s"] = f"q[{i}]", f"{step['neg']}q[{i + 1}]"
-                step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
-            elif var["kind"] == "revolute" and isinstance(qvar, str) and variables[qvar]["role"] == "input" \
-                    and variables[qvar].get("at") in trig:
-                i = variables[qvar]["at"]
-                step["trig"] = i
-                step["c"], step["s"] = f"cq_[{i}]", f"{step['neg']}sq_[{i}]"
-                step["motion"], step["motion_arg"] = "revolute_cs", f"{step['c']}, {step['s']}"
-            else:
-                step["motion"], step["motion_arg"] = var["kind"], step["neg"] + a["q"]
+            if var["kind"] == "revolute" and var.get("coords") != "cos_sin" and isinstance(qvar, str) \
+                    and variables[qvar]["role"] == "input" and variables[qvar].get("at") in trig:
+                step["trig"] = variables[qvar]["at"]
         if var.get("parent") == "rest" and "calls" not in c:     # rules/calls.lp: moving from rest, a
             del step["a"]["parent"]                                 # segment reads no parent motion
         if step["macro"] == "tree_statements":     # rules/templates.lp: impulse.lp's steps unrolled

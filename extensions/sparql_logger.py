@@ -10,7 +10,8 @@ controller reads, the wrench it writes, the joint-position data of the named joi
   - adds the record (kl:Data, role output, size = the sum of the entries' sizes),
   - adds the logger closure (operator op:log_record; one argument per record slot, x00, x01, ...,
     an element of a wider datum, a 6-vector in the interface's order [linear; angular], or a scalar
-    datum; its order key is the controller's),
+    datum; its order key is the controller's; printed by its operator's macro, the template
+    rules/templates.lp derives for it),
   - splices it into the algo:trigger-chain right after the controller's cell.
 The result is the IR the Datalog rule file extensions/rules/ext_logger.lp derives (tests/test_case_study.py).
 """
@@ -70,11 +71,12 @@ def update_text(logger, after, entries):
     ?log a kl:Closure ; kl:name {lit(log_name)} ; kl:operator op:log_record ; kl:term {lit(log_term)} ;
          kl:about <{logger}> ; kl:writes ?rec ;
          kl:order-sweep ?sweep ; kl:order-level ?level ; kl:order-rank ?rank ;
-         kl:argument ?recarg ; kl:derivation ?d0 , ?d1 , ?dn .
+         kl:argument ?recarg ; kl:template "log_record" ; kl:derivation ?d0 , ?d1 , ?dn , ?dt .
     ?recarg a kl:Argument ; kl:role "record" ; kl:data ?rec .
     ?d0 kl:position 0 ; kl:text ?closurefrom .
     ?d1 kl:position 1 ; kl:text ?recargfrom .
     ?dn kl:position ?last ; kl:text ?orderfrom .
+    ?dt kl:position ?tpos ; kl:text ?templatefrom .
 }} WHERE {{
     {where}
     {iris}
@@ -82,11 +84,14 @@ def update_text(logger, after, entries):
     BIND(IRI(CONCAT(STR(?log), "/derivation/0")) AS ?d0)
     BIND(IRI(CONCAT(STR(?log), "/derivation/1")) AS ?d1)
     BIND(IRI(CONCAT(STR(?log), "/derivation/last")) AS ?dn)
+    BIND(IRI(CONCAT(STR(?log), "/derivation/template")) AS ?dt)
     BIND(?width + 2 AS ?last)
+    BIND(?width + 3 AS ?tpos)
     BIND(CONCAT("var(", {lit(rec_term)}, ",log_record,", STR(?width), ")") AS ?recfrom)
     BIND(CONCAT("closure(", {lit(log_term)}, ",log_record)") AS ?closurefrom)
     BIND(CONCAT("arg(", {lit(log_term)}, ",record,", {lit(rec_term)}, ")") AS ?recargfrom)
     BIND(CONCAT("order(", {lit(log_term)}, ",", STR(?sweep), ",", STR(?level), ",", STR(?rank), ")") AS ?orderfrom)
+    BIND(CONCAT("template(", {lit(log_term)}, ",log_record)") AS ?templatefrom)
 }}""")
     # 2. one argument per record slot, entry by entry
     for k in range(len(entries)):

@@ -5,48 +5,33 @@
 %                          macros are extensions.c.j2's, by the same name).
 %   kind_template(Op, K, M): on a joint of kind K (free: six DoF, S = I; spherical: three, S = [I3; 0]),
 %                          operator Op's step is macro M; on a one-DoF joint, the operator's own.
-%   negated(C):            closure C's joint coordinate runs against the axis its macro takes
-%                          (jsign -1): the _negated forms of the column steps.
 %
 % Each form below is one variant of the operator (the variant facts of the rule files that make the
-% closure); a closure none of them names is printed by its kind's macro, else by its operator's.
+% closure); a closure none of them names is printed by its kind's macro, else by its operator's. The
+% operators calls.lp names calls for have no macro of their own (codegen/emit.py refuses a template
+% without one, naming the closure).
 
 called(C) :- call(C, _, _, _).
 
 % ---------------------------------------------------------------- by joint kind
-kind_template(joint_torque, free, joint_torque_free).
-kind_template(aba_project, free, aba_project_free).
-kind_template(aba_factor, free, aba_factor_free).          % articulated_inertia=cached: q-only factor
-kind_template(aba_project_u, free, aba_project_u_free).    % ... and its tau part
 kind_template(aba_to_parent, free, aba_to_parent_free).
-kind_template(aba_accel, free, aba_accel_free).
-kind_template(regressor_row, free, regressor_rows_free).
 kind_template(copy_scalar, free, copy_free).               % hybrid dynamics: one-DoF steps on 6-vectors
 kind_template(add_scalar, free, add_free).
 kind_template(scale_add_scalar, free, scale_add_free).
 kind_template(constraint_energy, free, constraint_energy_free).
 kind_template(constraint_coupling, free, constraint_coupling_free).
-kind_template(joint_torque, spherical, joint_torque_spherical).
 kind_template(aba_project, spherical, aba_project_spherical).
 kind_template(aba_to_parent, spherical, aba_to_parent_spherical).
 kind_template(aba_accel, spherical, aba_accel_spherical).
-kind_template(regressor_row, spherical, regressor_rows_spherical).
 kind_template(copy_scalar, spherical, copy_spherical).     % ... on 3-vectors, D^-1 a 3 x 3
 kind_template(add_scalar, spherical, add_spherical).
 kind_template(scale_add_scalar, spherical, scale_add_spherical).
 kind_template(constraint_energy, spherical, constraint_energy_spherical).
 kind_template(constraint_coupling, spherical, constraint_coupling_spherical).
 
-one_dof(C) :- variant(C, kind, K), K != free, K != spherical.
-negated(C) :- one_dof(C), jsign(C, -1).
-negated(C) :- one_dof(C), variant(C, axis, principal(_, -1)), not variant(C, sign, _).
-
 % ---------------------------------------------------------------- forms of one operator
 % form(C, M): the variant of closure C that macro M prints.
-form(C, inertia_column_negated) :- closure(C, inertia_column), negated(C).       % crba.lp, jacobian.lp
-form(C, joint_column_negated) :- closure(C, joint_column), negated(C).
 form(C, mass_entry_n) :- closure(C, mass_entry), variant(C, n, _).              % n column forces
-form(C, mass_entry_diagonal) :- closure(C, mass_entry), variant(C, once, _), not variant(C, n, _).
 form(C, wrench_move_n) :- closure(C, wrench_move), variant(C, n, _).
 form(C, constraint_coupling_free_diagonal) :- closure(C, constraint_coupling), variant(C, once, _),
     variant(C, kind, free).                                                     % drivers.lp
@@ -71,16 +56,7 @@ form(C, kkt_correct_block) :- closure(C, kkt_correct), variant(C, n, N), N > 1. 
 grasp_template(weld, grasp_wrench_weld).                                      % grasps.lp
 grasp_template(point_contact, grasp_wrench_point_contact).
 form(C, M) :- closure(C, grasp_wrench), variant(C, grasp, K), grasp_template(K, M).
-% a joint motion at the segment's origin (offset identity) or after its offset (position.lp, centroidal.lp)
-form(C, inertia_through_joint_origin) :- closure(C, inertia_through_joint), variant(C, offset, identity).
-form(C, inertia_through_joint) :- closure(C, inertia_through_joint), not variant(C, offset, identity).
-form(C, joint_pose_origin) :- closure(C, joint_pose), variant(C, offset, identity).
-form(C, joint_pose_offset) :- closure(C, joint_pose), not variant(C, offset, identity).
-form(C, pose_joint_origin) :- closure(C, pose_joint), variant(C, offset, identity).
-form(C, pose_joint_offset) :- closure(C, pose_joint), not variant(C, offset, identity).
 form(C, affine_angle_cs) :- closure(C, affine_scalar), variant(C, coords, cos_sin).   % a continuous leader
-form(C, twist_outward_from_rest) :- closure(C, twist_outward), variant(C, parent, rest).  % calls.lp
-form(C, acc_outward_from_rest) :- closure(C, acc_outward), variant(C, parent, rest).
 % tree_solve.py's statements, unrolled over the tree's indices (impulse.lp without unrolled_tree calls)
 tree_template(ltl_factor; contact_rows; contact_block; contact_velocity; contact_back; contact_after).
 form(C, tree_statements) :- closure(C, Op), tree_template(Op).

@@ -144,3 +144,17 @@ def test_edited_template_is_caught(bundle, tmp_path):
         (b / f).write_text(text.replace(was, now))
     r = check(b)
     assert r.returncode == 1 and f"template({term},constraint_coupling)" in r.stdout, r.stdout
+
+
+def test_a_template_without_a_macro_is_refused_naming_the_closure(bundle):
+    """A closure whose template the templates do not define (an operator the rules give kernel calls,
+    here without them) is refused by the emitter, naming the closure, not printed some other way."""
+    from kinlog.base.errors import KinlogError
+    from kinlog.codegen import emit
+    ir = json.loads((bundle / "ir.json").read_text())
+    name = next(n for n in ir["schedule"] if "calls" in ir["closures"][n])
+    c = ir["closures"][name]
+    del c["calls"]
+    c["template"] = c["operator"]
+    with pytest.raises(KinlogError, match=f"closure {name} .*no macro"):
+        emit.render(ir)
