@@ -360,8 +360,6 @@ def lower(ir):
             if var["kind"] == "revolute" and var.get("coords") != "cos_sin" and isinstance(qvar, str) \
                     and variables[qvar]["role"] == "input" and variables[qvar].get("at") in trig:
                 step["trig"] = variables[qvar]["at"]
-        if var.get("parent") == "rest" and "calls" not in c:     # rules/calls.lp: moving from rest, a
-            del step["a"]["parent"]                                 # segment reads no parent motion
         if step["macro"] == "tree_statements":     # rules/templates.lp: impulse.lp's steps unrolled
             stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
                                           step["a"])
@@ -536,4 +534,3 @@ def _interface(ctx):
             "out_size": ctx["out_size"],
             # accepted model problems (e.g. non-physical inertias), for a reviewer to see
             "warnings": list(ctx["ir"].get("warnings", []))}
-

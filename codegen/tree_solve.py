@@ -109,9 +109,6 @@ def contact_after(n, parent, a):
     return out
 
 
-OPERATORS = ("ltl_factor", "contact_rows", "contact_block", "contact_velocity", "contact_back", "contact_after")
-
-
 def statements(op, step, parent, lvalues):
     """The C statements of a lowered impulse step from its arguments' lvalues."""
     n, a = step["n"], lvalues
