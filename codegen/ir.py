@@ -167,9 +167,10 @@ def build_ir(model, fb, robot, query):
     args = {}
     for c, role, v in model.get("arg"):
         args.setdefault(c, {})[str(role)] = v
-    variants = {}
+    variants, variant_atoms = {}, {}
     for c, k, x in model.get("variant"):
         variants.setdefault(c, {})[str(k)] = x
+        variant_atoms.setdefault(c, []).append(atom_text("variant", (c, k, x)))
     reads, writes = {}, {}
     for c, v in model.get("reads"):
         reads.setdefault(c, set()).add(v)
@@ -303,9 +304,10 @@ def build_ir(model, fb, robot, query):
             + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
             + [atom_text("order", (c, s, lvl, rank))],
         }
-        if c in templates:
+        if c in templates:      # what the template prints from its variants is proven too
             closures[namer[c]]["template"] = templates[c]
             closures[namer[c]]["derived_from"].append(atom_text("template", (c, Sym(templates[c]))))
+            closures[namer[c]]["derived_from"].extend(sorted(variant_atoms.get(c, ())))
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))

@@ -158,3 +158,23 @@ def test_a_template_without_a_macro_is_refused_naming_the_closure(bundle):
     c["template"] = c["operator"]
     with pytest.raises(KinlogError, match=f"closure {name} .*no macro"):
         emit.render(ir)
+
+
+def test_a_templated_closures_edited_variant_is_caught(bundle, tmp_path):
+    """What a template prints from its variants (a joint's kind and axis, the sizes, the solve method)
+    is its verified variant atoms: a variant edited in the IR, or one dropped from it, is rejected
+    naming the closure."""
+    ir, _name = _templated(bundle)
+    name = next(n for n in ir["schedule"] if "template" in ir["closures"][n]
+                and {"m", "method"} <= set(ir["closures"][n]["variant"]))
+    b = _copy(bundle, tmp_path)
+    edited = json.loads(json.dumps(ir))
+    edited["closures"][name]["variant"]["method"] = "lstsq"
+    (b / "ir.json").write_text(json.dumps(edited))
+    r = check(b)
+    assert r.returncode == 1 and f"closures.{name}: variant method='lstsq'" in r.stdout, r.stdout
+    edited = json.loads(json.dumps(ir))
+    del edited["closures"][name]["variant"]["m"]
+    (b / "ir.json").write_text(json.dumps(edited))
+    r = check(b)
+    assert r.returncode == 1 and f"closures.{name}: the rules derive variant m" in r.stdout, r.stdout

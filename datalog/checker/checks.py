@@ -106,7 +106,7 @@ class Checker:
                     w.add(bp)
         for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
-                  ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1)):
+                  ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1), ("variant", 3)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -423,6 +423,28 @@ class Checker:
                 self.fail(f"{where}: derived_from must name exactly one verified template(C, Macro) atom")
             elif not tmatch_symbol(tm[0][1][1], c.get("template")):
                 self.fail(f"{where}: template {c.get('template')!r} but the proof says {show(tm[0][1][1])}")
+        if "template" in c:
+            self.check_variants(where, c, C, atoms)
+
+    def check_variants(self, where, c, C, atoms):
+        """A templated closure's variants (what its macro prints from: kind, axis, sign, sizes, ...) are
+        its verified variant(C, Key, Value) atoms, one per key, and every variant the rules derive for C."""
+        proven = {}
+        for _t, a in atoms:
+            if a[0] == "variant" and len(a[1]) == 3:
+                if a[1][0] != C:
+                    self.fail(f"{where}: {show_atom(*a)} is about another closure than {show(C)}")
+                else:
+                    proven.setdefault(show(a[1][1]), []).append(a[1][2])
+        ir_var = c.get("variant") if isinstance(c.get("variant"), dict) else {}
+        for k, v in sorted(ir_var.items()):
+            xs = proven.get(k, [])
+            if len(xs) != 1 or not variant_match(xs[0], v):
+                self.fail(f"{where}: variant {k}={v!r} is not backed by exactly one verified variant atom "
+                          f"({', '.join(show(x) for x in xs) or 'none'})")
+        derived = {show(row[1]) for row in self.model.store.get(("variant", 3)) if row[0] == C}
+        for k in sorted(derived - set(ir_var)):
+            self.fail(f"{where}: the rules derive variant {k} for {show(C)}, the IR has none")
 
     def check_trig(self):
         """The IR's up-front cos/sin (trig): each a verified trig(J) atom at J's first entry of q, and every
@@ -720,3 +742,20 @@ def check_bundle(bundle, rules_dir=None):
 def tmatch_symbol(g, value):
     """A ground term that is the constant `value` (a macro name)."""
     return isinstance(value, str) and show(g) == value
+
+
+def variant_match(g, value):
+    """A variant's value in the IR (ir.py build_ir) as the ground term it was read from: a number, a
+    constant, principal(Axis, Sign) as {"axis", "sign"}, dir(D) as {"axis": "general", ...} (its
+    direction is a folded number, which the checker does not check)."""
+    if isinstance(value, bool):
+        return False
+    if isinstance(value, int):
+        return g == ("n", value)
+    if isinstance(value, str):
+        return show(g) == value
+    if isinstance(value, dict) and value.get("axis") == "general":
+        return show(g).startswith("dir(") and value.get("sign") == 1
+    if isinstance(value, dict):
+        return show(g) == f"principal({value.get('axis')},{value.get('sign')})"
+    return False
