@@ -4,6 +4,7 @@ in 3D contact, solo12 fixed, talos with its soles in 6D contact (fixed and float
 effectors in 6D contact, MJCF models with ball joints (contacts on their bodies: Pinocchio's joint with
 the body's placement); the restitution law J dq_after = -r J v; bad contacts refused in the user's terms
 (API and CLI)."""
+import json
 import subprocess
 import sys
 
@@ -131,3 +132,19 @@ def test_cli(tmp_path):
                          capture_output=True, text=True, cwd=ROOT)
     assert bad.returncode == 2 and "twice" in bad.stderr and "Traceback" not in bad.stderr
     assert not (tmp_path / "bad").exists()
+
+
+def test_proof_bundle_verifies(tmp_path):
+    """The impulse solver's bundle verifies: its unrolled tree steps are printed by proven templates from
+    proven variants, among them the joints that are a contact chain's tip (a string-valued variant)."""
+    out = tmp_path / "solo"
+    r = subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "synth", str(urdf_path("solo12")), "--query",
+                        "impulse", "--floating-base", "--contact", "FL_FOOT:3d", "--contact", "HR_FOOT:3d",
+                        "--proofs", "--no-compile", "--policy", "specialize=kernels", "--out", str(out)],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    ir = json.loads((out / "ir.json").read_text())
+    assert any("tip" in c["variant"] and c.get("template") == "tree_statements" for c in ir["closures"].values())
+    r = subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "check-proofs", str(out / "proofs"),
+                        "--rules", str(ROOT / "rules")], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr

@@ -485,15 +485,6 @@ class Checker:
                     self.fail(f"IR joints[{i}] ({j.get('iri')}): {key} {j[key]}, but the rules derive "
                               f"{start.get(j.get('iri'), 'none')}")
 
-        def tmatch(g, value):
-            if isinstance(value, bool):
-                return False
-            if isinstance(value, int):
-                return g == ("n", value)
-            if isinstance(value, str):
-                return show(g) == value or (g[0] == "s" and g[1] == value)
-            return False
-
         # variables
         for name, v in sorted(variables.items()):
             where = f"IR variables.{name}"
@@ -744,18 +735,23 @@ def tmatch_symbol(g, value):
     return isinstance(value, str) and show(g) == value
 
 
-def variant_match(g, value):
-    """A variant's value in the IR (ir.py build_ir) as the ground term it was read from: a number, a
-    constant, principal(Axis, Sign) as {"axis", "sign"}, dir(D) as {"axis": "general", ...} (its
-    direction is a folded number, which the checker does not check)."""
+def tmatch(g, value):
+    """A ground term that is the IR's value: a number, or a constant or string by its text."""
     if isinstance(value, bool):
         return False
     if isinstance(value, int):
         return g == ("n", value)
     if isinstance(value, str):
-        return show(g) == value
-    if isinstance(value, dict) and value.get("axis") == "general":
-        return show(g).startswith("dir(") and value.get("sign") == 1
-    if isinstance(value, dict):
-        return show(g) == f"principal({value.get('axis')},{value.get('sign')})"
+        return show(g) == value or (g[0] == "s" and g[1] == value)
     return False
+
+
+def variant_match(g, value):
+    """A variant's value in the IR (ir.py build_ir) as the ground term it was read from: a number, a
+    constant or string (a joint's IRI), principal(Axis, Sign) as {"axis", "sign"}, dir(D) as
+    {"axis": "general", ...} (its direction is a folded number, which the checker does not check)."""
+    if not isinstance(value, dict):
+        return tmatch(g, value)
+    if value.get("axis") == "general":
+        return show(g).startswith("dir(") and value.get("sign") == 1
+    return show(g) == f"principal({value.get('axis')},{value.get('sign')})"
