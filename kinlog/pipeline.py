@@ -541,7 +541,7 @@ def add_floating_base(model_files, out_dir, context_map=None):
     return list(model_files) + [path], world_frame(root)
 
 
-# The rule files of root/1 and of every relation it depends on (tests/test_traversal.py derives the
+# The rule files of root/1 and of every relation it depends on (tests/test_proofs.py derives the
 # closure from the rules): a root frame is found from them alone, not the 76 files of a synthesis
 # (clingo loads and grounds those in a quarter of a second on a 6-DoF arm, the rules of root in 0.02 s).
 ROOT_RULES = ("joints.lp", "traversal.lp")

@@ -483,11 +483,11 @@ def _split(loaded):
     from kinlog.translator.facts import flatten, flatten_part
     qfiles, _focus = _query_part(loaded)
     n = len(loaded.files) - len(qfiles)
-    subjects = _file_subjects(loaded)
     if not qfiles and not _queries(loaded):
-        return _model_alone(loaded, subjects)
+        return _model_alone(loaded)
     if not qfiles or list(loaded.files[n:]) != list(qfiles):
         return flatten(loaded), None
+    subjects = _file_subjects(loaded)
     model_files = loaded.files[:n]
     mine = set().union(*(subjects.get(f, set()) for f in model_files))
     theirs = set().union(*(subjects.get(f, set()) for f in qfiles))
@@ -503,19 +503,24 @@ def _split(loaded):
     if facts is None:
         return flatten(loaded), None
     mfb.files = [str(f) for f in model_files]
-    model = {"files": model_files, "facts": mfb, "marks": mmarks, "subjects": {_node_key(s) for s in mine},
-             "dangling": {_node_key(s) for s in dangling}, "query": qfb, "query_marks": qmarks,
-             "warnings": [m for f in model_files for m in loaded.warnings.get(f, ())]}
-    return facts, model
+    return facts, _model_part(loaded, model_files, mfb, mmarks, mine, dangling, qfb, qmarks)
+
+
+def _model_part(loaded, files, fb, marks, mine, dangling, query=None, query_marks=None):
+    """The model part _split gives facts_for to keep: the model files' facts, the marks of their
+    acceleration rows, their subjects and the other nodes their flattening read, and the query's part."""
+    return {"files": files, "facts": fb, "marks": marks, "subjects": {_node_key(s) for s in mine},
+            "dangling": {_node_key(s) for s in dangling}, "query": query, "query_marks": query_marks,
+            "warnings": [m for f in files for m in loaded.warnings.get(f, ())]}
 
 
 def _queries(loaded):
     """Whether any node of `loaded` is a kl:Query."""
     from rdflib import URIRef
-    return any(True for _ in loaded.triples.subjects(_rdf_type(), URIRef(QUERY_CLASSES[0])))
+    return next(loaded.triples.subjects(_rdf_type(), URIRef(QUERY_CLASSES[0])), None) is not None
 
 
-def _model_alone(loaded, subjects):
+def _model_alone(loaded):
     """_split of files without a query: all of them are the model part, and their facts that part's.
 
     Why: a named query first asks for its robot's root frame (kinlog/pipeline.py root_frame), from the
@@ -525,14 +530,9 @@ def _model_alone(loaded, subjects):
     loops over the same nodes); the model part's conditions (no kl:Query, its acceleration rows last)
     hold or merge refuses the union later, which is then translated whole."""
     from kinlog.translator.facts import flatten_part
-    fb, marks, read = flatten_part(loaded)
-    mine = set().union(*subjects.values()) if subjects else set()
-    files = list(loaded.files)
-    fb.files = [str(f) for f in files]
-    model = {"files": files, "facts": fb, "marks": marks, "subjects": {_node_key(s) for s in mine},
-             "dangling": {_node_key(s) for s in read - mine}, "query": None, "query_marks": None,
-             "warnings": [m for f in files for m in loaded.warnings.get(f, ())]}
-    return fb, model
+    mine = {t[0] for t in loaded.origin}       # every subject (flatten_part's own default)
+    fb, marks, read = flatten_part(loaded, mine)
+    return fb, _model_part(loaded, list(loaded.files), fb, marks, mine, read - mine)
 
 
 def _read_entry(entry, model=False):
