@@ -1,5 +1,6 @@
 """Operators that live outside the solver core (application extensions: controllers, loggers, robot
-interfaces). Each maps to a macro in codegen/templates/extensions.c.j2; lowering sends the step there.
+interfaces). Each is printed by the macro of its name in codegen/templates/extensions.c.j2 (its
+template, rules/templates.lp); lowering sends the step there.
 
     twist_to_root_axes  (extensions/rules/ext_damping.lp) out = [R w; R v]: a frame's twist in the
                         root's axes, reference point still the frame's origin (pose: R row-major, p)
@@ -8,9 +9,5 @@ interfaces). Each maps to a macro in codegen/templates/extensions.c.j2; lowering
     log_record          (extensions/rules/ext_logger.lp) record[k] = argument x<k> (one double per slot)
 """
 
-# operator name -> macro name in extensions.c.j2
-OPERATORS = {
-    "twist_to_root_axes": "twist_to_root_axes",
-    "damping_control": "damping_control",
-    "log_record": "log_record",
-}
+# the operators whose macros are extensions.c.j2's
+OPERATORS = ("twist_to_root_axes", "damping_control", "log_record")

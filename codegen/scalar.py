@@ -31,6 +31,7 @@ from pathlib import Path
 
 from kinlog.base.paths import DYN2B_INCLUDE
 from kinlog.base.snap import snap
+from kinlog.codegen.build import compiler_version
 
 _TRACE_HPP = DYN2B_INCLUDE.parent / "tools" / "trace.hpp"
 _MARK = re.compile(r"^    /\* (\d+): (.*) \*/$", re.M)
@@ -115,7 +116,6 @@ def cxx():
 def compiler_id(cc):
     """The compiler's name and version line: the order in which it evaluates an operation's operands
     (unspecified in C) is the order of the trace's nodes, so a trace is the compiler's own."""
-    from kinlog.codegen.build import compiler_version
     first_line = compiler_version(cc).split("\n", 1)[0]
     return f"{cc} {first_line}"
 
