@@ -170,7 +170,7 @@ def build_ir(model, fb, robot, query):
     variants, variant_atoms = {}, {}
     for c, k, x in model.get("variant"):
         variants.setdefault(c, {})[str(k)] = x
-        variant_atoms.setdefault(c, []).append(atom_text("variant", (c, k, x)))
+        variant_atoms.setdefault(c, []).append((k, x))
     reads, writes = {}, {}
     for c, v in model.get("reads"):
         reads.setdefault(c, set()).add(v)
@@ -307,7 +307,8 @@ def build_ir(model, fb, robot, query):
         if c in templates:      # what the template prints from its variants is proven too
             closures[namer[c]]["template"] = templates[c]
             closures[namer[c]]["derived_from"].append(atom_text("template", (c, Sym(templates[c]))))
-            closures[namer[c]]["derived_from"].extend(sorted(variant_atoms.get(c, ())))
+            closures[namer[c]]["derived_from"].extend(sorted(atom_text("variant", (c, k, x))
+                                                             for k, x in variant_atoms.get(c, ())))
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
