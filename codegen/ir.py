@@ -229,10 +229,11 @@ def build_ir(model, fb, robot, query):
 
     # A split schedule (stages.lp): the closures of <fn>_update and the cache's variables.
     stages = {c: str(k) for c, k in model.get("stage")}
-    templates = {}                  # rules/templates.lp: the macro of a closure without calls
+    templates = {}                  # rules/templates.lp: the macro that prints each closure
     for c, m in model.get("template"):
         if templates.setdefault(c, str(m)) != str(m):
             raise KinlogError(f"the rules derive two templates for {term_text(c)}: {templates[c]} and {m}")
+    template_axis = {c: v for c, v in model.get("template_axis")}
     cached = {v for (v,) in model.get("cached")}
     parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
     # the policies in force, when any differs from its default (a default IR stays as it was)
@@ -304,11 +305,15 @@ def build_ir(model, fb, robot, query):
             + [atom_text("arg", (c, Sym(r), args[c][r])) for r in sorted(args.get(c, {}))]
             + [atom_text("order", (c, s, lvl, rank))],
         }
-        if c in templates:      # what the template prints from its variants is proven too
+        if c in templates:
             closures[namer[c]]["template"] = templates[c]
             closures[namer[c]]["derived_from"].append(atom_text("template", (c, Sym(templates[c]))))
+        if c in templates and c not in calls:   # what the macro prints from its variants is proven too
             closures[namer[c]]["derived_from"].extend(sorted(atom_text("variant", (c, k, x))
                                                              for k, x in variant_atoms.get(c, ())))
+            if c in template_axis:              # a general axis: the constant it passes
+                closures[namer[c]]["axis"] = namer[template_axis[c]]
+                closures[namer[c]]["derived_from"].append(atom_text("template_axis", (c, template_axis[c])))
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
@@ -334,10 +339,9 @@ def build_ir(model, fb, robot, query):
                 for o, sg in ret:
                     closures[namer[c]]["derived_from"].append(atom_text("ret", (c, k, o, sg)))
             closures[namer[c]]["calls"] = steps
-        if c in calls:
-            if c in jsign:
-                closures[namer[c]]["sign"] = jsign[c]
-                closures[namer[c]]["derived_from"].append(atom_text("jsign", (c, jsign[c])))
+        if c in jsign:          # the joint's coordinate along its kernels' axis: the sign printed
+            closures[namer[c]]["sign"] = jsign[c]
+            closures[namer[c]]["derived_from"].append(atom_text("jsign", (c, jsign[c])))
 
     ir_drivers = _drivers(model, fb, variables, namer)
     trig = sorted((j for (j,) in model.get("trig") if j in joint_index), key=joint_index.get)

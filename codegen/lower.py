@@ -5,6 +5,7 @@ Everything the templates print is decided here, so the templates stay free of lo
 import math
 import re
 
+from kinlog.base.errors import KinlogError
 from kinlog.codegen import tree_solve
 from kinlog.codegen.c_text import (code as c_code, code_tree, comment, comment_join, comment_lines, identifier,
                                    number as _fmt, string)
@@ -42,23 +43,17 @@ def _sincos_calls(angles):
 
 
 # The temporaries of the statement blocks that print calls (operators.c.j2 *_calls), as a call's
-# argument tmp(T) names them.
+# argument tmp(T) names them, and the blocks that declare them.
 CALL_TEMPS = {"d": "&D", "ia": "Ia", "x": "X_", "f": "f_", "t": "t"}
-# Operators whose calls print inside a statement block of their own (a temporary, a division); the
-# others as one statement per call (macro calls).
-CALL_MACROS = {"aba_project": "aba_project_calls", "minv_project": "minv_project_calls",
-               "aba_to_parent": "aba_to_parent_calls",
-               "minv_reduce": "aba_to_parent_calls", "aba_accel": "aba_accel_calls",
-               "aba_factor": "minv_project_calls", "aba_project_u": "aba_project_u_calls"}
-# Otherwise, calls that pass a temporary print in a block that declares it: the pose X_ (tmp(x)), a
-# joint's n column forces f_ (tmp(f)), a 6-vector t (tmp(t)).
-TEMP_MACROS = {"x": "pose_temp_calls", "f": "force_temp_calls", "t": "screw_temp_calls"}
-
-
+BLOCK_TEMPS = {"aba_project_calls": {"d"}, "minv_project_calls": {"d"}, "aba_to_parent_calls": {"ia"},
+               "pose_temp_calls": {"x"}, "screw_temp_calls": {"t"}, "force_temp_calls": {"f"}}
+# C text of IR terms: a joint's sign (jsign), the axis in a joint kernel's name (its variant's axis)
+NEG = {1: "", -1: "-"}
+AXIS_SUFFIX = {"x": "_x", "y": "_y", "z": "_z", "general": ""}
 def _call_step(step, c, lv, variables):
     """A step whose closure names its calls (IR "calls", rules/calls.lp): each call's C text through the
     table of argument terms (v, e, neg, addr, cq, sq, n, tmp, mul); "names": the variables it prints."""
-    names, temps = [], set()
+    names, temps, angles = [], set(), set()
 
     def text(a):
         (kind, x), = a.items()
@@ -79,7 +74,8 @@ def _call_step(step, c, lv, variables):
             return "&" + text(x)
         if kind == "ptr":
             return _pointer(text(x))
-        if kind in ("cq", "sq"):
+        if kind in ("cq", "sq"):         # cos, sin of q[x], computed up front (trig)
+            angles.add(x)
             return f"{kind}_[{x}]"
         if kind == "n":
             return str(x)
@@ -100,14 +96,15 @@ def _call_step(step, c, lv, variables):
         outs = " = ".join(text(r["out"]) for r in rets)
         calls.append({"kernel": k["kernel"], "expr": expr, "outs": outs, "sign": sign,
                       "stmt": f"{outs} = {sign}{expr}" if rets else expr})
-    one_dof = c["variant"].get("kind") not in MULTI_KIND
-    block = [TEMP_MACROS[t] for t in sorted(temps) if t in TEMP_MACROS]
-    assert len(block) <= 1, f"{step['name']}: calls through two temporaries"
-    step = dict(step, calls=calls, names=names, module="op",
-                macro=CALL_MACROS[c["operator"]] if one_dof and c["operator"] in CALL_MACROS
-                else (block or ["calls"])[0])
+    # the statement block is the closure's proven template (rules/templates.lp); it declares the temporaries
+    undeclared = temps - BLOCK_TEMPS.get(step["macro"], set())
+    if undeclared:
+        raise KinlogError(f"closure {step['name']} ({step['operator']}): its calls pass the temporaries "
+                          f"{sorted(undeclared)}, which its template {step['macro']} does not declare")
+    # the angles it reads: a split solver computes their cos and sin in the part that has the step
+    step = dict(step, calls=calls, names=names, module="op", angles=sorted(angles))
     if "sign" in c:
-        step["neg"] = "-" if c["sign"] < 0 else ""
+        step["neg"] = NEG[c["sign"]]
     return step
 
 
@@ -319,22 +316,13 @@ def lower(ir):
         # the macro that prints it: its proven template (rules/templates.lp), else its calls' (_call_step)
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c.get("template"),
                 "module": "ext" if c["operator"] in EXTENSION_OPERATORS else "op"}
-        if var.get("kind") in MULTI_KIND:      # six or three DoF, S the identity or [I3; 0]: no axis, no sign
-            step["kind"], step["sfx"], step["neg"], step["axis_arg"] = var["kind"], "", "", ""
-        elif "kind" in var:
-            axis = var["axis"]
-            sign = var.get("sign", 1) * axis["sign"]
+        if "kind" in var:                   # a joint's step: its kind, the axis in its macro's name, its sign
             step["kind"] = var["kind"]
-            step["sfx"] = "" if axis["axis"] == "general" else "_" + axis["axis"]
-            step["neg"] = "-" if sign < 0 else ""
-            step["axis_arg"] = ""
-            if axis["axis"] == "general" and "calls" not in c:
-                # a template's general-axis kernel (a closure the rules name no calls for: the constraint
-                # space's steps, rules/calls.lp's header) takes the axis as a constant; with calls, call_axis
-                cname_axis = f"K_axis_{cname}"
-                constants.append({"name": identifier(cname_axis), "size": 3, "quantity": c_code("unit axis"),
-                                  "init": c_code(", ".join(_fmt(x) for x in axis["direction"]))})
-                step["axis_arg"] = cname_axis + ", "
+            step["sfx"] = AXIS_SUFFIX[var["axis"]["axis"]] if "axis" in var else ""
+            step["neg"] = NEG[c["sign"]]
+            # a general axis's kernel takes it as a constant (rules/templates.lp template_axis); with calls,
+            # a call passes it (call_axis)
+            step["axis_arg"] = lv(c["axis"]) + ", " if "axis" in c else ""
         if "m" in var:
             step["m"], step["mm"] = var["m"], var["m"] * var["m"]
         if "n" in var:
@@ -353,13 +341,6 @@ def lower(ir):
             step.update({k: var[k] for k in ("x", "x1", "x2", "n1", "n2") if k in var})
         if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
             step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
-        if c["operator"] in ("joint_pose", "pose_joint", "inertia_through_joint"):
-            # a revolute joint whose angle is an input element: its calls read cos/sin computed up front
-            # (dyn2b_sincos_n, trig), in a split solver by the part that has the step
-            qvar = c["args"]["q"]
-            if var["kind"] == "revolute" and var.get("coords") != "cos_sin" and isinstance(qvar, str) \
-                    and variables[qvar]["role"] == "input" and variables[qvar].get("at") in trig:
-                step["trig"] = variables[qvar]["at"]
         if step["macro"] == "tree_statements":     # rules/templates.lp: impulse.lp's steps unrolled
             stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
                                           step["a"])
@@ -469,7 +450,7 @@ def split(ctx, code):
 
     def part(steps, inputs):
         used = set(IDENTIFIER.findall("".join(map(code, steps))))
-        trig = {s["trig"] for s in steps if "trig" in s}
+        trig = {i for s in steps for i in s.get("angles", ())}
         return {"steps": steps, "locals": [v for v in ctx["locals"] if v["name"] in used],
                 "trig_n": max(trig) + 1 if trig else 0, "trig_calls": code_tree(_sincos_calls(trig)),
                 "unused": [identifier(u) for u in unused_inputs([i["name"] for i in inputs], used, trig)]}

@@ -111,19 +111,55 @@ def _templated(bundle):
     """The bundle's IR and a closure printed by a template (rules/templates.lp): hybrid dynamics'
     constraint-space steps have no kernel calls."""
     ir = json.loads((bundle / "ir.json").read_text())
-    names = [n for n in ir["schedule"] if "template" in ir["closures"][n]]
+    names = [n for n in ir["schedule"] if "calls" not in ir["closures"][n]]
     if not names:
         pytest.skip("every closure of this bundle names its kernel calls")
     return ir, next(n for n in names if ir["closures"][n]["template"] == "constraint_coupling_diagonal")
 
 
-def test_every_closure_without_calls_names_its_proven_template(bundle):
+BLOCKS = {"calls", "aba_project_calls", "aba_project_u_calls", "minv_project_calls", "aba_to_parent_calls",
+          "aba_accel_calls", "pose_temp_calls", "screw_temp_calls", "force_temp_calls"}
+
+
+def test_every_closure_names_its_proven_template(bundle):
+    """Every closure's macro is a proven template(C, M) atom: the statement block of its calls (one
+    statement per call, or a block declaring their temporaries), or, without calls, its form's macro."""
     ir = json.loads((bundle / "ir.json").read_text())
     for name in ir["schedule"]:
         c = ir["closures"][name]
-        assert ("calls" in c) != ("template" in c), name
-        if "template" in c:
-            assert f"template({c['term']},{c['template']})" in c["derived_from"], name
+        assert f"template({c['term']},{c['template']})" in c["derived_from"], name
+        assert ("calls" in c) == (c["template"] in BLOCKS), name
+
+
+def test_edited_call_block_is_caught(bundle, tmp_path):
+    """The statement block that holds a closure's calls is its proven template: swapped in the IR (here to
+    one statement per call, which would print the block's division and temporary nowhere), it is rejected."""
+    ir = json.loads((bundle / "ir.json").read_text())
+    names = [n for n in ir["schedule"] if ir["closures"][n]["template"] != "calls" and "calls" in ir["closures"][n]]
+    if not names:
+        pytest.skip("every closure with calls of this bundle prints them one statement each")
+    b = _copy(bundle, tmp_path)
+    ir["closures"][names[0]]["template"] = "calls"
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and f"closures.{names[0]}: template 'calls'" in r.stdout, r.stdout
+
+
+def test_edited_joint_sign_is_caught(bundle, tmp_path):
+    """The sign a closure prints (a joint walked backwards, an axis along -k) is its verified jsign atom:
+    flipped in the IR, or dropped from it, it is rejected naming the closure."""
+    ir = json.loads((bundle / "ir.json").read_text())
+    name = next(n for n in ir["schedule"] if "sign" in ir["closures"][n])
+    b = _copy(bundle, tmp_path)
+    edited = json.loads(json.dumps(ir))
+    edited["closures"][name]["sign"] = -edited["closures"][name]["sign"]
+    (b / "ir.json").write_text(json.dumps(edited))
+    r = check(b)
+    assert r.returncode == 1 and f"closures.{name}: sign" in r.stdout, r.stdout
+    del edited["closures"][name]["sign"]
+    (b / "ir.json").write_text(json.dumps(edited))
+    r = check(b)
+    assert r.returncode == 1 and f"closures.{name}: the rules derive jsign" in r.stdout, r.stdout
 
 
 def test_edited_template_is_caught(bundle, tmp_path):
@@ -165,7 +201,7 @@ def test_a_templated_closures_edited_variant_is_caught(bundle, tmp_path):
     is its verified variant atoms: a variant edited in the IR, or one dropped from it, is rejected
     naming the closure."""
     ir, _name = _templated(bundle)
-    name = next(n for n in ir["schedule"] if "template" in ir["closures"][n]
+    name = next(n for n in ir["schedule"] if "calls" not in ir["closures"][n]
                 and {"m", "method"} <= set(ir["closures"][n]["variant"]))
     b = _copy(bundle, tmp_path)
     edited = json.loads(json.dumps(ir))

@@ -412,19 +412,28 @@ class Checker:
                 all(self.call_arg(a, b, vterm, q_start) for a, b in zip(val, sub))
         return False
 
-    def check_template(self, where, c, C, atoms, has_templates):
-        """The macro that prints a closure without calls is its one verified template(C, M) atom
-        (rules/templates.lp), as the IR says."""
+    def check_template(self, where, c, C, atoms, has_templates, vterm):
+        """The macro that prints a closure (the statement block of its calls, or the macro of a closure
+        without calls) is its one verified template(C, M) atom (rules/templates.lp), as the IR says; the sign
+        it prints is its one verified jsign(C, S) atom, and a general axis it passes its template_axis(C, V)."""
         tm = [a for _t, a in atoms if a[0] == "template" and len(a[1]) == 2]
         if any(a[1][0] != C for a in tm):
             self.fail(f"{where}: a template atom is about another closure than {show(C)}")
-        elif "template" in c or (has_templates and not c.get("calls")):
+        elif "template" in c or has_templates:
             if len(tm) != 1:
                 self.fail(f"{where}: derived_from must name exactly one verified template(C, Macro) atom")
             elif not tmatch_symbol(tm[0][1][1], c.get("template")):
                 self.fail(f"{where}: template {c.get('template')!r} but the proof says {show(tm[0][1][1])}")
-        if "template" in c:
+        if "template" in c and not c.get("calls"):
             self.check_variants(where, c, C, atoms)
+        for rel, field, same in (("jsign", "sign", lambda x, y: tmatch(x, y)),
+                                 ("template_axis", "axis", lambda x, y: show(x) == vterm.get(y, y))):
+            proven = [a[1][1] for _t, a in atoms if a[0] == rel and len(a[1]) == 2 and a[1][0] == C]
+            if field in c and (len(proven) != 1 or not same(proven[0], c[field])):
+                self.fail(f"{where}: {field} {c[field]!r} is not backed by exactly one verified {rel}(C, _) atom "
+                          f"({', '.join(show(x) for x in proven) or 'none'})")
+            elif field not in c and any(row[0] == C for row in self.model.store.get((rel, 2))):
+                self.fail(f"{where}: the rules derive {rel} for {show(C)}, the IR has no {field}")
 
     def check_variants(self, where, c, C, atoms):
         """A templated closure's variants (what its macro prints from: kind, axis, sign, sizes, ...) are
@@ -594,7 +603,7 @@ class Checker:
             for rname in sorted(set(args) - backed):
                 self.fail(f"{where}: argument {rname}={args[rname]} is not backed by a verified arg atom")
             self.check_calls(where, c, C, atoms, vterm)
-            self.check_template(where, c, C, atoms, has_templates)
+            self.check_template(where, c, C, atoms, has_templates, vterm)
             if need_rw:
                 for rel, field in ((("reads", 2), "reads"), (("writes", 2), "writes")):
                     derived = sorted(show(row[1]) for row in st.get(rel) if row[0] == C)
