@@ -234,6 +234,17 @@ def build_ir(model, fb, robot, query):
         if templates.setdefault(c, str(m)) != str(m):
             raise KinlogError(f"the rules derive two templates for {term_text(c)}: {templates[c]} and {m}")
     template_axis = {c: v for c, v in model.get("template_axis")}
+    stmts = {}                      # rules/impulse_tree.lp: a closure's statements and their sums' terms
+    for c, key, st in model.get("tree_stmt"):
+        if stmts.setdefault(c, {}).setdefault(key, (st, []))[0] != st:
+            raise KinlogError(f"the rules derive two statements {term_text(key)} for {term_text(c)}")
+    for c, key, pos, t in model.get("tree_term"):
+        stmts[c][key][1].append((pos, t))
+    for c, by_key in stmts.items():
+        for key, (_st, terms) in by_key.items():
+            if len({pos for pos, _t in terms}) != len(terms):
+                raise KinlogError(f"the rules derive two terms at one position of {term_text(key)} for {term_text(c)}")
+            terms.sort(key=lambda pt: pt[0])
     cached = {v for (v,) in model.get("cached")}
     parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
     # the policies in force, when any differs from its default (a default IR stays as it was)
@@ -266,7 +277,7 @@ def build_ir(model, fb, robot, query):
             entry["role"], entry["derived_from"] = "cache", atom_text("cached", (v,))
         if role == "constant":
             k = constants[v]
-            folded = _dof_parents(model, joint_seg, idx_v, dof) if k == "dof_parents" else _fold(fold, v, k, size)
+            folded = _dof_parents(model) if k == "dof_parents" else _fold(fold, v, k, size)
             entry["init"] = fold.finite(folded, _element_of(v, k), f"the constant {term_text(v)} folds to")
             entry["derived_from"] = atom_text("constant", (v, k))
             if v in parameters:             # a runtime parameter, its folded value the default
@@ -314,6 +325,14 @@ def build_ir(model, fb, robot, query):
             if c in template_axis:              # a general axis: the constant it passes
                 closures[namer[c]]["axis"] = namer[template_axis[c]]
                 closures[namer[c]]["derived_from"].append(atom_text("template_axis", (c, template_axis[c])))
+            if c in stmts:                      # statements unrolled over the DoF tree, in the order of their keys
+                closures[namer[c]]["stmts"] = [
+                    {"key": list(key), "stmt": json_term(st), "terms": [[pos, json_term(t)] for pos, t in terms]}
+                    for key, (st, terms) in sorted(stmts[c].items())]
+                closures[namer[c]]["derived_from"].extend(
+                    [atom_text("tree_stmt", (c, key, st)) for key, (st, _t) in sorted(stmts[c].items())]
+                    + [atom_text("tree_term", (c, key, pos, t)) for key, (_s, terms) in sorted(stmts[c].items())
+                       for pos, t in terms])
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))
@@ -474,20 +493,27 @@ def _shape(s):
     raise QueryError(f"unknown output shape {term_text(s)} (rules/shape.lp)")
 
 
-def _dof_parents(model, joint_seg, idx_v, dof):
-    """The DoF tree (rules/impulse.lp, dyn2b/contact.h): for each velocity DoF (idx_v order) the DoF before
-    it on its way to the root, -1 below the root; a joint's DoFs in a row, its first after its parent
-    joint's last."""
-    parent = {r: rp for r, rp in model.get("seg_parent")}
-    joint_of = {r: j for j, (r, _d) in joint_seg.items()}
-    out = {}
-    for j, (r, _d) in joint_seg.items():
-        nv = dof.get(j, (1, 1))[1]
-        jp = joint_of.get(parent.get(r))
-        up = idx_v[jp] + dof.get(jp, (1, 1))[1] - 1 if jp is not None else -1
-        for k in range(nv):
-            out[idx_v[j] + k] = up if k == 0 else idx_v[j] + k - 1
+def _dof_parents(model):
+    """The DoF tree (rules/impulse_tree.lp dof_parent/2): for each velocity DoF the DoF before it on its
+    way to the root, -1 below the root."""
+    out = dict(model.get("dof_parent"))
+    if sorted(out) != list(range(len(out))):
+        raise KinlogError(f"the rules give no DoF tree of one parent per DoF (dof_parent/2: {sorted(out)})")
     return [float(out[i]) for i in range(len(out))]
+
+
+def json_term(t):
+    """A derived term as JSON for the IR: an integer as it is, a constant by its name, f(a, ...) as
+    {"f": [a, ...]}, a tuple as a list, a string as {"str": text}."""
+    if type(t) is Fn:
+        return {t.name: [json_term(a) for a in t.args]}
+    if isinstance(t, Sym):
+        return str(t)
+    if isinstance(t, str):
+        return {"str": t}
+    if isinstance(t, tuple):
+        return [json_term(a) for a in t]
+    return t
 
 
 def _element_of(v, k):

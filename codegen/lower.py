@@ -306,7 +306,6 @@ def lower(ir):
     locals_ = [{"name": identifier(n), "size": v["size"]} for n, v in sorted(variables.items())
                if v["role"] == "local" and "list" not in v]
 
-    tip_of = {j["iri"]: j["idx_v"] + j.get("nv", 1) - 1 for j in ir["joints"]}
     # the angles whose cos and sin are computed before the steps (rules/calls.lp trig/1)
     steps, trig = [], {t["q_index"] for t in ir.get("trig", ())}
     for cname in ir["schedule"]:
@@ -329,21 +328,14 @@ def lower(ir):
             step["n"] = var["n"]
         if "stride" in var:                 # a Jacobian column: its elements are `stride` apart
             step["stride"] = var["stride"]
-        for k in ("rows", "cols"):          # a block's rows and columns (impulse.lp)
-            if k in var:
-                step[k] = var[k]
-        for k in ("tip", "tip_cols"):       # the last DoF of a joint (a contact's chain starts there)
-            if k in var:
-                step[k] = tip_of[var[k]]
         if c["operator"] == "column_scale_add":      # a mimic follower's column (rules/mimic.lp)
             step["rows"] = var["rows"]
         if c["operator"] in BLOCK_OPERATORS:      # rules/grasp_blocks.lp: a grasp's rows together
             step.update({k: var[k] for k in ("x", "x1", "x2", "n1", "n2") if k in var})
         if c["operator"] in KKT_OPERATORS:        # rules/policy_closed_chain.lp
             step.update({k: var[k] for k in ("x", "sign", "columns") if k in var})
-        if step["macro"] == "tree_statements":     # rules/templates.lp: impulse.lp's steps unrolled
-            stmts = tree_solve.statements(c["operator"], step, [int(x) for x in variables["dof_tree"]["init"]],
-                                          step["a"])
+        if step["macro"] == "tree_statements":     # rules/impulse_tree.lp: impulse.lp's steps unrolled
+            stmts = tree_solve.statements(c["stmts"], step["a"])
             # what they read: the tree is in their indices, not in an array
             step["macro"], step["stmts"] = "tree_statements", stmts
             step["uses"] = sorted({x for st in stmts for x in IDENTIFIER.findall(st)})

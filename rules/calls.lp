@@ -484,7 +484,7 @@ call(C, 1, dyn2b_frame_acceleration_derivatives_local, (n(N), S, Vp, Ap, T, Vf, 
 % DoF of its joint, to the root: L^T L = M factored along it, the contact's rows Y = L^-T J^T, the blocks
 % of the contact matrix Y1^T Y2 (a diagonal block once), the rows' velocity, the impulse back to qd.
 % unrolled_tree: a tree of at most 128 DoF is walked at synthesis instead, each step's loops unrolled
-% over the tree's known pattern (codegen/tree_solve.py, no call facts): the run-time walk, one dependent
+% over the tree's known pattern (impulse_tree.lp's statements, no call facts): the run-time walk, one dependent
 % load per step, cost more than the products it saves at Solo-12's sizes (bench/run.py solo12-ff-impulse);
 % above that the kernels are called, their code not growing with the tree.
 unrolled_tree :- nv(N), N <= 128.

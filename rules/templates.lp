@@ -104,7 +104,7 @@ grasp_template(weld, grasp_wrench_weld).                                      % 
 grasp_template(point_contact, grasp_wrench_point_contact).
 form(C, M) :- closure(C, grasp_wrench), variant(C, grasp, K), grasp_template(K, M).
 form(C, affine_angle_cs) :- closure(C, affine_scalar), variant(C, coords, cos_sin).   % a continuous leader
-% tree_solve.py's statements, unrolled over the tree's indices (impulse.lp without unrolled_tree calls)
+% impulse.lp's steps unrolled over the DoF tree (impulse_tree.lp's statements; without unrolled_tree calls)
 tree_template(ltl_factor; contact_rows; contact_block; contact_velocity; contact_back; contact_after).
 form(C, tree_statements) :- closure(C, Op), tree_template(Op).
 

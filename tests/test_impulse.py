@@ -5,6 +5,7 @@ effectors in 6D contact, MJCF models with ball joints (contacts on their bodies:
 the body's placement); the restitution law J dq_after = -r J v; bad contacts refused in the user's terms
 (API and CLI)."""
 import json
+import shutil
 import subprocess
 import sys
 
@@ -134,17 +135,100 @@ def test_cli(tmp_path):
     assert not (tmp_path / "bad").exists()
 
 
-def test_proof_bundle_verifies(tmp_path):
-    """The impulse solver's bundle verifies: its unrolled tree steps are printed by proven templates from
-    proven variants, among them the joints that are a contact chain's tip (a string-valued variant)."""
-    out = tmp_path / "solo"
+@pytest.fixture(scope="module")
+def bundle(tmp_path_factory):
+    out = tmp_path_factory.mktemp("impulse") / "solo"
     r = subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "synth", str(urdf_path("solo12")), "--query",
                         "impulse", "--floating-base", "--contact", "FL_FOOT:3d", "--contact", "HR_FOOT:3d",
                         "--proofs", "--no-compile", "--policy", "specialize=kernels", "--out", str(out)],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
-    ir = json.loads((out / "ir.json").read_text())
-    assert any("tip" in c["variant"] and c.get("template") == "tree_statements" for c in ir["closures"].values())
-    r = subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "check-proofs", str(out / "proofs"),
-                        "--rules", str(ROOT / "rules")], capture_output=True, text=True, cwd=ROOT)
+    return out / "proofs"
+
+
+def _check(path):
+    return subprocess.run([sys.executable, "-m", "kinlog", "--quiet", "check-proofs", str(path),
+                           "--rules", str(ROOT / "rules")], capture_output=True, text=True, cwd=ROOT)
+
+
+def test_proof_bundle_verifies(bundle):
+    """The impulse solver's bundle verifies: its steps unrolled over the DoF tree are printed by proven
+    templates from proven statements (rules/impulse_tree.lp), each sum's terms proven too."""
+    ir = json.loads((bundle / "ir.json").read_text())
+    unrolled = [c for c in ir["closures"].values() if c.get("template") == "tree_statements"]
+    assert {c["operator"] for c in unrolled} == {"ltl_factor", "contact_rows", "contact_block", "contact_velocity",
+                                                  "contact_back", "contact_after"}
+    assert all(c["stmts"] for c in unrolled)
+    r = _check(bundle)
     assert r.returncode == 0 and "VERIFIED" in r.stdout, r.stdout + r.stderr
+
+
+def test_the_unrolled_statements_are_the_c(bundle):
+    """Every statement of an unrolled step in the C is one of its proven statements, in their order: the
+    lowering prints them through one table from statement form to C text."""
+    from kinlog.codegen import tree_solve
+    ir = json.loads((bundle / "ir.json").read_text())
+    c = ir["closures"]["impulse_factor"]
+    forms = [next(iter(st["stmt"])) for st in c["stmts"]]
+    assert forms.count("rsqrt") == forms.count("set_d") == 18      # one pivot per DoF of solo12's floating base
+    text = tree_solve.statements(c["stmts"], {"in": "M", "out": "L"})
+    assert len(text) == len(c["stmts"]) and text[forms.index("rsqrt")].startswith("const double d17_ = 1.0 / sqrt(L[")
+
+
+def _tampered(bundle, tmp_path, edit):
+    b = tmp_path / "bundle"
+    shutil.copytree(bundle, b)
+    ir = json.loads((b / "ir.json").read_text())
+    name = edit(ir)
+    (b / "ir.json").write_text(json.dumps(ir))
+    return name, _check(b)
+
+
+def test_an_edited_entry_of_an_unrolled_statement_is_caught(bundle, tmp_path):
+    def edit(ir):
+        st = ir["closures"]["contact_rows_n0"]["stmts"][0]["stmt"]
+        (form, args), = st.items()
+        args[0]["e"][1] += 1                # another entry of Y
+        return "contact_rows_n0"
+    name, r = _tampered(bundle, tmp_path, edit)
+    assert r.returncode == 1 and f"closures.{name}: statement 0" in r.stdout, r.stdout
+
+
+def test_a_dropped_term_of_an_unrolled_sum_is_caught(bundle, tmp_path):
+    def edit(ir):
+        st = next(s for s in ir["closures"]["impulse_after"]["stmts"] if s["terms"])
+        st["terms"].pop()
+        return "impulse_after"
+    name, r = _tampered(bundle, tmp_path, edit)
+    assert r.returncode == 1 and f"closures.{name}: the IR lists" in r.stdout, r.stdout
+
+
+def test_a_tree_above_128_dof_calls_the_kernels(tmp_path):
+    """Above 128 DoF the steps call dyn2b/contact.h's kernels, which walk the DoF tree the rules derive
+    (dof_parent/2, the constant dof_tree) at run time: against Pinocchio on a random 140-joint tree."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from gentree import write_tree_urdf
+    urdf = write_tree_urdf(tmp_path / "tree140.urdf", 140, seed=140)
+    model = pin.buildModelFromUrdf(str(urdf))
+    def depth(j):
+        return 0 if j == 0 else 1 + depth(model.parents[j])
+    leaves = sorted(((depth(f.parentJoint), f.name) for f in model.frames if f.type == pin.FrameType.BODY
+                     and f.parentJoint > 0 and f.parentJoint not in model.parents[1:]), reverse=True)
+    contacts = {leaves[0][1]: "6d", leaves[1][1]: "3d"}       # the deepest leaves: K is positive definite
+    s = synthesize(urdf, False, "impulse", contacts=contacts, validate=False)
+    ir = s.ir
+    assert all("calls" in ir["closures"][n] for n in ("impulse_factor", "impulse_after"))
+    parents = [int(x) for x in ir["variables"]["dof_tree"]["init"]]
+    lay = Layout(model, s)
+    for j in ir["joints"]:          # the DoF tree is Pinocchio's joint tree in kinlog's order
+        pj = model.getJointId(j["name"])
+        up = model.parents[pj]
+        assert parents[j["idx_v"]] == (lay.pv.tolist().index(model.joints[up].idx_v) if up > 0 else -1)
+    frames = contact_frames("tree", urdf, model, contacts)
+    r = rng(333)
+    q, v = r.uniform(-1, 1, model.nv), r.uniform(-1, 1, model.nv)
+    dq, imp = pinocchio_impulse(model, frames, lay.q_to_pin(q), lay.v_to_pin(v), 0.5)
+    assert np.isfinite(imp).all() and np.abs(imp).max() > 1e-3
+    out = s(q=q, qd=v, r_coeff=[0.5])
+    assert_close(out["dq_after"], lay.v_from_pin(dq), atol=1e-10 * np.abs(v).max(), what="tree140 dq_after")
+    assert_close(out["impulse_c"], imp, atol=1e-10 * np.abs(imp).max(), what="tree140 impulse_c")

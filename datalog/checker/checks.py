@@ -106,7 +106,8 @@ class Checker:
                     w.add(bp)
         for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
-                  ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1), ("variant", 3)):
+                  ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1), ("variant", 3), ("jsign", 2),
+                  ("template_axis", 2), ("tree_stmt", 3), ("tree_term", 4)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -435,6 +436,47 @@ class Checker:
             elif field not in c and any(row[0] == C for row in self.model.store.get((rel, 2))):
                 self.fail(f"{where}: the rules derive {rel} for {show(C)}, the IR has no {field}")
 
+    def check_tree_statements(self, where, c, C, atoms):
+        """A closure's statements unrolled over the DoF tree (rules/impulse_tree.lp): each IR statement is a
+        verified tree_stmt(C, Key, S) atom, each term of its sum a verified tree_term(C, Key, P, T) atom, in
+        the order of Key and P, and the IR has every statement and term the rules derive for C."""
+        listed = c.get("stmts")
+        stmts, terms = {}, {}
+        for t, a in atoms:
+            if a[0] in ("tree_stmt", "tree_term") and a[1] and a[1][0] != C:
+                self.fail(f"{where}: {t} is about another closure than {show(C)}")
+            elif a[0] == "tree_stmt" and len(a[1]) == 3:
+                stmts[json_key(a[1][1])] = as_json(a[1][2])
+            elif a[0] == "tree_term" and len(a[1]) == 4:
+                terms[json_key(a[1][1]), json_key(a[1][2])] = as_json(a[1][3])
+        n_stmts = sum(1 for row in self.model.store.get(("tree_stmt", 3)) if row[0] == C)
+        n_terms = sum(1 for row in self.model.store.get(("tree_term", 4)) if row[0] == C)
+        if listed is None:
+            if n_stmts:
+                self.fail(f"{where}: the rules derive {n_stmts} tree statements for this closure, the IR lists none")
+            return
+        listed = listed if isinstance(listed, list) else []
+        keys, n_listed_terms = [], 0
+        for i, st in enumerate(listed):
+            st = st if isinstance(st, dict) else {}
+            key = json_key(st.get("key"))
+            keys.append(key)
+            if key not in stmts or stmts[key] != st.get("stmt"):
+                self.fail(f"{where}: statement {i} {st.get('stmt')!r} (key {st.get('key')}) is not a verified "
+                          "tree_stmt atom")
+            pos = [json_key(p) for p, _t in (x for x in st.get("terms") or [] if isinstance(x, list) and len(x) == 2)]
+            for p, term in (x for x in st.get("terms") or [] if isinstance(x, list) and len(x) == 2):
+                n_listed_terms += 1
+                if terms.get((key, json_key(p))) != term:
+                    self.fail(f"{where}: statement {i}'s term {term!r} at {p} is not a verified tree_term atom")
+            if not all(isinstance(p, int) for p in pos) or pos != sorted(pos):
+                self.fail(f"{where}: statement {i}'s terms are not in the order of their positions")
+        if not all(isinstance(k, tuple) and all(isinstance(x, int) for x in k) for k in keys) or keys != sorted(keys):
+            self.fail(f"{where}: the statements are not in the order of their keys")
+        if len(listed) != n_stmts or n_listed_terms != n_terms:
+            self.fail(f"{where}: the IR lists {len(listed)} statements and {n_listed_terms} terms, the rules "
+                      f"derive {n_stmts} and {n_terms}")
+
     def check_variants(self, where, c, C, atoms):
         """A templated closure's variants (what its macro prints from: kind, axis, sign, sizes, ...) are
         its verified variant(C, Key, Value) atoms, one per key, and every variant the rules derive for C."""
@@ -604,6 +646,7 @@ class Checker:
                 self.fail(f"{where}: argument {rname}={args[rname]} is not backed by a verified arg atom")
             self.check_calls(where, c, C, atoms, vterm)
             self.check_template(where, c, C, atoms, has_templates, vterm)
+            self.check_tree_statements(where, c, C, atoms)
             if need_rw:
                 for rel, field in ((("reads", 2), "reads"), (("writes", 2), "writes")):
                     derived = sorted(show(row[1]) for row in st.get(rel) if row[0] == C)
@@ -742,6 +785,34 @@ def check_bundle(bundle, rules_dir=None):
 def tmatch_symbol(g, value):
     """A ground term that is the constant `value` (a macro name)."""
     return isinstance(value, str) and show(g) == value
+
+
+def as_json(g):
+    """A checker term as the IR writes a derived term (codegen/ir.py json_term): an integer as it is, a
+    constant by its name, f(a, ...) as {"f": [a, ...]}, a tuple as a list, a string as {"str": text}."""
+    if g[0] == "n":
+        return g[1]
+    if g[0] == "s":
+        return {"str": g[1]}
+    if g[0] == "f":
+        name, args = g[1], g[2]
+        if not args:
+            return name if name else []
+        items = [as_json(a) for a in args]
+        return {name: items} if name else items
+    return show(g)
+
+
+def json_key(x):
+    """A JSON value (or a checker term through as_json) as a comparable, hashable key: a tuple of ints
+    compares as the IR's order of keys (integer tuples, lexicographically)."""
+    if isinstance(x, tuple) and x and isinstance(x[0], str):
+        x = as_json(x)
+    if isinstance(x, list):
+        return tuple(json_key(y) for y in x)
+    if isinstance(x, dict):
+        return tuple(sorted((k, json_key(v)) for k, v in x.items()))
+    return x
 
 
 def tmatch(g, value):
