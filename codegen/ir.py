@@ -1,4 +1,5 @@
-"""Derived relations -> IR (JSON-ready dict): variables, closures, schedule, joints.
+"""Derived relations -> IR (JSON-ready dict): variables, closures, schedule, joints (docs/ir.md lists
+every key, the relation it comes from, and what the proof checker verifies of it).
 
 The IR is the single source of everything the templates print. Numeric constants (static pose chains,
 segment inertias, the base acceleration) are folded here from the fact base's numbers, following the

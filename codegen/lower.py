@@ -1,6 +1,8 @@
-"""IR -> template context: C lvalues for variables, dyn2b function names for operator variants.
+"""IR -> template context: the C text of the IR's terms (variables' lvalues, call arguments, statements,
+signs, axis suffixes) through tables, and the interface's layout and documentation.
 
-Everything the templates print is decided here, so the templates stay free of logic.
+The IR (docs/ir.md) carries every choice the rules made; this module turns its terms into text, and the
+templates print that text without logic of their own.
 """
 import math
 import re

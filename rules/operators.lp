@@ -5,6 +5,14 @@
 % (joint kind, axis) are separate arguments.
 % Every operator's roles are declared here, the operators of each rule file's closures together (an
 % extension's own operators in its rules, extensions/rules/).
+%
+% The vocabulary every synthesis step's rule file writes (docs/ir.md: how each reaches the IR):
+%   closure(C, Op):        C is a step applying operator Op.
+%   arg(C, Role, V):       closure C binds its role Role (declared below) to variable V (or elem(V, I)).
+%   variant(C, Key, X):    closure C is specialised on X for Key (kind, axis, sign, n, offset, ...).
+%   var(V, Quantity, Size): V is a datum of Size doubles meaning Quantity.
+%   constant(V, K):        V's value is known at synthesis, folded by rule K (codegen/ir.py).
+%   site(C, R, Sweep, Rank): C runs for segment R in sweep Sweep (schedule.lp), Rank-th there.
 
 role(joint_pose, offset, in).        role(joint_pose, q, in).         role(joint_pose, out, out).
 role(pose_joint, parent, in).        role(pose_joint, offset, in).    role(pose_joint, q, in).
