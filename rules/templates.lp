@@ -53,6 +53,8 @@ op_block(aba_accel, aba_accel_calls).              % qdd, stored with the joint'
 temp_block(x, pose_temp_calls).
 temp_block(t, screw_temp_calls).
 temp_block(f, force_temp_calls).
+% multi_dof(C): C's joint has several DoF (free, spherical); own_block(C): C's calls print in its operator's
+% block; temp_blocked(C): in the block of a temporary they pass
 multi_dof(C) :- variant(C, kind, (free; spherical)).
 own_block(C) :- called(C), closure(C, Op), op_block(Op, _), not multi_dof(C).
 temp_blocked(C) :- called(C), not own_block(C), call_arg(C, _, tmp(T)), temp_block(T, _).
