@@ -18,6 +18,15 @@ QUERIES = ROOT / "models" / "queries"
 DATA = ROOT / "tests" / "data"
 
 
+def write_tree_urdf(path, n, seed=0):
+    """A random n-joint tree URDF at path (bench/gentree.py: x/y/z/unaligned axes, prismatic and fixed
+    joints), returned."""
+    if str(ROOT / "bench") not in sys.path:
+        sys.path.insert(0, str(ROOT / "bench"))
+    import gentree
+    return gentree.write_tree_urdf(path, n, seed=seed)
+
+
 def gen3_files():
     return sorted(GEN3.glob("*.jsonld"))
 

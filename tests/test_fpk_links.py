@@ -1,18 +1,13 @@
 """FPK asked only for link frames: each joint pose is the parent's composed with its constant offset, then
 with the joint motion in place (no pose between them), about/along x, y, z, for revolute, continuous
 (kinova: cos, sin read from q) and prismatic joints, against Pinocchio's oMi, Pinocchio's q in kinlog's arrays by joint name."""
-import sys
-
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import ROOT, assert_close, out_name, pin_config, pose44, q_order, rng
+from conftest import assert_close, out_name, pin_config, pose44, q_order, rng, write_tree_urdf
 from kinlog.targets import urdf_path
-
-sys.path.insert(0, str(ROOT / "bench"))
-from gentree import write_tree_urdf  # noqa: E402  (random trees: x/y/z/unaligned axes, prismatic joints)
 
 pytestmark = pytest.mark.usefixtures("private_cache")
 

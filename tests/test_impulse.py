@@ -13,7 +13,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import ROOT, assert_close, rng
+from conftest import ROOT, assert_close, rng, write_tree_urdf
 from kinlog.base.errors import KinlogError, QueryError
 from kinlog.targets import IMPULSE_CONTACTS, urdf_path
 from wb_oracle import Layout, pin_model, synthesize
@@ -206,8 +206,6 @@ def test_a_dropped_term_of_an_unrolled_sum_is_caught(bundle, tmp_path):
 def test_a_tree_above_128_dof_calls_the_kernels(tmp_path):
     """Above 128 DoF the steps call dyn2b/contact.h's kernels, which walk the DoF tree the rules derive
     (dof_parent/2, the constant dof_tree) at run time: against Pinocchio on a random 140-joint tree."""
-    sys.path.insert(0, str(ROOT / "bench"))
-    from gentree import write_tree_urdf
     urdf = write_tree_urdf(tmp_path / "tree140.urdf", 140, seed=140)
     model = pin.buildModelFromUrdf(str(urdf))
     def depth(j):

@@ -8,7 +8,6 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import warnings
 
 import numpy as np
@@ -16,7 +15,7 @@ import pinocchio as pin
 import pytest
 
 import kinlog
-from conftest import ROOT, assert_close, rng
+from conftest import assert_close, rng
 from kinlog.codegen.table_form import TABLE_ABOVE
 from test_floating_base import Layout, random_state
 
@@ -26,8 +25,7 @@ STATES = 3
 
 @pytest.fixture(scope="module")
 def tree(tmp_path_factory, private_cache):
-    sys.path.insert(0, str(ROOT / "bench"))
-    from gentree import write_tree_urdf
+    from conftest import write_tree_urdf
     return write_tree_urdf(tmp_path_factory.mktemp("tree") / "tree.urdf", N, seed=18)
 
 

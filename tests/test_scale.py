@@ -3,7 +3,6 @@ alone, the same errors as validating the union, and generated C with no line or 
 C99's 4095 characters."""
 import json
 import shutil
-import sys
 
 import pytest
 
@@ -120,8 +119,7 @@ def test_large_tree_c_has_no_line_growing_with_the_model(tmp_path, monkeypatch):
     constant of 12 doubles is the longest fixed line, ~400); the old lines, ~6 characters per joint, were
     ~1200 here, so this fails on the old templates."""
     monkeypatch.setenv("KINLOG_CACHE", str(tmp_path / "cache"))
-    sys.path.insert(0, str(ROOT / "bench"))
-    from gentree import write_tree_urdf
+    from conftest import write_tree_urdf
     from kinlog import pipeline
     from kinlog.translator.urdf import import_urdf
     n = 200

@@ -3,7 +3,6 @@ fact base is cached by the model files alone, so a new query loads, validates an
 file. The fact base must be the one flattening the union gives (facts, sources, order, numbers, files),
 cold or with the model cached, and every error the union's."""
 import json
-import sys
 from pathlib import Path
 
 import pytest
@@ -18,7 +17,6 @@ ROOT = Path(__file__).resolve().parent.parent
 GEN3 = sorted((ROOT / "models" / "kinova-gen3").glob("*.jsonld"))
 QUERIES = ROOT / "models" / "queries"
 WORLD = "https://w3id.org/kinlog/robots/kinova/gen3/7dof/world-frame"
-sys.path.insert(0, str(ROOT / "bench"))
 
 
 @pytest.fixture(autouse=True)
@@ -130,7 +128,7 @@ def test_second_query_loads_only_the_query(tmp_path, spy):
 
 
 def test_imported_urdf(tmp_path, spy):
-    from gentree import write_tree_urdf
+    from conftest import write_tree_urdf
     from kinlog.pipeline import root_frame, write_query
     from kinlog.translator.urdf import import_urdf
     write_tree_urdf(tmp_path / "tree.urdf", 12, seed=3)
