@@ -63,12 +63,13 @@ def ir_targets(ir):
 
 
 def write_bundle(path, rule_files, facts_text, sources, ir_json, targets=None, model=None,
-                 explainer=None):
+                 explainer=None, numbers=None):
     """Write a proof bundle directory at ``path``.
 
     ``rule_files``: paths (named by basename) or ``(name, text)`` pairs.  ``targets``: atoms to
     prove (default: every ``derived_from`` atom of the IR; IR atoms are always added).
-    ``model``: optional clingo model to cross-check.  Returns a summary dict.
+    ``model``: optional clingo model to cross-check.  ``numbers``: the model's numeric records by element
+    @id (the translator's tables), from which the checker re-folds the IR's constants.  Returns a summary dict.
     """
     rule_sources = _load_rule_sources(rule_files)
     ex = explainer or Explainer(rule_sources, facts_text, sources, model=model)
@@ -95,6 +96,11 @@ def write_bundle(path, rule_files, facts_text, sources, ir_json, targets=None, m
     with open(os.path.join(path, "facts.lp"), "w", encoding="utf-8", newline="") as f:
         f.write(facts_text)
     dump("sources.json", dict(sources or {}))
+    numbers_text = None
+    if numbers is not None:
+        numbers_text = json.dumps(numbers, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
+        with open(os.path.join(path, "numbers.json"), "w", encoding="utf-8", newline="") as f:
+            f.write(numbers_text)
     dump("ir.json", ir)
     # one node per line: compact, yet diff- and grep-friendly
     with open(os.path.join(path, "proofs.json"), "w", encoding="utf-8") as f:
@@ -115,6 +121,7 @@ def write_bundle(path, rule_files, facts_text, sources, ir_json, targets=None, m
         "proofs": "proofs.json",
         "targets": dag["roots"],
         "warnings": list((ir or {}).get("warnings", [])),
+        **({"numbers": {"file": "numbers.json", "sha256": sha256(numbers_text)}} if numbers_text is not None else {}),
     }
     dump("manifest.json", manifest)
     return {"path": path, "targets": len(dag["roots"]), "nodes": len(dag["nodes"])}

@@ -18,7 +18,7 @@ def write_proofs(syn, directory: "str | Path") -> dict:
     """A proof bundle for every IR element of the synthesis, in directory."""
     rules = getattr(syn, "rule_files", None) or engine.rule_files()      # with an extension's rules
     summary = write_bundle(str(directory), [str(f) for f in rules], syn.facts.text(),
-                           syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model))
+                           syn.facts.sources(), syn.ir, model=_clingo_atoms(syn.model), numbers=syn.facts.numbers)
     from kinlog.codegen import emit, scalar
     facts = emit.scalar_facts(syn.ir)
     if facts is not None:       # a scalar solver: the classes of its statements (rules/scalar/specialize.lp)

@@ -1,6 +1,7 @@
 """Proof bundles of real syntheses (Gen3 FPK, RNEA, ABA, hybrid dynamics) verify; tampering is caught
 naming the step."""
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -214,3 +215,44 @@ def test_a_templated_closures_edited_variant_is_caught(bundle, tmp_path):
     (b / "ir.json").write_text(json.dumps(edited))
     r = check(b)
     assert r.returncode == 1 and f"closures.{name}: the rules derive variant m" in r.stdout, r.stdout
+
+
+def test_the_constants_are_refolded_from_the_models_numbers(bundle):
+    r = check(bundle)
+    assert r.returncode == 0 and re.search(r", ([1-9]\d*) constants re-folded from the model's numbers", r.stdout), r.stdout
+
+
+def _a_static_pose(ir):
+    return next(n for n, v in sorted(ir["variables"].items()) if v["role"] == "constant"
+                and v["derived_from"].endswith(",static_chain)") and any(abs(x) > 1e-3 for x in v["init"][9:]))
+
+
+def test_an_edited_literal_is_caught(bundle, tmp_path):
+    """A constant the C prints as literals (a frame's pose in its segment) edited in the IR: its values are
+    no longer the model's numbers folded by its rule, and the checker says which entry."""
+    b = _copy(bundle, tmp_path)
+    ir = json.loads((b / "ir.json").read_text())
+    name = _a_static_pose(ir)
+    ir["variables"][name]["init"][9] += 1e-3            # 1 mm on the frame's x
+    (b / "ir.json").write_text(json.dumps(ir))
+    r = check(b)
+    assert r.returncode == 1 and f"IR variables.{name}: init[9]" in r.stdout and "static_chain" in r.stdout, r.stdout
+
+
+def test_an_edited_model_number_is_caught(bundle, tmp_path):
+    """The model's numbers are the bundle's: edited, the file no longer has the manifest's digest; edited with
+    the digest made to match, the constants folded from them no longer match the IR's."""
+    import hashlib
+    b = _copy(bundle, tmp_path)
+    numbers = json.loads((b / "numbers.json").read_text())
+    ident = next(k for k, n in sorted(numbers.items()) if "p" in n and "R" in n and any(abs(x) > 1e-3 for x in n["p"]))
+    numbers[ident]["p"] = [x + 0.01 for x in numbers[ident]["p"]]
+    text = json.dumps(numbers, indent=1, sort_keys=True) + "\n"
+    (b / "numbers.json").write_text(text)
+    r = check(b)
+    assert r.returncode == 1 and "numbers file: sha256" in r.stdout, r.stdout
+    m = json.loads((b / "manifest.json").read_text())
+    m["numbers"]["sha256"] = hashlib.sha256(text.encode()).hexdigest()
+    (b / "manifest.json").write_text(json.dumps(m))
+    r = check(b)
+    assert r.returncode == 1 and "but the model's numbers fold by" in r.stdout, r.stdout

@@ -4,6 +4,7 @@ import hashlib
 import json
 import os
 
+from .constants import Refolder
 from .errors import Reject, Undef
 from .parse import parse_ground_atom, parse_rules
 from .terms import ev, ground_pattern, holds, order_key, show, show_atom, show_pattern, unify
@@ -96,6 +97,12 @@ class Checker:
         self.sources = json.loads(self.read(m["sources"]))
         self.ir = json.loads(self.read(m["ir"]))
         self.proofs = json.loads(self.read(m["proofs"]))
+        self.numbers = None
+        if "numbers" in m:              # the model's numbers: the constants are re-folded from them
+            text = self.read(m["numbers"]["file"])
+            if hashlib.sha256(text.encode("utf-8")).hexdigest() != m["numbers"]["sha256"]:
+                self.fail("numbers file: sha256 does not match the manifest")
+            self.numbers = json.loads(text)
 
     # relations the checker needs complete
     def wanted(self):
@@ -107,7 +114,8 @@ class Checker:
         for p in (("reads", 2), ("writes", 2), ("shown", 1), ("input", 1), ("constant", 2),
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
                   ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1), ("variant", 3), ("jsign", 2),
-                  ("template_axis", 2), ("tree_stmt", 3), ("tree_term", 4)):
+                  ("template_axis", 2), ("tree_stmt", 3), ("tree_term", 4), ("static_offset", 4),
+                  ("segment_inertia", 7)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -121,6 +129,7 @@ class Checker:
         self.check_ir()
         if isinstance(self.ir, dict):
             self.check_trig()
+            self.check_constants()
         return not self.failures
 
     def layout(self):
@@ -496,6 +505,44 @@ class Checker:
         derived = {show(row[1]) for row in self.model.store.get(("variant", 3)) if row[0] == C}
         for k in sorted(derived - set(ir_var)):
             self.fail(f"{where}: the rules derive variant {k} for {show(C)}, the IR has none")
+
+    def check_constants(self):
+        """Each constant's values (what the C prints as its literals) are the model's numbers folded by its
+        verified constant(V, K) atom's rule, re-computed here (constants.py) to 1e-12 of the largest value;
+        constants of rules this checker does not re-fold are counted in self.unfolded."""
+        self.refolded, self.unfolded = 0, 0
+        if self.numbers is None:
+            return
+        refold = Refolder(self.model.store, self.numbers)
+        for name, v in sorted((self.ir.get("variables") or {}).items()):
+            if not isinstance(v, dict) or v.get("role") != "constant":
+                continue
+            try:
+                a = self.atom_of(v.get("derived_from"))
+            except Reject:
+                continue                    # check_ir names it
+            if a[0] != "constant" or len(a[1]) != 2:
+                continue
+            try:
+                want = refold.fold(a[1][0], a[1][1], v.get("size"))
+            except (KeyError, ValueError, TypeError, ZeroDivisionError) as e:
+                self.fail(f"IR variables.{name}: its constant cannot be re-folded from the model's numbers ({e})")
+                continue
+            if want is None:
+                self.unfolded += 1
+                continue
+            self.refolded += 1
+            got = v.get("init")
+            if not isinstance(got, list) or len(got) != len(want) or \
+                    not all(isinstance(x, (int, float)) for x in got):
+                self.fail(f"IR variables.{name}: init {got!r} is not the {len(want)} numbers its constant folds to")
+                continue
+            tol = 1e-12 * max([1.0] + [abs(x) for x in want])
+            bad = [i for i, (x, y) in enumerate(zip(got, want)) if not abs(x - y) <= tol]
+            if bad:
+                i = bad[0]
+                self.fail(f"IR variables.{name}: init[{i}] = {got[i]!r}, but the model's numbers fold by "
+                          f"{show(a[1][1])} to {want[i]!r}")
 
     def check_trig(self):
         """The IR's up-front cos/sin (trig): each a verified trig(J) atom at J's first entry of q, and every

@@ -45,5 +45,7 @@ def main(argv=None):
         n = len(c.proofs.get("nodes", {}))
         print(f"VERIFIED: {n} proof nodes, {len(c.ir.get('closures') or {})} closures, "
               f"{len(c.ir.get('schedule') or [])} schedule positions, "
-              f"{len(c.ir.get('variables') or {})} variables")
+              f"{len(c.ir.get('variables') or {})} variables"
+              + (f", {c.refolded} constants re-folded from the model's numbers ({c.unfolded} of rules not "
+                 "re-folded)" if c.numbers is not None else ", no numbers to re-fold the constants from"))
     return 0

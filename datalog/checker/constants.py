@@ -1,0 +1,133 @@
+"""The IR's constants re-folded from the model's numbers (the bundle's numbers.json), by this checker's
+own arithmetic: the literal values the C prints are the model's, moved along the derivations the rules
+made (static_offset/4, segment_inertia/7, constant/2), not numbers the emitter chose.
+
+Folding rules re-computed (codegen/ir.py writes the IR's): identity, zero, static_chain (a frame's
+constant pose in its segment), segment_inertia (a segment's rigid-body inertia), unit_axis (a joint's
+axis), base_acceleration (gravity as the root's acceleration). Other rules' constants are listed as not
+re-folded (docs/proofs.md).
+
+Terms are the checker's: ("s", text), ("n", int), ("f", name, args)."""
+
+REFOLDED = ("identity", "zero", "static_chain", "segment_inertia", "unit_axis", "base_acceleration")
+
+
+def _mv(R, v):
+    return [R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2] for i in range(3)]
+
+
+def _mm(A, B):
+    return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def _tr(A):
+    return [[A[j][i] for j in range(3)] for i in range(3)]
+
+
+def _cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _point_mass(c, m):
+    """The inertia about the origin of a point mass m at c: m (|c|^2 1 - c c^T)."""
+    cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2]
+    return [[m * ((cc if i == j else 0.0) - c[i] * c[j]) for j in range(3)] for i in range(3)]
+
+
+class Refolder:
+    def __init__(self, store, numbers):
+        self.numbers = numbers
+        self.coord = {}
+        for c, x, seen in store.get(("pose_coord", 3)):
+            self.coord.setdefault(x, []).append((c, seen))
+        self.wrt = {x: wrt for x, _of, wrt in store.get(("pose", 3))}
+        self.offset = {f: (p, x, d) for f, p, x, d in store.get(("static_offset", 4))}
+        self.acc_seen = {}
+        for a, seen in store.get(("acceleration_coord", 2)):
+            self.acc_seen.setdefault(a, []).append(seen)
+        self.bodies = {}
+        for row in store.get(("segment_inertia", 7)):
+            self.bodies.setdefault(row[0], []).append(row)
+        self._pose = {}
+
+    def num(self, ident):
+        """The numeric record of model element ident (a string term)."""
+        if ident[0] != "s" or ident[1] not in self.numbers:
+            raise KeyError(f"no numbers for {ident}")
+        return self.numbers[ident[1]]
+
+    def static_pose(self, x):
+        (c, seen), = self.coord[x]              # one coordinate, seen by the pose's with-respect-to frame
+        if seen != self.wrt[x]:
+            raise KeyError(f"pose coordinate of {x} seen by another frame")
+        n = self.num(c)
+        return [list(map(float, row)) for row in n["R"]], [float(v) for v in n["p"]]
+
+    def frame_pose(self, f):
+        """(R, p) of frame f in its segment: the static offsets from the segment's reference composed."""
+        if f not in self._pose:
+            chain = []
+            g = f
+            while g in self.offset and g not in self._pose:
+                chain.append(g)
+                g = self.offset[g][0]
+            R, p = self._pose.get(g, ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0]))
+            self._pose[g] = (R, p)
+            for h in reversed(chain):
+                _parent, x, d = self.offset[h]
+                Rx, t = self.static_pose(x)
+                if d == ("f", "inv", ()):
+                    Rx = _tr(Rx)
+                    t = [-v for v in _mv(Rx, t)]
+                R, p = _mm(R, Rx), [a + b for a, b in zip(_mv(R, t), p)]
+                self._pose[h] = (R, p)
+        return self._pose[f]
+
+    def segment_inertia(self, r):
+        I = [[0.0] * 3 for _ in range(3)]
+        h, m = [0.0, 0.0, 0.0], 0.0
+        for _r, _b, ic, s, yc, w, ps in sorted(self.bodies.get(r, ()), key=repr):
+            n = self.num(ic)
+            mass = float(n["mass"])
+            Ic = [[n["ixx"], n["ixy"], n["ixz"]], [n["ixy"], n["iyy"], n["iyz"]], [n["ixz"], n["iyz"], n["izz"]]]
+            Rs = self.frame_pose(s)[0]
+            Rw, pw = self.frame_pose(w)
+            Rps = self.frame_pose(ps)[0]
+            point = [a + b for a, b in zip(pw, _mv(Rps, [float(v) for v in self.num(yc)["p"]]))]
+            hp = _mv(Rs, [float(v) for v in n["h"]])
+            Ip = _mm(_mm(Rs, Ic), _tr(Rs))
+            cp = [v / mass for v in hp] if mass != 0.0 else [0.0, 0.0, 0.0]
+            c = [a + b for a, b in zip(point, cp)]
+            Pa, Pc = _point_mass(cp, mass), _point_mass(c, mass)
+            I = [[I[i][j] + (Ip[i][j] - Pa[i][j]) + Pc[i][j] for j in range(3)] for i in range(3)]
+            h = [a + mass * b for a, b in zip(h, c)]
+            m += mass
+        return [x for row in I for x in row] + h + [m]
+
+    def fold(self, v, k, size):
+        """The values of constant v folded by rule k, or None for a rule this checker does not re-fold."""
+        name, args = (k[1], k[2]) if k[0] == "f" else (None, ())
+        if name == "identity" and not args:
+            return [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
+        if name == "zero" and not args:
+            return [0.0] * size
+        if name == "static_chain" and not args and v[0] == "f" and v[2]:
+            R, p = self.frame_pose(v[2][0])
+            return [x for row in R for x in row] + list(p)
+        if name == "segment_inertia" and not args and v[0] == "f" and v[2]:
+            return self.segment_inertia(v[2][0])
+        if name == "unit_axis" and len(args) == 1 and args[0][0] == "f":
+            a = args[0]
+            if a[1] == "dir":
+                return [float(x) for x in self.num(a[2][0])["u"]]
+            if a[1] == "principal" and a[2][1][0] == "n":
+                return [float(a[2][1][1]) if x == a[2][0][1] else 0.0 for x in "xyz"]
+        if name == "base_acceleration" and len(args) == 1:
+            a = args[0]
+            (seen,) = self.acc_seen[a]
+            R, p = self.frame_pose(seen)
+            n = self.num(a)
+            w = _mv(R, [float(x) for x in n["w"]])
+            lin = _mv(R, [float(x) for x in n["v"]])
+            return w + [x + y for x, y in zip(lin, _cross(p, w))]
+        return None
