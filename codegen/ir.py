@@ -651,8 +651,8 @@ def _fold(fold, v, k, size):
         for j in k.args:
             w *= fold.number(j, "mimic-multiplier") if (j,) in fold.followers else 1.0
         return [w]
-    if k == "cholesky_rtol":
-        return [1e-12]
+    if isinstance(k, Fn) and k.name == "literal":           # a decimal the rules write (policy_constraint_solve.lp)
+        return [float(k.args[0])]
     if isinstance(k, Fn) and k.name in ("grasp_unit_directions", "grasp_directions"):    # rules/grasp_blocks.lp
         # the grasp's rows in the order of its constraint rows: lc(G, Dir) by Dir (force(x) .. torque(z))
         rows = sorted({d for _k, g, d in list(fold.m.get("grasp_row")) + list(fold.m.get("kkt_row"))

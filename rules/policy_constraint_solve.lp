@@ -25,7 +25,8 @@ explicit_solve_chosen :- explicit_solve(_).
 var(solve_parameter, policy_parameter, 1) :- explicit_solve(_).
 constant(solve_parameter, policy_parameter(P)) :- query_policy(_, P, constraint_solve, _), policy_parameter(P).
 has_solve_parameter :- query_policy(_, P, constraint_solve, _), policy_parameter(P).
-constant(solve_parameter, cholesky_rtol) :- explicit_solve(cholesky), not has_solve_parameter.
+% literal(X): the constant is the decimal number X (a string: the rules have no floating-point numbers)
+constant(solve_parameter, literal("1e-12")) :- explicit_solve(cholesky), not has_solve_parameter.
 error(policy_parameter_missing, P, M) :- query_policy(_, P, constraint_solve, M), explicit_solve(M), M != cholesky,
                                           not policy_parameter(P).
 

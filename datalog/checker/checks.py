@@ -115,7 +115,8 @@ class Checker:
                   ("needed_closure", 1), ("parameter", 1), ("ext_constant", 3), ("call", 4), ("kernel", 3),
                   ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1), ("variant", 3), ("jsign", 2),
                   ("template_axis", 2), ("tree_stmt", 3), ("tree_term", 4), ("static_offset", 4),
-                  ("segment_inertia", 7)):
+                  ("segment_inertia", 7), ("mimic_leader", 2), ("dof_parent", 2), ("grasp_row", 3),
+                  ("kkt_row", 3)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w
@@ -514,12 +515,16 @@ class Checker:
         if self.numbers is None:
             return
         refold = Refolder(self.model.store, self.numbers)
+        constant_of = {row[0]: row[1] for row in self.model.store.get(("constant", 2))}
         for name, v in sorted((self.ir.get("variables") or {}).items()):
-            if not isinstance(v, dict) or v.get("role") != "constant":
+            if not isinstance(v, dict) or v.get("role") not in ("constant", "parameter"):
                 continue
             try:
                 a = self.atom_of(v.get("derived_from"))
-            except Reject:
+                if v["role"] == "parameter":     # a runtime parameter: its default is its constant's value
+                    V = self.term_of(v.get("term"))
+                    a = ("constant", (V, constant_of[V]))
+            except (Reject, KeyError, TypeError):
                 continue                    # check_ir names it
             if a[0] != "constant" or len(a[1]) != 2:
                 continue

@@ -3,13 +3,16 @@ own arithmetic: the literal values the C prints are the model's, moved along the
 made (static_offset/4, segment_inertia/7, constant/2), not numbers the emitter chose.
 
 Folding rules re-computed (codegen/ir.py writes the IR's): identity, zero, static_chain (a frame's
-constant pose in its segment), segment_inertia (a segment's rigid-body inertia), unit_axis (a joint's
-axis), base_acceleration (gravity as the root's acceleration). Other rules' constants are listed as not
-re-folded (docs/proofs.md).
+constant pose in its segment), segment_inertia (a segment's rigid-body inertia), unit_axis and
+joint_subspace (a joint's axis, its motion subspace), base_acceleration (gravity as the root's
+acceleration, also in the interface's order), loop and constraint directions (a unit wrench moved to the
+segment), mimic multipliers, offsets and weights, policy parameters, the DoF tree. The others (a grasp's
+map) are counted as not re-folded (docs/proofs.md); a literal("1e-12") is the decimal the rules write.
 
 Terms are the checker's: ("s", text), ("n", int), ("f", name, args)."""
 
-REFOLDED = ("identity", "zero", "static_chain", "segment_inertia", "unit_axis", "base_acceleration")
+from .terms import show
+
 
 
 def _mv(R, v):
@@ -26,6 +29,13 @@ def _tr(A):
 
 def _cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _unit_wrench(direction):
+    """torque(x) .. force(z) as a unit wrench [torque; force]."""
+    d = [0.0] * 6
+    d[(0 if direction[1] == "torque" else 3) + "xyz".index(direction[2][0][1])] = 1.0
+    return d
 
 
 def _point_mass(c, m):
@@ -48,6 +58,9 @@ class Refolder:
         self.bodies = {}
         for row in store.get(("segment_inertia", 7)):
             self.bodies.setdefault(row[0], []).append(row)
+        self.followers = {f for f, _l in store.get(("mimic_leader", 2))}
+        self.dof_parent = {d[1]: p[1] for d, p in store.get(("dof_parent", 2))}
+        self.grasp_rows = list(store.get(("grasp_row", 3))) + list(store.get(("kkt_row", 3)))
         self._pose = {}
 
     def num(self, ident):
@@ -104,6 +117,22 @@ class Refolder:
             m += mass
         return [x for row in I for x in row] + h + [m]
 
+    def to_segment(self, d, f):
+        """A unit wrench d = [torque; force] at frame f as the same wrench at f's segment's origin, in its axes."""
+        R, p = self.frame_pose(f)
+        force, torque = _mv(R, d[3:]), _mv(R, d[:3])
+        return [a + b for a, b in zip(torque, _cross(p, force))] + force
+
+    def axis_vector(self, a):
+        if a[1] == "dir":
+            return [float(x) for x in self.num(a[2][0])["u"]]
+        if a[1] == "principal" and a[2][1][0] == "n":
+            return [float(a[2][1][1]) if x == a[2][0][1] else 0.0 for x in "xyz"]
+        raise ValueError(f"no axis {a}")
+
+    def multiplier(self, j):
+        return float(self.num(j)["mimic-multiplier"]) if j in self.followers else 1.0
+
     def fold(self, v, k, size):
         """The values of constant v folded by rule k, or None for a rule this checker does not re-fold."""
         name, args = (k[1], k[2]) if k[0] == "f" else (None, ())
@@ -117,17 +146,44 @@ class Refolder:
         if name == "segment_inertia" and not args and v[0] == "f" and v[2]:
             return self.segment_inertia(v[2][0])
         if name == "unit_axis" and len(args) == 1 and args[0][0] == "f":
-            a = args[0]
-            if a[1] == "dir":
-                return [float(x) for x in self.num(a[2][0])["u"]]
-            if a[1] == "principal" and a[2][1][0] == "n":
-                return [float(a[2][1][1]) if x == a[2][0][1] else 0.0 for x in "xyz"]
-        if name == "base_acceleration" and len(args) == 1:
+            return self.axis_vector(args[0])
+        if name == "joint_subspace" and len(args) == 3 and args[2][0] == "n":
+            u = [float(args[2][1]) * x + 0.0 for x in self.axis_vector(args[1])]
+            return u + [0.0] * 3 if args[0] == ("f", "revolute", ()) else [0.0] * 3 + u
+        if name in ("base_acceleration", "base_acceleration_iface") and len(args) == 1:
             a = args[0]
             (seen,) = self.acc_seen[a]
             R, p = self.frame_pose(seen)
             n = self.num(a)
             w = _mv(R, [float(x) for x in n["w"]])
             lin = _mv(R, [float(x) for x in n["v"]])
-            return w + [x + y for x, y in zip(lin, _cross(p, w))]
+            out = w + [x + y for x, y in zip(lin, _cross(p, w))]
+            return out if name == "base_acceleration" else out[3:] + out[:3]
+        local = name is not None and name.endswith("_local")
+        if name in ("loop_direction", "loop_direction_local") and len(args) >= (1 if local else 2):
+            d = _unit_wrench(args[0])
+            return d if local else self.to_segment(d, args[1])
+        if name in ("constraint_direction", "constraint_direction_local") and len(args) >= (1 if local else 2):
+            d = [float(x) for x in self.num(args[0])["direction"]]      # [linear; angular]
+            d = d[3:] + d[:3]
+            return d if local else self.to_segment(d, args[1])
+        if name in ("grasp_unit_directions", "grasp_directions") and len(args) >= (1 if name == "grasp_unit_directions" else 2):
+            out = []                        # the grasp's rows, by their direction's text (force(x) .. torque(z))
+            for d in sorted({d for _k, g, d in self.grasp_rows if g == args[0]}, key=show):
+                d = _unit_wrench(d)
+                out += d if name == "grasp_unit_directions" else self.to_segment(d, args[1])
+            return out
+        if name in ("mimic_multiplier", "mimic_offset") and len(args) == 1:
+            return [float(self.num(args[0])[name.replace("_", "-")])]
+        if name == "mimic_weight" and args:
+            w = 1.0
+            for j in args:
+                w *= self.multiplier(j)
+            return [w]
+        if name == "policy_parameter" and len(args) == 1:
+            return [float(self.num(args[0])["parameter"])]
+        if name == "literal" and len(args) == 1 and args[0][0] == "s":
+            return [float(args[0][1])]
+        if name == "dof_parents" and not args:
+            return [float(self.dof_parent[d]) for d in range(len(self.dof_parent))]
         return None
