@@ -21,7 +21,8 @@ they run -- and kinlog's own `kl:` terms (https://w3id.org/kinlog/vocab#) for wh
                    kl:reads kl:writes (-> kl:Data) kl:order-sweep kl:order-level kl:order-rank
                    kl:about (derived, never read back)
                    kl:derivation (-> kl:position, kl:text: the derived_from atoms in order)
-                   kl:template (the macro that prints a closure, its calls' statement block or its form, rules/templates.lp)
+                   kl:template (the macro that prints a closure: its calls' statement block or its form,
+                   rules/templates.lp)
 
 IRIs are derived from the IR's stable names: <https://w3id.org/kinlog/algorithms/FUNCTION/data/NAME>,
 .../closure/NAME, .../closure/NAME/arg/ROLE, .../schedule. Numbers keep their exact value (doubles are

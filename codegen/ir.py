@@ -244,7 +244,8 @@ def build_ir(model, fb, robot, query):
     for c, by_key in stmts.items():
         for key, (_st, terms) in by_key.items():
             if len({pos for pos, _t in terms}) != len(terms):
-                raise KinlogError(f"the rules derive two terms at one position of {term_text(key)} for {term_text(c)}")
+                raise KinlogError(f"the rules derive two terms at one position of {term_text(key)} "
+                                  f"for {term_text(c)}")
             terms.sort(key=lambda pt: pt[0])
     cached = {v for (v,) in model.get("cached")}
     parameters = {v for (v,) in model.get("parameter")}        # policy_parameters.lp
@@ -497,8 +498,9 @@ def _shape(s):
 def _dof_parents(model):
     """The DoF tree (rules/impulse_tree.lp dof_parent/2): for each velocity DoF the DoF before it on its
     way to the root, -1 below the root."""
-    out = dict(model.get("dof_parent"))
-    if sorted(out) != list(range(len(out))):
+    rows = list(model.get("dof_parent"))
+    out = dict(rows)
+    if len(out) != len(rows) or sorted(out) != list(range(len(out))):
         raise KinlogError(f"the rules give no DoF tree of one parent per DoF (dof_parent/2: {sorted(out)})")
     return [float(out[i]) for i in range(len(out))]
 

@@ -52,6 +52,8 @@ BLOCK_TEMPS = {"aba_project_calls": {"d"}, "minv_project_calls": {"d"}, "aba_to_
 # C text of IR terms: a joint's sign (jsign), the axis in a joint kernel's name (its variant's axis)
 NEG = {1: "", -1: "-"}
 AXIS_SUFFIX = {"x": "_x", "y": "_y", "z": "_z", "general": ""}
+
+
 def _call_step(step, c, lv, variables):
     """A step whose closure names its calls (IR "calls", rules/calls.lp): each call's C text through the
     table of argument terms (v, e, neg, addr, cq, sq, n, tmp, mul); "names": the variables it prints."""
@@ -314,7 +316,7 @@ def lower(ir):
         c = ir["closures"][cname]
         a = {role: lv(var) for role, var in c["args"].items()}
         var = c["variant"]
-        # the macro that prints it: its proven template (rules/templates.lp), else its calls' (_call_step)
+        # the macro that prints it: its proven template (rules/templates.lp; with calls, their statement block)
         step = {"name": cname, "operator": c["operator"], "a": a, "macro": c.get("template"),
                 "module": "ext" if c["operator"] in EXTENSION_OPERATORS else "op"}
         if "kind" in var:                   # a joint's step: its kind, the axis in its macro's name, its sign

@@ -116,7 +116,7 @@ class Checker:
                   ("trig", 1), ("idx_q", 2), ("idx_v", 2), ("nv", 1), ("variant", 3), ("jsign", 2),
                   ("template_axis", 2), ("tree_stmt", 3), ("tree_term", 4), ("static_offset", 4),
                   ("segment_inertia", 7), ("mimic_leader", 2), ("dof_parent", 2), ("grasp_row", 3),
-                  ("kkt_row", 3)):
+                  ("kkt_row", 3), ("grasp_slot", 3)):
             if any((r["head"][0], len(r["head"][1])) == p for r in self.rules):
                 w.add(p)
         return w

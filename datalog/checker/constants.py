@@ -6,12 +6,19 @@ Folding rules re-computed (codegen/ir.py writes the IR's): identity, zero, stati
 constant pose in its segment), segment_inertia (a segment's rigid-body inertia), unit_axis and
 joint_subspace (a joint's axis, its motion subspace), base_acceleration (gravity as the root's
 acceleration, also in the interface's order), loop and constraint directions (a unit wrench moved to the
-segment), mimic multipliers, offsets and weights, policy parameters, the DoF tree. The others (a grasp's
-map) are counted as not re-folded (docs/proofs.md); a literal("1e-12") is the decimal the rules write.
+segment), a grasp's map (its own pseudo-inverse), mimic multipliers, offsets and weights, policy
+parameters, the decimals the rules write (literal("1e-12")), the DoF tree. Constants of any other rule are
+counted as not re-folded (docs/proofs.md).
 
 Terms are the checker's: ("s", text), ("n", int), ("f", name, args)."""
 
 from .terms import show
+
+# the folding rules re-computed here (constant(V, K): K's name), every rule kinlog's rules use
+REFOLDED = ("identity", "zero", "static_chain", "segment_inertia", "unit_axis", "joint_subspace", "base_acceleration",
+            "base_acceleration_iface", "loop_direction", "loop_direction_local", "constraint_direction",
+            "constraint_direction_local", "grasp_unit_directions", "grasp_directions", "grasp_map",
+            "mimic_multiplier", "mimic_offset", "mimic_weight", "policy_parameter", "literal", "dof_parents")
 
 
 
@@ -38,6 +45,51 @@ def _unit_wrench(direction):
     return d
 
 
+def _sym_pinv(S):
+    """The pseudo-inverse of a symmetric positive semi-definite matrix S by cyclic Jacobi rotations
+    (S = V L V^T); eigenvalues below 1e-12 of the largest count as zero (a grasp map's singular values are
+    of the order of its lever arms or exactly zero)."""
+    m = len(S)
+    S = [list(row) for row in S]
+    V = [[1.0 if i == j else 0.0 for j in range(m)] for i in range(m)]
+    for _sweep in range(60):
+        off = sum(S[i][j] ** 2 for i in range(m) for j in range(m) if i != j)
+        if off <= 1e-60 * max(1.0, sum(S[i][i] ** 2 for i in range(m))):
+            break
+        for p in range(m):
+            for q in range(p + 1, m):
+                if S[p][q] == 0.0:
+                    continue
+                theta = (S[q][q] - S[p][p]) / (2.0 * S[p][q])
+                t = (1.0 if theta >= 0 else -1.0) / (abs(theta) + (theta * theta + 1.0) ** 0.5)
+                c = 1.0 / (t * t + 1.0) ** 0.5
+                s = t * c
+                for k in range(m):              # S <- J^T S J, V <- V J
+                    skp, skq = S[k][p], S[k][q]
+                    S[k][p], S[k][q] = c * skp - s * skq, s * skp + c * skq
+                for k in range(m):
+                    spk, sqk = S[p][k], S[q][k]
+                    S[p][k], S[q][k] = c * spk - s * sqk, s * spk + c * sqk
+                for k in range(m):
+                    vkp, vkq = V[k][p], V[k][q]
+                    V[k][p], V[k][q] = c * vkp - s * vkq, s * vkp + c * vkq
+    lam = [S[i][i] for i in range(m)]
+    top = max([abs(x) for x in lam] + [0.0])
+    inv = [1.0 / x if x > 1e-12 * top else 0.0 for x in lam]
+    return [[sum(V[i][k] * inv[k] * V[j][k] for k in range(m)) for j in range(m)] for i in range(m)]
+
+
+def _pinv(A):
+    """The Moore-Penrose pseudo-inverse of the m x n matrix A (lists of rows), through the smaller of its
+    Gram matrices: (A^T A)^+ A^T, or A^T (A A^T)^+."""
+    m, n = len(A), len(A[0])
+    if n <= m:
+        W = _sym_pinv([[sum(A[k][i] * A[k][j] for k in range(m)) for j in range(n)] for i in range(n)])
+        return [[sum(W[i][k] * A[j][k] for k in range(n)) for j in range(m)] for i in range(n)]
+    W = _sym_pinv([[sum(A[i][k] * A[j][k] for k in range(n)) for j in range(m)] for i in range(m)])
+    return [[sum(A[k][i] * W[k][j] for k in range(m)) for j in range(m)] for i in range(n)]
+
+
 def _point_mass(c, m):
     """The inertia about the origin of a point mass m at c: m (|c|^2 1 - c c^T)."""
     cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2]
@@ -61,6 +113,8 @@ class Refolder:
         self.followers = {f for f, _l in store.get(("mimic_leader", 2))}
         self.dof_parent = {d[1]: p[1] for d, p in store.get(("dof_parent", 2))}
         self.grasp_rows = list(store.get(("grasp_row", 3))) + list(store.get(("kkt_row", 3)))
+        self.grasps = {g: (kind, o) for g, kind, o, _w in store.get(("grasp", 4))}
+        self.slots = list(store.get(("grasp_slot", 3)))
         self._pose = {}
 
     def num(self, ident):
@@ -123,6 +177,37 @@ class Refolder:
         force, torque = _mv(R, d[3:]), _mv(R, d[:3])
         return [a + b for a, b in zip(torque, _cross(p, force))] + force
 
+    def grasp_map(self, ro):
+        """[P, Q, G] of the grasps held by object segment ro (dyn2b/grasps.h): G's 6 x 6 block k moves grasp
+        k's wrench [torque; force] (its frame's axes, about its origin) to ro; a point contact carries no
+        torque (its columns zero); P = the pseudo-inverse of G over the carried columns (zero off them),
+        Q = I - P G on the carried columns."""
+        slots = sorted((x[1], g) for g, r, x in self.slots if r == ro)
+        n = len(slots)
+        G = [[0.0] * (6 * n) for _ in range(6)]
+        carried = []
+        for x, g in slots:
+            kind, o = self.grasps[g]
+            R, p = self.frame_pose(o)
+            px = [[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]]
+            pxR = _mm(px, R)
+            point = kind == ("f", "point_contact", ())
+            for i in range(3):
+                for j in range(3):
+                    G[i][6 * x + j] = 0.0 if point else R[i][j]
+                    G[i][6 * x + 3 + j] = pxR[i][j]
+                    G[3 + i][6 * x + 3 + j] = R[i][j]
+            carried += list(range(6 * x + (3 if point else 0), 6 * x + 6))
+        Gs = [[G[i][j] for j in carried] for i in range(6)]
+        Ps = _pinv(Gs)                              # len(carried) x 6
+        P = [[0.0] * 6 for _ in range(6 * n)]
+        Q = [[0.0] * (6 * n) for _ in range(6 * n)]
+        for a, i in enumerate(carried):
+            P[i] = list(Ps[a])
+            for b, j in enumerate(carried):
+                Q[i][j] = (1.0 if a == b else 0.0) - sum(Ps[a][k] * Gs[k][b] for k in range(6))
+        return [x + 0.0 for M in (P, Q, G) for row in M for x in row]
+
     def axis_vector(self, a):
         if a[1] == "dir":
             return [float(x) for x in self.num(a[2][0])["u"]]
@@ -167,12 +252,15 @@ class Refolder:
             d = [float(x) for x in self.num(args[0])["direction"]]      # [linear; angular]
             d = d[3:] + d[:3]
             return d if local else self.to_segment(d, args[1])
-        if name in ("grasp_unit_directions", "grasp_directions") and len(args) >= (1 if name == "grasp_unit_directions" else 2):
+        unit = name == "grasp_unit_directions"
+        if name in ("grasp_unit_directions", "grasp_directions") and len(args) >= (1 if unit else 2):
             out = []                        # the grasp's rows, by their direction's text (force(x) .. torque(z))
             for d in sorted({d for _k, g, d in self.grasp_rows if g == args[0]}, key=show):
                 d = _unit_wrench(d)
-                out += d if name == "grasp_unit_directions" else self.to_segment(d, args[1])
+                out += d if unit else self.to_segment(d, args[1])
             return out
+        if name == "grasp_map" and len(args) == 1:
+            return self.grasp_map(args[0])
         if name in ("mimic_multiplier", "mimic_offset") and len(args) == 1:
             return [float(self.num(args[0])[name.replace("_", "-")])]
         if name == "mimic_weight" and args:
