@@ -136,6 +136,8 @@ class Refolder:
             chain = []
             g = f
             while g in self.offset and g not in self._pose:
+                if g in chain:
+                    raise ValueError(f"the static offsets of {show(f)} form a cycle")
                 chain.append(g)
                 g = self.offset[g][0]
             R, p = self._pose.get(g, ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0]))
