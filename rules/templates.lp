@@ -17,9 +17,9 @@
 % block of the temporary its calls pass (a pose X_, a 6-vector t, a joint's n column forces f_).
 %
 % For a closure without calls, each form below is one variant of the operator (the variant facts of the
-% rule files that make the closure); a closure none of them names is printed by its kind's macro, else by its operator's. The
-% operators calls.lp names calls for have no macro of their own (codegen/emit.py refuses a template
-% without one, naming the closure).
+% rule files that make the closure); a closure none of them names is printed by its kind's macro, else by
+% its operator's. The operators calls.lp names calls for have no macro of their own (codegen/emit.py
+% refuses a template without one, naming the closure).
 
 called(C) :- call(C, _, _, _).
 
