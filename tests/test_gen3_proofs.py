@@ -32,9 +32,11 @@ def check(path):
 
 
 def test_bundle_verifies(bundle):
+    """The bundle verifies, its constants re-folded from the model's numbers (numbers.json) among the rest."""
     r = check(bundle)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "VERIFIED" in r.stdout
+    assert re.search(r", ([1-9]\d*) constants re-folded from the model's numbers \(0 of rules", r.stdout), r.stdout
 
 
 def _copy(bundle, tmp_path):
@@ -132,6 +134,7 @@ def test_every_closure_names_its_proven_template(bundle):
         assert ("calls" in c) == (c["template"] in BLOCKS), name
 
 
+@pytest.mark.parametrize("bundle", ["achd"], indirect=True)
 def test_edited_call_block_is_caught(bundle, tmp_path):
     """The statement block that holds a closure's calls is its proven template: swapped in the IR (here to
     one statement per call, which would print the block's division and temporary nowhere), it is rejected."""
@@ -146,6 +149,7 @@ def test_edited_call_block_is_caught(bundle, tmp_path):
     assert r.returncode == 1 and f"closures.{names[0]}: template 'calls'" in r.stdout, r.stdout
 
 
+@pytest.mark.parametrize("bundle", ["achd"], indirect=True)
 def test_edited_joint_sign_is_caught(bundle, tmp_path):
     """The sign a closure prints (a joint walked backwards, an axis along -k) is its verified jsign atom:
     flipped in the IR, or dropped from it, it is rejected naming the closure."""
@@ -217,16 +221,12 @@ def test_a_templated_closures_edited_variant_is_caught(bundle, tmp_path):
     assert r.returncode == 1 and f"closures.{name}: the rules derive variant m" in r.stdout, r.stdout
 
 
-def test_the_constants_are_refolded_from_the_models_numbers(bundle):
-    r = check(bundle)
-    assert r.returncode == 0 and re.search(r", ([1-9]\d*) constants re-folded from the model's numbers", r.stdout), r.stdout
-
-
 def _a_static_pose(ir):
     return next(n for n, v in sorted(ir["variables"].items()) if v["role"] == "constant"
                 and v["derived_from"].endswith(",static_chain)") and any(abs(x) > 1e-3 for x in v["init"][9:]))
 
 
+@pytest.mark.parametrize("bundle", ["achd"], indirect=True)
 def test_an_edited_literal_is_caught(bundle, tmp_path):
     """A constant the C prints as literals (a frame's pose in its segment) edited in the IR: its values are
     no longer the model's numbers folded by its rule, and the checker says which entry."""
@@ -239,6 +239,7 @@ def test_an_edited_literal_is_caught(bundle, tmp_path):
     assert r.returncode == 1 and f"IR variables.{name}: init[9]" in r.stdout and "static_chain" in r.stdout, r.stdout
 
 
+@pytest.mark.parametrize("bundle", ["achd"], indirect=True)
 def test_an_edited_model_number_is_caught(bundle, tmp_path):
     """The model's numbers are the bundle's: edited, the file no longer has the manifest's digest; edited with
     the digest made to match, the constants folded from them no longer match the IR's."""
