@@ -33,6 +33,11 @@ class Checker:
             hit = self._terms[text] = parse_term(text)
         return hit
 
+    def of(self, pred, first):
+        """The re-derived rows of pred whose first argument is `first` (an index built once per relation:
+        the checks ask it per closure, and a scan per closure is quadratic in the schedule)."""
+        return self.model.store.find(pred, (0,), (first,))
+
     def fail(self, msg):
         self.failures.append(msg)
 
@@ -338,7 +343,7 @@ class Checker:
         results verified ret(C, K, Out, Sign) atoms; and the closure has every call the rules derive."""
         calls = c.get("calls")
         if calls is None and not any(a[0] in ("call", "ret") for _t, a in atoms):
-            if any(row[0] == C for row in self.model.store.get(("call", 4))):
+            if self.of(("call", 4), C):
                 self.fail(f"{where}: the rules derive calls for this closure, the IR lists none")
             return
         calls = calls if isinstance(calls, list) else []
@@ -365,7 +370,7 @@ class Checker:
                 if items is None or iargs is None or len(items) != len(iargs) or \
                         not all(self.call_arg(x, y, vterm, q_start) for x, y in zip(iargs, items)):
                     self.fail(f"{where}: call {k}'s arguments {iargs} differ from {t}")
-                arity = [row[2] for row in self.model.store.get(("kernel", 3)) if row[0] == kernel]
+                arity = [row[2] for row in self.of(("kernel", 3), kernel)]
                 if items is not None and arity != [("n", len(items))]:
                     self.fail(f"{where}: {t}: {show(kernel)} is not a catalogued kernel of {len(items)} parameters "
                               f"(kernel/3: {[show(x) for x in arity]})")
@@ -388,7 +393,7 @@ class Checker:
             for i, _r in enumerate((ic.get("ret") or []) if isinstance(ic, dict) else []):
                 if (k, i) not in seen_rets:
                     self.fail(f"{where}: result {i} of call {k} is not backed by a verified ret atom")
-        derived = {row[1] for row in self.model.store.get(("call", 4)) if row[0] == C}
+        derived = {row[1] for row in self.of(("call", 4), C)}
         if derived != {("n", k) for k in range(1, len(calls) + 1)}:
             self.fail(f"{where}: the IR lists {len(calls)} calls, the rules derive steps "
                       f"{sorted(show(x) for x in derived)}")
@@ -437,13 +442,13 @@ class Checker:
                 self.fail(f"{where}: template {c.get('template')!r} but the proof says {show(tm[0][1][1])}")
         if "template" in c and not c.get("calls"):
             self.check_variants(where, c, C, atoms)
-        for rel, field, same in (("jsign", "sign", lambda x, y: tmatch(x, y)),
+        for rel, field, same in (("jsign", "sign", tmatch),
                                  ("template_axis", "axis", lambda x, y: show(x) == vterm.get(y, y))):
             proven = [a[1][1] for _t, a in atoms if a[0] == rel and len(a[1]) == 2 and a[1][0] == C]
             if field in c and (len(proven) != 1 or not same(proven[0], c[field])):
                 self.fail(f"{where}: {field} {c[field]!r} is not backed by exactly one verified {rel}(C, _) atom "
                           f"({', '.join(show(x) for x in proven) or 'none'})")
-            elif field not in c and any(row[0] == C for row in self.model.store.get((rel, 2))):
+            elif field not in c and self.of((rel, 2), C):
                 self.fail(f"{where}: the rules derive {rel} for {show(C)}, the IR has no {field}")
 
     def check_tree_statements(self, where, c, C, atoms):
@@ -459,8 +464,7 @@ class Checker:
                 stmts[json_key(a[1][1])] = as_json(a[1][2])
             elif a[0] == "tree_term" and len(a[1]) == 4:
                 terms[json_key(a[1][1]), json_key(a[1][2])] = as_json(a[1][3])
-        n_stmts = sum(1 for row in self.model.store.get(("tree_stmt", 3)) if row[0] == C)
-        n_terms = sum(1 for row in self.model.store.get(("tree_term", 4)) if row[0] == C)
+        n_stmts, n_terms = len(self.of(("tree_stmt", 3), C)), len(self.of(("tree_term", 4), C))
         if listed is None:
             if n_stmts:
                 self.fail(f"{where}: the rules derive {n_stmts} tree statements for this closure, the IR lists none")
@@ -503,7 +507,7 @@ class Checker:
             if len(xs) != 1 or not variant_match(xs[0], v):
                 self.fail(f"{where}: variant {k}={v!r} is not backed by exactly one verified variant atom "
                           f"({', '.join(show(x) for x in xs) or 'none'})")
-        derived = {show(row[1]) for row in self.model.store.get(("variant", 3)) if row[0] == C}
+        derived = {show(row[1]) for row in self.of(("variant", 3), C)}
         for k in sorted(derived - set(ir_var)):
             self.fail(f"{where}: the rules derive variant {k} for {show(C)}, the IR has none")
 
@@ -515,16 +519,14 @@ class Checker:
         if self.numbers is None:
             return
         refold = Refolder(self.model.store, self.numbers)
-        constant_of = {row[0]: row[1] for row in self.model.store.get(("constant", 2))}
         for name, v in sorted((self.ir.get("variables") or {}).items()):
             if not isinstance(v, dict) or v.get("role") not in ("constant", "parameter"):
                 continue
             try:
                 a = self.atom_of(v.get("derived_from"))
                 if v["role"] == "parameter":     # a runtime parameter: its default is its constant's value
-                    V = self.term_of(v.get("term"))
-                    a = ("constant", (V, constant_of[V]))
-            except (Reject, KeyError, TypeError):
+                    a = ("constant", self.of(("constant", 2), self.term_of(v.get("term")))[-1])
+            except (Reject, IndexError, TypeError):
                 continue                    # check_ir names it
             if a[0] != "constant" or len(a[1]) != 2:
                 continue
