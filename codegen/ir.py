@@ -328,13 +328,13 @@ def build_ir(model, fb, robot, query):
                 closures[namer[c]]["axis"] = namer[template_axis[c]]
                 closures[namer[c]]["derived_from"].append(atom_text("template_axis", (c, template_axis[c])))
             if c in stmts:                      # statements unrolled over the DoF tree, in the order of their keys
+                ordered = sorted(stmts[c].items())
                 closures[namer[c]]["stmts"] = [
                     {"key": list(key), "stmt": json_term(st), "terms": [[pos, json_term(t)] for pos, t in terms]}
-                    for key, (st, terms) in sorted(stmts[c].items())]
+                    for key, (st, terms) in ordered]
                 closures[namer[c]]["derived_from"].extend(
-                    [atom_text("tree_stmt", (c, key, st)) for key, (st, _t) in sorted(stmts[c].items())]
-                    + [atom_text("tree_term", (c, key, pos, t)) for key, (_s, terms) in sorted(stmts[c].items())
-                       for pos, t in terms])
+                    [atom_text("tree_stmt", (c, key, st)) for key, (st, _t) in ordered]
+                    + [atom_text("tree_term", (c, key, pos, t)) for key, (_s, terms) in ordered for pos, t in terms])
         if c in stages:
             closures[namer[c]]["stage"] = stages[c]
             closures[namer[c]]["derived_from"].append(atom_text("stage", (c, Sym(stages[c]))))

@@ -11,16 +11,11 @@ def _at(lvalue):
     return lvalue, 0
 
 
-def _entry(lvalues, e):
+def _place(lvalues, e):
+    """(array, index) of an entry e(Role, I): entry I of the closure's argument Role."""
     (role, i), = e.values()
     base, off = _at(lvalues[role])
-    return f"{base}[{off + i}]"
-
-
-def _address(lvalues, e):
-    (role, i), = e.values()
-    base, off = _at(lvalues[role])
-    return f"{base} + {off + i}"
+    return base, off + i
 
 
 # form -> C text from (E: an entry's text, A: an address's, K: an integer, S: the sum of the terms)
@@ -43,10 +38,10 @@ FORMS = {
 def statements(stmts, lvalues):
     """The C statements of a closure's IR "stmts" (in their order) from its arguments' lvalues."""
     def E(e):
-        return _entry(lvalues, e)
+        return "%s[%d]" % _place(lvalues, e)
 
     def A(e):
-        return _address(lvalues, e)
+        return "%s + %d" % _place(lvalues, e)
 
     out = []
     for st in stmts:
